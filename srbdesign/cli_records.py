@@ -1,0 +1,260 @@
+"""``srbdesign records``: list the paper's catalog, show a record, compute response spectra.
+
+Thin: parse options, call :mod:`srbdesign.io.records` and :mod:`srbdesign.core.spectrum`, print.
+Warnings go to stderr in yellow; errors are ``Error: ...`` on stderr with exit code 1.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any, Optional
+
+import numpy as np
+import typer
+from rich.table import Table
+from rich.text import Text
+
+from srbdesign.cli_common import command_boundary, console, err_console, print_json
+from srbdesign.units import G
+
+records_app = typer.Typer(
+    help="Ground-motion records: the paper's 66-record catalog (Tables 2 and 3), PEER AT2 and "
+    "YAML files, response spectra (Figure 19).",
+    no_args_is_help=True,
+)
+
+RecordsDirOpt = Annotated[
+    Optional[Path],
+    typer.Option(
+        "--records-dir",
+        help="Directory with the record files (else $SRBDESIGN_RECORDS, else ./records).",
+    ),
+]
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print JSON on stdout instead of tables.")]
+ScaleOpt = Annotated[
+    Optional[float],
+    typer.Option("--scale-pga", help="Scale each record to this PGA [g] before use."),
+]
+
+
+def _t(value: object) -> Text:
+    """A table cell or header as plain text (no rich markup: '[g]' stays '[g]')."""
+    return Text(str(value))
+
+
+def _warn(messages: list[str] | tuple[str, ...]) -> None:
+    for message in messages:
+        err_console.print(Text(f"Warning: {message}", style="yellow"))
+
+
+@records_app.command("list")
+@command_boundary
+def list_records(records_dir: RecordsDirOpt = None, json: JsonOpt = False) -> None:
+    """The catalog of the paper's Tables 2 and 3 with each record's availability."""
+    from srbdesign.io import records as rec
+
+    directory = rec.records_dir(records_dir)
+    rows: list[dict[str, Any]] = []
+    for entry, path in rec.catalog_availability(directory):
+        rows.append(
+            {
+                "id": entry.id,
+                "set": entry.set,
+                "earthquake": entry.earthquake,
+                "year": entry.year,
+                "station": entry.station,
+                "component": entry.component,
+                "table_pga_g": entry.pga_g,
+                "table_pgv_mps": entry.pgv_mps,
+                "peer_file": entry.peer_file,
+                "available": path is not None,
+                "file": None if path is None else str(path),
+            }
+        )
+    n_ok = sum(r["available"] for r in rows)
+    if json:
+        print_json(
+            {"records_dir": str(directory), "available": n_ok, "total": len(rows), "records": rows}
+        )
+        return
+    table = Table(title=_t(f"Paper records (Tables 2 and 3) in {directory}"))
+    for col, justify in (
+        ("ID", "left"),
+        ("Earthquake", "left"),
+        ("Year", "right"),
+        ("Station", "left"),
+        ("Comp", "left"),
+        ("PGA [g]", "right"),
+        ("PGV [m/s]", "right"),
+        ("File", "left"),
+    ):
+        table.add_column(_t(col), justify=justify)
+    for r in rows:
+        if r["available"]:
+            status = Text(Path(r["file"]).name, style="green")
+        else:
+            status = Text(f"missing ({r['peer_file']})" if r["peer_file"] else "missing", style="red")
+        table.add_row(
+            *map(_t, (r["id"], r["earthquake"], r["year"], r["station"], r["component"])),
+            _t(f"{r['table_pga_g']:.3f}"),
+            _t(f"{r['table_pgv_mps']:.3f}"),
+            status,
+        )
+    console.print(table)
+    console.print(
+        f"{n_ok} of {len(rows)} records available in {directory}. Missing files: download from "
+        "PEER NGA-West2 (https://ngawest2.berkeley.edu, free registration) and save as "
+        "<ID>_<PEER name>.AT2.",
+        markup=False,
+    )
+
+
+def _record_summary(record: Any) -> dict[str, Any]:
+    meta = dict(record.metadata)
+    return {
+        "name": record.name,
+        "path": record.path,
+        "npts": record.npts,
+        "dt_s": record.dt,
+        "duration_s": record.duration,
+        "pga_g": record.pga_g,
+        "pga_mps2": record.pga_g * G,
+        "pgv_mps": record.pgv_mps,
+        "table_pga_g": meta.get("table_pga_g"),
+        "table_pgv_mps": meta.get("table_pgv_mps"),
+        "scale_factor": meta.get("scale_factor", 1.0),
+        "metadata": meta,
+        "warnings": list(record.warnings),
+    }
+
+
+@records_app.command("show")
+@command_boundary
+def show(
+    spec: Annotated[str, typer.Argument(help="A record ID (FF-7), a file (.AT2, .yaml) or a glob.")],
+    records_dir: RecordsDirOpt = None,
+    json: JsonOpt = False,
+    plot: Annotated[
+        Optional[Path], typer.Option("--plot", help="Write acceleration and velocity to a PNG.")
+    ] = None,
+    scale_pga: ScaleOpt = None,
+) -> None:
+    """One record: metadata, NPTS, DT, computed PGA and PGV."""
+    from srbdesign.io.records import resolve_record
+
+    record = resolve_record(spec, records_dir=records_dir, scale_pga=scale_pga)
+    _warn(record.warnings)
+    if plot is not None:
+        from srbdesign.plots_records import plot_record
+
+        plot_record(record.name, record.time, record.accel_g, record.velocity_mps, plot)
+    summary = _record_summary(record)
+    if json:
+        print_json(summary)
+        return
+    table = Table(title=_t(f"Record {record.name}"), show_header=False)
+    table.add_column("field")
+    table.add_column("value")
+    meta = record.metadata
+    for key in ("earthquake", "year", "station", "component", "set", "header", "source", "format"):
+        if key in meta:
+            table.add_row(*map(_t, (key, str(meta[key]))))
+    table.add_row(*map(_t, ("file", str(record.path))))
+    table.add_row(*map(_t, ("NPTS", str(record.npts))))
+    table.add_row(*map(_t, ("DT [s]", f"{record.dt:g}")))
+    table.add_row(*map(_t, ("duration [s]", f"{record.duration:.2f}")))
+    table.add_row(*map(_t, ("PGA [g]", f"{record.pga_g:.4f}")))
+    table.add_row(*map(_t, ("PGV [m/s]", f"{record.pgv_mps:.3f}")))
+    if "table_pga_g" in meta:
+        table.add_row(*map(_t, (f"{meta.get('table', 'table')} PGA [g]", f"{meta['table_pga_g']:.3f}")))
+        table.add_row(*map(_t, (f"{meta.get('table', 'table')} PGV [m/s]", f"{meta['table_pgv_mps']:.3f}")))
+    if "scale_factor" in meta:
+        table.add_row(*map(_t, ("scale factor", f"{meta['scale_factor']:.4f}")))
+    console.print(table)
+    if plot is not None:
+        console.print(f"plot written to {plot}", markup=False)
+
+
+_REPORT_PERIODS = (0.2, 0.5, 1.0, 2.0, 3.0)
+
+
+@records_app.command("spectrum")
+@command_boundary
+def spectrum(
+    specs: Annotated[
+        list[str], typer.Argument(help="IDs, sets (far-field, near-fault, all), files or globs.")
+    ],
+    damping: Annotated[
+        float, typer.Option("--damping", help="Damping ratio of critical [-].")
+    ] = 0.05,
+    t_min: Annotated[float, typer.Option("--t-min", help="Shortest period [s].")] = 0.01,
+    t_max: Annotated[float, typer.Option("--t-max", help="Longest period [s].")] = 5.0,
+    n_periods: Annotated[
+        int, typer.Option("--n-periods", help="Number of periods (log-spaced).")
+    ] = 100,
+    records_dir: RecordsDirOpt = None,
+    json: JsonOpt = False,
+    plot: Annotated[
+        Optional[Path], typer.Option("--plot", help="Write the spectra to a PNG (Figure 19).")
+    ] = None,
+    scale_pga: ScaleOpt = None,
+) -> None:
+    """Pseudo-acceleration response spectra (exact piecewise-linear, Nigam-Jennings)."""
+    from srbdesign.core.spectrum import default_periods, response_spectrum
+    from srbdesign.errors import ParameterError
+    from srbdesign.io.records import resolve_records
+
+    if not 0.0 <= damping < 1.0:
+        raise ParameterError("--damping", damping, "a ratio of critical damping in [0, 1)")
+    if not (t_min > 0 and t_max > t_min and n_periods >= 2):
+        raise ParameterError(
+            "--t-min/--t-max/--n-periods", (t_min, t_max, n_periods), "0 < t-min < t-max, n >= 2"
+        )
+    periods = default_periods(t_min, t_max, n_periods)
+    result = resolve_records(specs, records_dir=records_dir, scale_pga=scale_pga)
+    _warn(result.warnings)
+    spectra = []
+    for record in result.records:
+        s = response_spectrum(record.accel_mps2, record.dt, periods, damping)
+        spectra.append((record, s.psa / G, s.sd))
+    if plot is not None:
+        from srbdesign.plots_records import plot_spectra
+
+        plot_spectra(periods, [(r.name, psa) for r, psa, _ in spectra], plot, damping)
+    if json:
+        print_json(
+            {
+                "damping": damping,
+                "periods_s": periods,
+                "records": [
+                    {
+                        "name": r.name,
+                        "pga_g": r.pga_g,
+                        "psa_g": psa,
+                        "sd_m": sd,
+                        "scale_factor": r.metadata.get("scale_factor", 1.0),
+                    }
+                    for r, psa, sd in spectra
+                ],
+                "missing": result.missing,
+                "warnings": result.warnings,
+            }
+        )
+        return
+    table = Table(title=_t(f"Pseudo-acceleration spectra [g], damping {damping:g}"))
+    table.add_column("Record")
+    table.add_column(_t("PGA [g]"), justify="right")
+    table.add_column(_t("peak PSA [g]"), justify="right")
+    table.add_column(_t("at T [s]"), justify="right")
+    shown = [t for t in _REPORT_PERIODS if periods[0] <= t <= periods[-1]]
+    for t in shown:
+        table.add_column(f"T={t:g} s", justify="right")
+    for record, psa, _ in spectra:
+        k = int(np.argmax(psa))
+        cells = [f"{np.interp(np.log(t), np.log(periods), psa):.3f}" for t in shown]
+        table.add_row(
+            *map(_t, (record.name, f"{record.pga_g:.3f}", f"{psa[k]:.3f}", f"{periods[k]:.3f}", *cells))
+        )
+    console.print(table)
+    if plot is not None:
+        console.print(f"plot written to {plot}", markup=False)

@@ -1,0 +1,121 @@
+"""Ground accelerations fed to the integrator, as piecewise-linear samples [m/s^2].
+
+- :class:`Harmonic`: the unilateral harmonic ramp of eq (16),
+  ``x_g'' = A_0(t) sin(2 pi t / T_g)``, ``A_0 = A_g t / T_0`` for ``t <= T_0``, ``A_g`` up to ``T``
+  (defaults ``T_0 = 25 T_g``, ``T = 200 T_g``, Section 2.3.1). The integrator is exact for
+  piecewise-linear forcing, so the sine is sampled at ``samples_per_cycle`` points a cycle
+  (the node ``t = T_0`` where the ramp ends is always a sample); the tests show the peaks
+  converge in that number.
+- :class:`SampledExcitation`: a record, piecewise linear between its samples (exact).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from srbdesign.errors import ParameterError
+
+#: Default sampling of eq (16) [samples per cycle]; see the step-convergence tests.
+DEFAULT_SAMPLES_PER_CYCLE = 800
+
+
+@dataclass(frozen=True)
+class Harmonic:
+    """Eq (16) harmonic excitation.
+
+    Attributes
+    ----------
+    A_g : target acceleration amplitude [m/s^2]
+    T_g : period [s]
+    T_0 : ramp duration [s] (default ``25 T_g``)
+    T : total duration [s] (default ``200 T_g``)
+    samples_per_cycle : sampling of the sine for the piecewise-linear integrator
+    """
+
+    A_g: float
+    T_g: float
+    T_0: float | None = None
+    T: float | None = None
+    samples_per_cycle: int = DEFAULT_SAMPLES_PER_CYCLE
+
+    def __post_init__(self) -> None:
+        for name, val in (("amplitude A_g", self.A_g), ("period T_g", self.T_g)):
+            if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
+                raise ParameterError(name, val, "a positive, finite value")
+        if self.T_0 is not None and not (math.isfinite(self.T_0) and self.T_0 >= 0):
+            raise ParameterError("ramp time T_0", self.T_0, "zero or a positive value [s]")
+        if self.T is not None and not (math.isfinite(self.T) and self.T > 0):
+            raise ParameterError("duration T", self.T, "a positive value [s]")
+        if int(self.samples_per_cycle) < 8:
+            raise ParameterError("samples_per_cycle", self.samples_per_cycle, "at least 8")
+
+    @property
+    def ramp_time(self) -> float:
+        """``T_0`` [s]."""
+        return 25.0 * self.T_g if self.T_0 is None else float(self.T_0)
+
+    @property
+    def duration(self) -> float:
+        """``T`` [s]."""
+        return 200.0 * self.T_g if self.T is None else float(self.T)
+
+    def accel(self, t: np.ndarray) -> np.ndarray:
+        """Exact eq (16) ground acceleration [m/s^2] at times ``t`` [s]."""
+        t = np.asarray(t, dtype=float)
+        T0 = self.ramp_time
+        amp = self.A_g * (np.minimum(t / T0, 1.0) if T0 > 0 else np.ones_like(t))
+        return amp * np.sin(2.0 * math.pi * t / self.T_g)
+
+    def samples(self) -> tuple[np.ndarray, np.ndarray]:
+        """Sample times [s] and accelerations [m/s^2] for the integrator."""
+        h = self.T_g / int(self.samples_per_cycle)
+        n = max(1, int(math.ceil(self.duration / h - 1e-9)))
+        t = np.arange(n + 1, dtype=float) * h
+        t[-1] = self.duration
+        T0 = self.ramp_time
+        if 0.0 < T0 < self.duration:
+            j = int(round(T0 / h))
+            if abs(t[j] - T0) <= 1e-9 * h:
+                t[j] = T0
+            else:
+                t = np.insert(t, np.searchsorted(t, T0), T0)
+        return t, self.accel(t)
+
+
+@dataclass(frozen=True)
+class SampledExcitation:
+    """A ground-motion record: accelerations [m/s^2] at ``t_i = i dt``, linear in between.
+
+    Attributes
+    ----------
+    dt : sampling interval [s]
+    accel : acceleration samples [m/s^2]
+    name : label for output
+    """
+
+    dt: float
+    accel: np.ndarray
+    name: str = "record"
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.dt, (int, float)) and math.isfinite(self.dt) and self.dt > 0):
+            raise ParameterError("dt (record time step)", self.dt, "a positive, finite value [s]")
+        a = np.asarray(self.accel, dtype=float)
+        if a.ndim != 1 or a.size < 2:
+            raise ParameterError("record", f"{a.size} samples", "at least 2 acceleration samples")
+        if not np.all(np.isfinite(a)):
+            bad = int(np.flatnonzero(~np.isfinite(a))[0])
+            raise ParameterError("record", f"sample {bad} = {a[bad]}", "finite accelerations")
+        object.__setattr__(self, "accel", a)
+
+    @property
+    def duration(self) -> float:
+        """Record length ``(n - 1) dt`` [s]."""
+        return (self.accel.size - 1) * self.dt
+
+    def samples(self) -> tuple[np.ndarray, np.ndarray]:
+        """Sample times [s] and accelerations [m/s^2] for the integrator."""
+        return np.arange(self.accel.size, dtype=float) * self.dt, self.accel

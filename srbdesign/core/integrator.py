@@ -1,0 +1,178 @@
+"""``simulate(bearing, excitation) -> Response``: the numerical core of srbdesign.
+
+The work is done by the compiled closed-form kernel in :mod:`srbdesign.core._kernel`
+(numba, cached on disk); this module wraps it in result objects.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from srbdesign.core import _kernel
+from srbdesign.core.excitation import Harmonic, SampledExcitation
+from srbdesign.core.models import Bearing
+from srbdesign.errors import SrbdesignError
+from srbdesign.units import G
+
+Excitation = Harmonic | SampledExcitation
+
+
+@dataclass(frozen=True)
+class Event:
+    """One regime change: ``kind`` in stick, breakaway, reversal, enter_slope, enter_arc."""
+
+    t: float  #: time [s]
+    kind: str
+    x: float  #: displacement x_u [m]
+    v: float  #: velocity x_u' [m/s]
+
+
+@dataclass(frozen=True)
+class Response:
+    """Result of one response-history analysis.
+
+    Histories are given at every excitation sample and at every event; at an event where the
+    absolute acceleration jumps (friction reversal, stick) the time appears twice, with the
+    left and the right limit.
+
+    Attributes
+    ----------
+    t : times [s]; x : displacement x_u [m]; v : velocity [m/s];
+    a_abs : absolute acceleration ``x_u'' + x_g''`` [m/s^2] (empty when histories were not kept)
+    events : the event log
+    peak_acceleration : ``max |x_u'' + x_g''|`` over the whole history [m/s^2], at ``t_peak_acceleration``
+    peak_displacement : ``max |x_u|`` [m], at ``t_peak_displacement``
+    input_work : ``-c \\int x_g'' x_u' dt`` [J]; friction_work : ``\\int F_D |x_u'| dt`` [J]
+    kinetic_energy, potential_energy : at the end [J]
+    """
+
+    bearing: Bearing
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    a_abs: np.ndarray
+    event_t: np.ndarray
+    event_kind: np.ndarray
+    event_x: np.ndarray
+    event_v: np.ndarray
+    peak_acceleration: float
+    t_peak_acceleration: float
+    peak_displacement: float
+    t_peak_displacement: float
+    x_end: float
+    v_end: float
+    input_work: float
+    friction_work: float
+    n_substeps: int
+    duration: float
+    warnings: tuple[str, ...] = field(default=())
+
+    @property
+    def peak_acceleration_g(self) -> float:
+        """``max |x_u'' + x_g''|`` [g]."""
+        return self.peak_acceleration / G
+
+    @property
+    def peak_displacement_m(self) -> float:
+        """``max |x_u|`` [m]."""
+        return self.peak_displacement
+
+    @property
+    def left_arc_range(self) -> bool:
+        """True when the roller entered the sloped rolling range (peak |x_u| > d)."""
+        return self.peak_displacement > self.bearing.d
+
+    @property
+    def kinetic_energy(self) -> float:
+        """``M v^2 / 2`` at the end [J] (translational, roller rotation and inerter)."""
+        return 0.5 * self.bearing.M * self.v_end**2
+
+    @property
+    def potential_energy(self) -> float:
+        """Energy stored by the restoring force at the end, ``\\int_0^x F_r dx`` [J]."""
+        return potential_energy(self.bearing, self.x_end)
+
+    @property
+    def events(self) -> list[Event]:
+        """The event log as objects."""
+        names = _kernel.EVENT_NAMES
+        return [Event(float(t), names[int(k)], float(x), float(v))
+                for t, k, x, v in zip(self.event_t, self.event_kind, self.event_x, self.event_v)]
+
+    def count(self, kind: str) -> int:
+        """Number of events of one kind (``"reversal"``, ``"stick"``, ...)."""
+        code = {v: k for k, v in _kernel.EVENT_NAMES.items()}[kind]
+        return int(np.count_nonzero(self.event_kind == code))
+
+    def summary(self) -> dict:
+        """Peaks and counts for output (edge units)."""
+        return {
+            "peak_acceleration_g": self.peak_acceleration_g,
+            "peak_displacement_m": self.peak_displacement,
+            "t_peak_acceleration_s": self.t_peak_acceleration,
+            "t_peak_displacement_s": self.t_peak_displacement,
+            "left_arc_range": self.left_arc_range,
+            "residual_displacement_m": self.x_end,
+            "duration_s": self.duration,
+            "events": {name: self.count(name) for name in _kernel.EVENT_NAMES.values()},
+            "energy_J": {
+                "input": self.input_work,
+                "friction": self.friction_work,
+                "kinetic_end": self.kinetic_energy,
+                "potential_end": self.potential_energy,
+            },
+        }
+
+
+def potential_energy(bearing: Bearing, x: float) -> float:
+    """``\\int_0^x F_r(x') dx'`` [J] for the restoring force of eqs (20)-(22)."""
+    ax = abs(x)
+    k, d = bearing.k_arc, bearing.d
+    if ax <= d:
+        return 0.5 * k * ax * ax
+    return 0.5 * k * d * d + bearing.F_slope * (ax - d)
+
+
+def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = True) -> Response:
+    """Response of ``bearing`` to ``excitation``, from rest, with exact Coulomb stick-slip.
+
+    Parameters
+    ----------
+    bearing : the SRB / IRM-SRB / ARI-SRB (:func:`srbdesign.core.models.make_bearing`)
+    excitation : :class:`Harmonic` (eq 16) or :class:`SampledExcitation` (a record) [m/s^2]
+    store_history : keep the time histories (off for sizing loops: only peaks are needed)
+    """
+    t, ag = excitation.samples()
+    t = np.ascontiguousarray(t, dtype=np.float64)
+    ag = np.ascontiguousarray(ag, dtype=np.float64)
+    b = bearing
+    n = t.size
+    hcap = 2 * n + 1024 if store_history else 1
+    ecap = n // 4 + 4096
+    while True:
+        hist = [np.empty(hcap) for _ in range(4)]
+        evs = [np.empty(ecap), np.empty(ecap, dtype=np.int64), np.empty(ecap), np.empty(ecap)]
+        status, sc, nh, ne = _kernel.integrate(t, ag, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d,
+                                               bool(store_history), *hist, *evs)
+        if status != _kernel.STATUS_FULL:
+            break
+        hcap = 2 * hcap if store_history else 1
+        ecap *= 2
+    if status != _kernel.STATUS_OK:
+        raise SrbdesignError(
+            f"the integrator made no progress near t = {float(evs[0][ne - 1]) if ne else 0.0:g} s "
+            "(please report this case)"
+        )
+    ht, hx, hv, ha = (a[:nh] for a in hist)
+    et, ek, ex, ev = (a[:ne] for a in evs)
+    return Response(
+        bearing=b, t=ht, x=hx, v=hv, a_abs=ha,
+        event_t=et, event_kind=ek, event_x=ex, event_v=ev,
+        peak_acceleration=float(sc[0]), t_peak_acceleration=float(sc[1]),
+        peak_displacement=float(sc[2]), t_peak_displacement=float(sc[3]),
+        x_end=float(sc[4]), v_end=float(sc[5]),
+        input_work=float(sc[6]), friction_work=float(sc[7]), n_substeps=int(sc[8]),
+        duration=float(t[-1] - t[0]), warnings=b.warnings,
+    )

@@ -1,0 +1,250 @@
+"""Bearing parameters and the coefficients of the equations of motion.
+
+One parameter set covers the three models of the paper (Lai, Wang & Hsu 2023):
+
+- SRB, eqs (10)-(12): ``R_m = 0``, ``beta = 0``;
+- IRM-SRB (inherent rotational mass of the roller), eqs (13)-(15): ``beta = 0``;
+- ARI-SRB (added rotational inerter), eqs (20)-(22).
+
+All three are written as one equation (eq 20 with its arc-range forms 21/22)::
+
+    M x_u'' = -F_D sgn(x_u') - c x_g'' - F_r(x_u)
+
+with ``M = (1 + 3/8 R_m + beta) m`` (inertia, denominators of eqs 13-15, 20-22),
+``c = (1 + R_m/2) m`` (ground-inertia term inside the brackets) and the restoring force
+
+- sloped range ``|x_u| > d`` (eqs 10, 13, 20): ``F_r = m g [(theta_u + theta_l)/2 + R_m theta_l/2] sgn(x_u)``;
+- arc range, both plates sloped (eqs 11, 14, 21): ``F_r = (1 + R_m/2) m g x_u / (2 R)``;
+- arc range, one plate flat (eqs 12, 15, 22): ``F_r = (1 + R_m) m g x_u / (4 R)``.
+
+Units: SI and radians throughout; :func:`make_bearing` takes degrees at the edge.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from srbdesign.errors import ParameterError
+from srbdesign.units import G
+
+#: Largest sloping angle accepted [deg]: eq (10) rests on small angles (sin theta ~ theta).
+MAX_ANGLE_DEG = 15.0
+#: Relative jump of the restoring force at |x_u| = d above which a warning is issued.
+FORCE_JUMP_WARN = 0.01
+
+
+def _check_finite(name: str, value: float) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ParameterError(name, value, "a number") from None
+    if not math.isfinite(v):
+        raise ParameterError(name, value, "a finite number")
+    return v
+
+
+def _positive(name: str, value: float, unit: str) -> float:
+    v = _check_finite(name, value)
+    if v <= 0:
+        raise ParameterError(name, value, f"a positive value [{unit}]")
+    return v
+
+
+def _non_negative(name: str, value: float, unit: str) -> float:
+    v = _check_finite(name, value)
+    if v < 0:
+        raise ParameterError(name, value, f"zero or a positive value [{unit}]")
+    return v
+
+
+@dataclass(frozen=True)
+class Bearing:
+    """A sloped rolling-type bearing (SRB, IRM-SRB or ARI-SRB), SI units.
+
+    Attributes
+    ----------
+    m : total mass of protected object and upper plate [kg]
+    theta_u, theta_l : sloping angles of the upper and lower rolling surfaces [rad]
+    F_D : friction damping force [N] (Coulomb)
+    R : curvature radius of the arc rolling range [m]
+    d : half-width of the arc rolling range, ``|x_u| <= d`` [m]
+    R_m : roller mass ratio ``m_r / m`` [-] (eqs 13-15)
+    beta : inertance ratio ``b / m`` of the added rotational inerter [-] (eq 19)
+    warnings : messages produced while resolving the parameters
+    """
+
+    m: float
+    theta_u: float
+    theta_l: float
+    F_D: float
+    R: float
+    d: float
+    R_m: float = 0.0
+    beta: float = 0.0
+    warnings: tuple[str, ...] = field(default=(), compare=False)
+
+    # --- coefficients of the equation of motion -------------------------------------
+    @property
+    def one_plate_flat(self) -> bool:
+        """True when theta_u or theta_l is zero: arc range follows eqs (12)/(15)/(22)."""
+        return self.theta_u == 0.0 or self.theta_l == 0.0
+
+    @property
+    def M(self) -> float:
+        """Effective inertia ``(1 + 3/8 R_m + beta) m`` [kg] (eqs 13-15, 20-22)."""
+        return (1.0 + 0.375 * self.R_m + self.beta) * self.m
+
+    @property
+    def c(self) -> float:
+        """Ground-inertia coefficient ``(1 + R_m/2) m`` [kg] (eqs 13-15, 20-22)."""
+        return (1.0 + 0.5 * self.R_m) * self.m
+
+    @property
+    def k_arc(self) -> float:
+        """Arc-range stiffness [N/m]: eq (21) ``(1+R_m/2) m g/(2R)`` or eq (22) ``(1+R_m) m g/(4R)``."""
+        if self.one_plate_flat:
+            return (1.0 + self.R_m) * self.m * G / (4.0 * self.R)
+        return (1.0 + 0.5 * self.R_m) * self.m * G / (2.0 * self.R)
+
+    @property
+    def F_slope(self) -> float:
+        """Sloped-range restoring force magnitude [N] (eq 20): ``m g [(theta_u+theta_l)/2 + R_m theta_l/2]``."""
+        return self.m * G * (0.5 * (self.theta_u + self.theta_l) + 0.5 * self.R_m * self.theta_l)
+
+    @property
+    def mu_star(self) -> float:
+        """Normalised friction ``F_D / (m g)`` [-]."""
+        return self.F_D / (self.m * G)
+
+    @property
+    def inertance(self) -> float:
+        """Inertance ``b = beta m`` [kg] (eq 19)."""
+        return self.beta * self.m
+
+    @property
+    def constant_acceleration(self) -> float:
+        """Eq (10): transmitted constant acceleration of the SRB in the sloped range [m/s^2]."""
+        return G * 0.5 * (self.theta_u + self.theta_l) + self.F_D / self.m
+
+    @property
+    def arc_period(self) -> float:
+        """Period of free, frictionless oscillation in the arc range, ``2 pi sqrt(M/k)`` [s]."""
+        return 2.0 * math.pi * math.sqrt(self.M / self.k_arc)
+
+    @property
+    def force_jump(self) -> float:
+        """Relative jump of the restoring force at ``|x_u| = d``: ``|k d - F_slope| / F_slope``."""
+        return abs(self.k_arc * self.d - self.F_slope) / self.F_slope
+
+    @property
+    def recentres(self) -> bool:
+        """True when the slope alone overcomes friction: ``g (theta_u+theta_l)/2 > F_D/m``."""
+        return G * 0.5 * (self.theta_u + self.theta_l) > self.F_D / self.m
+
+    def with_beta(self, beta: float) -> "Bearing":
+        """The same bearing with another inertance ratio (validated)."""
+        beta = _non_negative("beta", beta, "-")
+        return Bearing(self.m, self.theta_u, self.theta_l, self.F_D, self.R, self.d,
+                       self.R_m, beta, self.warnings)
+
+    def describe(self) -> dict:
+        """Resolved parameters at the edge units (deg, N, m) for output."""
+        return {
+            "model": "SRB" if (self.R_m == 0 and self.beta == 0) else ("IRM-SRB" if self.beta == 0 else "ARI-SRB"),
+            "m_kg": self.m,
+            "theta_u_deg": math.degrees(self.theta_u),
+            "theta_l_deg": math.degrees(self.theta_l),
+            "F_D_N": self.F_D,
+            "mu_star": self.mu_star,
+            "R_m": self.R_m,
+            "beta": self.beta,
+            "inertance_kg": self.inertance,
+            "R_m_roller_mass_kg": self.R_m * self.m,
+            "arc_radius_m": self.R,
+            "arc_range_m": self.d,
+            "arc_form": "one plate flat (eqs 12, 15, 22)" if self.one_plate_flat
+            else "both plates sloped (eqs 11, 14, 21)",
+            "constant_acceleration_g": self.constant_acceleration / G,
+            "arc_period_s": self.arc_period,
+        }
+
+
+def continuous_arc_range(R: float, theta_u: float, theta_l: float) -> float:
+    """Arc range ``d`` [m] making the SRB restoring force continuous at ``|x_u| = d``.
+
+    One plate flat (eq 12 vs eq 10): ``g d /(4R) = g theta/2`` -> ``d = 2 R (theta_u + theta_l)``;
+    both sloped (eq 11 vs eq 10): ``g d /(2R) = g (theta_u+theta_l)/2`` -> ``d = R (theta_u + theta_l)``.
+    """
+    if theta_u == 0.0 or theta_l == 0.0:
+        return 2.0 * R * (theta_u + theta_l)
+    return R * (theta_u + theta_l)
+
+
+def make_bearing(
+    *,
+    m: float,
+    theta_u_deg: float = 0.0,
+    theta_l_deg: float,
+    F_D: float | None = None,
+    mu_star: float | None = None,
+    R: float | None = None,
+    d: float | None = None,
+    R_m: float = 0.0,
+    beta: float = 0.0,
+) -> Bearing:
+    """Validate edge-unit inputs and resolve a :class:`Bearing`.
+
+    Parameters
+    ----------
+    m : mass [kg]; theta_u_deg, theta_l_deg : slopes [deg] in [0, 15], not both zero;
+    F_D : friction force [N] or mu_star : ``F_D/(m g)`` [-] (exactly one; default mu_star 0);
+    R : arc radius [m] and/or d : arc range [m]. Where one is given the other is derived so
+    that the SRB restoring force is continuous at ``|x_u| = d`` (:func:`continuous_arc_range`);
+    where both are given they are used, with a warning if the force jumps by more than 1 %.
+    R_m : roller mass ratio [-]; beta : inertance ratio [-].
+
+    Raises
+    ------
+    ParameterError : a value outside its allowed range (the message names it).
+    """
+    m = _positive("m (mass)", m, "kg")
+    angles = {}
+    for name, val in (("theta_u", theta_u_deg), ("theta_l", theta_l_deg)):
+        v = _check_finite(name, val)
+        if not 0.0 <= v <= MAX_ANGLE_DEG:
+            raise ParameterError(name, val, f"an angle between 0 and {MAX_ANGLE_DEG:g} deg")
+        angles[name] = math.radians(v)
+    if angles["theta_u"] == 0.0 and angles["theta_l"] == 0.0:
+        raise ParameterError("theta_u, theta_l", (theta_u_deg, theta_l_deg),
+                             "at least one sloping angle above 0 deg (eq 10 needs a slope)")
+    if F_D is not None and mu_star is not None:
+        raise ParameterError("F_D / mu_star", (F_D, mu_star), "only one of friction [N] and friction ratio")
+    if F_D is not None:
+        F = _non_negative("F_D (friction)", F_D, "N")
+    elif mu_star is not None:
+        F = _non_negative("mu_star (friction ratio)", mu_star, "-") * m * G
+    else:
+        F = 0.0
+    R_m = _non_negative("R_m (roller mass ratio)", R_m, "-")
+    beta = _non_negative("beta (inertance ratio)", beta, "-")
+    tu, tl = angles["theta_u"], angles["theta_l"]
+    warnings: list[str] = []
+    if R is None and d is None:
+        raise ParameterError("R, d", None, "an arc radius R [m] or an arc range d [m] (or both)")
+    if R is not None:
+        R = _positive("R (arc radius)", R, "m")
+    if d is not None:
+        d = _positive("d (arc range)", d, "m")
+    if R is None:
+        R = d / continuous_arc_range(1.0, tu, tl)
+    elif d is None:
+        d = continuous_arc_range(R, tu, tl)
+    bearing = Bearing(m, tu, tl, F, R, d, R_m, beta)
+    if bearing.force_jump > FORCE_JUMP_WARN:
+        warnings.append(
+            f"the restoring force jumps by {100 * bearing.force_jump:.1f} % at |x_u| = d "
+            f"(k d = {bearing.k_arc * d:.4g} N against {bearing.F_slope:.4g} N in the sloped range); "
+            f"d = {continuous_arc_range(R, tu, tl):.5g} m would make it continuous for R = {R:g} m"
+        )
+    return Bearing(m, tu, tl, F, R, d, R_m, beta, tuple(warnings))

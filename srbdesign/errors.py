@@ -1,0 +1,74 @@
+"""The srbdesign exception tree.
+
+Every error a user can cause derives from :class:`SrbdesignError`; the CLI catches it, prints
+``Error: <message>`` to stderr and exits with code 1. Anything else is a bug.
+
+Messages name the file, line, key path and value, and say what was expected.
+"""
+
+from __future__ import annotations
+
+
+class SrbdesignError(Exception):
+    """Base class of all errors srbdesign reports to a user (exit code 1)."""
+
+
+class InputError(SrbdesignError):
+    """A parameter, option or file content that is not acceptable."""
+
+
+class ParameterError(InputError):
+    """A model or excitation parameter outside its allowed range.
+
+    Parameters
+    ----------
+    name : the parameter's name as the user knows it (e.g. ``theta_l``)
+    value : the offending value
+    expected : what is allowed, in words (e.g. ``"between 0 and 15 deg"``)
+    """
+
+    def __init__(self, name: str, value: object, expected: str):
+        self.name = name
+        self.value = value
+        self.expected = expected
+        super().__init__(f"{name} = {value!r}: expected {expected}")
+
+
+class RecordFormatError(InputError):
+    """A ground-motion record file that cannot be read (file and line in the message)."""
+
+    def __init__(self, path: object, message: str, line: int | None = None):
+        self.path = str(path)
+        self.line = line
+        where = f"{self.path}:{line}" if line is not None else self.path
+        super().__init__(f"{where}: {message}")
+
+
+class RecordNotFoundError(InputError):
+    """A record named by ID, set or glob that is not available."""
+
+
+class ConfigError(InputError):
+    """A batch config or design file with one or more problems (all listed in the message)."""
+
+    def __init__(self, problems: list[str] | str, path: object | None = None):
+        if isinstance(problems, str):
+            problems = [problems]
+        self.problems = list(problems)
+        self.path = None if path is None else str(path)
+        head = f"{self.path}: " if self.path else ""
+        if len(self.problems) == 1:
+            msg = head + self.problems[0]
+        else:
+            msg = head + f"{len(self.problems)} problems:\n" + "\n".join(
+                f"  - {p}" for p in self.problems
+            )
+        super().__init__(msg)
+
+
+class DesignError(SrbdesignError):
+    """The sizing procedure has no solution for the given demand and target."""
+
+
+class OutputExistsError(InputError):
+    """An output file exists that srbdesign did not write; it is not overwritten without --force."""

@@ -1,0 +1,3 @@
+name: x
+units: g
+acceleration: [0.1, 0.2]

@@ -1,0 +1,3 @@
+name: x
+dt: [0.01
+units: g

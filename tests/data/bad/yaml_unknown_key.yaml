@@ -1,0 +1,4 @@
+name: x
+dt: 0.01
+unit: g
+acceleration: [0.1]

@@ -1,0 +1,557 @@
+"""Independent reference integrator for the sloped rolling-type bearing (SRB) models.
+
+This module is the *independent second implementation* that the production
+integrator of ``srbdesign`` is verified against in the test-suite.  It was
+written from the paper only, without looking at the main code:
+
+    Y.-A. Lai, S.-J. Wang, T.-Y. Hsu, "Acceleration-Based Design Procedure for
+    Sloped Rolling-Type Bearings with an Added Rotational Inerter",
+    Shock and Vibration, 2023.
+
+Equations implemented (Sections 2.1, 2.2, 3.1 of the paper)
+-----------------------------------------------------------
+One parameter set covers all three models:
+
+* SRB      : ``R_m = 0, beta = 0``  -> equations (10)-(12)
+* IRM-SRB  : ``beta = 0``           -> equations (13)-(15)
+* ARI-SRB  : general                -> equations (20)-(22)
+
+With ``x = x_u`` (displacement relative to the ground / lower plate),
+``s = sgn(x')``, ``M = (1 + 3/8 R_m + beta) m`` and ``c = (1 + R_m/2) m``::
+
+    M x'' = -F_D s - c x_g''(t) - Fr(x)
+
+    sloped range |x| > d            (eq. 20 / 13 / 10):
+        Fr = m g [ (theta_u + theta_l)/2 + R_m theta_l / 2 ] sgn(x)
+    arc range |x| <= d, both plates sloped (eq. 21 / 14 / 11):
+        Fr = (1 + R_m/2) m g x / (2 R)
+    arc range |x| <= d, one plate flat (theta_u == 0 or theta_l == 0;
+    eq. 22 / 15 / 12):
+        Fr = (1 + R_m) m g x / (4 R)
+
+Angles in radians internally, g = 9.81 m/s^2.  The transmitted (absolute)
+acceleration is ``a_abs = x'' + x_g''``.
+
+Coulomb friction is treated *exactly* (no regularisation): the bearing is
+stuck (``x' = 0``, ``x'' = 0``, ``a_abs = x_g''``) while the holding force
+``|H(t)| = |c x_g''(t) + Fr(x)| <= F_D`` (the paper's "relative static state",
+obtained by setting ``x_u'' = 0``); it breaks away when ``|H|`` exceeds
+``F_D`` and slides with ``s = -sgn(H)``.  When the velocity returns to zero
+during sliding the bearing sticks if ``|H| <= F_D`` and reverses otherwise.
+
+Numerics: ``scipy.integrate.solve_ivp`` (DOP853 by default, rtol 1e-10) on
+smooth pieces only.  Integration is restarted at every event (velocity zero,
+``|x| = d``, breakaway) and at every kink of the excitation (``t = T_0`` of
+the harmonic ramp, every sample of a piecewise-linear record).  Breakaway
+times during sticking are found without the ODE solver (x is frozen): exactly
+(linear root) for records, by a fine scan + Brent root for the harmonic.
+The peak absolute acceleration includes both one-sided values at every event
+and segment boundary, the values at every integrator step, and interior
+extrema of ``a_abs`` located as (non-terminal) events of its time derivative
+``d a_abs/dt = (-Fr'(x) x' + (M - c) x_g'''(t)) / M``; during sticking the
+peak of ``|x_g''|`` over the stick interval is used.
+
+Slow but accurate; not meant for production use.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq, minimize_scalar
+
+G = 9.81  # m/s^2
+
+__all__ = ["reference_simulate", "G"]
+
+
+# --------------------------------------------------------------------------
+# excitations
+# --------------------------------------------------------------------------
+class _Harmonic:
+    """x_g'' = A0(t) sin(2 pi t / T_g), eq. (16) of the paper."""
+
+    def __init__(self, A_g_mps2, T_g, T_0=None, T=None):
+        self.A_g = float(A_g_mps2)
+        self.T_g = float(T_g)
+        self.T_0 = 25.0 * self.T_g if T_0 is None else float(T_0)
+        self.T = 200.0 * self.T_g if T is None else float(T)
+        self.w = 2.0 * math.pi / self.T_g
+        self.t_end = self.T
+        self.scan_h = self.T_g / 2000.0
+
+    def breakpoints(self):
+        bp = []
+        if 0.0 < self.T_0 < self.T:
+            bp.append(self.T_0)
+        bp.append(self.T)
+        return bp
+
+    def next_break(self, t):
+        for b in self.breakpoints():
+            if b > t * (1 + 1e-15) + 1e-14:
+                return b
+        return self.T
+
+    def funcs(self, t0, t1):
+        """(ag, agdot) closures valid on the smooth piece [t0, t1]."""
+        A_g, w, T_0 = self.A_g, self.w, self.T_0
+        tm = 0.5 * (t0 + t1)
+        if T_0 > 0.0 and tm <= T_0:
+            r = A_g / T_0
+
+            def ag(t):
+                return r * t * math.sin(w * t)
+
+            def agd(t):
+                return r * math.sin(w * t) + r * t * w * math.cos(w * t)
+        else:
+
+            def ag(t):
+                return A_g * math.sin(w * t)
+
+            def agd(t):
+                return A_g * w * math.cos(w * t)
+
+        return ag, agd
+
+    def ag_vec(self, t):
+        t = np.asarray(t, dtype=float)
+        if self.T_0 > 0.0:
+            A0 = np.where(t <= self.T_0, self.A_g * t / self.T_0, self.A_g)
+        else:
+            A0 = np.full_like(t, self.A_g)
+        return A0 * np.sin(self.w * t)
+
+    def ag(self, t):
+        return float(self.ag_vec(np.array([t]))[0])
+
+
+class _Record:
+    """Sampled record, piecewise linear between samples (np.interp semantics)."""
+
+    def __init__(self, dt, accel_mps2):
+        self.dt = float(dt)
+        self.a = np.asarray(accel_mps2, dtype=float).ravel()
+        if self.a.size < 2:
+            raise ValueError("record needs at least two samples")
+        self.times = np.arange(self.a.size) * self.dt
+        self.t_end = float(self.times[-1])
+
+    def next_break(self, t):
+        k = int(np.searchsorted(self.times, t, side="right"))
+        while k < self.times.size and self.times[k] - t <= 1e-9 * self.dt:
+            k += 1
+        if k >= self.times.size:
+            return self.t_end
+        return float(self.times[k])
+
+    def _interval(self, t):
+        i = int(math.floor(t / self.dt))
+        return min(max(i, 0), self.a.size - 2)
+
+    def funcs(self, t0, t1):
+        i = self._interval(0.5 * (t0 + t1))
+        ti = self.times[i]
+        ai = float(self.a[i])
+        slope = float((self.a[i + 1] - self.a[i]) / self.dt)
+
+        def ag(t):
+            return ai + slope * (t - ti)
+
+        def agd(t):
+            return slope
+
+        return ag, agd
+
+    def ag(self, t):
+        return float(np.interp(t, self.times, self.a))
+
+
+# --------------------------------------------------------------------------
+# model
+# --------------------------------------------------------------------------
+class _Model:
+    def __init__(self, m, theta_u_deg, theta_l_deg, F_D, R, d, R_m, beta):
+        self.m = float(m)
+        th_u = math.radians(float(theta_u_deg))
+        th_l = math.radians(float(theta_l_deg))
+        self.F_D = float(F_D)
+        self.d = float(d)
+        self.R_m = float(R_m)
+        self.beta = float(beta)
+        self.M = (1.0 + 3.0 / 8.0 * self.R_m + self.beta) * self.m
+        self.c = (1.0 + 0.5 * self.R_m) * self.m
+        # sloped-range restoring force magnitude (eq. 20 / 13 / 10)
+        self.F_slope = self.m * G * (0.5 * (th_u + th_l) + 0.5 * self.R_m * th_l)
+        # arc-range stiffness
+        if th_u > 0.0 and th_l > 0.0:  # eq. 21 / 14 / 11
+            self.k_arc = (1.0 + 0.5 * self.R_m) * self.m * G / (2.0 * float(R))
+        else:  # eq. 22 / 15 / 12
+            self.k_arc = (1.0 + self.R_m) * self.m * G / (4.0 * float(R))
+
+    def Fr(self, x, zone):
+        """zone 0: arc range; zone +-1: sloped range on that side."""
+        if zone == 0:
+            return self.k_arc * x
+        return self.F_slope * zone
+
+
+def _sgn(v):
+    return 1.0 if v > 0 else (-1.0 if v < 0 else 0.0)
+
+
+# --------------------------------------------------------------------------
+# core
+# --------------------------------------------------------------------------
+def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
+              max_step=None, method="DOP853", window_start=None):
+    mdl = model
+    F_D, M, c, d = mdl.F_D, mdl.M, mdl.c, mdl.d
+    t_end = exc.t_end
+    max_step = np.inf if max_step is None else float(max_step)
+
+    events = []
+    counts = dict(stick=0, breakaway=0, reversal=0, enter_slope=0, enter_arc=0)
+    peak = dict(a=0.0, t_a=t0, x=abs(x0), a_win=0.0)
+    t_win = np.inf if window_start is None else float(window_start)
+
+    def note_a(a, t):
+        if abs(a) > peak["a"]:
+            peak["a"] = abs(a)
+            peak["t_a"] = t
+        if t >= t_win and abs(a) > peak["a_win"]:
+            peak["a_win"] = abs(a)
+
+    def add_event(t, kind, x):
+        events.append((float(t), kind, float(x)))
+        counts[kind] += 1
+
+    def H_of(t, x, zone):
+        return c * exc.ag(t) + mdl.Fr(x, zone)
+
+    t, x, v = float(t0), float(x0), float(v0)
+    zone = 0 if abs(x) <= d else int(_sgn(x))
+    if v == 0.0:
+        mode, s = "stick", 0.0
+    else:
+        mode, s = "slip", _sgn(v)
+    fresh = False  # v == 0 by construction (just broke away / reversed)
+
+    def start_slip_zone_fix(t, x, s, zone):
+        """Handle starting exactly on the arc/slope boundary."""
+        if zone == 0 and (d <= 0.0 or (abs(x) >= d and _sgn(x) == s)):
+            add_event(t, "enter_slope", x)
+            return int(s)
+        if zone != 0 and abs(x) <= d and s == -zone:
+            add_event(t, "enter_arc", x)
+            return 0
+        return zone
+
+    def velocity_zero(t, x, zone):
+        """Decide stick or reversal at a velocity zero.  Returns (mode, s)."""
+        H = H_of(t, x, zone)
+        if abs(H) <= F_D:
+            add_event(t, "stick", x)
+            note_a(exc.ag(t), t)  # after sticking a_abs = x_g''
+            return "stick", 0.0
+        s_new = -_sgn(H)
+        add_event(t, "reversal", x)
+        ag = exc.ag(t)
+        note_a((-F_D * s_new - H) / M + ag, t)  # one-sided value after
+        return "slip", s_new
+
+    while t < t_end:
+        if mode == "stick":
+            tb, amax, tamax = _find_breakaway(exc, mdl, x, zone, t, t_end)
+            note_a(amax, tamax)
+            if tb is None:
+                t = t_end
+                break
+            t = tb
+            H = H_of(t, x, zone)
+            s = -_sgn(H)
+            add_event(t, "breakaway", x)
+            mode, fresh = "slip", True
+            v = 0.0
+            zone = start_slip_zone_fix(t, x, s, zone)
+            continue
+
+        # ---------------- slip ----------------
+        if not fresh and v * s <= 0.0:
+            # velocity reached zero exactly at a segment boundary
+            v = 0.0
+            mode, s = velocity_zero(t, x, zone)
+            fresh = mode == "slip"
+            continue
+
+        t_stop = min(exc.next_break(t), t_end)
+        if t_stop <= t:
+            t = t_end
+            break
+        ag, agd = exc.funcs(t, t_stop)
+        Fr_zone = (lambda xx, k=mdl.k_arc: k * xx) if zone == 0 else \
+            (lambda xx, F=mdl.F_slope * zone: F)
+        fric = F_D * s
+        k_zone = mdl.k_arc if zone == 0 else 0.0
+
+        def rhs(tt, y, ag=ag, Fr_zone=Fr_zone, fric=fric):
+            return [y[1], (-fric - c * ag(tt) - Fr_zone(y[0])) / M]
+
+        def a_abs(tt, xx, ag=ag, Fr_zone=Fr_zone, fric=fric):
+            a = ag(tt)
+            return (-fric - c * a - Fr_zone(xx)) / M + a
+
+        def ev_v(tt, y):
+            return y[1]
+
+        ev_v.terminal = True
+        ev_v.direction = -s
+        ev_list = [ev_v]
+        if zone == 0:
+            def ev_p(tt, y):
+                return y[0] - d
+
+            ev_p.terminal = True
+            ev_p.direction = 1.0
+
+            def ev_m(tt, y):
+                return y[0] + d
+
+            ev_m.terminal = True
+            ev_m.direction = -1.0
+            ev_list += [ev_p, ev_m]
+            bnd_idx = {1: +1, 2: -1}
+        else:
+            def ev_b(tt, y, sig=zone):
+                return y[0] - sig * d
+
+            ev_b.terminal = True
+            ev_b.direction = -zone
+            ev_list += [ev_b]
+            bnd_idx = {1: 0}
+        jerk_idx = None
+        mc = M - c
+        # d a_abs / dt = (-k v + (M - c) ag'(t)) / M ; skip if identically 0
+        jerk_trivial = (zone != 0 and (mc == 0.0 or
+                                       (isinstance(exc, _Record) and agd(t) == 0.0)))
+        if not jerk_trivial:
+            def ev_j(tt, y, k=k_zone, agd=agd):
+                return -k * y[1] + mc * agd(tt)
+
+            ev_j.terminal = False
+            ev_list.append(ev_j)
+            jerk_idx = len(ev_list) - 1
+
+        note_a(a_abs(t, x), t)  # one-sided value at segment start
+        sol = solve_ivp(rhs, (t, t_stop), [x, v], method=method, rtol=rtol,
+                        atol=atol, max_step=max_step, events=ev_list)
+        if not sol.success:
+            raise RuntimeError(f"solve_ivp failed at t={t}: {sol.message}")
+        xs, vs = sol.y
+        peak["x"] = max(peak["x"], float(np.max(np.abs(xs))))
+        for tt, xx in zip(sol.t, xs):
+            note_a(a_abs(tt, xx), tt)
+        if jerk_idx is not None:
+            for tt, yy in zip(sol.t_events[jerk_idx], sol.y_events[jerk_idx]):
+                note_a(a_abs(tt, yy[0]), tt)
+        t_new = float(sol.t[-1])
+        x, v = float(xs[-1]), float(vs[-1])
+        fresh = False
+
+        if sol.status == 1:
+            # find the terminal event that fired at t_new
+            fired = None
+            for i, ev in enumerate(ev_list):
+                if getattr(ev, "terminal", False) and len(sol.t_events[i]) and \
+                        sol.t_events[i][-1] == t_new:
+                    fired = i
+                    break
+            if fired is None:
+                raise RuntimeError("terminal event not identified")
+            t = t_new
+            note_a(a_abs(t, x), t)  # one-sided value before the event
+            if fired == 0:
+                v = 0.0
+                mode, s = velocity_zero(t, x, zone)
+                fresh = mode == "slip"
+            else:
+                new_zone = bnd_idx[fired]
+                x = d if x > 0 else -d
+                peak["x"] = max(peak["x"], abs(x))
+                if new_zone == 0:
+                    add_event(t, "enter_arc", x)
+                else:
+                    add_event(t, "enter_slope", x)
+                zone = new_zone
+                # one-sided value after the transition
+                note_a((-F_D * s - c * exc.ag(t) - mdl.Fr(x, zone)) / M + exc.ag(t), t)
+        else:
+            t = t_new
+
+    return dict(
+        peak_acceleration_mps2=float(peak["a"]),
+        t_peak_acceleration=float(peak["t_a"]),
+        # peak |a_abs| over t >= window_start (harmonic: t >= T_0, i.e. after
+        # the ramp); NaN when no window was requested
+        peak_acceleration_after_ramp_mps2=(float(peak["a_win"]) if window_start
+                                           is not None else float("nan")),
+        peak_displacement_m=float(peak["x"]),
+        n_reversals=counts["reversal"],
+        n_sticks=counts["stick"],
+        n_breakaways=counts["breakaway"],
+        n_transitions=counts["enter_slope"] + counts["enter_arc"],
+        t_end=float(t),
+        x_end=float(x),
+        v_end=float(v if mode == "slip" else 0.0),
+        events=events,
+    )
+
+
+def _find_breakaway(exc, mdl, x, zone, t_s, t_end):
+    """First t >= t_s with |c ag(t) + Fr(x)| > F_D (x frozen).
+
+    Returns (t_b or None, max |ag| over the stick interval, time of that max).
+    """
+    F_D, c = mdl.F_D, mdl.c
+    Fr = mdl.Fr(x, zone)
+
+    def excess(t):
+        return abs(c * exc.ag(t) + Fr) - F_D
+
+    def nudge(tb):
+        # make sure the bearing really is past the breakaway threshold
+        for _ in range(64):
+            if excess(tb) > 0.0 or tb >= t_end:
+                return tb
+            tb = np.nextafter(tb, np.inf)
+        step = 1e-15 * max(1.0, abs(tb))
+        while excess(tb) <= 0.0 and tb < t_end:
+            tb += step
+            step *= 2.0
+        return min(tb, t_end)
+
+    a0 = exc.ag(t_s)
+    amax, tamax = abs(a0), t_s
+    if excess(t_s) > 0.0:
+        return t_s, amax, tamax
+
+    if isinstance(exc, _Record):
+        times, a = exc.times, exc.a
+        k0 = int(np.searchsorted(times, t_s, side="right"))
+        if k0 >= times.size:
+            return None, amax, tamax
+        H = c * a[k0:] + Fr
+        over = np.nonzero(np.abs(H) > F_D)[0]
+        if over.size == 0:
+            seg = np.abs(a[k0:])
+            j = int(np.argmax(seg))
+            if seg[j] > amax:
+                amax, tamax = float(seg[j]), float(times[k0 + j])
+            return None, amax, tamax
+        k = k0 + int(over[0])
+        if k > k0:
+            seg = np.abs(a[k0:k])
+            j = int(np.argmax(seg))
+            if seg[j] > amax:
+                amax, tamax = float(seg[j]), float(times[k0 + j])
+        tp = max(float(times[k - 1]), t_s)
+        Hp = c * exc.ag(tp) + Fr
+        Hk = float(H[k - k0])
+        target = math.copysign(F_D, Hk)
+        if Hk == Hp:
+            tb = float(times[k])
+        else:
+            tau = (target - Hp) / (Hk - Hp)
+            tau = min(max(tau, 0.0), 1.0)
+            tb = tp + tau * (float(times[k]) - tp)
+        tb = nudge(tb)
+        ab = abs(exc.ag(tb))
+        if ab > amax:
+            amax, tamax = ab, tb
+        return tb, amax, tamax
+
+    # harmonic: fine scan + Brent
+    h = exc.scan_h
+    chunk = 4000
+    t_lo = t_s
+    while t_lo < t_end:
+        tg = t_lo + h * np.arange(0, chunk + 1)
+        tg = tg[tg < t_end]
+        if t_lo + h * chunk >= t_end:
+            tg = np.append(tg, t_end)
+        if tg.size < 2:
+            break
+        agv = exc.ag_vec(tg)
+        exc_v = np.abs(c * agv + Fr) - F_D
+        over = np.nonzero(exc_v > 0.0)[0]
+        last = int(over[0]) if over.size else tg.size - 1
+        seg = np.abs(agv[: last + 1])
+        j = int(np.argmax(seg))
+        if seg[j] > amax:
+            amax, tamax = float(seg[j]), float(tg[j])
+            if 0 < j < last:  # refine the interior maximum of |ag|
+                res = minimize_scalar(lambda tt: -abs(exc.ag(tt)),
+                                      bounds=(tg[j - 1], tg[j + 1]),
+                                      method="bounded",
+                                      options=dict(xatol=1e-13))
+                if -res.fun > amax:
+                    amax, tamax = float(-res.fun), float(res.x)
+        if over.size:
+            i = int(over[0])
+            a_, b_ = float(tg[i - 1]), float(tg[i])
+            tb = brentq(excess, a_, b_, xtol=1e-15, rtol=4 * np.finfo(float).eps,
+                        maxiter=200)
+            tb = nudge(tb)
+            ab = abs(exc.ag(tb))
+            if ab > amax:
+                amax, tamax = ab, tb
+            return tb, amax, tamax
+        t_lo = float(tg[-1])
+        if t_lo >= t_end:
+            break
+    return None, amax, tamax
+
+
+# --------------------------------------------------------------------------
+# public API
+# --------------------------------------------------------------------------
+def reference_simulate(*, m, theta_u_deg, theta_l_deg, F_D, R, d, R_m=0.0,
+                       beta=0.0, harmonic=None, record=None, rtol=1e-10,
+                       atol=1e-13, max_step=None, method="DOP853"):
+    """Reference time-history of an SRB / IRM-SRB / ARI-SRB, exact Coulomb friction.
+
+    Parameters
+    ----------
+    m : mass of protected object + upper plate [kg]
+    theta_u_deg, theta_l_deg : sloping angles of upper / lower plates [deg]
+    F_D : friction damping force [N]
+    R : arc curvature radius [m];  d : half-width of the arc rolling range [m]
+    R_m : roller-to-object mass ratio m_r/m;  beta : inertance ratio b/m
+    harmonic : dict(A_g_mps2=..., T_g=..., T_0=None, T=None), eq. (16);
+               defaults T_0 = 25 T_g, T = 200 T_g.
+    record : dict(dt=..., accel_mps2=array) -- piecewise linear between
+             samples, simulation ends at the last sample.
+    Exactly one of ``harmonic`` / ``record`` must be given.
+    Initial state: x = 0, x' = 0 (stuck) at t = 0.
+
+    Returns a dict with keys peak_acceleration_mps2, peak_displacement_m,
+    n_reversals, n_sticks, n_breakaways, n_transitions, t_end, x_end, v_end,
+    events (list of (t, kind, x), kind in {"stick", "breakaway", "reversal",
+    "enter_slope", "enter_arc"}), plus the extras t_peak_acceleration and
+    peak_acceleration_after_ramp_mps2 (harmonic only: peak over t >= T_0;
+    during a stick the max of |x_g''| is only tracked on the whole stick
+    interval, so a stick straddling T_0 counts in the whole-history peak only).
+    """
+    if (harmonic is None) == (record is None):
+        raise ValueError("give exactly one of harmonic= or record=")
+    model = _Model(m, theta_u_deg, theta_l_deg, F_D, R, d, R_m, beta)
+    if harmonic is not None:
+        exc = _Harmonic(**harmonic)
+    else:
+        exc = _Record(record["dt"], record["accel_mps2"])
+    return _simulate(model, exc, rtol=rtol, atol=atol, max_step=max_step,
+                     method=method,
+                     window_start=exc.T_0 if harmonic is not None else None)
