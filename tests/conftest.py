@@ -1,0 +1,30 @@
+"""Shared fixtures: the paper's Table 1 bearing, the shared PEER records, a fixed-width CLI."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+# rich/typer output at a fixed width so CLI text assertions are stable
+os.environ["COLUMNS"] = "120"
+os.environ.setdefault("NO_COLOR", "1")
+
+REPO = Path(__file__).resolve().parents[1]
+SHARED = Path(os.environ.get("SRBDESIGN_SHARED", REPO.parent / "shared")).resolve()
+PEER_DIR = SHARED / "records" / "peer"
+
+
+@pytest.fixture
+def shared_peer_dir() -> Path:
+    """``../shared/records/peer`` (the 42 PEER AT2 files); skips, naming the path, if absent."""
+    if not (PEER_DIR / "MANIFEST.tsv").is_file():
+        pytest.skip(f"PEER records not found at {PEER_DIR} (expected ../shared beside the clone)")
+    return PEER_DIR
+
+
+@pytest.fixture
+def table1_kwargs() -> dict:
+    """Table 1 of the paper: m = 1 t, theta_u = 0, theta_l = 3 deg, F_D = 550 N, R = 0.1 m, d = 0.0105 m."""
+    return dict(m=1000.0, theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105)
