@@ -6,11 +6,7 @@ Exit codes: 0 success (and, for ``verify``/``run``, the design passes); 1 a user
 
 from __future__ import annotations
 
-import sys
-
 import typer
-
-from srbdesign.errors import SrbdesignError
 
 app = typer.Typer(
     name="srbdesign",
@@ -22,26 +18,17 @@ app = typer.Typer(
 
 # --- sub-apps (each module owns its commands) ---
 # (registered below; keep one line per module)
+from srbdesign.cli_analyze import analyze_app  # noqa: E402
+
+app.add_typer(analyze_app, name="analyze")
+from srbdesign.cli_size import register as _register_size  # noqa: E402
+
+_register_size(app)
 from srbdesign.cli_records import records_app  # noqa: E402
 app.add_typer(records_app, name="records")
 
 
 def main() -> None:
-    """Console-script entry point: run the app, turning SrbdesignError into exit code 1."""
-    try:
-        app(standalone_mode=False)
-    except SrbdesignError as exc:
-        typer.echo(f"Error: {exc}", err=True)
-        sys.exit(1)
-    except typer.Exit as exc:
-        sys.exit(exc.exit_code)
-    except typer.Abort:
-        typer.echo("Aborted.", err=True)
-        sys.exit(1)
-    except Exception as exc:  # click usage errors
-        import click
-
-        if isinstance(exc, click.exceptions.ClickException):
-            exc.show()
-            sys.exit(exc.exit_code)
-        raise
+    """Console-script entry point. Commands turn SrbdesignError into exit code 1 themselves
+    (:func:`srbdesign.cli_common.command_boundary`); click keeps exit code 2 for usage errors."""
+    app()

@@ -63,3 +63,27 @@ def dumps_json(obj: Any) -> str:
 def print_json(obj: Any) -> None:
     """Print a JSON document on stdout (plain, no rich markup)."""
     typer.echo(dumps_json(obj))
+
+
+# --- bearing options, named the same for every command -------------------------------------
+from typing import Annotated, Optional  # noqa: E402
+
+MassOpt = Annotated[Optional[float], typer.Option("--mass", help="Total mass carried, m [kg].")]
+ThetaUOpt = Annotated[Optional[float], typer.Option("--theta-u", help="Upper-plate slope theta_u [deg] (0 = flat).")]
+ThetaLOpt = Annotated[Optional[float], typer.Option("--theta-l", help="Lower-plate slope theta_l [deg].")]
+FrictionOpt = Annotated[Optional[float], typer.Option("--friction", help="Friction damping force F_D [N].")]
+FrictionRatioOpt = Annotated[Optional[float], typer.Option(
+    "--friction-ratio", help="Friction ratio mu* = F_D/(m g) [-] (instead of --friction).")]
+ArcRadiusOpt = Annotated[Optional[float], typer.Option("--arc-radius", help="Arc curvature radius R [m].")]
+ArcRangeOpt = Annotated[Optional[float], typer.Option(
+    "--arc-range", help="Arc rolling range d [m] (|x_u| <= d); derived from R for continuity if omitted.")]
+RollerMassOpt = Annotated[Optional[float], typer.Option(
+    "--roller-mass-ratio", help="Roller mass ratio R_m = m_r/m [-] (eqs 13-15).")]
+BetaOpt = Annotated[Optional[float], typer.Option("--beta", help="Inertance ratio beta = b/m [-] (eqs 19-22).")]
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print a JSON document instead of tables.")]
+
+
+def print_warnings(warnings) -> None:
+    """Warnings go to stderr, one line each, so --json output stays clean."""
+    for w in warnings:
+        err_console.print(f"[yellow]Warning:[/yellow] {w}", highlight=False, soft_wrap=True)

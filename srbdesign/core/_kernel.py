@@ -52,7 +52,7 @@ STATUS_FULL = 3
 _HALF_PI = 0.5 * math.pi
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _quad_roots(c0, c1, c2):
     """Real roots of c0 + c1 u + c2 u^2 (numerically stable); NaN where absent."""
     nan = np.nan
@@ -72,7 +72,7 @@ def _quad_roots(c0, c1, c2):
     return q / c2, c0 / q
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _first_root(c0, c1, c2, umin, umax):
     """Smallest root u of c0 + c1 u + c2 u^2 with umin < u <= umax, or -1."""
     r1, r2 = _quad_roots(c0, c1, c2)
@@ -84,27 +84,27 @@ def _first_root(c0, c1, c2, umin, umax):
     return best
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _x_slope(tau, x0, v0, a0, a1):
     return x0 + tau * (v0 + tau * (0.5 * a0 + tau * a1 / 6.0))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _v_slope(tau, v0, a0, a1):
     return v0 + tau * (a0 + 0.5 * a1 * tau)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _x_arc(tau, e0, e1, A, B, w):
     return e0 + e1 * tau + A * math.cos(w * tau) + B * math.sin(w * tau)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _v_arc(tau, e1, A, B, w):
     return e1 + w * (B * math.cos(w * tau) - A * math.sin(w * tau))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, e0, e1, A, B, w):
     """Time in [lo, hi] where x(tau) = target; x is monotone on the bracket.
 

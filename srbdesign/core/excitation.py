@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -70,7 +71,10 @@ class Harmonic:
         return amp * np.sin(2.0 * math.pi * t / self.T_g)
 
     def samples(self) -> tuple[np.ndarray, np.ndarray]:
-        """Sample times [s] and accelerations [m/s^2] for the integrator."""
+        """Sample times [s] and accelerations [m/s^2] for the integrator (cached, read-only)."""
+        return _harmonic_samples(self)
+
+    def _make_samples(self) -> tuple[np.ndarray, np.ndarray]:
         h = self.T_g / int(self.samples_per_cycle)
         n = max(1, int(math.ceil(self.duration / h - 1e-9)))
         t = np.arange(n + 1, dtype=float) * h
@@ -82,7 +86,16 @@ class Harmonic:
                 t[j] = T0
             else:
                 t = np.insert(t, np.searchsorted(t, T0), T0)
-        return t, self.accel(t)
+        a = self.accel(t)
+        t.setflags(write=False)
+        a.setflags(write=False)
+        return t, a
+
+
+@lru_cache(maxsize=8)
+def _harmonic_samples(h: Harmonic) -> tuple[np.ndarray, np.ndarray]:
+    # the beta search runs one excitation many times: sample the sine once
+    return h._make_samples()
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,33 @@
+"""srbdesign: acceleration-based design of sloped rolling-type bearings with an added
+rotational inerter (ARI-SRBs), after Y.-A. Lai, S.-J. Wang and T.-Y. Hsu, "Acceleration-Based
+Design Procedure for Sloped Rolling-Type Bearings with an Added Rotational Inerter",
+Shock and Vibration 2023.
+
+Glossary (symbol, meaning, SI unit inside the core, equation of the paper):
+
+=========  =====================================================  ==========  ===========
+symbol     meaning                                                unit        equation
+=========  =====================================================  ==========  ===========
+m          mass of the protected object and upper plate           kg          (1)-(10)
+theta_u    sloping angle of the upper rolling surface             rad         (10)
+theta_l    sloping angle of the lower rolling surface             rad         (10)
+F_D        friction damping force (Coulomb)                       N           (10)
+mu_star    F_D / (m g)                                            -           Sec. 2.3.2
+R          curvature radius of the arc rolling range              m           (11), (12)
+d          half-width of the arc rolling range, |x_u| <= d        m           (11), (12)
+R_m        roller mass ratio m_r / m                              -           (13)-(15)
+beta       inertance ratio b / m                                  -           (19)-(22)
+b          inertance of the added rotational inerter              kg          (19)
+gamma_m    gear ratio (r_gw r_fw) / (r_rp r_fp)                   -           (19)
+A_g        target amplitude of the harmonic excitation            m/s^2       (16)
+T_g        period of the harmonic excitation                      s           (16)
+T_0, T     ramp time and total duration of the harmonic           s           (16)
+x_u        displacement of the upper plate relative to ground     m           (1)
+x_g''      ground acceleration                                    m/s^2       (1)
+R_a, R_d   ARI-SRB vs IRM-SRB acceleration / displacement index   %           (23), (24)
+Err_a/d    IRM-SRB vs SRB acceleration / displacement error       %           (17), (18)
+g          gravitational acceleration, 9.81                       m/s^2       srbdesign.units.G
+=========  =====================================================  ==========  ===========
+"""
+
+__version__ = "0.1.0"

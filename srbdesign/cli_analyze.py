@@ -1,0 +1,167 @@
+"""``srbdesign analyze harmonic|record``: one response-history analysis of one bearing."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+from rich.table import Table
+
+from srbdesign.cli_common import (
+    ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
+    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
+)
+from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
+from srbdesign.core.models import make_bearing
+from srbdesign.errors import ParameterError
+from srbdesign.units import G
+
+analyze_app = typer.Typer(help="Analyse one bearing under eq (16) harmonic excitation or a record.",
+                          no_args_is_help=True)
+
+#: Defaults of ``analyze``: the paper's Table 1 SRB (m = 1 t, theta_l = 3 deg, F_D = 550 N, R = 0.1 m).
+TABLE1 = dict(m=1000.0, theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, R_m=0.0, beta=0.0)
+
+
+def check_positive(option: str, value: float, unit: str) -> None:
+    """Edge-unit check so that the message quotes the value the user typed."""
+    import math
+
+    if not (math.isfinite(value) and value > 0):
+        raise ParameterError(option, value, f"a positive value [{unit}]")
+
+
+def bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius, arc_range,
+                         roller_mass_ratio, beta, defaults=TABLE1):
+    """Bearing options (edge units) -> Bearing; unset options take ``defaults``."""
+    m = defaults["m"] if mass is None else mass
+    if friction is None and friction_ratio is None:
+        friction, friction_ratio = defaults.get("F_D"), defaults.get("mu_star")
+    R, d = arc_radius, arc_range
+    if R is None and d is None:
+        R, d = defaults.get("R"), defaults.get("d")
+    return make_bearing(
+        m=m,
+        theta_u_deg=defaults["theta_u_deg"] if theta_u is None else theta_u,
+        theta_l_deg=defaults["theta_l_deg"] if theta_l is None else theta_l,
+        F_D=friction, mu_star=friction_ratio, R=R, d=d,
+        R_m=defaults["R_m"] if roller_mass_ratio is None else roller_mass_ratio,
+        beta=defaults["beta"] if beta is None else beta,
+    )
+
+
+def _report(bearing, excitation_info: dict, response, as_json: bool, history: Path | None) -> None:
+    summary = response.summary()
+    doc = {
+        "peak_acceleration_g": summary.pop("peak_acceleration_g"),
+        "peak_displacement_m": summary.pop("peak_displacement_m"),
+        **summary,
+        "bearing": bearing.describe(),
+        "excitation": excitation_info,
+        "warnings": list(response.warnings),
+    }
+    if history is not None:
+        _write_history(response, history)
+        doc["history_csv"] = str(history)
+    print_warnings(response.warnings)
+    if as_json:
+        print_json(doc)
+        return
+    table = Table(title=f"{doc['bearing']['model']} under {excitation_info['kind']}", show_header=False)
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    table.add_row("peak |x_u'' + x_g''| [g]", f"{doc['peak_acceleration_g']:.5f}")
+    table.add_row("peak |x_u| [m]", f"{doc['peak_displacement_m']:.5f}")
+    table.add_row("left the arc range (peak |x_u| > d)", "yes" if doc["left_arc_range"] else "no")
+    table.add_row("residual x_u at the end [m]", f"{doc['residual_displacement_m']:.5f}")
+    table.add_row("eq (10) constant acceleration [g]", f"{doc['bearing']['constant_acceleration_g']:.5f}")
+    ev = doc["events"]
+    table.add_row("events", ", ".join(f"{k} {v}" for k, v in ev.items()))
+    e = doc["energy_J"]
+    table.add_row("input work / friction [J]", f"{e['input']:.4g} / {e['friction']:.4g}")
+    console.print(table)
+    b = doc["bearing"]
+    console.print(
+        f"m = {b['m_kg']:g} kg, theta_u = {b['theta_u_deg']:g} deg, theta_l = {b['theta_l_deg']:g} deg, "
+        f"F_D = {b['F_D_N']:.4g} N (mu* = {b['mu_star']:.4f}), R = {b['arc_radius_m']:g} m, "
+        f"d = {b['arc_range_m']:.5g} m, R_m = {b['R_m']:g}, beta = {b['beta']:g}",
+        highlight=False,
+    )
+    if history is not None:
+        console.print(f"histories written to {history}")
+
+
+def _write_history(response, path: Path) -> None:
+    import numpy as np
+
+    from srbdesign.io.files import MARKER, guard_output
+
+    note = guard_output(path)
+    data = np.column_stack([response.t, response.x, response.v, response.a_abs / G])
+    np.savetxt(path, data, delimiter=",", fmt="%.10g", comments="",
+               header=f"# {MARKER}: response history (times repeat at events with a jump)\n"
+                      "t_s,x_u_m,v_mps,a_abs_g")
+    if note:
+        print_warnings([note])
+
+
+HistoryOpt = Annotated[Optional[Path], typer.Option("--history", help="Write t, x_u, velocity, absolute acceleration to this CSV.")]
+
+
+@analyze_app.command("harmonic")
+@command_boundary
+def harmonic(
+    amplitude: Annotated[float, typer.Option("--amplitude", help="Target amplitude A_g of eq (16) [g].")],
+    period: Annotated[float, typer.Option("--period", help="Excitation period T_g [s].")],
+    ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="T_0 [s] (default 25 T_g).")] = None,
+    duration: Annotated[Optional[float], typer.Option("--duration", help="T [s] (default 200 T_g).")] = None,
+    samples_per_cycle: Annotated[int, typer.Option(help="Sampling of the sine for the exact piecewise-linear integrator.")] = DEFAULT_SAMPLES_PER_CYCLE,
+    mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
+    friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
+    arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
+    roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
+    history: HistoryOpt = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB."""
+    check_positive("--amplitude", amplitude, "g")
+    check_positive("--period", period, "s")
+    bearing = bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius,
+                                   arc_range, roller_mass_ratio, beta)
+    exc = Harmonic(amplitude * G, period, ramp_time, duration, samples_per_cycle)
+    from srbdesign.core.integrator import simulate  # numba: loaded only when needed
+
+    r = simulate(bearing, exc, store_history=history is not None)
+    info = {"kind": "harmonic (eq 16)", "A_g_g": amplitude, "T_g_s": period,
+            "T_0_s": exc.ramp_time, "T_s": exc.duration, "samples_per_cycle": samples_per_cycle}
+    _report(bearing, info, r, as_json, history)
+
+
+@analyze_app.command("record")
+@command_boundary
+def record(
+    spec: Annotated[str, typer.Argument(metavar="FILE-OR-ID", help="A record file (AT2/YAML) or a catalog ID such as FF-7.")],
+    records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up (else $SRBDESIGN_RECORDS, else ./records).")] = None,
+    scale_pga: Annotated[Optional[float], typer.Option("--scale-pga", help="Scale the record to this PGA [g].")] = None,
+    mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
+    friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
+    arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
+    roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
+    history: HistoryOpt = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB."""
+    from srbdesign.io.records import resolve_record
+
+    rec = resolve_record(spec, records_dir, scale_pga=scale_pga)
+    print_warnings(rec.warnings)
+    bearing = bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius,
+                                   arc_range, roller_mass_ratio, beta)
+    from srbdesign.core.integrator import simulate  # numba: loaded only when needed
+
+    r = simulate(bearing, SampledExcitation(rec.dt, rec.accel_mps2, rec.name),
+                 store_history=history is not None)
+    info = {"kind": f"record {rec.name}", "record": rec.name, "path": rec.path, "npts": rec.npts,
+            "dt_s": rec.dt, "pga_g": rec.pga_g, "pgv_mps": rec.pgv_mps}
+    _report(bearing, info, r, as_json, history)

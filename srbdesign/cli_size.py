@@ -1,0 +1,126 @@
+"""``srbdesign size``: the Section 4 sizing procedure (eq 10, beta search, eq 19)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+from rich.table import Table
+
+from srbdesign.cli_common import (
+    ArcRadiusOpt, ArcRangeOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt,
+    ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
+)
+from srbdesign.errors import ParameterError
+
+
+def parse_gear_radii(text: str | None) -> tuple[float, float, float, float] | None:
+    """``"r_gw,r_rp,r_fp,r_fw"`` [m] -> four floats (eq 19)."""
+    if text is None:
+        return None
+    parts = [p.strip() for p in text.split(",")]
+    try:
+        vals = tuple(float(p) for p in parts)
+    except ValueError:
+        vals = ()
+    if len(vals) != 4:
+        raise ParameterError("--gear-radii", text, "four radii r_gw,r_rp,r_fp,r_fw in metres, "
+                             "e.g. 0.1,0.02,0.02,0.15")
+    return vals  # type: ignore[return-value]
+
+
+def size_command(
+    pga: Annotated[float, typer.Option("--pga", help="PGA demand [g]: amplitude A_g of the eq (16) harmonic check.")],
+    target: Annotated[Optional[float], typer.Option("--target", help="Acceleration target [g] (default: the eq (10) constant when slope and friction are both fixed).")] = None,
+    mass: MassOpt = None,
+    srbs: Annotated[Optional[int], typer.Option("--srbs", help="Number of friction bearings sharing F_D (default 1).")] = None,
+    theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
+    friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
+    arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
+    roller_mass_ratio: RollerMassOpt = None,
+    period: Annotated[Optional[float], typer.Option("--period", help="Period T_g of the harmonic check [s] (default 0.5).")] = None,
+    ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="T_0 [s] (default 25 T_g).")] = None,
+    duration: Annotated[Optional[float], typer.Option("--duration", help="T [s] (default 200 T_g).")] = None,
+    slope_step: Annotated[Optional[float], typer.Option("--slope-step", help="Round the solved slope down to this step [deg] (default 0.5; 0 = exact).")] = None,
+    beta_tol: Annotated[Optional[float], typer.Option("--beta-tol", help="Bisection tolerance on beta (default 1e-3).")] = None,
+    beta_max: Annotated[Optional[float], typer.Option("--beta-max", help="Largest beta scanned (default 2).")] = None,
+    gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): report the flywheel mass needed.")] = None,
+    flywheel_mass: Annotated[Optional[float], typer.Option("--flywheel-mass", help="Flywheel mass m_I [kg] (eq 19): report the gear ratio needed.")] = None,
+    out: Annotated[Path, typer.Option("--out", help="Write the design here (read back by verify --design).")] = Path("design.yaml"),
+    no_out: Annotated[bool, typer.Option("--no-out", help="Do not write a design file.")] = False,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite --out even if srbdesign did not write it.")] = False,
+    as_json: JsonOpt = False,
+) -> None:
+    """Size an ARI-SRB: eq (10) slope and friction, then the largest beta meeting the target
+    under eq (16) harmonic excitation with amplitude = PGA demand (Section 4)."""
+    from srbdesign.io.design import write_design
+    from srbdesign.io.files import guard_output
+    from srbdesign.workflow import SizeOptions, size
+
+    if not no_out:
+        guard_output(out, force=force)  # fail before computing, not after
+    opts = SizeOptions(
+        pga=pga, target=target, mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l,
+        friction=friction, friction_ratio=friction_ratio, arc_radius=arc_radius,
+        arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, period=period,
+        ramp_time=ramp_time, duration=duration, slope_step=slope_step, beta_tol=beta_tol,
+        beta_max=beta_max, gear_radii=parse_gear_radii(gear_radii), flywheel_mass=flywheel_mass,
+    )
+    doc = size(opts)
+    note = None
+    if not no_out:
+        note = write_design(doc, out, force=force)
+        doc["design_file"] = str(out)
+    print_warnings(doc["warnings"])
+    if note:
+        print_warnings([note])
+    if as_json:
+        print_json(doc)
+        return
+    show_design(doc)
+    if not no_out:
+        console.print(f"design written to [bold]{out}[/bold]; next: srbdesign verify --records FF-7 NF-34"
+                      + ("" if out == Path("design.yaml") else f" --design {out}"), highlight=False)
+
+
+def show_design(doc: dict) -> None:
+    """Rich summary of a design document."""
+    b, e, h = doc["bearing"], doc["eq10"], doc["harmonic_check"]
+    t = Table(title="ARI-SRB design (Section 4)", show_header=False)
+    t.add_column("step")
+    t.add_column("value", justify="right")
+    t.add_row("PGA demand / target [g]", f"{doc['pga_g']:g} / {doc['target_g']:.4g}")
+    t.add_row("mass [kg], friction bearings", f"{b['mass_kg']:g}, {b['srbs']}")
+    solved = {"slope": "slope solved", "friction": "friction solved", "none": "both fixed"}[e["solved"]]
+    t.add_row(f"eq (10) ({solved})", f"theta_u = {doc['theta_u_deg']:.4g} deg, theta_l = {doc['theta_l_deg']:.4g} deg")
+    if e["theta_l_exact_deg"] is not None:
+        t.add_row("  exact slope before rounding", f"{e['theta_l_exact_deg']:.4f} deg (step {e['slope_step_deg']:g})")
+    t.add_row("  friction F_D per SRB / total [N]", f"{doc['F_D_N']:.4g} / {doc['F_D_total_N']:.4g} (mu* = {doc['mu_star']:.4f})")
+    t.add_row("  constant acceleration achieved [g]", f"{doc['constant_acceleration_g']:.5f}")
+    t.add_row("  recentring by the slope alone",
+              f"{'yes' if e['recentres'] else 'no'} (g theta/2 = {e['slope_share_g']:.4f} g vs F_D/m = {e['friction_share_g']:.4f} g)")
+    t.add_row("arc range R / d [m]", f"{b['arc_radius_m']:g} / {b['arc_range_m']:.5g}")
+    t.add_row("roller mass ratio R_m", f"{b['roller_mass_ratio']:g}")
+    t.add_row("[bold]inertance ratio beta[/bold]", f"[bold]{doc['beta']:.4f}[/bold] (b = {doc['inertance_kg']:.4g} kg)")
+    t.add_row(f"harmonic check A_g = {h['A_g_g']:g} g, T_g = {h['T_g_s']:g} s",
+              f"peak {h['peak_acceleration_g']:.5f} g, {h['peak_displacement_m']:.4f} m")
+    t.add_row("  roller left the arc range", "yes" if h["left_arc_range"] else "NO")
+    hw = doc["hardware"]
+    if "flywheel_mass_kg" in hw:
+        t.add_row("eq (19) flywheel mass for the given gears", f"{hw['flywheel_mass_kg']:.4g} kg (gamma_m = {hw['gamma_m']:.4g})")
+    if "gamma_m_needed" in hw:
+        t.add_row("eq (19) gear ratio for the given flywheel", f"gamma_m = {hw['gamma_m_needed']:.4g}")
+    console.print(t)
+    tr = Table(title=f"beta search ({doc['beta_search']['runs']} harmonic runs)")
+    for col in ("beta", "peak acc. [g]", "peak disp. [m]", "meets target"):
+        tr.add_column(col, justify="right")
+    for p in doc["beta_search"]["trace"]:
+        tr.add_row(f"{p['beta']:.4f}", f"{p['peak_acceleration_g']:.5f}", f"{p['peak_displacement_m']:.4f}",
+                   "yes" if p["feasible"] else "no")
+    console.print(tr)
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``size`` to the main app."""
+    app.command("size")(command_boundary(size_command))

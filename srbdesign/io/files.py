@@ -1,0 +1,47 @@
+"""Output files: nothing a user wrote is overwritten silently.
+
+Every file srbdesign writes starts with :data:`MARKER` on its first line (as a comment).
+An existing file with the marker is replaced (and the caller says so); any other existing
+file is refused with :class:`~srbdesign.errors.OutputExistsError` unless ``force`` is given.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from srbdesign.errors import OutputExistsError
+
+MARKER = "written by srbdesign"
+
+
+def written_by_srbdesign(path: str | Path) -> bool:
+    """True when ``path`` exists and its first line carries the srbdesign marker."""
+    p = Path(path)
+    try:
+        with p.open("rb") as fh:
+            head = fh.readline(400)
+    except OSError:
+        return False
+    return MARKER.encode() in head
+
+
+def guard_output(path: str | Path, force: bool = False) -> str | None:
+    """Check that ``path`` may be written.
+
+    Returns a note (``"replaced <path> (written by srbdesign earlier)"``) when an earlier
+    srbdesign file is replaced, None when the path is new; raises OutputExistsError when the
+    file exists, was not written by srbdesign, and ``force`` is false.
+    """
+    p = Path(path)
+    if p.is_dir():
+        raise OutputExistsError(f"{p}: is a directory, expected a file path")
+    if not p.exists():
+        return None
+    if written_by_srbdesign(p):
+        return f"replaced {p} (written by srbdesign earlier)"
+    if force:
+        return f"overwrote {p} (--force)"
+    raise OutputExistsError(
+        f"{p}: exists and was not written by srbdesign; not overwriting it "
+        "(choose another path, or pass --force)"
+    )
