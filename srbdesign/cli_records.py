@@ -44,7 +44,7 @@ def _t(value: object) -> Text:
 
 def _warn(messages: list[str] | tuple[str, ...]) -> None:
     for message in messages:
-        err_console.print(Text(f"Warning: {message}", style="yellow"))
+        err_console.print(Text(f"Warning: {message}", style="yellow"), soft_wrap=True)
 
 
 @records_app.command("list")
@@ -88,7 +88,7 @@ def list_records(records_dir: RecordsDirOpt = None, json: JsonOpt = False) -> No
         ("PGV [m/s]", "right"),
         ("File", "left"),
     ):
-        table.add_column(_t(col), justify=justify)
+        table.add_column(_t(col), justify=justify, overflow="fold" if col == "File" else "ellipsis")
     for r in rows:
         if r["available"]:
             status = Text(Path(r["file"]).name, style="green")

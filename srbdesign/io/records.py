@@ -61,16 +61,17 @@ _TABLE_OF_SET = {"far-field": 2, "near-fault": 3}
 _ID_RE = re.compile(r"^(FF|NF)-(\d+)", re.IGNORECASE)
 _NUM = r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[EeDd][+-]?\d+)?"
 _NUM_RE = re.compile(_NUM)
-_NUM_FULL_RE = re.compile(rf"(?:{_NUM})+")
+# a token is one number, or Fortran fields run together where a sign starts the next value
+_NUM_FULL_RE = re.compile(rf"{_NUM}(?:(?=[+-]){_NUM})*")
 _NONFINITE_RE = re.compile(r"[+-]?(?:nan|inf|infinity)", re.IGNORECASE)
 # line 4: "NPTS=   5372, DT=   .0100 SEC," and its variants
 _NPTS_DT_RE = re.compile(
-    rf"^\s*NPTS\s*=\s*(?P<npts>[+-]?\d+)\s*,?\s*DT\s*=\s*(?P<dt>{_NUM})\s*(?:SEC|S)?\b",
+    rf"^\s*NPTS\s*=\s*(?P<npts>[+-]?\d{{1,12}})\s*,?\s*DT\s*=\s*(?P<dt>{_NUM})(?:\s*SEC\b|\s*S\b|(?![\w.+\-]))",
     re.IGNORECASE,
 )
 # older tools' line 4: "   2000   .0100   NPTS, DT"
 _LEGACY_NPTS_DT_RE = re.compile(
-    rf"^\s*(?P<npts>[+-]?\d+)\s+(?P<dt>{_NUM})\s+NPTS\s*,\s*DT\b", re.IGNORECASE
+    rf"^\s*(?P<npts>[+-]?\d{{1,12}})\s+(?P<dt>{_NUM})\s+NPTS\s*,\s*DT\b", re.IGNORECASE
 )
 _NPTS_DT_EXPECTED = "expected 'NPTS= n, DT= dt SEC'"
 _UNIT_FACTORS_TO_G = {
@@ -433,7 +434,10 @@ def _is_number(value: Any) -> bool:
 
 def _load_yaml(path: Path, text: str) -> tuple[Any, Any]:
     """YAML text -> (data, node) with duplicate keys rejected; errors name file and line."""
-    loader = _UniqueKeyLoader(text)
+    try:
+        loader = _UniqueKeyLoader(text)
+    except yaml.YAMLError as exc:  # e.g. ReaderError: a character YAML does not accept
+        raise RecordFormatError(path, f"invalid YAML: {exc}") from None
     try:
         node = loader.get_single_node()
         data = loader.construct_document(node) if node is not None else None
@@ -446,6 +450,9 @@ def _load_yaml(path: Path, text: str) -> tuple[Any, Any]:
         raise RecordFormatError(path, f"invalid YAML: {exc}") from None
     except RecursionError:
         raise RecordFormatError(path, "invalid YAML: nested too deeply") from None
+    except (ValueError, TypeError, OverflowError) as exc:
+        # e.g. a timestamp such as 2001-13-45 that PyYAML recognises but cannot build
+        raise RecordFormatError(path, f"invalid YAML value: {exc}") from None
     finally:
         loader.dispose()
     return data, node
@@ -459,6 +466,19 @@ def _node_lines(node: Any) -> dict[str, Any]:
             if isinstance(key_node, yaml.ScalarNode):
                 out[key_node.value] = value_node
     return out
+
+
+def _found(value: Any) -> str:
+    """A YAML value for a message: strings quoted, everything shortened."""
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def _hint(value: Any) -> str:
+    """PyYAML (YAML 1.1) reads 1.0e3 and 1e-2 as text: say so."""
+    if isinstance(value, str) and re.fullmatch(r"\s*[+-]?(\d+\.?\d*|\.\d+)[eE]\d+\s*|\s*[+-]?\d+[eE][+-]?\d+\s*", value):
+        return " (PyYAML reads numbers like 1.0e3 or 1e-2 as text: write 1.0e+3, 1.0e-2)"
+    return ""
 
 
 def read_yaml_record(path: str | Path) -> Record:
@@ -477,92 +497,99 @@ def read_yaml_record(path: str | Path) -> Record:
         )
     nodes = _node_lines(node)
 
-    def line_of(key: str, index: int | None = None) -> str:
+    def line_of(key: str, index: int | None = None) -> int | None:
         n = nodes.get(key)
         if n is None:
-            return ""
+            return None
         if index is not None and isinstance(n, yaml.SequenceNode) and index < len(n.value):
             n = n.value[index]
-        return f"line {n.start_mark.line + 1}: "
+        return n.start_mark.line + 1
 
-    problems: list[str] = []
-    unknown = [k for k in data if k not in _YAML_KEYS]
-    for key in unknown:
-        problems.append(f"unknown key {key!r}: expected one of {', '.join(_YAML_KEYS)}")
+    problems: list[tuple[int | None, str]] = []
+    for key in data:
+        if key not in _YAML_KEYS:
+            problems.append(
+                (line_of(str(key)), f"unknown key {key!r}: expected one of {', '.join(_YAML_KEYS)}")
+            )
 
     name = data.get("name", path.stem)
     if not isinstance(name, (str, int)) or isinstance(name, bool) or str(name).strip() == "":
-        problems.append(f"{line_of('name')}name: {name!r} is not a name, expected a string")
+        problems.append((line_of("name"), f"name: {_found(name)} is not a name, expected a string"))
         name = path.stem
     name = str(name)
 
     dt = data.get("dt")
     if "dt" not in data:
-        problems.append("dt: missing, expected the time step in s (e.g. dt: 0.01)")
+        problems.append((None, "dt: missing, expected the time step in s (e.g. dt: 0.01)"))
     elif not _is_number(dt):
-        hint = " (PyYAML reads 1.0e3 as text: write 1.0e+3)" if isinstance(dt, str) else ""
-        problems.append(f"{line_of('dt')}dt: {dt!r} is not a number, expected a time step in s{hint}")
+        problems.append(
+            (line_of("dt"), f"dt: {_found(dt)} is not a number, expected a time step in s{_hint(dt)}")
+        )
     elif not (math.isfinite(dt) and dt > 0):
-        problems.append(f"{line_of('dt')}dt: {dt!r}, expected a positive time step in s")
+        problems.append((line_of("dt"), f"dt: {_found(dt)}, expected a positive time step in s"))
 
     units = data.get("units")
     factor = None
     if "units" not in data:
-        problems.append("units: missing, expected one of g, m/s2, cm/s2, gal")
+        problems.append((None, "units: missing, expected one of g, m/s2, cm/s2, gal"))
     else:
-        key = str(units).strip().lower().replace(" ", "")
-        factor = _UNIT_FACTORS_TO_G.get(key)
-        if factor is None or isinstance(units, bool):
-            problems.append(f"{line_of('units')}units: {units!r}, expected one of g, m/s2, cm/s2, gal")
-            factor = None
+        factor = None if isinstance(units, bool) else _UNIT_FACTORS_TO_G.get(
+            str(units).strip().lower().replace(" ", "")
+        )
+        if factor is None:
+            problems.append(
+                (line_of("units"), f"units: {_found(units)}, expected one of g, m/s2, cm/s2, gal")
+            )
 
     accel = data.get("acceleration")
     values: list[float] = []
     if "acceleration" not in data:
-        problems.append("acceleration: missing, expected a list of numbers")
+        problems.append((None, "acceleration: missing, expected a list of numbers"))
     elif not isinstance(accel, list) or not accel:
         problems.append(
-            f"{line_of('acceleration')}acceleration: expected a non-empty list of numbers, "
-            f"found {_show(repr(accel), 40)}"
+            (
+                line_of("acceleration"),
+                f"acceleration: expected a non-empty list of numbers, found {_found(accel)}",
+            )
         )
     else:
         bad = 0
         for i, v in enumerate(accel):
-            if not _is_number(v) or not math.isfinite(v):
-                bad += 1
-                if bad <= 5:
-                    hint = (
-                        " (PyYAML reads 1.0e3 as text: write 1.0e+3)"
-                        if isinstance(v, str) and _NUM_FULL_RE.fullmatch(v.strip() or "x")
-                        else ""
-                    )
-                    what = "is not finite" if _is_number(v) else "is not a number"
-                    problems.append(
-                        f"{line_of('acceleration', i)}acceleration[{i}]: {_show(repr(v), 30)} "
-                        f"{what}{hint}"
-                    )
-            else:
+            if _is_number(v) and math.isfinite(v):
                 values.append(float(v))
+                continue
+            bad += 1
+            if bad <= 5:
+                what = "is not finite" if _is_number(v) else f"is not a number{_hint(v)}"
+                problems.append(
+                    (line_of("acceleration", i), f"acceleration[{i}]: {_found(v)} {what}")
+                )
         if bad > 5:
-            problems.append(f"acceleration: {bad - 5} more non-numeric value(s)")
+            problems.append((None, f"acceleration: {bad - 5} more value(s) that are not numbers"))
 
     metadata = data.get("metadata", {})
     if metadata is None:
         metadata = {}
     if not isinstance(metadata, dict):
-        problems.append(f"{line_of('metadata')}metadata: expected a mapping, found {_show(repr(metadata), 40)}")
+        problems.append(
+            (line_of("metadata"), f"metadata: expected a mapping, found {_found(metadata)}")
+        )
         metadata = {}
     else:
         for k, v in metadata.items():
             if isinstance(v, (dict, list)):
-                problems.append(f"metadata.{k}: expected a single value, found {_show(repr(v), 40)}")
+                problems.append(
+                    (line_of("metadata"), f"metadata.{k}: expected a single value, found {_found(v)}")
+                )
 
+    if len(problems) == 1:
+        line, message = problems[0]
+        raise RecordFormatError(path, message, line)
     if problems:
-        if len(problems) == 1:
-            raise RecordFormatError(path, problems[0])
-        raise RecordFormatError(
-            path, f"{len(problems)} problems:\n" + "\n".join(f"  - {p}" for p in problems)
+        listed = "\n".join(
+            f"  - {'' if line is None else f'line {line}: '}{message}" for line, message in problems
         )
+        raise RecordFormatError(path, f"{len(problems)} problems:\n{listed}")
     meta = {str(k): v for k, v in metadata.items()}
     meta["format"] = "YAML"
     meta["units_in_file"] = str(units)

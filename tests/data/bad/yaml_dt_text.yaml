@@ -1,4 +1,4 @@
 name: x
-dt: 1.0e-2
+dt: 1e-2
 units: g
 acceleration: [0.1, 0.2]
