@@ -24,6 +24,9 @@ app.add_typer(analyze_app, name="analyze")
 from srbdesign.cli_size import register as _register_size  # noqa: E402
 
 _register_size(app)
+from srbdesign.cli_verify import register as _register_verify  # noqa: E402
+
+_register_verify(app)
 from srbdesign.cli_records import records_app  # noqa: E402
 app.add_typer(records_app, name="records")
 

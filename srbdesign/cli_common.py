@@ -10,6 +10,8 @@ from __future__ import annotations
 import functools
 import json
 import math
+import os
+import sys
 from typing import Any, Callable
 
 import typer
@@ -17,8 +19,15 @@ from rich.console import Console
 
 from srbdesign.errors import SrbdesignError
 
-console = Console()
-err_console = Console(stderr=True)
+def _width() -> int | None:
+    # piped output (CI logs, files) gets a wide table rather than rich's 80-column default
+    if os.environ.get("COLUMNS") or sys.stdout.isatty():
+        return None
+    return 140
+
+
+console = Console(width=_width())
+err_console = Console(stderr=True, width=_width())
 
 
 def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:

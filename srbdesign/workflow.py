@@ -215,14 +215,291 @@ def size(opts: SizeOptions) -> dict:
     }
 
 
-def bearing_from_design(doc: dict, beta: float | None = None):
-    """The ARI-SRB (Bearing, SI) described by a design document's ``bearing`` block."""
+
+__all__ = ["SizeOptions", "SIZE_DEFAULTS", "size", "DEFAULT_MU_STAR",
+           "verify", "adjust_beta", "R_a", "R_d", "suite_value", "suite_summary", "run_record_pair"]
+
+
+# --- verification on records (Section 3.3, last box of Figure 24) ------------------------------
+
+#: Default pass tolerance: the paper calls 0.12 g against a 0.1 g target "almost comparable".
+DEFAULT_TOLERANCE = 0.2
+CRITERIA = ("auto", "max", "mean")
+#: ``auto`` uses the suite mean from this many records on (ASCE 7 Ch. 17, EN 1998: 7 records).
+MEAN_FROM_RECORDS = 7
+
+
+def R_a(A_ari: float, A_irm: float) -> float:
+    """Eq (23): ``R_a = (A_ARI / A_IRM - 1) x 100 %``."""
+    return (A_ari / A_irm - 1.0) * 100.0
+
+
+def R_d(D_ari: float, D_irm: float) -> float:
+    """Eq (24): ``R_d = (1 - D_ARI / D_IRM) x 100 %``."""
+    return (1.0 - D_ari / D_irm) * 100.0
+
+
+def _record_set(record) -> str:
+    s = record.metadata.get("set")
+    return s if s in ("far-field", "near-fault") else "other"
+
+
+def run_record_pair(bearing, record, keep_histories: bool = False):
+    """ARI-SRB (the bearing's beta) and IRM-SRB (beta = 0) on one record: (row, ari, irm)."""
+    from srbdesign.core.excitation import SampledExcitation
+    from srbdesign.core.integrator import simulate
+
+    exc = SampledExcitation(record.dt, record.accel_mps2, record.name)
+    ari = simulate(bearing, exc, store_history=keep_histories)
+    irm = simulate(bearing.with_beta(0.0), exc, store_history=keep_histories)
+    row = {
+        "id": record.name,
+        "set": _record_set(record),
+        "pga_g": record.pga_g,
+        "pgv_mps": record.pgv_mps,
+        "peak_acceleration_g": ari.peak_acceleration_g,
+        "peak_displacement_m": ari.peak_displacement,
+        "irm_peak_acceleration_g": irm.peak_acceleration_g,
+        "irm_peak_displacement_m": irm.peak_displacement,
+        "R_a_pct": R_a(ari.peak_acceleration, irm.peak_acceleration),
+        "R_d_pct": R_d(ari.peak_displacement, irm.peak_displacement) if irm.peak_displacement > 0 else None,
+        "left_arc_range": ari.left_arc_range,
+        "irm_left_arc_range": irm.left_arc_range,
+        "residual_displacement_m": ari.x_end,
+        "path": record.path,
+    }
+    return row, ari, irm
+
+
+def suite_value(rows: list[dict], criterion: str) -> tuple[str, float]:
+    """(criterion used, value [g]) of the ARI peak accelerations over a suite."""
+    if criterion not in CRITERIA:
+        raise ParameterError("--criterion", criterion, "one of auto, max, mean")
+    used = criterion
+    if criterion == "auto":
+        used = "mean" if len(rows) >= MEAN_FROM_RECORDS else "max"
+    peaks = [r["peak_acceleration_g"] for r in rows]
+    return used, (sum(peaks) / len(peaks) if used == "mean" else max(peaks))
+
+
+def _stats(values: list[float]) -> dict:
+    vals = [v for v in values if v is not None]
+    if not vals:
+        return {"mean": None, "max": None}
+    return {"mean": sum(vals) / len(vals), "max": max(vals)}
+
+
+def suite_summary(rows: list[dict]) -> dict:
+    """Per set (far-field, near-fault, other, all): mean and max of peaks, R_a and R_d."""
+    out: dict[str, dict] = {}
+    groups = {name: [r for r in rows if r["set"] == name] for name in ("far-field", "near-fault", "other")}
+    groups["all"] = rows
+    for name, rs in groups.items():
+        if not rs:
+            continue
+        out[name] = {"records": len(rs)}
+        for key in ("peak_acceleration_g", "peak_displacement_m", "irm_peak_acceleration_g",
+                    "irm_peak_displacement_m", "R_a_pct", "R_d_pct"):
+            st = _stats([r[key] for r in rs])
+            out[name][f"mean_{key}"] = st["mean"]
+            out[name][f"max_{key}"] = st["max"]
+    return out
+
+
+def verify(bearing, records, *, target_g: float, pga_demand_g: float | None = None,
+           tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto",
+           keep_histories: bool = False, progress=None) -> tuple[dict, dict]:
+    """Response-history verification of an ARI-SRB on a suite of records (Section 3.3, Fig. 24).
+
+    Parameters
+    ----------
+    bearing : the ARI-SRB (its beta); the IRM-SRB baseline is the same bearing with beta = 0
+    records : list of :class:`srbdesign.io.records.Record`
+    target_g : acceleration target [g]; a record passes when its ARI peak <= target (1 + tolerance)
+    pga_demand_g : the design PGA demand [g]: records above it get a warning (Sections 3.3, 4)
+    criterion : suite rule ``max``, ``mean`` or ``auto`` (mean from 7 records, else max)
+    keep_histories : also return the responses ``{id: (ari, irm)}`` (for plots)
+    progress : optional callable(record_id) called after each record
+
+    Returns (document, responses).
+    """
+    if not (math.isfinite(tolerance) and tolerance >= 0):
+        raise ParameterError("--tolerance", tolerance, "zero or a positive fraction (0.2 = 20 %)")
+    if not (math.isfinite(target_g) and target_g > 0):
+        raise ParameterError("--target", target_g, "a positive acceleration [g]")
+    if criterion not in CRITERIA:
+        raise ParameterError("--criterion", criterion, "one of auto, max, mean")
+    if not records:
+        raise ParameterError("--records", "[]", "at least one record")
+    limit = target_g * (1.0 + tolerance)
+    rows, responses, warnings = [], {}, []
+    for rec in records:
+        row, ari, irm = run_record_pair(bearing, rec, keep_histories)
+        row["passed"] = row["peak_acceleration_g"] <= limit
+        rows.append(row)
+        if keep_histories:
+            responses[rec.name] = (ari, irm)
+        if pga_demand_g is not None and rec.pga_g > pga_demand_g:
+            warnings.append(
+                f"{rec.name}: PGA {rec.pga_g:.3f} g exceeds the design PGA demand {pga_demand_g:g} g; "
+                "the procedure assumes records at or below it (Sections 3.3 and 4); "
+                "--scale-pga scales records to a PGA"
+            )
+        if not row["left_arc_range"]:
+            warnings.append(f"{rec.name}: the roller stayed in the arc range (peak x_u <= d)")
+        if progress is not None:
+            progress(rec.name)
+    used, value = suite_value(rows, criterion)
+    doc = {
+        "beta": bearing.beta,
+        "passed": value <= limit,
+        "criterion": used,
+        "criterion_option": criterion,
+        "suite_value_g": value,
+        "target_g": target_g,
+        "tolerance": tolerance,
+        "limit_g": limit,
+        "pga_demand_g": pga_demand_g,
+        "headroom_g": limit - value,
+        "headroom_pct": (limit - value) / limit * 100.0,
+        "failed_records": [r["id"] for r in rows if not r["passed"]],
+        "records": rows,
+        "summary": suite_summary(rows),
+        "warnings": warnings,
+    }
+    return doc, responses
+
+
+def adjust_beta(bearing, records, *, target_g: float, tolerance: float = DEFAULT_TOLERANCE,
+                criterion: str = "auto", beta_tol: float = 1e-3) -> dict:
+    """Lower beta by bisection on the suite criterion until the design passes (Figure 24, last box).
+
+    Returns a dict with the adjusted ``beta`` (None when even beta = 0 fails), its suite value,
+    and the displacement cost against the design beta; every trial is kept in ``trace``.
+    """
+    limit = target_g * (1.0 + tolerance)
+    trace = []
+
+    def evaluate(beta: float) -> dict:
+        rows = [run_record_pair(bearing.with_beta(beta), rec)[0] for rec in records]
+        used, value = suite_value(rows, criterion)
+        disp = [r["peak_displacement_m"] for r in rows]
+        point = {"beta": beta, "suite_value_g": value, "passed": value <= limit,
+                 "mean_peak_displacement_m": sum(disp) / len(disp), "max_peak_displacement_m": max(disp)}
+        trace.append(point)
+        return point
+
+    hi = evaluate(bearing.beta)
+    if hi["passed"]:
+        return {"needed": False, "beta": bearing.beta, "trace": trace, **_cost(hi, hi)}
+    lo = evaluate(0.0)
+    if not lo["passed"]:
+        return {"needed": True, "beta": None, "trace": trace, "reason": (
+            f"even without an inerter (beta = 0, the IRM-SRB) the suite value is "
+            f"{lo['suite_value_g']:.4g} g above the limit {limit:.4g} g: lowering beta cannot pass; "
+            "revisit the slope and friction (eq 10) or the target")}
+    while hi["beta"] - lo["beta"] > beta_tol:
+        mid = evaluate(0.5 * (lo["beta"] + hi["beta"]))
+        if mid["passed"]:
+            lo = mid
+        else:
+            hi = mid
+    return {"needed": True, "beta": lo["beta"], "suite_value_g": lo["suite_value_g"],
+            "trace": trace, **_cost(lo, trace[0])}
+
+
+def _cost(adjusted: dict, design: dict) -> dict:
+    """Displacement cost of the adjusted beta against the design beta."""
+    def pct(a, b):
+        return (a / b - 1.0) * 100.0 if b > 0 else None
+    return {
+        "suite_value_g": adjusted["suite_value_g"],
+        "mean_peak_displacement_m": adjusted["mean_peak_displacement_m"],
+        "max_peak_displacement_m": adjusted["max_peak_displacement_m"],
+        "design_mean_peak_displacement_m": design["mean_peak_displacement_m"],
+        "design_max_peak_displacement_m": design["max_peak_displacement_m"],
+        "mean_displacement_increase_pct": pct(adjusted["mean_peak_displacement_m"], design["mean_peak_displacement_m"]),
+        "max_displacement_increase_pct": pct(adjusted["max_peak_displacement_m"], design["max_peak_displacement_m"]),
+    }
+
+
+#: CLI bearing options -> keys of a design file's ``bearing`` block
+OVERRIDE_KEYS = {
+    "mass": "mass_kg", "srbs": "srbs", "theta_u": "theta_u_deg", "theta_l": "theta_l_deg",
+    "friction": "F_D_N", "friction_ratio": "mu_star", "arc_radius": "arc_radius_m",
+    "arc_range": "arc_range_m", "roller_mass_ratio": "roller_mass_ratio", "beta": "beta",
+}
+
+#: Bearing verified "as given" when no design is named: Table 1 with R_m = 0.005 (Section 3.3)
+SECTION33_BEARING = {"mass_kg": 1000.0, "srbs": 1, "theta_u_deg": 0.0, "theta_l_deg": 3.0,
+                     "F_D_N": 550.0, "arc_radius_m": 0.1, "arc_range_m": None,
+                     "roller_mass_ratio": 0.005, "beta": 0.0}
+
+
+def apply_overrides(design: dict, options: dict) -> tuple[dict, list[str]]:
+    """Override a design document's values with the options given (not None).
+
+    Returns the new document and the list ``"key: old -> new"`` of what was overridden.
+    Friction given as F_D (per bearing) or mu* replaces the other; R or d given alone makes the
+    other follow from continuity (:func:`srbdesign.core.models.continuous_arc_range`).
+    """
+    doc = {**design, "bearing": dict(design["bearing"])}
     b = doc["bearing"]
+    changed = []
+    for opt, key in OVERRIDE_KEYS.items():
+        val = options.get(opt)
+        if val is None:
+            continue
+        old = b.get(key)
+        if old != val:
+            changed.append(f"{key}: {old!r} -> {val!r}")
+        b[key] = val
+    if options.get("friction") is not None or options.get("srbs") is not None or options.get("mass") is not None:
+        if options.get("friction_ratio") is None and b.get("F_D_N") is not None:
+            b["F_D_total_N"] = b["F_D_N"] * b.get("srbs", 1)
+            b["mu_star"] = b["F_D_total_N"] / (b["mass_kg"] * G)
+    if options.get("friction_ratio") is not None:
+        b["F_D_total_N"] = b["mu_star"] * b["mass_kg"] * G
+        b["F_D_N"] = b["F_D_total_N"] / b.get("srbs", 1)
+    if options.get("arc_radius") is not None and options.get("arc_range") is None:
+        b["arc_range_m"] = None
+    if options.get("arc_range") is not None and options.get("arc_radius") is None:
+        b["arc_radius_m"] = None
+    if (options.get("theta_u") is not None or options.get("theta_l") is not None) and \
+            options.get("arc_range") is None and b.get("arc_radius_m") is not None:
+        b["arc_range_m"] = None  # new slope: d follows from R again
+    for key in ("target", "pga"):
+        val = options.get(key)
+        if val is not None:
+            dkey = f"{key}_g"
+            if doc.get(dkey) != val:
+                changed.append(f"{dkey}: {doc.get(dkey)!r} -> {val!r}")
+            doc[dkey] = val
+    return doc, changed
+
+
+def bearing_block_to_bearing(b: dict):
+    """A design ``bearing`` block (edge units) -> Bearing (SI), validated."""
+    F_total = b.get("F_D_total_N")
+    if F_total is None:
+        F_total = b["F_D_N"] * b.get("srbs", 1) if b.get("F_D_N") is not None else None
+    mu = None if F_total is not None else b.get("mu_star")
     return make_bearing(
         m=b["mass_kg"], theta_u_deg=b["theta_u_deg"], theta_l_deg=b["theta_l_deg"],
-        F_D=b["F_D_total_N"], R=b["arc_radius_m"], d=b["arc_range_m"],
-        R_m=b["roller_mass_ratio"], beta=b["beta"] if beta is None else beta,
+        F_D=F_total, mu_star=mu, R=b.get("arc_radius_m"), d=b.get("arc_range_m"),
+        R_m=b["roller_mass_ratio"], beta=b["beta"],
     )
 
 
-__all__ = ["SizeOptions", "SIZE_DEFAULTS", "size", "bearing_from_design", "DEFAULT_MU_STAR"]
+def as_given_design(options: dict) -> dict:
+    """A design document for a bearing given only by options (Section 3.3 defaults)."""
+    b = dict(SECTION33_BEARING)
+    doc = {"bearing": b, "pga_g": None, "target_g": None}
+    doc, _ = apply_overrides(doc, options)
+    bearing = bearing_block_to_bearing(doc["bearing"])
+    b = doc["bearing"]
+    b.update({"F_D_total_N": bearing.F_D, "F_D_N": bearing.F_D / b.get("srbs", 1),
+              "mu_star": bearing.mu_star, "arc_radius_m": bearing.R, "arc_range_m": bearing.d})
+    if doc["target_g"] is None:
+        doc["target_g"] = bearing.constant_acceleration / G
+    return doc

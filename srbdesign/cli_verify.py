@@ -1,0 +1,249 @@
+"""``srbdesign verify``: response-history verification on records (Section 3.3, Figure 24).
+
+Which bearing is verified:
+
+1. ``--design FILE``: that design, with any bearing option, ``--target`` or ``--pga`` given on the
+   command line overriding the file (the output lists what was overridden);
+2. else ``--pga`` (with ``--target``) and no ``--beta``: size first (``srbdesign size``), then verify;
+3. else ``--beta`` given: the bearing as given by the options (defaults: Table 1 with R_m = 0.005);
+4. else ``./design.yaml`` where it exists (the file ``srbdesign size`` writes by default).
+
+Exit code 0 when the design passes (with ``--adjust``: when an adjusted beta passes), 1 when it
+fails or on any error.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+from typing import Annotated, List, Optional
+
+import typer
+from rich.table import Table
+
+from srbdesign.cli_common import (
+    ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
+    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, err_console, print_json,
+    print_warnings,
+)
+from srbdesign.errors import InputError
+from srbdesign.io.files import MARKER, guard_output
+
+DEFAULT_DESIGN = Path("design.yaml")
+
+
+def verify_command(
+    records: Annotated[Optional[List[str]], typer.Option("--records", help="Record IDs, sets (far-field, near-fault, all), paths or globs; more may follow as arguments: --records FF-7 NF-34.")] = None,
+    more_records: Annotated[Optional[List[str]], typer.Argument(metavar="[RECORDS]...", help="More records (after --records).", show_default=False)] = None,
+    design: Annotated[Optional[Path], typer.Option("--design", help="Design file written by `srbdesign size` (default ./design.yaml where it exists).")] = None,
+    pga: Annotated[Optional[float], typer.Option("--pga", help="PGA demand [g]: with --target, size first; with a design, override it.")] = None,
+    target: Annotated[Optional[float], typer.Option("--target", help="Acceleration target [g].")] = None,
+    mass: MassOpt = None,
+    srbs: Annotated[Optional[int], typer.Option("--srbs", help="Number of friction bearings sharing F_D.")] = None,
+    theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
+    friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
+    arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
+    roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
+    period: Annotated[Optional[float], typer.Option("--period", help="Sizing first: T_g of the harmonic check [s].")] = None,
+    records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up (else $SRBDESIGN_RECORDS, else ./records).")] = None,
+    scale_pga: Annotated[Optional[float], typer.Option("--scale-pga", help="Scale every record to this PGA [g].")] = None,
+    tolerance: Annotated[float, typer.Option("--tolerance", help="Pass when peak <= target x (1 + tolerance).")] = 0.2,
+    criterion: Annotated[str, typer.Option("--criterion", help="Suite rule: max, mean, or auto (mean from 7 records, else max).")] = "auto",
+    adjust: Annotated[bool, typer.Option("--adjust", help="If the design fails, lower beta (bisection on the suite rule) until it passes.")] = False,
+    beta_tol: Annotated[float, typer.Option("--beta-tol", help="Bisection tolerance of --adjust.")] = 1e-3,
+    out: Annotated[Optional[Path], typer.Option("--out", help="Write the (adjusted) design here.")] = None,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite --out/--csv even if srbdesign did not write them.")] = False,
+    csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
+    plot: Annotated[Optional[Path], typer.Option("--plot", help="Write loops and histories per record (PNG) into this directory.")] = None,
+    as_json: JsonOpt = False,
+) -> None:
+    """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
+    IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24)."""
+    from srbdesign.io.records import resolve_records
+    from srbdesign.workflow import adjust_beta, bearing_block_to_bearing, verify
+
+    specs = list(records or []) + list(more_records or [])
+    if not specs:
+        raise InputError("--records: no record given (e.g. --records FF-7 NF-34, or far-field)")
+    for path in (out, csv_path):
+        if path is not None:
+            guard_output(path, force=force)
+    options = dict(mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l, friction=friction,
+                   friction_ratio=friction_ratio, arc_radius=arc_radius, arc_range=arc_range,
+                   roller_mass_ratio=roller_mass_ratio, beta=beta, target=target, pga=pga)
+    doc_design, source, overridden, notes = _resolve_design(design, options, period)
+    bearing = bearing_block_to_bearing(doc_design["bearing"])
+    target_g = doc_design["target_g"]
+    if target_g is None:
+        raise InputError("--target: no acceleration target (give --target, or a design file)")
+
+    rs = resolve_records(specs, records_dir, scale_pga=scale_pga)
+    warnings = list(notes) + list(bearing.warnings) + list(rs.warnings)
+    progress_cb, finish = _progress(len(rs.records), as_json)
+    try:
+        doc, responses = verify(bearing, rs.records, target_g=target_g, pga_demand_g=doc_design.get("pga_g"),
+                                tolerance=tolerance, criterion=criterion, keep_histories=plot is not None,
+                                progress=progress_cb)
+    finally:
+        finish()
+    warnings += doc.pop("warnings")
+    result = {
+        "beta": doc["beta"], "passed": doc["passed"], "criterion": doc["criterion"], **doc,
+        "design_source": source, "overridden": overridden,
+        "missing": rs.missing, "warnings": warnings,
+        "bearing": doc_design["bearing"],
+    }
+    final_passed = doc["passed"]
+    if adjust:
+        adj = adjust_beta(bearing, rs.records, target_g=target_g, tolerance=tolerance,
+                          criterion=criterion, beta_tol=beta_tol)
+        result["adjust"] = adj
+        final_passed = adj["beta"] is not None
+        if adj["needed"] and adj["beta"] is not None:
+            doc_design["bearing"]["beta"] = adj["beta"]
+            doc_design["beta"] = adj["beta"]
+            doc_design["inertance_kg"] = adj["beta"] * doc_design["bearing"]["mass_kg"]
+    result["final_passed"] = final_passed
+    if out is not None:
+        from srbdesign.io.design import write_design
+
+        doc_design["verification"] = {k: result[k] for k in ("passed", "criterion", "suite_value_g",
+                                                              "limit_g", "target_g", "tolerance")}
+        doc_design["verification"]["records"] = [r["id"] for r in doc["records"]]
+        if "adjust" in result:
+            doc_design["verification"]["adjusted_beta"] = result["adjust"]["beta"]
+        note = write_design(doc_design, out, force=force, command="srbdesign verify")
+        result["design_file"] = str(out)
+        if note:
+            warnings.append(note)
+    if csv_path is not None:
+        _write_csv(csv_path, doc["records"])
+        result["csv"] = str(csv_path)
+    if plot is not None:
+        from srbdesign.plots import verify_record_figures
+
+        figs = []
+        by_name = {r.name: r for r in rs.records}
+        for rid, (ari, irm) in responses.items():
+            figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, bearing.beta)]
+        result["figures"] = figs
+    print_warnings(warnings)
+    if as_json:
+        print_json(result)
+    else:
+        _show(result)
+    if not final_passed:
+        raise typer.Exit(code=1)
+
+
+def _resolve_design(design: Path | None, options: dict, period: float | None):
+    """(design document, source, overridden, notes) by the rules of the module docstring."""
+    from srbdesign.io.design import read_design
+    from srbdesign.workflow import SizeOptions, apply_overrides, as_given_design, size
+
+    notes: list[str] = []
+    if design is not None:
+        doc, changed = apply_overrides(read_design(design), options)
+        return doc, str(design), changed, notes
+    if options["pga"] is not None and options["beta"] is None:
+        sized = size(SizeOptions(
+            pga=options["pga"], target=options["target"], mass=options["mass"], srbs=options["srbs"],
+            theta_u=options["theta_u"], theta_l=options["theta_l"], friction=options["friction"],
+            friction_ratio=options["friction_ratio"], arc_radius=options["arc_radius"],
+            arc_range=options["arc_range"], roller_mass_ratio=options["roller_mass_ratio"], period=period,
+        ))
+        notes += sized["warnings"]
+        return sized, "sized here (srbdesign size)", [], notes
+    if options["beta"] is not None:
+        return as_given_design(options), "bearing options", [], notes
+    if DEFAULT_DESIGN.exists():
+        doc, changed = apply_overrides(read_design(DEFAULT_DESIGN), options)
+        return doc, str(DEFAULT_DESIGN), changed, notes
+    raise InputError(
+        "no design to verify: give --design FILE, run `srbdesign size --pga ... --target ...` first "
+        "(it writes ./design.yaml), give --pga and --target to size here, or give the bearing with --beta"
+    )
+
+
+def _progress(n: int, quiet: bool):
+    """A rich progress bar on stderr when there are more than a few records."""
+    if quiet or n <= 4:
+        return None, lambda: None
+    from rich.progress import Progress
+
+    prog = Progress(console=err_console, transient=True)
+    task = prog.add_task("records", total=n)
+    prog.start()
+    return (lambda _rid: prog.advance(task)), prog.stop
+
+
+CSV_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
+               "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
+               "left_arc_range", "passed"]
+
+
+def _write_csv(path: Path, rows: list[dict]) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="", encoding="utf-8") as fh:
+        fh.write(f"# {MARKER}: srbdesign verify, one row per record\n")
+        w = csv.DictWriter(fh, fieldnames=CSV_COLUMNS, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+
+
+def _fmt(v, spec):
+    return "-" if v is None else format(v, spec)
+
+
+def _show(res: dict) -> None:
+    t = Table(title=f"verification: beta = {res['beta']:.4g}, target {res['target_g']:.4g} g "
+                    f"(pass <= {res['limit_g']:.4g} g)")
+    for col in ("record", "PGA [g]", "PGV [m/s]", "ARI acc [g]", "ARI disp [m]", "IRM acc [g]",
+                "IRM disp [m]", "R_a [%]", "R_d [%]", "left arc", "pass"):
+        t.add_column(col, justify="right")
+    for r in res["records"]:
+        style = None if r["passed"] else "bold red"
+        t.add_row(r["id"], f"{r['pga_g']:.3f}", f"{r['pgv_mps']:.3f}", f"{r['peak_acceleration_g']:.4f}",
+                  f"{r['peak_displacement_m']:.4f}", f"{r['irm_peak_acceleration_g']:.4f}",
+                  f"{r['irm_peak_displacement_m']:.4f}", _fmt(r["R_a_pct"], ".1f"), _fmt(r["R_d_pct"], ".1f"),
+                  "yes" if r["left_arc_range"] else "no", "yes" if r["passed"] else "FAIL", style=style)
+    console.print(t)
+    s = Table(title="summary per set")
+    for col in ("set", "n", "mean/max ARI acc [g]", "mean/max ARI disp [m]", "mean/max R_a [%]", "mean/max R_d [%]"):
+        s.add_column(col, justify="right")
+    for name, st in res["summary"].items():
+        s.add_row(name, str(st["records"]),
+                  f"{_fmt(st['mean_peak_acceleration_g'], '.4f')} / {_fmt(st['max_peak_acceleration_g'], '.4f')}",
+                  f"{_fmt(st['mean_peak_displacement_m'], '.4f')} / {_fmt(st['max_peak_displacement_m'], '.4f')}",
+                  f"{_fmt(st['mean_R_a_pct'], '.1f')} / {_fmt(st['max_R_a_pct'], '.1f')}",
+                  f"{_fmt(st['mean_R_d_pct'], '.1f')} / {_fmt(st['max_R_d_pct'], '.1f')}")
+    console.print(s)
+    verdict = "[bold green]PASSES[/bold green]" if res["passed"] else "[bold red]FAILS[/bold red]"
+    console.print(f"design (from {res['design_source']}) {verdict}: suite {res['criterion']} "
+                  f"{res['suite_value_g']:.4f} g against {res['limit_g']:.4f} g "
+                  f"(headroom {res['headroom_pct']:.1f} %)", highlight=False)
+    for o in res["overridden"]:
+        console.print(f"  overridden: {o}", highlight=False)
+    if res["missing"]:
+        console.print(f"  missing records: {', '.join(res['missing'])}", highlight=False)
+    adj = res.get("adjust")
+    if adj:
+        if not adj["needed"]:
+            console.print(f"  --adjust: not needed; headroom {res['headroom_g']:.4f} g", highlight=False)
+        elif adj["beta"] is None:
+            console.print(f"  --adjust: [red]no beta passes[/red]: {adj['reason']}")
+        else:
+            console.print(
+                f"  --adjust: beta {res['beta']:.4g} -> [bold]{adj['beta']:.4g}[/bold], suite "
+                f"{adj['suite_value_g']:.4f} g; costs {_fmt(adj['mean_displacement_increase_pct'], '.1f')} % mean "
+                f"/ {_fmt(adj['max_displacement_increase_pct'], '.1f')} % max peak displacement", highlight=False)
+    for key in ("design_file", "csv"):
+        if key in res:
+            console.print(f"  wrote {res[key]}", highlight=False)
+    if "figures" in res:
+        console.print(f"  wrote {len(res['figures'])} figures", highlight=False)
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``verify`` to the main app."""
+    app.command("verify")(command_boundary(verify_command))
