@@ -11,17 +11,13 @@ import pytest
 os.environ["COLUMNS"] = "120"
 os.environ.setdefault("NO_COLOR", "1")
 
-REPO = Path(__file__).resolve().parents[1]
-SHARED = Path(os.environ.get("SRBDESIGN_SHARED", REPO.parent / "shared")).resolve()
-PEER_DIR = SHARED / "records" / "peer"
+from records_fixtures import require_peer_dir
 
 
 @pytest.fixture
 def shared_peer_dir() -> Path:
     """``../shared/records/peer`` (the 42 PEER AT2 files); skips, naming the path, if absent."""
-    if not (PEER_DIR / "MANIFEST.tsv").is_file():
-        pytest.skip(f"PEER records not found at {PEER_DIR} (expected ../shared beside the clone)")
-    return PEER_DIR
+    return require_peer_dir()
 
 
 @pytest.fixture

@@ -247,7 +247,10 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
             return int(s)
         if zone != 0 and abs(x) <= d and s == -zone:
             add_event(t, "enter_arc", x)
-            return 0
+            zone = 0
+        if zone == 0 and (d <= 0.0 or (abs(x) >= d and _sgn(x) == s)):
+            add_event(t, "enter_slope", x)
+            return int(s)
         return zone
 
     def velocity_zero(t, x, zone):
@@ -263,7 +266,16 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         note_a((-F_D * s_new - H) / M + ag, t)  # one-sided value after
         return "slip", s_new
 
+    stall = 0
+    t_prev = None
     while t < t_end:
+        # guard against a non-advancing loop (should never trigger)
+        stall = stall + 1 if t == t_prev else 0
+        t_prev = t
+        if stall > 50:
+            raise RuntimeError(f"reference integrator stalled at t={t}, x={x}, "
+                               f"v={v}, mode={mode}, s={s}, zone={zone}, "
+                               f"last events={events[-6:]}")
         if mode == "stick":
             tb, amax, tamax = _find_breakaway(exc, mdl, x, zone, t, t_end)
             note_a(amax, tamax)
@@ -276,10 +288,11 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
             add_event(t, "breakaway", x)
             mode, fresh = "slip", True
             v = 0.0
-            zone = start_slip_zone_fix(t, x, s, zone)
             continue
 
         # ---------------- slip ----------------
+        # starting exactly on the arc/slope boundary, moving across it
+        zone = start_slip_zone_fix(t, x, s, zone)
         if not fresh and v * s <= 0.0:
             # velocity reached zero exactly at a segment boundary
             v = 0.0
@@ -345,9 +358,23 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
             ev_list.append(ev_j)
             jerk_idx = len(ev_list) - 1
 
+        # A terminal event function that is exactly zero at the segment start
+        # (v = 0 after breakaway/reversal, x = +-d right after a transition)
+        # would be "found" again at t0 if the function dips and returns within
+        # the first step.  Use g(t, y) / (t - t0) instead: same zeros for
+        # t > t0, and at t0 its limit (the time derivative of g) is nonzero.
+        a0 = rhs(t, [x, v])[1]
+        solve_events = list(ev_list)
+        for i in range(len(bnd_idx) + 1):
+            g0 = ev_list[i](t, [x, v])
+            # (only when moving away from the zero, i.e. the event cannot
+            # legitimately fire at t0; start_slip_zone_fix handled the rest)
+            if g0 == 0.0 and (i == 0 or ev_list[i].direction * v < 0.0):
+                solve_events[i] = _divided_event(ev_list[i], t,
+                                                 a0 if i == 0 else v)
         note_a(a_abs(t, x), t)  # one-sided value at segment start
         sol = solve_ivp(rhs, (t, t_stop), [x, v], method=method, rtol=rtol,
-                        atol=atol, max_step=max_step, events=ev_list)
+                        atol=atol, max_step=max_step, events=solve_events)
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed at t={t}: {sol.message}")
         xs, vs = sol.y
@@ -408,6 +435,20 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         v_end=float(v if mode == "slip" else 0.0),
         events=events,
     )
+
+
+def _divided_event(ev, t0, deriv0):
+    """Event g(t, y)/(t - t0), continuous at t0 with value dg/dt(t0)."""
+
+    def g(tt, y):
+        dt_ = tt - t0
+        if dt_ <= 0.0:
+            return deriv0
+        return ev(tt, y) / dt_
+
+    g.terminal = getattr(ev, "terminal", False)
+    g.direction = getattr(ev, "direction", 0.0)
+    return g
 
 
 def _find_breakaway(exc, mdl, x, zone, t_s, t_end):
