@@ -97,13 +97,21 @@ def _write_history(response, path: Path) -> None:
 
     from srbdesign.io.files import MARKER, guard_output
 
-    note = guard_output(path)
+    note = guard_output(path, force=True)  # checked (without force) before the run
     data = np.column_stack([response.t, response.x, response.v, response.a_abs / G])
     np.savetxt(path, data, delimiter=",", fmt="%.10g", comments="",
                header=f"# {MARKER}: response history (times repeat at events with a jump)\n"
                       "t_s,x_u_m,v_mps,a_abs_g")
     if note:
         print_warnings([note])
+
+
+def _check_history(path: Path | None) -> None:
+    """Refuse, before computing, to overwrite a file srbdesign did not write."""
+    if path is not None:
+        from srbdesign.io.files import guard_output
+
+        guard_output(path)
 
 
 HistoryOpt = Annotated[Optional[Path], typer.Option("--history", help="Write t, x_u, velocity, absolute acceleration to this CSV.")]
@@ -127,6 +135,7 @@ def harmonic(
     """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB."""
     check_positive("--amplitude", amplitude, "g")
     check_positive("--period", period, "s")
+    _check_history(history)
     bearing = bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius,
                                    arc_range, roller_mass_ratio, beta)
     exc = Harmonic(amplitude * G, period, ramp_time, duration, samples_per_cycle)
@@ -154,6 +163,7 @@ def record(
     """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB."""
     from srbdesign.io.records import resolve_record
 
+    _check_history(history)
     rec = resolve_record(spec, records_dir, scale_pga=scale_pga)
     print_warnings(rec.warnings)
     bearing = bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius,

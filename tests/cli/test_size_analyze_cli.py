@@ -164,3 +164,21 @@ def test_analyze_bad_excitation(args, message):
 def test_usage_error_exit_2():
     r = invoke("analyze", "harmonic", "--amplitude", 0.3)
     assert r.exit_code == 2
+
+
+def test_history_never_overwrites_a_users_file(tmp_path):
+    out = tmp_path / "mine.csv"
+    out.write_text("my data\n")
+    r = invoke("analyze", "harmonic", "--amplitude", 0.3, "--period", 1, "--history", out)
+    assert r.exit_code == 1 and "not written by srbdesign" in r.stderr
+    assert out.read_text() == "my data\n"
+
+
+def test_python_dash_m_and_help():
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "srbdesign", "--help"], capture_output=True, text=True)
+    assert out.returncode == 0
+    for cmd in ("size", "verify", "analyze", "records"):
+        assert cmd in out.stdout
