@@ -13,6 +13,7 @@ from srbdesign.cli_common import (
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
 )
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
+from srbdesign.core.integrator import simulate
 from srbdesign.core.models import make_bearing
 from srbdesign.errors import ParameterError
 from srbdesign.units import G
@@ -139,8 +140,6 @@ def harmonic(
     bearing = bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius,
                                    arc_range, roller_mass_ratio, beta)
     exc = Harmonic(amplitude * G, period, ramp_time, duration, samples_per_cycle)
-    from srbdesign.core.integrator import simulate  # numba: loaded only when needed
-
     r = simulate(bearing, exc, store_history=history is not None)
     info = {"kind": "harmonic (eq 16)", "A_g_g": amplitude, "T_g_s": period,
             "T_0_s": exc.ramp_time, "T_s": exc.duration, "samples_per_cycle": samples_per_cycle}
@@ -168,8 +167,6 @@ def record(
     print_warnings(rec.warnings)
     bearing = bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius,
                                    arc_range, roller_mass_ratio, beta)
-    from srbdesign.core.integrator import simulate  # numba: loaded only when needed
-
     r = simulate(bearing, SampledExcitation(rec.dt, rec.accel_mps2, rec.name),
                  store_history=history is not None)
     info = {"kind": f"record {rec.name}", "record": rec.name, "path": rec.path, "npts": rec.npts,

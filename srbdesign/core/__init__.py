@@ -8,15 +8,7 @@ Nothing here opens a file, prints, or imports typer, rich, yaml or matplotlib.
 """
 
 from srbdesign.core.excitation import Harmonic, SampledExcitation
+from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing, make_bearing
 
 __all__ = ["Bearing", "make_bearing", "Harmonic", "SampledExcitation", "Response", "simulate"]
-
-
-def __getattr__(name: str):
-    # the integrator pulls in numba (~0.3-0.5 s): load it on first use only
-    if name in ("Response", "simulate"):
-        from srbdesign.core import integrator
-
-        return getattr(integrator, name)
-    raise AttributeError(f"module 'srbdesign.core' has no attribute {name!r}")

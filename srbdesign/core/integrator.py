@@ -1,7 +1,7 @@
 """``simulate(bearing, excitation) -> Response``: the numerical core of srbdesign.
 
 The work is done by the compiled closed-form kernel in :mod:`srbdesign.core._kernel`
-(numba, cached on disk); this module wraps it in result objects.
+(C, loaded with ctypes); this module wraps it in result objects.
 """
 
 from __future__ import annotations

@@ -242,9 +242,6 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
 
     def start_slip_zone_fix(t, x, s, zone):
         """Handle starting exactly on the arc/slope boundary."""
-        if zone == 0 and (d <= 0.0 or (abs(x) >= d and _sgn(x) == s)):
-            add_event(t, "enter_slope", x)
-            return int(s)
         if zone != 0 and abs(x) <= d and s == -zone:
             add_event(t, "enter_arc", x)
             zone = 0
