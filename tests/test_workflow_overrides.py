@@ -1,0 +1,42 @@
+"""Command-line options override a design file's values (verify, issue 5)."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from srbdesign.workflow import SizeOptions, apply_overrides, bearing_block_to_bearing, size
+
+
+@pytest.fixture(scope="module")
+def design():
+    return size(SizeOptions(pga=0.4, target=0.1, mass=4000.0, srbs=4))
+
+
+def test_no_options_no_change(design):
+    doc, changed = apply_overrides(design, {})
+    assert changed == [] and doc["bearing"] == design["bearing"]
+
+
+def test_beta_and_target_override(design):
+    doc, changed = apply_overrides(design, {"beta": 0.1, "target": 0.12})
+    assert doc["bearing"]["beta"] == 0.1 and doc["target_g"] == 0.12
+    assert any(c.startswith("beta: ") for c in changed) and any(c.startswith("target_g: ") for c in changed)
+    assert design["bearing"]["beta"] != 0.1  # the original is not modified
+
+
+def test_slope_override_rederives_arc_range(design):
+    """A new slope without a new d: d follows from R again (continuity, d = 2 R theta_l)."""
+    doc, _ = apply_overrides(design, {"theta_l": 4.0})
+    b = bearing_block_to_bearing(doc["bearing"])
+    assert b.d == pytest.approx(2 * 0.1 * math.radians(4.0))
+    assert b.warnings == ()
+
+
+def test_friction_overrides(design):
+    doc, _ = apply_overrides(design, {"friction": 500.0})
+    assert doc["bearing"]["F_D_total_N"] == pytest.approx(2000.0)  # per SRB x 4
+    doc, _ = apply_overrides(design, {"friction_ratio": 0.05})
+    assert doc["bearing"]["F_D_total_N"] == pytest.approx(0.05 * 4000 * 9.81)
+    assert doc["bearing"]["F_D_N"] == pytest.approx(0.05 * 4000 * 9.81 / 4)
