@@ -155,3 +155,20 @@ def test_verify_plots(tmp_path, monkeypatch):
     assert names == ["pulse_histories.png", "pulse_loops.png"]
     for f in doc["figures"]:
         assert Path(f).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_unreadable_record_never_drops_out(tmp_path, monkeypatch):
+    """A glob that matches a broken file fails the whole run (exit 1, the file named): the
+    suite is never silently reduced to the records that happen to read."""
+    import shutil
+    from pathlib import Path
+
+    monkeypatch.chdir(tmp_path)
+    recs = tmp_path / "recs"
+    recs.mkdir()
+    shutil.copy(Path(__file__).resolve().parents[2] / PULSE, recs / "a.yaml")
+    (recs / "b.yaml").write_text("dt: 0.01\nunits: g\nacceleration: [0.0, oops]\n")
+    r = invoke("verify", "--records", str(recs / "*.yaml"), "--beta", 0.2, "--json")
+    assert r.exit_code == 1
+    assert "b.yaml" in r.stderr
+    assert r.stdout == ""
