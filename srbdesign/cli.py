@@ -29,6 +29,9 @@ from srbdesign.cli_verify import register as _register_verify  # noqa: E402
 _register_verify(app)
 from srbdesign.cli_records import records_app  # noqa: E402
 app.add_typer(records_app, name="records")
+from srbdesign.cli_run import register as _register_run  # noqa: E402
+
+_register_run(app)
 
 
 def main() -> None:

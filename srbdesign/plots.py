@@ -81,3 +81,222 @@ def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str
                           f"{record.name}: response histories", curves,
                           ground=(record.time, np.asarray(record.accel_g)))
     return [loops, hist]
+
+
+# --- study figures of ``srbdesign run`` (sweeps, design report) --------------------------------
+
+SRB_COLOR = "black"  # the SRB model (R_m = 0, beta = 0), as in Figures 5-7
+
+
+def shades(cmap: str, n: int, lo: float = 0.35, hi: float = 0.95) -> list:
+    """``n`` colours of a matplotlib colormap from light to dark (darker = larger parameter)."""
+    import matplotlib
+
+    cm = matplotlib.colormaps[cmap]
+    if n <= 1:
+        return [cm(hi)]
+    return [cm(lo + (hi - lo) * i / (n - 1)) for i in range(n)]
+
+
+def save_figure(fig, path: Path) -> Path:
+    """Save and close (PNG or SVG by suffix); no date in the file so reruns compare equal."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    meta = {"Date": None} if path.suffix.lower() == ".svg" else {"Software": "srbdesign"}
+    fig.savefig(path, dpi=110, bbox_inches="tight", metadata=meta)
+    _plt().close(fig)
+    return path
+
+
+def plot_shaded_loops(path: Path, title: str, curves: list[tuple], legend_title: str | None = None) -> Path:
+    """Hysteresis loops: absolute acceleration [g] against relative displacement [m] (left) and
+    relative velocity [m/s] (right). ``curves``: (label, x [m], v [m/s], a [g], colour, linestyle)."""
+    plt = _plt()
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.4))
+    fig.subplots_adjust(wspace=0.3)
+    for label, x, v, a, color, ls in curves:
+        ax1.plot(x, a, color=color, lw=0.8, ls=ls, label=label)
+        ax2.plot(v, a, color=color, lw=0.8, ls=ls, label=label)
+    ax1.set_xlabel("relative displacement x_u [m]")
+    ax2.set_xlabel("relative velocity x_u' [m/s]")
+    for ax in (ax1, ax2):
+        ax.set_ylabel("absolute acceleration x_u'' + x_g'' [g]")
+        ax.grid(alpha=0.3)
+    ncol = 1 if len(curves) <= 12 else 2
+    ax2.legend(fontsize=7, title=legend_title, title_fontsize=7, loc="center left",
+               bbox_to_anchor=(1.02, 0.5), ncol=ncol)
+    fig.suptitle(title)
+    return save_figure(fig, path)
+
+
+def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, lines: list[dict],
+                            annotations: list[tuple] = (), hlines: list[tuple] = (),
+                            points: list[tuple] = (), logx: bool = False) -> Path:
+    """Peaks against a swept parameter (Figures 5c-d, 6b-c, 7c-d, 11, 12, 14, 15, 17, 18).
+
+    ``lines``: dicts with label, x, y, color and optional ls, marker; ``annotations``:
+    (x, y, text, colour) such as the Err_a / Err_d numbers of eqs (17)-(18); ``hlines``:
+    (y, label) such as the eq (10) constant acceleration; ``points``: (x, y, label) markers such as
+    the Figure 11 maximum beta."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    for ln in lines:
+        ax.plot(ln["x"], ln["y"], color=ln["color"], ls=ln.get("ls", "-"), marker=ln.get("marker", "o"),
+                ms=3.5, lw=1.2, label=ln["label"])
+    for x, y, txt, color in annotations:
+        ax.annotate(txt, (x, y), textcoords="offset points", xytext=(0, 6), ha="center", fontsize=6.5,
+                    color=color)
+    for y, label in hlines:
+        ax.axhline(y, color="0.3", ls=":", lw=1.0, label=label)
+    for x, y, label in points:
+        ax.plot([x], [y], marker="*", ms=11, color="gold", mec="k", ls="none", label=label)
+    if logx:
+        ax.set_xscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    ax.set_title(title, fontsize=10)
+    return save_figure(fig, path)
+
+
+def plot_beta_trace(path: Path, title: str, trace: list[dict], target_g: float, beta: float) -> Path:
+    """The beta search of ``size``: every harmonic run, peak acceleration [g] and displacement [m]
+    against beta, the target and the design beta (Section 4)."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7.5, 4.6))
+    pts = sorted(trace, key=lambda p: p["beta"])
+    b = [p["beta"] for p in pts]
+    ax.plot(b, [p["peak_acceleration_g"] for p in pts], color=ARI_COLOR, lw=1.0, label="peak acceleration")
+    for i, p in enumerate(trace):
+        ax.plot([p["beta"]], [p["peak_acceleration_g"]], marker="o" if p["feasible"] else "x", ms=4,
+                color="tab:green" if p["feasible"] else "tab:red", ls="none",
+                label=None if i else "run (o meets, x misses the target)")
+    ax.axhline(target_g, color="0.3", ls=":", label=f"target {target_g:.4g} g")
+    ax.axvline(beta, color="k", ls="--", lw=0.8, label=f"design beta = {beta:.4g}")
+    ax.set_xlabel("inertance ratio beta [-]")
+    ax.set_ylabel("peak absolute acceleration [g]")
+    ax2 = ax.twinx()
+    ax2.plot(b, [p["peak_displacement_m"] for p in pts], color=IRM_COLOR, lw=0.8, ls="-.",
+             label="peak displacement")
+    ax2.set_ylabel("peak displacement x_u [m]")
+    h1, l1 = ax.get_legend_handles_labels()
+    h2, l2 = ax2.get_legend_handles_labels()
+    ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="best")
+    ax.grid(alpha=0.3)
+    ax.set_title(title, fontsize=10)
+    return save_figure(fig, path)
+
+
+def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd: str,
+                        pga_lines: list[float] | None = None) -> Path:
+    """R_a and R_d (eqs 23, 24) per record, ordered by No., PGA and PGV (Figures 20, 21).
+
+    ``series``: (label, colour, rows) with rows of id, pga_g, pgv_mps and the two indices [%]."""
+    from srbdesign.sweep import record_number
+
+    plt = _plt()
+    fig, axes = plt.subplots(2, 3, figsize=(15, 7.5), sharey="row")
+    for label, color, rows in series:
+        for col, (order, xlab) in enumerate((("No.", "record (ordered by No.)"),
+                                             ("pga_g", "PGA [g]"), ("pgv_mps", "PGV [m/s]"))):
+            if order == "No.":
+                rs = sorted(rows, key=lambda r: record_number(r["id"]))
+                x = list(range(len(rs)))
+            else:
+                rs = sorted(rows, key=lambda r: (r[order], record_number(r["id"])))
+                x = [r[order] for r in rs]
+            for row, key in ((0, ka), (1, kd)):
+                ax = axes[row][col]
+                ax.plot(x, [r[key] if r[key] is not None else np.nan for r in rs], marker="o", ms=3,
+                        lw=0.9, color=color, label=label)
+                if order == "No.":
+                    ax.set_xticks(x)
+                    ax.set_xticklabels([r["id"] for r in rs], rotation=90, fontsize=6)
+                ax.set_xlabel(xlab)
+    for row, key in ((0, ka), (1, kd)):
+        axes[row][0].set_ylabel(f"{key.replace('_pct', '')} [%]")
+        for ax in axes[row]:
+            ax.axhline(0.0, color="0.5", lw=0.6)
+            ax.grid(alpha=0.3)
+    for v in pga_lines or ():
+        for row in (0, 1):
+            axes[row][1].axvline(v, color="0.4", ls=":", lw=0.9)
+    axes[0][2].legend(fontsize=7, loc="best")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return save_figure(fig, path)
+
+
+def plot_indices_by_pga(path: Path, title: str, series: list[tuple], key: str) -> Path:
+    """One index against PGA over all records, far-field solid and near-fault dotted (Figure 23)."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(8, 4.8))
+    for label, color, rows in series:
+        for s, ls in (("far-field", "-"), ("near-fault", ":"), ("other", "--")):
+            rs = sorted((r for r in rows if r["set"] == s and r[key] is not None), key=lambda r: r["pga_g"])
+            if rs:
+                ax.plot([r["pga_g"] for r in rs], [r[key] for r in rs], color=color, ls=ls, marker="o", ms=3,
+                        lw=1.0, label=f"{label} ({s})")
+    ax.set_xlabel("PGA [g]")
+    ax.set_ylabel(f"{key.replace('_pct', '')} [%]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    ax.set_title(title, fontsize=10)
+    return save_figure(fig, path)
+
+
+def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float, limit_g: float) -> Path:
+    """Verification: ARI-SRB and IRM-SRB peak accelerations [g] per record against the target."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(max(5.0, 0.5 * len(rows) + 3), 4.2))
+    x = np.arange(len(rows))
+    ax.bar(x - 0.2, [r["irm_peak_acceleration_g"] for r in rows], 0.4, color=IRM_COLOR,
+           label="IRM-SRB (beta = 0)")
+    ax.bar(x + 0.2, [r["peak_acceleration_g"] for r in rows], 0.4, color=ARI_COLOR, label="ARI-SRB")
+    ax.axhline(target_g, color="0.2", ls=":", label=f"target {target_g:.4g} g")
+    ax.axhline(limit_g, color="0.2", ls="--", label=f"pass limit {limit_g:.4g} g")
+    ax.set_xticks(x)
+    ax.set_xticklabels([r["id"] for r in rows], rotation=90 if len(rows) > 8 else 0)
+    ax.set_xlabel("record")
+    ax.set_ylabel("peak absolute acceleration [g]")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend(fontsize=7)
+    ax.set_title(title, fontsize=10)
+    return save_figure(fig, path)
+
+
+def plot_spectra_curves(path: Path, title: str, curves: list[tuple], labels: bool = True) -> Path:
+    """Pseudo-acceleration spectra [g] against period [s] (Figure 19); ``curves``: (label, T, PSA)."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(8, 4.8))
+    for label, T, psa in curves:
+        ax.plot(T, psa, lw=0.7 if not labels else 1.1, label=label if labels else None)
+    ax.set_xlabel("period T [s]")
+    ax.set_ylabel("pseudo-spectral acceleration [g]")
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    if labels:
+        ax.legend(fontsize=7)
+    else:
+        ax.plot([], [], color="0.5", lw=0.7, label=f"{len(curves)} records")
+        ax.legend(fontsize=7)
+    ax.set_title(title, fontsize=10)
+    return save_figure(fig, path)
+
+
+def plot_time_histories(path: Path, title: str, t, a_g, x) -> Path:
+    """Absolute acceleration [g] and displacement [m] against time [s] of one run."""
+    plt = _plt()
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True)
+    ax1.plot(t, a_g, color=ARI_COLOR, lw=0.6, label="absolute acceleration")
+    ax2.plot(t, x, color=IRM_COLOR, lw=0.6, label="displacement x_u")
+    ax1.set_ylabel("acceleration [g]")
+    ax2.set_ylabel("displacement x_u [m]")
+    ax2.set_xlabel("time [s]")
+    for ax in (ax1, ax2):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper right")
+    fig.suptitle(title)
+    return save_figure(fig, path)

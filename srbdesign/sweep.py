@@ -1,0 +1,384 @@
+"""The sweep engine: a grid over one bearing or excitation parameter, with curves ("series") and a
+named baseline (Sections 2.3, 3.2 and 3.3 of the paper).
+
+A sweep is planned as a list of independent simulation *keys* (hashable tuples, deduplicated),
+run anywhere (in this process or a worker: :func:`run_task`), and assembled into one plain
+document (:func:`assemble`) in edge units (g, deg, N, kg, m, s). No files, no printing.
+
+Indices against the baseline, per grid point:
+
+- ``compare: err`` -- eqs (17), (18): ``Err_a = (A / A_base - 1) x 100 %``,
+  ``Err_d = (D / D_base - 1) x 100 %`` (IRM-SRB against SRB in the paper);
+- ``compare: r`` -- eqs (23), (24): ``R_a = (A / A_base - 1) x 100 %``,
+  ``R_d = (1 - D / D_base) x 100 %`` (ARI-SRB against IRM-SRB).
+
+With ``max_beta`` the Figure 11 read-out is added per series: the largest beta whose peak
+acceleration under the series' harmonic stays at or below the target
+(:func:`srbdesign.core.sizing.find_max_beta`).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
+from srbdesign.core.models import make_bearing
+from srbdesign.units import G
+
+#: Bearing options (names of the CLI options, underscores), edge units.
+BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
+                   "arc_radius", "arc_range", "roller_mass_ratio", "beta")
+#: Eq (16) harmonic options (``srbdesign analyze harmonic``).
+HARMONIC_OPTIONS = ("amplitude", "period", "ramp_time", "duration", "samples_per_cycle")
+
+#: Sweepable parameters: option name -> (paper symbol, axis label with unit).
+PARAMETERS: dict[str, tuple[str, str]] = {
+    "mass": ("m", "mass m [kg]"),
+    "theta_u": ("theta_u", "upper slope theta_u [deg]"),
+    "theta_l": ("theta_l", "lower slope theta_l [deg]"),
+    "friction": ("F_D", "friction F_D [N]"),
+    "friction_ratio": ("mu_star", "friction ratio mu* [-]"),
+    "arc_radius": ("R", "arc radius R [m]"),
+    "arc_range": ("d", "arc range d [m]"),
+    "roller_mass_ratio": ("R_m", "roller mass ratio R_m [-]"),
+    "beta": ("beta", "inertance ratio beta [-]"),
+    "amplitude": ("A_g", "harmonic amplitude A_g [g]"),
+    "period": ("T_g", "harmonic period T_g [s]"),
+    "ramp_time": ("T_0", "ramp time T_0 [s]"),
+    "duration": ("T", "duration T [s]"),
+    "scale_pga": ("PGA", "records scaled to PGA [g]"),
+}
+#: Paper symbol (or option name) -> option name.
+ALIASES: dict[str, str] = {**{sym: opt for opt, (sym, _) in PARAMETERS.items()},
+                           **{opt: opt for opt in PARAMETERS}}
+
+#: Table 1 of the paper: the bearing of ``analyze`` and ``sweep`` when an option is not given.
+TABLE1_OPTIONS: dict[str, Any] = {"mass": 1000.0, "srbs": 1, "theta_u": 0.0, "theta_l": 3.0,
+                                  "friction": 550.0, "arc_radius": 0.1, "roller_mass_ratio": 0.0,
+                                  "beta": 0.0}
+
+COMPARE = {"err": ("Err_a_pct", "Err_d_pct", "eqs (17), (18)"),
+           "r": ("R_a_pct", "R_d_pct", "eqs (23), (24)")}
+
+
+def symbol(option: str) -> str:
+    """Paper symbol of an option (``roller_mass_ratio`` -> ``R_m``)."""
+    return PARAMETERS.get(option, (option, option))[0]
+
+
+def axis_label(option: str) -> str:
+    """Axis label with unit."""
+    return PARAMETERS.get(option, (option, option))[1]
+
+
+# --- options -> model objects ----------------------------------------------------------------
+
+def merge_options(base: dict, overrides: dict) -> dict:
+    """``base`` updated by ``overrides``, keeping alternatives consistent: friction and
+    friction_ratio replace each other; an arc radius (or a slope) given without an arc range
+    lets d follow from continuity again, an arc range given alone lets R follow."""
+    out = dict(base)
+    for key, val in overrides.items():
+        out[key] = val
+    if "friction" in overrides and "friction_ratio" not in overrides:
+        out.pop("friction_ratio", None)
+    if "friction_ratio" in overrides and "friction" not in overrides:
+        out.pop("friction", None)
+    if "arc_range" not in overrides:
+        if "arc_radius" in overrides or "theta_u" in overrides or "theta_l" in overrides:
+            if out.get("arc_radius") is not None:
+                out.pop("arc_range", None)
+    elif "arc_radius" not in overrides:
+        out.pop("arc_radius", None)
+    return out
+
+
+def bearing_from_options(opts: dict):
+    """Bearing (SI) from edge-unit options; unset options take :data:`TABLE1_OPTIONS`.
+
+    ``friction`` is per friction bearing (``srbs`` of them share the mass), as in ``size``.
+    """
+    o = dict(TABLE1_OPTIONS)
+    if "friction_ratio" in opts and opts["friction_ratio"] is not None:
+        o.pop("friction")
+    if opts.get("arc_range") is not None and opts.get("arc_radius") is None:
+        o.pop("arc_radius")
+    o.update({k: v for k, v in opts.items() if v is not None and k in BEARING_OPTIONS})
+    srbs = int(o.get("srbs", 1))
+    F_D = o["friction"] * srbs if o.get("friction") is not None else None
+    return make_bearing(m=o["mass"], theta_u_deg=o["theta_u"], theta_l_deg=o["theta_l"], F_D=F_D,
+                        mu_star=o.get("friction_ratio") if F_D is None else None,
+                        R=o.get("arc_radius"), d=o.get("arc_range"),
+                        R_m=o["roller_mass_ratio"], beta=o["beta"])
+
+
+def harmonic_from_options(opts: dict) -> Harmonic:
+    """Eq (16) from ``amplitude`` [g], ``period`` [s], ``ramp_time``/``duration`` [s]."""
+    return Harmonic(opts["amplitude"] * G, opts["period"], opts.get("ramp_time"), opts.get("duration"),
+                    int(opts.get("samples_per_cycle") or DEFAULT_SAMPLES_PER_CYCLE))
+
+
+def _freeze(opts: dict, names) -> tuple:
+    return tuple((k, opts[k]) for k in names if opts.get(k) is not None)
+
+
+def sim_key(opts: dict, record: str | None = None, loops: bool = False) -> tuple:
+    """Hashable key of one simulation: bearing options, excitation, whether loops are kept."""
+    exc = ("record", record) if record is not None else ("harmonic",) + _freeze(opts, HARMONIC_OPTIONS)
+    return ("sim", _freeze(opts, BEARING_OPTIONS), exc, bool(loops))
+
+
+def max_beta_key(opts: dict, target_g: float, beta_tol: float, scan_step: float, beta_max: float) -> tuple:
+    """Hashable key of one Figure 11 read-out (beta search under the harmonic of ``opts``)."""
+    o = {k: v for k, v in opts.items() if k != "beta"}
+    return ("max_beta", _freeze(o, BEARING_OPTIONS), ("harmonic",) + _freeze(o, HARMONIC_OPTIONS),
+            float(target_g), float(beta_tol), float(scan_step), float(beta_max))
+
+
+# --- running one key -------------------------------------------------------------------------
+
+def _last_cycles(resp, T_g: float, n: int = 3) -> dict:
+    """The loops of the last ``n`` cycles: ``t >= T - n T_g`` (Figures 5-7, 10, 13, 16)."""
+    sel = resp.t >= resp.t[-1] - n * T_g - 1e-12
+    return {"x": resp.x[sel].copy(), "v": resp.v[sel].copy(), "a_g": resp.a_abs[sel] / G}
+
+
+def run_task(key: tuple, registry: dict | None = None) -> dict:
+    """Run one planned key. ``registry``: record key -> (name, dt [s], accel [m/s^2])."""
+    from srbdesign.core.integrator import simulate
+
+    kind = key[0]
+    bearing = bearing_from_options(dict(key[1]))
+    exc_opts = dict(key[2][1:]) if key[2][0] == "harmonic" else None
+    if kind == "sim":
+        loops = key[3]
+        if exc_opts is not None:
+            exc = harmonic_from_options(exc_opts)
+        else:
+            name, dt, acc = (registry or {})[key[2][1]]
+            exc = SampledExcitation(dt, acc, name)
+        r = simulate(bearing, exc, store_history=loops)
+        out = {"peak_acceleration_g": r.peak_acceleration_g, "peak_displacement_m": r.peak_displacement,
+               "left_arc_range": r.left_arc_range, "residual_displacement_m": r.x_end,
+               "model": bearing.describe()["model"], "warnings": list(bearing.warnings)}
+        if loops:
+            if exc_opts is not None:
+                out["loop"] = _last_cycles(r, exc.T_g)
+            else:
+                out["loop"] = {"x": r.x.copy(), "v": r.v.copy(), "a_g": r.a_abs / G, "t": r.t.copy()}
+        return out
+    if kind == "max_beta":
+        from srbdesign.core.sizing import find_max_beta
+        from srbdesign.errors import DesignError
+
+        target_g, beta_tol, scan_step, beta_max = key[3:]
+        exc = harmonic_from_options(exc_opts)
+        try:
+            s = find_max_beta(bearing, exc, target_g * G, beta_tol=beta_tol, scan_step=scan_step,
+                              beta_max=beta_max)
+        except DesignError as err:
+            return {"beta": None, "reason": str(err)}
+        return {"beta": s.beta, "target_g": target_g, "peak_acceleration_g": s.best.peak_acceleration / G,
+                "peak_displacement_m": s.best.peak_displacement, "left_arc_range": s.best.left_arc_range,
+                "capped_at_beta_max": s.capped, "runs": len(s.trace), "warnings": list(s.warnings),
+                "trace": [{"beta": p.beta, "peak_acceleration_g": p.peak_acceleration / G,
+                           "peak_displacement_m": p.peak_displacement,
+                           "feasible": p.feasible(s.target)} for p in s.trace]}
+    raise ValueError(f"unknown task kind {kind!r}")  # a bug: keys are made by plan()
+
+
+# --- planning and assembling -----------------------------------------------------------------
+
+def _points(job: dict):
+    """(series index, series, value, point options) for every grid point, in order."""
+    p = job["parameter"]
+    for i, s in enumerate(job["series"]):
+        for v in job["values"]:
+            opts = merge_options(merge_options(job["base"], s["overrides"]), {p: v})
+            yield i, s, v, opts
+
+
+def _baseline_opts(job: dict, opts: dict) -> dict | None:
+    b = job.get("baseline")
+    return None if b is None else merge_options(opts, b["overrides"])
+
+
+def _loops_wanted(job: dict, value: float) -> bool:
+    if not job.get("loops", True):
+        return False
+    ranges = job.get("loops_ranges")
+    return not ranges or any(lo <= value <= hi for lo, hi in ranges)
+
+
+def plan(job: dict) -> list[tuple]:
+    """The keys a sweep needs, without duplicates, in a stable order."""
+    keys: list[tuple] = []
+    seen: set = set()
+
+    def add(k):
+        if k not in seen:
+            seen.add(k)
+            keys.append(k)
+
+    records = job.get("records")
+    for _i, s, v, opts in _points(job):
+        base = _baseline_opts(job, opts)
+        if records is None:
+            lw = _loops_wanted(job, v)
+            add(sim_key(opts, loops=lw))
+            if base is not None:
+                add(sim_key(base, loops=lw))
+        else:
+            for rk in records:
+                lw = rk in job.get("loops_record_keys", ())
+                add(sim_key(opts, rk, loops=lw))
+                if base is not None:
+                    add(sim_key(base, rk, loops=lw))
+    if job.get("max_beta"):
+        for s in job["series"]:
+            opts = merge_options(job["base"], s["overrides"])
+            add(max_beta_key(opts, _target_g(job, opts), job["beta_tol"], job["scan_step"], job["beta_max"]))
+    return keys
+
+
+def _target_g(job: dict, opts: dict) -> float:
+    if job.get("target") is not None:
+        return float(job["target"])
+    return bearing_from_options(opts).constant_acceleration / G
+
+
+def _indices(compare: str, a: float, d: float, a0: float, d0: float) -> dict:
+    ka, kd, _ = COMPARE[compare]
+    if compare == "err":
+        return {ka: (a / a0 - 1.0) * 100.0 if a0 > 0 else None,
+                kd: (d / d0 - 1.0) * 100.0 if d0 > 0 else None}
+    return {ka: (a / a0 - 1.0) * 100.0 if a0 > 0 else None,
+            kd: (1.0 - d / d0) * 100.0 if d0 > 0 else None}
+
+
+def _peaks(res: dict) -> dict:
+    return {k: res[k] for k in ("peak_acceleration_g", "peak_displacement_m", "left_arc_range", "model")}
+
+
+def _stats(vals) -> dict:
+    v = [x for x in vals if x is not None]
+    return {"mean": sum(v) / len(v) if v else None, "max": max(v) if v else None,
+            "min": min(v) if v else None}
+
+
+def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple[dict, dict]:
+    """(document, plot data) of a sweep from the results of its keys.
+
+    ``record_info``: record key -> {id, set, number, pga_g, pgv_mps} (records sweeps).
+    The plot data holds the loops (arrays, not for JSON) keyed like the document's points.
+    """
+    p = job["parameter"]
+    compare = job.get("compare")
+    records = job.get("records")
+    base_txt = job.get("baseline")
+    doc: dict[str, Any] = {
+        "kind": "sweep",
+        "parameter": p,
+        "symbol": symbol(p),
+        "axis": axis_label(p),
+        "values": list(job["values"]),
+        "excitation": ({"kind": "harmonic (eq 16)",
+                        **{k: job["base"].get(k) for k in HARMONIC_OPTIONS if job["base"].get(k) is not None}}
+                       if records is None else
+                       {"kind": "records", "records": [record_info[k]["id"] for k in records],
+                        "missing": list(job.get("missing", [])), "scale_pga": job["base"].get("scale_pga")}),
+        "bearing": {k: job["base"][k] for k in BEARING_OPTIONS if job["base"].get(k) is not None},
+        "baseline": None if base_txt is None else {"name": base_txt["label"], "overrides": base_txt["overrides"]},
+        "compare": None if compare is None else {"indices": list(COMPARE[compare][:2]),
+                                                 "equations": COMPARE[compare][2]},
+        "target_g": job.get("target"),
+        "series": [],
+        "warnings": [],
+    }
+    plot: dict[str, Any] = {"loops": {}, "baseline_loops": {}}
+    warnings: list[str] = []
+    for i, s in enumerate(job["series"]):
+        doc["series"].append({"label": s["label"], "overrides": s["overrides"], "points": []})
+    for i, s, v, opts in _points(job):
+        base = _baseline_opts(job, opts)
+        point: dict[str, Any] = {"value": v}
+        if records is None:
+            lw = _loops_wanted(job, v)
+            res = results[sim_key(opts, loops=lw)]
+            point.update(_peaks(res))
+            for w in res["warnings"]:
+                if w not in warnings:
+                    warnings.append(w)
+            if "loop" in res:
+                plot["loops"][(i, v)] = res["loop"]
+            if base is not None:
+                b = results[sim_key(base, loops=lw)]
+                point["baseline"] = _peaks(b)
+                if "loop" in b:
+                    plot["baseline_loops"][(i, v)] = b["loop"]
+                if compare:
+                    point.update(_indices(compare, res["peak_acceleration_g"], res["peak_displacement_m"],
+                                          b["peak_acceleration_g"], b["peak_displacement_m"]))
+        else:
+            rows = []
+            for rk in records:
+                lw = rk in job.get("loops_record_keys", ())
+                res = results[sim_key(opts, rk, loops=lw)]
+                row = {**record_info[rk], **{k: res[k] for k in ("peak_acceleration_g", "peak_displacement_m",
+                                                                  "left_arc_range")}}
+                if "loop" in res:
+                    plot["loops"][(i, v, rk)] = res["loop"]
+                if base is not None:
+                    b = results[sim_key(base, rk, loops=lw)]
+                    row["baseline_peak_acceleration_g"] = b["peak_acceleration_g"]
+                    row["baseline_peak_displacement_m"] = b["peak_displacement_m"]
+                    if "loop" in b:
+                        plot["baseline_loops"][(i, rk)] = b["loop"]
+                    if compare:
+                        row.update(_indices(compare, res["peak_acceleration_g"], res["peak_displacement_m"],
+                                            b["peak_acceleration_g"], b["peak_displacement_m"]))
+                rows.append(row)
+            point["records"] = rows
+            point["summary"] = _record_summary(rows, compare)
+        doc["series"][i]["points"].append(point)
+    if job.get("max_beta"):
+        for i, s in enumerate(job["series"]):
+            opts = merge_options(job["base"], s["overrides"])
+            key = max_beta_key(opts, _target_g(job, opts), job["beta_tol"], job["scan_step"], job["beta_max"])
+            doc["series"][i]["max_beta"] = results[key]
+            for w in results[key].get("warnings", []):
+                warnings.append(f"{s['label'] or 'max beta'}: {w}")
+    doc["warnings"] = warnings
+    return doc, plot
+
+
+def _record_summary(rows: list[dict], compare: str | None) -> dict:
+    """Mean / max / min of peaks and indices per record set and over all."""
+    out: dict[str, dict] = {}
+    keys = ["peak_acceleration_g", "peak_displacement_m"]
+    if compare:
+        keys += list(COMPARE[compare][:2])
+    groups = {name: [r for r in rows if r["set"] == name] for name in ("far-field", "near-fault", "other")}
+    groups["all"] = rows
+    for name, rs in groups.items():
+        if not rs:
+            continue
+        out[name] = {"records": len(rs), **{k: _stats([r.get(k) for r in rs]) for k in keys}}
+    return out
+
+
+def record_number(record_id: str) -> tuple:
+    """Sort key of a record by its number in Tables 2 and 3 (FF before NF, then No.)."""
+    head, _, tail = record_id.partition("-")
+    try:
+        return (head, int(tail))
+    except ValueError:
+        return (head, math.inf)
+
+
+def loops_arrays(loop: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(x [m], v [m/s], a [g]) of a kept loop."""
+    return loop["x"], loop["v"], loop["a_g"]
