@@ -31,6 +31,9 @@ RecordsDirOpt = Annotated[
     ),
 ]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print JSON on stdout instead of tables.")]
+ForceOpt = Annotated[
+    bool, typer.Option("--force", help="Overwrite --plot even if srbdesign did not write it.")
+]
 ScaleOpt = Annotated[
     Optional[float],
     typer.Option("--scale-pga", help="Scale each record to this PGA [g] before use."),
@@ -138,6 +141,7 @@ def show(
         Optional[Path], typer.Option("--plot", help="Write acceleration and velocity to a PNG.")
     ] = None,
     scale_pga: ScaleOpt = None,
+    force: ForceOpt = False,
 ) -> None:
     """One record: metadata, NPTS, DT, computed PGA and PGV."""
     from srbdesign.io.records import resolve_record
@@ -147,7 +151,7 @@ def show(
     if plot is not None:
         from srbdesign.plots_records import plot_record
 
-        plot_record(record.name, record.time, record.accel_g, record.velocity_mps, plot)
+        plot_record(record.name, record.time, record.accel_g, record.velocity_mps, plot, force=force)
     summary = _record_summary(record)
     if json:
         print_json(summary)
@@ -198,6 +202,7 @@ def spectrum(
         Optional[Path], typer.Option("--plot", help="Write the spectra to a PNG (Figure 19).")
     ] = None,
     scale_pga: ScaleOpt = None,
+    force: ForceOpt = False,
 ) -> None:
     """Pseudo-acceleration response spectra (exact piecewise-linear, Nigam-Jennings)."""
     from srbdesign.core.spectrum import default_periods, response_spectrum
@@ -220,7 +225,7 @@ def spectrum(
     if plot is not None:
         from srbdesign.plots_records import plot_spectra
 
-        plot_spectra(periods, [(r.name, psa) for r, psa, _ in spectra], plot, damping)
+        plot_spectra(periods, [(r.name, psa) for r, psa, _ in spectra], plot, damping, force=force)
     if json:
         print_json(
             {

@@ -52,7 +52,7 @@ def verify_command(
     adjust: Annotated[bool, typer.Option("--adjust", help="If the design fails, lower beta (bisection on the suite rule) until it passes.")] = False,
     beta_tol: Annotated[float, typer.Option("--beta-tol", help="Bisection tolerance of --adjust.")] = 1e-3,
     out: Annotated[Optional[Path], typer.Option("--out", help="Write the (adjusted) design here.")] = None,
-    force: Annotated[bool, typer.Option("--force", help="Overwrite --out/--csv even if srbdesign did not write them.")] = False,
+    force: Annotated[bool, typer.Option("--force", help="Overwrite --out, --csv and --plot files even if srbdesign did not write them.")] = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
     plot: Annotated[Optional[Path], typer.Option("--plot", help="Write loops and histories per record (PNG) into this directory.")] = None,
     as_json: JsonOpt = False,
@@ -125,7 +125,8 @@ def verify_command(
         figs = []
         by_name = {r.name: r for r in rs.records}
         for rid, (ari, irm) in responses.items():
-            figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, bearing.beta)]
+            figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, bearing.beta,
+                                                            force=force)]
         result["figures"] = figs
     print_warnings(warnings)
     if as_json:

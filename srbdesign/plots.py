@@ -24,16 +24,29 @@ def _plt():
     return plt
 
 
-def save(fig, path: Path) -> Path:
-    """Save and close; the suffix of ``path`` chooses PNG or SVG."""
+def save(fig, path: Path, force: bool = False) -> Path:
+    """Save and close (PNG or SVG by the suffix of ``path``).
+
+    The srbdesign marker goes into the image metadata, so a later run may replace the figure;
+    an existing file srbdesign did not write is refused unless ``force`` (see
+    :func:`srbdesign.io.files.guard_output`). No date is written, so reruns compare equal.
+    """
+    from srbdesign.io.files import MARKER, guard_output
+
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    _plt().close(fig)
+    plt = _plt()
+    try:
+        guard_output(path, force=force)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        svg = path.suffix.lower() == ".svg"
+        meta = {"Date": None, "Creator": MARKER} if svg else {"Software": MARKER}
+        fig.savefig(path, dpi=120, bbox_inches="tight", metadata=meta)
+    finally:
+        plt.close(fig)
     return path
 
 
-def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]]) -> Path:
+def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], force: bool = False) -> Path:
     """Hysteresis loops as the paper's Figure 22: absolute acceleration [g] against relative
     displacement [m] and against relative velocity [m/s]. ``curves``: (label, Response, colour)."""
     plt = _plt()
@@ -48,11 +61,11 @@ def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]]) ->
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     fig.suptitle(title)
-    return save(fig, path)
+    return save(fig, path, force=force)
 
 
 def plot_histories(path: Path, title: str, curves: list[tuple[str, object, str]],
-                   ground: tuple[np.ndarray, np.ndarray] | None = None) -> Path:
+                   ground: tuple[np.ndarray, np.ndarray] | None = None, force: bool = False) -> Path:
     """Time histories: absolute acceleration [g] (with the ground's) and displacement [m]."""
     plt = _plt()
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(11, 6), sharex=True)
@@ -68,18 +81,19 @@ def plot_histories(path: Path, title: str, curves: list[tuple[str, object, str]]
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="upper right")
     fig.suptitle(title)
-    return save(fig, path)
+    return save(fig, path, force=force)
 
 
-def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str = "png") -> list[Path]:
+def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str = "png",
+                          force: bool = False) -> list[Path]:
     """Per record: the loops (ARI and IRM overlaid) and the time histories."""
     out_dir = Path(out_dir)
     curves = [(f"IRM-SRB (beta = 0)", irm, IRM_COLOR), (f"ARI-SRB (beta = {beta:.3g})", ari, ARI_COLOR)]
     loops = plot_loops(out_dir / f"{record.name}_loops.{fmt}",
-                       f"{record.name}: hysteresis loops (cf. Figure 22)", curves)
+                       f"{record.name}: hysteresis loops (cf. Figure 22)", curves, force=force)
     hist = plot_histories(out_dir / f"{record.name}_histories.{fmt}",
                           f"{record.name}: response histories", curves,
-                          ground=(record.time, np.asarray(record.accel_g)))
+                          ground=(record.time, np.asarray(record.accel_g)), force=force)
     return [loops, hist]
 
 
@@ -96,16 +110,6 @@ def shades(cmap: str, n: int, lo: float = 0.35, hi: float = 0.95) -> list:
     if n <= 1:
         return [cm(hi)]
     return [cm(lo + (hi - lo) * i / (n - 1)) for i in range(n)]
-
-
-def save_figure(fig, path: Path) -> Path:
-    """Save and close (PNG or SVG by suffix); no date in the file so reruns compare equal."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    meta = {"Date": None} if path.suffix.lower() == ".svg" else {"Software": "srbdesign"}
-    fig.savefig(path, dpi=110, bbox_inches="tight", metadata=meta)
-    _plt().close(fig)
-    return path
 
 
 def plot_shaded_loops(path: Path, title: str, curves: list[tuple], legend_title: str | None = None) -> Path:
@@ -126,7 +130,7 @@ def plot_shaded_loops(path: Path, title: str, curves: list[tuple], legend_title:
     ax2.legend(fontsize=7, title=legend_title, title_fontsize=7, loc="center left",
                bbox_to_anchor=(1.02, 0.5), ncol=ncol)
     fig.suptitle(title)
-    return save_figure(fig, path)
+    return save(fig, path)
 
 
 def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, lines: list[dict],
@@ -157,7 +161,7 @@ def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, li
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="best")
     ax.set_title(title, fontsize=10)
-    return save_figure(fig, path)
+    return save(fig, path)
 
 
 def plot_beta_trace(path: Path, title: str, trace: list[dict], target_g: float, beta: float) -> Path:
@@ -185,7 +189,7 @@ def plot_beta_trace(path: Path, title: str, trace: list[dict], target_g: float, 
     ax.legend(h1 + h2, l1 + l2, fontsize=7, loc="best")
     ax.grid(alpha=0.3)
     ax.set_title(title, fontsize=10)
-    return save_figure(fig, path)
+    return save(fig, path)
 
 
 def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd: str,
@@ -225,7 +229,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
     axes[0][2].legend(fontsize=7, loc="best")
     fig.suptitle(title)
     fig.tight_layout()
-    return save_figure(fig, path)
+    return save(fig, path)
 
 
 def plot_indices_by_pga(path: Path, title: str, series: list[tuple], key: str) -> Path:
@@ -243,7 +247,7 @@ def plot_indices_by_pga(path: Path, title: str, series: list[tuple], key: str) -
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
     ax.set_title(title, fontsize=10)
-    return save_figure(fig, path)
+    return save(fig, path)
 
 
 def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float, limit_g: float) -> Path:
@@ -263,7 +267,7 @@ def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float,
     ax.grid(alpha=0.3, axis="y")
     ax.legend(fontsize=7)
     ax.set_title(title, fontsize=10)
-    return save_figure(fig, path)
+    return save(fig, path)
 
 
 def plot_spectra_curves(path: Path, title: str, curves: list[tuple], labels: bool = True) -> Path:
@@ -283,7 +287,7 @@ def plot_spectra_curves(path: Path, title: str, curves: list[tuple], labels: boo
         ax.plot([], [], color="0.5", lw=0.7, label=f"{len(curves)} records")
         ax.legend(fontsize=7)
     ax.set_title(title, fontsize=10)
-    return save_figure(fig, path)
+    return save(fig, path)
 
 
 def plot_time_histories(path: Path, title: str, t, a_g, x) -> Path:
@@ -299,4 +303,4 @@ def plot_time_histories(path: Path, title: str, t, a_g, x) -> Path:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="upper right")
     fig.suptitle(title)
-    return save_figure(fig, path)
+    return save(fig, path)

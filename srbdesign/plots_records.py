@@ -1,7 +1,7 @@
-"""PNG plots of ground-motion records and their response spectra (matplotlib, Agg backend).
+"""Plots of ground-motion records and their response spectra (matplotlib, Agg backend).
 
-matplotlib is imported inside the functions so that the CLI starts fast and ``core``/``io``
-never load it. Inputs are already in the units shown: [s], [g], [m/s].
+matplotlib is imported inside the functions (through :mod:`srbdesign.plots`) so that the CLI
+starts fast and ``core``/``io`` never load it. Inputs are already in the units shown: [s], [g], [m/s].
 """
 
 from __future__ import annotations
@@ -12,21 +12,13 @@ from typing import Sequence
 import numpy as np
 
 from srbdesign.errors import InputError
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from srbdesign.plots import _plt, save
 
 
 def _check_out(out: str | Path) -> Path:
     out = Path(out)
-    if out.suffix.lower() != ".png":
-        raise InputError(f"{out}: expected a .png file name for the plot")
+    if out.suffix.lower() not in (".png", ".svg"):
+        raise InputError(f"{out}: expected a .png or .svg file name for the plot")
     if not out.parent.is_dir():
         raise InputError(f"{out}: directory {out.parent} does not exist")
     return out
@@ -39,25 +31,20 @@ def plot_record(
     velocity_mps: np.ndarray,
     out: str | Path,
     title: str | None = None,
+    force: bool = False,
 ) -> Path:
-    """Acceleration [g] and integrated velocity [m/s] histories of one record -> PNG."""
+    """Acceleration [g] and integrated velocity [m/s] histories of one record -> PNG/SVG."""
     out = _check_out(out)
-    plt = _pyplot()
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
-    try:
-        ax1.plot(time_s, accel_g, lw=0.6, color="C0")
-        ax1.set_ylabel("acceleration [g]")
-        ax1.set_title(title or name)
-        ax1.grid(alpha=0.3)
-        ax2.plot(time_s, velocity_mps, lw=0.8, color="C1")
-        ax2.set_ylabel("velocity [m/s]")
-        ax2.set_xlabel("time [s]")
-        ax2.grid(alpha=0.3)
-        fig.tight_layout()
-        fig.savefig(out, dpi=120, metadata={"Software": "srbdesign"})
-    finally:
-        plt.close(fig)
-    return out
+    fig, (ax1, ax2) = _plt().subplots(2, 1, figsize=(8, 5), sharex=True)
+    ax1.plot(time_s, accel_g, lw=0.6, color="C0")
+    ax1.set_ylabel("acceleration [g]")
+    ax1.set_title(title or name)
+    ax1.grid(alpha=0.3)
+    ax2.plot(time_s, velocity_mps, lw=0.8, color="C1")
+    ax2.set_ylabel("velocity [m/s]")
+    ax2.set_xlabel("time [s]")
+    ax2.grid(alpha=0.3)
+    return save(fig, out, force=force)
 
 
 def plot_spectra(
@@ -65,25 +52,20 @@ def plot_spectra(
     spectra_g: Sequence[tuple[str, np.ndarray]],
     out: str | Path,
     damping: float,
+    force: bool = False,
 ) -> Path:
     """Pseudo-acceleration spectra [g] vs period [s], one line per record (paper Figure 19)."""
     out = _check_out(out)
-    plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(8, 5))
-    try:
-        many = len(spectra_g) > 10
-        for name, psa in spectra_g:
-            ax.plot(periods_s, psa, lw=0.7 if many else 1.2, label=None if many else name)
-        ax.set_xlabel("period T [s]")
-        ax.set_ylabel("pseudo-spectral acceleration [g]")
-        ax.set_title(f"Acceleration response spectra, damping {100 * damping:.0f} %")
-        ax.set_xlim(0, float(np.max(periods_s)))
-        ax.set_ylim(bottom=0)
-        ax.grid(alpha=0.3)
-        if not many:
-            ax.legend()
-        fig.tight_layout()
-        fig.savefig(out, dpi=120, metadata={"Software": "srbdesign"})
-    finally:
-        plt.close(fig)
-    return out
+    fig, ax = _plt().subplots(figsize=(8, 5))
+    many = len(spectra_g) > 10
+    for name, psa in spectra_g:
+        ax.plot(periods_s, psa, lw=0.7 if many else 1.2, label=None if many else name)
+    ax.set_xlabel("period T [s]")
+    ax.set_ylabel("pseudo-spectral acceleration [g]")
+    ax.set_title(f"Acceleration response spectra, damping {100 * damping:.0f} %")
+    ax.set_xlim(0, float(np.max(periods_s)))
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    if not many:
+        ax.legend()
+    return save(fig, out, force=force)

@@ -161,4 +161,4 @@ def test_spectrum_set_reports_missing(tmp_path):
 
 def test_bad_plot_name_is_exit_1(tmp_path):
     result = invoke("show", EXAMPLES / "pulse.yaml", "--plot", tmp_path / "x.pdf")
-    assert result.exit_code == 1 and "expected a .png file name" in result.stderr
+    assert result.exit_code == 1 and "expected a .png or .svg file name" in result.stderr

@@ -1,6 +1,7 @@
 """Output files: nothing a user wrote is overwritten silently.
 
-Every file srbdesign writes starts with :data:`MARKER` on its first line (as a comment).
+Every file srbdesign writes carries :data:`MARKER` near its start: on the first line (as a
+comment) of text files, in the metadata of PNG (``Software``) and SVG (``Creator``) figures.
 An existing file with the marker is replaced (and the caller says so); any other existing
 file is refused with :class:`~srbdesign.errors.OutputExistsError` unless ``force`` is given.
 """
@@ -15,11 +16,11 @@ MARKER = "written by srbdesign"
 
 
 def written_by_srbdesign(path: str | Path) -> bool:
-    """True when ``path`` exists and its first line carries the srbdesign marker."""
+    """True when ``path`` exists and carries the srbdesign marker in its first 4 KiB."""
     p = Path(path)
     try:
         with p.open("rb") as fh:
-            head = fh.readline(400)
+            head = fh.read(4096)
     except OSError:
         return False
     return MARKER.encode() in head

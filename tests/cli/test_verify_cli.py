@@ -172,3 +172,24 @@ def test_unreadable_record_never_drops_out(tmp_path, monkeypatch):
     assert r.exit_code == 1
     assert "b.yaml" in r.stderr
     assert r.stdout == ""
+
+
+def test_plot_never_overwrites_a_users_figure(tmp_path, monkeypatch):
+    """A PNG in the --plot folder that srbdesign did not write is refused (exit 1) unless
+    --force; figures srbdesign wrote itself (marker in the PNG metadata) are replaced."""
+    from pathlib import Path
+
+    monkeypatch.chdir(tmp_path)
+    pulse = Path(__file__).resolve().parents[2] / PULSE
+    figs = tmp_path / "figs"
+    figs.mkdir()
+    mine = figs / "pulse_loops.png"
+    mine.write_bytes(b"\x89PNG\r\n\x1a\nmy own figure")
+    args = ["verify", "--records", pulse, "--beta", 0.24, "--plot", figs]
+    r = invoke(*args)
+    assert r.exit_code == 1 and "not written by srbdesign" in r.stderr
+    assert mine.read_bytes().endswith(b"my own figure")
+    assert invoke(*args, "--force").exit_code in (0, 1)
+    assert not mine.read_bytes().endswith(b"my own figure")
+    r = invoke(*args)  # now srbdesign's own: replaced without --force
+    assert "not written by srbdesign" not in r.stderr
