@@ -15,7 +15,7 @@ from srbdesign.cli_common import (
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.core.integrator import simulate
 from srbdesign.core.models import make_bearing
-from srbdesign.errors import ParameterError
+from srbdesign.errors import require_number
 from srbdesign.units import G
 
 analyze_app = typer.Typer(help="Analyse one bearing under eq (16) harmonic excitation or a record.",
@@ -27,10 +27,7 @@ TABLE1 = dict(m=1000.0, theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, R_m=
 
 def check_positive(option: str, value: float, unit: str) -> None:
     """Edge-unit check so that the message quotes the value the user typed."""
-    import math
-
-    if not (math.isfinite(value) and value > 0):
-        raise ParameterError(option, value, f"a positive value [{unit}]")
+    require_number(option, value, unit)
 
 
 def bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius, arc_range,

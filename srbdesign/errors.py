@@ -72,3 +72,23 @@ class DesignError(SrbdesignError):
 
 class OutputExistsError(InputError):
     """An output file exists that srbdesign did not write; it is not overwritten without --force."""
+
+
+def require_number(name: str, value: object, unit: str, *, allow_zero: bool = False,
+                   positive: bool = True) -> float:
+    """``value`` as a finite float, positive (or zero with ``allow_zero``); else ParameterError.
+
+    Messages read ``m (mass) = -3.0: expected a positive value [kg]``.
+    """
+    if isinstance(value, bool):
+        raise ParameterError(name, value, "a number")
+    try:
+        v = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise ParameterError(name, value, "a number") from None
+    if v != v or v in (float("inf"), float("-inf")):
+        raise ParameterError(name, value, "a finite number")
+    if positive and (v < 0 or (v == 0 and not allow_zero)):
+        raise ParameterError(name, value, ("zero or a positive" if allow_zero else "a positive")
+                             + f" value [{unit}]")
+    return v

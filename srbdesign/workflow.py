@@ -7,15 +7,15 @@ dictionaries in those units, ready for JSON, YAML, tables and reports. No printi
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.models import make_bearing
 from srbdesign.core.sizing import (
-    DEFAULT_MU_STAR, find_max_beta, flywheel_mass, gear_ratio, gear_ratio_of, solve_eq10,
+    find_max_beta, flywheel_mass, gear_ratio, gear_ratio_of, solve_eq10,
 )
-from srbdesign.errors import ParameterError
+from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
 
 #: Defaults of ``srbdesign size`` (Section 4 and the paper's design example).
@@ -58,7 +58,6 @@ class SizeOptions:
     samples_per_cycle: int = DEFAULT_SAMPLES_PER_CYCLE
     gear_radii: tuple[float, float, float, float] | None = None  # r_gw, r_rp, r_fp, r_fw [m]
     flywheel_mass: float | None = None  # [kg]
-    extra: dict = field(default_factory=dict)
 
     def get(self, name: str) -> Any:
         value = getattr(self, name)
@@ -66,12 +65,8 @@ class SizeOptions:
 
 
 def _positive(option: str, value: float | None, unit: str, allow_zero: bool = False) -> None:
-    if value is None:
-        return
-    ok = math.isfinite(value) and (value >= 0 if allow_zero else value > 0)
-    if not ok:
-        raise ParameterError(option, value, ("zero or a positive" if allow_zero else "a positive")
-                             + f" value [{unit}]")
+    if value is not None:
+        require_number(option, value, unit, allow_zero=allow_zero)
 
 
 def size(opts: SizeOptions) -> dict:
@@ -216,7 +211,7 @@ def size(opts: SizeOptions) -> dict:
 
 
 
-__all__ = ["SizeOptions", "SIZE_DEFAULTS", "size", "DEFAULT_MU_STAR",
+__all__ = ["SizeOptions", "SIZE_DEFAULTS", "size",
            "verify", "adjust_beta", "R_a", "R_d", "suite_value", "suite_summary", "run_record_pair"]
 
 

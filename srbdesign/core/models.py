@@ -25,7 +25,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from srbdesign.errors import ParameterError
+from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
 
 #: Largest sloping angle accepted [deg]: eq (10) rests on small angles (sin theta ~ theta).
@@ -35,27 +35,15 @@ FORCE_JUMP_WARN = 0.01
 
 
 def _check_finite(name: str, value: float) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ParameterError(name, value, "a number") from None
-    if not math.isfinite(v):
-        raise ParameterError(name, value, "a finite number")
-    return v
+    return require_number(name, value, "", positive=False)
 
 
 def _positive(name: str, value: float, unit: str) -> float:
-    v = _check_finite(name, value)
-    if v <= 0:
-        raise ParameterError(name, value, f"a positive value [{unit}]")
-    return v
+    return require_number(name, value, unit)
 
 
 def _non_negative(name: str, value: float, unit: str) -> float:
-    v = _check_finite(name, value)
-    if v < 0:
-        raise ParameterError(name, value, f"zero or a positive value [{unit}]")
-    return v
+    return require_number(name, value, unit, allow_zero=True)
 
 
 @dataclass(frozen=True)
