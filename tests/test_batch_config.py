@@ -131,7 +131,7 @@ def test_duplicate_yaml_keys_are_errors(tmp_path):
             amplitude: 0.3
             amplitude: 0.4
     """)
-    with pytest.raises(ConfigError, match=r"study.yaml:5: not valid YAML: duplicate key 'amplitude' \(first on line 4\)"):
+    with pytest.raises(ConfigError, match=r"study.yaml:5: invalid YAML: duplicate key 'amplitude' \(first at line 4\)"):
         load_config(p)
 
 

@@ -15,6 +15,7 @@ import yaml
 from srbdesign import __version__
 from srbdesign.errors import ConfigError
 from srbdesign.io.files import MARKER, guard_output
+from srbdesign.io.yamlio import load_yaml
 from srbdesign.units import G
 
 FORMAT_KEY = "srbdesign_design"
@@ -34,41 +35,6 @@ BEARING_KEYS: dict[str, str] = {
     "roller_mass_ratio": "a roller mass ratio >= 0",
     "beta": "an inertance ratio >= 0",
 }
-
-
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """safe_load that rejects duplicate keys."""
-
-
-def _mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False):
-    seen: dict[Any, int] = {}
-    for key_node, _ in node.value:
-        key = loader.construct_object(key_node, deep=deep)
-        if key in seen:
-            raise yaml.constructor.ConstructorError(
-                None, None, f"duplicate key {key!r} (first on line {seen[key] + 1})", key_node.start_mark)
-        seen[key] = key_node.start_mark.line
-    return loader.construct_mapping(node, deep=deep)
-
-
-_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
-
-
-def load_yaml(path: Path) -> Any:
-    """``yaml.safe_load`` with duplicate keys rejected; errors name file and line."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ConfigError(f"{path}: file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"{path}: cannot read ({exc})") from None
-    try:
-        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 (SafeLoader subclass)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = f":{mark.line + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc)
-        raise ConfigError(f"{path}{line}: not valid YAML: {problem}") from None
 
 
 def write_design(doc: dict, path: str | Path, force: bool = False, command: str = "srbdesign size") -> str | None:

@@ -49,6 +49,7 @@ from srbdesign.errors import (
     RecordFormatError,
     RecordNotFoundError,
 )
+from srbdesign.io.yamlio import parse_yaml
 from srbdesign.units import G
 
 PEER_SOURCE = "PEER NGA-West2 (https://ngawest2.berkeley.edu, free registration)"
@@ -397,65 +398,13 @@ def read_at2(path: str | Path) -> Record:
 # --------------------------------------------------------------------------------------------
 
 
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """SafeLoader that rejects duplicate mapping keys."""
-
-
-def _construct_unique_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False):
-    seen: dict[Any, int] = {}
-    for key_node, _ in node.value:
-        key = loader.construct_object(key_node, deep=True)
-        try:
-            hash(key)
-        except TypeError:
-            raise yaml.constructor.ConstructorError(
-                None, None, f"unhashable key {key!r}", key_node.start_mark
-            ) from None
-        line = key_node.start_mark.line + 1
-        if key in seen:
-            raise yaml.constructor.ConstructorError(
-                None,
-                None,
-                f"duplicate key {key!r} (first at line {seen[key]})",
-                key_node.start_mark,
-            )
-        seen[key] = line
-    return loader.construct_mapping(node, deep=deep)
-
-
-_UniqueKeyLoader.add_constructor(
-    yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique_mapping
-)
-
-
 def _is_number(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool)
 
 
 def _load_yaml(path: Path, text: str) -> tuple[Any, Any]:
     """YAML text -> (data, node) with duplicate keys rejected; errors name file and line."""
-    try:
-        loader = _UniqueKeyLoader(text)
-    except yaml.YAMLError as exc:  # e.g. ReaderError: a character YAML does not accept
-        raise RecordFormatError(path, f"invalid YAML: {exc}") from None
-    try:
-        node = loader.get_single_node()
-        data = loader.construct_document(node) if node is not None else None
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line = mark.line + 1 if mark is not None else None
-        problem = exc.problem or str(exc)
-        raise RecordFormatError(path, f"invalid YAML: {problem}", line) from None
-    except yaml.YAMLError as exc:
-        raise RecordFormatError(path, f"invalid YAML: {exc}") from None
-    except RecursionError:
-        raise RecordFormatError(path, "invalid YAML: nested too deeply") from None
-    except (ValueError, TypeError, OverflowError) as exc:
-        # e.g. a timestamp such as 2001-13-45 that PyYAML recognises but cannot build
-        raise RecordFormatError(path, f"invalid YAML value: {exc}") from None
-    finally:
-        loader.dispose()
-    return data, node
+    return parse_yaml(text, lambda message, line: RecordFormatError(path, message, line))
 
 
 def _node_lines(node: Any) -> dict[str, Any]:

@@ -130,7 +130,8 @@ def test_verify_without_any_design(tmp_path, monkeypatch):
 
 
 @pytest.mark.parametrize("content, message", [
-    ("bearing: [1, 2\n", "not valid YAML"),
+    ("bearing: [1, 2\n", "invalid YAML"),
+    ("target_g: 2001-13-45\n", "invalid YAML value"),
     ("pga_g: 0.4\ntarget_g: 0.1\n", "bearing: missing"),
     ("bearing:\n  mass_kg: 1000\n", "bearing.theta_u_deg: missing"),
     ("bearing:\n  mass_kg: 1000\n  mass_kg: 2000\n", "duplicate key 'mass_kg'"),

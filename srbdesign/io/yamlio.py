@@ -1,0 +1,75 @@
+"""The one YAML loader of srbdesign: ``safe_load`` semantics, duplicate keys rejected,
+every parse problem reported with the file and the line (records, designs, configs)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Callable
+
+import yaml
+
+from srbdesign.errors import ConfigError
+
+
+class UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that rejects duplicate (and unhashable) mapping keys."""
+
+
+def _construct_unique_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False):
+    seen: dict[Any, int] = {}
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=True)
+        try:
+            hash(key)
+        except TypeError:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"unhashable key {key!r}", key_node.start_mark) from None
+        line = key_node.start_mark.line + 1
+        if key in seen:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"duplicate key {key!r} (first at line {seen[key]})", key_node.start_mark)
+        seen[key] = line
+    return loader.construct_mapping(node, deep=deep)
+
+
+UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique_mapping)
+
+
+def parse_yaml(text: str, fail: Callable[[str, int | None], Exception]) -> tuple[Any, Any]:
+    """YAML text -> (data, root node); problems raise ``fail(message, line)``."""
+    try:
+        loader = UniqueKeyLoader(text)
+    except yaml.YAMLError as exc:  # e.g. ReaderError: a character YAML does not accept
+        raise fail(f"invalid YAML: {exc}", None) from None
+    try:
+        node = loader.get_single_node()
+        data = loader.construct_document(node) if node is not None else None
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        raise fail(f"invalid YAML: {exc.problem or exc}", mark.line + 1 if mark else None) from None
+    except yaml.YAMLError as exc:
+        raise fail(f"invalid YAML: {exc}", None) from None
+    except RecursionError:
+        raise fail("invalid YAML: nested too deeply", None) from None
+    except (ValueError, TypeError, OverflowError) as exc:
+        # e.g. a timestamp such as 2001-13-45 that PyYAML recognises but cannot build
+        raise fail(f"invalid YAML value: {exc}", None) from None
+    finally:
+        loader.dispose()
+    return data, node
+
+
+def load_yaml(path: str | Path) -> Any:
+    """Read a YAML file (designs, configs); every problem is a ConfigError with file and line."""
+    p = Path(path)
+
+    def fail(message: str, line: int | None) -> ConfigError:
+        return ConfigError(f"{p}{f':{line}' if line else ''}: {message}")
+
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ConfigError(f"{p}: file not found") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"{p}: cannot read ({exc})") from None
+    return parse_yaml(text, fail)[0]
