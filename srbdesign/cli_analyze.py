@@ -15,7 +15,7 @@ from srbdesign.cli_common import (
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.core.integrator import simulate
 from srbdesign.core.models import make_bearing
-from srbdesign.errors import require_number
+from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
 
 analyze_app = typer.Typer(help="Analyse one bearing under eq (16) harmonic excitation or a record.",
@@ -69,15 +69,15 @@ def _report(bearing, excitation_info: dict, response, as_json: bool, history: Pa
     table = Table(title=f"{doc['bearing']['model']} under {excitation_info['kind']}", show_header=False)
     table.add_column("quantity")
     table.add_column("value", justify="right")
-    table.add_row("peak |x_u'' + x_g''| [g]", f"{doc['peak_acceleration_g']:.5f}")
-    table.add_row("peak |x_u| [m]", f"{doc['peak_displacement_m']:.5f}")
+    table.add_row("peak |x_u'' + x_g''| \\[g]", f"{doc['peak_acceleration_g']:.5f}")
+    table.add_row("peak |x_u| \\[m]", f"{doc['peak_displacement_m']:.5f}")
     table.add_row("left the arc range (peak |x_u| > d)", "yes" if doc["left_arc_range"] else "no")
-    table.add_row("residual x_u at the end [m]", f"{doc['residual_displacement_m']:.5f}")
-    table.add_row("eq (10) constant acceleration [g]", f"{doc['bearing']['constant_acceleration_g']:.5f}")
+    table.add_row("residual x_u at the end \\[m]", f"{doc['residual_displacement_m']:.5f}")
+    table.add_row("eq (10) constant acceleration \\[g]", f"{doc['bearing']['constant_acceleration_g']:.5f}")
     ev = doc["events"]
     table.add_row("events", ", ".join(f"{k} {v}" for k, v in ev.items()))
     e = doc["energy_J"]
-    table.add_row("input work / friction [J]", f"{e['input']:.4g} / {e['friction']:.4g}")
+    table.add_row("input work / friction \\[J]", f"{e['input']:.4g} / {e['friction']:.4g}")
     console.print(table)
     b = doc["bearing"]
     console.print(
@@ -132,6 +132,8 @@ def harmonic(
 ) -> None:
     """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB."""
     check_positive("--amplitude", amplitude, "g")
+    if amplitude > 20:
+        raise ParameterError("--amplitude", amplitude, "at most 20 g")
     check_positive("--period", period, "s")
     _check_history(history)
     bearing = bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius,

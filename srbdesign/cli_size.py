@@ -90,17 +90,17 @@ def show_design(doc: dict) -> None:
     t = Table(title="ARI-SRB design (Section 4)", show_header=False)
     t.add_column("step")
     t.add_column("value", justify="right")
-    t.add_row("PGA demand / target [g]", f"{doc['pga_g']:g} / {doc['target_g']:.4g}")
-    t.add_row("mass [kg], friction bearings", f"{b['mass_kg']:g}, {b['srbs']}")
+    t.add_row("PGA demand / target \\[g]", f"{doc['pga_g']:g} / {doc['target_g']:.4g}")
+    t.add_row("mass \\[kg], friction bearings", f"{b['mass_kg']:g}, {b['srbs']}")
     solved = {"slope": "slope solved", "friction": "friction solved", "none": "both fixed"}[e["solved"]]
     t.add_row(f"eq (10) ({solved})", f"theta_u = {doc['theta_u_deg']:.4g} deg, theta_l = {doc['theta_l_deg']:.4g} deg")
     if e["theta_l_exact_deg"] is not None:
         t.add_row("  exact slope before rounding", f"{e['theta_l_exact_deg']:.4f} deg (step {e['slope_step_deg']:g})")
-    t.add_row("  friction F_D per SRB / total [N]", f"{doc['F_D_N']:.4g} / {doc['F_D_total_N']:.4g} (mu* = {doc['mu_star']:.4f})")
-    t.add_row("  constant acceleration achieved [g]", f"{doc['constant_acceleration_g']:.5f}")
+    t.add_row("  friction F_D per SRB / total \\[N]", f"{doc['F_D_N']:.4g} / {doc['F_D_total_N']:.4g} (mu* = {doc['mu_star']:.4f})")
+    t.add_row("  constant acceleration achieved \\[g]", f"{doc['constant_acceleration_g']:.5f}")
     t.add_row("  recentring by the slope alone",
               f"{'yes' if e['recentres'] else 'no'} (g theta/2 = {e['slope_share_g']:.4f} g vs F_D/m = {e['friction_share_g']:.4f} g)")
-    t.add_row("arc range R / d [m]", f"{b['arc_radius_m']:g} / {b['arc_range_m']:.5g}")
+    t.add_row("arc range R / d \\[m]", f"{b['arc_radius_m']:g} / {b['arc_range_m']:.5g}")
     t.add_row("roller mass ratio R_m", f"{b['roller_mass_ratio']:g}")
     t.add_row("[bold]inertance ratio beta[/bold]", f"[bold]{doc['beta']:.4f}[/bold] (b = {doc['inertance_kg']:.4g} kg)")
     t.add_row(f"harmonic check A_g = {h['A_g_g']:g} g, T_g = {h['T_g_s']:g} s",
@@ -113,7 +113,7 @@ def show_design(doc: dict) -> None:
         t.add_row("eq (19) gear ratio for the given flywheel", f"gamma_m = {hw['gamma_m_needed']:.4g}")
     console.print(t)
     tr = Table(title=f"beta search ({doc['beta_search']['runs']} harmonic runs)")
-    for col in ("beta", "peak acc. [g]", "peak disp. [m]", "meets target"):
+    for col in ("beta", "peak acc. \\[g]", "peak disp. \\[m]", "meets target"):
         tr.add_column(col, justify="right")
     for p in doc["beta_search"]["trace"]:
         tr.add_row(f"{p['beta']:.4f}", f"{p['peak_acceleration_g']:.5f}", f"{p['peak_displacement_m']:.4f}",

@@ -60,7 +60,7 @@ def verify_command(
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
     IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24)."""
     from srbdesign.io.records import resolve_records
-    from srbdesign.workflow import adjust_beta, bearing_block_to_bearing, verify
+    from srbdesign.workflow import adjust_beta, bearing_block_to_bearing, sync_design, verify
 
     specs = list(records or []) + list(more_records or [])
     if not specs:
@@ -101,8 +101,8 @@ def verify_command(
         final_passed = adj["beta"] is not None
         if adj["needed"] and adj["beta"] is not None:
             doc_design["bearing"]["beta"] = adj["beta"]
-            doc_design["beta"] = adj["beta"]
-            doc_design["inertance_kg"] = adj["beta"] * doc_design["bearing"]["mass_kg"]
+            sync_design(doc_design, note=f"beta adjusted by verify --adjust from {doc['beta']:.6g} to "
+                                         f"{adj['beta']:.6g}")
     result["final_passed"] = final_passed
     if out is not None:
         from srbdesign.io.design import write_design
@@ -199,8 +199,8 @@ def _fmt(v, spec):
 def _show(res: dict) -> None:
     t = Table(title=f"verification: beta = {res['beta']:.4g}, target {res['target_g']:.4g} g "
                     f"(pass <= {res['limit_g']:.4g} g)")
-    for col in ("record", "PGA [g]", "PGV [m/s]", "ARI acc [g]", "ARI disp [m]", "IRM acc [g]",
-                "IRM disp [m]", "R_a [%]", "R_d [%]", "left arc", "pass"):
+    for col in ("record", "PGA \\[g]", "PGV \\[m/s]", "ARI acc \\[g]", "ARI disp \\[m]", "IRM acc \\[g]",
+                "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "left arc", "pass"):
         t.add_column(col, justify="right")
     for r in res["records"]:
         style = None if r["passed"] else "bold red"
@@ -210,7 +210,7 @@ def _show(res: dict) -> None:
                   "yes" if r["left_arc_range"] else "no", "yes" if r["passed"] else "FAIL", style=style)
     console.print(t)
     s = Table(title="summary per set")
-    for col in ("set", "n", "mean/max ARI acc [g]", "mean/max ARI disp [m]", "mean/max R_a [%]", "mean/max R_d [%]"):
+    for col in ("set", "n", "mean/max ARI acc \\[g]", "mean/max ARI disp \\[m]", "mean/max R_a \\[%]", "mean/max R_d \\[%]"):
         s.add_column(col, justify="right")
     for name, st in res["summary"].items():
         s.add_row(name, str(st["records"]),

@@ -15,7 +15,7 @@ from srbdesign.core.models import make_bearing
 from srbdesign.core.sizing import (
     find_max_beta, flywheel_mass, gear_ratio, gear_ratio_of, solve_eq10,
 )
-from srbdesign.errors import ParameterError, require_number
+from srbdesign.errors import DesignError, ParameterError, require_number
 from srbdesign.units import G
 
 #: Defaults of ``srbdesign size`` (Section 4 and the paper's design example).
@@ -121,8 +121,19 @@ def size(opts: SizeOptions) -> dict:
     )
     exc = Harmonic(opts.pga * G, opts.get("period"), opts.ramp_time, opts.duration,
                    opts.samples_per_cycle)
+    if exc.duration < exc.ramp_time + 3 * exc.T_g:
+        raise ParameterError("--duration", exc.duration,
+                             f"at least the ramp time T_0 = {exc.ramp_time:g} s plus 3 periods, so that "
+                             "the harmonic check reaches its full amplitude A_g (eq 16)")
     search = find_max_beta(bearing, exc, target_g * G, beta_tol=opts.get("beta_tol"),
                            scan_step=opts.get("scan_step"), beta_max=opts.get("beta_max"))
+    if search.capped:
+        raise DesignError(
+            f"the peak acceleration stays at or below the target up to beta_max = {opts.get('beta_max'):g}: "
+            "the harmonic check does not bound beta (is the target close to the PGA demand, or the "
+            "period so short that the roller stays in the arc range?); raise --beta-max, or revise "
+            "the target or --period"
+        )
     design = bearing.with_beta(search.beta)
     best = search.best
     warnings = list(bearing.warnings) + list(search.warnings)
@@ -224,14 +235,14 @@ CRITERIA = ("auto", "max", "mean")
 MEAN_FROM_RECORDS = 7
 
 
-def R_a(A_ari: float, A_irm: float) -> float:
-    """Eq (23): ``R_a = (A_ARI / A_IRM - 1) x 100 %``."""
-    return (A_ari / A_irm - 1.0) * 100.0
+def R_a(A_ari: float, A_irm: float) -> float | None:
+    """Eq (23): ``R_a = (A_ARI / A_IRM - 1) x 100 %`` (None when the IRM peak is zero)."""
+    return (A_ari / A_irm - 1.0) * 100.0 if A_irm > 0 else None
 
 
-def R_d(D_ari: float, D_irm: float) -> float:
-    """Eq (24): ``R_d = (1 - D_ARI / D_IRM) x 100 %``."""
-    return (1.0 - D_ari / D_irm) * 100.0
+def R_d(D_ari: float, D_irm: float) -> float | None:
+    """Eq (24): ``R_d = (1 - D_ARI / D_IRM) x 100 %`` (None when the IRM bearing never moved)."""
+    return (1.0 - D_ari / D_irm) * 100.0 if D_irm > 0 else None
 
 
 def _record_set(record) -> str:
@@ -257,7 +268,7 @@ def run_record_pair(bearing, record, keep_histories: bool = False):
         "irm_peak_acceleration_g": irm.peak_acceleration_g,
         "irm_peak_displacement_m": irm.peak_displacement,
         "R_a_pct": R_a(ari.peak_acceleration, irm.peak_acceleration),
-        "R_d_pct": R_d(ari.peak_displacement, irm.peak_displacement) if irm.peak_displacement > 0 else None,
+        "R_d_pct": R_d(ari.peak_displacement, irm.peak_displacement),
         "left_arc_range": ari.left_arc_range,
         "irm_left_arc_range": irm.left_arc_range,
         "residual_displacement_m": ari.x_end,
@@ -372,6 +383,7 @@ def adjust_beta(bearing, records, *, target_g: float, tolerance: float = DEFAULT
     Returns a dict with the adjusted ``beta`` (None when even beta = 0 fails), its suite value,
     and the displacement cost against the design beta; every trial is kept in ``trace``.
     """
+    require_number("--beta-tol", beta_tol, "-")
     limit = target_g * (1.0 + tolerance)
     trace = []
 
@@ -434,10 +446,14 @@ SECTION33_BEARING = {"mass_kg": 1000.0, "srbs": 1, "theta_u_deg": 0.0, "theta_l_
 def apply_overrides(design: dict, options: dict) -> tuple[dict, list[str]]:
     """Override a design document's values with the options given (not None).
 
-    Returns the new document and the list ``"key: old -> new"`` of what was overridden.
-    Friction given as F_D (per bearing) or mu* replaces the other; R or d given alone makes the
-    other follow from continuity (:func:`srbdesign.core.models.continuous_arc_range`).
+    Returns the new, consistent document (:func:`sync_design`) and the list
+    ``"key: old -> new"`` of what was overridden. Friction given as F_D (per bearing) or mu*
+    replaces the other; R or d given alone makes the other follow from continuity
+    (:func:`srbdesign.core.models.continuous_arc_range`).
     """
+    if options.get("friction") is not None and options.get("friction_ratio") is not None:
+        raise ParameterError("--friction / --friction-ratio",
+                             (options["friction"], options["friction_ratio"]), "only one of them")
     doc = {**design, "bearing": dict(design["bearing"])}
     b = doc["bearing"]
     changed = []
@@ -470,7 +486,34 @@ def apply_overrides(design: dict, options: dict) -> tuple[dict, list[str]]:
             if doc.get(dkey) != val:
                 changed.append(f"{dkey}: {doc.get(dkey)!r} -> {val!r}")
             doc[dkey] = val
+    if any(options.get(opt) is not None for opt in OVERRIDE_KEYS):
+        sync_design(doc, note="bearing values overridden after sizing: " + "; ".join(changed))
     return doc, changed
+
+
+#: blocks of a sized design that describe the sizing run, not the bearing as it now is
+SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m")
+
+
+def sync_design(doc: dict, note: str | None = None) -> dict:
+    """Resolve the ``bearing`` block (R/d and friction forms) and rebuild the top-level summary
+    keys from it, so that a design written back is consistent. With ``note`` the sizing blocks
+    (which describe another bearing now) move under ``sizing_before_changes``."""
+    b = doc["bearing"]
+    bearing = bearing_block_to_bearing(b)
+    b.update({"F_D_total_N": bearing.F_D, "F_D_N": bearing.F_D / b.get("srbs", 1),
+              "mu_star": bearing.mu_star, "arc_radius_m": bearing.R, "arc_range_m": bearing.d})
+    doc.update({
+        "theta_u_deg": b["theta_u_deg"], "theta_l_deg": b["theta_l_deg"], "mu_star": b["mu_star"],
+        "F_D_N": b["F_D_N"], "F_D_total_N": b["F_D_total_N"],
+        "constant_acceleration_g": bearing.constant_acceleration / G,
+        "beta": bearing.beta, "inertance_kg": bearing.inertance,
+    })
+    if note:
+        old = {k: doc.pop(k) for k in SIZING_BLOCKS if k in doc}
+        if old:
+            doc["sizing_before_changes"] = {"note": note, **old}
+    return doc
 
 
 def bearing_block_to_bearing(b: dict):
@@ -488,13 +531,9 @@ def bearing_block_to_bearing(b: dict):
 
 def as_given_design(options: dict) -> dict:
     """A design document for a bearing given only by options (Section 3.3 defaults)."""
-    b = dict(SECTION33_BEARING)
-    doc = {"bearing": b, "pga_g": None, "target_g": None}
+    doc = {"bearing": dict(SECTION33_BEARING), "pga_g": None, "target_g": None}
     doc, _ = apply_overrides(doc, options)
-    bearing = bearing_block_to_bearing(doc["bearing"])
-    b = doc["bearing"]
-    b.update({"F_D_total_N": bearing.F_D, "F_D_N": bearing.F_D / b.get("srbs", 1),
-              "mu_star": bearing.mu_star, "arc_radius_m": bearing.R, "arc_range_m": bearing.d})
+    sync_design(doc)
     if doc["target_g"] is None:
-        doc["target_g"] = bearing.constant_acceleration / G
+        doc["target_g"] = doc["constant_acceleration_g"]
     return doc

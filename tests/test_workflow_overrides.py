@@ -40,3 +40,24 @@ def test_friction_overrides(design):
     doc, _ = apply_overrides(design, {"friction_ratio": 0.05})
     assert doc["bearing"]["F_D_total_N"] == pytest.approx(0.05 * 4000 * 9.81)
     assert doc["bearing"]["F_D_N"] == pytest.approx(0.05 * 4000 * 9.81 / 4)
+
+
+def test_overridden_design_is_consistent_and_rereads(design, tmp_path):
+    """A design written back after overrides: top-level keys follow the bearing, the sizing
+    blocks that described the old bearing are set aside, and read_design accepts it."""
+    from srbdesign.io.design import read_design, write_design
+
+    doc, changed = apply_overrides(design, {"theta_l": 3.0})
+    assert doc["theta_l_deg"] == 3.0 and doc["bearing"]["theta_l_deg"] == 3.0
+    assert doc["constant_acceleration_g"] == pytest.approx(math.radians(3) / 2 + doc["mu_star"])
+    assert "harmonic_check" not in doc and "theta_l_deg" in doc["sizing_before_changes"]["note"]
+    write_design(doc, tmp_path / "d.yaml")
+    again = read_design(tmp_path / "d.yaml")
+    assert again["bearing"]["arc_range_m"] == pytest.approx(2 * 0.1 * math.radians(3.0))
+
+
+def test_friction_and_ratio_together_is_an_error(design):
+    from srbdesign.errors import ParameterError
+
+    with pytest.raises(ParameterError, match="only one of them"):
+        apply_overrides(design, {"friction": 500.0, "friction_ratio": 0.05})

@@ -18,9 +18,13 @@ from functools import lru_cache
 import numpy as np
 
 from srbdesign.errors import ParameterError
+from srbdesign.units import G
 
 #: Default sampling of eq (16) [samples per cycle]; see the step-convergence tests.
 DEFAULT_SAMPLES_PER_CYCLE = 800
+#: Largest ground acceleration accepted [m/s^2] (20 g): beyond any recorded motion, and far
+#: inside the range where the closed-form steps stay finite.
+MAX_ACCEL = 20.0 * G
 
 
 @dataclass(frozen=True)
@@ -46,6 +50,8 @@ class Harmonic:
         for name, val in (("amplitude A_g", self.A_g), ("period T_g", self.T_g)):
             if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
                 raise ParameterError(name, val, "a positive, finite value")
+        if self.A_g > MAX_ACCEL:
+            raise ParameterError("amplitude A_g", self.A_g, f"at most {MAX_ACCEL:g} m/s^2 (20 g)")
         if self.T_0 is not None and not (math.isfinite(self.T_0) and self.T_0 >= 0):
             raise ParameterError("ramp time T_0", self.T_0, "zero or a positive value [s]")
         if self.T is not None and not (math.isfinite(self.T) and self.T > 0):
@@ -122,6 +128,10 @@ class SampledExcitation:
         if not np.all(np.isfinite(a)):
             bad = int(np.flatnonzero(~np.isfinite(a))[0])
             raise ParameterError("record", f"sample {bad} = {a[bad]}", "finite accelerations")
+        if np.abs(a).max() > MAX_ACCEL:
+            bad = int(np.argmax(np.abs(a)))
+            raise ParameterError("record", f"sample {bad} = {a[bad] / G:g} g",
+                                 "accelerations of at most 20 g (check the units of the file)")
         object.__setattr__(self, "accel", a)
 
     @property

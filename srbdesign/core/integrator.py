@@ -87,7 +87,7 @@ class Response:
     @property
     def kinetic_energy(self) -> float:
         """``M v^2 / 2`` at the end [J] (translational, roller rotation and inerter)."""
-        return 0.5 * self.bearing.M * self.v_end**2
+        return 0.5 * self.bearing.M * self.v_end * self.v_end
 
     @property
     def potential_energy(self) -> float:

@@ -30,6 +30,10 @@ from srbdesign.units import G
 
 #: Largest sloping angle accepted [deg]: eq (10) rests on small angles (sin theta ~ theta).
 MAX_ANGLE_DEG = 15.0
+#: Smallest arc radius and arc range accepted [m]: below these the arc-range frequency
+#: sqrt(k/M) is so high that no physical bearing is meant (and the integrator would crawl).
+MIN_R = 1e-3
+MIN_D = 1e-4
 #: Relative jump of the restoring force at |x_u| = d above which a warning is issued.
 FORCE_JUMP_WARN = 0.01
 
@@ -222,12 +226,20 @@ def make_bearing(
         raise ParameterError("R, d", None, "an arc radius R [m] or an arc range d [m] (or both)")
     if R is not None:
         R = _positive("R (arc radius)", R, "m")
+        if R < MIN_R:
+            raise ParameterError("R (arc radius)", R, f"at least {MIN_R:g} m")
     if d is not None:
         d = _positive("d (arc range)", d, "m")
+        if d < MIN_D:
+            raise ParameterError("d (arc range)", d, f"at least {MIN_D:g} m")
     if R is None:
         R = d / continuous_arc_range(1.0, tu, tl)
     elif d is None:
         d = continuous_arc_range(R, tu, tl)
+    if R < MIN_R:
+        raise ParameterError("R (arc radius)", R, f"at least {MIN_R:g} m")
+    if d < MIN_D:
+        raise ParameterError("d (arc range)", d, f"at least {MIN_D:g} m")
     bearing = Bearing(m, tu, tl, F, R, d, R_m, beta)
     if bearing.force_jump > FORCE_JUMP_WARN:
         warnings.append(
