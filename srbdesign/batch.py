@@ -767,9 +767,9 @@ def record_key(rec) -> str:
 
 def record_info(rec) -> dict:
     """Per-record columns of tables: id, set, PGA [g], PGV [m/s]."""
-    s = rec.metadata.get("set")
-    return {"id": rec.name, "set": s if s in ("far-field", "near-fault") else "other",
-            "pga_g": rec.pga_g, "pgv_mps": rec.pgv_mps}
+    from srbdesign.workflow import record_set
+
+    return {"id": rec.name, "set": record_set(rec), "pga_g": rec.pga_g, "pgv_mps": rec.pgv_mps}
 
 
 _REGISTRY: dict = {}
@@ -869,51 +869,31 @@ def _size_loops(doc: dict) -> dict:
 
 
 def _run_verify(payload: dict) -> dict:
-    from srbdesign.workflow import (
-        SizeOptions, adjust_beta, apply_overrides, as_given_design, bearing_block_to_bearing, size, verify,
-    )
+    from srbdesign.workflow import resolve_design, size, verify_design
 
     o = payload["options"]
     design = payload["design"]
     notes: list[str] = []
-    overrides = {k: o.get(k) for k in ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
-                                      "arc_radius", "arc_range", "roller_mass_ratio", "beta", "target", "pga")}
-    overridden: list[str] = []
+    options = {k: o.get(k) for k in ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
+                                     "arc_radius", "arc_range", "roller_mass_ratio", "beta", "target", "pga")}
+    document = None
     if "size_job" in design:
-        sized = size(_size_options(design["options"]))
-        notes += sized["warnings"]
-        doc_design, overridden = apply_overrides(sized, overrides)
+        document = size(_size_options(design["options"]))
+        notes += document["warnings"]
     elif "document" in design:
-        doc_design, overridden = apply_overrides(design["document"], overrides)
-    elif "size_here" in design:
-        doc_design = size(SizeOptions(**{k: o.get(k) for k in (
-            "pga", "target", "mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
-            "arc_range", "roller_mass_ratio", "period")}))
-        notes += doc_design["warnings"]
-    else:
-        doc_design = as_given_design(overrides)
-    bearing = bearing_block_to_bearing(doc_design["bearing"])
-    target_g = doc_design["target_g"]
+        document = design["document"]
+    sizing = {k: o.get(k) for k in ("period", "ramp_time", "duration", "slope_step", "beta_max", "beta_tol")}
+    doc_design, overridden, more = resolve_design(document, options, sizing)
     records = payload["records"]
-    keep = payload["record_figures"]
-    doc, responses = verify(bearing, records, target_g=target_g, pga_demand_g=doc_design.get("pga_g"),
-                            tolerance=o.get("tolerance", 0.2), criterion=o.get("criterion", "auto"),
-                            keep_histories=keep)
-    warnings = notes + list(bearing.warnings) + doc.pop("warnings")
-    for row in doc["records"]:
+    result, responses = verify_design(
+        doc_design, records, tolerance=o.get("tolerance", 0.2), criterion=o.get("criterion", "auto"),
+        adjust=bool(o.get("adjust")), beta_tol=o.get("beta_tol", 1e-3), keep_histories=payload["record_figures"])
+    for row in result["records"]:
         if row.get("path"):
             row["path"] = os.path.relpath(row["path"], payload["base"])
-    result = {"beta": doc["beta"], "passed": doc["passed"], "criterion": doc["criterion"], **doc,
-              "design_source": payload["design_source"], "overridden": overridden,
-              "missing": payload["missing"], "warnings": warnings, "bearing": doc_design["bearing"],
-              "design": {k: doc_design.get(k) for k in ("pga_g", "target_g", "beta")}}
-    final = doc["passed"]
-    if o.get("adjust"):
-        adj = adjust_beta(bearing, records, target_g=target_g, tolerance=o.get("tolerance", 0.2),
-                          criterion=o.get("criterion", "auto"), beta_tol=o.get("beta_tol", 1e-3))
-        result["adjust"] = adj
-        final = adj["beta"] is not None
-    result["final_passed"] = final
+    result.update({"design_source": payload["design_source"], "overridden": overridden,
+                   "missing": payload["missing"], "warnings": notes + more + result["warnings"],
+                   "design": {k: doc_design.get(k) for k in ("pga_g", "target_g", "beta")}})
     loops = {}
     for rid, (ari, irm) in responses.items():
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},

@@ -109,7 +109,12 @@ def _show(loaded, outs, results, elapsed: float, n_workers: int) -> None:
             elif jr.kind == "size":
                 res = f"beta = {jr.doc['beta']:.4f}, theta_l = {jr.doc['theta_l_deg']:g} deg"
             elif jr.kind == "verify":
-                res = ("passes" if jr.passed else "FAILS") + f" ({jr.doc['suite_value_g']:.4f} g / {jr.doc['limit_g']:.4f} g)"
+                adj = jr.doc.get("adjust") or {}
+                if adj.get("needed") and adj.get("beta") is not None:
+                    res = (f"passes after --adjust: beta {jr.doc['beta']:.4g} -> {adj['beta']:.4g} "
+                           f"({adj['suite_value_g']:.4f} g / {jr.doc['limit_g']:.4f} g)")
+                else:
+                    res = ("passes" if jr.passed else "FAILS") + f" ({jr.doc['suite_value_g']:.4f} g / {jr.doc['limit_g']:.4f} g)"
                 if jr.doc.get("missing"):
                     res += f"; missing {', '.join(jr.doc['missing'])}"
             elif jr.kind == "analyze":

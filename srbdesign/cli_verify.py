@@ -45,12 +45,16 @@ def verify_command(
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
     period: Annotated[Optional[float], typer.Option("--period", help="Sizing first: T_g of the harmonic check [s].")] = None,
+    ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="Sizing first: T_0 [s].")] = None,
+    duration: Annotated[Optional[float], typer.Option("--duration", help="Sizing first: T [s].")] = None,
+    slope_step: Annotated[Optional[float], typer.Option("--slope-step", help="Sizing first: slope rounding step [deg].")] = None,
+    beta_max: Annotated[Optional[float], typer.Option("--beta-max", help="Sizing first: largest beta scanned.")] = None,
     records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up (else $SRBDESIGN_RECORDS, else ./records).")] = None,
     scale_pga: Annotated[Optional[float], typer.Option("--scale-pga", help="Scale every record to this PGA [g].")] = None,
     tolerance: Annotated[float, typer.Option("--tolerance", help="Pass when peak <= target x (1 + tolerance).")] = 0.2,
     criterion: Annotated[str, typer.Option("--criterion", help="Suite rule: max, mean, or auto (mean from 7 records, else max).")] = "auto",
     adjust: Annotated[bool, typer.Option("--adjust", help="If the design fails, lower beta (bisection on the suite rule) until it passes.")] = False,
-    beta_tol: Annotated[float, typer.Option("--beta-tol", help="Bisection tolerance of --adjust.")] = 1e-3,
+    beta_tol: Annotated[float, typer.Option("--beta-tol", help="Bisection tolerance on beta (sizing first, and --adjust).")] = 1e-3,
     out: Annotated[Optional[Path], typer.Option("--out", help="Write the (adjusted) design here.")] = None,
     force: Annotated[bool, typer.Option("--force", help="Overwrite --out, --csv and --plot files even if srbdesign did not write them.")] = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
@@ -60,7 +64,7 @@ def verify_command(
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
     IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24)."""
     from srbdesign.io.records import resolve_records
-    from srbdesign.workflow import adjust_beta, bearing_block_to_bearing, sync_design, verify
+    from srbdesign.workflow import resolve_design, verify_design
 
     specs = list(records or []) + list(more_records or [])
     if not specs:
@@ -71,39 +75,23 @@ def verify_command(
     options = dict(mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l, friction=friction,
                    friction_ratio=friction_ratio, arc_radius=arc_radius, arc_range=arc_range,
                    roller_mass_ratio=roller_mass_ratio, beta=beta, target=target, pga=pga)
-    doc_design, source, overridden, notes = _resolve_design(design, options, period)
-    bearing = bearing_block_to_bearing(doc_design["bearing"])
-    target_g = doc_design["target_g"]
-    if target_g is None:
-        raise InputError("--target: no acceleration target (give --target, or a design file)")
-
+    sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
+                  beta_max=beta_max, beta_tol=beta_tol)
+    document, source = _design_file(design, options)
+    doc_design, overridden, notes = resolve_design(document, options, sizing)
     rs = resolve_records(specs, records_dir, scale_pga=scale_pga)
-    warnings = list(notes) + list(bearing.warnings) + list(rs.warnings)
     progress_cb, finish = _progress(len(rs.records), as_json)
     try:
-        doc, responses = verify(bearing, rs.records, target_g=target_g, pga_demand_g=doc_design.get("pga_g"),
-                                tolerance=tolerance, criterion=criterion, keep_histories=plot is not None,
-                                progress=progress_cb)
+        result, responses = verify_design(doc_design, rs.records, tolerance=tolerance, criterion=criterion,
+                                          adjust=adjust, beta_tol=beta_tol, keep_histories=plot is not None,
+                                          progress=progress_cb)
     finally:
         finish()
-    warnings += doc.pop("warnings")
-    result = {
-        "beta": doc["beta"], "passed": doc["passed"], "criterion": doc["criterion"], **doc,
-        "design_source": source, "overridden": overridden,
-        "missing": rs.missing, "warnings": warnings,
-        "bearing": doc_design["bearing"],
-    }
-    final_passed = doc["passed"]
-    if adjust:
-        adj = adjust_beta(bearing, rs.records, target_g=target_g, tolerance=tolerance,
-                          criterion=criterion, beta_tol=beta_tol)
-        result["adjust"] = adj
-        final_passed = adj["beta"] is not None
-        if adj["needed"] and adj["beta"] is not None:
-            doc_design["bearing"]["beta"] = adj["beta"]
-            sync_design(doc_design, note=f"beta adjusted by verify --adjust from {doc['beta']:.6g} to "
-                                         f"{adj['beta']:.6g}")
-    result["final_passed"] = final_passed
+    warnings = list(notes) + list(rs.warnings) + result["warnings"]
+    result.update({"design_source": source, "overridden": overridden, "missing": rs.missing,
+                   "warnings": warnings})
+    final_passed = result["final_passed"]
+    doc = result
     if out is not None:
         from srbdesign.io.design import write_design
 
@@ -125,7 +113,7 @@ def verify_command(
         figs = []
         by_name = {r.name: r for r in rs.records}
         for rid, (ari, irm) in responses.items():
-            figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, bearing.beta,
+            figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, result["beta"],
                                                             force=force)]
         result["figures"] = figs
     print_warnings(warnings)
@@ -137,33 +125,19 @@ def verify_command(
         raise typer.Exit(code=1)
 
 
-def _resolve_design(design: Path | None, options: dict, period: float | None):
-    """(design document, source, overridden, notes) by the rules of the module docstring."""
+def _design_file(design: Path | None, options: dict) -> tuple[dict | None, str]:
+    """(design document or None, where the design comes from), by the rules of the module docstring."""
     from srbdesign.io.design import read_design
-    from srbdesign.workflow import SizeOptions, apply_overrides, as_given_design, size
 
-    notes: list[str] = []
     if design is not None:
-        doc, changed = apply_overrides(read_design(design), options)
-        return doc, str(design), changed, notes
+        return read_design(design), str(design)
     if options["pga"] is not None and options["beta"] is None:
-        sized = size(SizeOptions(
-            pga=options["pga"], target=options["target"], mass=options["mass"], srbs=options["srbs"],
-            theta_u=options["theta_u"], theta_l=options["theta_l"], friction=options["friction"],
-            friction_ratio=options["friction_ratio"], arc_radius=options["arc_radius"],
-            arc_range=options["arc_range"], roller_mass_ratio=options["roller_mass_ratio"], period=period,
-        ))
-        notes += sized["warnings"]
-        return sized, "sized here (srbdesign size)", [], notes
+        return None, "sized here (srbdesign size)"
     if options["beta"] is not None:
-        return as_given_design(options), "bearing options", [], notes
+        return None, "bearing options"
     if DEFAULT_DESIGN.exists():
-        doc, changed = apply_overrides(read_design(DEFAULT_DESIGN), options)
-        return doc, str(DEFAULT_DESIGN), changed, notes
-    raise InputError(
-        "no design to verify: give --design FILE, run `srbdesign size --pga ... --target ...` first "
-        "(it writes ./design.yaml), give --pga and --target to size here, or give the bearing with --beta"
-    )
+        return read_design(DEFAULT_DESIGN), str(DEFAULT_DESIGN)
+    return None, "none"
 
 
 def _progress(n: int, quiet: bool):

@@ -251,12 +251,12 @@ def _target_g(job: dict, opts: dict) -> float:
 
 
 def _indices(compare: str, a: float, d: float, a0: float, d0: float) -> dict:
+    from srbdesign.workflow import R_a, R_d, Err_a, Err_d
+
     ka, kd, _ = COMPARE[compare]
-    if compare == "err":
-        return {ka: (a / a0 - 1.0) * 100.0 if a0 > 0 else None,
-                kd: (d / d0 - 1.0) * 100.0 if d0 > 0 else None}
-    return {ka: (a / a0 - 1.0) * 100.0 if a0 > 0 else None,
-            kd: (1.0 - d / d0) * 100.0 if d0 > 0 else None}
+    if compare == "err":  # eqs (17), (18)
+        return {ka: Err_a(a, a0), kd: Err_d(d, d0)}
+    return {ka: R_a(a, a0), kd: R_d(d, d0)}  # eqs (23), (24)
 
 
 def _peaks(res: dict) -> dict:

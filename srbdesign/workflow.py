@@ -15,7 +15,7 @@ from srbdesign.core.models import make_bearing
 from srbdesign.core.sizing import (
     find_max_beta, flywheel_mass, gear_ratio, gear_ratio_of, solve_eq10,
 )
-from srbdesign.errors import DesignError, ParameterError, require_number
+from srbdesign.errors import DesignError, InputError, ParameterError, require_number
 from srbdesign.units import G
 
 #: Defaults of ``srbdesign size`` (Section 4 and the paper's design example).
@@ -221,11 +221,6 @@ def size(opts: SizeOptions) -> dict:
     }
 
 
-
-__all__ = ["SizeOptions", "SIZE_DEFAULTS", "size",
-           "verify", "adjust_beta", "R_a", "R_d", "suite_value", "suite_summary", "run_record_pair"]
-
-
 # --- verification on records (Section 3.3, last box of Figure 24) ------------------------------
 
 #: Default pass tolerance: the paper calls 0.12 g against a 0.1 g target "almost comparable".
@@ -245,7 +240,17 @@ def R_d(D_ari: float, D_irm: float) -> float | None:
     return (1.0 - D_ari / D_irm) * 100.0 if D_irm > 0 else None
 
 
-def _record_set(record) -> str:
+def Err_a(A_irm: float, A_srb: float) -> float | None:
+    """Eq (17): ``Err_a = (A_IRM-SRB / A_SRB - 1) x 100 %`` (None when the SRB peak is zero)."""
+    return (A_irm / A_srb - 1.0) * 100.0 if A_srb > 0 else None
+
+
+def Err_d(D_irm: float, D_srb: float) -> float | None:
+    """Eq (18): ``Err_d = (D_IRM-SRB / D_SRB - 1) x 100 %`` (None when the SRB never moved)."""
+    return (D_irm / D_srb - 1.0) * 100.0 if D_srb > 0 else None
+
+
+def record_set(record) -> str:
     s = record.metadata.get("set")
     return s if s in ("far-field", "near-fault") else "other"
 
@@ -260,7 +265,7 @@ def run_record_pair(bearing, record, keep_histories: bool = False):
     irm = simulate(bearing.with_beta(0.0), exc, store_history=keep_histories)
     row = {
         "id": record.name,
-        "set": _record_set(record),
+        "set": record_set(record),
         "pga_g": record.pga_g,
         "pgv_mps": record.pgv_mps,
         "peak_acceleration_g": ari.peak_acceleration_g,
@@ -537,3 +542,68 @@ def as_given_design(options: dict) -> dict:
     if doc["target_g"] is None:
         doc["target_g"] = doc["constant_acceleration_g"]
     return doc
+
+
+def resolve_design(document: dict | None, options: dict, sizing: dict | None = None):
+    """The design a verification checks (issue 5), as ``(design document, overridden, notes)``.
+
+    - ``document`` given (a design file, or a size job's result): it, with the bearing options,
+      ``target`` and ``pga`` in ``options`` overriding its values;
+    - else ``options["pga"]`` without ``options["beta"]``: size first, with ``sizing``
+      (period, ramp_time, duration, slope_step, beta_max, beta_tol);
+    - else ``options["beta"]``: the bearing as given (Section 3.3 defaults for the rest).
+    """
+    if document is not None:
+        doc, changed = apply_overrides(document, options)
+        return doc, changed, []
+    if options.get("pga") is not None and options.get("beta") is None:
+        keys = ("pga", "target", "mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
+                "arc_radius", "arc_range", "roller_mass_ratio")
+        sized = size(SizeOptions(**{k: options.get(k) for k in keys}, **(sizing or {})))
+        return sized, [], list(sized["warnings"])
+    if options.get("beta") is not None:
+        return as_given_design(options), [], []
+    raise InputError(
+        "no design to verify: give --design FILE, run `srbdesign size --pga ... --target ...` first "
+        "(it writes ./design.yaml), give --pga and --target to size here, or give the bearing with --beta"
+    )
+
+
+def verify_design(doc_design: dict, records, *, tolerance: float = DEFAULT_TOLERANCE,
+                  criterion: str = "auto", adjust: bool = False, beta_tol: float = 1e-3,
+                  keep_histories: bool = False, progress=None) -> tuple[dict, dict]:
+    """Verify a design document on records and, with ``adjust``, lower beta until it passes.
+
+    Returns ``(result, responses)``: the result has the keys of ``verify --json`` (``beta``,
+    ``passed``, ``criterion``, ``records``, ``summary``, ``suite_value_g``, ``limit_g``, ...,
+    ``adjust``, ``final_passed``, ``bearing``, ``warnings``); with an adjusted beta the design
+    document is updated in place (:func:`sync_design`).
+    """
+    bearing = bearing_block_to_bearing(doc_design["bearing"])
+    target_g = doc_design.get("target_g")
+    if target_g is None:
+        raise InputError("--target: no acceleration target (give --target, or a design file)")
+    doc, responses = verify(bearing, records, target_g=target_g, pga_demand_g=doc_design.get("pga_g"),
+                            tolerance=tolerance, criterion=criterion, keep_histories=keep_histories,
+                            progress=progress)
+    warnings = list(bearing.warnings) + doc.pop("warnings")
+    result = {"beta": doc["beta"], "passed": doc["passed"], "criterion": doc["criterion"], **doc,
+              "warnings": warnings, "bearing": dict(doc_design["bearing"])}
+    final = doc["passed"]
+    if adjust:
+        adj = adjust_beta(bearing, records, target_g=target_g, tolerance=tolerance,
+                          criterion=criterion, beta_tol=beta_tol)
+        result["adjust"] = adj
+        final = adj["beta"] is not None
+        if adj["needed"] and adj["beta"] is not None:
+            doc_design["bearing"]["beta"] = adj["beta"]
+            sync_design(doc_design, note=f"beta adjusted by verify --adjust from {doc['beta']:.6g} "
+                                         f"to {adj['beta']:.6g}")
+    result["final_passed"] = final
+    return result, responses
+
+
+__all__ = ["SizeOptions", "SIZE_DEFAULTS", "size", "verify", "adjust_beta", "R_a", "R_d",
+           "Err_a", "Err_d", "record_set", "suite_value", "suite_summary", "run_record_pair",
+           "apply_overrides", "sync_design", "bearing_block_to_bearing", "as_given_design",
+           "resolve_design", "verify_design"]

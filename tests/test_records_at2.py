@@ -80,7 +80,7 @@ BAD_FILES = {
     "bad_npts_line.AT2": ("expected 'NPTS= n, DT= dt SEC', found 'NUMBER OF POINTS 5, STEP .01'", 4),
     "dt_zero.AT2": ("DT=.0000: expected a positive time step in seconds", 4),
     "dt_negative.AT2": ("DT=-.0100: expected a positive time step in seconds", 4),
-    "npts_zero.AT2": ("NPTS=0: expected a positive number of points", 4),
+    "npts_zero.AT2": ("NPTS=0: expected at least 2 points (a time history)", 4),
     "too_few_values.AT2": ("NPTS=12 but 10 values read", None),
     "non_numeric.AT2": ("non-numeric value 'abc', expected a number in g", 6),
     "nan_value.AT2": ("non-finite value 'NaN'", 5),

@@ -76,7 +76,7 @@ BAD_YAML = {
     "yaml_value_text.yaml": (6, "acceleration[1]: '1.0e3' is not a number (PyYAML reads numbers like 1.0e3"),
     "yaml_value_nan.yaml": (4, "acceleration[1]: nan is not finite"),
     "yaml_duplicate_key.yaml": (4, "invalid YAML: duplicate key 'dt' (first at line 2)"),
-    "yaml_empty_accel.yaml": (4, "acceleration: expected a non-empty list of numbers, found []"),
+    "yaml_empty_accel.yaml": (4, "acceleration: expected a list of at least 2 numbers, found []"),
     "yaml_not_mapping.yaml": (1, "expected a mapping with keys name, dt, units, acceleration, metadata, found list"),
     "yaml_syntax.yaml": (3, "invalid YAML: expected ',' or ']'"),
     "yaml_unknown_key.yaml": (None, "2 problems:\n  - line 3: unknown key 'unit'"),

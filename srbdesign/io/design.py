@@ -104,7 +104,8 @@ def read_design(path: str | Path) -> dict:
     for key in ("pga_g", "target_g"):
         if key not in doc:
             problems.append(f"{key}: missing (expected the design's {'PGA demand' if key == 'pga_g' else 'acceleration target'} [g])")
-        elif isinstance(doc[key], bool) or not isinstance(doc[key], (int, float)) or not doc[key] > 0:
+        elif isinstance(doc[key], bool) or not isinstance(doc[key], (int, float)) or \
+                not (math.isfinite(doc[key]) and doc[key] > 0):
             problems.append(f"{key}: {doc[key]!r} (expected a positive acceleration [g])")
     if problems:
         raise ConfigError(problems, p)

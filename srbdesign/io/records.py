@@ -298,8 +298,8 @@ def _parse_npts_dt(path: Path, line: str) -> tuple[int, float]:
         raise RecordFormatError(path, f"{_NPTS_DT_EXPECTED}, found {_show(line)}", 4)
     npts = int(match.group("npts"))
     dt = _to_float(match.group("dt"))
-    if npts <= 0:
-        raise RecordFormatError(path, f"NPTS={npts}: expected a positive number of points", 4)
+    if npts < 2:
+        raise RecordFormatError(path, f"NPTS={npts}: expected at least 2 points (a time history)", 4)
     if not math.isfinite(dt) or dt <= 0:
         raise RecordFormatError(
             path, f"DT={match.group('dt')}: expected a positive time step in seconds", 4
@@ -494,11 +494,11 @@ def read_yaml_record(path: str | Path) -> Record:
     values: list[float] = []
     if "acceleration" not in data:
         problems.append((None, "acceleration: missing, expected a list of numbers"))
-    elif not isinstance(accel, list) or not accel:
+    elif not isinstance(accel, list) or len(accel) < 2:
         problems.append(
             (
                 line_of("acceleration"),
-                f"acceleration: expected a non-empty list of numbers, found {_found(accel)}",
+                f"acceleration: expected a list of at least 2 numbers, found {_found(accel)}",
             )
         )
     else:

@@ -1,4 +1,4 @@
 name: x
 dt: 0.01
 unit: g
-acceleration: [0.1]
+acceleration: [0.1, 0.2]
