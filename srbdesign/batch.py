@@ -421,18 +421,11 @@ def load_config(path: str | Path, records_dir: str | Path | None = None) -> Conf
 
 
 def _merge(defaults: dict, own: dict, allowed: dict) -> dict:
-    """Defaults the job's kind accepts, then the job's own options (friction and friction_ratio,
-    arc_radius and arc_range replace each other as in :func:`srbdesign.sweep.merge_options`)."""
-    out = {k: v for k, v in defaults.items() if k in allowed}
-    for alt in (("friction", "friction_ratio"), ("friction_ratio", "friction")):
-        if alt[0] in own:
-            out.pop(alt[1], None)
-    if "arc_range" in own and "arc_radius" not in own:
-        out.pop("arc_radius", None)
-    if "arc_radius" in own and "arc_range" not in own:
-        out.pop("arc_range", None)
-    out.update(own)
-    return out
+    """Defaults the job's kind accepts, then the job's own options (alternatives such as
+    friction/friction_ratio replace each other: :func:`srbdesign.workflow.merge_options`)."""
+    from srbdesign.workflow import merge_options
+
+    return merge_options({k: v for k, v in defaults.items() if k in allowed}, own)
 
 
 def _dry_bearing(col: _Collector, jpath: str, opts: dict, label: str = "") -> None:
@@ -818,7 +811,6 @@ def _size_options(o: dict):
 
 def _run_job(payload: dict) -> dict:
     """One size, verify or analyze job (in edge units); the loops for the figures ride along."""
-    from srbdesign.core.integrator import simulate
     from srbdesign.workflow import size
 
     kind, o = payload["kind"], payload["options"]
@@ -830,22 +822,17 @@ def _run_job(payload: dict) -> dict:
         return _run_verify(payload)
     if kind == "analyze":
         from srbdesign.core.excitation import SampledExcitation
+        from srbdesign.workflow import analyze, harmonic_info, record_info
 
         bearing = sw.bearing_from_options(o)
         if payload.get("record") is not None:
             rec = payload["record"]
             exc = SampledExcitation(rec.dt, rec.accel_mps2, rec.name)
-            info = {"kind": f"record {rec.name}", "record": rec.name, "npts": rec.npts, "dt_s": rec.dt,
-                    "pga_g": rec.pga_g, "pgv_mps": rec.pgv_mps}
+            info = record_info(rec)
         else:
             exc = sw.harmonic_from_options(o)
-            info = {"kind": "harmonic (eq 16)", "A_g_g": o["amplitude"], "T_g_s": o["period"],
-                    "T_0_s": exc.ramp_time, "T_s": exc.duration, "samples_per_cycle": exc.samples_per_cycle}
-        r = simulate(bearing, exc, store_history=True)
-        summary = r.summary()
-        doc = {"peak_acceleration_g": summary.pop("peak_acceleration_g"),
-               "peak_displacement_m": summary.pop("peak_displacement_m"), **summary,
-               "bearing": bearing.describe(), "excitation": info, "warnings": list(r.warnings)}
+            info = harmonic_info(exc)
+        doc, r = analyze(bearing, exc, info)
         loop = sw._last_cycles(r, exc.T_g) if payload.get("record") is None else \
             {"x": r.x, "v": r.v, "a_g": r.a_abs / sw.G}
         hist = {"t": r.t, "x": r.x, "a_g": r.a_abs / sw.G}

@@ -13,16 +13,12 @@ from srbdesign.cli_common import (
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
 )
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
-from srbdesign.core.integrator import simulate
-from srbdesign.core.models import make_bearing
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
+from srbdesign.workflow import analyze, bearing_from_options, harmonic_info, record_info
 
 analyze_app = typer.Typer(help="Analyse one bearing under eq (16) harmonic excitation or a record.",
                           no_args_is_help=True)
-
-#: Defaults of ``analyze``: the paper's Table 1 SRB (m = 1 t, theta_l = 3 deg, F_D = 550 N, R = 0.1 m).
-TABLE1 = dict(m=1000.0, theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, R_m=0.0, beta=0.0)
 
 
 def check_positive(option: str, value: float, unit: str) -> None:
@@ -30,35 +26,8 @@ def check_positive(option: str, value: float, unit: str) -> None:
     require_number(option, value, unit)
 
 
-def bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius, arc_range,
-                         roller_mass_ratio, beta, defaults=TABLE1):
-    """Bearing options (edge units) -> Bearing; unset options take ``defaults``."""
-    m = defaults["m"] if mass is None else mass
-    if friction is None and friction_ratio is None:
-        friction, friction_ratio = defaults.get("F_D"), defaults.get("mu_star")
-    R, d = arc_radius, arc_range
-    if R is None and d is None:
-        R, d = defaults.get("R"), defaults.get("d")
-    return make_bearing(
-        m=m,
-        theta_u_deg=defaults["theta_u_deg"] if theta_u is None else theta_u,
-        theta_l_deg=defaults["theta_l_deg"] if theta_l is None else theta_l,
-        F_D=friction, mu_star=friction_ratio, R=R, d=d,
-        R_m=defaults["R_m"] if roller_mass_ratio is None else roller_mass_ratio,
-        beta=defaults["beta"] if beta is None else beta,
-    )
-
-
-def _report(bearing, excitation_info: dict, response, as_json: bool, history: Path | None) -> None:
-    summary = response.summary()
-    doc = {
-        "peak_acceleration_g": summary.pop("peak_acceleration_g"),
-        "peak_displacement_m": summary.pop("peak_displacement_m"),
-        **summary,
-        "bearing": bearing.describe(),
-        "excitation": excitation_info,
-        "warnings": list(response.warnings),
-    }
+def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
+    excitation_info = doc["excitation"]
     if history is not None:
         _write_history(response, history)
         doc["history_csv"] = str(history)
@@ -130,19 +99,18 @@ def harmonic(
     history: HistoryOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
-    """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB."""
+    """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB (workflow.TABLE1_OPTIONS)."""
     check_positive("--amplitude", amplitude, "g")
     if amplitude > 20:
         raise ParameterError("--amplitude", amplitude, "at most 20 g")
     check_positive("--period", period, "s")
     _check_history(history)
-    bearing = bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius,
-                                   arc_range, roller_mass_ratio, beta)
+    bearing = bearing_from_options(dict(
+        mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
+        arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta))
     exc = Harmonic(amplitude * G, period, ramp_time, duration, samples_per_cycle)
-    r = simulate(bearing, exc, store_history=history is not None)
-    info = {"kind": "harmonic (eq 16)", "A_g_g": amplitude, "T_g_s": period,
-            "T_0_s": exc.ramp_time, "T_s": exc.duration, "samples_per_cycle": samples_per_cycle}
-    _report(bearing, info, r, as_json, history)
+    doc, r = analyze(bearing, exc, harmonic_info(exc), store_history=history is not None)
+    _report(doc, r, as_json, history)
 
 
 @analyze_app.command("record")
@@ -164,10 +132,9 @@ def record(
     _check_history(history)
     rec = resolve_record(spec, records_dir, scale_pga=scale_pga)
     print_warnings(rec.warnings)
-    bearing = bearing_from_options(mass, theta_u, theta_l, friction, friction_ratio, arc_radius,
-                                   arc_range, roller_mass_ratio, beta)
-    r = simulate(bearing, SampledExcitation(rec.dt, rec.accel_mps2, rec.name),
-                 store_history=history is not None)
-    info = {"kind": f"record {rec.name}", "record": rec.name, "path": rec.path, "npts": rec.npts,
-            "dt_s": rec.dt, "pga_g": rec.pga_g, "pgv_mps": rec.pgv_mps}
-    _report(bearing, info, r, as_json, history)
+    bearing = bearing_from_options(dict(
+        mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
+        arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta))
+    exc = SampledExcitation(rec.dt, rec.accel_mps2, rec.name)
+    doc, r = analyze(bearing, exc, {**record_info(rec), "path": rec.path}, store_history=history is not None)
+    _report(doc, r, as_json, history)

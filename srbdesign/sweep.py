@@ -25,12 +25,10 @@ from typing import Any
 import numpy as np
 
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
-from srbdesign.core.models import make_bearing
 from srbdesign.units import G
+from srbdesign.workflow import BEARING_OPTIONS, TABLE1_OPTIONS, bearing_from_options, merge_options  # noqa: F401
 
 #: Bearing options (names of the CLI options, underscores), edge units.
-BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
-                   "arc_radius", "arc_range", "roller_mass_ratio", "beta")
 #: Eq (16) harmonic options (``srbdesign analyze harmonic``).
 HARMONIC_OPTIONS = ("amplitude", "period", "ramp_time", "duration", "samples_per_cycle")
 
@@ -55,11 +53,6 @@ PARAMETERS: dict[str, tuple[str, str]] = {
 ALIASES: dict[str, str] = {**{sym: opt for opt, (sym, _) in PARAMETERS.items()},
                            **{opt: opt for opt in PARAMETERS}}
 
-#: Table 1 of the paper: the bearing of ``analyze`` and ``sweep`` when an option is not given.
-TABLE1_OPTIONS: dict[str, Any] = {"mass": 1000.0, "srbs": 1, "theta_u": 0.0, "theta_l": 3.0,
-                                  "friction": 550.0, "arc_radius": 0.1, "roller_mass_ratio": 0.0,
-                                  "beta": 0.0}
-
 COMPARE = {"err": ("Err_a_pct", "Err_d_pct", "eqs (17), (18)"),
            "r": ("R_a_pct", "R_d_pct", "eqs (23), (24)")}
 
@@ -75,45 +68,6 @@ def axis_label(option: str) -> str:
 
 
 # --- options -> model objects ----------------------------------------------------------------
-
-def merge_options(base: dict, overrides: dict) -> dict:
-    """``base`` updated by ``overrides``, keeping alternatives consistent: friction and
-    friction_ratio replace each other; an arc radius (or a slope) given without an arc range
-    lets d follow from continuity again, an arc range given alone lets R follow."""
-    out = dict(base)
-    for key, val in overrides.items():
-        out[key] = val
-    if "friction" in overrides and "friction_ratio" not in overrides:
-        out.pop("friction_ratio", None)
-    if "friction_ratio" in overrides and "friction" not in overrides:
-        out.pop("friction", None)
-    if "arc_range" not in overrides:
-        if "arc_radius" in overrides or "theta_u" in overrides or "theta_l" in overrides:
-            if out.get("arc_radius") is not None:
-                out.pop("arc_range", None)
-    elif "arc_radius" not in overrides:
-        out.pop("arc_radius", None)
-    return out
-
-
-def bearing_from_options(opts: dict):
-    """Bearing (SI) from edge-unit options; unset options take :data:`TABLE1_OPTIONS`.
-
-    ``friction`` is per friction bearing (``srbs`` of them share the mass), as in ``size``.
-    """
-    o = dict(TABLE1_OPTIONS)
-    if "friction_ratio" in opts and opts["friction_ratio"] is not None:
-        o.pop("friction")
-    if opts.get("arc_range") is not None and opts.get("arc_radius") is None:
-        o.pop("arc_radius")
-    o.update({k: v for k, v in opts.items() if v is not None and k in BEARING_OPTIONS})
-    srbs = int(o.get("srbs", 1))
-    F_D = o["friction"] * srbs if o.get("friction") is not None else None
-    return make_bearing(m=o["mass"], theta_u_deg=o["theta_u"], theta_l_deg=o["theta_l"], F_D=F_D,
-                        mu_star=o.get("friction_ratio") if F_D is None else None,
-                        R=o.get("arc_radius"), d=o.get("arc_range"),
-                        R_m=o["roller_mass_ratio"], beta=o["beta"])
-
 
 def harmonic_from_options(opts: dict) -> Harmonic:
     """Eq (16) from ``amplitude`` [g], ``period`` [s], ``ramp_time``/``duration`` [s]."""

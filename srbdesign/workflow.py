@@ -603,7 +603,82 @@ def verify_design(doc_design: dict, records, *, tolerance: float = DEFAULT_TOLER
     return result, responses
 
 
+# --- options (edge units) -> bearing; one analysis ------------------------------------------------
+
+#: Bearing options, named as on the command line (``--theta-l`` -> ``theta_l``).
+BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
+                   "arc_radius", "arc_range", "roller_mass_ratio", "beta")
+
+#: Table 1 of the paper: the bearing of ``analyze`` and ``sweep`` when an option is not given.
+TABLE1_OPTIONS: dict[str, Any] = {"mass": 1000.0, "srbs": 1, "theta_u": 0.0, "theta_l": 3.0,
+                                  "friction": 550.0, "arc_radius": 0.1, "roller_mass_ratio": 0.0,
+                                  "beta": 0.0}
+
+
+def merge_options(base: dict, overrides: dict) -> dict:
+    """``base`` updated by ``overrides``, keeping alternatives consistent: friction and
+    friction_ratio replace each other; an arc radius (or a slope) given without an arc range
+    lets d follow from continuity again, an arc range given alone lets R follow."""
+    out = dict(base)
+    out.update(overrides)
+    if "friction" in overrides and "friction_ratio" not in overrides:
+        out.pop("friction_ratio", None)
+    if "friction_ratio" in overrides and "friction" not in overrides:
+        out.pop("friction", None)
+    if "arc_range" not in overrides:
+        if "arc_radius" in overrides or "theta_u" in overrides or "theta_l" in overrides:
+            if out.get("arc_radius") is not None:
+                out.pop("arc_range", None)
+    elif "arc_radius" not in overrides:
+        out.pop("arc_radius", None)
+    return out
+
+
+def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS):
+    """Bearing (SI) from edge-unit options (None = not given); unset options take ``defaults``.
+
+    ``friction`` is per friction bearing (``srbs`` of them share the mass), as in ``size``.
+    """
+    given = {k: v for k, v in opts.items() if v is not None and k in BEARING_OPTIONS}
+    if given.get("friction") is not None and given.get("friction_ratio") is not None:
+        raise ParameterError("F_D / mu_star", (given["friction"], given["friction_ratio"]),
+                             "only one of friction [N] and friction ratio")
+    o = merge_options(defaults, given)
+    srbs = int(o.get("srbs", 1))
+    F_D = o["friction"] * srbs if o.get("friction") is not None else None
+    return make_bearing(m=o["mass"], theta_u_deg=o["theta_u"], theta_l_deg=o["theta_l"], F_D=F_D,
+                        mu_star=o.get("friction_ratio") if F_D is None else None,
+                        R=o.get("arc_radius"), d=o.get("arc_range"),
+                        R_m=o["roller_mass_ratio"], beta=o["beta"])
+
+
+def analyze(bearing, excitation, info: dict, store_history: bool = True):
+    """One response-history analysis: ``(document, response)``; the document has the keys of
+    ``analyze --json`` (peaks, events, energy, the resolved bearing, the excitation)."""
+    from srbdesign.core.integrator import simulate
+
+    r = simulate(bearing, excitation, store_history=store_history)
+    summary = r.summary()
+    doc = {"peak_acceleration_g": summary.pop("peak_acceleration_g"),
+           "peak_displacement_m": summary.pop("peak_displacement_m"), **summary,
+           "bearing": bearing.describe(), "excitation": info, "warnings": list(r.warnings)}
+    return doc, r
+
+
+def harmonic_info(exc) -> dict:
+    """The ``excitation`` block of an eq (16) analysis (edge units)."""
+    return {"kind": "harmonic (eq 16)", "A_g_g": round(exc.A_g / G, 12), "T_g_s": exc.T_g, "T_0_s": exc.ramp_time,
+            "T_s": exc.duration, "samples_per_cycle": exc.samples_per_cycle}
+
+
+def record_info(record) -> dict:
+    """The ``excitation`` block of a record analysis."""
+    return {"kind": f"record {record.name}", "record": record.name, "npts": record.npts,
+            "dt_s": record.dt, "pga_g": record.pga_g, "pgv_mps": record.pgv_mps}
+
+
 __all__ = ["SizeOptions", "SIZE_DEFAULTS", "size", "verify", "adjust_beta", "R_a", "R_d",
            "Err_a", "Err_d", "record_set", "suite_value", "suite_summary", "run_record_pair",
            "apply_overrides", "sync_design", "bearing_block_to_bearing", "as_given_design",
-           "resolve_design", "verify_design"]
+           "resolve_design", "verify_design", "BEARING_OPTIONS", "TABLE1_OPTIONS",
+           "merge_options", "bearing_from_options", "analyze", "harmonic_info", "record_info"]

@@ -145,8 +145,8 @@ class Bearing:
         return {
             "model": "SRB" if (self.R_m == 0 and self.beta == 0) else ("IRM-SRB" if self.beta == 0 else "ARI-SRB"),
             "m_kg": self.m,
-            "theta_u_deg": math.degrees(self.theta_u),
-            "theta_l_deg": math.degrees(self.theta_l),
+            "theta_u_deg": round(math.degrees(self.theta_u), 12),
+            "theta_l_deg": round(math.degrees(self.theta_l), 12),
             "F_D_N": self.F_D,
             "mu_star": self.mu_star,
             "R_m": self.R_m,
