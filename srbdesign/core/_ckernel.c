@@ -181,6 +181,34 @@ static inline double solve_crossing(int is_arc, double target, double lo, double
     return 0.5 * (lo + hi);
 }
 
+/* Append one event (time, kind, x, v); 0 when the arrays are full (the caller retries). */
+static inline int push_event(double *Et, int64_t *Ek, double *Ex, double *Ev, int64_t ecap,
+                             int64_t *ne, double t, int64_t kind, double x, double v)
+{
+    if (*ne == ecap)
+        return 0;
+    Et[*ne] = t;
+    Ek[*ne] = kind;
+    Ex[*ne] = x;
+    Ev[*ne] = v;
+    *ne += 1;
+    return 1;
+}
+
+/* Append one history row (t, x, v, a); 0 when the arrays are full (the caller retries). */
+static inline int push_row(double *Ht, double *Hx, double *Hv, double *Ha, int64_t cap,
+                           int64_t *nh, double t, double x, double v, double a)
+{
+    if (*nh == cap)
+        return 0;
+    Ht[*nh] = t;
+    Hx[*nh] = x;
+    Hv[*nh] = v;
+    Ha[*nh] = a;
+    *nh += 1;
+    return 1;
+}
+
 /*
  * Integrate from rest at t[0]; ag [m/s^2] piecewise linear on t [s] (n_points samples).
  *
@@ -301,28 +329,18 @@ SRB_EXPORT int srb_integrate(const double *t, const double *ag, int64_t n_points
                 /* regime starts exactly on the boundary: switch range first (no time passes) */
                 if (zone == 0 && sd * x >= d) {
                     zone = s;
-                    if (ne == ecap) {
+                    if (!push_event(Et, Ek, Ex, Ev, ecap, &ne, tc, EV_ENTER_SLOPE, x, v)) {
                         status = STATUS_FULL;
                         break;
                     }
-                    Et[ne] = tc;
-                    Ek[ne] = EV_ENTER_SLOPE;
-                    Ex[ne] = x;
-                    Ev[ne] = v;
-                    ne += 1;
                     continue;
                 }
                 if (zone != 0 && s == -zone && (double)zone * x <= d) {
                     zone = 0;
-                    if (ne == ecap) {
+                    if (!push_event(Et, Ek, Ex, Ev, ecap, &ne, tc, EV_ENTER_ARC, x, v)) {
                         status = STATUS_FULL;
                         break;
                     }
-                    Et[ne] = tc;
-                    Ek[ne] = EV_ENTER_ARC;
-                    Ex[ne] = x;
-                    Ev[ne] = v;
-                    ne += 1;
                     continue;
                 }
                 if (sd * v < 0.0) {
@@ -448,16 +466,9 @@ SRB_EXPORT int srb_integrate(const double *t, const double *ag, int64_t n_points
                 peak_x = fabs(x);
                 t_px = tc;
             }
-            if (store) {
-                if (nh == cap) {
-                    status = STATUS_FULL;
-                    break;
-                }
-                Ht[nh] = tc;
-                Hx[nh] = x;
-                Hv[nh] = v;
-                Ha[nh] = a_left;
-                nh += 1;
+            if (store && !push_row(Ht, Hx, Hv, Ha, cap, &nh, tc, x, v, a_left)) {
+                status = STATUS_FULL;
+                break;
             }
             if (ev_kind == 0)
                 continue;
@@ -505,16 +516,9 @@ SRB_EXPORT int srb_integrate(const double *t, const double *ag, int64_t n_points
                 }
                 mode = snew;
             }
-            if (kind != 0) {
-                if (ne == ecap) {
-                    status = STATUS_FULL;
-                    break;
-                }
-                Et[ne] = tc;
-                Ek[ne] = kind;
-                Ex[ne] = x;
-                Ev[ne] = v;
-                ne += 1;
+            if (kind != 0 && !push_event(Et, Ek, Ex, Ev, ecap, &ne, tc, kind, x, v)) {
+                status = STATUS_FULL;
+                break;
             }
             double a_right;
             if (mode == 0)
@@ -525,16 +529,9 @@ SRB_EXPORT int srb_integrate(const double *t, const double *ag, int64_t n_points
                 peak_a = fabs(a_right);
                 t_pa = tc;
             }
-            if (store && a_right != a_left) {
-                if (nh == cap) {
-                    status = STATUS_FULL;
-                    break;
-                }
-                Ht[nh] = tc;
-                Hx[nh] = x;
-                Hv[nh] = v;
-                Ha[nh] = a_right;
-                nh += 1;
+            if (store && a_right != a_left && !push_row(Ht, Hx, Hv, Ha, cap, &nh, tc, x, v, a_right)) {
+                status = STATUS_FULL;
+                break;
             }
         }
         if (status != STATUS_OK)
