@@ -270,11 +270,23 @@ def _hint(key: str, allowed) -> str:
 
 
 class _Collector:
+    """Every problem of a config, with its key path; :meth:`located` adds the lines."""
+
     def __init__(self):
         self.problems: list[str] = []
+        self.paths: list[str] = []
 
     def add(self, path: str, message: str) -> None:
         self.problems.append(f"{path}: {message}")
+        self.paths.append(path)
+
+    def located(self, lines: dict[str, int]) -> list[str]:
+        """``line N: key.path: message``, in file order."""
+        from srbdesign.io.yamlio import line_of
+
+        rows = [(line_of(lines, path), i, msg) for i, (path, msg) in enumerate(zip(self.paths, self.problems))]
+        rows.sort(key=lambda r: (r[0] is None, r[0] or 0, r[1]))
+        return [f"line {ln}: {msg}" if ln else msg for ln, _, msg in rows]
 
     def bad(self, path: str, value: Any, expected: str) -> None:
         self.add(path, f"got {value!r}, expected {expected}")
@@ -336,10 +348,10 @@ def load_config(path: str | Path, records_dir: str | Path | None = None) -> Conf
     ``records_dir`` (``--records-dir``) overrides the config's ``records_dir``; without either,
     ``$SRBDESIGN_RECORDS``, else ``./records``.
     """
-    from srbdesign.io.design import load_yaml
+    from srbdesign.io.yamlio import load_yaml_with_lines
 
     p = Path(path)
-    raw = load_yaml(p)
+    raw, lines = load_yaml_with_lines(p)
     col = _Collector()
     if not isinstance(raw, dict):
         raise ConfigError("expected a mapping with a 'jobs' list", p)
@@ -416,7 +428,7 @@ def load_config(path: str | Path, records_dir: str | Path | None = None) -> Conf
     for job, where, jpath in pending_verify:
         _check_verify(col, job, where, jpath, resolver, size_jobs)
     if col.problems:
-        raise ConfigError(col.problems, p)
+        raise ConfigError(col.located(lines), p)
     return Config(p, name, title, description, tuple(formats), jobs)
 
 

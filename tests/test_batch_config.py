@@ -24,9 +24,33 @@ def write(tmp_path: Path, text: str, name: str = "study.yaml") -> Path:
 
 
 def problems(path: Path, **kw) -> list[str]:
+    """The problems, without their ``line N: `` prefix (checked in test_problems_have_lines)."""
+    import re
+
     with pytest.raises(ConfigError) as info:
         load_config(path, **kw)
-    return info.value.problems
+    return [re.sub(r"^line \d+: ", "", p) for p in info.value.problems]
+
+
+def test_problems_have_lines_in_file_order(tmp_path):
+    """STYLE: errors name the file, the line, the key path, the value and what was expected."""
+    p = write(tmp_path, """
+        jobs:
+          - kind: analyze
+            amplitude: 0.3
+            period: -1
+          - kind: analyze
+            amplitude: 0.3
+            period: 1
+            bearing:
+              theta_l: 20
+    """)
+    with pytest.raises(ConfigError) as info:
+        load_config(p)
+    got = info.value.problems
+    assert got[0].startswith("line 5: jobs[0].period: got -1")
+    assert got[1].startswith("line 10: jobs[1].bearing.theta_l: got 20")
+    assert str(p) in str(info.value)
 
 
 def test_valid_config_normalises_jobs(tmp_path):
@@ -202,8 +226,8 @@ def test_cli_lists_all_problems_and_exits_1(tmp_path):
     res = CliRunner().invoke(app, ["run", str(p), "--out", str(tmp_path / "out")])
     assert res.exit_code == 1
     assert f"Error: {p}: 2 problems:" in res.output
-    assert "  - jobs[0].pga: got 0, expected a positive acceleration [g]" in res.output
-    assert "  - jobs[0].theta-u: unknown key (option names use underscores: did you mean 'theta_u'?)" in res.output
+    assert "  - line 3: jobs[0].pga: got 0, expected a positive acceleration [g]" in res.output
+    assert "  - line 3: jobs[0].theta-u: unknown key (option names use underscores: did you mean 'theta_u'?)" in res.output
     assert not (tmp_path / "out").exists()  # nothing ran
 
 

@@ -15,7 +15,7 @@ import yaml
 from srbdesign import __version__
 from srbdesign.errors import ConfigError
 from srbdesign.io.files import MARKER, guard_output
-from srbdesign.io.yamlio import load_yaml
+from srbdesign.io.yamlio import line_of, load_yaml_with_lines
 from srbdesign.units import G
 
 FORMAT_KEY = "srbdesign_design"
@@ -64,7 +64,7 @@ def _plain(obj: Any) -> Any:
 def read_design(path: str | Path) -> dict:
     """Read and check a design file; every problem is listed (key path, value, expectation)."""
     p = Path(path)
-    doc = load_yaml(p)
+    doc, lines = load_yaml_with_lines(p)
     if not isinstance(doc, dict):
         raise ConfigError("expected a mapping with a 'bearing' block (a file written by "
                           "`srbdesign size`)", p)
@@ -108,5 +108,9 @@ def read_design(path: str | Path) -> dict:
                 not (math.isfinite(doc[key]) and doc[key] > 0):
             problems.append(f"{key}: {doc[key]!r} (expected a positive acceleration [g])")
     if problems:
-        raise ConfigError(problems, p)
+        located = []
+        for msg in problems:
+            line = line_of(lines, msg.split(":", 1)[0].strip())
+            located.append(f"line {line}: {msg}" if line else msg)
+        raise ConfigError(located, p)
     return doc

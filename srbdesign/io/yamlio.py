@@ -59,8 +59,36 @@ def parse_yaml(text: str, fail: Callable[[str, int | None], Exception]) -> tuple
     return data, node
 
 
-def load_yaml(path: str | Path) -> Any:
-    """Read a YAML file (designs, configs); every problem is a ConfigError with file and line."""
+def key_lines(node: Any, path: str = "") -> dict[str, int]:
+    """Line (1-based) of every key path in a composed YAML tree: ``jobs[2].bearing.theta_l``."""
+    out: dict[str, int] = {}
+    if isinstance(node, yaml.MappingNode):
+        for key_node, value_node in node.value:
+            if isinstance(key_node, yaml.ScalarNode):
+                sub = f"{path}.{key_node.value}" if path else str(key_node.value)
+                out[sub] = key_node.start_mark.line + 1
+                out.update(key_lines(value_node, sub))
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            sub = f"{path}[{i}]"
+            out[sub] = item.start_mark.line + 1
+            out.update(key_lines(item, sub))
+    return out
+
+
+def line_of(lines: dict[str, int], path: str) -> int | None:
+    """Line of ``path`` or of its nearest ancestor in ``lines`` (a missing key: its mapping)."""
+    while path:
+        if path in lines:
+            return lines[path]
+        cut = max(path.rfind("."), path.rfind("["))
+        path = path[:cut] if cut > 0 else ""
+    return None
+
+
+def load_yaml_with_lines(path: str | Path) -> tuple[Any, dict[str, int]]:
+    """Read a YAML file (designs, configs): ``(data, {key path: line})``; every problem is a
+    ConfigError with file and line."""
     p = Path(path)
 
     def fail(message: str, line: int | None) -> ConfigError:
@@ -72,4 +100,5 @@ def load_yaml(path: str | Path) -> Any:
         raise ConfigError(f"{p}: file not found") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise ConfigError(f"{p}: cannot read ({exc})") from None
-    return parse_yaml(text, fail)[0]
+    data, node = parse_yaml(text, fail)
+    return data, key_lines(node)
