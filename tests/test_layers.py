@@ -22,11 +22,12 @@ def test_core_sources_import_no_cli_yaml_plotting_or_io():
                 assert not any(name == f or name.startswith(f + ".") for f in FORBIDDEN), (path.name, name)
 
 
-def test_core_loads_no_cli_or_plotting_at_run_time():
-    """Run-time check (yaml is left out: numba itself imports it to read its config file)."""
+def test_core_loads_no_cli_yaml_plotting_or_numba_at_run_time():
+    """Run-time check of the integrator and sizing (the C kernel needs no numba; only
+    core.spectrum uses numba, which itself imports yaml)."""
     code = (
         "import sys, srbdesign.core, srbdesign.core.integrator, srbdesign.core.sizing;"
-        "bad=[m for m in ('typer','rich','matplotlib','click') if m in sys.modules];"
+        "bad=[m for m in ('typer','rich','matplotlib','click','yaml','numba') if m in sys.modules];"
         "print(','.join(bad))"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
