@@ -88,7 +88,7 @@ def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str
                           force: bool = False) -> list[Path]:
     """Per record: the loops (ARI and IRM overlaid) and the time histories."""
     out_dir = Path(out_dir)
-    curves = [(f"IRM-SRB (beta = 0)", irm, IRM_COLOR), (f"ARI-SRB (beta = {beta:.3g})", ari, ARI_COLOR)]
+    curves = [("IRM-SRB (beta = 0)", irm, IRM_COLOR), (f"ARI-SRB (beta = {beta:.3g})", ari, ARI_COLOR)]
     loops = plot_loops(out_dir / f"{record.name}_loops.{fmt}",
                        f"{record.name}: hysteresis loops (cf. Figure 22)", curves, force=force)
     hist = plot_histories(out_dir / f"{record.name}_histories.{fmt}",

@@ -182,7 +182,7 @@ def sweep_blocks(jr) -> list[Block]:
     exc = d["excitation"]
     desc = ("eq (16) harmonic " + ", ".join(f"{k} = {v:g}" for k, v in exc.items() if k != "kind")
             if exc["kind"] != "records" else f"{len(exc['records'])} records")
-    out.append(("p", f"Bearing: " + ", ".join(f"{k} = {v:g}" for k, v in d["bearing"].items())
+    out.append(("p", "Bearing: " + ", ".join(f"{k} = {v:g}" for k, v in d["bearing"].items())
                 + f"; excitation: {desc}."
                 + (f" Baseline: {d['baseline']['name']} ({', '.join(f'{k} = {v:g}' for k, v in d['baseline']['overrides'].items())})."
                    if d["baseline"] else "")

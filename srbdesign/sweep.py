@@ -26,7 +26,7 @@ import numpy as np
 
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.units import G
-from srbdesign.workflow import BEARING_OPTIONS, TABLE1_OPTIONS, bearing_from_options, merge_options  # noqa: F401
+from srbdesign.workflow import BEARING_OPTIONS, bearing_from_options, merge_options
 
 #: Bearing options (names of the CLI options, underscores), edge units.
 #: Eq (16) harmonic options (``srbdesign analyze harmonic``).
