@@ -6,17 +6,41 @@ from ``../shared/records/peer`` beside the clone (``SRBDESIGN_SHARED`` overrides
 
 from __future__ import annotations
 
+import atexit
 import csv
 import os
 import re
+import shutil
+import tempfile
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = REPO / "tests" / "data"
-GOOD = DATA / "good"
-BAD = DATA / "bad"
+
+
+def _materialise(src: Path) -> Path:
+    """The synthetic test files under their real names, in a temporary folder.
+
+    They are stored as ``*.AT2.txt`` / ``*.VT2.txt`` so that no file in the repository looks
+    like a (third-party) PEER record; every one of them is hand-made for these tests.
+    """
+    root = Path(tempfile.mkdtemp(prefix="srbdesign-testdata-"))
+    atexit.register(shutil.rmtree, root, ignore_errors=True)
+    for sub in ("good", "bad"):
+        (root / sub).mkdir()
+        for f in (src / sub).iterdir():
+            name = f.name
+            if name.lower().endswith((".at2.txt", ".vt2.txt", ".dt2.txt")):
+                name = name[: -len(".txt")]
+            shutil.copyfile(f, root / sub / name)
+    return root
+
+
+_TESTDATA = _materialise(DATA)
+GOOD = _TESTDATA / "good"
+BAD = _TESTDATA / "bad"
 EXAMPLES = REPO / "records" / "examples"
 SHARED = Path(os.environ.get("SRBDESIGN_SHARED", REPO.parent / "shared")).resolve()
 PEER_DIR = SHARED / "records" / "peer"

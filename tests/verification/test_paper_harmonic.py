@@ -3,7 +3,7 @@
 The paper reads these numbers off its figures (Figure 11) or reports them rounded, so the
 tolerances are those of a read-off: +-0.02 on beta for Section 3.2.1 (the brief's figure), and
 +-0.01 on the design example's beta = 0.295 (reported to three decimals, found by the paper's
-own search whose tolerance is not stated). Values marked [withheld] in the paper are not used.
+own search whose tolerance is not stated). Values the paper does not report in this copy are not used.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """Section 3.3 of the paper (Figures 20, 21): ARI-SRB against IRM-SRB on the real records.
 
 Needs ../shared/records/peer (skipped, naming the path, where absent). The paper gives signs and
-trends, not numbers (its averages are [withheld]), so these tests check signs and orderings.
+trends, not numbers (its averages are not reported here), so these tests check signs and orderings.
 """
 
 from __future__ import annotations
