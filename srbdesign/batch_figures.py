@@ -230,7 +230,7 @@ def _record_sweep_figures(p: dict, emit) -> None:
             j = flat.index(next(f for f in flat if f[0] is doc["series"][i] and f[1]["value"] == v))
             curves.append((labels[j], *plots_arrays(lp), colors[j], "-"))
         emit(f"loops_{ids[rk]}", plots.plot_shaded_loops, f"{study}: {ids[rk]}, hysteresis loops (cf. Figure 22)",
-             curves, legend_title=f"darker = later {sym} in the list")
+             curves, legend_title=f"darker = larger {sym}")
     spectra = plot.get("spectra")
     if spectra:
         damp = plot["spectra_damping"]
