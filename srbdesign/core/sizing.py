@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
+from srbdesign.core.excitation import Harmonic
 from srbdesign.core.models import MAX_ANGLE_DEG, Bearing
 from srbdesign.errors import DesignError, ParameterError
 from srbdesign.units import G
@@ -263,8 +263,3 @@ def gear_ratio(inertance: float, m_I: float) -> float:
         raise ParameterError("--flywheel-mass", m_I, "a positive mass [kg]")
     return math.sqrt(2.0 * inertance / m_I)
 
-
-def default_excitation(pga: float, period: float, **kw) -> Harmonic:
-    """Eq (16) with ``A_g = pga`` [m/s^2] and ``T_g = period`` [s] (Section 4)."""
-    return Harmonic(pga, period, kw.get("T_0"), kw.get("T"),
-                    kw.get("samples_per_cycle", DEFAULT_SAMPLES_PER_CYCLE))
