@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from srbdesign import __version__
+from srbdesign.units import G
 
 Block = tuple
 
@@ -235,7 +236,7 @@ def build(cfg, jrs) -> list[Block]:
     """The report of one config as blocks."""
     blocks: list[Block] = [("h", 1, f"{cfg.title}"),
                            ("p", f"Config `{cfg.path.name}` (name `{cfg.name}`), srbdesign {__version__}. "
-                                 "Units: g, deg, N, kg, m, s (g = 9.81 m/s^2)."
+                                 f"Units: g, deg, N, kg, m, s (g = {G:g} m/s^2)."
                                  + (f" {cfg.description}" if cfg.description else ""))]
     rows = []
     for jr in jrs:
