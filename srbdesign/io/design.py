@@ -6,7 +6,6 @@ The first line marks the file as srbdesign's own (:data:`srbdesign.io.files.MARK
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any
 
@@ -16,25 +15,12 @@ from srbdesign import __version__
 from srbdesign.errors import ConfigError
 from srbdesign.io.files import MARKER, guard_output
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
+from srbdesign.params import BEARING_KEYS, DESIGN_BEARING_KEYS, POS_G, BadValue
 from srbdesign.units import G
 
 FORMAT_KEY = "srbdesign_design"
 FORMAT_VERSION = 1
 
-#: keys of the ``bearing`` block and what each must be
-BEARING_KEYS: dict[str, str] = {
-    "mass_kg": "a positive mass [kg]",
-    "srbs": "a whole number of friction bearings >= 1",
-    "theta_u_deg": "an angle in [0, 15] deg",
-    "theta_l_deg": "an angle in [0, 15] deg",
-    "F_D_N": "a friction force per bearing >= 0 [N]",
-    "F_D_total_N": "a total friction force >= 0 [N]",
-    "mu_star": "a friction ratio >= 0",
-    "arc_radius_m": "a positive radius [m]",
-    "arc_range_m": "a positive arc range [m]",
-    "roller_mass_ratio": "a roller mass ratio >= 0",
-    "beta": "an inertance ratio >= 0",
-}
 
 
 def write_design(doc: dict, path: str | Path, force: bool = False, command: str = "srbdesign size") -> str | None:
@@ -61,8 +47,16 @@ def _plain(obj: Any) -> Any:
     return obj
 
 
+#: keys a design's ``bearing`` block must have (the others are derived)
+REQUIRED_BEARING_KEYS = ("mass_kg", "theta_u_deg", "theta_l_deg", "arc_radius_m", "arc_range_m",
+                         "roller_mass_ratio", "beta")
+
+
 def read_design(path: str | Path) -> dict:
-    """Read and check a design file; every problem is listed (key path, value, expectation)."""
+    """Read and check a design file; every problem is listed (line, key path, value, expectation).
+
+    The values are checked by the same table as batch configs (:data:`srbdesign.params.BEARING_KEYS`).
+    """
     p = Path(path)
     doc, lines = load_yaml_with_lines(p)
     if not isinstance(doc, dict):
@@ -73,27 +67,18 @@ def read_design(path: str | Path) -> dict:
     if not isinstance(b, dict):
         problems.append("bearing: missing (expected the block `srbdesign size` writes)")
     else:
-        for key, expected in BEARING_KEYS.items():
+        for key, option in DESIGN_BEARING_KEYS.items():
+            check = BEARING_KEYS[option]
             if key not in b:
-                if key in ("F_D_N", "F_D_total_N", "mu_star", "srbs"):
-                    continue  # derived below
-                problems.append(f"bearing.{key}: missing (expected {expected})")
+                if key in REQUIRED_BEARING_KEYS:
+                    problems.append(f"bearing.{key}: missing (expected {check.expected})")
                 continue
-            val = b[key]
-            if isinstance(val, bool) or not isinstance(val, (int, float)) or not math.isfinite(val):
-                problems.append(f"bearing.{key}: {val!r} is not a number (expected {expected})")
-                continue
-            if key in ("mass_kg", "arc_radius_m", "arc_range_m") and val <= 0:
-                problems.append(f"bearing.{key}: {val!r} (expected {expected})")
-            elif key == "srbs" and (not isinstance(val, int) or val < 1):
-                problems.append(f"bearing.{key}: {val!r} (expected {expected})")
-            elif key.startswith("theta") and not 0 <= val <= 15:
-                problems.append(f"bearing.{key}: {val!r} (expected {expected})")
-            elif val < 0:
-                problems.append(f"bearing.{key}: {val!r} is negative (expected {expected})")
+            try:
+                b[key] = check(b[key])
+            except BadValue as bad:
+                problems.append(f"bearing.{key}: got {b[key]!r}, expected {bad}")
         if not problems:
-            srbs = int(b.get("srbs", 1))
-            b["srbs"] = srbs
+            srbs = b.setdefault("srbs", 1)
             if "F_D_total_N" not in b:
                 if "F_D_N" in b:
                     b["F_D_total_N"] = b["F_D_N"] * srbs
@@ -102,11 +87,14 @@ def read_design(path: str | Path) -> dict:
                 else:
                     problems.append("bearing: no friction (expected F_D_total_N, F_D_N or mu_star)")
     for key in ("pga_g", "target_g"):
+        what = "PGA demand" if key == "pga_g" else "acceleration target"
         if key not in doc:
-            problems.append(f"{key}: missing (expected the design's {'PGA demand' if key == 'pga_g' else 'acceleration target'} [g])")
-        elif isinstance(doc[key], bool) or not isinstance(doc[key], (int, float)) or \
-                not (math.isfinite(doc[key]) and doc[key] > 0):
-            problems.append(f"{key}: {doc[key]!r} (expected a positive acceleration [g])")
+            problems.append(f"{key}: missing (expected the design's {what} [g])")
+            continue
+        try:
+            doc[key] = POS_G(doc[key])
+        except BadValue as bad:
+            problems.append(f"{key}: got {doc[key]!r}, expected {bad}")
     if problems:
         located = []
         for msg in problems:
