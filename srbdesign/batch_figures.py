@@ -55,8 +55,8 @@ def figure_specs(p: dict) -> list[tuple]:
              + (", last 3 cycles" if what.startswith("harmonic") else ""),
              [(f"{b['model']} (beta = {b['beta']:g}, R_m = {b['R_m']:g})", *plots_arrays(plot["loops"]), color, "-")])
         h = plot["history"]
-        emit("histories", plots.plot_time_histories, f"{study}: {p['name']}, response histories",
-             h["t"], h["a_g"], h["x"])
+        emit("histories", plots.plot_histories, f"{study}: {p['name']}, response histories",
+             [(f"{b['model']}", h["t"], h["a_g"], h["x"], plots.ARI_COLOR)])
     elif kind == "sweep":
         if doc["excitation"]["kind"] == "records":
             _record_sweep_figures(p, emit)

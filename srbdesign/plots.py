@@ -64,16 +64,18 @@ def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], fo
     return save(fig, path, force=force)
 
 
-def plot_histories(path: Path, title: str, curves: list[tuple[str, object, str]],
+def plot_histories(path: Path, title: str, curves: list[tuple],
                    ground: tuple[np.ndarray, np.ndarray] | None = None, force: bool = False) -> Path:
-    """Time histories: absolute acceleration [g] (with the ground's) and displacement [m]."""
+    """Time histories: absolute acceleration [g] (with the ground's) and displacement [m].
+
+    ``curves``: (label, t [s], absolute acceleration [g], x_u [m], colour)."""
     plt = _plt()
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(11, 6), sharex=True)
     if ground is not None:
         ax1.plot(ground[0], ground[1], color="0.7", lw=0.6, label="ground x_g''")
-    for label, resp, color in curves:
-        ax1.plot(resp.t, resp.a_abs / G, color=color, lw=0.8, label=label)
-        ax2.plot(resp.t, resp.x, color=color, lw=0.8, label=label)
+    for label, t, a_g, x, color in curves:
+        ax1.plot(t, a_g, color=color, lw=0.8, label=label)
+        ax2.plot(t, x, color=color, lw=0.8, label=label)
     ax1.set_ylabel("acceleration [g]")
     ax2.set_ylabel("displacement x_u [m]")
     ax2.set_xlabel("time [s]")
@@ -92,7 +94,8 @@ def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str
     loops = plot_loops(out_dir / f"{record.name}_loops.{fmt}",
                        f"{record.name}: hysteresis loops (cf. Figure 22)", curves, force=force)
     hist = plot_histories(out_dir / f"{record.name}_histories.{fmt}",
-                          f"{record.name}: response histories", curves,
+                          f"{record.name}: response histories",
+                          [(label, r.t, r.a_abs / G, r.x, color) for label, r, color in curves],
                           ground=(record.time, np.asarray(record.accel_g)), force=force)
     return [loops, hist]
 
@@ -287,20 +290,4 @@ def plot_spectra_curves(path: Path, title: str, curves: list[tuple], labels: boo
         ax.plot([], [], color="0.5", lw=0.7, label=f"{len(curves)} records")
         ax.legend(fontsize=7)
     ax.set_title(title, fontsize=10)
-    return save(fig, path)
-
-
-def plot_time_histories(path: Path, title: str, t, a_g, x) -> Path:
-    """Absolute acceleration [g] and displacement [m] against time [s] of one run."""
-    plt = _plt()
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True)
-    ax1.plot(t, a_g, color=ARI_COLOR, lw=0.6, label="absolute acceleration")
-    ax2.plot(t, x, color=IRM_COLOR, lw=0.6, label="displacement x_u")
-    ax1.set_ylabel("acceleration [g]")
-    ax2.set_ylabel("displacement x_u [m]")
-    ax2.set_xlabel("time [s]")
-    for ax in (ax1, ax2):
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7, loc="upper right")
-    fig.suptitle(title)
     return save(fig, path)
