@@ -291,11 +291,13 @@ SRB_EXPORT int srb_integrate(const double *t, const double *ag, int64_t n_points
                 double H0 = c * f0 + Fr;
                 double dH = c * f1;
                 double tau = -1.0;
+                /* |H0| within round-off of F_D: the direction dH decides (breakaway only if |H| grows) */
+                double tol_H = 1e-12 * (F_D + fabs(c * f0) + fabs(Fr));
                 snew = 0;
-                if (H0 > F_D) {
+                if (H0 > F_D + tol_H) {
                     tau = 0.0;
                     snew = -1;
-                } else if (H0 < -F_D) {
+                } else if (H0 < -F_D - tol_H) {
                     tau = 0.0;
                     snew = 1;
                 } else if (dH > 0.0) {
@@ -342,6 +344,27 @@ SRB_EXPORT int srb_integrate(const double *t, const double *ag, int64_t n_points
                         break;
                     }
                     continue;
+                }
+                if (v == 0.0) {
+                    /* From rest the bearing moves in direction s only if x''(0) pushes that way, or
+                     * is zero and about to: where |H| only touches F_D and turns back (a
+                     * breakaway or reversal found at a sample where the forcing kinks) it stays. */
+                    double a_start = (zone == 0) ? -(sd * F_D + c * f0 + k * x) / M
+                                                 : -(sd * F_D + c * f0 + K0 * (double)zone) / M;
+                    double jerk = -c * f1 / M;
+                    double tol_a = 1e-12 * (F_D + fabs(c * f0) + fabs(Fr)) / M;
+                    if (!(sd * a_start > tol_a || (sd * a_start >= -tol_a && sd * jerk > 0.0))) {
+                        if (ne > 0 && Et[ne - 1] == tc && Ek[ne - 1] == EV_BREAKAWAY) {
+                            ne -= 1; /* it never broke away */
+                        } else if (ne > 0 && Et[ne - 1] == tc && Ek[ne - 1] == EV_REVERSAL) {
+                            Ek[ne - 1] = EV_STICK; /* it stopped rather than reversed */
+                        } else if (!push_event(Et, Ek, Ex, Ev, ecap, &ne, tc, EV_STICK, x, v)) {
+                            status = STATUS_FULL;
+                            break;
+                        }
+                        mode = 0;
+                        continue;
+                    }
                 }
                 if (sd * v < 0.0) {
                     /* round-off carried the velocity past zero: treat as a velocity zero now */
