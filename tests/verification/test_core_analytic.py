@@ -201,3 +201,18 @@ def test_record_refinement_is_exact(table1_kwargs):
     assert r1.peak_acceleration == pytest.approx(r2.peak_acceleration, rel=1e-10)
     assert r1.peak_displacement == pytest.approx(r2.peak_displacement, rel=1e-10)
     assert r1.x_end == pytest.approx(r2.x_end, rel=1e-8, abs=1e-12)
+
+
+@pytest.mark.parametrize("R_m, beta", [(0.0, 0.0), (0.005, 0.3)])
+def test_touching_the_friction_threshold_is_no_motion(R_m, beta):
+    """Sections 2.2, 3.1: the bearing breaks away only when the holding force *exceeds* F_D. A
+    ground acceleration whose holding force reaches exactly F_D at one sample and falls back
+    (c x_g'' = F_D at the peak) leaves it at rest: no event, x = 0 throughout, zero work."""
+    b = make_bearing(m=1000.0, theta_l_deg=3.0, F_D=550.0, R=0.1, R_m=R_m, beta=beta)
+    peak = b.F_D / b.c
+    for sign in (1.0, -1.0):
+        acc = sign * np.array([0.0, 0.5 * peak, peak, 0.3 * peak, 0.0, -0.2 * peak, 0.0])
+        r = simulate(b, SampledExcitation(0.01, acc))
+        assert r.event_t.size == 0
+        assert np.all(r.x == 0.0)
+        assert r.input_work == 0.0 and r.friction_work == 0.0
