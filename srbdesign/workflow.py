@@ -7,13 +7,13 @@ dictionaries in those units, ready for JSON, YAML, tables and reports. No printi
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Any
 
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.models import make_bearing
 from srbdesign.core.sizing import (
-    find_max_beta, flywheel_mass, gear_ratio, gear_ratio_of, solve_eq10,
+    DEFAULT_MU_STAR, find_max_beta, flywheel_mass, gear_ratio, gear_ratio_of, solve_eq10,
 )
 from srbdesign.errors import DesignError, InputError, ParameterError, require_number
 from srbdesign.units import G
@@ -176,6 +176,14 @@ def size(opts: SizeOptions) -> dict:
         "peak_displacement_m": best.peak_displacement,
         "target_g": target_g,
         "pga_g": opts.pga,
+        "inputs": {
+            "given": {k: (list(v) if isinstance(v, tuple) else v)
+                      for k, v in asdict(opts).items() if v is not None and k != "samples_per_cycle"},
+            "defaults_used": {
+                **{k: v for k, v in SIZE_DEFAULTS.items() if getattr(opts, k) is None},
+                **({"friction_ratio": DEFAULT_MU_STAR} if sol.solved == "slope" and not fixed_friction else {}),
+            },
+        },
         "bearing": {
             "mass_kg": m,
             "srbs": srbs,
