@@ -18,7 +18,9 @@ from pathlib import Path
 from typing import Any, Callable
 
 from srbdesign import sweep as sw
-from srbdesign.batch_config import OUTPUT_MARKER_FILE, Config, Job, _norm_id, load_config  # noqa: F401 (re-exported)
+from srbdesign.batch_config import (  # noqa: F401 (load_config, config_from_dict re-exported)
+    OUTPUT_MARKER_FILE, Config, Job, _norm_id, config_from_dict, load_config,
+)
 from srbdesign.batch_figures import draw_figure, figure_specs
 from srbdesign.errors import OutputExistsError, SrbdesignError
 from srbdesign.io.files import MARKER

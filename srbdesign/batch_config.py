@@ -221,6 +221,17 @@ def load_config(path: str | Path, records_dir: str | Path | None = None) -> Conf
 
     p = Path(path)
     raw, lines = load_yaml_with_lines(p)
+    return build_config(raw, p, records_dir, lines)
+
+
+def config_from_dict(raw: dict, name: str, records_dir: str | Path | None = None) -> Config:
+    """A config given as a mapping (``srbdesign sweep`` builds one from its options); relative
+    paths resolve against the working directory. Validated exactly as a config file."""
+    return build_config({"name": name, **raw}, Path.cwd() / f"{name} (command line)", records_dir, {})
+
+
+def build_config(raw: Any, p: Path, records_dir: str | Path | None, lines: dict[str, int]) -> Config:
+    """Validate a loaded config (``p``: its file, for names, relative paths and messages)."""
     col = _Collector()
     if not isinstance(raw, dict):
         raise ConfigError("expected a mapping with a 'jobs' list", p)

@@ -32,6 +32,9 @@ app.add_typer(records_app, name="records")
 from srbdesign.cli_run import register as _register_run  # noqa: E402
 
 _register_run(app)
+from srbdesign.cli_sweep import register as _register_sweep  # noqa: E402
+
+_register_sweep(app)
 
 
 def main() -> None:
