@@ -61,3 +61,17 @@ def test_friction_and_ratio_together_is_an_error(design):
 
     with pytest.raises(ParameterError, match="only one of them"):
         apply_overrides(design, {"friction": 500.0, "friction_ratio": 0.05})
+
+
+def test_mu_star_design_with_new_mass_keeps_mu_star(tmp_path):
+    """A design file giving friction only as mu*: a --mass override keeps mu* (F_D follows the
+    new mass); the total is derived once, from the overridden block."""
+    from srbdesign.io.design import read_design
+
+    p = tmp_path / "d.yaml"
+    p.write_text("pga_g: 0.4\ntarget_g: 0.1\nbearing:\n  mass_kg: 1000\n  theta_u_deg: 0\n"
+                 "  theta_l_deg: 5\n  mu_star: 0.0561\n  arc_radius_m: 0.1\n  arc_range_m: 0.0174533\n"
+                 "  roller_mass_ratio: 0.005\n  beta: 0.3\n")
+    doc, _ = apply_overrides(read_design(p), {"mass": 2000.0})
+    b = bearing_block_to_bearing(doc["bearing"])
+    assert b.F_D == pytest.approx(0.0561 * 2000 * 9.81)

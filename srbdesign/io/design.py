@@ -16,7 +16,6 @@ from srbdesign.errors import ConfigError
 from srbdesign.io.files import MARKER, guard_output
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
 from srbdesign.params import BEARING_KEYS, DESIGN_BEARING_KEYS, POS_G, BadValue
-from srbdesign.units import G
 
 FORMAT_KEY = "srbdesign_design"
 FORMAT_VERSION = 1
@@ -78,14 +77,10 @@ def read_design(path: str | Path) -> dict:
             except BadValue as bad:
                 problems.append(f"bearing.{key}: got {b[key]!r}, expected {bad}")
         if not problems:
-            srbs = b.setdefault("srbs", 1)
-            if "F_D_total_N" not in b:
-                if "F_D_N" in b:
-                    b["F_D_total_N"] = b["F_D_N"] * srbs
-                elif "mu_star" in b:
-                    b["F_D_total_N"] = b["mu_star"] * b["mass_kg"] * G
-                else:
-                    problems.append("bearing: no friction (expected F_D_total_N, F_D_N or mu_star)")
+            b.setdefault("srbs", 1)
+            # the total friction is derived in one place: workflow.bearing_block_to_bearing
+            if not any(k in b for k in ("F_D_total_N", "F_D_N", "mu_star")):
+                problems.append("bearing: no friction (expected F_D_total_N, F_D_N or mu_star)")
     for key in ("pga_g", "target_g"):
         what = "PGA demand" if key == "pga_g" else "acceleration target"
         if key not in doc:
