@@ -173,6 +173,38 @@ def continuous_arc_range(R: float, theta_u: float, theta_l: float) -> float:
     return R * (theta_u + theta_l)
 
 
+def meeting_arc_range(R: float, theta_u: float, theta_l: float, R_m: float = 0.0) -> float:
+    """Arc range ``d`` [m] at which the arc-range and sloped-range restoring forces meet, ``k d = F_slope``.
+
+    From the equations actually integrated (``R`` [m], slopes [rad], ``R_m`` [-]; beta does not enter):
+
+    - both plates sloped, eqs (14)/(21) against eqs (13)/(20):
+      ``(1 + R_m/2) m g d/(2R) = m g [(theta_u+theta_l)/2 + R_m theta_l/2]``
+      -> ``d = R [theta_u + theta_l + R_m theta_l] / (1 + R_m/2)``;
+    - one plate flat, eqs (15)/(22) against eqs (13)/(20):
+      ``(1 + R_m) m g d/(4R) = m g [(theta_u+theta_l)/2 + R_m theta_l/2]``
+      -> ``d = 2 R [theta_u + theta_l + R_m theta_l] / (1 + R_m)``.
+
+    With ``R_m = 0`` this is :func:`continuous_arc_range` (eqs 10-12).
+    """
+    slope = theta_u + theta_l + R_m * theta_l
+    if theta_u == 0.0 or theta_l == 0.0:
+        return 2.0 * R * slope / (1.0 + R_m)
+    return R * slope / (1.0 + 0.5 * R_m)
+
+
+def restoring_force(bearing: Bearing, x: float) -> float:
+    """Restoring force ``F_r(x_u)`` [N] of eqs (10)-(15), (20)-(22) at displacement ``x`` [m] (friction excluded).
+
+    Arc range ``|x| <= d``: ``k x`` (eq 21 or 22, :attr:`Bearing.k_arc`); sloped range ``|x| > d``:
+    ``F_slope sgn(x)`` (eq 20, :attr:`Bearing.F_slope`). Odd in ``x``; the integrator uses the same
+    convention at ``|x| = d`` (arc range).
+    """
+    if abs(x) <= bearing.d:
+        return bearing.k_arc * x
+    return math.copysign(bearing.F_slope, x)
+
+
 def make_bearing(
     *,
     m: float,
@@ -242,9 +274,11 @@ def make_bearing(
         raise ParameterError("d (arc range)", d, f"at least {MIN_D:g} m")
     bearing = Bearing(m, tu, tl, F, R, d, R_m, beta)
     if bearing.force_jump > FORCE_JUMP_WARN:
+        d_meet = meeting_arc_range(R, tu, tl, R_m)
         warnings.append(
             f"the restoring force jumps by {100 * bearing.force_jump:.1f} % at |x_u| = d "
             f"(k d = {bearing.k_arc * d:.4g} N against {bearing.F_slope:.4g} N in the sloped range); "
-            f"d = {continuous_arc_range(R, tu, tl):.5g} m would make it continuous for R = {R:g} m"
+            f"d = {d_meet:.5g} m would make it continuous for R = {R:g} m "
+            f"(or R = {R * d / d_meet:.5g} m for d = {d:.5g} m)"
         )
     return Bearing(m, tu, tl, F, R, d, R_m, beta, tuple(warnings))
