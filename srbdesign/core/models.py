@@ -22,6 +22,7 @@ Units: SI and radians throughout; :func:`make_bearing` takes degrees at the edge
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -282,3 +283,64 @@ def make_bearing(
             f"(or R = {R * d / d_meet:.5g} m for d = {d:.5g} m)"
         )
     return Bearing(m, tu, tl, F, R, d, R_m, beta, tuple(warnings))
+
+
+# --- property bounds (ASCE 7 section 17.2.8.4 style) -----------------------------------------
+
+@dataclass(frozen=True)
+class PropertyCase:
+    """One property-bound case: factors on the friction ``F_D`` and on the inertance ``b``.
+
+    Attributes
+    ----------
+    name : ``"nominal"`` or a corner such as ``"friction-hi/inertance-lo"``
+    friction_factor : factor on F_D [-]; inertance_factor : factor on b = beta m [-]
+    """
+
+    name: str
+    friction_factor: float = 1.0
+    inertance_factor: float = 1.0
+
+    def apply(self, bearing: Bearing) -> Bearing:
+        """The bearing of this case: ``F_D`` times the friction factor, ``beta`` times the inertance factor."""
+        return dataclasses.replace(bearing, F_D=bearing.F_D * self.friction_factor,
+                                   beta=bearing.beta * self.inertance_factor)
+
+
+NOMINAL = PropertyCase("nominal")
+
+
+def _bounds(name: str, bounds: tuple[float, float]) -> tuple[float, float]:
+    try:
+        lo, hi = (float(v) for v in bounds)
+    except (TypeError, ValueError):
+        raise ParameterError(name, bounds, "two factors LO,HI") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0.0 < lo <= 1.0 <= hi):
+        raise ParameterError(name, bounds, "factors LO,HI with 0 < LO <= 1 <= HI")
+    return lo, hi
+
+
+def property_cases(friction_bounds: tuple[float, float] = (1.0, 1.0),
+                   inertance_bounds: tuple[float, float] = (1.0, 1.0)) -> tuple[PropertyCase, ...]:
+    """``nominal`` and every distinct corner of the bounds (factors [-], ``0 < LO <= 1 <= HI``).
+
+    A property whose bounds are ``1,1`` does not enter the names; a corner equal to the nominal
+    case (both factors 1) is not repeated. Factors ``1,1`` and ``1,1`` give only ``nominal``;
+    friction ``0.85,1.2`` alone gives ``nominal, friction-lo, friction-hi``.
+    Order: nominal, then friction LO before HI, inertance LO before HI.
+
+    Raises
+    ------
+    ParameterError : a bound that is not two finite factors with ``0 < LO <= 1 <= HI``.
+    """
+    levels = []
+    for label, bounds in (("friction", friction_bounds), ("inertance", inertance_bounds)):
+        lo, hi = _bounds(f"{label}_bounds", bounds)
+        levels.append([(None, 1.0)] if lo == hi else [(f"{label}-lo", lo), (f"{label}-hi", hi)])
+    cases = [NOMINAL]
+    for f_name, f in levels[0]:
+        for i_name, i in levels[1]:
+            if f == 1.0 and i == 1.0:
+                continue
+            cases.append(PropertyCase("/".join(n for n in (f_name, i_name) if n), f, i))
+    return tuple(cases)

@@ -1,0 +1,234 @@
+"""Design checks an engineer signs (issue 11), in SI units: pure numerics, no files, no printing.
+
+- Property bounds (ASCE 7 section 17.2.8.4 style): :func:`srbdesign.core.models.property_cases`
+  (used by :func:`srbdesign.core.sizing.find_beta_interval`).
+- Restoring force (ASCE 7 section 17.2.4.4 style): :func:`restoring_force_check`,
+  ``[F_r(D) - F_r(D/2)] / W >= 0.025`` with ``F_r`` of eqs (10)-(15), (20)-(22).
+- Re-centring: :func:`residual_displacement`, where the bearing comes to rest after a record.
+- Inerter and hardware demand: :func:`inerter_demand`, ``b max|x_u''|`` and, through eq (19), the
+  flywheel torque and speed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from srbdesign.core.excitation import Harmonic, SampledExcitation
+from srbdesign.core.models import Bearing, restoring_force
+from srbdesign.core.sizing import flywheel_mass, gear_ratio_of
+from srbdesign.errors import ParameterError
+from srbdesign.units import G
+
+#: ASCE 7 section 17.2.4.4: the restoring force at D exceeds that at D/2 by at least 0.025 W.
+RESTORING_FORCE_REQUIRED = 0.025
+
+
+# --- restoring force, ASCE 7 section 17.2.4.4 style -------------------------------------------
+
+@dataclass(frozen=True)
+class RestoringForceCheck:
+    """``delta = [F_r(D) - F_r(D/2)] / W >= required``, W = m g; forces over W are [-].
+
+    Attributes
+    ----------
+    D_m : design displacement D [m]; F_D_over_W : ``F_r(D)/W``; F_half_over_W : ``F_r(D/2)/W``;
+    delta_over_W : their difference; required : 0.025; met : ``delta_over_W >= required``;
+    constant_force : True when D/2 is already in the sloped range (``D/2 > d``): an SRB is a
+    constant-force system there, so ``delta = 0`` and the check is not met by construction;
+    the residual displacement is then the evidence of re-centring to bring instead.
+    """
+
+    D_m: float
+    F_D_over_W: float
+    F_half_over_W: float
+    delta_over_W: float
+    required: float
+    met: bool
+    constant_force: bool
+
+
+def restoring_force_check(bearing: Bearing, D: float,
+                          required: float = RESTORING_FORCE_REQUIRED) -> RestoringForceCheck:
+    """The restoring-force check at design displacement ``D`` [m] (friction cancels in the difference).
+
+    ``F_r`` is :func:`srbdesign.core.models.restoring_force` (eqs 10-15, 20-22); ``W = m g``.
+
+    Raises
+    ------
+    ParameterError : D not a positive displacement.
+    """
+    if not (math.isfinite(D) and D > 0.0):
+        raise ParameterError("D (design displacement)", D, "a positive displacement [m]")
+    W = bearing.m * G
+    full = restoring_force(bearing, D) / W
+    half = restoring_force(bearing, 0.5 * D) / W
+    delta = full - half
+    return RestoringForceCheck(D, full, half, delta, required, delta >= required, 0.5 * D > bearing.d)
+
+
+# --- re-centring: residual displacement ------------------------------------------------------
+
+#: Default free-vibration time allowed after a record for the bearing to come to rest [s].
+RESIDUAL_TIME_LIMIT = 120.0
+#: First chunk of zero ground acceleration appended to a record [s]; doubled until the limit.
+RESIDUAL_CHUNK = 15.0
+
+
+@dataclass(frozen=True)
+class Residual:
+    """Where the bearing comes to rest after a record.
+
+    Attributes
+    ----------
+    settled : True when the bearing stuck for good within the time limit (stuck, and the static
+        restoring force ``|F_r(x)| <= F_D`` holds it with no ground motion)
+    residual_displacement : ``|x_u|`` at rest [m]; None when it did not settle
+    x_rest : signed rest position [m]; None when it did not settle
+    t_rest : time it stuck for good [s] from the record's start; None when it did not settle
+    x_end, v_end : state at the end of the last analysis [m], [m/s]
+    free_time : zero-acceleration time analysed after the record [s]
+    time_limit : the limit on that time [s]
+    """
+
+    settled: bool
+    residual_displacement: float | None
+    x_rest: float | None
+    t_rest: float | None
+    x_end: float
+    v_end: float
+    free_time: float
+    time_limit: float
+
+
+def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
+                          time_limit: float = RESIDUAL_TIME_LIMIT,
+                          chunk: float = RESIDUAL_CHUNK) -> Residual:
+    """Continue ``record`` with zero ground acceleration until the bearing sticks for good.
+
+    The record is extended by ``chunk`` [s] of zeros at its own time step and analysed from
+    rest with :func:`srbdesign.core.integrator.simulate`; while the bearing is still moving at
+    the end, the zero tail is doubled, up to ``time_limit`` [s] after the record. The bearing is
+    at rest for good when its last event is a stick (or it never moved) and the static
+    restoring force ``|F_r(x)|`` does not exceed ``F_D``. Frictionless bearings never settle.
+
+    Raises
+    ------
+    ParameterError : a chunk or time limit that is not positive.
+    """
+    from srbdesign.core.integrator import simulate
+
+    for name, value in (("residual time limit", time_limit), ("residual chunk", chunk)):
+        if not (math.isfinite(value) and value > 0.0):
+            raise ParameterError(name, value, "a positive time [s]")
+    free = min(chunk, time_limit)
+    while True:
+        n_free = int(math.ceil(free / record.dt - 1e-9))
+        accel = np.concatenate([record.accel, np.zeros(n_free)])
+        r = simulate(bearing, SampledExcitation(record.dt, accel, record.name), store_history=False)
+        free_time = n_free * record.dt
+        last_stick = r.event_kind.size > 0 and r.events[-1].kind == "stick"
+        at_rest = (last_stick or r.event_kind.size == 0) and r.v_end == 0.0
+        if at_rest and abs(restoring_force(bearing, r.x_end)) <= bearing.F_D:
+            t_rest = float(r.event_t[-1]) if last_stick else 0.0
+            return Residual(True, abs(r.x_end), r.x_end, t_rest, r.x_end, r.v_end, free_time, time_limit)
+        if free >= time_limit:
+            return Residual(False, None, None, None, r.x_end, r.v_end, free_time, time_limit)
+        free = min(2.0 * free, time_limit)
+
+
+# --- inerter and hardware demand -------------------------------------------------------------
+
+@dataclass(frozen=True)
+class FlywheelDemand:
+    """The inerter hardware of eq (19) under a response.
+
+    Kinematics of the rack / gear train of Figure 8: the rack pinion turns by ``x_u / r_rp``, the
+    gear wheel on its shaft drives the flywheel pinion, so the flywheel turns at
+    ``omega = gamma_m x_u' / r_fw`` with ``gamma_m = r_gw r_fw / (r_rp r_fp)``; a disc of mass
+    ``m_I`` has ``J = m_I r_fw^2 / 2``, whose kinetic energy ``J omega^2 / 2 = b x_u'^2 / 2`` is
+    eq (19), ``b = m_I gamma_m^2 / 2``. The torque on the flywheel shaft is
+    ``J omega' = b x_u'' r_fw / gamma_m`` (power ``T omega = b x_u'' x_u'``).
+
+    Attributes
+    ----------
+    gamma_m : gear ratio [-]; flywheel_mass : m_I [kg]
+    peak_torque : ``b max|x_u''| r_fw / gamma_m`` [N m]
+    peak_angular_speed : ``gamma_m max|x_u'| / r_fw`` [rad/s]
+    """
+
+    gamma_m: float
+    flywheel_mass: float
+    peak_torque: float
+    peak_angular_speed: float
+
+
+@dataclass(frozen=True)
+class InerterDemand:
+    """Peak inerter force and relative motion of one response.
+
+    Attributes
+    ----------
+    inertance : b = beta m [kg]
+    peak_relative_acceleration : ``max|x_u''|`` [m/s^2]; peak_relative_velocity : ``max|x_u'|`` [m/s]
+    peak_inerter_force : ``b max|x_u''|`` [N]
+    exact : True when the peaks are the integrator's exact ones, False when read off the histories
+    flywheel : the eq (19) hardware demand (with gear radii), else None
+    """
+
+    inertance: float
+    peak_relative_acceleration: float
+    peak_relative_velocity: float
+    peak_inerter_force: float
+    exact: bool
+    flywheel: FlywheelDemand | None = None
+
+
+def relative_motion_peaks(response, excitation: Harmonic | SampledExcitation) -> tuple[float, float, bool]:
+    """``(max|x_u''| [m/s^2], max|x_u'| [m/s], exact)`` of a response to ``excitation``.
+
+    The integrator's exact fields ``peak_relative_acceleration`` and ``peak_velocity`` are used
+    when the response has them; otherwise the peaks are read off the histories, with
+    ``x_u'' = a_abs - x_g''`` at the history times and ``x_g''`` interpolated linearly between the
+    excitation's samples (the forcing the integrator integrates exactly). Read off the
+    histories, a peak between two history points is missed (to second order in the spacing).
+
+    Raises
+    ------
+    ParameterError : no exact fields and no histories (simulated with ``store_history=False``).
+    """
+    acc = getattr(response, "peak_relative_acceleration", None)
+    vel = getattr(response, "peak_velocity", None)
+    if acc is not None and vel is not None:
+        return float(acc), float(vel), True
+    if response.t.size == 0:
+        raise ParameterError("response", "no histories",
+                             "a response simulated with store_history=True")
+    t, ag = excitation.samples()
+    rel = response.a_abs - np.interp(response.t, t, ag)
+    return float(np.abs(rel).max()), float(np.abs(response.v).max()), False
+
+
+def inerter_demand(response, excitation: Harmonic | SampledExcitation, *,
+                   gear_radii: tuple[float, float, float, float] | None = None) -> InerterDemand:
+    """Peak inerter force ``b max|x_u''|`` [N] and relative velocity [m/s] (eqs 19-22).
+
+    ``gear_radii = (r_gw, r_rp, r_fp, r_fw)`` [m], as in
+    :func:`srbdesign.core.sizing.gear_ratio_of`, adds the flywheel torque [N m] and angular speed
+    [rad/s] they imply through eq (19) (see :class:`FlywheelDemand`).
+
+    Raises
+    ------
+    ParameterError : a radius that is not positive; a response without histories or exact peaks.
+    """
+    acc, vel, exact = relative_motion_peaks(response, excitation)
+    b = response.bearing.inertance
+    force = b * acc
+    flywheel = None
+    if gear_radii is not None:
+        r_fw = gear_radii[3]
+        gamma = gear_ratio_of(*gear_radii)
+        flywheel = FlywheelDemand(gamma, flywheel_mass(b, gamma), force * r_fw / gamma, gamma * vel / r_fw)
+    return InerterDemand(b, acc, vel, force, exact, flywheel)
