@@ -23,10 +23,11 @@ def test_core_sources_import_no_cli_yaml_plotting_or_io():
 
 
 def test_core_loads_no_cli_yaml_plotting_or_numba_at_run_time():
-    """Run-time check of the integrator and sizing (the C kernel needs no numba; only
-    core.spectrum uses numba, which itself imports yaml)."""
+    """Run-time check of the integrator, sizing and spectra (numba is no dependency any more:
+    issue 10; the spectrum is numpy)."""
     code = (
-        "import sys, srbdesign.core, srbdesign.core.integrator, srbdesign.core.sizing;"
+        "import sys, srbdesign.core, srbdesign.core.integrator, srbdesign.core.sizing,"
+        " srbdesign.core.spectrum;"
         "bad=[m for m in ('typer','rich','matplotlib','click','yaml','numba') if m in sys.modules];"
         "print(','.join(bad))"
     )

@@ -22,7 +22,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 
 from srbdesign.errors import ParameterError
 
@@ -32,7 +31,15 @@ class Spectrum:
     """A response spectrum.
 
     periods [s], sd [m] (peak relative displacement), psv [m/s] = omega sd,
-    psa [m/s^2] = omega^2 sd (at T = 0: the PGA), damping [-] (ratio of critical).
+    psa [m/s^2] = omega^2 sd (at T = 0: the PGA), damping [-] (ratio of critical),
+    sa [m/s^2]: peak absolute acceleration ``max |u'' + a_g|`` (at T = 0: the PGA).
+
+    Peaks are over the samples, where the recurrence is exact. Between two samples the exact
+    response (a C^2 function) can exceed them by at most ``max|f"| dt^2 / 8``: relative to SD at
+    most ``(sa + PGA) dt^2 / (8 sd)``; relative to SA about
+    ``(omega_f dt)^2 / 8 (1 + PGA / sa) / sqrt(1 - zeta^2)``, omega_f the larger of 2 pi / T and the
+    record's highest significant frequency (~1.2 % (1 + PGA / sa) at T = 20 dt).
+    Tested against 8-fold sub-sampling of the same piecewise-linear input.
     """
 
     periods: np.ndarray
@@ -40,6 +47,7 @@ class Spectrum:
     psv: np.ndarray
     psa: np.ndarray
     damping: float
+    sa: np.ndarray
 
 
 def default_periods(t_min: float = 0.01, t_max: float = 5.0, n: int = 100) -> np.ndarray:
@@ -88,37 +96,66 @@ def nigam_jennings_coefficients(omega: np.ndarray, zeta: float, dt: float) -> tu
     return a, b
 
 
-@njit(cache=True)
-def _march(acc, a, b):  # pragma: no cover - compiled
-    """Peak |u| per period and the last step's state; a, b are (n, 2, 2)."""
-    n = a.shape[0]
-    peaks = np.zeros(n)
-    for k in range(n):
-        a11, a12, a21, a22 = a[k, 0, 0], a[k, 0, 1], a[k, 1, 0], a[k, 1, 1]
-        b11, b12, b21, b22 = b[k, 0, 0], b[k, 0, 1], b[k, 1, 0], b[k, 1, 1]
-        u = 0.0
-        v = 0.0
-        peak = 0.0
-        for i in range(acc.size - 1):
-            ai = acc[i]
-            aj = acc[i + 1]
-            un = a11 * u + a12 * v + b11 * ai + b12 * aj
-            v = a21 * u + a22 * v + b21 * ai + b22 * aj
-            u = un
-            if abs(u) > peak:
-                peak = abs(u)
-        peaks[k] = peak
-    return peaks
+#: periods handled together in one vectorised scan (bounds the work arrays to ~2e6 samples)
+_SCAN_SAMPLES = 2_000_000
 
 
-@njit(cache=True)
-def _history(acc, a, b):  # pragma: no cover - compiled
-    u = np.zeros(acc.size)
-    v = np.zeros(acc.size)
-    for i in range(acc.size - 1):
-        u[i + 1] = a[0, 0] * u[i] + a[0, 1] * v[i] + b[0, 0] * acc[i] + b[0, 1] * acc[i + 1]
-        v[i + 1] = a[1, 0] * u[i] + a[1, 1] * v[i] + b[1, 0] * acc[i] + b[1, 1] * acc[i + 1]
-    return u, v
+def _scan(sdt: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """``q_0 = 0, q_{n+1} = exp(sdt) q_n + f_n`` for rows of periods; f (p, m) -> q (p, m + 1).
+
+    numpy only (scipy.signal's lfilter costs ~0.5 s of import on every CLI call). Time is cut into
+    blocks of L ~ sqrt(m) samples: the recurrence runs inside all blocks at once (L vectorised
+    steps), then across blocks (m / L steps, the carry ``exp(sdt L) c + r_end``), and each block
+    adds its carry times ``exp(sdt (j + 1))``. Every factor has modulus <= 1: no growth of round-off.
+    """
+    p, m = f.shape
+    L = max(1, math.isqrt(m))
+    nb = -(-m // L)
+    fb = np.zeros((p, nb * L), dtype=complex)
+    fb[:, :m] = f
+    fb = np.ascontiguousarray(fb.reshape(p, nb, L).transpose(2, 0, 1))  # (L, p, nb)
+    lam = np.exp(sdt)[:, None]
+    for j in range(1, L):  # in place: fb[j] becomes the state after step j of every block
+        fb[j] += lam * fb[j - 1]
+    carry = np.zeros((nb, p), dtype=complex)
+    ends = np.ascontiguousarray(fb[L - 1].T)
+    lam_l = np.exp(sdt * L)
+    for k in range(1, nb):
+        carry[k] = lam_l * carry[k - 1] + ends[k - 1]
+    fb += np.exp(np.arange(1, L + 1)[:, None, None] * sdt[None, :, None]) * carry.T[None]
+    r = fb.transpose(1, 2, 0).reshape(p, nb * L)
+    q = np.zeros((p, m + 1), dtype=complex)
+    q[:, 1:] = r[:, :m]
+    return q
+
+
+def _modal_histories(acc: np.ndarray, omega: np.ndarray, zeta: float, dt: float):
+    """Yield groups of periods: (slice, modal coordinates q (p, n samples), eigenvalues s (p, 1)).
+
+    The recurrence ``x_{n+1} = A x_n + B0 a_n + B1 a_{n+1}`` (x = [u, v]) is diagonalised: the
+    oscillator's eigenvalues are ``s = -zeta omega +- i omega_d`` with right eigenvectors
+    ``[1, s]``; the left eigenvector ``w = [-conj(s), 1] / (2 i omega_d)`` has ``w [1, s] = 1`` and
+    ``w [1, conj(s)] = 0``, and ``w A = exp(s dt) w`` (A = expm(M dt) shares M's eigenvectors).
+    So ``q = w x`` obeys the first-order recurrence
+
+        q_{n+1} = exp(s dt) q_n + (w B0) a_n + (w B1) a_{n+1},   q_0 = 0 (from rest)
+
+    and ``u = 2 Re q``, ``u' = 2 Re(s q)``, ``u'' + a_g = -(omega^2 u + 2 zeta omega u') = 2 Re(s^2 q)``
+    (since ``s^2 + 2 zeta omega s + omega^2 = 0``). The same numbers as the 2 x 2 recurrence, and
+    the eigenvectors stay well conditioned for any dt / T (unlike the equivalent direct-form
+    second-order filter, whose round-off grows as (omega dt)^-2: 3e-11 at T = 10 s, dt = 0.005 s).
+    """
+    a, b = nigam_jennings_coefficients(omega, zeta, dt)
+    wd = omega * math.sqrt(1.0 - zeta**2)
+    s = -zeta * omega + 1j * wd
+    w = np.stack([-np.conj(s), np.ones_like(s)], axis=-1) / (2j * wd)[:, None]
+    g0 = np.einsum("ni,ni->n", w, b[..., :, 0])
+    g1 = np.einsum("ni,ni->n", w, b[..., :, 1])
+    group = max(1, _SCAN_SAMPLES // acc.size)
+    for lo in range(0, omega.size, group):
+        sl = slice(lo, lo + group)
+        f = g0[sl, None] * acc[None, :-1] + g1[sl, None] * acc[None, 1:]
+        yield sl, _scan(s[sl] * dt, f), s[sl, None]
 
 
 def _check(accel_mps2: np.ndarray, dt: float, damping: float) -> np.ndarray:
@@ -132,15 +169,36 @@ def _check(accel_mps2: np.ndarray, dt: float, damping: float) -> np.ndarray:
     return acc
 
 
+def _one_period(accel_mps2: np.ndarray, dt: float, period: float, damping: float):
+    acc = _check(accel_mps2, dt, damping)
+    if not (isinstance(period, (int, float)) and math.isfinite(period) and period > 0):
+        raise ParameterError("period", period, "a positive period in s")
+    omega = np.array([2.0 * math.pi / period])
+    _, q, s = next(_modal_histories(acc, omega, float(damping), float(dt)))
+    return q[0], s[0, 0]
+
+
 def sdof_response(
     accel_mps2: np.ndarray, dt: float, period: float, damping: float = 0.05
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Relative displacement u [m] and velocity v [m/s] histories of one SDOF from rest."""
-    acc = _check(accel_mps2, dt, damping)
-    if not (math.isfinite(period) and period > 0):
-        raise ParameterError("period", period, "a positive period in s")
-    a, b = nigam_jennings_coefficients(np.array([2.0 * math.pi / period]), float(damping), float(dt))
-    return _history(acc, np.ascontiguousarray(a[0]), np.ascontiguousarray(b[0]))
+    """Relative displacement u [m] and velocity v [m/s] histories of one SDOF from rest.
+
+    accel_mps2 : ground acceleration [m/s^2] every ``dt`` [s]; period [s] > 0; damping [-].
+    """
+    q, s = _one_period(accel_mps2, dt, period, damping)
+    return 2.0 * q.real, 2.0 * (s * q).real
+
+
+def sdof_absolute_acceleration(
+    accel_mps2: np.ndarray, dt: float, period: float, damping: float = 0.05
+) -> np.ndarray:
+    """Absolute acceleration ``u'' + a_g = -(2 zeta omega u' + omega^2 u)`` [m/s^2] from rest.
+
+    Same samples as the input: ground acceleration [m/s^2] every ``dt`` [s]; period [s] > 0;
+    damping [-]. Exact at the samples for input linear between them.
+    """
+    q, s = _one_period(accel_mps2, dt, period, damping)
+    return 2.0 * (s * s * q).real
 
 
 def response_spectrum(
@@ -149,24 +207,27 @@ def response_spectrum(
     periods: np.ndarray | None = None,
     damping: float = 0.05,
 ) -> Spectrum:
-    """Pseudo-acceleration response spectrum of a ground-acceleration history.
+    """Pseudo- and absolute-acceleration response spectra of a ground-acceleration history.
 
     accel_mps2 : ground acceleration [m/s^2] sampled every ``dt`` [s]
-    periods : [s], >= 0 (T = 0 gives SD = 0 and PSA = PGA); default :func:`default_periods`
+    periods : [s], >= 0 (T = 0 gives SD = 0 and PSA = SA = PGA); default :func:`default_periods`
     damping : ratio of critical damping [-], 0 <= damping < 1
+
+    Peaks are taken over the samples, where the recurrence is exact (see :class:`Spectrum`).
     """
     acc = _check(accel_mps2, dt, damping)
     periods = default_periods() if periods is None else np.asarray(periods, dtype=float).reshape(-1)
     if periods.size == 0 or not np.all(np.isfinite(periods)) or np.any(periods < 0):
         raise ParameterError("periods", periods.tolist()[:5], "finite periods >= 0 s")
+    pga = float(np.max(np.abs(acc)))
     sd = np.zeros(periods.size)
-    psa = np.zeros(periods.size)
-    pos = periods > 0
-    if np.any(pos):
-        omega = 2.0 * np.pi / periods[pos]
-        a, b = nigam_jennings_coefficients(omega, float(damping), float(dt))
-        sd[pos] = _march(acc, np.ascontiguousarray(a), np.ascontiguousarray(b))
-        psa[pos] = omega**2 * sd[pos]
-    psa[~pos] = float(np.max(np.abs(acc)))
-    psv = np.where(pos, psa * periods / (2.0 * np.pi), 0.0)
-    return Spectrum(periods=periods, sd=sd, psv=psv, psa=psa, damping=float(damping))
+    psa = np.full(periods.size, pga)
+    sa = np.full(periods.size, pga)
+    pos = np.flatnonzero(periods > 0)
+    omega = 2.0 * np.pi / periods[pos]
+    for sl, q, s in _modal_histories(acc, omega, float(damping), float(dt)):
+        sd[pos[sl]] = 2.0 * np.max(np.abs(q.real), axis=1)
+        sa[pos[sl]] = 2.0 * np.max(np.abs((s * s * q).real), axis=1)
+    psa[pos] = omega**2 * sd[pos]
+    psv = np.where(periods > 0, psa * periods / (2.0 * np.pi), 0.0)
+    return Spectrum(periods=periods, sd=sd, psv=psv, psa=psa, damping=float(damping), sa=sa)

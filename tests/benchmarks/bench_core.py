@@ -108,9 +108,9 @@ def verify_time(repeat=3):
 
 def cold_start():
     """Wall time of `srbdesign analyze harmonic ... --json` in a fresh interpreter, and of a bare
-    `python -c pass`, so the ratio shows what srbdesign adds (imports, numba cache load)."""
+    `python -c pass`, so the ratio shows what srbdesign adds (imports)."""
     cmd = [sys.executable, "-m", "srbdesign", "analyze", "harmonic", "--amplitude", "0.3", "--period", "1", "--json"]
-    subprocess.run(cmd, capture_output=True, check=True)  # make sure the numba cache exists
+    subprocess.run(cmd, capture_output=True, check=True)  # warm the file-system cache
     t_cli = min(once(lambda: subprocess.run(cmd, capture_output=True, check=True))[0] for _ in range(3))
     t_py = min(once(lambda: subprocess.run([sys.executable, "-c", "pass"], check=True))[0] for _ in range(3))
     return t_cli, t_py
