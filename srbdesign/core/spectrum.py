@@ -231,3 +231,37 @@ def response_spectrum(
     psa[pos] = omega**2 * sd[pos]
     psv = np.where(periods > 0, psa * periods / (2.0 * np.pi), 0.0)
     return Spectrum(periods=periods, sd=sd, psv=psv, psa=psa, damping=float(damping), sa=sa)
+
+
+def rotd100(
+    accel1_mps2: np.ndarray,
+    accel2_mps2: np.ndarray,
+    dt: float,
+    periods: np.ndarray,
+    damping: float = 0.05,
+) -> np.ndarray:
+    """RotD100 pseudo-acceleration [m/s^2] of a horizontal pair (two orthogonal components).
+
+    accel1_mps2, accel2_mps2 : the components [m/s^2], same length, every ``dt`` [s];
+    periods [s] > 0; damping [-].
+
+    RotD100 = omega^2 max_t sqrt(u1(t)^2 + u2(t)^2). Proof: the oscillator is linear, so the
+    input rotated to angle theta, ``a1 cos theta + a2 sin theta``, has the response
+    ``u_theta = u1 cos theta + u2 sin theta = e_theta . u`` with ``u = (u1, u2)``. Then
+    ``max_theta max_t |u_theta| = max_t max_theta |e_theta . u(t)| = max_t |u(t)|`` by
+    Cauchy-Schwarz, with equality for e_theta along u(t); times omega^2 gives the PSA.
+    """
+    acc1 = _check(accel1_mps2, dt, damping)
+    acc2 = _check(accel2_mps2, dt, damping)
+    if acc1.size != acc2.size:
+        raise ParameterError("accel2_mps2", f"{acc2.size} samples", f"{acc1.size} samples like the first component")
+    periods = np.asarray(periods, dtype=float).reshape(-1)
+    if periods.size == 0 or not np.all(np.isfinite(periods)) or np.any(periods <= 0):
+        raise ParameterError("periods", periods.tolist()[:5], "finite periods > 0 s")
+    omega = 2.0 * np.pi / periods
+    out = np.empty(periods.size)
+    pairs = zip(_modal_histories(acc1, omega, float(damping), float(dt)),
+                _modal_histories(acc2, omega, float(damping), float(dt)))
+    for (sl, q1, _), (_, q2, _) in pairs:
+        out[sl] = 2.0 * np.sqrt(np.max(q1.real**2 + q2.real**2, axis=1))
+    return omega**2 * out
