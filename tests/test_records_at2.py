@@ -103,7 +103,7 @@ def test_bad_files_give_their_specific_message(name):
 
 
 def test_every_bad_file_is_listed():
-    on_disk = {p.name for p in BAD.iterdir() if not p.name.startswith("yaml_")}
+    on_disk = {p.name for p in BAD.iterdir() if not p.name.startswith(("yaml_", "text_"))}
     assert on_disk == set(BAD_FILES)
 
 
