@@ -101,7 +101,7 @@ def _run_job(payload: dict) -> dict:
         bearing = sw.bearing_from_options(o)
         if payload.get("record") is not None:
             rec = payload["record"]
-            exc = SampledExcitation(rec.dt, rec.accel_mps2, rec.name)
+            exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
             info = record_info(rec)
         else:
             exc = sw.harmonic_from_options(o)
@@ -284,7 +284,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
     for cfg in configs:
         for job in cfg.jobs:
             for r in job.records:
-                registry[record_key(r)] = (r.name, r.dt, r.accel_mps2)
+                registry[record_key(r)] = (r.name, r.dt_s, r.acceleration_mps2)
             plans.append((cfg, job, _job_tasks(cfg, job)))
     unique: list = []
     index: dict = {}

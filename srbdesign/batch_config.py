@@ -591,7 +591,7 @@ class _RecordResolver:
         self._cache: dict = {}
 
     def directory(self, opts: dict) -> Path:
-        from srbdesign.io.records import records_dir
+        from srbdesign.io.lookup import records_dir
 
         if self.override is not None:
             return Path(self.override)
@@ -604,7 +604,8 @@ class _RecordResolver:
     def resolve(self, col: _Collector, path: str, specs: list[str], opts: dict, on_missing: str):
         """(records, missing IDs, warnings), or None after adding problems."""
         from srbdesign.errors import InputError
-        from srbdesign.io.records import catalog_by_id, resolve_records
+        from srbdesign.io.catalog import catalog_by_id
+        from srbdesign.io.lookup import resolve_records
 
         directory = self.directory(opts)
         records, missing, warnings, ok = [], [], [], True

@@ -127,7 +127,7 @@ def record(
     as_json: JsonOpt = False,
 ) -> None:
     """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB."""
-    from srbdesign.io.records import resolve_record
+    from srbdesign.io.lookup import resolve_record
 
     _check_history(history)
     rec = resolve_record(spec, records_dir, scale_pga=scale_pga)
@@ -135,6 +135,6 @@ def record(
     bearing = bearing_from_options(dict(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
         arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta))
-    exc = SampledExcitation(rec.dt, rec.accel_mps2, rec.name)
+    exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
     doc, r = analyze(bearing, exc, {**record_info(rec), "path": rec.path}, store_history=history is not None)
     _report(doc, r, as_json, history)

@@ -1,6 +1,6 @@
 """``srbdesign records``: list the paper's catalog, show a record, compute response spectra.
 
-Thin: parse options, call :mod:`srbdesign.io.records` and :mod:`srbdesign.core.spectrum`, print.
+Thin: parse options, call :mod:`srbdesign.io` and :mod:`srbdesign.core.spectrum`, print.
 Warnings go to stderr in yellow; errors are ``Error: ...`` on stderr with exit code 1.
 """
 
@@ -54,11 +54,13 @@ def _warn(messages: list[str] | tuple[str, ...]) -> None:
 @command_boundary
 def list_records(records_dir: RecordsDirOpt = None, json: JsonOpt = False) -> None:
     """The catalog of the paper's Tables 2 and 3 with each record's availability."""
-    from srbdesign.io import records as rec
+    from srbdesign.io import lookup as rec
+    from srbdesign.io.catalog import PEER_SOURCE
 
     directory = rec.records_dir(records_dir)
     rows: list[dict[str, Any]] = []
-    for entry, path in rec.catalog_availability(directory):
+    available = rec.catalog_availability(directory)
+    for entry, path in available:
         rows.append(
             {
                 "id": entry.id,
@@ -70,6 +72,7 @@ def list_records(records_dir: RecordsDirOpt = None, json: JsonOpt = False) -> No
                 "table_pga_g": entry.pga_g,
                 "table_pgv_mps": entry.pgv_mps,
                 "peer_file": entry.peer_file,
+                "source": entry.source.name,
                 "available": path is not None,
                 "file": None if path is None else str(path),
             }
@@ -96,7 +99,8 @@ def list_records(records_dir: RecordsDirOpt = None, json: JsonOpt = False) -> No
         if r["available"]:
             status = Text(Path(r["file"]).name, style="green")
         else:
-            status = Text(f"missing ({r['peer_file']})" if r["peer_file"] else "missing", style="red")
+            where = r["peer_file"] or (r["source"] if r["source"] != PEER_SOURCE else None)
+            status = Text(f"missing ({where})" if where else "missing", style="red")
         table.add_row(
             *map(_t, (r["id"], r["earthquake"], r["year"], r["station"], r["component"])),
             _t(f"{r['table_pga_g']:.3f}"),
@@ -104,12 +108,9 @@ def list_records(records_dir: RecordsDirOpt = None, json: JsonOpt = False) -> No
             status,
         )
     console.print(table)
-    console.print(
-        f"{n_ok} of {len(rows)} records available in {directory}. Missing files: download from "
-        "PEER NGA-West2 (https://ngawest2.berkeley.edu, free registration) and save as "
-        "<ID>_<PEER name>.AT2.",
-        markup=False,
-    )
+    missing = [entry for entry, path in available if path is None]
+    advice = f" Missing files: {rec.download_advice(missing, directory)}." if missing else ""
+    console.print(f"{n_ok} of {len(rows)} records available in {directory}.{advice}", markup=False)
 
 
 def _record_summary(record: Any) -> dict[str, Any]:
@@ -118,7 +119,7 @@ def _record_summary(record: Any) -> dict[str, Any]:
         "name": record.name,
         "path": record.path,
         "npts": record.npts,
-        "dt_s": record.dt,
+        "dt_s": record.dt_s,
         "duration_s": record.duration,
         "pga_g": record.pga_g,
         "pga_mps2": record.pga_g * G,
@@ -144,14 +145,14 @@ def show(
     force: ForceOpt = False,
 ) -> None:
     """One record: metadata, NPTS, DT, computed PGA and PGV."""
-    from srbdesign.io.records import resolve_record
+    from srbdesign.io.lookup import resolve_record
 
     record = resolve_record(spec, records_dir=records_dir, scale_pga=scale_pga)
     _warn(record.warnings)
     if plot is not None:
         from srbdesign.plots_records import plot_record
 
-        plot_record(record.name, record.time, record.accel_g, record.velocity_mps, plot, force=force)
+        plot_record(record.name, record.time, record.acceleration_g, record.velocity_mps, plot, force=force)
     summary = _record_summary(record)
     if json:
         print_json(summary)
@@ -165,7 +166,7 @@ def show(
             table.add_row(*map(_t, (key, str(meta[key]))))
     table.add_row(*map(_t, ("file", str(record.path))))
     table.add_row(*map(_t, ("NPTS", str(record.npts))))
-    table.add_row(*map(_t, ("DT [s]", f"{record.dt:g}")))
+    table.add_row(*map(_t, ("DT [s]", f"{record.dt_s:g}")))
     table.add_row(*map(_t, ("duration [s]", f"{record.duration:.2f}")))
     table.add_row(*map(_t, ("PGA [g]", f"{record.pga_g:.4f}")))
     table.add_row(*map(_t, ("PGV [m/s]", f"{record.pgv_mps:.3f}")))
@@ -207,7 +208,7 @@ def spectrum(
     """Pseudo-acceleration response spectra (exact piecewise-linear, Nigam-Jennings)."""
     from srbdesign.core.spectrum import default_periods, response_spectrum
     from srbdesign.errors import ParameterError
-    from srbdesign.io.records import resolve_records
+    from srbdesign.io.lookup import resolve_records
 
     if not 0.0 <= damping < 1.0:
         raise ParameterError("--damping", damping, "a ratio of critical damping in [0, 1)")
@@ -220,7 +221,7 @@ def spectrum(
     _warn(result.warnings)
     spectra = []
     for record in result.records:
-        s = response_spectrum(record.accel_mps2, record.dt, periods, damping)
+        s = response_spectrum(record.acceleration_mps2, record.dt_s, periods, damping)
         spectra.append((record, s.psa / G, s.sd))
     if plot is not None:
         from srbdesign.plots_records import plot_spectra

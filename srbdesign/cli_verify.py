@@ -63,7 +63,7 @@ def verify_command(
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
     IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24)."""
-    from srbdesign.io.records import resolve_records
+    from srbdesign.io.lookup import resolve_records
     from srbdesign.workflow import resolve_design, verify_design
 
     specs = list(records or []) + list(more_records or [])

@@ -96,7 +96,7 @@ def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str
     hist = plot_histories(out_dir / f"{record.name}_histories.{fmt}",
                           f"{record.name}: response histories",
                           [(label, r.t, r.a_abs / G, r.x, color) for label, r, color in curves],
-                          ground=(record.time, np.asarray(record.accel_g)), force=force)
+                          ground=(record.time, np.asarray(record.acceleration_g)), force=force)
     return [loops, hist]
 
 

@@ -268,7 +268,7 @@ def run_record_pair(bearing, record, keep_histories: bool = False):
     from srbdesign.core.excitation import SampledExcitation
     from srbdesign.core.integrator import simulate
 
-    exc = SampledExcitation(record.dt, record.accel_mps2, record.name)
+    exc = SampledExcitation(record.dt_s, record.acceleration_mps2, record.name)
     ari = simulate(bearing, exc, store_history=keep_histories)
     irm = simulate(bearing.with_beta(0.0), exc, store_history=keep_histories)
     row = {
@@ -333,7 +333,7 @@ def verify(bearing, records, *, target_g: float, pga_demand_g: float | None = No
     Parameters
     ----------
     bearing : the ARI-SRB (its beta); the IRM-SRB baseline is the same bearing with beta = 0
-    records : list of :class:`srbdesign.io.records.Record`
+    records : list of :class:`srbdesign.io.record.Record`
     target_g : acceleration target [g]; a record passes when its ARI peak <= target (1 + tolerance)
     pga_demand_g : the design PGA demand [g]: records above it get a warning (Sections 3.3, 4)
     criterion : suite rule ``max``, ``mean`` or ``auto`` (mean from 7 records, else max)
@@ -682,7 +682,7 @@ def harmonic_info(exc) -> dict:
 def record_info(record) -> dict:
     """The ``excitation`` block of a record analysis."""
     return {"kind": f"record {record.name}", "record": record.name, "npts": record.npts,
-            "dt_s": record.dt, "pga_g": record.pga_g, "pgv_mps": record.pgv_mps}
+            "dt_s": record.dt_s, "pga_g": record.pga_g, "pgv_mps": record.pgv_mps}
 
 
 __all__ = ["SizeOptions", "SIZE_DEFAULTS", "size", "verify", "adjust_beta", "R_a", "R_d",

@@ -10,7 +10,7 @@ import pytest
 from records_fixtures import BAD, GOOD, PEER_DIR, V12, manifest_params, manifest_rows, require_peer_dir
 
 from srbdesign.errors import RecordFormatError, RecordNotFoundError, SrbdesignError
-from srbdesign.io.records import Record, read_at2, read_record
+from srbdesign.io import Record, read_at2, read_record
 from srbdesign.units import G
 
 # file -> (NPTS, DT [s]); every file holds V12 (or its first NPTS values)
@@ -32,8 +32,8 @@ def test_good_files_read_exactly(name):
     npts, dt = GOOD_AT2[name]
     rec = read_at2(GOOD / name)
     assert rec.npts == npts
-    assert rec.dt == dt
-    np.testing.assert_array_equal(rec.accel_g, np.array(V12[:npts]))
+    assert rec.dt_s == dt
+    np.testing.assert_array_equal(rec.acceleration_g, np.array(V12[:npts]))
     assert rec.name == name.removesuffix(".AT2")
     assert rec.path == str(GOOD / name)
 
@@ -118,7 +118,7 @@ def test_fortran_fields_running_together(tmp_path):
         "PEER NGA STRONG MOTION DATABASE RECORD\nx, y, z, w\nACCELERATION TIME SERIES IN UNITS OF G\n"
         "NPTS=      3, DT=   .0100 SEC\n -.1000000E-01-.2000000E-01 .3000000E-01\n"
     )
-    np.testing.assert_array_equal(read_at2(path).accel_g, [-0.01, -0.02, 0.03])
+    np.testing.assert_array_equal(read_at2(path).acceleration_g, [-0.01, -0.02, 0.03])
 
 
 def test_a_token_with_two_points_is_not_split(tmp_path):
@@ -135,16 +135,16 @@ def test_a_token_with_two_points_is_not_split(tmp_path):
 
 
 def test_record_properties_and_read_only():
-    rec = Record(name="t", dt=0.5, accel_g=[0.0, 1.0, 1.0, 0.0])
+    rec = Record(name="t", dt_s=0.5, acceleration_g=[0.0, 1.0, 1.0, 0.0])
     assert rec.npts == 4
     assert rec.duration == pytest.approx(1.5)
     assert rec.pga_g == 1.0
-    np.testing.assert_allclose(rec.accel_mps2, [0.0, G, G, 0.0])
+    np.testing.assert_allclose(rec.acceleration_mps2, [0.0, G, G, 0.0])
     # trapezoid: 0.25 G, 0.75 G, 1.0 G
     np.testing.assert_allclose(rec.velocity_mps, [0.0, 0.25 * G, 0.75 * G, 1.0 * G])
     assert rec.pgv_mps == pytest.approx(G)
     with pytest.raises(ValueError):
-        rec.accel_g[0] = 3.0
+        rec.acceleration_g[0] = 3.0
 
 
 def test_scaled_to_pga():
@@ -166,7 +166,7 @@ def test_shared_peer_file_matches_manifest(row):
     rec = read_record(PEER_DIR / row["file"])
     assert rec.name == row["id"]
     assert rec.npts == int(row["npts"])
-    assert rec.dt == pytest.approx(float(row["dt_s"]), rel=1e-12)
+    assert rec.dt_s == pytest.approx(float(row["dt_s"]), rel=1e-12)
     # MANIFEST gives the computed PGA to 4 decimals: half a unit of the last digit
     assert rec.pga_g == pytest.approx(float(row["pga_g_computed"]), abs=5.1e-5)
     if row["pgv_mps_note"] is not None:

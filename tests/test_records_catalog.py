@@ -9,7 +9,7 @@ import pytest
 from records_fixtures import EXAMPLES, GOOD, PAPER_TABLES, at2_text, manifest_rows, require_peer_dir
 
 from srbdesign.errors import InputError, RecordFormatError, RecordNotFoundError
-from srbdesign.io.records import (
+from srbdesign.io import (
     catalog_by_id,
     load_catalog,
     records_dir,
@@ -120,6 +120,44 @@ def test_missing_id_says_what_where_and_how(rdir):
     assert "expected FF-4_*.AT2 or FF-4.AT2 or FF-4.yaml or RSN767_LOMAP_G03000.AT2" in msg
     assert (f"download from PEER NGA-West2 (https://ngawest2.berkeley.edu, free registration) "
             f"and place it in {rdir} as FF-4_RSN767_LOMAP_G03000.AT2") in msg
+
+
+def test_sources_name_tsmip_for_meinong_and_hualien():
+    """NF-26 ... NF-41 (Meinong 2016, Hualien 2018) come from Taiwan's CWA strong-motion network
+    TSMIP, not PEER NGA-West2 (paper Table 3; the PEER NGA-West2 database ends before 2016)."""
+    cat = load_catalog()
+    tsmip = [e.id for e in cat if e.source.name == "CWA TSMIP"]
+    assert tsmip == [f"NF-{i}" for i in range(26, 42)]
+    assert all(e.earthquake.startswith(("Meinong", "Hualien")) for e in cat if e.id in tsmip)
+    assert {e.source.name for e in cat if e.id not in tsmip} == {"PEER NGA-West2"}
+    assert all(e.peer_file is None for e in cat if e.id in tsmip)
+
+
+def test_missing_tsmip_record_points_to_cwa(rdir):
+    with pytest.raises(RecordNotFoundError) as info:
+        resolve_records(["NF-34"], records_dir=rdir)
+    msg = str(info.value)
+    assert ("download from Taiwan's Central Weather Administration strong-motion network TSMIP "
+            f"(https://gdms.cwa.gov.tw, free registration) and place it in {rdir} as NF-34.yaml") in msg
+    assert "NGA-West2" not in msg
+
+
+def test_set_warning_names_each_source(rdir):
+    warning = resolve_records(["near-fault"], records_dir=rdir).warnings[0]
+    peer, tsmip = warning.split(") and ")
+    assert "missing NF-2, NF-3" in peer and "https://ngawest2.berkeley.edu" in peer and "NF-26" not in peer
+    assert tsmip.startswith("NF-26, NF-27") and "https://gdms.cwa.gov.tw" in tsmip and "NF-25" not in tsmip
+
+
+def test_catalog_is_package_data():
+    """The catalog is read from the installed package (importlib.resources), and pyproject's
+    package-data names it."""
+    from importlib import resources
+    from pathlib import Path
+
+    assert resources.files("srbdesign").joinpath("data/catalog.yaml").is_file()
+    pyproject = (Path(__file__).resolve().parents[1] / "pyproject.toml").read_text()
+    assert 'srbdesign = ["data/catalog.yaml"' in pyproject
 
 
 def test_missing_directory_is_named(tmp_path):

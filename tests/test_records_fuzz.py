@@ -16,7 +16,7 @@ from typer.testing import CliRunner
 
 from srbdesign.cli import app
 from srbdesign.errors import SrbdesignError
-from srbdesign.io.records import read_at2, read_record, read_yaml_record
+from srbdesign.io import read_at2, read_record, read_yaml_record
 
 TEMPLATE = at2_text([0.01, -0.02, 0.03, -0.04, 0.05, -0.06, 0.07])
 TEMPLATE_LINES = TEMPLATE.splitlines()
@@ -29,7 +29,7 @@ def _check(path: Path, reader=read_record):
     except SrbdesignError as exc:
         assert str(path) in str(exc)
         return None
-    assert rec.npts >= 1 and rec.dt > 0 and np.all(np.isfinite(rec.accel_g))
+    assert rec.npts >= 1 and rec.dt_s > 0 and np.all(np.isfinite(rec.acceleration_g))
     return rec
 
 
@@ -74,7 +74,7 @@ def test_line4_variants(fdir, sep1, comma, npts, dt, tail):
              and dt in (".0100", "0.01", "1.0D-02", "1E-2"))
     assert (rec is not None) == valid, lines[3]
     if rec is not None:
-        assert rec.npts == 7 and rec.dt == 0.01
+        assert rec.npts == 7 and rec.dt_s == 0.01
 
 
 @FUZZ

@@ -9,17 +9,17 @@ import pytest
 from records_fixtures import BAD, EXAMPLES, GOOD
 
 from srbdesign.errors import RecordFormatError
-from srbdesign.io.records import Record, read_at2, read_record, read_yaml_record, write_yaml_record
+from srbdesign.io import Record, read_at2, read_record, read_yaml_record, write_yaml_record
 from srbdesign.units import G
 
 
 def test_pulse_example_is_the_documented_pulse():
     rec = read_yaml_record(EXAMPLES / "pulse.yaml")
     assert rec.name == "pulse"
-    assert rec.npts == 101 and rec.dt == 0.01 and rec.duration == pytest.approx(1.0)
+    assert rec.npts == 101 and rec.dt_s == 0.01 and rec.duration == pytest.approx(1.0)
     assert rec.pga_g == pytest.approx(0.3, abs=1e-6)
     t = rec.time
-    np.testing.assert_allclose(rec.accel_g, 0.3 * np.sin(2 * np.pi * t), atol=6e-7)  # 6 decimals
+    np.testing.assert_allclose(rec.acceleration_g, 0.3 * np.sin(2 * np.pi * t), atol=6e-7)  # 6 decimals
     # exact PGV of a one-cycle sine: A T / pi (at t = T/2); trapezoid error O(dt^2)
     assert rec.pgv_mps == pytest.approx(0.3 * G * 1.0 / math.pi, rel=2e-3)
     assert rec.metadata["source"].startswith("srbdesign synthetic")
@@ -27,15 +27,15 @@ def test_pulse_example_is_the_documented_pulse():
 
 def test_sine_burst_example():
     rec = read_yaml_record(EXAMPLES / "sine-burst.yaml")
-    assert rec.npts == 301 and rec.dt == 0.01
+    assert rec.npts == 301 and rec.dt_s == 0.01
     assert 0.19 < rec.pga_g <= 0.2
 
 
 def test_yaml_and_at2_of_the_same_series_give_the_same_record():
     a = read_at2(GOOD / "same_series.AT2")
     y = read_yaml_record(GOOD / "same_series.yaml")
-    assert (a.npts, a.dt) == (y.npts, y.dt)
-    np.testing.assert_array_equal(a.accel_g, y.accel_g)
+    assert (a.npts, a.dt_s) == (y.npts, y.dt_s)
+    np.testing.assert_array_equal(a.acceleration_g, y.acceleration_g)
     assert a.pga_g == y.pga_g and a.pgv_mps == y.pgv_mps
     assert y.metadata["station"] == a.metadata["station"] == "Test Station"
 
@@ -43,7 +43,7 @@ def test_yaml_and_at2_of_the_same_series_give_the_same_record():
 def test_yaml_in_cm_s2_converts_with_g_981():
     a = read_at2(GOOD / "same_series.AT2")
     y = read_yaml_record(GOOD / "same_series_cms2.yaml")
-    np.testing.assert_allclose(y.accel_g, a.accel_g, rtol=1e-12)
+    np.testing.assert_allclose(y.acceleration_g, a.acceleration_g, rtol=1e-12)
 
 
 @pytest.mark.parametrize(
@@ -58,14 +58,14 @@ def test_units(tmp_path, units, factor):
 
 
 def test_write_then_read_round_trip(tmp_path):
-    rec = Record(name="rt", dt=0.005, accel_g=np.sin(np.linspace(0, 3, 50)) * 0.4,
+    rec = Record(name="rt", dt_s=0.005, acceleration_g=np.sin(np.linspace(0, 3, 50)) * 0.4,
                  metadata={"station": "S"})
     for units in ("g", "cm/s2"):
         path = tmp_path / f"rt-{units.replace('/', '')}.yaml"
         write_yaml_record(rec, path, units=units)
         back = read_record(path)
-        np.testing.assert_allclose(back.accel_g, rec.accel_g, rtol=1e-12, atol=1e-15)
-        assert back.dt == rec.dt and back.metadata["station"] == "S"
+        np.testing.assert_allclose(back.acceleration_g, rec.acceleration_g, rtol=1e-12, atol=1e-15)
+        assert back.dt_s == rec.dt_s and back.metadata["station"] == "S"
 
 
 BAD_YAML = {

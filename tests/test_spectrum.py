@@ -137,13 +137,13 @@ def test_core_spectrum_loads_no_cli_or_file_libraries():
 
 @pytest.mark.shared
 def test_42_records_x_100_periods_take_seconds():
-    from srbdesign.io.records import read_at2
+    from srbdesign.io import read_at2
 
     peer = require_peer_dir()
     records = [read_at2(peer / row["file"]) for row in manifest_rows()]
-    response_spectrum(records[0].accel_mps2, records[0].dt)  # compile / load the cache
+    response_spectrum(records[0].acceleration_mps2, records[0].dt_s)  # compile / load the cache
     start = time.perf_counter()
     for rec in records:
-        s = response_spectrum(rec.accel_mps2, rec.dt, default_periods(), 0.05)
+        s = response_spectrum(rec.acceleration_mps2, rec.dt_s, default_periods(), 0.05)
         assert np.all(np.isfinite(s.psa))
     assert time.perf_counter() - start < 10.0

@@ -95,7 +95,7 @@ def sizing_time(repeat=3):
 def verify_time(repeat=3):
     from records_fixtures import PEER_DIR
 
-    from srbdesign.io.records import resolve_records
+    from srbdesign.io import resolve_records
     from srbdesign.workflow import verify
 
     if not (PEER_DIR / "MANIFEST.tsv").is_file():

@@ -48,11 +48,13 @@ def test_size_then_verify_two_steps(tmp_path, monkeypatch, peer):
 
 @pytest.mark.shared
 def test_missing_named_record_is_an_error(tmp_path, monkeypatch, peer):
-    """NF-34 is not among the shared files: naming it is a clear error (which file, from where)."""
+    """NF-34 is not among the shared files: naming it is a clear error (which file, from where:
+    the Hualien 2018 records come from Taiwan's CWA network TSMIP, not PEER NGA-West2)."""
     monkeypatch.chdir(tmp_path)
     r = invoke("verify", "--records", "FF-7", "NF-34", "--pga", 0.4, "--target", 0.1)
     assert r.exit_code == 1
-    assert "NF-34" in r.stderr and "PEER NGA-West2" in r.stderr and "NF-34_*.AT2" in r.stderr
+    assert "NF-34" in r.stderr and "TSMIP" in r.stderr and "NF-34_*.AT2" in r.stderr
+    assert "https://gdms.cwa.gov.tw" in r.stderr and "NGA-West2" not in r.stderr
 
 
 @pytest.mark.shared

@@ -76,11 +76,11 @@ def test_record_against_reference(seed, kw):
 @pytest.mark.shared
 def test_real_record_against_reference(shared_peer_dir):
     """FF-7 (Landers, Yermo 360, PEER AT2), the design example's record, first 20 s."""
-    from srbdesign.io.records import resolve_record
+    from srbdesign.io import resolve_record
 
     rec = resolve_record("FF-7", shared_peer_dir)
-    a = rec.accel_mps2[:1001]
+    a = rec.acceleration_mps2[:1001]
     kw = dict(theta_u_deg=0.0, theta_l_deg=5.0, F_D=2200.0, R=0.1, R_m=0.005, beta=0.295)
-    ref = reference_simulate(**ref_kwargs(4000.0, kw), record=dict(dt=rec.dt, accel_mps2=a))
-    core = simulate(make_bearing(m=4000.0, **kw), SampledExcitation(rec.dt, a))
+    ref = reference_simulate(**ref_kwargs(4000.0, kw), record=dict(dt=rec.dt_s, accel_mps2=a))
+    core = simulate(make_bearing(m=4000.0, **kw), SampledExcitation(rec.dt_s, a))
     compare(core, ref, 1e-9)

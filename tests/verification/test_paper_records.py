@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 
 from srbdesign.core import make_bearing
-from srbdesign.io.records import resolve_records
+from srbdesign.io import resolve_records
 from srbdesign.workflow import verify
 
 from records_fixtures import require_peer_dir
