@@ -70,9 +70,9 @@ def test_csv_export_in_gal_reads_back_as_the_at2(tmp_path):
     peer = require_peer_dir()
     rec = read_record(next(peer.glob("FF-7_*.AT2")))
     p = tmp_path / "ff7.csv"
-    p.write_text("time_s,acc_gal\n" + "".join(f"{i * rec.dt:.10f},{float(v) * G * 100!r}\n"
-                                              for i, v in enumerate(rec.accel_g)))
+    p.write_text("time_s,acc_gal\n" + "".join(f"{i * rec.dt_s:.10f},{float(v) * G * 100!r}\n"
+                                              for i, v in enumerate(rec.acceleration_g)))
     acc, dt, meta = read_text_record(p, column="acc_gal", time_column="time_s", units="gal")
-    assert acc.size == rec.npts and dt == pytest.approx(rec.dt, rel=1e-9)
+    assert acc.size == rec.npts and dt == pytest.approx(rec.dt_s, rel=1e-9)
     assert abs(np.max(np.abs(acc)) - rec.pga_g) < 1e-6
-    np.testing.assert_allclose(acc, rec.accel_g, rtol=1e-14, atol=1e-16)
+    np.testing.assert_allclose(acc, rec.acceleration_g, rtol=1e-14, atol=1e-16)
