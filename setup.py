@@ -1,18 +1,63 @@
-"""Build of the compiled integrator kernel; the project metadata is in pyproject.toml.
+"""Build of the optional C integrator kernel; the project metadata is in pyproject.toml.
 
-``srbdesign/core/_ckernel.c`` is built as an extension module (loaded with ctypes by
-:mod:`srbdesign.core._kernel`). No ``-ffast-math`` and no floating-point contraction: the
-event logic of the kernel depends on IEEE semantics.
+``srbdesign/core/_ckernel.c`` is built as a limited-API (abi3) extension: it uses no Python C
+API at all (``srbdesign.core._kernel`` loads it with ctypes), so one wheel serves every
+CPython >= 3.10 on a platform. The floating-point contract (IEEE double, no fused
+multiply-add, no fast-math) is stated by pragmas in the source; the flags below say the same
+to each compiler family. Where no compiler works the build says so and the install goes on
+without the extension: srbdesign then runs the same algorithm in Python (slower).
 """
 
+import sys
+
 from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+#: floating-point contract per compiler family (see the pragmas in _ckernel.c)
+FLAGS = {
+    "msvc": ["/O2", "/fp:precise"],
+    "unix": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math"],
+    "mingw32": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math"],
+}
+
+FAILED = """
+*** srbdesign: the C kernel could not be built ({error}).
+*** The install goes on without it: srbdesign will use its Python kernel (same results, about
+*** 100 times slower) and say so once on stderr. For the fast kernel install a C compiler
+*** (gcc or clang; on Windows "Microsoft C++ Build Tools") and reinstall srbdesign.
+"""
+
+
+class OptionalBuildExt(build_ext):
+    """build_ext with per-compiler flags that never fails the install."""
+
+    def build_extension(self, ext):
+        ext.extra_compile_args = FLAGS.get(self.compiler.compiler_type, [])
+        try:
+            super().build_extension(ext)
+        except Exception as exc:  # any compiler or linker failure: fall back, loudly
+            print(FAILED.format(error=f"{type(exc).__name__}: {exc}"), file=sys.stderr)
+
+    def run(self):
+        try:
+            super().run()
+        except Exception as exc:  # no compiler found at all
+            print(FAILED.format(error=f"{type(exc).__name__}: {exc}"), file=sys.stderr)
+
+    def get_export_symbols(self, ext):
+        # a ctypes library, not a Python module: export srb_integrate, not PyInit__ckernel
+        return ext.export_symbols
+
 
 setup(
     ext_modules=[
         Extension(
             "srbdesign.core._ckernel",
             ["srbdesign/core/_ckernel.c"],
-            extra_compile_args=["-O3", "-std=c99", "-ffp-contract=off"],
+            export_symbols=["srb_integrate"],
+            py_limited_api=True,
         )
     ],
+    cmdclass={"build_ext": OptionalBuildExt},
+    options={"bdist_wheel": {"py_limited_api": "cp310"}},
 )

@@ -1,12 +1,11 @@
 /*
  * Event-driven closed-form integrator for the SRB / IRM-SRB / ARI-SRB equation of motion.
  *
- * C99 translation, line by line, of the former numba kernel in srbdesign/core/_kernel.py
- * (same branch order, same tolerances, same event and status codes). It is loaded with
- * ctypes by srbdesign/core/_kernel.py; the CPython module init at the end only exists so
- * that setuptools can build this file as an Extension and importlib can locate it.
- * Compile WITHOUT -ffast-math and without floating-point contraction: the event logic relies
- * on IEEE semantics (NaN tests, signed zeros, exact comparisons).
+ * C99 translation of the former numba kernel (same branch order, same tolerances, same event
+ * and status codes); srbdesign/core/_pykernel.py runs the same algorithm in plain Python when
+ * this file could not be compiled. It uses no Python C API: srbdesign/core/_kernel.py loads
+ * it with ctypes and passes two structs, srb_problem (bearing, excitation) and srb_result
+ * (output buffers, peaks, energies), mirrored there by ctypes.Structure classes.
  *
  * The equation (see srbdesign.core.models; eqs 10-15 and 20-22 of the paper):
  *
@@ -16,30 +15,46 @@
  * sample times t[i]. Within one regime (stick, or slip with a fixed sign s in one range)
  * the equation is linear with linear forcing, so each step is closed form:
  *
- * - sloped range (eq 20): x'' is linear in time, x a cubic;
- * - arc range (eqs 21/22): M x'' + k x = -s F_D - c f: a line plus a sinusoid of w = sqrt(k/M);
- * - stick (Sections 2.2, 3.1): x'' = 0 while the holding force |c f + F_r(x)| <= F_D.
+ * - sloped range (eq 20): x'' is linear in time, x a cubic (slope_step);
+ * - arc range (eqs 21/22): M x'' + k x = -s F_D - c f: a line plus a sinusoid of w = sqrt(k/M)
+ *   (arc_step);
+ * - stick (Sections 2.2, 3.1): x'' = 0 while the holding force |c f + F_r(x)| <= F_D
+ *   (stick_step).
  *
  * Events are located in closed form or by a bracketed Newton iteration to round-off, and the
- * regime restarts there: velocity zero (reversal or stick), breakaway (|H| = F_D, a linear
- * equation), and arc/slope transitions (|x| = d). Coulomb friction is never smoothed.
+ * regime restarts there (apply_event): velocity zero (reversal or stick), breakaway (|H| = F_D,
+ * a linear equation), and arc/slope transitions (|x| = d). Coulomb friction is never smoothed.
  *
  * Peaks are exact for the piecewise-linear forcing: |x| peaks at velocity zeros or step ends;
- * |x'' + f| is linear in time in the sloped range and in stick, and in the arc range its
- * interior extrema are found in closed form. At every event both one-sided accelerations count.
+ * |x'' + f| and |x''| are linear in time in the sloped range and in stick, and in the arc
+ * range their interior extrema are found in closed form, as are those of |x'| (which is
+ * quadratic in the sloped range). At every event both one-sided accelerations count.
  *
  * The work done by the ground W_in = -c \int f x' dt and the friction dissipation
  * \int F_D |x'| dt are accumulated in closed form for the energy-balance check.
+ *
+ * Floating-point contract: IEEE double arithmetic, evaluated in double (FLT_EVAL_METHOD 0),
+ * with no contraction of a*b+c into a fused multiply-add and no -ffast-math: the event logic
+ * relies on NaN tests, signed zeros and exact comparisons, and the Python kernel reproduces
+ * this one bit for bit only under these rules. The pragmas below state the contract for each
+ * compiler; setup.py passes the matching flags as well.
  */
 
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
-
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 
-#if defined(__clang__)
-#pragma STDC FP_CONTRACT OFF /* gcc: off already in ISO C mode (-std=c99) */
+#if defined(_MSC_VER) && !defined(__clang__)
+#pragma float_control(precise, on)
+#pragma fp_contract(off)
+#elif defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#elif defined(__GNUC__)
+#pragma GCC optimize("fp-contract=off") /* GCC ignores STDC FP_CONTRACT */
+#endif
+
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD != 0
+#error "the kernel needs double arithmetic evaluated in double (SSE2, not x87): FLT_EVAL_METHOD 0"
 #endif
 
 #if defined(_WIN32)
@@ -57,6 +72,12 @@
 #define STATUS_OK 0
 #define STATUS_STALLED 2
 #define STATUS_FULL 3
+
+/* what ends a sub-step */
+#define END_NONE 0
+#define END_VELOCITY_ZERO 1
+#define END_BOUNDARY 2
+#define END_BREAKAWAY 3
 
 static const double HALF_PI = 0.5 * 3.14159265358979323846;
 
@@ -181,415 +202,481 @@ static inline double solve_crossing(int is_arc, double target, double lo, double
     return 0.5 * (lo + hi);
 }
 
-/* Append one event (time, kind, x, v); 0 when the arrays are full (the caller retries). */
-static inline int push_event(double *Et, int64_t *Ek, double *Ex, double *Ev, int64_t ecap,
-                             int64_t *ne, double t, int64_t kind, double x, double v)
+
+/* ---- the interface (mirrored by _Problem and _Result in srbdesign/core/_kernel.py) ---- */
+
+/* What the caller gives: the bearing (eqs 10-15), the excitation and whether to keep histories. */
+typedef struct {
+    double M;          /* inertia [kg] */
+    double c;          /* ground-inertia coefficient [kg] */
+    double F_D;        /* friction force [N] */
+    double k;          /* arc-range stiffness [N/m] */
+    double F_slope;    /* sloped-range restoring force [N] */
+    double d;          /* half-width of the arc range [m] */
+    const double *t;   /* sample times [s], n_points of them */
+    const double *ag;  /* ground acceleration at t [m/s^2], linear in between */
+    int64_t n_points;
+    int64_t store;     /* nonzero: keep the histories */
+} srb_problem;
+
+/* Output buffers, preallocated by the caller (capacities hcap, ecap), and the results. */
+typedef struct {
+    double *Ht, *Hx, *Hv, *Ha;     /* histories: t [s], x [m], x' [m/s], x'' + f [m/s^2] */
+    int64_t hcap, n_history;
+    double *Et;                    /* event log: t [s], kind (EV_*), x [m], x' [m/s] */
+    int64_t *Ek;
+    double *Ex, *Ev;
+    int64_t ecap, n_events;
+    double peak_a, t_peak_a;       /* max |x'' + f| [m/s^2] and its time [s] */
+    double peak_x, t_peak_x;       /* max |x| [m] and its time [s] */
+    double peak_v;                 /* max |x'| [m/s] */
+    double peak_rel_a;             /* max |x''| [m/s^2] */
+    double x_end, v_end;           /* state at the end [m], [m/s] */
+    double W_in, E_f;              /* work of the ground, friction dissipation [J] */
+    int64_t n_steps;               /* sub-steps taken */
+} srb_result;
+
+/* ---- internal state ---- */
+
+/* Derived once: w = sqrt(k/M) and its powers; arc steps span at most a quarter period. */
+typedef struct {
+    double w, w2, w3, h_arc_max;
+} arc_consts;
+
+typedef struct {
+    double x, v;       /* displacement [m], velocity [m/s] */
+    int64_t mode;      /* 0 stick, +1/-1 slip direction */
+    int64_t zone;      /* 0 arc range, +1/-1 sloped range on that side */
+    double tc;         /* current time [s] */
+} state;
+
+/* The forcing over the current sub-step: f(tc + tau) = f0 + f1 tau for 0 <= tau <= hr. */
+typedef struct {
+    double f0, f1, hr;
+    double te;         /* end of the sample interval [s] */
+    double ag_end;     /* f at te [m/s^2] */
+    double Fr;         /* restoring force at the start [N] */
+} substep;
+
+/* How a sub-step ends (left limits at tn). */
+typedef struct {
+    int kind;          /* END_* */
+    double tn, xn, vn;
+    double a_left;     /* x'' + f */
+    double r_left;     /* x'' */
+    int64_t snew;      /* slip direction after a breakaway */
+} step_end;
+
+/* eqs (20)-(22): restoring force in the current range */
+static inline double restoring(const srb_problem *p, const state *s)
 {
-    if (*ne == ecap)
+    if (s->zone == 0)
+        return p->k * s->x;
+    return p->F_slope * (double)s->zone;
+}
+
+static inline void note_peak_a(srb_result *r, double a, double t)
+{
+    if (fabs(a) > r->peak_a) {
+        r->peak_a = fabs(a);
+        r->t_peak_a = t;
+    }
+}
+
+static inline void note_max(double *peak, double value)
+{
+    if (fabs(value) > *peak)
+        *peak = fabs(value);
+}
+
+/* Append one event (time, kind, x, v); 0 when the arrays are full (the caller retries). */
+static inline int push_event(srb_result *r, double t, int64_t kind, double x, double v)
+{
+    int64_t ne = r->n_events;
+    if (ne == r->ecap)
         return 0;
-    Et[*ne] = t;
-    Ek[*ne] = kind;
-    Ex[*ne] = x;
-    Ev[*ne] = v;
-    *ne += 1;
+    r->Et[ne] = t;
+    r->Ek[ne] = kind;
+    r->Ex[ne] = x;
+    r->Ev[ne] = v;
+    r->n_events = ne + 1;
     return 1;
 }
 
 /* Append one history row (t, x, v, a); 0 when the arrays are full (the caller retries). */
-static inline int push_row(double *Ht, double *Hx, double *Hv, double *Ha, int64_t cap,
-                           int64_t *nh, double t, double x, double v, double a)
+static inline int push_row(srb_result *r, double t, double x, double v, double a)
 {
-    if (*nh == cap)
+    int64_t nh = r->n_history;
+    if (nh == r->hcap)
         return 0;
-    Ht[*nh] = t;
-    Hx[*nh] = x;
-    Hv[*nh] = v;
-    Ha[*nh] = a;
-    *nh += 1;
+    r->Ht[nh] = t;
+    r->Hx[nh] = x;
+    r->Hv[nh] = v;
+    r->Ha[nh] = a;
+    r->n_history = nh + 1;
     return 1;
 }
 
-/*
- * Integrate from rest at t[0]; ag [m/s^2] piecewise linear on t [s] (n_points samples).
- *
- * Parameters: M inertia [kg], c ground-inertia coefficient [kg], F_D [N], k arc stiffness
- * [N/m], K0 sloped-range force [N], d arc range [m], store: keep the histories in
- * Ht, Hx, Hv, Ha (capacity hcap each); events go to Et, Ek, Ex, Ev (capacity ecap each).
- * The output arrays are preallocated by the caller; when one is full the kernel returns
- * STATUS_FULL and the caller retries with larger arrays.
- *
- * Outputs: scalars[9] = [peak_a, t_peak_a, peak_x, t_peak_x, x_end, v_end, W_in, E_f, n_steps],
- * counts[2] = [n_history, n_events]. Returns the status (STATUS_OK, _STALLED or _FULL).
- */
-SRB_EXPORT int srb_integrate(const double *t, const double *ag, int64_t n_points,
-                             double M, double c, double F_D, double k, double K0, double d,
-                             int store,
-                             double *Ht, double *Hx, double *Hv, double *Ha, int64_t hcap,
-                             double *Et, int64_t *Ek, double *Ex, double *Ev, int64_t ecap,
-                             double *scalars, int64_t *counts)
+/* ---- stick: x'' = 0 while |c f + F_r(x)| <= F_D (Sections 2.2, 3.1) ---- */
+static void stick_step(const srb_problem *p, const substep *q, const state *s, step_end *e)
 {
-    int64_t n = n_points - 1;
-    double w = sqrt(k / M);
-    double w2 = w * w;
-    double w3 = w2 * w;
-    double h_arc_max = HALF_PI / w;
-
-    int64_t cap = hcap;
-    int64_t nh = 0;
-    int64_t ne = 0;
-
-    double x = 0.0;
-    double v = 0.0;
-    int64_t mode = 0; /* 0 stick, +1/-1 slip direction */
-    int64_t zone = 0; /* 0 arc range, +1/-1 sloped range on that side */
-    double W_in = 0.0;
-    double E_f = 0.0;
-    double peak_a = fabs(ag[0]);
-    double t_pa = t[0];
-    double peak_x = 0.0;
-    double t_px = t[0];
-    int status = STATUS_OK;
-    int64_t nsteps = 0;
-
-    if (store) {
-        Ht[0] = t[0];
-        Hx[0] = 0.0;
-        Hv[0] = 0.0;
-        Ha[0] = ag[0];
-        nh = 1;
+    double H0 = p->c * q->f0 + q->Fr;
+    double dH = p->c * q->f1;
+    double tau = -1.0;
+    /* |H0| within round-off of F_D: the direction dH decides (breakaway only if |H| grows) */
+    double tol_H = 1e-12 * (p->F_D + fabs(p->c * q->f0) + fabs(q->Fr));
+    e->snew = 0;
+    if (H0 > p->F_D + tol_H) {
+        tau = 0.0;
+        e->snew = -1;
+    } else if (H0 < -p->F_D - tol_H) {
+        tau = 0.0;
+        e->snew = 1;
+    } else if (dH > 0.0) {
+        double r = (p->F_D - H0) / dH;
+        if (r <= q->hr) {
+            tau = py_max(r, 0.0);
+            e->snew = -1;
+        }
+    } else if (dH < 0.0) {
+        double r = (-p->F_D - H0) / dH;
+        if (r <= q->hr) {
+            tau = py_max(r, 0.0);
+            e->snew = 1;
+        }
     }
+    e->xn = s->x;
+    e->vn = 0.0;
+    e->r_left = 0.0;
+    if (tau < 0.0) {
+        e->kind = END_NONE;
+        e->tn = q->te;
+        e->a_left = q->ag_end;
+    } else {
+        e->kind = END_BREAKAWAY;
+        e->tn = (tau >= q->hr) ? q->te : s->tc + tau;
+        e->a_left = q->f0 + q->f1 * tau;
+    }
+}
 
-    for (int64_t i = 0; i < n; i++) {
+/* Before a slip step: a regime that starts on the arc/slope boundary switches range first, and
+ * one that starts from rest without being pushed in its direction stops (no time passes).
+ * Returns 1 when the sub-step is to be restarted, 0 to go on, -1 when the event log is full. */
+static int slip_restart(const srb_problem *p, const substep *q, state *s, srb_result *r)
+{
+    int64_t sg = s->mode;
+    double sd = (double)sg;
+    if (s->zone == 0 && sd * s->x >= p->d) {
+        s->zone = sg;
+        return push_event(r, s->tc, EV_ENTER_SLOPE, s->x, s->v) ? 1 : -1;
+    }
+    if (s->zone != 0 && sg == -s->zone && (double)s->zone * s->x <= p->d) {
+        s->zone = 0;
+        return push_event(r, s->tc, EV_ENTER_ARC, s->x, s->v) ? 1 : -1;
+    }
+    if (s->v != 0.0)
+        return 0;
+    /* From rest the bearing moves in direction s only if x''(0) pushes that way, or is zero and
+     * about to: where |H| only touches F_D and turns back (a breakaway or reversal found at a
+     * sample where the forcing kinks) it stays. */
+    double a_start = (s->zone == 0) ? -(sd * p->F_D + p->c * q->f0 + p->k * s->x) / p->M
+                                    : -(sd * p->F_D + p->c * q->f0 + p->F_slope * (double)s->zone) / p->M;
+    double jerk = -p->c * q->f1 / p->M;
+    double tol_a = 1e-12 * (p->F_D + fabs(p->c * q->f0) + fabs(q->Fr)) / p->M;
+    if (sd * a_start > tol_a || (sd * a_start >= -tol_a && sd * jerk > 0.0))
+        return 0;
+    int64_t ne = r->n_events;
+    if (ne > 0 && r->Et[ne - 1] == s->tc && r->Ek[ne - 1] == EV_BREAKAWAY) {
+        r->n_events = ne - 1; /* it never broke away */
+    } else if (ne > 0 && r->Et[ne - 1] == s->tc && r->Ek[ne - 1] == EV_REVERSAL) {
+        r->Ek[ne - 1] = EV_STICK; /* it stopped rather than reversed */
+    } else if (!push_event(r, s->tc, EV_STICK, s->x, s->v)) {
+        return -1;
+    }
+    s->mode = 0;
+    return 1;
+}
+
+/* ---- arc range, eqs (21)/(22): M x'' + k x = -s F_D - c f ---- */
+static void arc_step(const srb_problem *p, const arc_consts *ac, const substep *q, const state *s,
+                     srb_result *r, step_end *e)
+{
+    double sd = (double)s->mode;
+    double w = ac->w, w2 = ac->w2, w3 = ac->w3;
+    double f0 = q->f0, f1 = q->f1, x = s->x, v = s->v;
+    double he = py_min(q->hr, ac->h_arc_max);
+    double e0 = (-sd * p->F_D - p->c * f0) / p->k;
+    double e1 = -p->c * f1 / p->k;
+    double A = x - e0;
+    if (v == 0.0 && sd * A > 0.0) {
+        /* starting from rest the motion is in direction s: x''(0) = -w^2 A cannot oppose it
+         * (round-off at breakaway, where x''(0) = 0) */
+        A = 0.0;
+    }
+    double B = (v - e1) / w;
+    double umax = tan(0.5 * w * he);
+    double umin = (v == 0.0) ? 1e-13 * umax : 0.0;
+    /* v(tau) = 0 with u = tan(w tau / 2): (v) + (-2 A w) u + (2 e1 - v) u^2 = 0 */
+    double u = first_root(v, -2.0 * A * w, 2.0 * e1 - v, umin, umax);
+    double tau_v = (u >= 0.0) ? 2.0 * atan(u) / w : -1.0;
+    double tau = (tau_v >= 0.0) ? tau_v : he;
+    double xe = x_arc(tau, e0, e1, A, B, w);
+    e->kind = END_NONE;
+    if (sd * xe > p->d) {
+        tau = solve_crossing(1, sd * p->d, 0.0, tau, 0.0, 0.0, 0.0, 0.0, e0, e1, A, B, w);
+        e->kind = END_BOUNDARY;
+    } else if (tau_v >= 0.0) {
+        e->kind = END_VELOCITY_ZERO;
+    }
+    double th = w * tau;
+    double cs = cos(th);
+    double sn = sin(th);
+    e->xn = e0 + e1 * tau + A * cs + B * sn;
+    e->vn = e1 + w * (B * cs - A * sn);
+    e->a_left = -w2 * (A * cs + B * sn) + f0 + f1 * tau;
+    e->r_left = -w2 * (A * cs + B * sn);
+    double ut = tan(0.5 * th);
+    double rr[2];
+    /* interior extrema of |x'' + f|: (f1 - w3 B) + 2 w3 A u + (f1 + w3 B) u^2 = 0 */
+    quad_roots(f1 - w3 * B, 2.0 * w3 * A, f1 + w3 * B, &rr[0], &rr[1]);
+    for (int j = 0; j < 2; j++) {
+        if (rr[j] == rr[j] && 0.0 < rr[j] && rr[j] < ut) {
+            double tm = 2.0 * atan(rr[j]) / w;
+            note_peak_a(r, -w2 * (A * cos(w * tm) + B * sin(w * tm)) + f0 + f1 * tm, s->tc + tm);
+        }
+    }
+    /* interior extrema of |x'| (x'' = 0): A + 2 B u - A u^2 = 0 */
+    quad_roots(A, 2.0 * B, -A, &rr[0], &rr[1]);
+    for (int j = 0; j < 2; j++) {
+        if (rr[j] == rr[j] && 0.0 < rr[j] && rr[j] < ut)
+            note_max(&r->peak_v, v_arc(2.0 * atan(rr[j]) / w, e1, A, B, w));
+    }
+    /* interior extrema of |x''| (x''' = 0): B - 2 A u - B u^2 = 0 */
+    quad_roots(B, -2.0 * A, -B, &rr[0], &rr[1]);
+    for (int j = 0; j < 2; j++) {
+        if (rr[j] == rr[j] && 0.0 < rr[j] && rr[j] < ut) {
+            double tm = 2.0 * atan(rr[j]) / w;
+            note_max(&r->peak_rel_a, -w2 * (A * cos(w * tm) + B * sin(w * tm)));
+        }
+    }
+    /* work of the ground: -c * int f v dtau (closed form) */
+    double sh = sin(0.5 * th);
+    double omc = 2.0 * (sh * sh); /* 1 - cos */
+    double I = e1 * (f0 * tau + 0.5 * f1 * tau * tau);
+    I += B * (f0 * sn + f1 * (tau * sn - omc / w));
+    I -= A * (f0 * omc + f1 * (sn / w - tau * cs));
+    r->W_in -= p->c * I;
+    r->E_f += p->F_D * fabs(e->xn - x);
+    if (e->kind == END_NONE)
+        e->tn = (he >= q->hr) ? q->te : s->tc + he;
+    else
+        e->tn = s->tc + tau;
+}
+
+/* ---- sloped range, eq (20): x'' linear in time ---- */
+static void slope_step(const srb_problem *p, const substep *q, const state *s, srb_result *r,
+                       step_end *e)
+{
+    int64_t sg = s->zone;
+    double sd = (double)s->mode, sgd = (double)sg;
+    double f0 = q->f0, f1 = q->f1, x = s->x, v = s->v;
+    double a0 = (-sd * p->F_D - p->c * f0 - p->F_slope * sgd) / p->M;
+    double a1 = -p->c * f1 / p->M;
+    if (v == 0.0 && sd * a0 < 0.0)
+        a0 = 0.0; /* as in the arc range: round-off at breakaway */
+    double umin = (v == 0.0) ? 1e-13 * q->hr : 0.0;
+    double tau_v = first_root(v, a0, 0.5 * a1, umin, q->hr);
+    double tau = (tau_v >= 0.0) ? tau_v : q->hr;
+    e->kind = END_NONE;
+    if (s->mode == -sg) {
+        double xe = x_slope(tau, x, v, a0, a1);
+        if (sgd * xe < p->d) {
+            tau = solve_crossing(0, sgd * p->d, 0.0, tau, x, v, a0, a1, 0.0, 0.0, 0.0, 0.0, 1.0);
+            e->kind = END_BOUNDARY;
+        } else if (tau_v >= 0.0) {
+            e->kind = END_VELOCITY_ZERO;
+        }
+    } else if (tau_v >= 0.0) {
+        e->kind = END_VELOCITY_ZERO;
+    }
+    e->xn = x_slope(tau, x, v, a0, a1);
+    e->vn = v_slope(tau, v, a0, a1);
+    e->a_left = a0 + a1 * tau + f0 + f1 * tau;
+    e->r_left = a0 + a1 * tau;
+    /* interior extremum of |x'| (x'' = a0 + a1 tau = 0) */
+    if (a1 != 0.0) {
+        double tm = -a0 / a1;
+        if (0.0 < tm && tm < tau)
+            note_max(&r->peak_v, v_slope(tm, v, a0, a1));
+    }
+    double I = tau * (f0 * v + tau * (0.5 * (f0 * a0 + f1 * v)
+                                      + tau * ((0.5 * f0 * a1 + f1 * a0) / 3.0
+                                               + tau * f1 * a1 / 8.0)));
+    r->W_in -= p->c * I;
+    r->E_f += p->F_D * fabs(e->xn - x);
+    e->tn = (e->kind == END_NONE) ? q->te : s->tc + tau;
+}
+
+/* Round-off carried the velocity past zero: a velocity zero now. */
+static void overshoot_step(const srb_problem *p, const substep *q, state *s, step_end *e)
+{
+    double sd = (double)s->mode;
+    s->v = 0.0;
+    e->kind = END_VELOCITY_ZERO;
+    e->tn = s->tc;
+    e->xn = s->x;
+    e->vn = 0.0;
+    e->a_left = -(sd * p->F_D + p->c * q->f0 + q->Fr) / p->M + q->f0;
+    e->r_left = -(sd * p->F_D + p->c * q->f0 + q->Fr) / p->M;
+}
+
+/* Advance to the end of the sub-step (left limits); 0 when the history arrays are full. */
+static int advance(const srb_problem *p, state *s, srb_result *r, step_end *e, double te)
+{
+    if (e->kind == END_BOUNDARY)
+        e->xn = (s->zone == 0) ? (double)s->mode * p->d : (double)s->zone * p->d;
+    if (e->kind == END_VELOCITY_ZERO)
+        e->vn = 0.0;
+    if (e->tn > te)
+        e->tn = te;
+    s->x = e->xn;
+    s->v = e->vn;
+    s->tc = e->tn;
+    note_peak_a(r, e->a_left, s->tc);
+    if (fabs(s->x) > r->peak_x) {
+        r->peak_x = fabs(s->x);
+        r->t_peak_x = s->tc;
+    }
+    note_max(&r->peak_v, s->v);
+    note_max(&r->peak_rel_a, e->r_left);
+    return !p->store || push_row(r, s->tc, s->x, s->v, e->a_left);
+}
+
+/* The new regime after an event at s->tc, and its right-limit acceleration (fe = f there);
+ * 0 when an output array is full. */
+static int apply_event(const srb_problem *p, state *s, srb_result *r, const step_end *e, double fe)
+{
+    double Fr = restoring(p, s);
+    int64_t kind = 0;
+    if (e->kind == END_VELOCITY_ZERO) {
+        double H = p->c * fe + Fr;
+        int64_t snew = 0;
+        if (H > p->F_D)
+            snew = -1;
+        else if (H < -p->F_D)
+            snew = 1;
+        if (snew != 0 && snew == -s->mode) {
+            kind = EV_REVERSAL;
+            s->mode = snew;
+        } else {
+            kind = EV_STICK;
+            s->mode = 0;
+        }
+    } else if (e->kind == END_BOUNDARY) {
+        if (s->zone == 0) {
+            s->zone = s->mode;
+            kind = EV_ENTER_SLOPE;
+        } else {
+            s->zone = 0;
+            kind = EV_ENTER_ARC;
+        }
+        Fr = restoring(p, s);
+    } else { /* breakaway */
+        int64_t ne = r->n_events;
+        if (ne > 0 && r->Ek[ne - 1] == EV_STICK && r->Et[ne - 1] == s->tc) {
+            r->Ek[ne - 1] = EV_REVERSAL; /* stuck for no time at all: it was a reversal */
+            kind = 0;
+        } else {
+            kind = EV_BREAKAWAY;
+        }
+        s->mode = e->snew;
+    }
+    if (kind != 0 && !push_event(r, s->tc, kind, s->x, s->v))
+        return 0;
+    double r_right = (s->mode == 0) ? 0.0 : -((double)s->mode * p->F_D + p->c * fe + Fr) / p->M;
+    double a_right = (s->mode == 0) ? fe : r_right + fe;
+    note_peak_a(r, a_right, s->tc);
+    note_max(&r->peak_rel_a, r_right);
+    return !p->store || a_right == e->a_left || push_row(r, s->tc, s->x, s->v, a_right);
+}
+
+/*
+ * Integrate p from rest at t[0] into r; returns STATUS_OK, STATUS_STALLED (no progress), or
+ * STATUS_FULL (an output array is full: the caller retries with larger ones).
+ */
+SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
+{
+    const double *t = p->t, *ag = p->ag;
+    int64_t n = p->n_points - 1;
+    arc_consts ac;
+    ac.w = sqrt(p->k / p->M);
+    ac.w2 = ac.w * ac.w;
+    ac.w3 = ac.w2 * ac.w;
+    ac.h_arc_max = HALF_PI / ac.w;
+
+    state s = {0.0, 0.0, 0, 0, t[0]};
+    r->n_history = 0;
+    r->n_events = 0;
+    r->W_in = 0.0;
+    r->E_f = 0.0;
+    r->peak_a = fabs(ag[0]);
+    r->t_peak_a = t[0];
+    r->peak_x = 0.0;
+    r->t_peak_x = t[0];
+    r->peak_v = 0.0;
+    r->peak_rel_a = 0.0;
+    r->n_steps = 0;
+    int status = STATUS_OK;
+    if (p->store)
+        push_row(r, t[0], 0.0, 0.0, ag[0]);
+
+    for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
         double ti = t[i];
-        double te = t[i + 1];
-        double f1 = (ag[i + 1] - ag[i]) / (te - ti);
-        double tc = ti;
+        substep q;
+        q.te = t[i + 1];
+        q.ag_end = ag[i + 1];
+        q.f1 = (ag[i + 1] - ag[i]) / (q.te - ti);
+        s.tc = ti;
         int64_t guard = 0;
-        while (tc < te) {
+        while (s.tc < q.te) {
             guard += 1;
-            nsteps += 1;
+            r->n_steps += 1;
             if (guard > 100000) {
                 status = STATUS_STALLED;
                 break;
             }
-            double hr = te - tc;
-            double f0 = ag[i] + f1 * (tc - ti);
-            double Fr;
-            if (zone == 0)
-                Fr = k * x;
-            else
-                Fr = K0 * (double)zone;
-
-            /* kinds of things that can end this sub-step */
-            int ev_kind = 0; /* 0 none, 1 velocity zero, 2 boundary, 3 breakaway */
-            double a_left = 0.0;
-            double tn = 0.0, xn = 0.0, vn = 0.0;
-            int64_t snew = 0;
-
-            if (mode == 0) {
-                /* ---- stick: x'' = 0 while |c f + F_r(x)| <= F_D (Sections 2.2, 3.1) ---- */
-                double H0 = c * f0 + Fr;
-                double dH = c * f1;
-                double tau = -1.0;
-                /* |H0| within round-off of F_D: the direction dH decides (breakaway only if |H| grows) */
-                double tol_H = 1e-12 * (F_D + fabs(c * f0) + fabs(Fr));
-                snew = 0;
-                if (H0 > F_D + tol_H) {
-                    tau = 0.0;
-                    snew = -1;
-                } else if (H0 < -F_D - tol_H) {
-                    tau = 0.0;
-                    snew = 1;
-                } else if (dH > 0.0) {
-                    double r = (F_D - H0) / dH;
-                    if (r <= hr) {
-                        tau = py_max(r, 0.0);
-                        snew = -1;
-                    }
-                } else if (dH < 0.0) {
-                    double r = (-F_D - H0) / dH;
-                    if (r <= hr) {
-                        tau = py_max(r, 0.0);
-                        snew = 1;
-                    }
-                }
-                if (tau < 0.0) {
-                    tn = te;
-                    a_left = ag[i + 1];
-                    xn = x;
-                    vn = 0.0;
-                } else {
-                    tn = (tau >= hr) ? te : tc + tau;
-                    a_left = f0 + f1 * tau;
-                    xn = x;
-                    vn = 0.0;
-                    ev_kind = 3;
-                }
+            q.hr = q.te - s.tc;
+            q.f0 = ag[i] + q.f1 * (s.tc - ti);
+            q.Fr = restoring(p, &s);
+            step_end e = {END_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, 0};
+            if (s.mode == 0) {
+                stick_step(p, &q, &s, &e);
             } else {
-                int64_t s = mode;
-                double sd = (double)s;
-                /* regime starts exactly on the boundary: switch range first (no time passes) */
-                if (zone == 0 && sd * x >= d) {
-                    zone = s;
-                    if (!push_event(Et, Ek, Ex, Ev, ecap, &ne, tc, EV_ENTER_SLOPE, x, v)) {
-                        status = STATUS_FULL;
-                        break;
-                    }
+                int restart = slip_restart(p, &q, &s, r);
+                if (restart < 0) {
+                    status = STATUS_FULL;
+                    break;
+                }
+                if (restart > 0)
                     continue;
-                }
-                if (zone != 0 && s == -zone && (double)zone * x <= d) {
-                    zone = 0;
-                    if (!push_event(Et, Ek, Ex, Ev, ecap, &ne, tc, EV_ENTER_ARC, x, v)) {
-                        status = STATUS_FULL;
-                        break;
-                    }
-                    continue;
-                }
-                if (v == 0.0) {
-                    /* From rest the bearing moves in direction s only if x''(0) pushes that way, or
-                     * is zero and about to: where |H| only touches F_D and turns back (a
-                     * breakaway or reversal found at a sample where the forcing kinks) it stays. */
-                    double a_start = (zone == 0) ? -(sd * F_D + c * f0 + k * x) / M
-                                                 : -(sd * F_D + c * f0 + K0 * (double)zone) / M;
-                    double jerk = -c * f1 / M;
-                    double tol_a = 1e-12 * (F_D + fabs(c * f0) + fabs(Fr)) / M;
-                    if (!(sd * a_start > tol_a || (sd * a_start >= -tol_a && sd * jerk > 0.0))) {
-                        if (ne > 0 && Et[ne - 1] == tc && Ek[ne - 1] == EV_BREAKAWAY) {
-                            ne -= 1; /* it never broke away */
-                        } else if (ne > 0 && Et[ne - 1] == tc && Ek[ne - 1] == EV_REVERSAL) {
-                            Ek[ne - 1] = EV_STICK; /* it stopped rather than reversed */
-                        } else if (!push_event(Et, Ek, Ex, Ev, ecap, &ne, tc, EV_STICK, x, v)) {
-                            status = STATUS_FULL;
-                            break;
-                        }
-                        mode = 0;
-                        continue;
-                    }
-                }
-                if (sd * v < 0.0) {
-                    /* round-off carried the velocity past zero: treat as a velocity zero now */
-                    v = 0.0;
-                    tn = tc;
-                    xn = x;
-                    vn = 0.0;
-                    a_left = -(sd * F_D + c * f0 + Fr) / M + f0;
-                    ev_kind = 1;
-                } else if (zone == 0) {
-                    /* ---- arc range, eqs (21)/(22): M x'' + k x = -s F_D - c f ---- */
-                    double he = py_min(hr, h_arc_max);
-                    double e0 = (-sd * F_D - c * f0) / k;
-                    double e1 = -c * f1 / k;
-                    double A = x - e0;
-                    if (v == 0.0 && sd * A > 0.0) {
-                        /* starting from rest the motion is in direction s: x''(0) = -w^2 A
-                         * cannot oppose it (round-off at breakaway, where x''(0) = 0) */
-                        A = 0.0;
-                    }
-                    double B = (v - e1) / w;
-                    double umax = tan(0.5 * w * he);
-                    double umin = (v == 0.0) ? 1e-13 * umax : 0.0;
-                    /* v(tau) = 0 with u = tan(w tau / 2): (v) + (-2 A w) u + (2 e1 - v) u^2 = 0 */
-                    double u = first_root(v, -2.0 * A * w, 2.0 * e1 - v, umin, umax);
-                    double tau_v = (u >= 0.0) ? 2.0 * atan(u) / w : -1.0;
-                    double tau = (tau_v >= 0.0) ? tau_v : he;
-                    double xe = x_arc(tau, e0, e1, A, B, w);
-                    if (sd * xe > d) {
-                        tau = solve_crossing(1, sd * d, 0.0, tau, 0.0, 0.0, 0.0, 0.0,
-                                             e0, e1, A, B, w);
-                        ev_kind = 2;
-                    } else if (tau_v >= 0.0) {
-                        ev_kind = 1;
-                    }
-                    double th = w * tau;
-                    double cs = cos(th);
-                    double sn = sin(th);
-                    xn = e0 + e1 * tau + A * cs + B * sn;
-                    vn = e1 + w * (B * cs - A * sn);
-                    a_left = -w2 * (A * cs + B * sn) + f0 + f1 * tau;
-                    /* interior extrema of |x'' + f|: (f1 - w3 B) + 2 w3 A u + (f1 + w3 B) u^2 = 0 */
-                    double ut = tan(0.5 * th);
-                    double rr[2];
-                    quad_roots(f1 - w3 * B, 2.0 * w3 * A, f1 + w3 * B, &rr[0], &rr[1]);
-                    for (int j = 0; j < 2; j++) {
-                        double r = rr[j];
-                        if (r == r && 0.0 < r && r < ut) {
-                            double tm = 2.0 * atan(r) / w;
-                            double am = fabs(-w2 * (A * cos(w * tm) + B * sin(w * tm)) + f0 + f1 * tm);
-                            if (am > peak_a) {
-                                peak_a = am;
-                                t_pa = tc + tm;
-                            }
-                        }
-                    }
-                    /* work of the ground: -c * int f v dtau (closed form) */
-                    double sh = sin(0.5 * th);
-                    double omc = 2.0 * (sh * sh); /* 1 - cos */
-                    double I = e1 * (f0 * tau + 0.5 * f1 * tau * tau);
-                    I += B * (f0 * sn + f1 * (tau * sn - omc / w));
-                    I -= A * (f0 * omc + f1 * (sn / w - tau * cs));
-                    W_in -= c * I;
-                    E_f += F_D * fabs(xn - x);
-                    if (ev_kind == 0)
-                        tn = (he >= hr) ? te : tc + he;
-                    else
-                        tn = tc + tau;
-                } else {
-                    /* ---- sloped range, eq (20): x'' linear in time ---- */
-                    int64_t sg = zone;
-                    double sgd = (double)sg;
-                    double a0 = (-sd * F_D - c * f0 - K0 * sgd) / M;
-                    double a1 = -c * f1 / M;
-                    if (v == 0.0 && sd * a0 < 0.0)
-                        a0 = 0.0; /* as in the arc range: round-off at breakaway */
-                    double umin = (v == 0.0) ? 1e-13 * hr : 0.0;
-                    double tau_v = first_root(v, a0, 0.5 * a1, umin, hr);
-                    double tau = (tau_v >= 0.0) ? tau_v : hr;
-                    if (s == -sg) {
-                        double xe = x_slope(tau, x, v, a0, a1);
-                        if (sgd * xe < d) {
-                            tau = solve_crossing(0, sgd * d, 0.0, tau, x, v, a0, a1,
-                                                 0.0, 0.0, 0.0, 0.0, 1.0);
-                            ev_kind = 2;
-                        } else if (tau_v >= 0.0) {
-                            ev_kind = 1;
-                        }
-                    } else if (tau_v >= 0.0) {
-                        ev_kind = 1;
-                    }
-                    xn = x_slope(tau, x, v, a0, a1);
-                    vn = v_slope(tau, v, a0, a1);
-                    a_left = a0 + a1 * tau + f0 + f1 * tau;
-                    double I = tau * (f0 * v + tau * (0.5 * (f0 * a0 + f1 * v)
-                                                      + tau * ((0.5 * f0 * a1 + f1 * a0) / 3.0
-                                                               + tau * f1 * a1 / 8.0)));
-                    W_in -= c * I;
-                    E_f += F_D * fabs(xn - x);
-                    if (ev_kind == 0)
-                        tn = te;
-                    else
-                        tn = tc + tau;
-                }
-            }
-
-            /* ---- advance to the end of the sub-step (left limits) ---- */
-            if (ev_kind == 2)
-                xn = (zone == 0) ? (double)mode * d : (double)zone * d;
-            if (ev_kind == 1)
-                vn = 0.0;
-            if (tn > te)
-                tn = te;
-            x = xn;
-            v = vn;
-            tc = tn;
-            if (fabs(a_left) > peak_a) {
-                peak_a = fabs(a_left);
-                t_pa = tc;
-            }
-            if (fabs(x) > peak_x) {
-                peak_x = fabs(x);
-                t_px = tc;
-            }
-            if (store && !push_row(Ht, Hx, Hv, Ha, cap, &nh, tc, x, v, a_left)) {
-                status = STATUS_FULL;
-                break;
-            }
-            if (ev_kind == 0)
-                continue;
-
-            /* ---- event: new regime and its right-limit acceleration ---- */
-            double fe = ag[i] + f1 * (tc - ti);
-            if (zone == 0)
-                Fr = k * x;
-            else
-                Fr = K0 * (double)zone;
-            int64_t kind = 0;
-            if (ev_kind == 1) {
-                double H = c * fe + Fr;
-                snew = 0;
-                if (H > F_D)
-                    snew = -1;
-                else if (H < -F_D)
-                    snew = 1;
-                if (snew != 0 && snew == -mode) {
-                    kind = EV_REVERSAL;
-                    mode = snew;
-                } else {
-                    kind = EV_STICK;
-                    mode = 0;
-                }
-            } else if (ev_kind == 2) {
-                if (zone == 0) {
-                    zone = mode;
-                    kind = EV_ENTER_SLOPE;
-                } else {
-                    zone = 0;
-                    kind = EV_ENTER_ARC;
-                }
-                if (zone == 0)
-                    Fr = k * x;
+                if ((double)s.mode * s.v < 0.0)
+                    overshoot_step(p, &q, &s, &e);
+                else if (s.zone == 0)
+                    arc_step(p, &ac, &q, &s, r, &e);
                 else
-                    Fr = K0 * (double)zone;
-            } else { /* breakaway */
-                if (ne > 0 && Ek[ne - 1] == EV_STICK && Et[ne - 1] == tc) {
-                    /* stuck for no time at all: it was a reversal */
-                    Ek[ne - 1] = EV_REVERSAL;
-                    kind = 0;
-                } else {
-                    kind = EV_BREAKAWAY;
-                }
-                mode = snew;
+                    slope_step(p, &q, &s, r, &e);
             }
-            if (kind != 0 && !push_event(Et, Ek, Ex, Ev, ecap, &ne, tc, kind, x, v)) {
+            if (!advance(p, &s, r, &e, q.te)) {
                 status = STATUS_FULL;
                 break;
             }
-            double a_right;
-            if (mode == 0)
-                a_right = fe;
-            else
-                a_right = -((double)mode * F_D + c * fe + Fr) / M + fe;
-            if (fabs(a_right) > peak_a) {
-                peak_a = fabs(a_right);
-                t_pa = tc;
-            }
-            if (store && a_right != a_left && !push_row(Ht, Hx, Hv, Ha, cap, &nh, tc, x, v, a_right)) {
+            if (e.kind != END_NONE && !apply_event(p, &s, r, &e, ag[i] + q.f1 * (s.tc - ti))) {
                 status = STATUS_FULL;
                 break;
             }
         }
-        if (status != STATUS_OK)
-            break;
     }
-
-    scalars[0] = peak_a;
-    scalars[1] = t_pa;
-    scalars[2] = peak_x;
-    scalars[3] = t_px;
-    scalars[4] = x;
-    scalars[5] = v;
-    scalars[6] = W_in;
-    scalars[7] = E_f;
-    scalars[8] = (double)nsteps;
-    counts[0] = nh;
-    counts[1] = ne;
+    r->x_end = s.x;
+    r->v_end = s.v;
     return status;
-}
-
-/* Minimal CPython module (no methods): lets setuptools build this file as an Extension and
- * importlib.util.find_spec("srbdesign.core._ckernel") locate the library for ctypes. */
-static struct PyModuleDef ckernel_module = {
-    PyModuleDef_HEAD_INIT,
-    "_ckernel",
-    "C kernel of the srbdesign integrator (called through ctypes: see srbdesign.core._kernel).",
-    -1,   /* m_size */
-    NULL, /* m_methods */
-    NULL, /* m_slots */
-    NULL, /* m_traverse */
-    NULL, /* m_clear */
-    NULL, /* m_free */
-};
-
-PyMODINIT_FUNC PyInit__ckernel(void)
-{
-    return PyModule_Create(&ckernel_module);
 }

@@ -1,38 +1,23 @@
-"""Event-driven closed-form integrator for the SRB / IRM-SRB / ARI-SRB equation of motion.
+"""The integrator kernel: the compiled C one, or the same algorithm in plain Python.
 
-The kernel is written in C (``srbdesign/core/_ckernel.c``, built by ``pip install -e .`` as the
-extension ``srbdesign.core._ckernel``) and called here through :mod:`ctypes`, which loads in
-about a millisecond (numba's import and cache load cost ~0.7 s on every CLI call). This module
-holds the event and status codes and the Python-facing :func:`integrate`.
+The algorithm (event-driven, closed form; eqs 10-15 and 20-22 of the paper) is described in
+``srbdesign/core/_ckernel.c``. That file is built by ``pip install`` as the extension
+``srbdesign.core._ckernel`` when a C compiler is available and called here through
+:mod:`ctypes` (it loads in about a millisecond and uses no Python C API). Without it,
+:mod:`srbdesign.core._pykernel` runs the same steps in Python (bit-identical, ~100x slower),
+and a note on stderr says so once.
 
-The equation (see :mod:`srbdesign.core.models`; eqs 10-15 and 20-22 of the paper)::
-
-    M x'' = -F_D s - c f(t) - F_r(x),    s = sgn(x'),   f = x_g''
-
-is integrated exactly for a ground acceleration ``f`` that is piecewise linear between the
-sample times ``t[i]``. Within one regime (stick, or slip with a fixed sign ``s`` in one range)
-the equation is linear with linear forcing, so each step is closed form:
-
-- sloped range (eq 20): ``x''`` is linear in time, ``x`` a cubic;
-- arc range (eqs 21/22): ``M x'' + k x = -s F_D - c f``: a line plus a sinusoid of ``w = sqrt(k/M)``;
-- stick (Sections 2.2, 3.1): ``x'' = 0`` while the holding force ``|c f + F_r(x)| <= F_D``.
-
-Events are located in closed form or by a bracketed Newton iteration to round-off, and the
-regime restarts there: velocity zero (reversal or stick), breakaway (``|H| = F_D``, a linear
-equation), and arc/slope transitions (``|x| = d``). Coulomb friction is never smoothed.
-
-Peaks are exact for the piecewise-linear forcing: ``|x|`` peaks at velocity zeros or step ends;
-``|x'' + f|`` is linear in time in the sloped range and in stick, and in the arc range its
-interior extrema are found in closed form. At every event both one-sided accelerations count.
-
-The work done by the ground ``W_in = -c \\int f x' dt`` and the friction dissipation
-``\\int F_D |x'| dt`` are accumulated in closed form for the energy-balance check.
+``SRBDESIGN_KERNEL`` chooses: ``c`` (the compiled kernel, an error if it is missing),
+``python`` (the fallback, silently), or unset / ``auto`` (C if built, else the fallback).
 """
 
 from __future__ import annotations
 
 import ctypes
 import importlib.util
+import os
+import sys
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -56,67 +41,151 @@ STATUS_OK = 0
 STATUS_STALLED = 2
 STATUS_FULL = 3
 
-_MISSING = ("the compiled integrator kernel srbdesign/core/_ckernel is missing: "
-            "reinstall with `pip install -e .` (needs a C compiler)")
+ENV = "SRBDESIGN_KERNEL"
 
-_lib_integrate = None  # the C function, loaded on first use
+_MISSING = ("the compiled integrator kernel srbdesign.core._ckernel is not built (no C compiler "
+            "at install time?)")
+_SLOW_NOTE = ("srbdesign: using the slow Python integrator kernel (the C kernel was not built); "
+              "for the fast one install a C compiler and run "
+              "`pip install --force-reinstall --no-deps srbdesign` (or `pip install -e .` in a clone)\n")
 
 
-def _load():
-    """``srb_integrate`` from the compiled library, with its argument types."""
-    global _lib_integrate
-    if _lib_integrate is not None:
-        return _lib_integrate
+@dataclass(frozen=True)
+class KernelResult:
+    """Raw output of one kernel run (SI units; histories empty unless kept)."""
+
+    status: int
+    t: np.ndarray
+    x: np.ndarray
+    v: np.ndarray
+    a_abs: np.ndarray
+    event_t: np.ndarray
+    event_kind: np.ndarray
+    event_x: np.ndarray
+    event_v: np.ndarray
+    peak_acceleration: float  #: max |x'' + f| [m/s^2]
+    t_peak_acceleration: float  #: [s]
+    peak_displacement: float  #: max |x| [m]
+    t_peak_displacement: float  #: [s]
+    peak_velocity: float  #: max |x'| [m/s]
+    peak_relative_acceleration: float  #: max |x''| [m/s^2]
+    x_end: float  #: [m]
+    v_end: float  #: [m/s]
+    input_work: float  #: [J]
+    friction_work: float  #: [J]
+    n_substeps: int
+
+
+_dbl_p = ctypes.POINTER(ctypes.c_double)
+_i64_p = ctypes.POINTER(ctypes.c_int64)
+
+
+class _Problem(ctypes.Structure):
+    """``srb_problem`` of ``_ckernel.c`` (same fields, same order)."""
+
+    _fields_ = [("M", ctypes.c_double), ("c", ctypes.c_double), ("F_D", ctypes.c_double),
+                ("k", ctypes.c_double), ("F_slope", ctypes.c_double), ("d", ctypes.c_double),
+                ("t", _dbl_p), ("ag", _dbl_p), ("n_points", ctypes.c_int64), ("store", ctypes.c_int64)]
+
+
+class _Result(ctypes.Structure):
+    """``srb_result`` of ``_ckernel.c`` (same fields, same order)."""
+
+    _fields_ = [("Ht", _dbl_p), ("Hx", _dbl_p), ("Hv", _dbl_p), ("Ha", _dbl_p),
+                ("hcap", ctypes.c_int64), ("n_history", ctypes.c_int64),
+                ("Et", _dbl_p), ("Ek", _i64_p), ("Ex", _dbl_p), ("Ev", _dbl_p),
+                ("ecap", ctypes.c_int64), ("n_events", ctypes.c_int64),
+                ("peak_a", ctypes.c_double), ("t_peak_a", ctypes.c_double),
+                ("peak_x", ctypes.c_double), ("t_peak_x", ctypes.c_double),
+                ("peak_v", ctypes.c_double), ("peak_rel_a", ctypes.c_double),
+                ("x_end", ctypes.c_double), ("v_end", ctypes.c_double),
+                ("W_in", ctypes.c_double), ("E_f", ctypes.c_double), ("n_steps", ctypes.c_int64)]
+
+
+_c_function = None  # srb_integrate, loaded on first use
+_noted_slow = False
+
+
+def c_kernel_error() -> str | None:
+    """Why the compiled kernel cannot be used, or None when it can."""
+    global _c_function
+    if _c_function is not None:
+        return None
     try:
         spec = importlib.util.find_spec("srbdesign.core._ckernel")
     except (ImportError, ValueError):
         spec = None
     if spec is None or not spec.origin or not spec.has_location:
-        raise SrbdesignError(_MISSING)
+        return _MISSING
     try:
-        lib = ctypes.CDLL(spec.origin)
-        fn = lib.srb_integrate
+        fn = ctypes.CDLL(spec.origin).srb_integrate
     except (OSError, AttributeError) as exc:
-        raise SrbdesignError(f"{_MISSING} ({exc})") from exc
-    f8_in = np.ctypeslib.ndpointer(dtype=np.float64, ndim=1, flags="C_CONTIGUOUS")
-    f8_out = np.ctypeslib.ndpointer(dtype=np.float64, ndim=1, flags="C_CONTIGUOUS,WRITEABLE")
-    i8_out = np.ctypeslib.ndpointer(dtype=np.int64, ndim=1, flags="C_CONTIGUOUS,WRITEABLE")
-    dbl, i64 = ctypes.c_double, ctypes.c_int64
-    fn.argtypes = [
-        f8_in, f8_in, i64,                       # t, ag, n_points
-        dbl, dbl, dbl, dbl, dbl, dbl,            # M, c, F_D, k, K0, d
-        ctypes.c_int,                            # store
-        f8_out, f8_out, f8_out, f8_out, i64,     # Ht, Hx, Hv, Ha, hcap
-        f8_out, i8_out, f8_out, f8_out, i64,     # Et, Ek, Ex, Ev, ecap
-        f8_out, i8_out,                          # scalars[9], counts[2]
-    ]
+        return f"{_MISSING} ({exc})"
+    fn.argtypes = [ctypes.POINTER(_Problem), ctypes.POINTER(_Result)]
     fn.restype = ctypes.c_int
-    _lib_integrate = fn
-    return fn
+    _c_function = fn
+    return None
 
 
-def integrate(t, ag, M, c, F_D, k, K0, d, store, Ht, Hx, Hv, Ha, Et, Ek, Ex, Ev):
+def backend() -> str:
+    """``"c"`` or ``"python"``: the kernel :func:`integrate` uses now (see ``SRBDESIGN_KERNEL``)."""
+    global _noted_slow
+    choice = os.environ.get(ENV, "auto").strip().lower() or "auto"
+    if choice == "python":
+        return "python"
+    if choice not in ("c", "auto"):
+        raise SrbdesignError(f"{ENV}={os.environ[ENV]!r}: expected 'c', 'python' or 'auto'")
+    error = c_kernel_error()
+    if error is None:
+        return "c"
+    if choice == "c":
+        raise SrbdesignError(f"{ENV}=c but {error}: reinstall with a C compiler available")
+    if not _noted_slow:
+        _noted_slow = True
+        sys.stderr.write(_SLOW_NOTE)
+    return "python"
+
+
+def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float,
+              F_slope: float, d: float, store: bool) -> KernelResult:
     """Integrate from rest at ``t[0]``; ``ag`` [m/s^2] piecewise linear on ``t`` [s].
 
     Parameters: ``M`` inertia [kg], ``c`` ground-inertia coefficient [kg], ``F_D`` [N],
-    ``k`` arc stiffness [N/m], ``K0`` sloped-range force [N], ``d`` arc range [m],
-    ``store`` keep the histories in ``Ht, Hx, Hv, Ha``; events go to ``Et, Ek, Ex, Ev``.
-    All arrays are 1-d and C-contiguous, float64 except ``Ek`` (int64). The output arrays
-    are preallocated by the caller (no allocation in the kernel); when one is full the kernel
-    returns ``STATUS_FULL`` and the caller retries with larger arrays.
-
-    Returns ``(status, scalars, n_history, n_events)`` with ``scalars = [peak_a, t_peak_a, peak_x, t_peak_x, x_end, v_end, W_in, E_f, n_steps]``.
+    ``k`` arc stiffness [N/m], ``F_slope`` sloped-range force [N], ``d`` arc range [m],
+    ``store`` keep the histories. ``t`` and ``ag`` are float64 arrays of one size >= 1.
     """
-    fn = _load()
-    n = t.size
-    if n < 1 or ag.size != n:
+    if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
-    hcap = min(Ht.size, Hx.size, Hv.size, Ha.size)
-    if store and hcap < 1:
-        raise ValueError("the history arrays need room for at least one sample")
-    ecap = min(Et.size, Ek.size, Ex.size, Ev.size)
-    scalars = np.empty(9)
-    counts = np.zeros(2, dtype=np.int64)
-    status = fn(t, ag, n, M, c, F_D, k, K0, d, 1 if store else 0,
-                Ht, Hx, Hv, Ha, hcap, Et, Ek, Ex, Ev, ecap, scalars, counts)
-    return int(status), scalars, int(counts[0]), int(counts[1])
+    if backend() == "python":
+        from srbdesign.core import _pykernel
+
+        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store)
+    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store)
+
+
+def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store) -> KernelResult:
+    """The C kernel, retried with larger output arrays while one fills up."""
+    t = np.ascontiguousarray(t, dtype=np.float64)
+    ag = np.ascontiguousarray(ag, dtype=np.float64)
+    n = t.size
+    problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data_as(_dbl_p), ag.ctypes.data_as(_dbl_p),
+                       n, 1 if store else 0)
+    hcap = 2 * n + 1024 if store else 1
+    ecap = n // 4 + 4096
+    while True:
+        hist = [np.empty(hcap) for _ in range(4)]
+        evs = [np.empty(ecap), np.empty(ecap, dtype=np.int64), np.empty(ecap), np.empty(ecap)]
+        res = _Result(*(a.ctypes.data_as(_dbl_p) for a in hist), hcap, 0,
+                      evs[0].ctypes.data_as(_dbl_p), evs[1].ctypes.data_as(_i64_p),
+                      evs[2].ctypes.data_as(_dbl_p), evs[3].ctypes.data_as(_dbl_p), ecap, 0)
+        status = _c_function(ctypes.byref(problem), ctypes.byref(res))
+        if status != STATUS_FULL:
+            break
+        hcap = 2 * hcap if store else 1
+        ecap *= 2
+    nh, ne = res.n_history, res.n_events
+    return KernelResult(
+        int(status), *(a[:nh] for a in hist), *(a[:ne] for a in evs),
+        res.peak_a, res.t_peak_a, res.peak_x, res.t_peak_x, res.peak_v, res.peak_rel_a,
+        res.x_end, res.v_end, res.W_in, res.E_f, int(res.n_steps),
+    )

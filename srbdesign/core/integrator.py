@@ -1,11 +1,13 @@
 """``simulate(bearing, excitation) -> Response``: the numerical core of srbdesign.
 
-The work is done by the compiled closed-form kernel in :mod:`srbdesign.core._kernel`
-(C, loaded with ctypes); this module wraps it in result objects.
+The work is done by the closed-form kernel in :mod:`srbdesign.core._kernel` (C, loaded with
+ctypes, or its plain-Python twin where the C was not built); this module wraps it in result
+objects.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -44,6 +46,8 @@ class Response:
     events : the event log
     peak_acceleration : ``max |x_u'' + x_g''|`` over the whole history [m/s^2], at ``t_peak_acceleration``
     peak_displacement : ``max |x_u|`` [m], at ``t_peak_displacement``
+    peak_velocity : ``max |x_u'|`` [m/s]
+    peak_relative_acceleration : ``max |x_u''|`` [m/s^2] (the inerter force is ``b`` times it)
     input_work : ``-c \\int x_g'' x_u' dt`` [J]; friction_work : ``\\int F_D |x_u'| dt`` [J]
     kinetic_energy, potential_energy : at the end [J]
     """
@@ -68,6 +72,8 @@ class Response:
     n_substeps: int
     duration: float
     warnings: tuple[str, ...] = field(default=())
+    peak_velocity: float = math.nan
+    peak_relative_acceleration: float = math.nan
 
     @property
     def peak_acceleration_g(self) -> float:
@@ -145,34 +151,21 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     store_history : keep the time histories (off for sizing loops: only peaks are needed)
     """
     t, ag = excitation.samples()
-    t = np.ascontiguousarray(t, dtype=np.float64)
-    ag = np.ascontiguousarray(ag, dtype=np.float64)
     b = bearing
-    n = t.size
-    hcap = 2 * n + 1024 if store_history else 1
-    ecap = n // 4 + 4096
-    while True:
-        hist = [np.empty(hcap) for _ in range(4)]
-        evs = [np.empty(ecap), np.empty(ecap, dtype=np.int64), np.empty(ecap), np.empty(ecap)]
-        status, sc, nh, ne = _kernel.integrate(t, ag, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d,
-                                               bool(store_history), *hist, *evs)
-        if status != _kernel.STATUS_FULL:
-            break
-        hcap = 2 * hcap if store_history else 1
-        ecap *= 2
-    if status != _kernel.STATUS_OK:
+    k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),
+                          b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history))
+    if k.status != _kernel.STATUS_OK:
         raise SrbdesignError(
-            f"the integrator made no progress near t = {float(evs[0][ne - 1]) if ne else 0.0:g} s "
+            f"the integrator made no progress near t = {float(k.event_t[-1]) if k.event_t.size else 0.0:g} s "
             "(please report this case)"
         )
-    ht, hx, hv, ha = (a[:nh] for a in hist)
-    et, ek, ex, ev = (a[:ne] for a in evs)
     return Response(
-        bearing=b, t=ht, x=hx, v=hv, a_abs=ha,
-        event_t=et, event_kind=ek, event_x=ex, event_v=ev,
-        peak_acceleration=float(sc[0]), t_peak_acceleration=float(sc[1]),
-        peak_displacement=float(sc[2]), t_peak_displacement=float(sc[3]),
-        x_end=float(sc[4]), v_end=float(sc[5]),
-        input_work=float(sc[6]), friction_work=float(sc[7]), n_substeps=int(sc[8]),
+        bearing=b, t=k.t, x=k.x, v=k.v, a_abs=k.a_abs,
+        event_t=k.event_t, event_kind=k.event_kind, event_x=k.event_x, event_v=k.event_v,
+        peak_acceleration=k.peak_acceleration, t_peak_acceleration=k.t_peak_acceleration,
+        peak_displacement=k.peak_displacement, t_peak_displacement=k.t_peak_displacement,
+        x_end=k.x_end, v_end=k.v_end,
+        input_work=k.input_work, friction_work=k.friction_work, n_substeps=k.n_substeps,
         duration=float(t[-1] - t[0]), warnings=b.warnings,
+        peak_velocity=k.peak_velocity, peak_relative_acceleration=k.peak_relative_acceleration,
     )
