@@ -3,7 +3,7 @@
 For any admissible bearing and any piecewise-linear ground motion the closed-form kernel must
 finish (no stall), keep the energy balance of eqs (20)-(22) to 1e-6 of the input work (the
 brief's figure), never let the velocity change sign without a velocity-zero event, and keep
-|x_u| and |x_u'' + x_g''| within the peaks it reports.
+|x_u|, |x_u'|, |x_u''| and |x_u'' + x_g''| within the peaks it reports.
 
 The arc-range step writes x_u as a particular solution of size ~4 R mu* plus a sinusoid, so its
 absolute round-off is ~1e-16 x 4 R mu*; for motions of a few nanometres that is 1e-7 of the
@@ -47,6 +47,10 @@ def test_random_bearings_and_records(kw, seed, pga, dt, smooth):
     # histories within the reported peaks
     assert np.all(np.abs(r.x) <= r.peak_displacement * (1 + 1e-12) + 1e-15)
     assert np.all(np.abs(r.a_abs) <= r.peak_acceleration * (1 + 1e-12) + 1e-15)
+    assert np.all(np.abs(r.v) <= r.peak_velocity * (1 + 1e-12) + 1e-15)
+    # x_u'' = a_abs - x_g'' (x_g'' linear between samples); the subtraction costs ~1e-16 of |x_g''|
+    rel = r.a_abs - np.interp(r.t, np.arange(a.size) * dt, a)
+    assert np.all(np.abs(rel) <= r.peak_relative_acceleration * (1 + 1e-12) + 1e-12 * pga * G)
     # the velocity never changes sign between two history points without passing through zero
     v = r.v
     assert not np.any(v[1:] * v[:-1] < 0)

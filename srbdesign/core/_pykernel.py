@@ -1,0 +1,446 @@
+"""The integrator kernel in plain Python: the fallback where ``_ckernel.c`` was not built.
+
+A statement-by-statement port of ``srbdesign/core/_ckernel.c`` (same functions, same branch
+order, same tolerances, same event codes; the algorithm is described there), run on Python
+floats, which are IEEE doubles with no fused multiply-add: on the same C library (``math``
+calls it for cos, sin, tan, atan, sqrt) the results are bit-identical to the C kernel;
+tests/verification/test_kernel_agreement.py holds them to 1e-12 on any platform. It is about
+two orders of magnitude slower, which the ``size`` command (13+ runs of 160,000 samples)
+feels and a single record run does not.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from srbdesign.core._kernel import (
+    EV_BREAKAWAY,
+    EV_ENTER_ARC,
+    EV_ENTER_SLOPE,
+    EV_REVERSAL,
+    EV_STICK,
+    STATUS_OK,
+    STATUS_STALLED,
+    KernelResult,
+)
+
+END_NONE = 0
+END_VELOCITY_ZERO = 1
+END_BOUNDARY = 2
+END_BREAKAWAY = 3
+
+_HALF_PI = 0.5 * math.pi
+_NAN = math.nan
+_cos, _sin, _tan, _atan = math.cos, math.sin, math.tan, math.atan
+
+
+class _Problem:
+    """``srb_problem``: the bearing (eqs 10-15) and the arc constants derived from it."""
+
+    __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "w", "w2", "w3", "h_arc_max")
+
+    def __init__(self, M, c, F_D, k, F_slope, d):
+        self.M, self.c, self.F_D, self.k, self.F_slope, self.d = M, c, F_D, k, F_slope, d
+        self.w = math.sqrt(k / M)
+        self.w2 = self.w * self.w
+        self.w3 = self.w2 * self.w
+        self.h_arc_max = _HALF_PI / self.w
+
+
+class _Result:
+    """``srb_result``: the event log, the histories, the peaks and the energies."""
+
+    __slots__ = ("Et", "Ek", "Ex", "Ev", "Ht", "Hx", "Hv", "Ha", "peak_a", "t_peak_a", "peak_x",
+                 "t_peak_x", "peak_v", "peak_rel_a", "W_in", "E_f")
+
+    def __init__(self, t0, a0):
+        self.Et, self.Ek, self.Ex, self.Ev = [], [], [], []
+        self.Ht, self.Hx, self.Hv, self.Ha = [], [], [], []
+        self.peak_a, self.t_peak_a = abs(a0), t0
+        self.peak_x, self.t_peak_x = 0.0, t0
+        self.peak_v = 0.0
+        self.peak_rel_a = 0.0
+        self.W_in = 0.0
+        self.E_f = 0.0
+
+    def push_event(self, t, kind, x, v):
+        self.Et.append(t)
+        self.Ek.append(kind)
+        self.Ex.append(x)
+        self.Ev.append(v)
+
+    def push_row(self, t, x, v, a):
+        self.Ht.append(t)
+        self.Hx.append(x)
+        self.Hv.append(v)
+        self.Ha.append(a)
+
+    def note_peak_a(self, a, t):
+        if abs(a) > self.peak_a:
+            self.peak_a = abs(a)
+            self.t_peak_a = t
+
+
+def _quad_roots(c0, c1, c2):
+    """Real roots of c0 + c1 u + c2 u^2 (numerically stable); NaN where absent."""
+    if c2 == 0.0:
+        if c1 == 0.0:
+            return _NAN, _NAN
+        return -c0 / c1, _NAN
+    if c0 == 0.0:
+        return 0.0, -c1 / c2
+    disc = c1 * c1 - 4.0 * c2 * c0
+    if disc < 0.0:
+        return _NAN, _NAN
+    q = -0.5 * (c1 + math.copysign(math.sqrt(disc), c1))
+    if q == 0.0:
+        return 0.0, 0.0
+    return q / c2, c0 / q
+
+
+def _first_root(c0, c1, c2, umin, umax):
+    """Smallest root u of c0 + c1 u + c2 u^2 with umin < u <= umax, or -1."""
+    r1, r2 = _quad_roots(c0, c1, c2)
+    best = -1.0
+    if r1 == r1 and umin < r1 <= umax:
+        best = r1
+    if r2 == r2 and umin < r2 <= umax and (best < 0.0 or r2 < best):
+        best = r2
+    return best
+
+
+def _x_slope(tau, x0, v0, a0, a1):
+    # eq (20): sloped rolling range, x a cubic in tau
+    return x0 + tau * (v0 + tau * (0.5 * a0 + tau * a1 / 6.0))
+
+
+def _v_slope(tau, v0, a0, a1):
+    return v0 + tau * (a0 + 0.5 * a1 * tau)
+
+
+def _x_arc(tau, e0, e1, A, B, w):
+    # eqs (21)/(22): arc range, a line plus a sinusoid of w
+    return e0 + e1 * tau + A * _cos(w * tau) + B * _sin(w * tau)
+
+
+def _v_arc(tau, e1, A, B, w):
+    return e1 + w * (B * _cos(w * tau) - A * _sin(w * tau))
+
+
+def _solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, e0, e1, A, B, w):
+    """Time in [lo, hi] where x(tau) = target; x is monotone on the bracket.
+
+    Newton's method safeguarded by bisection, iterated to round-off.
+    """
+    glo = (_x_arc(lo, e0, e1, A, B, w) if is_arc else _x_slope(lo, x0, v0, a0, a1)) - target
+    tau = 0.5 * (lo + hi)
+    for _ in range(200):
+        if is_arc:
+            g = _x_arc(tau, e0, e1, A, B, w) - target
+            dg = _v_arc(tau, e1, A, B, w)
+        else:
+            g = _x_slope(tau, x0, v0, a0, a1) - target
+            dg = _v_slope(tau, v0, a0, a1)
+        if g == 0.0:
+            return tau
+        if (g > 0.0) == (glo > 0.0):
+            lo = tau
+            glo = g
+        else:
+            hi = tau
+        if hi - lo <= 4e-16 * max(abs(hi), 1e-300):
+            break
+        step_ok = False
+        if dg != 0.0:
+            tn = tau - g / dg
+            if lo < tn < hi:
+                step_ok = True
+                if abs(tn - tau) <= 1e-16 * abs(tau):
+                    return tn
+                tau = tn
+        if not step_ok:
+            tau = 0.5 * (lo + hi)
+    return 0.5 * (lo + hi)
+
+
+def _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc):
+    """Stick: x'' = 0 while |c f + F_r(x)| <= F_D (Sections 2.2, 3.1).
+
+    Returns ``(kind, tn, xn, vn, a_left, r_left, snew)`` (left limits at ``tn``).
+    """
+    F_D = p.F_D
+    H0 = p.c * f0 + Fr
+    dH = p.c * f1
+    tau = -1.0
+    # |H0| within round-off of F_D: the direction dH decides (breakaway only if |H| grows)
+    tol_H = 1e-12 * (F_D + abs(p.c * f0) + abs(Fr))
+    snew = 0
+    if H0 > F_D + tol_H:
+        tau = 0.0
+        snew = -1
+    elif H0 < -F_D - tol_H:
+        tau = 0.0
+        snew = 1
+    elif dH > 0.0:
+        r = (F_D - H0) / dH
+        if r <= hr:
+            tau = max(r, 0.0)
+            snew = -1
+    elif dH < 0.0:
+        r = (-F_D - H0) / dH
+        if r <= hr:
+            tau = max(r, 0.0)
+            snew = 1
+    if tau < 0.0:
+        return END_NONE, te, x, 0.0, ag_end, 0.0, snew
+    return END_BREAKAWAY, te if tau >= hr else tc + tau, x, 0.0, f0 + f1 * tau, 0.0, snew
+
+
+def _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
+    """A slip regime on the arc/slope boundary switches range first; one from rest that is not
+    pushed in its direction stops. Returns ``(restart, mode, zone)``."""
+    sd = float(mode)
+    if zone == 0 and sd * x >= p.d:
+        r.push_event(tc, EV_ENTER_SLOPE, x, v)
+        return True, mode, mode
+    if zone != 0 and mode == -zone and zone * x <= p.d:
+        r.push_event(tc, EV_ENTER_ARC, x, v)
+        return True, mode, 0
+    if v != 0.0:
+        return False, mode, zone
+    # From rest the bearing moves in direction s only if x''(0) pushes that way, or is zero and
+    # about to: where |H| only touches F_D and turns back it stays.
+    if zone == 0:
+        a_start = -(sd * p.F_D + p.c * f0 + p.k * x) / p.M
+    else:
+        a_start = -(sd * p.F_D + p.c * f0 + p.F_slope * zone) / p.M
+    jerk = -p.c * f1 / p.M
+    tol_a = 1e-12 * (p.F_D + abs(p.c * f0) + abs(Fr)) / p.M
+    if sd * a_start > tol_a or (sd * a_start >= -tol_a and sd * jerk > 0.0):
+        return False, mode, zone
+    if r.Et and r.Et[-1] == tc and r.Ek[-1] == EV_BREAKAWAY:
+        for log in (r.Et, r.Ek, r.Ex, r.Ev):
+            log.pop()  # it never broke away
+    elif r.Et and r.Et[-1] == tc and r.Ek[-1] == EV_REVERSAL:
+        r.Ek[-1] = EV_STICK  # it stopped rather than reversed
+    else:
+        r.push_event(tc, EV_STICK, x, v)
+    return True, 0, zone
+
+
+def _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r):
+    """Arc range, eqs (21)/(22): M x'' + k x = -s F_D - c f. Returns as :func:`_stick_step`."""
+    sd = float(mode)
+    w, w2, w3 = p.w, p.w2, p.w3
+    he = min(hr, p.h_arc_max)
+    e0 = (-sd * p.F_D - p.c * f0) / p.k
+    e1 = -p.c * f1 / p.k
+    A = x - e0
+    if v == 0.0 and sd * A > 0.0:
+        # starting from rest the motion is in direction s (round-off at breakaway)
+        A = 0.0
+    B = (v - e1) / w
+    umax = _tan(0.5 * w * he)
+    umin = 1e-13 * umax if v == 0.0 else 0.0
+    # v(tau) = 0 with u = tan(w tau / 2): (v) + (-2 A w) u + (2 e1 - v) u^2 = 0
+    u = _first_root(v, -2.0 * A * w, 2.0 * e1 - v, umin, umax)
+    tau_v = 2.0 * _atan(u) / w if u >= 0.0 else -1.0
+    tau = tau_v if tau_v >= 0.0 else he
+    xe = _x_arc(tau, e0, e1, A, B, w)
+    kind = END_NONE
+    if sd * xe > p.d:
+        tau = _solve_crossing(True, sd * p.d, 0.0, tau, 0.0, 0.0, 0.0, 0.0, e0, e1, A, B, w)
+        kind = END_BOUNDARY
+    elif tau_v >= 0.0:
+        kind = END_VELOCITY_ZERO
+    th = w * tau
+    cs = _cos(th)
+    sn = _sin(th)
+    xn = e0 + e1 * tau + A * cs + B * sn
+    vn = e1 + w * (B * cs - A * sn)
+    a_left = -w2 * (A * cs + B * sn) + f0 + f1 * tau
+    r_left = -w2 * (A * cs + B * sn)
+    ut = _tan(0.5 * th)
+    # interior extrema of |x'' + f|: (f1 - w3 B) + 2 w3 A u + (f1 + w3 B) u^2 = 0
+    for root in _quad_roots(f1 - w3 * B, 2.0 * w3 * A, f1 + w3 * B):
+        if root == root and 0.0 < root < ut:
+            tm = 2.0 * _atan(root) / w
+            r.note_peak_a(-w2 * (A * _cos(w * tm) + B * _sin(w * tm)) + f0 + f1 * tm, tc + tm)
+    # interior extrema of |x'| (x'' = 0): A + 2 B u - A u^2 = 0
+    for root in _quad_roots(A, 2.0 * B, -A):
+        if root == root and 0.0 < root < ut:
+            vm = abs(_v_arc(2.0 * _atan(root) / w, e1, A, B, w))
+            if vm > r.peak_v:
+                r.peak_v = vm
+    # interior extrema of |x''| (x''' = 0): B - 2 A u - B u^2 = 0
+    for root in _quad_roots(B, -2.0 * A, -B):
+        if root == root and 0.0 < root < ut:
+            tm = 2.0 * _atan(root) / w
+            am = abs(-w2 * (A * _cos(w * tm) + B * _sin(w * tm)))
+            if am > r.peak_rel_a:
+                r.peak_rel_a = am
+    # work of the ground: -c * int f v dtau (closed form)
+    sh = _sin(0.5 * th)
+    omc = 2.0 * (sh * sh)  # 1 - cos
+    I = e1 * (f0 * tau + 0.5 * f1 * tau * tau)  # noqa: E741 (the integral)
+    I += B * (f0 * sn + f1 * (tau * sn - omc / w))
+    I -= A * (f0 * omc + f1 * (sn / w - tau * cs))
+    r.W_in -= p.c * I
+    r.E_f += p.F_D * abs(xn - x)
+    if kind == END_NONE:
+        tn = te if he >= hr else tc + he
+    else:
+        tn = tc + tau
+    return kind, tn, xn, vn, a_left, r_left, 0
+
+
+def _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
+    """Sloped range, eq (20): x'' linear in time. Returns as :func:`_stick_step`."""
+    sd, sgd = float(mode), float(zone)
+    a0 = (-sd * p.F_D - p.c * f0 - p.F_slope * sgd) / p.M
+    a1 = -p.c * f1 / p.M
+    if v == 0.0 and sd * a0 < 0.0:
+        a0 = 0.0  # as in the arc range: round-off at breakaway
+    umin = 1e-13 * hr if v == 0.0 else 0.0
+    tau_v = _first_root(v, a0, 0.5 * a1, umin, hr)
+    tau = tau_v if tau_v >= 0.0 else hr
+    kind = END_NONE
+    if mode == -zone:
+        xe = _x_slope(tau, x, v, a0, a1)
+        if sgd * xe < p.d:
+            tau = _solve_crossing(False, sgd * p.d, 0.0, tau, x, v, a0, a1, 0.0, 0.0, 0.0, 0.0, 1.0)
+            kind = END_BOUNDARY
+        elif tau_v >= 0.0:
+            kind = END_VELOCITY_ZERO
+    elif tau_v >= 0.0:
+        kind = END_VELOCITY_ZERO
+    xn = _x_slope(tau, x, v, a0, a1)
+    vn = _v_slope(tau, v, a0, a1)
+    a_left = a0 + a1 * tau + f0 + f1 * tau
+    r_left = a0 + a1 * tau
+    # interior extremum of |x'| (x'' = a0 + a1 tau = 0)
+    if a1 != 0.0:
+        tm = -a0 / a1
+        if 0.0 < tm < tau:
+            vm = abs(_v_slope(tm, v, a0, a1))
+            if vm > r.peak_v:
+                r.peak_v = vm
+    I = tau * (f0 * v + tau * (0.5 * (f0 * a0 + f1 * v)  # noqa: E741 (the integral)
+                               + tau * ((0.5 * f0 * a1 + f1 * a0) / 3.0
+                                        + tau * f1 * a1 / 8.0)))
+    r.W_in -= p.c * I
+    r.E_f += p.F_D * abs(xn - x)
+    return kind, te if kind == END_NONE else tc + tau, xn, vn, a_left, r_left, 0
+
+
+def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
+    """The new regime after an event at ``tc`` and its right-limit acceleration (``fe`` = f
+    there). Returns ``(mode, zone)``."""
+    Fr = p.k * x if zone == 0 else p.F_slope * zone
+    logged = 0
+    if kind == END_VELOCITY_ZERO:
+        H = p.c * fe + Fr
+        s_new = -1 if H > p.F_D else (1 if H < -p.F_D else 0)
+        if s_new != 0 and s_new == -mode:
+            logged = EV_REVERSAL
+            mode = s_new
+        else:
+            logged = EV_STICK
+            mode = 0
+    elif kind == END_BOUNDARY:
+        if zone == 0:
+            zone = mode
+            logged = EV_ENTER_SLOPE
+        else:
+            zone = 0
+            logged = EV_ENTER_ARC
+        Fr = p.k * x if zone == 0 else p.F_slope * zone
+    else:  # breakaway
+        if r.Ek and r.Ek[-1] == EV_STICK and r.Et[-1] == tc:
+            r.Ek[-1] = EV_REVERSAL  # stuck for no time at all: it was a reversal
+        else:
+            logged = EV_BREAKAWAY
+        mode = snew
+    if logged:
+        r.push_event(tc, logged, x, v)
+    r_right = 0.0 if mode == 0 else -(mode * p.F_D + p.c * fe + Fr) / p.M
+    a_right = fe if mode == 0 else r_right + fe
+    r.note_peak_a(a_right, tc)
+    if abs(r_right) > r.peak_rel_a:
+        r.peak_rel_a = abs(r_right)
+    if store and a_right != a_left:
+        r.push_row(tc, x, v, a_right)
+    return mode, zone
+
+
+def integrate(t, ag, M, c, F_D, k, F_slope, d, store) -> KernelResult:
+    """Integrate from rest at ``t[0]``; as :func:`srbdesign.core._kernel.integrate`."""
+    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
+    t = np.asarray(t, dtype=np.float64).tolist()
+    ag = np.asarray(ag, dtype=np.float64).tolist()
+    r = _Result(t[0], ag[0])
+    if store:
+        r.push_row(t[0], 0.0, 0.0, ag[0])
+    x = v = 0.0
+    mode = zone = 0  # stick / arc range
+    status = STATUS_OK
+    n_steps = 0
+    for i in range(len(t) - 1):
+        ti, te, agi, ag_end = t[i], t[i + 1], ag[i], ag[i + 1]
+        f1 = (ag_end - agi) / (te - ti)
+        tc = ti
+        guard = 0
+        while tc < te:
+            guard += 1
+            n_steps += 1
+            if guard > 100000:
+                status = STATUS_STALLED
+                break
+            hr = te - tc
+            f0 = agi + f1 * (tc - ti)
+            Fr = p.k * x if zone == 0 else p.F_slope * zone
+            if mode == 0:
+                kind, tn, xn, vn, a_left, r_left, snew = _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc)
+            else:
+                restart, mode, zone = _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r)
+                if restart:
+                    continue
+                if mode * v < 0.0:
+                    # round-off carried the velocity past zero: a velocity zero now
+                    v = 0.0
+                    a_rel = -(mode * p.F_D + p.c * f0 + Fr) / p.M
+                    kind, tn, xn, vn, a_left, r_left, snew = END_VELOCITY_ZERO, tc, x, 0.0, a_rel + f0, a_rel, 0
+                elif zone == 0:
+                    kind, tn, xn, vn, a_left, r_left, snew = _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r)
+                else:
+                    kind, tn, xn, vn, a_left, r_left, snew = _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r)
+            # advance to the end of the sub-step (left limits)
+            if kind == END_BOUNDARY:
+                xn = mode * p.d if zone == 0 else zone * p.d
+            elif kind == END_VELOCITY_ZERO:
+                vn = 0.0
+            x, v, tc = xn, vn, (te if tn > te else tn)
+            r.note_peak_a(a_left, tc)
+            if abs(x) > r.peak_x:
+                r.peak_x = abs(x)
+                r.t_peak_x = tc
+            if abs(v) > r.peak_v:
+                r.peak_v = abs(v)
+            if abs(r_left) > r.peak_rel_a:
+                r.peak_rel_a = abs(r_left)
+            if store:
+                r.push_row(tc, x, v, a_left)
+            if kind != END_NONE:
+                mode, zone = _apply_event(p, kind, snew, a_left, agi + f1 * (tc - ti), x, v, mode, zone,
+                                          tc, r, store)
+        if status != STATUS_OK:
+            break
+    f8 = np.float64
+    return KernelResult(
+        status, np.array(r.Ht, f8), np.array(r.Hx, f8), np.array(r.Hv, f8), np.array(r.Ha, f8),
+        np.array(r.Et, f8), np.array(r.Ek, np.int64), np.array(r.Ex, f8), np.array(r.Ev, f8),
+        r.peak_a, r.t_peak_a, r.peak_x, r.t_peak_x, r.peak_v, r.peak_rel_a,
+        x, v, r.W_in, r.E_f, n_steps,
+    )

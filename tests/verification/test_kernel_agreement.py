@@ -1,0 +1,107 @@
+"""The two kernels agree: the compiled C kernel and its plain-Python fallback (issue 10).
+
+An independent-implementation check in the sense of the verification table: ``_pykernel`` is
+a separate port of the algorithm of ``_ckernel.c`` (the fallback where no C compiler is found),
+run on the same eq (16) harmonic and record cases, over random bearings (SRB, IRM-SRB with a
+roller mass, ARI-SRB with an inerter, frictionless) and real PEER records where available.
+
+Tolerance 1e-12 relative on the peaks and exact event counts: both kernels do the same IEEE
+double operations in the same order (no fused multiply-add on either side), so they differ only
+where the C library's cos/sin/tan/atan and Python's ``math`` (which calls it) could differ by
+an ulp on another platform; one ulp at an event time moves a peak by ~1e-16 relative, and
+1e-12 leaves room for a few such ulps to grow along a run while catching any change of branch.
+This is the test cibuildwheel runs on every built wheel.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from srbdesign.core import Harmonic, SampledExcitation, make_bearing
+from srbdesign.core import _kernel, _pykernel
+from srbdesign.units import G
+
+from records_fixtures import manifest_rows, PEER_DIR
+
+PEAKS = ("peak_acceleration", "peak_displacement", "peak_velocity", "peak_relative_acceleration",
+         "input_work", "friction_work")
+RTOL = 1e-12
+
+
+@pytest.fixture(autouse=True, scope="module")
+def c_kernel():
+    """The compiled kernel must be there (it is in every wheel); skip in a no-compiler install."""
+    error = _kernel.c_kernel_error()
+    if error is not None:
+        pytest.skip(error)
+
+
+def random_bearing(rng, kind: str):
+    """A random admissible bearing of one kind: srb, irm (roller mass), ari (inerter), frictionless."""
+    kw = dict(m=float(rng.uniform(200.0, 5e4)), theta_u_deg=float(rng.choice([0.0, 1.0])),
+              theta_l_deg=float(rng.uniform(1.0, 8.0)), mu_star=float(rng.uniform(0.01, 0.12)),
+              R=float(rng.uniform(0.05, 0.8)))
+    if kind == "irm":
+        kw["R_m"] = float(rng.uniform(0.005, 0.2))
+    elif kind == "ari":
+        kw.update(R_m=0.005, beta=float(rng.uniform(0.05, 1.5)))
+    elif kind == "frictionless":
+        kw.update(mu_star=0.0, beta=float(rng.uniform(0.0, 0.5)))
+    return make_bearing(**kw)
+
+
+def agree(b, excitation):
+    t, ag = excitation.samples()
+    args = (np.asarray(t, float), np.asarray(ag, float), b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
+    c = _kernel._c_integrate(*args)
+    p = _pykernel.integrate(*args)
+    assert c.status == p.status == _kernel.STATUS_OK
+    for name in PEAKS:
+        vc, vp = getattr(c, name), getattr(p, name)
+        assert abs(vc - vp) <= RTOL * max(abs(vc), 1e-300), (name, vc, vp)
+    for code in _kernel.EVENT_NAMES:
+        assert np.count_nonzero(c.event_kind == code) == np.count_nonzero(p.event_kind == code)
+    return c
+
+
+CASES = [(kind, seed) for kind in ("srb", "irm", "ari", "frictionless") for seed in range(3)]
+
+
+@pytest.mark.parametrize("kind,seed", CASES, ids=[f"{k}-{s}" for k, s in CASES])
+def test_harmonic(kind, seed):
+    rng = np.random.default_rng(seed)
+    b = random_bearing(rng, kind)
+    T_g = float(rng.uniform(0.3, 3.0))
+    h = Harmonic(float(rng.uniform(0.05, 1.0)) * G, T_g, 2.0 * T_g, 8.0 * T_g, samples_per_cycle=200)
+    agree(b, h)
+
+
+@pytest.mark.parametrize("kind,seed", CASES, ids=[f"{k}-{s}" for k, s in CASES])
+def test_synthetic_record(kind, seed):
+    rng = np.random.default_rng(100 + seed)
+    b = random_bearing(rng, kind)
+    smooth = int(rng.integers(1, 12))
+    a = np.convolve(rng.standard_normal(3000), np.ones(smooth) / smooth, mode="same")
+    a[rng.integers(0, a.size, size=300)] = 0.0  # flat stretches: stick and breakaway at samples
+    r = agree(b, SampledExcitation(0.01, a / np.abs(a).max() * float(rng.uniform(0.05, 1.2)) * G))
+    assert r.event_t.size > 0  # the case moved the bearing
+
+
+def _peer_params():
+    rows = manifest_rows()[::10]
+    if not rows:
+        return [pytest.param(None, id="no-shared", marks=pytest.mark.skip(
+            reason=f"PEER records not found at {PEER_DIR}"))]
+    return [pytest.param(row, id=row["id"]) for row in rows]
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize("row", _peer_params())
+def test_peer_record(row):
+    from srbdesign.io.records import read_at2
+
+    rec = read_at2(PEER_DIR / row["file"])
+    for kind in ("irm", "ari"):
+        b = random_bearing(np.random.default_rng(len(row["id"])), kind)
+        agree(b, SampledExcitation(rec.dt, np.asarray(rec.accel_g) * G))
