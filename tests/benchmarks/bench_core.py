@@ -6,12 +6,14 @@ Cases: one eq (16) harmonic run (Table 1 ARI-SRB, A_g = 0.3 g, T_g = 1 s, 200 cy
 40 s record at dt = 0.005 s (synthetic, so it runs anywhere); each against the independent
 scipy solve_ivp implementation (tests/verification/reference_ivp.py) at equal accuracy (both
 agree to ~1e-6 on the peaks); the whole Section 4 sizing; verification of all available PEER
-records (ARI and IRM); and the cold start of a CLI call. These machines are noisy: compare the
-ratios, not the absolute times.
+records (ARI and IRM); the compiled C kernel against the plain-Python fallback kernel on the
+harmonic case; and the cold start of a CLI call. These machines are noisy: compare the ratios,
+not the absolute times. Runs in a plain install (no pytest needed).
 """
 
 from __future__ import annotations
 
+import os
 import statistics
 import subprocess
 import sys
@@ -26,9 +28,11 @@ sys.path.insert(0, str(HERE.parent))
 
 from reference_ivp import reference_simulate  # noqa: E402
 
-from srbdesign.core import Harmonic, SampledExcitation, make_bearing, simulate  # noqa: E402
+from srbdesign.core import Harmonic, SampledExcitation, _kernel, _pykernel, make_bearing, simulate  # noqa: E402
 from srbdesign.units import G  # noqa: E402
 
+#: the shared PEER records, as tests/records_fixtures.py finds them (that module needs pytest)
+PEER_DIR = Path(os.environ.get("SRBDESIGN_SHARED", HERE.parents[2] / "shared")) / "records" / "peer"
 TABLE1 = dict(m=1000.0, theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105)
 
 
@@ -93,8 +97,6 @@ def sizing_time(repeat=3):
 
 
 def verify_time(repeat=3):
-    from records_fixtures import PEER_DIR
-
     from srbdesign.io.records import resolve_records
     from srbdesign.workflow import verify
 
@@ -106,11 +108,24 @@ def verify_time(repeat=3):
     return t, len(rs.records), t_read
 
 
+def fallback_ratio(cycles=200):
+    """(C time, Python time) of one eq (16) harmonic run (Table 1 ARI-SRB, A_g = 0.4 g), or None
+    when the C kernel is not built."""
+    if _kernel.c_kernel_error() is not None:
+        return None
+    b = make_bearing(**TABLE1, R_m=0.005, beta=0.24)
+    t, ag = Harmonic(0.4 * G, 1.0, 25.0 * cycles / 200, float(cycles)).samples()
+    args = (t, ag, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
+    t_c = best_of(lambda: _kernel._c_integrate(*args))
+    t_py = once(lambda: _pykernel.integrate(*args))[0]
+    return t_c, t_py
+
+
 def cold_start():
     """Wall time of `srbdesign analyze harmonic ... --json` in a fresh interpreter, and of a bare
     `python -c pass`, so the ratio shows what srbdesign adds (imports, numba cache load)."""
     cmd = [sys.executable, "-m", "srbdesign", "analyze", "harmonic", "--amplitude", "0.3", "--period", "1", "--json"]
-    subprocess.run(cmd, capture_output=True, check=True)  # make sure the numba cache exists
+    subprocess.run(cmd, capture_output=True, check=True)  # warm the file caches
     t_cli = min(once(lambda: subprocess.run(cmd, capture_output=True, check=True))[0] for _ in range(3))
     t_py = min(once(lambda: subprocess.run([sys.executable, "-c", "pass"], check=True))[0] for _ in range(3))
     return t_cli, t_py
@@ -131,6 +146,12 @@ def main(quick: bool = False) -> None:
         print("verify: skipped (../shared/records/peer not found)")
     else:
         print(f"verify {n} records, ARI and IRM: {tv * 1e3:.0f} ms warm (target < 2 s); reading them: {tread * 1e3:.0f} ms")
+    fb = fallback_ratio(cycles=40 if quick else 200)
+    if fb is None:
+        print("C against Python kernel: skipped (the C kernel is not built)")
+    else:
+        print(f"C against Python kernel, harmonic {40 if quick else 200} cycles: C {fb[0] * 1e3:.2f} ms, "
+              f"Python {fb[1] * 1e3:.0f} ms, ratio {fb[1] / fb[0]:.0f}x")
     t_cli, t_py = cold_start()
     print(f"cold start: CLI analyze call {t_cli * 1e3:.0f} ms against bare python {t_py * 1e3:.0f} ms "
           f"(srbdesign adds {(t_cli - t_py) * 1e3:.0f} ms; target < 1 s)")
