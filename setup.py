@@ -54,6 +54,7 @@ setup(
         Extension(
             "srbdesign.core._ckernel",
             ["srbdesign/core/_ckernel.c"],
+            depends=["srbdesign/core/_ckernel_closed_form.h"],
             export_symbols=["srb_integrate"],
             py_limited_api=True,
         )
