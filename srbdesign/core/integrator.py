@@ -7,7 +7,6 @@ objects.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -72,8 +71,8 @@ class Response:
     n_substeps: int
     duration: float
     warnings: tuple[str, ...] = field(default=())
-    peak_velocity: float = math.nan
-    peak_relative_acceleration: float = math.nan
+    peak_velocity: float | None = None  #: set by simulate; None where not computed
+    peak_relative_acceleration: float | None = None
 
     @property
     def peak_acceleration_g(self) -> float:
