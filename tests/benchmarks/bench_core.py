@@ -97,7 +97,7 @@ def sizing_time(repeat=3):
 
 
 def verify_time(repeat=3):
-    from srbdesign.io.records import resolve_records
+    from srbdesign.io import resolve_records
     from srbdesign.workflow import verify
 
     if not (PEER_DIR / "MANIFEST.tsv").is_file():
@@ -123,9 +123,9 @@ def fallback_ratio(cycles=200):
 
 def cold_start():
     """Wall time of `srbdesign analyze harmonic ... --json` in a fresh interpreter, and of a bare
-    `python -c pass`, so the ratio shows what srbdesign adds (imports, numba cache load)."""
+    `python -c pass`, so the ratio shows what srbdesign adds (imports)."""
     cmd = [sys.executable, "-m", "srbdesign", "analyze", "harmonic", "--amplitude", "0.3", "--period", "1", "--json"]
-    subprocess.run(cmd, capture_output=True, check=True)  # warm the file caches
+    subprocess.run(cmd, capture_output=True, check=True)  # warm the file-system cache
     t_cli = min(once(lambda: subprocess.run(cmd, capture_output=True, check=True))[0] for _ in range(3))
     t_py = min(once(lambda: subprocess.run([sys.executable, "-c", "pass"], check=True))[0] for _ in range(3))
     return t_cli, t_py

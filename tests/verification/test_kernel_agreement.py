@@ -99,9 +99,9 @@ def _peer_params():
 @pytest.mark.shared
 @pytest.mark.parametrize("row", _peer_params())
 def test_peer_record(row):
-    from srbdesign.io.records import read_at2
+    from srbdesign.io import read_at2
 
     rec = read_at2(PEER_DIR / row["file"])
     for kind in ("irm", "ari"):
         b = random_bearing(np.random.default_rng(len(row["id"])), kind)
-        agree(b, SampledExcitation(rec.dt, np.asarray(rec.accel_g) * G))
+        agree(b, SampledExcitation(rec.dt_s, np.asarray(rec.acceleration_g) * G))
