@@ -28,6 +28,48 @@ R_a, R_d   ARI-SRB vs IRM-SRB acceleration / displacement index   %           (2
 Err_a/d    IRM-SRB vs SRB acceleration / displacement error       %           (17), (18)
 g          gravitational acceleration, 9.81                       m/s^2       srbdesign.units.G
 =========  =====================================================  ==========  ===========
+
+Three lines for a notebook::
+
+    import srbdesign
+    design = srbdesign.size(pga=0.4, target=0.1, mass=4000, srbs=4)        # -> srbdesign.Design
+    check = srbdesign.verify(design, ["FF-7", "FF-24"], records_dir="...")  # -> srbdesign.Verification
+
+Layers (each imports only those below it): ``units``, ``errors``, ``options`` < ``core`` (numerics,
+SI) < ``io`` (files) < ``design`` (size, verify, adjust) < ``report`` (figures, Markdown/HTML)
+< ``study`` (sweeps, batch runner) < ``cli`` (typer).
 """
 
 __version__ = "0.1.0"
+
+#: Public name -> the module that defines it. Loaded on first use (PEP 562), so that
+#: ``import srbdesign.core`` loads no file readers (YAML) and the CLI starts fast.
+_EXPORTS = {
+    "Harmonic": "srbdesign.core.excitation", "SampledExcitation": "srbdesign.core.excitation",
+    "Response": "srbdesign.core.integrator", "simulate": "srbdesign.core.integrator",
+    "Bearing": "srbdesign.core.models", "make_bearing": "srbdesign.core.models",
+    "Adjustment": "srbdesign.design", "BearingSpec": "srbdesign.design", "Design": "srbdesign.design",
+    "RecordResult": "srbdesign.design", "Verification": "srbdesign.design",
+    "analyze": "srbdesign.design", "apply_overrides": "srbdesign.design",
+    "bearing_from_options": "srbdesign.design", "load_design": "srbdesign.design",
+    "size": "srbdesign.design", "verify": "srbdesign.design",
+    "SrbdesignError": "srbdesign.errors",
+    "Record": "srbdesign.io", "load_catalog": "srbdesign.io", "read_record": "srbdesign.io",
+    "resolve_records": "srbdesign.io",
+    "G": "srbdesign.units",
+}
+__all__ = ["__version__", *sorted(_EXPORTS)]
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        import importlib
+
+        value = getattr(importlib.import_module(_EXPORTS[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'srbdesign' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

@@ -32,9 +32,9 @@ def record_key(rec) -> str:
     return f"{rec.path or rec.name}|{rec.metadata.get('scale_factor', 1.0)!r}"
 
 
-def record_info(rec) -> dict:
+def record_columns(rec) -> dict:
     """Per-record columns of tables: id, set, PGA [g], PGV [m/s]."""
-    from srbdesign.workflow import record_set
+    from srbdesign.design.verification import record_set
 
     return {"id": rec.name, "set": record_set(rec), "pga_g": rec.pga_g, "pgv_mps": rec.pgv_mps}
 
@@ -75,7 +75,7 @@ def _dispatch(task: tuple):
 
 
 def _size_options(o: dict):
-    from srbdesign.workflow import SizeOptions
+    from srbdesign.design.sizing import SizeOptions
 
     return SizeOptions(**{k: o.get(k) for k in (
         "pga", "target", "mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
@@ -85,24 +85,23 @@ def _size_options(o: dict):
 
 def _run_job(payload: dict) -> dict:
     """One size, verify or analyze job (in edge units); the loops for the figures ride along."""
-    from srbdesign.workflow import size
+    from srbdesign.design.sizing import size_design
 
     kind, o = payload["kind"], payload["options"]
     if kind == "size":
-        doc = size(_size_options(o))
-        loops = _size_loops(doc)
-        return {"doc": doc, "plot": {"loops": loops}}
+        design = size_design(_size_options(o))
+        return {"doc": design.to_dict(), "plot": {"loops": _size_loops(design)}}
     if kind == "verify":
         return _run_verify(payload)
     if kind == "analyze":
         from srbdesign.core.excitation import SampledExcitation
-        from srbdesign.workflow import analyze, harmonic_info, record_info
+        from srbdesign.design.analysis import analyze, excitation_info, harmonic_info
 
         bearing = sw.bearing_from_options(o)
         if payload.get("record") is not None:
             rec = payload["record"]
             exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
-            info = record_info(rec)
+            info = excitation_info(rec)
         else:
             exc = sw.harmonic_from_options(o)
             info = harmonic_info(exc)
@@ -114,15 +113,14 @@ def _run_job(payload: dict) -> dict:
     raise ValueError(kind)
 
 
-def _size_loops(doc: dict) -> dict:
+def _size_loops(design) -> dict:
     """Loops (last 3 cycles) of the harmonic check at the design beta and at beta = 0."""
     from srbdesign.core.excitation import Harmonic
     from srbdesign.core.integrator import simulate
-    from srbdesign.workflow import bearing_block_to_bearing
 
-    b = bearing_block_to_bearing(doc["bearing"])
-    h = doc["harmonic_check"]
-    exc = Harmonic(h["A_g_g"] * sw.G, h["T_g_s"], h["T_0_s"], h["T_s"], h["samples_per_cycle"])
+    b = design.model()
+    h = design.harmonic_check
+    exc = Harmonic(h.A_g_g * sw.G, h.T_g_s, h.T_0_s, h.T_s, h.samples_per_cycle)
     out = {}
     for label, beta in (("ARI", b.beta), ("IRM", 0.0)):
         out[label] = sw._last_cycles(simulate(b.with_beta(beta), exc), exc.T_g)
@@ -130,36 +128,40 @@ def _size_loops(doc: dict) -> dict:
 
 
 def _run_verify(payload: dict) -> dict:
-    from srbdesign.workflow import resolve_design, size, verify_design
+    from srbdesign.design import Design, resolve_design, size_design, verify_records
+    from srbdesign.design.overrides import SIZING_OPTIONS
+    from srbdesign.options import BEARING_OPTIONS, OPTIONS
 
     o = payload["options"]
     design = payload["design"]
     notes: list[str] = []
-    options = {k: o.get(k) for k in ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
-                                     "arc_radius", "arc_range", "roller_mass_ratio", "beta", "target", "pga")}
+    options = {k: o.get(k) for k in (*BEARING_OPTIONS, "target", "pga")}
     document = None
     if "size_job" in design:
-        document = size(_size_options(design["options"]))
-        notes += document["warnings"]
+        document = size_design(_size_options(design["options"]))
+        notes += document.warnings
     elif "document" in design:
-        document = design["document"]
-    sizing = {k: o.get(k) for k in ("period", "ramp_time", "duration", "slope_step", "beta_max", "beta_tol")}
-    doc_design, overridden, more = resolve_design(document, options, sizing)
-    records = payload["records"]
-    result, responses = verify_design(
-        doc_design, records, tolerance=o.get("tolerance", 0.2), criterion=o.get("criterion", "auto"),
-        adjust=bool(o.get("adjust")), beta_tol=o.get("beta_tol", 1e-3), keep_histories=payload["record_figures"])
-    for row in result["records"]:
+        document = Design.from_dict(design["document"])
+    sizing = {k: o.get(k) for k in SIZING_OPTIONS}
+    checked, overridden, more = resolve_design(document, options, sizing)
+    result = verify_records(
+        checked, payload["records"], tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
+        criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
+        beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
+        warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
+        missing=tuple(payload["missing"]))
+    doc = result.to_dict()
+    for row in doc["records"]:
         if row.get("path"):
             row["path"] = os.path.relpath(row["path"], payload["base"])
-    result.update({"design_source": payload["design_source"], "overridden": overridden,
-                   "missing": payload["missing"], "warnings": notes + more + result["warnings"],
-                   "design": {k: doc_design.get(k) for k in ("pga_g", "target_g", "beta")}})
+    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
+                     "beta": result.design.beta}
+    responses = result.responses or {}
     loops = {}
     for rid, (ari, irm) in responses.items():
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
                       "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
-    return {"doc": result, "plot": {"loops": loops}}
+    return {"doc": doc, "plot": {"loops": loops}}
 
 
 # --- running -----------------------------------------------------------------------------------
@@ -343,7 +345,7 @@ def _assemble(cfg: Config, job: Job, tasks: list, results: list) -> tuple[dict, 
     head = {"name": job.name, "kind": job.kind, "title": job.title}
     if job.kind == "sweep":
         by_key = dict(zip(tasks, results))
-        info = {record_key(r): record_info(r) for r in job.records}
+        info = {record_key(r): record_columns(r) for r in job.records}
         doc, plot = sw.assemble(job.sweep, by_key, info)
         doc["warnings"] = list(job.record_warnings) + doc["warnings"]
         if job.records and job.sweep.get("spectra"):

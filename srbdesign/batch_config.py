@@ -40,7 +40,7 @@ OUTPUT_MARKER_FILE = ".srbdesign-output"
 FORMATS = ("png", "svg")
 
 
-from srbdesign.params import (  # noqa: E402,F401 (value checks shared with design files)
+from srbdesign.options import (  # noqa: E402,F401 (value checks shared with design files)
     BEARING_KEYS, INVALID, NONNEG_S, POS_G, POS_S, BadValue as _Bad, _number, boolean, choice,
     gear_radii, integer, num, str_list, text,
 )
@@ -314,8 +314,8 @@ def build_config(raw: Any, p: Path, records_dir: str | Path | None, lines: dict[
 
 def _merge(defaults: dict, own: dict, allowed: dict) -> dict:
     """Defaults the job's kind accepts, then the job's own options (alternatives such as
-    friction/friction_ratio replace each other: :func:`srbdesign.workflow.merge_options`)."""
-    from srbdesign.workflow import merge_options
+    friction/friction_ratio replace each other: :func:`srbdesign.design.analysis.merge_options`)."""
+    from srbdesign.design.analysis import merge_options
 
     return merge_options({k: v for k, v in defaults.items() if k in allowed}, own)
 

@@ -15,7 +15,7 @@ from srbdesign.cli_common import (
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
-from srbdesign.workflow import analyze, bearing_from_options, harmonic_info, record_info
+from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info, harmonic_info
 
 analyze_app = typer.Typer(help="Analyse one bearing under eq (16) harmonic excitation or a record.",
                           no_args_is_help=True)
@@ -99,7 +99,7 @@ def harmonic(
     history: HistoryOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
-    """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB (workflow.TABLE1_OPTIONS)."""
+    """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB (srbdesign.options.TABLE1_OPTIONS)."""
     check_positive("--amplitude", amplitude, "g")
     if amplitude > 20:
         raise ParameterError("--amplitude", amplitude, "at most 20 g")
@@ -136,5 +136,5 @@ def record(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
         arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta))
     exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
-    doc, r = analyze(bearing, exc, {**record_info(rec), "path": rec.path}, store_history=history is not None)
+    doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None)
     _report(doc, r, as_json, history)

@@ -56,7 +56,7 @@ def size_command(
     under eq (16) harmonic excitation with amplitude = PGA demand (Section 4)."""
     from srbdesign.io.design import write_design
     from srbdesign.io.files import guard_output
-    from srbdesign.workflow import SizeOptions, size
+    from srbdesign.design import SizeOptions, size_design
 
     if not no_out:
         guard_output(out, force=force)  # fail before computing, not after
@@ -67,7 +67,7 @@ def size_command(
         ramp_time=ramp_time, duration=duration, slope_step=slope_step, beta_tol=beta_tol,
         beta_max=beta_max, gear_radii=parse_gear_radii(gear_radii), flywheel_mass=flywheel_mass,
     )
-    doc = size(opts)
+    doc = size_design(opts).to_dict()
     note = None
     if not no_out:
         note = write_design(doc, out, force=force)

@@ -15,6 +15,7 @@ fails or on any error.
 from __future__ import annotations
 
 import csv
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated, List, Optional
 
@@ -63,8 +64,8 @@ def verify_command(
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
     IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24)."""
+    from srbdesign.design import resolve_design, verify_records
     from srbdesign.io.lookup import resolve_records
-    from srbdesign.workflow import resolve_design, verify_design
 
     specs = list(records or []) + list(more_records or [])
     if not specs:
@@ -78,56 +79,56 @@ def verify_command(
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
     document, source = _design_file(design, options)
-    doc_design, overridden, notes = resolve_design(document, options, sizing)
+    checked, overridden, notes = resolve_design(document, options, sizing)
     rs = resolve_records(specs, records_dir, scale_pga=scale_pga)
     progress_cb, finish = _progress(len(rs.records), as_json)
     try:
-        result, responses = verify_design(doc_design, rs.records, tolerance=tolerance, criterion=criterion,
-                                          adjust=adjust, beta_tol=beta_tol, keep_histories=plot is not None,
-                                          progress=progress_cb)
+        result = verify_records(checked, rs.records, tolerance=tolerance, criterion=criterion,
+                                adjust=adjust, beta_tol=beta_tol, keep_histories=plot is not None,
+                                progress=progress_cb, warnings=list(notes) + list(rs.warnings),
+                                design_source=source, overridden=tuple(overridden),
+                                missing=tuple(rs.missing))
     finally:
         finish()
-    warnings = list(notes) + list(rs.warnings) + result["warnings"]
-    result.update({"design_source": source, "overridden": overridden, "missing": rs.missing,
-                   "warnings": warnings})
-    final_passed = result["final_passed"]
-    doc = result
+    doc = result.to_dict()
+    warnings = doc["warnings"]
     if out is not None:
         from srbdesign.io.design import write_design
 
-        doc_design["verification"] = {k: result[k] for k in ("passed", "criterion", "suite_value_g",
-                                                              "limit_g", "target_g", "tolerance")}
-        doc_design["verification"]["records"] = [r["id"] for r in doc["records"]]
-        if "adjust" in result:
-            doc_design["verification"]["adjusted_beta"] = result["adjust"]["beta"]
-        note = write_design(doc_design, out, force=force, command="srbdesign verify")
-        result["design_file"] = str(out)
+        record = {k: doc[k] for k in ("passed", "criterion", "suite_value_g", "limit_g", "target_g",
+                                      "tolerance")}
+        record["records"] = [r["id"] for r in doc["records"]]
+        if result.adjust is not None:
+            record["adjusted_beta"] = result.adjust.beta
+        final = replace(result.design, verification=record)
+        note = write_design(final.to_dict(), out, force=force, command="srbdesign verify")
+        doc["design_file"] = str(out)
         if note:
             warnings.append(note)
     if csv_path is not None:
         _write_csv(csv_path, doc["records"])
-        result["csv"] = str(csv_path)
+        doc["csv"] = str(csv_path)
     if plot is not None:
         from srbdesign.plots import verify_record_figures
 
         figs = []
         by_name = {r.name: r for r in rs.records}
-        for rid, (ari, irm) in responses.items():
-            figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, result["beta"],
+        for rid, (ari, irm) in result.responses.items():
+            figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta,
                                                             force=force)]
-        result["figures"] = figs
+        doc["figures"] = figs
     print_warnings(warnings)
     if as_json:
-        print_json(result)
+        print_json(doc)
     else:
-        _show(result)
-    if not final_passed:
+        _show(doc)
+    if not result.final_passed:
         raise typer.Exit(code=1)
 
 
-def _design_file(design: Path | None, options: dict) -> tuple[dict | None, str]:
-    """(design document or None, where the design comes from), by the rules of the module docstring."""
-    from srbdesign.io.design import read_design
+def _design_file(design: Path | None, options: dict):
+    """(Design or None, where the design comes from), by the rules of the module docstring."""
+    from srbdesign.design import load_design as read_design
 
     if design is not None:
         return read_design(design), str(design)

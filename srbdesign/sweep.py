@@ -26,7 +26,8 @@ import numpy as np
 
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.units import G
-from srbdesign.workflow import BEARING_OPTIONS, bearing_from_options, merge_options
+from srbdesign.design.analysis import bearing_from_options, merge_options
+from srbdesign.options import BEARING_OPTIONS
 
 #: Bearing options (names of the CLI options, underscores), edge units.
 #: Eq (16) harmonic options (``srbdesign analyze harmonic``).
@@ -205,7 +206,7 @@ def _target_g(job: dict, opts: dict) -> float:
 
 
 def _indices(compare: str, a: float, d: float, a0: float, d0: float) -> dict:
-    from srbdesign.workflow import R_a, R_d, Err_a, Err_d
+    from srbdesign.design.indices import R_a, R_d, Err_a, Err_d
 
     ka, kd, _ = COMPARE[compare]
     if compare == "err":  # eqs (17), (18)

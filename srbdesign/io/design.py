@@ -15,7 +15,7 @@ from srbdesign import __version__
 from srbdesign.errors import ConfigError
 from srbdesign.io.files import MARKER, guard_output
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
-from srbdesign.params import BEARING_KEYS, DESIGN_BEARING_KEYS, POS_G, BadValue
+from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, POS_G, BadValue
 
 FORMAT_KEY = "srbdesign_design"
 FORMAT_VERSION = 1
@@ -54,7 +54,7 @@ REQUIRED_BEARING_KEYS = ("mass_kg", "theta_u_deg", "theta_l_deg", "arc_radius_m"
 def read_design(path: str | Path) -> dict:
     """Read and check a design file; every problem is listed (line, key path, value, expectation).
 
-    The values are checked by the same table as batch configs (:data:`srbdesign.params.BEARING_KEYS`).
+    The values are checked by the same table as batch configs (:data:`srbdesign.options.BEARING_KEYS`).
     """
     p = Path(path)
     doc, lines = load_yaml_with_lines(p)
@@ -78,7 +78,7 @@ def read_design(path: str | Path) -> dict:
                 problems.append(f"bearing.{key}: got {b[key]!r}, expected {bad}")
         if not problems:
             b.setdefault("srbs", 1)
-            # the total friction is derived in one place: workflow.bearing_block_to_bearing
+            # the total friction is derived in one place: srbdesign.design.results.BearingSpec.to_model
             if not any(k in b for k in ("F_D_total_N", "F_D_N", "mu_star")):
                 problems.append("bearing: no friction (expected F_D_total_N, F_D_N or mu_star)")
     for key in ("pga_g", "target_g"):

@@ -87,22 +87,23 @@ def record_ratio(duration=40.0, repeat=5):
 
 
 def sizing_time(repeat=3):
-    from srbdesign.workflow import SizeOptions, size
+    from srbdesign.design import size
 
-    return best_of(lambda: size(SizeOptions(pga=0.4, target=0.1)), repeat)
+    return best_of(lambda: size(pga=0.4, target=0.1), repeat)
 
 
 def verify_time(repeat=3):
     from records_fixtures import PEER_DIR
 
     from srbdesign.io import resolve_records
-    from srbdesign.workflow import verify
+    from srbdesign.design import verify_records
+    from srbdesign.design.results import design_of_bearing
 
     if not (PEER_DIR / "MANIFEST.tsv").is_file():
         return None, 0, None
     t_read, rs = once(lambda: resolve_records(["all"], PEER_DIR))
     b = make_bearing(**TABLE1, R_m=0.005, beta=0.24)
-    t = best_of(lambda: verify(b, rs.records, target_g=0.0822), repeat)
+    t = best_of(lambda: verify_records(design_of_bearing(b, target_g=0.0822), rs.records), repeat)
     return t, len(rs.records), t_read
 
 

@@ -10,7 +10,8 @@ import pytest
 
 from srbdesign.core import make_bearing
 from srbdesign.io import resolve_records
-from srbdesign.workflow import verify
+from srbdesign.design import verify_records
+from srbdesign.design.results import design_of_bearing
 
 from records_fixtures import require_peer_dir
 
@@ -25,8 +26,8 @@ def section33():
     b = make_bearing(m=1000.0, theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105, R_m=0.005)
     out = {}
     for beta in BETAS:
-        doc, _ = verify(b.with_beta(beta), rs.records, target_g=0.0822)
-        out[beta] = {r["id"]: r for r in doc["records"]}
+        check = verify_records(design_of_bearing(b.with_beta(beta), target_g=0.0822), rs.records)
+        out[beta] = {r.id: r.to_dict() for r in check.records}
     return out
 
 

@@ -1,0 +1,270 @@
+"""Typed, frozen results of the design procedure, in the edge units users read (g, deg, N, kg, m, s).
+
+``to_dict()`` gives the JSON/YAML documents of ``size --json`` and ``verify --json``;
+``Design.from_dict`` reads a design document back (a design file, after
+:func:`srbdesign.io.design.read_design` has checked it). Dictionaries exist only there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, replace
+from typing import Any, Mapping
+
+from srbdesign.core.models import Bearing, make_bearing
+
+
+def _plain(value: Any) -> Any:
+    """Tuples -> lists, mappings -> dicts (copies), for documents."""
+    if isinstance(value, Mapping):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value
+
+
+def _row_dict(obj: Any) -> dict:
+    """A flat dataclass -> dict in field order."""
+    return {f.name: _plain(getattr(obj, f.name)) for f in fields(obj)}
+
+
+@dataclass(frozen=True)
+class BearingSpec:
+    """The bearing of a design in edge units (the ``bearing`` block of a design file).
+
+    mass_kg [kg] carried by ``srbs`` friction bearings; theta_u_deg, theta_l_deg [deg] slopes
+    (eq 10); F_D_N [N] friction per bearing, F_D_total_N [N] in total, mu_star [-] = F_D/(m g);
+    arc_radius_m R [m] and arc_range_m d [m] (eqs 11, 12; None: from continuity); roller mass
+    ratio R_m [-] (eqs 13-15); beta [-] inertance ratio (eqs 19-22).
+    """
+
+    mass_kg: float
+    srbs: int
+    theta_u_deg: float
+    theta_l_deg: float
+    F_D_N: float | None
+    F_D_total_N: float | None
+    mu_star: float | None
+    arc_radius_m: float | None
+    arc_range_m: float | None
+    roller_mass_ratio: float
+    beta: float
+
+    def to_model(self) -> Bearing:
+        """The core :class:`~srbdesign.core.models.Bearing` (SI), validated."""
+        F_total = self.F_D_total_N
+        if F_total is None and self.F_D_N is not None:
+            F_total = self.F_D_N * self.srbs
+        return make_bearing(
+            m=self.mass_kg, theta_u_deg=self.theta_u_deg, theta_l_deg=self.theta_l_deg,
+            F_D=F_total, mu_star=None if F_total is not None else self.mu_star,
+            R=self.arc_radius_m, d=self.arc_range_m, R_m=self.roller_mass_ratio, beta=self.beta,
+        )
+
+    def to_dict(self) -> dict:
+        return _row_dict(self)
+
+    @classmethod
+    def from_dict(cls, block: Mapping) -> "BearingSpec":
+        return cls(**{f.name: block.get(f.name) for f in fields(cls)} | {"srbs": block.get("srbs", 1)})
+
+
+@dataclass(frozen=True)
+class Eq10Result:
+    """Step 1 of Section 4, eq (10): which of slope and friction was solved, the exact slope
+    before rounding [deg], the shares of the constant acceleration [g], recentring."""
+
+    solved: str
+    theta_l_exact_deg: float | None
+    slope_step_deg: float
+    slope_share_g: float
+    friction_share_g: float
+    constant_acceleration_g: float
+    recentres: bool
+
+    def to_dict(self) -> dict:
+        return _row_dict(self)
+
+
+@dataclass(frozen=True)
+class HarmonicCheck:
+    """Step 2 of Section 4: the eq (16) run at the design beta (A_g [g], T_g, T_0, T [s]) and
+    its peaks [g], [m]."""
+
+    A_g_g: float
+    T_g_s: float
+    T_0_s: float
+    T_s: float
+    samples_per_cycle: int
+    peak_acceleration_g: float
+    peak_displacement_m: float
+    left_arc_range: bool
+
+    def to_dict(self) -> dict:
+        return _row_dict(self)
+
+
+@dataclass(frozen=True)
+class BetaTrial:
+    """One harmonic run of the beta search: beta [-], peaks [g] [m], whether it meets the target."""
+
+    beta: float
+    peak_acceleration_g: float
+    peak_displacement_m: float
+    feasible: bool
+
+    def to_dict(self) -> dict:
+        return _row_dict(self)
+
+
+@dataclass(frozen=True)
+class BetaSearch:
+    """How beta was found: scan then bisection (tolerances [-]), every run in ``trace``."""
+
+    beta_tol: float
+    scan_step: float
+    beta_max: float
+    capped_at_beta_max: bool
+    trace: tuple[BetaTrial, ...]
+
+    @property
+    def runs(self) -> int:
+        return len(self.trace)
+
+    def to_dict(self) -> dict:
+        return {"beta_tol": self.beta_tol, "scan_step": self.scan_step, "beta_max": self.beta_max,
+                "capped_at_beta_max": self.capped_at_beta_max, "runs": self.runs,
+                "trace": [t.to_dict() for t in self.trace]}
+
+
+#: Summary values of a design document, in document order (before the blocks).
+SUMMARY_KEYS = ("theta_u_deg", "theta_l_deg", "mu_star", "F_D_N", "F_D_total_N",
+                "constant_acceleration_g", "beta", "inertance_kg")
+_FILE_KEYS = ("srbdesign_design", "srbdesign_version", "design_file")
+
+
+@dataclass(frozen=True)
+class Design:
+    """An ARI-SRB design (Section 4): the bearing, its demand and target, and how it was found.
+
+    Summary values: theta_u_deg, theta_l_deg [deg], mu_star [-], F_D_N, F_D_total_N [N],
+    constant_acceleration_g [g] (eq 10), beta [-], inertance_kg b = beta m [kg] (eq 19).
+    ``eq10``, ``harmonic_check`` and ``beta_search`` describe the sizing run (None for a bearing
+    given as is, or after its values were changed: then ``sizing_before_changes`` keeps them).
+    """
+
+    bearing: BearingSpec
+    pga_g: float | None
+    target_g: float
+    theta_u_deg: float
+    theta_l_deg: float
+    mu_star: float
+    F_D_N: float
+    F_D_total_N: float
+    constant_acceleration_g: float
+    beta: float
+    inertance_kg: float
+    eq10: Eq10Result | None = None
+    harmonic_check: HarmonicCheck | None = None
+    beta_search: BetaSearch | None = None
+    inputs: Mapping | None = None
+    hardware: Mapping | None = None
+    warnings: tuple[str, ...] = ()
+    sizing_before_changes: Mapping | None = None
+    verification: Mapping | None = None
+    extra: Mapping = field(default_factory=dict)
+
+    def model(self) -> Bearing:
+        """The bearing as a core :class:`~srbdesign.core.models.Bearing` (SI)."""
+        return self.bearing.to_model()
+
+    @property
+    def peak_acceleration_g(self) -> float | None:
+        """Peak acceleration of the harmonic check [g] (None without one)."""
+        return None if self.harmonic_check is None else self.harmonic_check.peak_acceleration_g
+
+    @property
+    def peak_displacement_m(self) -> float | None:
+        """Peak displacement of the harmonic check [m] (None without one)."""
+        return None if self.harmonic_check is None else self.harmonic_check.peak_displacement_m
+
+    def to_dict(self) -> dict:
+        """The design document (``size --json``, the body of a design file)."""
+        doc: dict[str, Any] = {k: getattr(self, k) for k in SUMMARY_KEYS}
+        if self.harmonic_check is not None:
+            doc["peak_acceleration_g"] = self.peak_acceleration_g
+            doc["peak_displacement_m"] = self.peak_displacement_m
+        doc["target_g"] = self.target_g
+        doc["pga_g"] = self.pga_g
+        if self.inputs is not None:
+            doc["inputs"] = _plain(self.inputs)
+        doc["bearing"] = self.bearing.to_dict()
+        for name in ("eq10", "harmonic_check", "beta_search"):
+            block = getattr(self, name)
+            if block is not None:
+                doc[name] = block.to_dict()
+        if self.hardware is not None:
+            doc["hardware"] = _plain(self.hardware)
+        doc["warnings"] = list(self.warnings)
+        for name in ("sizing_before_changes", "verification"):
+            block = getattr(self, name)
+            if block is not None:
+                doc[name] = _plain(block)
+        doc.update(_plain(self.extra))
+        return doc
+
+    @classmethod
+    def from_dict(cls, doc: Mapping) -> "Design":
+        """A design from its document (the summary values are derived where absent)."""
+        spec = BearingSpec.from_dict(doc["bearing"])
+        summary = {k: doc[k] for k in SUMMARY_KEYS if k in doc}
+        if len(summary) < len(SUMMARY_KEYS):
+            summary = summary_of(spec)
+        hc, bs, eq = doc.get("harmonic_check"), doc.get("beta_search"), doc.get("eq10")
+        known = set(SUMMARY_KEYS) | {f.name for f in fields(cls)} | {
+            "peak_acceleration_g", "peak_displacement_m"} | set(_FILE_KEYS)
+        return cls(
+            bearing=spec, pga_g=doc.get("pga_g"), target_g=doc.get("target_g"), **summary,
+            eq10=None if eq is None else Eq10Result(**eq),
+            harmonic_check=None if hc is None else HarmonicCheck(**hc),
+            beta_search=None if bs is None else BetaSearch(
+                beta_tol=bs["beta_tol"], scan_step=bs["scan_step"], beta_max=bs["beta_max"],
+                capped_at_beta_max=bs["capped_at_beta_max"],
+                trace=tuple(BetaTrial(**t) for t in bs["trace"])),
+            inputs=doc.get("inputs"), hardware=doc.get("hardware"),
+            warnings=tuple(doc.get("warnings") or ()),
+            sizing_before_changes=doc.get("sizing_before_changes"),
+            verification=doc.get("verification"),
+            extra={k: v for k, v in doc.items() if k not in known},
+        )
+
+
+def summary_of(spec: BearingSpec) -> dict:
+    """The summary values of a design with this bearing, derived from its model (consistent
+    friction forms, d from continuity)."""
+    from srbdesign.units import G
+
+    model = spec.to_model()
+    return {"theta_u_deg": spec.theta_u_deg, "theta_l_deg": spec.theta_l_deg,
+            "mu_star": model.mu_star, "F_D_N": model.F_D / spec.srbs, "F_D_total_N": model.F_D,
+            "constant_acceleration_g": model.constant_acceleration / G,
+            "beta": model.beta, "inertance_kg": model.inertance}
+
+
+def resolved_spec(spec: BearingSpec) -> BearingSpec:
+    """``spec`` with the friction forms and R / d resolved by its model."""
+    model = spec.to_model()
+    return replace(spec, F_D_total_N=model.F_D, F_D_N=model.F_D / spec.srbs, mu_star=model.mu_star,
+                   arc_radius_m=model.R, arc_range_m=model.d)
+
+
+def design_of_bearing(bearing: Bearing, *, target_g: float, pga_g: float | None = None,
+                      srbs: int = 1) -> Design:
+    """A design for a core Bearing given as is (no sizing run): to verify it on records."""
+    import math
+
+    spec = BearingSpec(
+        mass_kg=bearing.m, srbs=srbs, theta_u_deg=math.degrees(bearing.theta_u),
+        theta_l_deg=math.degrees(bearing.theta_l), F_D_N=bearing.F_D / srbs, F_D_total_N=bearing.F_D,
+        mu_star=bearing.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
+        roller_mass_ratio=bearing.R_m, beta=bearing.beta)
+    return Design(bearing=spec, pga_g=pga_g, target_g=target_g, **summary_of(spec))

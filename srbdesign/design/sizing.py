@@ -1,0 +1,244 @@
+"""Section 4, steps 1-2 (and eq 19): ``size(...) -> Design``.
+
+Inputs are in the edge units users type (g, deg, N, kg, m, s); keyword names are the CLI option
+names with underscores. No printing, no files.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Any
+
+from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
+from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.sizing import (
+    DEFAULT_MU_STAR, BetaSearch as CoreBetaSearch, Eq10Solution, find_max_beta, flywheel_mass,
+    gear_ratio, gear_ratio_of, solve_eq10,
+)
+from srbdesign.design.results import (
+    BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
+)
+from srbdesign.errors import DesignError, ParameterError, require_number
+from srbdesign.options import SIZE_DEFAULTS
+from srbdesign.units import G
+
+
+@dataclass(frozen=True)
+class SizeOptions:
+    """Everything ``srbdesign size`` takes (edge units); None = default or solved."""
+
+    pga: float                      # [g] PGA demand = A_g of the harmonic check
+    target: float | None = None     # [g] acceleration target (default: the eq-10 constant when both slope and friction are fixed)
+    mass: float | None = None       # [kg]
+    srbs: int | None = None
+    theta_u: float | None = None    # [deg]
+    theta_l: float | None = None    # [deg]
+    friction: float | None = None   # [N] per SRB
+    friction_ratio: float | None = None  # mu*
+    arc_radius: float | None = None  # [m]
+    arc_range: float | None = None   # [m]
+    roller_mass_ratio: float | None = None
+    period: float | None = None     # [s]
+    ramp_time: float | None = None  # [s]
+    duration: float | None = None   # [s]
+    slope_step: float | None = None  # [deg]
+    beta_tol: float | None = None
+    beta_max: float | None = None
+    scan_step: float | None = None
+    samples_per_cycle: int = DEFAULT_SAMPLES_PER_CYCLE
+    gear_radii: tuple[float, float, float, float] | None = None  # r_gw, r_rp, r_fp, r_fw [m]
+    flywheel_mass: float | None = None  # [kg]
+
+    def get(self, name: str) -> Any:
+        value = getattr(self, name)
+        return SIZE_DEFAULTS[name] if value is None else value
+
+
+def _positive(option: str, value: float | None, unit: str, allow_zero: bool = False) -> None:
+    if value is not None:
+        require_number(option, value, unit, allow_zero=allow_zero)
+
+
+def _check(opts: SizeOptions) -> None:
+    _positive("--pga", opts.pga, "g")
+    _positive("--target", opts.target, "g")
+    _positive("--mass", opts.mass, "kg")
+    _positive("--period", opts.period, "s")
+    _positive("--friction", opts.friction, "N", allow_zero=True)
+    _positive("--friction-ratio", opts.friction_ratio, "-", allow_zero=True)
+    _positive("--slope-step", opts.slope_step, "deg", allow_zero=True)
+    _positive("--beta-tol", opts.beta_tol, "-")
+    _positive("--beta-max", opts.beta_max, "-")
+    _positive("--roller-mass-ratio", opts.roller_mass_ratio, "-", allow_zero=True)
+    srbs = opts.get("srbs")
+    if not (isinstance(srbs, int) and srbs >= 1):
+        raise ParameterError("--srbs", srbs, "a whole number of bearings, at least 1")
+    for name, val in (("--theta-u", opts.theta_u), ("--theta-l", opts.theta_l)):
+        if val is not None and not (math.isfinite(val) and 0 <= val <= 15):
+            raise ParameterError(name, val, "an angle between 0 and 15 deg")
+    if opts.friction is not None and opts.friction_ratio is not None:
+        raise ParameterError("--friction / --friction-ratio", (opts.friction, opts.friction_ratio),
+                             "only one of them")
+
+
+def _target_g(opts: SizeOptions) -> float:
+    """The acceleration target [g]: given, or the eq (10) constant of a fixed slope and friction."""
+    target_g = opts.target
+    if target_g is None:
+        if opts.theta_l is None or (opts.friction is None and opts.friction_ratio is None):
+            raise ParameterError("--target", None, "an acceleration target [g] (it may be omitted "
+                                 "only when both the slope and the friction are fixed)")
+        theta_u = math.radians(opts.get("theta_u"))
+        target_g = 0.5 * (theta_u + math.radians(opts.theta_l)) + (
+            opts.friction_ratio if opts.friction_ratio is not None
+            else opts.friction * opts.get("srbs") / (opts.get("mass") * G))
+    if target_g >= opts.pga:
+        raise ParameterError("--target", target_g, f"a target below the PGA demand {opts.pga:g} g "
+                             "(otherwise there is nothing to isolate)")
+    return target_g
+
+
+def _solve_eq10(opts: SizeOptions, target_g: float) -> Eq10Solution:
+    """Step 1, eq (10): the slope or the friction that gives the target."""
+    return solve_eq10(
+        target=target_g * G, m=opts.get("mass"), n_srbs=opts.get("srbs"),
+        theta_u=math.radians(opts.get("theta_u")),
+        theta_l=None if opts.theta_l is None else math.radians(opts.theta_l),
+        F_D_per_bearing=opts.friction, mu_star=opts.friction_ratio,
+        slope_step=math.radians(opts.get("slope_step")),
+    )
+
+
+def _harmonic(opts: SizeOptions) -> Harmonic:
+    """Step 2's excitation: eq (16) with A_g = the PGA demand."""
+    exc = Harmonic(opts.pga * G, opts.get("period"), opts.ramp_time, opts.duration,
+                   opts.samples_per_cycle)
+    if exc.duration < exc.ramp_time + 3 * exc.T_g:
+        raise ParameterError("--duration", exc.duration,
+                             f"at least the ramp time T_0 = {exc.ramp_time:g} s plus 3 periods, so that "
+                             "the harmonic check reaches its full amplitude A_g (eq 16)")
+    return exc
+
+
+def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: float) -> CoreBetaSearch:
+    """Step 2: the largest beta whose harmonic peak meets the target."""
+    search = find_max_beta(bearing, exc, target_g * G, beta_tol=opts.get("beta_tol"),
+                           scan_step=opts.get("scan_step"), beta_max=opts.get("beta_max"))
+    if search.capped:
+        raise DesignError(
+            f"the peak acceleration stays at or below the target up to beta_max = {opts.get('beta_max'):g}: "
+            "the harmonic check does not bound beta (is the target close to the PGA demand, or the "
+            "period so short that the roller stays in the arc range?); raise --beta-max, or revise "
+            "the target or --period"
+        )
+    return search
+
+
+def _warnings(bearing: Bearing, design: Bearing, search: CoreBetaSearch, sol: Eq10Solution,
+              exc: Harmonic) -> tuple[str, ...]:
+    warnings = list(bearing.warnings) + list(search.warnings)
+    if not search.best.left_arc_range:
+        warnings.append(
+            f"the roller stayed in the arc range in the sizing run (peak x_u = {search.best.peak_displacement:.4g} m "
+            f"<= d = {design.d:.4g} m): the period T_g = {exc.T_g:g} s is too short for the procedure "
+            f"(Section 4); try --period {2 * exc.T_g:g} or longer"
+        )
+    if not sol.recentres:
+        warnings.append(
+            f"the slope alone does not recentre the bearing (g(theta_u+theta_l)/2 = "
+            f"{sol.slope_share / G:.4f} g <= F_D/m = {sol.friction_share / G:.4f} g): a residual "
+            "offset can remain after shaking"
+        )
+    return tuple(warnings)
+
+
+def _hardware(opts: SizeOptions, inertance: float) -> dict:
+    """Eq (19): b = beta m = (1/2) m_I gamma_m^2, for given gears or a given flywheel."""
+    hardware: dict[str, Any] = {"inertance_kg": inertance, "equation": "b = beta m = (1/2) m_I gamma_m^2 (eq 19)"}
+    if opts.gear_radii is not None:
+        r_gw, r_rp, r_fp, r_fw = opts.gear_radii
+        gamma = gear_ratio_of(r_gw, r_rp, r_fp, r_fw)
+        hardware.update({"gear_radii_m": {"r_gw": r_gw, "r_rp": r_rp, "r_fp": r_fp, "r_fw": r_fw},
+                         "gamma_m": gamma, "flywheel_mass_kg": flywheel_mass(inertance, gamma)})
+    if opts.flywheel_mass is not None:
+        hardware.update({"flywheel_mass_given_kg": opts.flywheel_mass,
+                         "gamma_m_needed": gear_ratio(inertance, opts.flywheel_mass)})
+    return hardware
+
+
+def _inputs(opts: SizeOptions, sol: Eq10Solution) -> dict:
+    fixed_friction = opts.friction is not None or opts.friction_ratio is not None
+    return {
+        "given": {k: (list(v) if isinstance(v, tuple) else v)
+                  for k, v in asdict(opts).items() if v is not None and k != "samples_per_cycle"},
+        "defaults_used": {
+            **{k: v for k, v in SIZE_DEFAULTS.items() if getattr(opts, k) is None},
+            **({"friction_ratio": DEFAULT_MU_STAR} if sol.solved == "slope" and not fixed_friction else {}),
+        },
+    }
+
+
+def size_design(opts: SizeOptions) -> Design:
+    """Run steps 1-2 (and eq 19) of Section 4 on ``opts``; see :func:`size`."""
+    _check(opts)
+    target_g = _target_g(opts)
+    sol = _solve_eq10(opts, target_g)
+    bearing = make_bearing(
+        m=opts.get("mass"), theta_u_deg=math.degrees(sol.theta_u), theta_l_deg=math.degrees(sol.theta_l),
+        F_D=sol.F_D_total, R=opts.arc_radius if (opts.arc_radius is not None or opts.arc_range is not None)
+        else SIZE_DEFAULTS["arc_radius"], d=opts.arc_range, R_m=opts.get("roller_mass_ratio"), beta=0.0,
+    )
+    exc = _harmonic(opts)
+    search = _search_beta(opts, bearing, exc, target_g)
+    design = bearing.with_beta(search.beta)
+    best = search.best
+    spec = BearingSpec(
+        mass_kg=opts.get("mass"), srbs=opts.get("srbs"), theta_u_deg=math.degrees(design.theta_u),
+        theta_l_deg=math.degrees(design.theta_l), F_D_N=sol.F_D_per_bearing, F_D_total_N=sol.F_D_total,
+        mu_star=sol.mu_star, arc_radius_m=design.R, arc_range_m=design.d,
+        roller_mass_ratio=design.R_m, beta=design.beta,
+    )
+    return Design(
+        bearing=spec, pga_g=opts.pga, target_g=target_g,
+        theta_u_deg=math.degrees(sol.theta_u), theta_l_deg=math.degrees(sol.theta_l),
+        mu_star=sol.mu_star, F_D_N=sol.F_D_per_bearing, F_D_total_N=sol.F_D_total,
+        constant_acceleration_g=sol.constant_acceleration / G, beta=search.beta,
+        inertance_kg=design.inertance,
+        eq10=Eq10Result(
+            solved=sol.solved,
+            theta_l_exact_deg=None if sol.theta_exact is None else math.degrees(sol.theta_exact),
+            slope_step_deg=opts.get("slope_step"), slope_share_g=sol.slope_share / G,
+            friction_share_g=sol.friction_share / G,
+            constant_acceleration_g=sol.constant_acceleration / G, recentres=sol.recentres),
+        harmonic_check=HarmonicCheck(
+            A_g_g=opts.pga, T_g_s=exc.T_g, T_0_s=exc.ramp_time, T_s=exc.duration,
+            samples_per_cycle=exc.samples_per_cycle, peak_acceleration_g=best.peak_acceleration / G,
+            peak_displacement_m=best.peak_displacement, left_arc_range=best.left_arc_range),
+        beta_search=BetaSearch(
+            beta_tol=opts.get("beta_tol"), scan_step=opts.get("scan_step"),
+            beta_max=opts.get("beta_max"), capped_at_beta_max=search.capped,
+            trace=tuple(BetaTrial(beta=p.beta, peak_acceleration_g=p.peak_acceleration / G,
+                                  peak_displacement_m=p.peak_displacement,
+                                  feasible=p.feasible(search.target)) for p in search.trace)),
+        inputs=_inputs(opts, sol), hardware=_hardware(opts, design.inertance),
+        warnings=_warnings(bearing, design, search, sol, exc),
+    )
+
+
+def size(pga: float, target: float | None = None, **options: Any) -> Design:
+    """Size an ARI-SRB by Section 4: eq (10) slope and friction, then the largest beta meeting
+    the target under eq (16) harmonic excitation with amplitude A_g = the PGA demand.
+
+    Parameters (edge units; the ``srbdesign size`` options with underscores)
+    ----------
+    pga : PGA demand [g]; target : acceleration target [g]
+    mass [kg], srbs, theta_u, theta_l [deg], friction [N per bearing] or friction_ratio [-],
+    arc_radius, arc_range [m], roller_mass_ratio [-], period, ramp_time, duration [s],
+    slope_step [deg], beta_tol, beta_max, scan_step [-], gear_radii (4 radii [m]),
+    flywheel_mass [kg] (eq 19).
+
+    Returns a frozen :class:`~srbdesign.design.results.Design`; raises ParameterError or
+    DesignError with a message a user can act on.
+    """
+    return size_design(SizeOptions(pga=pga, target=target, **options))

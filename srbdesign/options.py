@@ -1,0 +1,241 @@
+"""One definition per option: name, unit, allowed range, default and help text, in the edge
+units users write (g, deg, N, kg, m, s).
+
+From :data:`OPTIONS` derive the command-line options (:mod:`srbdesign.cli.options`), the checks
+of batch configs (:mod:`srbdesign.study.config`) and of design files
+(:mod:`srbdesign.io.design`), and the design-file keys (:data:`DESIGN_BEARING_KEYS`).
+
+A checker takes a value as read (YAML, a keyword) and returns it normalised, or raises
+:class:`BadValue` whose text is what was expected.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Callable
+
+# --- value checks --------------------------------------------------------------------------------
+
+INVALID = object()  #: placeholder of a value that failed its check (no follow-up "missing")
+
+
+class BadValue(Exception):
+    """A value that does not fit; ``str`` is what was expected."""
+
+
+def _number(value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        if isinstance(value, str):
+            try:
+                float(value)
+            except ValueError:
+                pass
+            else:
+                raise BadValue("a number, not text (YAML reads 1.0e3 as text: write 1.0e+3)")
+        raise BadValue("a number")
+    v = float(value)
+    if not math.isfinite(v):
+        raise BadValue("a finite number")
+    return v
+
+
+def num(expected: str, lo: float | None = None, hi: float | None = None, lo_open: bool = False):
+    """Checker of a number in [lo, hi] (``lo_open``: lo excluded)."""
+    def check(value):
+        try:
+            v = _number(value)
+        except BadValue as bad:
+            raise BadValue(f"{bad} ({expected})" if str(bad) != "a number" else expected) from None
+        if lo is not None and (v < lo or (lo_open and v == lo)):
+            raise BadValue(expected)
+        if hi is not None and v > hi:
+            raise BadValue(expected)
+        return v
+    check.expected = expected
+    return check
+
+
+def integer(expected: str, lo: int):
+    def check(value):
+        if isinstance(value, bool) or not isinstance(value, int) or value < lo:
+            raise BadValue(expected)
+        return int(value)
+    check.expected = expected
+    return check
+
+
+def choice(*options: str):
+    expected = "one of " + ", ".join(options)
+
+    def check(value):
+        if not isinstance(value, str) or value.lower() not in options:
+            raise BadValue(expected)
+        return value.lower()
+    check.expected = expected
+    return check
+
+
+def boolean(value):
+    if not isinstance(value, bool):
+        raise BadValue("true or false")
+    return value
+
+
+boolean.expected = "true or false"
+
+
+def text(value):
+    if not isinstance(value, str) or not value.strip():
+        raise BadValue("a text")
+    return value
+
+
+text.expected = "a text"
+
+
+def str_list(value):
+    if isinstance(value, str):
+        value = [value]
+    if not isinstance(value, list) or not value or not all(isinstance(v, (str, int)) for v in value):
+        raise BadValue("a record or a list of records (IDs such as FF-7, sets far-field / near-fault / all, paths, globs)")
+    return [str(v) for v in value]
+
+
+str_list.expected = "a list of records"
+
+
+def gear_radii(value):
+    if isinstance(value, str):
+        value = [p.strip() for p in value.split(",")]
+        try:
+            value = [float(p) for p in value]
+        except ValueError:
+            raise BadValue("four radii r_gw, r_rp, r_fp, r_fw [m]") from None
+    if not isinstance(value, list) or len(value) != 4:
+        raise BadValue("four radii r_gw, r_rp, r_fp, r_fw [m]")
+    out = []
+    for v in value:
+        try:
+            x = _number(v)
+        except BadValue:
+            raise BadValue("four radii r_gw, r_rp, r_fp, r_fw [m]") from None
+        if x <= 0:
+            raise BadValue("four positive radii r_gw, r_rp, r_fp, r_fw [m]")
+        out.append(x)
+    return tuple(out)
+
+
+gear_radii.expected = "four radii [m]"
+
+
+POS_G = num("a positive acceleration [g]", 0, lo_open=True)
+POS_S = num("a positive time [s]", 0, lo_open=True)
+NONNEG_S = num("zero or a positive time [s]", 0)
+#: eq (10): slopes between 0 and 15 deg (srbdesign.core.models.MAX_ANGLE_DEG)
+ANGLE = num("an angle in [0, 15] deg", 0, 15)
+
+
+@dataclass(frozen=True)
+class Option:
+    """One option: ``name`` (``theta_l``; the flag is ``--theta-l``), its ``unit``, the
+    ``check`` of its value (range and type; ``check.expected`` says what is allowed in words),
+    its ``help`` text (units in brackets) and its ``default`` (None: not given / solved)."""
+
+    name: str
+    unit: str
+    check: Callable
+    help: str
+    default: Any = None
+
+    @property
+    def flag(self) -> str:
+        return "--" + self.name.replace("_", "-")
+
+
+def _options(*opts: Option) -> dict[str, Option]:
+    return {o.name: o for o in opts}
+
+
+#: Every option shared by several commands, batch configs and design files.
+OPTIONS: dict[str, Option] = _options(
+    Option("mass", "kg", num("a positive mass [kg]", 0, lo_open=True), "Total mass carried, m [kg]."),
+    Option("srbs", "-", integer("a whole number of friction bearings, at least 1", 1),
+           "Number of friction bearings sharing F_D (default 1)."),
+    Option("theta_u", "deg", ANGLE, "Upper-plate slope theta_u [deg] (0 = flat)."),
+    Option("theta_l", "deg", ANGLE, "Lower-plate slope theta_l [deg]."),
+    Option("friction", "N", num("zero or a positive friction force per bearing [N]", 0),
+           "Friction damping force F_D [N] per friction bearing."),
+    Option("friction_ratio", "-", num("zero or a positive friction ratio mu* [-]", 0),
+           "Friction ratio mu* = F_D/(m g) [-] (instead of --friction)."),
+    Option("arc_radius", "m", num("a positive arc radius [m]", 0, lo_open=True),
+           "Arc curvature radius R [m]."),
+    Option("arc_range", "m", num("a positive arc range [m]", 0, lo_open=True),
+           "Arc rolling range d [m] (|x_u| <= d); derived from R for continuity if omitted."),
+    Option("roller_mass_ratio", "-", num("zero or a positive roller mass ratio R_m [-]", 0),
+           "Roller mass ratio R_m = m_r/m [-] (eqs 13-15)."),
+    Option("beta", "-", num("zero or a positive inertance ratio beta [-]", 0),
+           "Inertance ratio beta = b/m [-] (eqs 19-22)."),
+    Option("pga", "g", POS_G, "PGA demand [g]: amplitude A_g of the eq (16) harmonic check."),
+    Option("target", "g", POS_G, "Acceleration target [g]."),
+    Option("amplitude", "g", POS_G, "Eq (16) amplitude A_g [g]."),
+    Option("period", "s", POS_S, "Period T_g of the eq (16) harmonic excitation [s]."),
+    Option("ramp_time", "s", NONNEG_S, "T_0 [s] (default 25 T_g)."),
+    Option("duration", "s", POS_S, "T [s] (default 200 T_g)."),
+    Option("slope_step", "deg", num("zero or a positive slope step [deg]", 0),
+           "Round the solved slope down to this step [deg] (default 0.5; 0 = exact).", 0.5),
+    Option("beta_tol", "-", num("a positive tolerance on beta", 0, lo_open=True),
+           "Bisection tolerance on beta (default 1e-3).", 1e-3),
+    Option("beta_max", "-", num("a positive largest beta", 0, lo_open=True),
+           "Largest beta scanned (default 2).", 2.0),
+    Option("scan_step", "-", num("a positive scan step on beta", 0, lo_open=True),
+           "Scan step of the beta search (default 0.05).", 0.05),
+    Option("scale_pga", "g", POS_G, "Scale every record to this PGA [g]."),
+    Option("tolerance", "-", num("zero or a positive fraction (0.2 = 20 %)", 0),
+           "Pass when peak <= target x (1 + tolerance).", 0.2),
+    Option("criterion", "-", choice("auto", "max", "mean"),
+           "Suite rule: max, mean, or auto (mean from 7 records, else max).", "auto"),
+    Option("flywheel_mass", "kg", num("a positive flywheel mass [kg]", 0, lo_open=True),
+           "Flywheel mass m_I [kg] (eq 19): report the gear ratio needed."),
+)
+
+#: Bearing options, named as on the command line (``--theta-l`` -> ``theta_l``).
+BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
+                   "arc_radius", "arc_range", "roller_mass_ratio", "beta")
+
+#: What each bearing option must be (option names as on the command line, underscores).
+BEARING_KEYS: dict[str, Callable] = {k: OPTIONS[k].check for k in BEARING_OPTIONS}
+
+#: The beta search of ``size`` (and ``verify --adjust``): tolerance, scan step, largest beta [-].
+BETA_SEARCH_DEFAULTS = {k: OPTIONS[k].default for k in ("beta_tol", "beta_max", "scan_step")}
+
+#: Defaults of ``srbdesign size`` (Section 4 and the paper's design example).
+SIZE_DEFAULTS: dict[str, Any] = {
+    "mass": 1000.0,          # [kg] total mass carried
+    "srbs": 1,               # friction bearings sharing F_D
+    "theta_u": 0.0,          # [deg] flat upper plate, as in the design example
+    "arc_radius": 0.1,       # [m] Table 1
+    "roller_mass_ratio": 0.005,  # Sections 3 and 4
+    "period": 0.5,           # [s] "a sufficiently larger period (e.g., 0.5 s)"
+    "slope_step": OPTIONS["slope_step"].default,  # [deg]
+    "beta_tol": BETA_SEARCH_DEFAULTS["beta_tol"],
+    "beta_max": BETA_SEARCH_DEFAULTS["beta_max"],
+    "scan_step": BETA_SEARCH_DEFAULTS["scan_step"],
+}
+
+#: Table 1 of the paper: the bearing of ``analyze`` and ``sweep`` when an option is not given.
+TABLE1_OPTIONS: dict[str, Any] = {"mass": 1000.0, "srbs": 1, "theta_u": 0.0, "theta_l": 3.0,
+                                  "friction": 550.0, "arc_radius": 0.1, "roller_mass_ratio": 0.0,
+                                  "beta": 0.0}
+
+#: Bearing verified "as given" when no design is named: Table 1 with R_m = 0.005 (Section 3.3)
+SECTION33_BEARING = {"mass_kg": 1000.0, "srbs": 1, "theta_u_deg": 0.0, "theta_l_deg": 3.0,
+                     "F_D_N": 550.0, "arc_radius_m": 0.1, "arc_range_m": None,
+                     "roller_mass_ratio": 0.005, "beta": 0.0}
+
+#: Keys of a design file's ``bearing`` block -> bearing options (same checks, other names).
+DESIGN_BEARING_KEYS = {"mass_kg": "mass", "srbs": "srbs", "theta_u_deg": "theta_u",
+                       "theta_l_deg": "theta_l", "F_D_N": "friction", "F_D_total_N": "friction",
+                       "mu_star": "friction_ratio", "arc_radius_m": "arc_radius",
+                       "arc_range_m": "arc_range", "roller_mass_ratio": "roller_mass_ratio",
+                       "beta": "beta"}
