@@ -62,13 +62,14 @@ def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
 def _write_history(response, path: Path) -> None:
     import numpy as np
 
-    from srbdesign.io.files import MARKER, guard_output
+    from srbdesign.io.files import MARKER, atomic_open, guard_output
 
     note = guard_output(path, force=True)  # checked (without force) before the run
     data = np.column_stack([response.t, response.x, response.v, response.a_abs / G])
-    np.savetxt(path, data, delimiter=",", fmt="%.10g", comments="",
-               header=f"# {MARKER}: response history (times repeat at events with a jump)\n"
-                      "t_s,x_u_m,v_mps,a_abs_g")
+    with atomic_open(path) as fh:
+        np.savetxt(fh, data, delimiter=",", fmt="%.10g", comments="",
+                   header=f"# {MARKER}: response history (times repeat at events with a jump)\n"
+                          "t_s,x_u_m,v_mps,a_abs_g")
     if note:
         print_warnings([note])
 

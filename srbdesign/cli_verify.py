@@ -28,7 +28,7 @@ from srbdesign.cli_common import (
     print_warnings,
 )
 from srbdesign.errors import InputError
-from srbdesign.io.files import MARKER, guard_output
+from srbdesign.io.files import MARKER, atomic_open, guard_output
 
 DEFAULT_DESIGN = Path("design.yaml")
 
@@ -159,8 +159,7 @@ CSV_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_dis
 
 
 def _write_csv(path: Path, rows: list[dict]) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="", encoding="utf-8") as fh:
+    with atomic_open(path, newline="") as fh:
         fh.write(f"# {MARKER}: srbdesign verify, one row per record\n")
         w = csv.DictWriter(fh, fieldnames=CSV_COLUMNS, extrasaction="ignore")
         w.writeheader()

@@ -74,6 +74,15 @@ class OutputExistsError(InputError):
     """An output file exists that srbdesign did not write; it is not overwritten without --force."""
 
 
+class OutputWriteError(SrbdesignError):
+    """An output that could not be written (full disk, no permission); the previous file is kept."""
+
+
+class BudgetError(InputError):
+    """A request whose estimated memory or work exceeds its budget (the message says how to
+    raise the budget)."""
+
+
 def require_number(name: str, value: object, unit: str, *, allow_zero: bool = False,
                    positive: bool = True) -> float:
     """``value`` as a finite float, positive (or zero with ``allow_zero``); else ParameterError.

@@ -31,16 +31,17 @@ def save(fig, path: Path, force: bool = False) -> Path:
     an existing file srbdesign did not write is refused unless ``force`` (see
     :func:`srbdesign.io.files.guard_output`). No date is written, so reruns compare equal.
     """
-    from srbdesign.io.files import MARKER, guard_output
+    from srbdesign.io.files import MARKER, atomic_open, guard_output
 
     path = Path(path)
     plt = _plt()
     try:
         guard_output(path, force=force)
-        path.parent.mkdir(parents=True, exist_ok=True)
         svg = path.suffix.lower() == ".svg"
         meta = {"Date": None, "Creator": MARKER} if svg else {"Software": MARKER}
-        fig.savefig(path, dpi=120, bbox_inches="tight", metadata=meta)
+        with atomic_open(path, "wb") as fh:
+            fig.savefig(fh, format="svg" if svg else "png", dpi=120, bbox_inches="tight",
+                        metadata=meta)
     finally:
         plt.close(fig)
     return path

@@ -334,11 +334,11 @@ def to_html(blocks: list[Block], base: Path, title: str) -> str:
 
 def write_report(cfg, out: Path, jrs) -> list[Path]:
     """Write ``report.md`` and ``report.html`` (figures embedded) into ``out``."""
-    from srbdesign.io.files import MARKER
+    from srbdesign.io.files import MARKER, atomic_write
 
     blocks = build(cfg, jrs)
     md = out / "report.md"
-    md.write_text(f"<!-- {MARKER} (srbdesign run) -->\n\n" + to_markdown(blocks), encoding="utf-8")
+    atomic_write(md, f"<!-- {MARKER} (srbdesign run) -->\n\n" + to_markdown(blocks))
     page = out / "report.html"
-    page.write_text(to_html(blocks, out, cfg.title), encoding="utf-8")
+    atomic_write(page, to_html(blocks, out, cfg.title))
     return [md, page]

@@ -1,7 +1,9 @@
 """Design files (``design.yaml``): written by ``srbdesign size``, read by ``verify`` and batch configs.
 
-The first line marks the file as srbdesign's own (:data:`srbdesign.io.files.MARKER`), so a later
-``size`` may replace it; any other file is never overwritten without ``--force``.
+The first line marks the file as srbdesign's own (:data:`srbdesign.io.files.MARKER`) and the last
+line holds a hash of the content before it (:func:`srbdesign.io.files.seal`). A later ``size``
+replaces only such a file with its hash intact; an edited one is read as the user's input but never
+overwritten without ``--force``; one whose hash line is missing (cut short) is refused.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ import yaml
 
 from srbdesign import __version__
 from srbdesign.errors import ConfigError
-from srbdesign.io.files import MARKER, guard_output
+from srbdesign.io.files import HASH_TAG, MARKER, atomic_write, guard_output, seal, seal_state
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
 from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, POS_G, BadValue
 
@@ -30,8 +32,7 @@ def write_design(doc: dict, path: str | Path, force: bool = False, command: str 
     text = (f"# {MARKER} ({command}); `srbdesign verify --design {p.name}` reads it back.\n"
             "# Units: g, deg, N, kg, m, s. Edit with care: `verify` re-checks every value.\n")
     text += yaml.safe_dump(_plain(body), sort_keys=False, default_flow_style=False, width=100)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    p.write_text(text, encoding="utf-8")
+    atomic_write(p, seal(text))
     return note
 
 
@@ -51,6 +52,20 @@ REQUIRED_BEARING_KEYS = ("mass_kg", "theta_u_deg", "theta_l_deg", "arc_radius_m"
                          "roller_mass_ratio", "beta")
 
 
+def _refuse_truncated(p: Path) -> None:
+    """A design file srbdesign wrote ends with its content hash; without it, it was cut short."""
+    try:
+        state = seal_state(p.read_bytes())
+    except OSError as exc:
+        raise ConfigError(f"cannot read ({exc.strerror or exc})", p) from None
+    if state == "truncated":
+        raise ConfigError(
+            f"the file is marked '{MARKER}' but its last line `# {HASH_TAG} ...` is missing: "
+            "it is truncated (an interrupted copy or write); "
+            "write it again with `srbdesign size` (if you wrote it yourself, delete its first "
+            "comment line)", p)
+
+
 def read_design(path: str | Path) -> dict:
     """Read and check a design file; every problem is listed (line, key path, value, expectation).
 
@@ -58,6 +73,7 @@ def read_design(path: str | Path) -> dict:
     """
     p = Path(path)
     doc, lines = load_yaml_with_lines(p)
+    _refuse_truncated(p)
     if not isinstance(doc, dict):
         raise ConfigError("expected a mapping with a 'bearing' block (a file written by "
                           "`srbdesign size`)", p)

@@ -227,4 +227,6 @@ def write_yaml_record(record: Record, path: str | Path, units: str = "g") -> Non
     }
     if meta:
         body["metadata"] = meta
-    Path(path).write_text(yaml.safe_dump(body, sort_keys=False, default_flow_style=None))
+    from srbdesign.io.files import atomic_write
+
+    atomic_write(path, yaml.safe_dump(body, sort_keys=False, default_flow_style=None))

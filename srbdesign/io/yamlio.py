@@ -8,11 +8,62 @@ from typing import Any, Callable
 
 import yaml
 
+from srbdesign.budgets import check_file_size
 from srbdesign.errors import ConfigError
 
 
+#: most nodes that aliases (``*name``) may add to a document once expanded: a few shared blocks
+#: are fine, an alias bomb (anchors nested to expand into billions of nodes) is refused
+MAX_ALIAS_NODES = 100_000
+
+
 class UniqueKeyLoader(yaml.SafeLoader):
-    """SafeLoader that rejects duplicate (and unhashable) mapping keys."""
+    """SafeLoader that rejects duplicate (and unhashable) mapping keys, and aliases that
+    expand beyond :data:`MAX_ALIAS_NODES` nodes (or into themselves)."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self._expanded: dict[int, int] = {}
+        self._alias_nodes = 0
+        self._open_anchors: set[str] = set()
+
+    def compose_node(self, parent, index):
+        event = self.peek_event()
+        if isinstance(event, yaml.events.AliasEvent):
+            if event.anchor in self._open_anchors:
+                raise yaml.composer.ComposerError(
+                    None, None, f"alias *{event.anchor} refers to a block that contains it "
+                    "(a recursive structure)", event.start_mark)
+            node = self.anchors.get(event.anchor)
+            if node is not None:
+                self._alias_nodes += _expanded_size(node, self._expanded)
+                if self._alias_nodes > MAX_ALIAS_NODES:
+                    raise yaml.composer.ComposerError(
+                        None, None, f"aliases expand to more than {MAX_ALIAS_NODES} nodes "
+                        f"(at *{event.anchor}); refusing a YAML alias bomb", event.start_mark)
+            return super().compose_node(parent, index)
+        anchor = getattr(event, "anchor", None)
+        if anchor is None:
+            return super().compose_node(parent, index)
+        self._open_anchors.add(anchor)
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._open_anchors.discard(anchor)
+
+
+def _expanded_size(node: Any, memo: dict[int, int]) -> int:
+    """Nodes of the (complete) ``node`` with every alias expanded (memoised: linear in the
+    composed graph)."""
+    key = id(node)
+    if key not in memo:
+        total = 1
+        if isinstance(node, yaml.SequenceNode):
+            total += sum(_expanded_size(v, memo) for v in node.value)
+        elif isinstance(node, yaml.MappingNode):
+            total += sum(_expanded_size(k, memo) + _expanded_size(v, memo) for k, v in node.value)
+        memo[key] = total
+    return memo[key]
 
 
 def _construct_unique_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False):
@@ -95,6 +146,8 @@ def load_yaml_with_lines(path: str | Path) -> tuple[Any, dict[str, int]]:
         return ConfigError(f"{p}{f':{line}' if line else ''}: {message}")
 
     try:
+        if p.is_file():
+            check_file_size(p, p.stat().st_size)
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise ConfigError(f"{p}: file not found") from None

@@ -1,0 +1,83 @@
+"""Budgets: the most memory, work and input size one request may take before it is refused.
+
+A request is estimated before anything is allocated; above its budget it is refused with a
+:class:`~srbdesign.errors.BudgetError` that says how large it is, what the budget is, and how to
+raise it: each budget has a default and an environment variable that overrides it.
+
+=======================  =============================  ==========
+budget                   environment variable           default
+=======================  =============================  ==========
+memory of one request    ``SRBDESIGN_MAX_MEMORY_MB``    2048 MB
+integration steps        ``SRBDESIGN_MAX_STEPS``        5e8 steps
+design / config files    ``SRBDESIGN_MAX_FILE_MB``      4 MB
+=======================  =============================  ==========
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+from srbdesign.errors import BudgetError
+
+
+@dataclass(frozen=True)
+class Budget:
+    """One budget: ``name`` in words, its ``unit``, the ``env`` variable and its ``default``."""
+
+    name: str
+    unit: str
+    env: str
+    default: float
+
+    def limit(self) -> float:
+        """The budget in force: ``$env`` when set (a positive number), else the default."""
+        raw = os.environ.get(self.env)
+        if raw is None or raw.strip() == "":
+            return self.default
+        try:
+            value = float(raw)
+        except ValueError:
+            raise BudgetError(f"${self.env} = {raw!r}: expected a positive number [{self.unit}]") from None
+        if not value > 0 or value == float("inf"):
+            raise BudgetError(f"${self.env} = {raw!r}: expected a positive number [{self.unit}]")
+        return value
+
+    def check(self, amount: float, what: str) -> None:
+        """Refuse ``amount`` [unit] of this budget for ``what`` (the request, with the option
+        the user typed) when it exceeds the limit."""
+        limit = self.limit()
+        if amount > limit:
+            raise BudgetError(
+                f"{what} needs about {amount:.3g} {self.unit} of {self.name}, above the budget of "
+                f"{limit:.3g} {self.unit}; reduce it, or raise the budget with "
+                f"{self.env}={_suggest(amount)}")
+
+
+def _suggest(amount: float) -> str:
+    """A round value above ``amount`` for the message."""
+    return f"{float(f'{amount * 1.1:.2g}'):g}"
+
+
+MEMORY_MB = Budget("memory", "MB", "SRBDESIGN_MAX_MEMORY_MB", 2048.0)
+STEPS = Budget("integration steps", "steps", "SRBDESIGN_MAX_STEPS", 5e8)
+FILE_MB = Budget("input file size", "MB", "SRBDESIGN_MAX_FILE_MB", 4.0)
+
+#: bytes of one integration sample kept by a response history (t, x, v, a_abs, phase: float64)
+BYTES_PER_SAMPLE = 8 * 8
+
+
+def check_samples(n_samples: float, what: str, *, arrays: int = BYTES_PER_SAMPLE // 8) -> None:
+    """Refuse a run of ``n_samples`` time steps (memory for ``arrays`` float64 histories, and
+    the steps budget) before it is allocated."""
+    STEPS.check(n_samples, what)
+    MEMORY_MB.check(n_samples * 8 * arrays / 1e6, what)
+
+
+def check_file_size(path, size_bytes: int) -> None:
+    """Refuse an input file (design, config) larger than the file budget."""
+    size_mb, limit = size_bytes / 1e6, FILE_MB.limit()
+    if size_mb > limit:
+        raise BudgetError(f"{path}: {size_mb:.3g} MB, larger than the {limit:.3g} MB allowed for "
+                          f"a design or config file; raise the limit with "
+                          f"{FILE_MB.env}={_suggest(size_mb)} if the file is meant to be this large")
