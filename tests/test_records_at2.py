@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import re
-import time
 
 import numpy as np
 import pytest
@@ -176,15 +175,6 @@ def test_shared_peer_file_matches_manifest(row):
         assert rec.pgv_mps * (9.80665 / G) == pytest.approx(row["pgv_mps_note"], abs=5.1e-4)
     # no NPTS/extra-value warnings on the real files
     assert not any("values read" in w for w in rec.warnings)
-
-
-@pytest.mark.shared
-def test_shared_files_read_quickly():
-    peer = require_peer_dir()
-    start = time.perf_counter()
-    for row in manifest_rows():
-        read_at2(peer / row["file"])
-    assert time.perf_counter() - start < 10.0
 
 
 @pytest.mark.shared

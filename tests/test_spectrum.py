@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -138,17 +137,19 @@ def test_core_spectrum_loads_no_cli_or_file_libraries():
 
 
 @pytest.mark.shared
-def test_42_records_x_100_periods_take_seconds():
+def test_42_records_x_100_periods_are_finite_and_bounded():
+    # every shared record: finite ordinates, and Sa(T -> 0) tends to the PGA (the shortest
+    # default period, 0.01 s, is far stiffer than any record's content: within 5 %).
+    # Timing lives in tests/benchmarks/bench_core.py (no absolute times in tests).
     from srbdesign.io import read_at2
 
     peer = require_peer_dir()
-    records = [read_at2(peer / row["file"]) for row in manifest_rows()]
-    response_spectrum(records[0].acceleration_mps2, records[0].dt_s)  # compile / load the cache
-    start = time.perf_counter()
-    for rec in records:
+    for row in manifest_rows():
+        rec = read_at2(peer / row["file"])
         s = response_spectrum(rec.acceleration_mps2, rec.dt_s, default_periods(), 0.05)
-        assert np.all(np.isfinite(s.psa))
-    assert time.perf_counter() - start < 10.0
+        assert np.all(np.isfinite(s.psa)) and np.all(np.isfinite(s.sa))
+        pga = float(np.max(np.abs(rec.acceleration_mps2)))
+        assert s.sa[0] == pytest.approx(pga, rel=0.05)
 
 
 @pytest.mark.parametrize("zeta", [0.0, 0.05, 0.3])
