@@ -19,10 +19,11 @@ from typing import Any, Callable
 
 from srbdesign import sweep as sw
 from srbdesign.batch_config import (  # noqa: F401 (load_config, config_from_dict re-exported)
-    OUTPUT_MARKER_FILE, Config, Job, _norm_id, config_from_dict, load_config,
+    OUTPUT_MARKER_FILE, Config, Job, config_from_dict, load_config,
 )
 from srbdesign.batch_figures import draw_figure, figure_specs
 from srbdesign.errors import OutputExistsError, SrbdesignError
+from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import MARKER
 
 # --- tasks -------------------------------------------------------------------------------------
@@ -193,7 +194,7 @@ def _job_tasks(cfg: Config, job: Job) -> list[tuple]:
         if job.records:
             s["records"] = [record_key(r) for r in job.records]
             s["missing"] = job.missing
-            wanted = {_norm_id(x) or x for x in job.options.get("loops_records", [])}
+            wanted = {normalise_id(x) or x for x in job.options.get("loops_records", [])}
             s["loops_record_keys"] = {record_key(r) for r in job.records if r.name in wanted}
             job.sweep = s
         tasks = sw.plan(s)
@@ -368,7 +369,7 @@ def _plain_options(o: dict) -> dict:
 
 
 def _write_outputs(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
-    from srbdesign.cli_common import dumps_json  # deterministic JSON (the same as --json)
+    from srbdesign.io.jsonio import dumps_json  # deterministic JSON (the same as --json)
 
     (out / "jobs").mkdir(parents=True, exist_ok=True)
     for jr in jrs:
@@ -468,7 +469,7 @@ def exit_code(jrs: list[JobResult]) -> int:
 
 
 def _write_summary(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
-    from srbdesign.cli_common import dumps_json
+    from srbdesign.io.jsonio import dumps_json
 
     jobs = []
     for jr in jrs:

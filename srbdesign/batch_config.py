@@ -32,16 +32,18 @@ from typing import Any, Callable
 
 from srbdesign import sweep as sw
 from srbdesign.errors import ConfigError
+from srbdesign.io.catalog import normalise_id
+from srbdesign.batch_records import RecordResolver
+from srbdesign.options import BETA_SEARCH_DEFAULTS
 
 KINDS = ("size", "verify", "analyze", "sweep")
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
-ID_RE = re.compile(r"^(FF|NF)-(\d+)$", re.IGNORECASE)
 OUTPUT_MARKER_FILE = ".srbdesign-output"
 FORMATS = ("png", "svg")
 
 
 from srbdesign.options import (  # noqa: E402,F401 (value checks shared with design files)
-    BEARING_KEYS, INVALID, NONNEG_S, POS_G, POS_S, BadValue as _Bad, _number, boolean, choice,
+    BEARING_KEYS, INVALID, NONNEG_S, POS_G, POS_S, BadValue as _Bad, as_number, boolean, choice,
     gear_radii, integer, num, str_list, text,
 )
 
@@ -90,7 +92,7 @@ TOP_KEYS = ("name", "title", "description", "formats", "defaults", "jobs")
 ALL_JOB_KEYS = sorted({k for keys in KIND_KEYS.values() for k in keys} | {"bearing"})
 
 #: Defaults of the beta search in sweeps (as ``srbdesign size``).
-SWEEP_BETA_DEFAULTS = {"beta_tol": 1e-3, "scan_step": 0.05, "beta_max": 2.0}
+SWEEP_BETA_DEFAULTS = BETA_SEARCH_DEFAULTS
 
 
 # --- config objects ----------------------------------------------------------------------------
@@ -265,7 +267,7 @@ def build_config(raw: Any, p: Path, records_dir: str | Path | None, lines: dict[
         col.bad("jobs", jobs_raw, "a non-empty list of jobs (each a mapping with kind: size, verify, analyze or sweep)")
         jobs_raw = []
     names: dict[str, int] = {}
-    resolver = _RecordResolver(p.parent, records_dir)
+    resolver = RecordResolver(p.parent, records_dir)
     size_jobs: dict[str, dict] = {}
     pending_verify = []
     for i, jr in enumerate(jobs_raw):
@@ -405,7 +407,7 @@ def _values(col, path: str, raw: Any, checker) -> list | None:
             col.bad(path, raw, "a list of numbers or {start, stop, step}")
             return None
         try:
-            a, b, s = (_number(raw[k]) for k in ("start", "stop", "step"))
+            a, b, s = (as_number(raw[k]) for k in ("start", "stop", "step"))
         except _Bad:
             col.bad(path, raw, "numbers start, stop and step")
             return None
@@ -531,7 +533,7 @@ def _check_sweep(col, job: Job, where, jpath, resolver) -> None:
         names = {r.name for r in job.records} | set(job.missing)
         for key in ("loops_records", "spectra_records"):
             for rid in o.get(key, []):
-                if recs is not None and (_norm_id(rid) or rid) not in names:
+                if recs is not None and (normalise_id(rid) or rid) not in names:
                     col.bad(where[key], rid, "records of this sweep (by ID or name)")
         s["spectra"] = o.get("spectra", False)
         s["spectra_damping"] = o.get("spectra_damping", 0.05)
@@ -575,72 +577,3 @@ def _check_sweep(col, job: Job, where, jpath, resolver) -> None:
                     if len(col.problems) > before:
                         break
     job.sweep = s
-
-
-def _norm_id(spec: str) -> str | None:
-    m = ID_RE.fullmatch(str(spec).strip())
-    return None if m is None else f"{m.group(1).upper()}-{int(m.group(2))}"
-
-
-class _RecordResolver:
-    """Resolve record specs once per (directory, spec); relative directories against the config's folder."""
-
-    def __init__(self, base: Path, override: str | Path | None):
-        self.base = base
-        self.override = override
-        self._cache: dict = {}
-
-    def directory(self, opts: dict) -> Path:
-        from srbdesign.io.lookup import records_dir
-
-        if self.override is not None:
-            return Path(self.override)
-        rd = opts.get("records_dir")
-        if rd is not None:
-            rp = Path(rd)
-            return rp if rp.is_absolute() else self.base / rp
-        return records_dir(None)
-
-    def resolve(self, col: _Collector, path: str, specs: list[str], opts: dict, on_missing: str):
-        """(records, missing IDs, warnings), or None after adding problems."""
-        from srbdesign.errors import InputError
-        from srbdesign.io.catalog import catalog_by_id
-        from srbdesign.io.lookup import resolve_records
-
-        directory = self.directory(opts)
-        records, missing, warnings, ok = [], [], [], True
-        seen = set()
-        for spec in specs:
-            key = (str(directory), spec)
-            if key not in self._cache:
-                try:
-                    self._cache[key] = resolve_records([spec], directory)
-                except InputError as err:
-                    self._cache[key] = err
-            res = self._cache[key]
-            if isinstance(res, Exception):
-                ident = _norm_id(spec)
-                if on_missing == "skip" and ident is not None and ident in catalog_by_id():
-                    missing.append(ident)
-                    continue
-                col.add(path, str(res))
-                ok = False
-                continue
-            for m in res.missing:
-                if m not in missing:
-                    missing.append(m)
-            warnings.extend(res.warnings)
-            for rec in res.records:
-                k = rec.path or rec.name
-                if k not in seen:
-                    seen.add(k)
-                    records.append(rec)
-        if not ok:
-            return None
-        scale = opts.get("scale_pga")
-        if scale is not None:
-            records = [r.scaled_to_pga(scale) for r in records]
-        present = {r.name for r in records}
-        return records, [m for m in missing if m not in present], warnings
-
-

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from srbdesign import sweep as sw
-from srbdesign.batch_config import _norm_id
+from srbdesign.io.catalog import normalise_id
 
 # --- figures -----------------------------------------------------------------------------------
 
@@ -237,7 +237,7 @@ def _record_sweep_figures(p: dict, emit) -> None:
         emit("spectra_all", plots.plot_spectra_curves,
              f"{study}: acceleration response spectra, {100 * damp:g} % damping (cf. Figure 19a)",
              [(n, sp["periods_s"], sp["psa_g"]) for n, sp in spectra.items()], labels=len(spectra) <= 10)
-        chosen = [_norm_id(x) or x for x in p["options"].get("spectra_records", [])]
+        chosen = [normalise_id(x) or x for x in p["options"].get("spectra_records", [])]
         sel = [(n, spectra[n]["periods_s"], spectra[n]["psa_g"]) for n in chosen if n in spectra]
         if sel:
             emit("spectra_selected", plots.plot_spectra_curves,

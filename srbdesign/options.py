@@ -24,7 +24,7 @@ class BadValue(Exception):
     """A value that does not fit; ``str`` is what was expected."""
 
 
-def _number(value: Any) -> float:
+def as_number(value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         if isinstance(value, str):
             try:
@@ -44,7 +44,7 @@ def num(expected: str, lo: float | None = None, hi: float | None = None, lo_open
     """Checker of a number in [lo, hi] (``lo_open``: lo excluded)."""
     def check(value):
         try:
-            v = _number(value)
+            v = as_number(value)
         except BadValue as bad:
             raise BadValue(f"{bad} ({expected})" if str(bad) != "a number" else expected) from None
         if lo is not None and (v < lo or (lo_open and v == lo)):
@@ -117,7 +117,7 @@ def gear_radii(value):
     out = []
     for v in value:
         try:
-            x = _number(v)
+            x = as_number(v)
         except BadValue:
             raise BadValue("four radii r_gw, r_rp, r_fp, r_fw [m]") from None
         if x <= 0:
@@ -207,7 +207,7 @@ BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_r
 BEARING_KEYS: dict[str, Callable] = {k: OPTIONS[k].check for k in BEARING_OPTIONS}
 
 #: The beta search of ``size`` (and ``verify --adjust``): tolerance, scan step, largest beta [-].
-BETA_SEARCH_DEFAULTS = {k: OPTIONS[k].default for k in ("beta_tol", "beta_max", "scan_step")}
+BETA_SEARCH_DEFAULTS = {k: OPTIONS[k].default for k in ("beta_tol", "scan_step", "beta_max")}
 
 #: Defaults of ``srbdesign size`` (Section 4 and the paper's design example).
 SIZE_DEFAULTS: dict[str, Any] = {

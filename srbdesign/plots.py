@@ -15,7 +15,7 @@ ARI_COLOR = "#b2182b"  # red family for ARI-SRBs, as in the paper's figures
 IRM_COLOR = "#2166ac"  # blue for the IRM-SRB baseline
 
 
-def _plt():
+def pyplot():
     import matplotlib
 
     matplotlib.use("Agg")
@@ -34,7 +34,7 @@ def save(fig, path: Path, force: bool = False) -> Path:
     from srbdesign.io.files import MARKER, guard_output
 
     path = Path(path)
-    plt = _plt()
+    plt = pyplot()
     try:
         guard_output(path, force=force)
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -49,7 +49,7 @@ def save(fig, path: Path, force: bool = False) -> Path:
 def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], force: bool = False) -> Path:
     """Hysteresis loops as the paper's Figure 22: absolute acceleration [g] against relative
     displacement [m] and against relative velocity [m/s]. ``curves``: (label, Response, colour)."""
-    plt = _plt()
+    plt = pyplot()
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
     for label, resp, color in curves:
         ax1.plot(resp.x, resp.a_abs / G, color=color, lw=0.8, label=label)
@@ -69,7 +69,7 @@ def plot_histories(path: Path, title: str, curves: list[tuple],
     """Time histories: absolute acceleration [g] (with the ground's) and displacement [m].
 
     ``curves``: (label, t [s], absolute acceleration [g], x_u [m], colour)."""
-    plt = _plt()
+    plt = pyplot()
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(11, 6), sharex=True)
     if ground is not None:
         ax1.plot(ground[0], ground[1], color="0.7", lw=0.6, label="ground x_g''")
@@ -118,7 +118,7 @@ def shades(cmap: str, n: int, lo: float = 0.35, hi: float = 0.95) -> list:
 def plot_shaded_loops(path: Path, title: str, curves: list[tuple], legend_title: str | None = None) -> Path:
     """Hysteresis loops: absolute acceleration [g] against relative displacement [m] (left) and
     relative velocity [m/s] (right). ``curves``: (label, x [m], v [m/s], a [g], colour, linestyle)."""
-    plt = _plt()
+    plt = pyplot()
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.4))
     fig.subplots_adjust(wspace=0.3)
     for label, x, v, a, color, ls in curves:
@@ -145,7 +145,7 @@ def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, li
     (x, y, text, colour) such as the Err_a / Err_d numbers of eqs (17)-(18); ``hlines``:
     (y, label) such as the eq (10) constant acceleration; ``points``: (x, y, label) markers such as
     the Figure 11 maximum beta."""
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 4.8))
     for ln in lines:
         ax.plot(ln["x"], ln["y"], color=ln["color"], ls=ln.get("ls", "-"), marker=ln.get("marker", "o"),
@@ -170,7 +170,7 @@ def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, li
 def plot_beta_trace(path: Path, title: str, trace: list[dict], target_g: float, beta: float) -> Path:
     """The beta search of ``size``: every harmonic run, peak acceleration [g] and displacement [m]
     against beta, the target and the design beta (Section 4)."""
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 4.6))
     pts = sorted(trace, key=lambda p: p["beta"])
     b = [p["beta"] for p in pts]
@@ -202,7 +202,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
     ``series``: (label, colour, rows) with rows of id, pga_g, pgv_mps and the two indices [%]."""
     from srbdesign.sweep import record_number
 
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(2, 3, figsize=(15, 7.5), sharey="row")
     for label, color, rows in series:
         for col, (order, xlab) in enumerate((("No.", "record (ordered by No.)"),
@@ -237,7 +237,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
 
 def plot_indices_by_pga(path: Path, title: str, series: list[tuple], key: str) -> Path:
     """One index against PGA over all records, far-field solid and near-fault dotted (Figure 23)."""
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 4.8))
     for label, color, rows in series:
         for s, ls in (("far-field", "-"), ("near-fault", ":"), ("other", "--")):
@@ -255,7 +255,7 @@ def plot_indices_by_pga(path: Path, title: str, series: list[tuple], key: str) -
 
 def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float, limit_g: float) -> Path:
     """Verification: ARI-SRB and IRM-SRB peak accelerations [g] per record against the target."""
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(max(5.0, 0.5 * len(rows) + 3), 4.2))
     x = np.arange(len(rows))
     ax.bar(x - 0.2, [r["irm_peak_acceleration_g"] for r in rows], 0.4, color=IRM_COLOR,
@@ -275,7 +275,7 @@ def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float,
 
 def plot_spectra_curves(path: Path, title: str, curves: list[tuple], labels: bool = True) -> Path:
     """Pseudo-acceleration spectra [g] against period [s] (Figure 19); ``curves``: (label, T, PSA)."""
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 4.8))
     for label, T, psa in curves:
         ax.plot(T, psa, lw=0.7 if not labels else 1.1, label=label if labels else None)

@@ -12,7 +12,7 @@ from typing import Sequence
 import numpy as np
 
 from srbdesign.errors import InputError
-from srbdesign.plots import _plt, save
+from srbdesign.plots import pyplot, save
 
 
 def _check_out(out: str | Path) -> Path:
@@ -35,7 +35,7 @@ def plot_record(
 ) -> Path:
     """Acceleration [g] and integrated velocity [m/s] histories of one record -> PNG/SVG."""
     out = _check_out(out)
-    fig, (ax1, ax2) = _plt().subplots(2, 1, figsize=(8, 5), sharex=True)
+    fig, (ax1, ax2) = pyplot().subplots(2, 1, figsize=(8, 5), sharex=True)
     ax1.plot(time_s, accel_g, lw=0.6, color="C0")
     ax1.set_ylabel("acceleration [g]")
     ax1.set_title(title or name)
@@ -56,7 +56,7 @@ def plot_spectra(
 ) -> Path:
     """Pseudo-acceleration spectra [g] vs period [s], one line per record (paper Figure 19)."""
     out = _check_out(out)
-    fig, ax = _plt().subplots(figsize=(8, 5))
+    fig, ax = pyplot().subplots(figsize=(8, 5))
     many = len(spectra_g) > 10
     for name, psa in spectra_g:
         ax.plot(periods_s, psa, lw=0.7 if many else 1.2, label=None if many else name)

@@ -22,8 +22,8 @@ from typing import Annotated, List, Optional
 import typer
 from rich.table import Table
 
-from srbdesign.cli_common import (
-    ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
+from srbdesign.cli.common import (
+    force_option,     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, err_console, print_json,
     print_warnings,
 )
@@ -57,7 +57,7 @@ def verify_command(
     adjust: Annotated[bool, typer.Option("--adjust", help="If the design fails, lower beta (bisection on the suite rule) until it passes.")] = False,
     beta_tol: Annotated[float, typer.Option("--beta-tol", help="Bisection tolerance on beta (sizing first, and --adjust).")] = 1e-3,
     out: Annotated[Optional[Path], typer.Option("--out", help="Write the (adjusted) design here.")] = None,
-    force: Annotated[bool, typer.Option("--force", help="Overwrite --out, --csv and --plot files even if srbdesign did not write them.")] = False,
+    force: force_option("--out, --csv and --plot files") = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
     plot: Annotated[Optional[Path], typer.Option("--plot", help="Write loops and histories per record (PNG) into this directory.")] = None,
     as_json: JsonOpt = False,

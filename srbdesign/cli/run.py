@@ -18,7 +18,7 @@ from typing import Annotated, List, Optional
 import typer
 from rich.table import Table
 
-from srbdesign.cli_common import command_boundary, console, err_console, print_json
+from srbdesign.cli.common import FolderForceOpt, command_boundary, console, err_console, print_json
 from srbdesign.errors import ConfigError, InputError
 
 
@@ -27,7 +27,7 @@ def run_command(
     out: Annotated[Optional[Path], typer.Option("--out", help="Results folder (default results/<config name>/; with several configs DIR/<config name>/).")] = None,
     jobs: Annotated[Optional[int], typer.Option("--jobs", help="Worker processes (default: all CPU cores; 1 = in this process).")] = None,
     records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Records folder for every config (overrides the configs' records_dir; else $SRBDESIGN_RECORDS, else ./records).")] = None,
-    force: Annotated[bool, typer.Option("--force", help="Write into an existing folder srbdesign did not write.")] = False,
+    force: FolderForceOpt = False,
     check: Annotated[bool, typer.Option("--check", help="Validate the configs only; run nothing.")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print the summaries as JSON instead of tables.")] = False,
 ) -> None:

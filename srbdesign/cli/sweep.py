@@ -17,8 +17,8 @@ from typing import Annotated, List, Optional
 import typer
 from rich.table import Table
 
-from srbdesign.cli_common import (
-    ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
+from srbdesign.cli.common import (
+    FolderForceOpt,     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json,
 )
 from srbdesign.errors import ParameterError
@@ -69,7 +69,7 @@ def sweep_command(
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
     out: Annotated[Optional[Path], typer.Option("--out", help="Results folder (default results/sweep-<parameter>/).")] = None,
     jobs: Annotated[Optional[int], typer.Option("--jobs", help="Worker processes (default: all CPU cores).")] = None,
-    force: Annotated[bool, typer.Option("--force", help="Write into an existing folder srbdesign did not write.")] = False,
+    force: FolderForceOpt = False,
     as_json: JsonOpt = False,
 ) -> None:
     """A parameter study: peaks against one parameter (and Err/R indices against a baseline)."""

@@ -8,8 +8,8 @@ from typing import Annotated, Optional
 import typer
 from rich.table import Table
 
-from srbdesign.cli_common import (
-    ArcRadiusOpt, ArcRangeOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt,
+from srbdesign.cli.common import (
+    force_option,     ArcRadiusOpt, ArcRangeOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt,
     ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
 )
 from srbdesign.errors import ParameterError
@@ -49,7 +49,7 @@ def size_command(
     flywheel_mass: Annotated[Optional[float], typer.Option("--flywheel-mass", help="Flywheel mass m_I [kg] (eq 19): report the gear ratio needed.")] = None,
     out: Annotated[Path, typer.Option("--out", help="Write the design here (read back by verify --design).")] = Path("design.yaml"),
     no_out: Annotated[bool, typer.Option("--no-out", help="Do not write a design file.")] = False,
-    force: Annotated[bool, typer.Option("--force", help="Overwrite --out even if srbdesign did not write it.")] = False,
+    force: force_option("--out") = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Size an ARI-SRB: eq (10) slope and friction, then the largest beta meeting the target

@@ -14,10 +14,11 @@ import typer
 from rich.table import Table
 from rich.text import Text
 
-from srbdesign.cli_common import command_boundary, console, err_console, print_json
+from srbdesign.cli.common import force_option, command_boundary, console, err_console, print_json
 from srbdesign.units import G
 
 records_app = typer.Typer(
+    rich_markup_mode=None,
     help="Ground-motion records: the paper's 66-record catalog (Tables 2 and 3), PEER AT2 and "
     "YAML files, response spectra (Figure 19).",
     no_args_is_help=True,
@@ -31,9 +32,7 @@ RecordsDirOpt = Annotated[
     ),
 ]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print JSON on stdout instead of tables.")]
-ForceOpt = Annotated[
-    bool, typer.Option("--force", help="Overwrite --plot even if srbdesign did not write it.")
-]
+ForceOpt = force_option("--plot")
 ScaleOpt = Annotated[
     Optional[float],
     typer.Option("--scale-pga", help="Scale each record to this PGA [g] before use."),

@@ -8,7 +8,7 @@ from typing import Annotated, Optional
 import typer
 from rich.table import Table
 
-from srbdesign.cli_common import (
+from srbdesign.cli.common import (
     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
 )
@@ -17,7 +17,7 @@ from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
 from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info, harmonic_info
 
-analyze_app = typer.Typer(help="Analyse one bearing under eq (16) harmonic excitation or a record.",
+analyze_app = typer.Typer(rich_markup_mode=None, help="Analyse one bearing under eq (16) harmonic excitation or a record.",
                           no_args_is_help=True)
 
 

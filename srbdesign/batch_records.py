@@ -1,0 +1,72 @@
+"""Records of batch-config jobs: each (directory, spec) resolved once; relative records
+directories against the config's folder; ``on_missing: skip`` for catalog IDs without a file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from srbdesign.io.catalog import normalise_id
+
+
+class RecordResolver:
+    """Resolve record specs once per (directory, spec); relative directories against the config's folder."""
+
+    def __init__(self, base: Path, override: str | Path | None):
+        self.base = base
+        self.override = override
+        self._cache: dict = {}
+
+    def directory(self, opts: dict) -> Path:
+        from srbdesign.io.lookup import records_dir
+
+        if self.override is not None:
+            return Path(self.override)
+        rd = opts.get("records_dir")
+        if rd is not None:
+            rp = Path(rd)
+            return rp if rp.is_absolute() else self.base / rp
+        return records_dir(None)
+
+    def resolve(self, col, path: str, specs: list[str], opts: dict, on_missing: str):
+        """(records, missing IDs, warnings), or None after adding problems."""
+        from srbdesign.errors import InputError
+        from srbdesign.io.catalog import catalog_by_id
+        from srbdesign.io.lookup import resolve_records
+
+        directory = self.directory(opts)
+        records, missing, warnings, ok = [], [], [], True
+        seen = set()
+        for spec in specs:
+            key = (str(directory), spec)
+            if key not in self._cache:
+                try:
+                    self._cache[key] = resolve_records([spec], directory)
+                except InputError as err:
+                    self._cache[key] = err
+            res = self._cache[key]
+            if isinstance(res, Exception):
+                ident = normalise_id(spec)
+                if on_missing == "skip" and ident is not None and ident in catalog_by_id():
+                    missing.append(ident)
+                    continue
+                col.add(path, str(res))
+                ok = False
+                continue
+            for m in res.missing:
+                if m not in missing:
+                    missing.append(m)
+            warnings.extend(res.warnings)
+            for rec in res.records:
+                k = rec.path or rec.name
+                if k not in seen:
+                    seen.add(k)
+                    records.append(rec)
+        if not ok:
+            return None
+        scale = opts.get("scale_pga")
+        if scale is not None:
+            records = [r.scaled_to_pga(scale) for r in records]
+        present = {r.name for r in records}
+        return records, [m for m in missing if m not in present], warnings
+
+

@@ -1,0 +1,53 @@
+"""CLI conventions (issue 10): ``--version``; ``-h`` and ``--help`` on every command and group;
+units in brackets visible in every help text (Rich markup used to swallow "[kg]")."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+import typer
+from typer.testing import CliRunner
+
+from srbdesign import __version__
+from srbdesign.cli import app
+
+
+def _commands():
+    root = typer.main.get_command(app)
+    out = []
+
+    def walk(cmd, path):
+        out.append(path)
+        if hasattr(cmd, "commands"):
+            for name, sub in cmd.commands.items():
+                walk(sub, path + [name])
+    walk(root, [])
+    return out
+
+
+def test_version():
+    r = CliRunner().invoke(app, ["--version"])
+    assert r.exit_code == 0 and r.stdout.strip() == f"srbdesign {__version__}"
+
+
+@pytest.mark.parametrize("path", _commands(), ids=lambda p: " ".join(p) or "srbdesign")
+def test_help_and_h_on_every_command(path):
+    long = CliRunner().invoke(app, [*path, "--help"])
+    short = CliRunner().invoke(app, [*path, "-h"])
+    assert long.exit_code == 0 and short.exit_code == 0 and short.stdout == long.stdout
+    assert "Usage:" in long.stdout
+    # every bracketed unit written in an option's help reaches the screen
+    cmd = typer.main.get_command(app)
+    for name in path:
+        cmd = cmd.commands[name]
+    text = " ".join(long.stdout.split())
+    for param in cmd.params:
+        for unit in re.findall(r"\[[a-z/^0-9-]+\]", getattr(param, "help", "") or ""):
+            assert unit in text, (path, param.name, unit)
+
+
+def test_size_help_shows_units():
+    text = " ".join(CliRunner().invoke(app, ["size", "--help"]).stdout.split())
+    for fragment in ("Total mass carried, m [kg]", "theta_l [deg]", "PGA demand [g]", "T_0 [s]", "R [m]"):
+        assert fragment in text
