@@ -1,7 +1,7 @@
 """The layer boundaries of STYLE.md and issue 9, checked statically over every module.
 
 Order (a module may import only its own layer and those below it):
-units, errors, options < core < io < design < report, study, top-level modules < cli.
+units, errors, options, budgets < core < io < design < report, study, top-level modules < cli.
 typer/rich only in cli/, YAML only in io/, matplotlib only in the figure modules; no module
 imports another module's private ``_names``."""
 
@@ -43,7 +43,7 @@ def test_core_loads_no_cli_yaml_plotting_or_numba_at_run_time():
 PKG = CORE.parent
 #: layer of each top-level name under srbdesign (modules not yet moved into report/ or study/
 #: sit between design and cli)
-LAYERS = {"units": 0, "errors": 0, "options": 0, "core": 1, "io": 2, "design": 3, "cli": 5}
+LAYERS = {"units": 0, "errors": 0, "options": 0, "budgets": 0, "core": 1, "io": 2, "design": 3, "cli": 5}
 MIDDLE = 4
 ONLY_IN = {"typer": ("cli",), "rich": ("cli",), "click": ("cli",), "yaml": ("io",)}
 PLOTTING = ("plots", "plots_records", "batch_figures")
