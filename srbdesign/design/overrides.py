@@ -12,6 +12,7 @@ from typing import Any, Mapping
 from srbdesign.design.results import Design, resolved_spec, summary_of
 from srbdesign.design.sizing import SizeOptions, size_design
 from srbdesign.errors import InputError, ParameterError
+from srbdesign.io.design_check import set_aside_sizing
 from srbdesign.options import BEARING_OPTIONS, SECTION33_BEARING
 from srbdesign.units import G
 
@@ -21,8 +22,6 @@ OVERRIDE_KEYS = {
     "friction": "F_D_N", "friction_ratio": "mu_star", "arc_radius": "arc_radius_m",
     "arc_range": "arc_range_m", "roller_mass_ratio": "roller_mass_ratio", "beta": "beta",
 }
-#: blocks of a sized design that describe the sizing run, not the bearing as it now is
-SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m")
 #: options of ``size`` that a verification passes on when it sizes first
 SIZING_OPTIONS = ("period", "ramp_time", "duration", "slope_step", "beta_max", "beta_tol")
 
@@ -34,12 +33,7 @@ def synced(doc: dict, note: str | None = None) -> Design:
     design = Design.from_dict(doc)
     spec = resolved_spec(design.bearing)
     out = {**design.to_dict(), **summary_of(spec), "bearing": spec.to_dict()}
-    if note:
-        old = {k: out.pop(k) for k in SIZING_BLOCKS if k in out}
-        if old:
-            out.pop("sizing_before_changes", None)
-            out["sizing_before_changes"] = {"note": note, **old}
-    return Design.from_dict(out)
+    return Design.from_dict(set_aside_sizing(out, note) if note else out)
 
 
 def with_beta(design: Design, beta: float, note: str) -> Design:

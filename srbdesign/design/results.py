@@ -11,6 +11,7 @@ from dataclasses import dataclass, field, fields, replace
 from typing import Any, Mapping
 
 from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.io.design_check import SUMMARY_KEYS
 
 
 def _plain(value: Any) -> Any:
@@ -136,9 +137,6 @@ class BetaSearch:
                 "trace": [t.to_dict() for t in self.trace]}
 
 
-#: Summary values of a design document, in document order (before the blocks).
-SUMMARY_KEYS = ("theta_u_deg", "theta_l_deg", "mu_star", "F_D_N", "F_D_total_N",
-                "constant_acceleration_g", "beta", "inertance_kg")
 _FILE_KEYS = ("srbdesign_design", "srbdesign_version", "design_file")
 
 

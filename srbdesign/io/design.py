@@ -16,6 +16,7 @@ import yaml
 from srbdesign import __version__
 from srbdesign.errors import ConfigError
 from srbdesign.io.files import HASH_TAG, MARKER, atomic_write, guard_output, seal, seal_state
+from srbdesign.io.design_check import FRICTION_KEYS, copy_problems, key_problems, set_aside_sizing
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
 from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, POS_G, BadValue
 
@@ -52,8 +53,9 @@ REQUIRED_BEARING_KEYS = ("mass_kg", "theta_u_deg", "theta_l_deg", "arc_radius_m"
                          "roller_mass_ratio", "beta")
 
 
-def _refuse_truncated(p: Path) -> None:
-    """A design file srbdesign wrote ends with its content hash; without it, it was cut short."""
+def _seal_state(p: Path) -> str:
+    """The seal of a design file; a file srbdesign wrote ends with its content hash, and one
+    without it was cut short (refused)."""
     try:
         state = seal_state(p.read_bytes())
     except OSError as exc:
@@ -64,20 +66,30 @@ def _refuse_truncated(p: Path) -> None:
             "it is truncated (an interrupted copy or write); "
             "write it again with `srbdesign size` (if you wrote it yourself, delete its first "
             "comment line)", p)
+    return state
 
 
 def read_design(path: str | Path) -> dict:
     """Read and check a design file; every problem is listed (line, key path, value, expectation).
 
-    The values are checked by the same table as batch configs (:data:`srbdesign.options.BEARING_KEYS`).
+    The values are checked by the same table as batch configs (:data:`srbdesign.options.BEARING_KEYS`);
+    unknown keys, and copies that disagree with their source, are refused
+    (:mod:`srbdesign.io.design_check`). A file edited since srbdesign wrote it is read as the
+    user's input, its sizing blocks set aside under ``sizing_before_changes``.
     """
     p = Path(path)
     doc, lines = load_yaml_with_lines(p)
-    _refuse_truncated(p)
+    state = _seal_state(p)
     if not isinstance(doc, dict):
         raise ConfigError("expected a mapping with a 'bearing' block (a file written by "
                           "`srbdesign size`)", p)
-    problems: list[str] = []
+    problems = key_problems(doc, tuple(DESIGN_BEARING_KEYS))
+    if doc.get(FORMAT_KEY, FORMAT_VERSION) != FORMAT_VERSION:
+        problems.append(f"{FORMAT_KEY}: got {doc[FORMAT_KEY]!r}, expected {FORMAT_VERSION} (the "
+                        "design-file format this srbdesign reads)")
+    if not isinstance(doc.get("srbdesign_version", ""), str):
+        problems.append(f"srbdesign_version: got {doc['srbdesign_version']!r}, expected the text "
+                        "of the srbdesign version that wrote the file")
     b = doc.get("bearing")
     if not isinstance(b, dict):
         problems.append("bearing: missing (expected the block `srbdesign size` writes)")
@@ -88,14 +100,15 @@ def read_design(path: str | Path) -> dict:
                 if key in REQUIRED_BEARING_KEYS:
                     problems.append(f"bearing.{key}: missing (expected {check.expected})")
                 continue
+            if b[key] is None and key in FRICTION_KEYS + ("arc_radius_m", "arc_range_m"):
+                continue  # a form or a length left to be derived
             try:
                 b[key] = check(b[key])
             except BadValue as bad:
                 problems.append(f"bearing.{key}: got {b[key]!r}, expected {bad}")
         if not problems:
             b.setdefault("srbs", 1)
-            # the total friction is derived in one place: srbdesign.design.results.BearingSpec.to_model
-            if not any(k in b for k in ("F_D_total_N", "F_D_N", "mu_star")):
+            if all(b.get(k) is None for k in FRICTION_KEYS):
                 problems.append("bearing: no friction (expected F_D_total_N, F_D_N or mu_star)")
     for key in ("pga_g", "target_g"):
         what = "PGA demand" if key == "pga_g" else "acceleration target"
@@ -106,10 +119,15 @@ def read_design(path: str | Path) -> dict:
             doc[key] = POS_G(doc[key])
         except BadValue as bad:
             problems.append(f"{key}: got {doc[key]!r}, expected {bad}")
+    if not problems:
+        problems = copy_problems(doc)
     if problems:
         located = []
         for msg in problems:
             line = line_of(lines, msg.split(":", 1)[0].strip())
             located.append(f"line {line}: {msg}" if line else msg)
         raise ConfigError(located, p)
+    if state == "edited":
+        doc = set_aside_sizing(doc, f"{p.name} was edited after srbdesign wrote it; these blocks "
+                                    "describe the file as written")
     return doc

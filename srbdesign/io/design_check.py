@@ -1,0 +1,202 @@
+"""Every key of a design file is honoured or refused (issue 14).
+
+- Unknown keys are errors, with the closest known key as a suggestion.
+- One key is the single source of each quantity: the ``bearing`` block holds the bearing
+  (friction in its first present form of ``F_D_total_N``, ``F_D_N``, ``mu_star``); the
+  top-level summary values, the peaks and ``hardware.inertance_kg`` are copies of it or of
+  ``harmonic_check``. A copy or a second friction form that no longer matches its source is
+  refused, naming both keys; nothing is recomputed silently.
+- The blocks that record the sizing run describe the file as srbdesign wrote it: when the file
+  was edited since (its content hash no longer matches), they move under
+  ``sizing_before_changes`` with a note, as they do when options override a design.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+from typing import Any
+
+from srbdesign.core.models import make_bearing
+from srbdesign.core.sizing import flywheel_mass, gear_ratio, gear_ratio_of
+from srbdesign.errors import SrbdesignError
+from srbdesign.options import OPTIONS
+from srbdesign.units import G
+
+#: summary values of a design document (copies of the bearing block and values derived from it)
+SUMMARY_KEYS = ("theta_u_deg", "theta_l_deg", "mu_star", "F_D_N", "F_D_total_N",
+                "constant_acceleration_g", "beta", "inertance_kg")
+#: blocks of a sized design that describe the sizing run, not the bearing as it now is
+SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m")
+#: every top-level key of a design document (``Design.to_dict`` and the file's own keys)
+TOP_KEYS = ("srbdesign_design", "srbdesign_version", "design_file", *SUMMARY_KEYS,
+            "peak_acceleration_g", "peak_displacement_m", "target_g", "pga_g", "inputs", "bearing",
+            "eq10", "harmonic_check", "beta_search", "hardware", "warnings",
+            "sizing_before_changes", "verification")
+#: the keys of the blocks that record the sizing run (their dataclasses in design/results.py)
+BLOCK_KEYS = {
+    "eq10": ("solved", "theta_l_exact_deg", "slope_step_deg", "slope_share_g", "friction_share_g",
+             "constant_acceleration_g", "recentres"),
+    "harmonic_check": ("A_g_g", "T_g_s", "T_0_s", "T_s", "samples_per_cycle",
+                       "peak_acceleration_g", "peak_displacement_m", "left_arc_range"),
+    "beta_search": ("beta_tol", "scan_step", "beta_max", "capped_at_beta_max", "runs", "trace"),
+    "beta_search.trace[]": ("beta", "peak_acceleration_g", "peak_displacement_m", "feasible"),
+}
+#: keys of the other blocks srbdesign writes (``None``: any sub-keys; all optional)
+OPEN_BLOCK_KEYS = {
+    "inputs": ("given", "defaults_used"),
+    "hardware": ("inertance_kg", "equation", "gear_radii_m", "gamma_m", "flywheel_mass_kg",
+                 "flywheel_mass_given_kg", "gamma_m_needed"),
+    "hardware.gear_radii_m": ("r_gw", "r_rp", "r_fp", "r_fw"),
+    "verification": ("passed", "criterion", "suite_value_g", "limit_g", "target_g", "tolerance",
+                     "records", "adjusted_beta"),
+    "sizing_before_changes": ("note", *SIZING_BLOCKS),
+}
+#: option names a sizing run records under ``inputs.given`` / ``inputs.defaults_used``
+INPUT_KEYS = (*OPTIONS, "gear_radii", "samples_per_cycle")
+FRICTION_KEYS = ("F_D_total_N", "F_D_N", "mu_star")
+#: relative tolerance of a copy: srbdesign writes floats exactly (repr), so only an edit differs
+REL_TOL = 1e-9
+
+
+def unknown(path: str, key: Any, known: tuple[str, ...] | list[str]) -> str:
+    """``path.key: unknown key (did you mean ...?)``."""
+    where = f"{path}.{key}" if path else str(key)
+    close = difflib.get_close_matches(str(key), list(known), n=1, cutoff=0.6)
+    hint = f"did you mean '{close[0]}'?" if close else "expected one of " + ", ".join(known)
+    return f"{where}: unknown key ({hint})"
+
+
+def key_problems(doc: dict, bearing_keys: tuple[str, ...]) -> list[str]:
+    """Unknown and missing keys of the document and of its sizing blocks."""
+    problems = [unknown("", k, TOP_KEYS) for k in doc if k not in TOP_KEYS]
+    b = doc.get("bearing")
+    if isinstance(b, dict):
+        problems += [unknown("bearing", k, bearing_keys) for k in b if k not in bearing_keys]
+    for name, keys in OPEN_BLOCK_KEYS.items():
+        block = _block(doc, name)
+        if isinstance(block, dict):
+            problems += [unknown(name, k, keys) for k in block if k not in keys]
+    inputs = doc.get("inputs")
+    for part in ("given", "defaults_used"):
+        block = inputs.get(part) if isinstance(inputs, dict) else None
+        if isinstance(block, dict):
+            problems += [unknown(f"inputs.{part}", k, INPUT_KEYS) for k in block if k not in INPUT_KEYS]
+    for name, keys in BLOCK_KEYS.items():
+        if name.endswith("[]"):
+            block = doc.get("beta_search")
+            items = block.get("trace") if isinstance(block, dict) else None
+            blocks = [(f"beta_search.trace[{i}]", t) for i, t in enumerate(items or [])]
+        else:
+            blocks = [(name, doc.get(name))] if name in doc else []
+        for path, block in blocks:
+            if not isinstance(block, dict):
+                problems.append(f"{path}: expected a mapping (as `srbdesign size` writes it)")
+                continue
+            problems += [unknown(path, k, keys) for k in block if k not in keys]
+            problems += [f"{path}.{k}: missing (the block `srbdesign size` writes has it)"
+                         for k in keys if k not in block]
+    return problems
+
+
+def _block(doc: dict, path: str) -> Any:
+    for k in path.split("."):
+        doc = doc.get(k) if isinstance(doc, dict) else None
+    return doc
+
+
+def _differs(a: Any, b: Any) -> bool:
+    if isinstance(a, bool) or isinstance(b, bool) or not isinstance(a, (int, float)) \
+            or not isinstance(b, (int, float)):
+        return a != b
+    return not math.isclose(a, b, rel_tol=REL_TOL, abs_tol=1e-12)
+
+
+def _disagree(key: str, value: Any, source: str, expected: Any) -> str:
+    return (f"{key}: {value!r} disagrees with {source} = {expected!r}, its source; edit the "
+            f"source and delete {key} (or make them agree): a copy is never recomputed silently")
+
+
+def copy_problems(doc: dict) -> list[str]:
+    """Copies and second friction forms that no longer match their source (the bearing block
+    has been checked value by value before)."""
+    b = doc["bearing"]
+    srbs = b.get("srbs", 1)
+    given = [k for k in FRICTION_KEYS if b.get(k) is not None]
+    problems: list[str] = []
+    if given:
+        src = given[0]
+        total = {"F_D_total_N": b[src], "F_D_N": b[src] * srbs,
+                 "mu_star": b[src] * b["mass_kg"] * G}[src]
+        derived = {"F_D_total_N": total, "F_D_N": total / srbs, "mu_star": total / (b["mass_kg"] * G)}
+        how = {"F_D_total_N": "", "F_D_N": f" with bearing.srbs = {srbs}",
+               "mu_star": f" with bearing.mass_kg = {b['mass_kg']!r} and g = {G}"}
+        for k in given[1:]:
+            if _differs(b[k], derived[k]):
+                problems.append(
+                    f"bearing.{k}: {b[k]!r} disagrees with bearing.{src} = {b[src]!r}, which gives "
+                    f"{k} = {derived[k]!r}{how[src] or how[k]}; give the friction once (delete the "
+                    "other forms) or make them agree: a second form is never recomputed silently")
+    if problems:
+        return problems
+    model = make_bearing(m=b["mass_kg"], theta_u_deg=b["theta_u_deg"], theta_l_deg=b["theta_l_deg"],
+                         F_D=None if not given else derived["F_D_total_N"],
+                         R=b.get("arc_radius_m"), d=b.get("arc_range_m"),
+                         R_m=b["roller_mass_ratio"], beta=b["beta"])
+    fsrc = f"bearing.{given[0]}" if given else "bearing (no friction: mu* = 0)"
+    sources = {
+        "theta_u_deg": ("bearing.theta_u_deg", b["theta_u_deg"]),
+        "theta_l_deg": ("bearing.theta_l_deg", b["theta_l_deg"]),
+        "beta": ("bearing.beta", b["beta"]),
+        "mu_star": (fsrc, model.mu_star), "F_D_N": (fsrc, model.F_D / srbs),
+        "F_D_total_N": (fsrc, model.F_D),
+        "constant_acceleration_g": ("eq (10) of bearing.theta_l_deg, theta_u_deg and friction",
+                                    model.constant_acceleration / G),
+        "inertance_kg": ("bearing.beta x bearing.mass_kg", model.inertance),
+    }
+    for k, (src, val) in sources.items():
+        if k in doc and _differs(doc[k], val):
+            problems.append(_disagree(k, doc[k], src, val))
+    problems += _hardware_problems(doc.get("hardware"), model.inertance)
+    hc = doc.get("harmonic_check")
+    for k in ("peak_acceleration_g", "peak_displacement_m"):
+        if k in doc and isinstance(hc, dict) and _differs(doc[k], hc.get(k)):
+            problems.append(_disagree(k, doc[k], f"harmonic_check.{k}", hc.get(k)))
+    return problems
+
+
+def _hardware_problems(hw: Any, inertance: float) -> list[str]:
+    """Eq (19) values of the ``hardware`` block against the design's inertance b = beta m."""
+    if not isinstance(hw, dict):
+        return []
+    out = []
+    if "inertance_kg" in hw and _differs(hw["inertance_kg"], inertance):
+        out.append(_disagree("hardware.inertance_kg", hw["inertance_kg"],
+                             "bearing.beta x bearing.mass_kg", inertance))
+    try:
+        if "gear_radii_m" in hw:
+            gamma = gear_ratio_of(*(float(hw["gear_radii_m"][k]) for k in ("r_gw", "r_rp", "r_fp", "r_fw")))
+            if _differs(hw.get("gamma_m"), gamma):
+                out.append(_disagree("hardware.gamma_m", hw.get("gamma_m"), "hardware.gear_radii_m", gamma))
+            elif _differs(hw.get("flywheel_mass_kg"), flywheel_mass(inertance, gamma)):
+                out.append(_disagree("hardware.flywheel_mass_kg", hw.get("flywheel_mass_kg"),
+                                     "eq (19) of hardware.gear_radii_m and the inertance",
+                                     flywheel_mass(inertance, gamma)))
+        if "flywheel_mass_given_kg" in hw:
+            need = gear_ratio(inertance, float(hw["flywheel_mass_given_kg"]))
+            if _differs(hw.get("gamma_m_needed"), need):
+                out.append(_disagree("hardware.gamma_m_needed", hw.get("gamma_m_needed"),
+                                     "eq (19) of hardware.flywheel_mass_given_kg and the inertance", need))
+    except (TypeError, ValueError, KeyError, ZeroDivisionError, SrbdesignError) as exc:
+        out.append(f"hardware: {exc} (expected the eq (19) block `srbdesign size` writes)")
+    return out
+
+
+def set_aside_sizing(doc: dict, note: str) -> dict:
+    """``doc`` with its sizing blocks moved under ``sizing_before_changes`` (with ``note``)."""
+    old = {k: doc[k] for k in SIZING_BLOCKS if k in doc}
+    if not old:
+        return doc
+    out = {k: v for k, v in doc.items() if k not in old and k != "sizing_before_changes"}
+    out["sizing_before_changes"] = {"note": note, **old}
+    return out

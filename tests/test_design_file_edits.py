@@ -1,0 +1,148 @@
+"""Design-file edits are honoured or refused, never ignored (issue 14).
+
+A sized design is written by srbdesign; the tests edit it as a user would (a value, a
+misspelt key, a deleted key, a cut) and check that reading it either fails with an error
+naming the key, or gives a design that carries the edited value."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from srbdesign.design import SizeOptions, load_design, size_design
+from srbdesign.errors import SrbdesignError
+from srbdesign.io.design import write_design
+from srbdesign.io.design_check import SIZING_BLOCKS
+
+# the sizing run of the CLI examples (1 t, mu* 0.05, flat upper plate), T_g = 1 s
+OPTS = SizeOptions(pga=0.4, target=0.15, mass=1000.0, theta_u=0.0, friction_ratio=0.05, period=1.0)
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory):
+    path = tmp_path_factory.mktemp("d") / "design.yaml"
+    write_design(size_design(OPTS).to_dict(), path)
+    return path.read_text()
+
+
+def _write_edited(tmp_path, text, edit):
+    """The file with ``edit(doc)`` applied, its header and (now stale) hash line kept."""
+    lines = text.splitlines(keepends=True)
+    doc = yaml.safe_load(text)
+    edit(doc)
+    p = tmp_path / "e.yaml"
+    p.write_text("".join(lines[:2]) + yaml.safe_dump(doc, sort_keys=False) + lines[-1])
+    return p
+
+
+def _set(path):
+    def edit(doc, value):
+        *head, last = path
+        for k in head:
+            doc = doc[k]
+        doc[last] = value
+    return edit
+
+
+@pytest.mark.parametrize("path, value, message", [
+    (("bearing", "F_D_N"), 1100.0, r"bearing.F_D_N: 1100.0 disagrees with bearing.F_D_total_N = 490.5"),
+    (("bearing", "mu_star"), 0.1, r"bearing.mu_star: 0.1 disagrees with bearing.F_D_total_N"),
+    (("beta",), 0.3, r"line 11: beta: 0.3 disagrees with bearing.beta = "),
+    (("bearing", "mass_kg"), 2000.0, r"bearing.mu_star: 0.05 disagrees with bearing.F_D_total_N = 490.5"),
+])
+def test_the_issue_edits_are_refused_naming_both_keys(tmp_path, written, path, value, message):
+    """The issue's examples: each changed nothing before; now each names the key and its source."""
+    p = _write_edited(tmp_path, written, lambda d: _set(path)(d, value))
+    with pytest.raises(SrbdesignError, match=message):
+        load_design(p)
+
+
+def test_a_misspelt_key_is_refused_with_a_suggestion(tmp_path, written):
+    p = _write_edited(tmp_path, written, lambda d: d["bearing"].update(mu_stra=0.1))
+    with pytest.raises(SrbdesignError, match=r"bearing.mu_stra: unknown key \(did you mean 'mu_star'\?\)"):
+        load_design(p)
+
+
+def test_one_friction_form_edited_alone_is_honoured(tmp_path, written):
+    """Friction given once (the other forms and the copies deleted) is the design's friction."""
+    def edit(d):
+        for k in ("F_D_total_N", "mu_star"):
+            del d["bearing"][k]
+        d["bearing"]["F_D_N"] = 1100.0
+        for k in ("mu_star", "F_D_N", "F_D_total_N", "constant_acceleration_g"):
+            del d[k]
+    design = load_design(_write_edited(tmp_path, written, edit))
+    assert design.model().F_D == 1100.0 and design.F_D_total_N == 1100.0
+    # the sizing run described the old friction: it is set aside, not shown as this design's
+    assert design.harmonic_check is None and "edited" in design.sizing_before_changes["note"]
+
+
+def test_a_truncated_design_is_refused(tmp_path, written):
+    p = tmp_path / "cut.yaml"
+    p.write_bytes(written.encode()[:2048])
+    with pytest.raises(SrbdesignError, match="truncated"):
+        load_design(p)
+
+
+def _leaves(doc, path=()):
+    """Key paths of the scalar values a user may edit (lists left out)."""
+    for k, v in doc.items():
+        if isinstance(v, dict):
+            yield from _leaves(v, path + (k,))
+        elif not isinstance(v, list):
+            yield path + (k,)
+
+
+def _get(doc, path):
+    for k in path:
+        doc = doc[k]
+    return doc
+
+
+VALUES = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**6, 10**6),
+                   st.booleans(), st.none(), st.text(max_size=5))
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_random_edits_are_honoured_or_refused(tmp_path, written, data):
+    """Property: any one edit (a value changed, scaled, deleted, or a key misspelt) either fails
+    with a SrbdesignError (one Error line) or is carried by the design read back: the edited
+    value is in its document (under sizing_before_changes for the sizing record)."""
+    doc0 = yaml.safe_load(written)
+    path = data.draw(st.sampled_from(sorted(_leaves(doc0))))
+    kind = data.draw(st.sampled_from(["value", "scale", "delete", "rename"]))
+    old = _get(doc0, path)
+    if kind == "scale" and isinstance(old, float):
+        new = old * data.draw(st.floats(0.5, 2.0))
+    else:
+        new = data.draw(VALUES)
+
+    def edit(d):
+        block = _get(d, path[:-1])
+        if kind == "delete":
+            del block[path[-1]]
+        elif kind == "rename":
+            block[path[-1] + "x"] = block.pop(path[-1])
+        else:
+            block[path[-1]] = new
+
+    p = _write_edited(tmp_path, written, edit)
+    try:
+        design = load_design(p)
+    except SrbdesignError as exc:
+        assert str(exc).strip()
+        return
+    assert kind != "rename", f"{path}: a misspelt key was accepted"
+    out = design.to_dict()
+    if kind == "delete" or path[0] in ("srbdesign_design", "srbdesign_version"):
+        return  # derived again from its source, or an optional record; the file's identity
+        # (format 1, the version that wrote it) is checked but not part of the design
+    base = out.get("sizing_before_changes", out) if path[0] in SIZING_BLOCKS else out
+    got = _get(base, path)
+    assert got == new or (isinstance(new, float) and math.isnan(new) and math.isnan(got)) \
+        or (isinstance(new, int) and not isinstance(new, bool) and float(new) == got), (path, new, got)
