@@ -129,6 +129,22 @@ def gear_radii(value):
 gear_radii.expected = "four radii [m]"
 
 
+def column_spec(value):
+    """A column counted from 1 (``3`` or ``"3"``) or a header name -> int or str."""
+    if isinstance(value, str) and value.strip().isdigit():
+        value = int(value.strip())
+    if isinstance(value, int) and not isinstance(value, bool):
+        if value < 1:
+            raise BadValue("a column number counted from 1, or a header name")
+        return value
+    if isinstance(value, str) and value.strip():
+        return value.strip()
+    raise BadValue("a column number counted from 1, or a header name")
+
+
+column_spec.expected = "a column number counted from 1, or a header name"
+
+
 POS_G = num("a positive acceleration [g]", 0, lo_open=True)
 POS_S = num("a positive time [s]", 0, lo_open=True)
 NONNEG_S = num("zero or a positive time [s]", 0)
@@ -197,6 +213,32 @@ OPTIONS: dict[str, Option] = _options(
            "Suite rule: max, mean, or auto (mean from 7 records, else max).", "auto"),
     Option("flywheel_mass", "kg", num("a positive flywheel mass [kg]", 0, lo_open=True),
            "Flywheel mass m_I [kg] (eq 19): report the gear ratio needed."),
+    # --- ground motions as engineers prepare them (issue 13) ---
+    Option("target_spectrum", "-", text,
+           "Scale the records to this target spectrum: CSV or YAML of period [s], Sa [g] "
+           "(5 % damping unless the file says otherwise)."),
+    Option("design_spectrum", "g", text,
+           "Scale the records to the ASCE 7-16 11.4.6 design spectrum SDS,SD1[,TL] [g, g, s]."),
+    Option("scale_band", "s", text,
+           "Period band T1:T2 [s] the scaled suite mean must match (e.g. around the secant period)."),
+    Option("scaling", "-", choice("individual", "suite"),
+           "individual: each record fitted, then one common factor (ASCE 7-16); suite: one factor.",
+           "individual"),
+    Option("max_scale", "-", num("a positive scale factor", 0, lo_open=True),
+           "Warn about scale factors above this (default 4).", 4.0),
+    Option("max_scale_error", "-", boolean, "Refuse scale factors above --max-scale.", False),
+    Option("floor_period", "s", POS_S, "Building mode period T [s] (the floor's oscillator)."),
+    Option("floor_damping", "-", num("a damping ratio in [0, 1)", 0, 0.999999),
+           "Building mode damping ratio [-] (0.05 = 5 %).", 0.05),
+    Option("floor_participation", "-", num("a finite participation factor [-]"),
+           "Participation factor times mode shape at the floor, G [-].", 1.0),
+    Option("modes", "-", text,
+           "Several building modes \"T1:Z1:G1,T2:Z2:G2\" (period [s], damping [-], participation [-])."),
+    Option("dt", "s", POS_S, "Text records: time step [s] (or --time-column)."),
+    Option("time_column", "-", column_spec, "Text records: the column of times [s], a number from 1 or a header name."),
+    Option("column", "-", column_spec, "Text records: the acceleration column, a number from 1 or a header name.", 1),
+    Option("units", "-", choice("g", "m/s2", "cm/s2", "gal"), "Text records: units of the acceleration column.", "g"),
+    Option("skip_rows", "-", integer("a number of lines >= 0", 0), "Text records: lines skipped at the top.", 0),
 )
 
 #: Bearing options, named as on the command line (``--theta-l`` -> ``theta_l``).

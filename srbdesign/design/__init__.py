@@ -23,7 +23,16 @@ from srbdesign.design.verification import (
     Adjustment, AdjustTrial, RecordResult, Verification, adjust_beta, record_set, suite_summary,
     verify_records,
 )
+from srbdesign.core.floor import Mode
+from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes
+from srbdesign.design.motions import PreparedRecords, prepare_records
+from srbdesign.design.scaling import (
+    SuiteScaling, TargetSpectrum, design_target, parse_band, parse_design_spectrum, points_target,
+    scale_pairs, scale_records, secant_periods,
+)
+from srbdesign.errors import InputError
 from srbdesign.io.record import Record
+from srbdesign.io.text_record import TextOptions
 from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
 
 
@@ -37,7 +46,11 @@ def load_design(path: str | Path) -> Design:
 def verify(design: Design, records: Sequence[str | Record], *, records_dir: str | Path | None = None,
            scale_pga: float | None = None, tolerance: float = OPTIONS["tolerance"].default,
            criterion: str = OPTIONS["criterion"].default, adjust: bool = False,
-           beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], **options: Any) -> Verification:
+           beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], target_spectrum: TargetSpectrum | None = None,
+           scale_band: tuple[float, float] | None = None, scaling: str = OPTIONS["scaling"].default,
+           max_scale: float = OPTIONS["max_scale"].default, max_scale_error: bool = False,
+           modes: Sequence[Mode] | None = None, text_options: TextOptions | None = None,
+           **options: Any) -> Verification:
     """Verify a design on ground-motion records (Section 3.3): the ARI-SRB against the IRM-SRB
     (same bearing, beta = 0), R_a and R_d by eqs (23), (24).
 
@@ -49,6 +62,11 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
     scale_pga : scale every record to this PGA [g]; tolerance : pass when the suite value is at
         most target (1 + tolerance); criterion : ``max``, ``mean`` or ``auto``
     adjust : lower beta (bisection to ``beta_tol``) until the suite passes
+    target_spectrum, scale_band : scale the records to this target (:func:`design_target`,
+        :func:`points_target`) over (T1, T2) [s], by ``scaling`` (individual or suite), warning
+        about factors above ``max_scale`` (refusing them with ``max_scale_error``)
+    modes : building modes: verify on the floor motions of the (scaled) records
+    text_options : how column text records (.csv, .tsv, .txt, .dat) are read
     options : bearing options, ``target`` [g] or ``pga`` [g] overriding the design's values
 
     Returns a frozen :class:`Verification`; the design given is not changed.
@@ -57,21 +75,38 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
 
     specs = [r for r in records if not isinstance(r, Record)]
     given = [r for r in records if isinstance(r, Record)]
-    found = resolve_records(specs, records_dir, scale_pga=scale_pga) if specs else None
+    check_scaling_choice(scale_pga, target_spectrum)
+    found = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=text_options) if specs else None
     if scale_pga is not None:
         given = [r.scaled_to_pga(scale_pga) for r in given]
+    prepared = prepare_records(given + (found.records if found else []), target=target_spectrum,
+                               band=scale_band, method=scaling, max_scale=max_scale,
+                               max_scale_error=max_scale_error, modes=modes)
     checked, overridden, _ = resolve_design(design, options)
     return verify_records(
-        checked, given + (found.records if found else []), tolerance=tolerance, criterion=criterion,
-        adjust=adjust, beta_tol=beta_tol, warnings=found.warnings if found else (),
+        checked, prepared.records, tolerance=tolerance, criterion=criterion,
+        adjust=adjust, beta_tol=beta_tol,
+        warnings=tuple(found.warnings if found else ()) + prepared.warnings,
         design_source="Design object", overridden=tuple(overridden),
-        missing=tuple(found.missing) if found else ())
+        missing=tuple(found.missing) if found else (), scaling=prepared.scaling)
+
+
+def check_scaling_choice(scale_pga: float | None, target: TargetSpectrum | None) -> None:
+    """``--scale-pga`` and target-spectrum scaling exclude each other (the second would undo
+    the first)."""
+    if scale_pga is not None and target is not None:
+        raise InputError("--scale-pga and target-spectrum scaling (--target-spectrum, "
+                         "--design-spectrum) exclude each other: choose one")
 
 
 __all__ = [
     "AdjustTrial", "Adjustment", "BearingSpec", "BetaSearch", "BetaTrial", "Design", "Eq10Result",
-    "Err_a", "Err_d", "HarmonicCheck", "R_a", "R_d", "RecordResult", "SizeOptions", "Verification",
+    "Err_a", "Err_d", "HarmonicCheck", "Mode", "PreparedRecords", "R_a", "R_d", "RecordResult",
+    "SizeOptions", "SuiteScaling", "TargetSpectrum", "TextOptions", "Verification",
     "adjust_beta", "analyze", "apply_overrides", "as_given_design", "bearing_from_options",
-    "excitation_info", "harmonic_info", "load_design", "merge_options", "record_set",
-    "resolve_design", "size", "size_design", "suite_summary", "verify", "verify_records", "with_beta",
+    "check_scaling_choice", "design_target", "excitation_info", "floor_record", "floor_records",
+    "harmonic_info", "load_design", "merge_options", "modes_from", "parse_band",
+    "parse_design_spectrum", "parse_modes", "points_target", "prepare_records", "record_set",
+    "resolve_design", "scale_pairs", "scale_records", "secant_periods", "size", "size_design",
+    "suite_summary", "verify", "verify_records", "with_beta",
 ]

@@ -14,6 +14,7 @@ from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing
 from srbdesign.design.indices import R_a, R_d, mean_max
 from srbdesign.design.results import Design
+from srbdesign.design.scaling import SuiteScaling, secant_periods
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.io.record import Record
 from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
@@ -39,7 +40,8 @@ def record_set(record: Record) -> str:
 @dataclass(frozen=True)
 class RecordResult:
     """One record: the ARI-SRB (design beta) and IRM-SRB (beta = 0) peaks [g] [m], R_a and R_d
-    [%] (eqs 23, 24; None when the IRM-SRB never moved), and whether the record passes."""
+    [%] (eqs 23, 24; None when the IRM-SRB never moved), whether the record passes, and the
+    factor [-] it was scaled by (--scale-pga or target-spectrum scaling; 1 when unscaled)."""
 
     id: str
     set: str
@@ -56,6 +58,7 @@ class RecordResult:
     residual_displacement_m: float
     path: str | None
     passed: bool
+    scale_factor: float = 1.0
 
     def to_dict(self) -> dict:
         return {f.name: getattr(self, f.name) for f in fields(self)}
@@ -76,6 +79,7 @@ def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
         left_arc_range=ari.left_arc_range, irm_left_arc_range=irm.left_arc_range,
         residual_displacement_m=ari.x_end, path=record.path,
         passed=ari.peak_acceleration_g <= limit_g,
+        scale_factor=float(record.metadata.get("scale_factor", 1.0)),
     )
     return row, ari, irm
 
@@ -198,7 +202,8 @@ class Verification:
     ``passed``: the suite value [g] (``criterion``: max or mean of the ARI peaks) is at most
     ``limit_g`` = target (1 + tolerance); ``records`` has one :class:`RecordResult` per record;
     ``adjust`` (with ``adjust=True``) the :class:`Adjustment`; ``final_passed`` whether the
-    design, adjusted where asked, passes; ``design`` the design after any adjustment.
+    design, adjusted where asked, passes; ``design`` the design after any adjustment;
+    ``scaling`` the target-spectrum scaling of the records (None: not scaled to a target).
     """
 
     beta: float
@@ -220,6 +225,7 @@ class Verification:
     overridden: tuple[str, ...] = ()
     missing: tuple[str, ...] = ()
     responses: dict | None = None
+    scaling: SuiteScaling | None = None
 
     @property
     def headroom_g(self) -> float:
@@ -244,7 +250,10 @@ class Verification:
             "headroom_pct": self.headroom_pct, "failed_records": self.failed_records,
             "records": rows, "summary": suite_summary(rows), "warnings": list(self.warnings),
             "bearing": dict(self.bearing),
+            "secant_periods": secant_periods(self.design, [r.peak_displacement_m for r in self.records]),
         }
+        if self.scaling is not None:
+            doc["scaling"] = self.scaling.to_dict()
         if self.adjust is not None:
             doc["adjust"] = self.adjust.to_dict()
         doc.update({"final_passed": self.final_passed, "design_source": self.design_source,

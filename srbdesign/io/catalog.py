@@ -204,7 +204,10 @@ def ids_summary() -> str:
 
 
 def catalog_id_of(record: Record, path: Path | None) -> str | None:
-    """The catalog ID a record stands for: its name, or the file-name prefix ``FF-7_``."""
+    """The catalog ID a record stands for: its name, or the file-name prefix ``FF-7_``; none
+    for a record derived from another (metadata ``derived_from``, e.g. a floor motion)."""
+    if record.metadata.get("derived_from"):
+        return None
     candidates = [record.name]
     if path is not None:
         candidates.append(path.stem)

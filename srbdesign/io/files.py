@@ -8,6 +8,8 @@ file is refused with :class:`~srbdesign.errors.OutputExistsError` unless ``force
 
 from __future__ import annotations
 
+import os
+import tempfile
 from pathlib import Path
 
 from srbdesign.errors import OutputExistsError
@@ -46,3 +48,20 @@ def guard_output(path: str | Path, force: bool = False) -> str | None:
         f"{p}: exists and was not written by srbdesign; not overwriting it "
         "(choose another path, or pass --force)"
     )
+
+
+def atomic_write_text(path: str | Path, text: str) -> None:
+    """Write ``text`` (UTF-8) to ``path`` atomically: a temporary file in the same folder,
+    flushed and fsynced, then ``os.replace``; a crash leaves the old file or the new one."""
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

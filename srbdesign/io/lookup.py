@@ -20,15 +20,21 @@ from srbdesign.io.catalog import (
     normalise_id,
 )
 from srbdesign.io.record import Record, RecordSet, read_text, show_found, split_lines
+from srbdesign.io.text_record import TEXT_SUFFIXES, TextOptions, read_text_as_record
 from srbdesign.io.yaml_record import YAML_KEYS, read_yaml_record
 
 SET_SPECS = ("far-field", "near-fault", "all")
-RECORD_SUFFIXES = (".at2", ".yaml", ".yml")
+RECORD_SUFFIXES = (".at2", ".yaml", ".yml", *TEXT_SUFFIXES)
 
 
-def read_record_file(path: Path) -> Record:
-    """An AT2 or YAML record, by suffix, then by content (no catalog look-up)."""
+def read_record_file(path: Path, text_options: TextOptions | None = None) -> Record:
+    """An AT2, YAML or column text record (.csv, .tsv, .txt, .dat, read with ``text_options``),
+    by suffix, then by content (no catalog look-up); a text-suffixed PEER file is read as AT2."""
     suffix = path.suffix.lower()
+    if suffix in TEXT_SUFFIXES and text_options is not None and (
+            text_options.dt is not None or text_options.time_column is not None):
+        first = next((ln for ln in split_lines(read_text(path)) if ln.strip()), "")
+        return read_at2(path) if "PEER" in first.upper() else read_text_as_record(path, text_options)
     if suffix == ".at2":
         return read_at2(path)
     if suffix in (".yaml", ".yml"):
@@ -49,20 +55,22 @@ def read_record_file(path: Path) -> Record:
     raise RecordFormatError(
         path,
         f"unknown record format: expected a PEER .AT2 file or a YAML record (.yaml), "
-        f"found {show_found(first)}",
+        f"found {show_found(first)}"
+        + ("; a column text record needs --dt [s] or --time-column N" if suffix in TEXT_SUFFIXES else ""),
         1,
     )
 
 
-def read_record(path: str | Path) -> Record:
-    """Read an AT2 or YAML record (by suffix, else by content).
+def read_record(path: str | Path, text_options: TextOptions | None = None) -> Record:
+    """Read an AT2, YAML or column text record (by suffix, else by content; text files with
+    ``text_options``).
 
     A file that stands for a catalog record (named ``FF-7_....AT2`` or with ``name: FF-7``) is
     named by its ID, gets the catalog's metadata and the PGA check against the paper's table.
     Returns a :class:`~srbdesign.io.record.Record`: ``acceleration_g`` [g], ``dt_s`` [s].
     """
     path = Path(path)
-    record = read_record_file(path)
+    record = read_record_file(path, text_options)
     ident = catalog_id_of(record, path)
     if ident is not None:
         record = attach_catalog(record, catalog_by_id()[ident])
@@ -185,11 +193,11 @@ def _resolve_set(name: str, directory: Path, listing: list[str]) -> tuple[list[R
     return found, [e.id for e in missing], warnings
 
 
-def _resolve_path_or_glob(key: str, directory: Path) -> list[Record]:
+def _resolve_path_or_glob(key: str, directory: Path, text_options: TextOptions | None) -> list[Record]:
     as_path = Path(key)
     for candidate in (as_path, directory / as_path):
         if candidate.is_file():
-            return [read_record(candidate)]
+            return [read_record(candidate, text_options)]
         if candidate.is_dir():
             raise RecordNotFoundError(
                 f"{candidate}: is a directory; name a record file, an ID or a glob "
@@ -205,7 +213,7 @@ def _resolve_path_or_glob(key: str, directory: Path) -> list[Record]:
                 f"{key}: no record file (.AT2, .yaml) matches, in the working directory or in "
                 f"{directory}"
             )
-        return [read_record(Path(m)) for m in files]
+        return [read_record(Path(m), text_options) for m in files]
     raise RecordNotFoundError(
         f"{key}: not a record ID ({ids_summary()}), a set (far-field, near-fault, all), "
         f"an existing file, or a glob matching a file (records directory: {directory})"
@@ -213,7 +221,7 @@ def _resolve_path_or_glob(key: str, directory: Path) -> list[Record]:
 
 
 def _resolve_one_spec(
-    spec: str, directory: Path, listing: list[str]
+    spec: str, directory: Path, listing: list[str], text_options: TextOptions | None = None
 ) -> tuple[list[Record], list[str], list[str]]:
     """One spec -> (records, missing IDs, set-level warnings)."""
     key = spec.strip()
@@ -231,20 +239,22 @@ def _resolve_one_spec(
         if path is None:
             raise RecordNotFoundError(_missing_message(entry, directory))
         return [attach_catalog(read_record_file(path), entry)], [], []
-    return _resolve_path_or_glob(key, directory), [], []
+    return _resolve_path_or_glob(key, directory, text_options), [], []
 
 
 def resolve_records(
     specs: Iterable[str],
     records_dir: str | Path | None = None,
     scale_pga: float | None = None,
+    text_options: TextOptions | None = None,
 ) -> RecordSet:
     """Resolve record specs (IDs, sets ``far-field``/``near-fault``/``all``, paths, globs).
 
     IDs are looked up in the records directory (see :func:`records_dir`). A named ID that is
     missing, an unknown spec, or a set with nothing available raises RecordNotFoundError; a set
     runs what is available and lists the rest in ``missing``. An unreadable file raises.
-    ``scale_pga`` [g] scales every record to that PGA.
+    ``scale_pga`` [g] scales every record to that PGA; ``text_options`` say how column text
+    files (.csv, .tsv, .txt, .dat) are read.
     """
     directory = _records_dir(records_dir)
     listing = _listing(directory)
@@ -260,7 +270,7 @@ def resolve_records(
     ):
         raise ParameterError("--scale-pga", scale_pga, "a positive PGA in g")
     for spec in specs:
-        records, missing, warnings = _resolve_one_spec(str(spec), directory, listing)
+        records, missing, warnings = _resolve_one_spec(str(spec), directory, listing, text_options)
         result.warnings.extend(warnings)
         for m in missing:
             if m not in result.missing:
@@ -283,9 +293,11 @@ def resolve_records(
 _records_dir = records_dir
 
 
-def resolve_record(spec: str, records_dir: str | Path | None = None, scale_pga: float | None = None) -> Record:
+def resolve_record(spec: str, records_dir: str | Path | None = None, scale_pga: float | None = None,
+                   text_options: TextOptions | None = None) -> Record:
     """Exactly one record from an ID, a path or a glob matching one file."""
-    result = resolve_records([spec], records_dir=records_dir, scale_pga=scale_pga)
+    result = resolve_records([spec], records_dir=records_dir, scale_pga=scale_pga,
+                             text_options=text_options)
     if len(result.records) != 1 or result.missing:
         raise RecordNotFoundError(
             f"{spec}: names {len(result.records) + len(result.missing)} records; "

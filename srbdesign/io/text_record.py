@@ -14,12 +14,14 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from srbdesign.errors import ParameterError, RecordFormatError
+from srbdesign.io.record import Record
 from srbdesign.units import G
 
 #: factor from each accepted unit to g
@@ -129,3 +131,30 @@ def read_text_record(
         meta.update(time_column=time_column, t0_s=float(t[0]))
     meta["dt_s"] = float(dt)
     return acc * UNITS_TO_G[units], float(dt), meta
+
+
+#: file suffixes read as column text records
+TEXT_SUFFIXES = (".csv", ".tsv", ".txt", ".dat")
+
+
+@dataclass(frozen=True)
+class TextOptions:
+    """How to read column text records (the arguments of :func:`read_text_record`)."""
+
+    column: int | str = 1
+    dt: float | None = None
+    time_column: int | str | None = None
+    units: str = "g"
+    skip_rows: int = 0
+
+
+def read_text_as_record(path: str | Path, options: TextOptions | None) -> Record:
+    """A column text file as a :class:`~srbdesign.io.record.Record` named by the file stem."""
+    path = Path(path)
+    options = options or TextOptions()
+    acc, dt, meta = read_text_record(path, column=options.column, dt=options.dt,
+                                     time_column=options.time_column, units=options.units,
+                                     skip_rows=options.skip_rows)
+    meta["header"] = ", ".join(meta["header"]) if "header" in meta else None
+    return Record(name=path.stem, dt_s=dt, acceleration_g=acc, path=str(path),
+                  metadata={k: v for k, v in meta.items() if v is not None})

@@ -24,6 +24,7 @@ import numpy as np
 import yaml
 
 from srbdesign.errors import ParameterError, RecordFormatError
+from srbdesign.io.files import atomic_write_text
 from srbdesign.io.record import Record, read_text
 from srbdesign.io.yamlio import parse_yaml
 from srbdesign.units import G
@@ -213,8 +214,9 @@ def read_yaml_record(path: str | Path) -> Record:
     )
 
 
-def write_yaml_record(record: Record, path: str | Path, units: str = "g") -> None:
-    """Write ``record`` as a YAML record (``units`` one of g, m/s2, cm/s2, gal)."""
+def write_yaml_record(record: Record, path: str | Path, units: str = "g", comment: str | None = None) -> None:
+    """Write ``record`` as a YAML record (``units`` one of g, m/s2, cm/s2, gal), atomically;
+    ``comment`` becomes a first ``# ...`` line (e.g. the srbdesign marker)."""
     factor = UNIT_FACTORS_TO_G.get(units)
     if factor is None:
         raise ParameterError("units", units, "one of g, m/s2, cm/s2, gal")
@@ -227,4 +229,5 @@ def write_yaml_record(record: Record, path: str | Path, units: str = "g") -> Non
     }
     if meta:
         body["metadata"] = meta
-    Path(path).write_text(yaml.safe_dump(body, sort_keys=False, default_flow_style=None))
+    head = "" if comment is None else f"# {comment}\n"
+    atomic_write_text(path, head + yaml.safe_dump(body, sort_keys=False, default_flow_style=None))

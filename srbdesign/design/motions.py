@@ -1,0 +1,46 @@
+"""Records as engineers prepare them before a verification (issue 13): the ground records
+scaled to a target spectrum over a band, then, for equipment on a floor, turned into floor
+motions. One function for the library, the CLI and batch configs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+from srbdesign.core.floor import Mode
+from srbdesign.design.floor import floor_records
+from srbdesign.design.scaling import MAX_SCALE, SuiteScaling, TargetSpectrum, scale_records
+from srbdesign.errors import InputError
+from srbdesign.io.record import Record
+from srbdesign.options import OPTIONS
+
+
+@dataclass(frozen=True)
+class PreparedRecords:
+    """The records to verify, the scaling applied (None: not scaled to a target), warnings."""
+
+    records: tuple[Record, ...]
+    scaling: SuiteScaling | None
+    warnings: tuple[str, ...]
+
+
+def prepare_records(records: Sequence[Record], *, target: TargetSpectrum | None = None,
+                    band: tuple[float, float] | None = None,
+                    method: str = OPTIONS["scaling"].default, max_scale: float = MAX_SCALE,
+                    max_scale_error: bool = False, modes: Sequence[Mode] | None = None) -> PreparedRecords:
+    """Scale ``records`` to ``target`` over ``band`` [s] (both or neither), then apply the
+    building ``modes`` (floor motions). Scaling is of the ground records: the target is a
+    ground (design) spectrum; the floor records keep their ground record's factor."""
+    if (target is None) != (band is None):
+        raise InputError("target-spectrum scaling needs both a target (--target-spectrum or "
+                         "--design-spectrum) and a period band (--scale-band T1:T2)")
+    scaling = None
+    out = list(records)
+    if target is not None:
+        scaling = scale_records(out, target, band, method=method, max_scale=max_scale,
+                                max_scale_error=max_scale_error)
+        out = scaling.apply(out)
+    if modes:
+        out = floor_records(out, modes)
+    return PreparedRecords(tuple(out), scaling, () if scaling is None else scaling.warnings)

@@ -1,0 +1,224 @@
+"""Target-spectrum scaling of a record suite (issue 13; ASCE 7-16 Chapters 16 to 18, EN 1998).
+
+A target is the ASCE 7-16 section 11.4.6 design spectrum (SDS, SD1, TL) or a file of points; the
+records' spectra are the project's own (Nigam-Jennings, :mod:`srbdesign.core.spectrum`) at the
+target's damping, at :func:`~srbdesign.core.scaling.band_periods` (100 log-spaced periods in the
+band plus the target's own periods: the file's points, or the design spectrum's corners T0, TS,
+TL). ``suite``: one factor; ``individual``: each record's least-squares fit on log Sa, then one
+common factor (the ASCE 7-16 pattern); either way the suite mean is nowhere below the target in
+the band and touches it somewhere. Horizontal pairs get one factor per pair on RotD100
+(:func:`scale_pairs`).
+
+Inputs and results in edge units: periods [s], spectral accelerations [g].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from srbdesign.core.scaling import (
+    METHODS, band_periods, design_spectrum, interpolate_target, scale_to_target, secant_period,
+)
+from srbdesign.core.spectrum import response_spectrum, rotd100
+from srbdesign.design.results import Design
+from srbdesign.errors import InputError, ParameterError
+from srbdesign.io.record import Record
+from srbdesign.io.target_spectrum import DEFAULT_DAMPING, TargetPoints
+from srbdesign.options import OPTIONS
+from srbdesign.units import G
+
+DEFAULT_TL = 8.0  #: [s] long-period transition when --design-spectrum gives only SDS, SD1
+MAX_SCALE = OPTIONS["max_scale"].default  #: factors above this are a warning (ASCE 7 practice)
+
+
+@dataclass(frozen=True)
+class TargetSpectrum:
+    """A target pseudo-acceleration spectrum [g] at ``damping`` [-].
+
+    ``design`` = (SDS [g], SD1 [g], TL [s]) for the ASCE 7-16 shape, else ``points`` (periods [s],
+    Sa [g]) interpolated log-log without extrapolation. ``description`` names where it comes from.
+    """
+
+    description: str
+    damping: float = DEFAULT_DAMPING
+    design: tuple[float, float, float] | None = None
+    points: tuple[tuple[float, ...], tuple[float, ...]] | None = None
+
+    def sa_g(self, periods: np.ndarray) -> np.ndarray:
+        """Target Sa [g] at ``periods`` [s]."""
+        if self.design is not None:
+            return design_spectrum(periods, *self.design) / G
+        return interpolate_target(periods, np.asarray(self.points[0]), np.asarray(self.points[1]))
+
+    @property
+    def own_periods(self) -> np.ndarray:
+        """Periods [s] where the target has a point or a corner (kept among the band periods)."""
+        if self.design is not None:
+            SDS, SD1, TL = self.design
+            return np.array([0.2 * SD1 / SDS, SD1 / SDS, TL])
+        return np.asarray(self.points[0], dtype=float)
+
+
+def design_target(SDS: float, SD1: float, TL: float = DEFAULT_TL) -> TargetSpectrum:
+    """The ASCE 7-16 section 11.4.6 design spectrum (SDS, SD1 [g], TL [s]) at 5 % damping."""
+    design_spectrum(np.array([1.0]), SDS, SD1, TL)  # checks the values
+    return TargetSpectrum(description=f"ASCE 7-16 11.4.6 design spectrum, SDS = {SDS:g} g, "
+                                      f"SD1 = {SD1:g} g, TL = {TL:g} s",
+                          design=(float(SDS), float(SD1), float(TL)))
+
+
+def points_target(points: TargetPoints) -> TargetSpectrum:
+    """A target read from a file (:func:`srbdesign.io.target_spectrum.read_target_spectrum`)."""
+    return TargetSpectrum(description=f"{points.name} ({points.source})", damping=points.damping,
+                          points=(points.periods_s, points.sa_g))
+
+
+@dataclass(frozen=True)
+class SuiteScaling:
+    """A suite scaled to a target over a band.
+
+    method : suite | individual; band_s : (T1, T2) [s]; factors : {id: factor [-]};
+    min_mean_ratio : min over the band of the scaled suite mean / target [-] (1.0);
+    periods_s : band periods [s]; target_g : target Sa [g] there; damping [-];
+    spectra_g : {id: scaled Sa [g] at periods_s} (RotD100 for pairs); max_scale : warning limit;
+    warnings : factors above max_scale.
+    """
+
+    method: str
+    band_s: tuple[float, float]
+    factors: dict[str, float]
+    min_mean_ratio: float
+    periods_s: tuple[float, ...]
+    target_g: tuple[float, ...]
+    damping: float
+    target: str
+    spectra_g: dict[str, tuple[float, ...]]
+    max_scale: float
+    warnings: tuple[str, ...] = ()
+    pairs: bool = False
+
+    @property
+    def mean_g(self) -> np.ndarray:
+        """Suite-mean scaled Sa [g] at ``periods_s``."""
+        return np.mean(np.array(list(self.spectra_g.values())), axis=0)
+
+    def apply(self, records: Sequence[Record]) -> list[Record]:
+        """``records`` times their factors (by name); metadata ``scale_factor`` multiplies."""
+        out = []
+        for r in records:
+            f = self.factors[r.name]
+            meta = dict(r.metadata)
+            meta["scale_factor"] = f * float(meta.get("scale_factor", 1.0))
+            out.append(replace(r, acceleration_g=r.acceleration_g * f, metadata=meta))
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        """The ``scaling`` block of ``verify --json``."""
+        return {"method": self.method, "band_s": list(self.band_s), "factors": dict(self.factors),
+                "min_mean_ratio": self.min_mean_ratio, "target": self.target, "damping": self.damping,
+                "spectrum": "RotD100 per pair" if self.pairs else "one per record",
+                "max_scale": self.max_scale, "periods_s": list(self.periods_s),
+                "target_sa_g": list(self.target_g), "mean_sa_g": self.mean_g.tolist()}
+
+
+def parse_band(text: str) -> tuple[float, float]:
+    """``"T1:T2"`` -> (T1, T2) [s], 0 < T1 < T2."""
+    parts = str(text).split(":")
+    try:
+        t1, t2 = (float(p) for p in parts)
+    except ValueError:
+        raise ParameterError("--scale-band", text, "T1:T2, two periods [s] such as 0.5:3") from None
+    if not (0 < t1 < t2 and math.isfinite(t2)):
+        raise ParameterError("--scale-band", text, "0 < T1 < T2 [s]")
+    return t1, t2
+
+
+def parse_design_spectrum(text: str) -> TargetSpectrum:
+    """``"SDS,SD1[,TL]"`` [g, g, s] -> the design-spectrum target."""
+    try:
+        values = [float(p) for p in str(text).split(",")]
+    except ValueError:
+        values = []
+    if len(values) not in (2, 3):
+        raise ParameterError("--design-spectrum", text, "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6")
+    return design_target(*values)
+
+
+def _scale(spectra_g: Mapping[str, np.ndarray], periods: np.ndarray, target: TargetSpectrum,
+           method: str, max_scale: float, max_scale_error: bool, pairs: bool) -> SuiteScaling:
+    target_g = target.sa_g(periods)
+    res = scale_to_target(spectra_g, periods, target_g, method)
+    high = {i: f for i, f in res.factors.items() if f > max_scale}
+    notes = []
+    if high:
+        listed = ", ".join(f"{i} x{f:.3g}" for i, f in high.items())
+        message = (f"scale factors above {max_scale:g} ({listed}): records scaled this much change "
+                   "their character; choose records closer to the target")
+        if max_scale_error:
+            raise InputError(f"--max-scale-error: {message}")
+        notes.append(message)
+    scaled = {i: tuple(float(v) for v in np.asarray(s) * res.factors[i]) for i, s in spectra_g.items()}
+    return SuiteScaling(method=method, band_s=res.band_s, factors=res.factors,
+                        min_mean_ratio=res.min_mean_ratio, periods_s=tuple(periods.tolist()),
+                        target_g=tuple(target_g.tolist()), damping=target.damping,
+                        target=target.description, spectra_g=scaled, max_scale=max_scale,
+                        warnings=tuple(notes), pairs=pairs)
+
+
+def _checked(band: tuple[float, float], method: str, max_scale: float, target: TargetSpectrum) -> np.ndarray:
+    if method not in METHODS:
+        raise ParameterError("--scaling", method, " or ".join(METHODS))
+    if not (isinstance(max_scale, (int, float)) and math.isfinite(max_scale) and max_scale > 0):
+        raise ParameterError("--max-scale", max_scale, "a positive scale factor")
+    return band_periods(band[0], band[1], target.own_periods)
+
+
+def scale_records(records: Sequence[Record], target: TargetSpectrum, band: tuple[float, float], *,
+                  method: str = "individual", max_scale: float = MAX_SCALE,
+                  max_scale_error: bool = False) -> SuiteScaling:
+    """Factors for ``records`` so that their mean spectrum is nowhere below ``target`` in ``band``.
+
+    band : (T1, T2) [s]; method : individual (default) or suite; factors above ``max_scale``
+    are a warning, or with ``max_scale_error`` an InputError. Apply with ``SuiteScaling.apply``.
+    """
+    periods = _checked(band, method, max_scale, target)
+    names = [r.name for r in records]
+    if len(set(names)) != len(names):
+        raise InputError(f"target-spectrum scaling: two records share a name ({', '.join(names)}); "
+                         "each needs its own factor")
+    spectra = {r.name: response_spectrum(r.acceleration_mps2, r.dt_s, periods, target.damping).psa / G
+               for r in records}
+    return _scale(spectra, periods, target, method, max_scale, max_scale_error, pairs=False)
+
+
+def scale_pairs(pairs: Mapping[str, tuple[Record, Record]], target: TargetSpectrum,
+                band: tuple[float, float], *, method: str = "individual", max_scale: float = MAX_SCALE,
+                max_scale_error: bool = False) -> SuiteScaling:
+    """One factor per horizontal pair ``{id: (component 1, component 2)}`` on its RotD100
+    spectrum (same rules as :func:`scale_records`); both components get the pair's factor."""
+    periods = _checked(band, method, max_scale, target)
+    spectra = {}
+    for pid, (a, b) in pairs.items():
+        if a.dt_s != b.dt_s:
+            raise InputError(f"pair {pid}: components with time steps {a.dt_s:g} s and {b.dt_s:g} s")
+        spectra[pid] = rotd100(a.acceleration_mps2, b.acceleration_mps2, a.dt_s, periods, target.damping) / G
+    return _scale(spectra, periods, target, method, max_scale, max_scale_error, pairs=True)
+
+
+def secant_periods(design: Design, peak_displacements_m: Sequence[float]) -> list[dict[str, Any]]:
+    """The secant period ``2 pi sqrt(m D / (F_r(D) + F_D))`` [s] at the design displacements:
+    the harmonic check's peak (when the design has one) and the mean of ``peak_displacements_m``
+    [m] (the suite's ARI peaks). A guide to the scaling band (see the README)."""
+    bearing = design.model()
+    out = []
+    candidates = [("harmonic check peak displacement", design.peak_displacement_m)]
+    if peak_displacements_m:
+        candidates.append(("suite mean peak displacement", float(np.mean(peak_displacements_m))))
+    for source, D in candidates:
+        if D is not None and D > 0:
+            out.append({"from": source, "design_displacement_m": D, "T_s": secant_period(bearing, D)})
+    return out
