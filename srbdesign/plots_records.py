@@ -69,3 +69,27 @@ def plot_spectra(
     if not many:
         ax.legend()
     return save(fig, out, force=force)
+
+
+def plot_scaling(scaling, out: str | Path, force: bool = False) -> Path:
+    """Target-spectrum scaling (a :class:`~srbdesign.design.scaling.SuiteScaling`): the target,
+    each scaled spectrum and the suite mean over the band, Sa [g] vs period [s] -> PNG/SVG
+    (the folder is made, as for the other verify figures)."""
+    Path(out).parent.mkdir(parents=True, exist_ok=True)
+    out = _check_out(out)
+    T = np.asarray(scaling.periods_s)
+    fig, ax = pyplot().subplots(figsize=(8, 5))
+    for name, sa in scaling.spectra_g.items():
+        ax.plot(T, sa, lw=0.6, color="0.6", label=None)
+    ax.plot([], [], lw=0.6, color="0.6", label=f"scaled records ({len(scaling.spectra_g)})")
+    ax.plot(T, scaling.mean_g, lw=2.0, color="C0", label="suite mean")
+    ax.plot(T, scaling.target_g, lw=2.0, ls="--", color="C3", label="target")
+    ax.set_xscale("log")
+    ax.xaxis.set_major_formatter(pyplot().matplotlib.ticker.ScalarFormatter())
+    ax.set_xlabel("period T [s]")
+    ax.set_ylabel("pseudo-spectral acceleration [g]")
+    ax.set_title(f"{scaling.method} scaling, band {scaling.band_s[0]:g}-{scaling.band_s[1]:g} s, "
+                 f"min mean/target {scaling.min_mean_ratio:.3f}")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend()
+    return save(fig, out, force=force)

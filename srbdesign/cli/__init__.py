@@ -47,6 +47,9 @@ from srbdesign.cli.verify import register as _register_verify  # noqa: E402
 
 _register_verify(app)
 from srbdesign.cli.records import records_app  # noqa: E402
+from srbdesign.cli.records_motions import register as _register_records_motions  # noqa: E402
+
+_register_records_motions(records_app)
 app.add_typer(records_app, name="records")
 from srbdesign.cli.run import register as _register_run  # noqa: E402
 

@@ -204,7 +204,8 @@ def spectrum(
     scale_pga: ScaleOpt = None,
     force: ForceOpt = False,
 ) -> None:
-    """Pseudo-acceleration response spectra (exact piecewise-linear, Nigam-Jennings)."""
+    """Pseudo-acceleration response spectra PSA and the absolute-acceleration ordinate SA
+    (peak |u'' + a_g|) (exact piecewise-linear, Nigam-Jennings)."""
     from srbdesign.core.spectrum import default_periods, response_spectrum
     from srbdesign.errors import ParameterError
     from srbdesign.io.lookup import resolve_records
@@ -221,11 +222,11 @@ def spectrum(
     spectra = []
     for record in result.records:
         s = response_spectrum(record.acceleration_mps2, record.dt_s, periods, damping)
-        spectra.append((record, s.psa / G, s.sd))
+        spectra.append((record, s.psa / G, s.sd, s.sa / G))
     if plot is not None:
         from srbdesign.plots_records import plot_spectra
 
-        plot_spectra(periods, [(r.name, psa) for r, psa, _ in spectra], plot, damping, force=force)
+        plot_spectra(periods, [(r.name, psa) for r, psa, *_ in spectra], plot, damping, force=force)
     if json:
         print_json(
             {
@@ -237,9 +238,10 @@ def spectrum(
                         "pga_g": r.pga_g,
                         "psa_g": psa,
                         "sd_m": sd,
+                        "sa_g": sa,
                         "scale_factor": r.metadata.get("scale_factor", 1.0),
                     }
-                    for r, psa, sd in spectra
+                    for r, psa, sd, sa in spectra
                 ],
                 "missing": result.missing,
                 "warnings": result.warnings,
@@ -250,15 +252,16 @@ def spectrum(
     table.add_column("Record")
     table.add_column(_t("PGA [g]"), justify="right")
     table.add_column(_t("peak PSA [g]"), justify="right")
+    table.add_column(_t("SA there [g]"), justify="right")
     table.add_column(_t("at T [s]"), justify="right")
     shown = [t for t in _REPORT_PERIODS if periods[0] <= t <= periods[-1]]
     for t in shown:
         table.add_column(f"T={t:g} s", justify="right")
-    for record, psa, _ in spectra:
+    for record, psa, _, sa in spectra:
         k = int(np.argmax(psa))
         cells = [f"{np.interp(np.log(t), np.log(periods), psa):.3f}" for t in shown]
         table.add_row(
-            *map(_t, (record.name, f"{record.pga_g:.3f}", f"{psa[k]:.3f}", f"{periods[k]:.3f}", *cells))
+            *map(_t, (record.name, f"{record.pga_g:.3f}", f"{psa[k]:.3f}", f"{sa[k]:.3f}", f"{periods[k]:.3f}", *cells))
         )
     console.print(table)
     if plot is not None:

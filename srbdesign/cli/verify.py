@@ -27,8 +27,14 @@ from srbdesign.cli.common import (
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, err_console, print_json,
     print_warnings,
 )
+from srbdesign.cli.motions import (
+    ColumnOpt, DesignSpectrumOpt, DtOpt, MaxScaleErrorOpt, MaxScaleOpt, ScaleBandOpt, ScalingOpt,
+    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, target_of, text_options,
+)
+from srbdesign.cli.motions import checked as checked_option
 from srbdesign.errors import InputError
 from srbdesign.io.files import MARKER, guard_output
+from srbdesign.options import OPTIONS
 
 DEFAULT_DESIGN = Path("design.yaml")
 
@@ -59,12 +65,20 @@ def verify_command(
     out: Annotated[Optional[Path], typer.Option("--out", help="Write the (adjusted) design here.")] = None,
     force: force_option("--out, --csv and --plot files") = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
-    plot: Annotated[Optional[Path], typer.Option("--plot", help="Write loops and histories per record (PNG) into this directory.")] = None,
+    plot: Annotated[Optional[Path], typer.Option("--plot", help="Write loops and histories per record (PNG) into this directory (and the scaling figure).")] = None,
+    target_spectrum: TargetSpectrumOpt = None,
+    design_spectrum: DesignSpectrumOpt = None,
+    scale_band: ScaleBandOpt = None,
+    scaling: ScalingOpt = OPTIONS["scaling"].default,
+    max_scale: MaxScaleOpt = OPTIONS["max_scale"].default,
+    max_scale_error: MaxScaleErrorOpt = False,
+    dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,
+    units: UnitsOpt = OPTIONS["units"].default, skip_rows: SkipRowsOpt = 0,
     as_json: JsonOpt = False,
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
     IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24)."""
-    from srbdesign.design import resolve_design, verify_records
+    from srbdesign.design import check_scaling_choice, prepare_records, resolve_design, verify_records
     from srbdesign.io.lookup import resolve_records
 
     specs = list(records or []) + list(more_records or [])
@@ -80,14 +94,21 @@ def verify_command(
                   beta_max=beta_max, beta_tol=beta_tol)
     document, source = _design_file(design, options)
     checked, overridden, notes = resolve_design(document, options, sizing)
-    rs = resolve_records(specs, records_dir, scale_pga=scale_pga)
-    progress_cb, finish = _progress(len(rs.records), as_json)
+    target_sa = target_of(target_spectrum, design_spectrum)
+    check_scaling_choice(scale_pga, target_sa)
+    rs = resolve_records(specs, records_dir, scale_pga=scale_pga,
+                         text_options=text_options(dt, time_column, column, units, skip_rows))
+    prepared = prepare_records(rs.records, target=target_sa, band=band_of(scale_band),
+                               method=checked_option("scaling", scaling), max_scale=max_scale,
+                               max_scale_error=max_scale_error)
+    progress_cb, finish = _progress(len(prepared.records), as_json)
     try:
-        result = verify_records(checked, rs.records, tolerance=tolerance, criterion=criterion,
+        result = verify_records(checked, prepared.records, tolerance=tolerance, criterion=criterion,
                                 adjust=adjust, beta_tol=beta_tol, keep_histories=plot is not None,
-                                progress=progress_cb, warnings=list(notes) + list(rs.warnings),
+                                progress=progress_cb,
+                                warnings=list(notes) + list(rs.warnings) + list(prepared.warnings),
                                 design_source=source, overridden=tuple(overridden),
-                                missing=tuple(rs.missing))
+                                missing=tuple(rs.missing), scaling=prepared.scaling)
     finally:
         finish()
     doc = result.to_dict()
@@ -112,7 +133,11 @@ def verify_command(
         from srbdesign.plots import verify_record_figures
 
         figs = []
-        by_name = {r.name: r for r in rs.records}
+        if result.scaling is not None:
+            from srbdesign.plots_records import plot_scaling
+
+            figs.append(str(plot_scaling(result.scaling, plot / "scaling.png", force=force)))
+        by_name = {r.name: r for r in prepared.records}
         for rid, (ari, irm) in result.responses.items():
             figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta,
                                                             force=force)]
@@ -155,7 +180,7 @@ def _progress(n: int, quiet: bool):
 
 CSV_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
                "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
-               "left_arc_range", "passed"]
+               "left_arc_range", "passed", "scale_factor"]
 
 
 def _write_csv(path: Path, rows: list[dict]) -> None:
@@ -198,6 +223,7 @@ def _show(res: dict) -> None:
     console.print(f"design (from {res['design_source']}) {verdict}: suite {res['criterion']} "
                   f"{res['suite_value_g']:.4f} g against {res['limit_g']:.4f} g "
                   f"(headroom {res['headroom_pct']:.1f} %)", highlight=False)
+    _show_scaling(res)
     for o in res["overridden"]:
         console.print(f"  overridden: {o}", highlight=False)
     if res["missing"]:
@@ -218,6 +244,23 @@ def _show(res: dict) -> None:
             console.print(f"  wrote {res[key]}", highlight=False)
     if "figures" in res:
         console.print(f"  wrote {len(res['figures'])} figures", highlight=False)
+
+
+def _show_scaling(res: dict) -> None:
+    """Scale factors, the suite-mean / target ratio at its minimum, the secant periods."""
+    sc = res.get("scaling")
+    if sc is not None:
+        t = Table(title=f"scaling ({sc['method']}), band {sc['band_s'][0]:g}-{sc['band_s'][1]:g} s")
+        t.add_column("record")
+        t.add_column("scale factor", justify="right")
+        for rid, f in sc["factors"].items():
+            t.add_row(rid, f"{f:.4f}", style="bold red" if f > sc["max_scale"] else None)
+        console.print(t)
+        console.print(f"  target: {sc['target']}, damping {sc['damping']:g}; suite-mean / target "
+                      f"spectrum over the band: minimum {sc['min_mean_ratio']:.3f}", highlight=False)
+    for s in res["secant_periods"]:
+        console.print(f"  secant period {s['T_s']:.3f} s at D = {s['design_displacement_m']:.4f} m "
+                      f"({s['from']})", highlight=False)
 
 
 def register(app: typer.Typer) -> None:

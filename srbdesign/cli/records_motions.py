@@ -1,0 +1,114 @@
+"""``srbdesign records floor`` and ``srbdesign records convert``: records as engineers prepare
+them (issue 13). Both write a YAML record (the schema of :mod:`srbdesign.io.yaml_record`, units g,
+same dt) atomically, with the provenance in ``metadata``; ``verify`` then runs it like any record.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+from rich.table import Table
+from rich.text import Text
+
+from srbdesign.cli.common import JsonOpt, command_boundary, console, force_option, print_json, print_warnings
+from srbdesign.cli.motions import (
+    ColumnOpt, DtOpt, SkipRowsOpt, TimeColumnOpt, UnitsOpt, checked, text_options,
+)
+from srbdesign.options import OPTIONS
+
+RecordsDirOpt = Annotated[Optional[Path], typer.Option(
+    "--records-dir", help="Directory with the record files (else $SRBDESIGN_RECORDS, else ./records).")]
+ForceOpt = force_option("--out")
+
+
+def _write(record, out: Path, force: bool, command: str) -> str | None:
+    """Write ``record`` to ``out`` (YAML, g) unless a file srbdesign did not write is there."""
+    from srbdesign.io.files import MARKER, guard_output
+    from srbdesign.io.yaml_record import write_yaml_record
+
+    note = guard_output(out, force=force)
+    write_yaml_record(record, out, comment=f"{MARKER}: {command}")
+    return note
+
+
+def _summary(record, ground, out: Path | None) -> dict:
+    return {"name": record.name, "from": ground.name, "npts": record.npts, "dt_s": record.dt_s,
+            "pga_g": record.pga_g, "ground_pga_g": ground.pga_g, "metadata": dict(record.metadata),
+            "out": None if out is None else str(out)}
+
+
+def _print(doc: dict, title: str) -> None:
+    t = Table(title=title, show_header=False)
+    t.add_column("field")
+    t.add_column("value")
+    labels = {"name": "name", "from": "from", "npts": "NPTS", "dt_s": "DT [s]", "pga_g": "PGA [g]",
+              "ground_pga_g": "ground PGA [g]"}
+    for key, label in labels.items():
+        value = doc[key]
+        t.add_row(Text(label), Text(f"{value:.6g}" if isinstance(value, float) else str(value)))
+    for key in ("modes", "units", "source"):
+        if key in doc["metadata"]:
+            t.add_row(Text(key), Text(str(doc["metadata"][key])))
+    console.print(t)
+    console.print(f"wrote {doc['out']}" if doc["out"] else "no --out given: nothing written", highlight=False)
+
+
+def floor_command(
+    record: Annotated[str, typer.Argument(help="The ground record: an ID (FF-7), a file or a glob matching one file.")],
+    period: Annotated[Optional[float], typer.Option("--period", help=OPTIONS["floor_period"].help)] = None,
+    damping: Annotated[Optional[float], typer.Option("--damping", help=OPTIONS["floor_damping"].help)] = None,
+    modes: Annotated[Optional[str], typer.Option("--modes", help=OPTIONS["modes"].help)] = None,
+    out: Annotated[Optional[Path], typer.Option("--out", help="Write the floor record (YAML, g) here.")] = None,
+    records_dir: RecordsDirOpt = None,
+    dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,
+    units: UnitsOpt = OPTIONS["units"].default, skip_rows: SkipRowsOpt = 0,
+    force: ForceOpt = False,
+    as_json: JsonOpt = False,
+) -> None:
+    """Floor motion a_g + sum_i G_i x_i'' of linear building modes under a ground record (one
+    mode: its absolute acceleration), as a YAML record with the record's dt."""
+    from srbdesign.design import floor_record, modes_from
+    from srbdesign.io.lookup import resolve_record
+
+    chosen = modes_from(checked("floor_period", period), checked("floor_damping", damping), None, modes)
+    ground = resolve_record(record, records_dir=records_dir,
+                            text_options=text_options(dt, time_column, column, units, skip_rows))
+    floor = floor_record(ground, chosen)
+    notes = list(ground.warnings)
+    if out is not None:
+        notes += [n for n in [_write(floor, out, force, "srbdesign records floor")] if n]
+    print_warnings(notes)
+    doc = _summary(floor, ground, out)
+    if as_json:
+        print_json(doc)
+    else:
+        _print(doc, f"floor motion of {ground.name}")
+
+
+def convert_command(
+    file: Annotated[Path, typer.Argument(help="A column text record (.csv, .tsv, .txt, .dat), or any record file.")],
+    out: Annotated[Path, typer.Option("--out", help="The YAML record to write (units g).")],
+    dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,
+    units: UnitsOpt = OPTIONS["units"].default, skip_rows: SkipRowsOpt = 0,
+    force: ForceOpt = False,
+    as_json: JsonOpt = False,
+) -> None:
+    """Convert a CSV/TSV/whitespace column record (or an AT2 file) to a YAML record in g."""
+    from srbdesign.io.lookup import read_record
+
+    rec = read_record(file, text_options(dt, time_column, column, units, skip_rows))
+    notes = list(rec.warnings) + [n for n in [_write(rec, out, force, "srbdesign records convert")] if n]
+    print_warnings(notes)
+    doc = _summary(rec, rec, out)
+    if as_json:
+        print_json(doc)
+    else:
+        _print(doc, f"record {rec.name}")
+
+
+def register(records_app: typer.Typer) -> None:
+    """Add ``floor`` and ``convert`` to ``srbdesign records``."""
+    records_app.command("floor")(command_boundary(floor_command))
+    records_app.command("convert")(command_boundary(convert_command))
