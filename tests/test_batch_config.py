@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from srbdesign.batch import load_config
+from srbdesign.study.runner import load_config
 from srbdesign.cli import app
 from srbdesign.errors import ConfigError
 

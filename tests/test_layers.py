@@ -1,8 +1,9 @@
 """The layer boundaries of STYLE.md and issue 9, checked statically over every module.
 
 Order (a module may import only its own layer and those below it):
-units, errors, options < core < io < design < report, study, top-level modules < cli.
-typer/rich only in cli/, YAML only in io/, matplotlib only in the figure modules; no module
+units, errors, options < core < io < design < report < study < cli
+(report sits below study because the batch runner writes the report and its figures).
+typer/rich only in cli/, YAML only in io/, matplotlib only in report/; no module
 imports another module's private ``_names``."""
 
 import ast
@@ -41,12 +42,11 @@ def test_core_loads_no_cli_yaml_plotting_or_numba_at_run_time():
 
 
 PKG = CORE.parent
-#: layer of each top-level name under srbdesign (modules not yet moved into report/ or study/
-#: sit between design and cli)
-LAYERS = {"units": 0, "errors": 0, "options": 0, "core": 1, "io": 2, "design": 3, "cli": 5}
-MIDDLE = 4
-ONLY_IN = {"typer": ("cli",), "rich": ("cli",), "click": ("cli",), "yaml": ("io",)}
-PLOTTING = ("plots", "plots_records", "batch_figures")
+#: layer of each top-level name under srbdesign; a module outside these is an error
+LAYERS = {"units": 0, "errors": 0, "options": 0, "core": 1, "io": 2, "design": 3, "report": 4,
+          "study": 5, "cli": 6}
+ONLY_IN = {"typer": ("cli",), "rich": ("cli",), "click": ("cli",), "yaml": ("io",),
+           "matplotlib": ("report",)}
 
 
 def _modules():
@@ -56,7 +56,13 @@ def _modules():
 
 
 def _layer(parts) -> int:
-    return LAYERS.get(parts[0], MIDDLE)
+    return LAYERS[parts[0]]
+
+
+def test_every_module_has_a_layer():
+    stray = ["/".join(parts) for _, parts in _modules()
+             if parts not in (("__init__",), ("__main__",)) and parts[0] not in LAYERS]
+    assert stray == []
 
 
 def _imports(path):
@@ -93,8 +99,6 @@ def test_third_party_libraries_stay_in_their_layer():
             top = module.split(".")[0]
             if top in ONLY_IN and parts[0] not in ONLY_IN[top]:
                 bad.append(f"{'/'.join(parts)} imports {top}")
-            if top == "matplotlib" and parts[-1] not in PLOTTING:
-                bad.append(f"{'/'.join(parts)} imports matplotlib")
     assert bad == []
 
 

@@ -149,7 +149,7 @@ def show(
     record = resolve_record(spec, records_dir=records_dir, scale_pga=scale_pga)
     _warn(record.warnings)
     if plot is not None:
-        from srbdesign.plots_records import plot_record
+        from srbdesign.report.record_figures import plot_record
 
         plot_record(record.name, record.time, record.acceleration_g, record.velocity_mps, plot, force=force)
     summary = _record_summary(record)
@@ -223,7 +223,7 @@ def spectrum(
         s = response_spectrum(record.acceleration_mps2, record.dt_s, periods, damping)
         spectra.append((record, s.psa / G, s.sd))
     if plot is not None:
-        from srbdesign.plots_records import plot_spectra
+        from srbdesign.report.record_figures import plot_spectra
 
         plot_spectra(periods, [(r.name, psa) for r, psa, _ in spectra], plot, damping, force=force)
     if json:

@@ -73,7 +73,7 @@ def sweep_command(
     as_json: JsonOpt = False,
 ) -> None:
     """A parameter study: peaks against one parameter (and Err/R indices against a baseline)."""
-    from srbdesign.batch import config_from_dict, exit_code, prepare_output, run_configs
+    from srbdesign.study.runner import config_from_dict, exit_code, prepare_output, run_configs
 
     job = {"name": "sweep", "kind": "sweep", "parameter": parameter, "values": parse_values("--values", values)}
     if series is not None:

@@ -109,7 +109,7 @@ def verify_command(
         _write_csv(csv_path, doc["records"])
         doc["csv"] = str(csv_path)
     if plot is not None:
-        from srbdesign.plots import verify_record_figures
+        from srbdesign.report.figures import verify_record_figures
 
         figs = []
         by_name = {r.name: r for r in rs.records}

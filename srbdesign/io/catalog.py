@@ -10,6 +10,7 @@ are downloaded and under which name they go into a records directory.
 from __future__ import annotations
 
 import functools
+import math
 import re
 from dataclasses import dataclass, replace
 from importlib import resources
@@ -253,3 +254,12 @@ def attach_catalog(record: Record, entry: CatalogEntry) -> Record:
                 "results use the file's values"
             )
     return replace(record, name=entry.id, metadata=meta, warnings=tuple(warnings))
+
+
+def record_number(record_id: str) -> tuple:
+    """Sort key of a record by its number in Tables 2 and 3 (FF before NF, then No.)."""
+    head, _, tail = record_id.partition("-")
+    try:
+        return (head, int(tail))
+    except ValueError:
+        return (head, math.inf)

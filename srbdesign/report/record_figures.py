@@ -1,6 +1,6 @@
 """Plots of ground-motion records and their response spectra (matplotlib, Agg backend).
 
-matplotlib is imported inside the functions (through :mod:`srbdesign.plots`) so that the CLI
+matplotlib is imported inside the functions (through :mod:`srbdesign.report.figures`) so that the CLI
 starts fast and ``core``/``io`` never load it. Inputs are already in the units shown: [s], [g], [m/s].
 """
 
@@ -12,7 +12,7 @@ from typing import Sequence
 import numpy as np
 
 from srbdesign.errors import InputError
-from srbdesign.plots import pyplot, save
+from srbdesign.report.figures import pyplot, save
 
 
 def _check_out(out: str | Path) -> Path:

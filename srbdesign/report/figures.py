@@ -200,7 +200,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
     """R_a and R_d (eqs 23, 24) per record, ordered by No., PGA and PGV (Figures 20, 21).
 
     ``series``: (label, colour, rows) with rows of id, pga_g, pgv_mps and the two indices [%]."""
-    from srbdesign.sweep import record_number
+    from srbdesign.io.catalog import record_number
 
     plt = pyplot()
     fig, axes = plt.subplots(2, 3, figsize=(15, 7.5), sharey="row")

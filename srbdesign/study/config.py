@@ -30,10 +30,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from srbdesign import sweep as sw
+from srbdesign.study import sweep as sw
 from srbdesign.errors import ConfigError
 from srbdesign.io.catalog import normalise_id
-from srbdesign.batch_records import RecordResolver
+from srbdesign.study.records import RecordResolver
 from srbdesign.options import BETA_SEARCH_DEFAULTS
 
 KINDS = ("size", "verify", "analyze", "sweep")

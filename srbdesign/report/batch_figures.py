@@ -4,13 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from srbdesign import sweep as sw
+from srbdesign.design.analysis import bearing_from_options
+from srbdesign.units import G
 from srbdesign.io.catalog import normalise_id
 
 # --- figures -----------------------------------------------------------------------------------
 
 def _model_color(model: str, cmap: str, shade):
-    from srbdesign import plots
+    from srbdesign.report import figures as plots
 
     if model == "SRB":
         return plots.SRB_COLOR
@@ -21,7 +22,7 @@ def _model_color(model: str, cmap: str, shade):
 
 def figure_specs(p: dict) -> list[tuple]:
     """A job's figures as (relative path, plots function name, args, kwargs): one task each."""
-    from srbdesign import plots
+    from srbdesign.report import figures as plots
 
     rel_dir = Path("figures") / p["name"]
     specs: list[tuple] = []
@@ -67,7 +68,7 @@ def figure_specs(p: dict) -> list[tuple]:
 
 def draw_figure(out: str, spec: tuple) -> str:
     """Draw one figure spec into the output folder ``out``; return its relative path."""
-    from srbdesign import plots
+    from srbdesign.report import figures as plots
 
     rel, fn, args, kw = spec
     getattr(plots, fn)(Path(out) / rel, *args, **kw)
@@ -83,7 +84,7 @@ def _fmt_value(v: float) -> str:
 
 
 def _harmonic_sweep_figures(p: dict, emit) -> None:
-    from srbdesign import plots
+    from srbdesign.report import figures as plots
 
     doc, plot, study, s = p["doc"], p["plot"], p["study"], p["sweep"]
     sym, axis = doc["symbol"], doc["axis"]
@@ -189,12 +190,12 @@ def _by_rank(colors: list, keys: list) -> list:
 
 
 def _eq10_constant(doc: dict) -> float:
-    b = sw.bearing_from_options(doc["bearing"])
-    return b.constant_acceleration / sw.G
+    b = bearing_from_options(doc["bearing"])
+    return b.constant_acceleration / G
 
 
 def _record_sweep_figures(p: dict, emit) -> None:
-    from srbdesign import plots
+    from srbdesign.report import figures as plots
 
     doc, plot, study, s = p["doc"], p["plot"], p["study"], p["sweep"]
     sym = doc["symbol"]

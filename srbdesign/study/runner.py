@@ -1,6 +1,6 @@
 """Batch configs for ``srbdesign run``: run the validated jobs in parallel and write
-deterministic results (validation: :mod:`srbdesign.batch_config`; figures:
-:mod:`srbdesign.batch_figures`).
+deterministic results (validation: :mod:`srbdesign.study.config`; figures:
+:mod:`srbdesign.report.batch_figures`).
 
 Execution: every job (and every sweep point) becomes a task; tasks run in a process pool
 (``jobs`` workers) or in this process (``jobs=1``); results are merged by task key, so the
@@ -17,11 +17,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from srbdesign import sweep as sw
-from srbdesign.batch_config import (  # noqa: F401 (load_config, config_from_dict re-exported)
+from srbdesign.study import sweep as sw
+from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dict re-exported)
     OUTPUT_MARKER_FILE, Config, Job, config_from_dict, load_config,
 )
-from srbdesign.batch_figures import draw_figure, figure_specs
+from srbdesign.report.batch_figures import draw_figure, figure_specs
 from srbdesign.errors import OutputExistsError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import MARKER
@@ -107,7 +107,7 @@ def _run_job(payload: dict) -> dict:
             exc = sw.harmonic_from_options(o)
             info = harmonic_info(exc)
         doc, r = analyze(bearing, exc, info)
-        loop = sw._last_cycles(r, exc.T_g) if payload.get("record") is None else \
+        loop = sw.last_cycles(r, exc.T_g) if payload.get("record") is None else \
             {"x": r.x, "v": r.v, "a_g": r.a_abs / sw.G}
         hist = {"t": r.t, "x": r.x, "a_g": r.a_abs / sw.G}
         return {"doc": doc, "plot": {"loops": loop, "history": hist}}
@@ -124,7 +124,7 @@ def _size_loops(design) -> dict:
     exc = Harmonic(h.A_g_g * sw.G, h.T_g_s, h.T_0_s, h.T_s, h.samples_per_cycle)
     out = {}
     for label, beta in (("ARI", b.beta), ("IRM", 0.0)):
-        out[label] = sw._last_cycles(simulate(b.with_beta(beta), exc), exc.T_g)
+        out[label] = sw.last_cycles(simulate(b.with_beta(beta), exc), exc.T_g)
     return out
 
 
@@ -280,7 +280,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
     ``progress(stage, done_increment, total)`` is called as tasks finish.
     Returns, per config, its job results (in config order).
     """
-    from srbdesign import report as report_mod
+    from srbdesign.report import document as report_mod
 
     registry: dict = {}
     plans: list[tuple[Config, Job, list]] = []

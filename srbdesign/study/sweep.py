@@ -19,10 +19,8 @@ acceleration under the series' harmonic stays at or below the target
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
-import numpy as np
 
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.units import G
@@ -95,7 +93,7 @@ def max_beta_key(opts: dict, target_g: float, beta_tol: float, scan_step: float,
 
 # --- running one key -------------------------------------------------------------------------
 
-def _last_cycles(resp, T_g: float, n: int = 3) -> dict:
+def last_cycles(resp, T_g: float, n: int = 3) -> dict:
     """The loops of the last ``n`` cycles: ``t >= T - n T_g`` (Figures 5-7, 10, 13, 16)."""
     sel = resp.t >= resp.t[-1] - n * T_g - 1e-12
     return {"x": resp.x[sel].copy(), "v": resp.v[sel].copy(), "a_g": resp.a_abs[sel] / G}
@@ -121,7 +119,7 @@ def run_task(key: tuple, registry: dict | None = None) -> dict:
                "model": bearing.describe()["model"], "warnings": list(bearing.warnings)}
         if loops:
             if exc_opts is not None:
-                out["loop"] = _last_cycles(r, exc.T_g)
+                out["loop"] = last_cycles(r, exc.T_g)
             else:
                 out["loop"] = {"x": r.x.copy(), "v": r.v.copy(), "a_g": r.a_abs / G, "t": r.t.copy()}
         return out
@@ -323,17 +321,3 @@ def _record_summary(rows: list[dict], compare: str | None) -> dict:
             continue
         out[name] = {"records": len(rs), **{k: _stats([r.get(k) for r in rs]) for k in keys}}
     return out
-
-
-def record_number(record_id: str) -> tuple:
-    """Sort key of a record by its number in Tables 2 and 3 (FF before NF, then No.)."""
-    head, _, tail = record_id.partition("-")
-    try:
-        return (head, int(tail))
-    except ValueError:
-        return (head, math.inf)
-
-
-def loops_arrays(loop: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(x [m], v [m/s], a [g]) of a kept loop."""
-    return loop["x"], loop["v"], loop["a_g"]
