@@ -128,3 +128,26 @@ def test_text_records_in_the_lookup(tmp_path):
     assert math.isclose(rs.records[0].dt_s, 0.01, rel_tol=1e-12)
     with pytest.raises(RecordFormatError, match="needs --dt"):
         resolve_records([str(f)])
+
+
+def test_batch_floor_block_turns_every_record_into_its_floor_motion(tmp_path):
+    # a verify job's floor: block applies core.floor to each record (the same function as
+    # records floor: identical arrays); its problems are listed with their key paths
+    from srbdesign.errors import ConfigError
+    from srbdesign.study.runner import load_config
+    from records_fixtures import EXAMPLES
+
+    pulse = EXAMPLES / "pulse.yaml"
+    cfg_path = tmp_path / "study.yaml"
+    cfg_path.write_text(f"jobs:\n  - {{name: v, kind: verify, records: [{pulse}], beta: 0.1, target: 1,"
+                        " floor: {period: 0.5, damping: 0.05}}\n")
+    job = load_config(cfg_path).jobs[0]
+    expected = floor_record(read_record(pulse), modes_from(period=0.5, damping=0.05))
+    assert [r.name for r in job.records] == ["pulse-floor"]
+    assert np.array_equal(job.records[0].acceleration_g, expected.acceleration_g)
+    cfg_path.write_text(f"jobs:\n  - {{name: v, kind: verify, records: [{pulse}], beta: 0.1, target: 1,"
+                        " floor: {period: -1, dampin: 0.05}}\n")
+    with pytest.raises(ConfigError) as info:
+        load_config(cfg_path)
+    text = str(info.value)
+    assert "jobs[0].floor.period" in text and "jobs[0].floor.dampin" in text

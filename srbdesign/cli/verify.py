@@ -134,7 +134,7 @@ def verify_command(
 
         figs = []
         if result.scaling is not None:
-            from srbdesign.plots_records import plot_scaling
+            from srbdesign.report.record_figures import plot_scaling
 
             figs.append(str(plot_scaling(result.scaling, plot / "scaling.png", force=force)))
         by_name = {r.name: r for r in prepared.records}

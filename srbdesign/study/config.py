@@ -35,6 +35,7 @@ from srbdesign.errors import ConfigError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.study.records import RecordResolver
 from srbdesign.options import BETA_SEARCH_DEFAULTS
+from srbdesign.study.floor_block import floor_modes
 
 KINDS = ("size", "verify", "analyze", "sweep")
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
@@ -79,7 +80,7 @@ VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list
                "tolerance": num("zero or a positive fraction (0.2 = 20 %)", 0),
                "criterion": choice("auto", "max", "mean"), "adjust": boolean,
                "beta_tol": num("a positive tolerance on beta", 0, lo_open=True),
-               "record_figures": boolean}
+               "record_figures": boolean, "floor": None}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
@@ -367,6 +368,12 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
             job.records, job.missing, job.record_warnings = recs
             if not job.records:
                 col.bad(where["records"], o["records"], "at least one available record")
+    if "floor" in o:
+        modes = floor_modes(col, where["floor"], o["floor"], _check_value)
+        if modes is not None and job.records:
+            from srbdesign.design.floor import floor_records
+
+            job.records = floor_records(job.records, modes)
     if "design" in o:
         ref = o["design"]
         if size_jobs is not None and ref in size_jobs:

@@ -29,8 +29,9 @@ from srbdesign.io.files import MARKER
 # --- tasks -------------------------------------------------------------------------------------
 
 def record_key(rec) -> str:
-    """Registry key of a (possibly scaled) record."""
-    return f"{rec.path or rec.name}|{rec.metadata.get('scale_factor', 1.0)!r}"
+    """Registry key of a (possibly scaled, possibly floor) record."""
+    floor = f"|floor {rec.metadata['modes']}" if "modes" in rec.metadata else ""
+    return f"{rec.path or rec.name}|{rec.metadata.get('scale_factor', 1.0)!r}{floor}"
 
 
 def record_columns(rec) -> dict:
