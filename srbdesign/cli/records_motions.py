@@ -55,6 +55,19 @@ def _print(doc: dict, title: str) -> None:
     console.print(f"wrote {doc['out']}" if doc["out"] else "no --out given: nothing written", highlight=False)
 
 
+def _finish(record, source, out: Path | None, force: bool, command: str, as_json: bool, title: str) -> None:
+    """Write ``record`` to ``out`` (if given), print the warnings, then the summary."""
+    notes = list(source.warnings)
+    if out is not None:
+        notes += [n for n in [_write(record, out, force, command)] if n]
+    print_warnings(notes)
+    doc = _summary(record, source, out)
+    if as_json:
+        print_json(doc)
+    else:
+        _print(doc, title)
+
+
 def floor_command(
     record: Annotated[str, typer.Argument(help="The ground record: an ID (FF-7), a file or a glob matching one file.")],
     period: Annotated[Optional[float], typer.Option("--period", help=OPTIONS["floor_period"].help)] = None,
@@ -75,16 +88,8 @@ def floor_command(
     chosen = modes_from(checked("floor_period", period), checked("floor_damping", damping), None, modes)
     ground = resolve_record(record, records_dir=records_dir,
                             text_options=text_options(dt, time_column, column, units, skip_rows))
-    floor = floor_record(ground, chosen)
-    notes = list(ground.warnings)
-    if out is not None:
-        notes += [n for n in [_write(floor, out, force, "srbdesign records floor")] if n]
-    print_warnings(notes)
-    doc = _summary(floor, ground, out)
-    if as_json:
-        print_json(doc)
-    else:
-        _print(doc, f"floor motion of {ground.name}")
+    _finish(floor_record(ground, chosen), ground, out, force, "srbdesign records floor", as_json,
+            f"floor motion of {ground.name}")
 
 
 def convert_command(
@@ -99,13 +104,7 @@ def convert_command(
     from srbdesign.io.lookup import read_record
 
     rec = read_record(file, text_options(dt, time_column, column, units, skip_rows))
-    notes = list(rec.warnings) + [n for n in [_write(rec, out, force, "srbdesign records convert")] if n]
-    print_warnings(notes)
-    doc = _summary(rec, rec, out)
-    if as_json:
-        print_json(doc)
-    else:
-        _print(doc, f"record {rec.name}")
+    _finish(rec, rec, out, force, "srbdesign records convert", as_json, f"record {rec.name}")
 
 
 def register(records_app: typer.Typer) -> None:
