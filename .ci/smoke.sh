@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# CI, second part: build a wheel, install it into a fresh virtual environment, and use the
+# installed tool from a folder outside the clone (issue 10: the wheel must work on its own).
+set -euo pipefail
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+shared="$(cd "$repo/.." && pwd)/shared/records/peer"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+python3 -m pip wheel -q --no-deps "$repo" -w "$work/wheel" >/dev/null
+python3 -m venv "$work/venv"
+"$work/venv/bin/python" -m pip install -q "$work"/wheel/*.whl
+cd "$work"
+srb="$work/venv/bin/srbdesign"
+"$srb" --version
+if "$work/venv/bin/python" -c "import numba" 2>/dev/null; then echo "numba is installed" >&2; exit 1; fi
+n=$("$srb" records list --json | "$work/venv/bin/python" -c "import json,sys; print(len(json.load(sys.stdin)['records']))")
+[ "$n" = 66 ] || { echo "records list shows $n records, expected 66" >&2; exit 1; }
+"$srb" size --pga 0.4 --target 0.1 --json > size.json
+if [ -d "$shared" ]; then
+    # exit 1 is a failing design (FF-24 exceeds the pass limit): what matters here is that the
+    # installed tool found, read and verified both records
+    "$srb" verify --records FF-7 FF-24 --records-dir "$shared" --json > verify.json || [ $? = 1 ]
+    "$work/venv/bin/python" -c "import json; d = json.load(open('verify.json')); assert [r['id'] for r in d['records']] == ['FF-7', 'FF-24'], d"
+    "$srb" run "$repo/configs/paper-design-example.yaml" --records-dir "$shared" --out "$work/run-out" --json > run.json
+else
+    echo "smoke: $shared not found: verify and run skipped" >&2
+fi
+echo "smoke: the installed wheel works outside the clone"
