@@ -182,3 +182,7 @@ def _fsync_dir(folder: Path) -> None:
         pass
     finally:
         os.close(fd)
+
+
+#: the name main used for text writes before :func:`atomic_write` (kept for callers of it)
+atomic_write_text = atomic_write
