@@ -30,15 +30,25 @@ err_console = Console(stderr=True, width=_width())
 
 
 def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:
-    """Decorator for typer commands: SrbdesignError -> message on stderr, exit code 1."""
+    """Decorator for typer commands: SrbdesignError -> message on stderr, exit code 1. So do the
+    failures of the machine rather than the input (MemoryError, an OSError such as an
+    unwritable or vanished path): one ``Error:`` line, never a traceback."""
 
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         try:
             return fn(*args, **kwargs)
         except SrbdesignError as exc:
-            typer.echo(f"Error: {exc}", err=True)
-            raise typer.Exit(code=1) from None
+            message = str(exc)
+        except MemoryError:
+            message = ("out of memory: the request is larger than this machine can hold; reduce "
+                       "it (duration, samples per cycle, periods, points), or lower "
+                       "$SRBDESIGN_MAX_MEMORY_MB so that srbdesign refuses it before allocating")
+        except OSError as exc:
+            where = f"{exc.filename}: " if exc.filename else ""
+            message = f"{where}{exc.strerror or exc}"
+        typer.echo(f"Error: {message}", err=True)
+        raise typer.Exit(code=1) from None
 
     return wrapper
 

@@ -18,7 +18,9 @@ from typing import Annotated, List, Optional
 import typer
 from rich.table import Table
 
-from srbdesign.cli.common import FolderForceOpt, command_boundary, console, err_console, print_json
+from srbdesign.cli.common import (
+    FolderForceOpt, command_boundary, console, err_console, print_json, print_warnings,
+)
 from srbdesign.errors import ConfigError, InputError
 
 
@@ -35,6 +37,11 @@ def run_command(
     from srbdesign.study.runner import exit_code, load_config, prepare_output, run_configs
 
     n_workers = jobs if jobs is not None else (os.cpu_count() or 1)
+    cpus = os.cpu_count() or 1
+    if n_workers > cpus:
+        print_warnings([f"--jobs {n_workers}: capped at the {cpus} CPU cores of this machine "
+                        "(more workers only compete for them)"])
+        n_workers = cpus
     if n_workers < 1:
         raise InputError(f"--jobs: got {n_workers}, expected at least 1 worker")
     problems: list[str] = []

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import csv
 import os
-import shutil
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,9 +21,10 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
     OUTPUT_MARKER_FILE, Config, Job, config_from_dict, load_config,
 )
 from srbdesign.report.batch_figures import draw_figure, figure_specs
-from srbdesign.errors import OutputExistsError, SrbdesignError
+from srbdesign.errors import ConfigError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
-from srbdesign.io.files import MARKER
+from srbdesign.io.files import MARKER, atomic_open, atomic_write
+from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
 # --- tasks -------------------------------------------------------------------------------------
 
@@ -256,24 +256,6 @@ def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | N
     return results
 
 
-def prepare_output(out: Path, force: bool = False) -> None:
-    """Create ``out`` (marked as srbdesign's); refuse a non-empty folder srbdesign did not write.
-    A folder srbdesign wrote gets its jobs/, tables/ and figures/ cleared (no stale results)."""
-    out = Path(out)
-    marker = out / OUTPUT_MARKER_FILE
-    if out.exists():
-        if not out.is_dir():
-            raise OutputExistsError(f"{out}: exists and is not a folder")
-        if any(out.iterdir()) and not marker.is_file() and not force:
-            raise OutputExistsError(f"{out}: folder exists, is not empty and was not written by "
-                                    "srbdesign; not writing into it (choose another --out, or pass --force)")
-        for sub in ("jobs", "tables", "figures"):
-            if (out / sub).is_dir():
-                shutil.rmtree(out / sub)
-    out.mkdir(parents=True, exist_ok=True)
-    marker.write_text(f"{MARKER} (srbdesign run): results folder\n", encoding="utf-8")
-
-
 def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 progress: Callable[[str, int, int], None] | None = None) -> list[list[JobResult]]:
     """Run every job of every config; write the results into ``outs`` (one folder per config).
@@ -286,6 +268,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
     registry: dict = {}
     plans: list[tuple[Config, Job, list]] = []
     for cfg in configs:
+        check_table_names(cfg)
         for job in cfg.jobs:
             for r in job.records:
                 registry[record_key(r)] = (r.name, r.dt_s, r.acceleration_mps2)
@@ -377,15 +360,14 @@ def _write_outputs(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
         path = out / "jobs" / f"{jr.name}.json"
         body = jr.doc if jr.status == "ok" else {"name": jr.name, "kind": jr.kind, "status": "error",
                                                   "error": jr.error}
-        path.write_text(dumps_json(body) + "\n", encoding="utf-8")
+        atomic_write(path, dumps_json(body) + "\n")
         jr.files.insert(0, f"jobs/{jr.name}.json")
         if jr.status == "ok":
             jr.files[1:1] = _write_tables(out, jr)
 
 
 def _csv(path: Path, header_note: str, columns: list[str], rows: list[dict]) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="", encoding="utf-8") as fh:
+    with atomic_open(path, newline="") as fh:
         fh.write(f"# {MARKER}: {header_note}\n")
         w = csv.DictWriter(fh, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
         w.writeheader()
@@ -464,6 +446,27 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
     return files
 
 
+#: the tables each kind of job may write, as suffixes of the job's name (see _write_tables)
+TABLE_SUFFIXES = {"size": ("_beta_search",), "verify": ("_records",), "analyze": ("",),
+                  "sweep": ("", "_max_beta", "_spectra")}
+
+
+def check_table_names(cfg: Config) -> None:
+    """Refuse a config where two jobs would write the same ``tables/*.csv`` (jobs ``v`` and
+    ``v_records``: one would overwrite the other), naming both jobs."""
+    owner: dict[str, str] = {}
+    problems = []
+    for job in cfg.jobs:
+        for suffix in TABLE_SUFFIXES.get(job.kind, ()):
+            name = f"{job.name}{suffix}.csv"
+            if name in owner and owner[name] != job.name:
+                problems.append(f"jobs {owner[name]!r} and {job.name!r} would both write tables/{name}; "
+                                "rename one of them")
+            owner.setdefault(name, job.name)
+    if problems:
+        raise ConfigError(problems, cfg.path)
+
+
 def exit_code(jrs: list[JobResult]) -> int:
     """0 when every job ran and every verify job passed, else 1."""
     return 0 if all(j.status == "ok" and j.passed is not False for j in jrs) else 1
@@ -495,6 +498,7 @@ def _write_summary(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
     body = {"config": cfg.path.name, "name": cfg.name, "title": cfg.title, "ok": code == 0,
             "exit_code": code, "jobs": jobs,
             "report": ["report.md", "report.html"]}
-    (out / "summary.json").write_text(dumps_json(body) + "\n", encoding="utf-8")
+    write_manifest(out, [OUTPUT_MARKER_FILE, *body["report"], *(f for j in jrs for f in j.files)])
+    atomic_write(out / "summary.json", dumps_json(body) + "\n")  # last: only a finished run has one
 
 
