@@ -108,6 +108,9 @@ def prepare_output(out: Path, force: bool = False) -> None:
         raise OutputWriteError(f"{out}: cannot create the folder ({exc.strerror or exc})") from None
     _lock(out)
     (out / SUMMARY_FILE).unlink(missing_ok=True)
+    if marker.is_file():  # temporary files of a write that a killed run left behind
+        for tmp in out.rglob(".*.tmp"):
+            tmp.unlink(missing_ok=True)
     _remove_listed(out)
     atomic_write(marker, f"{MARKER} (srbdesign run): results folder\n")
 

@@ -498,7 +498,7 @@ def _write_summary(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
     body = {"config": cfg.path.name, "name": cfg.name, "title": cfg.title, "ok": code == 0,
             "exit_code": code, "jobs": jobs,
             "report": ["report.md", "report.html"]}
-    write_manifest(out, [OUTPUT_MARKER_FILE, *body["report"], *(f for j in jrs for f in j.files)])
+    write_manifest(out, [*body["report"], *(f for j in jrs for f in j.files)])
     atomic_write(out / "summary.json", dumps_json(body) + "\n")  # last: only a finished run has one
 
 
