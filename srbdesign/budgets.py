@@ -4,13 +4,13 @@ A request is estimated before anything is allocated; above its budget it is refu
 :class:`~srbdesign.errors.BudgetError` that says how large it is, what the budget is, and how to
 raise it: each budget has a default and an environment variable that overrides it.
 
-=======================  =============================  ==========
-budget                   environment variable           default
-=======================  =============================  ==========
-memory of one request    ``SRBDESIGN_MAX_MEMORY_MB``    2048 MB
-integration steps        ``SRBDESIGN_MAX_STEPS``        5e8 steps
-design / config files    ``SRBDESIGN_MAX_FILE_MB``      4 MB
-=======================  =============================  ==========
+========================  =============================  ==========
+budget                    environment variable           default
+========================  =============================  ==========
+memory of one request     ``SRBDESIGN_MAX_MEMORY_MB``    2048 MB
+work (integration steps)  ``SRBDESIGN_MAX_STEPS``        5e8 steps
+design / config files     ``SRBDESIGN_MAX_FILE_MB``      4 MB
+========================  =============================  ==========
 """
 
 from __future__ import annotations
@@ -60,7 +60,7 @@ def _suggest(amount: float) -> str:
 
 
 MEMORY_MB = Budget("memory", "MB", "SRBDESIGN_MAX_MEMORY_MB", 2048.0)
-STEPS = Budget("integration steps", "steps", "SRBDESIGN_MAX_STEPS", 5e8)
+STEPS = Budget("work", "integration steps", "SRBDESIGN_MAX_STEPS", 5e8)
 FILE_MB = Budget("input file size", "MB", "SRBDESIGN_MAX_FILE_MB", 4.0)
 
 #: bytes of one integration sample kept by a response history (t, x, v, a_abs, phase: float64)

@@ -123,3 +123,15 @@ def test_file_size_budget_and_its_environment_variable(tmp_path, monkeypatch):
     monkeypatch.setenv("SRBDESIGN_MAX_FILE_MB", "lots")
     with pytest.raises(BudgetError, match=r"\$SRBDESIGN_MAX_FILE_MB = 'lots': expected a positive number"):
         load_yaml_with_lines(p)
+
+
+def test_a_huge_sizing_run_is_refused_before_allocating(monkeypatch):
+    """size --duration 1e9 (T_g = 1 s, 800 samples per cycle: 8e11 steps) ended in a MemoryError;
+    it is refused by the work budget, naming the options typed and the variable that raises it."""
+    from srbdesign.design import SizeOptions, size_design
+
+    opts = SizeOptions(pga=0.4, target=0.15, mass=1000.0, theta_u=0.0, friction_ratio=0.05,
+                       period=1.0, duration=1e9)
+    with pytest.raises(BudgetError, match=r"--duration 1e\+09 s .*--samples-per-cycle 800.*"
+                                          r"SRBDESIGN_MAX_STEPS="):
+        size_design(opts)

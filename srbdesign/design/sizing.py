@@ -10,6 +10,7 @@ import math
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from srbdesign.budgets import check_samples
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.sizing import (
@@ -118,6 +119,10 @@ def _harmonic(opts: SizeOptions) -> Harmonic:
         raise ParameterError("--duration", exc.duration,
                              f"at least the ramp time T_0 = {exc.ramp_time:g} s plus 3 periods, so that "
                              "the harmonic check reaches its full amplitude A_g (eq 16)")
+    # every run of the beta search integrates duration / T_g cycles of samples_per_cycle steps
+    check_samples(exc.duration / exc.T_g * exc.samples_per_cycle,
+                  f"the harmonic check (--duration {exc.duration:g} s = {exc.duration / exc.T_g:.3g} "
+                  f"periods of --samples-per-cycle {exc.samples_per_cycle:g})")
     return exc
 
 
