@@ -129,6 +129,28 @@ def gear_radii(value):
 gear_radii.expected = "four radii [m]"
 
 
+def factor_bounds(value):
+    """Property-modification factors ``LO,HI`` [-] (text ``"0.85,1.2"`` or a list of two)."""
+    expected = "two factors LO,HI with 0 < LO <= 1 <= HI (e.g. 0.85,1.2)"
+    if isinstance(value, str):
+        try:
+            value = [float(p) for p in value.split(",")]
+        except ValueError:
+            raise BadValue(expected) from None
+    if not isinstance(value, (list, tuple)) or len(value) != 2:
+        raise BadValue(expected)
+    try:
+        lo, hi = (_number(v) for v in value)
+    except BadValue:
+        raise BadValue(expected) from None
+    if not 0.0 < lo <= 1.0 <= hi:
+        raise BadValue(expected)
+    return (lo, hi)
+
+
+factor_bounds.expected = "two factors LO,HI with 0 < LO <= 1 <= HI"
+
+
 POS_G = num("a positive acceleration [g]", 0, lo_open=True)
 POS_S = num("a positive time [s]", 0, lo_open=True)
 NONNEG_S = num("zero or a positive time [s]", 0)
@@ -197,7 +219,25 @@ OPTIONS: dict[str, Option] = _options(
            "Suite rule: max, mean, or auto (mean from 7 records, else max).", "auto"),
     Option("flywheel_mass", "kg", num("a positive flywheel mass [kg]", 0, lo_open=True),
            "Flywheel mass m_I [kg] (eq 19): report the gear ratio needed."),
+    Option("gear_radii", "m", gear_radii,
+           "r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel mass, torque and speed."),
+    # issue 11: the design checks an engineer signs
+    Option("friction_bounds", "-", factor_bounds,
+           "Property bounds LO,HI on the friction F_D [-] (ASCE 7 17.2.8.4; default 1,1: nominal only).",
+           (1.0, 1.0)),
+    Option("inertance_bounds", "-", factor_bounds,
+           "Property bounds LO,HI on the inertance b [-] (inerter tolerance; default 1,1).", (1.0, 1.0)),
+    Option("capacity", "m", num("a positive displacement capacity [m]", 0, lo_open=True),
+           "Displacement capacity D [m] of the bearing, |x_u| <= D (size: a lower limit on beta)."),
+    Option("residual_limit", "m", num("a positive residual displacement [m]", 0, lo_open=True),
+           "Largest residual displacement |x_u| at rest after a record [m] (a pass condition)."),
 )
+
+#: The design checks of issue 11 (property bounds, capacity), kept in a design file.
+DESIGN_CHECK_OPTIONS = ("friction_bounds", "inertance_bounds", "capacity")
+#: Their design-file keys -> options (optional keys; null = not given).
+DESIGN_CHECK_KEYS = {"friction_bounds": "friction_bounds", "inertance_bounds": "inertance_bounds",
+                     "capacity_m": "capacity"}
 
 #: Bearing options, named as on the command line (``--theta-l`` -> ``theta_l``).
 BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",

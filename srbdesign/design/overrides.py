@@ -9,10 +9,11 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
+from srbdesign.design.checks import SIZING_CHECK_KEYS
 from srbdesign.design.results import Design, resolved_spec, summary_of
 from srbdesign.design.sizing import SizeOptions, size_design
 from srbdesign.errors import InputError, ParameterError
-from srbdesign.options import BEARING_OPTIONS, SECTION33_BEARING
+from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_KEYS, DESIGN_CHECK_OPTIONS, SECTION33_BEARING
 from srbdesign.units import G
 
 #: CLI bearing options -> keys of a design file's ``bearing`` block
@@ -22,7 +23,8 @@ OVERRIDE_KEYS = {
     "arc_range": "arc_range_m", "roller_mass_ratio": "roller_mass_ratio", "beta": "beta",
 }
 #: blocks of a sized design that describe the sizing run, not the bearing as it now is
-SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m")
+SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m",
+                 *SIZING_CHECK_KEYS)
 #: options of ``size`` that a verification passes on when it sizes first
 SIZING_OPTIONS = ("period", "ramp_time", "duration", "slope_step", "beta_max", "beta_tol")
 
@@ -85,10 +87,10 @@ def override_document(doc: dict, options: Mapping[str, Any]) -> tuple[dict, list
                              (options["friction"], options["friction_ratio"]), "only one of them")
     out = {**doc, "bearing": dict(doc["bearing"])}
     changed = _edit_bearing(out["bearing"], options)
-    for key in ("target", "pga"):
+    for key, dkey in {"target": "target_g", "pga": "pga_g", **{o: k for k, o in DESIGN_CHECK_KEYS.items()}}.items():
         val = options.get(key)
         if val is not None:
-            dkey = f"{key}_g"
+            val = list(val) if isinstance(val, tuple) else val
             if out.get(dkey) != val:
                 changed.append(f"{dkey}: {out.get(dkey)!r} -> {val!r}")
             out[dkey] = val
@@ -130,7 +132,7 @@ def resolve_design(design: Design | None, options: Mapping[str, Any],
         new, changed = apply_overrides(design, options)
         return new, changed, []
     if options.get("pga") is not None and options.get("beta") is None:
-        keys = ("pga", "target") + tuple(k for k in BEARING_OPTIONS if k != "beta")
+        keys = ("pga", "target", *DESIGN_CHECK_OPTIONS) + tuple(k for k in BEARING_OPTIONS if k != "beta")
         sized = size_design(SizeOptions(**{k: options.get(k) for k in keys}, **(sizing or {})))
         return sized, [], list(sized.warnings)
     if options.get("beta") is not None:

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field, fields, replace
 from typing import Any, Mapping
 
 from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.design.checks import SIZING_CHECK_KEYS, SizingChecks
 
 
 def _plain(value: Any) -> Any:
@@ -105,12 +106,14 @@ class HarmonicCheck:
 
 @dataclass(frozen=True)
 class BetaTrial:
-    """One harmonic run of the beta search: beta [-], peaks [g] [m], whether it meets the target."""
+    """One harmonic run of the beta search: beta [-], peaks [g] [m], whether it meets the target,
+    the property case run (issue 11)."""
 
     beta: float
     peak_acceleration_g: float
     peak_displacement_m: float
     feasible: bool
+    case: str = "nominal"
 
     def to_dict(self) -> dict:
         return _row_dict(self)
@@ -148,8 +151,10 @@ class Design:
 
     Summary values: theta_u_deg, theta_l_deg [deg], mu_star [-], F_D_N, F_D_total_N [N],
     constant_acceleration_g [g] (eq 10), beta [-], inertance_kg b = beta m [kg] (eq 19).
-    ``eq10``, ``harmonic_check`` and ``beta_search`` describe the sizing run (None for a bearing
-    given as is, or after its values were changed: then ``sizing_before_changes`` keeps them).
+    ``eq10``, ``harmonic_check``, ``beta_search`` and ``checks`` describe the sizing run (None for
+    a bearing given as is, or after its values were changed: then ``sizing_before_changes`` keeps
+    them). ``friction_bounds``, ``inertance_bounds`` (factors LO, HI [-]) and ``capacity_m`` [m]
+    are the design checks asked for (issue 11): ``verify`` uses the same.
     """
 
     bearing: BearingSpec
@@ -172,6 +177,10 @@ class Design:
     sizing_before_changes: Mapping | None = None
     verification: Mapping | None = None
     extra: Mapping = field(default_factory=dict)
+    friction_bounds: tuple[float, float] = (1.0, 1.0)
+    inertance_bounds: tuple[float, float] = (1.0, 1.0)
+    capacity_m: float | None = None
+    checks: SizingChecks | None = None
 
     def model(self) -> Bearing:
         """The bearing as a core :class:`~srbdesign.core.models.Bearing` (SI)."""
@@ -195,6 +204,9 @@ class Design:
             doc["peak_displacement_m"] = self.peak_displacement_m
         doc["target_g"] = self.target_g
         doc["pga_g"] = self.pga_g
+        doc["friction_bounds"] = list(self.friction_bounds)
+        doc["inertance_bounds"] = list(self.inertance_bounds)
+        doc["capacity_m"] = self.capacity_m
         if self.inputs is not None:
             doc["inputs"] = _plain(self.inputs)
         doc["bearing"] = self.bearing.to_dict()
@@ -202,6 +214,8 @@ class Design:
             block = getattr(self, name)
             if block is not None:
                 doc[name] = block.to_dict()
+        if self.checks is not None:
+            doc.update(self.checks.to_dict())
         if self.hardware is not None:
             doc["hardware"] = _plain(self.hardware)
         doc["warnings"] = list(self.warnings)
@@ -221,7 +235,7 @@ class Design:
             summary = summary_of(spec)
         hc, bs, eq = doc.get("harmonic_check"), doc.get("beta_search"), doc.get("eq10")
         known = set(SUMMARY_KEYS) | {f.name for f in fields(cls)} | {
-            "peak_acceleration_g", "peak_displacement_m"} | set(_FILE_KEYS)
+            "peak_acceleration_g", "peak_displacement_m"} | set(_FILE_KEYS) | set(SIZING_CHECK_KEYS)
         return cls(
             bearing=spec, pga_g=doc.get("pga_g"), target_g=doc.get("target_g"), **summary,
             eq10=None if eq is None else Eq10Result(**eq),
@@ -235,6 +249,9 @@ class Design:
             sizing_before_changes=doc.get("sizing_before_changes"),
             verification=doc.get("verification"),
             extra={k: v for k, v in doc.items() if k not in known},
+            friction_bounds=tuple(doc.get("friction_bounds") or (1.0, 1.0)),
+            inertance_bounds=tuple(doc.get("inertance_bounds") or (1.0, 1.0)),
+            capacity_m=doc.get("capacity_m"), checks=SizingChecks.from_dict(doc),
         )
 
 

@@ -7,20 +7,25 @@ names with underscores. No printing, no files.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.checks import restoring_force_check
+from srbdesign.core.integrator import simulate
 from srbdesign.core.sizing import (
-    DEFAULT_MU_STAR, BetaSearch as CoreBetaSearch, Eq10Solution, find_max_beta, flywheel_mass,
-    gear_ratio, gear_ratio_of, solve_eq10,
+    DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, flywheel_mass, gear_ratio,
+    gear_ratio_of, solve_eq10,
+)
+from srbdesign.design.checks import (
+    CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
 )
 from srbdesign.design.results import (
     BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
 )
 from srbdesign.errors import DesignError, ParameterError, require_number
-from srbdesign.options import SIZE_DEFAULTS
+from srbdesign.options import OPTIONS, SIZE_DEFAULTS, BadValue
 from srbdesign.units import G
 
 
@@ -49,10 +54,32 @@ class SizeOptions:
     samples_per_cycle: int = DEFAULT_SAMPLES_PER_CYCLE
     gear_radii: tuple[float, float, float, float] | None = None  # r_gw, r_rp, r_fp, r_fw [m]
     flywheel_mass: float | None = None  # [kg]
+    friction_bounds: tuple[float, float] | None = None   # factors LO, HI on F_D [-] (default 1, 1)
+    inertance_bounds: tuple[float, float] | None = None  # factors LO, HI on b [-] (default 1, 1)
+    capacity: float | None = None   # [m] displacement capacity: a lower limit on beta
 
     def get(self, name: str) -> Any:
         value = getattr(self, name)
-        return SIZE_DEFAULTS[name] if value is None else value
+        if value is None:
+            return OPTIONS[name].default if name in BOUNDS else SIZE_DEFAULTS[name]
+        return value
+
+
+#: The property-bound options (factors LO, HI [-]; default 1, 1).
+BOUNDS = ("friction_bounds", "inertance_bounds")
+
+
+def _bounds(opts: SizeOptions) -> dict[str, tuple[float, float]]:
+    """The property bounds, checked by their option (``--friction-bounds`` etc.)."""
+    out = {}
+    for name in BOUNDS:
+        value = opts.get(name)
+        try:
+            out[name] = OPTIONS[name].check(value if isinstance(value, str) else list(value))
+        except (BadValue, TypeError) as bad:
+            raise ParameterError(OPTIONS[name].flag, getattr(opts, name),
+                                 OPTIONS[name].check.expected) from bad
+    return out
 
 
 def _positive(option: str, value: float | None, unit: str, allow_zero: bool = False) -> None:
@@ -71,6 +98,7 @@ def _check(opts: SizeOptions) -> None:
     _positive("--beta-tol", opts.beta_tol, "-")
     _positive("--beta-max", opts.beta_max, "-")
     _positive("--roller-mass-ratio", opts.roller_mass_ratio, "-", allow_zero=True)
+    _positive("--capacity", opts.capacity, "m")
     srbs = opts.get("srbs")
     if not (isinstance(srbs, int) and srbs >= 1):
         raise ParameterError("--srbs", srbs, "a whole number of bearings, at least 1")
@@ -90,7 +118,8 @@ def _target_g(opts: SizeOptions) -> float:
             raise ParameterError("--target", None, "an acceleration target [g] (it may be omitted "
                                  "only when both the slope and the friction are fixed)")
         theta_u = math.radians(opts.get("theta_u"))
-        target_g = 0.5 * (theta_u + math.radians(opts.theta_l)) + (
+        hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (issue 11)
+        target_g = 0.5 * (theta_u + math.radians(opts.theta_l)) + hi * (
             opts.friction_ratio if opts.friction_ratio is not None
             else opts.friction * opts.get("srbs") / (opts.get("mass") * G))
     if target_g >= opts.pga:
@@ -107,6 +136,7 @@ def _solve_eq10(opts: SizeOptions, target_g: float) -> Eq10Solution:
         theta_l=None if opts.theta_l is None else math.radians(opts.theta_l),
         F_D_per_bearing=opts.friction, mu_star=opts.friction_ratio,
         slope_step=math.radians(opts.get("slope_step")),
+        friction_factor=opts.get("friction_bounds")[1],
     )
 
 
@@ -121,10 +151,12 @@ def _harmonic(opts: SizeOptions) -> Harmonic:
     return exc
 
 
-def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: float) -> CoreBetaSearch:
-    """Step 2: the largest beta whose harmonic peak meets the target."""
-    search = find_max_beta(bearing, exc, target_g * G, beta_tol=opts.get("beta_tol"),
-                           scan_step=opts.get("scan_step"), beta_max=opts.get("beta_max"))
+def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: float) -> BetaInterval:
+    """Step 2: the largest beta whose harmonic peak meets the target in every property case
+    (and, with a capacity, the smallest whose peak displacement stays within it)."""
+    search = find_beta_interval(bearing, exc, target_g * G, cases_of(opts.get("friction_bounds"), opts.get("inertance_bounds")),
+                                capacity=opts.capacity, beta_tol=opts.get("beta_tol"),
+                                scan_step=opts.get("scan_step"), beta_max=opts.get("beta_max"))
     if search.capped:
         raise DesignError(
             f"the peak acceleration stays at or below the target up to beta_max = {opts.get('beta_max'):g}: "
@@ -135,12 +167,13 @@ def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: f
     return search
 
 
-def _warnings(bearing: Bearing, design: Bearing, search: CoreBetaSearch, sol: Eq10Solution,
+def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10Solution,
               exc: Harmonic) -> tuple[str, ...]:
     warnings = list(bearing.warnings) + list(search.warnings)
-    if not search.best.left_arc_range:
+    best = search.at_design[0]
+    if not best.left_arc_range:
         warnings.append(
-            f"the roller stayed in the arc range in the sizing run (peak x_u = {search.best.peak_displacement:.4g} m "
+            f"the roller stayed in the arc range in the sizing run (peak x_u = {best.peak_displacement:.4g} m "
             f"<= d = {design.d:.4g} m): the period T_g = {exc.T_g:g} s is too short for the procedure "
             f"(Section 4); try --period {2 * exc.T_g:g} or longer"
         )
@@ -179,9 +212,33 @@ def _inputs(opts: SizeOptions, sol: Eq10Solution) -> dict:
     }
 
 
+def _sizing_checks(opts: SizeOptions, design: Bearing, exc: Harmonic, search: BetaInterval) -> SizingChecks:
+    """Issue 11 at the design beta: every case's peaks and inerter force (eq 19), the governing
+    cases, the required capacity, the restoring force at D = the governing peak displacement."""
+    cases, forces = [], []
+    for case, run in zip(search.cases, search.at_design):
+        # one more run per case for the inerter demand (the search keeps peaks, not responses)
+        force = InerterForce.of(simulate(case.apply(design), exc, store_history=False), exc,
+                                opts.gear_radii)
+        forces.append(force)
+        cases.append(CaseResult(case.name, case.friction_factor, case.inertance_factor,
+                                run.peak_acceleration / G, run.peak_displacement,
+                                force.peak_inerter_force_N))
+    gov = governing(cases)
+    D = search.required_capacity
+    rf = restoring_force_doc(restoring_force_check(design, D))
+    worst = InerterForce.worst(forces)
+    rows = check_rows(accelerations=[(c.name, c.peak_acceleration_g) for c in cases],
+                      limit_g=search.target / G, displacement_m=D, capacity_m=opts.capacity,
+                      restoring_force=rf, inerter_force_N=worst.peak_inerter_force_N,
+                      arc_range_m=design.d)
+    return SizingChecks((search.beta_min, search.beta_max), tuple(cases), gov, D, rf, worst, tuple(rows))
+
+
 def size_design(opts: SizeOptions) -> Design:
     """Run steps 1-2 (and eq 19) of Section 4 on ``opts``; see :func:`size`."""
     _check(opts)
+    opts = replace(opts, **_bounds(opts))
     target_g = _target_g(opts)
     sol = _solve_eq10(opts, target_g)
     bearing = make_bearing(
@@ -192,7 +249,7 @@ def size_design(opts: SizeOptions) -> Design:
     exc = _harmonic(opts)
     search = _search_beta(opts, bearing, exc, target_g)
     design = bearing.with_beta(search.beta)
-    best = search.best
+    best = search.at_design[0]
     spec = BearingSpec(
         mass_kg=opts.get("mass"), srbs=opts.get("srbs"), theta_u_deg=math.degrees(design.theta_u),
         theta_l_deg=math.degrees(design.theta_l), F_D_N=sol.F_D_per_bearing, F_D_total_N=sol.F_D_total,
@@ -220,7 +277,10 @@ def size_design(opts: SizeOptions) -> Design:
             beta_max=opts.get("beta_max"), capped_at_beta_max=search.capped,
             trace=tuple(BetaTrial(beta=p.beta, peak_acceleration_g=p.peak_acceleration / G,
                                   peak_displacement_m=p.peak_displacement,
-                                  feasible=p.feasible(search.target)) for p in search.trace)),
+                                  feasible=p.peak_acceleration <= search.target, case=p.case)
+                        for p in search.trace)),
+        checks=_sizing_checks(opts, design, exc, search),
+        **_bounds(opts), capacity_m=opts.capacity,
         inputs=_inputs(opts, sol), hardware=_hardware(opts, design.inertance),
         warnings=_warnings(bearing, design, search, sol, exc),
     )
@@ -236,7 +296,8 @@ def size(pga: float, target: float | None = None, **options: Any) -> Design:
     mass [kg], srbs, theta_u, theta_l [deg], friction [N per bearing] or friction_ratio [-],
     arc_radius, arc_range [m], roller_mass_ratio [-], period, ramp_time, duration [s],
     slope_step [deg], beta_tol, beta_max, scan_step [-], gear_radii (4 radii [m]),
-    flywheel_mass [kg] (eq 19).
+    flywheel_mass [kg] (eq 19); friction_bounds, inertance_bounds (factors LO, HI [-]: eq 10 at
+    HI friction, beta over every property case), capacity [m] (a lower limit on beta).
 
     Returns a frozen :class:`~srbdesign.design.results.Design`; raises ParameterError or
     DesignError with a message a user can act on.

@@ -6,12 +6,16 @@ the suite passes. Inputs and results in edge units; nothing here changes its inp
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, replace
-from typing import Any, Callable, Sequence
+from dataclasses import dataclass, field, fields, replace
+from typing import Any, Callable, Mapping, Sequence
 
+from srbdesign.core.checks import residual_displacement, restoring_force_check
 from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
-from srbdesign.core.models import Bearing
+from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
+from srbdesign.design.checks import (
+    CaseResult, InerterForce, cases_of, check_rows, governing, restoring_force_doc, worst_residual,
+)
 from srbdesign.design.indices import R_a, R_d, mean_max
 from srbdesign.design.results import Design
 from srbdesign.errors import ParameterError, require_number
@@ -27,7 +31,8 @@ MEAN_FROM_RECORDS = 7
 RECORD_SETS = ("far-field", "near-fault")
 #: The per-record values summarised per set (mean and max).
 SUMMARY_VALUES = ("peak_acceleration_g", "peak_displacement_m", "irm_peak_acceleration_g",
-                  "irm_peak_displacement_m", "R_a_pct", "R_d_pct")
+                  "irm_peak_displacement_m", "R_a_pct", "R_d_pct", "residual_displacement_m",
+                  "peak_inerter_force_N")
 
 
 def record_set(record: Record) -> str:
@@ -39,7 +44,16 @@ def record_set(record: Record) -> str:
 @dataclass(frozen=True)
 class RecordResult:
     """One record: the ARI-SRB (design beta) and IRM-SRB (beta = 0) peaks [g] [m], R_a and R_d
-    [%] (eqs 23, 24; None when the IRM-SRB never moved), and whether the record passes."""
+    [%] (eqs 23, 24; None when the IRM-SRB never moved), and whether the record passes.
+
+    The ARI peaks are the nominal case's; ``cases`` has every property case's (issue 11),
+    ``governing`` names the case of the largest peak acceleration, displacement and inerter
+    force. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the
+    record (the largest over the cases; None when one did not settle within the time limit).
+    ``displacement_ratio``: the governing peak displacement over the capacity (None without one).
+    The record passes when every case meets the acceleration limit, the ratio is at most 1 and
+    the residual is within ``--residual-limit`` (where given).
+    """
 
     id: str
     set: str
@@ -53,20 +67,62 @@ class RecordResult:
     R_d_pct: float | None
     left_arc_range: bool
     irm_left_arc_range: bool
-    residual_displacement_m: float
+    residual_displacement_m: float | None
     path: str | None
     passed: bool
+    cases: tuple[CaseResult, ...] = ()
+    governing: Mapping = field(default_factory=dict)
+    displacement_ratio: float | None = None
+    inerter: InerterForce | None = None
 
     def to_dict(self) -> dict:
-        return {f.name: getattr(self, f.name) for f in fields(self)}
+        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
+        doc["cases"] = [c.to_dict() for c in self.cases]
+        doc["governing"] = dict(self.governing)
+        if self.inerter is not None:
+            doc.update(self.inerter.to_dict())
+        return doc
+
+
+@dataclass(frozen=True)
+class RecordChecks:
+    """What a record is checked against (issue 11): the property cases, the capacity [m], the
+    residual limit [m], the gear radii [m] of eq (19)."""
+
+    cases: tuple[PropertyCase, ...] = (NOMINAL,)
+    capacity_m: float | None = None
+    residual_limit_m: float | None = None
+    gear_radii: tuple[float, float, float, float] | None = None
+
+
+def _case_run(bearing: Bearing, case: PropertyCase, exc: SampledExcitation, keep: bool,
+              checks: RecordChecks) -> tuple[CaseResult, Response, InerterForce]:
+    b = case.apply(bearing)
+    r = simulate(b, exc, store_history=keep)
+    force = InerterForce.of(r, exc, checks.gear_radii)
+    rest = residual_displacement(b, exc)
+    return CaseResult(case.name, case.friction_factor, case.inertance_factor, r.peak_acceleration_g,
+                      r.peak_displacement, force.peak_inerter_force_N, rest.residual_displacement,
+                      rest.settled), r, force
 
 
 def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
-                    keep_histories: bool = False) -> tuple[RecordResult, Response, Response]:
-    """ARI-SRB (the bearing's beta) and IRM-SRB (beta = 0) on one record: (row, ari, irm)."""
+                    keep_histories: bool = False,
+                    checks: RecordChecks = RecordChecks()) -> tuple[RecordResult, Response, Response]:
+    """ARI-SRB (the bearing's beta, every property case) and IRM-SRB (beta = 0, nominal) on one
+    record: (row, nominal ari, irm)."""
     exc = SampledExcitation(record.dt_s, record.acceleration_mps2, record.name)
-    ari = simulate(bearing, exc, store_history=keep_histories)
+    runs = [_case_run(bearing, c, exc, keep_histories and c is checks.cases[0], checks)
+            for c in checks.cases]
+    cases = tuple(c for c, _, _ in runs)
+    ari = runs[0][1]
     irm = simulate(bearing.with_beta(0.0), exc, store_history=keep_histories)
+    D = max(c.peak_displacement_m for c in cases)
+    ratio = None if checks.capacity_m is None else D / checks.capacity_m
+    residual = worst_residual(cases)
+    passed = (all(c.peak_acceleration_g <= limit_g for c in cases) and (ratio is None or ratio <= 1.0)
+              and (checks.residual_limit_m is None
+                   or (residual is not None and residual <= checks.residual_limit_m)))
     row = RecordResult(
         id=record.name, set=record_set(record), pga_g=record.pga_g, pgv_mps=record.pgv_mps,
         peak_acceleration_g=ari.peak_acceleration_g, peak_displacement_m=ari.peak_displacement,
@@ -74,8 +130,9 @@ def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
         R_a_pct=R_a(ari.peak_acceleration, irm.peak_acceleration),
         R_d_pct=R_d(ari.peak_displacement, irm.peak_displacement),
         left_arc_range=ari.left_arc_range, irm_left_arc_range=irm.left_arc_range,
-        residual_displacement_m=ari.x_end, path=record.path,
-        passed=ari.peak_acceleration_g <= limit_g,
+        residual_displacement_m=residual, path=record.path, passed=passed,
+        cases=cases, governing=governing(cases), displacement_ratio=ratio,
+        inerter=InerterForce.worst([f for _, _, f in runs]),
     )
     return row, ari, irm
 
@@ -159,16 +216,21 @@ class Adjustment:
 
 def adjust_beta(bearing: Bearing, records: Sequence[Record], *, target_g: float,
                 tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto",
-                beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"]) -> Adjustment:
-    """Lower beta by bisection on the suite criterion until the design passes (Figure 24, last box)."""
+                beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"],
+                cases: Sequence[PropertyCase] = (NOMINAL,)) -> Adjustment:
+    """Lower beta by bisection on the suite criterion until the design passes in every property
+    case (Figure 24, last box). A trial's suite value [g] is the largest over the cases, its
+    displacements [m] the governing case's per record."""
     require_number("--beta-tol", beta_tol, "-")
     limit = target_g * (1.0 + tolerance)
     trace: list[AdjustTrial] = []
+    excitations = [SampledExcitation(r.dt_s, r.acceleration_mps2, r.name) for r in records]
 
     def evaluate(beta: float) -> AdjustTrial:
-        rows = [run_record_pair(bearing.with_beta(beta), rec)[0] for rec in records]
-        _, value = suite_value([r.peak_acceleration_g for r in rows], criterion)
-        disp = [r.peak_displacement_m for r in rows]
+        runs = [[simulate(c.apply(bearing.with_beta(beta)), exc, store_history=False) for exc in excitations]
+                for c in cases]
+        value = max(suite_value([r.peak_acceleration_g for r in rs], criterion)[1] for rs in runs)
+        disp = [max(rs[i].peak_displacement for rs in runs) for i in range(len(records))]
         trial = AdjustTrial(beta, value, value <= limit, sum(disp) / len(disp), max(disp))
         trace.append(trial)
         return trial
@@ -199,6 +261,13 @@ class Verification:
     ``limit_g`` = target (1 + tolerance); ``records`` has one :class:`RecordResult` per record;
     ``adjust`` (with ``adjust=True``) the :class:`Adjustment`; ``final_passed`` whether the
     design, adjusted where asked, passes; ``design`` the design after any adjustment.
+
+    Issue 11: the suite criterion is applied per property case (``cases``: one
+    ``{name, friction_factor, inertance_factor, criterion, suite_value_g, passed}`` each);
+    ``suite_value_g`` is the governing case's (``governing_case``); ``passed`` also needs every
+    record within the capacity and the residual limit (where given). ``restoring_force`` is the
+    ASCE 7 17.2.4.4-form check at the suite's governing peak displacement; ``design_checks``
+    the table rows.
     """
 
     beta: float
@@ -220,6 +289,14 @@ class Verification:
     overridden: tuple[str, ...] = ()
     missing: tuple[str, ...] = ()
     responses: dict | None = None
+    friction_bounds: tuple[float, float] = (1.0, 1.0)
+    inertance_bounds: tuple[float, float] = (1.0, 1.0)
+    capacity_m: float | None = None
+    residual_limit_m: float | None = None
+    cases: tuple[Mapping, ...] = ()
+    governing_case: str = NOMINAL.name
+    restoring_force: Mapping | None = None
+    design_checks: tuple[Mapping, ...] = ()
 
     @property
     def headroom_g(self) -> float:
@@ -244,6 +321,12 @@ class Verification:
             "headroom_pct": self.headroom_pct, "failed_records": self.failed_records,
             "records": rows, "summary": suite_summary(rows), "warnings": list(self.warnings),
             "bearing": dict(self.bearing),
+            "friction_bounds": list(self.friction_bounds), "inertance_bounds": list(self.inertance_bounds),
+            "capacity_m": self.capacity_m, "residual_limit_m": self.residual_limit_m,
+            "cases": [dict(c) for c in self.cases], "governing_case": self.governing_case,
+            "restoring_force": None if self.restoring_force is None else dict(self.restoring_force),
+            "peak_inerter_force_N": max(r.inerter.peak_inerter_force_N for r in self.records),
+            "design_checks": [dict(r) for r in self.design_checks],
         }
         if self.adjust is not None:
             doc["adjust"] = self.adjust.to_dict()
@@ -284,43 +367,92 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
                    criterion: str = "auto", adjust: bool = False,
                    beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], keep_histories: bool = False,
                    progress: Callable[[str], None] | None = None, warnings: Sequence[str] = (),
+                   residual_limit: float | None = None,
+                   gear_radii: tuple[float, float, float, float] | None = None,
                    **context: Any) -> Verification:
     """Verify ``design`` on ``records`` and, with ``adjust``, lower beta until it passes.
 
+    Every record runs in every property case of the design's bounds (``friction_bounds``,
+    ``inertance_bounds``) and is checked against its ``capacity_m`` [m] and ``residual_limit``
+    [m] (issue 11); ``gear_radii`` [m] (default: the design's) add the flywheel torque and speed.
     The design is not changed: the result's ``design`` is the adjusted one. ``warnings`` come
     first in the result's warnings (e.g. from sizing or reading the records); ``context`` sets
     ``design_source``, ``overridden`` and ``missing``. ``keep_histories`` keeps the responses
-    ``{id: (ari, irm)}`` in ``responses`` (for figures).
+    ``{id: (ari, irm)}`` of the nominal case in ``responses`` (for figures).
     """
     from srbdesign.design.overrides import with_beta
 
     _check_inputs(records, design.target_g, tolerance, criterion)
+    if residual_limit is not None:
+        require_number("--residual-limit", residual_limit, "m")
     bearing = design.model()
     limit = design.target_g * (1.0 + tolerance)
+    cases = cases_of(design.friction_bounds, design.inertance_bounds)
+    if gear_radii is None and design.hardware and "gear_radii_m" in design.hardware:
+        gear_radii = tuple(design.hardware["gear_radii_m"][k] for k in ("r_gw", "r_rp", "r_fp", "r_fw"))
+    checks = RecordChecks(cases, design.capacity_m, residual_limit, gear_radii)
     rows, responses, notes = [], {}, []
     for rec in records:
-        row, ari, irm = run_record_pair(bearing, rec, limit, keep_histories)
+        row, ari, irm = run_record_pair(bearing, rec, limit, keep_histories, checks)
         rows.append(row)
         if keep_histories:
             responses[rec.name] = (ari, irm)
         notes += _record_warnings(row, rec, design.pga_g)
         if progress is not None:
             progress(rec.name)
-    used, value = suite_value([r.peak_acceleration_g for r in rows], criterion)
+    per_case = _suite_cases(rows, cases, criterion, limit)
+    gov = max(per_case, key=lambda c: c["suite_value_g"])
+    passed = all(c["passed"] for c in per_case) and all(
+        (r.displacement_ratio is None or r.displacement_ratio <= 1.0)
+        and (residual_limit is None or (r.residual_displacement_m is not None
+                                        and r.residual_displacement_m <= residual_limit))
+        for r in rows)
+    D = max(c.peak_displacement_m for r in rows for c in r.cases)
+    rf = restoring_force_doc(restoring_force_check(bearing, D)) if D > 0 else None
+    residuals = [r.residual_displacement_m for r in rows]
+    table = check_rows(
+        accelerations=[(c["name"], c["suite_value_g"]) for c in per_case], limit_g=limit,
+        displacement_m=D, capacity_m=design.capacity_m, restoring_force=rf,
+        inerter_force_N=max(r.inerter.peak_inerter_force_N for r in rows),
+        residual_m=None if None in residuals else max(residuals), residual_limit_m=residual_limit,
+        residual_checked=True, arc_range_m=bearing.d)
     result = Verification(
-        beta=bearing.beta, passed=value <= limit, criterion=used, criterion_option=criterion,
-        suite_value_g=value, target_g=design.target_g, tolerance=tolerance, limit_g=limit,
+        beta=bearing.beta, passed=passed, criterion=gov["criterion"], criterion_option=criterion,
+        suite_value_g=gov["suite_value_g"], target_g=design.target_g, tolerance=tolerance, limit_g=limit,
         pga_demand_g=design.pga_g, records=tuple(rows),
         warnings=tuple(warnings) + tuple(bearing.warnings) + tuple(notes),
-        bearing=design.bearing.to_dict(), final_passed=value <= limit, design=design,
-        responses=responses if keep_histories else None, **context,
+        bearing=design.bearing.to_dict(), final_passed=passed, design=design,
+        responses=responses if keep_histories else None,
+        friction_bounds=design.friction_bounds, inertance_bounds=design.inertance_bounds,
+        capacity_m=design.capacity_m, residual_limit_m=residual_limit, cases=tuple(per_case),
+        governing_case=gov["name"], restoring_force=rf, design_checks=tuple(table), **context,
     )
     if not adjust:
         return result
     adj = adjust_beta(bearing, records, target_g=design.target_g, tolerance=tolerance,
-                      criterion=criterion, beta_tol=beta_tol)
-    final_design = design
-    if adj.needed and adj.beta is not None:
-        final_design = with_beta(design, adj.beta, f"beta adjusted by verify --adjust from "
-                                                   f"{bearing.beta:.6g} to {adj.beta:.6g}")
-    return replace(result, adjust=adj, final_passed=adj.beta is not None, design=final_design)
+                      criterion=criterion, beta_tol=beta_tol, cases=cases)
+    if not adj.needed:
+        return replace(result, adjust=adj)
+    if adj.beta is None:
+        return replace(result, adjust=adj, final_passed=False)
+    final_design = with_beta(design, adj.beta, f"beta adjusted by verify --adjust from "
+                                               f"{bearing.beta:.6g} to {adj.beta:.6g}")
+    final = verify_records(final_design, records, tolerance=tolerance, criterion=criterion,
+                           residual_limit=residual_limit, gear_radii=gear_radii)
+    more = () if final.passed else (
+        f"--adjust: beta {adj.beta:.4g} meets the acceleration limit in every case, but the adjusted "
+        "design fails another check (capacity or residual): see its design checks",)
+    return replace(result, adjust=adj, final_passed=final.passed, design=final_design,
+                   warnings=result.warnings + more)
+
+
+def _suite_cases(rows: Sequence[RecordResult], cases: Sequence[PropertyCase], criterion: str,
+                 limit_g: float) -> list[dict]:
+    """The suite criterion applied per property case: one row per case."""
+    out = []
+    for i, case in enumerate(cases):
+        used, value = suite_value([r.cases[i].peak_acceleration_g for r in rows], criterion)
+        out.append({"name": case.name, "friction_factor": case.friction_factor,
+                    "inertance_factor": case.inertance_factor, "criterion": used,
+                    "suite_value_g": value, "passed": value <= limit_g})
+    return out

@@ -15,7 +15,7 @@ from srbdesign import __version__
 from srbdesign.errors import ConfigError
 from srbdesign.io.files import MARKER, guard_output
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
-from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, POS_G, BadValue
+from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, DESIGN_CHECK_KEYS, OPTIONS, POS_G, BadValue
 
 FORMAT_KEY = "srbdesign_design"
 FORMAT_VERSION = 1
@@ -44,6 +44,19 @@ def _plain(obj: Any) -> Any:
     if hasattr(obj, "item") and not isinstance(obj, (str, bytes)):
         return obj.item()
     return obj
+
+
+def _check_design_checks(doc: dict) -> list[str]:
+    """Check the property bounds and the capacity a design keeps (so verify uses the same)."""
+    problems = []
+    for key, option in DESIGN_CHECK_KEYS.items():
+        if doc.get(key) is None:
+            continue
+        try:
+            doc[key] = OPTIONS[option].check(doc[key])
+        except BadValue as bad:
+            problems.append(f"{key}: got {doc[key]!r}, expected {bad}")
+    return problems
 
 
 #: keys a design's ``bearing`` block must have (the others are derived)
@@ -90,6 +103,7 @@ def read_design(path: str | Path) -> dict:
             doc[key] = POS_G(doc[key])
         except BadValue as bad:
             problems.append(f"{key}: got {doc[key]!r}, expected {bad}")
+    problems += _check_design_checks(doc)
     if problems:
         located = []
         for msg in problems:

@@ -1,0 +1,201 @@
+"""The design checks an engineer signs (issue 11), in edge units: property-bound cases, the
+displacement capacity, the residual displacement, the restoring force (ASCE 7 section 17.2.4.4
+form) and the inerter force; and the "design checks" table of ``size``, ``verify`` and the report.
+
+The numerics are in :mod:`srbdesign.core.checks` and :func:`srbdesign.core.sizing.find_beta_interval`;
+this module turns their results into frozen edge-unit records and table rows.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from typing import Any, Mapping, Sequence
+
+from srbdesign.core.checks import RestoringForceCheck, inerter_demand
+from srbdesign.core.models import PropertyCase, property_cases
+
+#: Said wherever the restoring-force check is shown (issue 11).
+CONSTANT_FORCE_NOTE = (
+    "an SRB is a constant-force system in its sloped range (eq 20): once D/2 > d the restoring force "
+    "at D equals that at D/2, so the ASCE 7 17.2.4.4 check is not met by construction; the residual "
+    "displacement after the records (verify) is the evidence of re-centring to bring instead")
+
+
+def cases_of(friction_bounds: Sequence[float], inertance_bounds: Sequence[float]) -> tuple[PropertyCase, ...]:
+    """The property cases of the bounds (factors [-]): ``nominal`` and every corner."""
+    return property_cases(tuple(friction_bounds), tuple(inertance_bounds))
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    """One property case's peaks: factors on F_D and b [-], peak acceleration [g], displacement
+    [m] and inerter force [N] (None where not computed)."""
+
+    name: str
+    friction_factor: float
+    inertance_factor: float
+    peak_acceleration_g: float
+    peak_displacement_m: float
+    peak_inerter_force_N: float | None = None
+    residual_displacement_m: float | None = None  #: |x_u| at rest after a record [m] (verify)
+    residual_settled: bool | None = None  #: None: no residual computed (size)
+
+    def to_dict(self) -> dict:
+        doc = {f.name: getattr(self, f.name) for f in fields(self)}
+        if self.residual_settled is None:
+            del doc["residual_displacement_m"], doc["residual_settled"]
+        return doc
+
+
+def governing(cases: Sequence[CaseResult]) -> dict:
+    """The names of the cases with the largest peak acceleration and displacement (and inerter force)."""
+    out = {"acceleration": max(cases, key=lambda c: c.peak_acceleration_g).name,
+           "displacement": max(cases, key=lambda c: c.peak_displacement_m).name}
+    forces = [c for c in cases if c.peak_inerter_force_N is not None]
+    if forces:
+        out["inerter_force"] = max(forces, key=lambda c: c.peak_inerter_force_N).name
+    return out
+
+
+@dataclass(frozen=True)
+class InerterForce:
+    """Inerter and hardware demand of a response (eqs 19-22): ``b max|x_u''|`` [N], the peak
+    relative velocity [m/s] and, with gear radii, the flywheel torque [N m] and speed [rad/s]."""
+
+    peak_inerter_force_N: float
+    peak_relative_velocity_mps: float
+    flywheel_torque_Nm: float | None = None
+    flywheel_speed_rad_s: float | None = None
+
+    def to_dict(self) -> dict:
+        doc = {"peak_inerter_force_N": self.peak_inerter_force_N,
+               "peak_relative_velocity_mps": self.peak_relative_velocity_mps}
+        if self.flywheel_torque_Nm is not None:
+            doc.update(flywheel_torque_Nm=self.flywheel_torque_Nm,
+                       flywheel_speed_rad_s=self.flywheel_speed_rad_s)
+        return doc
+
+    @classmethod
+    def of(cls, response, excitation, gear_radii=None) -> "InerterForce":
+        """From an integrator response (its exact peaks) and its excitation."""
+        dem = inerter_demand(response, excitation, gear_radii=gear_radii)
+        fw = dem.flywheel
+        return cls(dem.peak_inerter_force, dem.peak_relative_velocity,
+                   None if fw is None else fw.peak_torque, None if fw is None else fw.peak_angular_speed)
+
+    @classmethod
+    def worst(cls, forces: Sequence["InerterForce"]) -> "InerterForce":
+        """The largest of each peak over several responses."""
+        def top(name):
+            vals = [getattr(f, name) for f in forces if getattr(f, name) is not None]
+            return max(vals) if vals else None
+        return cls(*(top(f.name) for f in fields(cls)))
+
+
+def restoring_force_doc(chk: RestoringForceCheck) -> dict:
+    """The ``restoring_force`` block: ``{D_m, F_D_over_W, F_half_over_W, delta_over_W, required, met,
+    constant_force}`` (forces over W = m g [-])."""
+    return {f.name: getattr(chk, f.name) for f in fields(chk)}
+
+
+def _row(check: str, value: float | None, limit: float | None, unit: str, status: str,
+         note: str | None = None) -> dict:
+    row: dict[str, Any] = {"check": check, "value": value, "limit": limit, "unit": unit, "status": status}
+    if note:
+        row["note"] = note
+    return row
+
+
+def _pass(value: float, limit: float) -> str:
+    return "pass" if value <= limit else "fail"
+
+
+def check_rows(*, accelerations: Sequence[tuple[str, float]], limit_g: float,
+               displacement_m: float, capacity_m: float | None,
+               restoring_force: Mapping | None, inerter_force_N: float | None,
+               residual_m: float | None = None, residual_limit_m: float | None = None,
+               residual_checked: bool = False, arc_range_m: float | None = None) -> list[dict]:
+    """The "design checks" table: ``{check, value, limit, unit, status[, note]}`` rows, status
+    ``pass`` / ``fail`` (a limit), ``met`` / ``not met`` (the restoring force) or ``reported``
+    (no limit given). ``accelerations``: (case name, peak [g]) against ``limit_g`` [g]."""
+    rows = [_row(f"acceleration ({name})", acc, limit_g, "g", _pass(acc, limit_g))
+            for name, acc in accelerations]
+    if capacity_m is None:
+        rows.append(_row("displacement (required capacity)", displacement_m, None, "m", "reported",
+                         "no --capacity given: the governing peak is the capacity the bearing needs"))
+    else:
+        rows.append(_row("displacement / capacity", displacement_m, capacity_m, "m",
+                         _pass(displacement_m, capacity_m)))
+    if residual_checked:
+        if residual_m is None:
+            rows.append(_row("residual displacement", None, residual_limit_m, "m",
+                             "fail" if residual_limit_m is not None else "reported",
+                             "the bearing did not come to rest within the time limit"))
+        elif residual_limit_m is None:
+            rows.append(_row("residual displacement", residual_m, None, "m", "reported"))
+        else:
+            rows.append(_row("residual displacement", residual_m, residual_limit_m, "m",
+                             _pass(residual_m, residual_limit_m)))
+    if restoring_force is not None:
+        rf = restoring_force
+        note = None
+        if not rf["met"]:
+            note = CONSTANT_FORCE_NOTE
+            if rf["constant_force"] and arc_range_m is not None:
+                note = f"D/2 = {rf['D_m'] / 2:.4g} m > d = {arc_range_m:.4g} m: " + note
+        rows.append(_row(f"restoring force at D = {rf['D_m']:.4g} m (ASCE 7 17.2.4.4 form)",
+                         rf["delta_over_W"], rf["required"], "W", "met" if rf["met"] else "not met", note))
+    if inerter_force_N is not None:
+        rows.append(_row("inerter force b max|x_u''|", inerter_force_N, None, "N", "reported",
+                         "the force the rack, gears and flywheel shaft must carry (eq 19)"))
+    return rows
+
+
+
+#: Top-level keys of a design document that describe the checks of its sizing run.
+SIZING_CHECK_KEYS = ("beta_interval", "cases", "governing", "required_capacity_m", "restoring_force",
+                     "peak_inerter_force_N", "peak_relative_velocity_mps", "flywheel_torque_Nm",
+                     "flywheel_speed_rad_s", "design_checks")
+
+
+@dataclass(frozen=True)
+class SizingChecks:
+    """The checks of a sizing run at the design beta (issue 11).
+
+    beta_interval : ``(beta_min, beta_max)`` [-] (beta_min None without a capacity); cases : each
+    property case's harmonic peaks; governing : ``{acceleration, displacement, inerter_force: case}``;
+    required_capacity_m : the governing peak displacement [m]; restoring_force : the
+    :func:`restoring_force_doc` block at D = that peak; inerter : the governing inerter demand;
+    design_checks : the table rows (:func:`check_rows`).
+    """
+
+    beta_interval: tuple[float | None, float]
+    cases: tuple[CaseResult, ...]
+    governing: Mapping
+    required_capacity_m: float
+    restoring_force: Mapping
+    inerter: InerterForce
+    design_checks: tuple[Mapping, ...]
+
+    def to_dict(self) -> dict:
+        return {"beta_interval": list(self.beta_interval), "cases": [c.to_dict() for c in self.cases],
+                "governing": dict(self.governing), "required_capacity_m": self.required_capacity_m,
+                "restoring_force": dict(self.restoring_force), **self.inerter.to_dict(),
+                "design_checks": [dict(r) for r in self.design_checks]}
+
+    @classmethod
+    def from_dict(cls, doc: Mapping) -> "SizingChecks | None":
+        """From a design document (None when it has no checks: an older file, or a changed bearing)."""
+        if "cases" not in doc:
+            return None
+        return cls(tuple(doc["beta_interval"]), tuple(CaseResult(**c) for c in doc["cases"]),
+                   dict(doc["governing"]), doc["required_capacity_m"], dict(doc["restoring_force"]),
+                   InerterForce(*(doc.get(f.name) for f in fields(InerterForce))),
+                   tuple(dict(r) for r in doc["design_checks"]))
+
+
+def worst_residual(cases: Sequence[CaseResult]) -> float | None:
+    """The largest residual displacement [m] over cases; None when one did not come to rest."""
+    if not all(c.residual_settled for c in cases):
+        return None
+    return max(c.residual_displacement_m for c in cases)
