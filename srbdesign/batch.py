@@ -77,11 +77,12 @@ def _dispatch(task: tuple):
 
 def _size_options(o: dict):
     from srbdesign.design.sizing import SizeOptions
+    from srbdesign.options import DESIGN_CHECK_OPTIONS
 
     return SizeOptions(**{k: o.get(k) for k in (
         "pga", "target", "mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
         "arc_range", "roller_mass_ratio", "period", "ramp_time", "duration", "slope_step", "beta_tol",
-        "beta_max", "scan_step", "gear_radii", "flywheel_mass")})
+        "beta_max", "scan_step", "gear_radii", "flywheel_mass", *DESIGN_CHECK_OPTIONS)})
 
 
 def _run_job(payload: dict) -> dict:
@@ -131,12 +132,12 @@ def _size_loops(design) -> dict:
 def _run_verify(payload: dict) -> dict:
     from srbdesign.design import Design, resolve_design, size_design, verify_records
     from srbdesign.design.overrides import SIZING_OPTIONS
-    from srbdesign.options import BEARING_OPTIONS, OPTIONS
+    from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_OPTIONS, OPTIONS
 
     o = payload["options"]
     design = payload["design"]
     notes: list[str] = []
-    options = {k: o.get(k) for k in (*BEARING_OPTIONS, "target", "pga")}
+    options = {k: o.get(k) for k in (*BEARING_OPTIONS, "target", "pga", *DESIGN_CHECK_OPTIONS)}
     document = None
     if "size_job" in design:
         document = size_design(_size_options(design["options"]))
@@ -150,7 +151,8 @@ def _run_verify(payload: dict) -> dict:
         criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
         beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
         warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
-        missing=tuple(payload["missing"]))
+        missing=tuple(payload["missing"]), residual_limit=o.get("residual_limit"),
+        gear_radii=o.get("gear_radii"))
     doc = result.to_dict()
     for row in doc["records"]:
         if row.get("path"):

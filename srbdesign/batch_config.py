@@ -43,8 +43,8 @@ FORMATS = ("png", "svg")
 
 
 from srbdesign.options import (  # noqa: E402,F401 (value checks shared with design files)
-    BEARING_KEYS, INVALID, NONNEG_S, POS_G, POS_S, BadValue as _Bad, as_number, boolean, choice,
-    gear_radii, integer, num, str_list, text,
+    BEARING_KEYS, DESIGN_CHECK_OPTIONS, INVALID, NONNEG_S, OPTIONS, POS_G, POS_S, BadValue as _Bad,
+    as_number, boolean, choice, gear_radii, integer, num, str_list, text,
 )
 
 
@@ -68,10 +68,14 @@ BETA_SEARCH_KEYS: dict[str, Callable] = {
     "scan_step": num("a positive scan step on beta", 0, lo_open=True),
 }
 
+#: issue 11: property bounds and the displacement capacity (as in design files)
+CHECK_OPTION_KEYS = {k: OPTIONS[k].check for k in DESIGN_CHECK_OPTIONS}
+
 SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"},
              "pga": POS_G, "target": POS_G, "period": POS_S, "ramp_time": NONNEG_S, "duration": POS_S,
              "slope_step": num("zero or a positive slope step [deg]", 0), **BETA_SEARCH_KEYS,
-             "gear_radii": gear_radii, "flywheel_mass": num("a positive flywheel mass [kg]", 0, lo_open=True)}
+             "gear_radii": gear_radii, "flywheel_mass": num("a positive flywheel mass [kg]", 0, lo_open=True),
+             **CHECK_OPTION_KEYS}
 VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list, "design": text,
                "pga": POS_G, "target": POS_G, "period": POS_S, "ramp_time": NONNEG_S, "duration": POS_S,
                "slope_step": num("zero or a positive slope step [deg]", 0),
@@ -79,7 +83,8 @@ VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list
                "tolerance": num("zero or a positive fraction (0.2 = 20 %)", 0),
                "criterion": choice("auto", "max", "mean"), "adjust": boolean,
                "beta_tol": num("a positive tolerance on beta", 0, lo_open=True),
-               "record_figures": boolean}
+               "record_figures": boolean, **CHECK_OPTION_KEYS,
+               "residual_limit": OPTIONS["residual_limit"].check, "gear_radii": gear_radii}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,

@@ -140,7 +140,7 @@ def factor_bounds(value):
     if not isinstance(value, (list, tuple)) or len(value) != 2:
         raise BadValue(expected)
     try:
-        lo, hi = (_number(v) for v in value)
+        lo, hi = (as_number(v) for v in value)
     except BadValue:
         raise BadValue(expected) from None
     if not 0.0 < lo <= 1.0 <= hi:

@@ -56,6 +56,19 @@ def _options_table(options: dict) -> Block:
     return ("table", ["option", "value"], rows)
 
 
+def _design_checks(doc: dict) -> list[Block]:
+    """The "design checks" table of a size or verify document (issue 11) and its notes."""
+    from srbdesign.design.checks import check_notes, format_check_row
+
+    rows = doc.get("design_checks")
+    if not rows:
+        return []
+    out: list[Block] = [("h", 3, "Design checks"),
+                        ("table", ["check", "value", "limit", "status"], [list(format_check_row(r)) for r in rows])]
+    notes = check_notes(rows)
+    return out + ([("list", notes)] if notes else [])
+
+
 def size_blocks(jr) -> list[Block]:
     d = jr.doc
     b, e, h, bs = d["bearing"], d["eq10"], d["harmonic_check"], d["beta_search"]
@@ -110,6 +123,7 @@ def size_blocks(jr) -> list[Block]:
         rows.append(["gear ratio gamma_m for the given flywheel", _f(hw["gamma_m_needed"])])
     out += [("h", 3, "Eq (19): the inerter as hardware"), ("eq", "b = beta m = (1/2) m_I gamma_m^2   (19)"),
             ("table", ["quantity", "value"], rows)]
+    out += _design_checks(d)
     opts = d.get("options", {})
     choices = [
         f"harmonic period T_g = {_f(h['T_g_s'])} s" + (" (default, 'a sufficiently larger period', Section 4)"
@@ -147,6 +161,7 @@ def verify_blocks(jr) -> list[Block]:
                _f(r["peak_displacement_m"], ".4f"), _f(r["irm_peak_acceleration_g"], ".4f"),
                _f(r["irm_peak_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"), _f(r["R_d_pct"], ".1f"),
                _f(r["left_arc_range"]), "yes" if r["passed"] else "FAIL"] for r in d["records"]])]
+    out += _design_checks(d)
     adj = d.get("adjust")
     if adj:
         if not adj["needed"]:

@@ -53,7 +53,7 @@ from typing import Annotated, Optional  # noqa: E402
 
 from srbdesign.options import OPTIONS  # noqa: E402
 
-_TYPES = {"srbs": int, "criterion": str}
+_TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str}
 
 
 def option(name: str, help: str | None = None):
@@ -72,6 +72,37 @@ ArcRadiusOpt = option("arc_radius")
 ArcRangeOpt = option("arc_range")
 RollerMassOpt = option("roller_mass_ratio")
 BetaOpt = option("beta")
+FrictionBoundsOpt = option("friction_bounds")
+InertanceBoundsOpt = option("inertance_bounds")
+CapacityOpt = option("capacity")
+
+
+def parse_option(name: str, value: Any) -> Any:
+    """``value`` of option ``name`` as typed (``"0.85,1.2"``), checked by its definition in
+    :data:`srbdesign.options.OPTIONS`; None stays None."""
+    from srbdesign.errors import ParameterError
+    from srbdesign.options import BadValue
+
+    if value is None:
+        return None
+    try:
+        return OPTIONS[name].check(value)
+    except BadValue as bad:
+        raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
+
+
+def design_checks_table(rows: list[dict], title: str = "design checks (issue 11)"):
+    """The "design checks" table (check, value, limit, status) and the notes under it."""
+    from rich.table import Table
+
+    from srbdesign.design.checks import check_notes, format_check_row
+
+    t = Table(title=title)
+    for col in ("check", "value", "limit", "status"):
+        t.add_column(col, justify="left" if col == "check" else "right")
+    for r in rows:
+        t.add_row(*format_check_row(r), style="bold red" if r["status"] in ("fail", "not met") else None)
+    return t, check_notes(rows)
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print a JSON document instead of tables.")]
 
 

@@ -11,6 +11,7 @@ from rich.table import Table
 from srbdesign.cli.common import (
     force_option,     ArcRadiusOpt, ArcRangeOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt,
     ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
+    CapacityOpt, FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table,
 )
 from srbdesign.errors import ParameterError
 
@@ -47,6 +48,9 @@ def size_command(
     beta_max: Annotated[Optional[float], typer.Option("--beta-max", help="Largest beta scanned (default 2).")] = None,
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): report the flywheel mass needed.")] = None,
     flywheel_mass: Annotated[Optional[float], typer.Option("--flywheel-mass", help="Flywheel mass m_I [kg] (eq 19): report the gear ratio needed.")] = None,
+    friction_bounds: FrictionBoundsOpt = None,
+    inertance_bounds: InertanceBoundsOpt = None,
+    capacity: CapacityOpt = None,
     out: Annotated[Path, typer.Option("--out", help="Write the design here (read back by verify --design).")] = Path("design.yaml"),
     no_out: Annotated[bool, typer.Option("--no-out", help="Do not write a design file.")] = False,
     force: force_option("--out") = False,
@@ -66,6 +70,8 @@ def size_command(
         arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, period=period,
         ramp_time=ramp_time, duration=duration, slope_step=slope_step, beta_tol=beta_tol,
         beta_max=beta_max, gear_radii=parse_gear_radii(gear_radii), flywheel_mass=flywheel_mass,
+        friction_bounds=parse_option("friction_bounds", friction_bounds),
+        inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
     )
     doc = size_design(opts).to_dict()
     note = None
@@ -119,6 +125,29 @@ def show_design(doc: dict) -> None:
         tr.add_row(f"{p['beta']:.4f}", f"{p['peak_acceleration_g']:.5f}", f"{p['peak_displacement_m']:.4f}",
                    "yes" if p["feasible"] else "no")
     console.print(tr)
+    show_checks(doc)
+
+
+def show_checks(doc: dict) -> None:
+    """The property cases at the design beta and the "design checks" table of a design document."""
+    if "cases" not in doc:
+        return
+    lo, hi = doc["beta_interval"]
+    cs = Table(title=f"property cases at beta = {doc['beta']:.4f} (feasible beta "
+                     f"{'-' if lo is None else format(lo, '.4f')} .. {hi:.4f})")
+    for col in ("case", "F_D factor", "b factor", "peak acc. \\[g]", "peak disp. \\[m]", "inerter force \\[N]"):
+        cs.add_column(col, justify="right")
+    gov = doc["governing"]
+    for c in doc["cases"]:
+        tags = [k for k, v in gov.items() if v == c["name"]]
+        cs.add_row(c["name"] + (f" (governs {', '.join(tags)})" if tags else ""), f"{c['friction_factor']:g}",
+                   f"{c['inertance_factor']:g}", f"{c['peak_acceleration_g']:.5f}",
+                   f"{c['peak_displacement_m']:.4f}", f"{c['peak_inerter_force_N']:.4g}")
+    console.print(cs)
+    table, notes = design_checks_table(doc["design_checks"])
+    console.print(table)
+    for n in notes:
+        console.print(f"  {n}", highlight=False)
 
 
 def register(app: typer.Typer) -> None:

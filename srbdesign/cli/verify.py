@@ -25,7 +25,8 @@ from rich.table import Table
 from srbdesign.cli.common import (
     force_option,     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, err_console, print_json,
-    print_warnings,
+    print_warnings, CapacityOpt, FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table,
+    option,
 )
 from srbdesign.errors import InputError
 from srbdesign.io.files import MARKER, guard_output
@@ -60,6 +61,11 @@ def verify_command(
     force: force_option("--out, --csv and --plot files") = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
     plot: Annotated[Optional[Path], typer.Option("--plot", help="Write loops and histories per record (PNG) into this directory.")] = None,
+    friction_bounds: FrictionBoundsOpt = None,
+    inertance_bounds: InertanceBoundsOpt = None,
+    capacity: CapacityOpt = None,
+    residual_limit: option("residual_limit") = None,
+    gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
@@ -75,7 +81,9 @@ def verify_command(
             guard_output(path, force=force)
     options = dict(mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l, friction=friction,
                    friction_ratio=friction_ratio, arc_radius=arc_radius, arc_range=arc_range,
-                   roller_mass_ratio=roller_mass_ratio, beta=beta, target=target, pga=pga)
+                   roller_mass_ratio=roller_mass_ratio, beta=beta, target=target, pga=pga,
+                   friction_bounds=parse_option("friction_bounds", friction_bounds),
+                   inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity)
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
     document, source = _design_file(design, options)
@@ -86,6 +94,8 @@ def verify_command(
         result = verify_records(checked, rs.records, tolerance=tolerance, criterion=criterion,
                                 adjust=adjust, beta_tol=beta_tol, keep_histories=plot is not None,
                                 progress=progress_cb, warnings=list(notes) + list(rs.warnings),
+                                residual_limit=residual_limit,
+                                gear_radii=parse_option("gear_radii", gear_radii),
                                 design_source=source, overridden=tuple(overridden),
                                 missing=tuple(rs.missing))
     finally:
@@ -155,7 +165,8 @@ def _progress(n: int, quiet: bool):
 
 CSV_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
                "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
-               "left_arc_range", "passed"]
+               "left_arc_range", "passed", "residual_displacement_m", "displacement_ratio",
+               "peak_inerter_force_N"]
 
 
 def _write_csv(path: Path, rows: list[dict]) -> None:
@@ -175,14 +186,20 @@ def _show(res: dict) -> None:
     t = Table(title=f"verification: beta = {res['beta']:.4g}, target {res['target_g']:.4g} g "
                     f"(pass <= {res['limit_g']:.4g} g)")
     for col in ("record", "PGA \\[g]", "PGV \\[m/s]", "ARI acc \\[g]", "ARI disp \\[m]", "IRM acc \\[g]",
-                "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "left arc", "pass"):
+                "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "left arc", "residual \\[m]",
+                *(["disp/capacity"] if res["capacity_m"] is not None else []),
+                *(["governing case"] if len(res["cases"]) > 1 else []), "pass"):
         t.add_column(col, justify="right")
     for r in res["records"]:
         style = None if r["passed"] else "bold red"
+        extra = [f"{r['displacement_ratio']:.3f}"] if res["capacity_m"] is not None else []
+        if len(res["cases"]) > 1:
+            extra.append(r["governing"]["acceleration"])
         t.add_row(r["id"], f"{r['pga_g']:.3f}", f"{r['pgv_mps']:.3f}", f"{r['peak_acceleration_g']:.4f}",
                   f"{r['peak_displacement_m']:.4f}", f"{r['irm_peak_acceleration_g']:.4f}",
                   f"{r['irm_peak_displacement_m']:.4f}", _fmt(r["R_a_pct"], ".1f"), _fmt(r["R_d_pct"], ".1f"),
-                  "yes" if r["left_arc_range"] else "no", "yes" if r["passed"] else "FAIL", style=style)
+                  "yes" if r["left_arc_range"] else "no", _fmt(r["residual_displacement_m"], ".4f"), *extra,
+                  "yes" if r["passed"] else "FAIL", style=style)
     console.print(t)
     s = Table(title="summary per set")
     for col in ("set", "n", "mean/max ARI acc \\[g]", "mean/max ARI disp \\[m]", "mean/max R_a \\[%]", "mean/max R_d \\[%]"):
@@ -194,9 +211,15 @@ def _show(res: dict) -> None:
                   f"{_fmt(st['mean_R_a_pct'], '.1f')} / {_fmt(st['max_R_a_pct'], '.1f')}",
                   f"{_fmt(st['mean_R_d_pct'], '.1f')} / {_fmt(st['max_R_d_pct'], '.1f')}")
     console.print(s)
+    checks, notes = design_checks_table(res["design_checks"])
+    console.print(checks)
+    for n in notes:
+        console.print(f"  {n}", highlight=False)
     verdict = "[bold green]PASSES[/bold green]" if res["passed"] else "[bold red]FAILS[/bold red]"
     console.print(f"design (from {res['design_source']}) {verdict}: suite {res['criterion']} "
-                  f"{res['suite_value_g']:.4f} g against {res['limit_g']:.4f} g "
+                  f"{res['suite_value_g']:.4f} g"
+                  + (f" (case {res['governing_case']})" if len(res["cases"]) > 1 else "")
+                  + f" against {res['limit_g']:.4f} g "
                   f"(headroom {res['headroom_pct']:.1f} %)", highlight=False)
     for o in res["overridden"]:
         console.print(f"  overridden: {o}", highlight=False)

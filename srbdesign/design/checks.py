@@ -110,6 +110,21 @@ def _pass(value: float, limit: float) -> str:
     return "pass" if value <= limit else "fail"
 
 
+def format_check_row(row: Mapping) -> tuple[str, str, str, str]:
+    """A "design checks" row as text: (check, value, limit, status), e.g. ``<= 0.1 g``."""
+    unit = "x W" if row["unit"] == "W" else row["unit"]
+    value = "-" if row["value"] is None else f"{row['value']:.4g} {unit}"
+    sign = ">= " if row["status"] in ("met", "not met") else "<= "
+    limit = "-" if row["limit"] is None else f"{sign}{row['limit']:.4g} {unit}"
+    status = row["status"].upper() if row["status"] in ("fail", "not met") else row["status"]
+    return row["check"], value, limit, status
+
+
+def check_notes(rows: Sequence[Mapping]) -> list[str]:
+    """The notes under a "design checks" table, one per row that has one."""
+    return [f"{r['check']}: {r['note']}" for r in rows if r.get("note")]
+
+
 def check_rows(*, accelerations: Sequence[tuple[str, float]], limit_g: float,
                displacement_m: float, capacity_m: float | None,
                restoring_force: Mapping | None, inerter_force_N: float | None,

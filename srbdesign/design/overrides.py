@@ -102,7 +102,7 @@ def apply_overrides(design: Design, options: Mapping[str, Any]) -> tuple[Design,
     (friction given as F_D per bearing or mu* replaces the other; R or d given alone makes the
     other follow from continuity). Returns (new design, ``key: old -> new`` list)."""
     doc, changed = override_document(design.to_dict(), options)
-    if any(options.get(opt) is not None for opt in OVERRIDE_KEYS):
+    if any(options.get(opt) is not None for opt in (*OVERRIDE_KEYS, *DESIGN_CHECK_OPTIONS)):
         return synced(doc, note="bearing values overridden after sizing: " + "; ".join(changed)), changed
     return Design.from_dict(doc), changed
 
