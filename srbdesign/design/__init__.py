@@ -37,7 +37,8 @@ def load_design(path: str | Path) -> Design:
 def verify(design: Design, records: Sequence[str | Record], *, records_dir: str | Path | None = None,
            scale_pga: float | None = None, tolerance: float = OPTIONS["tolerance"].default,
            criterion: str = OPTIONS["criterion"].default, adjust: bool = False,
-           beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], **options: Any) -> Verification:
+           beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], residual_limit: float | None = None,
+           gear_radii: tuple[float, float, float, float] | None = None, **options: Any) -> Verification:
     """Verify a design on ground-motion records (Section 3.3): the ARI-SRB against the IRM-SRB
     (same bearing, beta = 0), R_a and R_d by eqs (23), (24).
 
@@ -48,8 +49,11 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
         (looked up in ``records_dir``, else ``$SRBDESIGN_RECORDS``, else ``./records``), or Records
     scale_pga : scale every record to this PGA [g]; tolerance : pass when the suite value is at
         most target (1 + tolerance); criterion : ``max``, ``mean`` or ``auto``
-    adjust : lower beta (bisection to ``beta_tol``) until the suite passes
-    options : bearing options, ``target`` [g] or ``pga`` [g] overriding the design's values
+    adjust : lower beta (bisection to ``beta_tol``) until the suite passes in every property case
+    residual_limit : largest residual displacement [m] after a record (a pass condition);
+        gear_radii : r_gw, r_rp, r_fp, r_fw [m] (eq 19; default: the design's)
+    options : bearing options, ``target`` [g], ``pga`` [g], ``friction_bounds``,
+        ``inertance_bounds`` (factors LO, HI [-]) or ``capacity`` [m] overriding the design's values
 
     Returns a frozen :class:`Verification`; the design given is not changed.
     """
@@ -64,6 +68,7 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
     return verify_records(
         checked, given + (found.records if found else []), tolerance=tolerance, criterion=criterion,
         adjust=adjust, beta_tol=beta_tol, warnings=found.warnings if found else (),
+        residual_limit=residual_limit, gear_radii=gear_radii,
         design_source="Design object", overridden=tuple(overridden),
         missing=tuple(found.missing) if found else ())
 
