@@ -206,7 +206,7 @@ def test_changed_beta_moves_the_sizing_checks(bounded):
 def test_batch_config_takes_the_same_keys(tmp_path):
     """Batch size/verify jobs take friction_bounds, inertance_bounds, capacity (and verify
     residual_limit) with the same checks as the options."""
-    from srbdesign.batch_config import load_config
+    from srbdesign.study.config import load_config
     from srbdesign.errors import ConfigError
 
     p = tmp_path / "s.yaml"
@@ -228,7 +228,7 @@ def test_batch_config_takes_the_same_keys(tmp_path):
 
 def test_report_has_the_design_checks_table(bounded):
     """The report's size section carries the design checks table and the constant-force note."""
-    from srbdesign.report import size_blocks, to_markdown
+    from srbdesign.report.document import size_blocks, to_markdown
 
     _, doc = bounded
     md = to_markdown(size_blocks(SimpleNamespace(doc=doc, name="s", files=[])))
