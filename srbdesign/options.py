@@ -143,6 +143,26 @@ def column_spec(value):
 
 
 column_spec.expected = "a column number counted from 1, or a header name"
+def factor_bounds(value):
+    """Property-modification factors ``LO,HI`` [-] (text ``"0.85,1.2"`` or a list of two)."""
+    expected = "two factors LO,HI with 0 < LO <= 1 <= HI (e.g. 0.85,1.2)"
+    if isinstance(value, str):
+        try:
+            value = [float(p) for p in value.split(",")]
+        except ValueError:
+            raise BadValue(expected) from None
+    if not isinstance(value, (list, tuple)) or len(value) != 2:
+        raise BadValue(expected)
+    try:
+        lo, hi = (as_number(v) for v in value)
+    except BadValue:
+        raise BadValue(expected) from None
+    if not 0.0 < lo <= 1.0 <= hi:
+        raise BadValue(expected)
+    return (lo, hi)
+
+
+factor_bounds.expected = "two factors LO,HI with 0 < LO <= 1 <= HI"
 
 
 POS_G = num("a positive acceleration [g]", 0, lo_open=True)
@@ -239,7 +259,25 @@ OPTIONS: dict[str, Option] = _options(
     Option("column", "-", column_spec, "Text records: the acceleration column, a number from 1 or a header name.", 1),
     Option("units", "-", choice("g", "m/s2", "cm/s2", "gal"), "Text records: units of the acceleration column.", "g"),
     Option("skip_rows", "-", integer("a number of lines >= 0", 0), "Text records: lines skipped at the top.", 0),
+    Option("gear_radii", "m", gear_radii,
+           "r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel mass, torque and speed."),
+    # issue 11: the design checks an engineer signs
+    Option("friction_bounds", "-", factor_bounds,
+           "Property bounds LO,HI on the friction F_D [-] (ASCE 7 17.2.8.4; default 1,1: nominal only).",
+           (1.0, 1.0)),
+    Option("inertance_bounds", "-", factor_bounds,
+           "Property bounds LO,HI on the inertance b [-] (inerter tolerance; default 1,1).", (1.0, 1.0)),
+    Option("capacity", "m", num("a positive displacement capacity [m]", 0, lo_open=True),
+           "Displacement capacity D [m] of the bearing, |x_u| <= D (size: a lower limit on beta)."),
+    Option("residual_limit", "m", num("a positive residual displacement [m]", 0, lo_open=True),
+           "Largest residual displacement |x_u| at rest after a record [m] (a pass condition)."),
 )
+
+#: The design checks of issue 11 (property bounds, capacity), kept in a design file.
+DESIGN_CHECK_OPTIONS = ("friction_bounds", "inertance_bounds", "capacity")
+#: Their design-file keys -> options (optional keys; null = not given).
+DESIGN_CHECK_KEYS = {"friction_bounds": "friction_bounds", "inertance_bounds": "inertance_bounds",
+                     "capacity_m": "capacity"}
 
 #: Bearing options, named as on the command line (``--theta-l`` -> ``theta_l``).
 BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",

@@ -50,6 +50,8 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
            scale_band: tuple[float, float] | None = None, scaling: str = OPTIONS["scaling"].default,
            max_scale: float = OPTIONS["max_scale"].default, max_scale_error: bool = False,
            modes: Sequence[Mode] | None = None, text_options: TextOptions | None = None,
+           residual_limit: float | None = None,
+           gear_radii: tuple[float, float, float, float] | None = None,
            **options: Any) -> Verification:
     """Verify a design on ground-motion records (Section 3.3): the ARI-SRB against the IRM-SRB
     (same bearing, beta = 0), R_a and R_d by eqs (23), (24).
@@ -61,13 +63,16 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
         (looked up in ``records_dir``, else ``$SRBDESIGN_RECORDS``, else ``./records``), or Records
     scale_pga : scale every record to this PGA [g]; tolerance : pass when the suite value is at
         most target (1 + tolerance); criterion : ``max``, ``mean`` or ``auto``
-    adjust : lower beta (bisection to ``beta_tol``) until the suite passes
+    adjust : lower beta (bisection to ``beta_tol``) until the suite passes in every property case
     target_spectrum, scale_band : scale the records to this target (:func:`design_target`,
         :func:`points_target`) over (T1, T2) [s], by ``scaling`` (individual or suite), warning
         about factors above ``max_scale`` (refusing them with ``max_scale_error``)
     modes : building modes: verify on the floor motions of the (scaled) records
     text_options : how column text records (.csv, .tsv, .txt, .dat) are read
-    options : bearing options, ``target`` [g] or ``pga`` [g] overriding the design's values
+    residual_limit : largest residual displacement [m] after a record (a pass condition);
+        gear_radii : r_gw, r_rp, r_fp, r_fw [m] (eq 19; default: the design's)
+    options : bearing options, ``target`` [g], ``pga`` [g], ``friction_bounds``,
+        ``inertance_bounds`` (factors LO, HI [-]) or ``capacity`` [m] overriding the design's values
 
     Returns a frozen :class:`Verification`; the design given is not changed.
     """
@@ -87,6 +92,7 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
         checked, prepared.records, tolerance=tolerance, criterion=criterion,
         adjust=adjust, beta_tol=beta_tol,
         warnings=tuple(found.warnings if found else ()) + prepared.warnings,
+        residual_limit=residual_limit, gear_radii=gear_radii,
         design_source="Design object", overridden=tuple(overridden),
         missing=tuple(found.missing) if found else (), scaling=prepared.scaling)
 
