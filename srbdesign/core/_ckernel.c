@@ -120,7 +120,7 @@ typedef struct {
 
 /* Derived once: w = sqrt(k/M) and its powers; arc steps span at most a quarter period. */
 typedef struct {
-    double w, w2, w3, h_arc_max;
+    double w, w2, h_arc_max;
 } arc_consts;
 
 typedef struct {
@@ -282,71 +282,67 @@ static void arc_step(const srb_problem *p, const arc_consts *ac, const substep *
                      srb_result *r, step_end *e)
 {
     double sd = (double)s->mode;
-    double w = ac->w, w2 = ac->w2, w3 = ac->w3;
+    double w = ac->w, w2 = ac->w2;
     double f0 = q->f0, f1 = q->f1, x = s->x, v = s->v;
     double he = py_min(q->hr, ac->h_arc_max);
-    double e0 = (-sd * p->F_D - p->c * f0) / p->k;
-    double e1 = -p->c * f1 / p->k;
-    double A = x - e0;
-    if (v == 0.0 && sd * A > 0.0) {
-        /* starting from rest the motion is in direction s: x''(0) = -w^2 A cannot oppose it
-         * (round-off at breakaway, where x''(0) = 0) */
-        A = 0.0;
+    double a0 = (-sd * p->F_D - p->c * f0 - p->k * x) / p->M; /* x''(0) */
+    double j0 = -p->c * f1 / p->M - w2 * v;                     /* x'''(0) */
+    if (v == 0.0 && sd * a0 < 0.0) {
+        /* starting from rest the motion is in direction s: x''(0) cannot oppose it (round-off
+         * at breakaway, where x''(0) = 0) */
+        a0 = 0.0;
     }
-    double B = (v - e1) / w;
-    double umax = tan(0.5 * w * he);
-    double umin = (v == 0.0) ? 1e-13 * umax : 0.0;
-    /* v(tau) = 0 with u = tan(w tau / 2): (v) + (-2 A w) u + (2 e1 - v) u^2 = 0 */
-    double u = first_root(v, -2.0 * A * w, 2.0 * e1 - v, umin, umax);
-    double tau_v = (u >= 0.0) ? 2.0 * atan(u) / w : -1.0;
+    /* velocity zero, with u = tan(w tau / 2) and z = 2 u / w (z -> tau as w -> 0):
+     * x' (1 + u^2) = v + a0 z + (v w^2/4 + j0/2) z^2 */
+    double q4 = 0.25 * w2;
+    double zmax = z_of_tau(he, w);
+    double zmin = (v == 0.0) ? 1e-13 * zmax : 0.0;
+    double z = first_root(v, a0, v * q4 + 0.5 * j0, zmin, zmax);
+    double tau_v = (z >= 0.0) ? py_min(z_to_tau(z, w), he) : -1.0;
     double tau = (tau_v >= 0.0) ? tau_v : he;
-    double xe = x_arc(tau, e0, e1, A, B, w);
+    double xe = x_arc(tau, x, v, a0, j0, w);
     e->kind = END_NONE;
     if (sd * xe > p->d) {
-        tau = solve_crossing(1, sd * p->d, 0.0, tau, 0.0, 0.0, 0.0, 0.0, e0, e1, A, B, w);
+        tau = solve_crossing(1, sd * p->d, 0.0, tau, x, v, a0, j0, w);
         e->kind = END_BOUNDARY;
     } else if (tau_v >= 0.0) {
         e->kind = END_VELOCITY_ZERO;
     }
     double th = w * tau;
-    double cs = cos(th);
-    double sn = sin(th);
-    e->xn = e0 + e1 * tau + A * cs + B * sn;
-    e->vn = e1 + w * (B * cs - A * sn);
-    e->a_left = -w2 * (A * cs + B * sn) + f0 + f1 * tau;
-    e->r_left = -w2 * (A * cs + B * sn);
-    double ut = tan(0.5 * th);
+    double S1 = tau * sinc(th), C2 = c2_of(tau, w);
+    double C3 = tau * tau * tau * g3_of(th), C4 = tau * tau * tau * tau * g4_of(th);
+    double dx = v * tau + a0 * C2 + j0 * C3;
+    e->xn = x + dx;
+    e->vn = v + a0 * S1 + j0 * C2;
+    e->r_left = a0 * cos(th) + j0 * S1;
+    e->a_left = e->r_left + f0 + f1 * tau;
+    double zt = z_of_tau(tau, w);
     double rr[2];
-    /* interior extrema of |x'' + f|: (f1 - w3 B) + 2 w3 A u + (f1 + w3 B) u^2 = 0 */
-    quad_roots(f1 - w3 * B, 2.0 * w3 * A, f1 + w3 * B, &rr[0], &rr[1]);
+    /* interior extrema of |x'' + f|: (j0 + f1) - a0 w^2 z + (f1 - j0) w^2/4 z^2 = 0 */
+    quad_roots(j0 + f1, -a0 * w2, (f1 - j0) * q4, &rr[0], &rr[1]);
     for (int j = 0; j < 2; j++) {
-        if (rr[j] == rr[j] && 0.0 < rr[j] && rr[j] < ut) {
-            double tm = 2.0 * atan(rr[j]) / w;
-            note_peak_a(r, -w2 * (A * cos(w * tm) + B * sin(w * tm)) + f0 + f1 * tm, s->tc + tm);
+        if (rr[j] == rr[j] && 0.0 < rr[j] && rr[j] < zt) {
+            double tm = z_to_tau(rr[j], w);
+            note_peak_a(r, r_arc(tm, a0, j0, w) + f0 + f1 * tm, s->tc + tm);
         }
     }
-    /* interior extrema of |x'| (x'' = 0): A + 2 B u - A u^2 = 0 */
-    quad_roots(A, 2.0 * B, -A, &rr[0], &rr[1]);
+    /* interior extrema of |x'| (x'' = 0): a0 + j0 z - a0 w^2/4 z^2 = 0 */
+    quad_roots(a0, j0, -a0 * q4, &rr[0], &rr[1]);
     for (int j = 0; j < 2; j++) {
-        if (rr[j] == rr[j] && 0.0 < rr[j] && rr[j] < ut)
-            note_max(&r->peak_v, v_arc(2.0 * atan(rr[j]) / w, e1, A, B, w));
+        if (rr[j] == rr[j] && 0.0 < rr[j] && rr[j] < zt)
+            note_max(&r->peak_v, v_arc(z_to_tau(rr[j], w), v, a0, j0, w));
     }
-    /* interior extrema of |x''| (x''' = 0): B - 2 A u - B u^2 = 0 */
-    quad_roots(B, -2.0 * A, -B, &rr[0], &rr[1]);
+    /* interior extrema of |x''| (x''' = 0): j0 - a0 w^2 z - j0 w^2/4 z^2 = 0 */
+    quad_roots(j0, -a0 * w2, -j0 * q4, &rr[0], &rr[1]);
     for (int j = 0; j < 2; j++) {
-        if (rr[j] == rr[j] && 0.0 < rr[j] && rr[j] < ut) {
-            double tm = 2.0 * atan(rr[j]) / w;
-            note_max(&r->peak_rel_a, -w2 * (A * cos(w * tm) + B * sin(w * tm)));
-        }
+        if (rr[j] == rr[j] && 0.0 < rr[j] && rr[j] < zt)
+            note_max(&r->peak_rel_a, r_arc(z_to_tau(rr[j], w), a0, j0, w));
     }
-    /* work of the ground: -c * int f v dtau (closed form) */
-    double sh = sin(0.5 * th);
-    double omc = 2.0 * (sh * sh); /* 1 - cos */
-    double I = e1 * (f0 * tau + 0.5 * f1 * tau * tau);
-    I += B * (f0 * sn + f1 * (tau * sn - omc / w));
-    I -= A * (f0 * omc + f1 * (sn / w - tau * cs));
+    /* work of the ground -c int (f0 + f1 tau) x' dtau, with int x' = dx and
+     * int tau x' = v tau^2/2 + a0 (tau C2 - C3) + j0 (tau C3 - C4) */
+    double I = f0 * dx + f1 * (0.5 * v * tau * tau + a0 * (tau * C2 - C3) + j0 * (tau * C3 - C4));
     r->W_in -= p->c * I;
-    r->E_f += p->F_D * fabs(e->xn - x);
+    r->E_f += p->F_D * fabs(dx);
     if (e->kind == END_NONE)
         e->tn = (he >= q->hr) ? q->te : s->tc + he;
     else
@@ -371,7 +367,7 @@ static void slope_step(const srb_problem *p, const substep *q, const state *s, s
     if (s->mode == -sg) {
         double xe = x_slope(tau, x, v, a0, a1);
         if (sgd * xe < p->d) {
-            tau = solve_crossing(0, sgd * p->d, 0.0, tau, x, v, a0, a1, 0.0, 0.0, 0.0, 0.0, 1.0);
+            tau = solve_crossing(0, sgd * p->d, 0.0, tau, x, v, a0, a1, 0.0);
             e->kind = END_BOUNDARY;
         } else if (tau_v >= 0.0) {
             e->kind = END_VELOCITY_ZERO;
@@ -491,7 +487,6 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     arc_consts ac;
     ac.w = sqrt(p->k / p->M);
     ac.w2 = ac.w * ac.w;
-    ac.w3 = ac.w2 * ac.w;
     ac.h_arc_max = HALF_PI / ac.w;
 
     state s = {0.0, 0.0, 0, 0, t[0]};

@@ -72,33 +72,93 @@ static inline double v_slope(double tau, double v0, double a0, double a1)
     return v0 + tau * (a0 + 0.5 * a1 * tau);
 }
 
-/* eqs (21)/(22): arc range, a line plus a sinusoid of w */
-static inline double x_arc(double tau, double e0, double e1, double A, double B, double w)
+/* eqs (21)/(22): arc range, x'' + w^2 x = P0 + P1 tau, written about the start of the step
+ * (x0, v0, a0 = x''(0), j0 = x'''(0)) so that it stays accurate as w -> 0 (a huge R, a flat
+ * surface; the cubic of the sloped range is the limit):
+ *
+ *     x = x0 + v0 tau + a0 C2 + j0 C3,   x' = v0 + a0 S1 + j0 C2,   x'' = a0 cos(w tau) + j0 S1,
+ *
+ * S1 = sin(w tau)/w, C2 = (1 - cos w tau)/w^2, C3 = (tau - S1)/w^2 (and C4 = (tau^2/2 - C2)/w^2
+ * for the work), each as tau^n times a function of w tau evaluated without cancellation. */
+static inline double sinc(double th) { return (th == 0.0) ? 1.0 : sin(th) / th; }
+
+/* (th - sin th)/th^3 and (th^2/2 - 1 + cos th)/th^4: Taylor series below th = 1 (9 terms reach
+ * round-off there), the direct forms above (at most a few ulps of cancellation). */
+static inline double g3_of(double th)
 {
-    return e0 + e1 * tau + A * cos(w * tau) + B * sin(w * tau);
+    if (fabs(th) >= 1.0)
+        return (th - sin(th)) / (th * th * th);
+    double t2 = th * th, sum = 0.0, term = 1.0 / 6.0;
+    for (int n = 0; n < 9; n++) {
+        sum += term;
+        term *= -t2 / ((2.0 * n + 4.0) * (2.0 * n + 5.0));
+    }
+    return sum;
 }
 
-static inline double v_arc(double tau, double e1, double A, double B, double w)
+static inline double g4_of(double th)
 {
-    return e1 + w * (B * cos(w * tau) - A * sin(w * tau));
+    if (fabs(th) >= 1.0) {
+        double sh = sin(0.5 * th);
+        return (0.5 * th * th - 2.0 * sh * sh) / (th * th * th * th);
+    }
+    double t2 = th * th, sum = 0.0, term = 1.0 / 24.0;
+    for (int n = 0; n < 9; n++) {
+        sum += term;
+        term *= -t2 / ((2.0 * n + 5.0) * (2.0 * n + 6.0));
+    }
+    return sum;
+}
+
+static inline double c2_of(double tau, double w)
+{
+    double sc = sinc(0.5 * w * tau);
+    return 0.5 * tau * tau * sc * sc;
+}
+
+static inline double x_arc(double tau, double x0, double v0, double a0, double j0, double w)
+{
+    return x0 + (v0 * tau + a0 * c2_of(tau, w) + j0 * tau * tau * tau * g3_of(w * tau));
+}
+
+static inline double v_arc(double tau, double v0, double a0, double j0, double w)
+{
+    return v0 + a0 * tau * sinc(w * tau) + j0 * c2_of(tau, w);
+}
+
+static inline double r_arc(double tau, double a0, double j0, double w)
+{
+    return a0 * cos(w * tau) + j0 * tau * sinc(w * tau);
+}
+
+/* tau = 2 atan(w z / 2) / w and its inverse z = 2 tan(w tau / 2) / w, both -> identity as w -> 0 */
+static inline double z_to_tau(double z, double w)
+{
+    double y = 0.5 * w * z;
+    return (y == 0.0) ? z : z * (atan(y) / y);
+}
+
+static inline double z_of_tau(double tau, double w)
+{
+    double y = 0.5 * w * tau;
+    return (y == 0.0) ? tau : tau * (tan(y) / y);
 }
 
 /* Time in [lo, hi] where x(tau) = target; x is monotone on the bracket.
  * Newton's method safeguarded by bisection, iterated to round-off. */
 static inline double solve_crossing(int is_arc, double target, double lo, double hi,
-                                    double x0, double v0, double a0, double a1,
-                                    double e0, double e1, double A, double B, double w)
+                                    double x0, double v0, double a0, double a1, double w)
 {
     double glo, g, dg;
     if (is_arc)
-        glo = x_arc(lo, e0, e1, A, B, w) - target;
+        glo = x_arc(lo, x0, v0, a0, a1, w) - target;
     else
         glo = x_slope(lo, x0, v0, a0, a1) - target;
     double tau = 0.5 * (lo + hi);
     for (int it = 0; it < 200; it++) {
         if (is_arc) {
-            g = x_arc(tau, e0, e1, A, B, w) - target;
-            dg = v_arc(tau, e1, A, B, w);
+            g = x_arc(tau, x0, v0, a0, a1, w) - target;
+            dg = v_arc(tau, v0, a0, a1, w);
         } else {
             g = x_slope(tau, x0, v0, a0, a1) - target;
             dg = v_slope(tau, v0, a0, a1);

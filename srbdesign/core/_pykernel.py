@@ -39,13 +39,12 @@ _cos, _sin, _tan, _atan = math.cos, math.sin, math.tan, math.atan
 class _Problem:
     """``srb_problem``: the bearing (eqs 10-15) and the arc constants derived from it."""
 
-    __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "w", "w2", "w3", "h_arc_max")
+    __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "w", "w2", "h_arc_max")
 
     def __init__(self, M, c, F_D, k, F_slope, d):
         self.M, self.c, self.F_D, self.k, self.F_slope, self.d = M, c, F_D, k, F_slope, d
         self.w = math.sqrt(k / M)
         self.w2 = self.w * self.w
-        self.w3 = self.w2 * self.w
         self.h_arc_max = _HALF_PI / self.w
 
 
@@ -120,26 +119,76 @@ def _v_slope(tau, v0, a0, a1):
     return v0 + tau * (a0 + 0.5 * a1 * tau)
 
 
-def _x_arc(tau, e0, e1, A, B, w):
-    # eqs (21)/(22): arc range, a line plus a sinusoid of w
-    return e0 + e1 * tau + A * _cos(w * tau) + B * _sin(w * tau)
+# eqs (21)/(22): arc range, x'' + w^2 x = P0 + P1 tau about the start of the step (x0, v0,
+# a0 = x''(0), j0 = x'''(0)), accurate as w -> 0 (see _ckernel_closed_form.h):
+#     x = x0 + v0 tau + a0 C2 + j0 C3,  x' = v0 + a0 S1 + j0 C2,  x'' = a0 cos(w tau) + j0 S1
+def _sinc(th):
+    return 1.0 if th == 0.0 else _sin(th) / th
 
 
-def _v_arc(tau, e1, A, B, w):
-    return e1 + w * (B * _cos(w * tau) - A * _sin(w * tau))
+def _g3(th):
+    """(th - sin th)/th^3: Taylor series below th = 1, the direct form above."""
+    if abs(th) >= 1.0:
+        return (th - _sin(th)) / (th * th * th)
+    t2, total, term = th * th, 0.0, 1.0 / 6.0
+    for n in range(9):
+        total += term
+        term *= -t2 / ((2.0 * n + 4.0) * (2.0 * n + 5.0))
+    return total
 
 
-def _solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, e0, e1, A, B, w):
+def _g4(th):
+    """(th^2/2 - 1 + cos th)/th^4: Taylor series below th = 1, the direct form above."""
+    if abs(th) >= 1.0:
+        sh = _sin(0.5 * th)
+        return (0.5 * th * th - 2.0 * sh * sh) / (th * th * th * th)
+    t2, total, term = th * th, 0.0, 1.0 / 24.0
+    for n in range(9):
+        total += term
+        term *= -t2 / ((2.0 * n + 5.0) * (2.0 * n + 6.0))
+    return total
+
+
+def _c2(tau, w):
+    sc = _sinc(0.5 * w * tau)
+    return 0.5 * tau * tau * sc * sc
+
+
+def _x_arc(tau, x0, v0, a0, j0, w):
+    return x0 + (v0 * tau + a0 * _c2(tau, w) + j0 * tau * tau * tau * _g3(w * tau))
+
+
+def _v_arc(tau, v0, a0, j0, w):
+    return v0 + a0 * tau * _sinc(w * tau) + j0 * _c2(tau, w)
+
+
+def _r_arc(tau, a0, j0, w):
+    return a0 * _cos(w * tau) + j0 * tau * _sinc(w * tau)
+
+
+def _z_to_tau(z, w):
+    """tau = 2 atan(w z / 2) / w (-> z as w -> 0)."""
+    y = 0.5 * w * z
+    return z if y == 0.0 else z * (_atan(y) / y)
+
+
+def _z_of_tau(tau, w):
+    """z = 2 tan(w tau / 2) / w (-> tau as w -> 0)."""
+    y = 0.5 * w * tau
+    return tau if y == 0.0 else tau * (_tan(y) / y)
+
+
+def _solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, w):
     """Time in [lo, hi] where x(tau) = target; x is monotone on the bracket.
 
     Newton's method safeguarded by bisection, iterated to round-off.
     """
-    glo = (_x_arc(lo, e0, e1, A, B, w) if is_arc else _x_slope(lo, x0, v0, a0, a1)) - target
+    glo = (_x_arc(lo, x0, v0, a0, a1, w) if is_arc else _x_slope(lo, x0, v0, a0, a1)) - target
     tau = 0.5 * (lo + hi)
     for _ in range(200):
         if is_arc:
-            g = _x_arc(tau, e0, e1, A, B, w) - target
-            dg = _v_arc(tau, e1, A, B, w)
+            g = _x_arc(tau, x0, v0, a0, a1, w) - target
+            dg = _v_arc(tau, v0, a0, a1, w)
         else:
             g = _x_slope(tau, x0, v0, a0, a1) - target
             dg = _v_slope(tau, v0, a0, a1)
@@ -233,62 +282,58 @@ def _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
 def _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r):
     """Arc range, eqs (21)/(22): M x'' + k x = -s F_D - c f. Returns as :func:`_stick_step`."""
     sd = float(mode)
-    w, w2, w3 = p.w, p.w2, p.w3
+    w, w2 = p.w, p.w2
     he = min(hr, p.h_arc_max)
-    e0 = (-sd * p.F_D - p.c * f0) / p.k
-    e1 = -p.c * f1 / p.k
-    A = x - e0
-    if v == 0.0 and sd * A > 0.0:
+    a0 = (-sd * p.F_D - p.c * f0 - p.k * x) / p.M  # x''(0)
+    j0 = -p.c * f1 / p.M - w2 * v  # x'''(0)
+    if v == 0.0 and sd * a0 < 0.0:
         # starting from rest the motion is in direction s (round-off at breakaway)
-        A = 0.0
-    B = (v - e1) / w
-    umax = _tan(0.5 * w * he)
-    umin = 1e-13 * umax if v == 0.0 else 0.0
-    # v(tau) = 0 with u = tan(w tau / 2): (v) + (-2 A w) u + (2 e1 - v) u^2 = 0
-    u = _first_root(v, -2.0 * A * w, 2.0 * e1 - v, umin, umax)
-    tau_v = 2.0 * _atan(u) / w if u >= 0.0 else -1.0
+        a0 = 0.0
+    # velocity zero, z = 2 tan(w tau / 2) / w: v + a0 z + (v w^2/4 + j0/2) z^2 = 0
+    q4 = 0.25 * w2
+    zmax = _z_of_tau(he, w)
+    zmin = 1e-13 * zmax if v == 0.0 else 0.0
+    z = _first_root(v, a0, v * q4 + 0.5 * j0, zmin, zmax)
+    tau_v = min(_z_to_tau(z, w), he) if z >= 0.0 else -1.0
     tau = tau_v if tau_v >= 0.0 else he
-    xe = _x_arc(tau, e0, e1, A, B, w)
+    xe = _x_arc(tau, x, v, a0, j0, w)
     kind = END_NONE
     if sd * xe > p.d:
-        tau = _solve_crossing(True, sd * p.d, 0.0, tau, 0.0, 0.0, 0.0, 0.0, e0, e1, A, B, w)
+        tau = _solve_crossing(True, sd * p.d, 0.0, tau, x, v, a0, j0, w)
         kind = END_BOUNDARY
     elif tau_v >= 0.0:
         kind = END_VELOCITY_ZERO
     th = w * tau
-    cs = _cos(th)
-    sn = _sin(th)
-    xn = e0 + e1 * tau + A * cs + B * sn
-    vn = e1 + w * (B * cs - A * sn)
-    a_left = -w2 * (A * cs + B * sn) + f0 + f1 * tau
-    r_left = -w2 * (A * cs + B * sn)
-    ut = _tan(0.5 * th)
-    # interior extrema of |x'' + f|: (f1 - w3 B) + 2 w3 A u + (f1 + w3 B) u^2 = 0
-    for root in _quad_roots(f1 - w3 * B, 2.0 * w3 * A, f1 + w3 * B):
-        if root == root and 0.0 < root < ut:
-            tm = 2.0 * _atan(root) / w
-            r.note_peak_a(-w2 * (A * _cos(w * tm) + B * _sin(w * tm)) + f0 + f1 * tm, tc + tm)
-    # interior extrema of |x'| (x'' = 0): A + 2 B u - A u^2 = 0
-    for root in _quad_roots(A, 2.0 * B, -A):
-        if root == root and 0.0 < root < ut:
-            vm = abs(_v_arc(2.0 * _atan(root) / w, e1, A, B, w))
+    S1, C2 = tau * _sinc(th), _c2(tau, w)
+    C3, C4 = tau * tau * tau * _g3(th), tau * tau * tau * tau * _g4(th)
+    dx = v * tau + a0 * C2 + j0 * C3
+    xn = x + dx
+    vn = v + a0 * S1 + j0 * C2
+    r_left = a0 * _cos(th) + j0 * S1
+    a_left = r_left + f0 + f1 * tau
+    zt = _z_of_tau(tau, w)
+    # interior extrema of |x'' + f|: (j0 + f1) - a0 w^2 z + (f1 - j0) w^2/4 z^2 = 0
+    for root in _quad_roots(j0 + f1, -a0 * w2, (f1 - j0) * q4):
+        if root == root and 0.0 < root < zt:
+            tm = _z_to_tau(root, w)
+            r.note_peak_a(_r_arc(tm, a0, j0, w) + f0 + f1 * tm, tc + tm)
+    # interior extrema of |x'| (x'' = 0): a0 + j0 z - a0 w^2/4 z^2 = 0
+    for root in _quad_roots(a0, j0, -a0 * q4):
+        if root == root and 0.0 < root < zt:
+            vm = abs(_v_arc(_z_to_tau(root, w), v, a0, j0, w))
             if vm > r.peak_v:
                 r.peak_v = vm
-    # interior extrema of |x''| (x''' = 0): B - 2 A u - B u^2 = 0
-    for root in _quad_roots(B, -2.0 * A, -B):
-        if root == root and 0.0 < root < ut:
-            tm = 2.0 * _atan(root) / w
-            am = abs(-w2 * (A * _cos(w * tm) + B * _sin(w * tm)))
+    # interior extrema of |x''| (x''' = 0): j0 - a0 w^2 z - j0 w^2/4 z^2 = 0
+    for root in _quad_roots(j0, -a0 * w2, -j0 * q4):
+        if root == root and 0.0 < root < zt:
+            am = abs(_r_arc(_z_to_tau(root, w), a0, j0, w))
             if am > r.peak_rel_a:
                 r.peak_rel_a = am
-    # work of the ground: -c * int f v dtau (closed form)
-    sh = _sin(0.5 * th)
-    omc = 2.0 * (sh * sh)  # 1 - cos
-    I = e1 * (f0 * tau + 0.5 * f1 * tau * tau)  # noqa: E741 (the integral)
-    I += B * (f0 * sn + f1 * (tau * sn - omc / w))
-    I -= A * (f0 * omc + f1 * (sn / w - tau * cs))
+    # work of the ground -c int (f0 + f1 tau) x' dtau: int x' = dx,
+    # int tau x' = v tau^2/2 + a0 (tau C2 - C3) + j0 (tau C3 - C4)
+    I = f0 * dx + f1 * (0.5 * v * tau * tau + a0 * (tau * C2 - C3) + j0 * (tau * C3 - C4))  # noqa: E741
     r.W_in -= p.c * I
-    r.E_f += p.F_D * abs(xn - x)
+    r.E_f += p.F_D * abs(dx)
     if kind == END_NONE:
         tn = te if he >= hr else tc + he
     else:
@@ -310,7 +355,7 @@ def _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
     if mode == -zone:
         xe = _x_slope(tau, x, v, a0, a1)
         if sgd * xe < p.d:
-            tau = _solve_crossing(False, sgd * p.d, 0.0, tau, x, v, a0, a1, 0.0, 0.0, 0.0, 0.0, 1.0)
+            tau = _solve_crossing(False, sgd * p.d, 0.0, tau, x, v, a0, a1, 0.0)
             kind = END_BOUNDARY
         elif tau_v >= 0.0:
             kind = END_VELOCITY_ZERO

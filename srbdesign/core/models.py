@@ -35,6 +35,10 @@ MAX_ANGLE_DEG = 15.0
 #: sqrt(k/M) is so high that no physical bearing is meant (and the integrator would crawl).
 MIN_R = 1e-3
 MIN_D = 1e-4
+#: Largest arc radius accepted [m]. A huge R is a flat surface, a legitimate limit that the
+#: integrator follows to round-off (tests/verification/test_flat_limit.py); beyond 1e300 m the
+#: arc frequency squared, about g/R, nears the smallest normal double.
+MAX_R = 1e300
 #: Relative jump of the restoring force at |x_u| = d above which a warning is issued.
 FORCE_JUMP_WARN = 0.01
 
@@ -261,6 +265,9 @@ def make_bearing(
         R = _positive("R (arc radius)", R, "m")
         if R < MIN_R:
             raise ParameterError("R (arc radius)", R, f"at least {MIN_R:g} m")
+        if R > MAX_R:
+            raise ParameterError("R (arc radius)", R, f"at most {MAX_R:g} m (a flat surface is the limit "
+                                 "R -> infinity, reached to round-off well before)")
     if d is not None:
         d = _positive("d (arc range)", d, "m")
         if d < MIN_D:
