@@ -54,8 +54,8 @@ setup(
         Extension(
             "srbdesign.core._ckernel",
             ["srbdesign/core/_ckernel.c"],
-            depends=["srbdesign/core/_ckernel_closed_form.h"],
-            export_symbols=["srb_integrate"],
+            depends=["srbdesign/core/_ckernel_closed_form.h", "srbdesign/core/_ckernel_harmonic.h"],
+            export_symbols=["srb_integrate", "srb_integrate_harmonic"],
             py_limited_api=True,
         )
     ],

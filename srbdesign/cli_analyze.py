@@ -91,7 +91,8 @@ def harmonic(
     period: Annotated[float, typer.Option("--period", help="Excitation period T_g [s].")],
     ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="T_0 [s] (default 25 T_g).")] = None,
     duration: Annotated[Optional[float], typer.Option("--duration", help="T [s] (default 200 T_g).")] = None,
-    samples_per_cycle: Annotated[int, typer.Option(help="Sampling of the sine for the exact piecewise-linear integrator.")] = DEFAULT_SAMPLES_PER_CYCLE,
+    samples_per_cycle: Annotated[int, typer.Option(help="History points a cycle; with --sampled also the sampling of the sine.")] = DEFAULT_SAMPLES_PER_CYCLE,
+    sampled: Annotated[bool, typer.Option("--sampled", help="Integrate the sine's piecewise-linear samples instead of the sine itself (closed form, the default).")] = False,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
@@ -108,7 +109,7 @@ def harmonic(
     bearing = bearing_from_options(dict(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
         arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta))
-    exc = Harmonic(amplitude * G, period, ramp_time, duration, samples_per_cycle)
+    exc = Harmonic(amplitude * G, period, ramp_time, duration, samples_per_cycle, exact=not sampled)
     doc, r = analyze(bearing, exc, harmonic_info(exc), store_history=history is not None)
     _report(doc, r, as_json, history)
 

@@ -212,6 +212,7 @@ def size(opts: SizeOptions) -> dict:
             "T_0_s": exc.ramp_time,
             "T_s": exc.duration,
             "samples_per_cycle": exc.samples_per_cycle,
+            "exact": exc.exact,
             "peak_acceleration_g": best.peak_acceleration / G,
             "peak_displacement_m": best.peak_displacement,
             "left_arc_range": best.left_arc_range,
@@ -676,7 +677,7 @@ def analyze(bearing, excitation, info: dict, store_history: bool = True):
 def harmonic_info(exc) -> dict:
     """The ``excitation`` block of an eq (16) analysis (edge units)."""
     return {"kind": "harmonic (eq 16)", "A_g_g": round(exc.A_g / G, 12), "T_g_s": exc.T_g, "T_0_s": exc.ramp_time,
-            "T_s": exc.duration, "samples_per_cycle": exc.samples_per_cycle}
+            "T_s": exc.duration, "samples_per_cycle": exc.samples_per_cycle, "exact": exc.exact}
 
 
 def record_info(record) -> dict:

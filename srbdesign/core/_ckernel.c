@@ -555,3 +555,5 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     r->v_end = s.v;
     return status;
 }
+
+#include "_ckernel_harmonic.h"

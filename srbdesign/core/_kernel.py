@@ -102,13 +102,20 @@ class _Result(ctypes.Structure):
                 ("W_in", ctypes.c_double), ("E_f", ctypes.c_double), ("n_steps", ctypes.c_int64)]
 
 
+class _Harmonic(ctypes.Structure):
+    """``srb_harmonic`` of ``_ckernel_harmonic.h``: eq (16)."""
+
+    _fields_ = [("A_g", ctypes.c_double), ("T_g", ctypes.c_double), ("T_0", ctypes.c_double)]
+
+
 _c_function = None  # srb_integrate, loaded on first use
+_c_harmonic = None  # srb_integrate_harmonic
 _noted_slow = False
 
 
 def c_kernel_error() -> str | None:
     """Why the compiled kernel cannot be used, or None when it can."""
-    global _c_function
+    global _c_function, _c_harmonic
     if _c_function is not None:
         return None
     try:
@@ -118,12 +125,14 @@ def c_kernel_error() -> str | None:
     if spec is None or not spec.origin or not spec.has_location:
         return _MISSING
     try:
-        fn = ctypes.CDLL(spec.origin).srb_integrate
+        lib = ctypes.CDLL(spec.origin)
+        fn, fh = lib.srb_integrate, lib.srb_integrate_harmonic
     except (OSError, AttributeError) as exc:
         return f"{_MISSING} ({exc})"
     fn.argtypes = [ctypes.POINTER(_Problem), ctypes.POINTER(_Result)]
-    fn.restype = ctypes.c_int
-    _c_function = fn
+    fh.argtypes = [ctypes.POINTER(_Problem), ctypes.POINTER(_Harmonic), ctypes.POINTER(_Result)]
+    fn.restype = fh.restype = ctypes.c_int
+    _c_function, _c_harmonic = fn, fh
     return None
 
 
@@ -163,8 +172,27 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store)
 
 
-def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store) -> KernelResult:
-    """The C kernel, retried with larger output arrays while one fills up."""
+def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float,
+                       c: float, F_D: float, k: float, F_slope: float, d: float,
+                       store: bool) -> KernelResult:
+    """Integrate from rest at ``t[0]`` under eq (16) exactly (``A_g`` [m/s^2], ``T_g`` [s],
+    ramp ``T_0`` [s], 0 for none); ``t`` are the sub-step knots [s] (at most ``1/max(w, 2 pi/T_g)``
+    apart, ``T_0`` among them; histories are kept there and at events), ``ag`` eq (16) at ``t``.
+    The other parameters as for :func:`integrate`."""
+    if t.size < 1 or ag.size != t.size:
+        raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
+    if backend() == "python":
+        from srbdesign.core import _pyharmonic
+
+        return _pyharmonic.integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store)
+    harmonic = _Harmonic(A_g, T_g, T_0)
+    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store,
+                        lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res))
+
+
+def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, run=None) -> KernelResult:
+    """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
+    output arrays while one fills up."""
     t = np.ascontiguousarray(t, dtype=np.float64)
     ag = np.ascontiguousarray(ag, dtype=np.float64)
     n = t.size
@@ -178,7 +206,7 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store) -> KernelResult:
         res = _Result(*(a.ctypes.data_as(_dbl_p) for a in hist), hcap, 0,
                       evs[0].ctypes.data_as(_dbl_p), evs[1].ctypes.data_as(_i64_p),
                       evs[2].ctypes.data_as(_dbl_p), evs[3].ctypes.data_as(_dbl_p), ecap, 0)
-        status = _c_function(ctypes.byref(problem), ctypes.byref(res))
+        status = (run or _c_function)(ctypes.byref(problem), ctypes.byref(res))
         if status != STATUS_FULL:
             break
         hcap = 2 * hcap if store else 1

@@ -81,6 +81,27 @@ class _Result:
             self.peak_a = abs(a)
             self.t_peak_a = t
 
+    def note_peak(self, a_left, r_left, x, v, t):
+        """The peaks at the end of a sub-step (left limits)."""
+        self.note_peak_a(a_left, t)
+        if abs(x) > self.peak_x:
+            self.peak_x = abs(x)
+            self.t_peak_x = t
+        if abs(v) > self.peak_v:
+            self.peak_v = abs(v)
+        if abs(r_left) > self.peak_rel_a:
+            self.peak_rel_a = abs(r_left)
+
+    def result(self, status, x_end, v_end, n_steps):
+        """The :class:`KernelResult`."""
+        f8 = np.float64
+        return KernelResult(
+            status, np.array(self.Ht, f8), np.array(self.Hx, f8), np.array(self.Hv, f8),
+            np.array(self.Ha, f8), np.array(self.Et, f8), np.array(self.Ek, np.int64),
+            np.array(self.Ex, f8), np.array(self.Ev, f8), self.peak_a, self.t_peak_a, self.peak_x,
+            self.t_peak_x, self.peak_v, self.peak_rel_a, x_end, v_end, self.W_in, self.E_f, n_steps,
+        )
+
 
 def _quad_roots(c0, c1, c2):
     """Real roots of c0 + c1 u + c2 u^2 (numerically stable); NaN where absent."""
@@ -467,14 +488,7 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store) -> KernelResult:
             elif kind == END_VELOCITY_ZERO:
                 vn = 0.0
             x, v, tc = xn, vn, (te if tn > te else tn)
-            r.note_peak_a(a_left, tc)
-            if abs(x) > r.peak_x:
-                r.peak_x = abs(x)
-                r.t_peak_x = tc
-            if abs(v) > r.peak_v:
-                r.peak_v = abs(v)
-            if abs(r_left) > r.peak_rel_a:
-                r.peak_rel_a = abs(r_left)
+            r.note_peak(a_left, r_left, x, v, tc)
             if store:
                 r.push_row(tc, x, v, a_left)
             if kind != END_NONE:
@@ -482,10 +496,4 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store) -> KernelResult:
                                           tc, r, store)
         if status != STATUS_OK:
             break
-    f8 = np.float64
-    return KernelResult(
-        status, np.array(r.Ht, f8), np.array(r.Hx, f8), np.array(r.Hv, f8), np.array(r.Ha, f8),
-        np.array(r.Et, f8), np.array(r.Ek, np.int64), np.array(r.Ex, f8), np.array(r.Ev, f8),
-        r.peak_a, r.t_peak_a, r.peak_x, r.t_peak_x, r.peak_v, r.peak_rel_a,
-        x, v, r.W_in, r.E_f, n_steps,
-    )
+    return r.result(status, x, v, n_steps)

@@ -2,10 +2,12 @@
 
 - :class:`Harmonic`: the unilateral harmonic ramp of eq (16),
   ``x_g'' = A_0(t) sin(2 pi t / T_g)``, ``A_0 = A_g t / T_0`` for ``t <= T_0``, ``A_g`` up to ``T``
-  (defaults ``T_0 = 25 T_g``, ``T = 200 T_g``, Section 2.3.1). The integrator is exact for
-  piecewise-linear forcing, so the sine is sampled at ``samples_per_cycle`` points a cycle
-  (the node ``t = T_0`` where the ramp ends is always a sample); the tests show the peaks
-  converge in that number.
+  (defaults ``T_0 = 25 T_g``, ``T = 200 T_g``, Section 2.3.1). By default (``exact=True``) the
+  integrator takes the sine as it is (closed form within each regime, see
+  ``_ckernel_harmonic.h``) and ``samples_per_cycle`` is only the density at which histories are
+  kept. With ``exact=False`` the sine is sampled at ``samples_per_cycle`` points a cycle and
+  integrated as piecewise linear (the node ``t = T_0`` where the ramp ends is always a sample),
+  the path records take; the tests show the two agree as the sampling is refined.
 - :class:`SampledExcitation`: a record, piecewise linear between its samples (exact).
 """
 
@@ -37,7 +39,9 @@ class Harmonic:
     T_g : period [s]
     T_0 : ramp duration [s] (default ``25 T_g``)
     T : total duration [s] (default ``200 T_g``)
-    samples_per_cycle : sampling of the sine for the piecewise-linear integrator
+    samples_per_cycle : history density [points a cycle]; with ``exact=False`` also the sampling
+        of the sine for the piecewise-linear integrator
+    exact : integrate the sine exactly (default) rather than its piecewise-linear samples
     """
 
     A_g: float
@@ -45,6 +49,7 @@ class Harmonic:
     T_0: float | None = None
     T: float | None = None
     samples_per_cycle: int = DEFAULT_SAMPLES_PER_CYCLE
+    exact: bool = True
 
     def __post_init__(self) -> None:
         for name, val in (("amplitude A_g", self.A_g), ("period T_g", self.T_g)):
@@ -80,8 +85,17 @@ class Harmonic:
         """Sample times [s] and accelerations [m/s^2] for the integrator (cached, read-only)."""
         return _harmonic_samples(self)
 
-    def _make_samples(self) -> tuple[np.ndarray, np.ndarray]:
-        h = self.T_g / int(self.samples_per_cycle)
+    def knots(self, w: float, store: bool) -> tuple[np.ndarray, np.ndarray]:
+        """Sub-step ends [s] and eq (16) there [m/s^2] for the exact path: at most
+        ``1 / max(w, 2 pi / T_g)`` apart (``w`` the arc-range frequency [rad/s]), ``T_0`` among
+        them; with ``store`` the history grid of ``samples_per_cycle`` points a cycle as well."""
+        per_cycle = max(8, math.ceil(max(2.0 * math.pi, w * self.T_g)))
+        if store:
+            per_cycle = max(per_cycle, int(self.samples_per_cycle))
+        return _harmonic_grid(self, per_cycle)
+
+    def _make_samples(self, per_cycle: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+        h = self.T_g / int(per_cycle or self.samples_per_cycle)
         n = max(1, int(math.ceil(self.duration / h - 1e-9)))
         t = np.arange(n + 1, dtype=float) * h
         t[-1] = self.duration
@@ -102,6 +116,11 @@ class Harmonic:
 def _harmonic_samples(h: Harmonic) -> tuple[np.ndarray, np.ndarray]:
     # the beta search runs one excitation many times: sample the sine once
     return h._make_samples()
+
+
+@lru_cache(maxsize=16)
+def _harmonic_grid(h: Harmonic, per_cycle: int) -> tuple[np.ndarray, np.ndarray]:
+    return h._make_samples(per_cycle)
 
 
 @dataclass(frozen=True)

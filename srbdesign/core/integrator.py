@@ -7,6 +7,7 @@ objects.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -149,10 +150,15 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     excitation : :class:`Harmonic` (eq 16) or :class:`SampledExcitation` (a record) [m/s^2]
     store_history : keep the time histories (off for sizing loops: only peaks are needed)
     """
-    t, ag = excitation.samples()
     b = bearing
-    k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),
-                          b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history))
+    if isinstance(excitation, Harmonic) and excitation.exact:
+        t, ag = excitation.knots(math.sqrt(b.k_arc / b.M), bool(store_history))
+        k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,
+                                       b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history))
+    else:
+        t, ag = excitation.samples()
+        k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),
+                              b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history))
     if k.status != _kernel.STATUS_OK:
         raise SrbdesignError(
             f"the integrator made no progress near t = {float(k.event_t[-1]) if k.event_t.size else 0.0:g} s "

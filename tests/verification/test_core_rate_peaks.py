@@ -60,7 +60,8 @@ def test_harmonic_from_rest_with_commensurate_frequencies(frictionless):
     The kernel is exact for the piecewise-linear interpolation of the sine, which differs from it
     by O((W h)^2): the error falls by 4 when the samples per cycle double (checked), and the
     Richardson extrapolation (4 e_1600 - e_800) / 3 removes that term, leaving O((W h)^4) ~ 4e-9
-    at 800 samples a cycle; tolerance 5e-8.
+    at 800 samples a cycle; tolerance 5e-8. The exact harmonic path (the default) has no sampling
+    error: round-off, 1e-12.
     """
     b = frictionless
     M, c = b.M, b.c
@@ -69,9 +70,12 @@ def test_harmonic_from_rest_with_commensurate_frequencies(frictionless):
     exact = {"peak_relative_acceleration": c * A_g / (2.0 * M),
              "peak_velocity": c * A_g / (3.0 * math.sqrt(3.0) * M * W)}
     T_g = 2.0 * math.pi / W
-    runs = {n: simulate(b, Harmonic(A_g, T_g, 0.0, 3.0 * T_g, samples_per_cycle=n), store_history=False)
+    runs = {n: simulate(b, Harmonic(A_g, T_g, 0.0, 3.0 * T_g, samples_per_cycle=n, exact=False),
+                        store_history=False)
             for n in (800, 1600)}
+    closed = simulate(b, Harmonic(A_g, T_g, 0.0, 3.0 * T_g), store_history=False)
     for name, value in exact.items():
+        assert getattr(closed, name) == pytest.approx(value, rel=1e-12, abs=0), name
         e800, e1600 = (getattr(runs[n], name) / value - 1.0 for n in (800, 1600))
         assert 3.8 < e800 / e1600 < 4.2, (name, e800, e1600)  # second order in h
         assert abs((4.0 * e1600 - e800) / 3.0) < 5e-8, (name, e800, e1600)

@@ -2,9 +2,10 @@
 stiffness k = (1 + R_m/2) m g/(2R) (eq 21) or (1 + R_m) m g/(4R) (eq 22) goes to zero.
 
 The flat-surface reference runs the same excitation through the sloped-range step of eq (20)
-with zero slope force and d = 0 (a cubic per step, a different code path from the arc step):
-a Coulomb slider, M x'' = -F_D sgn(x') - c x_g''. With R (and so d = R (theta_u + theta_l))
-growing the peaks must converge to it, and the energy balance hold at every R.
+with zero slope force and d = 0 (for sampled forcing a cubic per step, a different code path
+from the arc step): a Coulomb slider, M x'' = -F_D sgn(x') - c x_g''. With R (and so
+d = R (theta_u + theta_l)) growing the peaks must converge to it, and the energy balance hold at
+every R; on both paths, eq (16) sampled and exact.
 """
 
 import math
@@ -21,14 +22,21 @@ EXPONENTS = range(-1, 201, 10)
 CASES = {"both-sloped": (2.0, 3.0, 0.0561), "one-flat": (2.0, 0.0, 0.02)}
 
 
-@pytest.fixture(scope="module", params=list(CASES), ids=list(CASES))
+@pytest.fixture(scope="module", params=[(c, e) for c in CASES for e in (False, True)],
+                ids=[f"{c}-{'exact' if e else 'sampled'}" for c in CASES for e in (False, True)])
 def flat_case(request):
-    theta_u, theta_l, mu = CASES[request.param]
-    h = Harmonic(0.3 * G, 1.0)
-    t, ag = h.samples()
+    case, exact = request.param
+    theta_u, theta_l, mu = CASES[case]
+    h = Harmonic(0.3 * G, 1.0, exact=exact)
     b0 = make_bearing(m=1000.0, theta_u_deg=theta_u, theta_l_deg=theta_l, mu_star=mu, R=0.1,
                       R_m=0.1, beta=0.2)
-    flat = _kernel.integrate(t, ag, b0.M, b0.c, b0.F_D, 1.0, 0.0, 0.0, False)
+    if exact:
+        t, ag = h.knots(0.0, False)
+        flat = _kernel.integrate_harmonic(t, ag, h.A_g, h.T_g, h.ramp_time, b0.M, b0.c, b0.F_D, 1.0,
+                                          0.0, 0.0, False)
+    else:
+        t, ag = h.samples()
+        flat = _kernel.integrate(t, ag, b0.M, b0.c, b0.F_D, 1.0, 0.0, 0.0, False)
     return theta_u, theta_l, mu, h, flat
 
 

@@ -1,0 +1,399 @@
+/*
+ * Exact harmonic forcing (eq 16) for the kernel of _ckernel.c, which includes this file once at
+ * its end and shares its state, event and peak helpers.
+ *
+ * f(t) = A(t) sin(W t), W = 2 pi / T_g, A = A_g t / T_0 during the ramp and A_g after it. Within
+ * one regime the equation stays linear,
+ *
+ *     x'' + w^2 x = p0 - (c/M) f(t)    (w^2 = k/M in the arc range, 0 in the sloped one),
+ *
+ * and its solution is an entire function of time: a line plus sinusoids of w and W (with t sin
+ * terms for the ramp and at resonance w = W; polynomial-times-sinusoid terms in the sloped range).
+ * Written as sinusoids it cancels catastrophically near resonance and as w -> 0, so each
+ * sub-step evaluates that same solution by its Taylor series about the sub-step's start, from
+ * the recurrence x_{n+2} = (p_n - w^2 x_n) / ((n+1)(n+2)). The sub-steps (the knots t[] given
+ * by the caller) are at most 1 / max(w, W) long, so the series is cut where its terms, bounded
+ * by rho^n / n! with rho = max(w, W) h <= 1, fall below 2e-17 relative: no sampling of the
+ * forcing, no discretization error; the resonant, flat-surface and ramp cases need no special
+ * formulas.
+ *
+ * Events are the first roots of smooth functions on the sub-step (velocity, |x| - d, F_D -+ H
+ * with the sinusoidal holding force H = c f + F_r in stick), found by safe steps from a bound
+ * L on |g''| over the sub-step: from a point where g > 0 either g stays positive for
+ * (g' + sqrt(g'^2 + 2 L g)) / L, or g' < 0 keeps g monotone for |g'| / L, where one sign test
+ * finds its only root; a pair of roots can never be stepped over, and steps that shrink to
+ * round-off mark a grazing root. Each root is refined to round-off by safeguarded Newton.
+ * Peaks: |x| at events and sub-step ends, |x'' + f|, |x'| and |x''| also at the interior roots
+ * of their derivatives, found the same way. The work of the ground is integrated exactly
+ * (a polynomial product).
+ */
+
+#define HN_MAX 26 /* Taylor terms at most (rho <= 1: 1/22! < 1e-21) */
+
+/* 1/(m+1) and 1/((m+1)(m+2)) (a division costs more than the rest of a term) */
+static const double inv1[2 * HN_MAX + 4] = {
+    1.0 / 1.0, 1.0 / 2.0, 1.0 / 3.0, 1.0 / 4.0, 1.0 / 5.0, 1.0 / 6.0, 1.0 / 7.0, 1.0 / 8.0,
+    1.0 / 9.0, 1.0 / 10.0, 1.0 / 11.0, 1.0 / 12.0, 1.0 / 13.0, 1.0 / 14.0, 1.0 / 15.0, 1.0 /
+    16.0, 1.0 / 17.0, 1.0 / 18.0, 1.0 / 19.0, 1.0 / 20.0, 1.0 / 21.0, 1.0 / 22.0, 1.0 /
+    23.0, 1.0 / 24.0, 1.0 / 25.0, 1.0 / 26.0, 1.0 / 27.0, 1.0 / 28.0, 1.0 / 29.0, 1.0 /
+    30.0, 1.0 / 31.0, 1.0 / 32.0, 1.0 / 33.0, 1.0 / 34.0, 1.0 / 35.0, 1.0 / 36.0, 1.0 /
+    37.0, 1.0 / 38.0, 1.0 / 39.0, 1.0 / 40.0, 1.0 / 41.0, 1.0 / 42.0, 1.0 / 43.0, 1.0 /
+    44.0, 1.0 / 45.0, 1.0 / 46.0, 1.0 / 47.0, 1.0 / 48.0, 1.0 / 49.0, 1.0 / 50.0, 1.0 /
+    51.0, 1.0 / 52.0, 1.0 / 53.0, 1.0 / 54.0, 1.0 / 55.0, 1.0 / 56.0
+};
+static const double inv2[HN_MAX + 2] = {
+    1.0 / 2.0, 1.0 / 6.0, 1.0 / 12.0, 1.0 / 20.0, 1.0 / 30.0, 1.0 / 42.0, 1.0 / 56.0, 1.0 /
+    72.0, 1.0 / 90.0, 1.0 / 110.0, 1.0 / 132.0, 1.0 / 156.0, 1.0 / 182.0, 1.0 / 210.0, 1.0 /
+    240.0, 1.0 / 272.0, 1.0 / 306.0, 1.0 / 342.0, 1.0 / 380.0, 1.0 / 420.0, 1.0 / 462.0, 1.0
+    / 506.0, 1.0 / 552.0, 1.0 / 600.0, 1.0 / 650.0, 1.0 / 702.0, 1.0 / 756.0, 1.0 / 812.0
+};
+
+typedef struct {
+    double A_g; /* amplitude [m/s^2] */
+    double T_g; /* period [s] */
+    double T_0; /* ramp duration [s] (0: none) */
+} srb_harmonic;
+
+/* eq (16) at time t */
+static inline double harmonic_f(const srb_harmonic *hm, double t)
+{
+    double amp = (hm->T_0 > 0.0 && t < hm->T_0) ? hm->A_g * (t / hm->T_0) : hm->A_g;
+    return amp * sin(2.0 * 3.14159265358979323846 * t / hm->T_g);
+}
+
+static inline double poly_at(const double *g, int n, double tau)
+{
+    double y = 0.0;
+    for (int k = n - 1; k >= 0; k--)
+        y = y * tau + g[k];
+    return y;
+}
+
+static inline double dpoly_at(const double *g, int n, double tau)
+{
+    double y = 0.0;
+    for (int k = n - 1; k >= 1; k--)
+        y = y * tau + (double)k * g[k];
+    return y;
+}
+
+/* Root of g in [lo, hi] with g(lo) > 0 >= g(hi): safeguarded Newton to round-off. */
+static double poly_refine(const double *g, int n, double lo, double hi)
+{
+    double tau = hi;
+    for (int it = 0; it < 200; it++) {
+        double gv = poly_at(g, n, tau);
+        if (gv == 0.0)
+            return tau;
+        if (gv > 0.0)
+            lo = tau;
+        else
+            hi = tau;
+        if (hi - lo <= 4e-16 * py_max(fabs(hi), 1e-300))
+            break;
+        double dg = dpoly_at(g, n, tau);
+        double tn = (dg != 0.0) ? tau - gv / dg : lo - 1.0;
+        tau = (lo < tn && tn < hi) ? tn : 0.5 * (lo + hi);
+    }
+    return hi;
+}
+
+/* First tau in (lo, hi] with g(tau) <= 0, or -1; g(lo) is taken as >= 0. */
+static double poly_first_root(const double *g, int n, double lo, double hi)
+{
+    double L = 0.0, hp = 1.0;
+    for (int k = 2; k < n; k++) {
+        L += (double)(k * (k - 1)) * fabs(g[k]) * hp;
+        hp *= hi;
+    }
+    double a = lo, ga = py_max(poly_at(g, n, lo), 0.0), da = dpoly_at(g, n, lo);
+    double floor_step = 1e-15 * py_max(hi, 1e-300);
+    for (int it = 0; it < 100000; it++) {
+        if (L == 0.0) {
+            if (da >= 0.0)
+                return -1.0;
+            double r = a - ga / da;
+            return (r <= hi) ? r : -1.0;
+        }
+        double s_pos = (da >= 0.0) ? (da + sqrt(da * da + 2.0 * L * ga)) / L
+                                   : 2.0 * ga / (-da + sqrt(da * da + 2.0 * L * ga));
+        double s_mono = (da < 0.0) ? -da / L : 0.0;
+        double s = py_max(s_pos, s_mono);
+        if (s < floor_step) /* steps shrink to round-off: g grazes zero here */
+            return (a > lo) ? a : lo + floor_step;
+        double b = py_min(a + s, hi);
+        double gb = poly_at(g, n, b);
+        if (gb <= 0.0)
+            return poly_refine(g, n, a, b);
+        if (b >= hi)
+            return -1.0;
+        a = b;
+        ga = gb;
+        da = dpoly_at(g, n, b);
+    }
+    return -1.0;
+}
+
+/* max |q| over the interior extrema of q on (0, hi) (roots of q'), when it can exceed *peak:
+ * *peak and *t_peak (time tc + tau) are updated. */
+static void poly_peak(const double *q, int n, double hi, double q_end, double tc, double *peak,
+                      double *t_peak)
+{
+    /* at an interior extremum tm (q'(tm) = 0) |q(tm)| <= |q(end)| + max|q''| (distance)^2 / 2,
+     * so |q| <= max(|q(0)|, |q(hi)|) + L hi^2 / 8 with L >= max|q''| */
+    double L = 0.0, hp = 1.0;
+    for (int k = 2; k < n; k++) {
+        L += (double)(k * (k - 1)) * fabs(q[k]) * hp;
+        hp *= hi;
+    }
+    if (py_max(fabs(q[0]), fabs(q_end)) + 0.125 * L * hi * hi <= *peak || n < 3)
+        return;
+    double dq[HN_MAX + 2];
+    for (int k = 0; k + 1 < n; k++)
+        dq[k] = (double)(k + 1) * q[k + 1];
+    double lo = 0.0;
+    double sign = (dq[0] >= 0.0) ? 1.0 : -1.0; /* the sign of q' until its next root */
+    for (int found = 0; found < 4 * HN_MAX && lo < hi; found++, sign = -sign) {
+        double g[HN_MAX + 2];
+        for (int k = 0; k + 1 < n; k++)
+            g[k] = sign * dq[k];
+        double r = poly_first_root(g, n - 1, lo, hi);
+        if (r < 0.0 || r >= hi)
+            return;
+        double v = fabs(poly_at(q, n, r));
+        if (v > *peak) {
+            *peak = v;
+            *t_peak = tc + r;
+        }
+        lo = py_max(r, lo + 1e-15 * hi);
+    }
+}
+
+/* Taylor coefficients of eq (16) about tc, enough of them for rho = max(w, W) hr. */
+static int harmonic_coeffs(const srb_harmonic *hm, double ti, double tc, double hr, double w,
+                           double *F)
+{
+    double W = 2.0 * 3.14159265358979323846 / hm->T_g;
+    int ramp = hm->T_0 > 0.0 && ti < hm->T_0;
+    double beta = ramp ? hm->A_g / hm->T_0 : 0.0;
+    double base = ramp ? beta * tc : hm->A_g;
+    double ph = W * tc;
+    double S = sin(ph), C = cos(ph);
+    double cyc[4] = {S, C, -S, -C};
+    double rho = py_max(w, W) * hr, term = 1.0;
+    int n = 0;
+    double sprev = 0.0, sn = 1.0; /* W^k / k! */
+    while (n < HN_MAX) {
+        double sk = sn * cyc[n & 3];
+        F[n] = base * sk + beta * sprev;
+        sprev = sk;
+        sn *= W * inv1[n];
+        term *= rho * inv1[n];
+        n += 1;
+        if (n >= 4 && term < 2e-17)
+            break;
+    }
+    return n;
+}
+
+/* Stick with the sinusoidal holding force H = c f + F_r: breakaway at the first |H| = F_D. */
+static void harmonic_stick(const srb_problem *p, const double *F, int n, const substep *q,
+                           const state *s, srb_result *r, step_end *e)
+{
+    double g1[HN_MAX + 2], g2[HN_MAX + 2], fa[HN_MAX + 2];
+    for (int k = 0; k < n; k++) {
+        g1[k] = -p->c * F[k];
+        g2[k] = p->c * F[k];
+        fa[k] = F[k];
+    }
+    double H0 = p->c * F[0] + q->Fr;
+    g1[0] = p->F_D - H0; /* F_D - H >= 0 */
+    g2[0] = p->F_D + H0; /* F_D + H >= 0 */
+    double tol_H = 1e-12 * (p->F_D + fabs(p->c * F[0]) + fabs(q->Fr));
+    double tau = -1.0;
+    e->snew = 0;
+    if (g1[0] < -tol_H || (g1[0] <= tol_H && g1[1] < 0.0)) {
+        tau = 0.0;
+        e->snew = -1;
+    } else if (g2[0] < -tol_H || (g2[0] <= tol_H && g2[1] < 0.0)) {
+        tau = 0.0;
+        e->snew = 1;
+    } else {
+        double r1 = poly_first_root(g1, n, 0.0, q->hr);
+        double r2 = poly_first_root(g2, n, 0.0, q->hr);
+        if (r1 >= 0.0 && (r2 < 0.0 || r1 <= r2)) {
+            tau = r1;
+            e->snew = -1;
+        } else if (r2 >= 0.0) {
+            tau = r2;
+            e->snew = 1;
+        }
+    }
+    double te = (tau < 0.0) ? q->hr : tau;
+    poly_peak(fa, n, te, poly_at(fa, n, te), s->tc, &r->peak_a, &r->t_peak_a);
+    e->xn = s->x;
+    e->vn = 0.0;
+    e->r_left = 0.0;
+    if (tau < 0.0) {
+        e->kind = END_NONE;
+        e->tn = q->te;
+        e->a_left = q->ag_end;
+    } else {
+        e->kind = END_BREAKAWAY;
+        e->tn = (tau >= q->hr) ? q->te : s->tc + tau;
+        e->a_left = poly_at(F, n, tau);
+    }
+}
+
+/* Slip in the arc (zone 0) or a sloped range: the Taylor series of the closed-form motion. */
+static void harmonic_slip(const srb_problem *p, double w2, const double *F, int n,
+                          const substep *q, const state *s, srb_result *r, step_end *e)
+{
+    double sd = (double)s->mode;
+    double X[HN_MAX + 2], V[HN_MAX + 2], Rl[HN_MAX + 2], Aa[HN_MAX + 2], g[HN_MAX + 2];
+    double cm = p->c / p->M;
+    double p0 = (s->zone == 0) ? -sd * p->F_D / p->M
+                               : (-sd * p->F_D - p->F_slope * (double)s->zone) / p->M;
+    X[0] = s->x;
+    X[1] = s->v;
+    for (int k = 0; k < n; k++) {
+        double pk = -cm * F[k] + (k == 0 ? p0 : 0.0);
+        X[k + 2] = (pk - w2 * X[k]) * inv2[k];
+        if (k == 0 && s->v == 0.0 && sd * X[2] < 0.0)
+            X[2] = 0.0; /* from rest x''(0) cannot oppose the motion (round-off at breakaway) */
+    }
+    int nx = n + 2;
+    for (int k = 0; k + 1 < nx; k++)
+        V[k] = (double)(k + 1) * X[k + 1];
+    for (int k = 0; k + 2 < nx; k++) {
+        Rl[k] = (double)((k + 1) * (k + 2)) * X[k + 2];
+        Aa[k] = Rl[k] + (k < n ? F[k] : 0.0);
+    }
+    double hr = q->hr;
+    /* velocity zero: first root of s x'(tau) (divided by tau while it starts at zero) */
+    int lead = 0;
+    while (lead < 2 && V[lead] == 0.0)
+        lead++;
+    for (int k = 0; k + lead < nx - 1; k++)
+        g[k] = sd * V[k + lead];
+    double tau_v = poly_first_root(g, nx - 1 - lead, 0.0, hr);
+    if (tau_v == 0.0)
+        tau_v = -1.0;
+    /* arc/slope boundary: d - s x (arc range) or zone x - d (moving back towards the arc) */
+    double tau_b = -1.0;
+    if (s->zone == 0 || s->mode == -s->zone) {
+        double sg = (s->zone == 0) ? -sd : (double)s->zone;
+        for (int k = 0; k < nx; k++)
+            g[k] = sg * X[k];
+        g[0] = (s->zone == 0) ? p->d - sd * X[0] : (double)s->zone * X[0] - p->d;
+        double hb = (tau_v >= 0.0) ? tau_v : hr;
+        tau_b = poly_first_root(g, nx, 0.0, hb);
+    }
+    double tau = hr;
+    e->kind = END_NONE;
+    if (tau_b >= 0.0) {
+        tau = tau_b;
+        e->kind = END_BOUNDARY;
+    } else if (tau_v >= 0.0) {
+        tau = tau_v;
+        e->kind = END_VELOCITY_ZERO;
+    }
+    e->xn = poly_at(X, nx, tau);
+    e->vn = poly_at(V, nx - 1, tau);
+    e->r_left = poly_at(Rl, nx - 2, tau);
+    e->a_left = poly_at(Aa, nx - 2, tau);
+    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a);
+    double unused = 0.0;
+    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused);
+    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused);
+    /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly */
+    double P[2 * HN_MAX + 4];
+    int np = n + nx - 2;
+    for (int m = 0; m < np; m++)
+        P[m] = 0.0;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < nx - 1; j++)
+            P[i + j] += F[i] * V[j];
+    double I = 0.0;
+    for (int m = np - 1; m >= 0; m--)
+        I = I * tau + P[m] * inv1[m];
+    I *= tau;
+    r->W_in -= p->c * I;
+    r->E_f += p->F_D * fabs(e->xn - s->x);
+    e->tn = (e->kind == END_NONE) ? q->te : s->tc + tau;
+}
+
+/*
+ * Integrate p under eq (16) from rest at t[0]: t[] are the knots (sub-step ends, the ramp end
+ * T_0 among them, where histories are kept), ag[] eq (16) there. Returns as srb_integrate.
+ */
+SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *hm, srb_result *r)
+{
+    const double *t = p->t, *ag = p->ag;
+    int64_t n = p->n_points - 1;
+    double w = sqrt(p->k / p->M), w2 = w * w;
+    state s = {0.0, 0.0, 0, 0, t[0]};
+    r->n_history = 0;
+    r->n_events = 0;
+    r->W_in = 0.0;
+    r->E_f = 0.0;
+    r->peak_a = fabs(ag[0]);
+    r->t_peak_a = t[0];
+    r->peak_x = 0.0;
+    r->t_peak_x = t[0];
+    r->peak_v = 0.0;
+    r->peak_rel_a = 0.0;
+    r->n_steps = 0;
+    int status = STATUS_OK;
+    if (p->store)
+        push_row(r, t[0], 0.0, 0.0, ag[0]);
+    double F[HN_MAX + 2];
+    for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
+        double ti = t[i];
+        substep q;
+        q.te = t[i + 1];
+        q.ag_end = ag[i + 1];
+        s.tc = ti;
+        int64_t guard = 0;
+        while (s.tc < q.te) {
+            guard += 1;
+            r->n_steps += 1;
+            if (guard > 100000) {
+                status = STATUS_STALLED;
+                break;
+            }
+            q.hr = q.te - s.tc;
+            int nf = harmonic_coeffs(hm, ti, s.tc, q.hr, (s.mode != 0 && s.zone == 0) ? w : 0.0, F);
+            q.f0 = F[0];
+            q.f1 = F[1];
+            q.Fr = restoring(p, &s);
+            step_end e = {END_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, 0};
+            if (s.mode == 0) {
+                harmonic_stick(p, F, nf, &q, &s, r, &e);
+            } else {
+                int restart = slip_restart(p, &q, &s, r);
+                if (restart < 0) {
+                    status = STATUS_FULL;
+                    break;
+                }
+                if (restart > 0)
+                    continue;
+                if ((double)s.mode * s.v < 0.0)
+                    overshoot_step(p, &q, &s, &e);
+                else
+                    harmonic_slip(p, (s.zone == 0) ? w2 : 0.0, F, nf, &q, &s, r, &e);
+            }
+            if (!advance(p, &s, r, &e, q.te)) {
+                status = STATUS_FULL;
+                break;
+            }
+            if (e.kind != END_NONE && !apply_event(p, &s, r, &e, harmonic_f(hm, s.tc))) {
+                status = STATUS_FULL;
+                break;
+            }
+        }
+    }
+    r->x_end = s.x;
+    r->v_end = s.v;
+    return status;
+}

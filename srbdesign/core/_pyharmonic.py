@@ -1,0 +1,298 @@
+"""Exact eq (16) forcing in plain Python: the fallback of ``_ckernel_harmonic.h``.
+
+A statement-by-statement port of that file (same functions, same branch order, same
+tolerances; the algorithm is described there): within one regime the closed-form motion under
+``A(t) sin(2 pi t / T_g)`` is evaluated by its Taylor series on sub-steps at most
+``1 / max(w, 2 pi / T_g)`` long, events are first roots found by safe steps from a bound on the
+second derivative and refined to round-off. The stick/slip bookkeeping is
+:mod:`srbdesign.core._pykernel`'s.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from srbdesign.core._kernel import STATUS_OK, STATUS_STALLED, KernelResult
+from srbdesign.core._pykernel import (
+    END_BOUNDARY,
+    END_BREAKAWAY,
+    END_NONE,
+    END_VELOCITY_ZERO,
+    _apply_event,
+    _Problem,
+    _Result,
+    _slip_restart,
+)
+
+HN_MAX = 26
+_TWO_PI = 2.0 * 3.14159265358979323846
+_INV1 = [1.0 / (m + 1) for m in range(2 * HN_MAX + 4)]
+_INV2 = [1.0 / ((m + 1) * (m + 2)) for m in range(HN_MAX + 2)]
+_sin, _cos, _sqrt = math.sin, math.cos, math.sqrt
+
+
+def _harmonic_f(A_g, T_g, T_0, t):
+    """Eq (16) at time ``t``."""
+    amp = A_g * (t / T_0) if (T_0 > 0.0 and t < T_0) else A_g
+    return amp * _sin(_TWO_PI * t / T_g)
+
+
+def _poly_at(g, n, tau):
+    y = 0.0
+    for k in range(n - 1, -1, -1):
+        y = y * tau + g[k]
+    return y
+
+
+def _dpoly_at(g, n, tau):
+    y = 0.0
+    for k in range(n - 1, 0, -1):
+        y = y * tau + float(k) * g[k]
+    return y
+
+
+def _poly_refine(g, n, lo, hi):
+    """Root of g in [lo, hi] with g(lo) > 0 >= g(hi): safeguarded Newton to round-off."""
+    tau = hi
+    for _ in range(200):
+        gv = _poly_at(g, n, tau)
+        if gv == 0.0:
+            return tau
+        if gv > 0.0:
+            lo = tau
+        else:
+            hi = tau
+        if hi - lo <= 4e-16 * max(abs(hi), 1e-300):
+            break
+        dg = _dpoly_at(g, n, tau)
+        tn = tau - gv / dg if dg != 0.0 else lo - 1.0
+        tau = tn if lo < tn < hi else 0.5 * (lo + hi)
+    return hi
+
+
+def _poly_first_root(g, n, lo, hi):
+    """First tau in (lo, hi] with g(tau) <= 0, or -1; g(lo) is taken as >= 0."""
+    L, hp = 0.0, 1.0
+    for k in range(2, n):
+        L += float(k * (k - 1)) * abs(g[k]) * hp
+        hp *= hi
+    a, ga, da = lo, max(_poly_at(g, n, lo), 0.0), _dpoly_at(g, n, lo)
+    floor_step = 1e-15 * max(hi, 1e-300)
+    for _ in range(100000):
+        if L == 0.0:
+            if da >= 0.0:
+                return -1.0
+            r = a - ga / da
+            return r if r <= hi else -1.0
+        if da >= 0.0:
+            s_pos = (da + _sqrt(da * da + 2.0 * L * ga)) / L
+        else:
+            s_pos = 2.0 * ga / (-da + _sqrt(da * da + 2.0 * L * ga))
+        s_mono = -da / L if da < 0.0 else 0.0
+        s = max(s_pos, s_mono)
+        if s < floor_step:  # steps shrink to round-off: g grazes zero here
+            return a if a > lo else lo + floor_step
+        b = min(a + s, hi)
+        gb = _poly_at(g, n, b)
+        if gb <= 0.0:
+            return _poly_refine(g, n, a, b)
+        if b >= hi:
+            return -1.0
+        a, ga, da = b, gb, _dpoly_at(g, n, b)
+    return -1.0
+
+
+def _poly_peak(q, n, hi, q_end, tc, peak, t_peak):
+    """``(peak, t_peak)`` updated with max |q| over the interior extrema of q on (0, hi)."""
+    L, hp = 0.0, 1.0
+    for k in range(2, n):
+        L += float(k * (k - 1)) * abs(q[k]) * hp
+        hp *= hi
+    if max(abs(q[0]), abs(q_end)) + 0.125 * L * hi * hi <= peak or n < 3:
+        return peak, t_peak
+    dq = [float(k + 1) * q[k + 1] for k in range(n - 1)]
+    lo = 0.0
+    sign = 1.0 if dq[0] >= 0.0 else -1.0
+    for _ in range(4 * HN_MAX):
+        if not lo < hi:
+            break
+        g = [sign * c for c in dq]
+        r = _poly_first_root(g, n - 1, lo, hi)
+        if r < 0.0 or r >= hi:
+            break
+        v = abs(_poly_at(q, n, r))
+        if v > peak:
+            peak, t_peak = v, tc + r
+        lo = max(r, lo + 1e-15 * hi)
+        sign = -sign
+    return peak, t_peak
+
+
+def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, hr, w):
+    """Taylor coefficients of eq (16) about ``tc``, enough for rho = max(w, W) hr."""
+    W = _TWO_PI / T_g
+    ramp = T_0 > 0.0 and ti < T_0
+    beta = A_g / T_0 if ramp else 0.0
+    base = beta * tc if ramp else A_g
+    ph = W * tc
+    S, C = _sin(ph), _cos(ph)
+    cyc = (S, C, -S, -C)
+    rho, term = max(w, W) * hr, 1.0
+    F = []
+    sprev, sn = 0.0, 1.0
+    n = 0
+    while n < HN_MAX:
+        sk = sn * cyc[n & 3]
+        F.append(base * sk + beta * sprev)
+        sprev = sk
+        sn *= W * _INV1[n]
+        term *= rho * _INV1[n]
+        n += 1
+        if n >= 4 and term < 2e-17:
+            break
+    return F
+
+
+def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r):
+    """Stick under the sinusoidal holding force; returns ``(kind, tn, xn, vn, a_left, r_left, snew)``."""
+    n = len(F)
+    g1 = [-p.c * f for f in F]
+    g2 = [p.c * f for f in F]
+    H0 = p.c * F[0] + Fr
+    g1[0] = p.F_D - H0
+    g2[0] = p.F_D + H0
+    tol_H = 1e-12 * (p.F_D + abs(p.c * F[0]) + abs(Fr))
+    tau, snew = -1.0, 0
+    if g1[0] < -tol_H or (g1[0] <= tol_H and g1[1] < 0.0):
+        tau, snew = 0.0, -1
+    elif g2[0] < -tol_H or (g2[0] <= tol_H and g2[1] < 0.0):
+        tau, snew = 0.0, 1
+    else:
+        r1 = _poly_first_root(g1, n, 0.0, hr)
+        r2 = _poly_first_root(g2, n, 0.0, hr)
+        if r1 >= 0.0 and (r2 < 0.0 or r1 <= r2):
+            tau, snew = r1, -1
+        elif r2 >= 0.0:
+            tau, snew = r2, 1
+    tend = hr if tau < 0.0 else tau
+    r.peak_a, r.t_peak_a = _poly_peak(F, n, tend, _poly_at(F, n, tend), tc, r.peak_a, r.t_peak_a)
+    if tau < 0.0:
+        return END_NONE, te, x, 0.0, ag_end, 0.0, 0
+    return END_BREAKAWAY, (te if tau >= hr else tc + tau), x, 0.0, _poly_at(F, n, tau), 0.0, snew
+
+
+def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r):
+    """Slip: the Taylor series of the closed-form motion; returns as :func:`_harmonic_stick`."""
+    n = len(F)
+    sd = float(mode)
+    cm = p.c / p.M
+    p0 = -sd * p.F_D / p.M if zone == 0 else (-sd * p.F_D - p.F_slope * float(zone)) / p.M
+    X = [x, v] + [0.0] * n
+    for k in range(n):
+        pk = -cm * F[k] + (p0 if k == 0 else 0.0)
+        X[k + 2] = (pk - w2 * X[k]) * _INV2[k]
+        if k == 0 and v == 0.0 and sd * X[2] < 0.0:
+            X[2] = 0.0  # from rest x''(0) cannot oppose the motion (round-off at breakaway)
+    nx = n + 2
+    V = [float(k + 1) * X[k + 1] for k in range(nx - 1)]
+    Rl = [float((k + 1) * (k + 2)) * X[k + 2] for k in range(nx - 2)]
+    Aa = [Rl[k] + (F[k] if k < n else 0.0) for k in range(nx - 2)]
+    # velocity zero: first root of s x'(tau) (divided by tau while it starts at zero)
+    lead = 0
+    while lead < 2 and V[lead] == 0.0:
+        lead += 1
+    g = [sd * V[k + lead] for k in range(nx - 1 - lead)]
+    tau_v = _poly_first_root(g, nx - 1 - lead, 0.0, hr)
+    if tau_v == 0.0:
+        tau_v = -1.0
+    tau_b = -1.0
+    if zone == 0 or mode == -zone:
+        sg = -sd if zone == 0 else float(zone)
+        g = [sg * c for c in X]
+        g[0] = p.d - sd * X[0] if zone == 0 else float(zone) * X[0] - p.d
+        tau_b = _poly_first_root(g, nx, 0.0, tau_v if tau_v >= 0.0 else hr)
+    tau, kind = hr, END_NONE
+    if tau_b >= 0.0:
+        tau, kind = tau_b, END_BOUNDARY
+    elif tau_v >= 0.0:
+        tau, kind = tau_v, END_VELOCITY_ZERO
+    xn = _poly_at(X, nx, tau)
+    vn = _poly_at(V, nx - 1, tau)
+    r_left = _poly_at(Rl, nx - 2, tau)
+    a_left = _poly_at(Aa, nx - 2, tau)
+    r.peak_a, r.t_peak_a = _poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
+    r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
+    r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    # work of the ground: -c int f x' dtau, a polynomial product integrated exactly
+    P = [0.0] * (n + nx - 2)
+    for i in range(n):
+        for j in range(nx - 1):
+            P[i + j] += F[i] * V[j]
+    I = 0.0  # noqa: E741 (the integral)
+    for m in range(n + nx - 3, -1, -1):
+        I = I * tau + P[m] * _INV1[m]
+    I *= tau  # noqa: E741
+    r.W_in -= p.c * I
+    r.E_f += p.F_D * abs(xn - x)
+    return kind, (te if kind == END_NONE else tc + tau), xn, vn, a_left, r_left, 0
+
+
+def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store) -> KernelResult:
+    """As :func:`srbdesign.core._kernel.integrate_harmonic`."""
+    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
+    A_g, T_g, T_0 = float(A_g), float(T_g), float(T_0)
+    t = np.asarray(t, dtype=np.float64).tolist()
+    ag = np.asarray(ag, dtype=np.float64).tolist()
+    w = _sqrt(p.k / p.M)
+    w2 = w * w
+    r = _Result(t[0], ag[0])
+    if store:
+        r.push_row(t[0], 0.0, 0.0, ag[0])
+    x = v = 0.0
+    mode = zone = 0
+    status = STATUS_OK
+    n_steps = 0
+    for i in range(len(t) - 1):
+        ti, te, ag_end = t[i], t[i + 1], ag[i + 1]
+        tc = ti
+        guard = 0
+        while tc < te:
+            guard += 1
+            n_steps += 1
+            if guard > 100000:
+                status = STATUS_STALLED
+                break
+            hr = te - tc
+            F = _harmonic_coeffs(A_g, T_g, T_0, ti, tc, hr, w if (mode != 0 and zone == 0) else 0.0)
+            f0, f1 = F[0], F[1]
+            Fr = p.k * x if zone == 0 else p.F_slope * zone
+            if mode == 0:
+                kind, tn, xn, vn, a_left, r_left, snew = _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r)
+            else:
+                restart, mode, zone = _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r)
+                if restart:
+                    continue
+                if mode * v < 0.0:
+                    # round-off carried the velocity past zero: a velocity zero now
+                    v = 0.0
+                    a_rel = -(mode * p.F_D + p.c * f0 + Fr) / p.M
+                    kind, tn, xn, vn, a_left, r_left, snew = END_VELOCITY_ZERO, tc, x, 0.0, a_rel + f0, a_rel, 0
+                else:
+                    kind, tn, xn, vn, a_left, r_left, snew = _harmonic_slip(
+                        p, w2 if zone == 0 else 0.0, F, hr, te, x, v, mode, zone, tc, r)
+            if kind == END_BOUNDARY:
+                xn = mode * p.d if zone == 0 else zone * p.d
+            elif kind == END_VELOCITY_ZERO:
+                vn = 0.0
+            x, v, tc = xn, vn, (te if tn > te else tn)
+            r.note_peak(a_left, r_left, x, v, tc)
+            if store:
+                r.push_row(tc, x, v, a_left)
+            if kind != END_NONE:
+                mode, zone = _apply_event(p, kind, snew, a_left, _harmonic_f(A_g, T_g, T_0, tc), x, v,
+                                          mode, zone, tc, r, store)
+        if status != STATUS_OK:
+            break
+    return r.result(status, x, v, n_steps)
