@@ -476,6 +476,24 @@ static int apply_event(const srb_problem *p, state *s, srb_result *r, const step
     return !p->store || a_right == e->a_left || push_row(r, s->tc, s->x, s->v, a_right);
 }
 
+/* Empty output, at rest at t[0] (the first history row). */
+static void start_result(const srb_problem *p, srb_result *r)
+{
+    r->n_history = 0;
+    r->n_events = 0;
+    r->W_in = 0.0;
+    r->E_f = 0.0;
+    r->peak_a = fabs(p->ag[0]);
+    r->t_peak_a = p->t[0];
+    r->peak_x = 0.0;
+    r->t_peak_x = p->t[0];
+    r->peak_v = 0.0;
+    r->peak_rel_a = 0.0;
+    r->n_steps = 0;
+    if (p->store)
+        push_row(r, p->t[0], 0.0, 0.0, p->ag[0]);
+}
+
 /*
  * Integrate p from rest at t[0] into r; returns STATUS_OK, STATUS_STALLED (no progress), or
  * STATUS_FULL (an output array is full: the caller retries with larger ones).
@@ -490,20 +508,8 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     ac.h_arc_max = HALF_PI / ac.w;
 
     state s = {0.0, 0.0, 0, 0, t[0]};
-    r->n_history = 0;
-    r->n_events = 0;
-    r->W_in = 0.0;
-    r->E_f = 0.0;
-    r->peak_a = fabs(ag[0]);
-    r->t_peak_a = t[0];
-    r->peak_x = 0.0;
-    r->t_peak_x = t[0];
-    r->peak_v = 0.0;
-    r->peak_rel_a = 0.0;
-    r->n_steps = 0;
+    start_result(p, r);
     int status = STATUS_OK;
-    if (p->store)
-        push_row(r, t[0], 0.0, 0.0, ag[0]);
 
     for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
         double ti = t[i];

@@ -333,20 +333,8 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
     int64_t n = p->n_points - 1;
     double w = sqrt(p->k / p->M), w2 = w * w;
     state s = {0.0, 0.0, 0, 0, t[0]};
-    r->n_history = 0;
-    r->n_events = 0;
-    r->W_in = 0.0;
-    r->E_f = 0.0;
-    r->peak_a = fabs(ag[0]);
-    r->t_peak_a = t[0];
-    r->peak_x = 0.0;
-    r->t_peak_x = t[0];
-    r->peak_v = 0.0;
-    r->peak_rel_a = 0.0;
-    r->n_steps = 0;
+    start_result(p, r);
     int status = STATUS_OK;
-    if (p->store)
-        push_row(r, t[0], 0.0, 0.0, ag[0]);
     double F[HN_MAX + 2];
     for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
         double ti = t[i];

@@ -21,9 +21,11 @@ from srbdesign.core._pykernel import (
     END_NONE,
     END_VELOCITY_ZERO,
     _apply_event,
+    _overshoot,
     _Problem,
     _Result,
     _slip_restart,
+    _snap,
 )
 
 HN_MAX = 26
@@ -230,10 +232,10 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r):
     for i in range(n):
         for j in range(nx - 1):
             P[i + j] += F[i] * V[j]
-    I = 0.0  # noqa: E741 (the integral)
+    I = 0.0  # the integral
     for m in range(n + nx - 3, -1, -1):
         I = I * tau + P[m] * _INV1[m]
-    I *= tau  # noqa: E741
+    I *= tau
     r.W_in -= p.c * I
     r.E_f += p.F_D * abs(xn - x)
     return kind, (te if kind == END_NONE else tc + tau), xn, vn, a_left, r_left, 0
@@ -275,18 +277,12 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store) ->
                 if restart:
                     continue
                 if mode * v < 0.0:
-                    # round-off carried the velocity past zero: a velocity zero now
                     v = 0.0
-                    a_rel = -(mode * p.F_D + p.c * f0 + Fr) / p.M
-                    kind, tn, xn, vn, a_left, r_left, snew = END_VELOCITY_ZERO, tc, x, 0.0, a_rel + f0, a_rel, 0
+                    kind, tn, xn, vn, a_left, r_left, snew = _overshoot(p, f0, Fr, mode, x, tc)
                 else:
                     kind, tn, xn, vn, a_left, r_left, snew = _harmonic_slip(
                         p, w2 if zone == 0 else 0.0, F, hr, te, x, v, mode, zone, tc, r)
-            if kind == END_BOUNDARY:
-                xn = mode * p.d if zone == 0 else zone * p.d
-            elif kind == END_VELOCITY_ZERO:
-                vn = 0.0
-            x, v, tc = xn, vn, (te if tn > te else tn)
+            x, v, tc = _snap(p, kind, xn, vn, mode, zone, tn, te)
             r.note_peak(a_left, r_left, x, v, tc)
             if store:
                 r.push_row(tc, x, v, a_left)

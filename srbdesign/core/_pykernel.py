@@ -401,6 +401,22 @@ def _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
     return kind, te if kind == END_NONE else tc + tau, xn, vn, a_left, r_left, 0
 
 
+def _overshoot(p, f0, Fr, mode, x, tc):
+    """Round-off carried the velocity past zero: a velocity zero now (returns as _stick_step)."""
+    a_rel = -(mode * p.F_D + p.c * f0 + Fr) / p.M
+    return END_VELOCITY_ZERO, tc, x, 0.0, a_rel + f0, a_rel, 0
+
+
+def _snap(p, kind, xn, vn, mode, zone, tn, te):
+    """``(x, v, t)`` at the end of a sub-step: on the boundary after a boundary event, at rest
+    after a velocity zero, and never past the sample ``te``."""
+    if kind == END_BOUNDARY:
+        xn = mode * p.d if zone == 0 else zone * p.d
+    elif kind == END_VELOCITY_ZERO:
+        vn = 0.0
+    return xn, vn, (te if tn > te else tn)
+
+
 def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     """The new regime after an event at ``tc`` and its right-limit acceleration (``fe`` = f
     there). Returns ``(mode, zone)``."""
@@ -474,20 +490,14 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store) -> KernelResult:
                 if restart:
                     continue
                 if mode * v < 0.0:
-                    # round-off carried the velocity past zero: a velocity zero now
                     v = 0.0
-                    a_rel = -(mode * p.F_D + p.c * f0 + Fr) / p.M
-                    kind, tn, xn, vn, a_left, r_left, snew = END_VELOCITY_ZERO, tc, x, 0.0, a_rel + f0, a_rel, 0
+                    kind, tn, xn, vn, a_left, r_left, snew = _overshoot(p, f0, Fr, mode, x, tc)
                 elif zone == 0:
                     kind, tn, xn, vn, a_left, r_left, snew = _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r)
                 else:
                     kind, tn, xn, vn, a_left, r_left, snew = _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r)
             # advance to the end of the sub-step (left limits)
-            if kind == END_BOUNDARY:
-                xn = mode * p.d if zone == 0 else zone * p.d
-            elif kind == END_VELOCITY_ZERO:
-                vn = 0.0
-            x, v, tc = xn, vn, (te if tn > te else tn)
+            x, v, tc = _snap(p, kind, xn, vn, mode, zone, tn, te)
             r.note_peak(a_left, r_left, x, v, tc)
             if store:
                 r.push_row(tc, x, v, a_left)

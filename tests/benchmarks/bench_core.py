@@ -2,7 +2,8 @@
 
     python tests/benchmarks/bench_core.py [--quick]
 
-Cases: one eq (16) harmonic run (Table 1 ARI-SRB, A_g = 0.3 g, T_g = 1 s, 200 cycles); one
+Cases: one eq (16) harmonic run (Table 1 ARI-SRB, A_g = 0.3 g, T_g = 1 s, 200 cycles), and
+`size --pga 0.4 --target 0.1`, each on the exact and the sampled harmonic path (issue 15); one
 40 s record at dt = 0.005 s (synthetic, so it runs anywhere); each against the independent
 scipy solve_ivp implementation (tests/verification/reference_ivp.py) at equal accuracy (both
 agree to ~1e-6 on the peaks); the whole Section 4 sizing; verification of all available PEER
@@ -77,6 +78,26 @@ def harmonic_ratio(cycles=200, repeat=5):
     return t_core, t_ref, diff
 
 
+def exact_against_sampled(repeat=20):
+    """(exact, sampled) warm times [s] of the Table 1 ARI-SRB eq (16) run (A_g 0.3 g, T_g 1 s,
+    200 cycles, peaks only), and of `size --pga 0.4 --target 0.1` (the library call), in this run."""
+    from dataclasses import replace
+    from functools import partial
+    from unittest import mock
+
+    from srbdesign.workflow import SizeOptions, size
+
+    b = make_bearing(**TABLE1, R_m=0.005, beta=0.24)
+    h = Harmonic(0.3 * G, 1.0)
+    run = [best_of(lambda e=e: simulate(b, replace(h, exact=e), store_history=False), repeat)
+           for e in (True, False)]
+    sized = [best_of(lambda: size(SizeOptions(pga=0.4, target=0.1)), 5)]
+    sampled = partial(Harmonic, exact=False)  # size's runs on the sampled path, as before issue 15
+    with mock.patch("srbdesign.workflow.Harmonic", sampled):
+        sized.append(best_of(lambda: size(SizeOptions(pga=0.4, target=0.1)), 3))
+    return run, sized
+
+
 def record_ratio(duration=40.0, repeat=5):
     dt, a = synthetic_record(duration)
     b = make_bearing(**TABLE1, R_m=0.005, beta=0.24)
@@ -136,6 +157,11 @@ def main(quick: bool = False) -> None:
     tc, tr, diff = harmonic_ratio(cycles=40 if quick else 200)
     print(f"harmonic eq (16), {40 if quick else 200} cycles: core {tc * 1e3:.2f} ms, solve_ivp {tr * 1e3:.0f} ms, "
           f"ratio {tr / tc:.0f}x (target >= 20x; warm target < 10 ms), peaks agree to {diff:.1e}")
+    (run_e, run_s), (size_e, size_s) = exact_against_sampled()
+    print(f"harmonic eq (16) Table 1 ARI-SRB, 200 cycles: exact {run_e * 1e3:.2f} ms, sampled (800 a cycle) "
+          f"{run_s * 1e3:.2f} ms, ratio {run_s / run_e:.1f}x (target: exact < 1 ms)")
+    print(f"size --pga 0.4 --target 0.1 (library call): exact {size_e * 1e3:.1f} ms, sampled {size_s * 1e3:.1f} ms, "
+          f"ratio {size_s / size_e:.1f}x (target: exact < 25 ms)")
     tc, tr, diff = record_ratio(duration=10.0 if quick else 40.0)
     print(f"record {10 if quick else 40} s at dt = 0.005 s: core {tc * 1e3:.2f} ms, solve_ivp {tr * 1e3:.0f} ms, "
           f"ratio {tr / tc:.0f}x (target >= 20x), peaks agree to {diff:.1e}")

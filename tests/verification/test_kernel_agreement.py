@@ -2,7 +2,8 @@
 
 An independent-implementation check in the sense of the verification table: ``_pykernel`` is
 a separate port of the algorithm of ``_ckernel.c`` (the fallback where no C compiler is found),
-run on the same eq (16) harmonic and record cases, over random bearings (SRB, IRM-SRB with a
+run on the same eq (16) harmonic (sampled, and exact: ``_ckernel_harmonic.h`` against
+``_pyharmonic``) and record cases, over random bearings (SRB, IRM-SRB with a
 roller mass, ARI-SRB with an inerter, frictionless) and real PEER records where available.
 
 Tolerance 1e-12 relative on the peaks and exact event counts: both kernels do the same IEEE
@@ -19,7 +20,7 @@ import numpy as np
 import pytest
 
 from srbdesign.core import Harmonic, SampledExcitation, make_bearing
-from srbdesign.core import _kernel, _pykernel
+from srbdesign.core import _kernel, _pyharmonic, _pykernel
 from srbdesign.units import G
 
 from records_fixtures import manifest_rows, PEER_DIR
@@ -52,10 +53,19 @@ def random_bearing(rng, kind: str):
 
 
 def agree(b, excitation):
-    t, ag = excitation.samples()
-    args = (np.asarray(t, float), np.asarray(ag, float), b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
-    c = _kernel._c_integrate(*args)
-    p = _pykernel.integrate(*args)
+    """Both kernels on one case: the sampled path, or for an exact Harmonic the closed-form one
+    (``_ckernel_harmonic.h`` against ``_pyharmonic``)."""
+    if isinstance(excitation, Harmonic) and excitation.exact:
+        t, ag = excitation.knots(float(np.sqrt(b.k_arc / b.M)), False)
+        args = (t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time, b.M, b.c, b.F_D,
+                b.k_arc, b.F_slope, b.d, False)
+        c = _kernel.integrate_harmonic(*args)
+        p = _pyharmonic.integrate_harmonic(*args)
+    else:
+        t, ag = excitation.samples()
+        args = (np.asarray(t, float), np.asarray(ag, float), b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
+        c = _kernel._c_integrate(*args)
+        p = _pykernel.integrate(*args)
     assert c.status == p.status == _kernel.STATUS_OK
     for name in PEAKS:
         vc, vp = getattr(c, name), getattr(p, name)
@@ -68,12 +78,14 @@ def agree(b, excitation):
 CASES = [(kind, seed) for kind in ("srb", "irm", "ari", "frictionless") for seed in range(3)]
 
 
+@pytest.mark.parametrize("exact", [False, True], ids=["sampled", "exact"])
 @pytest.mark.parametrize("kind,seed", CASES, ids=[f"{k}-{s}" for k, s in CASES])
-def test_harmonic(kind, seed):
+def test_harmonic(kind, seed, exact):
     rng = np.random.default_rng(seed)
     b = random_bearing(rng, kind)
     T_g = float(rng.uniform(0.3, 3.0))
-    h = Harmonic(float(rng.uniform(0.05, 1.0)) * G, T_g, 2.0 * T_g, 8.0 * T_g, samples_per_cycle=200)
+    h = Harmonic(float(rng.uniform(0.05, 1.0)) * G, T_g, 2.0 * T_g, 8.0 * T_g, samples_per_cycle=200,
+                 exact=exact)
     agree(b, h)
 
 

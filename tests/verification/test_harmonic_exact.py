@@ -1,0 +1,105 @@
+"""Exact eq (16) forcing (issue 15): the closed-form harmonic path against the sampled path,
+analytic solutions, the energy balance and the independent DOP853 reference. (The eq (10)
+plateau, the T_g independence and the paper's harmonic numbers in the other verification
+modules run this path too: it is the default.)
+
+The exact path (``Harmonic(..., exact=True)``, the default) integrates A(t) sin(2 pi t / T_g)
+itself; the sampled path (``exact=False``) integrates its piecewise-linear interpolation at
+``samples_per_cycle`` points a cycle, which differs from the sine by at most (W h)^2 / 8 of its
+amplitude (W = 2 pi / T_g, h = T_g / n): second order.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from reference_ivp import reference_simulate
+from srbdesign.core import Harmonic, make_bearing, simulate
+from srbdesign.units import G
+
+
+def random_case(seed):
+    """A random bearing (every third one frictionless) and a short eq (16) run."""
+    rng = np.random.default_rng(seed)
+    mu = 0.0 if seed % 3 == 0 else float(rng.uniform(0.01, 0.1))
+    b = make_bearing(m=1000.0, theta_u_deg=float(rng.uniform(0, 5)), theta_l_deg=float(rng.uniform(0.5, 5)),
+                     mu_star=mu, R=float(rng.uniform(0.05, 1.0)), R_m=float(rng.uniform(0, 0.3)),
+                     beta=float(rng.uniform(0, 0.6)))
+    T_g = float(rng.uniform(0.4, 2.0))
+    return b, Harmonic(float(rng.uniform(0.1, 0.6)) * G, T_g, T_0=2 * T_g, T=6 * T_g)
+
+
+def rel_diff(r, s):
+    return max(abs(s.peak_displacement / r.peak_displacement - 1),
+               abs(s.peak_acceleration / r.peak_acceleration - 1))
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_sampled_path_converges_to_the_exact_one(seed):
+    """The difference falls 4x per doubling of the sampling (second order; checked 3200 -> 25600)
+    and at 25,600 samples a cycle is below (W h)^2 = 6e-8 (seen: at most 2e-8, 0.3 (W h)^2).
+    The issue hoped for 1e-10 there: that is below the sampled path's own O(h^2) error."""
+    b, h = random_case(seed)
+    exact = simulate(b, h, store_history=False)
+    diffs = [rel_diff(exact, simulate(b, dataclasses.replace(h, exact=False, samples_per_cycle=n),
+                                      store_history=False))
+             for n in (3200, 6400, 12800, 25600)]
+    for coarse, fine in zip(diffs, diffs[1:]):
+        assert 3.0 < coarse / fine < 5.0, diffs
+    assert diffs[-1] < (2 * math.pi / 25600) ** 2, diffs
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_energy_balance_to_round_off(seed):
+    """Input work = friction + kinetic + potential, all in closed form: round-off (seen 1e-14 of
+    the input work); 1e-12."""
+    b, h = random_case(seed)
+    r = simulate(b, h, store_history=False)
+    balance = r.input_work - r.friction_work - r.kinetic_energy - r.potential_energy
+    assert abs(balance) <= 1e-12 * r.input_work
+
+
+def test_resonance_grows_as_t_sin():
+    """Frictionless, in the arc range, driven at its own frequency w = sqrt(k/M) with no ramp
+    (eq 16 with T_0 = 0, eq 22): from rest x'' + w^2 x = -(c A_g / M) sin(w t) gives
+    x = -(c A_g / (2 M w^2)) (sin w t - w t cos w t), growing linearly. The resonant case needs no
+    special formula in the kernel; tolerance 1e-12 of the amplitude (round-off over 10 cycles)."""
+    b = make_bearing(m=1000.0, theta_l_deg=5.0, mu_star=0.0, R=0.2, R_m=0.05, beta=0.3)
+    w = math.sqrt(b.k_arc / b.M)
+    T_g = 2 * math.pi / w
+    X = 0.5 * b.d / (10 * math.pi)  # |x| <= X (1 + w T) stays inside d over T = 10 T_g
+    A_g = X * 2 * b.M * w * w / b.c
+    r = simulate(b, Harmonic(A_g, T_g, 0.0, 10 * T_g, samples_per_cycle=64))
+    assert not r.left_arc_range
+    wt = w * r.t
+    expected = -X * (np.sin(wt) - wt * np.cos(wt))
+    np.testing.assert_allclose(r.x, expected, rtol=0, atol=1e-12 * X * 20 * math.pi)
+    # the peak: d/du (sin u - u cos u) = u sin u, so |x| is largest at the end, u = 20 pi: X 20 pi
+    assert r.peak_displacement == pytest.approx(X * 20 * math.pi, rel=1e-12)
+
+
+ISSUE_CASE = dict(theta_u_deg=2.553855295437244, theta_l_deg=1.5816121641108096, F_D=9284.102396170889,
+                  R=0.13201634334341922, d=0.02119094593309587, R_m=0.15991882098014193,
+                  beta=0.5564026740835242)
+
+
+@pytest.mark.slow
+def test_issue_case_against_dop853_reference():
+    """Issue 15's case (200 cycles, 1120 events) against tests/verification/reference_ivp.py
+    (DOP853, rtol 1e-12, events) with max_step T_g/100: without it the reference steps over a
+    9 ms excursion past d (x = 0.021214 m against d = 0.021191 m at t = 9.08 s) and misses two
+    events; with it both agree to 9e-13 on the peak displacement and to 1.5e-12 s on every event
+    time. Tolerance 1e-9 (the issue's) on the peaks, 1e-9 s on the events."""
+    m, A_g, T_g = 9120.257184881355, 0.5867451733846036 * G, 0.5284608044036658
+    ref = reference_simulate(m=m, **ISSUE_CASE, harmonic=dict(A_g_mps2=A_g, T_g=T_g), rtol=1e-12,
+                             atol=1e-15, max_step=T_g / 100)
+    r = simulate(make_bearing(m=m, **ISSUE_CASE), Harmonic(A_g, T_g), store_history=False)
+    assert r.peak_displacement == pytest.approx(ref["peak_displacement_m"], rel=1e-9)
+    assert r.peak_acceleration == pytest.approx(ref["peak_acceleration_mps2"], rel=1e-9)
+    ref_t = np.array([e[0] for e in ref["events"]])
+    assert [e[1] for e in ref["events"]] == [e.kind for e in r.events]
+    np.testing.assert_allclose(r.event_t, ref_t, rtol=0, atol=1e-9)
