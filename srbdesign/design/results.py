@@ -89,13 +89,15 @@ class Eq10Result:
 @dataclass(frozen=True)
 class HarmonicCheck:
     """Step 2 of Section 4: the eq (16) run at the design beta (A_g [g], T_g, T_0, T [s]) and
-    its peaks [g], [m]."""
+    its peaks [g], [m]; ``exact``: the sine integrated in closed form (issue 15), else sampled
+    at ``samples_per_cycle`` (design files written before issue 15 were sampled)."""
 
     A_g_g: float
     T_g_s: float
     T_0_s: float
     T_s: float
     samples_per_cycle: int
+    exact: bool
     peak_acceleration_g: float
     peak_displacement_m: float
     left_arc_range: bool
@@ -239,7 +241,7 @@ class Design:
         return cls(
             bearing=spec, pga_g=doc.get("pga_g"), target_g=doc.get("target_g"), **summary,
             eq10=None if eq is None else Eq10Result(**eq),
-            harmonic_check=None if hc is None else HarmonicCheck(**hc),
+            harmonic_check=None if hc is None else HarmonicCheck(**{"exact": False, **hc}),
             beta_search=None if bs is None else BetaSearch(
                 beta_tol=bs["beta_tol"], scan_step=bs["scan_step"], beta_max=bs["beta_max"],
                 capped_at_beta_max=bs["capped_at_beta_max"],

@@ -270,7 +270,8 @@ def size_design(opts: SizeOptions) -> Design:
             constant_acceleration_g=sol.constant_acceleration / G, recentres=sol.recentres),
         harmonic_check=HarmonicCheck(
             A_g_g=opts.pga, T_g_s=exc.T_g, T_0_s=exc.ramp_time, T_s=exc.duration,
-            samples_per_cycle=exc.samples_per_cycle, peak_acceleration_g=best.peak_acceleration / G,
+            samples_per_cycle=exc.samples_per_cycle, exact=exc.exact,
+            peak_acceleration_g=best.peak_acceleration / G,
             peak_displacement_m=best.peak_displacement, left_arc_range=best.left_arc_range),
         beta_search=BetaSearch(
             beta_tol=opts.get("beta_tol"), scan_step=opts.get("scan_step"),
