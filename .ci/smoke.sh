@@ -25,4 +25,22 @@ if [ -d "$shared" ]; then
 else
     echo "smoke: $shared not found: verify and run skipped" >&2
 fi
+# no C compiler (issue 10): the build must still succeed and the Python kernel give the same beta
+mkdir "$work/src"
+git -C "$repo" archive HEAD | tar -x -C "$work/src"
+CC=false CXX=false LDSHARED=false python3 -m pip wheel -q --no-deps "$work/src" -w "$work/wheel-nocc" >/dev/null
+python3 -m venv "$work/venv-nocc"
+"$work/venv-nocc/bin/python" -m pip install -q "$work"/wheel-nocc/*.whl
+if unzip -l "$work"/wheel-nocc/*.whl | grep -q "_ckernel.*\.so"; then
+    echo "smoke: the no-compiler wheel holds a compiled kernel" >&2; exit 1
+fi
+mkdir "$work/nocc" && cd "$work/nocc"
+"$work/venv-nocc/bin/srbdesign" size --pga 0.4 --target 0.1 --json > size.json 2> size.err
+grep -q "Python integrator kernel" size.err || { echo "smoke: no note about the slow kernel on stderr" >&2; cat size.err >&2; exit 1; }
+"$work/venv/bin/python" - "$work/size.json" size.json <<'PY'
+import json, sys
+compiled, fallback = (json.load(open(p))["beta"] for p in sys.argv[1:])
+assert compiled == fallback, (compiled, fallback)
+print(f"smoke: without a compiler the Python kernel gives the same beta ({fallback})")
+PY
 echo "smoke: the installed wheel works outside the clone"
