@@ -20,28 +20,36 @@ from typing import Any
 from srbdesign.core.models import make_bearing
 from srbdesign.core.sizing import flywheel_mass, gear_ratio, gear_ratio_of
 from srbdesign.errors import SrbdesignError
-from srbdesign.options import OPTIONS
+from srbdesign.options import DESIGN_CHECK_KEYS, OPTIONS
 from srbdesign.units import G
 
 #: summary values of a design document (copies of the bearing block and values derived from it)
 SUMMARY_KEYS = ("theta_u_deg", "theta_l_deg", "mu_star", "F_D_N", "F_D_total_N",
                 "constant_acceleration_g", "beta", "inertance_kg")
-#: blocks of a sized design that describe the sizing run, not the bearing as it now is
-SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m")
+#: the design checks of a sizing run (issue 11; :mod:`srbdesign.design.checks`)
+SIZING_CHECK_KEYS = ("beta_interval", "cases", "governing", "required_capacity_m", "restoring_force",
+                     "peak_inerter_force_N", "peak_relative_velocity_mps", "flywheel_torque_Nm",
+                     "flywheel_speed_rad_s", "design_checks")
+#: blocks of a sized design that describe the sizing run, not the bearing as it now is (the
+#: eq (19) hardware is that of the sized inertance)
+SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m",
+                 "hardware", *SIZING_CHECK_KEYS)
 #: every top-level key of a design document (``Design.to_dict`` and the file's own keys)
 TOP_KEYS = ("srbdesign_design", "srbdesign_version", "design_file", *SUMMARY_KEYS,
             "peak_acceleration_g", "peak_displacement_m", "target_g", "pga_g", "inputs", "bearing",
             "eq10", "harmonic_check", "beta_search", "hardware", "warnings",
-            "sizing_before_changes", "verification")
+            "sizing_before_changes", "verification", *SIZING_CHECK_KEYS, *DESIGN_CHECK_KEYS)
 #: the keys of the blocks that record the sizing run (their dataclasses in design/results.py)
 BLOCK_KEYS = {
     "eq10": ("solved", "theta_l_exact_deg", "slope_step_deg", "slope_share_g", "friction_share_g",
              "constant_acceleration_g", "recentres"),
-    "harmonic_check": ("A_g_g", "T_g_s", "T_0_s", "T_s", "samples_per_cycle",
+    "harmonic_check": ("A_g_g", "T_g_s", "T_0_s", "T_s", "samples_per_cycle", "exact",
                        "peak_acceleration_g", "peak_displacement_m", "left_arc_range"),
     "beta_search": ("beta_tol", "scan_step", "beta_max", "capped_at_beta_max", "runs", "trace"),
-    "beta_search.trace[]": ("beta", "peak_acceleration_g", "peak_displacement_m", "feasible"),
+    "beta_search.trace[]": ("beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"),
 }
+#: keys of those blocks that have a default (may be missing)
+OPTIONAL_BLOCK_KEYS = ("case",)
 #: keys of the other blocks srbdesign writes (``None``: any sub-keys; all optional)
 OPEN_BLOCK_KEYS = {
     "inputs": ("given", "defaults_used"),
@@ -95,7 +103,7 @@ def key_problems(doc: dict, bearing_keys: tuple[str, ...]) -> list[str]:
                 continue
             problems += [unknown(path, k, keys) for k in block if k not in keys]
             problems += [f"{path}.{k}: missing (the block `srbdesign size` writes has it)"
-                         for k in keys if k not in block]
+                         for k in keys if k not in block and k not in OPTIONAL_BLOCK_KEYS]
     return problems
 
 
