@@ -44,10 +44,10 @@ def test_pair_reads_with_npts_dt_and_pga_of_the_table(row):
     (FF-4, FF-6, NF-2) are padded to the longer one with a note."""
     h1, h2 = read_record(PAIRS_DIR / row["file_h1"]), read_record(PAIRS_DIR / row["file_h2"])
     assert (h1.npts, h2.npts) == (int(row["npts_h1"]), int(row["npts_h2"]))
-    assert h1.dt == h2.dt == float(row["dt_s"])
+    assert h1.dt_s == h2.dt_s == float(row["dt_s"])
     assert h1.pga_g == pytest.approx(float(row["pga_h1_g"]), abs=5e-5)
     assert h2.pga_g == pytest.approx(float(row["pga_h2_g"]), abs=5e-5)
-    pair = make_pair(h1.dt, h1.accel_mps2, h2.dt, h2.accel_mps2, (h1.name, h2.name))
+    pair = make_pair(h1.dt_s, h1.acceleration_mps2, h2.dt_s, h2.acceleration_mps2, (h1.name, h2.name))
     assert pair.npts == max(h1.npts, h2.npts)
     assert len(pair.notes) == (h1.npts != h2.npts)
 
@@ -57,7 +57,7 @@ def test_pair_reads_with_npts_dt_and_pga_of_the_table(row):
 def test_real_pair_resultant_between_layer_peak_and_root_sum_square(row):
     """The design example on real pairs at an oblique angle (triangle inequalities, 1e-12 round-off)."""
     h1, h2 = read_record(PAIRS_DIR / row["file_h1"]), read_record(PAIRS_DIR / row["file_h2"])
-    pair = make_pair(h1.dt, h1.accel_mps2, h2.dt, h2.accel_mps2, (h1.name, h2.name))
+    pair = make_pair(h1.dt_s, h1.acceleration_mps2, h2.dt_s, h2.acceleration_mps2, (h1.name, h2.name))
     bearing = make_bearing(m=4000.0, theta_l_deg=5.0, F_D=2200.0, R=0.1, R_m=0.005, beta=0.29375)
     pr = simulate_pair(bearing, pair, math.radians(35))
     for res, px, py in ((pr.resultant.acceleration, pr.x.peak_acceleration, pr.y.peak_acceleration),

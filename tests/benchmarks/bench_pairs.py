@@ -35,7 +35,7 @@ def read_pairs():
     out = []
     for row in rows:
         h1, h2 = read_record(PAIRS / row["file_h1"]), read_record(PAIRS / row["file_h2"])
-        out.append(make_pair(h1.dt, h1.accel_mps2, h2.dt, h2.accel_mps2, (h1.name, h2.name)))
+        out.append(make_pair(h1.dt_s, h1.acceleration_mps2, h2.dt_s, h2.acceleration_mps2, (h1.name, h2.name)))
     return out
 
 

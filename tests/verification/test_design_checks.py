@@ -267,7 +267,7 @@ def test_inerter_force_frictionless_arc_range():
     X = F0 / D2
     gamma = 2 * F0 * w / (h.ramp_time * D2 * D2)
     dem = inerter_demand(r, h)
-    assert not dem.exact
+    assert dem.exact  # the integrator reports max|x_u"| and max|x_u'| itself (issue 10 kernel)
     force = b.inertance * X * w * w
     assert abs(dem.peak_inerter_force - force) <= b.inertance * Om**2 * 2 * gamma + 1e-4 * force
     assert abs(dem.peak_relative_velocity - X * w) <= Om * 2 * gamma + 1e-4 * X * w
