@@ -56,6 +56,12 @@ _EXPORTS = {
     "SrbdesignError": "srbdesign.errors",
     "Record": "srbdesign.io", "load_catalog": "srbdesign.io", "read_record": "srbdesign.io",
     "resolve_records": "srbdesign.io",
+    "PairExcitation": "srbdesign.core.bidirectional", "make_pair": "srbdesign.core.bidirectional",
+    "simulate_pair": "srbdesign.core.bidirectional", "check_pair": "srbdesign.core.bidirectional",
+    "sweep_angles": "srbdesign.core.bidirectional",
+    "PairResult": "srbdesign.design.bidirectional", "PairVerification": "srbdesign.design.bidirectional",
+    "verify_pairs": "srbdesign.design.bidirectional",
+    "RecordPair": "srbdesign.io.pairs", "resolve_pairs": "srbdesign.io.pairs",
     "G": "srbdesign.units",
 }
 __all__ = ["__version__", *sorted(_EXPORTS)]

@@ -129,6 +129,66 @@ def gear_radii(value):
 gear_radii.expected = "four radii [m]"
 
 
+def angle_sweep(value):
+    """``START:STOP:STEP`` [deg] (text) or ``{start, stop, step}`` -> ``(start, stop, step)``;
+    stop excluded, a positive step."""
+    expected = "START:STOP:STEP in deg with STOP > START and STEP > 0 (e.g. 0:180:15), or {start, stop, step}"
+    if isinstance(value, str):
+        parts = value.split(":")
+        if len(parts) != 3:
+            raise BadValue(expected)
+        try:
+            vals = [float(p) for p in parts]
+        except ValueError:
+            raise BadValue(expected) from None
+    elif isinstance(value, dict) and set(value) == {"start", "stop", "step"}:
+        try:
+            vals = [as_number(value[k]) for k in ("start", "stop", "step")]
+        except BadValue:
+            raise BadValue(expected) from None
+    else:
+        raise BadValue(expected)
+    start, stop, step = vals
+    if not all(math.isfinite(v) for v in vals) or step <= 0 or stop <= start:
+        raise BadValue(expected)
+    return start, stop, step
+
+
+angle_sweep.expected = "START:STOP:STEP [deg]"
+
+#: Bearing options the y layer of a pair may change (same mass, same bearings).
+Y_LAYER_OPTIONS = ("theta_u", "theta_l", "friction", "friction_ratio", "arc_radius", "arc_range",
+                   "roller_mass_ratio", "beta")
+
+
+def y_bearing(value):
+    """``KEY=VALUE,...`` (text) or a mapping of y-layer bearing options -> ``{option: value}``."""
+    expected = ("bearing options of the y layer as KEY=VALUE[,KEY=VALUE] with KEY one of "
+                + ", ".join(Y_LAYER_OPTIONS))
+    if isinstance(value, str):
+        items = {}
+        for part in filter(None, (p.strip() for p in value.split(","))):
+            key, eq, val = part.partition("=")
+            if not eq:
+                raise BadValue(expected)
+            try:
+                items[key.strip().replace("-", "_")] = float(val)
+            except ValueError:
+                raise BadValue(f"{expected} (found {part!r})") from None
+        value = items
+    if not isinstance(value, dict) or not value:
+        raise BadValue(expected)
+    out = {}
+    for key, val in value.items():
+        if key not in Y_LAYER_OPTIONS:
+            raise BadValue(f"{expected} (found {key!r})")
+        out[key] = OPTIONS[key].check(val)
+    return out
+
+
+y_bearing.expected = "y-layer bearing options KEY=VALUE"
+
+
 POS_G = num("a positive acceleration [g]", 0, lo_open=True)
 POS_S = num("a positive time [s]", 0, lo_open=True)
 NONNEG_S = num("zero or a positive time [s]", 0)
@@ -197,6 +257,16 @@ OPTIONS: dict[str, Option] = _options(
            "Suite rule: max, mean, or auto (mean from 7 records, else max).", "auto"),
     Option("flywheel_mass", "kg", num("a positive flywheel mass [kg]", 0, lo_open=True),
            "Flywheel mass m_I [kg] (eq 19): report the gear ratio needed."),
+    Option("bidirectional", "-", boolean,
+           "Pair every record X with the file X-pair_*.AT2 in the records directory (two layers)."),
+    Option("angle", "deg", num("an angle [deg]"),
+           "Orientation of record pairs [deg]: the first component's angle from the x bearings.", 0.0),
+    Option("angles", "deg", angle_sweep,
+           "Sweep the orientation of record pairs START:STOP:STEP [deg] (stop excluded; 0:180:15) "
+           "and report the worst."),
+    Option("bearing_y", "-", y_bearing,
+           "The y layer's own bearing values, KEY=VALUE[,...] (theta_l, friction, beta, ...); "
+           "default: the same as x."),
 )
 
 #: Bearing options, named as on the command line (``--theta-l`` -> ``theta_l``).

@@ -53,7 +53,7 @@ from typing import Annotated, Optional  # noqa: E402
 
 from srbdesign.options import OPTIONS  # noqa: E402
 
-_TYPES = {"srbs": int, "criterion": str}
+_TYPES = {"srbs": int, "criterion": str, "angles": str, "bearing_y": str}
 
 
 def option(name: str, help: str | None = None):
@@ -72,6 +72,10 @@ ArcRadiusOpt = option("arc_radius")
 ArcRangeOpt = option("arc_range")
 RollerMassOpt = option("roller_mass_ratio")
 BetaOpt = option("beta")
+AngleOpt = option("angle")
+AnglesOpt = option("angles")
+BearingYOpt = option("bearing_y")
+BidirectionalOpt = Annotated[bool, typer.Option(OPTIONS["bidirectional"].flag, help=OPTIONS["bidirectional"].help)]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print a JSON document instead of tables.")]
 
 

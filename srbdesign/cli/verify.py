@@ -23,9 +23,9 @@ import typer
 from rich.table import Table
 
 from srbdesign.cli.common import (
-    force_option,     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
-    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, err_console, print_json,
-    print_warnings,
+    force_option,     AngleOpt, AnglesOpt, ArcRadiusOpt, ArcRangeOpt, BearingYOpt, BetaOpt,
+    BidirectionalOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt, ThetaLOpt,
+    ThetaUOpt, command_boundary, console, err_console, print_json, print_warnings,
 )
 from srbdesign.errors import InputError
 from srbdesign.io.files import MARKER, guard_output
@@ -34,7 +34,7 @@ DEFAULT_DESIGN = Path("design.yaml")
 
 
 def verify_command(
-    records: Annotated[Optional[List[str]], typer.Option("--records", help="Record IDs, sets (far-field, near-fault, all), paths or globs; more may follow as arguments: --records FF-7 NF-34.")] = None,
+    records: Annotated[Optional[List[str]], typer.Option("--records", help="Record IDs, sets (far-field, near-fault, all), paths or globs; more may follow as arguments: --records FF-7 NF-34. Pairs of horizontal components: FF-7+FF-7-pair.")] = None,
     more_records: Annotated[Optional[List[str]], typer.Argument(metavar="[RECORDS]...", help="More records (after --records).", show_default=False)] = None,
     design: Annotated[Optional[Path], typer.Option("--design", help="Design file written by `srbdesign size` (default ./design.yaml where it exists).")] = None,
     pga: Annotated[Optional[float], typer.Option("--pga", help="PGA demand [g]: with --target, size first; with a design, override it.")] = None,
@@ -60,6 +60,8 @@ def verify_command(
     force: force_option("--out, --csv and --plot files") = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
     plot: Annotated[Optional[Path], typer.Option("--plot", help="Write loops and histories per record (PNG) into this directory.")] = None,
+    bidirectional: BidirectionalOpt = False,
+    angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
@@ -80,8 +82,23 @@ def verify_command(
                   beta_max=beta_max, beta_tol=beta_tol)
     document, source = _design_file(design, options)
     checked, overridden, notes = resolve_design(document, options, sizing)
+    if bidirectional or any("+" in spec for spec in specs):
+        from srbdesign.cli.verify_pairs import verify_pairs_command
+
+        unsupported = [flag for flag, given in (("--adjust", adjust), ("--out", out), ("--plot", plot)) if given]
+        if unsupported:
+            raise InputError(f"{', '.join(unsupported)}: not available for record pairs yet "
+                             "(verify pairs without it)")
+        verify_pairs_command(specs, checked, overridden, notes, source, records_dir=records_dir,
+                             bidirectional=bidirectional, scale_pga=scale_pga, angle=angle,
+                             angles=angles, bearing_y=bearing_y, tolerance=tolerance,
+                             criterion=criterion, csv_path=csv_path, as_json=as_json)
+        return
+    for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
+        if given is not None:
+            raise InputError(f"{flag}: applies to record pairs (--records A+B or --bidirectional)")
     rs = resolve_records(specs, records_dir, scale_pga=scale_pga)
-    progress_cb, finish = _progress(len(rs.records), as_json)
+    progress_cb, finish = progress_bar(len(rs.records), as_json)
     try:
         result = verify_records(checked, rs.records, tolerance=tolerance, criterion=criterion,
                                 adjust=adjust, beta_tol=beta_tol, keep_histories=plot is not None,
@@ -106,7 +123,7 @@ def verify_command(
         if note:
             warnings.append(note)
     if csv_path is not None:
-        _write_csv(csv_path, doc["records"])
+        write_csv(csv_path, doc["records"])
         doc["csv"] = str(csv_path)
     if plot is not None:
         from srbdesign.report.figures import verify_record_figures
@@ -141,7 +158,7 @@ def _design_file(design: Path | None, options: dict):
     return None, "none"
 
 
-def _progress(n: int, quiet: bool):
+def progress_bar(n: int, quiet: bool):
     """A rich progress bar on stderr when there are more than a few records."""
     if quiet or n <= 4:
         return None, lambda: None
@@ -158,16 +175,17 @@ CSV_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_dis
                "left_arc_range", "passed"]
 
 
-def _write_csv(path: Path, rows: list[dict]) -> None:
+def write_csv(path: Path, rows: list[dict], columns: list[str] = CSV_COLUMNS, what: str = "record") -> None:
+    """The per-record (or per-pair) table as CSV, marked as written by srbdesign."""
     path.parent.mkdir(parents=True, exist_ok=True)
     with path.open("w", newline="", encoding="utf-8") as fh:
-        fh.write(f"# {MARKER}: srbdesign verify, one row per record\n")
-        w = csv.DictWriter(fh, fieldnames=CSV_COLUMNS, extrasaction="ignore")
+        fh.write(f"# {MARKER}: srbdesign verify, one row per {what}\n")
+        w = csv.DictWriter(fh, fieldnames=columns, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
 
 
-def _fmt(v, spec):
+def fmt(v, spec):
     return "-" if v is None else format(v, spec)
 
 
@@ -181,7 +199,7 @@ def _show(res: dict) -> None:
         style = None if r["passed"] else "bold red"
         t.add_row(r["id"], f"{r['pga_g']:.3f}", f"{r['pgv_mps']:.3f}", f"{r['peak_acceleration_g']:.4f}",
                   f"{r['peak_displacement_m']:.4f}", f"{r['irm_peak_acceleration_g']:.4f}",
-                  f"{r['irm_peak_displacement_m']:.4f}", _fmt(r["R_a_pct"], ".1f"), _fmt(r["R_d_pct"], ".1f"),
+                  f"{r['irm_peak_displacement_m']:.4f}", fmt(r["R_a_pct"], ".1f"), fmt(r["R_d_pct"], ".1f"),
                   "yes" if r["left_arc_range"] else "no", "yes" if r["passed"] else "FAIL", style=style)
     console.print(t)
     s = Table(title="summary per set")
@@ -189,10 +207,10 @@ def _show(res: dict) -> None:
         s.add_column(col, justify="right")
     for name, st in res["summary"].items():
         s.add_row(name, str(st["records"]),
-                  f"{_fmt(st['mean_peak_acceleration_g'], '.4f')} / {_fmt(st['max_peak_acceleration_g'], '.4f')}",
-                  f"{_fmt(st['mean_peak_displacement_m'], '.4f')} / {_fmt(st['max_peak_displacement_m'], '.4f')}",
-                  f"{_fmt(st['mean_R_a_pct'], '.1f')} / {_fmt(st['max_R_a_pct'], '.1f')}",
-                  f"{_fmt(st['mean_R_d_pct'], '.1f')} / {_fmt(st['max_R_d_pct'], '.1f')}")
+                  f"{fmt(st['mean_peak_acceleration_g'], '.4f')} / {fmt(st['max_peak_acceleration_g'], '.4f')}",
+                  f"{fmt(st['mean_peak_displacement_m'], '.4f')} / {fmt(st['max_peak_displacement_m'], '.4f')}",
+                  f"{fmt(st['mean_R_a_pct'], '.1f')} / {fmt(st['max_R_a_pct'], '.1f')}",
+                  f"{fmt(st['mean_R_d_pct'], '.1f')} / {fmt(st['max_R_d_pct'], '.1f')}")
     console.print(s)
     verdict = "[bold green]PASSES[/bold green]" if res["passed"] else "[bold red]FAILS[/bold red]"
     console.print(f"design (from {res['design_source']}) {verdict}: suite {res['criterion']} "
@@ -211,8 +229,8 @@ def _show(res: dict) -> None:
         else:
             console.print(
                 f"  --adjust: beta {res['beta']:.4g} -> [bold]{adj['beta']:.4g}[/bold], suite "
-                f"{adj['suite_value_g']:.4f} g; costs {_fmt(adj['mean_displacement_increase_pct'], '.1f')} % mean "
-                f"/ {_fmt(adj['max_displacement_increase_pct'], '.1f')} % max peak displacement", highlight=False)
+                f"{adj['suite_value_g']:.4f} g; costs {fmt(adj['mean_displacement_increase_pct'], '.1f')} % mean "
+                f"/ {fmt(adj['max_displacement_increase_pct'], '.1f')} % max peak displacement", highlight=False)
     for key in ("design_file", "csv"):
         if key in res:
             console.print(f"  wrote {res[key]}", highlight=False)

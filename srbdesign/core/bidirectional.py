@@ -209,7 +209,8 @@ def check_pair(bearing_x: Bearing, pair: PairExcitation, angle: float = 0.0, *,
 
 
 def angle_grid(start: float, stop: float, step: float) -> tuple[float, ...]:
-    """Angles ``start, start + step, ...`` below ``stop`` [rad] (``stop`` excluded: 180 deg is 0 deg turned).
+    """Angles ``start, start + step, ...`` below ``stop`` (``stop`` excluded: 180 deg is 0 deg
+    turned), in the unit given ([rad] inside core; the edges call it with [deg]).
 
     Raises
     ------

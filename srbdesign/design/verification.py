@@ -61,22 +61,28 @@ class RecordResult:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
+def record_result(ari: Response, irm: Response, *, id: str, set: str, pga_g: float, pgv_mps: float,
+                  path: str | None, limit_g: float = math.inf) -> RecordResult:
+    """The row of one record (or one layer of a pair) from its ARI-SRB and IRM-SRB responses."""
+    return RecordResult(
+        id=id, set=set, pga_g=pga_g, pgv_mps=pgv_mps,
+        peak_acceleration_g=ari.peak_acceleration_g, peak_displacement_m=ari.peak_displacement,
+        irm_peak_acceleration_g=irm.peak_acceleration_g, irm_peak_displacement_m=irm.peak_displacement,
+        R_a_pct=R_a(ari.peak_acceleration, irm.peak_acceleration),
+        R_d_pct=R_d(ari.peak_displacement, irm.peak_displacement),
+        left_arc_range=ari.left_arc_range, irm_left_arc_range=irm.left_arc_range,
+        residual_displacement_m=ari.x_end, path=path, passed=ari.peak_acceleration_g <= limit_g,
+    )
+
+
 def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
                     keep_histories: bool = False) -> tuple[RecordResult, Response, Response]:
     """ARI-SRB (the bearing's beta) and IRM-SRB (beta = 0) on one record: (row, ari, irm)."""
     exc = SampledExcitation(record.dt_s, record.acceleration_mps2, record.name)
     ari = simulate(bearing, exc, store_history=keep_histories)
     irm = simulate(bearing.with_beta(0.0), exc, store_history=keep_histories)
-    row = RecordResult(
-        id=record.name, set=record_set(record), pga_g=record.pga_g, pgv_mps=record.pgv_mps,
-        peak_acceleration_g=ari.peak_acceleration_g, peak_displacement_m=ari.peak_displacement,
-        irm_peak_acceleration_g=irm.peak_acceleration_g, irm_peak_displacement_m=irm.peak_displacement,
-        R_a_pct=R_a(ari.peak_acceleration, irm.peak_acceleration),
-        R_d_pct=R_d(ari.peak_displacement, irm.peak_displacement),
-        left_arc_range=ari.left_arc_range, irm_left_arc_range=irm.left_arc_range,
-        residual_displacement_m=ari.x_end, path=record.path,
-        passed=ari.peak_acceleration_g <= limit_g,
-    )
+    row = record_result(ari, irm, id=record.name, set=record_set(record), pga_g=record.pga_g,
+                        pgv_mps=record.pgv_mps, path=record.path, limit_g=limit_g)
     return row, ari, irm
 
 
@@ -252,7 +258,8 @@ class Verification:
         return doc
 
 
-def _check_inputs(records: Sequence[Record], target_g: float | None, tolerance: float, criterion: str) -> None:
+def check_inputs(records: Sequence, target_g: float | None, tolerance: float, criterion: str) -> None:
+    """The target, tolerance and criterion of a verification, and at least one record (or pair)."""
     from srbdesign.errors import InputError
 
     if target_g is None:
@@ -294,7 +301,7 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     """
     from srbdesign.design.overrides import with_beta
 
-    _check_inputs(records, design.target_g, tolerance, criterion)
+    check_inputs(records, design.target_g, tolerance, criterion)
     bearing = design.model()
     limit = design.target_g * (1.0 + tolerance)
     rows, responses, notes = [], {}, []

@@ -1,0 +1,94 @@
+"""``srbdesign verify`` on record pairs (issue 12): ``--records A+B``, ``--bidirectional``,
+``--angle`` / ``--angles``, ``--bearing-y``. Parses, calls :func:`srbdesign.design.bidirectional.verify_pairs`,
+prints; the pass rule is on the resultant peak acceleration."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+from rich.table import Table
+
+from srbdesign.cli.common import console, print_json, print_warnings
+from srbdesign.cli.verify import fmt, progress_bar, write_csv
+from srbdesign.errors import InputError, ParameterError
+from srbdesign.options import OPTIONS, BadValue
+
+PAIR_CSV_COLUMNS = ["id", "set", "angle_deg", "pga_g", "peak_resultant_acceleration_g",
+                    "peak_resultant_displacement_m", "irm_peak_resultant_acceleration_g",
+                    "irm_peak_resultant_displacement_m", "R_a_pct", "R_d_pct", "passed"]
+
+
+def _checked(name: str, value):
+    try:
+        return OPTIONS[name].check(value)
+    except BadValue as bad:
+        raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
+
+
+def orientations(angle: float | None, angles: str | dict | None) -> tuple[tuple[float, ...], bool]:
+    """(angles [deg], whether they are a sweep) from ``--angle`` or ``--angles`` (not both)."""
+    from srbdesign.core.bidirectional import angle_grid
+
+    if angle is not None and angles is not None:
+        raise InputError("--angle / --angles: give one orientation or a sweep, not both")
+    if angles is not None:
+        return angle_grid(*_checked("angles", angles)), True
+    return (_checked("angle", OPTIONS["angle"].default if angle is None else angle),), False
+
+
+def verify_pairs_command(specs, design, overridden, notes, source, *, records_dir: Path | None,
+                         bidirectional: bool, scale_pga: float | None, angle: float | None,
+                         angles: str | None, bearing_y: str | None, tolerance: float,
+                         criterion: str, csv_path: Path | None, as_json: bool) -> None:
+    from srbdesign.design.bidirectional import verify_pairs
+    from srbdesign.io.pairs import resolve_pairs
+
+    angles_deg, sweep = orientations(angle, angles)
+    y_options = None if bearing_y is None else _checked("bearing_y", bearing_y)
+    ps = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga)
+    progress_cb, finish = progress_bar(len(ps.pairs), as_json)
+    try:
+        result, _ = verify_pairs(design, ps.pairs, angles_deg=angles_deg, sweep=sweep,
+                                 bearing_y=y_options, tolerance=tolerance, criterion=criterion,
+                                 progress=progress_cb, warnings=list(notes) + ps.warnings,
+                                 design_source=source, overridden=tuple(overridden))
+    finally:
+        finish()
+    doc = result.to_dict()
+    if csv_path is not None:
+        write_csv(csv_path, doc["records"], PAIR_CSV_COLUMNS, "record pair")
+        doc["csv"] = str(csv_path)
+    print_warnings(doc["warnings"])
+    if as_json:
+        print_json(doc)
+    else:
+        _show(doc)
+    if not result.final_passed:
+        raise typer.Exit(code=1)
+
+
+def _show(res: dict) -> None:
+    t = Table(title=f"bidirectional verification: beta = {res['beta']:.4g}, target "
+                    f"{res['target_g']:.4g} g (pass <= {res['limit_g']:.4g} g on the resultant)")
+    for col in ("pair", "angle \\[deg]", "ARI acc \\[g]", "ARI disp \\[m]", "IRM acc \\[g]",
+                "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "x / y acc \\[g]", "pass"):
+        t.add_column(col, justify="right")
+    for r in res["records"]:
+        lx, ly = r["layers"]["x"], r["layers"]["y"]
+        t.add_row(r["id"], f"{r['angle_deg']:g}", f"{r['peak_resultant_acceleration_g']:.4f}",
+                  f"{r['peak_resultant_displacement_m']:.4f}", f"{r['irm_peak_resultant_acceleration_g']:.4f}",
+                  f"{r['irm_peak_resultant_displacement_m']:.4f}", fmt(r["R_a_pct"], ".1f"),
+                  fmt(r["R_d_pct"], ".1f"),
+                  f"{lx['peak_acceleration_g']:.4f} / {ly['peak_acceleration_g']:.4f}",
+                  "yes" if r["passed"] else "FAIL", style=None if r["passed"] else "bold red")
+    console.print(t)
+    verdict = "[bold green]PASSES[/bold green]" if res["passed"] else "[bold red]FAILS[/bold red]"
+    console.print(f"design (from {res['design_source']}) {verdict}: suite {res['criterion']} "
+                  f"{res['suite_value_g']:.4f} g against {res['limit_g']:.4f} g "
+                  f"(headroom {res['headroom_pct']:.1f} %; angles "
+                  f"{', '.join(f'{a:g}' for a in res['angles_deg'])} deg)", highlight=False)
+    for o in res["overridden"] + res["bearing_y"]["overridden"]:
+        console.print(f"  overridden: {o}", highlight=False)
+    if "csv" in res:
+        console.print(f"  wrote {res['csv']}", highlight=False)

@@ -1,0 +1,226 @@
+"""Two-component verification (issue 12): a design checked on horizontal record pairs.
+
+Each pair is turned into the bearing axes by one angle or by every angle of a sweep
+(:mod:`srbdesign.core.bidirectional`); the worst orientation is the one with the largest ARI-SRB
+resultant peak acceleration, and the pass rule applies to that resultant. The IRM-SRB baseline
+(beta = 0 on both layers) gives R_a and R_d (eqs 23, 24) on the resultant peaks. The y layer has
+the design's bearing unless ``bearing_y`` gives it other values (the bearing options of the
+command line, e.g. ``{"friction": 600}``). Edge units (g, m, deg); nothing here changes its inputs.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+from typing import Any, Callable, Mapping, Sequence
+
+from srbdesign.core.bidirectional import (
+    AngleSweep, PairCheck, PairExcitation, make_pair, rotate, sweep_angles,
+)
+from srbdesign.core.integrator import Response
+from srbdesign.design.results import Design
+from srbdesign.design.verification import (
+    DEFAULT_TOLERANCE, RecordResult, check_inputs, record_result, record_set, suite_summary,
+    suite_value,
+)
+from srbdesign.errors import ParameterError
+from srbdesign.io.pairs import RecordPair
+from srbdesign.io.record import Record
+from srbdesign.options import Y_LAYER_OPTIONS
+from srbdesign.units import G
+
+#: The per-pair values summarised per set (mean and max).
+PAIR_SUMMARY_VALUES = ("peak_resultant_acceleration_g", "peak_resultant_displacement_m",
+                       "irm_peak_resultant_acceleration_g", "irm_peak_resultant_displacement_m",
+                       "R_a_pct", "R_d_pct")
+
+
+@dataclass(frozen=True)
+class AngleResult:
+    """Resultant peaks [g] [m] of the ARI-SRB and the IRM-SRB at one orientation [deg]."""
+
+    angle_deg: float
+    peak_resultant_acceleration_g: float
+    peak_resultant_displacement_m: float
+    irm_peak_resultant_acceleration_g: float
+    irm_peak_resultant_displacement_m: float
+
+    def to_dict(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+def _angle_result(check: PairCheck) -> AngleResult:
+    return AngleResult(check.ari.angle_deg, check.ari.peak_resultant_acceleration_g,
+                       check.ari.peak_resultant_displacement_m, check.irm.peak_resultant_acceleration_g,
+                       check.irm.peak_resultant_displacement_m)
+
+
+@dataclass(frozen=True)
+class PairResult:
+    """One record pair at its worst orientation ``angle_deg`` [deg]: the resultant peaks [g] [m]
+    of the ARI-SRB and IRM-SRB, R_a and R_d [%] on them, each layer's one-component row, whether
+    the pair passes (resultant acceleration), and with a sweep the peaks at every angle."""
+
+    id: str
+    set: str
+    components: tuple[str, str]
+    angle_deg: float
+    pga_g: float
+    peak_resultant_acceleration_g: float
+    peak_resultant_displacement_m: float
+    irm_peak_resultant_acceleration_g: float
+    irm_peak_resultant_displacement_m: float
+    R_a_pct: float | None
+    R_d_pct: float | None
+    layers: Mapping[str, RecordResult]
+    passed: bool
+    notes: tuple[str, ...] = ()
+    by_angle: tuple[AngleResult, ...] | None = None
+
+    def to_dict(self) -> dict:
+        doc: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self)}
+        doc["components"] = list(self.components)
+        doc["layers"] = {k: v.to_dict() for k, v in self.layers.items()}
+        doc["notes"] = list(self.notes)
+        if self.by_angle is None:
+            del doc["by_angle"]
+        else:
+            doc["by_angle"] = [a.to_dict() for a in self.by_angle]
+        return doc
+
+
+def _layer_row(pair: RecordPair, exc: PairExcitation, axis: int, check: PairCheck,
+               limit_g: float) -> RecordResult:
+    """The one-component row of the x (``axis`` 0) or y layer at the check's orientation."""
+    ari: Response = (check.ari.x, check.ari.y)[axis]
+    irm: Response = (check.irm.x, check.irm.y)[axis]
+    ground = rotate(exc, check.angle)[axis]
+    name = pair.components[axis]
+    rec = Record(name, ground.dt, ground.accel / G)
+    return record_result(ari, irm, id=name, set=record_set(pair.first),
+                         pga_g=rec.pga_g, pgv_mps=rec.pgv_mps,
+                         path=(pair.first, pair.second)[axis].path, limit_g=limit_g)
+
+
+def check_record_pair(design: Design, pair: RecordPair, angles_deg: Sequence[float], *,
+                      bearing_y: Design | None = None, limit_g: float = math.inf,
+                      sweep: bool = False) -> tuple[PairResult, AngleSweep]:
+    """One pair at ``angles_deg`` [deg]: (row at the worst angle, the sweep of core results).
+    ``sweep``: keep the peaks at every angle in the row's ``by_angle``."""
+    exc = make_pair(pair.first.dt_s, pair.first.acceleration_mps2, pair.second.dt_s,
+                    pair.second.acceleration_mps2, pair.components)
+    by = None if bearing_y is None else bearing_y.model()
+    result = sweep_angles(design.model(), exc, [math.radians(a) for a in angles_deg], bearing_y=by)
+    worst = result.worst
+    ari, irm = worst.ari, worst.irm
+    row = PairResult(
+        id=pair.id, set=record_set(pair.first), components=pair.components,
+        angle_deg=angles_deg[result.worst_index], pga_g=max(pair.first.pga_g, pair.second.pga_g),
+        peak_resultant_acceleration_g=ari.peak_resultant_acceleration_g,
+        peak_resultant_displacement_m=ari.peak_resultant_displacement_m,
+        irm_peak_resultant_acceleration_g=irm.peak_resultant_acceleration_g,
+        irm_peak_resultant_displacement_m=irm.peak_resultant_displacement_m,
+        R_a_pct=worst.R_a_pct, R_d_pct=worst.R_d_pct,
+        layers={"x": _layer_row(pair, exc, 0, worst, limit_g), "y": _layer_row(pair, exc, 1, worst, limit_g)},
+        passed=ari.peak_resultant_acceleration_g <= limit_g, notes=exc.notes,
+        by_angle=tuple(_angle_result(c) for c in result.cases) if sweep else None,
+    )
+    return row, result
+
+
+@dataclass(frozen=True)
+class PairVerification:
+    """A design checked on record pairs: like :class:`~srbdesign.design.verification.Verification`,
+    the suite value [g] over the pairs' resultant peak accelerations, one :class:`PairResult` each."""
+
+    beta: float
+    passed: bool
+    criterion: str
+    criterion_option: str
+    suite_value_g: float
+    target_g: float
+    tolerance: float
+    limit_g: float
+    pga_demand_g: float | None
+    angles_deg: tuple[float, ...]
+    records: tuple[PairResult, ...]
+    warnings: tuple[str, ...]
+    bearing: dict
+    bearing_y: dict
+    design: Design
+    design_source: str = "srbdesign.verify"
+    overridden: tuple[str, ...] = ()
+
+    @property
+    def final_passed(self) -> bool:
+        return self.passed
+
+    def to_dict(self) -> dict:
+        """The document of ``verify --json`` for pairs."""
+        rows = [r.to_dict() for r in self.records]
+        headroom = self.limit_g - self.suite_value_g
+        return {
+            "beta": self.beta, "passed": self.passed, "bidirectional": True,
+            "criterion": self.criterion, "criterion_option": self.criterion_option,
+            "suite_value_g": self.suite_value_g, "target_g": self.target_g,
+            "tolerance": self.tolerance, "limit_g": self.limit_g, "pga_demand_g": self.pga_demand_g,
+            "headroom_g": headroom, "headroom_pct": headroom / self.limit_g * 100.0,
+            "angles_deg": list(self.angles_deg),
+            "failed_records": [r.id for r in self.records if not r.passed], "records": rows,
+            "summary": suite_summary(rows, PAIR_SUMMARY_VALUES), "warnings": list(self.warnings),
+            "bearing": dict(self.bearing), "bearing_y": dict(self.bearing_y),
+            "final_passed": self.final_passed, "design_source": self.design_source,
+            "overridden": list(self.overridden), "missing": [],
+        }
+
+
+def y_layer_design(design: Design, options: Mapping[str, Any] | None) -> tuple[Design | None, list[str]]:
+    """The y layer's design: ``design`` with the y options (:data:`Y_LAYER_OPTIONS`) applied,
+    or None (the same as x) when none is given. Returns (design, ``key: old -> new`` list)."""
+    from srbdesign.design.overrides import apply_overrides
+
+    options = {k: v for k, v in (options or {}).items() if v is not None}
+    bad = sorted(set(options) - set(Y_LAYER_OPTIONS))
+    if bad:
+        raise ParameterError("--bearing-y", ", ".join(bad),
+                             "bearing options of the y layer: " + ", ".join(Y_LAYER_OPTIONS))
+    if not options:
+        return None, []
+    return apply_overrides(design, options)
+
+
+def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Sequence[float] = (0.0,),
+                 sweep: bool = False, bearing_y: Mapping[str, Any] | None = None,
+                 tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto",
+                 progress: Callable[[str], None] | None = None, warnings: Sequence[str] = (),
+                 **context: Any) -> tuple[PairVerification, dict]:
+    """Verify ``design`` on record pairs at ``angles_deg`` [deg] (``sweep``: list every angle).
+
+    Returns (the verification, ``{pair id: AngleSweep}`` of the core results for figures).
+    """
+    check_inputs(pairs, design.target_g, tolerance, criterion)
+    angles = tuple(float(a) for a in angles_deg)
+    if not angles:
+        raise ParameterError("--angles", "[]", "at least one angle")
+    design_y, changed_y = y_layer_design(design, bearing_y)
+    limit = design.target_g * (1.0 + tolerance)
+    rows, sweeps = [], {}
+    for pair in pairs:
+        row, result = check_record_pair(design, pair, angles, bearing_y=design_y, limit_g=limit,
+                                        sweep=sweep)
+        rows.append(row)
+        sweeps[pair.id] = result
+        if progress is not None:
+            progress(pair.id)
+    used, value = suite_value([r.peak_resultant_acceleration_g for r in rows], criterion)
+    notes = [f"{r.id}: {n}" for r in rows for n in r.notes]
+    bearing = design.model()
+    return PairVerification(
+        beta=bearing.beta, passed=value <= limit, criterion=used, criterion_option=criterion,
+        suite_value_g=value, target_g=design.target_g, tolerance=tolerance, limit_g=limit,
+        pga_demand_g=design.pga_g, angles_deg=angles, records=tuple(rows),
+        warnings=tuple(warnings) + tuple(bearing.warnings) + tuple(notes),
+        bearing=design.bearing.to_dict(),
+        bearing_y=(design_y or design).bearing.to_dict() | {"overridden": changed_y},
+        design=design, **context,
+    ), sweeps

@@ -1,0 +1,135 @@
+"""Horizontal record pairs (issue 12): ``A+B`` specs and ``X-pair`` files.
+
+- ``A+B``: two IDs, paths or globs (each naming one record) joined by ``+``;
+- a name ``X-pair`` (``X`` a catalog ID) is looked up as ``X-pair_*.AT2``, ``X-pair.AT2`` or
+  ``X-pair.yaml`` in the records directory, like an ID;
+- ``bidirectional``: every plain spec (ID, set, path, glob) is paired with the file of its ID's
+  ``X-pair`` in the records directory (the layout of ``shared/records/pairs``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Iterable
+
+from srbdesign.errors import ParameterError, RecordNotFoundError
+from srbdesign.io.catalog import normalise_id
+from srbdesign.io.lookup import read_record as read_one
+from srbdesign.io.lookup import records_dir, resolve_record, resolve_records
+from srbdesign.io.record import Record
+
+PAIR_SUFFIX = "-pair"
+
+
+@dataclass(frozen=True, eq=False)
+class RecordPair:
+    """Two horizontal components of one station and event: ``first`` along x at angle 0."""
+
+    first: Record
+    second: Record
+
+    @property
+    def id(self) -> str:
+        """``A+B``."""
+        return f"{self.first.name}+{self.second.name}"
+
+    @property
+    def components(self) -> tuple[str, str]:
+        return self.first.name, self.second.name
+
+
+@dataclass
+class PairSet:
+    """The pairs a list of specs resolved to (in order, without duplicates), and warnings."""
+
+    pairs: list[RecordPair] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+
+
+def _pair_file(ident: str, directory: Path) -> Path | None:
+    """``<ID>-pair_*.AT2``, ``<ID>-pair.AT2`` or ``<ID>-pair.yaml`` in ``directory``."""
+    stem = f"{ident}{PAIR_SUFFIX}".lower()
+    try:
+        names = sorted(p.name for p in directory.iterdir() if p.is_file())
+    except OSError:
+        return None
+    hits = [n for n in names if n.lower().startswith(stem + "_") and n.lower().endswith(".at2")]
+    hits += [n for n in names if n.lower() in (stem + ".at2", stem + ".yaml", stem + ".yml")]
+    if len(hits) > 1:
+        raise RecordNotFoundError(f"{directory}: several files match {ident}{PAIR_SUFFIX} "
+                                  f"({', '.join(hits)}); keep one")
+    return directory / hits[0] if hits else None
+
+
+def _second_of(record: Record, directory: Path) -> Record:
+    ident = normalise_id(record.name)
+    path = _pair_file(ident, directory) if ident else None
+    if path is None:
+        raise RecordNotFoundError(
+            f"{record.name}: --bidirectional found no second component "
+            f"{record.name}{PAIR_SUFFIX}_*.AT2 (or {record.name}{PAIR_SUFFIX}.yaml) in {directory}; "
+            f"name the pair as {record.name}+OTHER")
+    return replace(read_one(path), name=f"{ident}{PAIR_SUFFIX}")
+
+
+def _component(spec: str, directory: Path) -> Record:
+    key = spec.strip()
+    if key.lower().endswith(PAIR_SUFFIX) and normalise_id(key[: -len(PAIR_SUFFIX)]):
+        ident = normalise_id(key[: -len(PAIR_SUFFIX)])
+        path = _pair_file(ident, directory)
+        if path is None:
+            raise RecordNotFoundError(f"{key}: no file {ident}{PAIR_SUFFIX}_*.AT2 or "
+                                      f"{ident}{PAIR_SUFFIX}.yaml in {directory}")
+        return replace(read_one(path), name=f"{ident}{PAIR_SUFFIX}")
+    return resolve_record(key, directory)
+
+
+def _scaled(pair: RecordPair, scale_pga: float | None) -> RecordPair:
+    """Both components by one factor: the larger component PGA becomes ``scale_pga`` [g]."""
+    if scale_pga is None:
+        return pair
+    if not (isinstance(scale_pga, (int, float)) and not isinstance(scale_pga, bool) and scale_pga > 0):
+        raise ParameterError("--scale-pga", scale_pga, "a positive PGA in g")
+    big = max(pair.first.pga_g, pair.second.pga_g)
+    first = pair.first.scaled_to_pga(scale_pga * pair.first.pga_g / big)
+    second = pair.second.scaled_to_pga(scale_pga * pair.second.pga_g / big)
+    return RecordPair(first, second)
+
+
+def resolve_pairs(specs: Iterable[str], records_dir_: str | Path | None = None, *,
+                  bidirectional: bool = False, scale_pga: float | None = None) -> PairSet:
+    """Record pairs from ``A+B`` specs and, with ``bidirectional``, from plain specs paired with
+    their ``X-pair`` files. ``scale_pga`` [g] scales both components of a pair by one factor (the
+    larger component PGA becomes it).
+
+    Raises
+    ------
+    RecordNotFoundError : a component that names no record, or several; a plain spec without
+        ``bidirectional``; a missing ``X-pair`` file.
+    """
+    directory = records_dir(records_dir_)
+    out = PairSet()
+    seen: set[str] = set()
+    for spec in specs:
+        spec = str(spec)
+        if "+" in spec:
+            parts = spec.split("+")
+            if len(parts) != 2 or not all(p.strip() for p in parts):
+                raise RecordNotFoundError(f"{spec}: a pair is two records joined by one '+' (FF-7+FF-7-pair)")
+            found = [RecordPair(*(_component(p, directory) for p in parts))]
+        elif bidirectional:
+            rs = resolve_records([spec], directory)
+            out.warnings.extend(rs.warnings)
+            found = [RecordPair(r, _second_of(r, directory)) for r in rs.records]
+        else:
+            raise RecordNotFoundError(f"{spec}: not a pair; join two records with '+' "
+                                      f"({spec}+{spec}{PAIR_SUFFIX}) or use --bidirectional")
+        for pair in found:
+            if pair.id in seen:
+                continue
+            seen.add(pair.id)
+            pair = _scaled(pair, scale_pga)
+            out.pairs.append(pair)
+            out.warnings.extend(pair.first.warnings + pair.second.warnings)
+    return out

@@ -1,0 +1,119 @@
+"""CLI tests for ``verify`` on record pairs (issue 12): ``--records A+B``, ``--bidirectional``,
+``--angle`` / ``--angles``, ``--bearing-y``; JSON keys named by the issue; pass rule on the resultant;
+exit codes and error texts. Records: synthetic AT2 files written under ``tmp_path``."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from records_fixtures import SHARED, at2_text
+from typer.testing import CliRunner
+
+from srbdesign.cli import app
+
+runner = CliRunner()
+DESIGN = ("--pga", 0.4, "--target", 0.1, "--mass", 4000, "--srbs", 4, "--theta-u", 0)
+ROW_KEYS = ("id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
+            "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct", "passed")
+
+
+def invoke(*args):
+    return runner.invoke(app, [str(a) for a in args])
+
+
+def _motion(seed: int, n: int) -> list[float]:
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) * 0.01
+    a = np.sin(2 * math.pi * rng.uniform(0.3, 1.5) * t) * np.exp(-((t - 4) / 2) ** 2)
+    return list(0.4 * a / np.abs(a).max())
+
+
+@pytest.fixture
+def pairs_dir(tmp_path):
+    """FF-7 and its pair FF-7-pair (synthetic, 800 and 790 samples), FF-8 without a pair."""
+    d = tmp_path / "records"
+    d.mkdir()
+    (d / "FF-7_SYNTH-N.AT2").write_text(at2_text(_motion(1, 800)))
+    (d / "FF-7-pair_SYNTH-E.AT2").write_text(at2_text(_motion(2, 790)))
+    (d / "FF-8_SYNTH.AT2").write_text(at2_text(_motion(3, 500)))
+    return d
+
+
+def test_pair_json_has_the_keys_of_the_issue(pairs_dir):
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir, "--json")
+    assert r.exit_code in (0, 1), r.output
+    doc = json.loads(r.stdout)
+    row = doc["records"][0]
+    assert row["components"] == ["FF-7", "FF-7-pair"] and row["angle_deg"] == 0.0
+    for key in ("peak_resultant_acceleration_g", "peak_resultant_displacement_m",
+                "irm_peak_resultant_acceleration_g", "irm_peak_resultant_displacement_m", "R_a_pct", "R_d_pct"):
+        assert isinstance(row[key], float), key
+    for axis in ("x", "y"):
+        assert all(k in row["layers"][axis] for k in ROW_KEYS)
+    assert "by_angle" not in row
+    # zero padding is a note and a warning; the pass rule is on the resultant
+    assert row["notes"] == ["FF-7-pair has 790 samples, FF-7 has 800: FF-7-pair padded with 10 zeros to 800 samples"]
+    assert row["passed"] == (row["peak_resultant_acceleration_g"] <= doc["limit_g"])
+    assert r.exit_code == (0 if doc["passed"] else 1)
+
+
+def test_bidirectional_pairs_an_id_with_its_pair_file_and_angles_sweep(pairs_dir):
+    """--bidirectional finds FF-7-pair_*; --angles 0:180:15 gives 12 by_angle rows and the worst."""
+    r = invoke("verify", *DESIGN, "--records", "FF-7", "--bidirectional", "--records-dir", pairs_dir,
+               "--angles", "0:180:15", "--json")
+    doc = json.loads(r.stdout)
+    row = doc["records"][0]
+    assert row["id"] == "FF-7+FF-7-pair" and doc["angles_deg"] == [15.0 * i for i in range(12)]
+    peaks = [a["peak_resultant_acceleration_g"] for a in row["by_angle"]]
+    assert len(peaks) == 12 and row["peak_resultant_acceleration_g"] == max(peaks)
+    assert row["angle_deg"] == row["by_angle"][peaks.index(max(peaks))]["angle_deg"]
+
+
+def test_bearing_y_changes_the_y_layer_only(pairs_dir):
+    base = json.loads(invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir",
+                             pairs_dir, "--json").stdout)
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--bearing-y", "friction=700", "--json")
+    doc = json.loads(r.stdout)
+    assert doc["bearing_y"]["F_D_N"] == 700 and doc["bearing_y"]["overridden"] == ["F_D_N: 550.0 -> 700.0"]
+    x0, x1 = base["records"][0]["layers"]["x"], doc["records"][0]["layers"]["x"]
+    y0, y1 = base["records"][0]["layers"]["y"], doc["records"][0]["layers"]["y"]
+    assert x1["peak_acceleration_g"] == x0["peak_acceleration_g"]
+    assert y1["peak_acceleration_g"] != y0["peak_acceleration_g"]
+
+
+@pytest.mark.parametrize("args, message", [
+    (("--records", "FF-7+FF-7-pair", "--angles", "0:180:0"), "--angles = '0:180:0': expected START:STOP:STEP"),
+    (("--records", "FF-7+FF-7-pair", "--angle", 10, "--angles", "0:90:45"), "give one orientation or a sweep"),
+    (("--records", "FF-7+FF-7-pair", "--bearing-y", "mass=3"), "(found 'mass')"),
+    (("--records", "FF-7", "--angle", 30), "--angle: applies to record pairs"),
+    (("--records", "FF-8", "--bidirectional"), "FF-8: --bidirectional found no second component FF-8-pair_*.AT2"),
+    (("--records", "FF-7+FF-9-pair"), "FF-9-pair: no file FF-9-pair_*.AT2"),
+    (("--records", "FF-7+FF-7-pair", "--adjust"), "--adjust: not available for record pairs yet"),
+])
+def test_bad_pair_input_is_a_clear_error(pairs_dir, args, message):
+    r = invoke("verify", *DESIGN, *args, "--records-dir", pairs_dir)
+    assert r.exit_code == 1
+    assert message in " ".join(r.stderr.split()), r.stderr
+
+
+def test_different_time_steps_name_both(pairs_dir):
+    (pairs_dir / "FF-7-pair_SYNTH-E.AT2").write_text(at2_text(_motion(2, 790), dt=".0200"))
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir)
+    assert r.exit_code == 1
+    assert "FF-7: 0.01 s, FF-7-pair: 0.02 s" in r.stderr
+
+
+@pytest.mark.shared
+def test_paper_pair_of_the_shared_folder():
+    """NF-13+NF-15 are both paper records (PAIRS.tsv): they verify as one pair."""
+    d = SHARED / "records" / "pairs"
+    if not (d / "PAIRS.tsv").is_file():
+        pytest.skip(f"horizontal pairs not found at {d}")
+    r = invoke("verify", *DESIGN, "--records", "NF-13+NF-15", "--records-dir", d, "--json")
+    row = json.loads(r.stdout)["records"][0]
+    assert row["components"] == ["NF-13", "NF-15"] and row["set"] == "near-fault"
+    assert row["peak_resultant_acceleration_g"] >= max(row["layers"][a]["peak_acceleration_g"] for a in "xy")
