@@ -48,5 +48,5 @@ def test_sweep_rows_and_the_worst_angle(design):
     peaks = [a.peak_resultant_acceleration_g for a in row.by_angle]
     assert row.peak_resultant_acceleration_g == max(peaks)
     assert row.angle_deg == (0.0, 45.0, 90.0, 135.0)[peaks.index(max(peaks))]
-    assert sweeps[pair.id].worst.ari.angle_deg == pytest.approx(row.angle_deg, abs=1e-12)
+    assert sweeps[pair.id].ari.angle_deg == pytest.approx(row.angle_deg, abs=1e-12)
     assert result.to_dict()["records"][0]["components"] == ["A", "B"]

@@ -85,14 +85,15 @@ def verify_command(
     if bidirectional or any("+" in spec for spec in specs):
         from srbdesign.cli.verify_pairs import verify_pairs_command
 
-        unsupported = [flag for flag, given in (("--adjust", adjust), ("--out", out), ("--plot", plot)) if given]
+        unsupported = [flag for flag, given in (("--adjust", adjust), ("--out", out)) if given]
         if unsupported:
             raise InputError(f"{', '.join(unsupported)}: not available for record pairs yet "
                              "(verify pairs without it)")
         verify_pairs_command(specs, checked, overridden, notes, source, records_dir=records_dir,
                              bidirectional=bidirectional, scale_pga=scale_pga, angle=angle,
                              angles=angles, bearing_y=bearing_y, tolerance=tolerance,
-                             criterion=criterion, csv_path=csv_path, as_json=as_json)
+                             criterion=criterion, csv_path=csv_path, plot=plot, force=force,
+                             as_json=as_json)
         return
     for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
         if given is not None:

@@ -14,11 +14,6 @@ from srbdesign.cli.verify import fmt, progress_bar, write_csv
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.options import OPTIONS, BadValue
 
-PAIR_CSV_COLUMNS = ["id", "set", "angle_deg", "pga_g", "peak_resultant_acceleration_g",
-                    "peak_resultant_displacement_m", "irm_peak_resultant_acceleration_g",
-                    "irm_peak_resultant_displacement_m", "R_a_pct", "R_d_pct", "passed"]
-
-
 def _checked(name: str, value):
     try:
         return OPTIONS[name].check(value)
@@ -26,39 +21,38 @@ def _checked(name: str, value):
         raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
 
 
-def orientations(angle: float | None, angles: str | dict | None) -> tuple[tuple[float, ...], bool]:
-    """(angles [deg], whether they are a sweep) from ``--angle`` or ``--angles`` (not both)."""
-    from srbdesign.core.bidirectional import angle_grid
-
-    if angle is not None and angles is not None:
-        raise InputError("--angle / --angles: give one orientation or a sweep, not both")
-    if angles is not None:
-        return angle_grid(*_checked("angles", angles)), True
-    return (_checked("angle", OPTIONS["angle"].default if angle is None else angle),), False
-
-
 def verify_pairs_command(specs, design, overridden, notes, source, *, records_dir: Path | None,
                          bidirectional: bool, scale_pga: float | None, angle: float | None,
                          angles: str | None, bearing_y: str | None, tolerance: float,
-                         criterion: str, csv_path: Path | None, as_json: bool) -> None:
-    from srbdesign.design.bidirectional import verify_pairs
+                         criterion: str, csv_path: Path | None, plot: Path | None, force: bool,
+                         as_json: bool) -> None:
+    from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS, orientations_deg, verify_pairs
     from srbdesign.io.pairs import resolve_pairs
 
-    angles_deg, sweep = orientations(angle, angles)
+    if angle is not None and angles is not None:
+        raise InputError("--angle / --angles: give one orientation or a sweep, not both")
+    angles_deg, sweep = orientations_deg(None if angle is None else _checked("angle", angle),
+                                         None if angles is None else _checked("angles", angles))
     y_options = None if bearing_y is None else _checked("bearing_y", bearing_y)
     ps = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga)
     progress_cb, finish = progress_bar(len(ps.pairs), as_json)
     try:
-        result, _ = verify_pairs(design, ps.pairs, angles_deg=angles_deg, sweep=sweep,
-                                 bearing_y=y_options, tolerance=tolerance, criterion=criterion,
-                                 progress=progress_cb, warnings=list(notes) + ps.warnings,
-                                 design_source=source, overridden=tuple(overridden))
+        result, worst = verify_pairs(design, ps.pairs, angles_deg=angles_deg, sweep=sweep,
+                                     bearing_y=y_options, tolerance=tolerance, criterion=criterion,
+                                     keep_histories=plot is not None, progress=progress_cb,
+                                     warnings=list(notes) + ps.warnings, design_source=source,
+                                     overridden=tuple(overridden))
     finally:
         finish()
     doc = result.to_dict()
     if csv_path is not None:
         write_csv(csv_path, doc["records"], PAIR_CSV_COLUMNS, "record pair")
         doc["csv"] = str(csv_path)
+    if plot is not None:
+        from srbdesign.report.pair_figures import pair_figures
+
+        doc["figures"] = [str(p) for pid, check in worst.items()
+                          for p in pair_figures(plot, pid, check, result.target_g, result.limit_g, force=force)]
     print_warnings(doc["warnings"])
     if as_json:
         print_json(doc)
@@ -92,3 +86,5 @@ def _show(res: dict) -> None:
         console.print(f"  overridden: {o}", highlight=False)
     if "csv" in res:
         console.print(f"  wrote {res['csv']}", highlight=False)
+    if "figures" in res:
+        console.print(f"  wrote {len(res['figures'])} figures", highlight=False)

@@ -15,7 +15,7 @@ from dataclasses import dataclass, fields
 from typing import Any, Callable, Mapping, Sequence
 
 from srbdesign.core.bidirectional import (
-    AngleSweep, PairCheck, PairExcitation, make_pair, rotate, sweep_angles,
+    AngleSweep, PairCheck, PairExcitation, check_pair, make_pair, rotate, sweep_angles,
 )
 from srbdesign.core.integrator import Response
 from srbdesign.design.results import Design
@@ -29,6 +29,10 @@ from srbdesign.io.record import Record
 from srbdesign.options import Y_LAYER_OPTIONS
 from srbdesign.units import G
 
+#: Columns of the per-pair CSV tables (``verify --csv``, batch ``tables/``).
+PAIR_CSV_COLUMNS = ["id", "set", "angle_deg", "pga_g", "peak_resultant_acceleration_g",
+                    "peak_resultant_displacement_m", "irm_peak_resultant_acceleration_g",
+                    "irm_peak_resultant_displacement_m", "R_a_pct", "R_d_pct", "passed"]
 #: The per-pair values summarised per set (mean and max).
 PAIR_SUMMARY_VALUES = ("peak_resultant_acceleration_g", "peak_resultant_displacement_m",
                        "irm_peak_resultant_acceleration_g", "irm_peak_resultant_displacement_m",
@@ -192,11 +196,12 @@ def y_layer_design(design: Design, options: Mapping[str, Any] | None) -> tuple[D
 def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Sequence[float] = (0.0,),
                  sweep: bool = False, bearing_y: Mapping[str, Any] | None = None,
                  tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto",
-                 progress: Callable[[str], None] | None = None, warnings: Sequence[str] = (),
-                 **context: Any) -> tuple[PairVerification, dict]:
+                 keep_histories: bool = False, progress: Callable[[str], None] | None = None,
+                 warnings: Sequence[str] = (), **context: Any) -> tuple[PairVerification, dict]:
     """Verify ``design`` on record pairs at ``angles_deg`` [deg] (``sweep``: list every angle).
 
-    Returns (the verification, ``{pair id: AngleSweep}`` of the core results for figures).
+    Returns (the verification, ``{pair id: PairCheck}`` at each pair's worst orientation; with
+    ``keep_histories`` rerun there keeping the histories, for figures).
     """
     check_inputs(pairs, design.target_g, tolerance, criterion)
     angles = tuple(float(a) for a in angles_deg)
@@ -209,7 +214,13 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
         row, result = check_record_pair(design, pair, angles, bearing_y=design_y, limit_g=limit,
                                         sweep=sweep)
         rows.append(row)
-        sweeps[pair.id] = result
+        worst = result.worst
+        if keep_histories:
+            exc = make_pair(pair.first.dt_s, pair.first.acceleration_mps2, pair.second.dt_s,
+                            pair.second.acceleration_mps2, pair.components)
+            worst = check_pair(design.model(), exc, worst.angle, keep_history=True,
+                               bearing_y=None if design_y is None else design_y.model())
+        sweeps[pair.id] = worst
         if progress is not None:
             progress(pair.id)
     used, value = suite_value([r.peak_resultant_acceleration_g for r in rows], criterion)
@@ -224,3 +235,15 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
         bearing_y=(design_y or design).bearing.to_dict() | {"overridden": changed_y},
         design=design, **context,
     ), sweeps
+
+
+def orientations_deg(angle: float | None, angles: tuple[float, float, float] | None) -> tuple[tuple[float, ...], bool]:
+    """(angles [deg], whether they are a sweep) from one angle [deg] or ``(start, stop, step)``
+    [deg] (not both; neither: 0 deg)."""
+    from srbdesign.core.bidirectional import angle_grid
+
+    if angle is not None and angles is not None:
+        raise ParameterError("angle / angles", (angle, angles), "one orientation or a sweep, not both")
+    if angles is not None:
+        return angle_grid(*angles), True
+    return (0.0 if angle is None else float(angle),), False

@@ -43,7 +43,16 @@ def figure_specs(p: dict) -> list[tuple]:
               (f"ARI-SRB (beta = {doc['beta']:.4g})", *plots_arrays(lp["ARI"]), plots.ARI_COLOR, "-")])
     elif kind == "verify":
         emit("peaks", plots.plot_verify_peaks, f"{study}: verification of {p['name']} (beta = {doc['beta']:.4g})",
-             doc["records"], doc["target_g"], doc["limit_g"])
+             doc["records"], doc["target_g"], doc["limit_g"],
+             "peak_resultant_acceleration_g" if doc.get("bidirectional") else "peak_acceleration_g")
+        from srbdesign.report import pair_figures
+
+        for pid, check in plot.get("pairs", {}).items():
+            where = f"{study}: {pid} at {check.ari.angle_deg:g} deg"
+            emit(f"orbits_{pid}", pair_figures.plot_pair_orbits, f"{where}, orbits", check,
+                 doc["target_g"], doc["limit_g"])
+            emit(f"resultant_{pid}", pair_figures.plot_resultant_histories,
+                 f"{where}, resultant histories", check, doc["limit_g"])
         for rid, lp in plot.get("loops", {}).items():
             emit(f"loops_{rid}", plots.plot_shaded_loops, f"{study}: {rid}, hysteresis loops (cf. Figure 22)",
                  [("IRM-SRB (beta = 0)", *plots_arrays(lp["IRM"]), plots.IRM_COLOR, "-"),
@@ -69,9 +78,11 @@ def figure_specs(p: dict) -> list[tuple]:
 def draw_figure(out: str, spec: tuple) -> str:
     """Draw one figure spec into the output folder ``out``; return its relative path."""
     from srbdesign.report import figures as plots
+    from srbdesign.report import pair_figures
 
     rel, fn, args, kw = spec
-    getattr(plots, fn)(Path(out) / rel, *args, **kw)
+    module = pair_figures if hasattr(pair_figures, fn) and not hasattr(plots, fn) else plots
+    getattr(module, fn)(Path(out) / rel, *args, **kw)
     return rel
 
 

@@ -140,7 +140,7 @@ def verify_blocks(jr) -> list[Block]:
         out += [("p", "Overridden from the design:"), ("list", list(d["overridden"]))]
     if d.get("missing"):
         out.append(("p", "Missing records (reported, not run): " + ", ".join(d["missing"]) + "."))
-    out += [("h", 3, "Verification table"),
+    out += [("h", 3, "Verification table"), _pair_table(d) if d.get("bidirectional") else
             ("table", ["record", "set", "PGA [g]", "PGV [m/s]", "ARI acc [g]", "ARI disp [m]", "IRM acc [g]",
                        "IRM disp [m]", "R_a [%]", "R_d [%]", "left arc", "pass"],
              [[r["id"], r["set"], _f(r["pga_g"], ".3f"), _f(r["pgv_mps"], ".3f"), _f(r["peak_acceleration_g"], ".4f"),
@@ -158,6 +158,9 @@ def verify_blocks(jr) -> list[Block]:
     out += [("fig", f, "peak accelerations per record") for f in _figs(jr.files, "peaks")]
     out += [("h", 3, "Loops")] + [("fig", f, Path(f).stem.replace("loops_", "") + ": hysteresis loops")
                                   for f in _figs(jr.files, "loops_")]
+    for prefix, what in (("orbits_", "orbits"), ("resultant_", "resultant histories")):
+        out += [("fig", f, Path(f).stem.replace(prefix, "") + f": {what} at the worst orientation")
+                for f in _figs(jr.files, prefix)]
     out += [("h", 3, "Warnings")] + _warnings(d)
     return out
 
@@ -342,3 +345,13 @@ def write_report(cfg, out: Path, jrs) -> list[Path]:
     page = out / "report.html"
     page.write_text(to_html(blocks, out, cfg.title), encoding="utf-8")
     return [md, page]
+
+
+def _pair_table(d: dict) -> Block:
+    """The verification table of record pairs: resultant peaks at the worst orientation (issue 12)."""
+    return ("table", ["pair", "set", "angle [deg]", "ARI resultant acc [g]", "ARI resultant disp [m]",
+                      "IRM resultant acc [g]", "IRM resultant disp [m]", "R_a [%]", "R_d [%]", "pass"],
+            [[r["id"], r["set"], _f(r["angle_deg"], "g"), _f(r["peak_resultant_acceleration_g"], ".4f"),
+              _f(r["peak_resultant_displacement_m"], ".4f"), _f(r["irm_peak_resultant_acceleration_g"], ".4f"),
+              _f(r["irm_peak_resultant_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"),
+              _f(r["R_d_pct"], ".1f"), "yes" if r["passed"] else "FAIL"] for r in d["records"]])

@@ -253,20 +253,23 @@ def plot_indices_by_pga(path: Path, title: str, series: list[tuple], key: str) -
     return save(fig, path)
 
 
-def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float, limit_g: float) -> Path:
-    """Verification: ARI-SRB and IRM-SRB peak accelerations [g] per record against the target."""
+def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float, limit_g: float,
+                      key: str = "peak_acceleration_g") -> Path:
+    """Verification: ARI-SRB and IRM-SRB peak accelerations [g] per record against the target
+    (``key``: ``peak_resultant_acceleration_g`` for record pairs)."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(max(5.0, 0.5 * len(rows) + 3), 4.2))
     x = np.arange(len(rows))
-    ax.bar(x - 0.2, [r["irm_peak_acceleration_g"] for r in rows], 0.4, color=IRM_COLOR,
+    ax.bar(x - 0.2, [r[f"irm_{key}"] for r in rows], 0.4, color=IRM_COLOR,
            label="IRM-SRB (beta = 0)")
-    ax.bar(x + 0.2, [r["peak_acceleration_g"] for r in rows], 0.4, color=ARI_COLOR, label="ARI-SRB")
+    ax.bar(x + 0.2, [r[key] for r in rows], 0.4, color=ARI_COLOR, label="ARI-SRB")
     ax.axhline(target_g, color="0.2", ls=":", label=f"target {target_g:.4g} g")
     ax.axhline(limit_g, color="0.2", ls="--", label=f"pass limit {limit_g:.4g} g")
     ax.set_xticks(x)
     ax.set_xticklabels([r["id"] for r in rows], rotation=90 if len(rows) > 8 else 0)
     ax.set_xlabel("record")
-    ax.set_ylabel("peak absolute acceleration [g]")
+    ax.set_ylabel("peak resultant absolute acceleration [g]" if "resultant" in key
+                  else "peak absolute acceleration [g]")
     ax.grid(alpha=0.3, axis="y")
     ax.legend(fontsize=7)
     ax.set_title(title, fontsize=10)

@@ -34,7 +34,7 @@ from srbdesign.study import sweep as sw
 from srbdesign.errors import ConfigError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.study.records import RecordResolver
-from srbdesign.options import BETA_SEARCH_DEFAULTS
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
 
 KINDS = ("size", "verify", "analyze", "sweep")
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
@@ -79,7 +79,8 @@ VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list
                "tolerance": num("zero or a positive fraction (0.2 = 20 %)", 0),
                "criterion": choice("auto", "max", "mean"), "adjust": boolean,
                "beta_tol": num("a positive tolerance on beta", 0, lo_open=True),
-               "record_figures": boolean}
+               "record_figures": boolean, "bidirectional": boolean, "angle": OPTIONS["angle"].check,
+               "angles": OPTIONS["angles"].check, "y": OPTIONS["bearing_y"].check}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
@@ -361,7 +362,19 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
     o = job.options
     if "records" not in where:
         col.add(f"{jpath}.records", "missing, expected a list of records (IDs such as FF-7, sets, paths)")
+    elif "records" in o and (o.get("bidirectional") or any("+" in spec for spec in o["records"])):
+        pairs = resolver.resolve_pairs(col, where["records"], o["records"], o)
+        if pairs is not None:
+            job.records, job.record_warnings = pairs
+        for key in ("adjust",):
+            if o.get(key):
+                col.bad(where[key], o[key], "false: not available for record pairs yet")
+        if "angle" in o and "angles" in o:
+            col.bad(where["angles"], o["angles"], "either angle or angles, not both")
     elif "records" in o:
+        for key in ("angle", "angles", "y"):
+            if key in o:
+                col.bad(where[key], o[key], "only with record pairs (records: [A+B] or bidirectional: true)")
         recs = resolver.resolve(col, where["records"], o["records"], o, o.get("on_missing", "error"))
         if recs is not None:
             job.records, job.missing, job.record_warnings = recs

@@ -69,4 +69,16 @@ class RecordResolver:
         present = {r.name for r in records}
         return records, [m for m in missing if m not in present], warnings
 
+    def resolve_pairs(self, col, path: str, specs: list[str], opts: dict):
+        """(record pairs, warnings) of ``A+B`` specs (and, with ``bidirectional``, plain specs
+        paired with their ``X-pair`` files), or None after adding the problem."""
+        from srbdesign.errors import InputError
+        from srbdesign.io.pairs import resolve_pairs
 
+        try:
+            found = resolve_pairs(specs, self.directory(opts), bidirectional=bool(opts.get("bidirectional")),
+                                  scale_pga=opts.get("scale_pga"))
+        except InputError as err:
+            col.add(path, str(err))
+            return None
+        return found.pairs, found.warnings

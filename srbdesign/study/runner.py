@@ -135,6 +135,7 @@ def _run_verify(payload: dict) -> dict:
 
     o = payload["options"]
     design = payload["design"]
+    pairs = bool(o.get("bidirectional")) or any("+" in spec for spec in o["records"])
     notes: list[str] = []
     options = {k: o.get(k) for k in (*BEARING_OPTIONS, "target", "pga")}
     document = None
@@ -145,6 +146,8 @@ def _run_verify(payload: dict) -> dict:
         document = Design.from_dict(design["document"])
     sizing = {k: o.get(k) for k in SIZING_OPTIONS}
     checked, overridden, more = resolve_design(document, options, sizing)
+    if pairs:
+        return _run_verify_pairs(payload, checked, overridden, notes + more)
     result = verify_records(
         checked, payload["records"], tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
@@ -163,6 +166,29 @@ def _run_verify(payload: dict) -> dict:
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
                       "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
     return {"doc": doc, "plot": {"loops": loops}}
+
+
+def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
+    """A verify job on record pairs (issue 12): the pass rule on the resultant."""
+    from srbdesign.design.bidirectional import orientations_deg, verify_pairs
+    from srbdesign.options import OPTIONS
+
+    o = payload["options"]
+    angles_deg, sweep = orientations_deg(o.get("angle"), o.get("angles"))
+    result, worst = verify_pairs(
+        checked, payload["records"], angles_deg=angles_deg, sweep=sweep, bearing_y=o.get("y"),
+        tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
+        criterion=o.get("criterion", OPTIONS["criterion"].default),
+        keep_histories=payload["record_figures"], warnings=notes,
+        design_source=payload["design_source"], overridden=tuple(overridden))
+    doc = result.to_dict()
+    for row in doc["records"]:
+        for layer in row["layers"].values():
+            if layer.get("path"):
+                layer["path"] = os.path.relpath(layer["path"], payload["base"])
+    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
+                     "beta": result.design.beta}
+    return {"doc": doc, "plot": {"loops": {}, "pairs": worst if payload["record_figures"] else {}}}
 
 
 # --- running -----------------------------------------------------------------------------------
@@ -280,14 +306,16 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
     ``progress(stage, done_increment, total)`` is called as tasks finish.
     Returns, per config, its job results (in config order).
     """
+    from srbdesign.io.pairs import RecordPair
     from srbdesign.report import document as report_mod
 
     registry: dict = {}
     plans: list[tuple[Config, Job, list]] = []
     for cfg in configs:
         for job in cfg.jobs:
-            for r in job.records:
-                registry[record_key(r)] = (r.name, r.dt_s, r.acceleration_mps2)
+            for item in job.records:
+                for r in ((item.first, item.second) if isinstance(item, RecordPair) else (item,)):
+                    registry[record_key(r)] = (r.name, r.dt_s, r.acceleration_mps2)
             plans.append((cfg, job, _job_tasks(cfg, job)))
     unique: list = []
     index: dict = {}
@@ -404,6 +432,12 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
         p = t / f"{jr.name}_beta_search.csv"
         _csv(p, f"srbdesign run, job {jr.name}: beta search (harmonic runs in order)",
              ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible"], d["beta_search"]["trace"])
+        files.append(f"tables/{p.name}")
+    elif jr.kind == "verify" and d.get("bidirectional"):
+        from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS
+
+        p = t / f"{jr.name}_records.csv"
+        _csv(p, f"srbdesign run, job {jr.name}: one row per record pair", PAIR_CSV_COLUMNS, d["records"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify":
         p = t / f"{jr.name}_records.csv"

@@ -117,3 +117,13 @@ def test_paper_pair_of_the_shared_folder():
     row = json.loads(r.stdout)["records"][0]
     assert row["components"] == ["NF-13", "NF-15"] and row["set"] == "near-fault"
     assert row["peak_resultant_acceleration_g"] >= max(row["layers"][a]["peak_acceleration_g"] for a in "xy")
+
+
+def test_plot_writes_orbits_and_resultant_histories(pairs_dir, tmp_path):
+    """--plot: per pair the orbits (target circle) and the worst-angle resultant histories."""
+    figs = tmp_path / "figs"
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--angles", "0:180:90", "--plot", figs, "--json")
+    doc = json.loads(r.stdout)
+    assert sorted(p.name for p in figs.iterdir()) == ["FF-7+FF-7-pair_orbits.png", "FF-7+FF-7-pair_resultant.png"]
+    assert doc["figures"] == [str(figs / "FF-7+FF-7-pair_orbits.png"), str(figs / "FF-7+FF-7-pair_resultant.png")]

@@ -1,0 +1,92 @@
+"""Batch configs with record pairs (issue 12): ``records: [FF-7+FF-7-pair]``, ``bidirectional: true``,
+``angles: {start, stop, step}``, ``y:`` (the y layer's bearing); the job's JSON equals the CLI's
+``verify --json`` for the same pair; bad keys are reported with their key path."""
+
+from __future__ import annotations
+
+import json
+import math
+import textwrap
+
+import numpy as np
+from records_fixtures import at2_text
+from typer.testing import CliRunner
+
+from srbdesign.cli import app
+
+
+def _motion(seed: int, n: int) -> list[float]:
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) * 0.01
+    a = np.sin(2 * math.pi * rng.uniform(0.3, 1.5) * t) * np.exp(-((t - 4) / 2) ** 2)
+    return list(0.4 * a / np.abs(a).max())
+
+
+CONFIG = """
+name: pairs
+defaults:
+  records_dir: records
+jobs:
+  - name: size
+    kind: size
+    pga: 0.4
+    target: 0.1
+    mass: 4000
+    srbs: 4
+    theta_u: 0
+  - name: pairs
+    kind: verify
+    design: size
+    records: [FF-7+FF-7-pair]
+    angles: {start: 0, stop: 180, step: 45}
+  - name: bidirectional
+    kind: verify
+    design: size
+    records: [FF-7]
+    bidirectional: true
+    y: {friction: 700}
+"""
+
+
+def _setup(tmp_path, text=CONFIG):
+    d = tmp_path / "records"
+    d.mkdir()
+    (d / "FF-7_SYNTH-N.AT2").write_text(at2_text(_motion(1, 800)))
+    (d / "FF-7-pair_SYNTH-E.AT2").write_text(at2_text(_motion(2, 800)))
+    cfg = tmp_path / "pairs.yaml"
+    cfg.write_text(textwrap.dedent(text), encoding="utf-8")
+    return cfg, d
+
+
+def test_pair_jobs_run_and_match_the_cli(tmp_path):
+    cfg, d = _setup(tmp_path)
+    res = CliRunner().invoke(app, ["run", str(cfg), "--out", str(tmp_path / "out")])
+    assert res.exit_code in (0, 1), res.output
+    sweep = json.loads((tmp_path / "out" / "jobs" / "pairs.json").read_text())
+    assert sweep["bidirectional"] and sweep["angles_deg"] == [0.0, 45.0, 90.0, 135.0]
+    assert len(sweep["records"][0]["by_angle"]) == 4
+    bidi = json.loads((tmp_path / "out" / "jobs" / "bidirectional.json").read_text())
+    assert bidi["records"][0]["id"] == "FF-7+FF-7-pair" and bidi["bearing_y"]["F_D_N"] == 700
+    cli = CliRunner().invoke(app, ["verify", "--pga", "0.4", "--target", "0.1", "--mass", "4000", "--srbs", "4",
+                                   "--theta-u", "0", "--records", "FF-7+FF-7-pair", "--records-dir", str(d),
+                                   "--angles", "0:180:45", "--json"])
+    row = json.loads(cli.stdout)["records"][0]
+    assert sweep["records"][0]["peak_resultant_acceleration_g"] == row["peak_resultant_acceleration_g"]
+    assert sweep["records"][0]["by_angle"] == row["by_angle"]
+    assert "ARI resultant acc" in (tmp_path / "out" / "report.md").read_text()
+    figures = sorted(p.name for p in (tmp_path / "out" / "figures" / "pairs").iterdir())
+    assert figures == ["orbits_FF-7+FF-7-pair.png", "peaks.png", "resultant_FF-7+FF-7-pair.png"]
+    assert (tmp_path / "out" / "tables" / "pairs_records.csv").read_text().splitlines()[1].startswith(
+        "id,set,angle_deg")
+
+
+def test_pair_keys_are_checked_with_their_path(tmp_path):
+    text = CONFIG.replace("step: 45", "step: 0").replace("friction: 700", "mass: 3").replace(
+        "    records: [FF-7]\n", "    records: [FF-7]\n    angle: 10\n").replace("bidirectional: true", "bidirectional: false")
+    cfg, _ = _setup(tmp_path, text)
+    res = CliRunner().invoke(app, ["run", str(cfg), "--out", str(tmp_path / "out")])
+    assert res.exit_code == 1
+    out = " ".join(res.output.split())
+    assert "jobs[1].angles" in out and "START:STOP:STEP" in out
+    assert "jobs[2].y" in out and "(found 'mass')" in out
+    assert "jobs[2].angle" in out and "only with record pairs" in out
