@@ -32,7 +32,12 @@ def test_zero_second_component_reproduces_the_one_component_verification(design)
     one = verify_records(design, [first]).records[0]
     result, _ = srbdesign.verify_pairs(design, [srbdesign.RecordPair(first, zero)])
     row = result.records[0]
-    assert row.layers["x"] == one
+    # the peaks, indices and pass of the x layer are the one-component row's; the design checks
+    # of issue 11 (cases, residual, inerter force) are not run on layers of pairs
+    for key in ("id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
+                "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
+                "left_arc_range", "irm_left_arc_range", "passed"):
+        assert getattr(row.layers["x"], key) == getattr(one, key), key
     assert row.peak_resultant_acceleration_g == one.peak_acceleration_g
     assert row.peak_resultant_displacement_m == one.peak_displacement_m
     assert row.irm_peak_resultant_acceleration_g == one.irm_peak_acceleration_g

@@ -25,10 +25,17 @@ from rich.table import Table
 from srbdesign.cli.common import (
     force_option,     AngleOpt, AnglesOpt, ArcRadiusOpt, ArcRangeOpt, BearingYOpt, BetaOpt,
     BidirectionalOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt, ThetaLOpt,
-    ThetaUOpt, command_boundary, console, err_console, print_json, print_warnings,
+    ThetaUOpt, command_boundary, console, err_console, print_json, print_warnings, CapacityOpt,
+    FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table, option,
 )
+from srbdesign.cli.motions import (
+    ColumnOpt, DesignSpectrumOpt, DtOpt, MaxScaleErrorOpt, MaxScaleOpt, ScaleBandOpt, ScalingOpt,
+    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, target_of, text_options,
+)
+from srbdesign.cli.motions import checked as checked_option
 from srbdesign.errors import InputError
 from srbdesign.io.files import MARKER, guard_output
+from srbdesign.options import OPTIONS
 
 DEFAULT_DESIGN = Path("design.yaml")
 
@@ -59,14 +66,27 @@ def verify_command(
     out: Annotated[Optional[Path], typer.Option("--out", help="Write the (adjusted) design here.")] = None,
     force: force_option("--out, --csv and --plot files") = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
-    plot: Annotated[Optional[Path], typer.Option("--plot", help="Write loops and histories per record (PNG) into this directory.")] = None,
+    plot: Annotated[Optional[Path], typer.Option("--plot", help="Write loops and histories per record (PNG) into this directory (and the scaling figure).")] = None,
+    target_spectrum: TargetSpectrumOpt = None,
+    design_spectrum: DesignSpectrumOpt = None,
+    scale_band: ScaleBandOpt = None,
+    scaling: ScalingOpt = OPTIONS["scaling"].default,
+    max_scale: MaxScaleOpt = OPTIONS["max_scale"].default,
+    max_scale_error: MaxScaleErrorOpt = False,
+    dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,
+    units: UnitsOpt = OPTIONS["units"].default, skip_rows: SkipRowsOpt = 0,
+    friction_bounds: FrictionBoundsOpt = None,
+    inertance_bounds: InertanceBoundsOpt = None,
+    capacity: CapacityOpt = None,
+    residual_limit: option("residual_limit") = None,
+    gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
     bidirectional: BidirectionalOpt = False,
     angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
     IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24)."""
-    from srbdesign.design import resolve_design, verify_records
+    from srbdesign.design import check_scaling_choice, prepare_records, resolve_design, verify_records
     from srbdesign.io.lookup import resolve_records
 
     specs = list(records or []) + list(more_records or [])
@@ -77,7 +97,9 @@ def verify_command(
             guard_output(path, force=force)
     options = dict(mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l, friction=friction,
                    friction_ratio=friction_ratio, arc_radius=arc_radius, arc_range=arc_range,
-                   roller_mass_ratio=roller_mass_ratio, beta=beta, target=target, pga=pga)
+                   roller_mass_ratio=roller_mass_ratio, beta=beta, target=target, pga=pga,
+                   friction_bounds=parse_option("friction_bounds", friction_bounds),
+                   inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity)
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
     document, source = _design_file(design, options)
@@ -85,7 +107,12 @@ def verify_command(
     if bidirectional or any("+" in spec for spec in specs):
         from srbdesign.cli.verify_pairs import verify_pairs_command
 
-        unsupported = [flag for flag, given in (("--adjust", adjust), ("--out", out)) if given]
+        unsupported = [flag for flag, given in (
+            ("--adjust", adjust), ("--out", out), ("--target-spectrum", target_spectrum),
+            ("--design-spectrum", design_spectrum), ("--scale-band", scale_band), ("--dt", dt),
+            ("--time-column", time_column), ("--friction-bounds", friction_bounds),
+            ("--inertance-bounds", inertance_bounds), ("--residual-limit", residual_limit),
+            ("--gear-radii", gear_radii)) if given not in (None, False)]
         if unsupported:
             raise InputError(f"{', '.join(unsupported)}: not available for record pairs yet "
                              "(verify pairs without it)")
@@ -98,14 +125,23 @@ def verify_command(
     for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
         if given is not None:
             raise InputError(f"{flag}: applies to record pairs (--records A+B or --bidirectional)")
-    rs = resolve_records(specs, records_dir, scale_pga=scale_pga)
-    progress_cb, finish = progress_bar(len(rs.records), as_json)
+    target_sa = target_of(target_spectrum, design_spectrum)
+    check_scaling_choice(scale_pga, target_sa)
+    rs = resolve_records(specs, records_dir, scale_pga=scale_pga,
+                         text_options=text_options(dt, time_column, column, units, skip_rows))
+    prepared = prepare_records(rs.records, target=target_sa, band=band_of(scale_band),
+                               method=checked_option("scaling", scaling), max_scale=max_scale,
+                               max_scale_error=max_scale_error)
+    progress_cb, finish = progress_bar(len(prepared.records), as_json)
     try:
-        result = verify_records(checked, rs.records, tolerance=tolerance, criterion=criterion,
+        result = verify_records(checked, prepared.records, tolerance=tolerance, criterion=criterion,
                                 adjust=adjust, beta_tol=beta_tol, keep_histories=plot is not None,
-                                progress=progress_cb, warnings=list(notes) + list(rs.warnings),
+                                progress=progress_cb,
+                                warnings=list(notes) + list(rs.warnings) + list(prepared.warnings),
+                                residual_limit=residual_limit,
+                                gear_radii=parse_option("gear_radii", gear_radii),
                                 design_source=source, overridden=tuple(overridden),
-                                missing=tuple(rs.missing))
+                                missing=tuple(rs.missing), scaling=prepared.scaling)
     finally:
         finish()
     doc = result.to_dict()
@@ -130,7 +166,11 @@ def verify_command(
         from srbdesign.report.figures import verify_record_figures
 
         figs = []
-        by_name = {r.name: r for r in rs.records}
+        if result.scaling is not None:
+            from srbdesign.report.record_figures import plot_scaling
+
+            figs.append(str(plot_scaling(result.scaling, plot / "scaling.png", force=force)))
+        by_name = {r.name: r for r in prepared.records}
         for rid, (ari, irm) in result.responses.items():
             figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta,
                                                             force=force)]
@@ -173,7 +213,8 @@ def progress_bar(n: int, quiet: bool):
 
 CSV_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
                "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
-               "left_arc_range", "passed"]
+               "left_arc_range", "passed", "scale_factor", "residual_displacement_m",
+               "displacement_ratio", "peak_inerter_force_N"]
 
 
 def write_csv(path: Path, rows: list[dict], columns: list[str] = CSV_COLUMNS, what: str = "record") -> None:
@@ -194,14 +235,20 @@ def _show(res: dict) -> None:
     t = Table(title=f"verification: beta = {res['beta']:.4g}, target {res['target_g']:.4g} g "
                     f"(pass <= {res['limit_g']:.4g} g)")
     for col in ("record", "PGA \\[g]", "PGV \\[m/s]", "ARI acc \\[g]", "ARI disp \\[m]", "IRM acc \\[g]",
-                "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "left arc", "pass"):
+                "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "left arc", "residual \\[m]",
+                *(["disp/capacity"] if res["capacity_m"] is not None else []),
+                *(["governing case"] if len(res["cases"]) > 1 else []), "pass"):
         t.add_column(col, justify="right")
     for r in res["records"]:
         style = None if r["passed"] else "bold red"
+        extra = [f"{r['displacement_ratio']:.3f}"] if res["capacity_m"] is not None else []
+        if len(res["cases"]) > 1:
+            extra.append(r["governing"]["acceleration"])
         t.add_row(r["id"], f"{r['pga_g']:.3f}", f"{r['pgv_mps']:.3f}", f"{r['peak_acceleration_g']:.4f}",
                   f"{r['peak_displacement_m']:.4f}", f"{r['irm_peak_acceleration_g']:.4f}",
                   f"{r['irm_peak_displacement_m']:.4f}", fmt(r["R_a_pct"], ".1f"), fmt(r["R_d_pct"], ".1f"),
-                  "yes" if r["left_arc_range"] else "no", "yes" if r["passed"] else "FAIL", style=style)
+                  "yes" if r["left_arc_range"] else "no", fmt(r["residual_displacement_m"], ".4f"), *extra,
+                  "yes" if r["passed"] else "FAIL", style=style)
     console.print(t)
     s = Table(title="summary per set")
     for col in ("set", "n", "mean/max ARI acc \\[g]", "mean/max ARI disp \\[m]", "mean/max R_a \\[%]", "mean/max R_d \\[%]"):
@@ -213,10 +260,17 @@ def _show(res: dict) -> None:
                   f"{fmt(st['mean_R_a_pct'], '.1f')} / {fmt(st['max_R_a_pct'], '.1f')}",
                   f"{fmt(st['mean_R_d_pct'], '.1f')} / {fmt(st['max_R_d_pct'], '.1f')}")
     console.print(s)
+    checks, notes = design_checks_table(res["design_checks"])
+    console.print(checks)
+    for n in notes:
+        console.print(f"  {n}", highlight=False)
     verdict = "[bold green]PASSES[/bold green]" if res["passed"] else "[bold red]FAILS[/bold red]"
     console.print(f"design (from {res['design_source']}) {verdict}: suite {res['criterion']} "
-                  f"{res['suite_value_g']:.4f} g against {res['limit_g']:.4f} g "
+                  f"{res['suite_value_g']:.4f} g"
+                  + (f" (case {res['governing_case']})" if len(res["cases"]) > 1 else "")
+                  + f" against {res['limit_g']:.4f} g "
                   f"(headroom {res['headroom_pct']:.1f} %)", highlight=False)
+    _show_scaling(res)
     for o in res["overridden"]:
         console.print(f"  overridden: {o}", highlight=False)
     if res["missing"]:
@@ -237,6 +291,23 @@ def _show(res: dict) -> None:
             console.print(f"  wrote {res[key]}", highlight=False)
     if "figures" in res:
         console.print(f"  wrote {len(res['figures'])} figures", highlight=False)
+
+
+def _show_scaling(res: dict) -> None:
+    """Scale factors, the suite-mean / target ratio at its minimum, the secant periods."""
+    sc = res.get("scaling")
+    if sc is not None:
+        t = Table(title=f"scaling ({sc['method']}), band {sc['band_s'][0]:g}-{sc['band_s'][1]:g} s")
+        t.add_column("record")
+        t.add_column("scale factor", justify="right")
+        for rid, f in sc["factors"].items():
+            t.add_row(rid, f"{f:.4f}", style="bold red" if f > sc["max_scale"] else None)
+        console.print(t)
+        console.print(f"  target: {sc['target']}, damping {sc['damping']:g}; suite-mean / target "
+                      f"spectrum over the band: minimum {sc['min_mean_ratio']:.3f}", highlight=False)
+    for s in res["secant_periods"]:
+        console.print(f"  secant period {s['T_s']:.3f} s at D = {s['design_displacement_m']:.4f} m "
+                      f"({s['from']})", highlight=False)
 
 
 def register(app: typer.Typer) -> None:

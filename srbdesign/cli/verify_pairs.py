@@ -9,17 +9,9 @@ from pathlib import Path
 import typer
 from rich.table import Table
 
-from srbdesign.cli.common import console, print_json, print_warnings
+from srbdesign.cli.common import console, parse_option, print_json, print_warnings
 from srbdesign.cli.verify import fmt, progress_bar, write_csv
-from srbdesign.errors import InputError, ParameterError
-from srbdesign.options import OPTIONS, BadValue
-
-def _checked(name: str, value):
-    try:
-        return OPTIONS[name].check(value)
-    except BadValue as bad:
-        raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
-
+from srbdesign.errors import InputError
 
 def verify_pairs_command(specs, design, overridden, notes, source, *, records_dir: Path | None,
                          bidirectional: bool, scale_pga: float | None, angle: float | None,
@@ -31,9 +23,8 @@ def verify_pairs_command(specs, design, overridden, notes, source, *, records_di
 
     if angle is not None and angles is not None:
         raise InputError("--angle / --angles: give one orientation or a sweep, not both")
-    angles_deg, sweep = orientations_deg(None if angle is None else _checked("angle", angle),
-                                         None if angles is None else _checked("angles", angles))
-    y_options = None if bearing_y is None else _checked("bearing_y", bearing_y)
+    angles_deg, sweep = orientations_deg(parse_option("angle", angle), parse_option("angles", angles))
+    y_options = parse_option("bearing_y", bearing_y)
     ps = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga)
     progress_cb, finish = progress_bar(len(ps.pairs), as_json)
     try:

@@ -78,6 +78,7 @@ class PairResult:
     R_d_pct: float | None
     layers: Mapping[str, RecordResult]
     passed: bool
+    displacement_ratio: float | None = None
     notes: tuple[str, ...] = ()
     by_angle: tuple[AngleResult, ...] | None = None
 
@@ -101,22 +102,24 @@ def _layer_row(pair: RecordPair, exc: PairExcitation, axis: int, check: PairChec
     ground = rotate(exc, check.angle)[axis]
     name = pair.components[axis]
     rec = Record(name, ground.dt, ground.accel / G)
-    return record_result(ari, irm, id=name, set=record_set(pair.first),
-                         pga_g=rec.pga_g, pgv_mps=rec.pgv_mps,
-                         path=(pair.first, pair.second)[axis].path, limit_g=limit_g)
+    return record_result(ari, irm, id=name, set=record_set(pair.first), pga_g=rec.pga_g,
+                         pgv_mps=rec.pgv_mps, path=(pair.first, pair.second)[axis].path,
+                         passed=ari.peak_acceleration_g <= limit_g, residual_displacement_m=None)
 
 
 def check_record_pair(design: Design, pair: RecordPair, angles_deg: Sequence[float], *,
                       bearing_y: Design | None = None, limit_g: float = math.inf,
                       sweep: bool = False) -> tuple[PairResult, AngleSweep]:
     """One pair at ``angles_deg`` [deg]: (row at the worst angle, the sweep of core results).
-    ``sweep``: keep the peaks at every angle in the row's ``by_angle``."""
+    ``sweep``: keep the peaks at every angle in the row's ``by_angle``. The design's
+    ``capacity_m`` [m], where set, bounds the resultant displacement."""
     exc = make_pair(pair.first.dt_s, pair.first.acceleration_mps2, pair.second.dt_s,
                     pair.second.acceleration_mps2, pair.components)
     by = None if bearing_y is None else bearing_y.model()
     result = sweep_angles(design.model(), exc, [math.radians(a) for a in angles_deg], bearing_y=by)
     worst = result.worst
     ari, irm = worst.ari, worst.irm
+    ratio = None if design.capacity_m is None else ari.peak_resultant_displacement_m / design.capacity_m
     row = PairResult(
         id=pair.id, set=record_set(pair.first), components=pair.components,
         angle_deg=angles_deg[result.worst_index], pga_g=max(pair.first.pga_g, pair.second.pga_g),
@@ -126,7 +129,8 @@ def check_record_pair(design: Design, pair: RecordPair, angles_deg: Sequence[flo
         irm_peak_resultant_displacement_m=irm.peak_resultant_displacement_m,
         R_a_pct=worst.R_a_pct, R_d_pct=worst.R_d_pct,
         layers={"x": _layer_row(pair, exc, 0, worst, limit_g), "y": _layer_row(pair, exc, 1, worst, limit_g)},
-        passed=ari.peak_resultant_acceleration_g <= limit_g, notes=exc.notes,
+        passed=ari.peak_resultant_acceleration_g <= limit_g and (ratio is None or ratio <= 1.0),
+        displacement_ratio=ratio, notes=exc.notes,
         by_angle=tuple(_angle_result(c) for c in result.cases) if sweep else None,
     )
     return row, result
@@ -169,7 +173,7 @@ class PairVerification:
             "suite_value_g": self.suite_value_g, "target_g": self.target_g,
             "tolerance": self.tolerance, "limit_g": self.limit_g, "pga_demand_g": self.pga_demand_g,
             "headroom_g": headroom, "headroom_pct": headroom / self.limit_g * 100.0,
-            "angles_deg": list(self.angles_deg),
+            "angles_deg": list(self.angles_deg), "capacity_m": self.design.capacity_m,
             "failed_records": [r.id for r in self.records if not r.passed], "records": rows,
             "summary": suite_summary(rows, PAIR_SUMMARY_VALUES), "warnings": list(self.warnings),
             "bearing": dict(self.bearing), "bearing_y": dict(self.bearing_y),
@@ -204,6 +208,10 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
     ``keep_histories`` rerun there keeping the histories, for figures).
     """
     check_inputs(pairs, design.target_g, tolerance, criterion)
+    for name, bounds in (("friction_bounds", design.friction_bounds), ("inertance_bounds", design.inertance_bounds)):
+        if bounds is not None and tuple(bounds) != (1.0, 1.0):
+            raise ParameterError(name, tuple(bounds), "1,1 for record pairs (property bounds are not "
+                                 "available for pairs yet)")
     angles = tuple(float(a) for a in angles_deg)
     if not angles:
         raise ParameterError("--angles", "[]", "at least one angle")
@@ -226,8 +234,10 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
     used, value = suite_value([r.peak_resultant_acceleration_g for r in rows], criterion)
     notes = [f"{r.id}: {n}" for r in rows for n in r.notes]
     bearing = design.model()
+    # the suite rule on the resultant accelerations; a capacity bounds every resultant displacement
+    passed = value <= limit and all(r.displacement_ratio is None or r.displacement_ratio <= 1.0 for r in rows)
     return PairVerification(
-        beta=bearing.beta, passed=value <= limit, criterion=used, criterion_option=criterion,
+        beta=bearing.beta, passed=passed, criterion=used, criterion_option=criterion,
         suite_value_g=value, target_g=design.target_g, tolerance=tolerance, limit_g=limit,
         pga_demand_g=design.pga_g, angles_deg=angles, records=tuple(rows),
         warnings=tuple(warnings) + tuple(bearing.warnings) + tuple(notes),

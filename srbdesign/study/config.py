@@ -33,8 +33,9 @@ from typing import Any, Callable
 from srbdesign.study import sweep as sw
 from srbdesign.errors import ConfigError
 from srbdesign.io.catalog import normalise_id
-from srbdesign.study.records import RecordResolver
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
+from srbdesign.study.records import RecordResolver, check_pair_keys, is_pair_job
+from srbdesign.options import BETA_SEARCH_DEFAULTS
+from srbdesign.study.floor_block import floor_modes
 
 KINDS = ("size", "verify", "analyze", "sweep")
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
@@ -43,8 +44,8 @@ FORMATS = ("png", "svg")
 
 
 from srbdesign.options import (  # noqa: E402,F401 (value checks shared with design files)
-    BEARING_KEYS, INVALID, NONNEG_S, POS_G, POS_S, BadValue as _Bad, as_number, boolean, choice,
-    gear_radii, integer, num, str_list, text,
+    BEARING_KEYS, DESIGN_CHECK_OPTIONS, INVALID, NONNEG_S, OPTIONS, POS_G, POS_S, BadValue as _Bad,
+    as_number, boolean, choice, gear_radii, integer, num, str_list, text,
 )
 
 
@@ -68,10 +69,14 @@ BETA_SEARCH_KEYS: dict[str, Callable] = {
     "scan_step": num("a positive scan step on beta", 0, lo_open=True),
 }
 
+#: issue 11: property bounds and the displacement capacity (as in design files)
+CHECK_OPTION_KEYS = {k: OPTIONS[k].check for k in DESIGN_CHECK_OPTIONS}
+
 SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"},
              "pga": POS_G, "target": POS_G, "period": POS_S, "ramp_time": NONNEG_S, "duration": POS_S,
              "slope_step": num("zero or a positive slope step [deg]", 0), **BETA_SEARCH_KEYS,
-             "gear_radii": gear_radii, "flywheel_mass": num("a positive flywheel mass [kg]", 0, lo_open=True)}
+             "gear_radii": gear_radii, "flywheel_mass": num("a positive flywheel mass [kg]", 0, lo_open=True),
+             **CHECK_OPTION_KEYS}
 VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list, "design": text,
                "pga": POS_G, "target": POS_G, "period": POS_S, "ramp_time": NONNEG_S, "duration": POS_S,
                "slope_step": num("zero or a positive slope step [deg]", 0),
@@ -79,7 +84,9 @@ VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list
                "tolerance": num("zero or a positive fraction (0.2 = 20 %)", 0),
                "criterion": choice("auto", "max", "mean"), "adjust": boolean,
                "beta_tol": num("a positive tolerance on beta", 0, lo_open=True),
-               "record_figures": boolean, "bidirectional": boolean, "angle": OPTIONS["angle"].check,
+               "record_figures": boolean, "floor": None, **CHECK_OPTION_KEYS,
+               "residual_limit": OPTIONS["residual_limit"].check, "gear_radii": gear_radii,
+               "bidirectional": boolean, "angle": OPTIONS["angle"].check,
                "angles": OPTIONS["angles"].check, "y": OPTIONS["bearing_y"].check}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
@@ -362,24 +369,24 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
     o = job.options
     if "records" not in where:
         col.add(f"{jpath}.records", "missing, expected a list of records (IDs such as FF-7, sets, paths)")
-    elif "records" in o and (o.get("bidirectional") or any("+" in spec for spec in o["records"])):
+    elif "records" in o and is_pair_job(o):
+        check_pair_keys(col, where, o, True)
         pairs = resolver.resolve_pairs(col, where["records"], o["records"], o)
         if pairs is not None:
             job.records, job.record_warnings = pairs
-        for key in ("adjust",):
-            if o.get(key):
-                col.bad(where[key], o[key], "false: not available for record pairs yet")
-        if "angle" in o and "angles" in o:
-            col.bad(where["angles"], o["angles"], "either angle or angles, not both")
     elif "records" in o:
-        for key in ("angle", "angles", "y"):
-            if key in o:
-                col.bad(where[key], o[key], "only with record pairs (records: [A+B] or bidirectional: true)")
+        check_pair_keys(col, where, o, False)
         recs = resolver.resolve(col, where["records"], o["records"], o, o.get("on_missing", "error"))
         if recs is not None:
             job.records, job.missing, job.record_warnings = recs
             if not job.records:
                 col.bad(where["records"], o["records"], "at least one available record")
+    if "floor" in o:
+        modes = floor_modes(col, where["floor"], o["floor"], _check_value)
+        if modes is not None and job.records:
+            from srbdesign.design.floor import floor_records
+
+            job.records = floor_records(job.records, modes)
     if "design" in o:
         ref = o["design"]
         if size_jobs is not None and ref in size_jobs:

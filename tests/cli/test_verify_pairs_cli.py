@@ -127,3 +127,21 @@ def test_plot_writes_orbits_and_resultant_histories(pairs_dir, tmp_path):
     doc = json.loads(r.stdout)
     assert sorted(p.name for p in figs.iterdir()) == ["FF-7+FF-7-pair_orbits.png", "FF-7+FF-7-pair_resultant.png"]
     assert doc["figures"] == [str(figs / "FF-7+FF-7-pair_orbits.png"), str(figs / "FF-7+FF-7-pair_resultant.png")]
+
+
+def test_capacity_bounds_the_resultant_displacement(pairs_dir):
+    """Issue 12 with issue 11: --capacity applies to the resultant displacement of a pair (the
+    design example's bearing as given, so that the capacity does not change the sizing)."""
+    as_given = ("--target", 0.1, "--mass", 4000, "--srbs", 4, "--theta-u", 0, "--theta-l", 5,
+              "--friction", 550, "--beta", 0.29375)
+    base = json.loads(invoke("verify", *as_given, "--records", "FF-7+FF-7-pair", "--records-dir",
+                             pairs_dir, "--json").stdout)["records"][0]
+    small = 0.5 * base["peak_resultant_displacement_m"]
+    r = invoke("verify", *as_given, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--capacity", small, "--tolerance", 10, "--json")
+    row = json.loads(r.stdout)["records"][0]
+    assert row["displacement_ratio"] == pytest.approx(2.0, rel=1e-12)
+    assert row["passed"] is False and r.exit_code == 1
+    wide = json.loads(invoke("verify", *as_given, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+                             "--capacity", 4 * small, "--tolerance", 10, "--json").stdout)["records"][0]
+    assert wide["passed"] is True and wide["displacement_ratio"] == pytest.approx(0.5, rel=1e-12)
