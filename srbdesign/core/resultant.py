@@ -138,8 +138,8 @@ class _Track:
         return flat & (a0 == 0) & (a1 == 0), flat & (x0 == 0) & (x1 == 0) & (v0 == 0) & (v1 == 0)
 
     def on(self, T: np.ndarray) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...], np.ndarray]:
-        """Left and right limits ``(x, v, a, a')`` at the union times ``T`` (a superset of the
-        row times), and the piece that starts at or contains each."""
+        """Left and right limits ``(x, v, a, a')`` at the times ``T`` inside the history (at its
+        row times the rows themselves), and the piece that starts at or contains each."""
         n = self.u.size
         if n < 2:
             vals = tuple(np.full(T.size, r[0]) for r in self.right) + (np.zeros(T.size),)
@@ -192,12 +192,9 @@ def _interior(tx: _Track, ty: _Track, kx, ky, t0, t1, which: int) -> tuple[np.nd
     return np.hypot(xr, yr), t
 
 
-def _rate(rx, rx1, ry, ry1) -> np.ndarray:
-    """``r . r'``, set to zero where it is within round-off of zero (``ZERO_RATE`` of its terms)."""
-    px, py = rx * rx1, ry * ry1
-    g = px + py
-    g[np.abs(g) <= ZERO_RATE * (np.abs(px) + np.abs(py))] = 0.0
-    return g
+def _significant(g: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+    """``g = px + py`` beyond round-off of zero (``ZERO_RATE`` of its terms)."""
+    return np.abs(g) > ZERO_RATE * (np.abs(px) + np.abs(py))
 
 
 def _best(values: list[np.ndarray], times: list[np.ndarray]) -> tuple[float, float]:
@@ -229,9 +226,11 @@ def resultant_peaks(resp_x: Response, ground_x: tuple[np.ndarray, np.ndarray],
         times = [T, T, np.array([t for _, t in layer_peaks])]
         # d|r|^2/dt > 0 just after T[j] and < 0 just before T[j+1]: an interior maximum
         # (a sign within round-off of zero is a maximum at the union time itself, counted above)
-        g_right = _rate(rx[which], rx[which + 1], ry[which], ry[which + 1])
-        g_left = _rate(lx[which], lx[which + 1], ly[which], ly[which + 1])
+        (gxr, gyr), (gxl, gyl) = ((r[0][which] * r[0][which + 1], r[1][which] * r[1][which + 1])
+                                  for r in ((rx, ry), (lx, ly)))
+        g_right, g_left = gxr + gyr, gxl + gyl
         j = np.flatnonzero((g_right[:-1] > 0) & (g_left[1:] < 0))
+        j = j[_significant(g_right[j], gxr[j], gyr[j]) & _significant(g_left[j + 1], gxl[j + 1], gyl[j + 1])]
         if j.size:
             # where one layer is identically zero the resultant is the other layer, whose
             # interior peaks are in its exact 1-D peak (included above)
