@@ -107,12 +107,16 @@ def verify_command(
     if bidirectional or any("+" in spec for spec in specs):
         from srbdesign.cli.verify_pairs import verify_pairs_command
 
+        defaults = {name: OPTIONS[name].default for name in ("scaling", "max_scale", "units", "skip_rows")}
         unsupported = [flag for flag, given in (
             ("--adjust", adjust), ("--out", out), ("--target-spectrum", target_spectrum),
             ("--design-spectrum", design_spectrum), ("--scale-band", scale_band), ("--dt", dt),
-            ("--time-column", time_column), ("--friction-bounds", friction_bounds),
+            ("--time-column", time_column), ("--column", column), ("--friction-bounds", friction_bounds),
             ("--inertance-bounds", inertance_bounds), ("--residual-limit", residual_limit),
-            ("--gear-radii", gear_radii)) if given not in (None, False)]
+            ("--gear-radii", gear_radii), ("--max-scale-error", max_scale_error),
+            ("--scaling", scaling != defaults["scaling"]), ("--max-scale", max_scale != defaults["max_scale"]),
+            ("--units", units != defaults["units"]), ("--skip-rows", skip_rows != defaults["skip_rows"]),
+        ) if given not in (None, False)]
         if unsupported:
             raise InputError(f"{', '.join(unsupported)}: not available for record pairs yet "
                              "(verify pairs without it)")

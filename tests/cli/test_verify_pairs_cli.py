@@ -93,6 +93,8 @@ def test_bearing_y_changes_the_y_layer_only(pairs_dir):
     (("--records", "FF-8", "--bidirectional"), "FF-8: --bidirectional found no second component FF-8-pair_*.AT2"),
     (("--records", "FF-7+FF-9-pair"), "FF-9-pair: no file FF-9-pair_*.AT2"),
     (("--records", "FF-7+FF-7-pair", "--adjust"), "--adjust: not available for record pairs yet"),
+    (("--records", "FF-7+FF-7-pair", "--units", "gal", "--friction-bounds", "0.9,1.1"),
+     "--friction-bounds, --units: not available for record pairs yet"),
 ])
 def test_bad_pair_input_is_a_clear_error(pairs_dir, args, message):
     r = invoke("verify", *DESIGN, *args, "--records-dir", pairs_dir)
