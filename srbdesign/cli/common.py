@@ -63,7 +63,8 @@ from typing import Annotated, Optional  # noqa: E402
 
 from srbdesign.options import OPTIONS  # noqa: E402
 
-_TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str}
+_TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str,
+          "angles": str, "bearing_y": str}
 
 
 def option(name: str, help: str | None = None):
@@ -82,6 +83,10 @@ ArcRadiusOpt = option("arc_radius")
 ArcRangeOpt = option("arc_range")
 RollerMassOpt = option("roller_mass_ratio")
 BetaOpt = option("beta")
+AngleOpt = option("angle")
+AnglesOpt = option("angles")
+BearingYOpt = option("bearing_y")
+BidirectionalOpt = Annotated[bool, typer.Option(OPTIONS["bidirectional"].flag, help=OPTIONS["bidirectional"].help)]
 FrictionBoundsOpt = option("friction_bounds")
 InertanceBoundsOpt = option("inertance_bounds")
 CapacityOpt = option("capacity")

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-from srbdesign.design.checks import SIZING_CHECK_KEYS
 from srbdesign.design.results import Design, resolved_spec, summary_of
 from srbdesign.design.sizing import SizeOptions, size_design
 from srbdesign.errors import InputError, ParameterError

@@ -33,7 +33,7 @@ from typing import Any, Callable
 from srbdesign.study import sweep as sw
 from srbdesign.errors import ConfigError
 from srbdesign.io.catalog import normalise_id
-from srbdesign.study.records import RecordResolver
+from srbdesign.study.records import RecordResolver, check_pair_keys, is_pair_job
 from srbdesign.options import BETA_SEARCH_DEFAULTS
 from srbdesign.study.floor_block import floor_modes
 
@@ -85,7 +85,9 @@ VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list
                "criterion": choice("auto", "max", "mean"), "adjust": boolean,
                "beta_tol": num("a positive tolerance on beta", 0, lo_open=True),
                "record_figures": boolean, "floor": None, **CHECK_OPTION_KEYS,
-               "residual_limit": OPTIONS["residual_limit"].check, "gear_radii": gear_radii}
+               "residual_limit": OPTIONS["residual_limit"].check, "gear_radii": gear_radii,
+               "bidirectional": boolean, "angle": OPTIONS["angle"].check,
+               "angles": OPTIONS["angles"].check, "y": OPTIONS["bearing_y"].check}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
@@ -367,7 +369,13 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
     o = job.options
     if "records" not in where:
         col.add(f"{jpath}.records", "missing, expected a list of records (IDs such as FF-7, sets, paths)")
+    elif "records" in o and is_pair_job(o):
+        check_pair_keys(col, where, o, True)
+        pairs = resolver.resolve_pairs(col, where["records"], o["records"], o)
+        if pairs is not None:
+            job.records, job.record_warnings = pairs
     elif "records" in o:
+        check_pair_keys(col, where, o, False)
         recs = resolver.resolve(col, where["records"], o["records"], o, o.get("on_missing", "error"))
         if recs is not None:
             job.records, job.missing, job.record_warnings = recs
