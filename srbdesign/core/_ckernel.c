@@ -197,6 +197,17 @@ static inline int push_row(srb_result *r, double t, double x, double v, double a
     return 1;
 }
 
+/* The time of an event found tau > 0 after tc: tc + tau, but never tc itself. An event closer
+ * than half an ulp of tc (a breakaway whose holding force is a few nN short of F_D while it
+ * changes by MN/s, a grazing root) would round back to tc, where the same forcing finds it
+ * again and the integrator stalls; it is taken at the next representable time instead, where
+ * the regime it starts holds (an error below one ulp of the time). */
+static inline double event_time(double tc, double tau, double te)
+{
+    double tn = tc + tau;
+    return (tau > 0.0 && tn <= tc) ? nextafter(tc, te) : tn;
+}
+
 /* ---- stick: x'' = 0 while |c f + F_r(x)| <= F_D (Sections 2.2, 3.1) ---- */
 static void stick_step(const srb_problem *p, const substep *q, const state *s, step_end *e)
 {
@@ -234,7 +245,7 @@ static void stick_step(const srb_problem *p, const substep *q, const state *s, s
         e->a_left = q->ag_end;
     } else {
         e->kind = END_BREAKAWAY;
-        e->tn = (tau >= q->hr) ? q->te : s->tc + tau;
+        e->tn = (tau >= q->hr) ? q->te : event_time(s->tc, tau, q->te);
         e->a_left = q->f0 + q->f1 * tau;
     }
 }
@@ -346,7 +357,7 @@ static void arc_step(const srb_problem *p, const arc_consts *ac, const substep *
     if (e->kind == END_NONE)
         e->tn = (he >= q->hr) ? q->te : s->tc + he;
     else
-        e->tn = s->tc + tau;
+        e->tn = event_time(s->tc, tau, q->te);
 }
 
 /* ---- sloped range, eq (20): x'' linear in time ---- */
@@ -390,7 +401,7 @@ static void slope_step(const srb_problem *p, const substep *q, const state *s, s
                                                + tau * f1 * a1 / 8.0)));
     r->W_in -= p->c * I;
     r->E_f += p->F_D * fabs(e->xn - x);
-    e->tn = (e->kind == END_NONE) ? q->te : s->tc + tau;
+    e->tn = (e->kind == END_NONE) ? q->te : event_time(s->tc, tau, q->te);
 }
 
 /* Round-off carried the velocity past zero: a velocity zero now. */

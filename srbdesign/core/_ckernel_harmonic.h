@@ -240,7 +240,7 @@ static void harmonic_stick(const srb_problem *p, const double *F, int n, const s
         e->a_left = q->ag_end;
     } else {
         e->kind = END_BREAKAWAY;
-        e->tn = (tau >= q->hr) ? q->te : s->tc + tau;
+        e->tn = (tau >= q->hr) ? q->te : event_time(s->tc, tau, q->te);
         e->a_left = poly_at(F, n, tau);
     }
 }
@@ -320,7 +320,7 @@ static void harmonic_slip(const srb_problem *p, double w2, const double *F, int 
     I *= tau;
     r->W_in -= p->c * I;
     r->E_f += p->F_D * fabs(e->xn - s->x);
-    e->tn = (e->kind == END_NONE) ? q->te : s->tc + tau;
+    e->tn = (e->kind == END_NONE) ? q->te : event_time(s->tc, tau, q->te);
 }
 
 /*

@@ -21,6 +21,7 @@ from srbdesign.core._pykernel import (
     END_NONE,
     END_VELOCITY_ZERO,
     _apply_event,
+    _event_time,
     _overshoot,
     _Problem,
     _Result,
@@ -182,7 +183,7 @@ def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r):
     r.peak_a, r.t_peak_a = _poly_peak(F, n, tend, _poly_at(F, n, tend), tc, r.peak_a, r.t_peak_a)
     if tau < 0.0:
         return END_NONE, te, x, 0.0, ag_end, 0.0, 0
-    return END_BREAKAWAY, (te if tau >= hr else tc + tau), x, 0.0, _poly_at(F, n, tau), 0.0, snew
+    return END_BREAKAWAY, (te if tau >= hr else _event_time(tc, tau, te)), x, 0.0, _poly_at(F, n, tau), 0.0, snew
 
 
 def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r):
@@ -238,7 +239,7 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r):
     I *= tau
     r.W_in -= p.c * I
     r.E_f += p.F_D * abs(xn - x)
-    return kind, (te if kind == END_NONE else tc + tau), xn, vn, a_left, r_left, 0
+    return kind, (te if kind == END_NONE else _event_time(tc, tau, te)), xn, vn, a_left, r_left, 0
 
 
 def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store) -> KernelResult:

@@ -235,6 +235,18 @@ def _solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, w):
     return 0.5 * (lo + hi)
 
 
+def _event_time(tc, tau, te):
+    """The time of an event found ``tau > 0`` after ``tc``: ``tc + tau``, but never ``tc`` itself.
+
+    An event closer than half an ulp of ``tc`` (a breakaway whose holding force is a few nN short
+    of F_D while it changes by MN/s, a grazing root) would round back to ``tc``, where the same
+    forcing finds it again and the integrator stalls; it is taken at the next representable
+    time instead, where the regime it starts holds (an error below one ulp of the time).
+    """
+    tn = tc + tau
+    return math.nextafter(tc, te) if (tau > 0.0 and tn <= tc) else tn
+
+
 def _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc):
     """Stick: x'' = 0 while |c f + F_r(x)| <= F_D (Sections 2.2, 3.1).
 
@@ -265,7 +277,7 @@ def _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc):
             snew = 1
     if tau < 0.0:
         return END_NONE, te, x, 0.0, ag_end, 0.0, snew
-    return END_BREAKAWAY, te if tau >= hr else tc + tau, x, 0.0, f0 + f1 * tau, 0.0, snew
+    return END_BREAKAWAY, te if tau >= hr else _event_time(tc, tau, te), x, 0.0, f0 + f1 * tau, 0.0, snew
 
 
 def _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
@@ -358,7 +370,7 @@ def _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r):
     if kind == END_NONE:
         tn = te if he >= hr else tc + he
     else:
-        tn = tc + tau
+        tn = _event_time(tc, tau, te)
     return kind, tn, xn, vn, a_left, r_left, 0
 
 
@@ -398,7 +410,7 @@ def _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
                                         + tau * f1 * a1 / 8.0)))
     r.W_in -= p.c * I
     r.E_f += p.F_D * abs(xn - x)
-    return kind, te if kind == END_NONE else tc + tau, xn, vn, a_left, r_left, 0
+    return kind, te if kind == END_NONE else _event_time(tc, tau, te), xn, vn, a_left, r_left, 0
 
 
 def _overshoot(p, f0, Fr, mode, x, tc):
