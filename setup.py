@@ -55,7 +55,7 @@ setup(
             "srbdesign.core._ckernel",
             ["srbdesign/core/_ckernel.c"],
             depends=["srbdesign/core/_ckernel_closed_form.h", "srbdesign/core/_ckernel_harmonic.h"],
-            export_symbols=["srb_integrate", "srb_integrate_harmonic"],
+            export_symbols=["srb_integrate", "srb_integrate_harmonic", "srb_abi_version", "srb_struct_size"],
             py_limited_api=True,
         )
     ],

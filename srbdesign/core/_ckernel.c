@@ -116,6 +116,14 @@ typedef struct {
     int64_t n_steps;               /* sub-steps taken */
 } srb_result;
 
+/* The interface version: raise it with every change to a struct above or in
+ * _ckernel_harmonic.h, or to an exported signature. _kernel.py refuses a library whose version
+ * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
+ * build/ folder -- rather than pass it structs of another layout. */
+#define SRB_ABI_VERSION 2
+
+SRB_EXPORT int64_t srb_abi_version(void) { return SRB_ABI_VERSION; }
+
 /* ---- internal state ---- */
 
 /* Derived once: w = sqrt(k/M) and its powers; arc steps span at most a quarter period. */

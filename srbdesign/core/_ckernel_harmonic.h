@@ -54,6 +54,15 @@ typedef struct {
     double T_0; /* ramp duration [s] (0: none) */
 } srb_harmonic;
 
+/* sizeof of the interface structs, 0 srb_problem, 1 srb_result, 2 srb_harmonic (checked by
+ * _kernel.py on load with srb_abi_version) */
+SRB_EXPORT int64_t srb_struct_size(int64_t which)
+{
+    return (which == 0) ? (int64_t)sizeof(srb_problem)
+         : (which == 1) ? (int64_t)sizeof(srb_result)
+         : (which == 2) ? (int64_t)sizeof(srb_harmonic) : -1;
+}
+
 /* eq (16) at time t */
 static inline double harmonic_f(const srb_harmonic *hm, double t)
 {

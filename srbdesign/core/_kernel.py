@@ -9,6 +9,10 @@ and a note on stderr says so once.
 
 ``SRBDESIGN_KERNEL`` chooses: ``c`` (the compiled kernel, an error if it is missing),
 ``python`` (the fallback, silently), or unset / ``auto`` (C if built, else the fallback).
+
+A library whose interface differs from this module's (``srb_abi_version`` and the struct sizes,
+checked on load: a stale build left in place by an editable install or a ``build/`` folder) is
+never called: it counts as missing, and the note names the file and how to rebuild it.
 """
 
 from __future__ import annotations
@@ -42,12 +46,16 @@ STATUS_STALLED = 2
 STATUS_FULL = 3
 
 ENV = "SRBDESIGN_KERNEL"
+#: the ``SRB_ABI_VERSION`` of _ckernel.c this module's structs mirror
+ABI_VERSION = 2
 
 _MISSING = ("the compiled integrator kernel srbdesign.core._ckernel is not built (no C compiler "
             "at install time?)")
 _SLOW_NOTE = ("srbdesign: using the slow Python integrator kernel (the C kernel was not built); "
               "for the fast one install a C compiler and run "
               "`pip install --force-reinstall --no-deps srbdesign` (or `pip install -e .` in a clone)\n")
+_STALE = ("{path} is a stale build of the C kernel ({why}); rebuild it (`pip install -e .` or "
+          "`python setup.py build_ext --inplace` in a clone, after deleting any build/ folder) or delete it")
 
 
 @dataclass(frozen=True)
@@ -110,25 +118,58 @@ class _Harmonic(ctypes.Structure):
 
 _c_function = None  # srb_integrate, loaded on first use
 _c_harmonic = None  # srb_integrate_harmonic
+_c_error = None  # why the compiled kernel cannot be used, once found
 _noted_slow = False
 
 
-def c_kernel_error() -> str | None:
-    """Why the compiled kernel cannot be used, or None when it can."""
-    global _c_function, _c_harmonic
-    if _c_function is not None:
-        return None
+def _extension_path() -> str | None:
+    """The file of the built extension ``srbdesign.core._ckernel``, or None."""
     try:
         spec = importlib.util.find_spec("srbdesign.core._ckernel")
     except (ImportError, ValueError):
-        spec = None
+        return None
     if spec is None or not spec.origin or not spec.has_location:
+        return None
+    return spec.origin
+
+
+def _stale_reason(lib) -> str | None:
+    """Why ``lib`` does not have this module's interface, or None when it has."""
+    try:
+        version, size = lib.srb_abi_version, lib.srb_struct_size
+    except AttributeError:
+        return f"no srb_abi_version: built from an older srbdesign, this one needs ABI version {ABI_VERSION}"
+    version.argtypes, version.restype = [], ctypes.c_int64
+    size.argtypes, size.restype = [ctypes.c_int64], ctypes.c_int64
+    found = int(version())
+    if found != ABI_VERSION:
+        return f"ABI version {found}, this srbdesign needs {ABI_VERSION}"
+    for which, (name, struct) in enumerate((("srb_problem", _Problem), ("srb_result", _Result),
+                                            ("srb_harmonic", _Harmonic))):
+        if int(size(which)) != ctypes.sizeof(struct):
+            return f"{name} is {int(size(which))} bytes there, {ctypes.sizeof(struct)} here"
+    return None
+
+
+def c_kernel_error() -> str | None:
+    """Why the compiled kernel cannot be used (not built, or a stale build), or None when it can."""
+    global _c_function, _c_harmonic, _c_error
+    if _c_function is not None:
+        return None
+    if _c_error is not None:
+        return _c_error
+    path = _extension_path()
+    if path is None:
         return _MISSING
     try:
-        lib = ctypes.CDLL(spec.origin)
+        lib = ctypes.CDLL(path)
         fn, fh = lib.srb_integrate, lib.srb_integrate_harmonic
     except (OSError, AttributeError) as exc:
         return f"{_MISSING} ({exc})"
+    why = _stale_reason(lib)
+    if why is not None:
+        _c_error = _STALE.format(path=path, why=why)
+        return _c_error
     fn.argtypes = [ctypes.POINTER(_Problem), ctypes.POINTER(_Result)]
     fh.argtypes = [ctypes.POINTER(_Problem), ctypes.POINTER(_Harmonic), ctypes.POINTER(_Result)]
     fn.restype = fh.restype = ctypes.c_int
@@ -151,7 +192,8 @@ def backend() -> str:
         raise SrbdesignError(f"{ENV}=c but {error}: reinstall with a C compiler available")
     if not _noted_slow:
         _noted_slow = True
-        sys.stderr.write(_SLOW_NOTE)
+        stale = error is _c_error  # a stale build names its file and how to rebuild it
+        sys.stderr.write(f"srbdesign: using the slow Python integrator kernel: {error}\n" if stale else _SLOW_NOTE)
     return "python"
 
 
