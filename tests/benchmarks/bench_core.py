@@ -79,23 +79,25 @@ def harmonic_ratio(cycles=200, repeat=5):
 
 
 def exact_against_sampled(repeat=20):
-    """(exact, sampled) warm times [s] of the Table 1 ARI-SRB eq (16) run (A_g 0.3 g, T_g 1 s,
-    200 cycles, peaks only), and of `size --pga 0.4 --target 0.1` (the library call), in this run."""
+    """(exact, sampled) warm times [s], measured in this run, of the Table 1 ARI-SRB eq (16) run
+    (A_g 0.3 g, T_g 1 s, 200 cycles) with peaks only and with histories at 800 points a cycle,
+    and of `size --pga 0.4 --target 0.1` (the library call)."""
     from dataclasses import replace
     from functools import partial
     from unittest import mock
 
-    from srbdesign.workflow import SizeOptions, size
+    from srbdesign.design import size
 
     b = make_bearing(**TABLE1, R_m=0.005, beta=0.24)
     h = Harmonic(0.3 * G, 1.0)
     run = [best_of(lambda e=e: simulate(b, replace(h, exact=e), store_history=False), repeat)
            for e in (True, False)]
-    sized = [best_of(lambda: size(SizeOptions(pga=0.4, target=0.1)), 5)]
+    hist = [best_of(lambda e=e: simulate(b, replace(h, exact=e)), 5) for e in (True, False)]
+    sized = [best_of(lambda: size(pga=0.4, target=0.1), 5)]
     sampled = partial(Harmonic, exact=False)  # size's runs on the sampled path, as before issue 15
-    with mock.patch("srbdesign.workflow.Harmonic", sampled):
-        sized.append(best_of(lambda: size(SizeOptions(pga=0.4, target=0.1)), 3))
-    return run, sized
+    with mock.patch("srbdesign.design.sizing.Harmonic", sampled):
+        sized.append(best_of(lambda: size(pga=0.4, target=0.1), 3))
+    return run, hist, sized
 
 
 def record_ratio(duration=40.0, repeat=5):
@@ -158,9 +160,11 @@ def main(quick: bool = False) -> None:
     tc, tr, diff = harmonic_ratio(cycles=40 if quick else 200)
     print(f"harmonic eq (16), {40 if quick else 200} cycles: core {tc * 1e3:.2f} ms, solve_ivp {tr * 1e3:.0f} ms, "
           f"ratio {tr / tc:.0f}x (target >= 20x; warm target < 10 ms), peaks agree to {diff:.1e}")
-    (run_e, run_s), (size_e, size_s) = exact_against_sampled()
+    (run_e, run_s), (hist_e, hist_s), (size_e, size_s) = exact_against_sampled()
     print(f"harmonic eq (16) Table 1 ARI-SRB, 200 cycles: exact {run_e * 1e3:.2f} ms, sampled (800 a cycle) "
           f"{run_s * 1e3:.2f} ms, ratio {run_s / run_e:.1f}x (target: exact < 1 ms)")
+    print(f"  the same keeping histories at 800 a cycle: exact {hist_e * 1e3:.1f} ms, sampled {hist_s * 1e3:.1f} ms, "
+          f"ratio {hist_s / hist_e:.2f}x")
     print(f"size --pga 0.4 --target 0.1 (library call): exact {size_e * 1e3:.1f} ms, sampled {size_s * 1e3:.1f} ms, "
           f"ratio {size_s / size_e:.1f}x (target: exact < 25 ms)")
     tc, tr, diff = record_ratio(duration=10.0 if quick else 40.0)
