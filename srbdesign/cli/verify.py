@@ -34,7 +34,7 @@ from srbdesign.cli.motions import (
 )
 from srbdesign.cli.motions import checked as checked_option
 from srbdesign.errors import InputError
-from srbdesign.io.files import MARKER, guard_output
+from srbdesign.io.files import MARKER, atomic_open, guard_output
 from srbdesign.options import OPTIONS
 
 DEFAULT_DESIGN = Path("design.yaml")
@@ -195,8 +195,7 @@ CSV_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_dis
 
 
 def _write_csv(path: Path, rows: list[dict]) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="", encoding="utf-8") as fh:
+    with atomic_open(path, newline="") as fh:
         fh.write(f"# {MARKER}: srbdesign verify, one row per record\n")
         w = csv.DictWriter(fh, fieldnames=CSV_COLUMNS, extrasaction="ignore")
         w.writeheader()
