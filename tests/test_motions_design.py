@@ -12,7 +12,7 @@ from srbdesign.core.scaling import design_spectrum
 from srbdesign.core.spectrum import response_spectrum, sdof_absolute_acceleration
 from srbdesign.design import (
     design_target, floor_record, modes_from, parse_band, parse_design_spectrum, parse_modes,
-    points_target, prepare_records, scale_pairs, scale_records,
+    points_target, prepare_pairs, prepare_records, scale_pairs, scale_records,
 )
 from srbdesign.errors import InputError, ParameterError, RecordFormatError
 from srbdesign.io.lookup import read_record, resolve_records
@@ -71,6 +71,31 @@ def test_pairs_get_one_factor_on_rotd100():
     single = scale_records([a], target, (0.5, 3.0))
     assert pair.factors["P"] == pytest.approx(single.factors["R4"], rel=1e-12)
     assert pair.to_dict()["spectrum"] == "RotD100 per pair"
+
+
+def test_prepare_pairs_scales_both_components_by_the_pair_factor():
+    # components of different length (as three shared pairs): the RotD100 is the zero-padded
+    # pair's, as in the verification; the factor multiplies both components and an earlier
+    # scale factor in the metadata (exact: one multiplication each)
+    from srbdesign.core.spectrum import rotd100
+    from srbdesign.io.pairs import RecordPair
+
+    a, b = _noise(5), _noise(6, n=1490)
+    b = Record(name=b.name, dt_s=b.dt_s, acceleration_g=b.acceleration_g, metadata={"scale_factor": 2.0})
+    target = design_target(1.0, 0.6)
+    prepared = prepare_pairs([RecordPair(a, b)], target=target, band=(0.5, 3.0))
+    f = prepared.scaling.factors["R5+R6"]
+    first, second = prepared.pairs[0].first, prepared.pairs[0].second
+    assert np.array_equal(first.acceleration_g, a.acceleration_g * f)
+    assert np.array_equal(second.acceleration_g, b.acceleration_g * f)
+    assert first.metadata["scale_factor"] == f and second.metadata["scale_factor"] == 2.0 * f
+    T = np.asarray(prepared.scaling.periods_s)
+    padded = np.concatenate([b.acceleration_mps2, np.zeros(10)])
+    expected = f * rotd100(a.acceleration_mps2, padded, a.dt_s, T, 0.05) / G
+    assert np.allclose(prepared.scaling.spectra_g["R5+R6"], expected, rtol=1e-13, atol=0)
+    assert prepare_pairs([RecordPair(a, b)]).scaling is None
+    with pytest.raises(InputError, match="needs both a target"):
+        prepare_pairs([RecordPair(a, b)], target=target)
 
 
 def test_target_files_csv_and_yaml(tmp_path):

@@ -104,18 +104,18 @@ def verify_command(
                   beta_max=beta_max, beta_tol=beta_tol)
     document, source = _design_file(design, options)
     checked, overridden, notes = resolve_design(document, options, sizing)
+    target_sa = target_of(target_spectrum, design_spectrum)
+    check_scaling_choice(scale_pga, target_sa)
+    motions = dict(target=target_sa, band=band_of(scale_band), method=checked_option("scaling", scaling),
+                   max_scale=max_scale, max_scale_error=max_scale_error)
+    texts = text_options(dt, time_column, column, units, skip_rows)
     if bidirectional or any("+" in spec for spec in specs):
         from srbdesign.cli.verify_pairs import verify_pairs_command
 
-        defaults = {name: OPTIONS[name].default for name in ("scaling", "max_scale", "units", "skip_rows")}
         unsupported = [flag for flag, given in (
-            ("--adjust", adjust), ("--out", out), ("--target-spectrum", target_spectrum),
-            ("--design-spectrum", design_spectrum), ("--scale-band", scale_band), ("--dt", dt),
-            ("--time-column", time_column), ("--column", column), ("--friction-bounds", friction_bounds),
+            ("--adjust", adjust), ("--out", out), ("--friction-bounds", friction_bounds),
             ("--inertance-bounds", inertance_bounds), ("--residual-limit", residual_limit),
-            ("--gear-radii", gear_radii), ("--max-scale-error", max_scale_error),
-            ("--scaling", scaling != defaults["scaling"]), ("--max-scale", max_scale != defaults["max_scale"]),
-            ("--units", units != defaults["units"]), ("--skip-rows", skip_rows != defaults["skip_rows"]),
+            ("--gear-radii", gear_radii),
         ) if given not in (None, False)]
         if unsupported:
             raise InputError(f"{', '.join(unsupported)}: not available for record pairs yet "
@@ -124,18 +124,13 @@ def verify_command(
                              bidirectional=bidirectional, scale_pga=scale_pga, angle=angle,
                              angles=angles, bearing_y=bearing_y, tolerance=tolerance,
                              criterion=criterion, csv_path=csv_path, plot=plot, force=force,
-                             as_json=as_json)
+                             as_json=as_json, motions=motions, text_options=texts)
         return
     for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
         if given is not None:
             raise InputError(f"{flag}: applies to record pairs (--records A+B or --bidirectional)")
-    target_sa = target_of(target_spectrum, design_spectrum)
-    check_scaling_choice(scale_pga, target_sa)
-    rs = resolve_records(specs, records_dir, scale_pga=scale_pga,
-                         text_options=text_options(dt, time_column, column, units, skip_rows))
-    prepared = prepare_records(rs.records, target=target_sa, band=band_of(scale_band),
-                               method=checked_option("scaling", scaling), max_scale=max_scale,
-                               max_scale_error=max_scale_error)
+    rs = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=texts)
+    prepared = prepare_records(rs.records, **motions)
     progress_cb, finish = progress_bar(len(prepared.records), as_json)
     try:
         result = verify_records(checked, prepared.records, tolerance=tolerance, criterion=criterion,
@@ -273,7 +268,7 @@ def _show(res: dict) -> None:
                   + (f" (case {res['governing_case']})" if len(res["cases"]) > 1 else "")
                   + f" against {res['limit_g']:.4f} g "
                   f"(headroom {res['headroom_pct']:.1f} %)", highlight=False)
-    _show_scaling(res)
+    show_scaling(res)
     for o in res["overridden"]:
         console.print(f"  overridden: {o}", highlight=False)
     if res["missing"]:
@@ -296,12 +291,12 @@ def _show(res: dict) -> None:
         console.print(f"  wrote {len(res['figures'])} figures", highlight=False)
 
 
-def _show_scaling(res: dict) -> None:
+def show_scaling(res: dict) -> None:
     """Scale factors, the suite-mean / target ratio at its minimum, the secant periods."""
     sc = res.get("scaling")
     if sc is not None:
         t = Table(title=f"scaling ({sc['method']}), band {sc['band_s'][0]:g}-{sc['band_s'][1]:g} s")
-        t.add_column("record")
+        t.add_column("pair (RotD100)" if res.get("bidirectional") else "record")
         t.add_column("scale factor", justify="right")
         for rid, f in sc["factors"].items():
             t.add_row(rid, f"{f:.4f}", style="bold red" if f > sc["max_scale"] else None)

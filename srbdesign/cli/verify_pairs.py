@@ -10,29 +10,36 @@ import typer
 from rich.table import Table
 
 from srbdesign.cli.common import console, parse_option, print_json, print_warnings
-from srbdesign.cli.verify import fmt, progress_bar, write_csv
+from srbdesign.cli.verify import show_scaling, fmt, progress_bar, write_csv
 from srbdesign.errors import InputError
 
 def verify_pairs_command(specs, design, overridden, notes, source, *, records_dir: Path | None,
                          bidirectional: bool, scale_pga: float | None, angle: float | None,
                          angles: str | None, bearing_y: str | None, tolerance: float,
                          criterion: str, csv_path: Path | None, plot: Path | None, force: bool,
-                         as_json: bool) -> None:
+                         as_json: bool, motions: dict, text_options=None) -> None:
+    """``motions``: the target-spectrum scaling options of
+    :func:`srbdesign.design.motions.prepare_pairs` (one factor per pair on RotD100);
+    ``text_options``: how column text components are read."""
     from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS, orientations_deg, verify_pairs
+    from srbdesign.design.motions import prepare_pairs
     from srbdesign.io.pairs import resolve_pairs
 
     if angle is not None and angles is not None:
         raise InputError("--angle / --angles: give one orientation or a sweep, not both")
     angles_deg, sweep = orientations_deg(parse_option("angle", angle), parse_option("angles", angles))
     y_options = parse_option("bearing_y", bearing_y)
-    ps = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga)
-    progress_cb, finish = progress_bar(len(ps.pairs), as_json)
+    ps = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga,
+                       text_options=text_options)
+    prepared = prepare_pairs(ps.pairs, **motions)
+    progress_cb, finish = progress_bar(len(prepared.pairs), as_json)
     try:
-        result, worst = verify_pairs(design, ps.pairs, angles_deg=angles_deg, sweep=sweep,
+        result, worst = verify_pairs(design, prepared.pairs, angles_deg=angles_deg, sweep=sweep,
                                      bearing_y=y_options, tolerance=tolerance, criterion=criterion,
                                      keep_histories=plot is not None, progress=progress_cb,
-                                     warnings=list(notes) + ps.warnings, design_source=source,
-                                     overridden=tuple(overridden))
+                                     warnings=list(notes) + ps.warnings + list(prepared.warnings),
+                                     design_source=source, overridden=tuple(overridden),
+                                     scaling=prepared.scaling)
     finally:
         finish()
     doc = result.to_dict()
@@ -41,9 +48,12 @@ def verify_pairs_command(specs, design, overridden, notes, source, *, records_di
         doc["csv"] = str(csv_path)
     if plot is not None:
         from srbdesign.report.pair_figures import pair_figures
+        from srbdesign.report.record_figures import plot_scaling
 
-        doc["figures"] = [str(p) for pid, check in worst.items()
-                          for p in pair_figures(plot, pid, check, result.target_g, result.limit_g, force=force)]
+        doc["figures"] = [] if result.scaling is None else [
+            str(plot_scaling(result.scaling, plot / "scaling.png", force=force))]
+        doc["figures"] += [str(p) for pid, check in worst.items()
+                           for p in pair_figures(plot, pid, check, result.target_g, result.limit_g, force=force)]
     print_warnings(doc["warnings"])
     if as_json:
         print_json(doc)
@@ -73,6 +83,7 @@ def _show(res: dict) -> None:
                   f"{res['suite_value_g']:.4f} g against {res['limit_g']:.4f} g "
                   f"(headroom {res['headroom_pct']:.1f} %; angles "
                   f"{', '.join(f'{a:g}' for a in res['angles_deg'])} deg)", highlight=False)
+    show_scaling(res)
     for o in res["overridden"] + res["bearing_y"]["overridden"]:
         console.print(f"  overridden: {o}", highlight=False)
     if "csv" in res:

@@ -25,7 +25,7 @@ from srbdesign.design.verification import (
 )
 from srbdesign.core.floor import Mode
 from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes
-from srbdesign.design.motions import PreparedRecords, prepare_records
+from srbdesign.design.motions import PreparedPairs, PreparedRecords, prepare_pairs, prepare_records
 from srbdesign.design.scaling import (
     SuiteScaling, TargetSpectrum, design_target, parse_band, parse_design_spectrum, points_target,
     scale_pairs, scale_records, secant_periods,
@@ -107,12 +107,12 @@ def check_scaling_choice(scale_pga: float | None, target: TargetSpectrum | None)
 
 __all__ = [
     "AdjustTrial", "Adjustment", "BearingSpec", "BetaSearch", "BetaTrial", "Design", "Eq10Result",
-    "Err_a", "Err_d", "HarmonicCheck", "Mode", "PreparedRecords", "R_a", "R_d", "RecordResult",
+    "Err_a", "Err_d", "HarmonicCheck", "Mode", "PreparedPairs", "PreparedRecords", "R_a", "R_d", "RecordResult",
     "SizeOptions", "SuiteScaling", "TargetSpectrum", "TextOptions", "Verification",
     "adjust_beta", "analyze", "apply_overrides", "as_given_design", "bearing_from_options",
     "check_scaling_choice", "design_target", "excitation_info", "floor_record", "floor_records",
     "harmonic_info", "load_design", "merge_options", "modes_from", "parse_band",
-    "parse_design_spectrum", "parse_modes", "points_target", "prepare_records", "record_set",
+    "parse_design_spectrum", "parse_modes", "points_target", "prepare_pairs", "prepare_records", "record_set",
     "resolve_design", "scale_pairs", "scale_records", "secant_periods", "size", "size_design",
     "suite_summary", "verify", "verify_records", "with_beta",
 ]

@@ -19,6 +19,7 @@ from srbdesign.core.bidirectional import (
 )
 from srbdesign.core.integrator import Response
 from srbdesign.design.results import Design
+from srbdesign.design.scaling import SuiteScaling, secant_periods
 from srbdesign.design.verification import (
     DEFAULT_TOLERANCE, RecordResult, check_inputs, record_result, record_set, suite_summary,
     suite_value,
@@ -32,7 +33,7 @@ from srbdesign.units import G
 #: Columns of the per-pair CSV tables (``verify --csv``, batch ``tables/``).
 PAIR_CSV_COLUMNS = ["id", "set", "angle_deg", "pga_g", "peak_resultant_acceleration_g",
                     "peak_resultant_displacement_m", "irm_peak_resultant_acceleration_g",
-                    "irm_peak_resultant_displacement_m", "R_a_pct", "R_d_pct", "passed"]
+                    "irm_peak_resultant_displacement_m", "R_a_pct", "R_d_pct", "passed", "scale_factor"]
 #: The per-pair values summarised per set (mean and max).
 PAIR_SUMMARY_VALUES = ("peak_resultant_acceleration_g", "peak_resultant_displacement_m",
                        "irm_peak_resultant_acceleration_g", "irm_peak_resultant_displacement_m",
@@ -63,7 +64,9 @@ def _angle_result(check: PairCheck) -> AngleResult:
 class PairResult:
     """One record pair at its worst orientation ``angle_deg`` [deg]: the resultant peaks [g] [m]
     of the ARI-SRB and IRM-SRB, R_a and R_d [%] on them, each layer's one-component row, whether
-    the pair passes (resultant acceleration), and with a sweep the peaks at every angle."""
+    the pair passes (resultant acceleration), and with a sweep the peaks at every angle;
+    ``scale_factor`` [-]: the factor both components were scaled by (--scale-pga or
+    target-spectrum scaling on RotD100; 1 when unscaled)."""
 
     id: str
     set: str
@@ -81,6 +84,7 @@ class PairResult:
     displacement_ratio: float | None = None
     notes: tuple[str, ...] = ()
     by_angle: tuple[AngleResult, ...] | None = None
+    scale_factor: float = 1.0
 
     def to_dict(self) -> dict:
         doc: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self)}
@@ -104,7 +108,13 @@ def _layer_row(pair: RecordPair, exc: PairExcitation, axis: int, check: PairChec
     rec = Record(name, ground.dt, ground.accel / G)
     return record_result(ari, irm, id=name, set=record_set(pair.first), pga_g=rec.pga_g,
                          pgv_mps=rec.pgv_mps, path=(pair.first, pair.second)[axis].path,
-                         passed=ari.peak_acceleration_g <= limit_g, residual_displacement_m=None)
+                         passed=ari.peak_acceleration_g <= limit_g, residual_displacement_m=None,
+                         scale_factor=_scale_factor(pair))
+
+
+def _scale_factor(pair: RecordPair) -> float:
+    """The factor [-] both components of ``pair`` were scaled by (1 when unscaled)."""
+    return float(pair.first.metadata.get("scale_factor", 1.0))
 
 
 def check_record_pair(design: Design, pair: RecordPair, angles_deg: Sequence[float], *,
@@ -132,6 +142,7 @@ def check_record_pair(design: Design, pair: RecordPair, angles_deg: Sequence[flo
         passed=ari.peak_resultant_acceleration_g <= limit_g and (ratio is None or ratio <= 1.0),
         displacement_ratio=ratio, notes=exc.notes,
         by_angle=tuple(_angle_result(c) for c in result.cases) if sweep else None,
+        scale_factor=_scale_factor(pair),
     )
     return row, result
 
@@ -139,7 +150,8 @@ def check_record_pair(design: Design, pair: RecordPair, angles_deg: Sequence[flo
 @dataclass(frozen=True)
 class PairVerification:
     """A design checked on record pairs: like :class:`~srbdesign.design.verification.Verification`,
-    the suite value [g] over the pairs' resultant peak accelerations, one :class:`PairResult` each."""
+    the suite value [g] over the pairs' resultant peak accelerations, one :class:`PairResult` each;
+    ``scaling`` the target-spectrum scaling of the pairs (RotD100; None: not scaled to a target)."""
 
     beta: float
     passed: bool
@@ -158,6 +170,7 @@ class PairVerification:
     design: Design
     design_source: str = "srbdesign.verify"
     overridden: tuple[str, ...] = ()
+    scaling: SuiteScaling | None = None
 
     @property
     def final_passed(self) -> bool:
@@ -167,7 +180,7 @@ class PairVerification:
         """The document of ``verify --json`` for pairs."""
         rows = [r.to_dict() for r in self.records]
         headroom = self.limit_g - self.suite_value_g
-        return {
+        doc = {
             "beta": self.beta, "passed": self.passed, "bidirectional": True,
             "criterion": self.criterion, "criterion_option": self.criterion_option,
             "suite_value_g": self.suite_value_g, "target_g": self.target_g,
@@ -179,7 +192,12 @@ class PairVerification:
             "bearing": dict(self.bearing), "bearing_y": dict(self.bearing_y),
             "final_passed": self.final_passed, "design_source": self.design_source,
             "overridden": list(self.overridden), "missing": [],
+            "secant_periods": secant_periods(self.design, [r.peak_resultant_displacement_m
+                                                           for r in self.records]),
         }
+        if self.scaling is not None:
+            doc["scaling"] = self.scaling.to_dict()
+        return doc
 
 
 def y_layer_design(design: Design, options: Mapping[str, Any] | None) -> tuple[Design | None, list[str]]:

@@ -10,8 +10,9 @@ from typing import Sequence
 
 from srbdesign.core.floor import Mode
 from srbdesign.design.floor import floor_records
-from srbdesign.design.scaling import MAX_SCALE, SuiteScaling, TargetSpectrum, scale_records
+from srbdesign.design.scaling import MAX_SCALE, SuiteScaling, TargetSpectrum, scale_pairs, scale_records
 from srbdesign.errors import InputError
+from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
 from srbdesign.options import OPTIONS
 
@@ -32,9 +33,7 @@ def prepare_records(records: Sequence[Record], *, target: TargetSpectrum | None 
     """Scale ``records`` to ``target`` over ``band`` [s] (both or neither), then apply the
     building ``modes`` (floor motions). Scaling is of the ground records: the target is a
     ground (design) spectrum; the floor records keep their ground record's factor."""
-    if (target is None) != (band is None):
-        raise InputError("target-spectrum scaling needs both a target (--target-spectrum or "
-                         "--design-spectrum) and a period band (--scale-band T1:T2)")
+    _both_or_neither(target, band)
     scaling = None
     out = list(records)
     if target is not None:
@@ -44,3 +43,32 @@ def prepare_records(records: Sequence[Record], *, target: TargetSpectrum | None 
     if modes:
         out = floor_records(out, modes)
     return PreparedRecords(tuple(out), scaling, () if scaling is None else scaling.warnings)
+
+
+@dataclass(frozen=True)
+class PreparedPairs:
+    """The record pairs to verify, the scaling applied (None: not scaled to a target), warnings."""
+
+    pairs: tuple[RecordPair, ...]
+    scaling: SuiteScaling | None
+    warnings: tuple[str, ...]
+
+
+def prepare_pairs(pairs: Sequence[RecordPair], *, target: TargetSpectrum | None = None,
+                  band: tuple[float, float] | None = None,
+                  method: str = OPTIONS["scaling"].default, max_scale: float = MAX_SCALE,
+                  max_scale_error: bool = False) -> PreparedPairs:
+    """Scale horizontal ``pairs`` to ``target`` over ``band`` [s] (both or neither): one factor
+    per pair on its RotD100 spectrum, both components times it (issue 13)."""
+    _both_or_neither(target, band)
+    if target is None:
+        return PreparedPairs(tuple(pairs), None, ())
+    scaling = scale_pairs({p.id: (p.first, p.second) for p in pairs}, target, band, method=method,
+                          max_scale=max_scale, max_scale_error=max_scale_error)
+    return PreparedPairs(tuple(scaling.apply_pairs(pairs)), scaling, scaling.warnings)
+
+
+def _both_or_neither(target: TargetSpectrum | None, band: tuple[float, float] | None) -> None:
+    if (target is None) != (band is None):
+        raise InputError("target-spectrum scaling needs both a target (--target-spectrum or "
+                         "--design-spectrum) and a period band (--scale-band T1:T2)")

@@ -23,9 +23,11 @@ import numpy as np
 from srbdesign.core.scaling import (
     METHODS, band_periods, design_spectrum, interpolate_target, scale_to_target, secant_period,
 )
+from srbdesign.core.bidirectional import make_pair
 from srbdesign.core.spectrum import response_spectrum, rotd100
 from srbdesign.design.results import Design
 from srbdesign.errors import InputError, ParameterError
+from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
 from srbdesign.io.target_spectrum import DEFAULT_DAMPING, TargetPoints
 from srbdesign.options import OPTIONS
@@ -108,13 +110,12 @@ class SuiteScaling:
 
     def apply(self, records: Sequence[Record]) -> list[Record]:
         """``records`` times their factors (by name); metadata ``scale_factor`` multiplies."""
-        out = []
-        for r in records:
-            f = self.factors[r.name]
-            meta = dict(r.metadata)
-            meta["scale_factor"] = f * float(meta.get("scale_factor", 1.0))
-            out.append(replace(r, acceleration_g=r.acceleration_g * f, metadata=meta))
-        return out
+        return [_times(r, self.factors[r.name]) for r in records]
+
+    def apply_pairs(self, pairs: Sequence[RecordPair]) -> list[RecordPair]:
+        """Both components of each pair times the pair's factor (by pair id ``A+B``)."""
+        return [RecordPair(_times(p.first, self.factors[p.id]), _times(p.second, self.factors[p.id]))
+                for p in pairs]
 
     def to_dict(self) -> dict[str, Any]:
         """The ``scaling`` block of ``verify --json``."""
@@ -123,6 +124,13 @@ class SuiteScaling:
                 "spectrum": "RotD100 per pair" if self.pairs else "one per record",
                 "max_scale": self.max_scale, "periods_s": list(self.periods_s),
                 "target_sa_g": list(self.target_g), "mean_sa_g": self.mean_g.tolist()}
+
+
+def _times(record: Record, factor: float) -> Record:
+    """``record`` times ``factor`` [-]; its metadata ``scale_factor`` multiplies."""
+    meta = dict(record.metadata)
+    meta["scale_factor"] = factor * float(meta.get("scale_factor", 1.0))
+    return replace(record, acceleration_g=record.acceleration_g * factor, metadata=meta)
 
 
 def parse_band(text: str) -> tuple[float, float]:
@@ -199,13 +207,15 @@ def scale_pairs(pairs: Mapping[str, tuple[Record, Record]], target: TargetSpectr
                 band: tuple[float, float], *, method: str = "individual", max_scale: float = MAX_SCALE,
                 max_scale_error: bool = False) -> SuiteScaling:
     """One factor per horizontal pair ``{id: (component 1, component 2)}`` on its RotD100
-    spectrum (same rules as :func:`scale_records`); both components get the pair's factor."""
+    spectrum (same rules as :func:`scale_records`); both components get the pair's factor
+    (apply with ``SuiteScaling.apply_pairs``). The shorter component is padded with zeros, as
+    in the verification (:func:`srbdesign.core.bidirectional.make_pair`); different time steps
+    are an error naming both."""
     periods = _checked(band, method, max_scale, target)
     spectra = {}
     for pid, (a, b) in pairs.items():
-        if a.dt_s != b.dt_s:
-            raise InputError(f"pair {pid}: components with time steps {a.dt_s:g} s and {b.dt_s:g} s")
-        spectra[pid] = rotd100(a.acceleration_mps2, b.acceleration_mps2, a.dt_s, periods, target.damping) / G
+        exc = make_pair(a.dt_s, a.acceleration_mps2, b.dt_s, b.acceleration_mps2, (a.name, b.name))
+        spectra[pid] = rotd100(exc.accel_1, exc.accel_2, exc.dt, periods, target.damping) / G
     return _scale(spectra, periods, target, method, max_scale, max_scale_error, pairs=True)
 
 

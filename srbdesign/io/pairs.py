@@ -18,6 +18,7 @@ from srbdesign.io.catalog import normalise_id
 from srbdesign.io.lookup import read_record as read_one
 from srbdesign.io.lookup import records_dir, resolve_record, resolve_records
 from srbdesign.io.record import Record
+from srbdesign.io.text_record import TextOptions
 
 PAIR_SUFFIX = "-pair"
 
@@ -73,7 +74,7 @@ def _second_of(record: Record, directory: Path) -> Record:
     return replace(read_one(path), name=f"{ident}{PAIR_SUFFIX}")
 
 
-def _component(spec: str, directory: Path) -> Record:
+def _component(spec: str, directory: Path, text_options: TextOptions | None) -> Record:
     key = spec.strip()
     if key.lower().endswith(PAIR_SUFFIX) and normalise_id(key[: -len(PAIR_SUFFIX)]):
         ident = normalise_id(key[: -len(PAIR_SUFFIX)])
@@ -82,7 +83,7 @@ def _component(spec: str, directory: Path) -> Record:
             raise RecordNotFoundError(f"{key}: no file {ident}{PAIR_SUFFIX}_*.AT2 or "
                                       f"{ident}{PAIR_SUFFIX}.yaml in {directory}")
         return replace(read_one(path), name=f"{ident}{PAIR_SUFFIX}")
-    return resolve_record(key, directory)
+    return resolve_record(key, directory, text_options=text_options)
 
 
 def _scaled(pair: RecordPair, scale_pga: float | None) -> RecordPair:
@@ -98,10 +99,12 @@ def _scaled(pair: RecordPair, scale_pga: float | None) -> RecordPair:
 
 
 def resolve_pairs(specs: Iterable[str], records_dir_: str | Path | None = None, *,
-                  bidirectional: bool = False, scale_pga: float | None = None) -> PairSet:
+                  bidirectional: bool = False, scale_pga: float | None = None,
+                  text_options: TextOptions | None = None) -> PairSet:
     """Record pairs from ``A+B`` specs and, with ``bidirectional``, from plain specs paired with
     their ``X-pair`` files. ``scale_pga`` [g] scales both components of a pair by one factor (the
-    larger component PGA becomes it).
+    larger component PGA becomes it). Column text files (.csv, .tsv, .txt, .dat) as components
+    are read with ``text_options`` (the same for both).
 
     Raises
     ------
@@ -117,9 +120,9 @@ def resolve_pairs(specs: Iterable[str], records_dir_: str | Path | None = None, 
             parts = spec.split("+")
             if len(parts) != 2 or not all(p.strip() for p in parts):
                 raise RecordNotFoundError(f"{spec}: a pair is two records joined by one '+' (FF-7+FF-7-pair)")
-            found = [RecordPair(*(_component(p, directory) for p in parts))]
+            found = [RecordPair(*(_component(p, directory, text_options) for p in parts))]
         elif bidirectional:
-            rs = resolve_records([spec], directory)
+            rs = resolve_records([spec], directory, text_options=text_options)
             out.warnings.extend(rs.warnings)
             found = [RecordPair(r, _second_of(r, directory)) for r in rs.records]
         else:

@@ -81,7 +81,8 @@ def plot_scaling(scaling, out: str | Path, force: bool = False) -> Path:
     fig, ax = pyplot().subplots(figsize=(8, 5))
     for name, sa in scaling.spectra_g.items():
         ax.plot(T, sa, lw=0.6, color="0.6", label=None)
-    ax.plot([], [], lw=0.6, color="0.6", label=f"scaled records ({len(scaling.spectra_g)})")
+    what = "pairs, RotD100" if scaling.pairs else "records"
+    ax.plot([], [], lw=0.6, color="0.6", label=f"scaled {what} ({len(scaling.spectra_g)})")
     ax.plot(T, scaling.mean_g, lw=2.0, color="C0", label="suite mean")
     ax.plot(T, scaling.target_g, lw=2.0, ls="--", color="C3", label="target")
     ax.set_xscale("log")

@@ -94,7 +94,12 @@ def test_bearing_y_changes_the_y_layer_only(pairs_dir):
     (("--records", "FF-7+FF-9-pair"), "FF-9-pair: no file FF-9-pair_*.AT2"),
     (("--records", "FF-7+FF-7-pair", "--adjust"), "--adjust: not available for record pairs yet"),
     (("--records", "FF-7+FF-7-pair", "--units", "gal", "--friction-bounds", "0.9,1.1"),
-     "--friction-bounds, --units: not available for record pairs yet"),
+     "--friction-bounds: not available for record pairs yet"),
+    (("--records", "FF-7+FF-7-pair", "--design-spectrum", "1.0,0.6"), "needs both a target"),
+    (("--records", "FF-7+FF-7-pair", "--design-spectrum", "1.0,0.6", "--scale-band", "0.5:3",
+      "--scale-pga", 0.3), "exclude each other"),
+    (("--records", "FF-7+FF-7-pair", "--design-spectrum", "50,30", "--scale-band", "0.5:3",
+      "--max-scale-error"), "--max-scale-error: scale factors above 4 (FF-7+FF-7-pair x"),
 ])
 def test_bad_pair_input_is_a_clear_error(pairs_dir, args, message):
     r = invoke("verify", *DESIGN, *args, "--records-dir", pairs_dir)
@@ -147,3 +152,70 @@ def test_capacity_bounds_the_resultant_displacement(pairs_dir):
     wide = json.loads(invoke("verify", *as_given, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
                              "--capacity", 4 * small, "--tolerance", 10, "--json").stdout)["records"][0]
     assert wide["passed"] is True and wide["displacement_ratio"] == pytest.approx(0.5, rel=1e-12)
+
+
+def test_text_components_read_like_the_at2_pair(pairs_dir, tmp_path):
+    """Issue 13 with issue 12: column text files as pair components (--dt, --units) give the
+    AT2 pair's result. The CSV holds the AT2 values in gal (x 100 G), so the records agree to
+    round-off of one multiplication and division (1e-12 relative on the peaks)."""
+    from srbdesign.io.lookup import read_record
+    from srbdesign.units import G
+
+    csvs = []
+    for name in ("FF-7_SYNTH-N.AT2", "FF-7-pair_SYNTH-E.AT2"):
+        rec = read_record(pairs_dir / name)
+        path = tmp_path / (name.split("_")[0] + ".csv")
+        path.write_text("acc_gal\n" + "\n".join(repr(float(v) * 100 * G) for v in rec.acceleration_g) + "\n")
+        csvs.append(path)
+    at2 = json.loads(invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+                            "--json").stdout)["records"][0]
+    r = invoke("verify", *DESIGN, "--records", f"{csvs[0]}+{csvs[1]}", "--dt", 0.01, "--units", "gal",
+               "--skip-rows", 1, "--json")
+    assert r.exit_code in (0, 1), r.output
+    row = json.loads(r.stdout)["records"][0]
+    for key in ("peak_resultant_acceleration_g", "peak_resultant_displacement_m",
+                "irm_peak_resultant_acceleration_g"):
+        assert row[key] == pytest.approx(at2[key], rel=1e-12), key
+
+
+PAIRS_DIR = SHARED / "records" / "pairs"
+
+
+@pytest.mark.shared
+def test_pairs_scaled_to_the_design_spectrum_on_rotd100(tmp_path):
+    """Issue 13 for pairs: one factor per pair on RotD100, both components times it; the scaled
+    suite-mean RotD100 is >= the ASCE 7-16 target over 0.5-3 s and equal somewhere (1e-3).
+    Checked independently of the scaling code: each component re-read, times its pair's reported
+    factor, zero-padded to the longer one (FF-4's differ by one sample) and the RotD100 recomputed
+    on a grid 4x denser than the band's (between band periods the mean can dip by < 1e-3)."""
+    from srbdesign.core.scaling import design_spectrum
+    from srbdesign.core.spectrum import rotd100
+    from srbdesign.io.pairs import resolve_pairs
+
+    if not (PAIRS_DIR / "PAIRS.tsv").is_file():
+        pytest.skip(f"horizontal pairs not found at {PAIRS_DIR}")
+    specs = ["FF-4+FF-4-pair", "FF-12+FF-12-pair", "FF-17+FF-17-pair"]
+    figs = tmp_path / "figs"
+    r = invoke("verify", *DESIGN, "--records", *specs, "--records-dir", PAIRS_DIR, "--design-spectrum",
+               "1.0,0.6", "--scale-band", "0.5:3", "--plot", figs, "--json")
+    assert r.exit_code in (0, 1), r.output
+    doc = json.loads(r.stdout)
+    sc = doc["scaling"]
+    assert sc["method"] == "individual" and sc["band_s"] == [0.5, 3.0] and sc["spectrum"] == "RotD100 per pair"
+    assert abs(sc["min_mean_ratio"] - 1.0) < 1e-12
+    assert {row["id"]: row["scale_factor"] for row in doc["records"]} == sc["factors"]
+    originals = {p.id: p for p in resolve_pairs(specs, PAIRS_DIR).pairs}
+    for row in doc["records"]:  # both layers carry the pair's factor; at 0 deg x is component 1
+        assert row["layers"]["x"]["scale_factor"] == row["layers"]["y"]["scale_factor"] == row["scale_factor"]
+        assert row["layers"]["x"]["pga_g"] == pytest.approx(row["scale_factor"] * originals[row["id"]].first.pga_g,
+                                                            rel=1e-12)
+    T = np.geomspace(0.5, 3.0, 400)
+    spectra = []
+    for pid, pair in originals.items():
+        a, b = pair.first.acceleration_mps2, pair.second.acceleration_mps2
+        n = max(a.size, b.size)
+        a, b = (np.concatenate([c, np.zeros(n - c.size)]) for c in (a, b))
+        spectra.append(sc["factors"][pid] * rotd100(a, b, pair.first.dt_s, T, 0.05))
+    ratio = np.mean(spectra, axis=0) / design_spectrum(T, 1.0, 0.6)
+    assert 1.0 - 1e-3 <= ratio.min() <= 1.0 + 1e-3
+    assert doc["figures"][0] == str(figs / "scaling.png") and (figs / "scaling.png").is_file()
