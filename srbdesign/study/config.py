@@ -35,7 +35,7 @@ from srbdesign.errors import ConfigError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.study.records import RecordResolver, check_pair_keys, is_pair_job
 from srbdesign.options import BETA_SEARCH_DEFAULTS
-from srbdesign.study.floor_block import floor_modes
+from srbdesign.study.motion_keys import MOTION_KEYS, prepare_job_records
 
 KINDS = ("size", "verify", "analyze", "sweep")
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
@@ -87,7 +87,7 @@ VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list
                "record_figures": boolean, "floor": None, **CHECK_OPTION_KEYS,
                "residual_limit": OPTIONS["residual_limit"].check, "gear_radii": gear_radii,
                "bidirectional": boolean, "angle": OPTIONS["angle"].check,
-               "angles": OPTIONS["angles"].check, "y": OPTIONS["bearing_y"].check}
+               "angles": OPTIONS["angles"].check, "y": OPTIONS["bearing_y"].check, **MOTION_KEYS}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
@@ -121,6 +121,7 @@ class Job:
     design_source: str | None = None
     sweep: dict | None = None                         # sweep: the normalised sweep definition
     invalid: set = field(default_factory=set)         # keys given with a value that failed its check
+    scaling: Any = None                               # verify: the target-spectrum SuiteScaling
 
 
 @dataclass
@@ -381,12 +382,7 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
             job.records, job.missing, job.record_warnings = recs
             if not job.records:
                 col.bad(where["records"], o["records"], "at least one available record")
-    if "floor" in o:
-        modes = floor_modes(col, where["floor"], o["floor"], _check_value)
-        if modes is not None and job.records:
-            from srbdesign.design.floor import floor_records
-
-            job.records = floor_records(job.records, modes)
+    prepare_job_records(col, job, where, resolver.base, _check_value)
     if "design" in o:
         ref = o["design"]
         if size_jobs is not None and ref in size_jobs:

@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from srbdesign.io.catalog import normalise_id
+from srbdesign.study.motion_keys import text_options_of
 
 
 #: Keys of verify jobs that need record pairs, and keys not available for pairs (yet).
@@ -58,13 +59,14 @@ class RecordResolver:
         from srbdesign.io.lookup import resolve_records
 
         directory = self.directory(opts)
+        texts = text_options_of(opts)
         records, missing, warnings, ok = [], [], [], True
         seen = set()
         for spec in specs:
-            key = (str(directory), spec)
+            key = (str(directory), spec, texts)
             if key not in self._cache:
                 try:
-                    self._cache[key] = resolve_records([spec], directory)
+                    self._cache[key] = resolve_records([spec], directory, text_options=texts)
                 except InputError as err:
                     self._cache[key] = err
             res = self._cache[key]
@@ -101,7 +103,7 @@ class RecordResolver:
 
         try:
             found = resolve_pairs(specs, self.directory(opts), bidirectional=bool(opts.get("bidirectional")),
-                                  scale_pga=opts.get("scale_pga"))
+                                  scale_pga=opts.get("scale_pga"), text_options=text_options_of(opts))
         except InputError as err:
             col.add(path, str(err))
             return None

@@ -157,7 +157,7 @@ def _run_verify(payload: dict) -> dict:
         beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
         warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
         missing=tuple(payload["missing"]), residual_limit=o.get("residual_limit"),
-        gear_radii=o.get("gear_radii"))
+        gear_radii=o.get("gear_radii"), scaling=payload["scaling"])
     doc = result.to_dict()
     for row in doc["records"]:
         if row.get("path"):
@@ -184,7 +184,7 @@ def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
         tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default),
         keep_histories=payload["record_figures"], warnings=notes,
-        design_source=payload["design_source"], overridden=tuple(overridden))
+        design_source=payload["design_source"], overridden=tuple(overridden), scaling=payload["scaling"])
     doc = result.to_dict()
     for row in doc["records"]:
         for layer in row["layers"].values():
@@ -235,7 +235,7 @@ def _job_tasks(cfg: Config, job: Job) -> list[tuple]:
                "base": str(cfg.directory)}
     if job.kind == "verify":
         payload.update(design=job.design, design_source=job.design_source, records=job.records,
-                       missing=job.missing,
+                       missing=job.missing, scaling=job.scaling,
                        record_figures=job.options.get("record_figures", len(job.records) <= 8))
     if job.kind == "analyze":
         payload["record"] = job.records[0] if job.records else None

@@ -1,0 +1,173 @@
+"""Ground-motion keys of verify jobs in batch configs (issue 13): target-spectrum scaling
+(``target_spectrum`` or ``design_spectrum``, ``scale_band``, ``scaling``, ``max_scale``,
+``max_scale_error``) and column text records (``dt``, ``time_column``, ``column``, ``units``,
+``skip_rows``), for one-component and pair jobs, as the ``verify`` options of the same names;
+and the ``floor:`` block (:mod:`srbdesign.study.floor_block`).
+
+Values are checked with the key table (:data:`MOTION_KEYS`); :func:`prepare_job_records` then
+checks how they go together, reads the target, scales the job's records (pairs: one factor per
+pair on RotD100) and turns them into floor motions, in the order of
+:func:`srbdesign.design.motions.prepare_records`; every problem goes to the config's collector
+with its key path.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Callable
+
+from srbdesign.options import OPTIONS, BadValue, as_number
+
+SCALING_KEYS = ("target_spectrum", "design_spectrum", "scale_band", "scaling", "max_scale", "max_scale_error")
+TEXT_KEYS = ("dt", "time_column", "column", "units", "skip_rows")
+#: keys that only mean something with a target (given without one: a problem, not ignored)
+TARGET_ONLY_KEYS = ("scaling", "max_scale", "max_scale_error")
+
+
+def _numbers(value: Any, sep: str, counts: tuple[int, ...], expected: str) -> tuple[float, ...]:
+    """A list of numbers, or a text of numbers joined by ``sep``, with one of ``counts`` items."""
+    parts = value.split(sep) if isinstance(value, str) else value
+    if not isinstance(parts, (list, tuple)) or len(parts) not in counts:
+        raise BadValue(expected)
+    try:
+        return tuple(float(p) if isinstance(p, str) else as_number(p) for p in parts)
+    except (BadValue, ValueError):
+        raise BadValue(expected) from None
+
+
+def design_spectrum_key(value: Any) -> tuple[float, ...]:
+    """``"SDS,SD1[,TL]"`` or ``[SDS, SD1(, TL)]`` [g, g, s], checked as the ASCE 7-16 shape."""
+    from srbdesign.design.scaling import design_target
+    from srbdesign.errors import ParameterError
+
+    expected = "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6 or [1.0, 0.6]"
+    values = _numbers(value, ",", (2, 3), expected)
+    try:
+        design_target(*values)
+    except ParameterError as err:
+        raise BadValue(f"{expected}; {err.name}: {err.expected}") from None
+    return values
+
+
+def scale_band_key(value: Any) -> tuple[float, float]:
+    """``"T1:T2"`` or ``[T1, T2]`` [s], 0 < T1 < T2."""
+    from srbdesign.design.scaling import parse_band
+    from srbdesign.errors import ParameterError
+
+    expected = "T1:T2 or [T1, T2], two periods [s] such as 0.5:3"
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        expected += " (YAML reads an unquoted 1:3 as the base-60 number 63: quote it, '1:3', or write [1, 3])"
+    t1, t2 = _numbers(value, ":", (2,), expected)
+    try:
+        return parse_band(f"{t1!r}:{t2!r}")
+    except ParameterError:
+        raise BadValue("0 < T1 < T2 [s]") from None
+
+
+MOTION_KEYS: dict[str, Callable] = {
+    **{k: OPTIONS[k].check for k in ("target_spectrum", "scaling", "max_scale", "max_scale_error", *TEXT_KEYS)},
+    "design_spectrum": design_spectrum_key, "scale_band": scale_band_key,
+}
+
+
+def text_options_of(opts: dict):
+    """The :class:`~srbdesign.io.text_record.TextOptions` of a job's text-record keys, or None
+    (no key given: text files need ``dt`` or ``time_column``, as on the command line)."""
+    from srbdesign.io.text_record import TextOptions
+
+    given = {k: opts[k] for k in TEXT_KEYS if k in opts}
+    return TextOptions(**given) if given else None
+
+
+def _own(where: dict, key: str) -> bool:
+    """Whether the job itself (not the defaults) gives ``key``."""
+    return key in where and not where[key].startswith("defaults")
+
+
+def check_text_keys(col, job, where: dict) -> None:
+    """Text-record keys the job gives itself while none of its records is a column text file."""
+    from srbdesign.io.pairs import RecordPair
+    from srbdesign.io.text_record import TEXT_SUFFIXES
+
+    records = [r for item in job.records
+               for r in ((item.first, item.second) if isinstance(item, RecordPair) else (item,))]
+    if not records or any(Path(r.path or "").suffix.lower() in TEXT_SUFFIXES for r in records):
+        return
+    for key in TEXT_KEYS:
+        if _own(where, key) and key not in job.invalid:
+            col.bad(where[key], job.options.get(key), "only with column text records (.csv, .tsv, "
+                    ".txt, .dat) among the job's records")
+
+
+def prepare_job_records(col, job, where: dict, base: Path, check_value: Callable) -> None:
+    """A verify job's records as engineers prepare them: the text keys checked, the records
+    scaled to the job's target (:func:`scale_job`), then the ``floor:`` modes applied
+    (``check_value``: the config's value check)."""
+    from srbdesign.io.pairs import RecordPair
+    from srbdesign.study.floor_block import floor_modes
+
+    check_text_keys(col, job, where)
+    scale_job(col, job, where, base)
+    if "floor" in job.options:
+        modes = floor_modes(col, where["floor"], job.options["floor"], check_value)
+        if modes is not None and job.records and not isinstance(job.records[0], RecordPair):
+            from srbdesign.design.floor import floor_records
+
+            job.records = floor_records(job.records, modes)
+
+
+def scale_job(col, job, where: dict, base: Path) -> None:
+    """Scale a verify job's records (or pairs) to its target over its band: ``job.records``
+    replaced, ``job.scaling`` set, the warnings added to the job's record warnings. Problems
+    (a target without a band, both targets, scale_pga as well, an unreadable target file, a
+    factor above max_scale with max_scale_error) go to ``col`` with their key paths."""
+    from srbdesign.design.motions import prepare_pairs, prepare_records
+    from srbdesign.design.scaling import design_target, points_target
+    from srbdesign.errors import InputError
+    from srbdesign.io.pairs import RecordPair
+    from srbdesign.io.target_spectrum import read_target_spectrum
+
+    o = job.options
+    targets = [k for k in ("target_spectrum", "design_spectrum") if k in where]
+    if len(targets) == 2:
+        col.add(where["design_spectrum"], "one target: give target_spectrum or design_spectrum, "
+                f"not both (also {where['target_spectrum']})")
+        return
+    if not targets:
+        for key in ("scale_band", *TARGET_ONLY_KEYS):
+            if _own(where, key) and key not in job.invalid:
+                col.bad(where[key], o.get(key), "only with a target spectrum (target_spectrum or "
+                        "design_spectrum, and scale_band)")
+        return
+    key = targets[0]
+    if "scale_band" not in where:
+        col.add(where[key], "needs scale_band too, the period band T1:T2 [s] the scaled suite mean must match")
+        return
+    if "scale_pga" in where:
+        col.bad(where["scale_pga"], o.get("scale_pga"), f"no scale_pga with target-spectrum scaling "
+                f"({where[key]}): choose one")
+        return
+    if any(k in job.invalid for k in (*SCALING_KEYS, "records")) or not job.records:
+        return
+    try:
+        if key == "design_spectrum":
+            target = design_target(*o[key])
+        else:
+            path = Path(o[key])
+            target = points_target(read_target_spectrum(path if path.is_absolute() else base / path))
+    except InputError as err:
+        col.add(where[key], str(err))
+        return
+    pairs = isinstance(job.records[0], RecordPair)
+    try:
+        prepared = (prepare_pairs if pairs else prepare_records)(
+            job.records, target=target, band=o["scale_band"],
+            method=o.get("scaling", OPTIONS["scaling"].default),
+            max_scale=o.get("max_scale", OPTIONS["max_scale"].default),
+            max_scale_error=bool(o.get("max_scale_error", False)))
+    except InputError as err:
+        col.add(where.get("max_scale_error", where[key]), str(err))
+        return
+    job.records = list(prepared.pairs if pairs else prepared.records)
+    job.scaling = prepared.scaling
+    job.record_warnings = list(job.record_warnings) + list(prepared.warnings)
