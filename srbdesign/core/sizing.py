@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any, Mapping
 
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.models import MAX_ANGLE_DEG, NOMINAL, Bearing, PropertyCase
@@ -216,6 +217,8 @@ class BetaSearch:
     best: TrialPoint  #: the trial at the design beta
     capped: bool = False  #: feasible up to beta_max: the search stopped there
     warnings: tuple[str, ...] = field(default=())
+    #: with ``keep_responses``: beta -> the run's :class:`~srbdesign.core.integrator.Response`
+    responses: Mapping[float, Any] | None = field(default=None, compare=False, repr=False)
 
 
 def find_max_beta(
@@ -226,24 +229,29 @@ def find_max_beta(
     beta_tol: float = 1e-3,
     scan_step: float = 0.05,
     beta_max: float = 2.0,
+    keep_responses: bool = False,
 ) -> BetaSearch:
     """Largest beta with peak ``|x_u'' + x_g''| <= target`` under ``excitation`` (Section 4).
 
     The peak is not monotonic in beta (it falls, then rises; at beta = 0 it may exceed the target
     by a hair), so beta = 0, scan_step, 2 scan_step, ... is scanned until a feasible beta is
     followed by an infeasible one; the crossing between them is bisected to ``beta_tol``.
-    The nominal-only case of :func:`find_beta_interval`.
+    The nominal-only case of :func:`find_beta_interval`; ``keep_responses`` keeps every run's
+    response (with its history) in ``responses``, keyed by beta.
 
     Raises
     ------
     DesignError : no scanned beta up to ``beta_max`` meets the target.
     """
     res = find_beta_interval(bearing, excitation, target, beta_tol=beta_tol, scan_step=scan_step,
-                             beta_max=beta_max)
+                             beta_max=beta_max, keep_responses=keep_responses)
     trace = tuple(TrialPoint(r.beta, r.peak_acceleration, r.peak_displacement, r.left_arc_range)
                   for r in res.trace)
     best = next(p for p in trace if p.beta == res.beta)
-    return BetaSearch(res.beta, target, trace, best, capped=res.capped, warnings=res.warnings)
+    responses = None if res.responses is None else {
+        beta: r for (case, beta), r in res.responses.items() if case == NOMINAL.name}
+    return BetaSearch(res.beta, target, trace, best, capped=res.capped, warnings=res.warnings,
+                      responses=responses)
 
 
 @dataclass(frozen=True)
@@ -285,6 +293,8 @@ class BetaInterval:
     trace: tuple[CaseRun, ...]
     capped: bool = False
     warnings: tuple[str, ...] = field(default=())
+    #: with ``keep_responses``: (case name, beta) -> the run's Response (with its history)
+    responses: Mapping[tuple[str, float], Any] | None = field(default=None, compare=False, repr=False)
 
     @property
     def governing_acceleration(self) -> str:
@@ -310,8 +320,10 @@ class BetaInterval:
 class _CaseRunner:
     """Harmonic runs of each case at each beta, made once, checked in a learning order."""
 
-    def __init__(self, bearing: Bearing, excitation: Harmonic, cases: tuple[PropertyCase, ...]):
+    def __init__(self, bearing: Bearing, excitation: Harmonic, cases: tuple[PropertyCase, ...],
+                 keep_responses: bool = False):
         self.bearing, self.excitation, self.cases = bearing, excitation, cases
+        self.responses: dict[tuple[str, float], Any] | None = {} if keep_responses else None
         self.done: dict[tuple[str, float], CaseRun] = {}
         self.trace: list[CaseRun] = []
         self.order = {"target": list(cases), "capacity": list(cases)}
@@ -321,7 +333,10 @@ class _CaseRunner:
 
         key = (case.name, beta)
         if key not in self.done:
-            r = simulate(case.apply(self.bearing.with_beta(beta)), self.excitation, store_history=False)
+            r = simulate(case.apply(self.bearing.with_beta(beta)), self.excitation,
+                         store_history=self.responses is not None)
+            if self.responses is not None:
+                self.responses[key] = r
             self.done[key] = CaseRun(beta, case.name, r.peak_acceleration, r.peak_displacement,
                                      r.left_arc_range)
             self.trace.append(self.done[key])
@@ -355,6 +370,7 @@ def find_beta_interval(
     beta_tol: float = 1e-3,
     scan_step: float = 0.05,
     beta_max: float = 2.0,
+    keep_responses: bool = False,
 ) -> BetaInterval:
     """The feasible betas ``[beta_min, beta_max]`` over property cases and a displacement capacity.
 
@@ -366,7 +382,8 @@ def find_beta_interval(
     the capacity and the design beta. The design takes ``beta_max``.
 
     Each (case, beta) is run once; at each beta the case that failed last is run first, and a beta
-    is rejected at its first failing case.
+    is rejected at its first failing case. ``keep_responses`` keeps every run's response (with its
+    history) in ``responses``, keyed by (case name, beta).
 
     Raises
     ------
@@ -381,7 +398,7 @@ def find_beta_interval(
     names = [c.name for c in cases]
     if not cases or len(set(names)) != len(names):
         raise ParameterError("cases", names, "at least one property case, each named once")
-    runner = _CaseRunner(bearing, excitation, cases)
+    runner = _CaseRunner(bearing, excitation, cases, keep_responses)
 
     def acc_ok(r: CaseRun) -> bool:
         return r.peak_acceleration <= target
@@ -408,7 +425,7 @@ def find_beta_interval(
                                                             scan_step, beta_max)
     at_design = tuple(runner.run(c, lo) for c in cases)
     return BetaInterval(lo, beta_min, lo, target, capacity, cases, at_design, tuple(runner.trace),
-                        capped=hi is None, warnings=warnings)
+                        capped=hi is None, warnings=warnings, responses=runner.responses)
 
 
 def _no_beta_message(runner: _CaseRunner, bearing: Bearing, target: float, beta_max: float) -> str:

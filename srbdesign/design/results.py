@@ -150,6 +150,8 @@ class Design:
     constant_acceleration_g [g] (eq 10), beta [-], inertance_kg b = beta m [kg] (eq 19).
     ``eq10``, ``harmonic_check`` and ``beta_search`` describe the sizing run (None for a bearing
     given as is, or after its values were changed: then ``sizing_before_changes`` keeps them).
+    ``responses`` (not in the document; ``size_design(..., keep_responses=True)``): the harmonic
+    check's runs with their histories, ``{"ARI": at the design beta, "IRM": at beta = 0}``.
     """
 
     bearing: BearingSpec
@@ -172,6 +174,7 @@ class Design:
     sizing_before_changes: Mapping | None = None
     verification: Mapping | None = None
     extra: Mapping = field(default_factory=dict)
+    responses: Mapping[str, Any] | None = field(default=None, compare=False, repr=False)
 
     def model(self) -> Bearing:
         """The bearing as a core :class:`~srbdesign.core.models.Bearing` (SI)."""

@@ -121,10 +121,12 @@ def _harmonic(opts: SizeOptions) -> Harmonic:
     return exc
 
 
-def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: float) -> CoreBetaSearch:
+def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: float,
+                 keep_responses: bool = False) -> CoreBetaSearch:
     """Step 2: the largest beta whose harmonic peak meets the target."""
     search = find_max_beta(bearing, exc, target_g * G, beta_tol=opts.get("beta_tol"),
-                           scan_step=opts.get("scan_step"), beta_max=opts.get("beta_max"))
+                           scan_step=opts.get("scan_step"), beta_max=opts.get("beta_max"),
+                           keep_responses=keep_responses)
     if search.capped:
         raise DesignError(
             f"the peak acceleration stays at or below the target up to beta_max = {opts.get('beta_max'):g}: "
@@ -179,8 +181,10 @@ def _inputs(opts: SizeOptions, sol: Eq10Solution) -> dict:
     }
 
 
-def size_design(opts: SizeOptions) -> Design:
-    """Run steps 1-2 (and eq 19) of Section 4 on ``opts``; see :func:`size`."""
+def size_design(opts: SizeOptions, keep_responses: bool = False) -> Design:
+    """Run steps 1-2 (and eq 19) of Section 4 on ``opts``; see :func:`size`. With
+    ``keep_responses`` the design keeps the harmonic runs at the design beta and at beta = 0
+    (with their histories, for loop figures) in ``responses``."""
     _check(opts)
     target_g = _target_g(opts)
     sol = _solve_eq10(opts, target_g)
@@ -190,7 +194,7 @@ def size_design(opts: SizeOptions) -> Design:
         else SIZE_DEFAULTS["arc_radius"], d=opts.arc_range, R_m=opts.get("roller_mass_ratio"), beta=0.0,
     )
     exc = _harmonic(opts)
-    search = _search_beta(opts, bearing, exc, target_g)
+    search = _search_beta(opts, bearing, exc, target_g, keep_responses)
     design = bearing.with_beta(search.beta)
     best = search.best
     spec = BearingSpec(
@@ -223,6 +227,8 @@ def size_design(opts: SizeOptions) -> Design:
                                   feasible=p.feasible(search.target)) for p in search.trace)),
         inputs=_inputs(opts, sol), hardware=_hardware(opts, design.inertance),
         warnings=_warnings(bearing, design, search, sol, exc),
+        responses=None if search.responses is None else {
+            "ARI": search.responses[search.beta], "IRM": search.responses[0.0]},
     )
 
 

@@ -109,7 +109,7 @@ class Job:
     records: list = field(default_factory=list)       # Record objects (verify, sweep, analyze)
     missing: list = field(default_factory=list)       # catalog IDs reported missing (on_missing: skip)
     record_warnings: list = field(default_factory=list)
-    design: dict | None = None                        # verify: design document or size-job reference
+    design: dict | None = None                        # verify: {design_file: document}, {size_job, options}, ...
     design_source: str | None = None
     sweep: dict | None = None                         # sweep: the normalised sweep definition
     invalid: set = field(default_factory=set)         # keys given with a value that failed its check
@@ -381,7 +381,7 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
                 from srbdesign.io.design import read_design
 
                 try:
-                    job.design = {"document": read_design(dpath)}
+                    job.design = {"design_file": read_design(dpath)}
                     job.design_source = ref
                 except ConfigError as err:
                     col.add(where["design"], str(err))

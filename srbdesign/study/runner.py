@@ -48,7 +48,7 @@ def _init_worker(registry: dict) -> None:
     _REGISTRY = registry
 
 
-def _run(task: tuple) -> tuple:
+def _run(task) -> tuple:
     """Worker entry: ("ok", result) or ("error", message, traceback or None)."""
     try:
         return ("ok", _dispatch(task))
@@ -58,21 +58,45 @@ def _run(task: tuple) -> tuple:
         return ("error", f"internal error ({type(err).__name__}: {err})", traceback.format_exc())
 
 
-def _dispatch(task: tuple):
-    kind = task[0]
-    if kind in ("sim", "max_beta"):
+@dataclass(frozen=True)
+class SpectrumTask:
+    """The pseudo-acceleration spectrum of a registry record at a damping ratio [-]."""
+
+    record: str
+    damping: float
+
+
+@dataclass(frozen=True, eq=False)
+class JobTask:
+    """One size, verify or analyze job: its payload (options, records, design source). Hashed by
+    identity (every job runs once), pickled by value."""
+
+    payload: dict
+
+
+@dataclass(frozen=True, eq=False)
+class FigureTask:
+    """One figure to draw into the results folder ``out`` (a spec of
+    :func:`srbdesign.report.batch_figures.figure_specs`)."""
+
+    out: str
+    spec: tuple
+
+
+def _dispatch(task):
+    if isinstance(task, (sw.SimTask, sw.MaxBetaTask)):
         return sw.run_task(task, _REGISTRY)
-    if kind == "spectrum":
+    if isinstance(task, SpectrumTask):
         from srbdesign.core.spectrum import response_spectrum
 
-        name, dt, acc = _REGISTRY[task[1]]
-        sp = response_spectrum(acc, dt, damping=task[2])
+        name, dt, acc = _REGISTRY[task.record]
+        sp = response_spectrum(acc, dt, damping=task.damping)
         return {"periods_s": sp.periods.tolist(), "psa_g": (sp.psa / sw.G).tolist()}
-    if kind == "job":
-        return _run_job(task[1])
-    if kind == "figure":
-        return draw_figure(task[1], task[2])
-    raise ValueError(f"unknown task {kind!r}")
+    if isinstance(task, JobTask):
+        return _run_job(task.payload)
+    if isinstance(task, FigureTask):
+        return draw_figure(task.out, task.spec)
+    raise ValueError(f"unknown task {task!r}")  # a bug: tasks are made by _job_tasks and run_configs
 
 
 def _size_options(o: dict):
@@ -90,7 +114,7 @@ def _run_job(payload: dict) -> dict:
 
     kind, o = payload["kind"], payload["options"]
     if kind == "size":
-        design = size_design(_size_options(o))
+        design = size_design(_size_options(o), keep_responses=True)
         return {"doc": design.to_dict(), "plot": {"loops": _size_loops(design)}}
     if kind == "verify":
         return _run_verify(payload)
@@ -115,17 +139,10 @@ def _run_job(payload: dict) -> dict:
 
 
 def _size_loops(design) -> dict:
-    """Loops (last 3 cycles) of the harmonic check at the design beta and at beta = 0."""
-    from srbdesign.core.excitation import Harmonic
-    from srbdesign.core.integrator import simulate
-
-    b = design.model()
-    h = design.harmonic_check
-    exc = Harmonic(h.A_g_g * sw.G, h.T_g_s, h.T_0_s, h.T_s, h.samples_per_cycle)
-    out = {}
-    for label, beta in (("ARI", b.beta), ("IRM", 0.0)):
-        out[label] = sw.last_cycles(simulate(b.with_beta(beta), exc), exc.T_g)
-    return out
+    """Loops (last 3 cycles) of the harmonic check at the design beta and at beta = 0 (the
+    sizing runs, kept by ``size_design(..., keep_responses=True)``)."""
+    T_g = design.harmonic_check.T_g_s
+    return {label: sw.last_cycles(r, T_g) for label, r in design.responses.items()}
 
 
 def _run_verify(payload: dict) -> dict:
@@ -134,35 +151,35 @@ def _run_verify(payload: dict) -> dict:
     from srbdesign.options import BEARING_OPTIONS, OPTIONS
 
     o = payload["options"]
-    design = payload["design"]
+    source = payload["design"]
     notes: list[str] = []
     options = {k: o.get(k) for k in (*BEARING_OPTIONS, "target", "pga")}
-    document = None
-    if "size_job" in design:
-        document = size_design(_size_options(design["options"]))
-        notes += document.warnings
-    elif "document" in design:
-        document = Design.from_dict(design["document"])
+    given = None
+    if "size_job" in source:
+        given = size_design(_size_options(source["options"]))
+        notes += given.warnings
+    elif "design_file" in source:
+        given = Design.from_dict(source["design_file"])
     sizing = {k: o.get(k) for k in SIZING_OPTIONS}
-    checked, overridden, more = resolve_design(document, options, sizing)
+    checked, overridden, more = resolve_design(given, options, sizing)
     result = verify_records(
         checked, payload["records"], tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
         beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
         warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
         missing=tuple(payload["missing"]))
-    doc = result.to_dict()
-    for row in doc["records"]:
+    verify_doc = result.to_dict()
+    for row in verify_doc["records"]:
         if row.get("path"):
             row["path"] = os.path.relpath(row["path"], payload["base"])
-    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
-                     "beta": result.design.beta}
+    verify_doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
+                            "beta": result.design.beta}
     responses = result.responses or {}
     loops = {}
     for rid, (ari, irm) in responses.items():
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
                       "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
-    return {"doc": doc, "plot": {"loops": loops}}
+    return {"doc": verify_doc, "plot": {"loops": loops}}
 
 
 # --- running -----------------------------------------------------------------------------------
@@ -188,7 +205,7 @@ class JobResult:
         return bool(self.doc.get("final_passed", self.doc.get("passed")))
 
 
-def _job_tasks(cfg: Config, job: Job) -> list[tuple]:
+def _job_tasks(cfg: Config, job: Job) -> list:
     if job.kind == "sweep":
         s = dict(job.sweep)
         if job.records:
@@ -197,9 +214,9 @@ def _job_tasks(cfg: Config, job: Job) -> list[tuple]:
             wanted = {normalise_id(x) or x for x in job.options.get("loops_records", [])}
             s["loops_record_keys"] = {record_key(r) for r in job.records if r.name in wanted}
             job.sweep = s
-        tasks = sw.plan(s)
+        tasks: list = sw.plan(s)
         if job.records and s.get("spectra"):
-            tasks += [("spectrum", record_key(r), float(s["spectra_damping"])) for r in job.records]
+            tasks += [SpectrumTask(record_key(r), float(s["spectra_damping"])) for r in job.records]
         return tasks
     payload = {"kind": job.kind, "options": job.options, "config": cfg.name, "job": job.name,
                "base": str(cfg.directory)}
@@ -209,24 +226,7 @@ def _job_tasks(cfg: Config, job: Job) -> list[tuple]:
                        record_figures=job.options.get("record_figures", len(job.records) <= 8))
     if job.kind == "analyze":
         payload["record"] = job.records[0] if job.records else None
-    return [("job", _Frozen(payload))]
-
-
-class _Frozen:
-    """A payload that can sit in a task tuple: hashed by identity, pickled by value."""
-
-    def __init__(self, payload: dict):
-        self.payload = payload
-
-    def __getitem__(self, key):
-        return self.payload[key]
-
-    def get(self, key, default=None):
-        return self.payload.get(key, default)
-
-
-def _as_payload(task):
-    return task if not isinstance(task, tuple) or task[0] != "job" else ("job", task[1].payload)
+    return [JobTask(payload)]
 
 
 def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | None,
@@ -236,7 +236,7 @@ def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | N
         _init_worker(registry)
         out = []
         for t in tasks:
-            out.append(_run(_as_payload(t)))
+            out.append(_run(t))
             if progress:
                 progress(1)
         return out
@@ -248,7 +248,7 @@ def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | N
     with ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_init_worker,
                              initargs=(registry,)) as pool:
         chunk = chunksize or max(1, min(16, len(tasks) // (4 * n_workers)))
-        for i, res in enumerate(pool.map(_run, [_as_payload(t) for t in tasks], chunksize=chunk)):
+        for i, res in enumerate(pool.map(_run, tasks, chunksize=chunk)):
             results[i] = res
             if progress:
                 progress(1)
@@ -322,7 +322,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 jr.status, jr.error, jr.traceback = "error", f"figures: {err}", traceback.format_exc()
                 specs = []
             for spec in specs:
-                fig_tasks.append(("figure", str(out), spec))
+                fig_tasks.append(FigureTask(str(out), spec))
                 fig_owner.append(jr)
     if progress:
         total = len(unique) + len(fig_tasks)
@@ -350,7 +350,7 @@ def _assemble(cfg: Config, job: Job, tasks: list, results: list) -> tuple[dict, 
         doc, plot = sw.assemble(job.sweep, by_key, info)
         doc["warnings"] = list(job.record_warnings) + doc["warnings"]
         if job.records and job.sweep.get("spectra"):
-            plot["spectra"] = {r.name: by_key[("spectrum", record_key(r), float(job.sweep["spectra_damping"]))]
+            plot["spectra"] = {r.name: by_key[SpectrumTask(record_key(r), float(job.sweep["spectra_damping"]))]
                                for r in job.records}
             plot["spectra_damping"] = job.sweep["spectra_damping"]
         return {**head, **doc}, plot

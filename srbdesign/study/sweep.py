@@ -1,8 +1,8 @@
 """The sweep engine: a grid over one bearing or excitation parameter, with curves ("series") and a
 named baseline (Sections 2.3, 3.2 and 3.3 of the paper).
 
-A sweep is planned as a list of independent simulation *keys* (hashable tuples, deduplicated),
-run anywhere (in this process or a worker: :func:`run_task`), and assembled into one plain
+A sweep is planned as a list of independent tasks (:class:`SimTask`, :class:`MaxBetaTask`:
+frozen, hashable, deduplicated), run anywhere (in this process or a worker: :func:`run_task`), and assembled into one plain
 document (:func:`assemble`) in edge units (g, deg, N, kg, m, s). No files, no printing.
 
 Indices against the baseline, per grid point:
@@ -19,15 +19,14 @@ acceleration under the series' harmonic stays at or below the target
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
-
 
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.units import G
 from srbdesign.design.analysis import bearing_from_options, merge_options
 from srbdesign.options import BEARING_OPTIONS
 
-#: Bearing options (names of the CLI options, underscores), edge units.
 #: Eq (16) harmonic options (``srbdesign analyze harmonic``).
 HARMONIC_OPTIONS = ("amplitude", "period", "ramp_time", "duration", "samples_per_cycle")
 
@@ -74,24 +73,54 @@ def harmonic_from_options(opts: dict) -> Harmonic:
                     int(opts.get("samples_per_cycle") or DEFAULT_SAMPLES_PER_CYCLE))
 
 
-def _freeze(opts: dict, names) -> tuple:
+def _freeze(opts: dict, names) -> tuple[tuple[str, Any], ...]:
     return tuple((k, opts[k]) for k in names if opts.get(k) is not None)
 
 
-def sim_key(opts: dict, record: str | None = None, loops: bool = False) -> tuple:
-    """Hashable key of one simulation: bearing options, excitation, whether loops are kept."""
-    exc = ("record", record) if record is not None else ("harmonic",) + _freeze(opts, HARMONIC_OPTIONS)
-    return ("sim", _freeze(opts, BEARING_OPTIONS), exc, bool(loops))
+@dataclass(frozen=True)
+class SimTask:
+    """One simulation of a sweep (hashable: planned once, looked up by value).
+
+    ``bearing``: (option, value) pairs of the bearing (edge units); the excitation is the eq (16)
+    harmonic of ``harmonic`` ((option, value) pairs) or, when ``record`` is set, that registry
+    record; ``loops``: keep the response history for the loop figures.
+    """
+
+    bearing: tuple[tuple[str, Any], ...]
+    harmonic: tuple[tuple[str, Any], ...] | None
+    record: str | None
+    loops: bool
 
 
-def max_beta_key(opts: dict, target_g: float, beta_tol: float, scan_step: float, beta_max: float) -> tuple:
-    """Hashable key of one Figure 11 read-out (beta search under the harmonic of ``opts``)."""
+@dataclass(frozen=True)
+class MaxBetaTask:
+    """One Figure 11 read-out: the beta search under the eq (16) harmonic ``harmonic`` for the
+    bearing ``bearing`` (both (option, value) pairs; beta left out), target [g], search steps [-]."""
+
+    bearing: tuple[tuple[str, Any], ...]
+    harmonic: tuple[tuple[str, Any], ...]
+    target_g: float
+    beta_tol: float
+    scan_step: float
+    beta_max: float
+
+
+def sim_task(opts: dict, record: str | None = None, loops: bool = False) -> SimTask:
+    """The simulation of ``opts`` (bearing and harmonic options) or of ``opts``' bearing under
+    the registry record ``record``."""
+    return SimTask(_freeze(opts, BEARING_OPTIONS),
+                   None if record is not None else _freeze(opts, HARMONIC_OPTIONS), record, bool(loops))
+
+
+def max_beta_task(opts: dict, target_g: float, beta_tol: float, scan_step: float,
+                  beta_max: float) -> MaxBetaTask:
+    """The Figure 11 read-out (beta search under the harmonic of ``opts``)."""
     o = {k: v for k, v in opts.items() if k != "beta"}
-    return ("max_beta", _freeze(o, BEARING_OPTIONS), ("harmonic",) + _freeze(o, HARMONIC_OPTIONS),
-            float(target_g), float(beta_tol), float(scan_step), float(beta_max))
+    return MaxBetaTask(_freeze(o, BEARING_OPTIONS), _freeze(o, HARMONIC_OPTIONS), float(target_g),
+                       float(beta_tol), float(scan_step), float(beta_max))
 
 
-# --- running one key -------------------------------------------------------------------------
+# --- running one task ------------------------------------------------------------------------
 
 def last_cycles(resp, T_g: float, n: int = 3) -> dict:
     """The loops of the last ``n`` cycles: ``t >= T - n T_g`` (Figures 5-7, 10, 13, 16)."""
@@ -99,48 +128,51 @@ def last_cycles(resp, T_g: float, n: int = 3) -> dict:
     return {"x": resp.x[sel].copy(), "v": resp.v[sel].copy(), "a_g": resp.a_abs[sel] / G}
 
 
-def run_task(key: tuple, registry: dict | None = None) -> dict:
-    """Run one planned key. ``registry``: record key -> (name, dt [s], accel [m/s^2])."""
+def run_task(task: SimTask | MaxBetaTask, registry: dict | None = None) -> dict:
+    """Run one planned task. ``registry``: record key -> (name, dt [s], accel [m/s^2])."""
+    if isinstance(task, SimTask):
+        return _run_sim(task, registry or {})
+    return _run_max_beta(task)
+
+
+def _run_sim(task: SimTask, registry: dict) -> dict:
     from srbdesign.core.integrator import simulate
 
-    kind = key[0]
-    bearing = bearing_from_options(dict(key[1]))
-    exc_opts = dict(key[2][1:]) if key[2][0] == "harmonic" else None
-    if kind == "sim":
-        loops = key[3]
-        if exc_opts is not None:
-            exc = harmonic_from_options(exc_opts)
+    bearing = bearing_from_options(dict(task.bearing))
+    if task.record is None:
+        exc = harmonic_from_options(dict(task.harmonic))
+    else:
+        name, dt, acc = registry[task.record]
+        exc = SampledExcitation(dt, acc, name)
+    r = simulate(bearing, exc, store_history=task.loops)
+    out = {"peak_acceleration_g": r.peak_acceleration_g, "peak_displacement_m": r.peak_displacement,
+           "left_arc_range": r.left_arc_range, "residual_displacement_m": r.x_end,
+           "model": bearing.describe()["model"], "warnings": list(bearing.warnings)}
+    if task.loops:
+        if task.record is None:
+            out["loop"] = last_cycles(r, exc.T_g)
         else:
-            name, dt, acc = (registry or {})[key[2][1]]
-            exc = SampledExcitation(dt, acc, name)
-        r = simulate(bearing, exc, store_history=loops)
-        out = {"peak_acceleration_g": r.peak_acceleration_g, "peak_displacement_m": r.peak_displacement,
-               "left_arc_range": r.left_arc_range, "residual_displacement_m": r.x_end,
-               "model": bearing.describe()["model"], "warnings": list(bearing.warnings)}
-        if loops:
-            if exc_opts is not None:
-                out["loop"] = last_cycles(r, exc.T_g)
-            else:
-                out["loop"] = {"x": r.x.copy(), "v": r.v.copy(), "a_g": r.a_abs / G, "t": r.t.copy()}
-        return out
-    if kind == "max_beta":
-        from srbdesign.core.sizing import find_max_beta
-        from srbdesign.errors import DesignError
+            out["loop"] = {"x": r.x.copy(), "v": r.v.copy(), "a_g": r.a_abs / G, "t": r.t.copy()}
+    return out
 
-        target_g, beta_tol, scan_step, beta_max = key[3:]
-        exc = harmonic_from_options(exc_opts)
-        try:
-            s = find_max_beta(bearing, exc, target_g * G, beta_tol=beta_tol, scan_step=scan_step,
-                              beta_max=beta_max)
-        except DesignError as err:
-            return {"beta": None, "reason": str(err)}
-        return {"beta": s.beta, "target_g": target_g, "peak_acceleration_g": s.best.peak_acceleration / G,
-                "peak_displacement_m": s.best.peak_displacement, "left_arc_range": s.best.left_arc_range,
-                "capped_at_beta_max": s.capped, "runs": len(s.trace), "warnings": list(s.warnings),
-                "trace": [{"beta": p.beta, "peak_acceleration_g": p.peak_acceleration / G,
-                           "peak_displacement_m": p.peak_displacement,
-                           "feasible": p.feasible(s.target)} for p in s.trace]}
-    raise ValueError(f"unknown task kind {kind!r}")  # a bug: keys are made by plan()
+
+def _run_max_beta(task: MaxBetaTask) -> dict:
+    from srbdesign.core.sizing import find_max_beta
+    from srbdesign.errors import DesignError
+
+    bearing = bearing_from_options(dict(task.bearing))
+    exc = harmonic_from_options(dict(task.harmonic))
+    try:
+        s = find_max_beta(bearing, exc, task.target_g * G, beta_tol=task.beta_tol,
+                          scan_step=task.scan_step, beta_max=task.beta_max)
+    except DesignError as err:
+        return {"beta": None, "reason": str(err)}
+    return {"beta": s.beta, "target_g": task.target_g, "peak_acceleration_g": s.best.peak_acceleration / G,
+            "peak_displacement_m": s.best.peak_displacement, "left_arc_range": s.best.left_arc_range,
+            "capped_at_beta_max": s.capped, "runs": len(s.trace), "warnings": list(s.warnings),
+            "trace": [{"beta": p.beta, "peak_acceleration_g": p.peak_acceleration / G,
+                       "peak_displacement_m": p.peak_displacement,
+                       "feasible": p.feasible(s.target)} for p in s.trace]}
 
 
 # --- planning and assembling -----------------------------------------------------------------
@@ -166,35 +198,35 @@ def _loops_wanted(job: dict, value: float) -> bool:
     return not ranges or any(lo <= value <= hi for lo, hi in ranges)
 
 
-def plan(job: dict) -> list[tuple]:
-    """The keys a sweep needs, without duplicates, in a stable order."""
-    keys: list[tuple] = []
+def plan(job: dict) -> list[SimTask | MaxBetaTask]:
+    """The tasks a sweep needs, without duplicates, in a stable order."""
+    tasks: list = []
     seen: set = set()
 
-    def add(k):
-        if k not in seen:
-            seen.add(k)
-            keys.append(k)
+    def add(task):
+        if task not in seen:
+            seen.add(task)
+            tasks.append(task)
 
     records = job.get("records")
     for _i, s, v, opts in _points(job):
         base = _baseline_opts(job, opts)
         if records is None:
             lw = _loops_wanted(job, v)
-            add(sim_key(opts, loops=lw))
+            add(sim_task(opts, loops=lw))
             if base is not None:
-                add(sim_key(base, loops=lw))
+                add(sim_task(base, loops=lw))
         else:
             for rk in records:
                 lw = rk in job.get("loops_record_keys", ())
-                add(sim_key(opts, rk, loops=lw))
+                add(sim_task(opts, rk, loops=lw))
                 if base is not None:
-                    add(sim_key(base, rk, loops=lw))
+                    add(sim_task(base, rk, loops=lw))
     if job.get("max_beta"):
         for s in job["series"]:
             opts = merge_options(job["base"], s["overrides"])
-            add(max_beta_key(opts, _target_g(job, opts), job["beta_tol"], job["scan_step"], job["beta_max"]))
-    return keys
+            add(max_beta_task(opts, _target_g(job, opts), job["beta_tol"], job["scan_step"], job["beta_max"]))
+    return tasks
 
 
 def _target_g(job: dict, opts: dict) -> float:
@@ -223,7 +255,7 @@ def _stats(vals) -> dict:
 
 
 def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple[dict, dict]:
-    """(document, plot data) of a sweep from the results of its keys.
+    """(document, plot data) of a sweep from the results of its tasks (task -> result).
 
     ``record_info``: record key -> {id, set, number, pga_g, pgv_mps} (records sweeps).
     The plot data holds the loops (arrays, not for JSON) keyed like the document's points.
@@ -260,7 +292,7 @@ def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple
         point: dict[str, Any] = {"value": v}
         if records is None:
             lw = _loops_wanted(job, v)
-            res = results[sim_key(opts, loops=lw)]
+            res = results[sim_task(opts, loops=lw)]
             point.update(_peaks(res))
             for w in res["warnings"]:
                 if w not in warnings:
@@ -268,7 +300,7 @@ def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple
             if "loop" in res:
                 plot["loops"][(i, v)] = res["loop"]
             if base is not None:
-                b = results[sim_key(base, loops=lw)]
+                b = results[sim_task(base, loops=lw)]
                 point["baseline"] = _peaks(b)
                 if "loop" in b:
                     plot["baseline_loops"][(i, v)] = b["loop"]
@@ -279,13 +311,13 @@ def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple
             rows = []
             for rk in records:
                 lw = rk in job.get("loops_record_keys", ())
-                res = results[sim_key(opts, rk, loops=lw)]
+                res = results[sim_task(opts, rk, loops=lw)]
                 row = {**record_info[rk], **{k: res[k] for k in ("peak_acceleration_g", "peak_displacement_m",
                                                                   "left_arc_range")}}
                 if "loop" in res:
                     plot["loops"][(i, v, rk)] = res["loop"]
                 if base is not None:
-                    b = results[sim_key(base, rk, loops=lw)]
+                    b = results[sim_task(base, rk, loops=lw)]
                     row["baseline_peak_acceleration_g"] = b["peak_acceleration_g"]
                     row["baseline_peak_displacement_m"] = b["peak_displacement_m"]
                     if "loop" in b:
@@ -300,9 +332,9 @@ def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple
     if job.get("max_beta"):
         for i, s in enumerate(job["series"]):
             opts = merge_options(job["base"], s["overrides"])
-            key = max_beta_key(opts, _target_g(job, opts), job["beta_tol"], job["scan_step"], job["beta_max"])
-            doc["series"][i]["max_beta"] = results[key]
-            for w in results[key].get("warnings", []):
+            task = max_beta_task(opts, _target_g(job, opts), job["beta_tol"], job["scan_step"], job["beta_max"])
+            doc["series"][i]["max_beta"] = results[task]
+            for w in results[task].get("warnings", []):
                 warnings.append(f"{s['label'] or 'max beta'}: {w}")
     doc["warnings"] = warnings
     return doc, plot
