@@ -30,11 +30,14 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from srbdesign.study import sweep as sw
 from srbdesign.errors import ConfigError
 from srbdesign.io.catalog import normalise_id
+from srbdesign.options import (
+    BEARING_KEYS, BETA_SEARCH_DEFAULTS, INVALID, OPTIONS, POS_G, BadValue as _Bad, as_number, boolean,
+    choice, gear_radii, integer, num, str_list, text,
+)
+from srbdesign.study import sweep as sw
 from srbdesign.study.records import RecordResolver
-from srbdesign.options import BETA_SEARCH_DEFAULTS
 
 KINDS = ("size", "verify", "analyze", "sweep")
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
@@ -42,58 +45,37 @@ OUTPUT_MARKER_FILE = ".srbdesign-output"
 FORMATS = ("png", "svg")
 
 
-from srbdesign.options import (  # noqa: E402,F401 (value checks shared with design files)
-    BEARING_KEYS, INVALID, NONNEG_S, POS_G, POS_S, BadValue as _Bad, as_number, boolean, choice,
-    gear_radii, integer, num, str_list, text,
-)
-
+def _checks(*names: str) -> dict[str, Callable]:
+    """The checks of options defined in :data:`srbdesign.options.OPTIONS` (one definition each)."""
+    return {name: OPTIONS[name].check for name in names}
 
 
 HARMONIC_KEYS: dict[str, Callable] = {
-    "amplitude": POS_G,
-    "period": POS_S,
-    "ramp_time": NONNEG_S,
-    "duration": POS_S,
+    **_checks("amplitude", "period", "ramp_time", "duration"),
     "samples_per_cycle": integer("a whole number of samples per cycle, at least 8", 8),
 }
-RECORD_KEYS: dict[str, Callable] = {
-    "records_dir": text,
-    "scale_pga": POS_G,
-    "on_missing": choice("error", "skip"),
-}
+RECORD_KEYS: dict[str, Callable] = {"records_dir": text, **_checks("scale_pga"),
+                                    "on_missing": choice("error", "skip")}
 COMMON_KEYS: dict[str, Callable] = {"name": text, "kind": choice(*KINDS), "title": text}
-BETA_SEARCH_KEYS: dict[str, Callable] = {
-    "beta_tol": num("a positive tolerance on beta", 0, lo_open=True),
-    "beta_max": num("a positive largest beta", 0, lo_open=True),
-    "scan_step": num("a positive scan step on beta", 0, lo_open=True),
-}
+BETA_SEARCH_KEYS: dict[str, Callable] = _checks("beta_tol", "beta_max", "scan_step")
+#: Options of the harmonic check when a job sizes (size jobs, verify jobs sizing first).
+SIZING_KEYS = _checks("pga", "target", "period", "ramp_time", "duration", "slope_step")
 
-SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"},
-             "pga": POS_G, "target": POS_G, "period": POS_S, "ramp_time": NONNEG_S, "duration": POS_S,
-             "slope_step": num("zero or a positive slope step [deg]", 0), **BETA_SEARCH_KEYS,
-             "gear_radii": gear_radii, "flywheel_mass": num("a positive flywheel mass [kg]", 0, lo_open=True)}
+SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"}, **SIZING_KEYS,
+             **BETA_SEARCH_KEYS, "gear_radii": gear_radii, **_checks("flywheel_mass")}
 VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list, "design": text,
-               "pga": POS_G, "target": POS_G, "period": POS_S, "ramp_time": NONNEG_S, "duration": POS_S,
-               "slope_step": num("zero or a positive slope step [deg]", 0),
-               "beta_max": num("a positive largest beta", 0, lo_open=True),
-               "tolerance": num("zero or a positive fraction (0.2 = 20 %)", 0),
-               "criterion": choice("auto", "max", "mean"), "adjust": boolean,
-               "beta_tol": num("a positive tolerance on beta", 0, lo_open=True),
-               "record_figures": boolean}
+               **SIZING_KEYS, **_checks("beta_max", "tolerance", "criterion"), "adjust": boolean,
+               **_checks("beta_tol"), "record_figures": boolean}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
-              "compare": choice("err", "r"), "target": POS_G, "max_beta": boolean, "loops": boolean,
+              "compare": choice("err", "r"), **_checks("target"), "max_beta": boolean, "loops": boolean,
               "loops_ranges": None, "loops_records": str_list, "spectra": boolean,
               "spectra_records": str_list, "spectra_damping": num("a damping ratio in [0, 1)", 0, 0.99),
               "pga_lines": None}
 KIND_KEYS = {"size": SIZE_KEYS, "verify": VERIFY_KEYS, "analyze": ANALYZE_KEYS, "sweep": SWEEP_KEYS}
 TOP_KEYS = ("name", "title", "description", "formats", "defaults", "jobs")
 ALL_JOB_KEYS = sorted({k for keys in KIND_KEYS.values() for k in keys} | {"bearing"})
-
-#: Defaults of the beta search in sweeps (as ``srbdesign size``).
-SWEEP_BETA_DEFAULTS = BETA_SEARCH_DEFAULTS
-
 
 # --- config objects ----------------------------------------------------------------------------
 
@@ -457,34 +439,66 @@ def _label(overrides: dict) -> str:
 
 
 def _check_sweep(col, job: Job, where, jpath, resolver) -> None:
+    """A sweep job: parameter and values, series, baseline, then the records or harmonic keys,
+    then every grid point's bearing; the normalised definition goes to ``job.sweep``."""
     o = job.options
-    s: dict[str, Any] = {"name": job.name}
+    grid = _sweep_grid(col, job, where, jpath)
+    if grid is None:
+        return
+    opt, values = grid
+    series = _sweep_series(col, o.get("series"), where)
+    if not series:
+        return
+    s: dict[str, Any] = {"name": job.name, "parameter": opt, "values": values, "series": series}
+    if "baseline" in o:
+        ov = _overrides(col, where["baseline"], o["baseline"], extra=("name",))
+        if ov is not None:
+            s["baseline"] = {"label": o["baseline"].get("name") or _label(ov), "overrides": ov}
+    s["compare"] = o.get("compare")
+    if s["compare"] is not None and "baseline" not in o:
+        col.add(where["compare"], "needs a baseline (the model the indices compare against)")
+    s["base"] = {k: v for k, v in o.items() if k in BEARING_KEYS or k in HARMONIC_KEYS or k == "scale_pga"}
+    s["target"] = o.get("target")
+    for k, v in BETA_SEARCH_DEFAULTS.items():
+        s[k] = o.get(k, v)
+    s["loops"] = o.get("loops", True)
+    if "records" in where:
+        _check_records_sweep(col, job, where, resolver, s)
+    else:
+        _check_harmonic_sweep(col, o, where, jpath, s)
+    if not job.invalid:
+        _check_points(col, jpath, s)
+    job.sweep = s
+
+
+def _sweep_grid(col, job: Job, where, jpath) -> tuple[str, list] | None:
+    """The swept option and its values (None after reporting why not)."""
+    o = job.options
     param = o.get("parameter")
     if "parameter" in job.invalid or "values" in job.invalid:
-        return
+        return None
     if param is None:
         col.add(f"{jpath}.parameter", "missing, expected a parameter to sweep: "
                 + ", ".join(sorted(set(sw.ALIASES))))
-        return
+        return None
     opt = sw.ALIASES.get(param)
     if opt is None:
         col.bad(where["parameter"], param, "a parameter to sweep: " + ", ".join(sorted(set(sw.ALIASES)))
                 + _hint(param, sw.ALIASES))
-        return
-    s["parameter"] = opt
+        return None
     if "values" not in o:
         col.add(f"{jpath}.values", "missing, expected a list of numbers or {start, stop, step}")
-        return
+        return None
     values = _values(col, where["values"], o["values"], SWEEP_OVERRIDE_KEYS[opt])
-    if values is None:
-        return
-    s["values"] = values
-    # series
-    series_raw = o.get("series")
-    series: list[dict] = []
+    return None if values is None else (opt, values)
+
+
+def _sweep_series(col, series_raw: Any, where) -> list[dict]:
+    """The curves of a sweep: one unlabelled curve, ``{parameter, values}`` or a list of overrides."""
     if series_raw is None:
-        series = [{"label": "", "overrides": {}}]
-    elif isinstance(series_raw, dict) and set(series_raw) <= {"parameter", "values"} and "parameter" in series_raw:
+        return [{"label": "", "overrides": {}}]
+    series: list[dict] = []
+    if isinstance(series_raw, dict) and set(series_raw) <= {"parameter", "values"} and "parameter" in series_raw:
         sp = sw.ALIASES.get(series_raw["parameter"])
         if sp is None or sp not in SWEEP_OVERRIDE_KEYS:
             col.bad(f"{where['series']}.parameter", series_raw["parameter"], "a parameter: "
@@ -500,80 +514,75 @@ def _check_sweep(col, job: Job, where, jpath, resolver) -> None:
                 series.append({"label": entry.get("label") or _label(ov), "overrides": ov})
     else:
         col.bad(where["series"], series_raw, "{parameter, values} or a list of mappings of options (with a label)")
-    if not series:
-        return
-    s["series"] = series
-    # baseline
-    if "baseline" in o:
-        ov = _overrides(col, where["baseline"], o["baseline"], extra=("name",))
-        if ov is not None:
-            s["baseline"] = {"label": o["baseline"].get("name") or _label(ov), "overrides": ov}
-    s["compare"] = o.get("compare")
-    if s["compare"] is not None and "baseline" not in o:
-        col.add(where["compare"], "needs a baseline (the model the indices compare against)")
-    base = {k: v for k, v in o.items() if k in BEARING_KEYS or k in HARMONIC_KEYS or k == "scale_pga"}
-    s["base"] = base
-    s["target"] = o.get("target")
-    for k, v in SWEEP_BETA_DEFAULTS.items():
-        s[k] = o.get(k, v)
-    s["loops"] = o.get("loops", True)
-    records_mode = "records" in where
-    if records_mode:
-        if opt in HARMONIC_KEYS:
-            col.add(where["parameter"], f"got {param!r}, expected a bearing parameter or scale_pga "
-                    "(a records sweep has no harmonic)")
-        if o.get("max_beta"):
-            col.add(where["max_beta"], "got True, expected false: the max-beta read-out needs a harmonic sweep")
-        recs = None if "records" not in o else resolver.resolve(
-            col, where["records"], o["records"], o, o.get("on_missing", "error"))
-        if recs is not None:
-            job.records, job.missing, job.record_warnings = recs
-            if not job.records:
-                col.bad(where["records"], o["records"], "at least one available record")
-        names = {r.name for r in job.records} | set(job.missing)
-        for key in ("loops_records", "spectra_records"):
-            for rid in o.get(key, []):
-                if recs is not None and (normalise_id(rid) or rid) not in names:
-                    col.bad(where[key], rid, "records of this sweep (by ID or name)")
-        s["spectra"] = o.get("spectra", False)
-        s["spectra_damping"] = o.get("spectra_damping", 0.05)
-        s["pga_lines"] = o.get("pga_lines")
-        if s["pga_lines"] is not None:
-            s["pga_lines"] = _values(col, where["pga_lines"], s["pga_lines"], POS_G)
-    else:
-        if opt == "scale_pga":
-            col.add(where["parameter"], "got 'scale_pga', expected a harmonic or bearing parameter "
-                    "(scale_pga needs records)")
-        for k in ("loops_records", "spectra", "spectra_records", "spectra_damping", "pga_lines"):
-            if k in o:
-                col.add(where[k], "only for a records sweep (give records)")
-        for k in ("amplitude", "period"):
-            have = k in where or opt == k or all(k in ser["overrides"] for ser in series)
-            if not have:
-                col.add(f"{jpath}.{k}", f"missing, expected {HARMONIC_KEYS[k].expected} (the eq (16) harmonic)")
-        s["max_beta"] = o.get("max_beta", False)
-        if "loops_ranges" in o:
-            lr = o["loops_ranges"]
-            ok = isinstance(lr, list) and lr and all(
-                isinstance(r, list) and len(r) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
-                                                            for x in r) and r[0] <= r[1] for r in lr)
-            if not ok:
-                col.bad(where["loops_ranges"], lr, "a list of [low, high] value ranges, one loops figure each")
-            else:
-                s["loops_ranges"] = [tuple(float(x) for x in r) for r in lr]
-    # every point must make a valid bearing
-    if "series" in s and not job.invalid:
-        seen = set()
-        for ser in series:
-            for v in values:
-                pt = sw.merge_options(sw.merge_options(base, ser["overrides"]), {opt: v})
-                for label, opts in (("", pt), (" (baseline)", sw.merge_options(pt, s.get("baseline", {}).get("overrides", {})))):
-                    key = tuple(sorted((k, val) for k, val in opts.items() if k in BEARING_KEYS))
-                    if key in seen:
-                        continue
-                    seen.add(key)
-                    before = len(col.problems)
-                    _dry_bearing(col, jpath, opts, label)
-                    if len(col.problems) > before:
-                        break
-    job.sweep = s
+    return series
+
+
+def _check_records_sweep(col, job: Job, where, resolver, s: dict) -> None:
+    """The keys of a sweep over records: no harmonic parameter or max-beta read-out; the records,
+    and the records named for loops and spectra among them; spectra and PGA lines."""
+    o, opt = job.options, s["parameter"]
+    if opt in HARMONIC_KEYS:
+        col.add(where["parameter"], f"got {o['parameter']!r}, expected a bearing parameter or scale_pga "
+                "(a records sweep has no harmonic)")
+    if o.get("max_beta"):
+        col.add(where["max_beta"], "got True, expected false: the max-beta read-out needs a harmonic sweep")
+    recs = None if "records" not in o else resolver.resolve(
+        col, where["records"], o["records"], o, o.get("on_missing", "error"))
+    if recs is not None:
+        job.records, job.missing, job.record_warnings = recs
+        if not job.records:
+            col.bad(where["records"], o["records"], "at least one available record")
+    names = {r.name for r in job.records} | set(job.missing)
+    for key in ("loops_records", "spectra_records"):
+        for rid in o.get(key, []):
+            if recs is not None and (normalise_id(rid) or rid) not in names:
+                col.bad(where[key], rid, "records of this sweep (by ID or name)")
+    s["spectra"] = o.get("spectra", False)
+    s["spectra_damping"] = o.get("spectra_damping", 0.05)
+    s["pga_lines"] = o.get("pga_lines")
+    if s["pga_lines"] is not None:
+        s["pga_lines"] = _values(col, where["pga_lines"], s["pga_lines"], POS_G)
+
+
+def _check_harmonic_sweep(col, o: dict, where, jpath, s: dict) -> None:
+    """The keys of a sweep under the eq (16) harmonic: amplitude and period somewhere, no
+    records-only keys; max-beta read-out and loop ranges."""
+    opt = s["parameter"]
+    if opt == "scale_pga":
+        col.add(where["parameter"], "got 'scale_pga', expected a harmonic or bearing parameter "
+                "(scale_pga needs records)")
+    for k in ("loops_records", "spectra", "spectra_records", "spectra_damping", "pga_lines"):
+        if k in o:
+            col.add(where[k], "only for a records sweep (give records)")
+    for k in ("amplitude", "period"):
+        have = k in where or opt == k or all(k in ser["overrides"] for ser in s["series"])
+        if not have:
+            col.add(f"{jpath}.{k}", f"missing, expected {HARMONIC_KEYS[k].expected} (the eq (16) harmonic)")
+    s["max_beta"] = o.get("max_beta", False)
+    if "loops_ranges" in o:
+        lr = o["loops_ranges"]
+        ok = isinstance(lr, list) and lr and all(
+            isinstance(r, list) and len(r) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                                        for x in r) and r[0] <= r[1] for r in lr)
+        if not ok:
+            col.bad(where["loops_ranges"], lr, "a list of [low, high] value ranges, one loops figure each")
+        else:
+            s["loops_ranges"] = [tuple(float(x) for x in r) for r in lr]
+
+
+def _check_points(col, jpath, s: dict) -> None:
+    """Every grid point (and its baseline) must make a valid bearing; one problem per series."""
+    seen = set()
+    baseline = s.get("baseline", {}).get("overrides", {})
+    for ser in s["series"]:
+        for v in s["values"]:
+            pt = sw.merge_options(sw.merge_options(s["base"], ser["overrides"]), {s["parameter"]: v})
+            for label, opts in (("", pt), (" (baseline)", sw.merge_options(pt, baseline))):
+                key = tuple(sorted((k, val) for k, val in opts.items() if k in BEARING_KEYS))
+                if key in seen:
+                    continue
+                seen.add(key)
+                before = len(col.problems)
+                _dry_bearing(col, jpath, opts, label)
+                if len(col.problems) > before:
+                    break
