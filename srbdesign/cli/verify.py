@@ -14,7 +14,6 @@ fails or on any error.
 
 from __future__ import annotations
 
-import csv
 from dataclasses import replace
 from pathlib import Path
 from typing import Annotated, List, Optional
@@ -28,7 +27,7 @@ from srbdesign.cli.common import (
     print_warnings,
 )
 from srbdesign.errors import InputError
-from srbdesign.io.files import MARKER, guard_output
+from srbdesign.io.files import guard_output
 
 DEFAULT_DESIGN = Path("design.yaml")
 
@@ -153,18 +152,11 @@ def _progress(n: int, quiet: bool):
     return (lambda _rid: prog.advance(task)), prog.stop
 
 
-CSV_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
-               "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
-               "left_arc_range", "passed"]
-
-
 def _write_csv(path: Path, rows: list[dict]) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="", encoding="utf-8") as fh:
-        fh.write(f"# {MARKER}: srbdesign verify, one row per record\n")
-        w = csv.DictWriter(fh, fieldnames=CSV_COLUMNS, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
+    from srbdesign.design.verification import RECORD_CSV_COLUMNS
+    from srbdesign.io.csvio import write_csv
+
+    write_csv(path, "srbdesign verify, one row per record", RECORD_CSV_COLUMNS, rows)
 
 
 def _fmt(v, spec):

@@ -23,9 +23,16 @@ def Err_d(D_irm: float, D_srb: float) -> float | None:
     return (D_irm / D_srb - 1.0) * 100.0 if D_srb > 0 else None
 
 
-def mean_max(values) -> dict:
-    """``{"mean": ..., "max": ...}`` of the values that are not None (None, None when none are)."""
+def mean_max_min(values) -> dict:
+    """``{"mean": ..., "max": ..., "min": ...}`` of the values that are not None (all None when
+    none are)."""
     vals = [v for v in values if v is not None]
     if not vals:
-        return {"mean": None, "max": None}
-    return {"mean": sum(vals) / len(vals), "max": max(vals)}
+        return {"mean": None, "max": None, "min": None}
+    return {"mean": sum(vals) / len(vals), "max": max(vals), "min": min(vals)}
+
+
+def mean_max(values) -> dict:
+    """``{"mean": ..., "max": ...}`` of the values that are not None (None, None when none are)."""
+    st = mean_max_min(values)
+    return {"mean": st["mean"], "max": st["max"]}

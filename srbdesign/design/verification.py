@@ -61,6 +61,12 @@ class RecordResult:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
+#: The columns of the per-record CSV tables (``verify --csv``, batch verify jobs).
+RECORD_CSV_COLUMNS = ("id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
+                      "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
+                      "left_arc_range", "passed")
+
+
 def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
                     keep_histories: bool = False) -> tuple[RecordResult, Response, Response]:
     """ARI-SRB (the bearing's beta) and IRM-SRB (beta = 0) on one record: (row, ari, irm)."""
@@ -90,15 +96,19 @@ def suite_value(peaks_g: Sequence[float], criterion: str) -> tuple[str, float]:
     return used, (sum(peaks_g) / len(peaks_g) if used == "mean" else max(peaks_g))
 
 
+def by_set(rows: Sequence[dict]) -> dict[str, list[dict]]:
+    """The rows of each record set (far-field, near-fault, other; by their ``set``) and ``all``,
+    sets without rows left out."""
+    groups = {name: [r for r in rows if r["set"] == name] for name in (*RECORD_SETS, "other")}
+    groups["all"] = list(rows)
+    return {name: rs for name, rs in groups.items() if rs}
+
+
 def suite_summary(rows: Sequence[dict], values: Sequence[str] = SUMMARY_VALUES) -> dict:
     """Per set (far-field, near-fault, other, all): the number of records and the mean and max
     of each of ``values`` (None where no record has one)."""
     out: dict[str, dict] = {}
-    groups = {name: [r for r in rows if r["set"] == name] for name in (*RECORD_SETS, "other")}
-    groups["all"] = list(rows)
-    for name, rs in groups.items():
-        if not rs:
-            continue
+    for name, rs in by_set(rows).items():
         out[name] = {"records": len(rs)}
         for key in values:
             st = mean_max(r.get(key) for r in rs)

@@ -9,7 +9,6 @@ output does not depend on the number of workers or on the order tasks finish.
 
 from __future__ import annotations
 
-import csv
 import os
 import shutil
 import traceback
@@ -22,6 +21,7 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
     OUTPUT_MARKER_FILE, Config, Job, config_from_dict, load_config,
 )
 from srbdesign.report.batch_figures import draw_figure, figure_specs
+from srbdesign.design.verification import RECORD_CSV_COLUMNS
 from srbdesign.errors import OutputExistsError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import MARKER
@@ -382,19 +382,10 @@ def _write_outputs(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
             jr.files[1:1] = _write_tables(out, jr)
 
 
-def _csv(path: Path, header_note: str, columns: list[str], rows: list[dict]) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="", encoding="utf-8") as fh:
-        fh.write(f"# {MARKER}: {header_note}\n")
-        w = csv.DictWriter(fh, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in columns})
+def _csv(path: Path, header_note: str, columns, rows: list[dict]) -> None:
+    from srbdesign.io.csvio import write_csv
 
-
-VERIFY_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
-                  "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
-                  "left_arc_range", "passed"]
+    write_csv(path, header_note, columns, rows, lineterminator="\n")
 
 
 def _write_tables(out: Path, jr: JobResult) -> list[str]:
@@ -407,7 +398,7 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify":
         p = t / f"{jr.name}_records.csv"
-        _csv(p, f"srbdesign run, job {jr.name}: one row per record", VERIFY_COLUMNS, d["records"])
+        _csv(p, f"srbdesign run, job {jr.name}: one row per record", RECORD_CSV_COLUMNS, d["records"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "analyze":
         p = t / f"{jr.name}.csv"

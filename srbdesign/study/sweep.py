@@ -248,23 +248,42 @@ def _peaks(res: dict) -> dict:
     return {k: res[k] for k in ("peak_acceleration_g", "peak_displacement_m", "left_arc_range", "model")}
 
 
-def _stats(vals) -> dict:
-    v = [x for x in vals if x is not None]
-    return {"mean": sum(v) / len(v) if v else None, "max": max(v) if v else None,
-            "min": min(v) if v else None}
-
-
 def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple[dict, dict]:
     """(document, plot data) of a sweep from the results of its tasks (task -> result).
 
-    ``record_info``: record key -> {id, set, number, pga_g, pgv_mps} (records sweeps).
+    ``record_info``: record key -> {id, set, pga_g, pgv_mps} (records sweeps).
     The plot data holds the loops (arrays, not for JSON) keyed like the document's points.
     """
+    sweep_doc = _head(job, record_info)
+    plot: dict[str, Any] = {"loops": {}, "baseline_loops": {}}
+    warnings: list[str] = []
+    for s in job["series"]:
+        sweep_doc["series"].append({"label": s["label"], "overrides": s["overrides"], "points": []})
+    for i, s, v, opts in _points(job):
+        base = _baseline_opts(job, opts)
+        if job.get("records") is None:
+            point = _harmonic_point(job, results, i, v, opts, base, plot, warnings)
+        else:
+            point = _records_point(job, results, record_info, i, v, opts, base, plot)
+        sweep_doc["series"][i]["points"].append(point)
+    if job.get("max_beta"):
+        for i, s in enumerate(job["series"]):
+            opts = merge_options(job["base"], s["overrides"])
+            task = max_beta_task(opts, _target_g(job, opts), job["beta_tol"], job["scan_step"], job["beta_max"])
+            sweep_doc["series"][i]["max_beta"] = results[task]
+            for w in results[task].get("warnings", []):
+                warnings.append(f"{s['label'] or 'max beta'}: {w}")
+    sweep_doc["warnings"] = warnings
+    return sweep_doc, plot
+
+
+def _head(job: dict, record_info: dict | None) -> dict:
+    """The sweep document before its points: parameter, values, excitation, bearing, baseline."""
     p = job["parameter"]
     compare = job.get("compare")
     records = job.get("records")
     base_txt = job.get("baseline")
-    doc: dict[str, Any] = {
+    return {
         "kind": "sweep",
         "parameter": p,
         "symbol": symbol(p),
@@ -283,73 +302,66 @@ def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple
         "series": [],
         "warnings": [],
     }
-    plot: dict[str, Any] = {"loops": {}, "baseline_loops": {}}
-    warnings: list[str] = []
-    for i, s in enumerate(job["series"]):
-        doc["series"].append({"label": s["label"], "overrides": s["overrides"], "points": []})
-    for i, s, v, opts in _points(job):
-        base = _baseline_opts(job, opts)
-        point: dict[str, Any] = {"value": v}
-        if records is None:
-            lw = _loops_wanted(job, v)
-            res = results[sim_task(opts, loops=lw)]
-            point.update(_peaks(res))
-            for w in res["warnings"]:
-                if w not in warnings:
-                    warnings.append(w)
-            if "loop" in res:
-                plot["loops"][(i, v)] = res["loop"]
-            if base is not None:
-                b = results[sim_task(base, loops=lw)]
-                point["baseline"] = _peaks(b)
-                if "loop" in b:
-                    plot["baseline_loops"][(i, v)] = b["loop"]
-                if compare:
-                    point.update(_indices(compare, res["peak_acceleration_g"], res["peak_displacement_m"],
-                                          b["peak_acceleration_g"], b["peak_displacement_m"]))
-        else:
-            rows = []
-            for rk in records:
-                lw = rk in job.get("loops_record_keys", ())
-                res = results[sim_task(opts, rk, loops=lw)]
-                row = {**record_info[rk], **{k: res[k] for k in ("peak_acceleration_g", "peak_displacement_m",
-                                                                  "left_arc_range")}}
-                if "loop" in res:
-                    plot["loops"][(i, v, rk)] = res["loop"]
-                if base is not None:
-                    b = results[sim_task(base, rk, loops=lw)]
-                    row["baseline_peak_acceleration_g"] = b["peak_acceleration_g"]
-                    row["baseline_peak_displacement_m"] = b["peak_displacement_m"]
-                    if "loop" in b:
-                        plot["baseline_loops"][(i, rk)] = b["loop"]
-                    if compare:
-                        row.update(_indices(compare, res["peak_acceleration_g"], res["peak_displacement_m"],
-                                            b["peak_acceleration_g"], b["peak_displacement_m"]))
-                rows.append(row)
-            point["records"] = rows
-            point["summary"] = _record_summary(rows, compare)
-        doc["series"][i]["points"].append(point)
-    if job.get("max_beta"):
-        for i, s in enumerate(job["series"]):
-            opts = merge_options(job["base"], s["overrides"])
-            task = max_beta_task(opts, _target_g(job, opts), job["beta_tol"], job["scan_step"], job["beta_max"])
-            doc["series"][i]["max_beta"] = results[task]
-            for w in results[task].get("warnings", []):
-                warnings.append(f"{s['label'] or 'max beta'}: {w}")
-    doc["warnings"] = warnings
-    return doc, plot
+
+
+def _compared(job: dict, res: dict, b: dict) -> dict:
+    """The indices of ``compare`` (eqs 17, 18 or 23, 24) of a result against its baseline."""
+    if not job.get("compare"):
+        return {}
+    return _indices(job["compare"], res["peak_acceleration_g"], res["peak_displacement_m"],
+                    b["peak_acceleration_g"], b["peak_displacement_m"])
+
+
+def _harmonic_point(job: dict, results: dict, i: int, v: float, opts: dict, base: dict | None,
+                    plot: dict, warnings: list) -> dict:
+    """One grid point under the harmonic: peaks, the baseline's, indices; loops into ``plot``."""
+    point: dict[str, Any] = {"value": v}
+    lw = _loops_wanted(job, v)
+    res = results[sim_task(opts, loops=lw)]
+    point.update(_peaks(res))
+    for w in res["warnings"]:
+        if w not in warnings:
+            warnings.append(w)
+    if "loop" in res:
+        plot["loops"][(i, v)] = res["loop"]
+    if base is not None:
+        b = results[sim_task(base, loops=lw)]
+        point["baseline"] = _peaks(b)
+        if "loop" in b:
+            plot["baseline_loops"][(i, v)] = b["loop"]
+        point.update(_compared(job, res, b))
+    return point
+
+
+def _records_point(job: dict, results: dict, record_info: dict, i: int, v: float, opts: dict,
+                   base: dict | None, plot: dict) -> dict:
+    """One grid point over records: a row per record and the per-set summary."""
+    rows = []
+    for rk in job["records"]:
+        lw = rk in job.get("loops_record_keys", ())
+        res = results[sim_task(opts, rk, loops=lw)]
+        row = {**record_info[rk], **{k: res[k] for k in ("peak_acceleration_g", "peak_displacement_m",
+                                                          "left_arc_range")}}
+        if "loop" in res:
+            plot["loops"][(i, v, rk)] = res["loop"]
+        if base is not None:
+            b = results[sim_task(base, rk, loops=lw)]
+            row["baseline_peak_acceleration_g"] = b["peak_acceleration_g"]
+            row["baseline_peak_displacement_m"] = b["peak_displacement_m"]
+            if "loop" in b:
+                plot["baseline_loops"][(i, rk)] = b["loop"]
+            row.update(_compared(job, res, b))
+        rows.append(row)
+    return {"value": v, "records": rows, "summary": _record_summary(rows, job.get("compare"))}
 
 
 def _record_summary(rows: list[dict], compare: str | None) -> dict:
     """Mean / max / min of peaks and indices per record set and over all."""
-    out: dict[str, dict] = {}
+    from srbdesign.design.indices import mean_max_min
+    from srbdesign.design.verification import by_set
+
     keys = ["peak_acceleration_g", "peak_displacement_m"]
     if compare:
         keys += list(COMPARE[compare][:2])
-    groups = {name: [r for r in rows if r["set"] == name] for name in ("far-field", "near-fault", "other")}
-    groups["all"] = rows
-    for name, rs in groups.items():
-        if not rs:
-            continue
-        out[name] = {"records": len(rs), **{k: _stats([r.get(k) for r in rs]) for k in keys}}
-    return out
+    return {name: {"records": len(rs), **{k: mean_max_min(r.get(k) for r in rs) for k in keys}}
+            for name, rs in by_set(rows).items()}

@@ -1,0 +1,25 @@
+"""CSV tables: a ``# srbdesign ...`` marker line, a header and one row per mapping (keys not
+among the columns ignored; None written as an empty field)."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence
+
+from srbdesign.io.files import MARKER
+
+
+def write_csv(path: Path, note: str, columns: Sequence[str], rows: Iterable[Mapping],
+              lineterminator: str = "\r\n") -> None:
+    """Write ``rows`` under the marker line ``# <marker>: <note>`` (its folder is created).
+    ``lineterminator`` ends the header and rows (the marker line ends with ``\\n``)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="", encoding="utf-8") as fh:
+        fh.write(f"# {MARKER}: {note}\n")
+        w = csv.DictWriter(fh, fieldnames=list(columns), extrasaction="ignore",
+                           lineterminator=lineterminator)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in columns})
