@@ -63,7 +63,7 @@ def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True
 def harmonic_info(exc: Harmonic) -> dict:
     """The ``excitation`` block of an eq (16) analysis (edge units)."""
     return {"kind": "harmonic (eq 16)", "A_g_g": round(exc.A_g / G, 12), "T_g_s": exc.T_g, "T_0_s": exc.ramp_time,
-            "T_s": exc.duration, "samples_per_cycle": exc.samples_per_cycle}
+            "T_s": exc.duration, "samples_per_cycle": exc.samples_per_cycle, "exact": exc.exact}
 
 
 def excitation_info(record: Record) -> dict:

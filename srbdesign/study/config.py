@@ -33,10 +33,11 @@ from typing import Any, Callable
 from srbdesign.errors import ConfigError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.options import (
-    BEARING_KEYS, BETA_SEARCH_DEFAULTS, INVALID, OPTIONS, POS_G, BadValue as _Bad, as_number, boolean,
-    choice, gear_radii, integer, num, str_list, text,
+    BEARING_KEYS, BETA_SEARCH_DEFAULTS, DESIGN_CHECK_OPTIONS, INVALID, OPTIONS, POS_G, BadValue as _Bad,
+    as_number, boolean, choice, gear_radii, integer, num, str_list, text,
 )
 from srbdesign.study import sweep as sw
+from srbdesign.study.floor_block import floor_modes
 from srbdesign.study.records import RecordResolver
 
 KINDS = ("size", "verify", "analyze", "sweep")
@@ -61,11 +62,15 @@ BETA_SEARCH_KEYS: dict[str, Callable] = _checks("beta_tol", "beta_max", "scan_st
 #: Options of the harmonic check when a job sizes (size jobs, verify jobs sizing first).
 SIZING_KEYS = _checks("pga", "target", "period", "ramp_time", "duration", "slope_step")
 
+#: issue 11: property bounds and the displacement capacity (as in design files)
+CHECK_OPTION_KEYS = _checks(*DESIGN_CHECK_OPTIONS)
+
 SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"}, **SIZING_KEYS,
-             **BETA_SEARCH_KEYS, "gear_radii": gear_radii, **_checks("flywheel_mass")}
+             **BETA_SEARCH_KEYS, "gear_radii": gear_radii, **_checks("flywheel_mass"), **CHECK_OPTION_KEYS}
 VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list, "design": text,
                **SIZING_KEYS, **_checks("beta_max", "tolerance", "criterion"), "adjust": boolean,
-               **_checks("beta_tol"), "record_figures": boolean}
+               **_checks("beta_tol"), "record_figures": boolean, "floor": None, **CHECK_OPTION_KEYS,
+               **_checks("residual_limit"), "gear_radii": gear_radii}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
@@ -349,6 +354,12 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
             job.records, job.missing, job.record_warnings = recs
             if not job.records:
                 col.bad(where["records"], o["records"], "at least one available record")
+    if "floor" in o:
+        modes = floor_modes(col, where["floor"], o["floor"], _check_value)
+        if modes is not None and job.records:
+            from srbdesign.design.floor import floor_records
+
+            job.records = floor_records(job.records, modes)
     if "design" in o:
         ref = o["design"]
         if size_jobs is not None and ref in size_jobs:

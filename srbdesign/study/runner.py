@@ -29,8 +29,9 @@ from srbdesign.io.files import MARKER
 # --- tasks -------------------------------------------------------------------------------------
 
 def record_key(rec) -> str:
-    """Registry key of a (possibly scaled) record."""
-    return f"{rec.path or rec.name}|{rec.metadata.get('scale_factor', 1.0)!r}"
+    """Registry key of a (possibly scaled, possibly floor) record."""
+    floor = f"|floor {rec.metadata['modes']}" if "modes" in rec.metadata else ""
+    return f"{rec.path or rec.name}|{rec.metadata.get('scale_factor', 1.0)!r}{floor}"
 
 
 def record_columns(rec) -> dict:
@@ -101,11 +102,12 @@ def _dispatch(task):
 
 def _size_options(o: dict):
     from srbdesign.design.sizing import SizeOptions
+    from srbdesign.options import DESIGN_CHECK_OPTIONS
 
     return SizeOptions(**{k: o.get(k) for k in (
         "pga", "target", "mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
         "arc_range", "roller_mass_ratio", "period", "ramp_time", "duration", "slope_step", "beta_tol",
-        "beta_max", "scan_step", "gear_radii", "flywheel_mass")})
+        "beta_max", "scan_step", "gear_radii", "flywheel_mass", *DESIGN_CHECK_OPTIONS)})
 
 
 def _run_job(payload: dict) -> dict:
@@ -114,7 +116,7 @@ def _run_job(payload: dict) -> dict:
 
     kind, o = payload["kind"], payload["options"]
     if kind == "size":
-        design = size_design(_size_options(o), keep_responses=True)
+        design = size_design(_size_options(o))
         return {"doc": design.to_dict(), "plot": {"loops": _size_loops(design)}}
     if kind == "verify":
         return _run_verify(payload)
@@ -139,21 +141,27 @@ def _run_job(payload: dict) -> dict:
 
 
 def _size_loops(design) -> dict:
-    """Loops (last 3 cycles) of the harmonic check at the design beta and at beta = 0 (the
-    sizing runs, kept by ``size_design(..., keep_responses=True)``)."""
-    T_g = design.harmonic_check.T_g_s
-    return {label: sw.last_cycles(r, T_g) for label, r in design.responses.items()}
+    """Loops (last 3 cycles) of the harmonic check at the design beta and at beta = 0.
+
+    Run again with histories: the sizing runs keep peaks only, and keeping their histories
+    would change the search's peaks in the last digits (the history samples split the steps)."""
+    from srbdesign.core.integrator import simulate
+
+    b = design.model()
+    exc = design.harmonic_check.excitation()
+    return {label: sw.last_cycles(simulate(b.with_beta(beta), exc), exc.T_g)
+            for label, beta in (("ARI", b.beta), ("IRM", 0.0))}
 
 
 def _run_verify(payload: dict) -> dict:
     from srbdesign.design import Design, resolve_design, size_design, verify_records
     from srbdesign.design.overrides import SIZING_OPTIONS
-    from srbdesign.options import BEARING_OPTIONS, OPTIONS
+    from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_OPTIONS, OPTIONS
 
     o = payload["options"]
     source = payload["design"]
     notes: list[str] = []
-    options = {k: o.get(k) for k in (*BEARING_OPTIONS, "target", "pga")}
+    options = {k: o.get(k) for k in (*BEARING_OPTIONS, "target", "pga", *DESIGN_CHECK_OPTIONS)}
     given = None
     if "size_job" in source:
         given = size_design(_size_options(source["options"]))
@@ -167,7 +175,8 @@ def _run_verify(payload: dict) -> dict:
         criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
         beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
         warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
-        missing=tuple(payload["missing"]))
+        missing=tuple(payload["missing"]), residual_limit=o.get("residual_limit"),
+        gear_radii=o.get("gear_radii"))
     verify_doc = result.to_dict()
     for row in verify_doc["records"]:
         if row.get("path"):
