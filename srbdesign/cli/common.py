@@ -30,15 +30,25 @@ err_console = Console(stderr=True, width=_width())
 
 
 def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:
-    """Decorator for typer commands: SrbdesignError -> message on stderr, exit code 1."""
+    """Decorator for typer commands: SrbdesignError -> message on stderr, exit code 1. So do the
+    failures of the machine rather than the input (MemoryError, an OSError such as an
+    unwritable or vanished path): one ``Error:`` line, never a traceback."""
 
     @functools.wraps(fn)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         try:
             return fn(*args, **kwargs)
         except SrbdesignError as exc:
-            typer.echo(f"Error: {exc}", err=True)
-            raise typer.Exit(code=1) from None
+            message = str(exc)
+        except MemoryError:
+            message = ("out of memory: the request is larger than this machine can hold; reduce "
+                       "it (duration, samples per cycle, periods, points), or lower "
+                       "$SRBDESIGN_MAX_MEMORY_MB so that srbdesign refuses it before allocating")
+        except OSError as exc:
+            where = f"{exc.filename}: " if exc.filename else ""
+            message = f"{where}{exc.strerror or exc}"
+        typer.echo(f"Error: {message}", err=True)
+        raise typer.Exit(code=1) from None
 
     return wrapper
 
@@ -53,7 +63,8 @@ from typing import Annotated, Optional  # noqa: E402
 
 from srbdesign.options import OPTIONS  # noqa: E402
 
-_TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str}
+_TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str,
+          "angles": str, "bearing_y": str}
 
 
 def option(name: str, help: str | None = None):
@@ -72,6 +83,10 @@ ArcRadiusOpt = option("arc_radius")
 ArcRangeOpt = option("arc_range")
 RollerMassOpt = option("roller_mass_ratio")
 BetaOpt = option("beta")
+AngleOpt = option("angle")
+AnglesOpt = option("angles")
+BearingYOpt = option("bearing_y")
+BidirectionalOpt = Annotated[bool, typer.Option(OPTIONS["bidirectional"].flag, help=OPTIONS["bidirectional"].help)]
 FrictionBoundsOpt = option("friction_bounds")
 InertanceBoundsOpt = option("inertance_bounds")
 CapacityOpt = option("capacity")

@@ -13,6 +13,8 @@ from typing import Any, Mapping, Sequence
 
 from srbdesign.core.checks import RestoringForceCheck, inerter_demand
 from srbdesign.core.models import PropertyCase, property_cases
+# the top-level keys of the design checks: one list, in the design-file schema
+from srbdesign.io.design_check import SIZING_CHECK_KEYS  # noqa: F401
 
 #: Said wherever the restoring-force check is shown (issue 11).
 CONSTANT_FORCE_NOTE = (
@@ -167,10 +169,6 @@ def check_rows(*, accelerations: Sequence[tuple[str, float]], limit_g: float,
 
 
 
-#: Top-level keys of a design document that describe the checks of its sizing run.
-SIZING_CHECK_KEYS = ("beta_interval", "cases", "governing", "required_capacity_m", "restoring_force",
-                     "peak_inerter_force_N", "peak_relative_velocity_mps", "flywheel_torque_Nm",
-                     "flywheel_speed_rad_s", "design_checks")
 
 
 @dataclass(frozen=True)

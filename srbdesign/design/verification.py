@@ -118,6 +118,22 @@ VERIFY_CSV_COLUMNS = RECORD_CSV_COLUMNS + ("scale_factor", "residual_displacemen
                                            "displacement_ratio", "peak_inerter_force_N")
 
 
+def record_result(ari: Response, irm: Response, *, id: str, set: str, pga_g: float, pgv_mps: float,
+                  path: str | None, passed: bool, residual_displacement_m: float | None,
+                  **checks: Any) -> RecordResult:
+    """The row of one record (or one layer of a pair) from its ARI-SRB and IRM-SRB responses;
+    ``checks``: the design-check fields of :class:`RecordResult` (cases, displacement ratio, ...)."""
+    return RecordResult(
+        id=id, set=set, pga_g=pga_g, pgv_mps=pgv_mps,
+        peak_acceleration_g=ari.peak_acceleration_g, peak_displacement_m=ari.peak_displacement,
+        irm_peak_acceleration_g=irm.peak_acceleration_g, irm_peak_displacement_m=irm.peak_displacement,
+        R_a_pct=R_a(ari.peak_acceleration, irm.peak_acceleration),
+        R_d_pct=R_d(ari.peak_displacement, irm.peak_displacement),
+        left_arc_range=ari.left_arc_range, irm_left_arc_range=irm.left_arc_range,
+        residual_displacement_m=residual_displacement_m, path=path, passed=passed, **checks,
+    )
+
+
 def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
                     keep_histories: bool = False,
                     checks: RecordChecks = RecordChecks()) -> tuple[RecordResult, Response, Response]:
@@ -135,14 +151,9 @@ def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
     passed = (all(c.peak_acceleration_g <= limit_g for c in cases) and (ratio is None or ratio <= 1.0)
               and (checks.residual_limit_m is None
                    or (residual is not None and residual <= checks.residual_limit_m)))
-    row = RecordResult(
-        id=record.name, set=record_set(record), pga_g=record.pga_g, pgv_mps=record.pgv_mps,
-        peak_acceleration_g=ari.peak_acceleration_g, peak_displacement_m=ari.peak_displacement,
-        irm_peak_acceleration_g=irm.peak_acceleration_g, irm_peak_displacement_m=irm.peak_displacement,
-        R_a_pct=R_a(ari.peak_acceleration, irm.peak_acceleration),
-        R_d_pct=R_d(ari.peak_displacement, irm.peak_displacement),
-        left_arc_range=ari.left_arc_range, irm_left_arc_range=irm.left_arc_range,
-        residual_displacement_m=residual, path=record.path, passed=passed,
+    row = record_result(
+        ari, irm, id=record.name, set=record_set(record), pga_g=record.pga_g, pgv_mps=record.pgv_mps,
+        path=record.path, passed=passed, residual_displacement_m=residual,
         scale_factor=float(record.metadata.get("scale_factor", 1.0)),
         cases=cases, governing=governing(cases), displacement_ratio=ratio,
         inerter=InerterForce.worst([f for _, _, f in runs]),
@@ -357,7 +368,8 @@ class Verification:
         return doc
 
 
-def _check_inputs(records: Sequence[Record], target_g: float | None, tolerance: float, criterion: str) -> None:
+def check_inputs(records: Sequence, target_g: float | None, tolerance: float, criterion: str) -> None:
+    """The target, tolerance and criterion of a verification, and at least one record (or pair)."""
     from srbdesign.errors import InputError
 
     if target_g is None:
@@ -404,7 +416,7 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     """
     from srbdesign.design.overrides import with_beta
 
-    _check_inputs(records, design.target_g, tolerance, criterion)
+    check_inputs(records, design.target_g, tolerance, criterion)
     if residual_limit is not None:
         require_number("--residual-limit", residual_limit, "m")
     bearing = design.model()

@@ -1,5 +1,5 @@
 """CSV tables: a ``# srbdesign ...`` marker line, a header and one row per mapping (keys not
-among the columns ignored; None written as an empty field)."""
+among the columns ignored; None written as an empty field), written atomically."""
 
 from __future__ import annotations
 
@@ -7,16 +7,15 @@ import csv
 from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
-from srbdesign.io.files import MARKER
+from srbdesign.io.files import MARKER, atomic_open
 
 
-def write_csv(path: Path, note: str, columns: Sequence[str], rows: Iterable[Mapping],
-              lineterminator: str = "\r\n") -> None:
-    """Write ``rows`` under the marker line ``# <marker>: <note>`` (its folder is created).
-    ``lineterminator`` ends the header and rows (the marker line ends with ``\\n``)."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="", encoding="utf-8") as fh:
+def write_table(path: Path, note: str, columns: Sequence[str], rows: Iterable[Mapping],
+                lineterminator: str = "\r\n") -> None:
+    """Write ``rows`` under the marker line ``# <marker>: <note>`` (see
+    :func:`srbdesign.io.files.atomic_open`). ``lineterminator`` ends the header and the rows
+    (the marker line ends with ``\\n``)."""
+    with atomic_open(path, newline="") as fh:
         fh.write(f"# {MARKER}: {note}\n")
         w = csv.DictWriter(fh, fieldnames=list(columns), extrasaction="ignore",
                            lineterminator=lineterminator)

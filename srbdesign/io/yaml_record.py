@@ -24,7 +24,7 @@ import numpy as np
 import yaml
 
 from srbdesign.errors import ParameterError, RecordFormatError
-from srbdesign.io.files import atomic_write_text
+from srbdesign.io.files import atomic_write
 from srbdesign.io.record import Record, read_text
 from srbdesign.io.yamlio import parse_yaml
 from srbdesign.units import G
@@ -230,4 +230,4 @@ def write_yaml_record(record: Record, path: str | Path, units: str = "g", commen
     if meta:
         body["metadata"] = meta
     head = "" if comment is None else f"# {comment}\n"
-    atomic_write_text(path, head + yaml.safe_dump(body, sort_keys=False, default_flow_style=None))
+    atomic_write(path, head + yaml.safe_dump(body, sort_keys=False, default_flow_style=None))

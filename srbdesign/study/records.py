@@ -8,6 +8,30 @@ from pathlib import Path
 from srbdesign.io.catalog import normalise_id
 
 
+#: Keys of verify jobs that need record pairs, and keys not available for pairs (yet).
+PAIR_ONLY_KEYS = ("angle", "angles", "y")
+NOT_FOR_PAIRS = ("adjust", "friction_bounds", "inertance_bounds", "residual_limit", "gear_radii", "floor")
+
+
+def is_pair_job(opts: dict) -> bool:
+    """A verify job on record pairs: ``bidirectional: true`` or a record ``A+B``."""
+    return bool(opts.get("bidirectional")) or any("+" in str(spec) for spec in opts.get("records", ()))
+
+
+def check_pair_keys(col, where: dict, opts: dict, pairs: bool) -> None:
+    """Report keys that need pairs (``pairs`` False) or that pairs do not take (``pairs`` True)."""
+    if not pairs:
+        for key in PAIR_ONLY_KEYS:
+            if key in opts:
+                col.bad(where[key], opts[key], "only with record pairs (records: [A+B] or bidirectional: true)")
+        return
+    for key in NOT_FOR_PAIRS:
+        if key in opts and opts[key] not in (False, None):
+            col.bad(where[key], opts[key], "not available for record pairs yet (leave it out)")
+    if "angle" in opts and "angles" in opts:
+        col.bad(where["angles"], opts["angles"], "either angle or angles, not both")
+
+
 class RecordResolver:
     """Resolve record specs once per (directory, spec); relative directories against the config's folder."""
 
@@ -69,4 +93,16 @@ class RecordResolver:
         present = {r.name for r in records}
         return records, [m for m in missing if m not in present], warnings
 
+    def resolve_pairs(self, col, path: str, specs: list[str], opts: dict):
+        """(record pairs, warnings) of ``A+B`` specs (and, with ``bidirectional``, plain specs
+        paired with their ``X-pair`` files), or None after adding the problem."""
+        from srbdesign.errors import InputError
+        from srbdesign.io.pairs import resolve_pairs
 
+        try:
+            found = resolve_pairs(specs, self.directory(opts), bidirectional=bool(opts.get("bidirectional")),
+                                  scale_pga=opts.get("scale_pga"))
+        except InputError as err:
+            col.add(path, str(err))
+            return None
+        return found.pairs, found.warnings

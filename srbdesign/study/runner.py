@@ -10,7 +10,6 @@ output does not depend on the number of workers or on the order tasks finish.
 from __future__ import annotations
 
 import os
-import shutil
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,9 +21,10 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
 )
 from srbdesign.report.batch_figures import draw_figure, figure_specs
 from srbdesign.design.verification import RECORD_CSV_COLUMNS
-from srbdesign.errors import OutputExistsError, SrbdesignError
+from srbdesign.errors import ConfigError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
-from srbdesign.io.files import MARKER
+from srbdesign.io.files import atomic_write
+from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
 # --- tasks -------------------------------------------------------------------------------------
 
@@ -157,6 +157,7 @@ def _run_verify(payload: dict) -> dict:
     from srbdesign.design import Design, resolve_design, size_design, verify_records
     from srbdesign.design.overrides import SIZING_OPTIONS
     from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_OPTIONS, OPTIONS
+    from srbdesign.study.records import is_pair_job
 
     o = payload["options"]
     source = payload["design"]
@@ -170,6 +171,8 @@ def _run_verify(payload: dict) -> dict:
         given = Design.from_dict(source["design_file"])
     sizing = {k: o.get(k) for k in SIZING_OPTIONS}
     checked, overridden, more = resolve_design(given, options, sizing)
+    if is_pair_job(o):
+        return _run_verify_pairs(payload, checked, overridden, notes + more)
     result = verify_records(
         checked, payload["records"], tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
@@ -189,6 +192,29 @@ def _run_verify(payload: dict) -> dict:
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
                       "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
     return {"doc": verify_doc, "plot": {"loops": loops}}
+
+
+def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
+    """A verify job on record pairs (issue 12): the pass rule on the resultant."""
+    from srbdesign.design.bidirectional import orientations_deg, verify_pairs
+    from srbdesign.options import OPTIONS
+
+    o = payload["options"]
+    angles_deg, sweep = orientations_deg(o.get("angle"), o.get("angles"))
+    result, worst = verify_pairs(
+        checked, payload["records"], angles_deg=angles_deg, sweep=sweep, bearing_y=o.get("y"),
+        tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
+        criterion=o.get("criterion", OPTIONS["criterion"].default),
+        keep_histories=payload["record_figures"], warnings=notes,
+        design_source=payload["design_source"], overridden=tuple(overridden))
+    doc = result.to_dict()
+    for row in doc["records"]:
+        for layer in row["layers"].values():
+            if layer.get("path"):
+                layer["path"] = os.path.relpath(layer["path"], payload["base"])
+    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
+                     "beta": result.design.beta}
+    return {"doc": doc, "plot": {"loops": {}, "pairs": worst if payload["record_figures"] else {}}}
 
 
 # --- running -----------------------------------------------------------------------------------
@@ -264,24 +290,6 @@ def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | N
     return results
 
 
-def prepare_output(out: Path, force: bool = False) -> None:
-    """Create ``out`` (marked as srbdesign's); refuse a non-empty folder srbdesign did not write.
-    A folder srbdesign wrote gets its jobs/, tables/ and figures/ cleared (no stale results)."""
-    out = Path(out)
-    marker = out / OUTPUT_MARKER_FILE
-    if out.exists():
-        if not out.is_dir():
-            raise OutputExistsError(f"{out}: exists and is not a folder")
-        if any(out.iterdir()) and not marker.is_file() and not force:
-            raise OutputExistsError(f"{out}: folder exists, is not empty and was not written by "
-                                    "srbdesign; not writing into it (choose another --out, or pass --force)")
-        for sub in ("jobs", "tables", "figures"):
-            if (out / sub).is_dir():
-                shutil.rmtree(out / sub)
-    out.mkdir(parents=True, exist_ok=True)
-    marker.write_text(f"{MARKER} (srbdesign run): results folder\n", encoding="utf-8")
-
-
 def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 progress: Callable[[str, int, int], None] | None = None) -> list[list[JobResult]]:
     """Run every job of every config; write the results into ``outs`` (one folder per config).
@@ -289,14 +297,17 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
     ``progress(stage, done_increment, total)`` is called as tasks finish.
     Returns, per config, its job results (in config order).
     """
+    from srbdesign.io.pairs import RecordPair
     from srbdesign.report import document as report_mod
 
     registry: dict = {}
     plans: list[tuple[Config, Job, list]] = []
     for cfg in configs:
+        check_table_names(cfg)
         for job in cfg.jobs:
-            for r in job.records:
-                registry[record_key(r)] = (r.name, r.dt_s, r.acceleration_mps2)
+            for item in job.records:
+                for r in ((item.first, item.second) if isinstance(item, RecordPair) else (item,)):
+                    registry[record_key(r)] = (r.name, r.dt_s, r.acceleration_mps2)
             plans.append((cfg, job, _job_tasks(cfg, job)))
     unique: list = []
     index: dict = {}
@@ -385,16 +396,16 @@ def _write_outputs(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
         path = out / "jobs" / f"{jr.name}.json"
         body = jr.doc if jr.status == "ok" else {"name": jr.name, "kind": jr.kind, "status": "error",
                                                   "error": jr.error}
-        path.write_text(dumps_json(body) + "\n", encoding="utf-8")
+        atomic_write(path, dumps_json(body) + "\n")
         jr.files.insert(0, f"jobs/{jr.name}.json")
         if jr.status == "ok":
             jr.files[1:1] = _write_tables(out, jr)
 
 
 def _csv(path: Path, header_note: str, columns, rows: list[dict]) -> None:
-    from srbdesign.io.csvio import write_csv
+    from srbdesign.io.csvio import write_table
 
-    write_csv(path, header_note, columns, rows, lineterminator="\n")
+    write_table(path, header_note, columns, rows, lineterminator="\n")
 
 
 def _write_tables(out: Path, jr: JobResult) -> list[str]:
@@ -404,6 +415,12 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
         p = t / f"{jr.name}_beta_search.csv"
         _csv(p, f"srbdesign run, job {jr.name}: beta search (harmonic runs in order)",
              ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible"], d["beta_search"]["trace"])
+        files.append(f"tables/{p.name}")
+    elif jr.kind == "verify" and d.get("bidirectional"):
+        from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS
+
+        p = t / f"{jr.name}_records.csv"
+        _csv(p, f"srbdesign run, job {jr.name}: one row per record pair", PAIR_CSV_COLUMNS, d["records"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify":
         p = t / f"{jr.name}_records.csv"
@@ -463,6 +480,27 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
     return files
 
 
+#: the tables each kind of job may write, as suffixes of the job's name (see _write_tables)
+TABLE_SUFFIXES = {"size": ("_beta_search",), "verify": ("_records",), "analyze": ("",),
+                  "sweep": ("", "_max_beta", "_spectra")}
+
+
+def check_table_names(cfg: Config) -> None:
+    """Refuse a config where two jobs would write the same ``tables/*.csv`` (jobs ``v`` and
+    ``v_records``: one would overwrite the other), naming both jobs."""
+    owner: dict[str, str] = {}
+    problems = []
+    for job in cfg.jobs:
+        for suffix in TABLE_SUFFIXES.get(job.kind, ()):
+            name = f"{job.name}{suffix}.csv"
+            if name in owner and owner[name] != job.name:
+                problems.append(f"jobs {owner[name]!r} and {job.name!r} would both write tables/{name}; "
+                                "rename one of them")
+            owner.setdefault(name, job.name)
+    if problems:
+        raise ConfigError(problems, cfg.path)
+
+
 def exit_code(jrs: list[JobResult]) -> int:
     """0 when every job ran and every verify job passed, else 1."""
     return 0 if all(j.status == "ok" and j.passed is not False for j in jrs) else 1
@@ -494,6 +532,7 @@ def _write_summary(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
     body = {"config": cfg.path.name, "name": cfg.name, "title": cfg.title, "ok": code == 0,
             "exit_code": code, "jobs": jobs,
             "report": ["report.md", "report.html"]}
-    (out / "summary.json").write_text(dumps_json(body) + "\n", encoding="utf-8")
+    write_manifest(out, [*body["report"], *(f for j in jrs for f in j.files)])
+    atomic_write(out / "summary.json", dumps_json(body) + "\n")  # last: only a finished run has one
 
 
