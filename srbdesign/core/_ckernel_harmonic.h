@@ -54,6 +54,15 @@ typedef struct {
     double T_0; /* ramp duration [s] (0: none) */
 } srb_harmonic;
 
+/* sizeof of the interface structs, 0 srb_problem, 1 srb_result, 2 srb_harmonic (checked by
+ * _kernel.py on load with srb_abi_version) */
+SRB_EXPORT int64_t srb_struct_size(int64_t which)
+{
+    return (which == 0) ? (int64_t)sizeof(srb_problem)
+         : (which == 1) ? (int64_t)sizeof(srb_result)
+         : (which == 2) ? (int64_t)sizeof(srb_harmonic) : -1;
+}
+
 /* eq (16) at time t */
 static inline double harmonic_f(const srb_harmonic *hm, double t)
 {
@@ -98,13 +107,21 @@ static double poly_refine(const double *g, int n, double lo, double hi)
     return hi;
 }
 
-/* First tau in (lo, hi] with g(tau) <= 0, or -1; g(lo) is taken as >= 0. */
+/* First tau in (lo, hi] with g(tau) <= 0, or -1; g(lo) is taken as >= 0.
+ * From lo = 0 a cheap test first: g0 + g1 tau - sum_k>=2 |g_k| tau^k <= g(tau) is concave, so
+ * where it is positive at both ends (with a margin for round-off) g has no root at all. */
 static double poly_first_root(const double *g, int n, double lo, double hi)
 {
-    double L = 0.0, hp = 1.0;
+    double L = 0.0, tail = 0.0, hp = 1.0;
     for (int k = 2; k < n; k++) {
         L += (double)(k * (k - 1)) * fabs(g[k]) * hp;
+        tail += fabs(g[k]) * hp;
         hp *= hi;
+    }
+    if (lo == 0.0 && g[0] > 0.0) {
+        double lin = g[0] + g[1] * hi, tail_h = tail * hi * hi;
+        if (lin - tail_h > 1e-14 * (g[0] + fabs(g[1]) * hi + tail_h))
+            return -1.0;
     }
     double a = lo, ga = py_max(poly_at(g, n, lo), 0.0), da = dpoly_at(g, n, lo);
     double floor_step = 1e-15 * py_max(hi, 1e-300);
@@ -240,7 +257,7 @@ static void harmonic_stick(const srb_problem *p, const double *F, int n, const s
         e->a_left = q->ag_end;
     } else {
         e->kind = END_BREAKAWAY;
-        e->tn = (tau >= q->hr) ? q->te : s->tc + tau;
+        e->tn = (tau >= q->hr) ? q->te : event_time(s->tc, tau, q->te);
         e->a_left = poly_at(F, n, tau);
     }
 }
@@ -320,7 +337,7 @@ static void harmonic_slip(const srb_problem *p, double w2, const double *F, int 
     I *= tau;
     r->W_in -= p->c * I;
     r->E_f += p->F_D * fabs(e->xn - s->x);
-    e->tn = (e->kind == END_NONE) ? q->te : s->tc + tau;
+    e->tn = (e->kind == END_NONE) ? q->te : event_time(s->tc, tau, q->te);
 }
 
 /*

@@ -21,6 +21,7 @@ from srbdesign.core._pykernel import (
     END_NONE,
     END_VELOCITY_ZERO,
     _apply_event,
+    _event_time,
     _overshoot,
     _Problem,
     _Result,
@@ -75,11 +76,20 @@ def _poly_refine(g, n, lo, hi):
 
 
 def _poly_first_root(g, n, lo, hi):
-    """First tau in (lo, hi] with g(tau) <= 0, or -1; g(lo) is taken as >= 0."""
-    L, hp = 0.0, 1.0
+    """First tau in (lo, hi] with g(tau) <= 0, or -1; g(lo) is taken as >= 0.
+
+    From lo = 0 a cheap test first: g0 + g1 tau - sum_k>=2 |g_k| tau^k <= g(tau) is concave, so
+    where it is positive at both ends (with a margin for round-off) g has no root at all.
+    """
+    L, tail, hp = 0.0, 0.0, 1.0
     for k in range(2, n):
         L += float(k * (k - 1)) * abs(g[k]) * hp
+        tail += abs(g[k]) * hp
         hp *= hi
+    if lo == 0.0 and g[0] > 0.0:
+        lin, tail_h = g[0] + g[1] * hi, tail * hi * hi
+        if lin - tail_h > 1e-14 * (g[0] + abs(g[1]) * hi + tail_h):
+            return -1.0
     a, ga, da = lo, max(_poly_at(g, n, lo), 0.0), _dpoly_at(g, n, lo)
     floor_step = 1e-15 * max(hi, 1e-300)
     for _ in range(100000):
@@ -182,7 +192,7 @@ def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r):
     r.peak_a, r.t_peak_a = _poly_peak(F, n, tend, _poly_at(F, n, tend), tc, r.peak_a, r.t_peak_a)
     if tau < 0.0:
         return END_NONE, te, x, 0.0, ag_end, 0.0, 0
-    return END_BREAKAWAY, (te if tau >= hr else tc + tau), x, 0.0, _poly_at(F, n, tau), 0.0, snew
+    return END_BREAKAWAY, (te if tau >= hr else _event_time(tc, tau, te)), x, 0.0, _poly_at(F, n, tau), 0.0, snew
 
 
 def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r):
@@ -238,7 +248,7 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r):
     I *= tau
     r.W_in -= p.c * I
     r.E_f += p.F_D * abs(xn - x)
-    return kind, (te if kind == END_NONE else tc + tau), xn, vn, a_left, r_left, 0
+    return kind, (te if kind == END_NONE else _event_time(tc, tau, te)), xn, vn, a_left, r_left, 0
 
 
 def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store) -> KernelResult:
