@@ -14,7 +14,6 @@ fails or on any error.
 
 from __future__ import annotations
 
-import csv
 from dataclasses import replace
 from pathlib import Path
 from typing import Annotated, List, Optional
@@ -34,7 +33,7 @@ from srbdesign.cli.motions import (
 )
 from srbdesign.cli.motions import checked as checked_option
 from srbdesign.errors import InputError
-from srbdesign.io.files import MARKER, atomic_open, guard_output
+from srbdesign.io.files import guard_output
 from srbdesign.options import OPTIONS
 
 DEFAULT_DESIGN = Path("design.yaml")
@@ -210,19 +209,12 @@ def progress_bar(n: int, quiet: bool):
     return (lambda _rid: prog.advance(task)), prog.stop
 
 
-CSV_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
-               "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
-               "left_arc_range", "passed", "scale_factor", "residual_displacement_m",
-               "displacement_ratio", "peak_inerter_force_N"]
+def write_csv(path: Path, rows: list[dict], columns=None, what: str = "record") -> None:
+    """The per-record (or per-pair) table as CSV (default columns: ``VERIFY_CSV_COLUMNS``)."""
+    from srbdesign.design.verification import VERIFY_CSV_COLUMNS
+    from srbdesign.io.csvio import write_table
 
-
-def write_csv(path: Path, rows: list[dict], columns: list[str] = CSV_COLUMNS, what: str = "record") -> None:
-    """The per-record (or per-pair) table as CSV, marked as written by srbdesign (atomically)."""
-    with atomic_open(path, newline="") as fh:
-        fh.write(f"# {MARKER}: srbdesign verify, one row per {what}\n")
-        w = csv.DictWriter(fh, fieldnames=columns, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
+    write_table(path, f"srbdesign verify, one row per {what}", columns or VERIFY_CSV_COLUMNS, rows)
 
 
 def fmt(v, spec):

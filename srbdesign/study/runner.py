@@ -9,7 +9,6 @@ output does not depend on the number of workers or on the order tasks finish.
 
 from __future__ import annotations
 
-import csv
 import os
 import traceback
 from dataclasses import dataclass, field
@@ -21,9 +20,10 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
     OUTPUT_MARKER_FILE, Config, Job, config_from_dict, load_config,
 )
 from srbdesign.report.batch_figures import draw_figure, figure_specs
+from srbdesign.design.verification import RECORD_CSV_COLUMNS
 from srbdesign.errors import ConfigError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
-from srbdesign.io.files import MARKER, atomic_open, atomic_write
+from srbdesign.io.files import atomic_write
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
 # --- tasks -------------------------------------------------------------------------------------
@@ -49,7 +49,7 @@ def _init_worker(registry: dict) -> None:
     _REGISTRY = registry
 
 
-def _run(task: tuple) -> tuple:
+def _run(task) -> tuple:
     """Worker entry: ("ok", result) or ("error", message, traceback or None)."""
     try:
         return ("ok", _dispatch(task))
@@ -59,21 +59,45 @@ def _run(task: tuple) -> tuple:
         return ("error", f"internal error ({type(err).__name__}: {err})", traceback.format_exc())
 
 
-def _dispatch(task: tuple):
-    kind = task[0]
-    if kind in ("sim", "max_beta"):
+@dataclass(frozen=True)
+class SpectrumTask:
+    """The pseudo-acceleration spectrum of a registry record at a damping ratio [-]."""
+
+    record: str
+    damping: float
+
+
+@dataclass(frozen=True, eq=False)
+class JobTask:
+    """One size, verify or analyze job: its payload (options, records, design source). Hashed by
+    identity (every job runs once), pickled by value."""
+
+    payload: dict
+
+
+@dataclass(frozen=True, eq=False)
+class FigureTask:
+    """One figure to draw into the results folder ``out`` (a spec of
+    :func:`srbdesign.report.batch_figures.figure_specs`)."""
+
+    out: str
+    spec: tuple
+
+
+def _dispatch(task):
+    if isinstance(task, (sw.SimTask, sw.MaxBetaTask)):
         return sw.run_task(task, _REGISTRY)
-    if kind == "spectrum":
+    if isinstance(task, SpectrumTask):
         from srbdesign.core.spectrum import response_spectrum
 
-        name, dt, acc = _REGISTRY[task[1]]
-        sp = response_spectrum(acc, dt, damping=task[2])
+        name, dt, acc = _REGISTRY[task.record]
+        sp = response_spectrum(acc, dt, damping=task.damping)
         return {"periods_s": sp.periods.tolist(), "psa_g": (sp.psa / sw.G).tolist()}
-    if kind == "job":
-        return _run_job(task[1])
-    if kind == "figure":
-        return draw_figure(task[1], task[2])
-    raise ValueError(f"unknown task {kind!r}")
+    if isinstance(task, JobTask):
+        return _run_job(task.payload)
+    if isinstance(task, FigureTask):
+        return draw_figure(task.out, task.spec)
+    raise ValueError(f"unknown task {task!r}")  # a bug: tasks are made by _job_tasks and run_configs
 
 
 def _size_options(o: dict):
@@ -117,17 +141,16 @@ def _run_job(payload: dict) -> dict:
 
 
 def _size_loops(design) -> dict:
-    """Loops (last 3 cycles) of the harmonic check at the design beta and at beta = 0."""
-    from srbdesign.core.excitation import Harmonic
+    """Loops (last 3 cycles) of the harmonic check at the design beta and at beta = 0.
+
+    Run again with histories: the sizing runs keep peaks only, and keeping their histories
+    would change the search's peaks in the last digits (the history samples split the steps)."""
     from srbdesign.core.integrator import simulate
 
     b = design.model()
-    h = design.harmonic_check
-    exc = Harmonic(h.A_g_g * sw.G, h.T_g_s, h.T_0_s, h.T_s, h.samples_per_cycle)
-    out = {}
-    for label, beta in (("ARI", b.beta), ("IRM", 0.0)):
-        out[label] = sw.last_cycles(simulate(b.with_beta(beta), exc), exc.T_g)
-    return out
+    exc = design.harmonic_check.excitation()
+    return {label: sw.last_cycles(simulate(b.with_beta(beta), exc), exc.T_g)
+            for label, beta in (("ARI", b.beta), ("IRM", 0.0))}
 
 
 def _run_verify(payload: dict) -> dict:
@@ -137,19 +160,18 @@ def _run_verify(payload: dict) -> dict:
     from srbdesign.study.records import is_pair_job
 
     o = payload["options"]
-    design = payload["design"]
-    pairs = is_pair_job(o)
+    source = payload["design"]
     notes: list[str] = []
     options = {k: o.get(k) for k in (*BEARING_OPTIONS, "target", "pga", *DESIGN_CHECK_OPTIONS)}
-    document = None
-    if "size_job" in design:
-        document = size_design(_size_options(design["options"]))
-        notes += document.warnings
-    elif "document" in design:
-        document = Design.from_dict(design["document"])
+    given = None
+    if "size_job" in source:
+        given = size_design(_size_options(source["options"]))
+        notes += given.warnings
+    elif "design_file" in source:
+        given = Design.from_dict(source["design_file"])
     sizing = {k: o.get(k) for k in SIZING_OPTIONS}
-    checked, overridden, more = resolve_design(document, options, sizing)
-    if pairs:
+    checked, overridden, more = resolve_design(given, options, sizing)
+    if is_pair_job(o):
         return _run_verify_pairs(payload, checked, overridden, notes + more)
     result = verify_records(
         checked, payload["records"], tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
@@ -158,18 +180,18 @@ def _run_verify(payload: dict) -> dict:
         warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
         missing=tuple(payload["missing"]), residual_limit=o.get("residual_limit"),
         gear_radii=o.get("gear_radii"), scaling=payload["scaling"])
-    doc = result.to_dict()
-    for row in doc["records"]:
+    verify_doc = result.to_dict()
+    for row in verify_doc["records"]:
         if row.get("path"):
             row["path"] = os.path.relpath(row["path"], payload["base"])
-    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
-                     "beta": result.design.beta}
+    verify_doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
+                            "beta": result.design.beta}
     responses = result.responses or {}
     loops = {}
     for rid, (ari, irm) in responses.items():
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
                       "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
-    return {"doc": doc, "plot": {"loops": loops}}
+    return {"doc": verify_doc, "plot": {"loops": loops}}
 
 
 def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
@@ -218,7 +240,7 @@ class JobResult:
         return bool(self.doc.get("final_passed", self.doc.get("passed")))
 
 
-def _job_tasks(cfg: Config, job: Job) -> list[tuple]:
+def _job_tasks(cfg: Config, job: Job) -> list:
     if job.kind == "sweep":
         s = dict(job.sweep)
         if job.records:
@@ -227,9 +249,9 @@ def _job_tasks(cfg: Config, job: Job) -> list[tuple]:
             wanted = {normalise_id(x) or x for x in job.options.get("loops_records", [])}
             s["loops_record_keys"] = {record_key(r) for r in job.records if r.name in wanted}
             job.sweep = s
-        tasks = sw.plan(s)
+        tasks: list = sw.plan(s)
         if job.records and s.get("spectra"):
-            tasks += [("spectrum", record_key(r), float(s["spectra_damping"])) for r in job.records]
+            tasks += [SpectrumTask(record_key(r), float(s["spectra_damping"])) for r in job.records]
         return tasks
     payload = {"kind": job.kind, "options": job.options, "config": cfg.name, "job": job.name,
                "base": str(cfg.directory)}
@@ -239,24 +261,7 @@ def _job_tasks(cfg: Config, job: Job) -> list[tuple]:
                        record_figures=job.options.get("record_figures", len(job.records) <= 8))
     if job.kind == "analyze":
         payload["record"] = job.records[0] if job.records else None
-    return [("job", _Frozen(payload))]
-
-
-class _Frozen:
-    """A payload that can sit in a task tuple: hashed by identity, pickled by value."""
-
-    def __init__(self, payload: dict):
-        self.payload = payload
-
-    def __getitem__(self, key):
-        return self.payload[key]
-
-    def get(self, key, default=None):
-        return self.payload.get(key, default)
-
-
-def _as_payload(task):
-    return task if not isinstance(task, tuple) or task[0] != "job" else ("job", task[1].payload)
+    return [JobTask(payload)]
 
 
 def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | None,
@@ -266,7 +271,7 @@ def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | N
         _init_worker(registry)
         out = []
         for t in tasks:
-            out.append(_run(_as_payload(t)))
+            out.append(_run(t))
             if progress:
                 progress(1)
         return out
@@ -278,7 +283,7 @@ def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | N
     with ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_init_worker,
                              initargs=(registry,)) as pool:
         chunk = chunksize or max(1, min(16, len(tasks) // (4 * n_workers)))
-        for i, res in enumerate(pool.map(_run, [_as_payload(t) for t in tasks], chunksize=chunk)):
+        for i, res in enumerate(pool.map(_run, tasks, chunksize=chunk)):
             results[i] = res
             if progress:
                 progress(1)
@@ -337,7 +342,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 jr.status, jr.error, jr.traceback = "error", f"figures: {err}", traceback.format_exc()
                 specs = []
             for spec in specs:
-                fig_tasks.append(("figure", str(out), spec))
+                fig_tasks.append(FigureTask(str(out), spec))
                 fig_owner.append(jr)
     if progress:
         total = len(unique) + len(fig_tasks)
@@ -365,7 +370,7 @@ def _assemble(cfg: Config, job: Job, tasks: list, results: list) -> tuple[dict, 
         doc, plot = sw.assemble(job.sweep, by_key, info)
         doc["warnings"] = list(job.record_warnings) + doc["warnings"]
         if job.records and job.sweep.get("spectra"):
-            plot["spectra"] = {r.name: by_key[("spectrum", record_key(r), float(job.sweep["spectra_damping"]))]
+            plot["spectra"] = {r.name: by_key[SpectrumTask(record_key(r), float(job.sweep["spectra_damping"]))]
                                for r in job.records}
             plot["spectra_damping"] = job.sweep["spectra_damping"]
         return {**head, **doc}, plot
@@ -397,18 +402,10 @@ def _write_outputs(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
             jr.files[1:1] = _write_tables(out, jr)
 
 
-def _csv(path: Path, header_note: str, columns: list[str], rows: list[dict]) -> None:
-    with atomic_open(path, newline="") as fh:
-        fh.write(f"# {MARKER}: {header_note}\n")
-        w = csv.DictWriter(fh, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("" if r.get(k) is None else r.get(k)) for k in columns})
+def _csv(path: Path, header_note: str, columns, rows: list[dict]) -> None:
+    from srbdesign.io.csvio import write_table
 
-
-VERIFY_COLUMNS = ["id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
-                  "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
-                  "left_arc_range", "passed"]
+    write_table(path, header_note, columns, rows, lineterminator="\n")
 
 
 def _write_tables(out: Path, jr: JobResult) -> list[str]:
@@ -427,7 +424,7 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify":
         p = t / f"{jr.name}_records.csv"
-        _csv(p, f"srbdesign run, job {jr.name}: one row per record", VERIFY_COLUMNS, d["records"])
+        _csv(p, f"srbdesign run, job {jr.name}: one row per record", RECORD_CSV_COLUMNS, d["records"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "analyze":
         p = t / f"{jr.name}.csv"
