@@ -53,6 +53,8 @@ _EXPORTS = {
     "analyze": "srbdesign.design", "apply_overrides": "srbdesign.design",
     "bearing_from_options": "srbdesign.design", "load_design": "srbdesign.design",
     "size": "srbdesign.design", "verify": "srbdesign.design",
+    "design_target": "srbdesign.design", "points_target": "srbdesign.design",
+    "prepare_pairs": "srbdesign.design", "prepare_records": "srbdesign.design",
     "SrbdesignError": "srbdesign.errors",
     "Record": "srbdesign.io", "load_catalog": "srbdesign.io", "read_record": "srbdesign.io",
     "resolve_records": "srbdesign.io",

@@ -9,7 +9,7 @@ import re
 from pathlib import Path
 
 import pytest
-from records_fixtures import require_peer_dir
+from records_fixtures import SHARED, require_peer_dir
 from typer.testing import CliRunner
 
 import srbdesign
@@ -55,6 +55,26 @@ def test_docs_api_example_runs(design):
     assert isinstance(check, srbdesign.Verification)
     assert [r.id for r in check.records] == ["FF-7", "FF-24"]
     assert isinstance(check.records[0].R_a_pct, float) and isinstance(check.passed, bool)
+
+
+def test_docs_api_pair_example_runs():
+    """The second example of docs/api.md (pairs scaled on RotD100), after the first, as written
+    there (records from ../shared); skips where the shared pairs are absent."""
+    pairs_dir = SHARED / "records" / "pairs"
+    if not (pairs_dir / "PAIRS.tsv").is_file():
+        pytest.skip(f"horizontal pairs not found at {pairs_dir}")
+    peer = require_peer_dir()
+    text = (ROOT / "docs" / "api.md").read_text()
+    code = "\n".join(re.findall(r"```python\n(.*?)```", text, re.S)[:2])
+    code = code.replace('"../shared/records/peer"', repr(str(peer))).replace(
+        '"../shared/records/pairs"', repr(str(pairs_dir)))
+    space: dict = {}
+    exec(compile(code, "docs/api.md", "exec"), space)
+    check, scaled = space["pair_check"], space["scaled"]
+    assert isinstance(check, srbdesign.PairVerification) and len(check.angles_deg) == 12
+    assert [r.id for r in check.records] == ["FF-12+FF-12-pair", "FF-17+FF-17-pair"]
+    assert [r.scale_factor for r in check.records] == list(scaled.scaling.factors.values())
+    assert check.to_dict()["scaling"]["min_mean_ratio"] == pytest.approx(1.0, abs=1e-12)
 
 
 def test_verify_dict_is_the_cli_json_and_the_design_is_not_changed(design, tmp_path):
