@@ -90,3 +90,14 @@ def at2_text(values, npts=None, dt=".0100", header2="Synthetic Quake, 1/2/2000, 
     for i in range(0, len(values), 5):
         lines.append("".join(f"{v:15.7E}" for v in values[i:i + 5]))
     return "\n".join(lines) + "\n"
+
+
+def synthetic_motion(seed: int, n: int) -> list[float]:
+    """A synthetic ground motion [g] of ``n`` samples at 0.01 s: a sine of random frequency
+    (0.3-1.5 Hz, by ``seed``) under a Gaussian envelope, PGA 0.4 g (pair and batch tests)."""
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) * 0.01
+    a = np.sin(2 * np.pi * rng.uniform(0.3, 1.5) * t) * np.exp(-((t - 4) / 2) ** 2)
+    return list(0.4 * a / np.abs(a).max())

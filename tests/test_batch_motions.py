@@ -8,26 +8,17 @@ Records: synthetic AT2 and CSV files written under ``tmp_path``."""
 from __future__ import annotations
 
 import json
-import math
 import re
 import textwrap
 
-import numpy as np
 import pytest
-from records_fixtures import at2_text
+from records_fixtures import at2_text, synthetic_motion as _motion
 from typer.testing import CliRunner
 
 from srbdesign.cli import app
 from srbdesign.errors import ConfigError
 from srbdesign.study.runner import load_config
 from srbdesign.units import G
-
-
-def _motion(seed: int, n: int) -> list[float]:
-    rng = np.random.default_rng(seed)
-    t = np.arange(n) * 0.01
-    a = np.sin(2 * math.pi * rng.uniform(0.3, 1.5) * t) * np.exp(-((t - 4) / 2) ** 2)
-    return list(0.4 * a / np.abs(a).max())
 
 
 @pytest.fixture

@@ -5,21 +5,12 @@
 from __future__ import annotations
 
 import json
-import math
 import textwrap
 
-import numpy as np
-from records_fixtures import at2_text
+from records_fixtures import at2_text, synthetic_motion as _motion
 from typer.testing import CliRunner
 
 from srbdesign.cli import app
-
-
-def _motion(seed: int, n: int) -> list[float]:
-    rng = np.random.default_rng(seed)
-    t = np.arange(n) * 0.01
-    a = np.sin(2 * math.pi * rng.uniform(0.3, 1.5) * t) * np.exp(-((t - 4) / 2) ** 2)
-    return list(0.4 * a / np.abs(a).max())
 
 
 CONFIG = """

@@ -5,11 +5,10 @@ exit codes and error texts. Records: synthetic AT2 files written under ``tmp_pat
 from __future__ import annotations
 
 import json
-import math
 
 import numpy as np
 import pytest
-from records_fixtures import SHARED, at2_text
+from records_fixtures import SHARED, at2_text, synthetic_motion as _motion
 from typer.testing import CliRunner
 
 from srbdesign.cli import app
@@ -22,13 +21,6 @@ ROW_KEYS = ("id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displa
 
 def invoke(*args):
     return runner.invoke(app, [str(a) for a in args])
-
-
-def _motion(seed: int, n: int) -> list[float]:
-    rng = np.random.default_rng(seed)
-    t = np.arange(n) * 0.01
-    a = np.sin(2 * math.pi * rng.uniform(0.3, 1.5) * t) * np.exp(-((t - 4) / 2) ** 2)
-    return list(0.4 * a / np.abs(a).max())
 
 
 @pytest.fixture
