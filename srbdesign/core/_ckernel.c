@@ -42,6 +42,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #if defined(_MSC_VER) && !defined(__clang__)
@@ -120,7 +121,7 @@ typedef struct {
  * _ckernel_harmonic.h, or to an exported signature. _kernel.py refuses a library whose version
  * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
  * build/ folder -- rather than pass it structs of another layout. */
-#define SRB_ABI_VERSION 2
+#define SRB_ABI_VERSION 3
 
 SRB_EXPORT int64_t srb_abi_version(void) { return SRB_ABI_VERSION; }
 
@@ -425,8 +426,9 @@ static void overshoot_step(const srb_problem *p, const substep *q, state *s, ste
     e->r_left = -(sd * p->F_D + p->c * q->f0 + q->Fr) / p->M;
 }
 
-/* Advance to the end of the sub-step (left limits); 0 when the history arrays are full. */
-static int advance(const srb_problem *p, state *s, srb_result *r, step_end *e, double te)
+/* Advance to the end of the sub-step (left limits), keeping a history row there when push;
+ * 0 when the history arrays are full. */
+static int advance(const srb_problem *p, state *s, srb_result *r, step_end *e, double te, int push)
 {
     if (e->kind == END_BOUNDARY)
         e->xn = (s->zone == 0) ? (double)s->mode * p->d : (double)s->zone * p->d;
@@ -444,7 +446,7 @@ static int advance(const srb_problem *p, state *s, srb_result *r, step_end *e, d
     }
     note_max(&r->peak_v, s->v);
     note_max(&r->peak_rel_a, e->r_left);
-    return !p->store || push_row(r, s->tc, s->x, s->v, e->a_left);
+    return !push || push_row(r, s->tc, s->x, s->v, e->a_left);
 }
 
 /* The new regime after an event at s->tc, and its right-limit acceleration (fe = f there);
@@ -566,7 +568,7 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
                 else
                     slope_step(p, &q, &s, r, &e);
             }
-            if (!advance(p, &s, r, &e, q.te)) {
+            if (!advance(p, &s, r, &e, q.te, (int)p->store)) {
                 status = STATUS_FULL;
                 break;
             }

@@ -25,7 +25,9 @@
  * round-off mark a grazing root. Each root is refined to round-off by safeguarded Newton.
  * Peaks: |x| at events and sub-step ends, |x'' + f|, |x'| and |x''| also at the interior roots
  * of their derivatives, found the same way. The work of the ground is integrated exactly
- * (a polynomial product).
+ * (a polynomial product). History rows (the caller's grid, finer than the sub-steps) are the
+ * sub-step's polynomials evaluated at the row times, x'' + f from eq (10) there: keeping
+ * histories changes neither the sub-steps nor any peak or event.
  */
 
 #define HN_MAX 26 /* Taylor terms at most (rho <= 1: 1/22! < 1e-21) */
@@ -48,27 +50,6 @@ static const double inv2[HN_MAX + 2] = {
     / 506.0, 1.0 / 552.0, 1.0 / 600.0, 1.0 / 650.0, 1.0 / 702.0, 1.0 / 756.0, 1.0 / 812.0
 };
 
-typedef struct {
-    double A_g; /* amplitude [m/s^2] */
-    double T_g; /* period [s] */
-    double T_0; /* ramp duration [s] (0: none) */
-} srb_harmonic;
-
-/* sizeof of the interface structs, 0 srb_problem, 1 srb_result, 2 srb_harmonic (checked by
- * _kernel.py on load with srb_abi_version) */
-SRB_EXPORT int64_t srb_struct_size(int64_t which)
-{
-    return (which == 0) ? (int64_t)sizeof(srb_problem)
-         : (which == 1) ? (int64_t)sizeof(srb_result)
-         : (which == 2) ? (int64_t)sizeof(srb_harmonic) : -1;
-}
-
-/* eq (16) at time t */
-static inline double harmonic_f(const srb_harmonic *hm, double t)
-{
-    double amp = (hm->T_0 > 0.0 && t < hm->T_0) ? hm->A_g * (t / hm->T_0) : hm->A_g;
-    return amp * sin(2.0 * 3.14159265358979323846 * t / hm->T_g);
-}
 
 static inline double poly_at(const double *g, int n, double tau)
 {
@@ -84,6 +65,87 @@ static inline double dpoly_at(const double *g, int n, double tau)
     for (int k = n - 1; k >= 1; k--)
         y = y * tau + (double)k * g[k];
     return y;
+}
+
+typedef struct {
+    double A_g;            /* amplitude [m/s^2] */
+    double T_g;            /* period [s] */
+    double T_0;            /* ramp duration [s] (0: none) */
+    const double *row_t;   /* history grid [s], increasing, from t[0] (read when store) */
+    const double *row_ag;  /* eq (16) at row_t [m/s^2] */
+    int64_t n_rows;
+} srb_harmonic;
+
+/* The history rows still to be written: row_t[j], row_t[j + 1], ... */
+typedef struct {
+    const double *t, *ag;
+    int64_t n, j;
+} row_cursor;
+
+#define ROW_BLOCK 8 /* rows evaluated together: independent Horner chains overlap */
+
+/* poly_at at ROW_BLOCK points at once (the same operations for each, in an order that lets
+ * them overlap and vectorize) */
+static inline void poly_block(const double *g, int n, const double *tau, double *y)
+{
+    for (int j = 0; j < ROW_BLOCK; j++)
+        y[j] = 0.0;
+    for (int k = n - 1; k >= 0; k--)
+        for (int j = 0; j < ROW_BLOCK; j++)
+            y[j] = y[j] * tau[j] + g[k];
+}
+
+/* The rows strictly inside the sub-step (s->tc, tn): x and x' from the sub-step's Taylor
+ * polynomials X and V (nx and nx - 1 terms) at row_t - tc and x'' + f from eq (10) there with
+ * f = row_ag (as apply_event takes it), or at rest when X is NULL (stick, where x'' + f = f).
+ * Rows at or before tc are passed over. 0 when the history arrays are full. */
+static int emit_rows(const srb_problem *p, const state *s, srb_result *r, row_cursor *rc,
+                     double tn, const double *X, const double *V, int nx)
+{
+    double tc = s->tc, sF = (double)s->mode * p->F_D;
+    while (rc->j < rc->n && rc->t[rc->j] <= tc)
+        rc->j++;
+    while (rc->j < rc->n && rc->t[rc->j] < tn) {
+        int nb = 0;
+        double tau[ROW_BLOCK] = {0.0}, x[ROW_BLOCK], v[ROW_BLOCK];
+        while (nb < ROW_BLOCK && rc->j + nb < rc->n && rc->t[rc->j + nb] < tn) {
+            tau[nb] = rc->t[rc->j + nb] - tc;
+            nb++;
+        }
+        if (X != NULL) {
+            poly_block(X, nx, tau, x);
+            poly_block(V, nx - 1, tau, v);
+        }
+        for (int j = 0; j < nb; j++, rc->j++) {
+            double f = rc->ag[rc->j];
+            int ok;
+            if (X == NULL) {
+                ok = push_row(r, rc->t[rc->j], s->x, 0.0, f);
+            } else {
+                double Fr = (s->zone == 0) ? p->k * x[j] : p->F_slope * (double)s->zone;
+                ok = push_row(r, rc->t[rc->j], x[j], v[j], -(sF + p->c * f + Fr) / p->M + f);
+            }
+            if (!ok)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* sizeof of the interface structs, 0 srb_problem, 1 srb_result, 2 srb_harmonic (checked by
+ * _kernel.py on load with srb_abi_version) */
+SRB_EXPORT int64_t srb_struct_size(int64_t which)
+{
+    return (which == 0) ? (int64_t)sizeof(srb_problem)
+         : (which == 1) ? (int64_t)sizeof(srb_result)
+         : (which == 2) ? (int64_t)sizeof(srb_harmonic) : -1;
+}
+
+/* eq (16) at time t */
+static inline double harmonic_f(const srb_harmonic *hm, double t)
+{
+    double amp = (hm->T_0 > 0.0 && t < hm->T_0) ? hm->A_g * (t / hm->T_0) : hm->A_g;
+    return amp * sin(2.0 * 3.14159265358979323846 * t / hm->T_g);
 }
 
 /* Root of g in [lo, hi] with g(lo) > 0 >= g(hi): safeguarded Newton to round-off. */
@@ -214,8 +276,8 @@ static int harmonic_coeffs(const srb_harmonic *hm, double ti, double tc, double 
 }
 
 /* Stick with the sinusoidal holding force H = c f + F_r: breakaway at the first |H| = F_D. */
-static void harmonic_stick(const srb_problem *p, const double *F, int n, const substep *q,
-                           const state *s, srb_result *r, step_end *e)
+static int harmonic_stick(const srb_problem *p, const double *F, int n, const substep *q,
+                          const state *s, srb_result *r, step_end *e, row_cursor *rc)
 {
     double g1[HN_MAX + 2], g2[HN_MAX + 2], fa[HN_MAX + 2];
     for (int k = 0; k < n; k++) {
@@ -260,11 +322,13 @@ static void harmonic_stick(const srb_problem *p, const double *F, int n, const s
         e->tn = (tau >= q->hr) ? q->te : event_time(s->tc, tau, q->te);
         e->a_left = poly_at(F, n, tau);
     }
+    return emit_rows(p, s, r, rc, py_min(e->tn, q->te), NULL, NULL, 0);
 }
 
 /* Slip in the arc (zone 0) or a sloped range: the Taylor series of the closed-form motion. */
-static void harmonic_slip(const srb_problem *p, double w2, const double *F, int n,
-                          const substep *q, const state *s, srb_result *r, step_end *e)
+static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n,
+                         const substep *q, const state *s, srb_result *r, step_end *e,
+                         row_cursor *rc)
 {
     double sd = (double)s->mode;
     double X[HN_MAX + 2], V[HN_MAX + 2], Rl[HN_MAX + 2], Aa[HN_MAX + 2], g[HN_MAX + 2];
@@ -338,11 +402,14 @@ static void harmonic_slip(const srb_problem *p, double w2, const double *F, int 
     r->W_in -= p->c * I;
     r->E_f += p->F_D * fabs(e->xn - s->x);
     e->tn = (e->kind == END_NONE) ? q->te : event_time(s->tc, tau, q->te);
+    return emit_rows(p, s, r, rc, py_min(e->tn, q->te), X, V, nx);
 }
 
 /*
  * Integrate p under eq (16) from rest at t[0]: t[] are the knots (sub-step ends, the ramp end
- * T_0 among them, where histories are kept), ag[] eq (16) there. Returns as srb_integrate.
+ * T_0 among them), ag[] eq (16) there. With p->store, history rows are kept at the times
+ * hm->row_t (each evaluated inside the sub-step that covers it) and at events. Returns as
+ * srb_integrate.
  */
 SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *hm, srb_result *r)
 {
@@ -353,6 +420,7 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
     start_result(p, r);
     int status = STATUS_OK;
     double F[HN_MAX + 2];
+    row_cursor rc = {hm->row_t, hm->row_ag, p->store ? hm->n_rows : 0, 0};
     for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
         double ti = t[i];
         substep q;
@@ -373,8 +441,9 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
             q.f1 = F[1];
             q.Fr = restoring(p, &s);
             step_end e = {END_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, 0};
+            int rows_ok = 1;
             if (s.mode == 0) {
-                harmonic_stick(p, F, nf, &q, &s, r, &e);
+                rows_ok = harmonic_stick(p, F, nf, &q, &s, r, &e, &rc);
             } else {
                 int restart = slip_restart(p, &q, &s, r);
                 if (restart < 0) {
@@ -386,9 +455,12 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
                 if ((double)s.mode * s.v < 0.0)
                     overshoot_step(p, &q, &s, &e);
                 else
-                    harmonic_slip(p, (s.zone == 0) ? w2 : 0.0, F, nf, &q, &s, r, &e);
+                    rows_ok = harmonic_slip(p, (s.zone == 0) ? w2 : 0.0, F, nf, &q, &s, r, &e, &rc);
             }
-            if (!advance(p, &s, r, &e, q.te)) {
+            /* a row at the end of the sub-step at an event, or where the grid has one */
+            int on_row = rc.j < rc.n && rc.t[rc.j] == py_min(e.tn, q.te);
+            rc.j += on_row;
+            if (!rows_ok || !advance(p, &s, r, &e, q.te, p->store && (on_row || e.kind != END_NONE))) {
                 status = STATUS_FULL;
                 break;
             }

@@ -47,7 +47,7 @@ STATUS_FULL = 3
 
 ENV = "SRBDESIGN_KERNEL"
 #: the ``SRB_ABI_VERSION`` of _ckernel.c this module's structs mirror
-ABI_VERSION = 2
+ABI_VERSION = 3
 
 _MISSING = ("the compiled integrator kernel srbdesign.core._ckernel is not built (no C compiler "
             "at install time?)")
@@ -113,7 +113,8 @@ class _Result(ctypes.Structure):
 class _Harmonic(ctypes.Structure):
     """``srb_harmonic`` of ``_ckernel_harmonic.h``: eq (16)."""
 
-    _fields_ = [("A_g", ctypes.c_double), ("T_g", ctypes.c_double), ("T_0", ctypes.c_double)]
+    _fields_ = [("A_g", ctypes.c_double), ("T_g", ctypes.c_double), ("T_0", ctypes.c_double),
+                ("row_t", _dbl_p), ("row_ag", _dbl_p), ("n_rows", ctypes.c_int64)]
 
 
 _c_function = None  # srb_integrate, loaded on first use
@@ -216,31 +217,41 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
 
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float,
                        c: float, F_D: float, k: float, F_slope: float, d: float,
-                       store: bool) -> KernelResult:
+                       store: bool, rows: tuple[np.ndarray, np.ndarray] | None = None) -> KernelResult:
     """Integrate from rest at ``t[0]`` under eq (16) exactly (``A_g`` [m/s^2], ``T_g`` [s],
     ramp ``T_0`` [s], 0 for none); ``t`` are the sub-step knots [s] (at most ``1/max(w, 2 pi/T_g)``
-    apart, ``T_0`` among them; histories are kept there and at events), ``ag`` eq (16) at ``t``.
-    The other parameters as for :func:`integrate`."""
+    apart, ``T_0`` among them), ``ag`` eq (16) at ``t``. With ``store`` histories are kept at
+    the times ``rows[0]`` [s] (increasing, from ``t[0]``; ``rows[1]`` eq (16) there [m/s^2]),
+    each evaluated inside the sub-step that covers it, and at events; ``rows`` defaults to the
+    knots. The other parameters as for :func:`integrate`."""
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
+    row_t, row_ag = (t, ag) if rows is None else rows
+    if row_t.size < 1 or row_ag.size != row_t.size or row_t[0] != t[0]:
+        raise ValueError(f"the rows need times and accelerations of one size >= 1 from t[0] "
+                         f"(got {row_t.size} and {row_ag.size})")
     if backend() == "python":
         from srbdesign.core import _pyharmonic
 
-        return _pyharmonic.integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store)
-    harmonic = _Harmonic(A_g, T_g, T_0)
+        return _pyharmonic.integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store,
+                                              (row_t, row_ag))
+    row_t = np.ascontiguousarray(row_t, dtype=np.float64)
+    row_ag = np.ascontiguousarray(row_ag, dtype=np.float64)
+    harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data_as(_dbl_p), row_ag.ctypes.data_as(_dbl_p), row_t.size)
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store,
-                        lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res))
+                        lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size)
 
 
-def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, run=None) -> KernelResult:
+def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, run=None, n_rows=0) -> KernelResult:
     """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
-    output arrays while one fills up."""
+    output arrays while one fills up (``n_rows`` history rows expected besides those at ``t``
+    and at events)."""
     t = np.ascontiguousarray(t, dtype=np.float64)
     ag = np.ascontiguousarray(ag, dtype=np.float64)
     n = t.size
     problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data_as(_dbl_p), ag.ctypes.data_as(_dbl_p),
                        n, 1 if store else 0)
-    hcap = 2 * n + 1024 if store else 1
+    hcap = 2 * max(n, n_rows) + 1024 if store else 1
     ecap = n // 4 + 4096
     while True:
         hist = [np.empty(hcap) for _ in range(4)]

@@ -56,6 +56,50 @@ def _dpoly_at(g, n, tau):
     return y
 
 
+def _poly_rows(g, n, tau):
+    """``_poly_at`` at every element of the array ``tau`` (the same operations, elementwise)."""
+    y = np.zeros_like(tau)
+    for k in range(n - 1, -1, -1):
+        y = y * tau + g[k]
+    return y
+
+
+class _Rows:
+    """The history rows still to be written (``row_cursor``): ``t[j:]`` [s], eq (16) there."""
+
+    __slots__ = ("t", "ag", "n", "j")
+
+    def __init__(self, t, ag, n):
+        self.t, self.ag, self.n, self.j = t, ag, n, 0
+
+    def emit(self, p, r, tn, X, V, nx, x, mode, zone, tc):
+        """The rows strictly inside (tc, tn), as ``emit_rows``: x and x' from the sub-step's
+        polynomials at ``t - tc``, x'' + f from eq (10), or at rest at ``x`` when X is None."""
+        j0 = j = self.j
+        t = self.t
+        while j0 < self.n and t[j0] <= tc:
+            j0 += 1
+        j = j0
+        while j < self.n and t[j] < tn:
+            j += 1
+        self.j = j
+        if j0 == j:
+            return
+        f = self.ag[j0:j]
+        r.Ht.extend(t[j0:j].tolist())
+        if X is None:
+            r.Hx.extend([x] * (j - j0))
+            r.Hv.extend([0.0] * (j - j0))
+            r.Ha.extend(f.tolist())
+            return
+        tau = t[j0:j] - tc
+        xs = _poly_rows(X, nx, tau)
+        Fr = p.k * xs if zone == 0 else p.F_slope * float(zone)
+        r.Hx.extend(xs.tolist())
+        r.Hv.extend(_poly_rows(V, nx - 1, tau).tolist())
+        r.Ha.extend((-(float(mode) * p.F_D + p.c * f + Fr) / p.M + f).tolist())
+
+
 def _poly_refine(g, n, lo, hi):
     """Root of g in [lo, hi] with g(lo) > 0 >= g(hi): safeguarded Newton to round-off."""
     tau = hi
@@ -167,7 +211,7 @@ def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, hr, w):
     return F
 
 
-def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r):
+def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, rows):
     """Stick under the sinusoidal holding force; returns ``(kind, tn, xn, vn, a_left, r_left, snew)``."""
     n = len(F)
     g1 = [-p.c * f for f in F]
@@ -191,11 +235,14 @@ def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r):
     tend = hr if tau < 0.0 else tau
     r.peak_a, r.t_peak_a = _poly_peak(F, n, tend, _poly_at(F, n, tend), tc, r.peak_a, r.t_peak_a)
     if tau < 0.0:
-        return END_NONE, te, x, 0.0, ag_end, 0.0, 0
-    return END_BREAKAWAY, (te if tau >= hr else _event_time(tc, tau, te)), x, 0.0, _poly_at(F, n, tau), 0.0, snew
+        out = END_NONE, te, x, 0.0, ag_end, 0.0, 0
+    else:
+        out = END_BREAKAWAY, (te if tau >= hr else _event_time(tc, tau, te)), x, 0.0, _poly_at(F, n, tau), 0.0, snew
+    rows.emit(p, r, min(out[1], te), None, None, 0, x, 0, 0, tc)
+    return out
 
 
-def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r):
+def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r, rows):
     """Slip: the Taylor series of the closed-form motion; returns as :func:`_harmonic_stick`."""
     n = len(F)
     sd = float(mode)
@@ -248,11 +295,13 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r):
     I *= tau
     r.W_in -= p.c * I
     r.E_f += p.F_D * abs(xn - x)
-    return kind, (te if kind == END_NONE else _event_time(tc, tau, te)), xn, vn, a_left, r_left, 0
+    tn = te if kind == END_NONE else _event_time(tc, tau, te)
+    rows.emit(p, r, min(tn, te), X, V, nx, x, mode, zone, tc)
+    return kind, tn, xn, vn, a_left, r_left, 0
 
 
-def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store) -> KernelResult:
-    """As :func:`srbdesign.core._kernel.integrate_harmonic`."""
+def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, rows=None) -> KernelResult:
+    """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots)."""
     p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
     A_g, T_g, T_0 = float(A_g), float(T_g), float(T_0)
     t = np.asarray(t, dtype=np.float64).tolist()
@@ -260,6 +309,9 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store) ->
     w = _sqrt(p.k / p.M)
     w2 = w * w
     r = _Result(t[0], ag[0])
+    rows = (t, ag) if rows is None else rows
+    row_t = np.asarray(rows[0], dtype=np.float64)
+    cursor = _Rows(row_t, np.asarray(rows[1], dtype=np.float64), row_t.size if store else 0)
     if store:
         r.push_row(t[0], 0.0, 0.0, ag[0])
     x = v = 0.0
@@ -281,7 +333,7 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store) ->
             f0, f1 = F[0], F[1]
             Fr = p.k * x if zone == 0 else p.F_slope * zone
             if mode == 0:
-                kind, tn, xn, vn, a_left, r_left, snew = _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r)
+                kind, tn, xn, vn, a_left, r_left, snew = _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, cursor)
             else:
                 restart, mode, zone = _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r)
                 if restart:
@@ -291,10 +343,13 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store) ->
                     kind, tn, xn, vn, a_left, r_left, snew = _overshoot(p, f0, Fr, mode, x, tc)
                 else:
                     kind, tn, xn, vn, a_left, r_left, snew = _harmonic_slip(
-                        p, w2 if zone == 0 else 0.0, F, hr, te, x, v, mode, zone, tc, r)
+                        p, w2 if zone == 0 else 0.0, F, hr, te, x, v, mode, zone, tc, r, cursor)
+            # a row at the end of the sub-step at an event, or where the grid has one
+            on_row = bool(cursor.j < cursor.n and cursor.t[cursor.j] == min(tn, te))
+            cursor.j += on_row
             x, v, tc = _snap(p, kind, xn, vn, mode, zone, tn, te)
             r.note_peak(a_left, r_left, x, v, tc)
-            if store:
+            if store and (on_row or kind != END_NONE):
                 r.push_row(tc, x, v, a_left)
             if kind != END_NONE:
                 mode, zone = _apply_event(p, kind, snew, a_left, _harmonic_f(A_g, T_g, T_0, tc), x, v,

@@ -85,14 +85,16 @@ class Harmonic:
         """Sample times [s] and accelerations [m/s^2] for the integrator (cached, read-only)."""
         return _harmonic_samples(self)
 
-    def knots(self, w: float, store: bool) -> tuple[np.ndarray, np.ndarray]:
+    def knots(self, w: float) -> tuple[np.ndarray, np.ndarray]:
         """Sub-step ends [s] and eq (16) there [m/s^2] for the exact path: at most
         ``1 / max(w, 2 pi / T_g)`` apart (``w`` the arc-range frequency [rad/s]), ``T_0`` among
-        them; with ``store`` the history grid of ``samples_per_cycle`` points a cycle as well."""
+        them. Where the history grid :meth:`samples` is fine enough they are every m-th of its
+        points (the same times, so rows at knots cost nothing extra); histories are kept on that
+        grid either way (the kernel evaluates rows inside the sub-steps)."""
         per_cycle = max(8, math.ceil(max(2.0 * math.pi, w * self.T_g)))
-        if store:
-            per_cycle = max(per_cycle, int(self.samples_per_cycle))
-        return _harmonic_grid(self, per_cycle)
+        if per_cycle > int(self.samples_per_cycle):
+            return _harmonic_grid(self, per_cycle)
+        return _harmonic_knots(self, int(self.samples_per_cycle) // per_cycle)
 
     def _make_samples(self, per_cycle: int | None = None) -> tuple[np.ndarray, np.ndarray]:
         h = self.T_g / int(per_cycle or self.samples_per_cycle)
@@ -121,6 +123,20 @@ def _harmonic_samples(h: Harmonic) -> tuple[np.ndarray, np.ndarray]:
 @lru_cache(maxsize=16)
 def _harmonic_grid(h: Harmonic, per_cycle: int) -> tuple[np.ndarray, np.ndarray]:
     return h._make_samples(per_cycle)
+
+
+@lru_cache(maxsize=16)
+def _harmonic_knots(h: Harmonic, stride: int) -> tuple[np.ndarray, np.ndarray]:
+    # every stride-th sample, the ramp end T_0 and the last one
+    t, a = h.samples()
+    keep = np.zeros(t.size, dtype=bool)
+    keep[::stride] = True
+    keep[-1] = True
+    keep[t == h.ramp_time] = True
+    t, a = t[keep], a[keep]
+    t.setflags(write=False)
+    a.setflags(write=False)
+    return t, a
 
 
 @dataclass(frozen=True)

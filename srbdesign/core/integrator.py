@@ -152,9 +152,10 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     """
     b = bearing
     if isinstance(excitation, Harmonic) and excitation.exact:
-        t, ag = excitation.knots(math.sqrt(b.k_arc / b.M), bool(store_history))
+        t, ag = excitation.knots(math.sqrt(b.k_arc / b.M))
         k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,
-                                       b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history))
+                                       b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history),
+                                       excitation.samples())
     else:
         t, ag = excitation.samples()
         k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),

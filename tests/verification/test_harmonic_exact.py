@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 from reference_ivp import reference_simulate
-from srbdesign.core import Harmonic, make_bearing, simulate
+from srbdesign.core import Harmonic, _kernel, make_bearing, simulate
 from srbdesign.units import G
 
 
@@ -71,7 +71,7 @@ def test_resonance_grows_as_t_sin():
     b = make_bearing(m=1000.0, theta_l_deg=5.0, mu_star=0.0, R=0.2, R_m=0.05, beta=0.3)
     w = math.sqrt(b.k_arc / b.M)
     T_g = 2 * math.pi / w
-    X = 0.5 * b.d / (10 * math.pi)  # |x| <= X (1 + w T) stays inside d over T = 10 T_g
+    X = 0.45 * b.d / (10 * math.pi)  # |x| <= X sqrt(1 + (w T)^2) < 0.91 d over T = 10 T_g
     A_g = X * 2 * b.M * w * w / b.c
     r = simulate(b, Harmonic(A_g, T_g, 0.0, 10 * T_g, samples_per_cycle=64))
     assert not r.left_arc_range
@@ -103,3 +103,41 @@ def test_issue_case_against_dop853_reference():
     ref_t = np.array([e[0] for e in ref["events"]])
     assert [e[1] for e in ref["events"]] == [e.kind for e in r.events]
     np.testing.assert_allclose(r.event_t, ref_t, rtol=0, atol=1e-9)
+
+
+TABLE1_ARI = dict(m=1000.0, theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105, R_m=0.005,
+                  beta=0.24)
+
+
+@pytest.mark.parametrize("seed", [None, *range(4)], ids=["table1-ari", *map(str, range(4))])
+def test_history_rows_inside_coarse_substeps(seed):
+    """Histories are kept on the samples_per_cycle grid by evaluating each row inside the coarse
+    sub-step that covers it. Against the former way, a sub-step cut at every row (knots = the
+    grid): the same rows, the same events, the same values to round-off. Tolerances: event times
+    1e-12 of the duration; histories 5e-12 of each one's peak (the former way restarts the Taylor
+    series at every one of up to 160,000 rows, each restart rounding; seen at most 1.8e-12 on
+    the Table 1 ARI-SRB at 0.3 g, 200 cycles). The peaks and the event log do not depend on
+    whether histories are kept at all (the sub-steps are the same): identical."""
+    if seed is None:
+        b, h = make_bearing(**TABLE1_ARI), Harmonic(0.3 * G, 1.0)
+    else:
+        b, h = random_case(seed)
+    new = simulate(b, h)
+    grid, ag = h.samples()
+    old = _kernel.integrate_harmonic(grid, ag, h.A_g, h.T_g, h.ramp_time, b.M, b.c, b.F_D, b.k_arc,
+                                     b.F_slope, b.d, True)
+    assert new.n_substeps < old.n_substeps
+    assert np.array_equal(new.event_kind, old.event_kind)
+    assert np.abs(new.event_t - old.event_t).max(initial=0.0) <= 1e-12 * h.duration
+    # every grid time is a row of both (the first one at a time: a left limit); the rows at
+    # events are the event log's, and whether a right-limit row follows depends on a round-off
+    # comparison of the two limits in frictionless cases, so those are not matched row by row
+    rows = [np.searchsorted(r.t, grid) for r in (new, old)]
+    assert all(np.array_equal(r.t[i], grid) for r, i in zip((new, old), rows))
+    for name in ("x", "v", "a_abs"):
+        a, b_ = getattr(new, name)[rows[0]], getattr(old, name)[rows[1]]
+        assert np.abs(a - b_).max() <= 5e-12 * np.abs(b_).max(), name
+    peaks_only = simulate(b, h, store_history=False)
+    for name in ("peak_displacement", "peak_acceleration", "peak_velocity", "input_work", "x_end"):
+        assert getattr(peaks_only, name) == getattr(new, name), name
+    assert np.array_equal(peaks_only.event_t, new.event_t)

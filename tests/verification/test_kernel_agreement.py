@@ -56,7 +56,7 @@ def agree(b, excitation):
     """Both kernels on one case: the sampled path, or for an exact Harmonic the closed-form one
     (``_ckernel_harmonic.h`` against ``_pyharmonic``)."""
     if isinstance(excitation, Harmonic) and excitation.exact:
-        t, ag = excitation.knots(float(np.sqrt(b.k_arc / b.M)), False)
+        t, ag = excitation.knots(float(np.sqrt(b.k_arc / b.M)))
         args = (t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time, b.M, b.c, b.F_D,
                 b.k_arc, b.F_slope, b.d, False)
         c = _kernel.integrate_harmonic(*args)
@@ -117,3 +117,21 @@ def test_peer_record(row):
     for kind in ("irm", "ari"):
         b = random_bearing(np.random.default_rng(len(row["id"])), kind)
         agree(b, SampledExcitation(rec.dt_s, np.asarray(rec.acceleration_g) * G))
+
+
+@pytest.mark.parametrize("kind", ["srb", "irm", "ari", "frictionless"])
+def test_exact_harmonic_histories(kind):
+    """The history rows of the exact path (evaluated inside the sub-steps that cover them,
+    issue 15): the same rows from both kernels, to RTOL of each history's peak."""
+    rng = np.random.default_rng(7)
+    b = random_bearing(rng, kind)
+    T_g = float(rng.uniform(0.3, 3.0))
+    h = Harmonic(float(rng.uniform(0.05, 1.0)) * G, T_g, 2.0 * T_g, 8.0 * T_g, samples_per_cycle=200)
+    t, ag = h.knots(float(np.sqrt(b.k_arc / b.M)))
+    args = (t, ag, h.A_g, h.T_g, h.ramp_time, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, True, h.samples())
+    c, p = _kernel.integrate_harmonic(*args), _pyharmonic.integrate_harmonic(*args)
+    assert c.t.size == p.t.size > h.samples()[0].size  # every grid row and the events
+    for name in ("t", "x", "v", "a_abs", "event_t", "event_x", "event_v"):
+        vc, vp = getattr(c, name), getattr(p, name)
+        assert np.all(np.abs(vc - vp) <= RTOL * max(np.abs(vc).max(), 1e-300)), name
+    assert np.array_equal(c.event_kind, p.event_kind)
