@@ -174,16 +174,18 @@ static double poly_refine(const double *g, int n, double lo, double hi)
  * where it is positive at both ends (with a margin for round-off) g has no root at all. */
 static double poly_first_root(const double *g, int n, double lo, double hi)
 {
-    double L = 0.0, tail = 0.0, hp = 1.0;
-    for (int k = 2; k < n; k++) {
-        L += (double)(k * (k - 1)) * fabs(g[k]) * hp;
-        tail += fabs(g[k]) * hp;
-        hp *= hi;
-    }
+    double L = 0.0, hp = 1.0;
     if (lo == 0.0 && g[0] > 0.0) {
+        double tail = 0.0;
+        for (int k = n - 1; k >= 2; k--)
+            tail = tail * hi + fabs(g[k]);
         double lin = g[0] + g[1] * hi, tail_h = tail * hi * hi;
         if (lin - tail_h > 1e-14 * (g[0] + fabs(g[1]) * hi + tail_h))
             return -1.0;
+    }
+    for (int k = 2; k < n; k++) { /* L >= max |g''| on [0, hi] */
+        L += (double)(k * (k - 1)) * fabs(g[k]) * hp;
+        hp *= hi;
     }
     double a = lo, ga = py_max(poly_at(g, n, lo), 0.0), da = dpoly_at(g, n, lo);
     double floor_step = 1e-15 * py_max(hi, 1e-300);

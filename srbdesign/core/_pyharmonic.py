@@ -125,15 +125,17 @@ def _poly_first_root(g, n, lo, hi):
     From lo = 0 a cheap test first: g0 + g1 tau - sum_k>=2 |g_k| tau^k <= g(tau) is concave, so
     where it is positive at both ends (with a margin for round-off) g has no root at all.
     """
-    L, tail, hp = 0.0, 0.0, 1.0
-    for k in range(2, n):
-        L += float(k * (k - 1)) * abs(g[k]) * hp
-        tail += abs(g[k]) * hp
-        hp *= hi
     if lo == 0.0 and g[0] > 0.0:
+        tail = 0.0
+        for k in range(n - 1, 1, -1):
+            tail = tail * hi + abs(g[k])
         lin, tail_h = g[0] + g[1] * hi, tail * hi * hi
         if lin - tail_h > 1e-14 * (g[0] + abs(g[1]) * hi + tail_h):
             return -1.0
+    L, hp = 0.0, 1.0
+    for k in range(2, n):  # L >= max |g''| on [0, hi]
+        L += float(k * (k - 1)) * abs(g[k]) * hp
+        hp *= hi
     a, ga, da = lo, max(_poly_at(g, n, lo), 0.0), _dpoly_at(g, n, lo)
     floor_step = 1e-15 * max(hi, 1e-300)
     for _ in range(100000):
