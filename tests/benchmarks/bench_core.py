@@ -163,8 +163,8 @@ def main(quick: bool = False) -> None:
     (run_e, run_s), (hist_e, hist_s), (size_e, size_s) = exact_against_sampled()
     print(f"harmonic eq (16) Table 1 ARI-SRB, 200 cycles: exact {run_e * 1e3:.2f} ms, sampled (800 a cycle) "
           f"{run_s * 1e3:.2f} ms, ratio {run_s / run_e:.1f}x (target: exact < 1 ms)")
-    print(f"  the same keeping histories at 800 a cycle: exact {hist_e * 1e3:.1f} ms, sampled {hist_s * 1e3:.1f} ms, "
-          f"ratio {hist_s / hist_e:.2f}x")
+    print(f"  the same keeping histories at 800 a cycle: exact {hist_e * 1e3:.1f} ms (rows evaluated inside the "
+          f"coarse sub-steps), sampled {hist_s * 1e3:.1f} ms, ratio {hist_s / hist_e:.2f}x (target: >= 1x)")
     print(f"size --pga 0.4 --target 0.1 (library call): exact {size_e * 1e3:.1f} ms, sampled {size_s * 1e3:.1f} ms, "
           f"ratio {size_s / size_e:.1f}x (target: exact < 25 ms)")
     tc, tr, diff = record_ratio(duration=10.0 if quick else 40.0)
