@@ -228,6 +228,13 @@ y_bearing.expected = "y-layer bearing options KEY=VALUE"
 POS_G = num("a positive acceleration [g]", 0, lo_open=True)
 POS_S = num("a positive time [s]", 0, lo_open=True)
 NONNEG_S = num("zero or a positive time [s]", 0)
+#: time steps of text records [s]: accelerographs sample at 1e-3 to 0.02 s; below 1e-6 s
+#: (1 MHz) a record is no ground motion but a budget blow-up (its zero tail alone has
+#: 1e8 samples), above 1 s it cannot carry the 0.1-5 s periods the bearing responds to
+TEXT_DT_RANGE_S = (1e-6, 1.0)
+TEXT_DT_EXPECTED = ("a time step between 1e-06 and 1 s (accelerographs sample at 0.001-0.02 s; "
+                    "a smaller step is no ground motion, a larger one cannot carry the 0.1-5 s "
+                    "periods an isolator responds to)")
 #: eq (10): slopes between 0 and 15 deg (srbdesign.core.models.MAX_ANGLE_DEG)
 ANGLE = num("an angle in [0, 15] deg", 0, 15)
 
@@ -314,7 +321,7 @@ OPTIONS: dict[str, Option] = _options(
            "Participation factor times mode shape at the floor, G [-].", 1.0),
     Option("modes", "-", text,
            "Several building modes \"T1:Z1:G1,T2:Z2:G2\" (period [s], damping [-], participation [-])."),
-    Option("dt", "s", POS_S, "Text records: time step [s] (or --time-column)."),
+    Option("dt", "s", num(TEXT_DT_EXPECTED, *TEXT_DT_RANGE_S), "Text records: time step [s] (or --time-column)."),
     Option("time_column", "-", column_spec, "Text records: the column of times [s], a number from 1 or a header name."),
     Option("column", "-", column_spec, "Text records: the acceleration column, a number from 1 or a header name.", 1),
     Option("units", "-", choice("g", "m/s2", "cm/s2", "gal"), "Text records: units of the acceleration column.", "g"),

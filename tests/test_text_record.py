@@ -76,3 +76,15 @@ def test_csv_export_in_gal_reads_back_as_the_at2(tmp_path):
     assert acc.size == rec.npts and dt == pytest.approx(rec.dt_s, rel=1e-9)
     assert abs(np.max(np.abs(acc)) - rec.pga_g) < 1e-6
     np.testing.assert_allclose(acc, rec.acceleration_g, rtol=1e-14, atol=1e-16)
+
+
+@pytest.mark.parametrize("dt", [1e-300, 1e300, 5e-7, 1.5])
+def test_time_step_out_of_range(tmp_path, dt):
+    # options.TEXT_DT_RANGE_S: 1e-6 <= dt <= 1 s, for a given dt and one read off a time column
+    p = tmp_path / "r.csv"
+    p.write_text("0.1\n0.2\n")
+    with pytest.raises(ParameterError, match="between 1e-06 and 1 s"):
+        read_text_record(p, dt=dt)
+    p.write_text(f"0,0.1\n{dt!r},0.2\n")
+    with pytest.raises(RecordFormatError, match=r"r.csv:2: time step .* expected a time step between"):
+        read_text_record(p, column=2, time_column=1)

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from srbdesign.budgets import check_samples
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing, restoring_force
 from srbdesign.core.sizing import flywheel_mass, gear_ratio_of
@@ -117,12 +118,17 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
     Raises
     ------
     ParameterError : a chunk or time limit that is not positive.
+    BudgetError : the record and its longest zero tail (``time_limit`` at the record's step)
+        above the memory or steps budget, refused before anything is allocated.
     """
     from srbdesign.core.integrator import simulate
 
     for name, value in (("residual time limit", time_limit), ("residual chunk", chunk)):
         if not (math.isfinite(value) and value > 0.0):
             raise ParameterError(name, value, "a positive time [s]")
+    n_most = record.accel.size + math.ceil(time_limit / record.dt)
+    check_samples(n_most, f"the residual-displacement analysis ({time_limit:g} s of free vibration "
+                  f"after record {record.name!r} at dt = {record.dt:g} s)", arrays=1)
     free = min(chunk, time_limit)
     while True:
         n_free = int(math.ceil(free / record.dt - 1e-9))

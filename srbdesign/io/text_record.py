@@ -22,6 +22,7 @@ import numpy as np
 
 from srbdesign.errors import ParameterError, RecordFormatError
 from srbdesign.io.record import Record
+from srbdesign.options import TEXT_DT_EXPECTED, TEXT_DT_RANGE_S
 from srbdesign.units import G
 
 #: factor from each accepted unit to g
@@ -67,6 +68,10 @@ def _value(path: Path, n: int, fields: list[str], k: int, what: str) -> float:
     return v
 
 
+def _dt_in_range(dt: float) -> bool:
+    return math.isfinite(dt) and TEXT_DT_RANGE_S[0] <= dt <= TEXT_DT_RANGE_S[1]
+
+
 def read_text_record(
     path: str | Path,
     *,
@@ -87,8 +92,8 @@ def read_text_record(
     path = Path(path)
     if (dt is None) == (time_column is None):
         raise ParameterError("dt/time_column", (dt, time_column), "exactly one of a time step and a time column")
-    if dt is not None and not (isinstance(dt, (int, float)) and math.isfinite(dt) and dt > 0):
-        raise ParameterError("dt", dt, "a positive time step [s]")
+    if dt is not None and not (isinstance(dt, (int, float)) and _dt_in_range(dt)):
+        raise ParameterError("dt", dt, TEXT_DT_EXPECTED)
     if units not in UNITS_TO_G:
         raise ParameterError("units", units, " | ".join(UNITS_TO_G))
     if not (isinstance(skip_rows, int) and skip_rows >= 0):
@@ -122,6 +127,9 @@ def read_text_record(
         dt = float(t[1] - t[0])
         if not dt > 0:
             raise RecordFormatError(path, f"time {t[1]:.10g} after {t[0]:.10g}: expected increasing times", rows[1][0])
+        if not _dt_in_range(dt):
+            raise RecordFormatError(path, f"time step {dt:.10g} s (from the time column): expected "
+                                    f"{TEXT_DT_EXPECTED}", rows[1][0])
         bad = np.flatnonzero(np.abs(np.diff(t) - dt) > DT_TOLERANCE * dt)
         if bad.size:
             i = int(bad[0]) + 1

@@ -125,3 +125,14 @@ def test_text_record_without_a_time_step(tmp_path):
     assert r.exit_code == 1 and "needs --dt [s] or --time-column N" in r.stderr
     r = invoke("records", "convert", f, "--dt", 0.01, "--units", "furlong", "--out", tmp_path / "a.yaml")
     assert r.exit_code == 1 and "--units = 'furlong': expected one of g, m/s2, cm/s2, gal" in r.stderr
+
+
+@pytest.mark.parametrize("dt", ["1e-300", "1e300", "1e-7", "2"])
+def test_text_record_time_step_out_of_range(tmp_path, dt):
+    # review: --dt 1e-300 crashed in the residual tail, 1e300 stalled the integrator; both are
+    # refused at the option with the range and why (options.TEXT_DT_RANGE_S)
+    f = tmp_path / "one.txt"
+    f.write_text("".join(f"{0.1 * np.sin(0.05 * i):.6f}\n" for i in range(2000)))
+    r = invoke("verify", "--records", f, "--dt", dt, *BEARING)
+    assert r.exit_code == 1 and "Traceback" not in r.output, r.output
+    assert "--dt" in r.stderr and "between 1e-06 and 1 s" in r.stderr and "accelerographs" in r.stderr

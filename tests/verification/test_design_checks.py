@@ -317,3 +317,11 @@ def test_bad_input(call, match):
     from srbdesign.errors import ParameterError
     with pytest.raises(ParameterError, match=match):
         call()
+
+
+def test_residual_tail_is_refused_by_the_budget_before_allocating():
+    """review: a record at dt = 1e-300 s built np.zeros(ceil(15 / dt)) (ValueError); the longest
+    tail (time_limit / dt samples) is now checked against srbdesign.budgets first."""
+    from srbdesign.errors import BudgetError
+    with pytest.raises(BudgetError, match=r"residual-displacement analysis .*'pulse'.*SRBDESIGN_MAX_STEPS="):
+        residual_displacement(make_bearing(m=1.0, theta_l_deg=5.0, R=0.1), pulse(1.0, 1e-9, 2e-9, dt=1e-12))
