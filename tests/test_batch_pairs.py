@@ -81,3 +81,13 @@ def test_pair_keys_are_checked_with_their_path(tmp_path):
     assert "jobs[1].angles" in out and "START:STOP:STEP" in out
     assert "jobs[2].y" in out and "(found 'mass')" in out
     assert "jobs[2].angle" in out and "only with record pairs" in out
+
+
+def test_floor_on_a_pair_job_is_a_key_error_not_a_traceback(tmp_path):
+    # review: floor: on a pair job ran floor_records on RecordPairs (AttributeError); it is a
+    # NOT_FOR_PAIRS key, reported with its path, and the transformation is skipped
+    cfg, _ = _setup(tmp_path, CONFIG.replace("step: 45}\n", "step: 45}\n    floor: {period: 0.5}\n"))
+    res = CliRunner().invoke(app, ["run", str(cfg), "--check"])
+    out = " ".join(res.output.split())
+    assert res.exit_code == 1 and isinstance(res.exception, SystemExit), res.output
+    assert "jobs[1].floor" in out and "not available for record pairs" in out
