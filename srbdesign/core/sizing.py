@@ -111,8 +111,9 @@ def solve_eq10(
 
     Raises
     ------
-    DesignError : no positive slope or friction solves eq (10), or the slope exceeds 15 deg;
-        at upper-bound friction, the message names the largest friction ratio that can meet it.
+    DesignError : no positive slope or friction solves eq (10), or the slope exceeds 15 deg, or
+        (both fixed) eq (10) at upper-bound friction exceeds the target; at upper-bound friction
+        and with both fixed, the message names the largest friction ratio that can meet it.
     """
     friction_factor = require_number("friction factor (upper friction bound)", friction_factor, "-")
     if friction_factor < 1.0:
@@ -169,7 +170,27 @@ def solve_eq10(
             )
         return Eq10Solution(m, theta_u, theta_l, share * m / friction_factor, n_srbs, "friction",
                             friction_factor=friction_factor)
+    _check_fixed_eq10(target, theta_u, theta_l, F_total / (m * G), friction_factor)
     return Eq10Solution(m, theta_u, theta_l, F_total, n_srbs, "none", friction_factor=friction_factor)
+
+
+def _check_fixed_eq10(target: float, theta_u: float, theta_l: float, mu: float, hi: float) -> None:
+    """Slope and friction both fixed: eq (10) at upper-bound friction ``hi`` (1: nominal) must
+    not exceed the target [m/s^2] (to a relative 1e-9, the rounding of a target derived from them)."""
+    slope_g = 0.5 * (theta_u + theta_l)
+    constant_g = slope_g + hi * mu
+    if constant_g * G <= target * (1.0 + 1e-9):
+        return
+    where = "eq (10)" if hi == 1.0 else f"eq (10) at upper-bound friction ({hi:g} x mu*)"
+    head = (f"{where}: g(theta_u+theta_l)/2 + {'' if hi == 1.0 else f'{hi:g} '}F_D/m = "
+            f"{slope_g:.4g} g + {hi * mu:.4g} g = {constant_g:.4g} g exceeds the target {target / G:.4g} g")
+    mu_max = (target / G - slope_g) / hi
+    if mu_max <= 0.0:
+        raise DesignError(head + "; the slope share alone reaches it: lower the slopes or raise the target")
+    q = 10.0 ** (math.floor(math.log10(mu_max)) - 3)
+    mu_shown = math.floor(mu_max / q * (1 + 1e-12)) * q  # rounded down: the value shown can be used
+    raise DesignError(head + f"; the largest friction ratio that can meet it is mu* = {mu_shown:.4g} "
+                      "(--friction-ratio), or raise the target")
 
 
 def _upper_friction_message(target: float, theta_u: float, mu: float, hi: float, slope_step: float) -> str:

@@ -137,6 +137,23 @@ def test_eq10_default_friction_fails_at_hi_1_8():
         solve_eq10(target=0.1 * G, m=1000.0, mu_star=shown + 1e-5, friction_factor=1.8)
 
 
+@pytest.mark.parametrize("hi, target_g", [(1.2, 0.1), (1.0, 0.09)], ids=["upper-bound", "nominal"])
+def test_eq10_slope_and_friction_both_fixed_must_meet_the_target(hi, target_g):
+    """Review: theta_l = 5 deg, mu* = 0.0561 fixed give g theta/2 + HI mu* g = 0.111 g (HI 1.2) or
+    0.0997 g (nominal) above the target: a DesignError naming the largest friction ratio that
+    can, (target - theta/2) / HI rounded down to 4 digits; that ratio passes (eq 10 <= target)."""
+    theta = math.radians(5.0)
+    mu_max = (target_g - theta / 2) / hi
+    shown = math.floor(mu_max * 1e5) / 1e5
+    with pytest.raises(DesignError, match=re.escape(
+            f"exceeds the target {target_g:g} g; the largest friction ratio that can meet it is mu* = {shown:.4g}")):
+        solve_eq10(target=target_g * G, m=1000.0, theta_l=theta, mu_star=0.0561, friction_factor=hi)
+    ok = solve_eq10(target=target_g * G, m=1000.0, theta_l=theta, mu_star=shown, friction_factor=hi)
+    assert ok.solved == "none" and ok.upper_bound_acceleration <= target_g * G
+    with pytest.raises(DesignError, match="the slope share alone reaches it"):
+        solve_eq10(target=0.04 * G, m=1000.0, theta_l=theta, mu_star=0.01, friction_factor=hi)
+
+
 def test_sloped_range_plateau_at_hi_friction():
     """Eq (10) at HI friction: an SRB (R_m = 0, beta = 0) in its sloped range transmits exactly
     g theta/2 + HI F_D/m; in the arc range (d continuous) and in stick it transmits less, so the
