@@ -165,6 +165,12 @@ def factor_bounds(value):
 factor_bounds.expected = "two factors LO,HI with 0 < LO <= 1 <= HI"
 
 
+#: most orientations of one angle sweep, and why
+MAX_ANGLES = 3600
+MAX_ANGLES_WHY = ("each angle is two full analyses of every pair, and 0.1 deg steps over a turn "
+                  "(3600 angles) already resolve a resultant that varies smoothly with the angle")
+
+
 def angle_sweep(value):
     """``START:STOP:STEP`` [deg] (text) or ``{start, stop, step}`` -> ``(start, stop, step)``;
     stop excluded, a positive step."""
@@ -187,6 +193,11 @@ def angle_sweep(value):
     start, stop, step = vals
     if not all(math.isfinite(v) for v in vals) or step <= 0 or stop <= start:
         raise BadValue(expected)
+    if max(abs(start), abs(stop)) > 360.0:
+        raise BadValue(f"{expected}, within [-360, 360] deg (one turn holds every orientation)")
+    n = math.ceil((stop - start) / step - 1e-9)
+    if n > MAX_ANGLES:
+        raise BadValue(f"{expected}, at most {MAX_ANGLES} angles (this gives {n:.4g}); {MAX_ANGLES_WHY}")
     return start, stop, step
 
 
@@ -340,7 +351,7 @@ OPTIONS: dict[str, Option] = _options(
            "Largest residual displacement |x_u| at rest after a record [m] (a pass condition)."),
     Option("bidirectional", "-", boolean,
            "Pair every record X with the file X-pair_*.AT2 in the records directory (two layers)."),
-    Option("angle", "deg", num("an angle [deg]"),
+    Option("angle", "deg", num("an angle in [-360, 360] deg (one turn holds every orientation)", -360.0, 360.0),
            "Orientation of record pairs [deg]: the first component's angle from the x bearings.", 0.0),
     Option("angles", "deg", angle_sweep,
            "Sweep the orientation of record pairs START:STOP:STEP [deg] (stop excluded; 0:180:15) "

@@ -91,3 +91,11 @@ def test_floor_on_a_pair_job_is_a_key_error_not_a_traceback(tmp_path):
     out = " ".join(res.output.split())
     assert res.exit_code == 1 and isinstance(res.exception, SystemExit), res.output
     assert "jobs[1].floor" in out and "not available for record pairs" in out
+
+
+def test_an_angle_sweep_above_the_cap_is_a_key_error(tmp_path):
+    # review: angles {0, 1e6, 1e-4} passed --check (1e10 angles); the count is capped (MAX_ANGLES)
+    cfg, _ = _setup(tmp_path, CONFIG.replace("stop: 180, step: 45", "stop: 360, step: 0.0001"))
+    res = CliRunner().invoke(app, ["run", str(cfg), "--check"])
+    out = " ".join(res.output.split())
+    assert res.exit_code == 1 and "jobs[1].angles" in out and "at most 3600 angles (this gives 3.6e+06)" in out

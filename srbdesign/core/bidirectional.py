@@ -28,6 +28,7 @@ from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing
 from srbdesign.core.resultant import ResultantHistory, ResultantPeaks, resultant_history, resultant_peaks
 from srbdesign.errors import ParameterError
+from srbdesign.options import MAX_ANGLES, MAX_ANGLES_WHY
 from srbdesign.units import G
 
 _EMPTY = np.empty(0)
@@ -214,7 +215,8 @@ def angle_grid(start: float, stop: float, step: float) -> tuple[float, ...]:
 
     Raises
     ------
-    ParameterError : a step that is not positive, or ``stop <= start``.
+    ParameterError : a step that is not positive, ``stop <= start``, or more than
+        :data:`srbdesign.options.MAX_ANGLES` angles (counted before the grid is built).
     """
     for name, val in (("start", start), ("stop", stop), ("step", step)):
         if not (isinstance(val, (int, float)) and math.isfinite(val)):
@@ -224,6 +226,9 @@ def angle_grid(start: float, stop: float, step: float) -> tuple[float, ...]:
     if stop <= start:
         raise ParameterError("angles.stop", stop, f"an angle above start = {start!r}")
     n = max(1, math.ceil((stop - start) / step - 1e-9))
+    if n > MAX_ANGLES:
+        raise ParameterError("angles", (start, stop, step), f"at most {MAX_ANGLES} angles (this gives "
+                             f"{n:.4g}); {MAX_ANGLES_WHY}")
     return tuple(start + i * step for i in range(n))
 
 

@@ -80,6 +80,10 @@ def test_bearing_y_changes_the_y_layer_only(pairs_dir):
 @pytest.mark.parametrize("args, message", [
     (("--records", "FF-7+FF-7-pair", "--angles", "0:180:0"), "--angles = '0:180:0': expected START:STOP:STEP"),
     (("--records", "FF-7+FF-7-pair", "--angle", 10, "--angles", "0:90:45"), "give one orientation or a sweep"),
+    # review: 1e15 angles were built (SIGKILL); counted first, capped at options.MAX_ANGLES
+    (("--records", "FF-7+FF-7-pair", "--angles", "0:1e9:1e-6"), "within [-360, 360] deg"),
+    (("--records", "FF-7+FF-7-pair", "--angles", "0:360:0.01"), "at most 3600 angles (this gives 3.6e+04)"),
+    (("--records", "FF-7+FF-7-pair", "--angle", "1e300"), "--angle = 1e+300: expected an angle in [-360, 360] deg"),
     (("--records", "FF-7+FF-7-pair", "--bearing-y", "mass=3"), "(found 'mass')"),
     (("--records", "FF-7", "--angle", 30), "--angle: applies to record pairs"),
     (("--records", "FF-8", "--bidirectional"), "FF-8: --bidirectional found no second component FF-8-pair_*.AT2"),

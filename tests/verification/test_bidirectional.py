@@ -206,3 +206,13 @@ def test_angle_grid():
         angle_grid(0.0, 1.0, 0.0)
     with pytest.raises(ParameterError, match="angles.stop"):
         angle_grid(1.0, 1.0, 0.1)
+
+
+def test_angle_grid_counts_before_building():
+    """review: a 1e15-angle grid was built (SIGKILL); the count is checked first (MAX_ANGLES)."""
+    from srbdesign.core.bidirectional import angle_grid
+    from srbdesign.errors import ParameterError
+    from srbdesign.options import MAX_ANGLES
+    assert len(angle_grid(0.0, 360.0, 360.0 / MAX_ANGLES)) == MAX_ANGLES
+    with pytest.raises(ParameterError, match=r"at most 3600 angles \(this gives 1e\+15\)"):
+        angle_grid(0.0, 1e9, 1e-6)

@@ -342,3 +342,4 @@ def test_residual_tail_is_refused_by_the_budget_before_allocating():
     from srbdesign.errors import BudgetError
     with pytest.raises(BudgetError, match=r"residual-displacement analysis .*'pulse'.*SRBDESIGN_MAX_STEPS="):
         residual_displacement(make_bearing(m=1.0, theta_l_deg=5.0, R=0.1), pulse(1.0, 1e-9, 2e-9, dt=1e-12))
+
