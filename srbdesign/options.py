@@ -328,7 +328,8 @@ OPTIONS: dict[str, Option] = _options(
     Option("floor_period", "s", POS_S, "Building mode period T [s] (the floor's oscillator)."),
     Option("floor_damping", "-", num("a damping ratio in [0, 1)", 0, 0.999999),
            "Building mode damping ratio [-] (0.05 = 5 %).", 0.05),
-    Option("floor_participation", "-", num("a finite participation factor [-]"),
+    Option("floor_participation", "-", num("a participation factor [-] with |G| <= 10 (about 1-1.6 at the "
+                                           "roof of real buildings)", -10.0, 10.0),
            "Participation factor times mode shape at the floor, G [-].", 1.0),
     Option("modes", "-", text,
            "Several building modes \"T1:Z1:G1,T2:Z2:G2\" (period [s], damping [-], participation [-])."),

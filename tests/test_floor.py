@@ -67,6 +67,8 @@ def test_peak_of_one_mode_is_the_absolute_acceleration_ordinate(T, zeta):
 @pytest.mark.parametrize("kwargs, name", [
     (dict(period=0.0, damping=0.05), "period"), (dict(period=0.5, damping=1.0), "damping"),
     (dict(period=0.5, damping=0.05, participation=float("nan")), "participation"),
+    # review: G = 1e300 wrote a 5.6e299 g record; |G| <= MAX_PARTICIPATION = 10
+    (dict(period=0.5, damping=0.05, participation=-10.5), r"participation = -10.5: expected a factor \[-\] with \|G\| <= 10"),
 ])
 def test_bad_modes(kwargs, name):
     with pytest.raises(ParameterError, match=name):

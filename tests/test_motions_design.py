@@ -176,3 +176,25 @@ def test_batch_floor_block_turns_every_record_into_its_floor_motion(tmp_path):
         load_config(cfg_path)
     text = str(info.value)
     assert "jobs[0].floor.period" in text and "jobs[0].floor.dampin" in text
+
+
+def test_floor_record_above_20_g_is_refused():
+    # review: a floor record is checked like every record (core.excitation.MAX_ACCEL = 20 g):
+    # a 1 g sine at the mode's period, 2 % damping and G = 10 amplifies to ~ G / (2 zeta) >> 20 g
+    t = np.arange(3000) * 0.01
+    ground = Record(name="sine", dt_s=0.01, acceleration_g=np.sin(2 * np.pi * t / 0.5))
+    with pytest.raises(ParameterError, match=r"floor motion of sine \(0.5:0.02:10\) = 'PGA .* g': expected a "
+                                             r"floor record of at most 20 g"):
+        floor_record(ground, parse_modes("0.5:0.02:10"))
+
+
+def test_floor_errors_name_the_keys_of_the_block():
+    # review: "--floor-period" / "either --modes or --period" named options that batch configs and
+    # records floor do not have; the CLI names its options, a block its key paths
+    from srbdesign.design.floor import modes_from_block
+    with pytest.raises(ParameterError, match=r"^--damping = 5.0"):
+        modes_from(0.5, 5.0)
+    with pytest.raises(ParameterError, match=r"either jobs\[0\].floor.modes or jobs\[0\].floor.period"):
+        modes_from_block({"period": 0.5, "modes": "0.5:0.05:1"}, "jobs[0].floor")
+    with pytest.raises(ParameterError, match=r"^jobs\[0\].floor.period = None: expected a building period"):
+        modes_from_block({"damping": 0.05}, "jobs[0].floor")

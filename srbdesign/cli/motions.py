@@ -31,14 +31,15 @@ UnitsOpt = Annotated[str, typer.Option("--units", help=OPTIONS["units"].help)]
 SkipRowsOpt = Annotated[int, typer.Option("--skip-rows", help=OPTIONS["skip_rows"].help)]
 
 
-def checked(name: str, value):
-    """``value`` through the option's check; a bad one is a ParameterError naming the flag."""
+def checked(name: str, value, flag: str | None = None):
+    """``value`` through the option's check; a bad one is a ParameterError naming the flag
+    (``flag`` when the command spells the option otherwise, e.g. ``--period`` of ``records floor``)."""
     if value is None:
         return None
     try:
         return OPTIONS[name].check(value)
     except BadValue as bad:
-        raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
+        raise ParameterError(flag or OPTIONS[name].flag, value, str(bad)) from None
 
 
 def text_options(dt, time_column, column, units, skip_rows):

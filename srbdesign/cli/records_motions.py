@@ -85,7 +85,8 @@ def floor_command(
     from srbdesign.design import floor_record, modes_from
     from srbdesign.io.lookup import resolve_record
 
-    chosen = modes_from(checked("floor_period", period), checked("floor_damping", damping), None, modes)
+    chosen = modes_from(checked("floor_period", period, "--period"),
+                        checked("floor_damping", damping, "--damping"), None, modes)
     ground = resolve_record(record, records_dir=records_dir,
                             text_options=text_options(dt, time_column, column, units, skip_rows))
     _finish(floor_record(ground, chosen), ground, out, force, "srbdesign records floor", as_json,

@@ -25,9 +25,17 @@ from srbdesign.core.spectrum import sdof_absolute_acceleration
 from srbdesign.errors import ParameterError
 
 
+#: largest |G| [-]: participation factor times mode shape is about 1-1.6 at the roof of real
+#: buildings (first mode), so 10 is beyond any building yet far from an overflowing floor motion
+MAX_PARTICIPATION = 10.0
+PARTICIPATION_EXPECTED = (f"a factor [-] with |G| <= {MAX_PARTICIPATION:g} (participation factor times mode "
+                          "shape is about 1-1.6 at the roof of real buildings)")
+
+
 @dataclass(frozen=True)
 class Mode:
-    """One building mode: period [s] > 0, damping ratio [-] in [0, 1), participation G [-]."""
+    """One building mode: period [s] > 0, damping ratio [-] in [0, 1), participation G [-] with
+    ``|G| <=`` :data:`MAX_PARTICIPATION`."""
 
     period: float
     damping: float
@@ -38,8 +46,8 @@ class Mode:
             raise ParameterError("period", self.period, "a positive building period [s]")
         if not (isinstance(self.damping, (int, float)) and 0.0 <= self.damping < 1.0):
             raise ParameterError("damping", self.damping, "a damping ratio in [0, 1)")
-        if not (isinstance(self.participation, (int, float)) and math.isfinite(self.participation)):
-            raise ParameterError("participation", self.participation, "a finite factor [-]")
+        if not (isinstance(self.participation, (int, float)) and abs(self.participation) <= MAX_PARTICIPATION):
+            raise ParameterError("participation", self.participation, PARTICIPATION_EXPECTED)
 
 
 @dataclass(frozen=True)

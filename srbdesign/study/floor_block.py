@@ -31,7 +31,7 @@ def floor_modes(col, path: str, block: Any, check_value: Callable):
     if not good:
         return None
     try:
-        return modes_from_block(block)
+        return modes_from_block(block, path)
     except ParameterError as err:
         col.bad(path, block, f"{err.expected} ({err.name})")
         return None

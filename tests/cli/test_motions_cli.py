@@ -136,3 +136,14 @@ def test_text_record_time_step_out_of_range(tmp_path, dt):
     r = invoke("verify", "--records", f, "--dt", dt, *BEARING)
     assert r.exit_code == 1 and "Traceback" not in r.output, r.output
     assert "--dt" in r.stderr and "between 1e-06 and 1 s" in r.stderr and "accelerographs" in r.stderr
+
+
+@pytest.mark.parametrize("args, message", [
+    (("--period", 0), "--period = 0.0: expected a positive time [s]"),
+    (("--period", 0.5, "--damping", 5), "--damping = 5.0: expected a damping ratio in [0, 1)"),
+    (("--modes", "0.5:0.05:1e300"), "--modes (mode 1) participation = 1e+300: expected a factor [-] with |G| <= 10"),
+])
+def test_records_floor_errors_name_its_options(args, message):
+    # review: the messages named --floor-period / --floor-damping, options records floor lacks
+    r = invoke("records", "floor", "records/examples/pulse.yaml", *args)
+    assert r.exit_code == 1 and message in " ".join(r.stderr.split()), r.stderr
