@@ -218,8 +218,11 @@ def y_bearing(value):
             key, eq, val = part.partition("=")
             if not eq:
                 raise BadValue(expected)
+            name = key.strip().replace("-", "_")
+            if name in items:
+                raise BadValue(f"{expected}, each KEY once (found {key.strip()!r} twice)")
             try:
-                items[key.strip().replace("-", "_")] = float(val)
+                items[name] = float(val)
             except ValueError:
                 raise BadValue(f"{expected} (found {part!r})") from None
         value = items

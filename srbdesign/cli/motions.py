@@ -9,7 +9,7 @@ from typing import Annotated, Optional
 
 import typer
 
-from srbdesign.errors import ParameterError
+from srbdesign.errors import InputError, ParameterError
 from srbdesign.options import OPTIONS, BadValue
 
 
@@ -21,14 +21,15 @@ def _opt(name: str, kind, flag: str | None = None):
 TargetSpectrumOpt = _opt("target_spectrum", Path)
 DesignSpectrumOpt = _opt("design_spectrum", str)
 ScaleBandOpt = _opt("scale_band", str)
-ScalingOpt = Annotated[str, typer.Option("--scaling", help=OPTIONS["scaling"].help)]
-MaxScaleOpt = Annotated[float, typer.Option("--max-scale", help=OPTIONS["max_scale"].help)]
+# defaults None: resolved below (scaling_options, text_options), so a value given is told apart
+ScalingOpt = _opt("scaling", str)
+MaxScaleOpt = _opt("max_scale", float)
 MaxScaleErrorOpt = Annotated[bool, typer.Option("--max-scale-error", help=OPTIONS["max_scale_error"].help)]
 DtOpt = _opt("dt", float)
 TimeColumnOpt = _opt("time_column", str)
 ColumnOpt = _opt("column", str)
-UnitsOpt = Annotated[str, typer.Option("--units", help=OPTIONS["units"].help)]
-SkipRowsOpt = Annotated[int, typer.Option("--skip-rows", help=OPTIONS["skip_rows"].help)]
+UnitsOpt = _opt("units", str)
+SkipRowsOpt = _opt("skip_rows", int)
 
 
 def checked(name: str, value, flag: str | None = None):
@@ -43,12 +44,40 @@ def checked(name: str, value, flag: str | None = None):
 
 
 def text_options(dt, time_column, column, units, skip_rows):
-    """The :class:`~srbdesign.io.text_record.TextOptions` of the text-record flags."""
+    """The :class:`~srbdesign.io.text_record.TextOptions` of the text-record flags (None: not
+    given, the default), and the flags given (for :func:`refuse_unused_text_options`)."""
     from srbdesign.io.text_record import TextOptions
 
-    return TextOptions(column=checked("column", column or OPTIONS["column"].default),
-                       dt=checked("dt", dt), time_column=checked("time_column", time_column),
-                       units=checked("units", units), skip_rows=checked("skip_rows", skip_rows))
+    given = tuple(OPTIONS[name].flag for name, value in (
+        ("dt", dt), ("time_column", time_column), ("column", column), ("units", units),
+        ("skip_rows", skip_rows)) if value is not None)
+    options = TextOptions(column=checked("column", column or OPTIONS["column"].default),
+                          dt=checked("dt", dt), time_column=checked("time_column", time_column),
+                          units=checked("units", units or OPTIONS["units"].default),
+                          skip_rows=checked("skip_rows", OPTIONS["skip_rows"].default if skip_rows is None
+                                            else skip_rows))
+    return options, given
+
+
+def refuse_unused_text_options(given: tuple[str, ...], records) -> None:
+    """Text-record flags ``given`` with none of ``records`` (Records) read from a column text
+    file would be silently ignored: refuse them."""
+    if given and not any(r.metadata.get("format") == "text" for r in records):
+        raise InputError(f"{', '.join(given)}: {'applies' if len(given) == 1 else 'apply'} to column "
+                         "text records only (.csv, .tsv, .txt, .dat); none given")
+
+
+def scaling_options(target, scaling: str | None, max_scale: float | None, max_scale_error: bool) -> dict:
+    """``method``, ``max_scale`` and ``max_scale_error`` of target-spectrum scaling; given
+    without a target they would be silently ignored: refused."""
+    given = [flag for flag, value in (("--scaling", scaling), ("--max-scale", max_scale),
+                                      ("--max-scale-error", max_scale_error)) if value not in (None, False)]
+    if given and target is None:
+        raise InputError(f"{', '.join(given)}: only with a target spectrum (--target-spectrum or "
+                         "--design-spectrum, and --scale-band)")
+    return dict(method=checked("scaling", scaling or OPTIONS["scaling"].default),
+                max_scale=checked("max_scale", OPTIONS["max_scale"].default if max_scale is None else max_scale),
+                max_scale_error=max_scale_error)
 
 
 def target_of(target_spectrum: Path | None, design_spectrum: str | None):

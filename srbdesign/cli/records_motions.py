@@ -14,7 +14,7 @@ from rich.text import Text
 
 from srbdesign.cli.common import JsonOpt, command_boundary, console, force_option, print_json, print_warnings
 from srbdesign.cli.motions import (
-    ColumnOpt, DtOpt, SkipRowsOpt, TimeColumnOpt, UnitsOpt, checked, text_options,
+    ColumnOpt, DtOpt, SkipRowsOpt, TimeColumnOpt, UnitsOpt, checked, refuse_unused_text_options, text_options,
 )
 from srbdesign.options import OPTIONS
 
@@ -76,7 +76,7 @@ def floor_command(
     out: Annotated[Optional[Path], typer.Option("--out", help="Write the floor record (YAML, g) here.")] = None,
     records_dir: RecordsDirOpt = None,
     dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,
-    units: UnitsOpt = OPTIONS["units"].default, skip_rows: SkipRowsOpt = 0,
+    units: UnitsOpt = None, skip_rows: SkipRowsOpt = None,
     force: ForceOpt = False,
     as_json: JsonOpt = False,
 ) -> None:
@@ -87,8 +87,9 @@ def floor_command(
 
     chosen = modes_from(checked("floor_period", period, "--period"),
                         checked("floor_damping", damping, "--damping"), None, modes)
-    ground = resolve_record(record, records_dir=records_dir,
-                            text_options=text_options(dt, time_column, column, units, skip_rows))
+    texts, given = text_options(dt, time_column, column, units, skip_rows)
+    ground = resolve_record(record, records_dir=records_dir, text_options=texts)
+    refuse_unused_text_options(given, [ground])
     _finish(floor_record(ground, chosen), ground, out, force, "srbdesign records floor", as_json,
             f"floor motion of {ground.name}")
 
@@ -97,14 +98,16 @@ def convert_command(
     file: Annotated[Path, typer.Argument(help="A column text record (.csv, .tsv, .txt, .dat), or any record file.")],
     out: Annotated[Path, typer.Option("--out", help="The YAML record to write (units g).")],
     dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,
-    units: UnitsOpt = OPTIONS["units"].default, skip_rows: SkipRowsOpt = 0,
+    units: UnitsOpt = None, skip_rows: SkipRowsOpt = None,
     force: ForceOpt = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Convert a CSV/TSV/whitespace column record (or an AT2 file) to a YAML record in g."""
     from srbdesign.io.lookup import read_record
 
-    rec = read_record(file, text_options(dt, time_column, column, units, skip_rows))
+    texts, given = text_options(dt, time_column, column, units, skip_rows)
+    rec = read_record(file, texts)
+    refuse_unused_text_options(given, [rec])
     _finish(rec, rec, out, force, "srbdesign records convert", as_json, f"record {rec.name}")
 
 

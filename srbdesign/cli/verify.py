@@ -29,9 +29,8 @@ from srbdesign.cli.common import (
 )
 from srbdesign.cli.motions import (
     ColumnOpt, DesignSpectrumOpt, DtOpt, MaxScaleErrorOpt, MaxScaleOpt, ScaleBandOpt, ScalingOpt,
-    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, target_of, text_options,
+    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, refuse_unused_text_options, scaling_options, target_of, text_options,
 )
-from srbdesign.cli.motions import checked as checked_option
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output
 from srbdesign.options import OPTIONS
@@ -69,11 +68,11 @@ def verify_command(
     target_spectrum: TargetSpectrumOpt = None,
     design_spectrum: DesignSpectrumOpt = None,
     scale_band: ScaleBandOpt = None,
-    scaling: ScalingOpt = OPTIONS["scaling"].default,
-    max_scale: MaxScaleOpt = OPTIONS["max_scale"].default,
+    scaling: ScalingOpt = None,
+    max_scale: MaxScaleOpt = None,
     max_scale_error: MaxScaleErrorOpt = False,
     dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,
-    units: UnitsOpt = OPTIONS["units"].default, skip_rows: SkipRowsOpt = 0,
+    units: UnitsOpt = None, skip_rows: SkipRowsOpt = None,
     friction_bounds: FrictionBoundsOpt = None,
     inertance_bounds: InertanceBoundsOpt = None,
     capacity: CapacityOpt = None,
@@ -105,9 +104,9 @@ def verify_command(
     checked, overridden, notes = resolve_design(document, options, sizing)
     target_sa = target_of(target_spectrum, design_spectrum)
     check_scaling_choice(scale_pga, target_sa)
-    motions = dict(target=target_sa, band=band_of(scale_band), method=checked_option("scaling", scaling),
-                   max_scale=max_scale, max_scale_error=max_scale_error)
-    texts = text_options(dt, time_column, column, units, skip_rows)
+    motions = dict(target=target_sa, band=band_of(scale_band),
+                   **scaling_options(target_sa, scaling, max_scale, max_scale_error))
+    texts, text_given = text_options(dt, time_column, column, units, skip_rows)
     if bidirectional or any("+" in spec for spec in specs):
         from srbdesign.cli.verify_pairs import verify_pairs_command
 
@@ -123,12 +122,13 @@ def verify_command(
                              bidirectional=bidirectional, scale_pga=scale_pga, angle=angle,
                              angles=angles, bearing_y=bearing_y, tolerance=tolerance,
                              criterion=criterion, csv_path=csv_path, plot=plot, force=force,
-                             as_json=as_json, motions=motions, text_options=texts)
+                             as_json=as_json, motions=motions, text_options=texts, text_given=text_given)
         return
     for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
         if given is not None:
             raise InputError(f"{flag}: applies to record pairs (--records A+B or --bidirectional)")
     rs = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=texts)
+    refuse_unused_text_options(text_given, rs.records)
     prepared = prepare_records(rs.records, **motions)
     progress_cb, finish = progress_bar(len(prepared.records), as_json)
     try:

@@ -10,6 +10,7 @@ import typer
 from rich.table import Table
 
 from srbdesign.cli.common import console, parse_option, print_json, print_warnings
+from srbdesign.cli.motions import refuse_unused_text_options
 from srbdesign.cli.verify import show_scaling, fmt, progress_bar, write_csv
 from srbdesign.errors import InputError
 
@@ -17,10 +18,11 @@ def verify_pairs_command(specs, design, overridden, notes, source, *, records_di
                          bidirectional: bool, scale_pga: float | None, angle: float | None,
                          angles: str | None, bearing_y: str | None, tolerance: float,
                          criterion: str, csv_path: Path | None, plot: Path | None, force: bool,
-                         as_json: bool, motions: dict, text_options=None) -> None:
+                         as_json: bool, motions: dict, text_options=None,
+                         text_given: tuple[str, ...] = ()) -> None:
     """``motions``: the target-spectrum scaling options of
     :func:`srbdesign.design.motions.prepare_pairs` (one factor per pair on RotD100);
-    ``text_options``: how column text components are read."""
+    ``text_options``: how column text components are read (``text_given``: the flags typed)."""
     from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS, orientations_deg, verify_pairs
     from srbdesign.design.motions import prepare_pairs
     from srbdesign.io.pairs import resolve_pairs
@@ -31,6 +33,7 @@ def verify_pairs_command(specs, design, overridden, notes, source, *, records_di
     y_options = parse_option("bearing_y", bearing_y)
     ps = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga,
                        text_options=text_options)
+    refuse_unused_text_options(text_given, [r for p in ps.pairs for r in (p.first, p.second)])
     prepared = prepare_pairs(ps.pairs, **motions)
     progress_cb, finish = progress_bar(len(prepared.pairs), as_json)
     try:
@@ -84,8 +87,10 @@ def _show(res: dict) -> None:
                   f"(headroom {res['headroom_pct']:.1f} %; angles "
                   f"{', '.join(f'{a:g}' for a in res['angles_deg'])} deg)", highlight=False)
     show_scaling(res)
-    for o in res["overridden"] + res["bearing_y"]["overridden"]:
+    for o in res["overridden"]:
         console.print(f"  overridden: {o}", highlight=False)
+    for o in res["bearing_y"]["overridden"]:
+        console.print(f"  overridden in the y layer (--bearing-y): {o}", highlight=False)
     if "csv" in res:
         console.print(f"  wrote {res['csv']}", highlight=False)
     if "figures" in res:

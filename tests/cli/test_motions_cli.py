@@ -147,3 +147,26 @@ def test_records_floor_errors_name_its_options(args, message):
     # review: the messages named --floor-period / --floor-damping, options records floor lacks
     r = invoke("records", "floor", "records/examples/pulse.yaml", *args)
     assert r.exit_code == 1 and message in " ".join(r.stderr.split()), r.stderr
+
+
+@pytest.mark.parametrize("args, message", [
+    (("verify", "--records", "records/examples/pulse.yaml", *BEARING, "--dt", 0.01),
+     "--dt: applies to column text records only (.csv, .tsv, .txt, .dat); none given"),
+    (("verify", "--records", "records/examples/pulse.yaml", *BEARING, "--units", "g", "--skip-rows", 0),
+     "--units, --skip-rows: apply to column text records only"),
+    (("verify", "--records", "records/examples/pulse.yaml", *BEARING, "--time-column", 1, "--column", 2),
+     "--time-column, --column: apply to column text records only"),
+    (("records", "convert", "records/examples/pulse.yaml", "--dt", 0.01, "--out", "OUT"),
+     "--dt: applies to column text records only"),
+    (("records", "floor", "records/examples/pulse.yaml", "--period", 0.5, "--units", "gal"),
+     "--units: applies to column text records only"),
+    (("verify", "--records", "records/examples/pulse.yaml", *BEARING, "--scaling", "individual"),
+     "--scaling: only with a target spectrum"),
+    (("verify", "--records", "records/examples/pulse.yaml", *BEARING, "--max-scale", 4, "--max-scale-error"),
+     "--max-scale, --max-scale-error: only with a target spectrum"),
+])
+def test_options_that_would_be_ignored_are_refused(tmp_path, args, message):
+    # review: these exited 0 with the option silently ignored (an explicit default value too)
+    r = invoke(*[tmp_path / "c.yaml" if a == "OUT" else a for a in args])
+    assert r.exit_code == 1 and message in " ".join(r.stderr.split()), r.output
+    assert not (tmp_path / "c.yaml").exists()

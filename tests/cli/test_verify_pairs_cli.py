@@ -75,6 +75,9 @@ def test_bearing_y_changes_the_y_layer_only(pairs_dir):
     y0, y1 = base["records"][0]["layers"]["y"], doc["records"][0]["layers"]["y"]
     assert x1["peak_acceleration_g"] == x0["peak_acceleration_g"]
     assert y1["peak_acceleration_g"] != y0["peak_acceleration_g"]
+    text = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+                  "--bearing-y", "friction=700").stdout
+    assert "overridden in the y layer (--bearing-y): F_D_N: 550.0 -> 700.0" in " ".join(text.split())
 
 
 @pytest.mark.parametrize("args, message", [
@@ -85,6 +88,8 @@ def test_bearing_y_changes_the_y_layer_only(pairs_dir):
     (("--records", "FF-7+FF-7-pair", "--angles", "0:360:0.01"), "at most 3600 angles (this gives 3.6e+04)"),
     (("--records", "FF-7+FF-7-pair", "--angle", "1e300"), "--angle = 1e+300: expected an angle in [-360, 360] deg"),
     (("--records", "FF-7+FF-7-pair", "--bearing-y", "mass=3"), "(found 'mass')"),
+    (("--records", "FF-7+FF-7-pair", "--bearing-y", "beta=0.1,beta=0.2"), "each KEY once (found 'beta' twice)"),
+    (("--records", "FF-7+FF-7-pair", "--units", "gal"), "--units: applies to column text records only"),
     (("--records", "FF-7", "--angle", 30), "--angle: applies to record pairs"),
     (("--records", "FF-8", "--bidirectional"), "FF-8: --bidirectional found no second component FF-8-pair_*.AT2"),
     (("--records", "FF-7+FF-9-pair"), "FF-9-pair: no file FF-9-pair_*.AT2"),
