@@ -169,3 +169,25 @@ def test_the_schema_lists_every_top_level_key_srbdesign_writes(written):
     from srbdesign.io.design_check import TOP_KEYS
 
     assert set(yaml.safe_load(written)) <= set(TOP_KEYS)
+
+
+def test_hardware_inputs_survive_an_edit(tmp_path):
+    """Review: gear radii and a given flywheel mass are the user's inputs, not sizing results; an
+    edit (here target_g) or a changed beta keeps them, with eq (19) for the inertance now
+    (b = (1/2) m_I gamma_m^2: flywheel mass x gamma^2 / 2 is b again, to round-off)."""
+    from srbdesign.design.overrides import with_beta
+    sized = size_design(SizeOptions(pga=0.4, target=0.15, mass=1000.0, theta_u=0.0, friction_ratio=0.05,
+                                    period=1.0, gear_radii=(0.1, 0.02, 0.02, 0.1), flywheel_mass=3.0))
+    path = tmp_path / "g.yaml"
+    write_design(sized.to_dict(), path)
+
+    def edit(d):
+        d["target_g"] = 0.2
+    edited = load_design(_write_edited(tmp_path, path.read_text(), edit))
+    assert "hardware" in edited.sizing_before_changes
+    for design in (edited, with_beta(sized, 0.5, "beta changed")):
+        hw, b = design.hardware, design.model().inertance
+        assert hw["gear_radii_m"] == {"r_gw": 0.1, "r_rp": 0.02, "r_fp": 0.02, "r_fw": 0.1}
+        assert hw["flywheel_mass_given_kg"] == 3.0 and hw["inertance_kg"] == pytest.approx(b, rel=1e-12)
+        assert 0.5 * hw["flywheel_mass_kg"] * hw["gamma_m"] ** 2 == pytest.approx(b, rel=1e-12)
+        assert 0.5 * 3.0 * hw["gamma_m_needed"] ** 2 == pytest.approx(b, rel=1e-12)

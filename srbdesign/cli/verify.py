@@ -33,7 +33,6 @@ from srbdesign.cli.motions import (
 )
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output
-from srbdesign.options import OPTIONS
 
 DEFAULT_DESIGN = Path("design.yaml")
 

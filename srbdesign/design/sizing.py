@@ -15,10 +15,7 @@ from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.integrator import simulate
-from srbdesign.core.sizing import (
-    DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, flywheel_mass, gear_ratio,
-    gear_ratio_of, solve_eq10,
-)
+from srbdesign.core.sizing import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
 from srbdesign.design.checks import (
     CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
 )
@@ -26,6 +23,7 @@ from srbdesign.design.results import (
     BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
 )
 from srbdesign.errors import DesignError, ParameterError, require_number
+from srbdesign.io.design_check import hardware_block
 from srbdesign.options import OPTIONS, SIZE_DEFAULTS, BadValue
 from srbdesign.units import G
 
@@ -193,16 +191,7 @@ def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10
 
 def _hardware(opts: SizeOptions, inertance: float) -> dict:
     """Eq (19): b = beta m = (1/2) m_I gamma_m^2, for given gears or a given flywheel."""
-    hardware: dict[str, Any] = {"inertance_kg": inertance, "equation": "b = beta m = (1/2) m_I gamma_m^2 (eq 19)"}
-    if opts.gear_radii is not None:
-        r_gw, r_rp, r_fp, r_fw = opts.gear_radii
-        gamma = gear_ratio_of(r_gw, r_rp, r_fp, r_fw)
-        hardware.update({"gear_radii_m": {"r_gw": r_gw, "r_rp": r_rp, "r_fp": r_fp, "r_fw": r_fw},
-                         "gamma_m": gamma, "flywheel_mass_kg": flywheel_mass(inertance, gamma)})
-    if opts.flywheel_mass is not None:
-        hardware.update({"flywheel_mass_given_kg": opts.flywheel_mass,
-                         "gamma_m_needed": gear_ratio(inertance, opts.flywheel_mass)})
-    return hardware
+    return hardware_block(inertance, opts.gear_radii, opts.flywheel_mass)
 
 
 def _inputs(opts: SizeOptions, sol: Eq10Solution) -> dict:

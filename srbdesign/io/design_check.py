@@ -200,11 +200,38 @@ def _hardware_problems(hw: Any, inertance: float) -> list[str]:
     return out
 
 
+def hardware_block(inertance: float, gear_radii: tuple[float, float, float, float] | None = None,
+                   flywheel_mass_given: float | None = None) -> dict:
+    """The ``hardware`` block, eq (19) ``b = beta m = (1/2) m_I gamma_m^2``: inertance [kg], and
+    for given gear radii [m] their ratio and flywheel mass [kg], for a given flywheel mass [kg]
+    the gear ratio it needs."""
+    hardware: dict[str, Any] = {"inertance_kg": inertance, "equation": "b = beta m = (1/2) m_I gamma_m^2 (eq 19)"}
+    if gear_radii is not None:
+        r_gw, r_rp, r_fp, r_fw = gear_radii
+        gamma = gear_ratio_of(r_gw, r_rp, r_fp, r_fw)
+        hardware.update({"gear_radii_m": {"r_gw": r_gw, "r_rp": r_rp, "r_fp": r_fp, "r_fw": r_fw},
+                         "gamma_m": gamma, "flywheel_mass_kg": flywheel_mass(inertance, gamma)})
+    if flywheel_mass_given is not None:
+        hardware.update({"flywheel_mass_given_kg": flywheel_mass_given,
+                         "gamma_m_needed": gear_ratio(inertance, flywheel_mass_given)})
+    return hardware
+
+
 def set_aside_sizing(doc: dict, note: str) -> dict:
-    """``doc`` with its sizing blocks moved under ``sizing_before_changes`` (with ``note``)."""
+    """``doc`` with its sizing blocks moved under ``sizing_before_changes`` (with ``note``).
+
+    The user's hardware inputs (gear radii, a given flywheel mass) are inputs, not sizing
+    results: a new ``hardware`` block keeps them, with eq (19) for the bearing's inertance now."""
     old = {k: doc[k] for k in SIZING_BLOCKS if k in doc}
     if not old:
         return doc
     out = {k: v for k, v in doc.items() if k not in old and k != "sizing_before_changes"}
     out["sizing_before_changes"] = {"note": note, **old}
+    hw, b = old.get("hardware"), doc.get("bearing") or {}
+    radii = hw.get("gear_radii_m") if isinstance(hw, dict) else None
+    given = hw.get("flywheel_mass_given_kg") if isinstance(hw, dict) else None
+    if (radii is not None or given is not None) and b.get("beta") is not None and b.get("mass_kg") is not None:
+        out["hardware"] = hardware_block(
+            b["beta"] * b["mass_kg"], None if radii is None else tuple(radii[k] for k in ("r_gw", "r_rp", "r_fp", "r_fw")),
+            given)
     return out
