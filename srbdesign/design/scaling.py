@@ -219,15 +219,17 @@ def scale_pairs(pairs: Mapping[str, tuple[Record, Record]], target: TargetSpectr
     return _scale(spectra, periods, target, method, max_scale, max_scale_error, pairs=True)
 
 
-def secant_periods(design: Design, peak_displacements_m: Sequence[float]) -> list[dict[str, Any]]:
+def secant_periods(design: Design, peak_displacements_m: Sequence[float],
+                   suite_source: str = "suite mean peak displacement") -> list[dict[str, Any]]:
     """The secant period ``2 pi sqrt(m D / (F_r(D) + F_D))`` [s] at the design displacements:
     the harmonic check's peak (when the design has one) and the mean of ``peak_displacements_m``
-    [m] (the suite's ARI peaks). A guide to the scaling band (see the README)."""
+    [m] (the suite's ARI peaks, of the governing property case: what ``suite_source`` says).
+    A guide to the scaling band (see the README)."""
     bearing = design.model()
     out = []
     candidates = [("harmonic check peak displacement", design.peak_displacement_m)]
     if peak_displacements_m:
-        candidates.append(("suite mean peak displacement", float(np.mean(peak_displacements_m))))
+        candidates.append((suite_source, float(np.mean(peak_displacements_m))))
     for source, D in candidates:
         if D is not None and D > 0:
             out.append({"from": source, "design_displacement_m": D, "T_s": secant_period(bearing, D)})

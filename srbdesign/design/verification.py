@@ -31,7 +31,8 @@ MEAN_FROM_RECORDS = 7
 #: Record sets of the catalog; any other record is in ``other``.
 RECORD_SETS = ("far-field", "near-fault")
 #: The per-record values summarised per set (mean and max).
-SUMMARY_VALUES = ("peak_acceleration_g", "peak_displacement_m", "irm_peak_acceleration_g",
+SUMMARY_VALUES = ("peak_acceleration_g", "peak_displacement_m", "governing_peak_acceleration_g",
+                  "governing_peak_displacement_m", "irm_peak_acceleration_g",
                   "irm_peak_displacement_m", "R_a_pct", "R_d_pct", "residual_displacement_m",
                   "peak_inerter_force_N")
 
@@ -48,9 +49,10 @@ class RecordResult:
     [%] (eqs 23, 24; None when the IRM-SRB never moved), whether the record passes, and the
     factor [-] it was scaled by (--scale-pga or target-spectrum scaling; 1 when unscaled).
 
-    The ARI peaks are the nominal case's; ``cases`` has every property case's (issue 11),
-    ``governing`` names the case of the largest peak acceleration, displacement and inerter
-    force. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the
+    The ARI peaks ``peak_acceleration_g`` / ``peak_displacement_m`` are the nominal case's (the
+    paper's numbers); ``cases`` has every property case's (issue 11), ``governing`` names the
+    case of the largest peak acceleration, displacement and inerter force, and
+    ``governing_peak_acceleration_g`` / ``governing_peak_displacement_m`` are those largest peaks. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the
     record (the largest over the cases; None when one did not settle within the time limit).
     ``displacement_ratio``: the governing peak displacement over the capacity (None without one).
     The record passes when every case meets the acceleration limit, the ratio is at most 1 and
@@ -78,8 +80,20 @@ class RecordResult:
     displacement_ratio: float | None = None
     inerter: InerterForce | None = None
 
+    @property
+    def governing_peak_acceleration_g(self) -> float:
+        """The largest ARI peak acceleration over the property cases [g] (nominal without cases)."""
+        return max((c.peak_acceleration_g for c in self.cases), default=self.peak_acceleration_g)
+
+    @property
+    def governing_peak_displacement_m(self) -> float:
+        """The largest ARI peak displacement over the property cases [m] (nominal without cases)."""
+        return max((c.peak_displacement_m for c in self.cases), default=self.peak_displacement_m)
+
     def to_dict(self) -> dict:
         doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
+        doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
+        doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
         doc["cases"] = [c.to_dict() for c in self.cases]
         doc["governing"] = dict(self.governing)
         if self.inerter is not None:
@@ -351,7 +365,10 @@ class Verification:
             "headroom_pct": self.headroom_pct, "failed_records": self.failed_records,
             "records": rows, "summary": suite_summary(rows), "warnings": list(self.warnings),
             "bearing": dict(self.bearing),
-            "secant_periods": secant_periods(self.design, [r.peak_displacement_m for r in self.records]),
+            "secant_periods": secant_periods(
+                self.design, [r.governing_peak_displacement_m for r in self.records],
+                "suite mean peak displacement" if all(len(r.cases) <= 1 for r in self.records)
+                else "suite mean governing-case peak displacement"),
             "friction_bounds": list(self.friction_bounds), "inertance_bounds": list(self.inertance_bounds),
             "capacity_m": self.capacity_m, "residual_limit_m": self.residual_limit_m,
             "cases": [dict(c) for c in self.cases], "governing_case": self.governing_case,

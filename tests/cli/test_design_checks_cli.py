@@ -157,6 +157,32 @@ def test_verify_rows_carry_every_case(verified):
     assert "residual displacement" in checks and "displacement / capacity" in checks
 
 
+def test_verify_nominal_and_governing_values(verified):
+    """Review: the row's peak_* are the nominal case's (the paper's numbers), governing_peak_* the
+    largest over the cases; the summary adds their mean/max (existing keys unchanged) and the
+    secant period at the suite displacement uses the governing one (exact: the same numbers)."""
+    import numpy as np
+    from srbdesign.core.scaling import secant_period
+    from srbdesign.design import load_design
+
+    design, doc = verified
+    rows = doc["records"]
+    for row in rows:
+        nominal = next(c for c in row["cases"] if c["name"] == "nominal")
+        assert row["peak_displacement_m"] == nominal["peak_displacement_m"]
+        assert row["peak_acceleration_g"] == nominal["peak_acceleration_g"]
+        assert row["governing_peak_displacement_m"] == max(c["peak_displacement_m"] for c in row["cases"])
+        assert row["governing_peak_acceleration_g"] == max(c["peak_acceleration_g"] for c in row["cases"])
+    assert any(r["governing_peak_displacement_m"] > r["peak_displacement_m"] for r in rows)
+    s = doc["summary"]["all"]
+    assert s["max_peak_displacement_m"] == max(r["peak_displacement_m"] for r in rows)
+    assert s["max_governing_peak_displacement_m"] == max(r["governing_peak_displacement_m"] for r in rows)
+    suite = doc["secant_periods"][-1]
+    D = float(np.mean([r["governing_peak_displacement_m"] for r in rows]))
+    assert suite["from"] == "suite mean governing-case peak displacement" and suite["design_displacement_m"] == D
+    assert suite["T_s"] == secant_period(load_design(design).model(), D)
+
+
 def test_verify_residual_limit_is_a_pass_condition(bounded):
     """--residual-limit below every record's residual: every record fails, exit 1."""
     design, _ = bounded
