@@ -71,6 +71,7 @@
 #define EV_ENTER_ARC 5
 
 #define STATUS_OK 0
+#define STATUS_STOPPED 1
 #define STATUS_STALLED 2
 #define STATUS_FULL 3
 
@@ -98,6 +99,7 @@ typedef struct {
     const double *ag;  /* ground acceleration at t [m/s^2], linear in between */
     int64_t n_points;
     int64_t store;     /* nonzero: keep the histories */
+    double stop_above; /* > 0: stop once max |x'' + f| exceeds it [m/s^2] (0 or inf: never) */
 } srb_problem;
 
 /* Output buffers, preallocated by the caller (capacities hcap, ecap), and the results. */
@@ -121,7 +123,7 @@ typedef struct {
  * _ckernel_harmonic.h, or to an exported signature. _kernel.py refuses a library whose version
  * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
  * build/ folder -- rather than pass it structs of another layout. */
-#define SRB_ABI_VERSION 3
+#define SRB_ABI_VERSION 4
 
 SRB_EXPORT int64_t srb_abi_version(void) { return SRB_ABI_VERSION; }
 
@@ -497,6 +499,13 @@ static int apply_event(const srb_problem *p, state *s, srb_result *r, const step
     return !p->store || a_right == e->a_left || push_row(r, s->tc, s->x, s->v, a_right);
 }
 
+/* The running peak acceleration has passed p->stop_above (a caller that only asks whether the
+ * peak stays at or below it needs no more). */
+static inline int stopped(const srb_problem *p, const srb_result *r)
+{
+    return p->stop_above > 0.0 && r->peak_a > p->stop_above;
+}
+
 /* Empty output, at rest at t[0] (the first history row). */
 static void start_result(const srb_problem *p, srb_result *r)
 {
@@ -516,8 +525,10 @@ static void start_result(const srb_problem *p, srb_result *r)
 }
 
 /*
- * Integrate p from rest at t[0] into r; returns STATUS_OK, STATUS_STALLED (no progress), or
- * STATUS_FULL (an output array is full: the caller retries with larger ones).
+ * Integrate p from rest at t[0] into r; returns STATUS_OK, STATUS_STOPPED (the running peak
+ * acceleration exceeded p->stop_above: the output so far is that of the full run up to the
+ * sub-step that crossed it), STATUS_STALLED (no progress), or STATUS_FULL (an output array is
+ * full: the caller retries with larger ones).
  */
 SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
 {
@@ -574,6 +585,10 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
             }
             if (e.kind != END_NONE && !apply_event(p, &s, r, &e, ag[i] + q.f1 * (s.tc - ti))) {
                 status = STATUS_FULL;
+                break;
+            }
+            if (stopped(p, r)) {
+                status = STATUS_STOPPED;
                 break;
             }
         }

@@ -411,7 +411,7 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
  * Integrate p under eq (16) from rest at t[0]: t[] are the knots (sub-step ends, the ramp end
  * T_0 among them), ag[] eq (16) there. With p->store, history rows are kept at the times
  * hm->row_t (each evaluated inside the sub-step that covers it) and at events. Returns as
- * srb_integrate.
+ * srb_integrate (p->stop_above included).
  */
 SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *hm, srb_result *r)
 {
@@ -468,6 +468,10 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
             }
             if (e.kind != END_NONE && !apply_event(p, &s, r, &e, harmonic_f(hm, s.tc))) {
                 status = STATUS_FULL;
+                break;
+            }
+            if (stopped(p, r)) {
+                status = STATUS_STOPPED;
                 break;
             }
         }

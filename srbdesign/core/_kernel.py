@@ -42,12 +42,13 @@ EVENT_NAMES = {
 }
 
 STATUS_OK = 0
+STATUS_STOPPED = 1  #: the running peak acceleration passed ``stop_above``: the run ended there
 STATUS_STALLED = 2
 STATUS_FULL = 3
 
 ENV = "SRBDESIGN_KERNEL"
 #: the ``SRB_ABI_VERSION`` of _ckernel.c this module's structs mirror
-ABI_VERSION = 3
+ABI_VERSION = 4
 
 _MISSING = ("the compiled integrator kernel srbdesign.core._ckernel is not built (no C compiler "
             "at install time?)")
@@ -93,7 +94,8 @@ class _Problem(ctypes.Structure):
 
     _fields_ = [("M", ctypes.c_double), ("c", ctypes.c_double), ("F_D", ctypes.c_double),
                 ("k", ctypes.c_double), ("F_slope", ctypes.c_double), ("d", ctypes.c_double),
-                ("t", _dbl_p), ("ag", _dbl_p), ("n_points", ctypes.c_int64), ("store", ctypes.c_int64)]
+                ("t", _dbl_p), ("ag", _dbl_p), ("n_points", ctypes.c_int64), ("store", ctypes.c_int64),
+                ("stop_above", ctypes.c_double)]
 
 
 class _Result(ctypes.Structure):
@@ -199,31 +201,35 @@ def backend() -> str:
 
 
 def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float,
-              F_slope: float, d: float, store: bool) -> KernelResult:
+              F_slope: float, d: float, store: bool, stop_above: float = 0.0) -> KernelResult:
     """Integrate from rest at ``t[0]``; ``ag`` [m/s^2] piecewise linear on ``t`` [s].
 
     Parameters: ``M`` inertia [kg], ``c`` ground-inertia coefficient [kg], ``F_D`` [N],
     ``k`` arc stiffness [N/m], ``F_slope`` sloped-range force [N], ``d`` arc range [m],
     ``store`` keep the histories. ``t`` and ``ag`` are float64 arrays of one size >= 1.
+    ``stop_above`` [m/s^2]: when positive, the run ends (status ``STATUS_STOPPED``) at the end of
+    the sub-step where the running peak ``|x'' + f|`` first exceeds it; everything up to there is
+    the full run's (0 or inf: never stop).
     """
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
     if backend() == "python":
         from srbdesign.core import _pykernel
 
-        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store)
-    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store)
+        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above)
+    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above)
 
 
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float,
                        c: float, F_D: float, k: float, F_slope: float, d: float,
-                       store: bool, rows: tuple[np.ndarray, np.ndarray] | None = None) -> KernelResult:
+                       store: bool, rows: tuple[np.ndarray, np.ndarray] | None = None,
+                       stop_above: float = 0.0) -> KernelResult:
     """Integrate from rest at ``t[0]`` under eq (16) exactly (``A_g`` [m/s^2], ``T_g`` [s],
     ramp ``T_0`` [s], 0 for none); ``t`` are the sub-step knots [s] (at most ``1/max(w, 2 pi/T_g)``
     apart, ``T_0`` among them), ``ag`` eq (16) at ``t``. With ``store`` histories are kept at
     the times ``rows[0]`` [s] (increasing, from ``t[0]``; ``rows[1]`` eq (16) there [m/s^2]),
     each evaluated inside the sub-step that covers it, and at events; ``rows`` defaults to the
-    knots. The other parameters as for :func:`integrate`."""
+    knots. The other parameters (``stop_above`` too) as for :func:`integrate`."""
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
     row_t, row_ag = (t, ag) if rows is None else rows
@@ -234,15 +240,15 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
         from srbdesign.core import _pyharmonic
 
         return _pyharmonic.integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store,
-                                              (row_t, row_ag))
+                                              (row_t, row_ag), stop_above)
     row_t = np.ascontiguousarray(row_t, dtype=np.float64)
     row_ag = np.ascontiguousarray(row_ag, dtype=np.float64)
     harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data_as(_dbl_p), row_ag.ctypes.data_as(_dbl_p), row_t.size)
-    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store,
+    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
                         lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size)
 
 
-def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, run=None, n_rows=0) -> KernelResult:
+def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0) -> KernelResult:
     """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
     output arrays while one fills up (``n_rows`` history rows expected besides those at ``t``
     and at events)."""
@@ -250,7 +256,7 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, run=None, n_rows=0) -> 
     ag = np.ascontiguousarray(ag, dtype=np.float64)
     n = t.size
     problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data_as(_dbl_p), ag.ctypes.data_as(_dbl_p),
-                       n, 1 if store else 0)
+                       n, 1 if store else 0, stop_above)
     hcap = 2 * max(n, n_rows) + 1024 if store else 1
     ecap = n // 4 + 4096
     while True:

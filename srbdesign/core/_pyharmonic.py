@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from srbdesign.core._kernel import STATUS_OK, STATUS_STALLED, KernelResult
+from srbdesign.core._kernel import STATUS_OK, STATUS_STALLED, STATUS_STOPPED, KernelResult
 from srbdesign.core._pykernel import (
     END_BOUNDARY,
     END_BREAKAWAY,
@@ -302,7 +302,8 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r, rows):
     return kind, tn, xn, vn, a_left, r_left, 0
 
 
-def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, rows=None) -> KernelResult:
+def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, rows=None,
+                       stop_above=0.0) -> KernelResult:
     """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots)."""
     p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
     A_g, T_g, T_0 = float(A_g), float(T_g), float(T_0)
@@ -356,6 +357,9 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
             if kind != END_NONE:
                 mode, zone = _apply_event(p, kind, snew, a_left, _harmonic_f(A_g, T_g, T_0, tc), x, v,
                                           mode, zone, tc, r, store)
+            if r.stopped(stop_above):
+                status = STATUS_STOPPED
+                break
         if status != STATUS_OK:
             break
     return r.result(status, x, v, n_steps)

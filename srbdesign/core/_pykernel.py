@@ -23,6 +23,7 @@ from srbdesign.core._kernel import (
     EV_STICK,
     STATUS_OK,
     STATUS_STALLED,
+    STATUS_STOPPED,
     KernelResult,
 )
 
@@ -91,6 +92,10 @@ class _Result:
             self.peak_v = abs(v)
         if abs(r_left) > self.peak_rel_a:
             self.peak_rel_a = abs(r_left)
+
+    def stopped(self, stop_above):
+        """The running peak acceleration has passed ``stop_above`` (``stopped`` in C)."""
+        return stop_above > 0.0 and self.peak_a > stop_above
 
     def result(self, status, x_end, v_end, n_steps):
         """The :class:`KernelResult`."""
@@ -469,7 +474,7 @@ def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     return mode, zone
 
 
-def integrate(t, ag, M, c, F_D, k, F_slope, d, store) -> KernelResult:
+def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0) -> KernelResult:
     """Integrate from rest at ``t[0]``; as :func:`srbdesign.core._kernel.integrate`."""
     p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
     t = np.asarray(t, dtype=np.float64).tolist()
@@ -516,6 +521,9 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store) -> KernelResult:
             if kind != END_NONE:
                 mode, zone = _apply_event(p, kind, snew, a_left, agi + f1 * (tc - ti), x, v, mode, zone,
                                           tc, r, store)
+            if r.stopped(stop_above):
+                status = STATUS_STOPPED
+                break
         if status != STATUS_OK:
             break
     return r.result(status, x, v, n_steps)

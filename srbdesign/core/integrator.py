@@ -15,7 +15,7 @@ import numpy as np
 from srbdesign.core import _kernel
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing
-from srbdesign.errors import SrbdesignError
+from srbdesign.errors import ParameterError, SrbdesignError
 from srbdesign.units import G
 
 Excitation = Harmonic | SampledExcitation
@@ -49,6 +49,8 @@ class Response:
     peak_velocity : ``max |x_u'|`` [m/s]
     peak_relative_acceleration : ``max |x_u''|`` [m/s^2] (the inerter force is ``b`` times it)
     input_work : ``-c \\int x_g'' x_u' dt`` [J]; friction_work : ``\\int F_D |x_u'| dt`` [J]
+    stopped : the run ended where its peak acceleration first exceeded ``simulate``'s
+        ``stop_above``: every value is then that of the full run up to there
     kinetic_energy, potential_energy : at the end [J]
     """
 
@@ -74,6 +76,7 @@ class Response:
     warnings: tuple[str, ...] = field(default=())
     peak_velocity: float | None = None  #: set by simulate; None where not computed
     peak_relative_acceleration: float | None = None
+    stopped: bool = False  #: the run ended early, its peak acceleration past ``stop_above``
 
     @property
     def peak_acceleration_g(self) -> float:
@@ -141,7 +144,8 @@ def potential_energy(bearing: Bearing, x: float) -> float:
     return 0.5 * k * d * d + bearing.F_slope * (ax - d)
 
 
-def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = True) -> Response:
+def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = True,
+             stop_above: float | None = None) -> Response:
     """Response of ``bearing`` to ``excitation``, from rest, with exact Coulomb stick-slip.
 
     Parameters
@@ -149,18 +153,23 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     bearing : the SRB / IRM-SRB / ARI-SRB (:func:`srbdesign.core.models.make_bearing`)
     excitation : :class:`Harmonic` (eq 16) or :class:`SampledExcitation` (a record) [m/s^2]
     store_history : keep the time histories (off for sizing loops: only peaks are needed)
+    stop_above : [m/s^2] or None; end the run as soon as the peak acceleration exceeds it
+        (``Response.stopped``): a feasibility test ``peak <= stop_above`` needs no more
     """
     b = bearing
+    stop = 0.0 if stop_above is None else float(stop_above)
+    if not stop >= 0.0:
+        raise ParameterError("stop_above", stop_above, "a non-negative acceleration [m/s^2] or None")
     if isinstance(excitation, Harmonic) and excitation.exact:
         t, ag = excitation.knots(math.sqrt(b.k_arc / b.M))
         k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,
                                        b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history),
-                                       excitation.samples())
+                                       excitation.samples(), stop)
     else:
         t, ag = excitation.samples()
         k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),
-                              b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history))
-    if k.status != _kernel.STATUS_OK:
+                              b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history), stop)
+    if k.status not in (_kernel.STATUS_OK, _kernel.STATUS_STOPPED):
         raise SrbdesignError(
             f"the integrator made no progress near t = {float(k.event_t[-1]) if k.event_t.size else 0.0:g} s "
             "(please report this case)"
@@ -174,4 +183,5 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         input_work=k.input_work, friction_work=k.friction_work, n_substeps=k.n_substeps,
         duration=float(t[-1] - t[0]), warnings=b.warnings,
         peak_velocity=k.peak_velocity, peak_relative_acceleration=k.peak_relative_acceleration,
+        stopped=k.status == _kernel.STATUS_STOPPED,
     )

@@ -255,6 +255,9 @@ class CaseRun:
     peak_acceleration: float  #: [m/s^2]
     peak_displacement: float  #: [m]
     left_arc_range: bool
+    #: an early-stopped feasibility run: its peaks are those up to where the peak acceleration
+    #: first exceeded the target (lower bounds of the full run's)
+    stopped: bool = False
 
 
 @dataclass(frozen=True)
@@ -310,39 +313,50 @@ class BetaInterval:
 class _CaseRunner:
     """Harmonic runs of each case at each beta, made once, checked in a learning order."""
 
-    def __init__(self, bearing: Bearing, excitation: Harmonic, cases: tuple[PropertyCase, ...]):
+    def __init__(self, bearing: Bearing, excitation: Harmonic, cases: tuple[PropertyCase, ...],
+                 stop_above: float | None = None):
         self.bearing, self.excitation, self.cases = bearing, excitation, cases
+        self.stop_above = stop_above  #: [m/s^2] target runs may stop above it (None: never)
         self.done: dict[tuple[str, float], CaseRun] = {}
         self.trace: list[CaseRun] = []
         self.order = {"target": list(cases), "capacity": list(cases)}
 
-    def run(self, case: PropertyCase, beta: float) -> CaseRun:
+    def run(self, case: PropertyCase, beta: float, may_stop: bool = False) -> CaseRun:
+        """The run of ``case`` at ``beta``: full, or (``may_stop``) stopped past ``stop_above``.
+        A stopped run asked for in full is run again and takes its place in the trace."""
         from srbdesign.core.integrator import simulate
 
         key = (case.name, beta)
-        if key not in self.done:
-            r = simulate(case.apply(self.bearing.with_beta(beta)), self.excitation, store_history=False)
+        old = self.done.get(key)
+        if old is None or (old.stopped and not may_stop):
+            r = simulate(case.apply(self.bearing.with_beta(beta)), self.excitation, store_history=False,
+                         stop_above=self.stop_above if may_stop else None)
             self.done[key] = CaseRun(beta, case.name, r.peak_acceleration, r.peak_displacement,
-                                     r.left_arc_range)
-            self.trace.append(self.done[key])
+                                     r.left_arc_range, r.stopped)
+            if old is None:
+                self.trace.append(self.done[key])
+            else:
+                self.trace[self.trace.index(old)] = self.done[key]
         return self.done[key]
 
     def passes(self, beta: float, criterion: str, ok) -> bool:
-        """All cases pass ``ok`` at ``beta``; the first failing case is tried first next time."""
+        """All cases pass ``ok`` at ``beta``; the first failing case is tried first next time.
+        Runs for the target may stop early (their feasibility is that of the full run)."""
         order = self.order[criterion]
         for case in order:
-            if not ok(self.run(case, beta)):
+            if not ok(self.run(case, beta, may_stop=criterion == "target")):
                 order.remove(case)
                 order.insert(0, case)
                 return False
         return True
 
     def known(self, beta: float, ok) -> bool | None:
-        """``ok`` at ``beta`` from the runs made: True (all cases pass), False (one fails), None."""
+        """``ok`` (a bound on a peak) at ``beta`` from the runs made: True (all cases pass), False
+        (one fails), None. A stopped run's peaks are lower bounds: it can fail, not pass."""
         runs = [self.done.get((c.name, beta)) for c in self.cases]
         if any(r is not None and not ok(r) for r in runs):
             return False
-        return True if all(r is not None for r in runs) else None
+        return True if all(r is not None and not r.stopped for r in runs) else None
 
 
 def find_beta_interval(
@@ -355,6 +369,7 @@ def find_beta_interval(
     beta_tol: float = 1e-3,
     scan_step: float = 0.05,
     beta_max: float = 2.0,
+    early_stop: bool = False,
 ) -> BetaInterval:
     """The feasible betas ``[beta_min, beta_max]`` over property cases and a displacement capacity.
 
@@ -366,7 +381,10 @@ def find_beta_interval(
     the capacity and the design beta. The design takes ``beta_max``.
 
     Each (case, beta) is run once; at each beta the case that failed last is run first, and a beta
-    is rejected at its first failing case.
+    is rejected at its first failing case. With ``early_stop`` a run made only to test the target
+    ends as soon as its peak acceleration exceeds it (:class:`CaseRun` ``stopped``; the same beta
+    is found): the design beta's runs and any run the capacity search reads are full, but the
+    trace's infeasible runs may be stopped ones.
 
     Raises
     ------
@@ -381,7 +399,7 @@ def find_beta_interval(
     names = [c.name for c in cases]
     if not cases or len(set(names)) != len(names):
         raise ParameterError("cases", names, "at least one property case, each named once")
-    runner = _CaseRunner(bearing, excitation, cases)
+    runner = _CaseRunner(bearing, excitation, cases, target if early_stop else None)
 
     def acc_ok(r: CaseRun) -> bool:
         return r.peak_acceleration <= target
@@ -412,6 +430,9 @@ def find_beta_interval(
 
 
 def _no_beta_message(runner: _CaseRunner, bearing: Bearing, target: float, beta_max: float) -> str:
+    by_name = {c.name: c for c in runner.cases}
+    for r in [r for r in runner.trace if r.stopped]:  # the lowest peak found needs full runs
+        runner.run(by_name[r.case], r.beta)
     worst: dict[float, CaseRun] = {}
     for r in runner.trace:
         if r.beta not in worst or r.peak_acceleration > worst[r.beta].peak_acceleration:

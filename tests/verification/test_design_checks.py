@@ -195,6 +195,24 @@ def test_beta_interval_governing_and_run_count(interval, design_example):
     assert target_only.runs < len(cases) * len(search.trace)
 
 
+@pytest.mark.parametrize("capacity", [None, 0.025], ids=["target", "target+capacity"])
+def test_early_stop_finds_the_same_interval(interval, capacity):
+    """Early-stopped feasibility runs (issue 15) decide exactly as full ones: a run stops only once
+    its running peak, a lower bound of the full peak, exceeds the target. So the same betas, the
+    same runs in the same order, bit-identical design runs, and every run that is not stopped
+    equal to the full search's; the stopped ones are infeasible with fewer sub-steps spent."""
+    b, h, cases, _ = interval
+    full = find_beta_interval(b, h, 0.1 * G, cases, capacity=capacity)
+    fast = find_beta_interval(b, h, 0.1 * G, cases, capacity=capacity, early_stop=True)
+    assert (fast.beta, fast.beta_min, fast.beta_max) == (full.beta, full.beta_min, full.beta_max)
+    assert fast.at_design == full.at_design
+    assert [(r.case, r.beta) for r in fast.trace] == [(r.case, r.beta) for r in full.trace]
+    stopped = [r for r in fast.trace if r.stopped]
+    assert stopped and all(r.peak_acceleration > 0.1 * G for r in stopped)
+    for f, s in zip(full.trace, fast.trace):
+        assert s == f if not s.stopped else s.peak_acceleration <= f.peak_acceleration
+
+
 def test_nominal_interval_is_find_max_beta(design_example):
     """With the nominal case only, the interval search is the Section 4 search (same betas)."""
     b, h, search = design_example

@@ -135,3 +135,37 @@ def test_exact_harmonic_histories(kind):
         vc, vp = getattr(c, name), getattr(p, name)
         assert np.all(np.abs(vc - vp) <= RTOL * max(np.abs(vc).max(), 1e-300)), name
     assert np.array_equal(c.event_kind, p.event_kind)
+
+
+@pytest.mark.parametrize("exact", [False, True], ids=["sampled", "exact"])
+@pytest.mark.parametrize("kind", ["srb", "ari"])
+def test_stop_above(kind, exact):
+    """``stop_above`` (the sizing's early stop, issue 15): both kernels stop at the same sub-step
+    with the same values (1e-12 as above), and a stopped run is a prefix of the full run: its
+    peak acceleration lies in (stop_above, full peak] and it made fewer sub-steps; a run that
+    never passes its stop_above is the full run itself (bit for bit)."""
+    b = random_bearing(np.random.default_rng(11), kind)
+    h = Harmonic(0.4 * G, 0.7, 6.0, 30.0, exact=exact)
+    full = agree(b, h)
+    if exact:
+        t, ag = h.knots(float(np.sqrt(b.k_arc / b.M)))
+        args = (t, ag, h.A_g, h.T_g, h.ramp_time, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
+        runs = (lambda s: _kernel.integrate_harmonic(*args, stop_above=s),
+                lambda s: _pyharmonic.integrate_harmonic(*args, stop_above=s))
+    else:
+        t, ag = h.samples()
+        args = (np.asarray(t, float), np.asarray(ag, float), b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
+        runs = (lambda s: _kernel._c_integrate(*args, s), lambda s: _pykernel.integrate(*args, s))
+    stop = 0.5 * full.peak_acceleration
+    c, p = (run(stop) for run in runs)
+    assert c.status == p.status == _kernel.STATUS_STOPPED
+    assert c.n_substeps == p.n_substeps < full.n_substeps
+    for name in PEAKS:
+        vc, vp = getattr(c, name), getattr(p, name)
+        assert abs(vc - vp) <= RTOL * max(abs(vc), 1e-300), (name, vc, vp)
+    assert stop < c.peak_acceleration <= full.peak_acceleration
+    for s in (0.0, float("inf"), full.peak_acceleration):
+        same = runs[0](s)
+        assert same.status == _kernel.STATUS_OK
+        assert same.peak_acceleration == full.peak_acceleration
+        assert same.peak_displacement == full.peak_displacement
