@@ -100,6 +100,26 @@ def exact_against_sampled(repeat=20):
     return run, hist, sized
 
 
+def early_stop_ratio(repeat=7):
+    """(full, early-stop) warm times [s] of `size --pga 0.4 --target 0.1` (the library call), the
+    second with the beta search's target-only runs stopped once past the target
+    (``find_beta_interval(early_stop=True)``: the same beta, stopped trace rows), alternated in
+    this run so that the machine's load falls on both alike."""
+    from functools import partial
+    from unittest import mock
+
+    from srbdesign.core.sizing import find_beta_interval
+    from srbdesign.design import size
+
+    fast = partial(find_beta_interval, early_stop=True)
+    full, early = [], []
+    for _ in range(repeat):
+        full.append(best_of(lambda: size(pga=0.4, target=0.1), 1))
+        with mock.patch("srbdesign.design.sizing.find_beta_interval", fast):
+            early.append(best_of(lambda: size(pga=0.4, target=0.1), 1))
+    return statistics.median(full), statistics.median(early)
+
+
 def record_ratio(duration=40.0, repeat=5):
     dt, a = synthetic_record(duration)
     b = make_bearing(**TABLE1, R_m=0.005, beta=0.24)
@@ -167,6 +187,9 @@ def main(quick: bool = False) -> None:
           f"coarse sub-steps), sampled {hist_s * 1e3:.1f} ms, ratio {hist_s / hist_e:.2f}x (target: >= 1x)")
     print(f"size --pga 0.4 --target 0.1 (library call): exact {size_e * 1e3:.1f} ms, sampled {size_s * 1e3:.1f} ms, "
           f"ratio {size_s / size_e:.1f}x (target: exact < 25 ms)")
+    t_full, t_early = early_stop_ratio()
+    print(f"  the same with the beta search's infeasible runs stopped past the target: {t_early * 1e3:.1f} ms, "
+          f"full runs {t_full * 1e3:.1f} ms, ratio {t_full / t_early:.2f}x")
     tc, tr, diff = record_ratio(duration=10.0 if quick else 40.0)
     print(f"record {10 if quick else 40} s at dt = 0.005 s: core {tc * 1e3:.2f} ms, solve_ivp {tr * 1e3:.0f} ms, "
           f"ratio {tr / tc:.0f}x (target >= 20x), peaks agree to {diff:.1e}")
