@@ -51,6 +51,17 @@ static const double inv2[HN_MAX + 2] = {
 };
 
 
+/* k and k (k - 1) as doubles, for derivatives of the Taylor polynomials (HN_MAX + 2 terms) */
+static const double kd[HN_MAX + 4] = {
+    0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0,
+    17.0, 18.0, 19.0, 20.0, 21.0, 22.0, 23.0, 24.0, 25.0, 26.0, 27.0, 28.0, 29.0
+};
+static const double kk1[HN_MAX + 4] = {
+    0.0, 0.0, 2.0, 6.0, 12.0, 20.0, 30.0, 42.0, 56.0, 72.0, 90.0, 110.0, 132.0, 156.0, 182.0,
+    210.0, 240.0, 272.0, 306.0, 342.0, 380.0, 420.0, 462.0, 506.0, 552.0, 600.0, 650.0, 702.0,
+    756.0, 812.0
+};
+
 static inline double poly_at(const double *g, int n, double tau)
 {
     double y = 0.0;
@@ -59,12 +70,16 @@ static inline double poly_at(const double *g, int n, double tau)
     return y;
 }
 
-static inline double dpoly_at(const double *g, int n, double tau)
+/* poly_at and its derivative in one loop (the two chains overlap), n >= 1 */
+static inline double poly_and_slope(const double *g, int n, double tau, double *dy)
 {
-    double y = 0.0;
-    for (int k = n - 1; k >= 1; k--)
-        y = y * tau + (double)k * g[k];
-    return y;
+    double y = 0.0, d = 0.0;
+    for (int k = n - 1; k >= 1; k--) {
+        y = y * tau + g[k];
+        d = d * tau + kd[k] * g[k];
+    }
+    *dy = d;
+    return y * tau + g[0];
 }
 
 typedef struct {
@@ -153,7 +168,7 @@ static double poly_refine(const double *g, int n, double lo, double hi)
 {
     double tau = hi;
     for (int it = 0; it < 200; it++) {
-        double gv = poly_at(g, n, tau);
+        double dg, gv = poly_and_slope(g, n, tau, &dg);
         if (gv == 0.0)
             return tau;
         if (gv > 0.0)
@@ -162,7 +177,6 @@ static double poly_refine(const double *g, int n, double lo, double hi)
             hi = tau;
         if (hi - lo <= 4e-16 * py_max(fabs(hi), 1e-300))
             break;
-        double dg = dpoly_at(g, n, tau);
         double tn = (dg != 0.0) ? tau - gv / dg : lo - 1.0;
         tau = (lo < tn && tn < hi) ? tn : 0.5 * (lo + hi);
     }
@@ -184,10 +198,10 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
             return -1.0;
     }
     for (int k = 2; k < n; k++) { /* L >= max |g''| on [0, hi] */
-        L += (double)(k * (k - 1)) * fabs(g[k]) * hp;
+        L += kk1[k] * fabs(g[k]) * hp;
         hp *= hi;
     }
-    double a = lo, ga = py_max(poly_at(g, n, lo), 0.0), da = dpoly_at(g, n, lo);
+    double da, a = lo, ga = py_max(poly_and_slope(g, n, lo, &da), 0.0);
     double floor_step = 1e-15 * py_max(hi, 1e-300);
     for (int it = 0; it < 100000; it++) {
         if (L == 0.0) {
@@ -203,14 +217,14 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
         if (s < floor_step) /* steps shrink to round-off: g grazes zero here */
             return (a > lo) ? a : lo + floor_step;
         double b = py_min(a + s, hi);
-        double gb = poly_at(g, n, b);
+        double db, gb = poly_and_slope(g, n, b, &db);
         if (gb <= 0.0)
             return poly_refine(g, n, a, b);
         if (b >= hi)
             return -1.0;
         a = b;
         ga = gb;
-        da = dpoly_at(g, n, b);
+        da = db;
     }
     return -1.0;
 }
@@ -224,14 +238,14 @@ static void poly_peak(const double *q, int n, double hi, double q_end, double tc
      * so |q| <= max(|q(0)|, |q(hi)|) + L hi^2 / 8 with L >= max|q''| */
     double L = 0.0, hp = 1.0;
     for (int k = 2; k < n; k++) {
-        L += (double)(k * (k - 1)) * fabs(q[k]) * hp;
+        L += kk1[k] * fabs(q[k]) * hp;
         hp *= hi;
     }
     if (py_max(fabs(q[0]), fabs(q_end)) + 0.125 * L * hi * hi <= *peak || n < 3)
         return;
     double dq[HN_MAX + 2];
     for (int k = 0; k + 1 < n; k++)
-        dq[k] = (double)(k + 1) * q[k + 1];
+        dq[k] = kd[k + 1] * q[k + 1];
     double lo = 0.0;
     double sign = (dq[0] >= 0.0) ? 1.0 : -1.0; /* the sign of q' until its next root */
     for (int found = 0; found < 4 * HN_MAX && lo < hi; found++, sign = -sign) {
@@ -347,7 +361,7 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     }
     int nx = n + 2;
     for (int k = 0; k + 1 < nx; k++)
-        V[k] = (double)(k + 1) * X[k + 1];
+        V[k] = kd[k + 1] * X[k + 1];
     for (int k = 0; k + 2 < nx; k++) {
         Rl[k] = (double)((k + 1) * (k + 2)) * X[k + 2];
         Aa[k] = Rl[k] + (k < n ? F[k] : 0.0);
@@ -381,10 +395,20 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
         tau = tau_v;
         e->kind = END_VELOCITY_ZERO;
     }
-    e->xn = poly_at(X, nx, tau);
-    e->vn = poly_at(V, nx - 1, tau);
-    e->r_left = poly_at(Rl, nx - 2, tau);
-    e->a_left = poly_at(Aa, nx - 2, tau);
+    /* x, x', x'' and x'' + f at tau: four Horner chains in one loop (the shorter ones padded
+     * with leading zeros, which leave them exactly as poly_at would make them) */
+    V[nx - 1] = Rl[nx - 2] = Rl[nx - 1] = Aa[nx - 2] = Aa[nx - 1] = 0.0;
+    double yx = 0.0, yv = 0.0, yr = 0.0, ya = 0.0;
+    for (int k = nx - 1; k >= 0; k--) {
+        yx = yx * tau + X[k];
+        yv = yv * tau + V[k];
+        yr = yr * tau + Rl[k];
+        ya = ya * tau + Aa[k];
+    }
+    e->xn = yx;
+    e->vn = yv;
+    e->r_left = yr;
+    e->a_left = ya;
     poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a);
     double unused = 0.0;
     poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused);
