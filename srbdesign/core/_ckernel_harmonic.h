@@ -163,12 +163,23 @@ static inline double harmonic_f(const srb_harmonic *hm, double t)
     return amp * sin(2.0 * 3.14159265358979323846 * t / hm->T_g);
 }
 
-/* Root of g in [lo, hi] with g(lo) > 0 >= g(hi): safeguarded Newton to round-off. */
-static double poly_refine(const double *g, int n, double lo, double hi)
+/* sum_k>=2 k (k - 1) |g_k| hi^(k-2) >= max |g''| on [0, hi], by Horner */
+static inline double curv_bound(const double *g, int n, double hi)
+{
+    double L = 0.0;
+    for (int k = n - 1; k >= 2; k--)
+        L = L * hi + kk1[k] * fabs(g[k]);
+    return L;
+}
+
+/* Root of g in [lo, hi] with g(lo) > 0 >= g(hi) = gv (and g'(hi) = dg, both known to the
+ * caller): safeguarded Newton to round-off. */
+static double poly_refine(const double *g, int n, double lo, double hi, double gv, double dg)
 {
     double tau = hi;
     for (int it = 0; it < 200; it++) {
-        double dg, gv = poly_and_slope(g, n, tau, &dg);
+        if (it > 0)
+            gv = poly_and_slope(g, n, tau, &dg);
         if (gv == 0.0)
             return tau;
         if (gv > 0.0)
@@ -188,18 +199,19 @@ static double poly_refine(const double *g, int n, double lo, double hi)
  * where it is positive at both ends (with a margin for round-off) g has no root at all. */
 static double poly_first_root(const double *g, int n, double lo, double hi)
 {
-    double L = 0.0, hp = 1.0;
+    double L = 0.0; /* L >= max |g''| on [0, hi], as curv_bound (here beside the tail) */
     if (lo == 0.0 && g[0] > 0.0) {
         double tail = 0.0;
-        for (int k = n - 1; k >= 2; k--)
-            tail = tail * hi + fabs(g[k]);
+        for (int k = n - 1; k >= 2; k--) {
+            double ak = fabs(g[k]);
+            tail = tail * hi + ak;
+            L = L * hi + kk1[k] * ak;
+        }
         double lin = g[0] + g[1] * hi, tail_h = tail * hi * hi;
         if (lin - tail_h > 1e-14 * (g[0] + fabs(g[1]) * hi + tail_h))
             return -1.0;
-    }
-    for (int k = 2; k < n; k++) { /* L >= max |g''| on [0, hi] */
-        L += kk1[k] * fabs(g[k]) * hp;
-        hp *= hi;
+    } else {
+        L = curv_bound(g, n, hi);
     }
     double da, a = lo, ga = py_max(poly_and_slope(g, n, lo, &da), 0.0);
     double floor_step = 1e-15 * py_max(hi, 1e-300);
@@ -219,7 +231,7 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
         double b = py_min(a + s, hi);
         double db, gb = poly_and_slope(g, n, b, &db);
         if (gb <= 0.0)
-            return poly_refine(g, n, a, b);
+            return poly_refine(g, n, a, b, gb, db);
         if (b >= hi)
             return -1.0;
         a = b;
@@ -236,11 +248,7 @@ static void poly_peak(const double *q, int n, double hi, double q_end, double tc
 {
     /* at an interior extremum tm (q'(tm) = 0) |q(tm)| <= |q(end)| + max|q''| (distance)^2 / 2,
      * so |q| <= max(|q(0)|, |q(hi)|) + L hi^2 / 8 with L >= max|q''| */
-    double L = 0.0, hp = 1.0;
-    for (int k = 2; k < n; k++) {
-        L += kk1[k] * fabs(q[k]) * hp;
-        hp *= hi;
-    }
+    double L = curv_bound(q, n, hi);
     if (py_max(fabs(q[0]), fabs(q_end)) + 0.125 * L * hi * hi <= *peak || n < 3)
         return;
     double dq[HN_MAX + 2];

@@ -32,6 +32,7 @@ from srbdesign.core._pykernel import (
 HN_MAX = 26
 _TWO_PI = 2.0 * 3.14159265358979323846
 _INV1 = [1.0 / (m + 1) for m in range(2 * HN_MAX + 4)]
+_KK1 = [float(k * (k - 1)) for k in range(HN_MAX + 4)]
 _INV2 = [1.0 / ((m + 1) * (m + 2)) for m in range(HN_MAX + 2)]
 _sin, _cos, _sqrt = math.sin, math.cos, math.sqrt
 
@@ -100,11 +101,21 @@ class _Rows:
         r.Ha.extend((-(float(mode) * p.F_D + p.c * f + Fr) / p.M + f).tolist())
 
 
-def _poly_refine(g, n, lo, hi):
-    """Root of g in [lo, hi] with g(lo) > 0 >= g(hi): safeguarded Newton to round-off."""
+def _curv_bound(g, n, hi):
+    """``sum_k>=2 k (k-1) |g_k| hi^(k-2)`` >= max |g''| on [0, hi], by Horner."""
+    L = 0.0
+    for k in range(n - 1, 1, -1):
+        L = L * hi + _KK1[k] * abs(g[k])
+    return L
+
+
+def _poly_refine(g, n, lo, hi, gv, dg):
+    """Root of g in [lo, hi] with g(lo) > 0 >= g(hi) = gv (g'(hi) = dg): safeguarded Newton to
+    round-off."""
     tau = hi
-    for _ in range(200):
-        gv = _poly_at(g, n, tau)
+    for it in range(200):
+        if it > 0:
+            gv, dg = _poly_at(g, n, tau), _dpoly_at(g, n, tau)
         if gv == 0.0:
             return tau
         if gv > 0.0:
@@ -113,7 +124,6 @@ def _poly_refine(g, n, lo, hi):
             hi = tau
         if hi - lo <= 4e-16 * max(abs(hi), 1e-300):
             break
-        dg = _dpoly_at(g, n, tau)
         tn = tau - gv / dg if dg != 0.0 else lo - 1.0
         tau = tn if lo < tn < hi else 0.5 * (lo + hi)
     return hi
@@ -125,17 +135,18 @@ def _poly_first_root(g, n, lo, hi):
     From lo = 0 a cheap test first: g0 + g1 tau - sum_k>=2 |g_k| tau^k <= g(tau) is concave, so
     where it is positive at both ends (with a margin for round-off) g has no root at all.
     """
+    L = 0.0  # L >= max |g''| on [0, hi], as _curv_bound (here beside the tail)
     if lo == 0.0 and g[0] > 0.0:
         tail = 0.0
         for k in range(n - 1, 1, -1):
-            tail = tail * hi + abs(g[k])
+            ak = abs(g[k])
+            tail = tail * hi + ak
+            L = L * hi + _KK1[k] * ak
         lin, tail_h = g[0] + g[1] * hi, tail * hi * hi
         if lin - tail_h > 1e-14 * (g[0] + abs(g[1]) * hi + tail_h):
             return -1.0
-    L, hp = 0.0, 1.0
-    for k in range(2, n):  # L >= max |g''| on [0, hi]
-        L += float(k * (k - 1)) * abs(g[k]) * hp
-        hp *= hi
+    else:
+        L = _curv_bound(g, n, hi)
     a, ga, da = lo, max(_poly_at(g, n, lo), 0.0), _dpoly_at(g, n, lo)
     floor_step = 1e-15 * max(hi, 1e-300)
     for _ in range(100000):
@@ -155,7 +166,7 @@ def _poly_first_root(g, n, lo, hi):
         b = min(a + s, hi)
         gb = _poly_at(g, n, b)
         if gb <= 0.0:
-            return _poly_refine(g, n, a, b)
+            return _poly_refine(g, n, a, b, gb, _dpoly_at(g, n, b))
         if b >= hi:
             return -1.0
         a, ga, da = b, gb, _dpoly_at(g, n, b)
@@ -164,10 +175,7 @@ def _poly_first_root(g, n, lo, hi):
 
 def _poly_peak(q, n, hi, q_end, tc, peak, t_peak):
     """``(peak, t_peak)`` updated with max |q| over the interior extrema of q on (0, hi)."""
-    L, hp = 0.0, 1.0
-    for k in range(2, n):
-        L += float(k * (k - 1)) * abs(q[k]) * hp
-        hp *= hi
+    L = _curv_bound(q, n, hi)
     if max(abs(q[0]), abs(q_end)) + 0.125 * L * hi * hi <= peak or n < 3:
         return peak, t_peak
     dq = [float(k + 1) * q[k + 1] for k in range(n - 1)]
