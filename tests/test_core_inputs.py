@@ -60,3 +60,13 @@ def test_bad_harmonic(kw, match):
 def test_bad_record(dt, accel, match):
     with pytest.raises(ParameterError, match=match):
         SampledExcitation(dt, np.array(accel))
+
+
+@pytest.mark.parametrize("stop", [-1.0, math.nan])
+def test_bad_stop_above(stop):
+    """``simulate(stop_above=)`` (the beta search's early stop) takes None, 0, inf or a positive
+    acceleration; a negative or NaN one is refused, never read as "off"."""
+    from srbdesign.core import simulate
+
+    with pytest.raises(ParameterError, match=r"stop_above = .*: expected a non-negative acceleration"):
+        simulate(make_bearing(**OK), Harmonic(0.3 * 9.81, 1.0, 1.0, 2.0), stop_above=stop)
