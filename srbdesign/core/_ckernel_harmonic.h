@@ -172,24 +172,36 @@ static inline double curv_bound(const double *g, int n, double hi)
     return L;
 }
 
-/* Root of g in [lo, hi] with g(lo) > 0 >= g(hi) = gv (and g'(hi) = dg, both known to the
- * caller): safeguarded Newton to round-off. */
-static double poly_refine(const double *g, int n, double lo, double hi, double gv, double dg)
+/* Root of g in [lo, hi] with g(lo) = glo >= 0 >= g(hi) = gv (and g'(hi) = dg, all known to
+ * the caller): safeguarded Newton to round-off. Where the Newton step leaves the bracket, the
+ * secant of the bracket is taken instead, and every other time its midpoint (so the bracket at
+ * least halves every two such steps). */
+static double poly_refine(const double *g, int n, double lo, double hi, double glo, double gv,
+                          double dg)
 {
-    double tau = hi;
+    double tau = hi, ghi = gv;
+    int fallbacks = 0;
     for (int it = 0; it < 200; it++) {
         if (it > 0)
             gv = poly_and_slope(g, n, tau, &dg);
         if (gv == 0.0)
             return tau;
-        if (gv > 0.0)
+        if (gv > 0.0) {
             lo = tau;
-        else
+            glo = gv;
+        } else {
             hi = tau;
+            ghi = gv;
+        }
         if (hi - lo <= 4e-16 * py_max(fabs(hi), 1e-300))
             break;
         double tn = (dg != 0.0) ? tau - gv / dg : lo - 1.0;
-        tau = (lo < tn && tn < hi) ? tn : 0.5 * (lo + hi);
+        if (!(lo < tn && tn < hi)) {
+            tn = (fallbacks++ % 2 == 0) ? lo + (hi - lo) * (glo / (glo - ghi)) : lo - 1.0;
+            if (!(lo < tn && tn < hi))
+                tn = 0.5 * (lo + hi);
+        }
+        tau = tn;
     }
     return hi;
 }
@@ -231,7 +243,7 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
         double b = py_min(a + s, hi);
         double db, gb = poly_and_slope(g, n, b, &db);
         if (gb <= 0.0)
-            return poly_refine(g, n, a, b, gb, db);
+            return poly_refine(g, n, a, b, ga, gb, db);
         if (b >= hi)
             return -1.0;
         a = b;

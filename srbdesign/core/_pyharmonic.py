@@ -109,23 +109,29 @@ def _curv_bound(g, n, hi):
     return L
 
 
-def _poly_refine(g, n, lo, hi, gv, dg):
-    """Root of g in [lo, hi] with g(lo) > 0 >= g(hi) = gv (g'(hi) = dg): safeguarded Newton to
-    round-off."""
-    tau = hi
+def _poly_refine(g, n, lo, hi, glo, gv, dg):
+    """Root of g in [lo, hi] with g(lo) = glo >= 0 >= g(hi) = gv (g'(hi) = dg): safeguarded
+    Newton to round-off; where its step leaves the bracket, the bracket's secant, and every other
+    time its midpoint."""
+    tau, ghi, fallbacks = hi, gv, 0
     for it in range(200):
         if it > 0:
             gv, dg = _poly_at(g, n, tau), _dpoly_at(g, n, tau)
         if gv == 0.0:
             return tau
         if gv > 0.0:
-            lo = tau
+            lo, glo = tau, gv
         else:
-            hi = tau
+            hi, ghi = tau, gv
         if hi - lo <= 4e-16 * max(abs(hi), 1e-300):
             break
         tn = tau - gv / dg if dg != 0.0 else lo - 1.0
-        tau = tn if lo < tn < hi else 0.5 * (lo + hi)
+        if not lo < tn < hi:
+            tn = lo + (hi - lo) * (glo / (glo - ghi)) if fallbacks % 2 == 0 else lo - 1.0
+            fallbacks += 1
+            if not lo < tn < hi:
+                tn = 0.5 * (lo + hi)
+        tau = tn
     return hi
 
 
@@ -166,7 +172,7 @@ def _poly_first_root(g, n, lo, hi):
         b = min(a + s, hi)
         gb = _poly_at(g, n, b)
         if gb <= 0.0:
-            return _poly_refine(g, n, a, b, gb, _dpoly_at(g, n, b))
+            return _poly_refine(g, n, a, b, ga, gb, _dpoly_at(g, n, b))
         if b >= hi:
             return -1.0
         a, ga, da = b, gb, _dpoly_at(g, n, b)
