@@ -256,11 +256,10 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
 /* max |q| over the interior extrema of q on (0, hi) (roots of q'), when it can exceed *peak:
  * *peak and *t_peak (time tc + tau) are updated. */
 static void poly_peak(const double *q, int n, double hi, double q_end, double tc, double *peak,
-                      double *t_peak)
+                      double *t_peak, double L)
 {
     /* at an interior extremum tm (q'(tm) = 0) |q(tm)| <= |q(end)| + max|q''| (distance)^2 / 2,
-     * so |q| <= max(|q(0)|, |q(hi)|) + L hi^2 / 8 with L >= max|q''| */
-    double L = curv_bound(q, n, hi);
+     * so |q| <= max(|q(0)|, |q(hi)|) + L hi^2 / 8 with L = curv_bound(q, n, hi) >= max|q''| */
     if (py_max(fabs(q[0]), fabs(q_end)) + 0.125 * L * hi * hi <= *peak || n < 3)
         return;
     double dq[HN_MAX + 2];
@@ -345,7 +344,7 @@ static int harmonic_stick(const srb_problem *p, const double *F, int n, const su
         }
     }
     double te = (tau < 0.0) ? q->hr : tau;
-    poly_peak(fa, n, te, poly_at(fa, n, te), s->tc, &r->peak_a, &r->t_peak_a);
+    poly_peak(fa, n, te, poly_at(fa, n, te), s->tc, &r->peak_a, &r->t_peak_a, curv_bound(fa, n, te));
     e->xn = s->x;
     e->vn = 0.0;
     e->r_left = 0.0;
@@ -429,10 +428,17 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     e->vn = yv;
     e->r_left = yr;
     e->a_left = ya;
-    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a);
+    /* curv_bound of x'' + f, x' and x'' on [0, tau] in one loop (zero-padded as above) */
+    double La = 0.0, Lv = 0.0, Lr = 0.0;
+    for (int k = nx - 1; k >= 2; k--) {
+        La = La * tau + kk1[k] * fabs(Aa[k]);
+        Lv = Lv * tau + kk1[k] * fabs(V[k]);
+        Lr = Lr * tau + kk1[k] * fabs(Rl[k]);
+    }
+    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, La);
     double unused = 0.0;
-    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused);
-    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused);
+    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, Lv);
+    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, Lr);
     /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly */
     double P[2 * HN_MAX + 4];
     int np = n + nx - 2;
