@@ -10,11 +10,13 @@ budget                    environment variable           default
 memory of one request     ``SRBDESIGN_MAX_MEMORY_MB``    2048 MB
 work (integration steps)  ``SRBDESIGN_MAX_STEPS``        5e8 steps
 design / config files     ``SRBDESIGN_MAX_FILE_MB``      4 MB
+values of one sweep       ``SRBDESIGN_MAX_POINTS``       1e5 values
 ========================  =============================  ==========
 """
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass
 
@@ -72,6 +74,30 @@ def check_samples(n_samples: float, what: str, *, arrays: int = BYTES_PER_SAMPLE
     the steps budget) before it is allocated."""
     STEPS.check(n_samples, what)
     MEMORY_MB.check(n_samples * 8 * arrays / 1e6, what)
+
+
+def check_harmonic(duration_s: float, period_s: float, samples_per_cycle: float, *, runs: float = 1,
+                   why: str = "the harmonic run", history: bool = True,
+                   names: tuple[str, str] = ("--duration", "--samples-per-cycle")) -> None:
+    """Refuse ``runs`` eq (16) runs of ``duration_s`` [s] at ``samples_per_cycle`` points a
+    period of ``period_s`` [s] above the budgets: one run's history in memory (when it is
+    kept), all runs' steps as work. The message names the options typed (``names``: the
+    options or config keys of the duration and the samples per cycle)."""
+    n = duration_s / period_s * samples_per_cycle
+    what = (f"{why} ({names[0]} {duration_s:g} s = {duration_s / period_s:.3g} periods of "
+            f"{names[1]} {samples_per_cycle:g}" + (f", {runs:.3g} runs)" if runs > 1 else ")"))
+    STEPS.check(n * runs, what)
+    if history:
+        MEMORY_MB.check(n * BYTES_PER_SAMPLE / 1e6, what)
+
+
+def count_range(start: float, stop: float, step: float) -> int:
+    """How many values ``start, start + step, ... <= stop`` holds, without making them."""
+    return int(math.floor((stop - start) / step + 1e-9)) + 1
+
+
+#: the most values a sweep (or series) may list: each is at least one run
+MAX_POINTS = Budget("sweep points", "values", "SRBDESIGN_MAX_POINTS", 1e5)
 
 
 def check_file_size(path, size_bytes: int) -> None:

@@ -206,6 +206,7 @@ def spectrum(
 ) -> None:
     """Pseudo-acceleration response spectra PSA and the absolute-acceleration ordinate SA
     (peak |u'' + a_g|) (exact piecewise-linear, Nigam-Jennings)."""
+    from srbdesign.budgets import STEPS, check_samples
     from srbdesign.core.spectrum import default_periods, response_spectrum
     from srbdesign.errors import ParameterError
     from srbdesign.io.lookup import resolve_records
@@ -216,9 +217,13 @@ def spectrum(
         raise ParameterError(
             "--t-min/--t-max/--n-periods", (t_min, t_max, n_periods), "0 < t-min < t-max, n >= 2"
         )
+    # each period keeps sd, psv, psa, sa and its histories' peaks: refuse before allocating
+    check_samples(n_periods, f"--n-periods {n_periods}", arrays=8)
     periods = default_periods(t_min, t_max, n_periods)
     result = resolve_records(specs, records_dir=records_dir, scale_pga=scale_pga)
     _warn(result.warnings)
+    STEPS.check(n_periods * sum(r.npts for r in result.records),
+                f"--n-periods {n_periods} oscillators on {len(result.records)} record(s)")
     spectra = []
     for record in result.records:
         s = response_spectrum(record.acceleration_mps2, record.dt_s, periods, damping)

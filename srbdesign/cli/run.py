@@ -34,6 +34,7 @@ def run_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print the summaries as JSON instead of tables.")] = False,
 ) -> None:
     """Run batch configs: size, verify, analyze and sweep jobs, in parallel, with figures and a report."""
+    from srbdesign.study.budget_check import check_config_budgets
     from srbdesign.study.runner import exit_code, load_config, prepare_output, run_configs
 
     n_workers = jobs if jobs is not None else (os.cpu_count() or 1)
@@ -49,6 +50,7 @@ def run_command(
     for path in configs:
         try:
             loaded.append(load_config(path, records_dir))
+            check_config_budgets(loaded[-1])
         except ConfigError as err:
             problems.append(str(err))
     names = [c.name for c in loaded]

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+from srbdesign.budgets import check_harmonic, check_samples
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing, make_bearing
@@ -52,12 +53,23 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
 def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True) -> tuple[dict, Response]:
     """One response-history analysis: ``(document, response)``; the document has the keys of
     ``analyze --json`` (peaks, events, energy, the resolved bearing, the excitation)."""
+    check_excitation(excitation, history=store_history)
     r = simulate(bearing, excitation, store_history=store_history)
     summary = r.summary()
     doc = {"peak_acceleration_g": summary.pop("peak_acceleration_g"),
            "peak_displacement_m": summary.pop("peak_displacement_m"), **summary,
            "bearing": bearing.describe(), "excitation": info, "warnings": list(r.warnings)}
     return doc, r
+
+
+def check_excitation(excitation, history: bool = True) -> None:
+    """Refuse a run above the memory (of a kept ``history``) or work budget before it starts
+    (:mod:`srbdesign.budgets`): eq (16) by ``--duration`` and ``--samples-per-cycle``, a record
+    by its points."""
+    if isinstance(excitation, Harmonic):
+        check_harmonic(excitation.duration, excitation.T_g, excitation.samples_per_cycle, history=history)
+    else:
+        check_samples(len(excitation.accel), f"record {excitation.name} ({len(excitation.accel)} points)")
 
 
 def harmonic_info(exc: Harmonic) -> dict:

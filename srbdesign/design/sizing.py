@@ -10,8 +10,8 @@ import math
 from dataclasses import asdict, dataclass, replace
 from typing import Any
 
-from srbdesign.budgets import check_samples
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
+from srbdesign.budgets import check_harmonic, count_range
+from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.integrator import simulate
@@ -90,6 +90,9 @@ def _positive(option: str, value: float | None, unit: str, allow_zero: bool = Fa
 
 def _check(opts: SizeOptions) -> None:
     _positive("--pga", opts.pga, "g")
+    if opts.pga is not None and opts.pga > MAX_ACCEL / G:  # named here, in g, not as the core's A_g
+        raise ParameterError("--pga", opts.pga, f"at most {MAX_ACCEL / G:g} g (beyond any recorded "
+                             "ground motion)")
     _positive("--target", opts.target, "g")
     _positive("--mass", opts.mass, "kg")
     _positive("--period", opts.period, "s")
@@ -98,6 +101,7 @@ def _check(opts: SizeOptions) -> None:
     _positive("--slope-step", opts.slope_step, "deg", allow_zero=True)
     _positive("--beta-tol", opts.beta_tol, "-")
     _positive("--beta-max", opts.beta_max, "-")
+    _positive("--scan-step", opts.scan_step, "-")
     _positive("--roller-mass-ratio", opts.roller_mass_ratio, "-", allow_zero=True)
     _positive("--capacity", opts.capacity, "m")
     srbs = opts.get("srbs")
@@ -149,10 +153,14 @@ def _harmonic(opts: SizeOptions) -> Harmonic:
         raise ParameterError("--duration", exc.duration,
                              f"at least the ramp time T_0 = {exc.ramp_time:g} s plus 3 periods, so that "
                              "the harmonic check reaches its full amplitude A_g (eq 16)")
-    # every run of the beta search integrates duration / T_g cycles of samples_per_cycle steps
-    check_samples(exc.duration / exc.T_g * exc.samples_per_cycle,
-                  f"the harmonic check (--duration {exc.duration:g} s = {exc.duration / exc.T_g:.3g} "
-                  f"periods of --samples-per-cycle {exc.samples_per_cycle:g})")
+    # every run of the beta search integrates duration / T_g cycles of samples_per_cycle steps;
+    # at most (beta_max / scan_step + 1) scan runs and ~log2(scan_step / beta_tol) bisections a case
+    scan = count_range(0.0, opts.get("beta_max"), opts.get("scan_step"))
+    bisect = max(0.0, math.log2(max(opts.get("scan_step") / opts.get("beta_tol"), 1.0))) + 1
+    runs = (scan + 2 * bisect) * len(cases_of(opts.get("friction_bounds"), opts.get("inertance_bounds")))
+    check_harmonic(exc.duration, exc.T_g, exc.samples_per_cycle, runs=runs,
+                   why=f"the harmonic check and its beta search, scan_step {opts.get('scan_step'):g} up "
+                       f"to beta_max {opts.get('beta_max'):g},")
     return exc
 
 

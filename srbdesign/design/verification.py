@@ -9,6 +9,7 @@ import math
 from dataclasses import dataclass, field, fields, replace
 from typing import Any, Callable, Mapping, Sequence
 
+from srbdesign.budgets import STEPS, check_samples
 from srbdesign.core.checks import residual_displacement, restoring_force_check
 from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
@@ -384,6 +385,17 @@ def _record_warnings(row: RecordResult, record: Record, pga_demand_g: float | No
     return warnings
 
 
+def check_records_budget(records: Sequence[Record], runs: int) -> None:
+    """Refuse records above the budgets before running them: the largest one's history in
+    memory, and ``runs`` runs of every record's points as work."""
+    if records:
+        big = max(records, key=lambda r: r.npts)
+        check_samples(big.npts, f"record {big.name} ({big.npts} points)")
+        total = sum(r.npts for r in records)
+        STEPS.check(total * runs, f"{len(records)} record(s) of {total} points in all, {runs} runs "
+                                  "each (the property cases and beta = 0)")
+
+
 def verify_records(design: Design, records: Sequence[Record], *, tolerance: float = DEFAULT_TOLERANCE,
                    criterion: str = "auto", adjust: bool = False,
                    beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], keep_histories: bool = False,
@@ -412,6 +424,7 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     if gear_radii is None and design.hardware and "gear_radii_m" in design.hardware:
         gear_radii = tuple(design.hardware["gear_radii_m"][k] for k in ("r_gw", "r_rp", "r_fp", "r_fw"))
     checks = RecordChecks(cases, design.capacity_m, residual_limit, gear_radii)
+    check_records_budget(records, len(cases) + 1)
     rows, responses, notes = [], {}, []
     for rec in records:
         row, ari, irm = run_record_pair(bearing, rec, limit, keep_histories, checks)

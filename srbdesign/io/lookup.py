@@ -7,19 +7,18 @@ Messages about missing files name each record's own source (:mod:`srbdesign.io.c
 from __future__ import annotations
 
 import glob
-import math
 import os
 import re
 from pathlib import Path
 from typing import Iterable
 
-from srbdesign.errors import InputError, ParameterError, RecordFormatError, RecordNotFoundError
+from srbdesign.errors import InputError, RecordFormatError, RecordNotFoundError
 from srbdesign.io.at2 import read_at2
 from srbdesign.io.catalog import (
     CatalogEntry, attach_catalog, catalog_by_id, catalog_id_of, ids_summary, load_catalog,
     normalise_id,
 )
-from srbdesign.io.record import Record, RecordSet, read_text, show_found, split_lines
+from srbdesign.io.record import Record, RecordSet, check_scale_pga, read_text, show_found, split_lines
 from srbdesign.io.text_record import TEXT_SUFFIXES, TextOptions, read_text_as_record
 from srbdesign.io.yaml_record import YAML_KEYS, read_yaml_record
 
@@ -263,12 +262,8 @@ def resolve_records(
     specs = list(specs)
     if not specs:
         raise RecordNotFoundError("no record given: name an ID, a set, a file or a glob")
-    if scale_pga is not None and (
-        isinstance(scale_pga, bool)
-        or not isinstance(scale_pga, (int, float))
-        or not (math.isfinite(scale_pga) and scale_pga > 0)
-    ):
-        raise ParameterError("--scale-pga", scale_pga, "a positive PGA in g")
+    if scale_pga is not None:
+        check_scale_pga(scale_pga)
     for spec in specs:
         records, missing, warnings = _resolve_one_spec(str(spec), directory, listing, text_options)
         result.warnings.extend(warnings)

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from srbdesign.core.excitation import MAX_ACCEL
 from srbdesign.errors import ParameterError, RecordFormatError, RecordNotFoundError
 from srbdesign.units import G
 
@@ -27,6 +28,11 @@ def show_found(text: str, limit: int = 60) -> str:
     if len(text) > limit:
         text = text[: limit - 3] + "..."
     return repr(text)
+
+
+#: [m/s] PGV above which a record is flagged: about 3x the largest recorded (near-fault pulses,
+#: ~3 m/s), so that a record scaled to a large PGA is not flagged, while a dt in ms (x1000) is
+MAX_PLAUSIBLE_PGV = 10.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -67,6 +73,20 @@ class Record:
             raise ParameterError("acceleration_g", "[]", "at least one acceleration value")
         if not np.all(np.isfinite(accel)):
             raise ParameterError("acceleration_g", "non-finite values", "finite accelerations in g")
+        note = self._pgv_note()
+        if note and note not in self.warnings:
+            object.__setattr__(self, "warnings", (*self.warnings, note))
+
+    def _pgv_note(self) -> str | None:
+        """A warning when the PGV is beyond any ground motion (issue 14: 187 km/s was accepted
+        silently): the time step or the units are then almost surely wrong."""
+        pgv = self.pgv_mps
+        if pgv <= MAX_PLAUSIBLE_PGV:
+            return None
+        return (f"{self.name}: PGV {pgv:.3g} m/s (integrated from the accelerations) is beyond any "
+                f"recorded ground motion (the largest are about 3 m/s; warned above "
+                f"{MAX_PLAUSIBLE_PGV:g} m/s): check the time step dt = {self.dt_s:g} s (a dt in ms, "
+                "or a count, gives this) and the units of the file; the results use it as given")
 
     @property
     def npts(self) -> int:
@@ -108,17 +128,29 @@ class Record:
 
     def scaled_to_pga(self, pga_g: float) -> "Record":
         """A copy scaled so that its PGA is ``pga_g`` [g]; metadata gains ``scale_factor``."""
-        if isinstance(pga_g, bool) or not isinstance(pga_g, (int, float)) or not (
-            math.isfinite(pga_g) and pga_g > 0
-        ):
-            raise ParameterError("scale_pga", pga_g, "a positive PGA in g")
+        check_scale_pga(pga_g)
         current = self.pga_g
         if current <= 0:
             raise ParameterError(f"{self.name}: PGA", current, "a record that is not all zeros")
         factor = float(pga_g) / current
         meta = dict(self.metadata)
         meta["scale_factor"] = factor * float(meta.get("scale_factor", 1.0))
-        return replace(self, acceleration_g=self.acceleration_g * factor, metadata=meta)
+        old = self._pgv_note()  # the scaled copy makes its own
+        return replace(self, acceleration_g=self.acceleration_g * factor, metadata=meta,
+                       warnings=tuple(w for w in self.warnings if w != old))
+
+
+def check_scale_pga(pga_g: object, name: str = "--scale-pga") -> None:
+    """``pga_g`` [g] as a target PGA of scaling: positive, finite, at most 20 g (the ground
+    motions the core accepts, :data:`srbdesign.core.excitation.MAX_ACCEL`); else a
+    ParameterError naming the option ``name`` typed (not the file's units)."""
+    if isinstance(pga_g, bool) or not isinstance(pga_g, (int, float)) or not (
+        math.isfinite(pga_g) and pga_g > 0
+    ):
+        raise ParameterError(name, pga_g, "a positive PGA in g")
+    if pga_g > MAX_ACCEL / G:
+        raise ParameterError(name, pga_g, f"a PGA of at most {MAX_ACCEL / G:g} g (beyond any "
+                             "recorded ground motion)")
 
 
 @dataclass

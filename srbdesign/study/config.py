@@ -24,7 +24,6 @@ was expected, and raises one :class:`~srbdesign.errors.ConfigError`.
 from __future__ import annotations
 
 import difflib
-import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,6 +35,7 @@ from srbdesign.io.catalog import normalise_id
 from srbdesign.study.records import RecordResolver, check_pair_keys, is_pair_job
 from srbdesign.options import BETA_SEARCH_DEFAULTS
 from srbdesign.study.floor_block import floor_modes
+from srbdesign.study.budget_check import count_range, range_budget_problem
 
 KINDS = ("size", "verify", "analyze", "sweep")
 NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
@@ -434,8 +434,9 @@ def _values(col, path: str, raw: Any, checker) -> list | None:
         if s <= 0 or b < a:
             col.bad(path, raw, "step > 0 and stop >= start")
             return None
-        n = int(math.floor((b - a) / s + 1e-9))
-        raw = [round(a + j * s, 12) for j in range(n + 1)]
+        if problem := range_budget_problem(a, b, s):  # counted before making them
+            return col.add(path, problem)
+        raw = [round(a + j * s, 12) for j in range(count_range(a, b, s))]
     if not isinstance(raw, list) or not raw:
         col.bad(path, raw, "a non-empty list of numbers or {start, stop, step}")
         return None

@@ -24,6 +24,7 @@ from srbdesign.report.batch_figures import draw_figure, figure_specs
 from srbdesign.errors import ConfigError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import MARKER, atomic_open, atomic_write
+from srbdesign.study.budget_check import check_config_budgets
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
 # --- tasks -------------------------------------------------------------------------------------
@@ -270,19 +271,11 @@ def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | N
             if progress:
                 progress(1)
         return out
-    from concurrent.futures import ProcessPoolExecutor
-    import multiprocessing
+    from srbdesign.study.pool import execute
 
-    ctx = multiprocessing.get_context("spawn")
-    results: list = [None] * len(tasks)
-    with ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_init_worker,
-                             initargs=(registry,)) as pool:
-        chunk = chunksize or max(1, min(16, len(tasks) // (4 * n_workers)))
-        for i, res in enumerate(pool.map(_run, [_as_payload(t) for t in tasks], chunksize=chunk)):
-            results[i] = res
-            if progress:
-                progress(1)
-    return results
+    chunk = chunksize or max(1, min(16, len(tasks) // (4 * n_workers)))
+    return execute(_run, [_as_payload(t) for t in tasks], n_workers, initializer=_init_worker,
+                   initargs=(registry,), progress=progress, chunksize=chunk)
 
 
 def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
@@ -299,6 +292,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
     plans: list[tuple[Config, Job, list]] = []
     for cfg in configs:
         check_table_names(cfg)
+        check_config_budgets(cfg)
         for job in cfg.jobs:
             for item in job.records:
                 for r in ((item.first, item.second) if isinstance(item, RecordPair) else (item,)):

@@ -1,0 +1,132 @@
+"""Fault injection on the worker pool of ``srbdesign run`` (issue 14): a worker killed mid-run
+fails only its own tasks (one retry, then reported), never a BrokenProcessPool traceback; and
+workers never outlive a parent killed with SIGKILL."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pytest
+
+from srbdesign.study.pool import LOST, execute
+
+LINUX = sys.platform.startswith("linux") and Path("/proc/self/stat").exists()
+
+
+def _die_on(item):
+    """Square ``item``; SIGKILL this worker for ``"die"``, and for ``("once", path)`` the first
+    time only (the marker file records that it died once)."""
+    if item == "die":
+        os.kill(os.getpid(), signal.SIGKILL)
+    if isinstance(item, tuple):
+        marker = Path(item[1])
+        if not marker.exists():
+            marker.write_text("died once\n")
+            os.kill(os.getpid(), signal.SIGKILL)
+        return ("ok", "retried")
+    return ("ok", item * item)
+
+
+def test_a_worker_killed_once_is_retried_and_every_result_kept(tmp_path):
+    items = [1, 2, ("once", str(tmp_path / "m")), 3, 4, 5]
+    assert execute(_die_on, items, 2) == [("ok", 1), ("ok", 4), ("ok", "retried"),
+                                          ("ok", 9), ("ok", 16), ("ok", 25)]
+
+
+def test_a_task_that_always_kills_its_worker_fails_alone(tmp_path):
+    """Chunks of 2: the task after "die" in its chunk never started, so it is not blamed."""
+    items = [1, 2, "die", 3, 4, 5, 6]
+    out = execute(_die_on, items, 2, chunksize=2)
+    assert out[2] == ("error", LOST, None)
+    assert [r for i, r in enumerate(out) if i != 2] == [("ok", x * x) for x in (1, 2, 3, 4, 5, 6)]
+
+
+# --- end to end: srbdesign run with 2 workers ----------------------------------------------------
+
+REPO = Path(__file__).resolve().parents[1]
+# a sweep of 12 harmonic points (a few seconds of work on 2 workers) and a quick analyze job
+SLOW = textwrap.dedent("""
+    name: workers
+    defaults:
+      bearing: {theta_u: 0, theta_l: 3, friction: 550, arc_radius: 0.1, roller_mass_ratio: 0.005}
+      ramp_time: 2
+      duration: 60
+      samples_per_cycle: 2000
+    jobs:
+      - {name: a, kind: analyze, amplitude: 0.3, period: 1, beta: 0.2}
+      - {name: s, kind: sweep, parameter: beta, values: [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1], amplitude: 0.3, period: 1}
+""")
+
+
+def _children(pid: int) -> list[int]:
+    """Worker processes of ``pid`` (spawned: their command line runs multiprocessing's spawn)."""
+    kids = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                stat = (d / "stat").read_text()
+                cmd = (d / "cmdline").read_bytes()
+            except OSError:
+                continue
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid and b"spawn_main" in cmd:
+                kids.append(int(d.name))
+    return kids
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def _start_run(tmp_path) -> tuple[subprocess.Popen, list[int], Path]:
+    cfg = tmp_path / "workers.yaml"
+    cfg.write_text(SLOW)
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "srbdesign", "run", str(cfg), "--out", str(out),
+                             "--jobs", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while len(kids := _children(proc.pid)) < 2:
+        if proc.poll() is not None or time.monotonic() > deadline:
+            proc.kill()
+            pytest.fail(f"no workers seen: {proc.communicate()}")
+        time.sleep(0.05)
+    return proc, kids, out
+
+
+@pytest.mark.skipif(not LINUX, reason="reads the process table in /proc")
+def test_a_worker_killed_by_pid_loses_nothing(tmp_path):
+    """A worker SIGKILLed mid-run: its task is run again in a fresh pool; the run finishes, every
+    job's result is there, and no traceback reaches the user."""
+    proc, kids, out = _start_run(tmp_path)
+    time.sleep(1.0)  # the workers are importing or integrating sweep points
+    os.kill(kids[0], signal.SIGKILL)
+    _, err = proc.communicate(timeout=120)
+    assert "Traceback" not in err and "BrokenProcessPool" not in err, err
+    assert proc.returncode == 0, err
+    summary = json.loads((out / "summary.json").read_text())
+    assert [(j["name"], j["status"]) for j in summary["jobs"]] == [("a", "ok"), ("s", "ok")]
+    points = json.loads((out / "jobs" / "s.json").read_text())["series"][0]["points"]
+    assert len(points) == 12
+
+
+@pytest.mark.skipif(not LINUX, reason="reads the process table in /proc")
+def test_workers_die_with_a_killed_parent(tmp_path):
+    """SIGKILL of ``srbdesign run``: its workers are gone within 2 s (PR_SET_PDEATHSIG on Linux;
+    the getppid() thread polls every 0.5 s elsewhere), not after their tasks (~50 s before)."""
+    proc, kids, _ = _start_run(tmp_path)
+    proc.send_signal(signal.SIGKILL)
+    proc.communicate()
+    deadline = time.monotonic() + 2.0
+    while any(_alive(k) for k in kids) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not [k for k in kids if _alive(k)]
