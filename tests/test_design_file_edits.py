@@ -7,6 +7,7 @@ naming the key, or gives a design that carries the edited value."""
 from __future__ import annotations
 
 import math
+import re
 
 import pytest
 import yaml
@@ -16,7 +17,7 @@ from hypothesis import strategies as st
 from srbdesign.design import SizeOptions, load_design, size_design
 from srbdesign.errors import SrbdesignError
 from srbdesign.io.design import write_design
-from srbdesign.io.design_check import SIZING_BLOCKS, SIZING_CHECK_KEYS
+from srbdesign.io.design_check import SIZING_BLOCKS
 
 # the sizing run of the CLI examples (1 t, mu* 0.05, flat upper plate), T_g = 1 s
 OPTS = SizeOptions(pga=0.4, target=0.15, mass=1000.0, theta_u=0.0, friction_ratio=0.05, period=1.0)
@@ -137,8 +138,6 @@ def test_random_edits_are_honoured_or_refused(tmp_path, written, data):
     except SrbdesignError as exc:
         assert str(exc).strip()
         return
-    if kind == "rename" and path[0] in SIZING_CHECK_KEYS:
-        return  # the design-check records (issue 11) have no key schema yet: see the report
     assert kind != "rename", f"{path}: a misspelt key was accepted"
     out = design.to_dict()
     if kind == "delete" or path[0] in ("srbdesign_design", "srbdesign_version"):
@@ -163,6 +162,42 @@ def test_the_schema_lists_every_field_of_the_sizing_blocks():
                              ("beta_search.trace[]", BetaTrial, ())):
         assert set(BLOCK_KEYS[name]) == {f.name for f in fields(cls)} | set(extra), name
         assert {f.name for f in fields(cls) if f.default is not MISSING} <= set(OPTIONAL_BLOCK_KEYS)
+
+
+def test_the_schema_lists_every_key_of_the_design_check_blocks():
+    """The inner keys of the design-check blocks (issue 11) are the fields of the dataclasses
+    and functions that write them; the required ones are those without a default."""
+    import inspect
+    from dataclasses import MISSING, fields
+
+    from srbdesign.design import checks
+    from srbdesign.io.design_check import CHECK_BLOCK_KEYS
+
+    keys, required = CHECK_BLOCK_KEYS["cases[]"]
+    assert keys == tuple(f.name for f in fields(checks.CaseResult))
+    assert required == sum(f.default is MISSING for f in fields(checks.CaseResult))
+    row = inspect.signature(checks._row).parameters
+    assert CHECK_BLOCK_KEYS["design_checks[]"] == (tuple(row), sum(p.default is p.empty for p in row.values()))
+    case = checks.CaseResult("nominal", 1.0, 1.0, 0.1, 0.05, 10.0)
+    assert tuple(checks.governing([case])) == CHECK_BLOCK_KEYS["governing"][0]
+
+
+@pytest.mark.parametrize("block, edit, message", [
+    ("restoring_force", lambda d: d["restoring_force"].update(reqired=0.025),
+     "restoring_force.reqired: unknown key (did you mean 'required'?)"),
+    ("cases", lambda d: d["cases"][0].update(peak_acceleraton_g=0.1),
+     "cases[0].peak_acceleraton_g: unknown key (did you mean 'peak_acceleration_g'?)"),
+    ("governing", lambda d: d["governing"].update(acceleraton="nominal"),
+     "governing.acceleraton: unknown key (did you mean 'acceleration'?)"),
+    ("design_checks", lambda d: d["design_checks"][0].update(limt=1),
+     "design_checks[0].limt: unknown key (did you mean 'limit'?)"),
+    ("beta_interval", lambda d: d.update(beta_interval=[0.1]),
+     "beta_interval: got [0.1], expected [beta_min (or null), beta_max]"),
+])
+def test_misspelt_keys_inside_design_check_blocks_are_refused(tmp_path, written, block, edit, message):
+    p = _write_edited(tmp_path, written, edit)
+    with pytest.raises(SrbdesignError, match=re.escape(message)):
+        load_design(p)
 
 
 def test_the_schema_lists_every_top_level_key_srbdesign_writes(written):

@@ -105,11 +105,20 @@ def _start_run(tmp_path) -> tuple[subprocess.Popen, list[int], Path]:
 
 @pytest.mark.skipif(not LINUX, reason="reads the process table in /proc")
 def test_a_worker_killed_by_pid_loses_nothing(tmp_path):
-    """A worker SIGKILLed mid-run: its task is run again in a fresh pool; the run finishes, every
-    job's result is there, and no traceback reaches the user."""
+    """A worker SIGKILLed mid-run (as soon as it is seen: importing, or running its first
+    tasks): its tasks are run again in a fresh pool; the run finishes, every job's result is
+    there, and no traceback reaches the user."""
     proc, kids, out = _start_run(tmp_path)
-    time.sleep(1.0)  # the workers are importing or integrating sweep points
-    os.kill(kids[0], signal.SIGKILL)
+    killed = None
+    while killed is None and proc.poll() is None:  # at once: the harmonic runs take milliseconds
+        for pid in _children(proc.pid) or kids:
+            try:
+                os.kill(pid, signal.SIGKILL)
+                killed = pid
+                break
+            except ProcessLookupError:
+                continue
+    assert killed is not None, "the run ended before a worker could be killed"
     _, err = proc.communicate(timeout=120)
     assert "Traceback" not in err and "BrokenProcessPool" not in err, err
     assert proc.returncode == 0, err

@@ -31,7 +31,7 @@ def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
     if history is not None:
         _write_history(response, history)
         doc["history_csv"] = str(history)
-    print_warnings(response.warnings)
+    print_warnings(doc["warnings"])
     if as_json:
         print_json(doc)
         return

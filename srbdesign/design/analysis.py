@@ -13,6 +13,47 @@ from srbdesign.options import BEARING_OPTIONS, TABLE1_OPTIONS
 from srbdesign.units import G
 
 
+#: [s] eq (16) periods within which earthquake shaking and building periods lie (spectra are
+#: given from 0.05 s, pulses and long-period motions reach ~10-20 s); a period outside is warned
+PERIOD_RANGE_S = (0.05, 20.0)
+#: [s] eq (16) periods refused: no ground shaking is this fast or slow (a 1e6 s "cycle" has a
+#: ground displacement of 1e11 m; 1e-6 s moves the bearing by 1e-13 m)
+PERIOD_LIMITS_S = (1e-3, 1e3)
+#: [m] a peak displacement below 1 um is below any physical resolution of a rolling bearing
+#: (the finish of its plates): its peaks and beta then mean nothing
+RESOLUTION_M = 1e-6
+#: [m] a peak displacement above 10 m is beyond the stroke of any isolation bearing
+STROKE_M = 10.0
+
+
+def check_period(T_g: float, flag: str = "--period") -> None:
+    """Refuse an eq (16) period ``T_g`` [s] outside :data:`PERIOD_LIMITS_S`, naming ``flag``."""
+    lo, hi = PERIOD_LIMITS_S
+    if not lo <= T_g <= hi:
+        raise ParameterError(flag, T_g, f"a period between {lo:g} and {hi:g} s: the harmonic check "
+                             "stands for ground shaking, and no earthquake shakes this fast or slow")
+
+
+def harmonic_notes(T_g: float, peak_x: float, flag: str = "--period") -> list[str]:
+    """Warnings where an eq (16) result cannot mean what the user thinks: a period ``T_g`` [s]
+    outside :data:`PERIOD_RANGE_S`, a peak displacement ``peak_x`` [m] below
+    :data:`RESOLUTION_M` or above :data:`STROKE_M`."""
+    notes = []
+    lo, hi = PERIOD_RANGE_S
+    if not lo <= T_g <= hi:
+        notes.append(f"{flag} {T_g:g} s is outside the {lo:g}-{hi:g} s of earthquake shaking and "
+                     "building periods: the harmonic check may not stand for any earthquake")
+    if peak_x < RESOLUTION_M:
+        notes.append(f"the peak displacement {peak_x:.3g} m is below {RESOLUTION_M:g} m, the physical "
+                     "resolution of a rolling bearing: the bearing does not move, and its peaks say "
+                     f"nothing about its design (lengthen {flag})")
+    elif peak_x > STROKE_M:
+        notes.append(f"the peak displacement {peak_x:.3g} m is beyond the {STROKE_M:g} m stroke of any "
+                     f"isolation bearing: the result is outside the model's meaning (shorten {flag} "
+                     "or lower the amplitude)")
+    return notes
+
+
 def merge_options(base: dict, overrides: dict) -> dict:
     """``base`` updated by ``overrides``, keeping alternatives consistent: friction and
     friction_ratio replace each other; an arc radius (or a slope) given without an arc range
@@ -53,12 +94,17 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
 def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True) -> tuple[dict, Response]:
     """One response-history analysis: ``(document, response)``; the document has the keys of
     ``analyze --json`` (peaks, events, energy, the resolved bearing, the excitation)."""
+    harmonic = isinstance(excitation, Harmonic)
+    if harmonic:
+        check_period(excitation.T_g)
     check_excitation(excitation, history=store_history)
     r = simulate(bearing, excitation, store_history=store_history)
     summary = r.summary()
     doc = {"peak_acceleration_g": summary.pop("peak_acceleration_g"),
            "peak_displacement_m": summary.pop("peak_displacement_m"), **summary,
            "bearing": bearing.describe(), "excitation": info, "warnings": list(r.warnings)}
+    if harmonic:
+        doc["warnings"] += harmonic_notes(excitation.T_g, doc["peak_displacement_m"])
     return doc, r
 
 

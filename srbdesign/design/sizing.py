@@ -19,6 +19,7 @@ from srbdesign.core.sizing import (
     DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, flywheel_mass, gear_ratio,
     gear_ratio_of, solve_eq10,
 )
+from srbdesign.design.analysis import check_period, harmonic_notes
 from srbdesign.design.checks import (
     CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
 )
@@ -147,6 +148,7 @@ def _solve_eq10(opts: SizeOptions, target_g: float) -> Eq10Solution:
 
 def _harmonic(opts: SizeOptions) -> Harmonic:
     """Step 2's excitation: eq (16) with A_g = the PGA demand."""
+    check_period(opts.get("period"))
     exc = Harmonic(opts.pga * G, opts.get("period"), opts.ramp_time, opts.duration,
                    opts.samples_per_cycle)
     if exc.duration < exc.ramp_time + 3 * exc.T_g:
@@ -190,6 +192,7 @@ def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10
             f"<= d = {design.d:.4g} m): the period T_g = {exc.T_g:g} s is too short for the procedure "
             f"(Section 4); try --period {2 * exc.T_g:g} or longer"
         )
+    warnings += harmonic_notes(exc.T_g, best.peak_displacement)
     if not sol.recentres:
         warnings.append(
             f"the slope alone does not recentre the bearing (g(theta_u+theta_l)/2 = "

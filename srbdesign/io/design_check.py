@@ -15,8 +15,10 @@ from __future__ import annotations
 
 import difflib
 import math
+from dataclasses import fields
 from typing import Any
 
+from srbdesign.core.checks import RestoringForceCheck
 from srbdesign.core.models import make_bearing
 from srbdesign.core.sizing import flywheel_mass, gear_ratio, gear_ratio_of
 from srbdesign.errors import SrbdesignError
@@ -47,6 +49,17 @@ BLOCK_KEYS = {
                        "peak_acceleration_g", "peak_displacement_m", "left_arc_range"),
     "beta_search": ("beta_tol", "scan_step", "beta_max", "capped_at_beta_max", "runs", "trace"),
     "beta_search.trace[]": ("beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"),
+}
+#: the keys of the design-check blocks (issue 11), ``(keys, how many of the first are required)``:
+#: ``restoring_force`` from its core dataclass; ``cases[]`` (each case) the fields of
+#: design.checks.CaseResult, ``design_checks[]`` (each row) those of its ``_row``, ``governing``
+#: those of ``governing`` (io may not import design: tested against them)
+CHECK_BLOCK_KEYS: dict[str, tuple[tuple[str, ...], int]] = {
+    "restoring_force": (tuple(f.name for f in fields(RestoringForceCheck)), len(fields(RestoringForceCheck))),
+    "governing": (("acceleration", "displacement", "inerter_force"), 2),
+    "cases[]": (("name", "friction_factor", "inertance_factor", "peak_acceleration_g", "peak_displacement_m",
+                 "peak_inerter_force_N", "residual_displacement_m", "residual_settled"), 5),
+    "design_checks[]": (("check", "value", "limit", "unit", "status", "note"), 5),
 }
 #: keys of those blocks that have a default (may be missing)
 OPTIONAL_BLOCK_KEYS = ("case",)
@@ -104,6 +117,35 @@ def key_problems(doc: dict, bearing_keys: tuple[str, ...]) -> list[str]:
             problems += [unknown(path, k, keys) for k in block if k not in keys]
             problems += [f"{path}.{k}: missing (the block `srbdesign size` writes has it)"
                          for k in keys if k not in block and k not in OPTIONAL_BLOCK_KEYS]
+    return problems + check_block_problems(doc)
+
+
+def check_block_problems(doc: dict) -> list[str]:
+    """Unknown and missing inner keys of the design-check blocks (:data:`CHECK_BLOCK_KEYS`),
+    and a ``beta_interval`` that is not ``[beta_min or null, beta_max]``."""
+    problems = []
+    for name, (keys, required) in CHECK_BLOCK_KEYS.items():
+        key = name.removesuffix("[]")
+        if key not in doc:
+            continue
+        if name.endswith("[]"):
+            if not isinstance(doc[key], list):
+                problems.append(f"{key}: expected a list of mappings (as `srbdesign size` writes it)")
+                continue
+            blocks = [(f"{key}[{i}]", item) for i, item in enumerate(doc[key])]
+        else:
+            blocks = [(key, doc[key])]
+        for path, block in blocks:
+            if not isinstance(block, dict):
+                problems.append(f"{path}: expected a mapping (as `srbdesign size` writes it)")
+                continue
+            problems += [unknown(path, k, keys) for k in block if k not in keys]
+            problems += [f"{path}.{k}: missing (the block `srbdesign size` writes has it)"
+                         for k in keys[:required] if k not in block]
+    bi = doc.get("beta_interval", [None, 0.0])
+    if not (isinstance(bi, list) and len(bi) == 2 and all(
+            v is None or (isinstance(v, (int, float)) and not isinstance(v, bool)) for v in bi) and bi[1] is not None):
+        problems.append(f"beta_interval: got {bi!r}, expected [beta_min (or null), beta_max]")
     return problems
 
 

@@ -6,12 +6,14 @@ from __future__ import annotations
 
 from srbdesign.budgets import MAX_POINTS, STEPS, check_harmonic, count_range
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE
-from srbdesign.errors import BudgetError, ConfigError
+from srbdesign.design.analysis import check_period
+from srbdesign.errors import BudgetError, ConfigError, ParameterError
 
 
 def _harmonic_steps(opts: dict, why: str) -> float:
     """Steps of one eq (16) run of ``opts`` (edge units), refused above the per-run budgets."""
     period = opts["period"]
+    check_period(period, "period")
     duration = opts.get("duration") or 200.0 * period  # the default T of eq (16)
     spc = opts.get("samples_per_cycle") or DEFAULT_SAMPLES_PER_CYCLE
     check_harmonic(duration, period, spc, why=why, names=("duration", "samples_per_cycle"))
@@ -37,13 +39,14 @@ def check_config_budgets(config) -> None:
 
 
 def job_budget_problem(job) -> str | None:
-    """Why ``job`` (a validated :class:`~srbdesign.study.config.Job`) is above a budget, or None."""
+    """Why ``job`` (a validated :class:`~srbdesign.study.config.Job`) is above a budget (or has
+    a period no earthquake has, :func:`~srbdesign.design.analysis.check_period`), or None."""
     try:
         if job.kind == "analyze" and not job.records and "period" in job.options:
             _harmonic_steps(job.options, f"job {job.name}")
         elif job.kind == "sweep" and job.sweep and "series" in job.sweep:
             _sweep(job)
-    except BudgetError as err:
+    except (BudgetError, ParameterError) as err:
         return str(err)
     return None
 

@@ -19,9 +19,10 @@ from __future__ import annotations
 import os
 import sys
 import threading
+from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
-from typing import Any, Callable, Sequence
+from typing import Any
 
 #: seconds between two checks of a worker that its parent is still alive (portable fallback)
 ORPHAN_POLL_S = 0.5
