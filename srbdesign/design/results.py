@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, fields, replace
 from typing import Any, Mapping
 
+from srbdesign.core.excitation import Harmonic
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.design.checks import SIZING_CHECK_KEYS, SizingChecks
 from srbdesign.io.design_check import SUMMARY_KEYS
@@ -102,6 +103,13 @@ class HarmonicCheck:
     peak_acceleration_g: float
     peak_displacement_m: float
     left_arc_range: bool
+
+    def excitation(self) -> Harmonic:
+        """The eq (16) excitation of this check (SI inside)."""
+        from srbdesign.units import G
+
+        return Harmonic(self.A_g_g * G, self.T_g_s, self.T_0_s, self.T_s, self.samples_per_cycle,
+                        exact=self.exact)
 
     def to_dict(self) -> dict:
         return _row_dict(self)
