@@ -110,14 +110,18 @@ def key_problems(doc: dict, bearing_keys: tuple[str, ...]) -> list[str]:
             blocks = [(f"beta_search.trace[{i}]", t) for i, t in enumerate(items or [])]
         else:
             blocks = [(name, doc.get(name))] if name in doc else []
+        required = tuple(k for k in keys if k not in OPTIONAL_BLOCK_KEYS)
         for path, block in blocks:
-            if not isinstance(block, dict):
-                problems.append(f"{path}: expected a mapping (as `srbdesign size` writes it)")
-                continue
-            problems += [unknown(path, k, keys) for k in block if k not in keys]
-            problems += [f"{path}.{k}: missing (the block `srbdesign size` writes has it)"
-                         for k in keys if k not in block and k not in OPTIONAL_BLOCK_KEYS]
+            problems += _mapping_problems(path, block, keys, required)
     return problems + check_block_problems(doc)
+
+
+def _mapping_problems(path: str, block: Any, keys: tuple[str, ...], required: tuple[str, ...]) -> list[str]:
+    """A block srbdesign writes: a mapping with only ``keys``, ``required`` among them."""
+    if not isinstance(block, dict):
+        return [f"{path}: expected a mapping (as `srbdesign size` writes it)"]
+    return [unknown(path, k, keys) for k in block if k not in keys] + [
+        f"{path}.{k}: missing (the block `srbdesign size` writes has it)" for k in required if k not in block]
 
 
 def check_block_problems(doc: dict) -> list[str]:
@@ -136,12 +140,7 @@ def check_block_problems(doc: dict) -> list[str]:
         else:
             blocks = [(key, doc[key])]
         for path, block in blocks:
-            if not isinstance(block, dict):
-                problems.append(f"{path}: expected a mapping (as `srbdesign size` writes it)")
-                continue
-            problems += [unknown(path, k, keys) for k in block if k not in keys]
-            problems += [f"{path}.{k}: missing (the block `srbdesign size` writes has it)"
-                         for k in keys[:required] if k not in block]
+            problems += _mapping_problems(path, block, keys, keys[:required])
     bi = doc.get("beta_interval", [None, 0.0])
     if not (isinstance(bi, list) and len(bi) == 2 and all(
             v is None or (isinstance(v, (int, float)) and not isinstance(v, bool)) for v in bi) and bi[1] is not None):
