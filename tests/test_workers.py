@@ -92,13 +92,15 @@ def _start_run(tmp_path) -> tuple[subprocess.Popen, list[int], Path]:
     cfg = tmp_path / "workers.yaml"
     cfg.write_text(SLOW)
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-m", "srbdesign", "run", str(cfg), "--out", str(out),
-                             "--jobs", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # output to a file, not a pipe: orphaned workers would hold a pipe open
+    with open(tmp_path / "stderr.txt", "w") as err:
+        proc = subprocess.Popen([sys.executable, "-m", "srbdesign", "run", str(cfg), "--out", str(out),
+                                 "--jobs", "2"], stdout=subprocess.DEVNULL, stderr=err)
     deadline = time.monotonic() + 60
     while len(kids := _children(proc.pid)) < 2:
         if proc.poll() is not None or time.monotonic() > deadline:
             proc.kill()
-            pytest.fail(f"no workers seen: {proc.communicate()}")
+            pytest.fail(f"no workers seen: {(tmp_path / 'stderr.txt').read_text()}")
         time.sleep(0.05)
     return proc, kids, out
 
@@ -119,7 +121,8 @@ def test_a_worker_killed_by_pid_loses_nothing(tmp_path):
             except ProcessLookupError:
                 continue
     assert killed is not None, "the run ended before a worker could be killed"
-    _, err = proc.communicate(timeout=120)
+    proc.wait(timeout=120)
+    err = (tmp_path / "stderr.txt").read_text()
     assert "Traceback" not in err and "BrokenProcessPool" not in err, err
     assert proc.returncode == 0, err
     summary = json.loads((out / "summary.json").read_text())
@@ -134,7 +137,7 @@ def test_workers_die_with_a_killed_parent(tmp_path):
     the getppid() thread polls every 0.5 s elsewhere), not after their tasks (~50 s before)."""
     proc, kids, _ = _start_run(tmp_path)
     proc.send_signal(signal.SIGKILL)
-    proc.communicate()
+    proc.wait()
     deadline = time.monotonic() + 2.0
     while any(_alive(k) for k in kids) and time.monotonic() < deadline:
         time.sleep(0.05)
