@@ -10,12 +10,13 @@ import math
 from dataclasses import asdict, dataclass, replace
 from typing import Any
 
-from srbdesign.budgets import check_samples
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
+from srbdesign.budgets import check_harmonic, count_range
+from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.integrator import simulate
 from srbdesign.core.sizing import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
+from srbdesign.design.analysis import check_period, harmonic_notes
 from srbdesign.design.checks import (
     CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
 )
@@ -88,6 +89,9 @@ def _positive(option: str, value: float | None, unit: str, allow_zero: bool = Fa
 
 def _check(opts: SizeOptions) -> None:
     _positive("--pga", opts.pga, "g")
+    if opts.pga is not None and opts.pga > MAX_ACCEL / G:  # named here, in g, not as the core's A_g
+        raise ParameterError("--pga", opts.pga, f"at most {MAX_ACCEL / G:g} g (beyond any recorded "
+                             "ground motion)")
     _positive("--target", opts.target, "g")
     _positive("--mass", opts.mass, "kg")
     _positive("--period", opts.period, "s")
@@ -96,6 +100,7 @@ def _check(opts: SizeOptions) -> None:
     _positive("--slope-step", opts.slope_step, "deg", allow_zero=True)
     _positive("--beta-tol", opts.beta_tol, "-")
     _positive("--beta-max", opts.beta_max, "-")
+    _positive("--scan-step", opts.scan_step, "-")
     _positive("--roller-mass-ratio", opts.roller_mass_ratio, "-", allow_zero=True)
     _positive("--capacity", opts.capacity, "m")
     srbs = opts.get("srbs")
@@ -141,16 +146,21 @@ def _solve_eq10(opts: SizeOptions, target_g: float) -> Eq10Solution:
 
 def _harmonic(opts: SizeOptions) -> Harmonic:
     """Step 2's excitation: eq (16) with A_g = the PGA demand."""
+    check_period(opts.get("period"))
     exc = Harmonic(opts.pga * G, opts.get("period"), opts.ramp_time, opts.duration,
                    opts.samples_per_cycle)
     if exc.duration < exc.ramp_time + 3 * exc.T_g:
         raise ParameterError("--duration", exc.duration,
                              f"at least the ramp time T_0 = {exc.ramp_time:g} s plus 3 periods, so that "
                              "the harmonic check reaches its full amplitude A_g (eq 16)")
-    # every run of the beta search integrates duration / T_g cycles of samples_per_cycle steps
-    check_samples(exc.duration / exc.T_g * exc.samples_per_cycle,
-                  f"the harmonic check (--duration {exc.duration:g} s = {exc.duration / exc.T_g:.3g} "
-                  f"periods of --samples-per-cycle {exc.samples_per_cycle:g})")
+    # every run of the beta search integrates duration / T_g cycles of samples_per_cycle steps;
+    # at most (beta_max / scan_step + 1) scan runs and ~log2(scan_step / beta_tol) bisections a case
+    scan = count_range(0.0, opts.get("beta_max"), opts.get("scan_step"))
+    bisect = max(0.0, math.log2(max(opts.get("scan_step") / opts.get("beta_tol"), 1.0))) + 1
+    runs = (scan + 2 * bisect) * len(cases_of(opts.get("friction_bounds"), opts.get("inertance_bounds")))
+    check_harmonic(exc.duration, exc.T_g, exc.samples_per_cycle, runs=runs,
+                   why=f"the harmonic check and its beta search, scan_step {opts.get('scan_step'):g} up "
+                       f"to beta_max {opts.get('beta_max'):g},")
     return exc
 
 
@@ -180,6 +190,7 @@ def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10
             f"<= d = {design.d:.4g} m): the period T_g = {exc.T_g:g} s is too short for the procedure "
             f"(Section 4); try --period {2 * exc.T_g:g} or longer"
         )
+    warnings += harmonic_notes(exc.T_g, best.peak_displacement)
     if not sol.recentres:
         warnings.append(
             f"the slope alone does not recentre the bearing (g(theta_u+theta_l)/2 = "

@@ -3,7 +3,6 @@ harmonic keys, every grid point) -> the normalised sweep definition in ``job.swe
 
 from __future__ import annotations
 
-import math
 from typing import Any, Callable
 
 from srbdesign.io.catalog import normalise_id
@@ -11,6 +10,7 @@ from srbdesign.options import (
     BEARING_KEYS, BETA_SEARCH_DEFAULTS, OPTIONS, POS_G, BadValue, as_number, integer,
 )
 from srbdesign.study import sweep as sw
+from srbdesign.study.budget_check import count_range, range_budget_problem
 from srbdesign.study.collector import check_value, dry_bearing, hint
 
 HARMONIC_KEYS: dict[str, Callable] = {
@@ -33,8 +33,9 @@ def _values(col, path: str, raw: Any, checker) -> list | None:
         if s <= 0 or b < a:
             col.bad(path, raw, "step > 0 and stop >= start")
             return None
-        n = int(math.floor((b - a) / s + 1e-9))
-        raw = [round(a + j * s, 12) for j in range(n + 1)]
+        if problem := range_budget_problem(a, b, s):  # counted before making them
+            return col.add(path, problem)
+        raw = [round(a + j * s, 12) for j in range(count_range(a, b, s))]
     if not isinstance(raw, list) or not raw:
         col.bad(path, raw, "a non-empty list of numbers or {start, stop, step}")
         return None
