@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from srbdesign.errors import BudgetError, ConfigError, OutputExistsError, OutputWriteError
-from srbdesign.io.files import atomic_open, atomic_write, guard_output, seal, seal_state
+from srbdesign.io.files import MARKER, atomic_open, atomic_write, guard_output, seal, seal_state
 from srbdesign.io.yamlio import MAX_ALIAS_NODES, load_yaml_with_lines
 
 
@@ -135,3 +135,19 @@ def test_a_huge_sizing_run_is_refused_before_allocating(monkeypatch):
     with pytest.raises(BudgetError, match=r"--duration 1e\+09 s .*--samples-per-cycle 800.*"
                                           r"SRBDESIGN_MAX_STEPS="):
         size_design(opts)
+
+
+def test_only_a_file_of_the_same_kind_is_replaced(tmp_path):
+    """Review: records floor --out d.yaml replaced a srbdesign design; a design replaces a design,
+    a record a record, anything else of srbdesign's needs --force."""
+    design, record = tmp_path / "d.yaml", tmp_path / "r.yaml"
+    atomic_write(design, seal(f"# {MARKER} (srbdesign size)\nsrbdesign_design: 1\n"))
+    atomic_write(record, f"# {MARKER}: srbdesign records floor\nname: r\ndt: 0.01\nacceleration: [0, 1]\n")
+    assert "replaced" in guard_output(design, kind="design")
+    assert "replaced" in guard_output(record, kind="record")
+    with pytest.raises(OutputExistsError, match=r"d.yaml: a srbdesign design file, not a record file"):
+        guard_output(design, kind="record")
+    with pytest.raises(OutputExistsError, match=r"r.yaml: a srbdesign record file, not a design file"):
+        guard_output(record, kind="design")
+    assert guard_output(design, force=True, kind="record").startswith("replaced")
+    assert guard_output(design).startswith("replaced")  # no kind (a JSON, a CSV): as before

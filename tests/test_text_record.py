@@ -88,3 +88,11 @@ def test_time_step_out_of_range(tmp_path, dt):
     p.write_text(f"0,0.1\n{dt!r},0.2\n")
     with pytest.raises(RecordFormatError, match=r"r.csv:2: time step .* expected a time step between"):
         read_text_record(p, column=2, time_column=1)
+
+
+def test_one_data_row_is_refused(tmp_path):
+    # review: records convert one_row.csv --dt 0.01 wrote a 1-sample record
+    p = tmp_path / "one_row.csv"
+    p.write_text("acc\n0.1\n")
+    with pytest.raises(RecordFormatError, match=r"one_row.csv:2: one data row: a record needs at least 2 samples"):
+        read_text_record(p, dt=0.01)

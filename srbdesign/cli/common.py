@@ -133,3 +133,9 @@ def print_warnings(warnings) -> None:
     """Warnings go to stderr, one line each, so --json output stays clean."""
     for w in warnings:
         err_console.print(f"[yellow]Warning:[/yellow] {w}", highlight=False, soft_wrap=True)
+
+
+def failed_checks(res: dict) -> str:
+    """`` (failed: residual displacement, ...)`` for the design checks that fail, or ""."""
+    failed = [r["check"] for r in res.get("design_checks", ()) if r.get("status") == "fail"]
+    return f" (failed: {', '.join(failed)})" if failed else ""

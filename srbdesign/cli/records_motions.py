@@ -28,7 +28,7 @@ def _write(record, out: Path, force: bool, command: str) -> str | None:
     from srbdesign.io.files import MARKER, guard_output
     from srbdesign.io.yaml_record import write_yaml_record
 
-    note = guard_output(out, force=force)
+    note = guard_output(out, force=force, kind="record")
     write_yaml_record(record, out, comment=f"{MARKER}: {command}")
     return note
 

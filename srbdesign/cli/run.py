@@ -19,7 +19,7 @@ import typer
 from rich.table import Table
 
 from srbdesign.cli.common import (
-    FolderForceOpt, command_boundary, console, err_console, print_json, print_warnings,
+    FolderForceOpt, command_boundary, failed_checks, console, err_console, print_json, print_warnings,
 )
 from srbdesign.errors import ConfigError, InputError
 
@@ -123,7 +123,8 @@ def _show(loaded, outs, results, elapsed: float, n_workers: int) -> None:
                     res = (f"passes after --adjust: beta {jr.doc['beta']:.4g} -> {adj['beta']:.4g} "
                            f"({adj['suite_value_g']:.4f} g / {jr.doc['limit_g']:.4f} g)")
                 else:
-                    res = ("passes" if jr.passed else "FAILS") + f" ({jr.doc['suite_value_g']:.4f} g / {jr.doc['limit_g']:.4f} g)"
+                    res = ("passes" if jr.passed else "FAILS" + failed_checks(jr.doc)) + \
+                        f" ({jr.doc['suite_value_g']:.4f} g / {jr.doc['limit_g']:.4f} g)"
                 if jr.doc.get("missing"):
                     res += f"; missing {', '.join(jr.doc['missing'])}"
             elif jr.kind == "analyze":

@@ -63,7 +63,7 @@ def size_command(
     from srbdesign.design import SizeOptions, size_design
 
     if not no_out:
-        guard_output(out, force=force)  # fail before computing, not after
+        guard_output(out, force=force, kind="design")  # fail before computing, not after
     opts = SizeOptions(
         pga=pga, target=target, mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l,
         friction=friction, friction_ratio=friction_ratio, arc_radius=arc_radius,

@@ -22,7 +22,7 @@ import typer
 from rich.table import Table
 
 from srbdesign.cli.common import (
-    force_option,     AngleOpt, AnglesOpt, ArcRadiusOpt, ArcRangeOpt, BearingYOpt, BetaOpt,
+    failed_checks, force_option, AngleOpt, AnglesOpt, ArcRadiusOpt, ArcRangeOpt, BearingYOpt, BetaOpt,
     BidirectionalOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt, ThetaLOpt,
     ThetaUOpt, command_boundary, console, err_console, print_json, print_warnings, CapacityOpt,
     FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table, option,
@@ -89,9 +89,9 @@ def verify_command(
     specs = list(records or []) + list(more_records or [])
     if not specs:
         raise InputError("--records: no record given (e.g. --records FF-7 NF-34, or far-field)")
-    for path in (out, csv_path):
+    for path, kind in ((out, "design"), (csv_path, None)):
         if path is not None:
-            guard_output(path, force=force)
+            guard_output(path, force=force, kind=kind)
     options = dict(mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l, friction=friction,
                    friction_ratio=friction_ratio, arc_radius=arc_radius, arc_range=arc_range,
                    roller_mass_ratio=roller_mass_ratio, beta=beta, target=target, pga=pga,
@@ -181,6 +181,13 @@ def verify_command(
         raise typer.Exit(code=1)
 
 
+def verdict_of(res: dict) -> str:
+    """PASSES, or FAILS with the checks that failed (the acceleration limit, a capacity, a residual)."""
+    if res["passed"]:
+        return "[bold green]PASSES[/bold green]"
+    return "[bold red]FAILS[/bold red]" + failed_checks(res)
+
+
 def _design_file(design: Path | None, options: dict):
     """(Design or None, where the design comes from), by the rules of the module docstring."""
     from srbdesign.design import load_design as read_design
@@ -253,8 +260,7 @@ def _show(res: dict) -> None:
     console.print(checks)
     for n in notes:
         console.print(f"  {n}", highlight=False)
-    verdict = "[bold green]PASSES[/bold green]" if res["passed"] else "[bold red]FAILS[/bold red]"
-    console.print(f"design (from {res['design_source']}) {verdict}: suite {res['criterion']} "
+    console.print(f"design (from {res['design_source']}) {verdict_of(res)}: suite {res['criterion']} "
                   f"{res['suite_value_g']:.4f} g"
                   + (f" (case {res['governing_case']})" if len(res["cases"]) > 1 else "")
                   + f" against {res['limit_g']:.4f} g "

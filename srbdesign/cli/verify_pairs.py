@@ -11,7 +11,7 @@ from rich.table import Table
 
 from srbdesign.cli.common import console, parse_option, print_json, print_warnings
 from srbdesign.cli.motions import refuse_unused_text_options
-from srbdesign.cli.verify import show_scaling, fmt, progress_bar, write_csv
+from srbdesign.cli.verify import show_scaling, fmt, progress_bar, verdict_of, write_csv
 from srbdesign.errors import InputError
 
 def verify_pairs_command(specs, design, overridden, notes, source, *, records_dir: Path | None,
@@ -81,8 +81,7 @@ def _show(res: dict) -> None:
                   f"{lx['peak_acceleration_g']:.4f} / {ly['peak_acceleration_g']:.4f}",
                   "yes" if r["passed"] else "FAIL", style=None if r["passed"] else "bold red")
     console.print(t)
-    verdict = "[bold green]PASSES[/bold green]" if res["passed"] else "[bold red]FAILS[/bold red]"
-    console.print(f"design (from {res['design_source']}) {verdict}: suite {res['criterion']} "
+    console.print(f"design (from {res['design_source']}) {verdict_of(res)}: suite {res['criterion']} "
                   f"{res['suite_value_g']:.4f} g against {res['limit_g']:.4f} g "
                   f"(headroom {res['headroom_pct']:.1f} %; angles "
                   f"{', '.join(f'{a:g}' for a in res['angles_deg'])} deg)", highlight=False)

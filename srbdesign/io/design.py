@@ -28,7 +28,7 @@ FORMAT_VERSION = 1
 def write_design(doc: dict, path: str | Path, force: bool = False, command: str = "srbdesign size") -> str | None:
     """Write ``doc`` as YAML; return the note of :func:`guard_output` (replaced file) or None."""
     p = Path(path)
-    note = guard_output(p, force=force)
+    note = guard_output(p, force=force, kind="design")
     body = {FORMAT_KEY: FORMAT_VERSION, "srbdesign_version": __version__, **doc}
     text = (f"# {MARKER} ({command}); `srbdesign verify --design {p.name}` reads it back.\n"
             "# Units: g, deg, N, kg, m, s. Edit with care: `verify` re-checks every value.\n")

@@ -84,12 +84,27 @@ def written_by_srbdesign(path: str | Path) -> bool:
     return seal_state(data) in ("sealed", "unsealed")
 
 
-def guard_output(path: str | Path, force: bool = False) -> str | None:
-    """Check that ``path`` may be written.
+#: kinds of srbdesign YAML files, by a top-level key only that kind has
+FILE_KINDS = {"design": re.compile(rb"^srbdesign_design:", re.M), "record": re.compile(rb"^acceleration:", re.M)}
+
+
+def file_kind(path: str | Path) -> str | None:
+    """``"design"`` or ``"record"`` for the srbdesign YAML files of that kind, else None."""
+    try:
+        data = Path(path).read_bytes()[: 1 << 20]
+    except OSError:
+        return None
+    return next((kind for kind, key in FILE_KINDS.items() if key.search(data)), None)
+
+
+def guard_output(path: str | Path, force: bool = False, kind: str | None = None) -> str | None:
+    """Check that ``path`` may be written (as a file of ``kind``, one of :data:`FILE_KINDS`).
 
     Returns a note (``"replaced <path> (written by srbdesign earlier)"``) when an earlier
     srbdesign file is replaced, None when the path is new; raises OutputExistsError when the
-    file exists, was not written by srbdesign (or was edited since), and ``force`` is false.
+    file exists, was not written by srbdesign (or was edited since), or (with ``kind``) is a
+    srbdesign file of another kind -- a floor record must not replace a design -- and ``force``
+    is false.
     """
     p = Path(path)
     if p.is_dir():
@@ -98,10 +113,14 @@ def guard_output(path: str | Path, force: bool = False) -> str | None:
         return None
     if not p.is_file():  # /dev/null, /dev/full, a FIFO: written in place, nothing replaced
         return None
-    if written_by_srbdesign(p):
-        return f"replaced {p} (written by srbdesign earlier)"
     if force:
-        return f"overwrote {p} (--force)"
+        return f"replaced {p} (written by srbdesign earlier)" if written_by_srbdesign(p) else f"overwrote {p} (--force)"
+    if written_by_srbdesign(p):
+        existing = file_kind(p)
+        if kind is None or existing == kind:
+            return f"replaced {p} (written by srbdesign earlier)"
+        raise OutputExistsError(f"{p}: a srbdesign {existing or 'output'} file, not a {kind} file; not "
+                                "replacing it (choose another path, or pass --force)")
     try:
         state = seal_state(p.read_bytes()[: 1 << 20] if p.stat().st_size < 1 << 20 else b"")
     except OSError:

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Iterable
 
+import numpy as np
+
 from srbdesign.errors import ParameterError, RecordNotFoundError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.lookup import read_record as read_one
@@ -86,6 +88,18 @@ def _component(spec: str, directory: Path, text_options: TextOptions | None) -> 
     return resolve_record(key, directory, text_options=text_options)
 
 
+def _check_components(pair: RecordPair, warnings: list[str]) -> None:
+    """Different time steps are an error naming both files; the same record twice is a note."""
+    a, b = pair.first, pair.second
+    files = f"files {a.path or a.name} and {b.path or b.name}"
+    if a.dt_s != b.dt_s:
+        raise ParameterError(f"{pair.id}: dt", (a.dt_s, b.dt_s), "the same time step for both components "
+                             f"of a pair [s] ({a.name}: {a.dt_s:g} s, {b.name}: {b.dt_s:g} s; {files})")
+    if a.acceleration_g.shape == b.acceleration_g.shape and np.array_equal(a.acceleration_g, b.acceleration_g):
+        warnings.append(f"{pair.id}: both components are the same record ({files}): the pair is one "
+                        "motion along 45 deg, sqrt(2) times the record, not two horizontal components")
+
+
 def _scaled(pair: RecordPair, scale_pga: float | None) -> RecordPair:
     """Both components by one factor: the larger component PGA becomes ``scale_pga`` [g]."""
     if scale_pga is None:
@@ -132,6 +146,7 @@ def resolve_pairs(specs: Iterable[str], records_dir_: str | Path | None = None, 
             if pair.id in seen:
                 continue
             seen.add(pair.id)
+            _check_components(pair, out.warnings)
             pair = _scaled(pair, scale_pga)
             out.pairs.append(pair)
             out.warnings.extend(pair.first.warnings + pair.second.warnings)

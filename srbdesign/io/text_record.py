@@ -112,6 +112,8 @@ def read_text_record(
         rows = rows[1:]
     if not rows:
         raise RecordFormatError(path, "no data rows: expected lines of numbers after the header")
+    if len(rows) < 2:
+        raise RecordFormatError(path, "one data row: a record needs at least 2 samples", rows[0][0])
     head_line = rows[0][0] - 1 if header is not None else None
     k_acc = _column_index(path, column, header, head_line, "column")
     acc = np.array([_value(path, n, _split(line), k_acc, f"acceleration in {units}") for n, line in rows])
@@ -122,8 +124,6 @@ def read_text_record(
     if time_column is not None:
         k_t = _column_index(path, time_column, header, head_line, "time_column")
         t = np.array([_value(path, n, _split(line), k_t, "time in s") for n, line in rows])
-        if t.size < 2:
-            raise RecordFormatError(path, "one row: a time column needs two or more to give dt", rows[0][0])
         dt = float(t[1] - t[0])
         if not dt > 0:
             raise RecordFormatError(path, f"time {t[1]:.10g} after {t[0]:.10g}: expected increasing times", rows[1][0])

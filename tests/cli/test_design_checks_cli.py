@@ -194,6 +194,9 @@ def test_verify_residual_limit_is_a_pass_condition(bounded):
     assert not any(row["passed"] for row in doc["records"])
     row = next(x for x in doc["design_checks"] if x["check"] == "residual displacement")
     assert row["status"] == "fail" and row["limit"] == 1e-9
+    # the verdict says which check failed (review: only "FAILS" when the acceleration passed)
+    text = invoke("verify", "--records", *RECORDS, "--design", design, "--tolerance", 5, "--residual-limit", 1e-9)
+    assert "FAILS (failed: displacement / capacity, residual displacement)" in " ".join(text.stdout.split())
 
 
 def test_verify_options_override_the_design_bounds(bounded):

@@ -112,7 +112,15 @@ def test_different_time_steps_name_both(pairs_dir):
     (pairs_dir / "FF-7-pair_SYNTH-E.AT2").write_text(at2_text(_motion(2, 790), dt=".0200"))
     r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir)
     assert r.exit_code == 1
-    assert "FF-7: 0.01 s, FF-7-pair: 0.02 s" in r.stderr
+    err = " ".join(r.stderr.split())
+    assert "FF-7: 0.01 s, FF-7-pair: 0.02 s; files " in err and "FF-7-pair_SYNTH-E.AT2" in err
+
+
+def test_the_same_record_twice_is_noted(pairs_dir):
+    # review: FF-7+FF-7 ran silently as a pair; it is one motion along 45 deg
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7", "--records-dir", pairs_dir, "--json")
+    assert r.exit_code in (0, 1), r.output
+    assert any("FF-7+FF-7: both components are the same record" in w for w in json.loads(r.stdout)["warnings"])
 
 
 @pytest.mark.shared
