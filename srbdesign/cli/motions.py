@@ -76,7 +76,8 @@ def scaling_options(target, scaling: str | None, max_scale: float | None, max_sc
         raise InputError(f"{', '.join(given)}: only with a target spectrum (--target-spectrum or "
                          "--design-spectrum, and --scale-band)")
     return dict(method=checked("scaling", scaling or OPTIONS["scaling"].default),
-                max_scale=checked("max_scale", OPTIONS["max_scale"].default if max_scale is None else max_scale),
+                max_scale=checked("max_scale", OPTIONS["max_scale"].default if max_scale is None
+                                  else max_scale),
                 max_scale_error=max_scale_error)
 
 

@@ -29,7 +29,8 @@ from srbdesign.cli.common import (
 )
 from srbdesign.cli.motions import (
     ColumnOpt, DesignSpectrumOpt, DtOpt, MaxScaleErrorOpt, MaxScaleOpt, ScaleBandOpt, ScalingOpt,
-    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, refuse_unused_text_options, scaling_options, target_of, text_options,
+    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, refuse_unused_text_options,
+    scaling_options, target_of, text_options,
 )
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output

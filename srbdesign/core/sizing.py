@@ -187,10 +187,15 @@ def _check_fixed_eq10(target: float, theta_u: float, theta_l: float, mu: float, 
     mu_max = (target / G - slope_g) / hi
     if mu_max <= 0.0:
         raise DesignError(head + "; the slope share alone reaches it: lower the slopes or raise the target")
-    q = 10.0 ** (math.floor(math.log10(mu_max)) - 3)
-    mu_shown = math.floor(mu_max / q * (1 + 1e-12)) * q  # rounded down: the value shown can be used
-    raise DesignError(head + f"; the largest friction ratio that can meet it is mu* = {mu_shown:.4g} "
+    raise DesignError(head + f"; the largest friction ratio that can meet it is mu* = "
+                      f"{_rounded_down(mu_max):.4g} "
                       "(--friction-ratio), or raise the target")
+
+
+def _rounded_down(mu_max: float) -> float:
+    """``mu_max`` [-] rounded down to 4 significant digits: the value shown can be used."""
+    q = 10.0 ** (math.floor(math.log10(mu_max)) - 3)
+    return math.floor(mu_max / q * (1 + 1e-12)) * q
 
 
 def _upper_friction_message(target: float, theta_u: float, mu: float, hi: float, slope_step: float) -> str:
@@ -206,9 +211,7 @@ def _upper_friction_message(target: float, theta_u: float, mu: float, hi: float,
     if mu_max <= 0.0:
         return head + (f"; the upper slope share g theta_u/2 = {0.5 * theta_u:.4g} g leaves no room for "
                        "friction: lower theta_u or raise the target")
-    q = 10.0 ** (math.floor(math.log10(mu_max)) - 3)
-    mu_shown = math.floor(mu_max / q * (1 + 1e-12)) * q  # rounded down: the value shown can be used
-    bound = f"mu* = {mu_shown:.4g}" if slope_step > 0 else f"below mu* = {mu_max:.4g}"
+    bound = f"mu* = {_rounded_down(mu_max):.4g}" if slope_step > 0 else f"below mu* = {mu_max:.4g}"
     return head + (f"; the largest friction ratio that can meet it is {bound} (--friction-ratio), "
                    "or raise the target")
 

@@ -53,8 +53,8 @@ class RecordResult:
     The ARI peaks ``peak_acceleration_g`` / ``peak_displacement_m`` are the nominal case's (the
     paper's numbers); ``cases`` has every property case's (issue 11), ``governing`` names the
     case of the largest peak acceleration, displacement and inerter force, and
-    ``governing_peak_acceleration_g`` / ``governing_peak_displacement_m`` are those largest peaks. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the
-    record (the largest over the cases; None when one did not settle within the time limit).
+    ``governing_peak_acceleration_g`` / ``governing_peak_displacement_m`` are those largest
+    peaks. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the record (the largest over the cases; None when one did not settle within the time limit).
     ``displacement_ratio``: the governing peak displacement over the capacity (None without one).
     The record passes when every case meets the acceleration limit, the ratio is at most 1 and
     the residual is within ``--residual-limit`` (where given).

@@ -271,8 +271,7 @@ def set_aside_sizing(doc: dict, note: str) -> dict:
     hw, b = old.get("hardware"), doc.get("bearing") or {}
     radii = hw.get("gear_radii_m") if isinstance(hw, dict) else None
     given = hw.get("flywheel_mass_given_kg") if isinstance(hw, dict) else None
-    if (radii is not None or given is not None) and b.get("beta") is not None and b.get("mass_kg") is not None:
-        out["hardware"] = hardware_block(
-            b["beta"] * b["mass_kg"], None if radii is None else tuple(radii[k] for k in ("r_gw", "r_rp", "r_fp", "r_fw")),
-            given)
+    if (radii is not None or given is not None) and None not in (b.get("beta"), b.get("mass_kg")):
+        gears = None if radii is None else tuple(radii[k] for k in ("r_gw", "r_rp", "r_fp", "r_fw"))
+        out["hardware"] = hardware_block(b["beta"] * b["mass_kg"], gears, given)
     return out
