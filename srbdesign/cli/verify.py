@@ -84,9 +84,6 @@ def verify_command(
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
     IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24)."""
-    from srbdesign.design import check_scaling_choice, prepare_records, resolve_design, verify_records
-    from srbdesign.io.lookup import resolve_records
-
     specs = list(records or []) + list(more_records or [])
     if not specs:
         raise InputError("--records: no record given (e.g. --records FF-7 NF-34, or far-field)")
@@ -100,25 +97,17 @@ def verify_command(
                    inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity)
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
-    document, source = _design_file(design, options)
-    checked, overridden, notes = resolve_design(document, options, sizing)
-    target_sa = target_of(target_spectrum, design_spectrum)
-    check_scaling_choice(scale_pga, target_sa)
-    motions = dict(target=target_sa, band=band_of(scale_band),
-                   **scaling_options(target_sa, scaling, max_scale, max_scale_error))
+    chosen = _choose_design(design, options, sizing)
+    motions = _motion_options(scale_pga, target_spectrum, design_spectrum, scale_band, scaling,
+                              max_scale, max_scale_error)
     texts, text_given = text_options(dt, time_column, column, units, skip_rows)
     if bidirectional or any("+" in spec for spec in specs):
         from srbdesign.cli.verify_pairs import verify_pairs_command
 
-        unsupported = [flag for flag, given in (
-            ("--adjust", adjust), ("--out", out), ("--friction-bounds", friction_bounds),
-            ("--inertance-bounds", inertance_bounds), ("--residual-limit", residual_limit),
-            ("--gear-radii", gear_radii),
-        ) if given not in (None, False)]
-        if unsupported:
-            raise InputError(f"{', '.join(unsupported)}: not available for record pairs yet "
-                             "(verify pairs without it)")
-        verify_pairs_command(specs, checked, overridden, notes, source, records_dir=records_dir,
+        _refuse_for_pairs(adjust=adjust, out=out, friction_bounds=friction_bounds,
+                          inertance_bounds=inertance_bounds, residual_limit=residual_limit,
+                          gear_radii=gear_radii)
+        verify_pairs_command(specs, *chosen, records_dir=records_dir,
                              bidirectional=bidirectional, scale_pga=scale_pga, angle=angle,
                              angles=angles, bearing_y=bearing_y, tolerance=tolerance,
                              criterion=criterion, csv_path=csv_path, plot=plot, force=force,
@@ -127,23 +116,71 @@ def verify_command(
     for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
         if given is not None:
             raise InputError(f"{flag}: applies to record pairs (--records A+B or --bidirectional)")
+    result, prepared = _verify_records(
+        specs, chosen, records_dir=records_dir, scale_pga=scale_pga, texts=texts,
+        text_given=text_given, motions=motions, as_json=as_json,
+        check=dict(tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
+                   keep_histories=plot is not None, residual_limit=residual_limit,
+                   gear_radii=parse_option("gear_radii", gear_radii)))
+    doc = result.to_dict()
+    _write_outputs(result, doc, prepared, out=out, csv_path=csv_path, plot=plot, force=force)
+    finish_verify(doc, as_json, _show, result.final_passed)
+
+
+def _choose_design(design: Path | None, options: dict, sizing: dict) -> tuple:
+    """(design checked, overridden, notes, source): the design file or ./design.yaml with the
+    options overriding it, a design sized here, or the bearing as given (module docstring)."""
+    from srbdesign.design import resolve_design
+
+    document, source = _design_file(design, options)
+    checked, overridden, notes = resolve_design(document, options, sizing)
+    return checked, overridden, notes, source
+
+
+def _motion_options(scale_pga, target_spectrum, design_spectrum, scale_band, scaling, max_scale,
+                    max_scale_error) -> dict:
+    """The target-spectrum scaling keyword arguments of ``prepare_records``/``prepare_pairs``."""
+    from srbdesign.design import check_scaling_choice
+
+    target_sa = target_of(target_spectrum, design_spectrum)
+    check_scaling_choice(scale_pga, target_sa)
+    return dict(target=target_sa, band=band_of(scale_band),
+                **scaling_options(target_sa, scaling, max_scale, max_scale_error))
+
+
+def _refuse_for_pairs(**given) -> None:
+    """The one-component features that pairs do not have yet, refused rather than ignored."""
+    unsupported = ["--" + name.replace("_", "-") for name, value in given.items()
+                   if value not in (None, False)]
+    if unsupported:
+        raise InputError(f"{', '.join(unsupported)}: not available for record pairs yet "
+                         "(verify pairs without it)")
+
+
+def _verify_records(specs, chosen, *, records_dir, scale_pga, texts, text_given, motions, as_json,
+                    check: dict):
+    """Read, scale and verify the records: (Verification, the prepared records)."""
+    from srbdesign.design import prepare_records, verify_records
+    from srbdesign.io.lookup import resolve_records
+
+    checked, overridden, notes, source = chosen
     rs = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=texts)
     refuse_unused_text_options(text_given, rs.records)
     prepared = prepare_records(rs.records, **motions)
     progress_cb, finish = progress_bar(len(prepared.records), as_json)
     try:
-        result = verify_records(checked, prepared.records, tolerance=tolerance, criterion=criterion,
-                                adjust=adjust, beta_tol=beta_tol, keep_histories=plot is not None,
-                                progress=progress_cb,
+        result = verify_records(checked, prepared.records, **check, progress=progress_cb,
                                 warnings=list(notes) + list(rs.warnings) + list(prepared.warnings),
-                                residual_limit=residual_limit,
-                                gear_radii=parse_option("gear_radii", gear_radii),
                                 design_source=source, overridden=tuple(overridden),
                                 missing=tuple(rs.missing), scaling=prepared.scaling)
     finally:
         finish()
-    doc = result.to_dict()
-    warnings = doc["warnings"]
+    return result, prepared
+
+
+def _write_outputs(result, doc: dict, prepared, *, out, csv_path, plot, force) -> None:
+    """``--out`` (the adjusted design, atomically), ``--csv`` and ``--plot``; their paths and any
+    note go into ``doc``."""
     if out is not None:
         from srbdesign.io.design import write_design
 
@@ -156,29 +193,38 @@ def verify_command(
         note = write_design(final.to_dict(), out, force=force, command="srbdesign verify")
         doc["design_file"] = str(out)
         if note:
-            warnings.append(note)
+            doc["warnings"].append(note)
     if csv_path is not None:
         write_csv(csv_path, doc["records"])
         doc["csv"] = str(csv_path)
     if plot is not None:
         from srbdesign.report.figures import verify_record_figures
 
-        figs = []
-        if result.scaling is not None:
-            from srbdesign.report.record_figures import plot_scaling
-
-            figs.append(str(plot_scaling(result.scaling, plot / "scaling.png", force=force)))
+        figs = scaling_figure(result.scaling, plot, force)
         by_name = {r.name: r for r in prepared.records}
         for rid, (ari, irm) in result.responses.items():
             figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta,
                                                             force=force)]
         doc["figures"] = figs
-    print_warnings(warnings)
+
+
+def scaling_figure(scaling, plot: Path, force: bool) -> list[str]:
+    """``[path]`` of the target-spectrum scaling figure in ``plot`` (none when not scaled)."""
+    if scaling is None:
+        return []
+    from srbdesign.report.record_figures import plot_scaling
+
+    return [str(plot_scaling(scaling, plot / "scaling.png", force=force))]
+
+
+def finish_verify(doc: dict, as_json: bool, show, passed: bool) -> None:
+    """Warnings on stderr, then the JSON or the tables; exit 1 unless the design passes."""
+    print_warnings(doc["warnings"])
     if as_json:
         print_json(doc)
     else:
-        _show(doc)
-    if not result.final_passed:
+        show(doc)
+    if not passed:
         raise typer.Exit(code=1)
 
 

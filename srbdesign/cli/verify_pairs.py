@@ -6,12 +6,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import typer
 from rich.table import Table
 
-from srbdesign.cli.common import console, parse_option, print_json, print_warnings
+from srbdesign.cli.common import console, parse_option
 from srbdesign.cli.motions import refuse_unused_text_options
-from srbdesign.cli.verify import show_scaling, fmt, progress_bar, verdict_of, write_csv
+from srbdesign.cli.verify import (
+    finish_verify, fmt, progress_bar, scaling_figure, show_scaling, verdict_of, write_csv,
+)
 from srbdesign.errors import InputError
 
 def verify_pairs_command(specs, design, overridden, notes, source, *, records_dir: Path | None,
@@ -51,19 +52,11 @@ def verify_pairs_command(specs, design, overridden, notes, source, *, records_di
         doc["csv"] = str(csv_path)
     if plot is not None:
         from srbdesign.report.pair_figures import pair_figures
-        from srbdesign.report.record_figures import plot_scaling
 
-        doc["figures"] = [] if result.scaling is None else [
-            str(plot_scaling(result.scaling, plot / "scaling.png", force=force))]
+        doc["figures"] = scaling_figure(result.scaling, plot, force)
         doc["figures"] += [str(p) for pid, check in worst.items()
                            for p in pair_figures(plot, pid, check, result.target_g, result.limit_g, force=force)]
-    print_warnings(doc["warnings"])
-    if as_json:
-        print_json(doc)
-    else:
-        _show(doc)
-    if not result.final_passed:
-        raise typer.Exit(code=1)
+    finish_verify(doc, as_json, _show, result.final_passed)
 
 
 def _show(res: dict) -> None:
