@@ -225,7 +225,13 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
     } else {
         L = curv_bound(g, n, hi);
     }
-    double da, a = lo, ga = py_max(poly_and_slope(g, n, lo, &da), 0.0);
+    double da, a = lo, ga; /* g and g' at lo: at 0 its first two coefficients (Horner's bits) */
+    if (lo == 0.0) {
+        ga = py_max(g[0], 0.0);
+        da = (n > 1) ? g[1] : 0.0;
+    } else {
+        ga = py_max(poly_and_slope(g, n, lo, &da), 0.0);
+    }
     double floor_step = 1e-15 * py_max(hi, 1e-300);
     for (int it = 0; it < 100000; it++) {
         if (L == 0.0) {
