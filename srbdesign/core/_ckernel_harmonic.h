@@ -450,8 +450,18 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     int np = n + nx - 2;
     for (int m = 0; m < np; m++)
         P[m] = 0.0;
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < nx - 1; j++)
+    /* rows i and i + 1 in one pass, each P_m still summed in increasing i (the same bits as
+     * _pyharmonic's row by row) */
+    int nv = nx - 1, i = 0;
+    for (; i + 1 < n; i += 2) {
+        double a = F[i], b = F[i + 1];
+        P[i] += a * V[0];
+        for (int j = 1; j < nv; j++)
+            P[i + j] = (P[i + j] + a * V[j]) + b * V[j - 1];
+        P[i + nv] += b * V[nv - 1];
+    }
+    for (; i < n; i++)
+        for (int j = 0; j < nv; j++)
             P[i + j] += F[i] * V[j];
     double I = 0.0;
     for (int m = np - 1; m >= 0; m--)
