@@ -70,13 +70,15 @@ static inline double poly_at(const double *g, int n, double tau)
     return y;
 }
 
-/* poly_at and its derivative in one loop (the two chains overlap), n >= 1 */
-static inline double poly_and_slope(const double *g, int n, double tau, double *dy)
+/* poly_at and its derivative in one loop (the two chains overlap), n >= 1, with the
+ * derivative's coefficients dg_k = k g_k given (k >= 1) */
+static inline double poly_and_slope(const double *g, const double *dg, int n, double tau,
+                                    double *dy)
 {
     double y = 0.0, d = 0.0;
     for (int k = n - 1; k >= 1; k--) {
         y = y * tau + g[k];
-        d = d * tau + kd[k] * g[k];
+        d = d * tau + dg[k];
     }
     *dy = d;
     return y * tau + g[0];
@@ -176,14 +178,14 @@ static inline double curv_bound(const double *g, int n, double hi)
  * the caller): safeguarded Newton to round-off. Where the Newton step leaves the bracket, the
  * secant of the bracket is taken instead, and every other time its midpoint (so the bracket at
  * least halves every two such steps). */
-static double poly_refine(const double *g, int n, double lo, double hi, double glo, double gv,
-                          double dg)
+static double poly_refine(const double *g, const double *dgk, int n, double lo, double hi,
+                          double glo, double gv, double dg)
 {
     double tau = hi, ghi = gv;
     int fallbacks = 0;
     for (int it = 0; it < 200; it++) {
         if (it > 0)
-            gv = poly_and_slope(g, n, tau, &dg);
+            gv = poly_and_slope(g, dgk, n, tau, &dg);
         if (gv == 0.0)
             return tau;
         if (gv > 0.0) {
@@ -225,12 +227,15 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
     } else {
         L = curv_bound(g, n, hi);
     }
+    double dgk[HN_MAX + 2]; /* g' (its coefficients k g_k) */
+    for (int k = 1; k < n; k++)
+        dgk[k] = kd[k] * g[k];
     double da, a = lo, ga; /* g and g' at lo: at 0 its first two coefficients (Horner's bits) */
     if (lo == 0.0) {
         ga = py_max(g[0], 0.0);
         da = (n > 1) ? g[1] : 0.0;
     } else {
-        ga = py_max(poly_and_slope(g, n, lo, &da), 0.0);
+        ga = py_max(poly_and_slope(g, dgk, n, lo, &da), 0.0);
     }
     double floor_step = 1e-15 * py_max(hi, 1e-300);
     for (int it = 0; it < 100000; it++) {
@@ -247,9 +252,9 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
         if (s < floor_step) /* steps shrink to round-off: g grazes zero here */
             return (a > lo) ? a : lo + floor_step;
         double b = py_min(a + s, hi);
-        double db, gb = poly_and_slope(g, n, b, &db);
+        double db, gb = poly_and_slope(g, dgk, n, b, &db);
         if (gb <= 0.0)
-            return poly_refine(g, n, a, b, ga, gb, db);
+            return poly_refine(g, dgk, n, a, b, ga, gb, db);
         if (b >= hi)
             return -1.0;
         a = b;
