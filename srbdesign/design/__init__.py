@@ -10,6 +10,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Sequence
 
+from srbdesign.design.adjust import Adjustment, AdjustTrial, adjust_beta
 from srbdesign.design.analysis import (
     analyze, bearing_from_options, excitation_info, harmonic_info, merge_options,
 )
@@ -20,8 +21,7 @@ from srbdesign.design.results import (
 )
 from srbdesign.design.sizing import SizeOptions, size, size_design
 from srbdesign.design.verification import (
-    Adjustment, AdjustTrial, RecordResult, Verification, adjust_beta, record_set, suite_summary,
-    verify_records,
+    RecordResult, Verification, record_set, suite_summary, verify_records,
 )
 from srbdesign.core.floor import Mode
 from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes

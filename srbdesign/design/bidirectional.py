@@ -20,9 +20,9 @@ from srbdesign.core.bidirectional import (
 from srbdesign.core.integrator import Response
 from srbdesign.design.results import Design
 from srbdesign.design.scaling import SuiteScaling, secant_periods
+from srbdesign.design.adjust import DEFAULT_TOLERANCE, suite_value
 from srbdesign.design.verification import (
-    DEFAULT_TOLERANCE, RecordResult, check_inputs, record_result, record_set, suite_summary,
-    suite_value,
+    RecordResult, check_inputs, record_result, record_set, suite_summary,
 )
 from srbdesign.errors import ParameterError
 from srbdesign.io.pairs import RecordPair

@@ -1,6 +1,6 @@
 """Section 3.3 and the last box of Figure 24: response-history verification of a design on
-records, the IRM-SRB (same bearing, beta = 0) as baseline, and ``adjust``: lower beta until
-the suite passes. Inputs and results in edge units; nothing here changes its inputs.
+records, the IRM-SRB (same bearing, beta = 0) as baseline, and ``adjust`` (design/adjust.py):
+lower beta until the suite passes. Inputs and results in edge units; nothing here changes its inputs.
 """
 
 from __future__ import annotations
@@ -14,6 +14,9 @@ from srbdesign.core.checks import residual_displacement, restoring_force_check
 from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
+from srbdesign.design.adjust import (
+    CRITERIA, DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases, suite_value,
+)
 from srbdesign.design.checks import (
     CaseResult, InerterForce, cases_of, check_rows, governing, restoring_force_doc, worst_residual,
 )
@@ -22,13 +25,8 @@ from srbdesign.design.results import Design
 from srbdesign.design.scaling import SuiteScaling, secant_periods
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.io.record import Record
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
+from srbdesign.options import BETA_SEARCH_DEFAULTS
 
-#: Default pass tolerance: the paper calls 0.12 g against a 0.1 g target "almost comparable".
-DEFAULT_TOLERANCE = OPTIONS["tolerance"].default
-CRITERIA = ("auto", "max", "mean")
-#: ``auto`` uses the suite mean from this many records on (ASCE 7 Ch. 17, EN 1998: 7 records).
-MEAN_FROM_RECORDS = 7
 #: Record sets of the catalog; any other record is in ``other``.
 RECORD_SETS = ("far-field", "near-fault")
 #: The per-record values summarised per set (mean and max).
@@ -176,16 +174,6 @@ def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
     return row, ari, irm
 
 
-def suite_value(peaks_g: Sequence[float], criterion: str) -> tuple[str, float]:
-    """(criterion used, value [g]) of the ARI peak accelerations of a suite."""
-    if criterion not in CRITERIA:
-        raise ParameterError("--criterion", criterion, "one of auto, max, mean")
-    used = criterion
-    if criterion == "auto":
-        used = "mean" if len(peaks_g) >= MEAN_FROM_RECORDS else "max"
-    return used, (sum(peaks_g) / len(peaks_g) if used == "mean" else max(peaks_g))
-
-
 def by_set(rows: Sequence[dict]) -> dict[str, list[dict]]:
     """The rows of each record set (far-field, near-fault, other; by their ``set``) and ``all``,
     sets without rows left out."""
@@ -205,95 +193,6 @@ def suite_summary(rows: Sequence[dict], values: Sequence[str] = SUMMARY_VALUES) 
             out[name][f"mean_{key}"] = st["mean"]
             out[name][f"max_{key}"] = st["max"]
     return out
-
-
-@dataclass(frozen=True)
-class AdjustTrial:
-    """One beta tried by ``adjust``: the suite value [g], pass, mean and max peak displacement [m]."""
-
-    beta: float
-    suite_value_g: float
-    passed: bool
-    mean_peak_displacement_m: float
-    max_peak_displacement_m: float
-
-    def to_dict(self) -> dict:
-        return {f.name: getattr(self, f.name) for f in fields(self)}
-
-
-@dataclass(frozen=True)
-class Adjustment:
-    """``verify --adjust``: whether lowering beta was needed, the adjusted beta (None: even
-    beta = 0 fails, see ``reason``), every trial, and the displacement cost against the design."""
-
-    needed: bool
-    beta: float | None
-    trace: tuple[AdjustTrial, ...]
-    reason: str | None = None
-    adjusted: AdjustTrial | None = None
-    design_trial: AdjustTrial | None = None
-
-    def to_dict(self) -> dict:
-        doc: dict[str, Any] = {"needed": self.needed, "beta": self.beta}
-        if self.adjusted is not None and self.needed:
-            doc["suite_value_g"] = self.adjusted.suite_value_g
-        doc["trace"] = [t.to_dict() for t in self.trace]
-        if self.reason is not None:
-            doc["reason"] = self.reason
-            return doc
-        a, d = self.adjusted, self.design_trial
-
-        def pct(x, y):
-            return (x / y - 1.0) * 100.0 if y > 0 else None
-        doc.update({
-            "suite_value_g": a.suite_value_g,
-            "mean_peak_displacement_m": a.mean_peak_displacement_m,
-            "max_peak_displacement_m": a.max_peak_displacement_m,
-            "design_mean_peak_displacement_m": d.mean_peak_displacement_m,
-            "design_max_peak_displacement_m": d.max_peak_displacement_m,
-            "mean_displacement_increase_pct": pct(a.mean_peak_displacement_m, d.mean_peak_displacement_m),
-            "max_displacement_increase_pct": pct(a.max_peak_displacement_m, d.max_peak_displacement_m),
-        })
-        return doc
-
-
-def adjust_beta(bearing: Bearing, records: Sequence[Record], *, target_g: float,
-                tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto",
-                beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"],
-                cases: Sequence[PropertyCase] = (NOMINAL,)) -> Adjustment:
-    """Lower beta by bisection on the suite criterion until the design passes in every property
-    case (Figure 24, last box). A trial's suite value [g] is the largest over the cases, its
-    displacements [m] the governing case's per record."""
-    require_number("--beta-tol", beta_tol, "-")
-    limit = target_g * (1.0 + tolerance)
-    trace: list[AdjustTrial] = []
-    excitations = [SampledExcitation(r.dt_s, r.acceleration_mps2, r.name) for r in records]
-
-    def evaluate(beta: float) -> AdjustTrial:
-        runs = [[simulate(c.apply(bearing.with_beta(beta)), exc, store_history=False) for exc in excitations]
-                for c in cases]
-        value = max(suite_value([r.peak_acceleration_g for r in rs], criterion)[1] for rs in runs)
-        disp = [max(rs[i].peak_displacement for rs in runs) for i in range(len(records))]
-        trial = AdjustTrial(beta, value, value <= limit, sum(disp) / len(disp), max(disp))
-        trace.append(trial)
-        return trial
-
-    hi = evaluate(bearing.beta)
-    if hi.passed:
-        return Adjustment(False, bearing.beta, tuple(trace), adjusted=hi, design_trial=hi)
-    lo = evaluate(0.0)
-    if not lo.passed:
-        return Adjustment(True, None, tuple(trace), reason=(
-            f"even without an inerter (beta = 0, the IRM-SRB) the suite value is "
-            f"{lo.suite_value_g:.4g} g above the limit {limit:.4g} g: lowering beta cannot pass; "
-            "revisit the slope and friction (eq 10) or the target"))
-    while hi.beta - lo.beta > beta_tol:
-        mid = evaluate(0.5 * (lo.beta + hi.beta))
-        if mid.passed:
-            lo = mid
-        else:
-            hi = mid
-    return Adjustment(True, lo.beta, tuple(trace), adjusted=lo, design_trial=trace[0])
 
 
 @dataclass(frozen=True)
@@ -443,43 +342,22 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     ``design_source``, ``overridden`` and ``missing``. ``keep_histories`` keeps the responses
     ``{id: (ari, irm)}`` of the nominal case in ``responses`` (for figures).
     """
-    from srbdesign.design.overrides import with_beta
-
     check_inputs(records, design.target_g, tolerance, criterion)
     if residual_limit is not None:
         require_number("--residual-limit", residual_limit, "m")
     bearing = design.model()
     limit = design.target_g * (1.0 + tolerance)
     cases = cases_of(design.friction_bounds, design.inertance_bounds)
-    if gear_radii is None and design.hardware and "gear_radii_m" in design.hardware:
-        gear_radii = tuple(design.hardware["gear_radii_m"][k] for k in ("r_gw", "r_rp", "r_fp", "r_fw"))
+    if gear_radii is None:
+        gear_radii = _design_gear_radii(design)
     checks = RecordChecks(cases, design.capacity_m, residual_limit, gear_radii)
     check_records_budget(records, len(cases) + 1)
-    rows, responses, notes = [], {}, []
-    for rec in records:
-        row, ari, irm = run_record_pair(bearing, rec, limit, keep_histories, checks)
-        rows.append(row)
-        if keep_histories:
-            responses[rec.name] = (ari, irm)
-        notes += _record_warnings(row, rec, design.pga_g)
-        if progress is not None:
-            progress(rec.name)
-    per_case = _suite_cases(rows, cases, criterion, limit)
+    rows, responses, notes = _run_records(bearing, records, limit, keep_histories, checks,
+                                          design.pga_g, progress)
+    per_case = suite_cases(rows, cases, criterion, limit)
     gov = max(per_case, key=lambda c: c["suite_value_g"])
-    passed = all(c["passed"] for c in per_case) and all(
-        (r.displacement_ratio is None or r.displacement_ratio <= 1.0)
-        and (residual_limit is None or (r.residual_displacement_m is not None
-                                        and r.residual_displacement_m <= residual_limit))
-        for r in rows)
-    D = max(c.peak_displacement_m for r in rows for c in r.cases)
-    rf = restoring_force_doc(restoring_force_check(bearing, D)) if D > 0 else None
-    residuals = [r.residual_displacement_m for r in rows]
-    table = check_rows(
-        accelerations=[(c["name"], c["suite_value_g"]) for c in per_case], limit_g=limit,
-        displacement_m=D, capacity_m=design.capacity_m, restoring_force=rf,
-        inerter_force_N=max(r.inerter.peak_inerter_force_N for r in rows),
-        residual_m=None if None in residuals else max(residuals), residual_limit_m=residual_limit,
-        residual_checked=True, arc_range_m=bearing.d)
+    passed = all(c["passed"] for c in per_case) and _records_pass(rows, residual_limit)
+    rf, table = _design_checks(bearing, design, rows, per_case, limit, residual_limit)
     result = Verification(
         beta=bearing.beta, passed=passed, criterion=gov["criterion"], criterion_option=criterion,
         suite_value_g=gov["suite_value_g"], target_g=design.target_g, tolerance=tolerance, limit_g=limit,
@@ -493,30 +371,81 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     )
     if not adjust:
         return result
-    adj = adjust_beta(bearing, records, target_g=design.target_g, tolerance=tolerance,
-                      criterion=criterion, beta_tol=beta_tol, cases=cases)
+    return _adjusted(result, bearing, records, beta_tol, cases, residual_limit, gear_radii)
+
+
+def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | None:
+    """The gear radii [m] of the design's hardware (None without them)."""
+    if design.hardware and "gear_radii_m" in design.hardware:
+        return tuple(design.hardware["gear_radii_m"][k] for k in ("r_gw", "r_rp", "r_fp", "r_fw"))
+    return None
+
+
+def _run_records(bearing: Bearing, records: Sequence[Record], limit_g: float, keep: bool,
+                 checks: RecordChecks, pga_demand_g: float | None,
+                 progress: Callable[[str], None] | None) -> tuple[list, dict, list[str]]:
+    """Every record on the ARI-SRB and the IRM-SRB: the rows, the nominal responses
+    ``{id: (ari, irm)}`` (with ``keep``) and the records' warnings."""
+    rows, responses, notes = [], {}, []
+    for rec in records:
+        row, ari, irm = run_record_pair(bearing, rec, limit_g, keep, checks)
+        rows.append(row)
+        if keep:
+            responses[rec.name] = (ari, irm)
+        notes += _record_warnings(row, rec, pga_demand_g)
+        if progress is not None:
+            progress(rec.name)
+    return rows, responses, notes
+
+
+def _records_pass(rows: Sequence[RecordResult], residual_limit: float | None) -> bool:
+    """Every record within the displacement capacity and the residual limit [m] (where given)."""
+    return all(
+        (r.displacement_ratio is None or r.displacement_ratio <= 1.0)
+        and (residual_limit is None or (r.residual_displacement_m is not None
+                                        and r.residual_displacement_m <= residual_limit))
+        for r in rows)
+
+
+def _design_checks(bearing: Bearing, design: Design, rows: Sequence[RecordResult],
+                   per_case: Sequence[dict], limit_g: float,
+                   residual_limit: float | None) -> tuple[dict | None, list]:
+    """The restoring-force check at the suite's governing peak displacement (None when no
+    record moved the bearing) and the design-check table rows."""
+    D = max(c.peak_displacement_m for r in rows for c in r.cases)
+    rf = restoring_force_doc(restoring_force_check(bearing, D)) if D > 0 else None
+    residuals = [r.residual_displacement_m for r in rows]
+    table = check_rows(
+        accelerations=[(c["name"], c["suite_value_g"]) for c in per_case], limit_g=limit_g,
+        displacement_m=D, capacity_m=design.capacity_m, restoring_force=rf,
+        inerter_force_N=max(r.inerter.peak_inerter_force_N for r in rows),
+        residual_m=None if None in residuals else max(residuals), residual_limit_m=residual_limit,
+        residual_checked=True, arc_range_m=bearing.d)
+    return rf, table
+
+
+def _adjusted(result: Verification, bearing: Bearing, records: Sequence[Record], beta_tol: float,
+              cases: Sequence[PropertyCase], residual_limit: float | None,
+              gear_radii: tuple[float, float, float, float] | None) -> Verification:
+    """``result`` with the adjust step: lower beta until the suite passes, then verify the
+    adjusted design once more for its other checks (capacity, residual)."""
+    from srbdesign.design.overrides import with_beta
+
+    design = result.design
+    adj = adjust_beta(bearing, records, target_g=design.target_g, tolerance=result.tolerance,
+                      criterion=result.criterion_option, beta_tol=beta_tol, cases=cases)
     if not adj.needed:
         return replace(result, adjust=adj)
     if adj.beta is None:
         return replace(result, adjust=adj, final_passed=False)
     final_design = with_beta(design, adj.beta, f"beta adjusted by verify --adjust from "
                                                f"{bearing.beta:.6g} to {adj.beta:.6g}")
-    final = verify_records(final_design, records, tolerance=tolerance, criterion=criterion,
-                           residual_limit=residual_limit, gear_radii=gear_radii)
+    final = verify_records(final_design, records, tolerance=result.tolerance,
+                           criterion=result.criterion_option, residual_limit=residual_limit,
+                           gear_radii=gear_radii)
     more = () if final.passed else (
         f"--adjust: beta {adj.beta:.4g} meets the acceleration limit in every case, but the adjusted "
         "design fails another check (capacity or residual): see its design checks",)
     return replace(result, adjust=adj, final_passed=final.passed, design=final_design,
                    warnings=result.warnings + more)
 
-
-def _suite_cases(rows: Sequence[RecordResult], cases: Sequence[PropertyCase], criterion: str,
-                 limit_g: float) -> list[dict]:
-    """The suite criterion applied per property case: one row per case."""
-    out = []
-    for i, case in enumerate(cases):
-        used, value = suite_value([r.cases[i].peak_acceleration_g for r in rows], criterion)
-        out.append({"name": case.name, "friction_factor": case.friction_factor,
-                    "inertance_factor": case.inertance_factor, "criterion": used,
-                    "suite_value_g": value, "passed": value <= limit_g})
-    return out
