@@ -119,59 +119,85 @@ def solve_eq10(
     if friction_factor < 1.0:
         raise ParameterError("friction factor (upper friction bound)", friction_factor,
                              "an upper bound of at least 1")
+    F_total = _given_friction(m, n_srbs, F_D_per_bearing, mu_star)
+    if theta_l is None:
+        if F_total is None:
+            F_total = DEFAULT_MU_STAR * m * G
+        return _solve_slope(target, m, n_srbs, theta_u, F_total, slope_step, friction_factor)
+    if F_total is None:
+        return _solve_friction(target, m, n_srbs, theta_u, theta_l, friction_factor)
+    _check_fixed_eq10(target, theta_u, theta_l, F_total / (m * G), friction_factor)
+    return Eq10Solution(m, theta_u, theta_l, F_total, n_srbs, "none", friction_factor=friction_factor)
+
+
+def _given_friction(m: float, n_srbs: int, F_D_per_bearing: float | None,
+                    mu_star: float | None) -> float | None:
+    """The total friction [N] given as a force per SRB [N] or a ratio [-] (at most one of
+    them; None: neither given)."""
     if F_D_per_bearing is not None and mu_star is not None:
         raise ParameterError("--friction / --friction-ratio", (F_D_per_bearing, mu_star),
                              "only one of them")
     if F_D_per_bearing is not None:
-        F_total = F_D_per_bearing * n_srbs
-    elif mu_star is not None:
-        F_total = mu_star * m * G
-    else:
-        F_total = None
-    max_theta = math.radians(MAX_ANGLE_DEG)
-    if theta_l is None:
-        if F_total is None:
-            F_total = DEFAULT_MU_STAR * m * G
-        share = friction_factor * F_total / m
-        theta_sum = 2.0 * (target - share) / G
-        theta_exact = theta_sum - theta_u
-        if friction_factor != 1.0 and theta_exact < max(slope_step, 0.0) * (1 - 1e-12):
-            raise DesignError(_upper_friction_message(target, theta_u, F_total / (m * G),
-                                                      friction_factor, slope_step))
-        if theta_exact <= 0.0:
-            raise DesignError(
-                f"no positive slope solves eq (10): the target {target / G:.4g} g is at or below "
-                f"the friction share F_D/m = {share / G:.4g} g"
-                + (f" plus the upper slope share g theta_u/2 = {0.5 * theta_u:.4g} g" if theta_u else "")
-                + "; lower the friction (--friction-ratio) or raise the target"
-            )
-        theta = theta_exact
-        if slope_step > 0:
-            theta = math.floor(theta_exact / slope_step * (1 + 1e-12)) * slope_step
-            if theta <= 0.0:
-                raise DesignError(
-                    f"the solved slope theta_l = {math.degrees(theta_exact):.4g} deg rounds down to 0 "
-                    f"with --slope-step {math.degrees(slope_step):g} deg; use a finer --slope-step "
-                    "(0 for no rounding)"
-                )
-        if theta > max_theta:
-            raise DesignError(
-                f"the solved slope theta_l = {math.degrees(theta):.4g} deg exceeds {MAX_ANGLE_DEG:g} deg "
-                "(eq 10 rests on small angles); raise the friction or lower the target"
-            )
-        return Eq10Solution(m, theta_u, theta, F_total, n_srbs, "slope", theta_exact, friction_factor)
-    if F_total is None:
-        share = target - G * 0.5 * (theta_u + theta_l)
-        if share < 0.0:
-            raise DesignError(
-                f"no non-negative friction solves eq (10): the slope share g(theta_u+theta_l)/2 = "
-                f"{0.5 * (theta_u + theta_l):.4g} g already exceeds the target {target / G:.4g} g; "
-                "lower the slope"
-            )
-        return Eq10Solution(m, theta_u, theta_l, share * m / friction_factor, n_srbs, "friction",
-                            friction_factor=friction_factor)
-    _check_fixed_eq10(target, theta_u, theta_l, F_total / (m * G), friction_factor)
-    return Eq10Solution(m, theta_u, theta_l, F_total, n_srbs, "none", friction_factor=friction_factor)
+        return F_D_per_bearing * n_srbs
+    if mu_star is not None:
+        return mu_star * m * G
+    return None
+
+
+def _solve_slope(target: float, m: float, n_srbs: int, theta_u: float, F_total: float,
+                 slope_step: float, friction_factor: float) -> Eq10Solution:
+    """Eq (10) solved for theta_l [rad] at the total friction ``F_total`` [N] (times the
+    upper-bound factor), rounded down to ``slope_step`` [rad] and at most 15 deg."""
+    # eq (10): theta_u + theta_l = 2 (a - HI F_D/m) / g
+    share = friction_factor * F_total / m
+    theta_sum = 2.0 * (target - share) / G
+    theta_exact = theta_sum - theta_u
+    if friction_factor != 1.0 and theta_exact < max(slope_step, 0.0) * (1 - 1e-12):
+        raise DesignError(_upper_friction_message(target, theta_u, F_total / (m * G),
+                                                  friction_factor, slope_step))
+    if theta_exact <= 0.0:
+        raise DesignError(
+            f"no positive slope solves eq (10): the target {target / G:.4g} g is at or below "
+            f"the friction share F_D/m = {share / G:.4g} g"
+            + (f" plus the upper slope share g theta_u/2 = {0.5 * theta_u:.4g} g" if theta_u else "")
+            + "; lower the friction (--friction-ratio) or raise the target"
+        )
+    theta = _round_slope(theta_exact, slope_step)
+    if theta > math.radians(MAX_ANGLE_DEG):
+        raise DesignError(
+            f"the solved slope theta_l = {math.degrees(theta):.4g} deg exceeds {MAX_ANGLE_DEG:g} deg "
+            "(eq 10 rests on small angles); raise the friction or lower the target"
+        )
+    return Eq10Solution(m, theta_u, theta, F_total, n_srbs, "slope", theta_exact, friction_factor)
+
+
+def _round_slope(theta_exact: float, slope_step: float) -> float:
+    """``theta_exact`` [rad] rounded down to a multiple of ``slope_step`` [rad] (0: exact)."""
+    if not slope_step > 0:
+        return theta_exact
+    theta = math.floor(theta_exact / slope_step * (1 + 1e-12)) * slope_step
+    if theta <= 0.0:
+        raise DesignError(
+            f"the solved slope theta_l = {math.degrees(theta_exact):.4g} deg rounds down to 0 "
+            f"with --slope-step {math.degrees(slope_step):g} deg; use a finer --slope-step "
+            "(0 for no rounding)"
+        )
+    return theta
+
+
+def _solve_friction(target: float, m: float, n_srbs: int, theta_u: float, theta_l: float,
+                    friction_factor: float) -> Eq10Solution:
+    """Eq (10) solved for the nominal total friction [N] at the slopes [rad]."""
+    # eq (10): HI F_D/m = a - g (theta_u + theta_l)/2
+    share = target - G * 0.5 * (theta_u + theta_l)
+    if share < 0.0:
+        raise DesignError(
+            f"no non-negative friction solves eq (10): the slope share g(theta_u+theta_l)/2 = "
+            f"{0.5 * (theta_u + theta_l):.4g} g already exceeds the target {target / G:.4g} g; "
+            "lower the slope"
+        )
+    return Eq10Solution(m, theta_u, theta_l, share * m / friction_factor, n_srbs, "friction",
+                        friction_factor=friction_factor)
 
 
 def _check_fixed_eq10(target: float, theta_u: float, theta_l: float, mu: float, hi: float) -> None:
