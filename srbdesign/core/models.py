@@ -238,6 +238,17 @@ def make_bearing(
     ParameterError : a value outside its allowed range (the message names it).
     """
     m = _positive("m (mass)", m, "kg")
+    tu, tl = _slopes(theta_u_deg, theta_l_deg)
+    F = _friction(m, F_D, mu_star)
+    R_m = _non_negative("R_m (roller mass ratio)", R_m, "-")
+    beta = _non_negative("beta (inertance ratio)", beta, "-")
+    R, d = _arc(R, d, tu, tl)
+    bearing = Bearing(m, tu, tl, F, R, d, R_m, beta)
+    return Bearing(m, tu, tl, F, R, d, R_m, beta, _force_jump_warnings(bearing))
+
+
+def _slopes(theta_u_deg: float, theta_l_deg: float) -> tuple[float, float]:
+    """The slopes [rad] from degrees, each in [0, 15] deg, not both zero."""
     angles = {}
     for name, val in (("theta_u", theta_u_deg), ("theta_l", theta_l_deg)):
         v = _check_finite(name, val)
@@ -247,18 +258,23 @@ def make_bearing(
     if angles["theta_u"] == 0.0 and angles["theta_l"] == 0.0:
         raise ParameterError("theta_u, theta_l", (theta_u_deg, theta_l_deg),
                              "at least one sloping angle above 0 deg (eq 10 needs a slope)")
+    return angles["theta_u"], angles["theta_l"]
+
+
+def _friction(m: float, F_D: float | None, mu_star: float | None) -> float:
+    """The friction force [N] from ``F_D`` [N] or ``mu_star`` [-] (at most one; default 0)."""
     if F_D is not None and mu_star is not None:
         raise ParameterError("F_D / mu_star", (F_D, mu_star), "only one of friction [N] and friction ratio")
     if F_D is not None:
-        F = _non_negative("F_D (friction)", F_D, "N")
-    elif mu_star is not None:
-        F = _non_negative("mu_star (friction ratio)", mu_star, "-") * m * G
-    else:
-        F = 0.0
-    R_m = _non_negative("R_m (roller mass ratio)", R_m, "-")
-    beta = _non_negative("beta (inertance ratio)", beta, "-")
-    tu, tl = angles["theta_u"], angles["theta_l"]
-    warnings: list[str] = []
+        return _non_negative("F_D (friction)", F_D, "N")
+    if mu_star is not None:
+        return _non_negative("mu_star (friction ratio)", mu_star, "-") * m * G
+    return 0.0
+
+
+def _arc(R: float | None, d: float | None, tu: float, tl: float) -> tuple[float, float]:
+    """The arc radius R [m] and arc range d [m]: the one not given derived for a continuous
+    restoring force (:func:`continuous_arc_range`, slopes [rad]), both within their limits."""
     if R is None and d is None:
         raise ParameterError("R, d", None, "an arc radius R [m] or an arc range d [m] (or both)")
     if R is not None:
@@ -280,16 +296,21 @@ def make_bearing(
         raise ParameterError("R (arc radius)", R, f"at least {MIN_R:g} m")
     if d < MIN_D:
         raise ParameterError("d (arc range)", d, f"at least {MIN_D:g} m")
-    bearing = Bearing(m, tu, tl, F, R, d, R_m, beta)
-    if bearing.force_jump > FORCE_JUMP_WARN:
-        d_meet = meeting_arc_range(R, tu, tl, R_m)
-        warnings.append(
-            f"the restoring force jumps by {100 * bearing.force_jump:.1f} % at |x_u| = d "
-            f"(k d = {bearing.k_arc * d:.4g} N against {bearing.F_slope:.4g} N in the sloped range); "
-            f"d = {d_meet:.5g} m would make it continuous for R = {R:g} m "
-            f"(or R = {R * d / d_meet:.5g} m for d = {d:.5g} m)"
-        )
-    return Bearing(m, tu, tl, F, R, d, R_m, beta, tuple(warnings))
+    return R, d
+
+
+def _force_jump_warnings(bearing: Bearing) -> tuple[str, ...]:
+    """A warning when the restoring force jumps by more than 1 % at ``|x_u| = d``."""
+    if bearing.force_jump <= FORCE_JUMP_WARN:
+        return ()
+    R, d = bearing.R, bearing.d
+    d_meet = meeting_arc_range(R, bearing.theta_u, bearing.theta_l, bearing.R_m)
+    return (
+        f"the restoring force jumps by {100 * bearing.force_jump:.1f} % at |x_u| = d "
+        f"(k d = {bearing.k_arc * d:.4g} N against {bearing.F_slope:.4g} N in the sloped range); "
+        f"d = {d_meet:.5g} m would make it continuous for R = {R:g} m "
+        f"(or R = {R * d / d_meet:.5g} m for d = {d:.5g} m)",
+    )
 
 
 # --- property bounds (ASCE 7 section 17.2.8.4 style) -----------------------------------------
