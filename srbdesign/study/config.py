@@ -181,6 +181,43 @@ def build_config(raw: Any, p: Path, records_dir: str | Path | None, lines: dict[
     for key in raw:
         if key not in TOP_KEYS:
             col.unknown("", key, TOP_KEYS)
+    name, title, description, formats = _top_level(col, raw, p)
+    all_keys = {k: v for keys in KIND_KEYS.values() for k, v in keys.items() if k not in COMMON_KEYS}
+    all_keys["title"] = text
+    defaults = _read_mapping(col, "defaults", raw.get("defaults", {}) or {}, all_keys)
+    jobs_raw = raw.get("jobs")
+    jobs: list[Job] = []
+    if not isinstance(jobs_raw, list) or not jobs_raw:
+        col.bad("jobs", jobs_raw, "a non-empty list of jobs (each a mapping with kind: size, verify, analyze or sweep)")
+        jobs_raw = []
+    names: dict[str, int] = {}
+    resolver = RecordResolver(p.parent, records_dir)
+    size_jobs: dict[str, dict] = {}
+    pending_verify = []
+    for i, jr in enumerate(jobs_raw):
+        jpath = f"jobs[{i}]"
+        read = _read_job(col, i, jr, defaults, title, names)
+        if read is None:
+            continue
+        job, where = read
+        checker = {"size": _check_size, "verify": _check_verify, "analyze": _check_analyze,
+                   "sweep": check_sweep}[job.kind]
+        if job.kind == "verify":
+            pending_verify.append((job, where, jpath))
+        else:
+            checker(col, job, where, jpath, resolver)
+        if job.kind == "size":
+            size_jobs[job.name] = job.options
+        jobs.append(job)
+    for job, where, jpath in pending_verify:
+        _check_verify(col, job, where, jpath, resolver, size_jobs)
+    if col.problems:
+        raise ConfigError(col.located(lines), p)
+    return Config(p, name, title, description, tuple(formats), jobs)
+
+
+def _top_level(col: Collector, raw: dict, p: Path) -> tuple[str, str, str, list[str]]:
+    """The config's name, title, description and figure formats (defaults where a value is bad)."""
     name = raw.get("name", p.stem)
     if not isinstance(name, str) or not NAME_RE.match(name):
         col.bad("name", name, "a name of letters, digits, '.', '_' or '-' (it names the output folder)")
@@ -199,60 +236,41 @@ def build_config(raw: Any, p: Path, records_dir: str | Path | None, lines: dict[
     if not isinstance(formats, list) or not formats or any(f not in FORMATS for f in formats):
         col.bad("formats", raw.get("formats"), "a list of figure formats: png, svg")
         formats = ["png"]
-    all_keys = {k: v for keys in KIND_KEYS.values() for k, v in keys.items() if k not in COMMON_KEYS}
-    all_keys["title"] = text
-    defaults = _read_mapping(col, "defaults", raw.get("defaults", {}) or {}, all_keys)
-    jobs_raw = raw.get("jobs")
-    jobs: list[Job] = []
-    if not isinstance(jobs_raw, list) or not jobs_raw:
-        col.bad("jobs", jobs_raw, "a non-empty list of jobs (each a mapping with kind: size, verify, analyze or sweep)")
-        jobs_raw = []
-    names: dict[str, int] = {}
-    resolver = RecordResolver(p.parent, records_dir)
-    size_jobs: dict[str, dict] = {}
-    pending_verify = []
-    for i, jr in enumerate(jobs_raw):
-        jpath = f"jobs[{i}]"
-        if not isinstance(jr, dict):
-            col.bad(jpath, jr, "a mapping with kind: size, verify, analyze or sweep")
-            continue
-        kind = jr.get("kind")
-        if kind not in KINDS:
-            if "kind" not in jr:
-                col.add(f"{jpath}.kind", "missing, expected one of " + ", ".join(KINDS))
-            else:
-                col.bad(f"{jpath}.kind", kind, "one of " + ", ".join(KINDS))
-            continue
-        allowed = KIND_KEYS[kind]
-        own = _read_mapping(col, jpath, jr, allowed)
-        jname = jr.get("name", f"{kind}-{i + 1}")
-        if not isinstance(jname, str) or not NAME_RE.match(jname):
-            col.bad(f"{jpath}.name", jname, "a name of letters, digits, '.', '_' or '-' (it names the job's files)")
-            jname = f"{kind}-{i + 1}"
-        if jname in names:
-            col.add(f"{jpath}.name", f"got {jname!r}, expected a name not used before (jobs[{names[jname]}] has it)")
-        names[jname] = i
-        merged = _merge(defaults, own, allowed)
-        opts = {k: v for k, (v, _) in merged.items() if v is not INVALID}
-        where = {k: w for k, (_, w) in merged.items()}
-        job = Job(i, jname, kind, opts, str(opts.pop("title", title)))
-        job.invalid = {k for k, (v, _) in merged.items() if v is INVALID}
-        opts.pop("name", None)
-        opts.pop("kind", None)
-        checker = {"size": _check_size, "verify": _check_verify, "analyze": _check_analyze,
-                   "sweep": check_sweep}[kind]
-        if kind == "verify":
-            pending_verify.append((job, where, jpath))
+    return name, title, description, formats
+
+
+def _read_job(col: Collector, i: int, jr: Any, defaults: dict, title: str,
+              names: dict[str, int]) -> tuple[Job, dict[str, str]] | None:
+    """Job ``i``: its kind, options (the defaults it accepts, then its own) and name (recorded
+    in ``names``), and where each option was given; None when it has no valid kind."""
+    jpath = f"jobs[{i}]"
+    if not isinstance(jr, dict):
+        col.bad(jpath, jr, "a mapping with kind: size, verify, analyze or sweep")
+        return None
+    kind = jr.get("kind")
+    if kind not in KINDS:
+        if "kind" not in jr:
+            col.add(f"{jpath}.kind", "missing, expected one of " + ", ".join(KINDS))
         else:
-            checker(col, job, where, jpath, resolver)
-        if kind == "size":
-            size_jobs[jname] = job.options
-        jobs.append(job)
-    for job, where, jpath in pending_verify:
-        _check_verify(col, job, where, jpath, resolver, size_jobs)
-    if col.problems:
-        raise ConfigError(col.located(lines), p)
-    return Config(p, name, title, description, tuple(formats), jobs)
+            col.bad(f"{jpath}.kind", kind, "one of " + ", ".join(KINDS))
+        return None
+    allowed = KIND_KEYS[kind]
+    own = _read_mapping(col, jpath, jr, allowed)
+    jname = jr.get("name", f"{kind}-{i + 1}")
+    if not isinstance(jname, str) or not NAME_RE.match(jname):
+        col.bad(f"{jpath}.name", jname, "a name of letters, digits, '.', '_' or '-' (it names the job's files)")
+        jname = f"{kind}-{i + 1}"
+    if jname in names:
+        col.add(f"{jpath}.name", f"got {jname!r}, expected a name not used before (jobs[{names[jname]}] has it)")
+    names[jname] = i
+    merged = _merge(defaults, own, allowed)
+    opts = {k: v for k, (v, _) in merged.items() if v is not INVALID}
+    where = {k: w for k, (_, w) in merged.items()}
+    job = Job(i, jname, kind, opts, str(opts.pop("title", title)))
+    job.invalid = {k for k, (v, _) in merged.items() if v is INVALID}
+    opts.pop("name", None)
+    opts.pop("kind", None)
+    return job, where
 
 
 def _merge(defaults: dict, own: dict, allowed: dict) -> dict:
