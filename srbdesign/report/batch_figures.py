@@ -95,92 +95,122 @@ def _fmt_value(v: float) -> str:
 
 
 def _harmonic_sweep_figures(p: dict, emit) -> None:
-    from srbdesign.report import figures as plots
-
-    doc, plot, study, s = p["doc"], p["plot"], p["study"], p["sweep"]
-    sym, axis = doc["symbol"], doc["axis"]
+    doc = p["doc"]
     models = {pt["model"] for ser in doc["series"] for pt in ser["points"]}
     cmap = "Reds" if "ARI-SRB" in models else "Blues"
+    if p["sweep"].get("loops", True):
+        _sweep_loop_figures(p, emit, cmap)
+    _sweep_peak_figures(p, emit, cmap)
+
+
+def _sweep_loop_figures(p: dict, emit, cmap: str) -> None:
+    """The hysteresis loops, one figure per series (and per range of values)."""
+    from srbdesign.report import figures as plots
+
+    doc, plot, study = p["doc"], p["plot"], p["study"]
+    sym, values = doc["symbol"], doc["values"]
+    ranges = p["sweep"].get("loops_ranges") or [None]
+    for i, ser in enumerate(doc["series"]):
+        for j, rng in enumerate(ranges):
+            vals = [v for v in values if rng is None or rng[0] <= v <= rng[1]]
+            curves = _loop_curves(doc, plot, i, ser, vals, plots.shades(cmap, len(vals)), cmap)
+            if not curves:
+                continue
+            stem = f"loops_{i + 1}" + (f"_{j + 1}" if rng is not None else "")
+            where = f" ({ser['label']})" if ser["label"] else ""
+            rtxt = f", {sym} {rng[0]:g} to {rng[1]:g}" if rng is not None else ""
+            emit(stem, plots.plot_shaded_loops, f"{study}: hysteresis loops{where}{rtxt}, last 3 cycles",
+                 curves, legend_title=f"darker = larger {sym}")
+
+
+def _loop_curves(doc: dict, plot: dict, i: int, ser: dict, vals: list, colors: list, cmap: str) -> list:
+    """The curves of series ``i`` at the values ``vals``: each point's loop and its baseline's
+    (once, first, when the baseline overrides the swept parameter)."""
+    sym = doc["symbol"]
     base_name = doc["baseline"]["name"] if doc["baseline"] else None
-    values = doc["values"]
-    ranges = s.get("loops_ranges") or [None]
-    # loops, one figure per series (and per range of values)
-    if s.get("loops", True):
-        for i, ser in enumerate(doc["series"]):
-            for j, rng in enumerate(ranges):
-                vals = [v for v in values if rng is None or rng[0] <= v <= rng[1]]
-                colors = plots.shades(cmap, len(vals))
-                curves = []
-                drawn_base = set()
-                for v, c in zip(vals, colors):
-                    pt = next(q for q in ser["points"] if q["value"] == v)
-                    bl = plot["baseline_loops"].get((i, v))
-                    if bl is not None and doc["baseline"] and (
-                            doc["parameter"] in doc["baseline"]["overrides"]) and "base" not in drawn_base:
-                        drawn_base.add("base")
-                        curves.insert(0, (base_name, *plots_arrays(bl), _model_color(
-                            pt["baseline"]["model"], cmap, "k"), "-"))
-                    elif bl is not None and doc["baseline"] and doc["parameter"] not in doc["baseline"]["overrides"]:
-                        curves.append((f"{base_name}, {sym} = {_fmt_value(v)}", *plots_arrays(bl),
-                                       _model_color(pt["baseline"]["model"], cmap, "k"), "--"))
-                    lp = plot["loops"].get((i, v))
-                    same_as_base = "baseline" in pt and pt["baseline"]["peak_acceleration_g"] == pt[
-                        "peak_acceleration_g"] and pt["baseline"]["peak_displacement_m"] == pt["peak_displacement_m"]
-                    if lp is not None and not (same_as_base and "base" in drawn_base):
-                        curves.append((f"{sym} = {_fmt_value(v)}", *plots_arrays(lp),
-                                       _model_color(pt["model"], cmap, c), "-"))
-                if not curves:
-                    continue
-                stem = f"loops_{i + 1}" + (f"_{j + 1}" if rng is not None else "")
-                where = f" ({ser['label']})" if ser["label"] else ""
-                rtxt = f", {sym} {rng[0]:g} to {rng[1]:g}" if rng is not None else ""
-                emit(stem, plots.plot_shaded_loops, f"{study}: hysteresis loops{where}{rtxt}, last 3 cycles",
-                     curves, legend_title=f"darker = larger {sym}")
-    # peaks against the parameter
+    curves = []
+    drawn_base = set()
+    for v, c in zip(vals, colors):
+        pt = next(q for q in ser["points"] if q["value"] == v)
+        bl = plot["baseline_loops"].get((i, v))
+        if bl is not None and doc["baseline"] and (
+                doc["parameter"] in doc["baseline"]["overrides"]) and "base" not in drawn_base:
+            drawn_base.add("base")
+            curves.insert(0, (base_name, *plots_arrays(bl), _model_color(
+                pt["baseline"]["model"], cmap, "k"), "-"))
+        elif bl is not None and doc["baseline"] and doc["parameter"] not in doc["baseline"]["overrides"]:
+            curves.append((f"{base_name}, {sym} = {_fmt_value(v)}", *plots_arrays(bl),
+                           _model_color(pt["baseline"]["model"], cmap, "k"), "--"))
+        lp = plot["loops"].get((i, v))
+        same_as_base = "baseline" in pt and pt["baseline"]["peak_acceleration_g"] == pt[
+            "peak_acceleration_g"] and pt["baseline"]["peak_displacement_m"] == pt["peak_displacement_m"]
+        if lp is not None and not (same_as_base and "base" in drawn_base):
+            curves.append((f"{sym} = {_fmt_value(v)}", *plots_arrays(lp),
+                           _model_color(pt["model"], cmap, c), "-"))
+    return curves
+
+
+def _sweep_peak_figures(p: dict, emit, cmap: str) -> None:
+    """The peak acceleration and the peak displacement against the swept parameter."""
+    from srbdesign.report import figures as plots
+
+    doc, study = p["doc"], p["study"]
+    sym, axis, values = doc["symbol"], doc["axis"], doc["values"]
     scolors = _by_rank(plots.shades(cmap, len(doc["series"]), 0.5, 0.95), _series_keys(doc)) if len(doc["series"]) > 1 else [
         plots.ARI_COLOR if cmap == "Reds" else plots.IRM_COLOR]
     idx = doc["compare"]["indices"] if doc["compare"] else []
     logx = doc["parameter"] == "period" and max(values) / max(min(values), 1e-12) >= 20
     for qty, ylabel, ikey in (("peak_acceleration_g", "peak absolute acceleration [g]", 0),
                               ("peak_displacement_m", "peak displacement x_u [m]", 1)):
-        lines, ann, pts = [], [], []
-        base_lines = {}
-        for i, ser in enumerate(doc["series"]):
-            col = scolors[i]
-            label = ser["label"] or ", ".join(sorted({pt["model"] for pt in ser["points"]}))
-            lines.append({"label": label, "x": [pt["value"] for pt in ser["points"]],
-                          "y": [pt[qty] for pt in ser["points"]], "color": col})
-            if doc["baseline"]:
-                by = [pt["baseline"][qty] for pt in ser["points"]]
-                key = tuple(by)
-                if key not in base_lines:
-                    base_lines[key] = True
-                    lines.append({"label": f"{base_name}" + (f" ({ser['label']})" if ser["label"] and len(doc["series"]) > 1 else ""),
-                                  "x": [pt["value"] for pt in ser["points"]], "y": by,
-                                  "color": _model_color(ser["points"][0]["baseline"]["model"], cmap, "k"),
-                                  "ls": "--", "marker": "s"})
-            if idx and len(doc["series"]) <= 2:
-                for pt in ser["points"]:
-                    val = pt.get(idx[ikey])
-                    if val is not None:
-                        ann.append((pt["value"], pt[qty], f"{val:.1f}%", col))
-            if qty == "peak_acceleration_g" and "max_beta" in ser and ser["max_beta"].get("beta") is not None:
-                mb = ser["max_beta"]
-                pts.append((mb["beta"], mb["peak_acceleration_g"],
-                            f"max beta {mb['beta']:.3f}" + (f" ({ser['label']})" if ser["label"] else "")))
-        hl = []
-        if qty == "peak_acceleration_g":
-            tgt = doc.get("target_g")
-            if tgt is None and any("max_beta" in ser for ser in doc["series"]):
-                tgt = doc["series"][0]["max_beta"].get("target_g")
-            if tgt is None:
-                tgt = _eq10_constant(doc)
-            hl.append((tgt, f"target / eq (10) constant {tgt:.4g} g"))
+        lines, ann, pts = _peak_series(doc, qty, idx[ikey] if idx else None, scolors, cmap)
+        hl = [_target_line(doc)] if qty == "peak_acceleration_g" else []
         note = f" ({idx[ikey].replace('_pct', '')} [%] labelled, {doc['compare']['equations']})" if ann else ""
         emit("peak_acceleration" if ikey == 0 else "peak_displacement",
              plots.plot_peaks_vs_parameter,
              f"{study}: {'peak acceleration' if ikey == 0 else 'peak displacement'} vs {sym}{note}",
              axis, ylabel, lines, ann, hl, pts, logx)
+
+
+def _peak_series(doc: dict, qty: str, index: str | None, scolors: list, cmap: str) -> tuple[list, list, list]:
+    """The lines of ``qty`` per series (and its baseline's, once per distinct baseline), the
+    labels of the comparison ``index`` (up to two series) and the max-beta points."""
+    base_name = doc["baseline"]["name"] if doc["baseline"] else None
+    lines, ann, pts = [], [], []
+    base_lines = {}
+    for i, ser in enumerate(doc["series"]):
+        col = scolors[i]
+        label = ser["label"] or ", ".join(sorted({pt["model"] for pt in ser["points"]}))
+        lines.append({"label": label, "x": [pt["value"] for pt in ser["points"]],
+                      "y": [pt[qty] for pt in ser["points"]], "color": col})
+        if doc["baseline"]:
+            by = [pt["baseline"][qty] for pt in ser["points"]]
+            key = tuple(by)
+            if key not in base_lines:
+                base_lines[key] = True
+                lines.append({"label": f"{base_name}" + (f" ({ser['label']})" if ser["label"] and len(doc["series"]) > 1 else ""),
+                              "x": [pt["value"] for pt in ser["points"]], "y": by,
+                              "color": _model_color(ser["points"][0]["baseline"]["model"], cmap, "k"),
+                              "ls": "--", "marker": "s"})
+        if index and len(doc["series"]) <= 2:
+            for pt in ser["points"]:
+                val = pt.get(index)
+                if val is not None:
+                    ann.append((pt["value"], pt[qty], f"{val:.1f}%", col))
+        if qty == "peak_acceleration_g" and "max_beta" in ser and ser["max_beta"].get("beta") is not None:
+            mb = ser["max_beta"]
+            pts.append((mb["beta"], mb["peak_acceleration_g"],
+                        f"max beta {mb['beta']:.3f}" + (f" ({ser['label']})" if ser["label"] else "")))
+    return lines, ann, pts
+
+
+def _target_line(doc: dict) -> tuple[float, str]:
+    """The horizontal line [g] of the acceleration figure: the target, else the eq (10) constant."""
+    tgt = doc.get("target_g")
+    if tgt is None and any("max_beta" in ser for ser in doc["series"]):
+        tgt = doc["series"][0]["max_beta"].get("target_g")
+    if tgt is None:
+        tgt = _eq10_constant(doc)
+    return tgt, f"target / eq (10) constant {tgt:.4g} g"
 
 
 def _series_keys(doc: dict) -> list:
