@@ -206,28 +206,12 @@ def spectrum(
 ) -> None:
     """Pseudo-acceleration response spectra PSA and the absolute-acceleration ordinate SA
     (peak |u'' + a_g|) (exact piecewise-linear, Nigam-Jennings)."""
-    from srbdesign.budgets import STEPS, check_samples
-    from srbdesign.core.spectrum import default_periods, response_spectrum
-    from srbdesign.errors import ParameterError
     from srbdesign.io.lookup import resolve_records
 
-    if not 0.0 <= damping < 1.0:
-        raise ParameterError("--damping", damping, "a ratio of critical damping in [0, 1)")
-    if not (t_min > 0 and t_max > t_min and n_periods >= 2):
-        raise ParameterError(
-            "--t-min/--t-max/--n-periods", (t_min, t_max, n_periods), "0 < t-min < t-max, n >= 2"
-        )
-    # each period keeps sd, psv, psa, sa and its histories' peaks: refuse before allocating
-    check_samples(n_periods, f"--n-periods {n_periods}", arrays=8)
-    periods = default_periods(t_min, t_max, n_periods)
+    periods = _spectrum_periods(damping, t_min, t_max, n_periods)
     result = resolve_records(specs, records_dir=records_dir, scale_pga=scale_pga)
     _warn(result.warnings)
-    STEPS.check(n_periods * sum(r.npts for r in result.records),
-                f"--n-periods {n_periods} oscillators on {len(result.records)} record(s)")
-    spectra = []
-    for record in result.records:
-        s = response_spectrum(record.acceleration_mps2, record.dt_s, periods, damping)
-        spectra.append((record, s.psa / G, s.sd, s.sa / G))
+    spectra = _spectra(result.records, periods, damping, n_periods)
     if plot is not None:
         from srbdesign.report.record_figures import plot_spectra
 
@@ -253,6 +237,44 @@ def spectrum(
             }
         )
         return
+    console.print(_spectrum_table(periods, spectra, damping))
+    if plot is not None:
+        console.print(f"plot written to {plot}", markup=False)
+
+
+def _spectrum_periods(damping: float, t_min: float, t_max: float, n_periods: int) -> np.ndarray:
+    """The log-spaced periods [s] of the spectra, after checking the options."""
+    from srbdesign.budgets import check_samples
+    from srbdesign.core.spectrum import default_periods
+    from srbdesign.errors import ParameterError
+
+    if not 0.0 <= damping < 1.0:
+        raise ParameterError("--damping", damping, "a ratio of critical damping in [0, 1)")
+    if not (t_min > 0 and t_max > t_min and n_periods >= 2):
+        raise ParameterError(
+            "--t-min/--t-max/--n-periods", (t_min, t_max, n_periods), "0 < t-min < t-max, n >= 2"
+        )
+    # each period keeps sd, psv, psa, sa and its histories' peaks: refuse before allocating
+    check_samples(n_periods, f"--n-periods {n_periods}", arrays=8)
+    return default_periods(t_min, t_max, n_periods)
+
+
+def _spectra(records: list, periods: np.ndarray, damping: float, n_periods: int) -> list[tuple]:
+    """(record, PSA [g], SD [m], SA [g]) of each record at the periods [s]."""
+    from srbdesign.budgets import STEPS
+    from srbdesign.core.spectrum import response_spectrum
+
+    STEPS.check(n_periods * sum(r.npts for r in records),
+                f"--n-periods {n_periods} oscillators on {len(records)} record(s)")
+    spectra = []
+    for record in records:
+        s = response_spectrum(record.acceleration_mps2, record.dt_s, periods, damping)
+        spectra.append((record, s.psa / G, s.sd, s.sa / G))
+    return spectra
+
+
+def _spectrum_table(periods: np.ndarray, spectra: list[tuple], damping: float) -> Table:
+    """The table of ``records spectrum``: each record's peak PSA [g] and PSA at a few periods [s]."""
     table = Table(title=_t(f"Pseudo-acceleration spectra [g], damping {damping:g}"))
     table.add_column("Record")
     table.add_column(_t("PGA [g]"), justify="right")
@@ -268,6 +290,4 @@ def spectrum(
         table.add_row(
             *map(_t, (record.name, f"{record.pga_g:.3f}", f"{psa[k]:.3f}", f"{sa[k]:.3f}", f"{periods[k]:.3f}", *cells))
         )
-    console.print(table)
-    if plot is not None:
-        console.print(f"plot written to {plot}", markup=False)
+    return table
