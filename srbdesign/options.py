@@ -171,6 +171,12 @@ MAX_ANGLES_WHY = ("each angle is two full analyses of every pair, and 0.1 deg st
                   "(3600 angles) already resolve a resultant that varies smoothly with the angle")
 
 
+def angle_count(start: float, stop: float, step: float) -> int:
+    """How many angles ``start, start + step, ...`` lie below ``stop`` (stop excluded), counted
+    without making them."""
+    return max(1, math.ceil((stop - start) / step - 1e-9))
+
+
 def angle_sweep(value):
     """``START:STOP:STEP`` [deg] (text) or ``{start, stop, step}`` -> ``(start, stop, step)``;
     stop excluded, a positive step."""
@@ -195,7 +201,7 @@ def angle_sweep(value):
         raise BadValue(expected)
     if max(abs(start), abs(stop)) > 360.0:
         raise BadValue(f"{expected}, within [-360, 360] deg (one turn holds every orientation)")
-    n = math.ceil((stop - start) / step - 1e-9)
+    n = angle_count(start, stop, step)
     if n > MAX_ANGLES:
         raise BadValue(f"{expected}, at most {MAX_ANGLES} angles (this gives {n:.4g}); {MAX_ANGLES_WHY}")
     return start, stop, step

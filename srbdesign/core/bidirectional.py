@@ -28,7 +28,7 @@ from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing
 from srbdesign.core.resultant import ResultantHistory, ResultantPeaks, resultant_history, resultant_peaks
 from srbdesign.errors import ParameterError
-from srbdesign.options import MAX_ANGLES, MAX_ANGLES_WHY
+from srbdesign.options import MAX_ANGLES, MAX_ANGLES_WHY, angle_count
 from srbdesign.units import G
 
 _EMPTY = np.empty(0)
@@ -225,7 +225,7 @@ def angle_grid(start: float, stop: float, step: float) -> tuple[float, ...]:
         raise ParameterError("angles.step", step, "a positive step")
     if stop <= start:
         raise ParameterError("angles.stop", stop, f"an angle above start = {start!r}")
-    n = max(1, math.ceil((stop - start) / step - 1e-9))
+    n = angle_count(start, stop, step)
     if n > MAX_ANGLES:
         raise ParameterError("angles", (start, stop, step), f"at most {MAX_ANGLES} angles (this gives "
                              f"{n:.4g}); {MAX_ANGLES_WHY}")

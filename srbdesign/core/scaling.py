@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from srbdesign.core.models import Bearing
+from srbdesign.core.models import Bearing, restoring_force
 from srbdesign.errors import ParameterError
 from srbdesign.units import G
 
@@ -131,10 +131,10 @@ def scale_to_target(
 def secant_period(bearing: Bearing, D: float) -> float:
     """Secant period ``2 pi sqrt(m D / (F_r(D) + F_D))`` [s] at a design displacement D [m] > 0.
 
-    F_r(D) [N] the restoring force of eqs (20)-(22): ``k_arc D`` in the arc range (D <= d),
-    ``F_slope`` in the sloped range; F_D [N] the friction; m [kg] the mass carried.
+    F_r(D) [N] the restoring force of eqs (20)-(22) (:func:`srbdesign.core.models.restoring_force`:
+    ``k_arc D`` in the arc range, ``F_slope`` in the sloped range); F_D [N] the friction; m [kg]
+    the mass carried.
     """
     if not (isinstance(D, (int, float)) and math.isfinite(D) and D > 0):
         raise ParameterError("D", D, "a positive design displacement [m]")
-    F_r = bearing.k_arc * D if D <= bearing.d else bearing.F_slope
-    return 2.0 * math.pi * math.sqrt(bearing.m * D / (F_r + bearing.F_D))
+    return 2.0 * math.pi * math.sqrt(bearing.m * D / (restoring_force(bearing, D) + bearing.F_D))
