@@ -8,6 +8,9 @@ Messages name the file, line, key path and value, and say what was expected.
 
 from __future__ import annotations
 
+import difflib
+from collections.abc import Iterable
+
 
 class SrbdesignError(Exception):
     """Base class of all errors srbdesign reports to a user (exit code 1)."""
@@ -101,3 +104,9 @@ def require_number(name: str, value: object, unit: str, *, allow_zero: bool = Fa
         raise ParameterError(name, value, ("zero or a positive" if allow_zero else "a positive")
                              + f" value [{unit}]")
     return v
+
+
+def closest_key(key: object, known: Iterable[str]) -> str | None:
+    """The known key a misspelt ``key`` most likely meant (for "did you mean ...?"), or None."""
+    close = difflib.get_close_matches(str(key), list(known), n=1, cutoff=0.6)
+    return close[0] if close else None

@@ -13,7 +13,6 @@
 
 from __future__ import annotations
 
-import difflib
 import math
 from dataclasses import fields
 from typing import Any
@@ -21,7 +20,7 @@ from typing import Any
 from srbdesign.core.checks import RestoringForceCheck
 from srbdesign.core.models import make_bearing
 from srbdesign.core.sizing import flywheel_mass, gear_ratio, gear_ratio_of
-from srbdesign.errors import SrbdesignError
+from srbdesign.errors import SrbdesignError, closest_key
 from srbdesign.options import DESIGN_CHECK_KEYS, OPTIONS
 from srbdesign.units import G
 
@@ -83,8 +82,8 @@ REL_TOL = 1e-9
 def unknown(path: str, key: Any, known: tuple[str, ...] | list[str]) -> str:
     """``path.key: unknown key (did you mean ...?)``."""
     where = f"{path}.{key}" if path else str(key)
-    close = difflib.get_close_matches(str(key), list(known), n=1, cutoff=0.6)
-    hint = f"did you mean '{close[0]}'?" if close else "expected one of " + ", ".join(known)
+    close = closest_key(key, known)
+    hint = f"did you mean '{close}'?" if close else "expected one of " + ", ".join(known)
     return f"{where}: unknown key ({hint})"
 
 

@@ -3,9 +3,9 @@ expected; lines added at the end), value checks and the dry bearing build."""
 
 from __future__ import annotations
 
-import difflib
 from typing import Any
 
+from srbdesign.errors import closest_key
 from srbdesign.options import BadValue
 from srbdesign.study import sweep as sw
 
@@ -13,8 +13,8 @@ from srbdesign.study import sweep as sw
 def hint(key: str, allowed) -> str:
     if "-" in key and key.replace("-", "_") in allowed:
         return f" (option names use underscores: did you mean '{key.replace('-', '_')}'?)"
-    close = difflib.get_close_matches(key, list(allowed), n=1)
-    return f" (did you mean '{close[0]}'?)" if close else ""
+    close = closest_key(key, allowed)
+    return f" (did you mean '{close}'?)" if close else ""
 
 
 class Collector:
