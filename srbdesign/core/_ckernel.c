@@ -123,7 +123,7 @@ typedef struct {
  * _ckernel_harmonic.h, or to an exported signature. _kernel.py refuses a library whose version
  * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
  * build/ folder -- rather than pass it structs of another layout. */
-#define SRB_ABI_VERSION 4
+#define SRB_ABI_VERSION 5
 
 SRB_EXPORT int64_t srb_abi_version(void) { return SRB_ABI_VERSION; }
 
@@ -147,6 +147,7 @@ typedef struct {
     double te;         /* end of the sample interval [s] */
     double ag_end;     /* f at te [m/s^2] */
     double Fr;         /* restoring force at the start [N] */
+    double wr;         /* exact harmonic path: max(w, W) of the sub-step's motion [rad/s] */
 } substep;
 
 /* How a sub-step ends (left limits at tn). */

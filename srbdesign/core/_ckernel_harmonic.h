@@ -91,6 +91,7 @@ typedef struct {
     const double *row_t;   /* history grid [s], increasing, from t[0] (read when store) */
     const double *row_ag;  /* eq (16) at row_t [m/s^2] */
     int64_t n_rows;
+    double h_max;          /* longest sub-step [s] (capped at 1 / max(w, 2 pi / T_g)) */
 } srb_harmonic;
 
 /* The history rows still to be written: row_t[j], row_t[j + 1], ... */
@@ -294,9 +295,22 @@ static void poly_peak(const double *q, int n, double hi, double q_end, double tc
     }
 }
 
-/* Taylor coefficients of eq (16) about tc, enough of them for rho = max(w, W) hr. */
-static int harmonic_coeffs(const srb_harmonic *hm, double ti, double tc, double hr, double w,
-                           double *F)
+/* Taylor terms for a step of rho = max(w, W) h: the first n with rho^n / n! < 2e-17 (n >= 4) */
+static inline int taylor_terms(double rho)
+{
+    double term = 1.0;
+    int n = 0;
+    while (n < HN_MAX) {
+        term *= rho * inv1[n];
+        n += 1;
+        if (n >= 4 && term < 2e-17)
+            break;
+    }
+    return n;
+}
+
+/* The first n Taylor coefficients of eq (16) about tc (ti: the knot the sub-step follows). */
+static void harmonic_coeffs(const srb_harmonic *hm, double ti, double tc, int n, double *F)
 {
     double W = 2.0 * 3.14159265358979323846 / hm->T_g;
     int ramp = hm->T_0 > 0.0 && ti < hm->T_0;
@@ -305,20 +319,13 @@ static int harmonic_coeffs(const srb_harmonic *hm, double ti, double tc, double 
     double ph = W * tc;
     double S = sin(ph), C = cos(ph);
     double cyc[4] = {S, C, -S, -C};
-    double rho = py_max(w, W) * hr, term = 1.0;
-    int n = 0;
     double sprev = 0.0, sn = 1.0; /* W^k / k! */
-    while (n < HN_MAX) {
-        double sk = sn * cyc[n & 3];
-        F[n] = base * sk + beta * sprev;
+    for (int k = 0; k < n; k++) {
+        double sk = sn * cyc[k & 3];
+        F[k] = base * sk + beta * sprev;
         sprev = sk;
-        sn *= W * inv1[n];
-        term *= rho * inv1[n];
-        n += 1;
-        if (n >= 4 && term < 2e-17)
-            break;
+        sn *= W * inv1[k];
     }
-    return n;
 }
 
 /* Stick with the sinusoidal holding force H = c f + F_r: breakaway at the first |H| = F_D. */
@@ -425,6 +432,13 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
         tau = tau_v;
         e->kind = END_VELOCITY_ZERO;
     }
+    /* from here on only [0, tau] counts: the terms that reach round-off there (an event ends
+     * the sub-step early: fewer) */
+    if (tau < hr) {
+        int nt = taylor_terms(q->wr * tau);
+        n = (nt < n) ? nt : n;
+        nx = n + 2;
+    }
     /* x, x', x'' and x'' + f at tau: four Horner chains in one loop (the shorter ones padded
      * with leading zeros, which leave them exactly as poly_at would make them) */
     V[nx - 1] = Rl[nx - 2] = Rl[nx - 1] = Aa[nx - 2] = Aa[nx - 1] = 0.0;
@@ -479,37 +493,51 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
 }
 
 /*
- * Integrate p under eq (16) from rest at t[0]: t[] are the knots (sub-step ends, the ramp end
- * T_0 among them), ag[] eq (16) there. With p->store, history rows are kept at the times
- * hm->row_t (each evaluated inside the sub-step that covers it) and at events. Returns as
- * srb_integrate (p->stop_above included).
+ * Integrate p under eq (16) from rest at t[0]: t[] are the knots every sub-step ends at (the
+ * ramp end T_0 and the last time among them), ag[] eq (16) there. Between knots a sub-step runs
+ * from the start or the last event for at most h = min(hm->h_max, 1 / max(w, W)): an event
+ * starts a full sub-step rather than the rest of a fixed one. With p->store, history rows are
+ * kept at the times hm->row_t (each evaluated inside the sub-step that covers it) and at
+ * events. Returns as srb_integrate (p->stop_above included).
  */
 SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *hm, srb_result *r)
 {
     const double *t = p->t, *ag = p->ag;
     int64_t n = p->n_points - 1;
     double w = sqrt(p->k / p->M), w2 = w * w;
+    double W = 2.0 * 3.14159265358979323846 / hm->T_g;
+    double h_cap = 1.0 / py_max(w, W);
+    double h_max = (hm->h_max > 0.0 && hm->h_max < h_cap) ? hm->h_max : h_cap;
     state s = {0.0, 0.0, 0, 0, t[0]};
     start_result(p, r);
     int status = STATUS_OK;
     double F[HN_MAX + 2];
     row_cursor rc = {hm->row_t, hm->row_ag, p->store ? hm->n_rows : 0, 0};
     for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
-        double ti = t[i];
+        double ti = t[i], tk = t[i + 1];
         substep q;
-        q.te = t[i + 1];
-        q.ag_end = ag[i + 1];
         s.tc = ti;
-        int64_t guard = 0;
-        while (s.tc < q.te) {
+        double nominal = (tk - ti) / h_max; /* sub-steps without events */
+        int64_t guard = 0, guard_max = 100000 + (int64_t)py_min(2.0 * nominal, 1e15);
+        while (s.tc < tk) {
             guard += 1;
             r->n_steps += 1;
-            if (guard > 100000) {
+            if (guard > guard_max) {
                 status = STATUS_STALLED;
                 break;
             }
+            /* f at a sub-step end only serves a stick step that ends there */
+            if (tk - s.tc > h_max) {
+                q.te = s.tc + h_max;
+                q.ag_end = (s.mode == 0) ? harmonic_f(hm, q.te) : 0.0;
+            } else {
+                q.te = tk;
+                q.ag_end = ag[i + 1];
+            }
             q.hr = q.te - s.tc;
-            int nf = harmonic_coeffs(hm, ti, s.tc, q.hr, (s.mode != 0 && s.zone == 0) ? w : 0.0, F);
+            q.wr = py_max((s.mode != 0 && s.zone == 0) ? w : 0.0, W);
+            int nf = taylor_terms(q.wr * q.hr);
+            harmonic_coeffs(hm, ti, s.tc, nf, F);
             q.f0 = F[0];
             q.f1 = F[1];
             q.Fr = restoring(p, &s);

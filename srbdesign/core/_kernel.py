@@ -19,12 +19,14 @@ from __future__ import annotations
 
 import ctypes
 import importlib.util
+import math
 import os
 import sys
 from dataclasses import dataclass
 
 import numpy as np
 
+from srbdesign.core.excitation import harmonic_substep
 from srbdesign.errors import SrbdesignError
 
 EV_STICK = 1
@@ -48,7 +50,7 @@ STATUS_FULL = 3
 
 ENV = "SRBDESIGN_KERNEL"
 #: the ``SRB_ABI_VERSION`` of _ckernel.c this module's structs mirror
-ABI_VERSION = 4
+ABI_VERSION = 5
 
 _MISSING = ("the compiled integrator kernel srbdesign.core._ckernel is not built (no C compiler "
             "at install time?)")
@@ -116,7 +118,7 @@ class _Harmonic(ctypes.Structure):
     """``srb_harmonic`` of ``_ckernel_harmonic.h``: eq (16)."""
 
     _fields_ = [("A_g", ctypes.c_double), ("T_g", ctypes.c_double), ("T_0", ctypes.c_double),
-                ("row_t", _dbl_p), ("row_ag", _dbl_p), ("n_rows", ctypes.c_int64)]
+                ("row_t", _dbl_p), ("row_ag", _dbl_p), ("n_rows", ctypes.c_int64), ("h_max", ctypes.c_double)]
 
 
 _c_function = None  # srb_integrate, loaded on first use
@@ -223,27 +225,33 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float,
                        c: float, F_D: float, k: float, F_slope: float, d: float,
                        store: bool, rows: tuple[np.ndarray, np.ndarray] | None = None,
-                       stop_above: float = 0.0) -> KernelResult:
+                       stop_above: float = 0.0, h_max: float | None = None) -> KernelResult:
     """Integrate from rest at ``t[0]`` under eq (16) exactly (``A_g`` [m/s^2], ``T_g`` [s],
-    ramp ``T_0`` [s], 0 for none); ``t`` are the sub-step knots [s] (at most ``1/max(w, 2 pi/T_g)``
-    apart, ``T_0`` among them), ``ag`` eq (16) at ``t``. With ``store`` histories are kept at
-    the times ``rows[0]`` [s] (increasing, from ``t[0]``; ``rows[1]`` eq (16) there [m/s^2]),
-    each evaluated inside the sub-step that covers it, and at events; ``rows`` defaults to the
-    knots. The other parameters (``stop_above`` too) as for :func:`integrate`."""
+    ramp ``T_0`` [s], 0 for none); ``t`` are the knots [s] every sub-step ends at (``T_0`` and
+    the last time among them, see :meth:`Harmonic.knots`), ``ag`` eq (16) at ``t``. Between
+    knots a sub-step lasts at most ``h_max`` [s] from the start or the last event (default
+    :func:`~srbdesign.core.excitation.harmonic_substep`; never more than ``1/max(w, 2 pi/T_g)``).
+    With ``store`` histories are kept at the times ``rows[0]`` [s] (increasing, from ``t[0]``;
+    ``rows[1]`` eq (16) there [m/s^2]), each evaluated inside the sub-step that covers it, and
+    at events; ``rows`` defaults to the knots. The other parameters (``stop_above`` too) as for
+    :func:`integrate`."""
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
     row_t, row_ag = (t, ag) if rows is None else rows
     if row_t.size < 1 or row_ag.size != row_t.size or row_t[0] != t[0]:
         raise ValueError(f"the rows need times and accelerations of one size >= 1 from t[0] "
                          f"(got {row_t.size} and {row_ag.size})")
+    if h_max is None:
+        h_max = harmonic_substep(T_g, math.sqrt(k / M))
     if backend() == "python":
         from srbdesign.core import _pyharmonic
 
         return _pyharmonic.integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store,
-                                              (row_t, row_ag), stop_above)
+                                              (row_t, row_ag), stop_above, h_max)
     row_t = np.ascontiguousarray(row_t, dtype=np.float64)
     row_ag = np.ascontiguousarray(row_ag, dtype=np.float64)
-    harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data_as(_dbl_p), row_ag.ctypes.data_as(_dbl_p), row_t.size)
+    harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data_as(_dbl_p), row_ag.ctypes.data_as(_dbl_p), row_t.size,
+                         h_max)
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
                         lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size)
 

@@ -28,6 +28,7 @@ from srbdesign.core._pykernel import (
     _slip_restart,
     _snap,
 )
+from srbdesign.core.excitation import harmonic_substep
 
 HN_MAX = 26
 _TWO_PI = 2.0 * 3.14159265358979323846
@@ -202,8 +203,19 @@ def _poly_peak(q, n, hi, q_end, tc, peak, t_peak):
     return peak, t_peak
 
 
-def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, hr, w):
-    """Taylor coefficients of eq (16) about ``tc``, enough for rho = max(w, W) hr."""
+def _taylor_terms(rho):
+    """Taylor terms for a step of rho = max(w, W) h: the first n with rho^n / n! < 2e-17 (n >= 4)."""
+    term, n = 1.0, 0
+    while n < HN_MAX:
+        term *= rho * _INV1[n]
+        n += 1
+        if n >= 4 and term < 2e-17:
+            break
+    return n
+
+
+def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, n):
+    """The first ``n`` Taylor coefficients of eq (16) about ``tc`` (``ti``: the knot before)."""
     W = _TWO_PI / T_g
     ramp = T_0 > 0.0 and ti < T_0
     beta = A_g / T_0 if ramp else 0.0
@@ -211,19 +223,13 @@ def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, hr, w):
     ph = W * tc
     S, C = _sin(ph), _cos(ph)
     cyc = (S, C, -S, -C)
-    rho, term = max(w, W) * hr, 1.0
     F = []
     sprev, sn = 0.0, 1.0
-    n = 0
-    while n < HN_MAX:
-        sk = sn * cyc[n & 3]
+    for k in range(n):
+        sk = sn * cyc[k & 3]
         F.append(base * sk + beta * sprev)
         sprev = sk
-        sn *= W * _INV1[n]
-        term *= rho * _INV1[n]
-        n += 1
-        if n >= 4 and term < 2e-17:
-            break
+        sn *= W * _INV1[k]
     return F
 
 
@@ -258,8 +264,9 @@ def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, rows):
     return out
 
 
-def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r, rows):
-    """Slip: the Taylor series of the closed-form motion; returns as :func:`_harmonic_stick`."""
+def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
+    """Slip: the Taylor series of the closed-form motion (``wr`` = max(w, W), the rate of its
+    terms); returns as :func:`_harmonic_stick`."""
     n = len(F)
     sd = float(mode)
     cm = p.c / p.M
@@ -293,6 +300,10 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r, rows):
         tau, kind = tau_b, END_BOUNDARY
     elif tau_v >= 0.0:
         tau, kind = tau_v, END_VELOCITY_ZERO
+    # from here on only [0, tau] counts: the terms that reach round-off there
+    if tau < hr:
+        n = min(_taylor_terms(wr * tau), n)
+        nx = n + 2
     xn = _poly_at(X, nx, tau)
     vn = _poly_at(V, nx - 1, tau)
     r_left = _poly_at(Rl, nx - 2, tau)
@@ -317,14 +328,19 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r, rows):
 
 
 def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, rows=None,
-                       stop_above=0.0) -> KernelResult:
-    """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots)."""
+                       stop_above=0.0, h_max=None) -> KernelResult:
+    """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots,
+    ``h_max`` :func:`~srbdesign.core.excitation.harmonic_substep`)."""
     p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
     A_g, T_g, T_0 = float(A_g), float(T_g), float(T_0)
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
     w = _sqrt(p.k / p.M)
     w2 = w * w
+    W = 2.0 * 3.14159265358979323846 / T_g
+    h_cap = 1.0 / max(w, W)
+    h_max = harmonic_substep(T_g, w) if h_max is None else float(h_max)
+    h_max = h_max if 0.0 < h_max < h_cap else h_cap
     r = _Result(t[0], ag[0])
     rows = (t, ag) if rows is None else rows
     row_t = np.asarray(rows[0], dtype=np.float64)
@@ -336,17 +352,25 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
     status = STATUS_OK
     n_steps = 0
     for i in range(len(t) - 1):
-        ti, te, ag_end = t[i], t[i + 1], ag[i + 1]
+        ti, tk = t[i], t[i + 1]
         tc = ti
         guard = 0
-        while tc < te:
+        guard_max = 100000 + int(min(2.0 * ((tk - ti) / h_max), 1e15))
+        while tc < tk:
             guard += 1
             n_steps += 1
-            if guard > 100000:
+            if guard > guard_max:
                 status = STATUS_STALLED
                 break
+            # f at a sub-step end only serves a stick step that ends there
+            if tk - tc > h_max:
+                te = tc + h_max
+                ag_end = _harmonic_f(A_g, T_g, T_0, te) if mode == 0 else 0.0
+            else:
+                te, ag_end = tk, ag[i + 1]
             hr = te - tc
-            F = _harmonic_coeffs(A_g, T_g, T_0, ti, tc, hr, w if (mode != 0 and zone == 0) else 0.0)
+            wr = max(w if (mode != 0 and zone == 0) else 0.0, W)
+            F = _harmonic_coeffs(A_g, T_g, T_0, ti, tc, _taylor_terms(wr * hr))
             f0, f1 = F[0], F[1]
             Fr = p.k * x if zone == 0 else p.F_slope * zone
             if mode == 0:
@@ -360,7 +384,7 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
                     kind, tn, xn, vn, a_left, r_left, snew = _overshoot(p, f0, Fr, mode, x, tc)
                 else:
                     kind, tn, xn, vn, a_left, r_left, snew = _harmonic_slip(
-                        p, w2 if zone == 0 else 0.0, F, hr, te, x, v, mode, zone, tc, r, cursor)
+                        p, w2 if zone == 0 else 0.0, wr, F, hr, te, x, v, mode, zone, tc, r, cursor)
             # a row at the end of the sub-step at an event, or where the grid has one
             on_row = bool(cursor.j < cursor.n and cursor.t[cursor.j] == min(tn, te))
             cursor.j += on_row

@@ -85,19 +85,20 @@ class Harmonic:
         """Sample times [s] and accelerations [m/s^2] for the integrator (cached, read-only)."""
         return _harmonic_samples(self)
 
-    def knots(self, w: float) -> tuple[np.ndarray, np.ndarray]:
-        """Sub-step ends [s] and eq (16) there [m/s^2] for the exact path: at most
-        ``1 / max(w, 2 pi / T_g)`` apart (``w`` the arc-range frequency [rad/s]), ``T_0`` among
-        them. Where the history grid :meth:`samples` is fine enough they are every m-th of its
-        points (the same times, so rows at knots cost nothing extra); histories are kept on that
-        grid either way (the kernel evaluates rows inside the sub-steps)."""
-        per_cycle = max(8, math.ceil(max(2.0 * math.pi, w * self.T_g)))
-        if per_cycle > int(self.samples_per_cycle):
-            return _harmonic_grid(self, per_cycle)
-        return _harmonic_knots(self, int(self.samples_per_cycle) // per_cycle)
+    def knots(self) -> tuple[np.ndarray, np.ndarray]:
+        """The times every sub-step of the exact path ends at [s] and eq (16) there [m/s^2]:
+        the start, the ramp end ``T_0`` (where ``A_0`` has a kink) and the end. In between the
+        kernel takes sub-steps of at most :meth:`max_substep` from the start or the last event;
+        histories are kept on the grid :meth:`samples` (evaluated inside the sub-steps)."""
+        return _harmonic_knots(self)
 
-    def _make_samples(self, per_cycle: int | None = None) -> tuple[np.ndarray, np.ndarray]:
-        h = self.T_g / int(per_cycle or self.samples_per_cycle)
+    def max_substep(self, w: float) -> float:
+        """Longest sub-step of the exact path [s] (``w`` the arc-range frequency [rad/s]):
+        :func:`harmonic_substep`."""
+        return harmonic_substep(self.T_g, w)
+
+    def _make_samples(self) -> tuple[np.ndarray, np.ndarray]:
+        h = self.T_g / int(self.samples_per_cycle)
         n = max(1, int(math.ceil(self.duration / h - 1e-9)))
         t = np.arange(n + 1, dtype=float) * h
         t[-1] = self.duration
@@ -120,18 +121,20 @@ def _harmonic_samples(h: Harmonic) -> tuple[np.ndarray, np.ndarray]:
     return h._make_samples()
 
 
-@lru_cache(maxsize=16)
-def _harmonic_grid(h: Harmonic, per_cycle: int) -> tuple[np.ndarray, np.ndarray]:
-    return h._make_samples(per_cycle)
+def harmonic_substep(T_g: float, w: float) -> float:
+    """Longest sub-step [s] of the exact eq (16) path for period ``T_g`` [s] and arc-range
+    frequency ``w`` [rad/s]: ``T_g / n`` with ``n = max(8, ceil(max(2 pi, w T_g)))``, so that
+    ``max(w, 2 pi / T_g) h <= 1`` (the Taylor series of ``_ckernel_harmonic.h`` reach round-off
+    in at most 19 terms) and at least 8 a cycle (the cost per run is lowest near there)."""
+    return T_g / max(8, math.ceil(max(2.0 * math.pi, w * T_g)))
 
 
 @lru_cache(maxsize=16)
-def _harmonic_knots(h: Harmonic, stride: int) -> tuple[np.ndarray, np.ndarray]:
-    # every stride-th sample, the ramp end T_0 and the last one
+def _harmonic_knots(h: Harmonic) -> tuple[np.ndarray, np.ndarray]:
+    # the start, the ramp end T_0 and the end, with eq (16) there as the history grid has it
     t, a = h.samples()
     keep = np.zeros(t.size, dtype=bool)
-    keep[::stride] = True
-    keep[-1] = True
+    keep[0] = keep[-1] = True
     keep[t == h.ramp_time] = True
     t, a = t[keep], a[keep]
     t.setflags(write=False)

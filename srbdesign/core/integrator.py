@@ -161,10 +161,11 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     if not stop >= 0.0:
         raise ParameterError("stop_above", stop_above, "a non-negative acceleration [m/s^2] or None")
     if isinstance(excitation, Harmonic) and excitation.exact:
-        t, ag = excitation.knots(math.sqrt(b.k_arc / b.M))
+        t, ag = excitation.knots()
         k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,
                                        b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history),
-                                       excitation.samples(), stop)
+                                       excitation.samples(), stop,
+                                       excitation.max_substep(math.sqrt(b.k_arc / b.M)))
     else:
         t, ag = excitation.samples()
         k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),

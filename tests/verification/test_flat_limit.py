@@ -31,7 +31,7 @@ def flat_case(request):
     b0 = make_bearing(m=1000.0, theta_u_deg=theta_u, theta_l_deg=theta_l, mu_star=mu, R=0.1,
                       R_m=0.1, beta=0.2)
     if exact:
-        t, ag = h.knots(0.0)
+        t, ag = h.knots()
         flat = _kernel.integrate_harmonic(t, ag, h.A_g, h.T_g, h.ramp_time, b0.M, b0.c, b0.F_D, 1.0,
                                           0.0, 0.0, False)
     else:

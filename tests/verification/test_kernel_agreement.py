@@ -56,7 +56,7 @@ def agree(b, excitation):
     """Both kernels on one case: the sampled path, or for an exact Harmonic the closed-form one
     (``_ckernel_harmonic.h`` against ``_pyharmonic``)."""
     if isinstance(excitation, Harmonic) and excitation.exact:
-        t, ag = excitation.knots(float(np.sqrt(b.k_arc / b.M)))
+        t, ag = excitation.knots()
         args = (t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time, b.M, b.c, b.F_D,
                 b.k_arc, b.F_slope, b.d, False)
         c = _kernel.integrate_harmonic(*args)
@@ -127,7 +127,7 @@ def test_exact_harmonic_histories(kind):
     b = random_bearing(rng, kind)
     T_g = float(rng.uniform(0.3, 3.0))
     h = Harmonic(float(rng.uniform(0.05, 1.0)) * G, T_g, 2.0 * T_g, 8.0 * T_g, samples_per_cycle=200)
-    t, ag = h.knots(float(np.sqrt(b.k_arc / b.M)))
+    t, ag = h.knots()
     args = (t, ag, h.A_g, h.T_g, h.ramp_time, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, True, h.samples())
     c, p = _kernel.integrate_harmonic(*args), _pyharmonic.integrate_harmonic(*args)
     assert c.t.size == p.t.size > h.samples()[0].size  # every grid row and the events
@@ -148,7 +148,7 @@ def test_stop_above(kind, exact):
     h = Harmonic(0.4 * G, 0.7, 6.0, 30.0, exact=exact)
     full = agree(b, h)
     if exact:
-        t, ag = h.knots(float(np.sqrt(b.k_arc / b.M)))
+        t, ag = h.knots()
         args = (t, ag, h.A_g, h.T_g, h.ramp_time, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
         runs = (lambda s: _kernel.integrate_harmonic(*args, stop_above=s),
                 lambda s: _pyharmonic.integrate_harmonic(*args, stop_above=s))
