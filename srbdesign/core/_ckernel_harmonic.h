@@ -265,14 +265,33 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
     return -1.0;
 }
 
-/* max |q| over the interior extrema of q on (0, hi) (roots of q'), when it can exceed *peak:
- * *peak and *t_peak (time tc + tau) are updated. */
+/* First root of g on (0, hi] where g is non-increasing (g(0) >= 0): none (-1) where g(hi) > 0,
+ * else the one root, refined in the bracket [0, hi]. */
+static double poly_monotone_root(const double *g, int n, double hi)
+{
+    double dgk[HN_MAX + 2];
+    for (int k = 1; k < n; k++)
+        dgk[k] = kd[k] * g[k];
+    double db, gb = poly_and_slope(g, dgk, n, hi, &db);
+    if (gb > 0.0)
+        return -1.0;
+    return poly_refine(g, dgk, n, 0.0, hi, py_max(g[0], 0.0), gb, db);
+}
+
+/* max |q| over the interior extrema of q on (0, hi) (roots of q'), when it can exceed *peak
+ * and both ends (which the caller notes as peaks too): *peak and *t_peak (time tc + tau) are
+ * updated. */
 static void poly_peak(const double *q, int n, double hi, double q_end, double tc, double *peak,
                       double *t_peak, double L)
 {
-    /* at an interior extremum tm (q'(tm) = 0) |q(tm)| <= |q(end)| + max|q''| (distance)^2 / 2,
-     * so |q| <= max(|q(0)|, |q(hi)|) + L hi^2 / 8 with L = curv_bound(q, n, hi) >= max|q''| */
-    if (py_max(fabs(q[0]), fabs(q_end)) + 0.125 * L * hi * hi <= *peak || n < 3)
+    /* at an interior extremum tm (q'(tm) = 0) |q(tm)| <= |q(0)| + L tm^2 / 2 and
+     * |q(tm)| <= |q(hi)| + L (hi - tm)^2 / 2 with L = curv_bound(q, n, hi) >= max|q''|: one
+     * above P = max(*peak, |q(0)|, |q(hi)|) lies in (a0, hi - b0), a0 = sqrt(2 (P - |q(0)|) / L),
+     * b0 = sqrt(2 (P - |q(hi)|) / L), so there is none where a0 + b0 >= hi */
+    if (n < 3 || !(L > 0.0))
+        return;
+    double P = py_max(*peak, py_max(fabs(q[0]), fabs(q_end)));
+    if (sqrt(2.0 * (P - fabs(q[0])) / L) + sqrt(2.0 * (P - fabs(q_end)) / L) >= hi)
         return;
     double dq[HN_MAX + 2];
     for (int k = 0; k + 1 < n; k++)
@@ -295,18 +314,32 @@ static void poly_peak(const double *q, int n, double hi, double q_end, double tc
     }
 }
 
-/* Taylor terms for a step of rho = max(w, W) h: the first n with rho^n / n! < 2e-17 (n >= 4) */
+/* rho_n = (2e-17 n!)^(1/n) (to 17 digits, n >= 4): rho^n / n! < 2e-17 for rho < rho_n */
+static const double rho_terms[HN_MAX + 1] = {
+    0.0, 0.0, 0.0, 0.0, 0.00014801656089845705, 0.0011913578981670916, 0.0049324241486609402,
+    0.013910780714804479, 0.03078355801572517, 0.05785092887164149, 0.096845468146142934,
+    0.14891072359220596, 0.21467455927994268, 0.29435405568156881, 0.38785926282834514,
+    0.49488236006138392, 0.61496882354020539, 0.74757170201143553, 0.89209170444118178,
+    1.0479060512750956, 1.2143887369312413, 1.3909243797689896, 1.5769173656387399,
+    1.7717975850014432, 1.9750237361287328, 2.1860849127779164, 2.4045010020791058
+};
+
+/* Taylor terms for a step of rho = max(w, W) h: the first n >= 4 with rho < rho_n, that is
+ * rho^n / n! < 2e-17 (HN_MAX at most) */
 static inline int taylor_terms(double rho)
 {
-    double term = 1.0;
-    int n = 0;
-    while (n < HN_MAX) {
-        term *= rho * inv1[n];
-        n += 1;
-        if (n >= 4 && term < 2e-17)
-            break;
-    }
+    int n = 4;
+    while (n < HN_MAX && !(rho < rho_terms[n]))
+        n++;
     return n;
+}
+
+/* Terms of a product of two such series (rho2 = 2 rho): taylor_terms, at most np (all of
+ * them where rho2 is beyond the table) */
+static inline int product_terms(double rho2, int np)
+{
+    int m = (rho2 < rho_terms[HN_MAX - 1]) ? taylor_terms(rho2) : np;
+    return (m < np) ? m : np;
 }
 
 /* The first n Taylor coefficients of eq (16) about tc (ti: the knot the sub-step follows). */
@@ -413,7 +446,8 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     double tau_v = poly_first_root(g, nx - 1 - lead, 0.0, hr);
     if (tau_v == 0.0)
         tau_v = -1.0;
-    /* arc/slope boundary: d - s x (arc range) or zone x - d (moving back towards the arc) */
+    /* arc/slope boundary: d - s x (arc range) or zone x - d (moving back towards the arc),
+     * non-increasing until the velocity's first zero (s x' >= 0 there) */
     double tau_b = -1.0;
     if (s->zone == 0 || s->mode == -s->zone) {
         double sg = (s->zone == 0) ? -sd : (double)s->zone;
@@ -421,7 +455,7 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
             g[k] = sg * X[k];
         g[0] = (s->zone == 0) ? p->d - sd * X[0] : (double)s->zone * X[0] - p->d;
         double hb = (tau_v >= 0.0) ? tau_v : hr;
-        tau_b = poly_first_root(g, nx, 0.0, hb);
+        tau_b = poly_monotone_root(g, nx, hb);
     }
     double tau = hr;
     e->kind = END_NONE;
@@ -464,26 +498,32 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     double unused = 0.0;
     poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, Lv);
     poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, Lr);
-    /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly */
+    /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly, to the
+     * degree mp that reaches round-off: terms below rho^i / i! and rho^j / j! (rho = wr tau)
+     * give products below (2 rho)^m / m! in degree m */
     double P[2 * HN_MAX + 4];
-    int np = n + nx - 2;
-    for (int m = 0; m < np; m++)
+    int nv = nx - 1;
+    int mp = product_terms(2.0 * q->wr * tau, n + nv - 1);
+    for (int m = 0; m < mp; m++)
         P[m] = 0.0;
-    /* rows i and i + 1 in one pass, each P_m still summed in increasing i (the same bits as
+    /* rows i and i + 1 in one pass (row i's degrees up to mp - 1, so row i + 1 has one term
+     * fewer where mp cuts it), each P_m still summed in increasing i (the same bits as
      * _pyharmonic's row by row) */
-    int nv = nx - 1, i = 0;
-    for (; i + 1 < n; i += 2) {
+    int i = 0;
+    for (; i + 1 < n && i + 1 < mp; i += 2) {
+        int len = (mp - i < nv) ? mp - i : nv;
         double a = F[i], b = F[i + 1];
         P[i] += a * V[0];
-        for (int j = 1; j < nv; j++)
+        for (int j = 1; j < len; j++)
             P[i + j] = (P[i + j] + a * V[j]) + b * V[j - 1];
-        P[i + nv] += b * V[nv - 1];
+        if (i + nv < mp)
+            P[i + nv] += b * V[nv - 1];
     }
-    for (; i < n; i++)
-        for (int j = 0; j < nv; j++)
+    for (; i < n && i < mp; i++)
+        for (int j = 0; j < nv && i + j < mp; j++)
             P[i + j] += F[i] * V[j];
     double I = 0.0;
-    for (int m = np - 1; m >= 0; m--)
+    for (int m = mp - 1; m >= 0; m--)
         I = I * tau + P[m] * inv1[m];
     I *= tau;
     r->W_in -= p->c * I;

@@ -180,10 +180,23 @@ def _poly_first_root(g, n, lo, hi):
     return -1.0
 
 
+def _poly_monotone_root(g, n, hi):
+    """First root of g on (0, hi] where g is non-increasing (g(0) >= 0): none (-1) where
+    g(hi) > 0, else the one root, refined in the bracket [0, hi]."""
+    gb = _poly_at(g, n, hi)
+    if gb > 0.0:
+        return -1.0
+    return _poly_refine(g, n, 0.0, hi, max(g[0], 0.0), gb, _dpoly_at(g, n, hi))
+
+
 def _poly_peak(q, n, hi, q_end, tc, peak, t_peak):
-    """``(peak, t_peak)`` updated with max |q| over the interior extrema of q on (0, hi)."""
+    """``(peak, t_peak)`` updated with max |q| over the interior extrema of q on (0, hi) where
+    one can exceed the peak and both ends (the window test of ``poly_peak``)."""
     L = _curv_bound(q, n, hi)
-    if max(abs(q[0]), abs(q_end)) + 0.125 * L * hi * hi <= peak or n < 3:
+    if n < 3 or not L > 0.0:
+        return peak, t_peak
+    P = max(peak, max(abs(q[0]), abs(q_end)))
+    if _sqrt(2.0 * (P - abs(q[0])) / L) + _sqrt(2.0 * (P - abs(q_end)) / L) >= hi:
         return peak, t_peak
     dq = [float(k + 1) * q[k + 1] for k in range(n - 1)]
     lo = 0.0
@@ -203,15 +216,30 @@ def _poly_peak(q, n, hi, q_end, tc, peak, t_peak):
     return peak, t_peak
 
 
+#: rho_n = (2e-17 n!)^(1/n) (to 17 digits, n >= 4), as rho_terms in _ckernel_harmonic.h
+_RHO_TERMS = (0.0, 0.0, 0.0, 0.0,
+              0.00014801656089845705, 0.0011913578981670916, 0.0049324241486609402, 0.013910780714804479,
+              0.03078355801572517, 0.05785092887164149, 0.096845468146142934, 0.14891072359220596,
+              0.21467455927994268, 0.29435405568156881, 0.38785926282834514, 0.49488236006138392,
+              0.61496882354020539, 0.74757170201143553, 0.89209170444118178, 1.0479060512750956,
+              1.2143887369312413, 1.3909243797689896, 1.5769173656387399, 1.7717975850014432,
+              1.9750237361287328, 2.1860849127779164, 2.4045010020791058)
+
+
 def _taylor_terms(rho):
-    """Taylor terms for a step of rho = max(w, W) h: the first n with rho^n / n! < 2e-17 (n >= 4)."""
-    term, n = 1.0, 0
-    while n < HN_MAX:
-        term *= rho * _INV1[n]
+    """Taylor terms for a step of rho = max(w, W) h: the first n >= 4 with rho < rho_n, that is
+    rho^n / n! < 2e-17 (``HN_MAX`` at most)."""
+    n = 4
+    while n < HN_MAX and not rho < _RHO_TERMS[n]:
         n += 1
-        if n >= 4 and term < 2e-17:
-            break
     return n
+
+
+def _product_terms(rho2, np_):
+    """Terms of a product of two such series (``rho2`` = 2 rho): :func:`_taylor_terms`, at most
+    ``np_`` (all of them where rho2 is beyond the table)."""
+    m = _taylor_terms(rho2) if rho2 < _RHO_TERMS[HN_MAX - 1] else np_
+    return min(m, np_)
 
 
 def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, n):
@@ -294,7 +322,7 @@ def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
         sg = -sd if zone == 0 else float(zone)
         g = [sg * c for c in X]
         g[0] = p.d - sd * X[0] if zone == 0 else float(zone) * X[0] - p.d
-        tau_b = _poly_first_root(g, nx, 0.0, tau_v if tau_v >= 0.0 else hr)
+        tau_b = _poly_monotone_root(g, nx, tau_v if tau_v >= 0.0 else hr)  # monotone up to tau_v
     tau, kind = hr, END_NONE
     if tau_b >= 0.0:
         tau, kind = tau_b, END_BOUNDARY
@@ -311,13 +339,16 @@ def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
     r.peak_a, r.t_peak_a = _poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
     r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
     r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
-    # work of the ground: -c int f x' dtau, a polynomial product integrated exactly
-    P = [0.0] * (n + nx - 2)
-    for i in range(n):
-        for j in range(nx - 1):
+    # work of the ground: -c int f x' dtau, a polynomial product integrated exactly, to the
+    # degree that reaches round-off (as _ckernel_harmonic.h)
+    nv = nx - 1
+    mp = _product_terms(2.0 * wr * tau, n + nv - 1)
+    P = [0.0] * mp
+    for i in range(min(n, mp)):
+        for j in range(min(nv, mp - i)):
             P[i + j] += F[i] * V[j]
     I = 0.0  # the integral
-    for m in range(n + nx - 3, -1, -1):
+    for m in range(mp - 1, -1, -1):
         I = I * tau + P[m] * _INV1[m]
     I *= tau
     r.W_in -= p.c * I
