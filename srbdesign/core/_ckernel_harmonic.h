@@ -325,10 +325,11 @@ static const double rho_terms[HN_MAX + 1] = {
 };
 
 /* Taylor terms for a step of rho = max(w, W) h: the first n >= 4 with rho < rho_n, that is
- * rho^n / n! < 2e-17 (HN_MAX at most) */
+ * rho^n / n! < 2e-17 (HN_MAX at most). rho_n increases with n: the scan starts at 16 where
+ * rho is not below rho_15 (most sub-steps). */
 static inline int taylor_terms(double rho)
 {
-    int n = 4;
+    int n = (rho < rho_terms[15]) ? 4 : 16;
     while (n < HN_MAX && !(rho < rho_terms[n]))
         n++;
     return n;

@@ -87,8 +87,9 @@ class KernelResult:
     n_substeps: int
 
 
-_dbl_p = ctypes.POINTER(ctypes.c_double)
-_i64_p = ctypes.POINTER(ctypes.c_int64)
+# pointer fields are passed as addresses (ints): c_void_p has the layout of double * and
+# int64_t *, and an array's address costs one lookup where data_as costs two
+_ptr = ctypes.c_void_p
 
 
 class _Problem(ctypes.Structure):
@@ -96,16 +97,16 @@ class _Problem(ctypes.Structure):
 
     _fields_ = [("M", ctypes.c_double), ("c", ctypes.c_double), ("F_D", ctypes.c_double),
                 ("k", ctypes.c_double), ("F_slope", ctypes.c_double), ("d", ctypes.c_double),
-                ("t", _dbl_p), ("ag", _dbl_p), ("n_points", ctypes.c_int64), ("store", ctypes.c_int64),
+                ("t", _ptr), ("ag", _ptr), ("n_points", ctypes.c_int64), ("store", ctypes.c_int64),
                 ("stop_above", ctypes.c_double)]
 
 
 class _Result(ctypes.Structure):
     """``srb_result`` of ``_ckernel.c`` (same fields, same order)."""
 
-    _fields_ = [("Ht", _dbl_p), ("Hx", _dbl_p), ("Hv", _dbl_p), ("Ha", _dbl_p),
+    _fields_ = [("Ht", _ptr), ("Hx", _ptr), ("Hv", _ptr), ("Ha", _ptr),
                 ("hcap", ctypes.c_int64), ("n_history", ctypes.c_int64),
-                ("Et", _dbl_p), ("Ek", _i64_p), ("Ex", _dbl_p), ("Ev", _dbl_p),
+                ("Et", _ptr), ("Ek", _ptr), ("Ex", _ptr), ("Ev", _ptr),
                 ("ecap", ctypes.c_int64), ("n_events", ctypes.c_int64),
                 ("peak_a", ctypes.c_double), ("t_peak_a", ctypes.c_double),
                 ("peak_x", ctypes.c_double), ("t_peak_x", ctypes.c_double),
@@ -118,7 +119,7 @@ class _Harmonic(ctypes.Structure):
     """``srb_harmonic`` of ``_ckernel_harmonic.h``: eq (16)."""
 
     _fields_ = [("A_g", ctypes.c_double), ("T_g", ctypes.c_double), ("T_0", ctypes.c_double),
-                ("row_t", _dbl_p), ("row_ag", _dbl_p), ("n_rows", ctypes.c_int64), ("h_max", ctypes.c_double)]
+                ("row_t", _ptr), ("row_ag", _ptr), ("n_rows", ctypes.c_int64), ("h_max", ctypes.c_double)]
 
 
 _c_function = None  # srb_integrate, loaded on first use
@@ -250,7 +251,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
                                               (row_t, row_ag), stop_above, h_max)
     row_t = np.ascontiguousarray(row_t, dtype=np.float64)
     row_ag = np.ascontiguousarray(row_ag, dtype=np.float64)
-    harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data_as(_dbl_p), row_ag.ctypes.data_as(_dbl_p), row_t.size,
+    harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data, row_ag.ctypes.data, row_t.size,
                          h_max)
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
                         lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size)
@@ -263,16 +264,20 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
     t = np.ascontiguousarray(t, dtype=np.float64)
     ag = np.ascontiguousarray(ag, dtype=np.float64)
     n = t.size
-    problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data_as(_dbl_p), ag.ctypes.data_as(_dbl_p),
-                       n, 1 if store else 0, stop_above)
+    problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data, ag.ctypes.data, n, 1 if store else 0, stop_above)
     hcap = 2 * max(n, n_rows) + 1024 if store else 1
     ecap = n // 4 + 4096
     while True:
-        hist = [np.empty(hcap) for _ in range(4)]
-        evs = [np.empty(ecap), np.empty(ecap, dtype=np.int64), np.empty(ecap), np.empty(ecap)]
-        res = _Result(*(a.ctypes.data_as(_dbl_p) for a in hist), hcap, 0,
-                      evs[0].ctypes.data_as(_dbl_p), evs[1].ctypes.data_as(_i64_p),
-                      evs[2].ctypes.data_as(_dbl_p), evs[3].ctypes.data_as(_dbl_p), ecap, 0)
+        # one buffer: four history columns of hcap, then four event columns of ecap (the kinds
+        # as int64 in the same 8-byte slots)
+        buf = np.empty(4 * (hcap + ecap))
+        at = buf.ctypes.data
+        hist = [buf[i * hcap:(i + 1) * hcap] for i in range(4)]
+        e0 = 4 * hcap
+        evs = [buf[e0 + i * ecap:e0 + (i + 1) * ecap] for i in range(4)]
+        evs[1] = evs[1].view(np.int64)
+        res = _Result(*(at + 8 * i * hcap for i in range(4)), hcap, 0,
+                      *(at + 8 * (e0 + i * ecap) for i in range(4)), ecap, 0)
         status = (run or _c_function)(ctypes.byref(problem), ctypes.byref(res))
         if status != STATUS_FULL:
             break

@@ -228,8 +228,9 @@ _RHO_TERMS = (0.0, 0.0, 0.0, 0.0,
 
 def _taylor_terms(rho):
     """Taylor terms for a step of rho = max(w, W) h: the first n >= 4 with rho < rho_n, that is
-    rho^n / n! < 2e-17 (``HN_MAX`` at most)."""
-    n = 4
+    rho^n / n! < 2e-17 (``HN_MAX`` at most); the scan starts at 16 where rho is not below
+    rho_15 (as ``taylor_terms``)."""
+    n = 4 if rho < _RHO_TERMS[15] else 16
     while n < HN_MAX and not rho < _RHO_TERMS[n]:
         n += 1
     return n
