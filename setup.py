@@ -13,11 +13,14 @@ import sys
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
-#: floating-point contract per compiler family (see the pragmas in _ckernel.c)
+#: floating-point contract per compiler family (see the pragmas in _ckernel.c); GCC and Clang
+#: also unroll loops and leave them scalar: the kernel's loops are 4-30 iterations long, where
+#: vector prologues cost more than they save (one exact harmonic run 0.91 -> 0.88 ms; the same
+#: bits either way, as neither changes a floating-point operation)
 FLAGS = {
     "msvc": ["/O2", "/fp:precise"],
-    "unix": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math"],
-    "mingw32": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math"],
+    "unix": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math", "-funroll-loops", "-fno-tree-vectorize"],
+    "mingw32": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math", "-funroll-loops", "-fno-tree-vectorize"],
 }
 
 FAILED = """

@@ -11,23 +11,29 @@
  * terms for the ramp and at resonance w = W; polynomial-times-sinusoid terms in the sloped range).
  * Written as sinusoids it cancels catastrophically near resonance and as w -> 0, so each
  * sub-step evaluates that same solution by its Taylor series about the sub-step's start, from
- * the recurrence x_{n+2} = (p_n - w^2 x_n) / ((n+1)(n+2)). The sub-steps (the knots t[] given
- * by the caller) are at most 1 / max(w, W) long, so the series is cut where its terms, bounded
- * by rho^n / n! with rho = max(w, W) h <= 1, fall below 2e-17 relative: no sampling of the
- * forcing, no discretization error; the resonant, flat-surface and ramp cases need no special
- * formulas.
+ * the recurrence x_{n+2} = (p_n - w^2 x_n) / ((n+1)(n+2)). A sub-step runs from the start, or
+ * from the last event, for at most h = min(h_max, 1 / max(w, W)) (the caller's knots t[], the
+ * start, the ramp end T_0 and the end, always end one), so the series is cut where its terms,
+ * bounded by rho^n / n! with rho = max(w, W) h <= 1, fall below 2e-17 relative (taylor_terms;
+ * where an event ends the sub-step at tau < h, the terms for rho = max(w, W) tau): no sampling
+ * of the forcing, no discretization error (the result does not depend on h_max beyond
+ * round-off); the resonant, flat-surface and ramp cases need no special formulas.
  *
  * Events are the first roots of smooth functions on the sub-step (velocity, |x| - d, F_D -+ H
  * with the sinusoidal holding force H = c f + F_r in stick), found by safe steps from a bound
  * L on |g''| over the sub-step: from a point where g > 0 either g stays positive for
  * (g' + sqrt(g'^2 + 2 L g)) / L, or g' < 0 keeps g monotone for |g'| / L, where one sign test
  * finds its only root; a pair of roots can never be stepped over, and steps that shrink to
- * round-off mark a grazing root. Each root is refined to round-off by safeguarded Newton.
+ * round-off mark a grazing root. |x| = d needs no stepping: up to the velocity's first zero the
+ * motion is monotone, so d - |x| has one root there or none (one sign test at the end). Each
+ * root is refined to round-off by safeguarded Newton.
  * Peaks: |x| at events and sub-step ends, |x'' + f|, |x'| and |x''| also at the interior roots
- * of their derivatives, found the same way. The work of the ground is integrated exactly
- * (a polynomial product). History rows (the caller's grid, finer than the sub-steps) are the
- * sub-step's polynomials evaluated at the row times, x'' + f from eq (10) there: keeping
- * histories changes neither the sub-steps nor any peak or event.
+ * of their derivatives, found the same way where one can exceed both ends and the running peak
+ * (an extremum within a of an end differs from it by at most L a^2 / 2: poly_peak's window
+ * test). The work of the ground is integrated exactly (a polynomial product, to the degree where
+ * its terms, below (2 rho)^m / m!, reach round-off). History rows (the caller's grid, finer than
+ * the sub-steps) are the sub-step's polynomials evaluated at the row times, x'' + f from eq (10)
+ * there: keeping histories changes neither the sub-steps nor any peak or event.
  */
 
 #define HN_MAX 26 /* Taylor terms at most (rho <= 1: 1/22! < 1e-21) */

@@ -2,9 +2,10 @@
 
 A statement-by-statement port of that file (same functions, same branch order, same
 tolerances; the algorithm is described there): within one regime the closed-form motion under
-``A(t) sin(2 pi t / T_g)`` is evaluated by its Taylor series on sub-steps at most
-``1 / max(w, 2 pi / T_g)`` long, events are first roots found by safe steps from a bound on the
-second derivative and refined to round-off. The stick/slip bookkeeping is
+``A(t) sin(2 pi t / T_g)`` is evaluated by its Taylor series on sub-steps of at most
+``min(h_max, 1 / max(w, 2 pi / T_g))`` from the start or the last event, events are first roots
+found by safe steps from a bound on the second derivative (``|x| = d`` as the one root of a
+monotone function) and refined to round-off. The stick/slip bookkeeping is
 :mod:`srbdesign.core._pykernel`'s.
 """
 

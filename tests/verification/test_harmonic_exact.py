@@ -13,12 +13,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from reference_ivp import reference_simulate
-from srbdesign.core import Harmonic, _kernel, make_bearing, simulate
+from srbdesign.core import Harmonic, _kernel, _pyharmonic, make_bearing, simulate
 from srbdesign.units import G
 
 
@@ -141,3 +143,48 @@ def test_history_rows_inside_coarse_substeps(seed):
     for name in ("peak_displacement", "peak_acceleration", "peak_velocity", "input_work", "x_end"):
         assert getattr(peaks_only, name) == getattr(new, name), name
     assert np.array_equal(peaks_only.event_t, new.event_t)
+
+
+@pytest.mark.parametrize("seed", [None, *range(6)], ids=["table1-ari", *map(str, range(6))])
+def test_substep_length_does_not_change_the_result(seed):
+    """The exact path has no step-size error: a sub-step runs at most h_max from the start or the
+    last event (issue 15, default ``harmonic_substep``: T_g/8 here), and any other h_max (T_g/13,
+    T_g/31, or the kernel's cap 1/max(w, 2 pi/T_g)) moves only where round-off falls: the same
+    event log, event times within 1e-14 of the duration (seen 1.4e-15), peaks and input work
+    within 1e-12 (seen 8.5e-14 over 1166 events on the Table 1 ARI-SRB)."""
+    if seed is None:
+        b, h = make_bearing(**TABLE1_ARI), Harmonic(0.3 * G, 1.0)
+    else:
+        b, h = random_case(seed)
+    t, ag = h.knots()
+    args = (t, ag, h.A_g, h.T_g, h.ramp_time, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
+    ref = _kernel.integrate_harmonic(*args)
+    assert ref.n_substeps == simulate(b, h, store_history=False).n_substeps  # the default h_max
+    for h_max in (h.T_g / 13, h.T_g / 31, 1e9):
+        r = _kernel.integrate_harmonic(*args, h_max=h_max)
+        assert r.n_substeps != ref.n_substeps
+        assert np.array_equal(r.event_kind, ref.event_kind)
+        assert np.abs(r.event_t - ref.event_t).max(initial=0.0) <= 1e-14 * h.duration
+        for name in ("peak_displacement", "peak_acceleration", "peak_velocity", "peak_relative_acceleration",
+                     "input_work"):
+            assert getattr(r, name) == pytest.approx(getattr(ref, name), rel=1e-12), name
+
+
+def test_taylor_term_table():
+    """The Taylor series are cut at the first n >= 4 with rho^n / n! < 2e-17 (rho = max(w, W) h),
+    read from a table of rho_n = (2e-17 n!)^(1/n): each entry meets its definition to 1e-14
+    (17 digits written, lgamma's error ~1e-15), the entries increase (which the scan relies on),
+    and the C kernel's table (_ckernel_harmonic.h, where the source is at hand) is the Python
+    kernel's, literal for literal."""
+    table = _pyharmonic._RHO_TERMS
+    assert len(table) == _pyharmonic.HN_MAX + 1
+    for n in range(4, len(table)):
+        assert n * math.log(table[n]) - math.lgamma(n + 1) == pytest.approx(math.log(2e-17), rel=1e-14)
+        assert table[n] > table[n - 1]
+    for rho, n in ((0.785, 18), (1.0, 19), (0.0, 4), (5.0, _pyharmonic.HN_MAX)):
+        assert _pyharmonic._taylor_terms(rho) == n
+    source = Path(__file__).resolve().parents[2] / "srbdesign" / "core" / "_ckernel_harmonic.h"
+    if not source.is_file():
+        pytest.skip(f"{source} not found (an installed wheel): the C table is not compared")
+    body = re.search(r"rho_terms\[HN_MAX \+ 1\] = \{([^}]*)\}", source.read_text()).group(1)
+    assert tuple(float(v) for v in body.replace("\n", " ").split(",")) == table
