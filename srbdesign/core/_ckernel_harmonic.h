@@ -11,23 +11,29 @@
  * terms for the ramp and at resonance w = W; polynomial-times-sinusoid terms in the sloped range).
  * Written as sinusoids it cancels catastrophically near resonance and as w -> 0, so each
  * sub-step evaluates that same solution by its Taylor series about the sub-step's start, from
- * the recurrence x_{n+2} = (p_n - w^2 x_n) / ((n+1)(n+2)). The sub-steps (the knots t[] given
- * by the caller) are at most 1 / max(w, W) long, so the series is cut where its terms, bounded
- * by rho^n / n! with rho = max(w, W) h <= 1, fall below 2e-17 relative: no sampling of the
- * forcing, no discretization error; the resonant, flat-surface and ramp cases need no special
- * formulas.
+ * the recurrence x_{n+2} = (p_n - w^2 x_n) / ((n+1)(n+2)). A sub-step runs from the start, or
+ * from the last event, for at most h = min(h_max, 1 / max(w, W)) (the caller's knots t[], the
+ * start, the ramp end T_0 and the end, always end one), so the series is cut where its terms,
+ * bounded by rho^n / n! with rho = max(w, W) h <= 1, fall below 2e-17 relative (taylor_terms;
+ * where an event ends the sub-step at tau < h, the terms for rho = max(w, W) tau): no sampling
+ * of the forcing, no discretization error (the result does not depend on h_max beyond
+ * round-off); the resonant, flat-surface and ramp cases need no special formulas.
  *
  * Events are the first roots of smooth functions on the sub-step (velocity, |x| - d, F_D -+ H
  * with the sinusoidal holding force H = c f + F_r in stick), found by safe steps from a bound
  * L on |g''| over the sub-step: from a point where g > 0 either g stays positive for
  * (g' + sqrt(g'^2 + 2 L g)) / L, or g' < 0 keeps g monotone for |g'| / L, where one sign test
  * finds its only root; a pair of roots can never be stepped over, and steps that shrink to
- * round-off mark a grazing root. Each root is refined to round-off by safeguarded Newton.
+ * round-off mark a grazing root. |x| = d needs no stepping: up to the velocity's first zero the
+ * motion is monotone, so d - |x| has one root there or none (one sign test at the end). Each
+ * root is refined to round-off by safeguarded Newton.
  * Peaks: |x| at events and sub-step ends, |x'' + f|, |x'| and |x''| also at the interior roots
- * of their derivatives, found the same way. The work of the ground is integrated exactly
- * (a polynomial product). History rows (the caller's grid, finer than the sub-steps) are the
- * sub-step's polynomials evaluated at the row times, x'' + f from eq (10) there: keeping
- * histories changes neither the sub-steps nor any peak or event.
+ * of their derivatives, found the same way where one can exceed both ends and the running peak
+ * (an extremum within a of an end differs from it by at most L a^2 / 2: poly_peak's window
+ * test). The work of the ground is integrated exactly (a polynomial product, to the degree where
+ * its terms, below (2 rho)^m / m!, reach round-off). History rows (the caller's grid, finer than
+ * the sub-steps) are the sub-step's polynomials evaluated at the row times, x'' + f from eq (10)
+ * there: keeping histories changes neither the sub-steps nor any peak or event.
  */
 
 #define HN_MAX 26 /* Taylor terms at most (rho <= 1: 1/22! < 1e-21) */
@@ -91,6 +97,7 @@ typedef struct {
     const double *row_t;   /* history grid [s], increasing, from t[0] (read when store) */
     const double *row_ag;  /* eq (16) at row_t [m/s^2] */
     int64_t n_rows;
+    double h_max;          /* longest sub-step [s] (capped at 1 / max(w, 2 pi / T_g)) */
 } srb_harmonic;
 
 /* The history rows still to be written: row_t[j], row_t[j + 1], ... */
@@ -264,14 +271,33 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
     return -1.0;
 }
 
-/* max |q| over the interior extrema of q on (0, hi) (roots of q'), when it can exceed *peak:
- * *peak and *t_peak (time tc + tau) are updated. */
+/* First root of g on (0, hi] where g is non-increasing (g(0) >= 0): none (-1) where g(hi) > 0,
+ * else the one root, refined in the bracket [0, hi]. */
+static double poly_monotone_root(const double *g, int n, double hi)
+{
+    double dgk[HN_MAX + 2];
+    for (int k = 1; k < n; k++)
+        dgk[k] = kd[k] * g[k];
+    double db, gb = poly_and_slope(g, dgk, n, hi, &db);
+    if (gb > 0.0)
+        return -1.0;
+    return poly_refine(g, dgk, n, 0.0, hi, py_max(g[0], 0.0), gb, db);
+}
+
+/* max |q| over the interior extrema of q on (0, hi) (roots of q'), when it can exceed *peak
+ * and both ends (which the caller notes as peaks too): *peak and *t_peak (time tc + tau) are
+ * updated. */
 static void poly_peak(const double *q, int n, double hi, double q_end, double tc, double *peak,
                       double *t_peak, double L)
 {
-    /* at an interior extremum tm (q'(tm) = 0) |q(tm)| <= |q(end)| + max|q''| (distance)^2 / 2,
-     * so |q| <= max(|q(0)|, |q(hi)|) + L hi^2 / 8 with L = curv_bound(q, n, hi) >= max|q''| */
-    if (py_max(fabs(q[0]), fabs(q_end)) + 0.125 * L * hi * hi <= *peak || n < 3)
+    /* at an interior extremum tm (q'(tm) = 0) |q(tm)| <= |q(0)| + L tm^2 / 2 and
+     * |q(tm)| <= |q(hi)| + L (hi - tm)^2 / 2 with L = curv_bound(q, n, hi) >= max|q''|: one
+     * above P = max(*peak, |q(0)|, |q(hi)|) lies in (a0, hi - b0), a0 = sqrt(2 (P - |q(0)|) / L),
+     * b0 = sqrt(2 (P - |q(hi)|) / L), so there is none where a0 + b0 >= hi */
+    if (n < 3 || !(L > 0.0))
+        return;
+    double P = py_max(*peak, py_max(fabs(q[0]), fabs(q_end)));
+    if (sqrt(2.0 * (P - fabs(q[0])) / L) + sqrt(2.0 * (P - fabs(q_end)) / L) >= hi)
         return;
     double dq[HN_MAX + 2];
     for (int k = 0; k + 1 < n; k++)
@@ -294,9 +320,37 @@ static void poly_peak(const double *q, int n, double hi, double q_end, double tc
     }
 }
 
-/* Taylor coefficients of eq (16) about tc, enough of them for rho = max(w, W) hr. */
-static int harmonic_coeffs(const srb_harmonic *hm, double ti, double tc, double hr, double w,
-                           double *F)
+/* rho_n = (2e-17 n!)^(1/n) (to 17 digits, n >= 4): rho^n / n! < 2e-17 for rho < rho_n */
+static const double rho_terms[HN_MAX + 1] = {
+    0.0, 0.0, 0.0, 0.0, 0.00014801656089845705, 0.0011913578981670916, 0.0049324241486609402,
+    0.013910780714804479, 0.03078355801572517, 0.05785092887164149, 0.096845468146142934,
+    0.14891072359220596, 0.21467455927994268, 0.29435405568156881, 0.38785926282834514,
+    0.49488236006138392, 0.61496882354020539, 0.74757170201143553, 0.89209170444118178,
+    1.0479060512750956, 1.2143887369312413, 1.3909243797689896, 1.5769173656387399,
+    1.7717975850014432, 1.9750237361287328, 2.1860849127779164, 2.4045010020791058
+};
+
+/* Taylor terms for a step of rho = max(w, W) h: the first n >= 4 with rho < rho_n, that is
+ * rho^n / n! < 2e-17 (HN_MAX at most). rho_n increases with n: the scan starts at 16 where
+ * rho is not below rho_15 (most sub-steps). */
+static inline int taylor_terms(double rho)
+{
+    int n = (rho < rho_terms[15]) ? 4 : 16;
+    while (n < HN_MAX && !(rho < rho_terms[n]))
+        n++;
+    return n;
+}
+
+/* Terms of a product of two such series (rho2 = 2 rho): taylor_terms, at most np (all of
+ * them where rho2 is beyond the table) */
+static inline int product_terms(double rho2, int np)
+{
+    int m = (rho2 < rho_terms[HN_MAX - 1]) ? taylor_terms(rho2) : np;
+    return (m < np) ? m : np;
+}
+
+/* The first n Taylor coefficients of eq (16) about tc (ti: the knot the sub-step follows). */
+static void harmonic_coeffs(const srb_harmonic *hm, double ti, double tc, int n, double *F)
 {
     double W = 2.0 * 3.14159265358979323846 / hm->T_g;
     int ramp = hm->T_0 > 0.0 && ti < hm->T_0;
@@ -305,20 +359,13 @@ static int harmonic_coeffs(const srb_harmonic *hm, double ti, double tc, double 
     double ph = W * tc;
     double S = sin(ph), C = cos(ph);
     double cyc[4] = {S, C, -S, -C};
-    double rho = py_max(w, W) * hr, term = 1.0;
-    int n = 0;
     double sprev = 0.0, sn = 1.0; /* W^k / k! */
-    while (n < HN_MAX) {
-        double sk = sn * cyc[n & 3];
-        F[n] = base * sk + beta * sprev;
+    for (int k = 0; k < n; k++) {
+        double sk = sn * cyc[k & 3];
+        F[k] = base * sk + beta * sprev;
         sprev = sk;
-        sn *= W * inv1[n];
-        term *= rho * inv1[n];
-        n += 1;
-        if (n >= 4 && term < 2e-17)
-            break;
+        sn *= W * inv1[k];
     }
-    return n;
 }
 
 /* Stick with the sinusoidal holding force H = c f + F_r: breakaway at the first |H| = F_D. */
@@ -406,7 +453,8 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     double tau_v = poly_first_root(g, nx - 1 - lead, 0.0, hr);
     if (tau_v == 0.0)
         tau_v = -1.0;
-    /* arc/slope boundary: d - s x (arc range) or zone x - d (moving back towards the arc) */
+    /* arc/slope boundary: d - s x (arc range) or zone x - d (moving back towards the arc),
+     * non-increasing until the velocity's first zero (s x' >= 0 there) */
     double tau_b = -1.0;
     if (s->zone == 0 || s->mode == -s->zone) {
         double sg = (s->zone == 0) ? -sd : (double)s->zone;
@@ -414,7 +462,7 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
             g[k] = sg * X[k];
         g[0] = (s->zone == 0) ? p->d - sd * X[0] : (double)s->zone * X[0] - p->d;
         double hb = (tau_v >= 0.0) ? tau_v : hr;
-        tau_b = poly_first_root(g, nx, 0.0, hb);
+        tau_b = poly_monotone_root(g, nx, hb);
     }
     double tau = hr;
     e->kind = END_NONE;
@@ -424,6 +472,13 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     } else if (tau_v >= 0.0) {
         tau = tau_v;
         e->kind = END_VELOCITY_ZERO;
+    }
+    /* from here on only [0, tau] counts: the terms that reach round-off there (an event ends
+     * the sub-step early: fewer) */
+    if (tau < hr) {
+        int nt = taylor_terms(q->wr * tau);
+        n = (nt < n) ? nt : n;
+        nx = n + 2;
     }
     /* x, x', x'' and x'' + f at tau: four Horner chains in one loop (the shorter ones padded
      * with leading zeros, which leave them exactly as poly_at would make them) */
@@ -450,26 +505,32 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     double unused = 0.0;
     poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, Lv);
     poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, Lr);
-    /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly */
+    /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly, to the
+     * degree mp that reaches round-off: terms below rho^i / i! and rho^j / j! (rho = wr tau)
+     * give products below (2 rho)^m / m! in degree m */
     double P[2 * HN_MAX + 4];
-    int np = n + nx - 2;
-    for (int m = 0; m < np; m++)
+    int nv = nx - 1;
+    int mp = product_terms(2.0 * q->wr * tau, n + nv - 1);
+    for (int m = 0; m < mp; m++)
         P[m] = 0.0;
-    /* rows i and i + 1 in one pass, each P_m still summed in increasing i (the same bits as
+    /* rows i and i + 1 in one pass (row i's degrees up to mp - 1, so row i + 1 has one term
+     * fewer where mp cuts it), each P_m still summed in increasing i (the same bits as
      * _pyharmonic's row by row) */
-    int nv = nx - 1, i = 0;
-    for (; i + 1 < n; i += 2) {
+    int i = 0;
+    for (; i + 1 < n && i + 1 < mp; i += 2) {
+        int len = (mp - i < nv) ? mp - i : nv;
         double a = F[i], b = F[i + 1];
         P[i] += a * V[0];
-        for (int j = 1; j < nv; j++)
+        for (int j = 1; j < len; j++)
             P[i + j] = (P[i + j] + a * V[j]) + b * V[j - 1];
-        P[i + nv] += b * V[nv - 1];
+        if (i + nv < mp)
+            P[i + nv] += b * V[nv - 1];
     }
-    for (; i < n; i++)
-        for (int j = 0; j < nv; j++)
+    for (; i < n && i < mp; i++)
+        for (int j = 0; j < nv && i + j < mp; j++)
             P[i + j] += F[i] * V[j];
     double I = 0.0;
-    for (int m = np - 1; m >= 0; m--)
+    for (int m = mp - 1; m >= 0; m--)
         I = I * tau + P[m] * inv1[m];
     I *= tau;
     r->W_in -= p->c * I;
@@ -479,37 +540,51 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
 }
 
 /*
- * Integrate p under eq (16) from rest at t[0]: t[] are the knots (sub-step ends, the ramp end
- * T_0 among them), ag[] eq (16) there. With p->store, history rows are kept at the times
- * hm->row_t (each evaluated inside the sub-step that covers it) and at events. Returns as
- * srb_integrate (p->stop_above included).
+ * Integrate p under eq (16) from rest at t[0]: t[] are the knots every sub-step ends at (the
+ * ramp end T_0 and the last time among them), ag[] eq (16) there. Between knots a sub-step runs
+ * from the start or the last event for at most h = min(hm->h_max, 1 / max(w, W)): an event
+ * starts a full sub-step rather than the rest of a fixed one. With p->store, history rows are
+ * kept at the times hm->row_t (each evaluated inside the sub-step that covers it) and at
+ * events. Returns as srb_integrate (p->stop_above included).
  */
 SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *hm, srb_result *r)
 {
     const double *t = p->t, *ag = p->ag;
     int64_t n = p->n_points - 1;
     double w = sqrt(p->k / p->M), w2 = w * w;
+    double W = 2.0 * 3.14159265358979323846 / hm->T_g;
+    double h_cap = 1.0 / py_max(w, W);
+    double h_max = (hm->h_max > 0.0 && hm->h_max < h_cap) ? hm->h_max : h_cap;
     state s = {0.0, 0.0, 0, 0, t[0]};
     start_result(p, r);
     int status = STATUS_OK;
     double F[HN_MAX + 2];
     row_cursor rc = {hm->row_t, hm->row_ag, p->store ? hm->n_rows : 0, 0};
     for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
-        double ti = t[i];
+        double ti = t[i], tk = t[i + 1];
         substep q;
-        q.te = t[i + 1];
-        q.ag_end = ag[i + 1];
         s.tc = ti;
-        int64_t guard = 0;
-        while (s.tc < q.te) {
+        double nominal = (tk - ti) / h_max; /* sub-steps without events */
+        int64_t guard = 0, guard_max = 100000 + (int64_t)py_min(2.0 * nominal, 1e15);
+        while (s.tc < tk) {
             guard += 1;
             r->n_steps += 1;
-            if (guard > 100000) {
+            if (guard > guard_max) {
                 status = STATUS_STALLED;
                 break;
             }
+            /* f at a sub-step end only serves a stick step that ends there */
+            if (tk - s.tc > h_max) {
+                q.te = s.tc + h_max;
+                q.ag_end = (s.mode == 0) ? harmonic_f(hm, q.te) : 0.0;
+            } else {
+                q.te = tk;
+                q.ag_end = ag[i + 1];
+            }
             q.hr = q.te - s.tc;
-            int nf = harmonic_coeffs(hm, ti, s.tc, q.hr, (s.mode != 0 && s.zone == 0) ? w : 0.0, F);
+            q.wr = py_max((s.mode != 0 && s.zone == 0) ? w : 0.0, W);
+            int nf = taylor_terms(q.wr * q.hr);
+            harmonic_coeffs(hm, ti, s.tc, nf, F);
             q.f0 = F[0];
             q.f1 = F[1];
             q.Fr = restoring(p, &s);

@@ -2,9 +2,10 @@
 
 A statement-by-statement port of that file (same functions, same branch order, same
 tolerances; the algorithm is described there): within one regime the closed-form motion under
-``A(t) sin(2 pi t / T_g)`` is evaluated by its Taylor series on sub-steps at most
-``1 / max(w, 2 pi / T_g)`` long, events are first roots found by safe steps from a bound on the
-second derivative and refined to round-off. The stick/slip bookkeeping is
+``A(t) sin(2 pi t / T_g)`` is evaluated by its Taylor series on sub-steps of at most
+``min(h_max, 1 / max(w, 2 pi / T_g))`` from the start or the last event, events are first roots
+found by safe steps from a bound on the second derivative (``|x| = d`` as the one root of a
+monotone function) and refined to round-off. The stick/slip bookkeeping is
 :mod:`srbdesign.core._pykernel`'s.
 """
 
@@ -28,6 +29,7 @@ from srbdesign.core._pykernel import (
     _slip_restart,
     _snap,
 )
+from srbdesign.core.excitation import harmonic_substep
 
 HN_MAX = 26
 _TWO_PI = 2.0 * 3.14159265358979323846
@@ -179,10 +181,23 @@ def _poly_first_root(g, n, lo, hi):
     return -1.0
 
 
+def _poly_monotone_root(g, n, hi):
+    """First root of g on (0, hi] where g is non-increasing (g(0) >= 0): none (-1) where
+    g(hi) > 0, else the one root, refined in the bracket [0, hi]."""
+    gb = _poly_at(g, n, hi)
+    if gb > 0.0:
+        return -1.0
+    return _poly_refine(g, n, 0.0, hi, max(g[0], 0.0), gb, _dpoly_at(g, n, hi))
+
+
 def _poly_peak(q, n, hi, q_end, tc, peak, t_peak):
-    """``(peak, t_peak)`` updated with max |q| over the interior extrema of q on (0, hi)."""
+    """``(peak, t_peak)`` updated with max |q| over the interior extrema of q on (0, hi) where
+    one can exceed the peak and both ends (the window test of ``poly_peak``)."""
     L = _curv_bound(q, n, hi)
-    if max(abs(q[0]), abs(q_end)) + 0.125 * L * hi * hi <= peak or n < 3:
+    if n < 3 or not L > 0.0:
+        return peak, t_peak
+    P = max(peak, max(abs(q[0]), abs(q_end)))
+    if _sqrt(2.0 * (P - abs(q[0])) / L) + _sqrt(2.0 * (P - abs(q_end)) / L) >= hi:
         return peak, t_peak
     dq = [float(k + 1) * q[k + 1] for k in range(n - 1)]
     lo = 0.0
@@ -202,8 +217,35 @@ def _poly_peak(q, n, hi, q_end, tc, peak, t_peak):
     return peak, t_peak
 
 
-def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, hr, w):
-    """Taylor coefficients of eq (16) about ``tc``, enough for rho = max(w, W) hr."""
+#: rho_n = (2e-17 n!)^(1/n) (to 17 digits, n >= 4), as rho_terms in _ckernel_harmonic.h
+_RHO_TERMS = (0.0, 0.0, 0.0, 0.0,
+              0.00014801656089845705, 0.0011913578981670916, 0.0049324241486609402, 0.013910780714804479,
+              0.03078355801572517, 0.05785092887164149, 0.096845468146142934, 0.14891072359220596,
+              0.21467455927994268, 0.29435405568156881, 0.38785926282834514, 0.49488236006138392,
+              0.61496882354020539, 0.74757170201143553, 0.89209170444118178, 1.0479060512750956,
+              1.2143887369312413, 1.3909243797689896, 1.5769173656387399, 1.7717975850014432,
+              1.9750237361287328, 2.1860849127779164, 2.4045010020791058)
+
+
+def _taylor_terms(rho):
+    """Taylor terms for a step of rho = max(w, W) h: the first n >= 4 with rho < rho_n, that is
+    rho^n / n! < 2e-17 (``HN_MAX`` at most); the scan starts at 16 where rho is not below
+    rho_15 (as ``taylor_terms``)."""
+    n = 4 if rho < _RHO_TERMS[15] else 16
+    while n < HN_MAX and not rho < _RHO_TERMS[n]:
+        n += 1
+    return n
+
+
+def _product_terms(rho2, np_):
+    """Terms of a product of two such series (``rho2`` = 2 rho): :func:`_taylor_terms`, at most
+    ``np_`` (all of them where rho2 is beyond the table)."""
+    m = _taylor_terms(rho2) if rho2 < _RHO_TERMS[HN_MAX - 1] else np_
+    return min(m, np_)
+
+
+def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, n):
+    """The first ``n`` Taylor coefficients of eq (16) about ``tc`` (``ti``: the knot before)."""
     W = _TWO_PI / T_g
     ramp = T_0 > 0.0 and ti < T_0
     beta = A_g / T_0 if ramp else 0.0
@@ -211,19 +253,13 @@ def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, hr, w):
     ph = W * tc
     S, C = _sin(ph), _cos(ph)
     cyc = (S, C, -S, -C)
-    rho, term = max(w, W) * hr, 1.0
     F = []
     sprev, sn = 0.0, 1.0
-    n = 0
-    while n < HN_MAX:
-        sk = sn * cyc[n & 3]
+    for k in range(n):
+        sk = sn * cyc[k & 3]
         F.append(base * sk + beta * sprev)
         sprev = sk
-        sn *= W * _INV1[n]
-        term *= rho * _INV1[n]
-        n += 1
-        if n >= 4 and term < 2e-17:
-            break
+        sn *= W * _INV1[k]
     return F
 
 
@@ -258,8 +294,9 @@ def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, rows):
     return out
 
 
-def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r, rows):
-    """Slip: the Taylor series of the closed-form motion; returns as :func:`_harmonic_stick`."""
+def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
+    """Slip: the Taylor series of the closed-form motion (``wr`` = max(w, W), the rate of its
+    terms); returns as :func:`_harmonic_stick`."""
     n = len(F)
     sd = float(mode)
     cm = p.c / p.M
@@ -287,12 +324,16 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r, rows):
         sg = -sd if zone == 0 else float(zone)
         g = [sg * c for c in X]
         g[0] = p.d - sd * X[0] if zone == 0 else float(zone) * X[0] - p.d
-        tau_b = _poly_first_root(g, nx, 0.0, tau_v if tau_v >= 0.0 else hr)
+        tau_b = _poly_monotone_root(g, nx, tau_v if tau_v >= 0.0 else hr)  # monotone up to tau_v
     tau, kind = hr, END_NONE
     if tau_b >= 0.0:
         tau, kind = tau_b, END_BOUNDARY
     elif tau_v >= 0.0:
         tau, kind = tau_v, END_VELOCITY_ZERO
+    # from here on only [0, tau] counts: the terms that reach round-off there
+    if tau < hr:
+        n = min(_taylor_terms(wr * tau), n)
+        nx = n + 2
     xn = _poly_at(X, nx, tau)
     vn = _poly_at(V, nx - 1, tau)
     r_left = _poly_at(Rl, nx - 2, tau)
@@ -300,13 +341,16 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r, rows):
     r.peak_a, r.t_peak_a = _poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
     r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
     r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
-    # work of the ground: -c int f x' dtau, a polynomial product integrated exactly
-    P = [0.0] * (n + nx - 2)
-    for i in range(n):
-        for j in range(nx - 1):
+    # work of the ground: -c int f x' dtau, a polynomial product integrated exactly, to the
+    # degree that reaches round-off (as _ckernel_harmonic.h)
+    nv = nx - 1
+    mp = _product_terms(2.0 * wr * tau, n + nv - 1)
+    P = [0.0] * mp
+    for i in range(min(n, mp)):
+        for j in range(min(nv, mp - i)):
             P[i + j] += F[i] * V[j]
     I = 0.0  # the integral
-    for m in range(n + nx - 3, -1, -1):
+    for m in range(mp - 1, -1, -1):
         I = I * tau + P[m] * _INV1[m]
     I *= tau
     r.W_in -= p.c * I
@@ -317,14 +361,19 @@ def _harmonic_slip(p, w2, F, hr, te, x, v, mode, zone, tc, r, rows):
 
 
 def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, rows=None,
-                       stop_above=0.0) -> KernelResult:
-    """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots)."""
+                       stop_above=0.0, h_max=None) -> KernelResult:
+    """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots,
+    ``h_max`` :func:`~srbdesign.core.excitation.harmonic_substep`)."""
     p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
     A_g, T_g, T_0 = float(A_g), float(T_g), float(T_0)
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
     w = _sqrt(p.k / p.M)
     w2 = w * w
+    W = 2.0 * 3.14159265358979323846 / T_g
+    h_cap = 1.0 / max(w, W)
+    h_max = harmonic_substep(T_g, w) if h_max is None else float(h_max)
+    h_max = h_max if 0.0 < h_max < h_cap else h_cap
     r = _Result(t[0], ag[0])
     rows = (t, ag) if rows is None else rows
     row_t = np.asarray(rows[0], dtype=np.float64)
@@ -336,17 +385,25 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
     status = STATUS_OK
     n_steps = 0
     for i in range(len(t) - 1):
-        ti, te, ag_end = t[i], t[i + 1], ag[i + 1]
+        ti, tk = t[i], t[i + 1]
         tc = ti
         guard = 0
-        while tc < te:
+        guard_max = 100000 + int(min(2.0 * ((tk - ti) / h_max), 1e15))
+        while tc < tk:
             guard += 1
             n_steps += 1
-            if guard > 100000:
+            if guard > guard_max:
                 status = STATUS_STALLED
                 break
+            # f at a sub-step end only serves a stick step that ends there
+            if tk - tc > h_max:
+                te = tc + h_max
+                ag_end = _harmonic_f(A_g, T_g, T_0, te) if mode == 0 else 0.0
+            else:
+                te, ag_end = tk, ag[i + 1]
             hr = te - tc
-            F = _harmonic_coeffs(A_g, T_g, T_0, ti, tc, hr, w if (mode != 0 and zone == 0) else 0.0)
+            wr = max(w if (mode != 0 and zone == 0) else 0.0, W)
+            F = _harmonic_coeffs(A_g, T_g, T_0, ti, tc, _taylor_terms(wr * hr))
             f0, f1 = F[0], F[1]
             Fr = p.k * x if zone == 0 else p.F_slope * zone
             if mode == 0:
@@ -360,7 +417,7 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
                     kind, tn, xn, vn, a_left, r_left, snew = _overshoot(p, f0, Fr, mode, x, tc)
                 else:
                     kind, tn, xn, vn, a_left, r_left, snew = _harmonic_slip(
-                        p, w2 if zone == 0 else 0.0, F, hr, te, x, v, mode, zone, tc, r, cursor)
+                        p, w2 if zone == 0 else 0.0, wr, F, hr, te, x, v, mode, zone, tc, r, cursor)
             # a row at the end of the sub-step at an event, or where the grid has one
             on_row = bool(cursor.j < cursor.n and cursor.t[cursor.j] == min(tn, te))
             cursor.j += on_row
