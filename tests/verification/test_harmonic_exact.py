@@ -44,15 +44,21 @@ def rel_diff(r, s):
 def test_sampled_path_converges_to_the_exact_one(seed):
     """The difference falls 4x per doubling of the sampling (second order; checked 3200 -> 25600)
     and at 25,600 samples a cycle is below (W h)^2 = 6e-8 (seen: at most 2e-8, 0.3 (W h)^2).
-    The issue hoped for 1e-10 there: that is below the sampled path's own O(h^2) error."""
+    The issue hoped for 1e-10 there: that is below the sampled path's own O(h^2) error. Its
+    limit is the exact path, though: Richardson's extrapolation of the peak displacement,
+    (4 x(25600) - x(12800)) / 3, cancels the h^2 term and agrees with the exact path to 1e-11
+    (seen at most 5.3e-13 over these 8 bearings, 3 of them frictionless; the peak acceleration,
+    reached at the kinks of stick-slip, does not converge smoothly enough for that)."""
     b, h = random_case(seed)
     exact = simulate(b, h, store_history=False)
-    diffs = [rel_diff(exact, simulate(b, dataclasses.replace(h, exact=False, samples_per_cycle=n),
-                                      store_history=False))
-             for n in (3200, 6400, 12800, 25600)]
+    sampled = {n: simulate(b, dataclasses.replace(h, exact=False, samples_per_cycle=n), store_history=False)
+               for n in (3200, 6400, 12800, 25600)}
+    diffs = [rel_diff(exact, r) for r in sampled.values()]
     for coarse, fine in zip(diffs, diffs[1:]):
         assert 3.0 < coarse / fine < 5.0, diffs
     assert diffs[-1] < (2 * math.pi / 25600) ** 2, diffs
+    limit = (4.0 * sampled[25600].peak_displacement - sampled[12800].peak_displacement) / 3.0
+    assert limit == pytest.approx(exact.peak_displacement, rel=1e-11)
 
 
 @pytest.mark.parametrize("seed", range(8))
