@@ -293,7 +293,9 @@ static void poly_peak(const double *q, int n, double hi, double q_end, double tc
     /* at an interior extremum tm (q'(tm) = 0) |q(tm)| <= |q(0)| + L tm^2 / 2 and
      * |q(tm)| <= |q(hi)| + L (hi - tm)^2 / 2 with L = curv_bound(q, n, hi) >= max|q''|: one
      * above P = max(*peak, |q(0)|, |q(hi)|) lies in (a0, hi - b0), a0 = sqrt(2 (P - |q(0)|) / L),
-     * b0 = sqrt(2 (P - |q(hi)|) / L), so there is none where a0 + b0 >= hi */
+     * b0 = sqrt(2 (P - |q(hi)|) / L), so there is none where a0 + b0 >= hi. (The ends are noted
+     * by the caller as the same values to round-off: the series at 0 and hi against the state
+     * and eq (16) there.) */
     if (n < 3 || !(L > 0.0))
         return;
     double P = py_max(*peak, py_max(fabs(q[0]), fabs(q_end)));
@@ -454,7 +456,10 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     if (tau_v == 0.0)
         tau_v = -1.0;
     /* arc/slope boundary: d - s x (arc range) or zone x - d (moving back towards the arc),
-     * non-increasing until the velocity's first zero (s x' >= 0 there) */
+     * non-increasing until the velocity's first zero (s x' >= 0 there). (The first root is
+     * never 0: g(0) > 0 above, from s v > 0, the clamp of X[2] at breakaway or slip_restart's
+     * jerk test; and g(0) > 0 for the boundary too, since slip_restart changes the range first
+     * where s x >= d or zone x <= d.) */
     double tau_b = -1.0;
     if (s->zone == 0 || s->mode == -s->zone) {
         double sg = (s->zone == 0) ? -sd : (double)s->zone;

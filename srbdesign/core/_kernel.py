@@ -234,7 +234,8 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     :func:`~srbdesign.core.excitation.harmonic_substep`; never more than ``1/max(w, 2 pi/T_g)``).
     With ``store`` histories are kept at the times ``rows[0]`` [s] (increasing, from ``t[0]``;
     ``rows[1]`` eq (16) there [m/s^2]), each evaluated inside the sub-step that covers it, and
-    at events; ``rows`` defaults to the knots. The other parameters (``stop_above`` too) as for
+    at events; ``rows`` defaults to the knots (then only they and the events are rows; pass
+    :meth:`Harmonic.samples` for a grid). The other parameters (``stop_above`` too) as for
     :func:`integrate`."""
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
@@ -254,19 +255,22 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data, row_ag.ctypes.data, row_t.size,
                          h_max)
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
-                        lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size)
+                        lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size,
+                        int(min((t[-1] - t[0]) / h_max, 1e6)) if h_max > 0.0 else 0)
 
 
-def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0) -> KernelResult:
+def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0,
+                 n_steps=0) -> KernelResult:
     """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
     output arrays while one fills up (``n_rows`` history rows expected besides those at ``t``
-    and at events)."""
+    and at events; ``n_steps`` sub-steps expected besides those at ``t``, which bound the events
+    a run can have in all but contrived cases, so that a long run fits the first time)."""
     t = np.ascontiguousarray(t, dtype=np.float64)
     ag = np.ascontiguousarray(ag, dtype=np.float64)
     n = t.size
     problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data, ag.ctypes.data, n, 1 if store else 0, stop_above)
     hcap = 2 * max(n, n_rows) + 1024 if store else 1
-    ecap = n // 4 + 4096
+    ecap = max(n // 4, n_steps) + 4096
     while True:
         # one buffer: four history columns of hcap, then four event columns of ecap (the kinds
         # as int64 in the same 8-byte slots)

@@ -153,7 +153,8 @@ def _harmonic(opts: SizeOptions) -> Harmonic:
         raise ParameterError("--duration", exc.duration,
                              f"at least the ramp time T_0 = {exc.ramp_time:g} s plus 3 periods, so that "
                              "the harmonic check reaches its full amplitude A_g (eq 16)")
-    # every run of the beta search integrates duration / T_g cycles of samples_per_cycle steps;
+    # every run of the beta search counts as duration / T_g cycles of samples_per_cycle steps (the
+    # sampled path's work; the exact one takes ~10 sub-steps a cycle, ~5x less time: conservative);
     # at most (beta_max / scan_step + 1) scan runs and ~log2(scan_step / beta_tol) bisections a case
     scan = count_range(0.0, opts.get("beta_max"), opts.get("scan_step"))
     bisect = max(0.0, math.log2(max(opts.get("scan_step") / opts.get("beta_tol"), 1.0))) + 1

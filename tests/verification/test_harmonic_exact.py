@@ -194,3 +194,20 @@ def test_taylor_term_table():
         pytest.skip(f"{source} not found (an installed wheel): the C table is not compared")
     body = re.search(r"rho_terms\[HN_MAX \+ 1\] = \{([^}]*)\}", source.read_text()).group(1)
     assert tuple(float(v) for v in body.replace("\n", " ").split(",")) == table
+
+
+def test_long_run_fits_its_event_buffer_at_once(monkeypatch):
+    """The C kernel's output arrays are sized before the call and the run is repeated with larger
+    ones only when one fills up: since sub-steps end at events (issue 15), the expected sub-step
+    count (duration / h_max) sizes the event arrays. 2000 cycles of the Table 1 ARI-SRB at 0.3 g
+    (~12,000 events, three times the fixed 4096 of before) take one pass."""
+    if _kernel.c_kernel_error() is not None:
+        pytest.skip(_kernel.c_kernel_error())
+    h = Harmonic(0.3 * G, 1.0, 25.0, 2000.0)
+    simulate(make_bearing(**TABLE1_ARI), Harmonic(0.3 * G, 1.0, 1.0, 2.0))  # load the kernel
+    calls = []
+    real = _kernel._c_harmonic
+    monkeypatch.setattr(_kernel, "_c_harmonic", lambda *a: calls.append(1) or real(*a))
+    r = simulate(make_bearing(**TABLE1_ARI), h, store_history=False)
+    assert r.event_t.size > 2 * 4096
+    assert len(calls) == 1
