@@ -13,15 +13,18 @@ import sys
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
-#: floating-point contract per compiler family (see the pragmas in _ckernel.c); GCC and Clang
-#: also unroll loops and leave them scalar: the kernel's loops are 4-30 iterations long, where
-#: vector prologues cost more than they save (one exact harmonic run 0.91 -> 0.88 ms; the same
-#: bits either way, as neither changes a floating-point operation)
+#: floating-point contract per compiler family (see the pragmas in _ckernel.c)
 FLAGS = {
     "msvc": ["/O2", "/fp:precise"],
-    "unix": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math", "-funroll-loops", "-fno-tree-vectorize"],
-    "mingw32": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math", "-funroll-loops", "-fno-tree-vectorize"],
+    "unix": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math"],
+    "mingw32": ["-O3", "-std=c99", "-ffp-contract=off", "-fno-fast-math"],
 }
+#: speed only (GCC and Clang): unrolled, scalar loops. The kernel's loops are 4-30 iterations
+#: long, where vector prologues cost more than they save (one exact harmonic run 0.91 -> 0.88
+#: ms); neither changes a floating-point operation, so the bits are the same. A compiler that
+#: refuses them builds without them.
+SPEED_FLAGS = {"unix": ["-funroll-loops", "-fno-tree-vectorize"],
+               "mingw32": ["-funroll-loops", "-fno-tree-vectorize"]}
 
 FAILED = """
 *** srbdesign: the C kernel could not be built ({error}).
@@ -35,11 +38,17 @@ class OptionalBuildExt(build_ext):
     """build_ext with per-compiler flags that never fails the install."""
 
     def build_extension(self, ext):
-        ext.extra_compile_args = FLAGS.get(self.compiler.compiler_type, [])
-        try:
-            super().build_extension(ext)
-        except Exception as exc:  # any compiler or linker failure: fall back, loudly
-            print(FAILED.format(error=f"{type(exc).__name__}: {exc}"), file=sys.stderr)
+        kind = self.compiler.compiler_type
+        contract = FLAGS.get(kind, [])
+        attempts = [contract + SPEED_FLAGS[kind], contract] if kind in SPEED_FLAGS else [contract]
+        for i, flags in enumerate(attempts):
+            ext.extra_compile_args = flags
+            try:
+                super().build_extension(ext)
+                return
+            except Exception as exc:  # any compiler or linker failure: without the speed flags,
+                if i + 1 == len(attempts):  # then fall back to the Python kernel, loudly
+                    print(FAILED.format(error=f"{type(exc).__name__}: {exc}"), file=sys.stderr)
 
     def run(self):
         try:
