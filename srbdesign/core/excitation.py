@@ -131,12 +131,11 @@ def harmonic_substep(T_g: float, w: float) -> float:
 
 @lru_cache(maxsize=16)
 def _harmonic_knots(h: Harmonic) -> tuple[np.ndarray, np.ndarray]:
-    # the start, the ramp end T_0 and the end, with eq (16) there as the history grid has it
-    t, a = h.samples()
-    keep = np.zeros(t.size, dtype=bool)
-    keep[0] = keep[-1] = True
-    keep[t == h.ramp_time] = True
-    t, a = t[keep], a[keep]
+    # the start, the ramp end T_0 (where the grid of samples() has it: inside the run) and the
+    # end, without building that grid (a run without histories never reads it)
+    T0, T = h.ramp_time, h.duration
+    t = np.array([0.0, T0, T] if 0.0 < T0 < T else [0.0, T])
+    a = h.accel(t)
     t.setflags(write=False)
     a.setflags(write=False)
     return t, a

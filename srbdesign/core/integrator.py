@@ -164,7 +164,7 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         t, ag = excitation.knots()
         k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,
                                        b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history),
-                                       excitation.samples(), stop,
+                                       excitation.samples() if store_history else None, stop,
                                        excitation.max_substep(math.sqrt(b.k_arc / b.M)))
     else:
         t, ag = excitation.samples()

@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 from reference_ivp import reference_simulate
-from srbdesign.core import Harmonic, _kernel, _pyharmonic, make_bearing, simulate
+from srbdesign.core import Harmonic, _kernel, _pyharmonic, excitation, make_bearing, simulate
 from srbdesign.units import G
 
 
@@ -211,3 +211,20 @@ def test_long_run_fits_its_event_buffer_at_once(monkeypatch):
     r = simulate(make_bearing(**TABLE1_ARI), h, store_history=False)
     assert r.event_t.size > 2 * 4096
     assert len(calls) == 1
+
+
+@pytest.mark.parametrize("T_0", [None, 0.0, 2.5, 30.0], ids=["default", "no-ramp", "off-grid", "past-the-end"])
+def test_knots_are_grid_points_without_the_grid(T_0):
+    """The exact path's knots (the start, T_0 inside the run, the end) are computed by
+    themselves: the same times and eq (16) values, bit for bit, as the samples() grid has at
+    those points; and a run without histories never builds that grid (800 points a cycle, which
+    cost twice the run itself for each new excitation of a sweep)."""
+    h = Harmonic(0.3 * G, 0.9, T_0, 27.0)
+    misses = excitation._harmonic_samples.cache_info().misses
+    simulate(make_bearing(**TABLE1_ARI), h, store_history=False)
+    assert excitation._harmonic_samples.cache_info().misses == misses
+    t, a = h.knots()
+    grid_t, grid_a = h.samples()
+    at = np.searchsorted(grid_t, t)
+    assert np.array_equal(grid_t[at], t) and np.array_equal(grid_a[at], a)
+    assert t.size == (3 if 0.0 < h.ramp_time < h.duration else 2)
