@@ -220,6 +220,24 @@ static inline double event_time(double tc, double tau, double te)
     return (tau > 0.0 && tn <= tc) ? nextafter(tc, te) : tn;
 }
 
+/* How a stick sub-step ends: still at rest, at the breakaway tau >= 0 after s->tc (x'' + f =
+ * a_tau there), or at q->te where tau < 0 (f = q->ag_end there); e->snew is the caller's. */
+static inline void stick_end(const substep *q, const state *s, step_end *e, double tau, double a_tau)
+{
+    e->xn = s->x;
+    e->vn = 0.0;
+    e->r_left = 0.0;
+    if (tau < 0.0) {
+        e->kind = END_NONE;
+        e->tn = q->te;
+        e->a_left = q->ag_end;
+    } else {
+        e->kind = END_BREAKAWAY;
+        e->tn = (tau >= q->hr) ? q->te : event_time(s->tc, tau, q->te);
+        e->a_left = a_tau;
+    }
+}
+
 /* ---- stick: x'' = 0 while |c f + F_r(x)| <= F_D (Sections 2.2, 3.1) ---- */
 static void stick_step(const srb_problem *p, const substep *q, const state *s, step_end *e)
 {
@@ -248,18 +266,7 @@ static void stick_step(const srb_problem *p, const substep *q, const state *s, s
             e->snew = 1;
         }
     }
-    e->xn = s->x;
-    e->vn = 0.0;
-    e->r_left = 0.0;
-    if (tau < 0.0) {
-        e->kind = END_NONE;
-        e->tn = q->te;
-        e->a_left = q->ag_end;
-    } else {
-        e->kind = END_BREAKAWAY;
-        e->tn = (tau >= q->hr) ? q->te : event_time(s->tc, tau, q->te);
-        e->a_left = q->f0 + q->f1 * tau;
-    }
+    stick_end(q, s, e, tau, q->f0 + q->f1 * tau);
 }
 
 /* Before a slip step: a regime that starts on the arc/slope boundary switches range first, and
@@ -507,6 +514,19 @@ static inline int stopped(const srb_problem *p, const srb_result *r)
     return p->stop_above > 0.0 && r->peak_a > p->stop_above;
 }
 
+/* The end of every sub-step of both integrators: advance to te (a row there when push), the
+ * new regime at an event (fe = f at the event time min(e->tn, te), read only at an event),
+ * and the stop test. STATUS_OK to go on, else the run's status. */
+static int end_substep(const srb_problem *p, state *s, srb_result *r, step_end *e, double te,
+                       int push, double fe)
+{
+    if (!advance(p, s, r, e, te, push))
+        return STATUS_FULL;
+    if (e->kind != END_NONE && !apply_event(p, s, r, e, fe))
+        return STATUS_FULL;
+    return stopped(p, r) ? STATUS_STOPPED : STATUS_OK;
+}
+
 /* Empty output, at rest at t[0] (the first history row). */
 static void start_result(const srb_problem *p, srb_result *r)
 {
@@ -580,18 +600,10 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
                 else
                     slope_step(p, &q, &s, r, &e);
             }
-            if (!advance(p, &s, r, &e, q.te, (int)p->store)) {
-                status = STATUS_FULL;
+            double fe = ag[i] + q.f1 * (py_min(e.tn, q.te) - ti);
+            status = end_substep(p, &s, r, &e, q.te, (int)p->store, fe);
+            if (status != STATUS_OK)
                 break;
-            }
-            if (e.kind != END_NONE && !apply_event(p, &s, r, &e, ag[i] + q.f1 * (s.tc - ti))) {
-                status = STATUS_FULL;
-                break;
-            }
-            if (stopped(p, r)) {
-                status = STATUS_STOPPED;
-                break;
-            }
         }
     }
     r->x_end = s.x;

@@ -374,11 +374,10 @@ static void harmonic_coeffs(const srb_harmonic *hm, double ti, double tc, int n,
 static int harmonic_stick(const srb_problem *p, const double *F, int n, const substep *q,
                           const state *s, srb_result *r, step_end *e, row_cursor *rc)
 {
-    double g1[HN_MAX + 2], g2[HN_MAX + 2], fa[HN_MAX + 2];
+    double g1[HN_MAX + 2], g2[HN_MAX + 2];
     for (int k = 0; k < n; k++) {
         g1[k] = -p->c * F[k];
         g2[k] = p->c * F[k];
-        fa[k] = F[k];
     }
     double H0 = p->c * F[0] + q->Fr;
     g1[0] = p->F_D - H0; /* F_D - H >= 0 */
@@ -404,19 +403,8 @@ static int harmonic_stick(const srb_problem *p, const double *F, int n, const su
         }
     }
     double te = (tau < 0.0) ? q->hr : tau;
-    poly_peak(fa, n, te, poly_at(fa, n, te), s->tc, &r->peak_a, &r->t_peak_a, curv_bound(fa, n, te));
-    e->xn = s->x;
-    e->vn = 0.0;
-    e->r_left = 0.0;
-    if (tau < 0.0) {
-        e->kind = END_NONE;
-        e->tn = q->te;
-        e->a_left = q->ag_end;
-    } else {
-        e->kind = END_BREAKAWAY;
-        e->tn = (tau >= q->hr) ? q->te : event_time(s->tc, tau, q->te);
-        e->a_left = poly_at(F, n, tau);
-    }
+    poly_peak(F, n, te, poly_at(F, n, te), s->tc, &r->peak_a, &r->t_peak_a, curv_bound(F, n, te));
+    stick_end(q, s, e, tau, (tau < 0.0) ? 0.0 : poly_at(F, n, tau));
     return emit_rows(p, s, r, rc, py_min(e->tn, q->te), NULL, NULL, 0);
 }
 
@@ -613,18 +601,14 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
             /* a row at the end of the sub-step at an event, or where the grid has one */
             int on_row = rc.j < rc.n && rc.t[rc.j] == py_min(e.tn, q.te);
             rc.j += on_row;
-            if (!rows_ok || !advance(p, &s, r, &e, q.te, p->store && (on_row || e.kind != END_NONE))) {
+            if (!rows_ok) {
                 status = STATUS_FULL;
                 break;
             }
-            if (e.kind != END_NONE && !apply_event(p, &s, r, &e, harmonic_f(hm, s.tc))) {
-                status = STATUS_FULL;
+            double fe = (e.kind != END_NONE) ? harmonic_f(hm, py_min(e.tn, q.te)) : 0.0;
+            status = end_substep(p, &s, r, &e, q.te, p->store && (on_row || e.kind != END_NONE), fe);
+            if (status != STATUS_OK)
                 break;
-            }
-            if (stopped(p, r)) {
-                status = STATUS_STOPPED;
-                break;
-            }
         }
     }
     r->x_end = s.x;

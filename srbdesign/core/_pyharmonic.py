@@ -18,7 +18,6 @@ import numpy as np
 from srbdesign.core._kernel import STATUS_OK, STATUS_STALLED, STATUS_STOPPED, KernelResult
 from srbdesign.core._pykernel import (
     END_BOUNDARY,
-    END_BREAKAWAY,
     END_NONE,
     END_VELOCITY_ZERO,
     _apply_event,
@@ -28,6 +27,7 @@ from srbdesign.core._pykernel import (
     _Result,
     _slip_restart,
     _snap,
+    _stick_end,
 )
 from srbdesign.core.excitation import harmonic_substep
 
@@ -286,10 +286,7 @@ def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, rows):
             tau, snew = r2, 1
     tend = hr if tau < 0.0 else tau
     r.peak_a, r.t_peak_a = _poly_peak(F, n, tend, _poly_at(F, n, tend), tc, r.peak_a, r.t_peak_a)
-    if tau < 0.0:
-        out = END_NONE, te, x, 0.0, ag_end, 0.0, 0
-    else:
-        out = END_BREAKAWAY, (te if tau >= hr else _event_time(tc, tau, te)), x, 0.0, _poly_at(F, n, tau), 0.0, snew
+    out = _stick_end(tau, hr, te, tc, x, ag_end, _poly_at(F, n, tau) if tau >= 0.0 else 0.0, snew)
     rows.emit(p, r, min(out[1], te), None, None, 0, x, 0, 0, tc)
     return out
 

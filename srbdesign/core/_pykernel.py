@@ -280,9 +280,15 @@ def _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc):
         if r <= hr:
             tau = max(r, 0.0)
             snew = 1
+    return _stick_end(tau, hr, te, tc, x, ag_end, f0 + f1 * tau, snew)
+
+
+def _stick_end(tau, hr, te, tc, x, ag_end, a_tau, snew):
+    """How a stick sub-step ends (``stick_end``): at the breakaway ``tau >= 0`` after ``tc``
+    (``x'' + f = a_tau`` there), or at ``te`` where ``tau < 0``; returns as :func:`_stick_step`."""
     if tau < 0.0:
         return END_NONE, te, x, 0.0, ag_end, 0.0, snew
-    return END_BREAKAWAY, te if tau >= hr else _event_time(tc, tau, te), x, 0.0, f0 + f1 * tau, 0.0, snew
+    return END_BREAKAWAY, te if tau >= hr else _event_time(tc, tau, te), x, 0.0, a_tau, 0.0, snew
 
 
 def _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
