@@ -119,11 +119,11 @@ def show_design(doc: dict) -> None:
         t.add_row("eq (19) gear ratio for the given flywheel", f"gamma_m = {hw['gamma_m_needed']:.4g}")
     console.print(t)
     tr = Table(title=f"beta search ({doc['beta_search']['runs']} harmonic runs)")
-    for col in ("beta", "peak acc. \\[g]", "peak disp. \\[m]", "meets target"):
-        tr.add_column(col, justify="right")
+    for col in ("beta", "case", "peak acc. \\[g]", "peak disp. \\[m]", "meets target"):
+        tr.add_column(col, justify="left" if col == "case" else "right")
     for p in doc["beta_search"]["trace"]:
-        tr.add_row(f"{p['beta']:.4f}", f"{p['peak_acceleration_g']:.5f}", f"{p['peak_displacement_m']:.4f}",
-                   "yes" if p["feasible"] else "no")
+        tr.add_row(f"{p['beta']:.4f}", p["case"], f"{p['peak_acceleration_g']:.5f}",
+                   f"{p['peak_displacement_m']:.4f}", "yes" if p["feasible"] else "no")
     console.print(tr)
     show_checks(doc)
 
@@ -132,22 +132,31 @@ def show_checks(doc: dict) -> None:
     """The property cases at the design beta and the "design checks" table of a design document."""
     if "cases" not in doc:
         return
-    lo, hi = doc["beta_interval"]
-    cs = Table(title=f"property cases at beta = {doc['beta']:.4f} (feasible beta "
-                     f"{'-' if lo is None else format(lo, '.4f')} .. {hi:.4f})")
-    for col in ("case", "F_D factor", "b factor", "peak acc. \\[g]", "peak disp. \\[m]", "inerter force \\[N]"):
-        cs.add_column(col, justify="right")
+    cs = Table(title=f"property cases at beta = {doc['beta']:.4f}", caption=beta_interval_words(doc))
+    for col in ("case", "F_D factor", "b factor", "peak acc. \\[g]", "peak disp. \\[m]", "inerter force \\[N]",
+                "governs"):
+        cs.add_column(col, justify="left" if col in ("case", "governs") else "right")
     gov = doc["governing"]
     for c in doc["cases"]:
         tags = [k for k, v in gov.items() if v == c["name"]]
-        cs.add_row(c["name"] + (f" (governs {', '.join(tags)})" if tags else ""), f"{c['friction_factor']:g}",
-                   f"{c['inertance_factor']:g}", f"{c['peak_acceleration_g']:.5f}",
-                   f"{c['peak_displacement_m']:.4f}", f"{c['peak_inerter_force_N']:.4g}")
+        cs.add_row(c["name"], f"{c['friction_factor']:g}", f"{c['inertance_factor']:g}",
+                   f"{c['peak_acceleration_g']:.5f}", f"{c['peak_displacement_m']:.4f}",
+                   f"{c['peak_inerter_force_N']:.4g}", ", ".join(tags).replace("_", " ") or "-")
     console.print(cs)
     table, notes = design_checks_table(doc["design_checks"])
     console.print(table)
     for n in notes:
         console.print(f"  {n}", highlight=False)
+
+
+def beta_interval_words(doc: dict) -> str:
+    """The feasible betas of a design document in words: "beta up to 0.2937; no capacity given"
+    or "beta from 0.1203 (capacity 0.15 m) up to 0.2937 (target 0.1 g)"."""
+    lo, hi = doc["beta_interval"]
+    if lo is None:
+        return f"feasible: beta up to {hi:.4f} (target {doc['target_g']:.4g} g); no capacity given"
+    return (f"feasible: beta from {lo:.4f} (capacity {doc['capacity_m']:g} m) up to {hi:.4f} "
+            f"(target {doc['target_g']:.4g} g)")
 
 
 def register(app: typer.Typer) -> None:

@@ -111,9 +111,10 @@ def solve_eq10(
 
     Raises
     ------
-    DesignError : no positive slope or friction solves eq (10), or the slope exceeds 15 deg, or
-        (both fixed) eq (10) at upper-bound friction exceeds the target; at upper-bound friction
-        and with both fixed, the message names the largest friction ratio that can meet it.
+    DesignError : no positive slope or friction solves eq (10), or the slope exceeds 15 deg; at
+        upper-bound friction the message names the largest friction ratio that can meet it.
+        With both slope and friction fixed nothing is solved and nothing is refused here: the
+        beta search decides (see :func:`fixed_eq10_excess`).
     """
     friction_factor = require_number("friction factor (upper friction bound)", friction_factor, "-")
     if friction_factor < 1.0:
@@ -126,7 +127,6 @@ def solve_eq10(
         return _solve_slope(target, m, n_srbs, theta_u, F_total, slope_step, friction_factor)
     if F_total is None:
         return _solve_friction(target, m, n_srbs, theta_u, theta_l, friction_factor)
-    _check_fixed_eq10(target, theta_u, theta_l, F_total / (m * G), friction_factor)
     return Eq10Solution(m, theta_u, theta_l, F_total, n_srbs, "none", friction_factor=friction_factor)
 
 
@@ -200,22 +200,18 @@ def _solve_friction(target: float, m: float, n_srbs: int, theta_u: float, theta_
                         friction_factor=friction_factor)
 
 
-def _check_fixed_eq10(target: float, theta_u: float, theta_l: float, mu: float, hi: float) -> None:
-    """Slope and friction both fixed: eq (10) at upper-bound friction ``hi`` (1: nominal) must
-    not exceed the target [m/s^2] (to a relative 1e-9, the rounding of a target derived from them)."""
-    slope_g = 0.5 * (theta_u + theta_l)
-    constant_g = slope_g + hi * mu
-    if constant_g * G <= target * (1.0 + 1e-9):
-        return
-    where = "eq (10)" if hi == 1.0 else f"eq (10) at upper-bound friction ({hi:g} x mu*)"
-    head = (f"{where}: g(theta_u+theta_l)/2 + {'' if hi == 1.0 else f'{hi:g} '}F_D/m = "
-            f"{slope_g:.4g} g + {hi * mu:.4g} g = {constant_g:.4g} g exceeds the target {target / G:.4g} g")
-    mu_max = (target / G - slope_g) / hi
-    if mu_max <= 0.0:
-        raise DesignError(head + "; the slope share alone reaches it: lower the slopes or raise the target")
-    raise DesignError(head + f"; the largest friction ratio that can meet it is mu* = "
-                      f"{_rounded_down(mu_max):.4g} "
-                      "(--friction-ratio), or raise the target")
+def fixed_eq10_excess(sol: Eq10Solution, target: float) -> float:
+    """Slope and friction both fixed: by how much eq (10) at upper-bound friction exceeds the
+    target [m/s^2] (0 when it does not, to a relative 1e-9: the rounding of a target derived from
+    them).
+
+    With nothing solved for, eq (10) is not a lower bound on the ARI-SRB's peak: in the sloped
+    range (eqs 13-15, 20-22) ``a_t = -(F_D sgn x_u' + F_r)/M + (1 - c/M) x_g''`` with
+    ``M = (1 + 3 R_m/8 + beta) m``, so the inerter lowers the first term below the constant; the
+    beta search decides (the paper's Figure 11 read-out: 0.08225 g against 0.0822 g).
+    """
+    excess = sol.upper_bound_acceleration - target
+    return excess if excess > target * 1e-9 else 0.0
 
 
 def _rounded_down(mu_max: float) -> float:

@@ -15,7 +15,9 @@ from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harm
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.integrator import simulate
-from srbdesign.core.sizing import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
+from srbdesign.core.sizing import (
+    DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, fixed_eq10_excess, solve_eq10,
+)
 from srbdesign.design.analysis import check_period, harmonic_notes
 from srbdesign.design.checks import (
     CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
@@ -183,7 +185,8 @@ def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: f
 
 def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10Solution,
               exc: Harmonic) -> tuple[str, ...]:
-    warnings = list(bearing.warnings) + list(search.warnings)
+    warnings = list(bearing.warnings) + [_fixed_eq10_warning(sol, search.target)] + list(search.warnings)
+    warnings = [w for w in warnings if w]
     best = search.at_design[0]
     if not best.left_arc_range:
         warnings.append(
@@ -199,6 +202,22 @@ def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10
             "offset can remain after shaking"
         )
     return tuple(warnings)
+
+
+def _fixed_eq10_warning(sol: Eq10Solution, target: float) -> str | None:
+    """Slope and friction both fixed with eq (10) above the target [m/s^2]: say by how much, and
+    that the beta search decided (None otherwise)."""
+    excess = fixed_eq10_excess(sol, target)
+    if sol.solved != "none" or excess == 0.0:
+        return None
+    hi = sol.friction_factor
+    where = "eq (10)" if hi == 1.0 else f"eq (10) at upper-bound friction ({hi:g} x F_D)"
+    return (f"{where}: g(theta_u+theta_l)/2 + {'' if hi == 1.0 else f'{hi:g} '}F_D/m = "
+            f"{sol.slope_share / G:.4g} g + {hi * sol.friction_share / G:.4g} g = "
+            f"{sol.upper_bound_acceleration / G:.5g} g exceeds the target {target / G:.5g} g by "
+            f"{excess / G:.2g} g ({100 * excess / target:.2g} %); slope and friction are both fixed, so "
+            "nothing is solved and the beta search decides: the inerter lowers the sloped-range term "
+            "(F_D + F_r)/M, M = (1 + 3 R_m/8 + beta) m (eqs 20-22), below that constant")
 
 
 def _hardware(opts: SizeOptions, inertance: float) -> dict:

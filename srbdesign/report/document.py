@@ -102,8 +102,8 @@ def size_blocks(jr) -> list[Block]:
                   f"(scan step {_f(bs['scan_step'])}, bisection to {_f(bs['beta_tol'])}"
                   + (", capped at beta_max" if bs["capped_at_beta_max"] else "") + ").")]
     out += [("fig", f, "beta search trace") for f in _figs(jr.files, "beta_search")]
-    out.append(("table", ["run", "beta", "peak acc. [g]", "peak disp. [m]", "meets target"],
-                [[str(i + 1), f"{p['beta']:.4f}", f"{p['peak_acceleration_g']:.5f}",
+    out.append(("table", ["run", "beta", "case", "peak acc. [g]", "peak disp. [m]", "meets target"],
+                [[str(i + 1), f"{p['beta']:.4f}", p["case"], f"{p['peak_acceleration_g']:.5f}",
                   f"{p['peak_displacement_m']:.4f}", _f(p["feasible"])] for i, p in enumerate(bs["trace"])]))
     out += [("h", 3, "Harmonic check"),
             ("table", ["quantity", "value"], [

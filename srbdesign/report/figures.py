@@ -168,25 +168,55 @@ def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, li
     return save(fig, path)
 
 
+def beta_trace_lines(trace: list[dict]) -> tuple[dict[str, list[dict]], list[tuple[float, float, float]]]:
+    """The beta search's runs as one line per property case (runs sorted by beta, in the order the
+    cases first appear) and the governing envelope: at each beta where every case was run, the
+    largest peak acceleration [g] and displacement [m] of the cases, ``(beta, acc, disp)`` (a beta
+    rejected at its first failing case has no envelope point: its other cases were not run)."""
+    lines: dict[str, list[dict]] = {}
+    for p in trace:
+        lines.setdefault(p.get("case", "nominal"), []).append(p)
+    for rows in lines.values():
+        rows.sort(key=lambda p: p["beta"])
+    at: dict[float, list[dict]] = {}
+    for p in trace:
+        at.setdefault(p["beta"], []).append(p)
+    env = [(b, max(p["peak_acceleration_g"] for p in ps), max(p["peak_displacement_m"] for p in ps))
+           for b, ps in sorted(at.items()) if len(ps) == len(lines)]
+    return lines, env
+
+
 def plot_beta_trace(path: Path, title: str, trace: list[dict], target_g: float, beta: float) -> Path:
-    """The beta search of ``size``: every harmonic run, peak acceleration [g] and displacement [m]
-    against beta, the target and the design beta (Section 4)."""
+    """The beta search of ``size``: peak acceleration [g] against beta, one line per property case
+    and the governing envelope (the largest of the cases at each beta), each run marked as meeting
+    or missing the target; the envelope's peak displacement [m]; the target and the design beta
+    (Section 4)."""
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(7.5, 4.6))
-    pts = sorted(trace, key=lambda p: p["beta"])
-    b = [p["beta"] for p in pts]
-    ax.plot(b, [p["peak_acceleration_g"] for p in pts], color=ARI_COLOR, lw=1.0, label="peak acceleration")
+    lines, env = beta_trace_lines(trace)
+    many = len(lines) > 1
+    if many:
+        ax.plot([e[0] for e in env], [e[1] for e in env], color="0.5", lw=5, alpha=0.35,
+                solid_capstyle="round", label="governing envelope (largest case)")
+    for k, (case, rows) in enumerate(lines.items()):
+        ax.plot([p["beta"] for p in rows], [p["peak_acceleration_g"] for p in rows],
+                color=ARI_COLOR if not many else f"C{k % 10}", lw=0.9 if many else 1.0,
+                label=f"peak acceleration, {case}" if many else "peak acceleration")
     for i, p in enumerate(trace):
         ax.plot([p["beta"]], [p["peak_acceleration_g"]], marker="o" if p["feasible"] else "x", ms=4,
                 color="tab:green" if p["feasible"] else "tab:red", ls="none",
                 label=None if i else "run (o meets, x misses the target)")
     ax.axhline(target_g, color="0.3", ls=":", label=f"target {target_g:.4g} g")
     ax.axvline(beta, color="k", ls="--", lw=0.8, label=f"design beta = {beta:.4g}")
+    at = [e for e in env if e[0] == beta]
+    if at:
+        ax.plot([beta], [at[0][1]], marker="*", ms=11, color="gold", mec="k", ls="none",
+                label=f"governing peak at the design beta, {at[0][1]:.4g} g")
     ax.set_xlabel("inertance ratio beta [-]")
     ax.set_ylabel("peak absolute acceleration [g]")
     ax2 = ax.twinx()
-    ax2.plot(b, [p["peak_displacement_m"] for p in pts], color=IRM_COLOR, lw=0.8, ls="-.",
-             label="peak displacement")
+    ax2.plot([e[0] for e in env], [e[2] for e in env], color=IRM_COLOR, lw=0.8, ls="-.",
+             label="peak displacement" + (" (governing)" if many else ""))
     ax2.set_ylabel("peak displacement x_u [m]")
     h1, l1 = ax.get_legend_handles_labels()
     h2, l2 = ax2.get_legend_handles_labels()

@@ -408,7 +408,7 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
     if jr.kind == "size":
         p = t / f"{jr.name}_beta_search.csv"
         _csv(p, f"srbdesign run, job {jr.name}: beta search (harmonic runs in order)",
-             ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible"], d["beta_search"]["trace"])
+             ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"], d["beta_search"]["trace"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify" and d.get("bidirectional"):
         from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS

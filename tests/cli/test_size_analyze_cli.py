@@ -102,10 +102,9 @@ def test_size_replaces_own_file_but_not_others(tmp_path, monkeypatch):
     (["--pga", 0.4, "--target", 0.1, "--gear-radii", "1,2"], "--gear-radii = '1,2': expected four radii"),
     (["--pga", 0.4, "--target", 0.0825, "--theta-l", 3, "--friction-ratio", 0.0561, "--beta-max", 0.01],
      "no beta in [0, 0.01] keeps the peak acceleration at or below the target"),
+    # slope and friction fixed, eq (10) = 0.08228 g: the beta search decides, and no beta reaches 0.06 g
     (["--pga", 0.4, "--target", 0.06, "--theta-l", 3, "--friction-ratio", 0.0561],
-     "eq (10): g(theta_u+theta_l)/2 + F_D/m = 0.02618 g + 0.0561 g = 0.08228 g exceeds the target 0.06 g"),
-    (["--pga", 0.4, "--target", 0.1, "--theta-u", 0, "--theta-l", 5, "--friction-ratio", 0.0561,
-      "--friction-bounds", "0.85,1.2"], "at upper-bound friction (1.2 x mu*): g(theta_u+theta_l)/2 + 1.2 F_D/m"),
+     "no beta in [0, 2] keeps the peak acceleration at or below the target 0.06 g"),
 ])
 def test_size_bad_input(args, message):
     """Each bad input: exit 1, one clear line on stderr, no traceback."""

@@ -17,7 +17,7 @@ import pytest
 from srbdesign.core import Harmonic, SampledExcitation, make_bearing, simulate
 from srbdesign.core.checks import inerter_demand, residual_displacement, restoring_force_check
 from srbdesign.core.models import NOMINAL, PropertyCase, property_cases, restoring_force
-from srbdesign.core.sizing import find_beta_interval, find_max_beta, solve_eq10
+from srbdesign.core.sizing import fixed_eq10_excess, find_beta_interval, find_max_beta, solve_eq10
 from srbdesign.errors import DesignError
 from srbdesign.units import G
 
@@ -138,20 +138,19 @@ def test_eq10_default_friction_fails_at_hi_1_8():
 
 
 @pytest.mark.parametrize("hi, target_g", [(1.2, 0.1), (1.0, 0.09)], ids=["upper-bound", "nominal"])
-def test_eq10_slope_and_friction_both_fixed_must_meet_the_target(hi, target_g):
-    """Review: theta_l = 5 deg, mu* = 0.0561 fixed give g theta/2 + HI mu* g = 0.111 g (HI 1.2) or
-    0.0997 g (nominal) above the target: a DesignError naming the largest friction ratio that
-    can, (target - theta/2) / HI rounded down to 4 digits; that ratio passes (eq 10 <= target)."""
+def test_eq10_slope_and_friction_both_fixed_is_not_refused(hi, target_g):
+    """Eq (10) with nothing solved for is not a lower bound on the ARI-SRB's peak (the inerter
+    lowers the sloped-range term, eqs 20-22), so theta_l = 5 deg, mu* = 0.0561 fixed (eq 10 =
+    0.111 g at HI 1.2, 0.0997 g nominal, above the target) are returned unsolved, and
+    ``fixed_eq10_excess`` is eq (10) at HI minus the target (round-off: 1e-15 relative)."""
     theta = math.radians(5.0)
-    mu_max = (target_g - theta / 2) / hi
-    shown = math.floor(mu_max * 1e5) / 1e5
-    with pytest.raises(DesignError, match=re.escape(
-            f"exceeds the target {target_g:g} g; the largest friction ratio that can meet it is mu* = {shown:.4g}")):
-        solve_eq10(target=target_g * G, m=1000.0, theta_l=theta, mu_star=0.0561, friction_factor=hi)
-    ok = solve_eq10(target=target_g * G, m=1000.0, theta_l=theta, mu_star=shown, friction_factor=hi)
-    assert ok.solved == "none" and ok.upper_bound_acceleration <= target_g * G
-    with pytest.raises(DesignError, match="the slope share alone reaches it"):
-        solve_eq10(target=0.04 * G, m=1000.0, theta_l=theta, mu_star=0.01, friction_factor=hi)
+    sol = solve_eq10(target=target_g * G, m=1000.0, theta_l=theta, mu_star=0.0561, friction_factor=hi)
+    assert sol.solved == "none" and sol.theta_l == theta and sol.mu_star == pytest.approx(0.0561, rel=1e-15)
+    excess = fixed_eq10_excess(sol, target_g * G)
+    assert excess == pytest.approx(G * (theta / 2 + hi * 0.0561 - target_g), rel=1e-12) and excess > 0
+    # within the target (to the 1e-9 of a target derived from the same slope and friction): no excess
+    assert fixed_eq10_excess(sol, sol.upper_bound_acceleration) == 0.0
+    assert fixed_eq10_excess(sol, sol.upper_bound_acceleration * (1 - 1e-10)) == 0.0
 
 
 def test_sloped_range_plateau_at_hi_friction():
