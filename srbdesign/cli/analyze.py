@@ -6,16 +6,18 @@ from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
-from rich.table import Table
 
+from srbdesign.cli.common import Table  # rich, imported when a table is drawn
 from srbdesign.cli.common import (
     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
 )
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
-from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info, harmonic_info
+
+#: srbdesign.core.excitation.DEFAULT_SAMPLES_PER_CYCLE, repeated here so that ``-h`` loads no
+#: numpy (tests/cli/test_startup.py holds the two equal).
+DEFAULT_SAMPLES_PER_CYCLE = 800
 
 analyze_app = typer.Typer(rich_markup_mode=None, help="Analyse one bearing under eq (16) harmonic excitation or a record.",
                           no_args_is_help=True)
@@ -102,6 +104,9 @@ def harmonic(
     as_json: JsonOpt = False,
 ) -> None:
     """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB (srbdesign.options.TABLE1_OPTIONS)."""
+    from srbdesign.core.excitation import Harmonic
+    from srbdesign.design.analysis import analyze, bearing_from_options, harmonic_info
+
     check_positive("--amplitude", amplitude, "g")
     if amplitude > 20:
         raise ParameterError("--amplitude", amplitude, "at most 20 g")
@@ -129,6 +134,8 @@ def record(
     as_json: JsonOpt = False,
 ) -> None:
     """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB."""
+    from srbdesign.core.excitation import SampledExcitation
+    from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info
     from srbdesign.io.lookup import resolve_record
 
     _check_history(history)

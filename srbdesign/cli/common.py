@@ -13,10 +13,8 @@ import sys
 from typing import Any, Callable
 
 import typer
-from rich.console import Console
 
 from srbdesign.errors import SrbdesignError
-from srbdesign.io.jsonio import dumps_json
 
 def _width() -> int | None:
     # piped output (CI logs, files) gets a wide table rather than rich's 80-column default
@@ -25,8 +23,38 @@ def _width() -> int | None:
     return 140
 
 
-console = Console(width=_width())
-err_console = Console(stderr=True, width=_width())
+class _LazyConsole:
+    """A rich ``Console`` made on first use: a command that prints no table (``--version``,
+    ``-h``, ``--json``) never imports rich."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        self._kwargs = kwargs
+        self._console = None
+
+    def __getattr__(self, name: str) -> Any:
+        if self._console is None:
+            from rich.console import Console
+
+            self._console = Console(width=_width(), **self._kwargs)
+        return getattr(self._console, name)
+
+
+console = _LazyConsole()
+err_console = _LazyConsole(stderr=True)
+
+
+def Table(*args: Any, **kwargs: Any):  # noqa: N802 (stands in for the class it returns)
+    """``rich.table.Table(...)``, imported when a command draws its first table."""
+    from rich.table import Table as _Table
+
+    return _Table(*args, **kwargs)
+
+
+def Text(*args: Any, **kwargs: Any):  # noqa: N802
+    """``rich.text.Text(...)``, imported when first used."""
+    from rich.text import Text as _Text
+
+    return _Text(*args, **kwargs)
 
 
 def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:
@@ -55,6 +83,8 @@ def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:
 
 def print_json(obj: Any) -> None:
     """Print a JSON document on stdout (plain, no rich markup)."""
+    from srbdesign.io.jsonio import dumps_json
+
     typer.echo(dumps_json(obj))
 
 
@@ -108,8 +138,6 @@ def parse_option(name: str, value: Any) -> Any:
 
 def design_checks_table(rows: list[dict], title: str = "design checks (issue 11)"):
     """The "design checks" table (check, value, limit, status) and the notes under it."""
-    from rich.table import Table
-
     from srbdesign.design.checks import check_notes, format_check_row
 
     t = Table(title=title)

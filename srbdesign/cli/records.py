@@ -9,11 +9,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Any, Optional
 
-import numpy as np
 import typer
-from rich.table import Table
-from rich.text import Text
 
+from srbdesign.cli.common import Table, Text  # rich, imported when a table is drawn
 from srbdesign.cli.common import force_option, command_boundary, console, err_console, print_json
 from srbdesign.units import G
 
@@ -275,6 +273,8 @@ def _spectra(records: list, periods: np.ndarray, damping: float, n_periods: int)
 
 def _spectrum_table(periods: np.ndarray, spectra: list[tuple], damping: float) -> Table:
     """The table of ``records spectrum``: each record's peak PSA [g] and PSA at a few periods [s]."""
+    import numpy as np
+
     table = Table(title=_t(f"Pseudo-acceleration spectra [g], damping {damping:g}"))
     table.add_column("Record")
     table.add_column(_t("PGA [g]"), justify="right")

@@ -9,9 +9,8 @@ from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
-from rich.table import Table
-from rich.text import Text
 
+from srbdesign.cli.common import Table, Text  # rich, imported when a table is drawn
 from srbdesign.cli.common import JsonOpt, command_boundary, console, force_option, print_json, print_warnings
 from srbdesign.cli.motions import (
     ColumnOpt, DtOpt, SkipRowsOpt, TimeColumnOpt, UnitsOpt, checked, refuse_unused_text_options,

@@ -16,8 +16,8 @@ from pathlib import Path
 from typing import Annotated, List, Optional
 
 import typer
-from rich.table import Table
 
+from srbdesign.cli.common import Table  # rich, imported when a table is drawn
 from srbdesign.cli.common import (
     FolderForceOpt, command_boundary, failed_checks, console, err_console, print_json, print_warnings,
 )

@@ -6,8 +6,8 @@ from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
-from rich.table import Table
 
+from srbdesign.cli.common import Table  # rich, imported when a table is drawn
 from srbdesign.cli.common import (
     force_option,     ArcRadiusOpt, ArcRangeOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt,
     ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
@@ -58,9 +58,8 @@ def size_command(
 ) -> None:
     """Size an ARI-SRB: eq (10) slope and friction, then the largest beta meeting the target
     under eq (16) harmonic excitation with amplitude = PGA demand (Section 4)."""
-    from srbdesign.io.design import write_design
     from srbdesign.io.files import guard_output
-    from srbdesign.design import SizeOptions, size_design
+    from srbdesign.design.sizing import SizeOptions, size_design
 
     if not no_out:
         guard_output(out, force=force, kind="design")  # fail before computing, not after
@@ -76,6 +75,8 @@ def size_command(
     doc = size_design(opts).to_dict()
     note = None
     if not no_out:
+        from srbdesign.io.design import write_design  # YAML, only when a file is written
+
         note = write_design(doc, out, force=force)
         doc["design_file"] = str(out)
     print_warnings(doc["warnings"])

@@ -15,8 +15,8 @@ from pathlib import Path
 from typing import Annotated, List, Optional
 
 import typer
-from rich.table import Table
 
+from srbdesign.cli.common import Table  # rich, imported when a table is drawn
 from srbdesign.cli.common import (
     FolderForceOpt,     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json,

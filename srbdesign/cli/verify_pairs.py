@@ -6,8 +6,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from rich.table import Table
 
+from srbdesign.cli.common import Table  # rich, imported when a table is drawn
 from srbdesign.cli.common import console, parse_option
 from srbdesign.cli.motions import refuse_unused_text_options
 from srbdesign.cli.verify import (

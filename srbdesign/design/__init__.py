@@ -10,34 +10,49 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Sequence
 
-from srbdesign.design.adjust import Adjustment, AdjustTrial, adjust_beta
-from srbdesign.design.analysis import (
-    analyze, bearing_from_options, excitation_info, harmonic_info, merge_options,
-)
-from srbdesign.design.indices import Err_a, Err_d, R_a, R_d
-from srbdesign.design.overrides import apply_overrides, as_given_design, resolve_design, with_beta
-from srbdesign.design.results import (
-    BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
-)
-from srbdesign.design.sizing import SizeOptions, size, size_design
-from srbdesign.design.verification import (
-    RecordResult, Verification, record_set, suite_summary, verify_records,
-)
-from srbdesign.core.floor import Mode
-from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes
-from srbdesign.design.motions import PreparedPairs, PreparedRecords, prepare_pairs, prepare_records
-from srbdesign.design.scaling import (
-    SuiteScaling, TargetSpectrum, design_target, parse_band, parse_design_spectrum, points_target,
-    scale_pairs, scale_records, secant_periods,
-)
+# Public name -> the module that defines it, loaded on first use (PEP 562): ``srbdesign size``
+# loads the sizing steps without the verification, scaling and record readers.
+_EXPORTS = {
+    "Adjustment": "srbdesign.design.adjust", "AdjustTrial": "srbdesign.design.adjust",
+    "adjust_beta": "srbdesign.design.adjust",
+    "analyze": "srbdesign.design.analysis", "bearing_from_options": "srbdesign.design.analysis",
+    "excitation_info": "srbdesign.design.analysis", "harmonic_info": "srbdesign.design.analysis",
+    "merge_options": "srbdesign.design.analysis",
+    "Err_a": "srbdesign.design.indices", "Err_d": "srbdesign.design.indices",
+    "R_a": "srbdesign.design.indices", "R_d": "srbdesign.design.indices",
+    "apply_overrides": "srbdesign.design.overrides",
+    "as_given_design": "srbdesign.design.overrides", "resolve_design": "srbdesign.design.overrides",
+    "with_beta": "srbdesign.design.overrides",
+    "BearingSpec": "srbdesign.design.results", "BetaSearch": "srbdesign.design.results",
+    "BetaTrial": "srbdesign.design.results", "Design": "srbdesign.design.results",
+    "Eq10Result": "srbdesign.design.results", "HarmonicCheck": "srbdesign.design.results",
+    "SizeOptions": "srbdesign.design.sizing", "size": "srbdesign.design.sizing",
+    "size_design": "srbdesign.design.sizing",
+    "RecordResult": "srbdesign.design.verification",
+    "Verification": "srbdesign.design.verification", "record_set": "srbdesign.design.verification",
+    "suite_summary": "srbdesign.design.verification",
+    "verify_records": "srbdesign.design.verification",
+    "Mode": "srbdesign.core.floor",
+    "floor_record": "srbdesign.design.floor", "floor_records": "srbdesign.design.floor",
+    "modes_from": "srbdesign.design.floor", "parse_modes": "srbdesign.design.floor",
+    "PreparedPairs": "srbdesign.design.motions", "PreparedRecords": "srbdesign.design.motions",
+    "prepare_pairs": "srbdesign.design.motions", "prepare_records": "srbdesign.design.motions",
+    "SuiteScaling": "srbdesign.design.scaling", "TargetSpectrum": "srbdesign.design.scaling",
+    "design_target": "srbdesign.design.scaling", "parse_band": "srbdesign.design.scaling",
+    "parse_design_spectrum": "srbdesign.design.scaling",
+    "points_target": "srbdesign.design.scaling", "scale_pairs": "srbdesign.design.scaling",
+    "scale_records": "srbdesign.design.scaling", "secant_periods": "srbdesign.design.scaling",
+}
+
 from srbdesign.errors import InputError
-from srbdesign.io.record import Record
-from srbdesign.io.text_record import TextOptions
 from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
+
+_EXPORTS.update({"Record": "srbdesign.io.record", "TextOptions": "srbdesign.io.text_record"})
 
 
 def load_design(path: str | Path) -> Design:
     """Read and check a design file (written by ``srbdesign size``) -> Design."""
+    from srbdesign.design.results import Design
     from srbdesign.io.design import read_design
 
     return Design.from_dict(read_design(path))
@@ -76,7 +91,11 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
 
     Returns a frozen :class:`Verification`; the design given is not changed.
     """
+    from srbdesign.design.motions import prepare_records
+    from srbdesign.design.overrides import resolve_design
+    from srbdesign.design.verification import verify_records
     from srbdesign.io.lookup import resolve_records
+    from srbdesign.io.record import Record
 
     specs = [r for r in records if not isinstance(r, Record)]
     given = [r for r in records if isinstance(r, Record)]
@@ -116,3 +135,17 @@ __all__ = [
     "resolve_design", "scale_pairs", "scale_records", "secant_periods", "size", "size_design",
     "suite_summary", "verify", "verify_records", "with_beta",
 ]
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        import importlib
+
+        value = getattr(importlib.import_module(_EXPORTS[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'srbdesign.design' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

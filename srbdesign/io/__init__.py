@@ -8,11 +8,17 @@
 - :mod:`~srbdesign.io.files`: output files (marker, no silent overwrite)
 """
 
-from srbdesign.io.at2 import read_at2
-from srbdesign.io.catalog import CatalogEntry, Source, catalog_by_id, load_catalog
-from srbdesign.io.lookup import read_record, records_dir, resolve_record, resolve_records
-from srbdesign.io.record import Record, RecordSet
-from srbdesign.io.yaml_record import read_yaml_record, write_yaml_record
+# Public name -> the module that defines it, loaded on first use (PEP 562): importing one
+# reader (``srbdesign.io.jsonio``, ``srbdesign.io.files``) loads neither numpy nor YAML.
+_EXPORTS = {
+    "read_at2": "srbdesign.io.at2",
+    "CatalogEntry": "srbdesign.io.catalog", "Source": "srbdesign.io.catalog",
+    "catalog_by_id": "srbdesign.io.catalog", "load_catalog": "srbdesign.io.catalog",
+    "read_record": "srbdesign.io.lookup", "records_dir": "srbdesign.io.lookup",
+    "resolve_record": "srbdesign.io.lookup", "resolve_records": "srbdesign.io.lookup",
+    "Record": "srbdesign.io.record", "RecordSet": "srbdesign.io.record",
+    "read_yaml_record": "srbdesign.io.yaml_record", "write_yaml_record": "srbdesign.io.yaml_record",
+}
 
 __all__ = [
     "CatalogEntry",
@@ -29,3 +35,17 @@ __all__ = [
     "resolve_records",
     "write_yaml_record",
 ]
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        import importlib
+
+        value = getattr(importlib.import_module(_EXPORTS[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'srbdesign.io' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))
