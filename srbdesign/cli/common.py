@@ -31,12 +31,17 @@ class _LazyConsole:
         self._kwargs = kwargs
         self._console = None
 
-    def __getattr__(self, name: str) -> Any:
+    @property
+    def rich(self):
+        """The ``rich.console.Console`` itself (for rich's own widgets: progress bars)."""
         if self._console is None:
             from rich.console import Console
 
             self._console = Console(width=_width(), **self._kwargs)
-        return getattr(self._console, name)
+        return self._console
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.rich, name)
 
 
 console = _LazyConsole()

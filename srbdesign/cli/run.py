@@ -97,7 +97,7 @@ def _run_with_progress(fn, loaded, outs, n_workers, quiet: bool):
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                  console=err_console, transient=True) as prog:
+                  console=err_console.rich, transient=True) as prog:
         task = prog.add_task("srbdesign run", total=None)
 
         def tick(stage: str, n: int, total: int) -> None:

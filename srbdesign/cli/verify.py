@@ -256,7 +256,7 @@ def progress_bar(n: int, quiet: bool):
         return None, lambda: None
     from rich.progress import Progress
 
-    prog = Progress(console=err_console, transient=True)
+    prog = Progress(console=err_console.rich, transient=True)
     task = prog.add_task("records", total=n)
     prog.start()
     return (lambda _rid: prog.advance(task)), prog.stop
