@@ -19,8 +19,8 @@ from pathlib import Path
 from typing import Annotated, List, Optional
 
 import typer
-from rich.table import Table
 
+from srbdesign.cli.common import Table  # rich, imported when a table is drawn
 from srbdesign.cli.common import (
     failed_checks, force_option, AngleOpt, AnglesOpt, ArcRadiusOpt, ArcRangeOpt, BearingYOpt, BetaOpt,
     BidirectionalOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt, ThetaLOpt,
@@ -256,7 +256,7 @@ def progress_bar(n: int, quiet: bool):
         return None, lambda: None
     from rich.progress import Progress
 
-    prog = Progress(console=err_console, transient=True)
+    prog = Progress(console=err_console.rich, transient=True)
     task = prog.add_task("records", total=n)
     prog.start()
     return (lambda _rid: prog.advance(task)), prog.stop
