@@ -44,7 +44,7 @@ def record_set(record: Record) -> str:
 
 @dataclass(frozen=True)
 class RecordResult:
-    """One record: the ARI-SRB (design beta) and IRM-SRB (beta = 0) peaks [g] [m], R_a and R_d
+    """One record: the ARI-SRB (design beta) and IRM-SRB (beta = 0) peaks ([g], [m]), R_a and R_d
     [%] (eqs 23, 24; None when the IRM-SRB never moved), whether the record passes, and the
     factor [-] it was scaled by (--scale-pga or target-spectrum scaling; 1 when unscaled).
 
