@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CI, second part: build a wheel, install it into a fresh virtual environment, and use the
-# installed tool from a folder outside the clone (issue 10: the wheel must work on its own).
+# installed tool from a folder outside the clone (the wheel must work on its own).
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 shared="$(cd "$repo/.." && pwd)/shared/records/peer"
@@ -25,7 +25,7 @@ if [ -d "$shared" ]; then
 else
     echo "smoke: $shared not found: verify and run skipped" >&2
 fi
-# no C compiler (issue 10): the build must still succeed and the Python kernel give the same beta
+# no C compiler: the build must still succeed and the Python kernel give the same beta
 mkdir "$work/src"
 git -C "$repo" archive HEAD | tar -x -C "$work/src"
 CC=false CXX=false LDSHARED=false python3 -m pip wheel -q --no-deps "$work/src" -w "$work/wheel-nocc" >/dev/null

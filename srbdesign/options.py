@@ -320,7 +320,7 @@ OPTIONS: dict[str, Option] = _options(
            "Suite rule: max, mean, or auto (mean from 7 records, else max).", "auto"),
     Option("flywheel_mass", "kg", num("a positive flywheel mass [kg]", 0, lo_open=True),
            "Flywheel mass m_I [kg] (eq 19): report the gear ratio needed."),
-    # --- ground motions as engineers prepare them (issue 13) ---
+    # --- ground motions as engineers prepare them: scaling (ASCE 7-16 11.4.6, 16.2.3), floor motions, text records ---
     Option("target_spectrum", "-", text,
            "Scale the records to this target spectrum: CSV or YAML of period [s], Sa [g] "
            "(5 % damping unless the file says otherwise)."),
@@ -349,7 +349,7 @@ OPTIONS: dict[str, Option] = _options(
     Option("skip_rows", "-", integer("a number of lines >= 0", 0), "Text records: lines skipped at the top.", 0),
     Option("gear_radii", "m", gear_radii,
            "r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel mass, torque and speed."),
-    # issue 11: the design checks an engineer signs
+    # the design checks an engineer signs (ASCE 7-16 Chapter 17)
     Option("friction_bounds", "-", factor_bounds,
            "Property bounds LO,HI on the friction F_D [-] (ASCE 7 17.2.8.4; default 1,1: nominal only).",
            (1.0, 1.0)),
@@ -371,7 +371,7 @@ OPTIONS: dict[str, Option] = _options(
            "default: the same as x."),
 )
 
-#: The design checks of issue 11 (property bounds, capacity), kept in a design file.
+#: The design checks (ASCE 7-16 17.2.8.4 property bounds, displacement capacity), kept in a design file.
 DESIGN_CHECK_OPTIONS = ("friction_bounds", "inertance_bounds", "capacity")
 #: Their design-file keys -> options (optional keys; null = not given).
 DESIGN_CHECK_KEYS = {"friction_bounds": "friction_bounds", "inertance_bounds": "inertance_bounds",

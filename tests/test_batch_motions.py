@@ -1,4 +1,4 @@
-"""Batch configs with the ground-motion keys of ``verify`` (issue 13 with issue 12): target-spectrum
+"""Batch configs with the ground-motion keys of ``verify`` (scaling and text records on pairs): target-spectrum
 scaling (``design_spectrum``, ``target_spectrum``, ``scale_band``, ``scaling``, ``max_scale``,
 ``max_scale_error``) and column text records (``dt``, ``time_column``, ``column``, ``units``,
 ``skip_rows``) on one-component and pair jobs: every problem listed at once with its key path,

@@ -1,4 +1,4 @@
-"""Batch configs with record pairs (issue 12): ``records: [FF-7+FF-7-pair]``, ``bidirectional: true``,
+"""Batch configs with record pairs: ``records: [FF-7+FF-7-pair]``, ``bidirectional: true``,
 ``angles: {start, stop, step}``, ``y:`` (the y layer's bearing); the job's JSON equals the CLI's
 ``verify --json`` for the same pair; bad keys are reported with their key path."""
 

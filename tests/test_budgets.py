@@ -1,7 +1,7 @@
-"""Budgets of every computing command (issue 14): each request is counted before anything is
+"""Budgets of every computing command: each request is counted before anything is
 allocated and refused with one line naming the option typed, the budget and how to raise it
 (exit 1, no traceback). Memory and time of each refusal are bounded by the test's own run: the
-refused requests would take GBs and hours (issue 14's measurements), these tests take < 1 s each."""
+refused requests would take GBs and hours (as measured), these tests take < 1 s each."""
 
 from __future__ import annotations
 

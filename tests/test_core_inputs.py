@@ -1,4 +1,4 @@
-"""Bad input to the core (issue 2): a ParameterError naming the parameter, value and range."""
+"""Bad input to the core: a ParameterError naming the parameter, value and range."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The typed Python API (issue 9): the three-line example of docs/api.md runs; results are
+"""The typed Python API (STYLE.md: library first): the three-line example of docs/api.md runs; results are
 frozen; ``to_dict()`` is exactly the CLI's JSON; no function changes the design it is given."""
 
 from __future__ import annotations
@@ -81,7 +81,7 @@ def test_verify_dict_is_the_cli_json_and_the_design_is_not_changed(design, tmp_p
     peer = require_peer_dir()
     before = design.to_dict()
     check = srbdesign.verify(design, ["FF-7", "FF-24", "NF-9"], records_dir=peer, adjust=True)
-    assert design.to_dict() == before  # verify_design edited its input before issue 9
+    assert design.to_dict() == before  # verify_design once edited its input
     assert check.adjust.needed and check.design.beta == check.adjust.beta < design.beta
     assert check.design.harmonic_check is None and "verify --adjust" in check.design.sizing_before_changes["note"]
     path = tmp_path / "design.yaml"

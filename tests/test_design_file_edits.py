@@ -1,4 +1,4 @@
-"""Design-file edits are honoured or refused, never ignored (issue 14).
+"""Design-file edits are honoured or refused, never ignored.
 
 A sized design is written by srbdesign; the tests edit it as a user would (a value, a
 misspelt key, a deleted key, a cut) and check that reading it either fails with an error
@@ -55,8 +55,8 @@ def _set(path):
     (("beta",), 0.3, r"line 11: beta: 0.3 disagrees with bearing.beta = "),
     (("bearing", "mass_kg"), 2000.0, r"bearing.mu_star: 0.05 disagrees with bearing.F_D_total_N = 490.5"),
 ])
-def test_the_issue_edits_are_refused_naming_both_keys(tmp_path, written, path, value, message):
-    """The issue's examples: each changed nothing before; now each names the key and its source."""
+def test_edits_are_refused_naming_both_keys(tmp_path, written, path, value, message):
+    """The examples: each changed nothing before; now each names the key and its source."""
     p = _write_edited(tmp_path, written, lambda d: _set(path)(d, value))
     with pytest.raises(SrbdesignError, match=message):
         load_design(p)
@@ -165,7 +165,7 @@ def test_the_schema_lists_every_field_of_the_sizing_blocks():
 
 
 def test_the_schema_lists_every_key_of_the_design_check_blocks():
-    """The inner keys of the design-check blocks (issue 11) are the fields of the dataclasses
+    """The inner keys of the design-check blocks (ASCE 7-16 Chapter 17) are the fields of the dataclasses
     and functions that write them; the required ones are those without a default."""
     import inspect
     from dataclasses import MISSING, fields

@@ -1,5 +1,5 @@
-"""Command-line options override a design file's values (verify, issue 5); no function
-changes the design it is given (issue 9)."""
+"""Command-line options override a design file's values (verify, Section 4 step 3); no function
+changes the design it is given."""
 
 from __future__ import annotations
 

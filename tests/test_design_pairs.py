@@ -1,4 +1,4 @@
-"""The design layer on record pairs (issue 12): typed rows, the one-component row per layer, and
+"""The design layer on record pairs: typed rows, the one-component row per layer, and
 the reduction to one-component verification when the second component is all zeros."""
 
 from __future__ import annotations
@@ -26,14 +26,14 @@ def _record(name, seed, n=1500):
 
 
 def test_zero_second_component_reproduces_the_one_component_verification(design):
-    """Bit for bit (issue 12): the x layer's row and the resultant peaks equal verify's row."""
+    """Bit for bit: the x layer's row and the resultant peaks equal verify's row."""
     first = _record("A", 1)
     zero = Record("A-pair", 0.01, np.zeros(first.npts))
     one = verify_records(design, [first]).records[0]
     result, _ = srbdesign.verify_pairs(design, [srbdesign.RecordPair(first, zero)])
     row = result.records[0]
     # the peaks, indices and pass of the x layer are the one-component row's; the design checks
-    # of issue 11 (cases, residual, inerter force) are not run on layers of pairs
+    # of ASCE 7-16 Chapter 17 (cases, residual, inerter force) are not run on layers of pairs
     for key in ("id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
                 "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
                 "left_arc_range", "irm_left_arc_range", "passed"):

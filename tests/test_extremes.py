@@ -1,6 +1,6 @@
-"""Extreme but legal parameters, and messages that name the option typed (issue 14).
+"""Extreme but legal parameters, and messages that name the option typed.
 
-Thresholds (README, choices): eq (16) periods outside 0.05-20 s are warned, outside 1e-3-1e3 s
+Thresholds (docs/model.md, choices where the paper is silent): eq (16) periods outside 0.05-20 s are warned, outside 1e-3-1e3 s
 refused; a peak displacement below 1 um (no bearing resolves it) or above 10 m (no bearing's
 stroke) is warned; a record whose PGV exceeds 10 m/s (~3x the largest recorded) is warned."""
 

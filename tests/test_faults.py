@@ -1,4 +1,4 @@
-"""Fault injection (issue 14): runs killed at random points, full disks, a second run on the same
+"""Fault injection: runs killed at random points, full disks, a second run on the same
 folder, a user's folder under --force, colliding table names, unwritable outputs.
 
 What must hold after each fault: every file left is complete (JSON parses, CSV tables start with

@@ -1,4 +1,4 @@
-"""Floor motions (issue 13) against closed forms, the rigid limit and the spectrum's ordinate."""
+"""Floor motions against closed forms, the rigid limit and the spectrum's ordinate."""
 
 from __future__ import annotations
 

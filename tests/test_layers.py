@@ -1,4 +1,4 @@
-"""The layer boundaries of STYLE.md and issue 9, checked statically over every module.
+"""The layer boundaries of STYLE.md, checked statically over every module.
 
 Order (a module may import only its own layer and those below it):
 units, errors, options, budgets < core < io < design < report < study < cli
@@ -29,8 +29,8 @@ def test_core_sources_import_no_cli_yaml_plotting_or_io():
 
 
 def test_core_loads_no_cli_yaml_plotting_or_numba_at_run_time():
-    """Run-time check of the integrator, sizing and spectra (numba is no dependency any more:
-    issue 10; the spectrum is numpy)."""
+    """Run-time check of the integrator, sizing and spectra (numba is no dependency: the
+    spectrum is numpy)."""
     code = (
         "import sys, srbdesign.core, srbdesign.core.integrator, srbdesign.core.sizing,"
         " srbdesign.core.spectrum;"
@@ -114,7 +114,7 @@ def test_no_module_imports_private_names_of_another():
 
 
 def test_no_module_over_600_lines():
-    """Issue 9: no module over ~500 lines, 600 at most."""
+    """STYLE.md: no module over ~500 lines, 600 at most."""
     long = {"/".join(parts): n for path, parts in _modules()
             if (n := len(path.read_text().splitlines())) > 600}
     assert long == {}

@@ -1,4 +1,4 @@
-"""Issue 13 in the design layer: target-spectrum scaling of records, floor records, text records
+"""Ground motions as engineers prepare them, in the design layer: target-spectrum scaling of records, floor records, text records
 in the record look-up, target-spectrum files."""
 
 from __future__ import annotations
@@ -32,7 +32,7 @@ def _noise(seed: int, n: int = 1500, dt: float = 0.01) -> Record:
 
 @pytest.mark.parametrize("method", ["individual", "suite"])
 def test_scaled_mean_touches_the_design_spectrum_from_above(method):
-    # the issue's rule, checked with spectra recomputed independently from the scaled records
+    # the ASCE 7-16 16.2.3 rule, checked with spectra recomputed independently from the scaled records
     # and the ASCE 7-16 shape evaluated here: mean >= target in the band, = somewhere (1e-9:
     # the same spectra, the factors only rescale them; round-off)
     records = [_noise(s) for s in (1, 2, 3)]

@@ -1,4 +1,4 @@
-"""The 32 shared horizontal pairs (issue 12): every file reads, NPTS and DT as PAIRS.tsv says,
+"""The 32 shared horizontal pairs: every file reads, NPTS and DT as PAIRS.tsv says,
 and each pair verifies with the resultant between its bounds.
 
 Source: ``../shared/records/pairs/PAIRS.tsv`` (NPTS and DT of AT2 line 4, PGA = max |value|).

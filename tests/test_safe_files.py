@@ -1,4 +1,4 @@
-"""Safe outputs and inputs (issue 14): atomic writes, content-hash seals, YAML alias bombs and
+"""Safe outputs and inputs: atomic writes, content-hash seals, YAML alias bombs and
 file-size budgets. Each test states the failure it injects and what must survive it."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Target-spectrum scaling (issue 13): ASCE 7-16 shape, suite / individual factors, RotD100,
+"""Target-spectrum scaling (ASCE 7-16 11.4.6, 16.2.3): ASCE 7-16 shape, suite / individual factors, RotD100,
 secant period."""
 
 from __future__ import annotations

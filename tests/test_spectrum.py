@@ -128,7 +128,7 @@ def test_bad_arguments(kwargs, name):
 
 
 def test_core_spectrum_loads_no_cli_or_file_libraries():
-    # numba is gone (issue 10) and scipy.signal costs ~0.5 s of import: neither may load
+    # numba is no dependency and scipy.signal costs ~0.5 s of import: neither may load
     code = ("import sys, srbdesign.core.spectrum; print(sorted(m for m in "
             "('typer', 'rich', 'matplotlib', 'yaml', 'numba', 'scipy.signal', 'srbdesign.io', "
             "'srbdesign.cli') if m in sys.modules))")

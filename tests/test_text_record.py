@@ -1,4 +1,4 @@
-"""Column text records (issue 13): units, columns by number or name, broken files, a PEER export."""
+"""Column text records: units, columns by number or name, broken files, a PEER export."""
 
 from __future__ import annotations
 
@@ -65,7 +65,7 @@ def test_bad_options(tmp_path):
 
 @pytest.mark.shared
 def test_csv_export_in_gal_reads_back_as_the_at2(tmp_path):
-    # issue 13 "done when": the same record, PGA to 1e-6 g (values written with repr: exact
+    # the same record, PGA to 1e-6 g (values written with repr: exact
     # round trip; the only error is g -> gal -> g, two roundings, ~1e-16 relative)
     peer = require_peer_dir()
     rec = read_record(next(peer.glob("FF-7_*.AT2")))

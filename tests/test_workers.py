@@ -1,4 +1,4 @@
-"""Fault injection on the worker pool of ``srbdesign run`` (issue 14): a worker killed mid-run
+"""Fault injection on the worker pool of ``srbdesign run``: a worker killed mid-run
 fails only its own tasks (one retry, then reported), never a BrokenProcessPool traceback; and
 workers never outlive a parent killed with SIGKILL."""
 

@@ -106,7 +106,7 @@ def parse_option(name: str, value: Any) -> Any:
         raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
 
 
-def design_checks_table(rows: list[dict], title: str = "design checks (issue 11)"):
+def design_checks_table(rows: list[dict], title: str = "design checks (ASCE 7-16 Chapter 17)"):
     """The "design checks" table (check, value, limit, status) and the notes under it."""
     from rich.table import Table
 

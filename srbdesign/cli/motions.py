@@ -1,4 +1,4 @@
-"""Options of ground motions as engineers prepare them (issue 13), shared by ``verify``,
+"""Options of ground motions as engineers prepare them, shared by ``verify``,
 ``records convert`` and ``records floor``, each derived from :data:`srbdesign.options.OPTIONS`,
 and their conversion to the library's typed values."""
 

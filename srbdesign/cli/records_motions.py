@@ -1,5 +1,5 @@
 """``srbdesign records floor`` and ``srbdesign records convert``: records as engineers prepare
-them (issue 13). Both write a YAML record (the schema of :mod:`srbdesign.io.yaml_record`, units g,
+them. Both write a YAML record (the schema of :mod:`srbdesign.io.yaml_record`, units g,
 same dt) atomically, with the provenance in ``metadata``; ``verify`` then runs it like any record.
 """
 

@@ -1,4 +1,4 @@
-"""``srbdesign verify`` on record pairs (issue 12): ``--records A+B``, ``--bidirectional``,
+"""``srbdesign verify`` on record pairs: ``--records A+B``, ``--bidirectional``,
 ``--angle`` / ``--angles``, ``--bearing-y``. Parses, calls :func:`srbdesign.design.bidirectional.verify_pairs`,
 prints; the pass rule is on the resultant peak acceleration."""
 

@@ -1,4 +1,4 @@
-"""Design checks an engineer signs (issue 11), in SI units: pure numerics, no files, no printing.
+"""Design checks an engineer signs (ASCE 7-16 Chapter 17), in SI units: pure numerics, no files, no printing.
 
 - Property bounds (ASCE 7 section 17.2.8.4 style): :func:`srbdesign.core.models.property_cases`
   (used by :func:`srbdesign.core.sizing.find_beta_interval`).

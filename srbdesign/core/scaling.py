@@ -1,4 +1,4 @@
-"""Target-spectrum scaling of record suites (issue 13), the ASCE 7-16 design spectrum, and the
+"""Target-spectrum scaling of record suites (ASCE 7-16 11.4.6, 16.2.3), the ASCE 7-16 design spectrum, and the
 secant period of a bearing at a design displacement.
 
 Pure numerics in SI: periods [s], spectral pseudo-accelerations [m/s^2]. The callers compute the
@@ -69,7 +69,7 @@ def band_periods(t1: float, t2: float, target_periods: np.ndarray = (), n: int =
             and math.isfinite(t2)):
         raise ParameterError("band", (t1, t2), "0 < T1 < T2 [s]")
     if n < 100:
-        raise ParameterError("n", n, "at least 100 band periods (issue 13)")
+        raise ParameterError("n", n, "at least 100 band periods")
     tp = np.asarray(target_periods, dtype=float).reshape(-1)
     return np.unique(np.concatenate([np.geomspace(t1, t2, n), tp[(tp >= t1) & (tp <= t2)]]))
 

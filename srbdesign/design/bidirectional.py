@@ -1,4 +1,4 @@
-"""Two-component verification (issue 12): a design checked on horizontal record pairs.
+"""Two-component verification (one roller layer per horizontal axis, eqs 20-22 each): a design checked on horizontal record pairs.
 
 Each pair is turned into the bearing axes by one angle or by every angle of a sweep
 (:mod:`srbdesign.core.bidirectional`); the worst orientation is the one with the largest ARI-SRB

@@ -1,4 +1,4 @@
-"""The design checks an engineer signs (issue 11), in edge units: property-bound cases, the
+"""The design checks an engineer signs (ASCE 7-16 Chapter 17), in edge units: property-bound cases, the
 displacement capacity, the residual displacement, the restoring force (ASCE 7 section 17.2.4.4
 form) and the inerter force; and the "design checks" table of ``size``, ``verify`` and the report.
 
@@ -16,7 +16,7 @@ from srbdesign.core.models import PropertyCase, property_cases
 # the top-level keys of the design checks: one list, in the design-file schema
 from srbdesign.io.design_check import SIZING_CHECK_KEYS  # noqa: F401
 
-#: Said wherever the restoring-force check is shown (issue 11).
+#: Said wherever the restoring-force check is shown (ASCE 7-16 Chapter 17).
 CONSTANT_FORCE_NOTE = (
     "an SRB is a constant-force system in its sloped range (eq 20): once D/2 > d the restoring force "
     "at D equals that at D/2, so the ASCE 7 17.2.4.4 check is not met by construction; the residual "
@@ -173,7 +173,7 @@ def check_rows(*, accelerations: Sequence[tuple[str, float]], limit_g: float,
 
 @dataclass(frozen=True)
 class SizingChecks:
-    """The checks of a sizing run at the design beta (issue 11).
+    """The checks of a sizing run at the design beta (ASCE 7-16 Chapter 17).
 
     beta_interval : ``(beta_min, beta_max)`` [-] (beta_min None without a capacity); cases : each
     property case's harmonic peaks; governing : ``{acceleration, displacement, inerter_force: case}``;

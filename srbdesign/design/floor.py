@@ -1,4 +1,4 @@
-"""Floor motions as records (issue 13): equipment isolated on an upper floor sees the floor's
+"""Floor motions as records: equipment isolated on an upper floor sees the floor's
 absolute acceleration ``a_g + sum_i G_i x_i''`` (:func:`srbdesign.core.floor.floor_motion`), not
 the ground's. A floor record has the ground record's time step, acceleration in [g], and its
 provenance in ``metadata`` (``derived_from`` keeps it from being taken for a catalog record).

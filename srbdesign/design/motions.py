@@ -1,4 +1,4 @@
-"""Records as engineers prepare them before a verification (issue 13): the ground records
+"""Records as engineers prepare them before a verification: the ground records
 scaled to a target spectrum over a band, then, for equipment on a floor, turned into floor
 motions. One function for the library, the CLI and batch configs.
 """
@@ -59,7 +59,7 @@ def prepare_pairs(pairs: Sequence[RecordPair], *, target: TargetSpectrum | None 
                   method: str = OPTIONS["scaling"].default, max_scale: float = MAX_SCALE,
                   max_scale_error: bool = False) -> PreparedPairs:
     """Scale horizontal ``pairs`` to ``target`` over ``band`` [s] (both or neither): one factor
-    per pair on its RotD100 spectrum, both components times it (issue 13)."""
+    per pair on its RotD100 spectrum, both components times it."""
     _both_or_neither(target, band)
     if target is None:
         return PreparedPairs(tuple(pairs), None, ())

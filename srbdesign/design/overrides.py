@@ -112,7 +112,7 @@ def as_given_design(options: Mapping[str, Any]) -> Design:
 
 def resolve_design(design: Design | None, options: Mapping[str, Any],
                    sizing: Mapping[str, Any] | None = None) -> tuple[Design, list[str], list[str]]:
-    """The design a verification checks (issue 5), as ``(design, overridden, notes)``.
+    """The design a verification checks (Section 4 step 3), as ``(design, overridden, notes)``.
 
     - ``design`` given (a design file, or a size job's result): it, with the bearing options,
       ``target`` and ``pga`` in ``options`` overriding its values;

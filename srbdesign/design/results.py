@@ -91,8 +91,8 @@ class Eq10Result:
 @dataclass(frozen=True)
 class HarmonicCheck:
     """Step 2 of Section 4: the eq (16) run at the design beta (A_g [g], T_g, T_0, T [s]) and
-    its peaks [g], [m]; ``exact``: the sine integrated in closed form (issue 15), else sampled
-    at ``samples_per_cycle`` (design files written before issue 15 were sampled)."""
+    its peaks [g], [m]; ``exact``: the sine integrated in closed form, else sampled
+    at ``samples_per_cycle`` (design files written before the closed-form path were sampled)."""
 
     A_g_g: float
     T_g_s: float
@@ -118,7 +118,7 @@ class HarmonicCheck:
 @dataclass(frozen=True)
 class BetaTrial:
     """One harmonic run of the beta search: beta [-], peaks [g] [m], whether it meets the target,
-    the property case run (issue 11)."""
+    the property case run (ASCE 7-16 Chapter 17)."""
 
     beta: float
     peak_acceleration_g: float
@@ -162,7 +162,7 @@ class Design:
     ``eq10``, ``harmonic_check``, ``beta_search`` and ``checks`` describe the sizing run (None for
     a bearing given as is, or after its values were changed: then ``sizing_before_changes`` keeps
     them). ``friction_bounds``, ``inertance_bounds`` (factors LO, HI [-]) and ``capacity_m`` [m]
-    are the design checks asked for (issue 11): ``verify`` uses the same.
+    are the design checks asked for (ASCE 7-16 Chapter 17): ``verify`` uses the same.
     """
 
     bearing: BearingSpec

@@ -1,4 +1,4 @@
-"""Target-spectrum scaling of a record suite (issue 13; ASCE 7-16 Chapters 16 to 18, EN 1998).
+"""Target-spectrum scaling of a record suite (ASCE 7-16 11.4.6, 16.2.3 and 17.3.3; EN 1998-1 3.2.3.1).
 
 A target is the ASCE 7-16 section 11.4.6 design spectrum (SDS, SD1, TL) or a file of points; the
 records' spectra are the project's own (Nigam-Jennings, :mod:`srbdesign.core.spectrum`) at the
@@ -224,7 +224,7 @@ def secant_periods(design: Design, peak_displacements_m: Sequence[float],
     """The secant period ``2 pi sqrt(m D / (F_r(D) + F_D))`` [s] at the design displacements:
     the harmonic check's peak (when the design has one) and the mean of ``peak_displacements_m``
     [m] (the suite's ARI peaks, of the governing property case: what ``suite_source`` says).
-    A guide to the scaling band (see the README)."""
+    A guide to the scaling band (docs/records.md, "Choosing the band")."""
     bearing = design.model()
     out = []
     candidates = [("harmonic check peak displacement", design.peak_displacement_m)]

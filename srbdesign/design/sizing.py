@@ -122,7 +122,7 @@ def _target_g(opts: SizeOptions) -> float:
             raise ParameterError("--target", None, "an acceleration target [g] (it may be omitted "
                                  "only when both the slope and the friction are fixed)")
         theta_u = math.radians(opts.get("theta_u"))
-        hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (issue 11)
+        hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (ASCE 7-16 17.2.8.4)
         target_g = 0.5 * (theta_u + math.radians(opts.theta_l)) + hi * (
             opts.friction_ratio if opts.friction_ratio is not None
             else opts.friction * opts.get("srbs") / (opts.get("mass") * G))
@@ -219,7 +219,7 @@ def _inputs(opts: SizeOptions, sol: Eq10Solution) -> dict:
 
 
 def _sizing_checks(opts: SizeOptions, design: Bearing, exc: Harmonic, search: BetaInterval) -> SizingChecks:
-    """Issue 11 at the design beta: every case's peaks and inerter force (eq 19), the governing
+    """The design checks at the design beta: every case's peaks and inerter force (eq 19), the governing
     cases, the required capacity, the restoring force at D = the governing peak displacement."""
     cases, forces = [], []
     for case, run in zip(search.cases, search.at_design):

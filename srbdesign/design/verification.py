@@ -49,7 +49,7 @@ class RecordResult:
     factor [-] it was scaled by (--scale-pga or target-spectrum scaling; 1 when unscaled).
 
     The ARI peaks ``peak_acceleration_g`` / ``peak_displacement_m`` are the nominal case's (the
-    paper's numbers); ``cases`` has every property case's (issue 11), ``governing`` names the
+    paper's numbers); ``cases`` has every property case's (ASCE 7-16 Chapter 17), ``governing`` names the
     case of the largest peak acceleration, displacement and inerter force, and
     ``governing_peak_acceleration_g`` / ``governing_peak_displacement_m`` are those largest
     peaks. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the record (the largest over the cases; None when one did not settle within the time limit).
@@ -102,7 +102,7 @@ class RecordResult:
 
 @dataclass(frozen=True)
 class RecordChecks:
-    """What a record is checked against (issue 11): the property cases, the capacity [m], the
+    """What a record is checked against (ASCE 7-16 Chapter 17): the property cases, the capacity [m], the
     residual limit [m], the gear radii [m] of eq (19)."""
 
     cases: tuple[PropertyCase, ...] = (NOMINAL,)
@@ -126,7 +126,7 @@ def _case_run(bearing: Bearing, case: PropertyCase, exc: SampledExcitation, keep
 RECORD_CSV_COLUMNS = ("id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
                       "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
                       "left_arc_range", "passed")
-#: The columns of ``verify --csv``: those, then scaling and the design checks (issues 11, 13).
+#: The columns of ``verify --csv``: those, then scaling and the design checks.
 VERIFY_CSV_COLUMNS = RECORD_CSV_COLUMNS + ("scale_factor", "residual_displacement_m",
                                            "displacement_ratio", "peak_inerter_force_N")
 
@@ -205,7 +205,7 @@ class Verification:
     design, adjusted where asked, passes; ``design`` the design after any adjustment;
     ``scaling`` the target-spectrum scaling of the records (None: not scaled to a target).
 
-    Issue 11: the suite criterion is applied per property case (``cases``: one
+    The suite criterion is applied per property case (ASCE 7-16 17.2.8.4 bounds) (``cases``: one
     ``{name, friction_factor, inertance_factor, criterion, suite_value_g, passed}`` each);
     ``suite_value_g`` is the governing case's (``governing_case``); ``passed`` also needs every
     record within the capacity and the residual limit (where given). ``restoring_force`` is the
@@ -336,7 +336,7 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
 
     Every record runs in every property case of the design's bounds (``friction_bounds``,
     ``inertance_bounds``) and is checked against its ``capacity_m`` [m] and ``residual_limit``
-    [m] (issue 11); ``gear_radii`` [m] (default: the design's) add the flywheel torque and speed.
+    [m] (ASCE 7-16 Chapter 17); ``gear_radii`` [m] (default: the design's) add the flywheel torque and speed.
     The design is not changed: the result's ``design`` is the adjusted one. ``warnings`` come
     first in the result's warnings (e.g. from sizing or reading the records); ``context`` sets
     ``design_source``, ``overridden`` and ``missing``. ``keep_histories`` keeps the responses

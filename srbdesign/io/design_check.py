@@ -1,4 +1,4 @@
-"""Every key of a design file is honoured or refused (issue 14).
+"""Every key of a design file is honoured or refused.
 
 - Unknown keys are errors, with the closest known key as a suggestion.
 - One key is the single source of each quantity: the ``bearing`` block holds the bearing
@@ -27,7 +27,7 @@ from srbdesign.units import G
 #: summary values of a design document (copies of the bearing block and values derived from it)
 SUMMARY_KEYS = ("theta_u_deg", "theta_l_deg", "mu_star", "F_D_N", "F_D_total_N",
                 "constant_acceleration_g", "beta", "inertance_kg")
-#: the design checks of a sizing run (issue 11; :mod:`srbdesign.design.checks`)
+#: the design checks of a sizing run (ASCE 7-16 Chapter 17; :mod:`srbdesign.design.checks`)
 SIZING_CHECK_KEYS = ("beta_interval", "cases", "governing", "required_capacity_m", "restoring_force",
                      "peak_inerter_force_N", "peak_relative_velocity_mps", "flywheel_torque_Nm",
                      "flywheel_speed_rad_s", "design_checks")
@@ -49,7 +49,7 @@ BLOCK_KEYS = {
     "beta_search": ("beta_tol", "scan_step", "beta_max", "capped_at_beta_max", "runs", "trace"),
     "beta_search.trace[]": ("beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"),
 }
-#: the keys of the design-check blocks (issue 11), ``(keys, how many of the first are required)``:
+#: the keys of the design-check blocks (ASCE 7-16 Chapter 17), ``(keys, how many of the first are required)``:
 #: ``restoring_force`` from its core dataclass; ``cases[]`` (each case) the fields of
 #: design.checks.CaseResult, ``design_checks[]`` (each row) those of its ``_row``, ``governing``
 #: those of ``governing`` (io may not import design: tested against them)

@@ -1,4 +1,4 @@
-"""Horizontal record pairs (issue 12): ``A+B`` specs and ``X-pair`` files.
+"""Horizontal record pairs: ``A+B`` specs and ``X-pair`` files.
 
 - ``A+B``: two IDs, paths or globs (each naming one record) joined by ``+``;
 - a name ``X-pair`` (``X`` a catalog ID) is looked up as ``X-pair_*.AT2``, ``X-pair.AT2`` or

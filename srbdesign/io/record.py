@@ -78,7 +78,7 @@ class Record:
             object.__setattr__(self, "warnings", (*self.warnings, note))
 
     def _pgv_note(self) -> str | None:
-        """A warning when the PGV is beyond any ground motion (issue 14: 187 km/s was accepted
+        """A warning when the PGV is beyond any ground motion (187 km/s was once accepted
         silently): the time step or the units are then almost surely wrong."""
         pgv = self.pgv_mps
         if pgv <= MAX_PLAUSIBLE_PGV:

@@ -57,7 +57,7 @@ def _options_table(options: dict) -> Block:
 
 
 def _design_checks(doc: dict) -> list[Block]:
-    """The "design checks" table of a size or verify document (issue 11) and its notes."""
+    """The "design checks" table of a size or verify document (ASCE 7-16 Chapter 17) and its notes."""
     from srbdesign.design.checks import check_notes, format_check_row
 
     rows = doc.get("design_checks")
@@ -363,7 +363,7 @@ def write_report(cfg, out: Path, jrs) -> list[Path]:
 
 
 def _pair_table(d: dict) -> Block:
-    """The verification table of record pairs: resultant peaks at the worst orientation (issue 12)."""
+    """The verification table of record pairs: resultant peaks at the worst orientation."""
     return ("table", ["pair", "set", "angle [deg]", "ARI resultant acc [g]", "ARI resultant disp [m]",
                       "IRM resultant acc [g]", "IRM resultant disp [m]", "R_a [%]", "R_d [%]", "pass"],
             [[r["id"], r["set"], _f(r["angle_deg"], "g"), _f(r["peak_resultant_acceleration_g"], ".4f"),

@@ -1,4 +1,4 @@
-"""Figures of record pairs (issue 12): the orbits of the transmitted acceleration (a_y against
+"""Figures of record pairs: the orbits of the transmitted acceleration (a_y against
 a_x) and of the bearing displacement, ARI-SRB and IRM-SRB overlaid, with the target circle; the
 resultant acceleration and displacement against time at the worst orientation."""
 

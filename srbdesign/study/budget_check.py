@@ -1,4 +1,4 @@
-"""Budgets of batch jobs (issue 14), checked with the config (``run --check``) before anything
+"""Budgets of batch jobs, checked with the config (``run --check``) before anything
 runs: the values of a sweep, and the memory and work of its eq (16) runs and of an analyze job's
 (:mod:`srbdesign.budgets`)."""
 

@@ -55,7 +55,7 @@ BETA_SEARCH_KEYS: dict[str, Callable] = _checks("beta_tol", "beta_max", "scan_st
 #: Options of the harmonic check when a job sizes (size jobs, verify jobs sizing first).
 SIZING_KEYS = _checks("pga", "target", "period", "ramp_time", "duration", "slope_step")
 
-#: issue 11: property bounds and the displacement capacity (as in design files)
+#: property bounds (ASCE 7-16 17.2.8.4) and the displacement capacity (as in design files)
 CHECK_OPTION_KEYS = _checks(*DESIGN_CHECK_OPTIONS)
 
 SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"}, **SIZING_KEYS,

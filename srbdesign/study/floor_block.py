@@ -1,4 +1,4 @@
-"""The ``floor:`` block of a verify job in batch configs (issue 13): building modes whose floor
+"""The ``floor:`` block of a verify job in batch configs: building modes whose floor
 motion replaces every record of the job (:func:`srbdesign.design.floor.floor_records`)."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Ground-motion keys of verify jobs in batch configs (issue 13): target-spectrum scaling
+"""Ground-motion keys of verify jobs in batch configs (ASCE 7-16 11.4.6, 16.2.3): target-spectrum scaling
 (``target_spectrum`` or ``design_spectrum``, ``scale_band``, ``scaling``, ``max_scale``,
 ``max_scale_error``) and column text records (``dt``, ``time_column``, ``column``, ``units``,
 ``skip_rows``), for one-component and pair jobs, as the ``verify`` options of the same names;

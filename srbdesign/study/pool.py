@@ -1,4 +1,4 @@
-"""The process pool of ``srbdesign run`` (issue 14): a lost worker fails only its own tasks, and
+"""The process pool of ``srbdesign run``: a lost worker fails only its own tasks, and
 workers never outlive the run.
 
 A worker that dies (killed, out of memory, a crash in C) breaks a

@@ -196,7 +196,7 @@ def _run_verify(payload: dict) -> dict:
 
 
 def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
-    """A verify job on record pairs (issue 12): the pass rule on the resultant."""
+    """A verify job on record pairs: the pass rule on the resultant."""
     from srbdesign.design.bidirectional import orientations_deg, verify_pairs
     from srbdesign.options import OPTIONS
 

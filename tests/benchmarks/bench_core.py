@@ -1,9 +1,9 @@
-"""Benchmark of the core (issues 2, 3, 5): prints times and ratios measured in one run.
+"""Benchmark of the core (the integrator, sizing and verification): prints times and ratios measured in one run.
 
     python tests/benchmarks/bench_core.py [--quick]
 
 Cases: one eq (16) harmonic run (Table 1 ARI-SRB, A_g = 0.3 g, T_g = 1 s, 200 cycles), and
-`size --pga 0.4 --target 0.1`, each on the exact and the sampled harmonic path (issue 15); one
+`size --pga 0.4 --target 0.1`, each on the exact and the sampled harmonic path; one
 40 s record at dt = 0.005 s (synthetic, so it runs anywhere); each against the independent
 scipy solve_ivp implementation (tests/verification/reference_ivp.py) at equal accuracy (both
 agree to ~1e-6 on the peaks); the whole Section 4 sizing; verification of all available PEER
@@ -94,7 +94,7 @@ def exact_against_sampled(repeat=20):
            for e in (True, False)]
     hist = [best_of(lambda e=e: simulate(b, replace(h, exact=e)), 5) for e in (True, False)]
     sized = [best_of(lambda: size(pga=0.4, target=0.1), 5)]
-    sampled = partial(Harmonic, exact=False)  # size's runs on the sampled path, as before issue 15
+    sampled = partial(Harmonic, exact=False)  # size's runs on the sampled path, as before eq (16) was integrated in closed form
     with mock.patch("srbdesign.design.sizing.Harmonic", sampled):
         sized.append(best_of(lambda: size(pga=0.4, target=0.1), 3))
     return run, hist, sized

@@ -1,4 +1,4 @@
-"""Benchmark of two-component verification (issue 12): prints times and ratios measured in one run.
+"""Benchmark of two-component verification: prints times and ratios measured in one run.
 
     SRBDESIGN_SHARED=/path/to/shared python tests/benchmarks/bench_pairs.py [--pool]
 

@@ -1,4 +1,4 @@
-"""Benchmark: all paper configs together (issue #6: under 2 minutes on the reference machine).
+"""Benchmark: all paper configs together (the target: under 2 minutes on the reference machine).
 
 Run from the repository root (not collected by pytest)::
 

@@ -1,8 +1,8 @@
-"""Issue 11 through the CLI and the design layer: property bounds, capacity, residual, restoring
+"""The design checks (ASCE 7-16 Chapter 17) through the CLI and the design layer: property bounds, capacity, residual, restoring
 force and inerter force in ``size --json``, design files, ``verify --json`` rows, batch configs
 and the report.
 
-Sources: the issue's definitions (eq 10 at HI friction; cases; beta interval; residual = rest
+Sources: the definitions of docs/checks.md (eq 10 at HI friction; cases; beta interval; residual = rest
 position; ASCE 7 17.2.4.4 form). The numerics themselves are proved in
 tests/verification/test_design_checks.py; here each JSON value is checked against an independent
 call of the core function it reports (exact equality where the same arithmetic is repeated).
@@ -51,7 +51,7 @@ def bounded(tmp_path_factory):
 
 
 def test_size_json_carries_the_checks(bounded):
-    """Issue 11 keys in ``size --json``: five named cases, governing names among them, the feasible
+    """Design-check keys in ``size --json``: five named cases, governing names among them, the feasible
     interval with the design at beta_max, the required capacity the governing peak, the restoring
     force at D = that peak, the governing inerter force; eq (10) holds at HI friction."""
     _, doc = bounded
@@ -89,7 +89,7 @@ def test_design_file_keeps_bounds_and_capacity(bounded):
 
 def test_size_without_bounds_keeps_the_old_values():
     """No bounds: one nominal case equal to the harmonic check, no lower beta limit, the design
-    example's restoring force (issue 11: 0.0439 - 0.0268 = 0.017 < 0.025, not met; printed digits)."""
+    example's restoring force (ASCE 7-16 17.2.4.4 form: 0.0439 - 0.0268 = 0.017 < 0.025, not met; printed digits)."""
     r = invoke(*SIZE, "--no-out", "--json")
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
@@ -114,7 +114,7 @@ def test_size_without_bounds_keeps_the_old_values():
     (["--capacity", "-1"], "--capacity"),
 ])
 def test_size_refuses_what_cannot_be_met(args, message):
-    """Exit 1 and a message naming the limits (issue 11: 0.0561 x 1.8 = 0.101 g > 0.1 g)."""
+    """Exit 1 and a message naming the limits (eq (10) at upper-bound friction: 0.0561 x 1.8 = 0.101 g > 0.1 g)."""
     r = invoke(*SIZE, "--no-out", *args)
     assert r.exit_code == 1 and message in r.stderr and "Traceback" not in r.output
 

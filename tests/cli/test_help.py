@@ -1,4 +1,4 @@
-"""CLI conventions (issue 10): ``--version``; ``-h`` and ``--help`` on every command and group;
+"""CLI conventions (POSIX/GNU: --version, -h/--help): ``--version``; ``-h`` and ``--help`` on every command and group;
 units in brackets visible in every help text (Rich markup used to swallow "[kg]")."""
 
 from __future__ import annotations

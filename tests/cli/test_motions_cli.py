@@ -1,4 +1,4 @@
-"""Issue 13's "done when" checks through the CLI: target-spectrum scaling of the far-field suite,
+"""Ground motions as engineers prepare them, through the CLI: target-spectrum scaling of the far-field suite,
 ``records floor`` then ``verify`` on it, a CSV export in gal converted to the AT2's record; and the
 bad inputs of the new options."""
 
@@ -36,7 +36,7 @@ def peer(shared_peer_dir, monkeypatch, tmp_path):
 @pytest.mark.shared
 @pytest.mark.slow
 def test_far_field_scaled_to_the_design_spectrum(peer):
-    # issue 13: the suite mean of the scaled records is >= the ASCE 7-16 target over 0.5-3 s and
+    # ASCE 7-16 16.2.3: the suite mean of the scaled records is >= the ASCE 7-16 target over 0.5-3 s and
     # equal somewhere, to 1e-3. Checked independently of the scaling code: each record re-read,
     # multiplied by its reported factor, its spectrum recomputed on a grid 4x denser than the
     # band's (between the band periods the mean can dip by less than the 1e-3 allowed)
@@ -61,7 +61,7 @@ def test_far_field_scaled_to_the_design_spectrum(peer):
 
 @pytest.mark.shared
 def test_floor_record_then_verify(peer):
-    # issue 13: records floor FF-7 --period 0.5 --damping 0.05 --out f.yaml, then verify on it;
+    # records floor FF-7 --period 0.5 --damping 0.05 --out f.yaml, then verify on it;
     # the history is the exact SDOF absolute acceleration (same recurrence, YAML floats written
     # in full: round-off, 1e-12 of the peak) and its peak is the SA ordinate that records
     # spectrum reports at (0.5 s, 5 %) (the same samples: 1e-12)
@@ -84,7 +84,7 @@ def test_floor_record_then_verify(peer):
 
 @pytest.mark.shared
 def test_csv_export_in_gal_converts_to_the_at2_record(peer):
-    # issue 13: a CSV export in gal (time, acceleration; values as printed by a spreadsheet to
+    # a CSV export in gal (time, acceleration; values as printed by a spreadsheet to
     # 9 significant digits) converts to the AT2's record: PGA to 1e-6 g (9 digits of ~150 gal
     # leave ~1e-9 g), same dt; verify reads the CSV directly with the same options
     at2 = resolve_record("FF-7")

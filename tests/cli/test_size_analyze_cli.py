@@ -18,7 +18,7 @@ def invoke(*args, cwd=None):
 
 
 def test_size_design_example_json(tmp_path, monkeypatch):
-    """`srbdesign size --pga 0.4 --target 0.1` (Section 4): the issue's public JSON keys, the
+    """`srbdesign size --pga 0.4 --target 0.1` (Section 4): the public JSON keys, the
     paper's numbers, and ./design.yaml written (marked as srbdesign's)."""
     monkeypatch.chdir(tmp_path)
     r = invoke("size", "--pga", 0.4, "--target", 0.1, "--json")

@@ -1,5 +1,5 @@
-"""CLI tests for ``verify`` on record pairs (issue 12): ``--records A+B``, ``--bidirectional``,
-``--angle`` / ``--angles``, ``--bearing-y``; JSON keys named by the issue; pass rule on the resultant;
+"""CLI tests for ``verify`` on record pairs: ``--records A+B``, ``--bidirectional``,
+``--angle`` / ``--angles``, ``--bearing-y``; JSON keys of the public interface; pass rule on the resultant;
 exit codes and error texts. Records: synthetic AT2 files written under ``tmp_path``."""
 
 from __future__ import annotations
@@ -34,7 +34,7 @@ def pairs_dir(tmp_path):
     return d
 
 
-def test_pair_json_has_the_keys_of_the_issue(pairs_dir):
+def test_pair_json_has_its_public_keys(pairs_dir):
     r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir, "--json")
     assert r.exit_code in (0, 1), r.output
     doc = json.loads(r.stdout)
@@ -146,7 +146,7 @@ def test_plot_writes_orbits_and_resultant_histories(pairs_dir, tmp_path):
 
 
 def test_capacity_bounds_the_resultant_displacement(pairs_dir):
-    """Issue 12 with issue 11: --capacity applies to the resultant displacement of a pair (the
+    """The displacement capacity on pairs: --capacity applies to the resultant displacement of a pair (the
     design example's bearing as given, so that the capacity does not change the sizing)."""
     as_given = ("--target", 0.1, "--mass", 4000, "--srbs", 4, "--theta-u", 0, "--theta-l", 5,
               "--friction", 550, "--beta", 0.29375)
@@ -164,7 +164,7 @@ def test_capacity_bounds_the_resultant_displacement(pairs_dir):
 
 
 def test_text_components_read_like_the_at2_pair(pairs_dir, tmp_path):
-    """Issue 13 with issue 12: column text files as pair components (--dt, --units) give the
+    """Scaling and text records on pairs: column text files as pair components (--dt, --units) give the
     AT2 pair's result. The CSV holds the AT2 values in gal (x 100 G), so the records agree to
     round-off of one multiplication and division (1e-12 relative on the peaks)."""
     from srbdesign.io.lookup import read_record
@@ -192,7 +192,7 @@ PAIRS_DIR = SHARED / "records" / "pairs"
 
 @pytest.mark.shared
 def test_pairs_scaled_to_the_design_spectrum_on_rotd100(tmp_path):
-    """Issue 13 for pairs: one factor per pair on RotD100, both components times it; the scaled
+    """Target-spectrum scaling for pairs: one factor per pair on RotD100, both components times it; the scaled
     suite-mean RotD100 is >= the ASCE 7-16 target over 0.5-3 s and equal somewhere (1e-3).
     Checked independently of the scaling code: each component re-read, times its pair's reported
     factor, zero-padded to the longer one (FF-4's differ by one sample) and the RotD100 recomputed

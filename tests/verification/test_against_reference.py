@@ -5,7 +5,7 @@ written from the paper without reading the core.
 Tolerance 1e-5 relative on the peaks (the brief's figure). For records both implementations
 solve the same piecewise-linear forcing, and agree far closer (~1e-10). For the harmonic the
 reference uses the exact sine, as the core's exact harmonic path does (the default; histories
-kept at 4000 points a cycle); 1e-5 stays the brief's figure (issue 15's case is held to 1e-9 in
+kept at 4000 points a cycle); 1e-5 stays the brief's figure (the long harmonic case is held to 1e-9 in
 test_harmonic_exact.py).
 """
 

@@ -1,6 +1,6 @@
-"""Two-component verification (issue 12): decoupled x and y layers, orientation, resultant peaks.
+"""Two-component verification (one roller layer per horizontal axis, eqs 20-22 each): decoupled x and y layers, orientation, resultant peaks.
 
-Sources: the model of issue 12 (each layer the 1-D eqs 20-22, rotation into the bearing axes),
+Sources: the two-layer model (each layer the 1-D eqs 20-22, rotation into the bearing axes),
 the kernel itself as the independent reference on a refined time grid (it is exact for
 piecewise-linear forcing, so extra grid points change nothing but round-off), and the
 triangle inequalities ``max(|a_x|, |a_y|) <= |a| <= sqrt(max|a_x|^2 + max|a_y|^2)``.
@@ -61,7 +61,7 @@ def pair(request):
 
 
 def test_zero_second_component_is_the_one_component_result_bit_for_bit(design, pair):
-    """Issue 12: a pair whose second component is all zeros gives, on the x layer and in the
+    """Two components: a pair whose second component is all zeros gives, on the x layer and in the
     resultant, exactly the 1-D result of the first component (==, no tolerance)."""
     zero = make_pair(pair.dt, pair.accel_1, pair.dt, np.zeros(pair.npts))
     one = simulate(design, SampledExcitation(pair.dt, pair.accel_1))
@@ -75,7 +75,7 @@ def test_zero_second_component_is_the_one_component_result_bit_for_bit(design, p
 
 
 def test_ninety_degrees_swaps_the_layers_and_180_changes_nothing(design, pair):
-    """Issue 12: with identical bearings, 90 deg puts component 2 on x (bit for bit: the rotation
+    """Two components: with identical bearings, 90 deg puts component 2 on x (bit for bit: the rotation
     uses the exact 0 and 1) and -component 1 on y (the mirror image: equal peaks up to round-off,
     the model being odd in x); 180 deg mirrors both."""
     p0, p90, p180 = (simulate_pair(design, pair, math.radians(a)) for a in (0, 90, 180))
@@ -101,7 +101,7 @@ def test_resultant_between_larger_layer_peak_and_root_sum_square(design, pair, a
 
 
 def test_angle_sweep_finds_a_worst_case_at_least_as_large_as_every_angle(design, pair):
-    """Issue 12: ``--angles 0:180:15`` (12 orientations) reports a worst case >= every angle,
+    """Two components: ``--angles 0:180:15`` (12 orientations) reports a worst case >= every angle,
     each angle recomputed on its own."""
     angles = angle_grid(0.0, math.pi, math.radians(15))
     assert len(angles) == 12

@@ -1,4 +1,4 @@
-"""Issue 11 design checks (srbdesign.core.checks, find_beta_interval, eq 10 at upper-bound friction).
+"""Design checks (ASCE 7-16 Chapter 17; srbdesign.core.checks, find_beta_interval, eq 10 at upper-bound friction).
 
 Sources: the paper's equations (10)-(22) and its Section 4 design example; ASCE 7 section 17.2.4.4
 for the form of the restoring-force check; closed forms of the linear oscillator for the inerter
@@ -27,7 +27,7 @@ BOUNDS = dict(friction_bounds=(0.85, 1.2), inertance_bounds=(0.9, 1.1))
 @pytest.fixture(scope="module")
 def design_example():
     """Section 4: 4 t on four SRBs, PGA 0.4 g, target 0.1 g -> theta_l = 5 deg, F_D = 550 N each;
-    R = 0.1 m and R_m = 0.005 as `srbdesign size --pga 0.4 --target 0.1` (README); beta from eq (16)
+    R = 0.1 m and R_m = 0.005 as `srbdesign size --pga 0.4 --target 0.1` (docs/design.md); beta from eq (16)
     at T_g = 0.5 s."""
     sol = solve_eq10(target=0.1 * G, m=4000.0, n_srbs=4)
     b = make_bearing(m=4000.0, theta_l_deg=math.degrees(sol.theta_l), F_D=sol.F_D_total, R=0.1, R_m=0.005)
@@ -39,11 +39,11 @@ def design_example():
 # --- restoring force (ASCE 7 section 17.2.4.4 form) -------------------------------------------
 
 def test_restoring_force_design_example(design_example):
-    """Issue 11: D = 0.0213 m, d = 0.0175 m gives 0.0439 - 0.0268 = 0.017 < 0.025: not met.
+    """ASCE 7-16 17.2.4.4 form: D = 0.0213 m, d = 0.0175 m gives 0.0439 - 0.0268 = 0.017 < 0.025: not met.
     The forces over W are recomputed here from the paper's equations: sloped range (eq 20)
     (theta_u+theta_l)/2 + R_m theta_l/2 at D; arc range with one plate flat (eq 22)
     (1 + R_m) (D/2)/(4R) at D/2. Computed vs equations: 1e-14 (same arithmetic, other order);
-    vs the issue's printed values: half a unit of the last printed digit."""
+    vs the printed values: half a unit of the last printed digit."""
     b, h, search = design_example
     D = simulate(b.with_beta(search.beta), h, store_history=False).peak_displacement
     assert D == pytest.approx(0.0213, abs=5e-5) and b.d == pytest.approx(0.0175, abs=5e-5)
@@ -84,7 +84,7 @@ def test_restoring_force_constant_in_sloped_range():
                             "friction-hi/inertance-lo", "friction-hi/inertance-hi"]),
 ])
 def test_property_cases_names(fb, ib, names):
-    """Issue 11: nominal plus every corner, no duplicate of nominal, trivial bounds left out of names."""
+    """ASCE 7-16 17.2.8.4: nominal plus every corner, no duplicate of nominal, trivial bounds left out of names."""
     cases = property_cases(fb, ib)
     assert [c.name for c in cases] == names
     assert len({(c.friction_factor, c.inertance_factor) for c in cases}) == len(cases)
@@ -122,7 +122,7 @@ def test_eq10_at_upper_friction_solves_the_friction():
 
 
 def test_eq10_default_friction_fails_at_hi_1_8():
-    """Issue 11: 0.0561 x 1.8 = 0.101 g > 0.1 g: a DesignError naming the largest friction ratio
+    """Eq (10) at upper-bound friction: 0.0561 x 1.8 = 0.101 g > 0.1 g: a DesignError naming the largest friction ratio
     that can, here (0.1 - 0.5 deg in rad / 2) / 1.8 rounded down to 4 digits; that ratio works and
     one unit more in its 4th digit does not."""
     step = math.radians(0.5)
@@ -214,7 +214,7 @@ def test_beta_interval_governing_and_run_count(interval, design_example):
 
 @pytest.mark.parametrize("capacity", [None, 0.025], ids=["target", "target+capacity"])
 def test_early_stop_finds_the_same_interval(interval, capacity):
-    """Early-stopped feasibility runs (issue 15) decide exactly as full ones: a run stops only once
+    """Early-stopped feasibility runs decide exactly as full ones: a run stops only once
     its running peak, a lower bound of the full peak, exceeds the target. So the same betas, the
     same runs in the same order, bit-identical design runs, and every run that is not stopped
     equal to the full search's; the stopped ones are infeasible with fewer sub-steps spent."""
@@ -302,7 +302,7 @@ def test_inerter_force_frictionless_arc_range():
     X = F0 / D2
     gamma = 2 * F0 * w / (h.ramp_time * D2 * D2)
     dem = inerter_demand(r, h)
-    assert dem.exact  # the integrator reports max|x_u"| and max|x_u'| itself (issue 10 kernel)
+    assert dem.exact  # the integrator reports max|x_u"| and max|x_u'| itself (the C and Python kernels)
     force = b.inertance * X * w * w
     assert abs(dem.peak_inerter_force - force) <= b.inertance * Om**2 * 2 * gamma + 1e-4 * force
     assert abs(dem.peak_relative_velocity - X * w) <= Om * 2 * gamma + 1e-4 * X * w

@@ -1,4 +1,4 @@
-"""A huge arc radius is a flat surface (issue 14): the arc-range step stays accurate as its
+"""A huge arc radius is a flat surface: the arc-range step stays accurate as its
 stiffness k = (1 + R_m/2) m g/(2R) (eq 21) or (1 + R_m) m g/(4R) (eq 22) goes to zero.
 
 The flat-surface reference runs the same excitation through the sloped-range step of eq (20)

@@ -1,4 +1,4 @@
-"""Issue 15 ("Also"): the force-jump warning proposes the d where the restoring forces really meet.
+"""The force-jump warning proposes the d where the restoring forces really meet.
 
 The meeting point is computed here independently: the paper's arc-range and sloped-range
 restoring forces (the bracketed terms of eqs 13-15 / 20-22 that multiply x_u or sgn x_u) are
@@ -37,21 +37,22 @@ def bisect_meeting(m, theta_u, theta_l, R, R_m):
     return 0.5 * (lo + hi)
 
 
-# the two `analyze harmonic` cases of issue 15: (theta_u, theta_l) [deg], R_m, the issue's d [m]
-ISSUE15 = [((1.0, 8.0), 0.3, 0.017302), ((5.0, 0.0), 0.3, 0.013426)]
+# two `analyze harmonic` cases whose restoring forces jump at d: (theta_u, theta_l) [deg], R_m, and the
+# meeting d [m] as the warning prints it (6 digits)
+JUMP_CASES = [((1.0, 8.0), 0.3, 0.017302), ((5.0, 0.0), 0.3, 0.013426)]
 
 
-@pytest.mark.parametrize("angles, R_m, d_issue", ISSUE15, ids=["both-sloped", "one-flat"])
-def test_warning_proposes_meeting_point(angles, R_m, d_issue):
+@pytest.mark.parametrize("angles, R_m, d_printed", JUMP_CASES, ids=["both-sloped", "one-flat"])
+def test_warning_proposes_meeting_point(angles, R_m, d_printed):
     """The warning's d is where k d = F_slope; bisection of the paper's forces agrees to 1e-12
-    relative (bisection to 2^-200 m, so round-off of the force expressions only); the issue's
-    printed value is met to its printed 6 digits (+-5e-7 m)."""
+    relative (bisection to 2^-200 m, so round-off of the force expressions only); the printed
+    value is met to its printed 6 digits (+-5e-7 m)."""
     tu, tl = (math.radians(a) for a in angles)
     b = make_bearing(m=1000.0, theta_u_deg=angles[0], theta_l_deg=angles[1], mu_star=0.0561,
                      R=0.1, R_m=R_m, beta=0.2937)
     d_ref = bisect_meeting(1000.0, tu, tl, 0.1, R_m)
     assert meeting_arc_range(0.1, tu, tl, R_m) == pytest.approx(d_ref, rel=1e-12)
-    assert d_ref == pytest.approx(d_issue, abs=5e-7)
+    assert d_ref == pytest.approx(d_printed, abs=5e-7)
     assert len(b.warnings) == 1
     assert f"d = {d_ref:.5g} m would make it continuous for R = 0.1 m" in b.warnings[0]
     # the bearing rebuilt with the proposed d has no jump (to round-off) and no warning

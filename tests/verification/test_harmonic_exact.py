@@ -1,4 +1,4 @@
-"""Exact eq (16) forcing (issue 15): the closed-form harmonic path against the sampled path,
+"""Exact eq (16) forcing: the closed-form harmonic path against the sampled path,
 analytic solutions, the energy balance and the independent DOP853 reference. (The eq (10)
 plateau, the T_g independence and the paper's harmonic numbers in the other verification
 modules run this path too: it is the default.)
@@ -44,7 +44,7 @@ def rel_diff(r, s):
 def test_sampled_path_converges_to_the_exact_one(seed):
     """The difference falls 4x per doubling of the sampling (second order; checked 3200 -> 25600)
     and at 25,600 samples a cycle is below (W h)^2 = 6e-8 (seen: at most 2e-8, 0.3 (W h)^2).
-    The issue hoped for 1e-10 there: that is below the sampled path's own O(h^2) error. Its
+    A first estimate hoped for 1e-10 there: that is below the sampled path's own O(h^2) error. Its
     limit is the exact path, though: Richardson's extrapolation of the peak displacement,
     (4 x(25600) - x(12800)) / 3, cancels the h^2 term and agrees with the exact path to 1e-11
     (seen at most 5.3e-13 over these 8 bearings, 3 of them frictionless; the peak acceleration,
@@ -90,22 +90,22 @@ def test_resonance_grows_as_t_sin():
     assert r.peak_displacement == pytest.approx(X * 20 * math.pi, rel=1e-12)
 
 
-ISSUE_CASE = dict(theta_u_deg=2.553855295437244, theta_l_deg=1.5816121641108096, F_D=9284.102396170889,
+LONG_CASE = dict(theta_u_deg=2.553855295437244, theta_l_deg=1.5816121641108096, F_D=9284.102396170889,
                   R=0.13201634334341922, d=0.02119094593309587, R_m=0.15991882098014193,
                   beta=0.5564026740835242)
 
 
 @pytest.mark.slow
-def test_issue_case_against_dop853_reference():
-    """Issue 15's case (200 cycles, 1120 events) against tests/verification/reference_ivp.py
-    (DOP853, rtol 1e-12, events) with max_step T_g/100: without it the reference steps over a
+def test_long_case_against_dop853_reference():
+    """A long, heavy ARI-SRB case (random bearing, A_g = 0.587 g, T_g = 0.528 s, 200 cycles, 1120
+    events) against tests/verification/reference_ivp.py (DOP853, rtol 1e-12, events) with max_step T_g/100: without it the reference steps over a
     9 ms excursion past d (x = 0.021214 m against d = 0.021191 m at t = 9.08 s) and misses two
     events; with it both agree to 9e-13 on the peak displacement and to 1.5e-12 s on every event
-    time. Tolerance 1e-9 (the issue's) on the peaks, 1e-9 s on the events."""
+    time. Tolerance 1e-9 (the agreement asked of the closed-form path) on the peaks, 1e-9 s on the events."""
     m, A_g, T_g = 9120.257184881355, 0.5867451733846036 * G, 0.5284608044036658
-    ref = reference_simulate(m=m, **ISSUE_CASE, harmonic=dict(A_g_mps2=A_g, T_g=T_g), rtol=1e-12,
+    ref = reference_simulate(m=m, **LONG_CASE, harmonic=dict(A_g_mps2=A_g, T_g=T_g), rtol=1e-12,
                              atol=1e-15, max_step=T_g / 100)
-    r = simulate(make_bearing(m=m, **ISSUE_CASE), Harmonic(A_g, T_g), store_history=False)
+    r = simulate(make_bearing(m=m, **LONG_CASE), Harmonic(A_g, T_g), store_history=False)
     assert r.peak_displacement == pytest.approx(ref["peak_displacement_m"], rel=1e-9)
     assert r.peak_acceleration == pytest.approx(ref["peak_acceleration_mps2"], rel=1e-9)
     ref_t = np.array([e[0] for e in ref["events"]])
@@ -154,7 +154,7 @@ def test_history_rows_inside_coarse_substeps(seed):
 @pytest.mark.parametrize("seed", [None, *range(6)], ids=["table1-ari", *map(str, range(6))])
 def test_substep_length_does_not_change_the_result(seed):
     """The exact path has no step-size error: a sub-step runs at most h_max from the start or the
-    last event (issue 15, default ``harmonic_substep``: T_g/8 here), and any other h_max (T_g/13,
+    last event (default ``harmonic_substep``: T_g/8 here), and any other h_max (T_g/13,
     T_g/31, or the kernel's cap 1/max(w, 2 pi/T_g)) moves only where round-off falls: the same
     event log, event times within 1e-14 of the duration (seen 1.4e-15), peaks and input work
     within 1e-12 (seen 8.5e-14 over 1166 events on the Table 1 ARI-SRB)."""
@@ -198,7 +198,7 @@ def test_taylor_term_table():
 
 def test_long_run_fits_its_event_buffer_at_once(monkeypatch):
     """The C kernel's output arrays are sized before the call and the run is repeated with larger
-    ones only when one fills up: since sub-steps end at events (issue 15), the expected sub-step
+    ones only when one fills up: since sub-steps end at events, the expected sub-step
     count (duration / h_max) sizes the event arrays. 2000 cycles of the Table 1 ARI-SRB at 0.3 g
     (~12,000 events, three times the fixed 4096 of before) take one pass."""
     if _kernel.c_kernel_error() is not None:

@@ -1,4 +1,4 @@
-"""The two kernels agree: the compiled C kernel and its plain-Python fallback (issue 10).
+"""The two kernels agree: the compiled C kernel and its plain-Python fallback.
 
 An independent-implementation check in the sense of the verification table: ``_pykernel`` is
 a separate port of the algorithm of ``_ckernel.c`` (the fallback where no C compiler is found),
@@ -121,8 +121,7 @@ def test_peer_record(row):
 
 @pytest.mark.parametrize("kind", ["srb", "irm", "ari", "frictionless"])
 def test_exact_harmonic_histories(kind):
-    """The history rows of the exact path (evaluated inside the sub-steps that cover them,
-    issue 15): the same rows from both kernels, to RTOL of each history's peak."""
+    """The history rows of the exact path (evaluated inside the sub-steps that cover them): the same rows from both kernels, to RTOL of each history's peak."""
     rng = np.random.default_rng(7)
     b = random_bearing(rng, kind)
     T_g = float(rng.uniform(0.3, 3.0))
@@ -140,7 +139,7 @@ def test_exact_harmonic_histories(kind):
 @pytest.mark.parametrize("exact", [False, True], ids=["sampled", "exact"])
 @pytest.mark.parametrize("kind", ["srb", "ari"])
 def test_stop_above(kind, exact):
-    """``stop_above`` (the sizing's early stop, issue 15): both kernels stop at the same sub-step
+    """``stop_above`` (the sizing's early stop): both kernels stop at the same sub-step
     with the same values (1e-12 as above), and a stopped run is a prefix of the full run: its
     peak acceleration lies in (stop_above, full peak] and it made fewer sub-steps; a run that
     never passes its stop_above is the full run itself (bit for bit)."""

@@ -55,7 +55,7 @@ def test_roller_leaves_arc_range(section33):
     """'The peak displacement responses ... under all the ground motion records ... exceed d'.
     One exception here: FF-22 (TCU088 EW, PGV 0.14 m/s, the smallest of all) peaks at
     0.0095 m < d = 0.0105 m for the IRM-SRB, and lower for the ARI-SRBs. The paper's statement
-    does not hold for this file; see the README (verification notes)."""
+    does not hold for this file; see docs/validation.md (notes)."""
     for beta in BETAS:
         inside = sorted(rid for rid, r in section33[beta].items()
                         if not (r["left_arc_range"] and r["irm_left_arc_range"]))
