@@ -9,9 +9,9 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from srbdesign.study.runner import load_config
 from srbdesign.cli import app
 from srbdesign.errors import ConfigError
+from srbdesign.study.runner import load_config
 
 REPO = Path(__file__).resolve().parents[1]
 EXAMPLES = REPO / "records" / "examples"

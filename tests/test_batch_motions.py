@@ -12,9 +12,10 @@ import re
 import textwrap
 
 import pytest
-from records_fixtures import at2_text, synthetic_motion as _motion
 from typer.testing import CliRunner
 
+from records_fixtures import at2_text
+from records_fixtures import synthetic_motion as _motion
 from srbdesign.cli import app
 from srbdesign.errors import ConfigError
 from srbdesign.study.runner import load_config

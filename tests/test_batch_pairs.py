@@ -7,11 +7,11 @@ from __future__ import annotations
 import json
 import textwrap
 
-from records_fixtures import at2_text, synthetic_motion as _motion
 from typer.testing import CliRunner
 
+from records_fixtures import at2_text
+from records_fixtures import synthetic_motion as _motion
 from srbdesign.cli import app
-
 
 CONFIG = """
 name: pairs

@@ -9,10 +9,10 @@ import re
 from pathlib import Path
 
 import pytest
-from records_fixtures import SHARED, require_peer_dir
 from typer.testing import CliRunner
 
 import srbdesign
+from records_fixtures import SHARED, require_peer_dir
 from srbdesign.cli import app
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -9,8 +9,7 @@ import sysconfig
 
 import pytest
 
-from srbdesign.core import Harmonic, make_bearing, simulate
-from srbdesign.core import _kernel
+from srbdesign.core import Harmonic, _kernel, make_bearing, simulate
 from srbdesign.errors import SrbdesignError
 
 

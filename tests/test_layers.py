@@ -80,7 +80,7 @@ def test_every_module_imports_only_downward():
         if parts == ("__init__",) or parts == ("__main__",):
             continue  # the package's public API and entry point
         own = _layer(parts)
-        for module, names in _imports(path):
+        for module, _names in _imports(path):
             if module == "srbdesign":
                 names_layers = [0]  # __version__
             elif module.startswith("srbdesign."):

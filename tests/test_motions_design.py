@@ -11,8 +11,17 @@ import pytest
 from srbdesign.core.scaling import design_spectrum
 from srbdesign.core.spectrum import response_spectrum, sdof_absolute_acceleration
 from srbdesign.design import (
-    design_target, floor_record, modes_from, parse_band, parse_design_spectrum, parse_modes,
-    points_target, prepare_pairs, prepare_records, scale_pairs, scale_records,
+    design_target,
+    floor_record,
+    modes_from,
+    parse_band,
+    parse_design_spectrum,
+    parse_modes,
+    points_target,
+    prepare_pairs,
+    prepare_records,
+    scale_pairs,
+    scale_records,
 )
 from srbdesign.errors import InputError, ParameterError, RecordFormatError
 from srbdesign.io.lookup import read_record, resolve_records
@@ -158,9 +167,9 @@ def test_text_records_in_the_lookup(tmp_path):
 def test_batch_floor_block_turns_every_record_into_its_floor_motion(tmp_path):
     # a verify job's floor: block applies core.floor to each record (the same function as
     # records floor: identical arrays); its problems are listed with their key paths
+    from records_fixtures import EXAMPLES
     from srbdesign.errors import ConfigError
     from srbdesign.study.runner import load_config
-    from records_fixtures import EXAMPLES
 
     pulse = EXAMPLES / "pulse.yaml"
     cfg_path = tmp_path / "study.yaml"

@@ -6,8 +6,8 @@ import re
 
 import numpy as np
 import pytest
-from records_fixtures import BAD, GOOD, PEER_DIR, V12, manifest_params, manifest_rows, require_peer_dir
 
+from records_fixtures import BAD, GOOD, PEER_DIR, V12, manifest_params, manifest_rows, require_peer_dir
 from srbdesign.errors import RecordFormatError, RecordNotFoundError, SrbdesignError
 from srbdesign.io import Record, read_at2, read_record
 from srbdesign.units import G

@@ -6,8 +6,8 @@ import csv
 
 import numpy as np
 import pytest
-from records_fixtures import EXAMPLES, GOOD, PAPER_TABLES, at2_text, manifest_rows, require_peer_dir
 
+from records_fixtures import EXAMPLES, GOOD, PAPER_TABLES, at2_text, manifest_rows, require_peer_dir
 from srbdesign.errors import InputError, RecordFormatError, RecordNotFoundError
 from srbdesign.io import (
     catalog_by_id,

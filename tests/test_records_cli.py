@@ -5,9 +5,9 @@ from __future__ import annotations
 import json
 
 import pytest
-from records_fixtures import BAD, EXAMPLES, GOOD, require_peer_dir
 from typer.testing import CliRunner
 
+from records_fixtures import BAD, EXAMPLES, GOOD, require_peer_dir
 from srbdesign.cli import app
 
 runner = CliRunner()

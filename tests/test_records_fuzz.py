@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from records_fixtures import at2_text
 from typer.testing import CliRunner
 
+from records_fixtures import at2_text
 from srbdesign.cli import app
 from srbdesign.errors import SrbdesignError
 from srbdesign.io import read_at2, read_record, read_yaml_record

@@ -10,8 +10,8 @@ import csv
 import math
 
 import pytest
-from records_fixtures import SHARED
 
+from records_fixtures import SHARED
 from srbdesign.core import make_bearing
 from srbdesign.core.bidirectional import make_pair, simulate_pair
 from srbdesign.io import read_record

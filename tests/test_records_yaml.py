@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 import pytest
-from records_fixtures import BAD, EXAMPLES, GOOD
 
+from records_fixtures import BAD, EXAMPLES, GOOD
 from srbdesign.errors import RecordFormatError
 from srbdesign.io import Record, read_at2, read_record, read_yaml_record, write_yaml_record
 from srbdesign.units import G

@@ -8,9 +8,9 @@ import sys
 
 import numpy as np
 import pytest
-from records_fixtures import manifest_rows, require_peer_dir
 from scipy.linalg import expm
 
+from records_fixtures import manifest_rows, require_peer_dir
 from srbdesign.core.spectrum import (
     default_periods,
     nigam_jennings_coefficients,
@@ -87,7 +87,7 @@ def _van_loan(omega, zeta, dt):
     b = np.array([0.0, -1.0])
     big = np.zeros((4, 4))
     big[:2, :2] = M * dt
-    big[:2, 2] = b * dt  # load value f0 ... 
+    big[:2, 2] = b * dt  # load value f0 ...
     big[2, 3] = 1.0      # ... plus its slope over the step (tau / dt)
     E = expm(big)
     phi, g0, g1 = E[:2, :2], E[:2, 2], E[:2, 3]

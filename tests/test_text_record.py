@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from records_fixtures import BAD, require_peer_dir
 
+from records_fixtures import BAD, require_peer_dir
 from srbdesign.errors import ParameterError, RecordFormatError
 from srbdesign.io import read_record
 from srbdesign.io.text_record import read_text_record

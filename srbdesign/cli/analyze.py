@@ -9,13 +9,25 @@ import typer
 from rich.table import Table
 
 from srbdesign.cli.common import (
-    ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
-    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
+    ArcRadiusOpt,
+    ArcRangeOpt,
+    BetaOpt,
+    FrictionOpt,
+    FrictionRatioOpt,
+    JsonOpt,
+    MassOpt,
+    RollerMassOpt,
+    ThetaLOpt,
+    ThetaUOpt,
+    command_boundary,
+    console,
+    print_json,
+    print_warnings,
 )
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
+from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info, harmonic_info
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
-from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info, harmonic_info
 
 analyze_app = typer.Typer(rich_markup_mode=None, help="Analyse one bearing under eq (16) harmonic excitation or a record.",
                           no_args_is_help=True)

@@ -18,6 +18,7 @@ from rich.console import Console
 from srbdesign.errors import SrbdesignError
 from srbdesign.io.jsonio import dumps_json
 
+
 def _width() -> int | None:
     # piped output (CI logs, files) gets a wide table rather than rich's 80-column default
     if os.environ.get("COLUMNS") or sys.stdout.isatty():

@@ -14,7 +14,7 @@ import typer
 from rich.table import Table
 from rich.text import Text
 
-from srbdesign.cli.common import force_option, command_boundary, console, err_console, print_json
+from srbdesign.cli.common import command_boundary, console, err_console, force_option, print_json
 from srbdesign.units import G
 
 records_app = typer.Typer(

@@ -14,7 +14,13 @@ from rich.text import Text
 
 from srbdesign.cli.common import JsonOpt, command_boundary, console, force_option, print_json, print_warnings
 from srbdesign.cli.motions import (
-    ColumnOpt, DtOpt, SkipRowsOpt, TimeColumnOpt, UnitsOpt, checked, refuse_unused_text_options,
+    ColumnOpt,
+    DtOpt,
+    SkipRowsOpt,
+    TimeColumnOpt,
+    UnitsOpt,
+    checked,
+    refuse_unused_text_options,
     text_options,
 )
 from srbdesign.options import OPTIONS

@@ -19,7 +19,13 @@ import typer
 from rich.table import Table
 
 from srbdesign.cli.common import (
-    FolderForceOpt, command_boundary, failed_checks, console, err_console, print_json, print_warnings,
+    FolderForceOpt,
+    command_boundary,
+    console,
+    err_console,
+    failed_checks,
+    print_json,
+    print_warnings,
 )
 from srbdesign.errors import ConfigError, InputError
 

@@ -9,9 +9,25 @@ import typer
 from rich.table import Table
 
 from srbdesign.cli.common import (
-    force_option,     ArcRadiusOpt, ArcRangeOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt,
-    ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
-    CapacityOpt, FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table,
+    ArcRadiusOpt,
+    ArcRangeOpt,
+    CapacityOpt,
+    FrictionBoundsOpt,
+    FrictionOpt,
+    FrictionRatioOpt,
+    InertanceBoundsOpt,
+    JsonOpt,
+    MassOpt,
+    RollerMassOpt,
+    ThetaLOpt,
+    ThetaUOpt,
+    command_boundary,
+    console,
+    design_checks_table,
+    force_option,
+    parse_option,
+    print_json,
+    print_warnings,
 )
 from srbdesign.errors import ParameterError
 
@@ -58,9 +74,9 @@ def size_command(
 ) -> None:
     """Size an ARI-SRB: eq (10) slope and friction, then the largest beta meeting the target
     under eq (16) harmonic excitation with amplitude = PGA demand (Section 4)."""
+    from srbdesign.design import SizeOptions, size_design
     from srbdesign.io.design import write_design
     from srbdesign.io.files import guard_output
-    from srbdesign.design import SizeOptions, size_design
 
     if not no_out:
         guard_output(out, force=force, kind="design")  # fail before computing, not after

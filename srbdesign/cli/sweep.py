@@ -18,8 +18,20 @@ import typer
 from rich.table import Table
 
 from srbdesign.cli.common import (
-    FolderForceOpt,     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
-    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json,
+    ArcRadiusOpt,
+    ArcRangeOpt,
+    BetaOpt,
+    FolderForceOpt,
+    FrictionOpt,
+    FrictionRatioOpt,
+    JsonOpt,
+    MassOpt,
+    RollerMassOpt,
+    ThetaLOpt,
+    ThetaUOpt,
+    command_boundary,
+    console,
+    print_json,
 )
 from srbdesign.errors import ParameterError
 

@@ -11,9 +11,16 @@ from rich.table import Table
 from srbdesign.cli.common import console, parse_option
 from srbdesign.cli.motions import refuse_unused_text_options
 from srbdesign.cli.verify import (
-    finish_verify, fmt, progress_bar, scaling_figure, show_scaling, verdict_of, write_csv,
+    finish_verify,
+    fmt,
+    progress_bar,
+    scaling_figure,
+    show_scaling,
+    verdict_of,
+    write_csv,
 )
 from srbdesign.errors import InputError
+
 
 def verify_pairs_command(specs, design, overridden, notes, source, *, records_dir: Path | None,
                          bidirectional: bool, scale_pga: float | None, angle: float | None,

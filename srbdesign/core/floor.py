@@ -24,7 +24,6 @@ import numpy as np
 from srbdesign.core.spectrum import sdof_absolute_acceleration
 from srbdesign.errors import ParameterError
 
-
 #: largest |G| [-]: participation factor times mode shape is about 1-1.6 at the roof of real
 #: buildings (first mode), so 10 is beyond any building yet far from an overflowing floor motion
 MAX_PARTICIPATION = 10.0

@@ -10,25 +10,45 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Sequence
 
+from srbdesign.core.floor import Mode
 from srbdesign.design.adjust import Adjustment, AdjustTrial, adjust_beta
 from srbdesign.design.analysis import (
-    analyze, bearing_from_options, excitation_info, harmonic_info, merge_options,
+    analyze,
+    bearing_from_options,
+    excitation_info,
+    harmonic_info,
+    merge_options,
 )
+from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes
 from srbdesign.design.indices import Err_a, Err_d, R_a, R_d
+from srbdesign.design.motions import PreparedPairs, PreparedRecords, prepare_pairs, prepare_records
 from srbdesign.design.overrides import apply_overrides, as_given_design, resolve_design, with_beta
 from srbdesign.design.results import (
-    BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
+    BearingSpec,
+    BetaSearch,
+    BetaTrial,
+    Design,
+    Eq10Result,
+    HarmonicCheck,
+)
+from srbdesign.design.scaling import (
+    SuiteScaling,
+    TargetSpectrum,
+    design_target,
+    parse_band,
+    parse_design_spectrum,
+    points_target,
+    scale_pairs,
+    scale_records,
+    secant_periods,
 )
 from srbdesign.design.sizing import SizeOptions, size, size_design
 from srbdesign.design.verification import (
-    RecordResult, Verification, record_set, suite_summary, verify_records,
-)
-from srbdesign.core.floor import Mode
-from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes
-from srbdesign.design.motions import PreparedPairs, PreparedRecords, prepare_pairs, prepare_records
-from srbdesign.design.scaling import (
-    SuiteScaling, TargetSpectrum, design_target, parse_band, parse_design_spectrum, points_target,
-    scale_pairs, scale_records, secant_periods,
+    RecordResult,
+    Verification,
+    record_set,
+    suite_summary,
+    verify_records,
 )
 from srbdesign.errors import InputError
 from srbdesign.io.record import Record

@@ -12,7 +12,6 @@ from srbdesign.io.record import Record
 from srbdesign.options import BEARING_OPTIONS, TABLE1_OPTIONS
 from srbdesign.units import G
 
-
 #: [s] eq (16) periods within which earthquake shaking and building periods lie (spectra are
 #: given from 0.05 s, pulses and long-period motions reach ~10-20 s); a period outside is warned
 PERIOD_RANGE_S = (0.05, 20.0)

@@ -15,14 +15,24 @@ from dataclasses import dataclass, fields
 from typing import Any, Callable, Mapping, Sequence
 
 from srbdesign.core.bidirectional import (
-    AngleSweep, PairCheck, PairExcitation, check_pair, make_pair, rotate, sweep_angles,
+    AngleSweep,
+    PairCheck,
+    PairExcitation,
+    check_pair,
+    make_pair,
+    rotate,
+    sweep_angles,
 )
 from srbdesign.core.integrator import Response
+from srbdesign.design.adjust import DEFAULT_TOLERANCE, suite_value
 from srbdesign.design.results import Design
 from srbdesign.design.scaling import SuiteScaling, secant_periods
-from srbdesign.design.adjust import DEFAULT_TOLERANCE, suite_value
 from srbdesign.design.verification import (
-    RecordResult, check_inputs, record_result, record_set, suite_summary,
+    RecordResult,
+    check_inputs,
+    record_result,
+    record_set,
+    suite_summary,
 )
 from srbdesign.errors import ParameterError
 from srbdesign.io.pairs import RecordPair

@@ -13,6 +13,7 @@ from typing import Any, Mapping, Sequence
 
 from srbdesign.core.checks import RestoringForceCheck, inerter_demand
 from srbdesign.core.models import PropertyCase, property_cases
+
 # the top-level keys of the design checks: one list, in the design-file schema
 from srbdesign.io.design_check import SIZING_CHECK_KEYS  # noqa: F401
 

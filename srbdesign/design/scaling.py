@@ -20,10 +20,15 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from srbdesign.core.scaling import (
-    METHODS, band_periods, design_spectrum, interpolate_target, scale_to_target, secant_period,
-)
 from srbdesign.core.bidirectional import make_pair
+from srbdesign.core.scaling import (
+    METHODS,
+    band_periods,
+    design_spectrum,
+    interpolate_target,
+    scale_to_target,
+    secant_period,
+)
 from srbdesign.core.spectrum import response_spectrum, rotd100
 from srbdesign.design.results import Design
 from srbdesign.errors import InputError, ParameterError

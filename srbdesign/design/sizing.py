@@ -11,17 +11,28 @@ from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 from srbdesign.budgets import check_harmonic, count_range
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
-from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.checks import restoring_force_check
+from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
 from srbdesign.core.integrator import simulate
+from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.sizing import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
 from srbdesign.design.analysis import check_period, harmonic_notes
 from srbdesign.design.checks import (
-    CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
+    CaseResult,
+    InerterForce,
+    SizingChecks,
+    cases_of,
+    check_rows,
+    governing,
+    restoring_force_doc,
 )
 from srbdesign.design.results import (
-    BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
+    BearingSpec,
+    BetaSearch,
+    BetaTrial,
+    Design,
+    Eq10Result,
+    HarmonicCheck,
 )
 from srbdesign.errors import DesignError, ParameterError, require_number
 from srbdesign.io.design_check import hardware_block

@@ -15,10 +15,20 @@ from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
 from srbdesign.design.adjust import (
-    CRITERIA, DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases,
+    CRITERIA,
+    DEFAULT_TOLERANCE,
+    Adjustment,
+    adjust_beta,
+    suite_cases,
 )
 from srbdesign.design.checks import (
-    CaseResult, InerterForce, cases_of, check_rows, governing, restoring_force_doc, worst_residual,
+    CaseResult,
+    InerterForce,
+    cases_of,
+    check_rows,
+    governing,
+    restoring_force_doc,
+    worst_residual,
 )
 from srbdesign.design.indices import R_a, R_d, mean_max
 from srbdesign.design.results import Design

@@ -15,8 +15,8 @@ import yaml
 
 from srbdesign import __version__
 from srbdesign.errors import ConfigError
-from srbdesign.io.files import HASH_TAG, MARKER, atomic_write, guard_output, seal, seal_state
 from srbdesign.io.design_check import FRICTION_KEYS, copy_problems, key_problems, set_aside_sizing
+from srbdesign.io.files import HASH_TAG, MARKER, atomic_write, guard_output, seal, seal_state
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
 from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, DESIGN_CHECK_KEYS, OPTIONS, POS_G, BadValue
 

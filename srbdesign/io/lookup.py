@@ -15,7 +15,12 @@ from typing import Iterable
 from srbdesign.errors import InputError, RecordFormatError, RecordNotFoundError
 from srbdesign.io.at2 import read_at2
 from srbdesign.io.catalog import (
-    CatalogEntry, attach_catalog, catalog_by_id, catalog_id_of, ids_summary, load_catalog,
+    CatalogEntry,
+    attach_catalog,
+    catalog_by_id,
+    catalog_id_of,
+    ids_summary,
+    load_catalog,
     normalise_id,
 )
 from srbdesign.io.record import Record, RecordSet, check_scale_pga, read_text, show_found, split_lines

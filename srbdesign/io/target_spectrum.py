@@ -63,7 +63,7 @@ def _damping(path: Path, value: Any, line: int | None) -> float:
 def _check_points(path: Path, points: list[tuple[int | None, float, float]]) -> None:
     if len(points) < 2:
         raise RecordFormatError(path, f"{len(points)} point(s): expected at least 2 (period [s], Sa [g])")
-    for (_, t0, _), (line, t1, s1) in zip(points, points[1:]):
+    for (_, t0, _), (line, t1, _) in zip(points, points[1:]):
         if not t1 > t0:
             raise RecordFormatError(path, f"period {t1:g} s after {t0:g} s: expected increasing periods", line)
     for line, t, s in points:

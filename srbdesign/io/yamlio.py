@@ -11,7 +11,6 @@ import yaml
 from srbdesign.budgets import check_file_size
 from srbdesign.errors import ConfigError
 
-
 #: most nodes that aliases (``*name``) may add to a document once expanded: a few shared blocks
 #: are fine, an alias bomb (anchors nested to expand into billions of nodes) is refused
 MAX_ALIAS_NODES = 100_000

@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from srbdesign.design.analysis import bearing_from_options
-from srbdesign.units import G
 from srbdesign.io.catalog import normalise_id
+from srbdesign.units import G
 
 # --- figures -----------------------------------------------------------------------------------
 
@@ -267,7 +267,7 @@ def _record_sweep_figures(p: dict, emit) -> None:
         base = plot["baseline_loops"].get((0, rk))
         if base is not None:
             curves.append((doc["baseline"]["name"], *plots_arrays(base), plots.IRM_COLOR, "-"))
-        for (i, v, key), lp in sorted(((k, l) for k, l in plot["loops"].items() if k[2] == rk),
+        for (i, v, _key), lp in sorted(((k, loop) for k, loop in plot["loops"].items() if k[2] == rk),
                                       key=lambda kv: (kv[0][0], doc["values"].index(kv[0][1]))):
             j = flat.index(next(f for f in flat if f[0] is doc["series"][i] and f[1]["value"] == v))
             curves.append((labels[j], *plots_arrays(lp), colors[j], "-"))

@@ -79,7 +79,7 @@ def plot_scaling(scaling, out: str | Path, force: bool = False) -> Path:
     out = _check_out(out)
     T = np.asarray(scaling.periods_s)
     fig, ax = pyplot().subplots(figsize=(8, 5))
-    for name, sa in scaling.spectra_g.items():
+    for sa in scaling.spectra_g.values():
         ax.plot(T, sa, lw=0.6, color="0.6", label=None)
     what = "pairs, RotD100" if scaling.pairs else "records"
     ax.plot([], [], lw=0.6, color="0.6", label=f"scaled {what} ({len(scaling.spectra_g)})")

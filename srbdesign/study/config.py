@@ -30,7 +30,16 @@ from typing import Any, Callable
 
 from srbdesign.errors import ConfigError
 from srbdesign.options import (
-    BEARING_KEYS, DESIGN_CHECK_OPTIONS, INVALID, OPTIONS, boolean, choice, gear_radii, num, str_list, text,
+    BEARING_KEYS,
+    DESIGN_CHECK_OPTIONS,
+    INVALID,
+    OPTIONS,
+    boolean,
+    choice,
+    gear_radii,
+    num,
+    str_list,
+    text,
 )
 from srbdesign.study.collector import Collector, check_value, dry_bearing
 from srbdesign.study.motion_keys import MOTION_KEYS, prepare_job_records

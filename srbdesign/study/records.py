@@ -8,7 +8,6 @@ from pathlib import Path
 from srbdesign.io.catalog import normalise_id
 from srbdesign.study.motion_keys import text_options_of
 
-
 #: Keys of verify jobs that need record pairs, and keys not available for pairs (yet).
 PAIR_ONLY_KEYS = ("angle", "angles", "y")
 NOT_FOR_PAIRS = ("adjust", "friction_bounds", "inertance_bounds", "residual_limit", "gear_radii", "floor")

@@ -23,9 +23,9 @@ from dataclasses import dataclass
 from typing import Any
 
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
-from srbdesign.units import G
 from srbdesign.design.analysis import bearing_from_options, merge_options
 from srbdesign.options import BEARING_OPTIONS
+from srbdesign.units import G
 
 #: Eq (16) harmonic options (``srbdesign analyze harmonic``).
 HARMONIC_OPTIONS = ("amplitude", "period", "ramp_time", "duration", "samples_per_cycle")
@@ -209,7 +209,7 @@ def plan(job: dict) -> list[SimTask | MaxBetaTask]:
             tasks.append(task)
 
     records = job.get("records")
-    for _i, s, v, opts in _points(job):
+    for _i, _s, v, opts in _points(job):
         base = _baseline_opts(job, opts)
         if records is None:
             lw = _loops_wanted(job, v)
@@ -236,7 +236,7 @@ def _target_g(job: dict, opts: dict) -> float:
 
 
 def _indices(compare: str, a: float, d: float, a0: float, d0: float) -> dict:
-    from srbdesign.design.indices import R_a, R_d, Err_a, Err_d
+    from srbdesign.design.indices import Err_a, Err_d, R_a, R_d
 
     ka, kd, _ = COMPARE[compare]
     if compare == "err":  # eqs (17), (18)
@@ -259,7 +259,7 @@ def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple
     warnings: list[str] = []
     for s in job["series"]:
         sweep_doc["series"].append({"label": s["label"], "overrides": s["overrides"], "points": []})
-    for i, s, v, opts in _points(job):
+    for i, _s, v, opts in _points(job):
         base = _baseline_opts(job, opts)
         if job.get("records") is None:
             point = _harmonic_point(job, results, i, v, opts, base, plot, warnings)

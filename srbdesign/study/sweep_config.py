@@ -7,7 +7,13 @@ from typing import Any, Callable
 
 from srbdesign.io.catalog import normalise_id
 from srbdesign.options import (
-    BEARING_KEYS, BETA_SEARCH_DEFAULTS, OPTIONS, POS_G, BadValue, as_number, integer,
+    BEARING_KEYS,
+    BETA_SEARCH_DEFAULTS,
+    OPTIONS,
+    POS_G,
+    BadValue,
+    as_number,
+    integer,
 )
 from srbdesign.study import sweep as sw
 from srbdesign.study.budget_check import count_range, range_budget_problem

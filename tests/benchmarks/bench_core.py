@@ -140,9 +140,9 @@ def sizing_time(repeat=3):
 
 
 def verify_time(repeat=3):
-    from srbdesign.io import resolve_records
     from srbdesign.design import verify_records
     from srbdesign.design.results import design_of_bearing
+    from srbdesign.io import resolve_records
 
     if not (PEER_DIR / "MANIFEST.tsv").is_file():
         return None, 0, None

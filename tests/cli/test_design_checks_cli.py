@@ -162,6 +162,7 @@ def test_verify_nominal_and_governing_values(verified):
     largest over the cases; the summary adds their mean/max (existing keys unchanged) and the
     secant period at the suite displacement uses the governing one (exact: the same numbers)."""
     import numpy as np
+
     from srbdesign.core.scaling import secant_period
     from srbdesign.design import load_design
 
@@ -235,8 +236,8 @@ def test_changed_beta_moves_the_sizing_checks(bounded):
 def test_batch_config_takes_the_same_keys(tmp_path):
     """Batch size/verify jobs take friction_bounds, inertance_bounds, capacity (and verify
     residual_limit) with the same checks as the options."""
-    from srbdesign.study.config import load_config
     from srbdesign.errors import ConfigError
+    from srbdesign.study.config import load_config
 
     p = tmp_path / "s.yaml"
     p.write_text(textwrap.dedent(f"""

@@ -8,9 +8,10 @@ import json
 
 import numpy as np
 import pytest
-from records_fixtures import SHARED, at2_text, synthetic_motion as _motion
 from typer.testing import CliRunner
 
+from records_fixtures import SHARED, at2_text
+from records_fixtures import synthetic_motion as _motion
 from srbdesign.cli import app
 
 runner = CliRunner()

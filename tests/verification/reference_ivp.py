@@ -348,7 +348,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         jerk_trivial = (zone != 0 and (mc == 0.0 or
                                        (isinstance(exc, _Record) and agd(t) == 0.0)))
         if not jerk_trivial:
-            def ev_j(tt, y, k=k_zone, agd=agd):
+            def ev_j(tt, y, k=k_zone, agd=agd, mc=mc):
                 return -k * y[1] + mc * agd(tt)
 
             ev_j.terminal = False

@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from reference_ivp import reference_simulate
+
 from srbdesign.core import Harmonic, SampledExcitation, make_bearing, simulate
 from srbdesign.units import G
 

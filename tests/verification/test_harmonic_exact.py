@@ -18,8 +18,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from reference_ivp import reference_simulate
+
 from srbdesign.core import Harmonic, _kernel, _pyharmonic, excitation, make_bearing, simulate
 from srbdesign.units import G
 

@@ -19,11 +19,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from srbdesign.core import Harmonic, SampledExcitation, make_bearing
-from srbdesign.core import _kernel, _pyharmonic, _pykernel
+from records_fixtures import PEER_DIR, manifest_rows
+from srbdesign.core import Harmonic, SampledExcitation, _kernel, _pyharmonic, _pykernel, make_bearing
 from srbdesign.units import G
-
-from records_fixtures import manifest_rows, PEER_DIR
 
 PEAKS = ("peak_acceleration", "peak_displacement", "peak_velocity", "peak_relative_acceleration",
          "input_work", "friction_work")

@@ -15,12 +15,10 @@ import math
 
 import numpy as np
 import pytest
-
-from srbdesign.core import SampledExcitation, make_bearing, simulate
-from srbdesign.core import _kernel, _pykernel
-
 from reference_ivp import reference_simulate
+
 from records_fixtures import require_peer_dir
+from srbdesign.core import SampledExcitation, _kernel, _pykernel, make_bearing, simulate
 
 TABLE1 = dict(theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105)
 

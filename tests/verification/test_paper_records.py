@@ -8,12 +8,11 @@ from __future__ import annotations
 
 import pytest
 
+from records_fixtures import require_peer_dir
 from srbdesign.core import make_bearing
-from srbdesign.io import resolve_records
 from srbdesign.design import verify_records
 from srbdesign.design.results import design_of_bearing
-
-from records_fixtures import require_peer_dir
+from srbdesign.io import resolve_records
 
 pytestmark = pytest.mark.shared
 
