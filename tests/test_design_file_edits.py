@@ -170,7 +170,7 @@ def test_the_schema_lists_every_key_of_the_design_check_blocks():
     import inspect
     from dataclasses import MISSING, fields
 
-    from srbdesign.design import checks
+    from srbdesign.design import check_table as checks
     from srbdesign.io.design_check import CHECK_BLOCK_KEYS
 
     keys, required = CHECK_BLOCK_KEYS["cases[]"]

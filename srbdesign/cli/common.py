@@ -111,7 +111,7 @@ def design_checks_table(rows: list[dict], title: str = "design checks (ASCE 7-16
     """The "design checks" table (check, value, limit, status) and the notes under it."""
     from rich.table import Table
 
-    from srbdesign.design.checks import check_notes, format_check_row
+    from srbdesign.design.check_table import check_notes, format_check_row
 
     t = Table(title=title)
     for col in ("check", "value", "limit", "status"):

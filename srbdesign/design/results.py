@@ -12,7 +12,7 @@ from typing import Any, Mapping
 
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.models import Bearing, make_bearing
-from srbdesign.design.checks import SIZING_CHECK_KEYS, SizingChecks
+from srbdesign.design.check_table import SIZING_CHECK_KEYS, SizingChecks
 from srbdesign.io.design_check import SUMMARY_KEYS
 
 

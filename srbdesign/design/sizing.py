@@ -17,7 +17,7 @@ from srbdesign.core.integrator import simulate
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.sizing import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
 from srbdesign.design.analysis import check_period, harmonic_notes
-from srbdesign.design.checks import (
+from srbdesign.design.check_table import (
     CaseResult,
     InerterForce,
     SizingChecks,

@@ -21,7 +21,7 @@ from srbdesign.design.adjust import (
     adjust_beta,
     suite_cases,
 )
-from srbdesign.design.checks import (
+from srbdesign.design.check_table import (
     CaseResult,
     InerterForce,
     cases_of,

@@ -27,7 +27,7 @@ from srbdesign.units import G
 #: summary values of a design document (copies of the bearing block and values derived from it)
 SUMMARY_KEYS = ("theta_u_deg", "theta_l_deg", "mu_star", "F_D_N", "F_D_total_N",
                 "constant_acceleration_g", "beta", "inertance_kg")
-#: the design checks of a sizing run (ASCE 7-16 Chapter 17; :mod:`srbdesign.design.checks`)
+#: the design checks of a sizing run (ASCE 7-16 Chapter 17; :mod:`srbdesign.design.check_table`)
 SIZING_CHECK_KEYS = ("beta_interval", "cases", "governing", "required_capacity_m", "restoring_force",
                      "peak_inerter_force_N", "peak_relative_velocity_mps", "flywheel_torque_Nm",
                      "flywheel_speed_rad_s", "design_checks")

@@ -58,7 +58,7 @@ def _options_table(options: dict) -> Block:
 
 def _design_checks(doc: dict) -> list[Block]:
     """The "design checks" table of a size or verify document (ASCE 7-16 Chapter 17) and its notes."""
-    from srbdesign.design.checks import check_notes, format_check_row
+    from srbdesign.design.check_table import check_notes, format_check_row
 
     rows = doc.get("design_checks")
     if not rows:
