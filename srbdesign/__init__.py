@@ -61,8 +61,8 @@ _EXPORTS = {
     "PairExcitation": "srbdesign.core.bidirectional", "make_pair": "srbdesign.core.bidirectional",
     "simulate_pair": "srbdesign.core.bidirectional", "check_pair": "srbdesign.core.bidirectional",
     "sweep_angles": "srbdesign.core.bidirectional",
-    "PairResult": "srbdesign.design.bidirectional", "PairVerification": "srbdesign.design.bidirectional",
-    "verify_pairs": "srbdesign.design.bidirectional",
+    "PairResult": "srbdesign.design.pair_verification", "PairVerification": "srbdesign.design.pair_verification",
+    "verify_pairs": "srbdesign.design.pair_verification",
     "RecordPair": "srbdesign.io.pairs", "resolve_pairs": "srbdesign.io.pairs",
     "G": "srbdesign.units",
 }

@@ -1,5 +1,5 @@
 """``srbdesign verify`` on record pairs: ``--records A+B``, ``--bidirectional``,
-``--angle`` / ``--angles``, ``--bearing-y``. Parses, calls :func:`srbdesign.design.bidirectional.verify_pairs`,
+``--angle`` / ``--angles``, ``--bearing-y``. Parses, calls :func:`srbdesign.design.pair_verification.verify_pairs`,
 prints; the pass rule is on the resultant peak acceleration."""
 
 from __future__ import annotations
@@ -31,8 +31,8 @@ def verify_pairs_command(specs, design, overridden, notes, source, *, records_di
     """``motions``: the target-spectrum scaling options of
     :func:`srbdesign.design.motions.prepare_pairs` (one factor per pair on RotD100);
     ``text_options``: how column text components are read (``text_given``: the flags typed)."""
-    from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS, orientations_deg, verify_pairs
     from srbdesign.design.motions import prepare_pairs
+    from srbdesign.design.pair_verification import PAIR_CSV_COLUMNS, orientations_deg, verify_pairs
     from srbdesign.io.pairs import resolve_pairs
 
     if angle is not None and angles is not None:

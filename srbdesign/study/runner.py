@@ -201,7 +201,7 @@ def _run_verify(payload: dict) -> dict:
 
 def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
     """A verify job on record pairs: the pass rule on the resultant."""
-    from srbdesign.design.bidirectional import orientations_deg, verify_pairs
+    from srbdesign.design.pair_verification import orientations_deg, verify_pairs
     from srbdesign.options import OPTIONS
 
     o = payload["options"]
@@ -415,7 +415,7 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
              ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible"], d["beta_search"]["trace"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify" and d.get("bidirectional"):
-        from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS
+        from srbdesign.design.pair_verification import PAIR_CSV_COLUMNS
 
         p = t / f"{jr.name}_records.csv"
         _csv(p, f"srbdesign run, job {jr.name}: one row per record pair", PAIR_CSV_COLUMNS, d["records"])
