@@ -31,7 +31,8 @@ from srbdesign.design.results import (
     Eq10Result,
     HarmonicCheck,
 )
-from srbdesign.design.scaling import (
+from srbdesign.design.sizing import SizeOptions, size, size_design
+from srbdesign.design.spectrum_scaling import (
     SuiteScaling,
     TargetSpectrum,
     design_target,
@@ -42,7 +43,6 @@ from srbdesign.design.scaling import (
     scale_records,
     secant_periods,
 )
-from srbdesign.design.sizing import SizeOptions, size, size_design
 from srbdesign.design.verification import (
     RecordResult,
     Verification,

@@ -10,7 +10,7 @@ from typing import Sequence
 
 from srbdesign.core.floor import Mode
 from srbdesign.design.floor import floor_records
-from srbdesign.design.scaling import MAX_SCALE, SuiteScaling, TargetSpectrum, scale_pairs, scale_records
+from srbdesign.design.spectrum_scaling import MAX_SCALE, SuiteScaling, TargetSpectrum, scale_pairs, scale_records
 from srbdesign.errors import InputError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record

@@ -32,7 +32,7 @@ from srbdesign.design.check_table import (
 )
 from srbdesign.design.indices import R_a, R_d, mean_max
 from srbdesign.design.results import Design
-from srbdesign.design.scaling import SuiteScaling, secant_periods
+from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.io.record import Record
 from srbdesign.options import BETA_SEARCH_DEFAULTS

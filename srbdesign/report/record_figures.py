@@ -72,7 +72,7 @@ def plot_spectra(
 
 
 def plot_scaling(scaling, out: str | Path, force: bool = False) -> Path:
-    """Target-spectrum scaling (a :class:`~srbdesign.design.scaling.SuiteScaling`): the target,
+    """Target-spectrum scaling (a :class:`~srbdesign.design.spectrum_scaling.SuiteScaling`): the target,
     each scaled spectrum and the suite mean over the band, Sa [g] vs period [s] -> PNG/SVG
     (the folder is made, as for the other verify figures)."""
     Path(out).parent.mkdir(parents=True, exist_ok=True)

@@ -37,7 +37,7 @@ def _numbers(value: Any, sep: str, counts: tuple[int, ...], expected: str) -> tu
 
 def design_spectrum_key(value: Any) -> tuple[float, ...]:
     """``"SDS,SD1[,TL]"`` or ``[SDS, SD1(, TL)]`` [g, g, s], checked as the ASCE 7-16 shape."""
-    from srbdesign.design.scaling import design_target
+    from srbdesign.design.spectrum_scaling import design_target
     from srbdesign.errors import ParameterError
 
     expected = "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6 or [1.0, 0.6]"
@@ -51,7 +51,7 @@ def design_spectrum_key(value: Any) -> tuple[float, ...]:
 
 def scale_band_key(value: Any) -> tuple[float, float]:
     """``"T1:T2"`` or ``[T1, T2]`` [s], 0 < T1 < T2."""
-    from srbdesign.design.scaling import parse_band
+    from srbdesign.design.spectrum_scaling import parse_band
     from srbdesign.errors import ParameterError
 
     expected = "T1:T2 or [T1, T2], two periods [s] such as 0.5:3"
@@ -122,7 +122,7 @@ def scale_job(col, job, where: dict, base: Path) -> None:
     (a target without a band, both targets, scale_pga as well, an unreadable target file, a
     factor above max_scale with max_scale_error) go to ``col`` with their key paths."""
     from srbdesign.design.motions import prepare_pairs, prepare_records
-    from srbdesign.design.scaling import design_target, points_target
+    from srbdesign.design.spectrum_scaling import design_target, points_target
     from srbdesign.errors import InputError
     from srbdesign.io.pairs import RecordPair
     from srbdesign.io.target_spectrum import read_target_spectrum
