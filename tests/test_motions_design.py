@@ -200,7 +200,7 @@ def test_floor_record_above_20_g_is_refused():
 def test_floor_errors_name_the_keys_of_the_block():
     # review: "--floor-period" / "either --modes or --period" named options that batch configs and
     # records floor do not have; the CLI names its options, a block its key paths
-    from srbdesign.design.floor import modes_from_block
+    from srbdesign.design.floor_records import modes_from_block
     with pytest.raises(ParameterError, match=r"^--damping = 5.0"):
         modes_from(0.5, 5.0)
     with pytest.raises(ParameterError, match=r"either jobs\[0\].floor.modes or jobs\[0\].floor.period"):

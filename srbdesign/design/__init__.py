@@ -19,7 +19,7 @@ from srbdesign.design.analysis import (
     harmonic_info,
     merge_options,
 )
-from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes
+from srbdesign.design.floor_records import floor_record, floor_records, modes_from, parse_modes
 from srbdesign.design.indices import Err_a, Err_d, R_a, R_d
 from srbdesign.design.motions import PreparedPairs, PreparedRecords, prepare_pairs, prepare_records
 from srbdesign.design.overrides import apply_overrides, as_given_design, resolve_design, with_beta

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from srbdesign.core.floor import Mode
-from srbdesign.design.floor import floor_records
+from srbdesign.design.floor_records import floor_records
 from srbdesign.design.spectrum_scaling import MAX_SCALE, SuiteScaling, TargetSpectrum, scale_pairs, scale_records
 from srbdesign.errors import InputError
 from srbdesign.io.pairs import RecordPair

@@ -1,5 +1,5 @@
 """The ``floor:`` block of a verify job in batch configs: building modes whose floor
-motion replaces every record of the job (:func:`srbdesign.design.floor.floor_records`)."""
+motion replaces every record of the job (:func:`srbdesign.design.floor_records.floor_records`)."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ def floor_modes(col, path: str, block: Any, check_value: Callable):
     """The building modes of a verify job's ``floor:`` block (period, damping, participation,
     or modes "T:Z:G,..."), or None after reporting its problems to the collector ``col``
     (``check_value`` the config's value check)."""
-    from srbdesign.design.floor import modes_from_block
+    from srbdesign.design.floor_records import modes_from_block
     from srbdesign.errors import ParameterError
 
     if not isinstance(block, dict):

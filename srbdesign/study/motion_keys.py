@@ -111,7 +111,7 @@ def prepare_job_records(col, job, where: dict, base: Path, check_value: Callable
     if "floor" in job.options:
         modes = floor_modes(col, where["floor"], job.options["floor"], check_value)
         if modes is not None and job.records and not isinstance(job.records[0], RecordPair):
-            from srbdesign.design.floor import floor_records
+            from srbdesign.design.floor_records import floor_records
 
             job.records = floor_records(job.records, modes)
 
