@@ -43,7 +43,7 @@ from srbdesign.options import (
 )
 from srbdesign.study.collector import Collector, check_value, dry_bearing
 from srbdesign.study.motion_keys import MOTION_KEYS, prepare_job_records
-from srbdesign.study.records import RecordResolver, check_pair_keys, is_pair_job
+from srbdesign.study.record_resolver import RecordResolver, check_pair_keys, is_pair_job
 from srbdesign.study.sweep_config import HARMONIC_KEYS, check_sweep
 
 KINDS = ("size", "verify", "analyze", "sweep")

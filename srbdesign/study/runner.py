@@ -162,7 +162,7 @@ def _run_verify(payload: dict) -> dict:
     from srbdesign.design import Design, resolve_design, size_design, verify_records
     from srbdesign.design.overrides import SIZING_OPTIONS
     from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_OPTIONS, OPTIONS
-    from srbdesign.study.records import is_pair_job
+    from srbdesign.study.record_resolver import is_pair_job
 
     o = payload["options"]
     source = payload["design"]
