@@ -13,7 +13,7 @@ from rich.table import Table
 from rich.text import Text
 
 from srbdesign.cli.common import JsonOpt, command_boundary, console, force_option, print_json, print_warnings
-from srbdesign.cli.motions import (
+from srbdesign.cli.motion_flags import (
     ColumnOpt,
     DtOpt,
     SkipRowsOpt,

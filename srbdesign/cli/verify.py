@@ -50,7 +50,7 @@ from srbdesign.cli.common import (
     print_json,
     print_warnings,
 )
-from srbdesign.cli.motions import (
+from srbdesign.cli.motion_flags import (
     ColumnOpt,
     DesignSpectrumOpt,
     DtOpt,

@@ -9,7 +9,7 @@ from pathlib import Path
 from rich.table import Table
 
 from srbdesign.cli.common import console, parse_option
-from srbdesign.cli.motions import refuse_unused_text_options
+from srbdesign.cli.motion_flags import refuse_unused_text_options
 from srbdesign.cli.verify import (
     finish_verify,
     fmt,
