@@ -32,7 +32,7 @@ def test_core_loads_no_cli_yaml_plotting_or_numba_at_run_time():
     """Run-time check of the integrator, sizing and spectra (numba is no dependency: the
     spectrum is numpy)."""
     code = (
-        "import sys, srbdesign.core, srbdesign.core.integrator, srbdesign.core.sizing,"
+        "import sys, srbdesign.core, srbdesign.core.integrator, srbdesign.core.beta_search,"
         " srbdesign.core.spectrum;"
         "bad=[m for m in ('typer','rich','matplotlib','click','yaml','numba') if m in sys.modules];"
         "print(','.join(bad))"

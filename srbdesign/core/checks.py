@@ -1,7 +1,7 @@
 """Design checks an engineer signs (ASCE 7-16 Chapter 17), in SI units: pure numerics, no files, no printing.
 
 - Property bounds (ASCE 7 section 17.2.8.4 style): :func:`srbdesign.core.models.property_cases`
-  (used by :func:`srbdesign.core.sizing.find_beta_interval`).
+  (used by :func:`srbdesign.core.beta_search.find_beta_interval`).
 - Restoring force (ASCE 7 section 17.2.4.4 style): :func:`restoring_force_check`,
   ``[F_r(D) - F_r(D/2)] / W >= 0.025`` with ``F_r`` of eqs (10)-(15), (20)-(22).
 - Re-centring: :func:`residual_displacement`, where the bearing comes to rest after a record.
@@ -17,9 +17,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from srbdesign.budgets import check_samples
+from srbdesign.core.beta_search import flywheel_mass, gear_ratio_of
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing, restoring_force
-from srbdesign.core.sizing import flywheel_mass, gear_ratio_of
 from srbdesign.errors import ParameterError
 from srbdesign.units import G
 
@@ -222,7 +222,7 @@ def inerter_demand(response, excitation: Harmonic | SampledExcitation, *,
     """Peak inerter force ``b max|x_u''|`` [N] and relative velocity [m/s] (eqs 19-22).
 
     ``gear_radii = (r_gw, r_rp, r_fp, r_fw)`` [m], as in
-    :func:`srbdesign.core.sizing.gear_ratio_of`, adds the flywheel torque [N m] and angular speed
+    :func:`srbdesign.core.beta_search.gear_ratio_of`, adds the flywheel torque [N m] and angular speed
     [rad/s] they imply through eq (19) (see :class:`FlywheelDemand`).
 
     Raises

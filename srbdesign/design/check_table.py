@@ -2,7 +2,7 @@
 displacement capacity, the residual displacement, the restoring force (ASCE 7 section 17.2.4.4
 form) and the inerter force; and the "design checks" table of ``size``, ``verify`` and the report.
 
-The numerics are in :mod:`srbdesign.core.checks` and :func:`srbdesign.core.sizing.find_beta_interval`;
+The numerics are in :mod:`srbdesign.core.checks` and :func:`srbdesign.core.beta_search.find_beta_interval`;
 this module turns their results into frozen edge-unit records and table rows.
 """
 

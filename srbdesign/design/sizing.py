@@ -11,11 +11,11 @@ from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 from srbdesign.budgets import check_harmonic, count_range
+from srbdesign.core.beta_search import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
 from srbdesign.core.integrator import simulate
 from srbdesign.core.models import Bearing, make_bearing
-from srbdesign.core.sizing import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
 from srbdesign.design.analysis import check_period, harmonic_notes
 from srbdesign.design.check_table import (
     CaseResult,

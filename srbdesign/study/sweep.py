@@ -14,7 +14,7 @@ Indices against the baseline, per grid point:
 
 With ``max_beta`` the Figure 11 read-out is added per series: the largest beta whose peak
 acceleration under the series' harmonic stays at or below the target
-(:func:`srbdesign.core.sizing.find_max_beta`).
+(:func:`srbdesign.core.beta_search.find_max_beta`).
 """
 
 from __future__ import annotations
@@ -157,7 +157,7 @@ def _run_sim(task: SimTask, registry: dict) -> dict:
 
 
 def _run_max_beta(task: MaxBetaTask) -> dict:
-    from srbdesign.core.sizing import find_max_beta
+    from srbdesign.core.beta_search import find_max_beta
     from srbdesign.errors import DesignError
 
     bearing = bearing_from_options(dict(task.bearing))

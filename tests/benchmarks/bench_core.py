@@ -108,7 +108,7 @@ def early_stop_ratio(repeat=7):
     from functools import partial
     from unittest import mock
 
-    from srbdesign.core.sizing import find_beta_interval
+    from srbdesign.core.beta_search import find_beta_interval
     from srbdesign.design import size
 
     fast = partial(find_beta_interval, early_stop=True)
