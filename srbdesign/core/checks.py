@@ -6,7 +6,8 @@
   ``[F_r(D) - F_r(D/2)] / W >= 0.025`` with ``F_r`` of eqs (10)-(15), (20)-(22).
 - Re-centring: :func:`residual_displacement`, where the bearing comes to rest after a record.
 - Inerter and hardware demand: :func:`inerter_demand`, ``b max|x_u''|`` and, through eq (19), the
-  flywheel torque and speed.
+  flywheel torque and speed; eq (19) itself: :func:`gear_ratio_of`, :func:`flywheel_mass`,
+  :func:`gear_ratio`.
 """
 
 from __future__ import annotations
@@ -17,7 +18,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from srbdesign.budgets import check_samples
-from srbdesign.core.beta_search import flywheel_mass, gear_ratio_of
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing, restoring_force
 from srbdesign.errors import ParameterError
@@ -222,7 +222,7 @@ def inerter_demand(response, excitation: Harmonic | SampledExcitation, *,
     """Peak inerter force ``b max|x_u''|`` [N] and relative velocity [m/s] (eqs 19-22).
 
     ``gear_radii = (r_gw, r_rp, r_fp, r_fw)`` [m], as in
-    :func:`srbdesign.core.beta_search.gear_ratio_of`, adds the flywheel torque [N m] and angular speed
+    :func:`gear_ratio_of`, adds the flywheel torque [N m] and angular speed
     [rad/s] they imply through eq (19) (see :class:`FlywheelDemand`).
 
     Raises
@@ -238,3 +238,26 @@ def inerter_demand(response, excitation: Harmonic | SampledExcitation, *,
         gamma = gear_ratio_of(*gear_radii)
         flywheel = FlywheelDemand(gamma, flywheel_mass(b, gamma), force * r_fw / gamma, gamma * vel / r_fw)
     return InerterDemand(b, acc, vel, force, exact, flywheel)
+
+
+# --- eq (19): the inerter as hardware -----------------------------------------------------------
+
+def gear_ratio_of(r_gw: float, r_rp: float, r_fp: float, r_fw: float) -> float:
+    """Eq (19): ``gamma_m = (r_gw r_fw) / (r_rp r_fp)`` from the gear-wheel, rack-pinion,
+    flywheel-pinion and flywheel radii [m]."""
+    for name, r in (("r_gw", r_gw), ("r_rp", r_rp), ("r_fp", r_fp), ("r_fw", r_fw)):
+        if not (math.isfinite(r) and r > 0):
+            raise ParameterError(name, r, "a positive radius [m]")
+    return (r_gw * r_fw) / (r_rp * r_fp)
+
+
+def flywheel_mass(inertance: float, gamma_m: float) -> float:
+    """Eq (19): ``b = (1/2) m_I gamma_m^2`` -> flywheel mass ``m_I = 2 b / gamma_m^2`` [kg]."""
+    return 2.0 * inertance / gamma_m**2
+
+
+def gear_ratio(inertance: float, m_I: float) -> float:
+    """Eq (19) inverted: the gear ratio ``gamma_m = sqrt(2 b / m_I)`` a flywheel of mass m_I needs."""
+    if not (math.isfinite(m_I) and m_I > 0):
+        raise ParameterError("--flywheel-mass", m_I, "a positive mass [kg]")
+    return math.sqrt(2.0 * inertance / m_I)

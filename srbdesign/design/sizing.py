@@ -11,8 +11,9 @@ from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 from srbdesign.budgets import check_harmonic, count_range
-from srbdesign.core.beta_search import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
+from srbdesign.core.beta_search import BetaInterval, find_beta_interval
 from srbdesign.core.checks import restoring_force_check
+from srbdesign.core.eq10 import DEFAULT_MU_STAR, Eq10Solution, solve_eq10
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
 from srbdesign.core.integrator import simulate
 from srbdesign.core.models import Bearing, make_bearing

@@ -17,8 +17,7 @@ import math
 from dataclasses import fields
 from typing import Any
 
-from srbdesign.core.beta_search import flywheel_mass, gear_ratio, gear_ratio_of
-from srbdesign.core.checks import RestoringForceCheck
+from srbdesign.core.checks import RestoringForceCheck, flywheel_mass, gear_ratio, gear_ratio_of
 from srbdesign.core.models import make_bearing
 from srbdesign.errors import SrbdesignError, closest_key
 from srbdesign.options import DESIGN_CHECK_KEYS, OPTIONS

@@ -15,8 +15,9 @@ import numpy as np
 import pytest
 
 from srbdesign.core import Harmonic, SampledExcitation, make_bearing, simulate
-from srbdesign.core.beta_search import find_beta_interval, find_max_beta, solve_eq10
+from srbdesign.core.beta_search import find_beta_interval, find_max_beta
 from srbdesign.core.checks import inerter_demand, residual_displacement, restoring_force_check
+from srbdesign.core.eq10 import solve_eq10
 from srbdesign.core.models import NOMINAL, PropertyCase, property_cases, restoring_force
 from srbdesign.errors import DesignError
 from srbdesign.units import G

@@ -13,7 +13,8 @@ import math
 import pytest
 
 from srbdesign.core import Harmonic, make_bearing, simulate
-from srbdesign.core.beta_search import find_max_beta, solve_eq10
+from srbdesign.core.beta_search import find_max_beta
+from srbdesign.core.eq10 import solve_eq10
 from srbdesign.units import G
 
 TABLE1 = dict(m=1000.0, theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105)
