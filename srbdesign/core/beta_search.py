@@ -21,32 +21,6 @@ from srbdesign.errors import DesignError, ParameterError
 from srbdesign.units import G
 
 
-@dataclass(frozen=True)
-class TrialPoint:
-    """One harmonic run of the beta search."""
-
-    beta: float
-    peak_acceleration: float  #: [m/s^2]
-    peak_displacement: float  #: [m]
-    left_arc_range: bool
-
-    def feasible(self, target: float) -> bool:
-        """Peak at or below the target."""
-        return self.peak_acceleration <= target
-
-
-@dataclass(frozen=True)
-class BetaSearch:
-    """Result of :func:`find_max_beta`: the design beta and every trial on the way."""
-
-    beta: float
-    target: float  #: [m/s^2]
-    trace: tuple[TrialPoint, ...]
-    best: TrialPoint  #: the trial at the design beta
-    capped: bool = False  #: feasible up to beta_max: the search stopped there
-    warnings: tuple[str, ...] = field(default=())
-
-
 def find_max_beta(
     bearing: Bearing,
     excitation: Harmonic,
@@ -55,24 +29,21 @@ def find_max_beta(
     beta_tol: float = 1e-3,
     scan_step: float = 0.05,
     beta_max: float = 2.0,
-) -> BetaSearch:
+) -> BetaInterval:
     """Largest beta with peak ``|x_u'' + x_g''| <= target`` under ``excitation`` (Section 4).
 
     The peak is not monotonic in beta (it falls, then rises; at beta = 0 it may exceed the target
     by a hair), so beta = 0, scan_step, 2 scan_step, ... is scanned until a feasible beta is
     followed by an infeasible one; the crossing between them is bisected to ``beta_tol``.
-    The nominal-only case of :func:`find_beta_interval`.
+    The nominal-only case of :func:`find_beta_interval`, whose result it returns (``.best`` is
+    the run at the design beta, ``.trace`` every run).
 
     Raises
     ------
     DesignError : no scanned beta up to ``beta_max`` meets the target.
     """
-    res = find_beta_interval(bearing, excitation, target, beta_tol=beta_tol, scan_step=scan_step,
-                             beta_max=beta_max)
-    trace = tuple(TrialPoint(r.beta, r.peak_acceleration, r.peak_displacement, r.left_arc_range)
-                  for r in res.trace)
-    best = next(p for p in trace if p.beta == res.beta)
-    return BetaSearch(res.beta, target, trace, best, capped=res.capped, warnings=res.warnings)
+    return find_beta_interval(bearing, excitation, target, beta_tol=beta_tol, scan_step=scan_step,
+                              beta_max=beta_max)
 
 
 @dataclass(frozen=True)
@@ -132,6 +103,11 @@ class BetaInterval:
     def required_capacity(self) -> float:
         """The governing peak displacement at the design beta [m]."""
         return max(r.peak_displacement for r in self.at_design)
+
+    @property
+    def best(self) -> CaseRun:
+        """The first case's run at the design beta (the nominal case's, where it is searched)."""
+        return self.at_design[0]
 
     @property
     def runs(self) -> int:

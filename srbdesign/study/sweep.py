@@ -172,7 +172,7 @@ def _run_max_beta(task: MaxBetaTask) -> dict:
             "capped_at_beta_max": s.capped, "runs": len(s.trace), "warnings": list(s.warnings),
             "trace": [{"beta": p.beta, "peak_acceleration_g": p.peak_acceleration / G,
                        "peak_displacement_m": p.peak_displacement,
-                       "feasible": p.feasible(s.target)} for p in s.trace]}
+                       "feasible": p.peak_acceleration <= s.target} for p in s.trace]}
 
 
 # --- planning and assembling -----------------------------------------------------------------
