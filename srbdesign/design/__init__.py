@@ -30,6 +30,7 @@ from srbdesign.design.results import (
     Design,
     Eq10Result,
     HarmonicCheck,
+    RecordResult,
 )
 from srbdesign.design.sizing import SizeOptions, size, size_design
 from srbdesign.design.spectrum_scaling import (
@@ -44,7 +45,6 @@ from srbdesign.design.spectrum_scaling import (
     secant_periods,
 )
 from srbdesign.design.verification import (
-    RecordResult,
     Verification,
     record_set,
     suite_summary,

@@ -6,17 +6,15 @@ Inputs and results in edge units; nothing here changes its inputs.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import Any, Sequence
 
 from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
+from srbdesign.design.results import RecordResult
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.io.record import Record
 from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
-
-if TYPE_CHECKING:
-    from srbdesign.design.verification import RecordResult
 
 #: Default pass tolerance: the paper calls 0.12 g against a 0.1 g target "almost comparable".
 DEFAULT_TOLERANCE = OPTIONS["tolerance"].default

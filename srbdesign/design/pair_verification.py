@@ -25,10 +25,9 @@ from srbdesign.core.bidirectional import (
 )
 from srbdesign.core.integrator import Response
 from srbdesign.design.adjust import DEFAULT_TOLERANCE, suite_value
-from srbdesign.design.results import Design
+from srbdesign.design.results import Design, RecordResult
 from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
 from srbdesign.design.verification import (
-    RecordResult,
     check_inputs,
     record_result,
     record_set,

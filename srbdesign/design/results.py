@@ -11,8 +11,8 @@ from dataclasses import dataclass, field, fields, replace
 from typing import Any, Mapping
 
 from srbdesign.core.excitation import Harmonic
-from srbdesign.core.models import Bearing, make_bearing
-from srbdesign.design.check_table import SIZING_CHECK_KEYS, SizingChecks
+from srbdesign.core.models import NOMINAL, Bearing, PropertyCase, make_bearing
+from srbdesign.design.check_table import SIZING_CHECK_KEYS, CaseResult, InerterForce, SizingChecks
 from srbdesign.io.design_check import SUMMARY_KEYS
 
 
@@ -293,3 +293,72 @@ def design_of_bearing(bearing: Bearing, *, target_g: float, pga_g: float | None 
         mu_star=bearing.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
         roller_mass_ratio=bearing.R_m, beta=bearing.beta)
     return Design(bearing=spec, pga_g=pga_g, target_g=target_g, **summary_of(spec))
+
+
+@dataclass(frozen=True)
+class RecordResult:
+    """One record: the ARI-SRB (design beta) and IRM-SRB (beta = 0) peaks ([g], [m]), R_a and R_d
+    [%] (eqs 23, 24; None when the IRM-SRB never moved), whether the record passes, and the
+    factor [-] it was scaled by (--scale-pga or target-spectrum scaling; 1 when unscaled).
+
+    The ARI peaks ``peak_acceleration_g`` / ``peak_displacement_m`` are the nominal case's (the
+    paper's numbers); ``cases`` has every property case's (ASCE 7-16 Chapter 17), ``governing`` names the
+    case of the largest peak acceleration, displacement and inerter force, and
+    ``governing_peak_acceleration_g`` / ``governing_peak_displacement_m`` are those largest
+    peaks. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the record (the largest over the cases; None when one did not settle within the time limit).
+    ``displacement_ratio``: the governing peak displacement over the capacity (None without one).
+    The record passes when every case meets the acceleration limit, the ratio is at most 1 and
+    the residual is within ``--residual-limit`` (where given).
+    """
+
+    id: str
+    set: str
+    pga_g: float
+    pgv_mps: float
+    peak_acceleration_g: float
+    peak_displacement_m: float
+    irm_peak_acceleration_g: float
+    irm_peak_displacement_m: float
+    R_a_pct: float | None
+    R_d_pct: float | None
+    left_arc_range: bool
+    irm_left_arc_range: bool
+    residual_displacement_m: float | None
+    path: str | None
+    passed: bool
+    scale_factor: float = 1.0
+    cases: tuple[CaseResult, ...] = ()
+    governing: Mapping = field(default_factory=dict)
+    displacement_ratio: float | None = None
+    inerter: InerterForce | None = None
+
+    @property
+    def governing_peak_acceleration_g(self) -> float:
+        """The largest ARI peak acceleration over the property cases [g] (nominal without cases)."""
+        return max((c.peak_acceleration_g for c in self.cases), default=self.peak_acceleration_g)
+
+    @property
+    def governing_peak_displacement_m(self) -> float:
+        """The largest ARI peak displacement over the property cases [m] (nominal without cases)."""
+        return max((c.peak_displacement_m for c in self.cases), default=self.peak_displacement_m)
+
+    def to_dict(self) -> dict:
+        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
+        doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
+        doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
+        doc["cases"] = [c.to_dict() for c in self.cases]
+        doc["governing"] = dict(self.governing)
+        if self.inerter is not None:
+            doc.update(self.inerter.to_dict())
+        return doc
+
+
+@dataclass(frozen=True)
+class RecordChecks:
+    """What a record is checked against (ASCE 7-16 Chapter 17): the property cases, the capacity [m], the
+    residual limit [m], the gear radii [m] of eq (19)."""
+
+    cases: tuple[PropertyCase, ...] = (NOMINAL,)
+    capacity_m: float | None = None
+    residual_limit_m: float | None = None
+    gear_radii: tuple[float, float, float, float] | None = None
