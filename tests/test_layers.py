@@ -4,7 +4,12 @@ Order (a module may import only its own layer and those below it):
 units, errors, options, budgets < core < io < design < report < study < cli
 (report sits below study because the batch runner writes the report and its figures).
 typer/rich only in cli/, YAML only in io/, matplotlib only in report/; no module
-imports another module's private ``_names``."""
+imports another module's private ``_names``.
+
+Names and circles (say it once above the core): a module's basename occurs once in the package,
+except a ``cli/<command>.py`` and the step of the same name it calls; no import cycle, counting
+function-local and TYPE_CHECKING imports; no source file (Python or C) over 600 lines; no
+typer flag declared inline that ``srbdesign.options.OPTIONS`` defines, beyond today's list."""
 
 import ast
 import subprocess
@@ -118,3 +123,174 @@ def test_no_module_over_600_lines():
     long = {"/".join(parts): n for path, parts in _modules()
             if (n := len(path.read_text().splitlines())) > 600}
     assert long == {}
+
+
+#: The kernel twins import each other (``_kernel`` dispatches to ``_pykernel``/``_pyharmonic``,
+#: which take the event codes and ``KernelResult`` from it) and ``_pyharmonic`` uses private helpers
+#: of ``_pykernel``. The kernel's contract moves to a leaf module of its own, and the C files are
+#: split, once the kernel branches have landed; until then these are the only exceptions.
+KERNEL_CYCLE = {"srbdesign.core._kernel", "srbdesign.core._pykernel", "srbdesign.core._pyharmonic"}
+C_SPLIT_LATER = {"_ckernel.c", "_ckernel_harmonic.h"}
+
+
+def test_basenames_are_unique_across_layers():
+    """Each basename once, except ``cli/<command>.py`` and the step of that name (``cli/sweep.py``
+    parses and prints, ``study/sweep.py`` computes): the pairing is total and predictable."""
+    commands = {p.stem for p in (PKG / "cli").glob("*.py")} & set(_command_names())
+    by_name: dict[str, list[str]] = {}
+    for _path, parts in _modules():
+        if parts[-1] not in ("__init__", "__main__"):
+            by_name.setdefault(parts[-1], []).append("/".join(parts))
+    repeated = {name: where for name, where in by_name.items() if len(where) > 1
+                and not (name in commands and len(where) == 2 and f"cli/{name}" in where)}
+    assert repeated == {}
+
+
+def _command_names() -> list[str]:
+    """The top-level commands of the CLI (``analyze``, ``records``, ``run``, ``size``, ...)."""
+    import typer
+
+    from srbdesign.cli import app
+
+    return [name.replace("-", "_") for name in typer.main.get_command(app).commands]
+
+
+def _module_names() -> dict[str, Path]:
+    out = {}
+    for path, parts in _modules():
+        name = ".".join(("srbdesign", *parts))
+        out[name.removesuffix(".__init__")] = path
+    return out
+
+
+def _import_graph() -> dict[str, set[str]]:
+    """Every ``srbdesign`` import of every module, wherever it stands (function bodies and
+    TYPE_CHECKING blocks included); ``from package import module`` counts as the module."""
+    modules = _module_names()
+
+    def owner(name: str) -> str:
+        while name not in modules and "." in name:
+            name = name.rsplit(".", 1)[0]
+        return name
+
+    graph: dict[str, set[str]] = {m: set() for m in modules}
+    for name, path in modules.items():
+        for node in ast.walk(ast.parse(path.read_text())):
+            targets = []
+            if isinstance(node, ast.Import):
+                targets = [owner(a.name) for a in node.names if a.name.startswith("srbdesign")]
+            elif isinstance(node, ast.ImportFrom):
+                base = node.module or ""
+                if node.level:
+                    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+                    package = package.rsplit(".", node.level - 1)[0] if node.level > 1 else package
+                    base = f"{package}.{base}" if base else package
+                if base.startswith("srbdesign"):
+                    targets = [f"{base}.{a.name}" if f"{base}.{a.name}" in modules else owner(base)
+                               for a in node.names]
+            graph[name] |= {t for t in targets if t != name}
+    return graph
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[set[str]]:
+    """Strongly connected components with more than one module (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on_stack: set[str] = set()
+    found: list[set[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = set()
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.add(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                found.append(component)
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return found
+
+
+def test_no_import_cycles():
+    cycles = [c for c in _cycles(_import_graph()) if not c <= KERNEL_CYCLE]
+    assert cycles == []
+
+
+def test_the_cycle_finder_finds_a_cycle():
+    """The check above can fail: a two-module and a three-module circle are found."""
+    graph = {"a": {"b"}, "b": {"a"}, "c": {"d"}, "d": {"e"}, "e": {"c", "a"}, "f": set()}
+    assert sorted(map(sorted, _cycles(graph))) == [["a", "b"], ["c", "d", "e"]]
+
+
+def test_no_private_name_imported_from_another_module():
+    """Also within one package (the rule above exempts same-package imports); importing a
+    package's own private module (``from srbdesign.core import _kernel``) is not a private name."""
+    modules = _module_names()
+    bad = []
+    for name, path in modules.items():
+        if name in KERNEL_CYCLE:
+            continue
+        for module, names in _imports(path):
+            if module.startswith("srbdesign"):
+                bad += [f"{name}: {module}.{n}" for n in names if n.startswith("_") and not n.startswith("__")
+                        and f"{module}.{n}" not in modules]
+    assert bad == []
+
+
+def test_no_c_source_over_600_lines():
+    long = {p.name: n for p in sorted((PKG / "core").glob("*.[ch]"))
+            if p.name not in C_SPLIT_LATER and (n := len(p.read_text().splitlines())) > 600}
+    assert long == {}
+
+
+#: Flags that OPTIONS defines but a command still declares inline (its own help text, often its
+#: own default). The list may only shrink: each flag comes from OPTIONS (cli/common.option) in time.
+INLINE_FLAGS_TODAY = {
+    "analyze.py": {"amplitude", "duration", "period", "ramp_time", "scale_pga"},
+    "motion_flags.py": {"max_scale_error"},
+    "records.py": {"scale_pga"},
+    "records_motions.py": {"modes", "period"},
+    "size.py": {"beta_max", "beta_tol", "duration", "flywheel_mass", "gear_radii", "period", "pga", "ramp_time",
+                "slope_step", "srbs", "target"},
+    "sweep.py": {"amplitude", "duration", "period", "ramp_time", "target"},
+    "verify.py": {"beta_max", "beta_tol", "criterion", "duration", "gear_radii", "period", "pga", "ramp_time",
+                  "scale_pga", "slope_step", "srbs", "target", "tolerance"},
+}
+
+
+def _inline_flags(path: Path) -> set[str]:
+    """Names (``--x-y`` -> ``x_y``) of ``typer.Option("--x-y", ...)`` calls with a literal flag."""
+    from srbdesign.options import OPTIONS
+
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) and node.func.attr == "Option"
+                and isinstance(node.func.value, ast.Name) and node.func.value.id == "typer"):
+            for arg in node.args:
+                if isinstance(arg, ast.Constant) and isinstance(arg.value, str) and arg.value.startswith("--"):
+                    name = arg.value[2:].replace("-", "_")
+                    if name in OPTIONS:
+                        found.add(name)
+    return found
+
+
+def test_no_new_inline_flag_that_options_defines():
+    new = {p.name: sorted(extra) for p in sorted((PKG / "cli").glob("*.py"))
+           if (extra := _inline_flags(p) - INLINE_FLAGS_TODAY.get(p.name, set()))}
+    assert new == {}
