@@ -7,10 +7,22 @@ from typing import Annotated, Optional
 
 import typer
 
-from srbdesign.cli.common import Table  # rich, imported when a table is drawn
 from srbdesign.cli.common import (
-    ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
-    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
+    ArcRadiusOpt,
+    ArcRangeOpt,
+    BetaOpt,
+    FrictionOpt,
+    FrictionRatioOpt,
+    JsonOpt,
+    MassOpt,
+    RollerMassOpt,
+    Table,  # rich, imported when a table is drawn
+    ThetaLOpt,
+    ThetaUOpt,
+    command_boundary,
+    console,
+    print_json,
+    print_warnings,
 )
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G

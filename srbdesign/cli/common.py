@@ -16,6 +16,7 @@ import typer
 
 from srbdesign.errors import SrbdesignError
 
+
 def _width() -> int | None:
     # piped output (CI logs, files) gets a wide table rather than rich's 80-column default
     if os.environ.get("COLUMNS") or sys.stdout.isatty():
@@ -141,9 +142,9 @@ def parse_option(name: str, value: Any) -> Any:
         raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
 
 
-def design_checks_table(rows: list[dict], title: str = "design checks (issue 11)"):
+def design_checks_table(rows: list[dict], title: str = "design checks (ASCE 7-16 Chapter 17)"):
     """The "design checks" table (check, value, limit, status) and the notes under it."""
-    from srbdesign.design.checks import check_notes, format_check_row
+    from srbdesign.design.check_table import check_notes, format_check_row
 
     t = Table(title=title)
     for col in ("check", "value", "limit", "status"):

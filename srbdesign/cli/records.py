@@ -7,13 +7,23 @@ Warnings go to stderr in yellow; errors are ``Error: ...`` on stderr with exit c
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any, Optional
+from typing import TYPE_CHECKING, Annotated, Any, Optional
 
 import typer
 
-from srbdesign.cli.common import Table, Text  # rich, imported when a table is drawn
-from srbdesign.cli.common import force_option, command_boundary, console, err_console, print_json
+from srbdesign.cli.common import (  # rich, imported when a table is drawn
+    Table,
+    Text,
+    command_boundary,
+    console,
+    err_console,
+    force_option,
+    print_json,
+)
 from srbdesign.units import G
+
+if TYPE_CHECKING:
+    import numpy as np
 
 records_app = typer.Typer(
     rich_markup_mode=None,

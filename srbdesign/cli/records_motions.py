@@ -1,5 +1,5 @@
 """``srbdesign records floor`` and ``srbdesign records convert``: records as engineers prepare
-them (issue 13). Both write a YAML record (the schema of :mod:`srbdesign.io.yaml_record`, units g,
+them. Both write a YAML record (the schema of :mod:`srbdesign.io.yaml_record`, units g,
 same dt) atomically, with the provenance in ``metadata``; ``verify`` then runs it like any record.
 """
 
@@ -10,10 +10,24 @@ from typing import Annotated, Optional
 
 import typer
 
-from srbdesign.cli.common import Table, Text  # rich, imported when a table is drawn
-from srbdesign.cli.common import JsonOpt, command_boundary, console, force_option, print_json, print_warnings
-from srbdesign.cli.motions import (
-    ColumnOpt, DtOpt, SkipRowsOpt, TimeColumnOpt, UnitsOpt, checked, refuse_unused_text_options,
+from srbdesign.cli.common import (  # rich, imported when a table is drawn
+    JsonOpt,
+    Table,
+    Text,
+    command_boundary,
+    console,
+    force_option,
+    print_json,
+    print_warnings,
+)
+from srbdesign.cli.motion_flags import (
+    ColumnOpt,
+    DtOpt,
+    SkipRowsOpt,
+    TimeColumnOpt,
+    UnitsOpt,
+    checked,
+    refuse_unused_text_options,
     text_options,
 )
 from srbdesign.options import OPTIONS

@@ -17,9 +17,15 @@ from typing import Annotated, List, Optional
 
 import typer
 
-from srbdesign.cli.common import Table  # rich, imported when a table is drawn
 from srbdesign.cli.common import (
-    FolderForceOpt, command_boundary, failed_checks, console, err_console, print_json, print_warnings,
+    FolderForceOpt,
+    Table,  # rich, imported when a table is drawn
+    command_boundary,
+    console,
+    err_console,
+    failed_checks,
+    print_json,
+    print_warnings,
 )
 from srbdesign.errors import ConfigError, InputError
 

@@ -8,7 +8,18 @@ names with underscores; results are frozen dataclasses (``to_dict()`` at the edg
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
+
+from srbdesign.errors import InputError
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
+
+if TYPE_CHECKING:
+    from srbdesign.core.floor import Mode
+    from srbdesign.design.results import Design
+    from srbdesign.design.spectrum_scaling import TargetSpectrum
+    from srbdesign.design.verification import Verification
+    from srbdesign.io.record import Record
+    from srbdesign.io.text_record import TextOptions
 
 # Public name -> the module that defines it, loaded on first use (PEP 562): ``srbdesign size``
 # loads the sizing steps without the verification, scaling and record readers.
@@ -28,24 +39,21 @@ _EXPORTS = {
     "Eq10Result": "srbdesign.design.results", "HarmonicCheck": "srbdesign.design.results",
     "SizeOptions": "srbdesign.design.sizing", "size": "srbdesign.design.sizing",
     "size_design": "srbdesign.design.sizing",
-    "RecordResult": "srbdesign.design.verification",
+    "RecordResult": "srbdesign.design.results",
     "Verification": "srbdesign.design.verification", "record_set": "srbdesign.design.verification",
     "suite_summary": "srbdesign.design.verification",
     "verify_records": "srbdesign.design.verification",
     "Mode": "srbdesign.core.floor",
-    "floor_record": "srbdesign.design.floor", "floor_records": "srbdesign.design.floor",
-    "modes_from": "srbdesign.design.floor", "parse_modes": "srbdesign.design.floor",
+    "floor_record": "srbdesign.design.floor_records", "floor_records": "srbdesign.design.floor_records",
+    "modes_from": "srbdesign.design.floor_records", "parse_modes": "srbdesign.design.floor_records",
     "PreparedPairs": "srbdesign.design.motions", "PreparedRecords": "srbdesign.design.motions",
     "prepare_pairs": "srbdesign.design.motions", "prepare_records": "srbdesign.design.motions",
-    "SuiteScaling": "srbdesign.design.scaling", "TargetSpectrum": "srbdesign.design.scaling",
-    "design_target": "srbdesign.design.scaling", "parse_band": "srbdesign.design.scaling",
-    "parse_design_spectrum": "srbdesign.design.scaling",
-    "points_target": "srbdesign.design.scaling", "scale_pairs": "srbdesign.design.scaling",
-    "scale_records": "srbdesign.design.scaling", "secant_periods": "srbdesign.design.scaling",
+    "SuiteScaling": "srbdesign.design.spectrum_scaling", "TargetSpectrum": "srbdesign.design.spectrum_scaling",
+    "design_target": "srbdesign.design.spectrum_scaling", "parse_band": "srbdesign.design.spectrum_scaling",
+    "parse_design_spectrum": "srbdesign.design.spectrum_scaling",
+    "points_target": "srbdesign.design.spectrum_scaling", "scale_pairs": "srbdesign.design.spectrum_scaling",
+    "scale_records": "srbdesign.design.spectrum_scaling", "secant_periods": "srbdesign.design.spectrum_scaling",
 }
-
-from srbdesign.errors import InputError
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
 
 _EXPORTS.update({"Record": "srbdesign.io.record", "TextOptions": "srbdesign.io.text_record"})
 

@@ -11,19 +11,29 @@ from dataclasses import asdict, dataclass, replace
 from typing import Any
 
 from srbdesign.budgets import check_harmonic, count_range
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
-from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.beta_search import BetaInterval, find_beta_interval
 from srbdesign.core.checks import restoring_force_check
+from srbdesign.core.eq10 import DEFAULT_MU_STAR, Eq10Solution, fixed_eq10_excess, solve_eq10
+from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
 from srbdesign.core.integrator import simulate
-from srbdesign.core.sizing import (
-    DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, fixed_eq10_excess, solve_eq10,
-)
+from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.design.analysis import check_period, harmonic_notes
-from srbdesign.design.checks import (
-    CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
+from srbdesign.design.check_table import (
+    CaseResult,
+    InerterForce,
+    SizingChecks,
+    cases_of,
+    check_rows,
+    governing,
+    restoring_force_doc,
 )
 from srbdesign.design.results import (
-    BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
+    BearingSpec,
+    BetaSearch,
+    BetaTrial,
+    Design,
+    Eq10Result,
+    HarmonicCheck,
 )
 from srbdesign.errors import DesignError, ParameterError, require_number
 from srbdesign.io.design_check import hardware_block
@@ -124,7 +134,7 @@ def _target_g(opts: SizeOptions) -> float:
             raise ParameterError("--target", None, "an acceleration target [g] (it may be omitted "
                                  "only when both the slope and the friction are fixed)")
         theta_u = math.radians(opts.get("theta_u"))
-        hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (issue 11)
+        hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (ASCE 7-16 17.2.8.4)
         target_g = 0.5 * (theta_u + math.radians(opts.theta_l)) + hi * (
             opts.friction_ratio if opts.friction_ratio is not None
             else opts.friction * opts.get("srbs") / (opts.get("mass") * G))
@@ -238,7 +248,7 @@ def _inputs(opts: SizeOptions, sol: Eq10Solution) -> dict:
 
 
 def _sizing_checks(opts: SizeOptions, design: Bearing, exc: Harmonic, search: BetaInterval) -> SizingChecks:
-    """Issue 11 at the design beta: every case's peaks and inerter force (eq 19), the governing
+    """The design checks at the design beta: every case's peaks and inerter force (eq 19), the governing
     cases, the required capacity, the restoring force at D = the governing peak displacement."""
     cases, forces = [], []
     for case, run in zip(search.cases, search.at_design):

@@ -6,7 +6,7 @@ lower beta until the suite passes. Inputs and results in edge units; nothing her
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, replace
 from typing import Any, Callable, Mapping, Sequence
 
 from srbdesign.budgets import STEPS, check_samples
@@ -15,14 +15,24 @@ from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
 from srbdesign.design.adjust import (
-    CRITERIA, DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases,
+    CRITERIA,
+    DEFAULT_TOLERANCE,
+    Adjustment,
+    adjust_beta,
+    suite_cases,
 )
-from srbdesign.design.checks import (
-    CaseResult, InerterForce, cases_of, check_rows, governing, restoring_force_doc, worst_residual,
+from srbdesign.design.check_table import (
+    CaseResult,
+    InerterForce,
+    cases_of,
+    check_rows,
+    governing,
+    restoring_force_doc,
+    worst_residual,
 )
 from srbdesign.design.indices import R_a, R_d, mean_max
-from srbdesign.design.results import Design
-from srbdesign.design.scaling import SuiteScaling, secant_periods
+from srbdesign.design.results import Design, RecordChecks, RecordResult
+from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.io.record import Record
 from srbdesign.options import BETA_SEARCH_DEFAULTS
@@ -42,75 +52,6 @@ def record_set(record: Record) -> str:
     return s if s in RECORD_SETS else "other"
 
 
-@dataclass(frozen=True)
-class RecordResult:
-    """One record: the ARI-SRB (design beta) and IRM-SRB (beta = 0) peaks [g] [m], R_a and R_d
-    [%] (eqs 23, 24; None when the IRM-SRB never moved), whether the record passes, and the
-    factor [-] it was scaled by (--scale-pga or target-spectrum scaling; 1 when unscaled).
-
-    The ARI peaks ``peak_acceleration_g`` / ``peak_displacement_m`` are the nominal case's (the
-    paper's numbers); ``cases`` has every property case's (issue 11), ``governing`` names the
-    case of the largest peak acceleration, displacement and inerter force, and
-    ``governing_peak_acceleration_g`` / ``governing_peak_displacement_m`` are those largest
-    peaks. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the record (the largest over the cases; None when one did not settle within the time limit).
-    ``displacement_ratio``: the governing peak displacement over the capacity (None without one).
-    The record passes when every case meets the acceleration limit, the ratio is at most 1 and
-    the residual is within ``--residual-limit`` (where given).
-    """
-
-    id: str
-    set: str
-    pga_g: float
-    pgv_mps: float
-    peak_acceleration_g: float
-    peak_displacement_m: float
-    irm_peak_acceleration_g: float
-    irm_peak_displacement_m: float
-    R_a_pct: float | None
-    R_d_pct: float | None
-    left_arc_range: bool
-    irm_left_arc_range: bool
-    residual_displacement_m: float | None
-    path: str | None
-    passed: bool
-    scale_factor: float = 1.0
-    cases: tuple[CaseResult, ...] = ()
-    governing: Mapping = field(default_factory=dict)
-    displacement_ratio: float | None = None
-    inerter: InerterForce | None = None
-
-    @property
-    def governing_peak_acceleration_g(self) -> float:
-        """The largest ARI peak acceleration over the property cases [g] (nominal without cases)."""
-        return max((c.peak_acceleration_g for c in self.cases), default=self.peak_acceleration_g)
-
-    @property
-    def governing_peak_displacement_m(self) -> float:
-        """The largest ARI peak displacement over the property cases [m] (nominal without cases)."""
-        return max((c.peak_displacement_m for c in self.cases), default=self.peak_displacement_m)
-
-    def to_dict(self) -> dict:
-        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
-        doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
-        doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
-        doc["cases"] = [c.to_dict() for c in self.cases]
-        doc["governing"] = dict(self.governing)
-        if self.inerter is not None:
-            doc.update(self.inerter.to_dict())
-        return doc
-
-
-@dataclass(frozen=True)
-class RecordChecks:
-    """What a record is checked against (issue 11): the property cases, the capacity [m], the
-    residual limit [m], the gear radii [m] of eq (19)."""
-
-    cases: tuple[PropertyCase, ...] = (NOMINAL,)
-    capacity_m: float | None = None
-    residual_limit_m: float | None = None
-    gear_radii: tuple[float, float, float, float] | None = None
-
-
 def _case_run(bearing: Bearing, case: PropertyCase, exc: SampledExcitation, keep: bool,
               checks: RecordChecks) -> tuple[CaseResult, Response, InerterForce]:
     b = case.apply(bearing)
@@ -126,7 +67,7 @@ def _case_run(bearing: Bearing, case: PropertyCase, exc: SampledExcitation, keep
 RECORD_CSV_COLUMNS = ("id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
                       "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
                       "left_arc_range", "passed")
-#: The columns of ``verify --csv``: those, then scaling and the design checks (issues 11, 13).
+#: The columns of ``verify --csv``: those, then scaling and the design checks.
 VERIFY_CSV_COLUMNS = RECORD_CSV_COLUMNS + ("scale_factor", "residual_displacement_m",
                                            "displacement_ratio", "peak_inerter_force_N")
 
@@ -205,7 +146,7 @@ class Verification:
     design, adjusted where asked, passes; ``design`` the design after any adjustment;
     ``scaling`` the target-spectrum scaling of the records (None: not scaled to a target).
 
-    Issue 11: the suite criterion is applied per property case (``cases``: one
+    The suite criterion is applied per property case (ASCE 7-16 17.2.8.4 bounds) (``cases``: one
     ``{name, friction_factor, inertance_factor, criterion, suite_value_g, passed}`` each);
     ``suite_value_g`` is the governing case's (``governing_case``); ``passed`` also needs every
     record within the capacity and the residual limit (where given). ``restoring_force`` is the
@@ -336,7 +277,7 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
 
     Every record runs in every property case of the design's bounds (``friction_bounds``,
     ``inertance_bounds``) and is checked against its ``capacity_m`` [m] and ``residual_limit``
-    [m] (issue 11); ``gear_radii`` [m] (default: the design's) add the flywheel torque and speed.
+    [m] (ASCE 7-16 Chapter 17); ``gear_radii`` [m] (default: the design's) add the flywheel torque and speed.
     The design is not changed: the result's ``design`` is the adjusted one. ``warnings`` come
     first in the result's warnings (e.g. from sizing or reading the records); ``context`` sets
     ``design_source``, ``overridden`` and ``missing``. ``keep_histories`` keeps the responses

@@ -1,4 +1,4 @@
-"""Ground-motion keys of verify jobs in batch configs (issue 13): target-spectrum scaling
+"""Ground-motion keys of verify jobs in batch configs (ASCE 7-16 11.4.6, 16.2.3): target-spectrum scaling
 (``target_spectrum`` or ``design_spectrum``, ``scale_band``, ``scaling``, ``max_scale``,
 ``max_scale_error``) and column text records (``dt``, ``time_column``, ``column``, ``units``,
 ``skip_rows``), for one-component and pair jobs, as the ``verify`` options of the same names;
@@ -37,7 +37,7 @@ def _numbers(value: Any, sep: str, counts: tuple[int, ...], expected: str) -> tu
 
 def design_spectrum_key(value: Any) -> tuple[float, ...]:
     """``"SDS,SD1[,TL]"`` or ``[SDS, SD1(, TL)]`` [g, g, s], checked as the ASCE 7-16 shape."""
-    from srbdesign.design.scaling import design_target
+    from srbdesign.design.spectrum_scaling import design_target
     from srbdesign.errors import ParameterError
 
     expected = "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6 or [1.0, 0.6]"
@@ -51,7 +51,7 @@ def design_spectrum_key(value: Any) -> tuple[float, ...]:
 
 def scale_band_key(value: Any) -> tuple[float, float]:
     """``"T1:T2"`` or ``[T1, T2]`` [s], 0 < T1 < T2."""
-    from srbdesign.design.scaling import parse_band
+    from srbdesign.design.spectrum_scaling import parse_band
     from srbdesign.errors import ParameterError
 
     expected = "T1:T2 or [T1, T2], two periods [s] such as 0.5:3"
@@ -111,7 +111,7 @@ def prepare_job_records(col, job, where: dict, base: Path, check_value: Callable
     if "floor" in job.options:
         modes = floor_modes(col, where["floor"], job.options["floor"], check_value)
         if modes is not None and job.records and not isinstance(job.records[0], RecordPair):
-            from srbdesign.design.floor import floor_records
+            from srbdesign.design.floor_records import floor_records
 
             job.records = floor_records(job.records, modes)
 
@@ -122,7 +122,7 @@ def scale_job(col, job, where: dict, base: Path) -> None:
     (a target without a band, both targets, scale_pga as well, an unreadable target file, a
     factor above max_scale with max_scale_error) go to ``col`` with their key paths."""
     from srbdesign.design.motions import prepare_pairs, prepare_records
-    from srbdesign.design.scaling import design_target, points_target
+    from srbdesign.design.spectrum_scaling import design_target, points_target
     from srbdesign.errors import InputError
     from srbdesign.io.pairs import RecordPair
     from srbdesign.io.target_spectrum import read_target_spectrum

@@ -15,16 +15,20 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from srbdesign.study import sweep as sw
-from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dict re-exported)
-    OUTPUT_MARKER_FILE, Config, Job, config_from_dict, load_config,
-)
-from srbdesign.report.batch_figures import draw_figure, figure_specs
 from srbdesign.design.verification import RECORD_CSV_COLUMNS
 from srbdesign.errors import ConfigError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import atomic_write
+from srbdesign.report.batch_figures import draw_figure, figure_specs
+from srbdesign.study import sweep as sw
 from srbdesign.study.budget_check import check_config_budgets
+from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dict re-exported)
+    OUTPUT_MARKER_FILE,
+    Config,
+    Job,
+    config_from_dict,
+    load_config,
+)
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
 # --- tasks -------------------------------------------------------------------------------------
@@ -158,7 +162,7 @@ def _run_verify(payload: dict) -> dict:
     from srbdesign.design import Design, resolve_design, size_design, verify_records
     from srbdesign.design.overrides import SIZING_OPTIONS
     from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_OPTIONS, OPTIONS
-    from srbdesign.study.records import is_pair_job
+    from srbdesign.study.record_resolver import is_pair_job
 
     o = payload["options"]
     source = payload["design"]
@@ -196,8 +200,8 @@ def _run_verify(payload: dict) -> dict:
 
 
 def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
-    """A verify job on record pairs (issue 12): the pass rule on the resultant."""
-    from srbdesign.design.bidirectional import orientations_deg, verify_pairs
+    """A verify job on record pairs: the pass rule on the resultant."""
+    from srbdesign.design.pair_verification import orientations_deg, verify_pairs
     from srbdesign.options import OPTIONS
 
     o = payload["options"]
@@ -411,7 +415,7 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
              ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"], d["beta_search"]["trace"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify" and d.get("bidirectional"):
-        from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS
+        from srbdesign.design.pair_verification import PAIR_CSV_COLUMNS
 
         p = t / f"{jr.name}_records.csv"
         _csv(p, f"srbdesign run, job {jr.name}: one row per record pair", PAIR_CSV_COLUMNS, d["records"])

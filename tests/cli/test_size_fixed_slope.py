@@ -16,9 +16,9 @@ import pytest
 from typer.testing import CliRunner
 
 from srbdesign.cli import app
+from srbdesign.core.beta_search import find_max_beta
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.models import make_bearing
-from srbdesign.core.sizing import find_max_beta
 from srbdesign.report.figures import beta_trace_lines
 from srbdesign.units import G
 
@@ -64,7 +64,7 @@ def test_both_fixed_above_target_at_upper_friction_is_searched_not_refused():
                          "--friction-ratio", 0.0561, "--friction-bounds", "0.85,1.2")
     flat = " ".join(err.split())
     excess = 0.5 * math.radians(5) + 1.2 * 0.0561 - 0.1
-    assert f"at upper-bound friction (1.2 x F_D)" in flat and f"by {excess:.2g} g" in flat
+    assert "at upper-bound friction (1.2 x F_D)" in flat and f"by {excess:.2g} g" in flat
     assert all(c["peak_acceleration_g"] <= 0.1 for c in doc["cases"]) and doc["beta"] > 0
 
 

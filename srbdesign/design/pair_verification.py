@@ -1,4 +1,4 @@
-"""Two-component verification (issue 12): a design checked on horizontal record pairs.
+"""Two-component verification (one roller layer per horizontal axis, eqs 20-22 each): a design checked on horizontal record pairs.
 
 Each pair is turned into the bearing axes by one angle or by every angle of a sweep
 (:mod:`srbdesign.core.bidirectional`); the worst orientation is the one with the largest ARI-SRB
@@ -15,14 +15,23 @@ from dataclasses import dataclass, fields
 from typing import Any, Callable, Mapping, Sequence
 
 from srbdesign.core.bidirectional import (
-    AngleSweep, PairCheck, PairExcitation, check_pair, make_pair, rotate, sweep_angles,
+    AngleSweep,
+    PairCheck,
+    PairExcitation,
+    check_pair,
+    make_pair,
+    rotate,
+    sweep_angles,
 )
 from srbdesign.core.integrator import Response
-from srbdesign.design.results import Design
-from srbdesign.design.scaling import SuiteScaling, secant_periods
 from srbdesign.design.adjust import DEFAULT_TOLERANCE, suite_value
+from srbdesign.design.results import Design, RecordResult
+from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
 from srbdesign.design.verification import (
-    RecordResult, check_inputs, record_result, record_set, suite_summary,
+    check_inputs,
+    record_result,
+    record_set,
+    suite_summary,
 )
 from srbdesign.errors import ParameterError
 from srbdesign.io.pairs import RecordPair
