@@ -28,13 +28,21 @@ class ParameterError(InputError):
     name : the parameter's name as the user knows it (e.g. ``theta_l``)
     value : the offending value
     expected : what is allowed, in words (e.g. ``"between 0 and 15 deg"``)
+    option : the :data:`srbdesign.options.OPTIONS` name whose check refused the value (None
+        for other parameters); an edge re-spells it as its caller wrote it (:meth:`spelled`)
     """
 
-    def __init__(self, name: str, value: object, expected: str):
+    def __init__(self, name: str, value: object, expected: str, option: str | None = None):
         self.name = name
         self.value = value
         self.expected = expected
+        self.option = option
         super().__init__(f"{name} = {value!r}: expected {expected}")
+
+    def spelled(self, name: str) -> "ParameterError":
+        """The same refusal naming the parameter ``name`` (``--capacity`` on the command line,
+        ``jobs[1].capacity`` in a batch config)."""
+        return ParameterError(name, self.value, self.expected, self.option)
 
 
 class RecordFormatError(InputError):

@@ -6,14 +6,18 @@ of batch configs (:mod:`srbdesign.study.config`) and of design files
 (:mod:`srbdesign.io.design`), and the design-file keys (:data:`DESIGN_BEARING_KEYS`).
 
 A checker takes a value as read (YAML, a keyword) and returns it normalised, or raises
-:class:`BadValue` whose text is what was expected.
+:class:`BadValue` whose text is what was expected. :func:`check_option` is the one road every
+entry takes (the command line, batch configs, design files, the Python API): a refusal is a
+:class:`~srbdesign.errors.ParameterError` naming the option as its caller spelled it.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any, Callable, Mapping
+
+from srbdesign.errors import ParameterError
 
 # --- value checks --------------------------------------------------------------------------------
 
@@ -97,6 +101,8 @@ text.expected = "a text"
 def str_list(value):
     if isinstance(value, str):
         value = [value]
+    if isinstance(value, tuple):
+        value = list(value)
     if not isinstance(value, list) or not value or not all(isinstance(v, (str, int)) for v in value):
         raise BadValue("a record or a list of records (IDs such as FF-7, sets far-field / near-fault / all, paths, globs)")
     return [str(v) for v in value]
@@ -112,6 +118,8 @@ def gear_radii(value):
             value = [float(p) for p in value]
         except ValueError:
             raise BadValue("four radii r_gw, r_rp, r_fp, r_fw [m]") from None
+    if isinstance(value, tuple):
+        value = list(value)
     if not isinstance(value, list) or len(value) != 4:
         raise BadValue("four radii r_gw, r_rp, r_fp, r_fw [m]")
     out = []
@@ -165,16 +173,38 @@ def factor_bounds(value):
 factor_bounds.expected = "two factors LO,HI with 0 < LO <= 1 <= HI"
 
 
+def period_band(value):
+    """``"T1:T2"`` (text) or ``[T1, T2]`` [s] -> ``(T1, T2)`` with ``0 < T1 < T2`` finite."""
+    expected = "T1:T2 or [T1, T2], two periods [s] with 0 < T1 < T2, such as 0.5:3"
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        raise BadValue(expected + " (YAML reads an unquoted 1:3 as the base-60 number 63: quote it, "
+                       "'1:3', or write [1, 3])")
+    parts = value.split(":") if isinstance(value, str) else value
+    if not isinstance(parts, (list, tuple)) or len(parts) != 2:
+        raise BadValue(expected)
+    try:
+        t1, t2 = (float(p) if isinstance(p, str) else as_number(p) for p in parts)
+    except (BadValue, ValueError):
+        raise BadValue(expected) from None
+    if not (0.0 < t1 < t2 < math.inf):
+        raise BadValue(expected)
+    return t1, t2
+
+
+period_band.expected = "T1:T2 [s], 0 < T1 < T2"
+
+
 #: most orientations of one angle sweep, and why
 MAX_ANGLES = 3600
 MAX_ANGLES_WHY = ("each angle is two full analyses of every pair, and 0.1 deg steps over a turn "
                   "(3600 angles) already resolve a resultant that varies smoothly with the angle")
 
 
-def angle_count(start: float, stop: float, step: float) -> int:
+def angle_count(start: float, stop: float, step: float) -> float:
     """How many angles ``start, start + step, ...`` lie below ``stop`` (stop excluded), counted
-    without making them."""
-    return max(1, math.ceil((stop - start) / step - 1e-9))
+    without making them (``inf`` for a step so small that the count overflows a double)."""
+    n = (stop - start) / step - 1e-9
+    return float(max(1, math.ceil(n))) if math.isfinite(n) else math.inf
 
 
 def angle_sweep(value):
@@ -202,7 +232,7 @@ def angle_sweep(value):
     if max(abs(start), abs(stop)) > 360.0:
         raise BadValue(f"{expected}, within [-360, 360] deg (one turn holds every orientation)")
     n = angle_count(start, stop, step)
-    if n > MAX_ANGLES:
+    if n > MAX_ANGLES:  # also a step of 1e-320 deg, whose count is no finite number
         raise BadValue(f"{expected}, at most {MAX_ANGLES} angles (this gives {n:.4g}); {MAX_ANGLES_WHY}")
     return start, stop, step
 
@@ -245,7 +275,17 @@ def y_bearing(value):
 y_bearing.expected = "y-layer bearing options KEY=VALUE"
 
 
-POS_G = num("a positive acceleration [g]", 0, lo_open=True)
+#: Largest ground acceleration accepted [g]: beyond any recorded motion
+#: (:data:`srbdesign.core.excitation.MAX_ACCEL` in m/s^2)
+MAX_ACCEL_G = 20.0
+POS_G = num(f"a positive acceleration [g] of at most {MAX_ACCEL_G:g} g, beyond any recorded ground motion",
+            0, MAX_ACCEL_G, lo_open=True)
+#: [s] eq (16) periods refused: no ground shaking is this fast or slow (a 1e6 s "cycle" has a
+#: ground displacement of 1e11 m, and its run never ends; 1e-6 s moves the bearing by 1e-13 m)
+PERIOD_LIMITS_S = (1e-3, 1e3)
+PERIOD_EXPECTED = (f"a period between {PERIOD_LIMITS_S[0]:g} and {PERIOD_LIMITS_S[1]:g} s: the harmonic "
+                   "check stands for ground shaking, and no earthquake shakes this fast or slow")
+PERIOD = num(PERIOD_EXPECTED, *PERIOD_LIMITS_S)
 POS_S = num("a positive time [s]", 0, lo_open=True)
 NONNEG_S = num("zero or a positive time [s]", 0)
 #: time steps of text records [s]: accelerographs sample at 1e-3 to 0.02 s; below 1e-6 s
@@ -302,7 +342,7 @@ OPTIONS: dict[str, Option] = _options(
     Option("pga", "g", POS_G, "PGA demand [g]: amplitude A_g of the eq (16) harmonic check."),
     Option("target", "g", POS_G, "Acceleration target [g]."),
     Option("amplitude", "g", POS_G, "Eq (16) amplitude A_g [g]."),
-    Option("period", "s", POS_S, "Period T_g of the eq (16) harmonic excitation [s]."),
+    Option("period", "s", PERIOD, "Period T_g of the eq (16) harmonic excitation [s]."),
     Option("ramp_time", "s", NONNEG_S, "T_0 [s] (default 25 T_g)."),
     Option("duration", "s", POS_S, "T [s] (default 200 T_g)."),
     Option("slope_step", "deg", num("zero or a positive slope step [deg]", 0),
@@ -326,7 +366,7 @@ OPTIONS: dict[str, Option] = _options(
            "(5 % damping unless the file says otherwise)."),
     Option("design_spectrum", "g", text,
            "Scale the records to the ASCE 7-16 11.4.6 design spectrum SDS,SD1[,TL] [g, g, s]."),
-    Option("scale_band", "s", text,
+    Option("scale_band", "s", period_band,
            "Period band T1:T2 [s] the scaled suite mean must match (e.g. around the secant period)."),
     Option("scaling", "-", choice("individual", "suite"),
            "individual: each record fitted, then one common factor (ASCE 7-16); suite: one factor.",
@@ -370,6 +410,32 @@ OPTIONS: dict[str, Option] = _options(
            "The y layer's own bearing values, KEY=VALUE[,...] (theta_l, friction, beta, ...); "
            "default: the same as x."),
 )
+
+
+def check_option(name: str, value: Any, spelled: str | None = None) -> Any:
+    """``value`` of option ``name`` checked (and normalised) by its definition in
+    :data:`OPTIONS`, the one check every entry uses; None stays None (not given).
+
+    Raises
+    ------
+    ParameterError : naming the option as ``spelled`` (``--capacity``, ``jobs[1].capacity``;
+        default the option's own name, as the Python API spells it), with ``.option = name``.
+    """
+    if value is None:
+        return None
+    try:
+        return OPTIONS[name].check(value)
+    except BadValue as bad:
+        raise ParameterError(spelled or name, value, str(bad), option=name) from None
+    except (TypeError, ValueError, OverflowError):  # a type no checker foresaw: still a refusal
+        raise ParameterError(spelled or name, value, OPTIONS[name].check.expected, option=name) from None
+
+
+def check_options(values: Mapping[str, Any]) -> dict[str, Any]:
+    """``{name: value}`` with every option among ``values`` checked by :func:`check_option`
+    (keys that are not options pass through unchanged; None stays None)."""
+    return {k: check_option(k, v) if k in OPTIONS else v for k, v in values.items()}
+
 
 #: The design checks of issue 11 (property bounds, capacity), kept in a design file.
 DESIGN_CHECK_OPTIONS = ("friction_bounds", "inertance_bounds", "capacity")

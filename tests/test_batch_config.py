@@ -107,10 +107,11 @@ def test_wrong_types_and_ranges_all_listed(tmp_path):
     got = problems(p)  # one problem per bad value: no follow-up "missing" for a value given but wrong
     assert got == [
         "jobs[0].period: got '1.0e3', expected a number, not text (YAML reads 1.0e3 as text: write 1.0e+3) "
-        "(a positive time [s])",
+        "(a period between 0.001 and 1000 s: the harmonic check stands for ground shaking, and no "
+        "earthquake shakes this fast or slow)",
         "jobs[0].bearing.theta_l: got 20, expected an angle in [0, 15] deg",
         got[2],  # mu_star is not an option name (the symbol of friction_ratio)
-        "jobs[1].pga: got -0.4, expected a positive acceleration [g]",
+        "jobs[1].pga: got -0.4, expected a positive acceleration [g] of at most 20 g, beyond any recorded ground motion",
         "jobs[1].srbs: got 2.5, expected a whole number of friction bearings, at least 1",
         "jobs[1].friction_ratio: got True, expected zero or a positive friction ratio mu* [-]",
         "jobs[2].values[1]: got -0.1, expected zero or a positive inertance ratio beta [-]",
@@ -131,8 +132,8 @@ def test_missing_and_wrong_kind_and_duplicate_names(tmp_path):
     assert got[0].startswith("jobs[0].parameter: missing, expected a parameter to sweep: ")
     assert got[1] == "jobs[1].kind: got 'simulate', expected one of size, verify, analyze, sweep"
     assert got[2] == "jobs[2].kind: missing, expected one of size, verify, analyze, sweep"
-    assert got[3] == "jobs[3].amplitude: missing, expected a positive acceleration [g] (or give record)"
-    assert got[4] == "jobs[3].period: missing, expected a positive time [s] (or give record)"
+    assert got[3] == "jobs[3].amplitude: missing, expected a positive acceleration [g] of at most 20 g, beyond any recorded ground motion (or give record)"
+    assert got[4] == "jobs[3].period: missing, expected a period between 0.001 and 1000 s: the harmonic check stands for ground shaking, and no earthquake shakes this fast or slow (or give record)"
     assert got[5].startswith("jobs[4].records: FF-7 (Landers 1992")  # missing record, resolver's message
     assert "no record file in" in got[5]
     assert got[6].startswith("jobs[4]: no design to verify")
@@ -226,7 +227,7 @@ def test_cli_lists_all_problems_and_exits_1(tmp_path):
     res = CliRunner().invoke(app, ["run", str(p), "--out", str(tmp_path / "out")])
     assert res.exit_code == 1
     assert f"Error: {p}: 2 problems:" in res.output
-    assert "  - line 3: jobs[0].pga: got 0, expected a positive acceleration [g]" in res.output
+    assert "  - line 3: jobs[0].pga: got 0, expected a positive acceleration [g] of at most 20 g, beyond any recorded ground motion" in res.output
     assert "  - line 3: jobs[0].theta-u: unknown key (option names use underscores: did you mean 'theta_u'?)" in res.output
     assert not (tmp_path / "out").exists()  # nothing ran
 

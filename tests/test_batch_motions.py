@@ -70,13 +70,13 @@ def test_motion_keys_every_problem_at_once(tmp_path, records):
     got = problems(write(tmp_path, text))
     expected = [
         "jobs[0].design_spectrum: got '1.0', expected SDS,SD1 or SDS,SD1,TL",
-        "jobs[0].scale_band: got '3:0.5', expected 0 < T1 < T2 [s]",
+        "jobs[0].scale_band: got '3:0.5', expected T1:T2 or [T1, T2], two periods [s] with 0 < T1 < T2, such as 0.5:3",
         "jobs[0].scaling: got 'mean', expected one of individual, suite",
         "jobs[0].max_scale: got -1, expected a positive scale factor",
         "jobs[0].units: got 'furlong', expected one of g, m/s2, cm/s2, gal",
         "jobs[0].skip_rows: got -1, expected a number of lines >= 0",
         "jobs[0].column: got 0, expected a column number counted from 1",
-        "jobs[1].scale_band: got 63, expected T1:T2 or [T1, T2], two periods [s] such as 0.5:3 (YAML reads an "
+        "jobs[1].scale_band: got 63, expected T1:T2 or [T1, T2], two periods [s] with 0 < T1 < T2, such as 0.5:3 (YAML reads an "
         "unquoted 1:3 as the base-60 number 63",
         "jobs[2].scaling: got 'suite', expected only with a target spectrum",
         "jobs[3].design_spectrum: one target: give target_spectrum or design_spectrum, not both",

@@ -160,7 +160,7 @@ def test_report_renders(two_runs):
 def test_failing_job_keeps_the_others(tmp_path):
     res, out = run(tmp_path, CONFIG.split("  - name: verify")[0] + BROKEN_JOB, "x")
     assert res.exit_code == 1
-    assert "Error in mini/broken (size): --target = 0.5: expected a target below the PGA demand 0.4 g" in res.output
+    assert "Error in mini/broken (size): jobs[1].target = 0.5: expected a target below the PGA demand 0.4 g" in res.output
     summary = json.loads((out / "summary.json").read_text())
     assert [(j["name"], j["status"]) for j in summary["jobs"]] == [("size", "ok"), ("broken", "error")]
     assert summary["exit_code"] == 1

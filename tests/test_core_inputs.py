@@ -14,14 +14,14 @@ OK = dict(m=1000.0, theta_l_deg=3.0, F_D=550.0, R=0.1)
 
 
 @pytest.mark.parametrize("change, match", [
-    (dict(m=0.0), r"m \(mass\) = 0.0: expected a positive value \[kg\]"),
+    (dict(m=0.0), r"m \(mass\) = 0.0: expected a positive mass \[kg\]"),
     (dict(m=-1.0), r"m \(mass\) = -1.0"),
-    (dict(R=0.0), r"R \(arc radius\) = 0.0: expected a positive value \[m\]"),
+    (dict(R=0.0), r"R \(arc radius\) = 0.0: expected a positive arc radius \[m\]"),
     (dict(R=None, d=-0.01), r"d \(arc range\) = -0.01"),
-    (dict(theta_l_deg=15.5), r"theta_l = 15.5: expected an angle between 0 and 15 deg"),
+    (dict(theta_l_deg=15.5), r"theta_l = 15.5: expected an angle in \[0, 15\] deg"),
     (dict(theta_u_deg=-1.0), r"theta_u = -1.0"),
     (dict(theta_l_deg=0.0), r"at least one sloping angle above 0 deg"),
-    (dict(F_D=-1.0), r"F_D \(friction\) = -1.0: expected zero or a positive value \[N\]"),
+    (dict(F_D=-1.0), r"F_D \(friction\) = -1.0: expected zero or a positive friction force"),
     (dict(F_D=None, mu_star=-0.1), r"mu_star \(friction ratio\) = -0.1"),
     (dict(R_m=-0.1), r"R_m \(roller mass ratio\) = -0.1"),
     (dict(beta=-0.5), r"beta \(inertance ratio\) = -0.5"),

@@ -73,7 +73,7 @@ def test_a_record_with_an_impossible_pgv_is_warned():
 
 
 @pytest.mark.parametrize("args, expected", [
-    ([*SIZE, "--period", "1", "--pga", "1e308"], "Error: --pga = 1e+308: expected at most 20 g"),
+    ([*SIZE, "--period", "1", "--pga", "1e308"], "Error: --pga = 1e+308: expected a positive acceleration [g] of at most 20 g, beyond any recorded ground motion"),
     (["analyze", "record", "records/examples/pulse.yaml", "--scale-pga", "1e300"],
      "Error: --scale-pga = 1e+300: expected a PGA of at most 20 g"),
     (["records", "spectrum", "records/examples/pulse.yaml", "--scale-pga", "1e300"],

@@ -10,20 +10,15 @@ from rich.table import Table
 
 from srbdesign.cli.common import (
     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
-    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
+    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, parse_option, print_json,
+    print_warnings,
 )
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
-from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
 from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info, harmonic_info
 
 analyze_app = typer.Typer(rich_markup_mode=None, help="Analyse one bearing under eq (16) harmonic excitation or a record.",
                           no_args_is_help=True)
-
-
-def check_positive(option: str, value: float, unit: str) -> None:
-    """Edge-unit check so that the message quotes the value the user typed."""
-    require_number(option, value, unit)
 
 
 def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
@@ -102,10 +97,9 @@ def harmonic(
     as_json: JsonOpt = False,
 ) -> None:
     """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB (srbdesign.options.TABLE1_OPTIONS)."""
-    check_positive("--amplitude", amplitude, "g")
-    if amplitude > 20:
-        raise ParameterError("--amplitude", amplitude, "at most 20 g")
-    check_positive("--period", period, "s")
+    for name, value in (("amplitude", amplitude), ("period", period), ("ramp_time", ramp_time),
+                        ("duration", duration)):
+        parse_option(name, value)
     _check_history(history)
     bearing = bearing_from_options(dict(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,

@@ -15,7 +15,7 @@ from typing import Any, Callable
 import typer
 from rich.console import Console
 
-from srbdesign.errors import SrbdesignError
+from srbdesign.errors import ParameterError, SrbdesignError
 from srbdesign.io.jsonio import dumps_json
 
 def _width() -> int | None:
@@ -38,6 +38,8 @@ def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         try:
             return fn(*args, **kwargs)
+        except ParameterError as exc:
+            message = str(on_the_command_line(exc))
         except SrbdesignError as exc:
             message = str(exc)
         except MemoryError:
@@ -51,6 +53,16 @@ def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:
         raise typer.Exit(code=1) from None
 
     return wrapper
+
+
+def on_the_command_line(exc: ParameterError) -> ParameterError:
+    """A refusal of the library, which names an option as its keyword (``capacity``), named as
+    the command line spells it (``--capacity``); one the command already named is kept."""
+    if exc.option is not None and exc.name == exc.option:
+        from srbdesign.options import OPTIONS
+
+        return exc.spelled(OPTIONS[exc.option].flag)
+    return exc
 
 
 def print_json(obj: Any) -> None:
@@ -95,15 +107,9 @@ CapacityOpt = option("capacity")
 def parse_option(name: str, value: Any) -> Any:
     """``value`` of option ``name`` as typed (``"0.85,1.2"``), checked by its definition in
     :data:`srbdesign.options.OPTIONS`; None stays None."""
-    from srbdesign.errors import ParameterError
-    from srbdesign.options import BadValue
+    from srbdesign.options import check_option
 
-    if value is None:
-        return None
-    try:
-        return OPTIONS[name].check(value)
-    except BadValue as bad:
-        raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
+    return check_option(name, value, OPTIONS[name].flag)
 
 
 def design_checks_table(rows: list[dict], title: str = "design checks (issue 11)"):

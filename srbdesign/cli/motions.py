@@ -10,7 +10,7 @@ from typing import Annotated, Optional
 import typer
 
 from srbdesign.errors import InputError, ParameterError
-from srbdesign.options import OPTIONS, BadValue
+from srbdesign.options import OPTIONS
 
 
 def _opt(name: str, kind, flag: str | None = None):
@@ -35,12 +35,9 @@ SkipRowsOpt = _opt("skip_rows", int)
 def checked(name: str, value, flag: str | None = None):
     """``value`` through the option's check; a bad one is a ParameterError naming the flag
     (``flag`` when the command spells the option otherwise, e.g. ``--period`` of ``records floor``)."""
-    if value is None:
-        return None
-    try:
-        return OPTIONS[name].check(value)
-    except BadValue as bad:
-        raise ParameterError(flag or OPTIONS[name].flag, value, str(bad)) from None
+    from srbdesign.options import check_option
+
+    return check_option(name, value, flag or OPTIONS[name].flag)
 
 
 def text_options(dt, time_column, column, units, skip_rows):
@@ -98,4 +95,4 @@ def band_of(scale_band: str | None):
     """(T1, T2) [s] of ``--scale-band``, or None."""
     from srbdesign.design import parse_band
 
-    return None if scale_band is None else parse_band(scale_band)
+    return None if scale_band is None else parse_band(scale_band, "--scale-band")

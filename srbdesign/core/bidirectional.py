@@ -229,7 +229,7 @@ def angle_grid(start: float, stop: float, step: float) -> tuple[float, ...]:
     if n > MAX_ANGLES:
         raise ParameterError("angles", (start, stop, step), f"at most {MAX_ANGLES} angles (this gives "
                              f"{n:.4g}); {MAX_ANGLES_WHY}")
-    return tuple(start + i * step for i in range(n))
+    return tuple(start + i * step for i in range(int(n)))
 
 
 @dataclass(frozen=True)

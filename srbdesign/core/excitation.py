@@ -19,14 +19,15 @@ from functools import lru_cache
 
 import numpy as np
 
-from srbdesign.errors import ParameterError
+from srbdesign.errors import ParameterError, require_number
+from srbdesign.options import MAX_ACCEL_G, PERIOD_EXPECTED, PERIOD_LIMITS_S
 from srbdesign.units import G
 
 #: Default sampling of eq (16) [samples per cycle]; see the step-convergence tests.
 DEFAULT_SAMPLES_PER_CYCLE = 800
 #: Largest ground acceleration accepted [m/s^2] (20 g): beyond any recorded motion, and far
 #: inside the range where the closed-form steps stay finite.
-MAX_ACCEL = 20.0 * G
+MAX_ACCEL = MAX_ACCEL_G * G
 
 
 @dataclass(frozen=True)
@@ -52,17 +53,23 @@ class Harmonic:
     exact: bool = True
 
     def __post_init__(self) -> None:
-        for name, val in (("amplitude A_g", self.A_g), ("period T_g", self.T_g)):
-            if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
-                raise ParameterError(name, val, "a positive, finite value")
+        require_number("amplitude A_g", self.A_g, "m/s^2")
         if self.A_g > MAX_ACCEL:
             raise ParameterError("amplitude A_g", self.A_g, f"at most {MAX_ACCEL:g} m/s^2 (20 g)")
-        if self.T_0 is not None and not (math.isfinite(self.T_0) and self.T_0 >= 0):
-            raise ParameterError("ramp time T_0", self.T_0, "zero or a positive value [s]")
-        if self.T is not None and not (math.isfinite(self.T) and self.T > 0):
-            raise ParameterError("duration T", self.T, "a positive value [s]")
-        if int(self.samples_per_cycle) < 8:
-            raise ParameterError("samples_per_cycle", self.samples_per_cycle, "at least 8")
+        # the period the run takes 200 cycles of: 1e6 s would never end (the size of its
+        # sub-steps is bound by the arc-range frequency), 1e-9 s is no ground motion
+        T_g = require_number("period T_g", self.T_g, "s")
+        if not PERIOD_LIMITS_S[0] <= T_g <= PERIOD_LIMITS_S[1]:
+            raise ParameterError("period T_g", self.T_g, PERIOD_EXPECTED)
+        if self.T_0 is not None:
+            require_number("ramp time T_0", self.T_0, "s", allow_zero=True)
+        if self.T is not None:
+            require_number("duration T", self.T, "s")
+        spc = self.samples_per_cycle
+        if isinstance(spc, bool) or not isinstance(spc, (int, np.integer)) or spc < 8:
+            raise ParameterError("samples_per_cycle", spc, "a whole number of samples a cycle, at least 8")
+        if not isinstance(self.exact, (bool, np.bool_)):
+            raise ParameterError("exact", self.exact, "true or false")
 
     @property
     def ramp_time(self) -> float:

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from srbdesign.budgets import BYTES_PER_SAMPLE, MEMORY_MB, STEPS
 from srbdesign.core import _kernel
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing
@@ -144,6 +145,20 @@ def potential_energy(bearing: Bearing, x: float) -> float:
     return 0.5 * k * d * d + bearing.F_slope * (ax - d)
 
 
+def _check_harmonic_work(b: Bearing, h: Harmonic, store_history: bool) -> None:
+    """Refuse an eq (16) run above the work or memory budget (:mod:`srbdesign.budgets`) before
+    it starts, whoever the caller: the exact path takes ``T / max_substep`` sub-steps at least,
+    the sampled one and every kept history ``samples_per_cycle`` points a cycle."""
+    cycles = h.duration / h.T_g
+    points = cycles * h.samples_per_cycle if (store_history or not h.exact) else 0.0
+    substeps = h.duration / h.max_substep(math.sqrt(b.k_arc / b.M)) if h.exact else 0.0
+    what = (f"the eq (16) run (T = {h.duration:g} s = {cycles:.3g} periods T_g = {h.T_g:g} s"
+            f", {h.samples_per_cycle} samples a cycle)")
+    STEPS.check(max(points, substeps), what)
+    if store_history:
+        MEMORY_MB.check(points * BYTES_PER_SAMPLE / 1e6, what)
+
+
 def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = True,
              stop_above: float | None = None) -> Response:
     """Response of ``bearing`` to ``excitation``, from rest, with exact Coulomb stick-slip.
@@ -157,9 +172,15 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         (``Response.stopped``): a feasibility test ``peak <= stop_above`` needs no more
     """
     b = bearing
+    if not isinstance(b, Bearing):
+        raise ParameterError("bearing", b, "a Bearing (srbdesign.make_bearing)")
+    if not isinstance(excitation, (Harmonic, SampledExcitation)):
+        raise ParameterError("excitation", excitation, "a Harmonic or a SampledExcitation")
     stop = 0.0 if stop_above is None else float(stop_above)
     if not stop >= 0.0:
         raise ParameterError("stop_above", stop_above, "a non-negative acceleration [m/s^2] or None")
+    if isinstance(excitation, Harmonic):
+        _check_harmonic_work(b, excitation, store_history)
     if isinstance(excitation, Harmonic) and excitation.exact:
         t, ag = excitation.knots()
         k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,

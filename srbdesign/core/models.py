@@ -27,6 +27,7 @@ import math
 from dataclasses import dataclass, field
 
 from srbdesign.errors import ParameterError, require_number
+from srbdesign.options import OPTIONS, check_option
 from srbdesign.units import G
 
 #: Largest sloping angle accepted [deg]: eq (10) rests on small angles (sin theta ~ theta).
@@ -39,20 +40,12 @@ MIN_D = 1e-4
 #: integrator follows to round-off (tests/verification/test_flat_limit.py); beyond 1e300 m the
 #: arc frequency squared, about g/R, nears the smallest normal double.
 MAX_R = 1e300
+#: What the bearing options allow, in words (the keywords of make_bearing take these checks)
+OPTIONS_EXPECTED = {name: OPTIONS[name].check.expected for name in
+                    ("mass", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
+                     "arc_range", "roller_mass_ratio", "beta")}
 #: Relative jump of the restoring force at |x_u| = d above which a warning is issued.
 FORCE_JUMP_WARN = 0.01
-
-
-def _check_finite(name: str, value: float) -> float:
-    return require_number(name, value, "", positive=False)
-
-
-def _positive(name: str, value: float, unit: str) -> float:
-    return require_number(name, value, unit)
-
-
-def _non_negative(name: str, value: float, unit: str) -> float:
-    return require_number(name, value, unit, allow_zero=True)
 
 
 @dataclass(frozen=True)
@@ -80,6 +73,23 @@ class Bearing:
     R_m: float = 0.0
     beta: float = 0.0
     warnings: tuple[str, ...] = field(default=(), compare=False)
+
+    def __post_init__(self) -> None:
+        # whoever builds one (make_bearing, dataclasses.replace, by hand): nothing that divides
+        # by zero (m, R, d: mu*, the arc stiffness, the arc period) or feeds the kernel a NaN
+        for name, unit, zero in (("m", "kg", False), ("R", "m", False), ("d", "m", False),
+                                 ("F_D", "N", True), ("R_m", "-", True), ("beta", "-", True)):
+            value = getattr(self, name)
+            if not (type(value) is float and 0.0 <= value < math.inf and (zero or value > 0.0)):
+                require_number(f"Bearing.{name}", value, unit, allow_zero=zero)
+        for name in ("theta_u", "theta_l"):
+            value = require_number(f"Bearing.{name}", getattr(self, name), "rad", allow_zero=True)
+            if value > math.radians(MAX_ANGLE_DEG):
+                raise ParameterError(f"Bearing.{name}", value, f"an angle of at most {MAX_ANGLE_DEG:g} deg "
+                                     f"({math.radians(MAX_ANGLE_DEG):.6g} rad)")
+        if self.theta_u == 0.0 and self.theta_l == 0.0:
+            raise ParameterError("Bearing.theta_u, theta_l", (self.theta_u, self.theta_l),
+                                 "at least one sloping angle above 0 (eq 10 needs a slope)")
 
     # --- coefficients of the equation of motion -------------------------------------
     @property
@@ -141,7 +151,7 @@ class Bearing:
 
     def with_beta(self, beta: float) -> "Bearing":
         """The same bearing with another inertance ratio (validated)."""
-        beta = _non_negative("beta", beta, "-")
+        beta = _option("beta", "beta", beta)
         return Bearing(self.m, self.theta_u, self.theta_l, self.F_D, self.R, self.d,
                        self.R_m, beta, self.warnings)
 
@@ -237,24 +247,30 @@ def make_bearing(
     ------
     ParameterError : a value outside its allowed range (the message names it).
     """
-    m = _positive("m (mass)", m, "kg")
+    m = _option("mass", "m (mass)", m)
     tu, tl = _slopes(theta_u_deg, theta_l_deg)
     F = _friction(m, F_D, mu_star)
-    R_m = _non_negative("R_m (roller mass ratio)", R_m, "-")
-    beta = _non_negative("beta (inertance ratio)", beta, "-")
+    R_m = _option("roller_mass_ratio", "R_m (roller mass ratio)", R_m)
+    beta = _option("beta", "beta (inertance ratio)", beta)
     R, d = _arc(R, d, tu, tl)
     bearing = Bearing(m, tu, tl, F, R, d, R_m, beta)
     return Bearing(m, tu, tl, F, R, d, R_m, beta, _force_jump_warnings(bearing))
 
 
+def _option(option: str, name: str, value) -> float:
+    """``value`` checked by the ``option`` of :data:`srbdesign.options.OPTIONS` (None refused:
+    a model parameter has no "not given"), the refusal naming the keyword ``name``."""
+    if value is None:
+        raise ParameterError(name, value, OPTIONS_EXPECTED[option])
+    return check_option(option, value, name)
+
+
 def _slopes(theta_u_deg: float, theta_l_deg: float) -> tuple[float, float]:
-    """The slopes [rad] from degrees, each in [0, 15] deg, not both zero."""
+    """The slopes [rad] from degrees, each in [0, 15] deg (the ``theta_u``/``theta_l`` options),
+    not both zero."""
     angles = {}
     for name, val in (("theta_u", theta_u_deg), ("theta_l", theta_l_deg)):
-        v = _check_finite(name, val)
-        if not 0.0 <= v <= MAX_ANGLE_DEG:
-            raise ParameterError(name, val, f"an angle between 0 and {MAX_ANGLE_DEG:g} deg")
-        angles[name] = math.radians(v)
+        angles[name] = math.radians(_option(name, name, val))
     if angles["theta_u"] == 0.0 and angles["theta_l"] == 0.0:
         raise ParameterError("theta_u, theta_l", (theta_u_deg, theta_l_deg),
                              "at least one sloping angle above 0 deg (eq 10 needs a slope)")
@@ -266,9 +282,9 @@ def _friction(m: float, F_D: float | None, mu_star: float | None) -> float:
     if F_D is not None and mu_star is not None:
         raise ParameterError("F_D / mu_star", (F_D, mu_star), "only one of friction [N] and friction ratio")
     if F_D is not None:
-        return _non_negative("F_D (friction)", F_D, "N")
+        return _option("friction", "F_D (friction)", F_D)
     if mu_star is not None:
-        return _non_negative("mu_star (friction ratio)", mu_star, "-") * m * G
+        return _option("friction_ratio", "mu_star (friction ratio)", mu_star) * m * G
     return 0.0
 
 
@@ -278,14 +294,14 @@ def _arc(R: float | None, d: float | None, tu: float, tl: float) -> tuple[float,
     if R is None and d is None:
         raise ParameterError("R, d", None, "an arc radius R [m] or an arc range d [m] (or both)")
     if R is not None:
-        R = _positive("R (arc radius)", R, "m")
+        R = _option("arc_radius", "R (arc radius)", R)
         if R < MIN_R:
             raise ParameterError("R (arc radius)", R, f"at least {MIN_R:g} m")
         if R > MAX_R:
             raise ParameterError("R (arc radius)", R, f"at most {MAX_R:g} m (a flat surface is the limit "
                                  "R -> infinity, reached to round-off well before)")
     if d is not None:
-        d = _positive("d (arc range)", d, "m")
+        d = _option("arc_range", "d (arc range)", d)
         if d < MIN_D:
             raise ParameterError("d (arc range)", d, f"at least {MIN_D:g} m")
     if R is None:

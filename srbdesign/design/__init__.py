@@ -15,7 +15,9 @@ from srbdesign.design.analysis import (
     analyze, bearing_from_options, excitation_info, harmonic_info, merge_options,
 )
 from srbdesign.design.indices import Err_a, Err_d, R_a, R_d
-from srbdesign.design.overrides import apply_overrides, as_given_design, resolve_design, with_beta
+from srbdesign.design.overrides import (
+    OVERRIDE_OPTIONS, apply_overrides, as_given_design, resolve_design, with_beta,
+)
 from srbdesign.design.results import (
     BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
 )
@@ -30,10 +32,10 @@ from srbdesign.design.scaling import (
     SuiteScaling, TargetSpectrum, design_target, parse_band, parse_design_spectrum, points_target,
     scale_pairs, scale_records, secant_periods,
 )
-from srbdesign.errors import InputError
+from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.record import Record
 from srbdesign.io.text_record import TextOptions
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_option
 
 
 def load_design(path: str | Path) -> Design:
@@ -78,6 +80,11 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
     """
     from srbdesign.io.lookup import resolve_records
 
+    records = record_specs(records)
+    known_options(options, OVERRIDE_OPTIONS, "an option of the design to override")
+    scale_pga = check_option("scale_pga", scale_pga)
+    if text_options is not None and not isinstance(text_options, TextOptions):
+        raise ParameterError("text_options", text_options, "a TextOptions (srbdesign.design.TextOptions) or None")
     specs = [r for r in records if not isinstance(r, Record)]
     given = [r for r in records if isinstance(r, Record)]
     check_scaling_choice(scale_pga, target_spectrum)
@@ -95,6 +102,34 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
         residual_limit=residual_limit, gear_radii=gear_radii,
         design_source="Design object", overridden=tuple(overridden),
         missing=tuple(found.missing) if found else (), scaling=prepared.scaling)
+
+
+def record_specs(records: Any) -> list:
+    """The ``records`` of :func:`verify` as a list: one ID, path or Record alone is a list of
+    one (a text is never taken letter by letter); each item an ID, a path or a Record."""
+    if isinstance(records, (str, Path, Record)):
+        return [records]
+    if isinstance(records, (bytes, dict)) or not hasattr(records, "__iter__"):
+        raise ParameterError("records", records, "record IDs (FF-7), sets, paths, globs or Records: "
+                             "one, or a list")
+    out = list(records)
+    for r in out:
+        if not isinstance(r, (str, Path, Record)):
+            raise ParameterError("records", r, "record IDs (FF-7), sets, paths, globs or Records")
+    if not out:
+        raise ParameterError("records", out, "at least one record")
+    return out
+
+
+def known_options(options: dict, known: Sequence[str], what: str) -> None:
+    """Refuse a keyword that is none of ``known`` (a typo would be silently ignored)."""
+    from srbdesign.errors import closest_key
+
+    for key in options:
+        if key not in known:
+            close = closest_key(key, known)
+            raise ParameterError(str(key), options[key], what + (f" (did you mean {close}?)" if close else
+                                                               ": " + ", ".join(known)))
 
 
 def check_scaling_choice(scale_pga: float | None, target: TargetSpectrum | None) -> None:

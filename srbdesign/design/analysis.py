@@ -9,16 +9,13 @@ from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.errors import ParameterError
 from srbdesign.io.record import Record
-from srbdesign.options import BEARING_OPTIONS, TABLE1_OPTIONS
+from srbdesign.options import BEARING_OPTIONS, PERIOD_LIMITS_S, TABLE1_OPTIONS, check_option, check_options  # noqa: F401 (PERIOD_LIMITS_S: re-exported)
 from srbdesign.units import G
 
 
 #: [s] eq (16) periods within which earthquake shaking and building periods lie (spectra are
 #: given from 0.05 s, pulses and long-period motions reach ~10-20 s); a period outside is warned
 PERIOD_RANGE_S = (0.05, 20.0)
-#: [s] eq (16) periods refused: no ground shaking is this fast or slow (a 1e6 s "cycle" has a
-#: ground displacement of 1e11 m; 1e-6 s moves the bearing by 1e-13 m)
-PERIOD_LIMITS_S = (1e-3, 1e3)
 #: [m] a peak displacement below 1 um is below any physical resolution of a rolling bearing
 #: (the finish of its plates): its peaks and beta then mean nothing
 RESOLUTION_M = 1e-6
@@ -26,12 +23,10 @@ RESOLUTION_M = 1e-6
 STROKE_M = 10.0
 
 
-def check_period(T_g: float, flag: str = "--period") -> None:
-    """Refuse an eq (16) period ``T_g`` [s] outside :data:`PERIOD_LIMITS_S`, naming ``flag``."""
-    lo, hi = PERIOD_LIMITS_S
-    if not lo <= T_g <= hi:
-        raise ParameterError(flag, T_g, f"a period between {lo:g} and {hi:g} s: the harmonic check "
-                             "stands for ground shaking, and no earthquake shakes this fast or slow")
+def check_period(T_g: float, flag: str = "period") -> None:
+    """Refuse an eq (16) period ``T_g`` [s] outside :data:`~srbdesign.options.PERIOD_LIMITS_S`
+    (the ``period`` option's check), naming ``flag``."""
+    check_option("period", T_g, flag)
 
 
 def harmonic_notes(T_g: float, peak_x: float, flag: str = "--period") -> list[str]:
@@ -78,9 +73,9 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
 
     ``friction`` is per friction bearing (``srbs`` of them share the mass), as in ``size``.
     """
-    given = {k: v for k, v in opts.items() if v is not None and k in BEARING_OPTIONS}
+    given = check_options({k: v for k, v in opts.items() if v is not None and k in BEARING_OPTIONS})
     if given.get("friction") is not None and given.get("friction_ratio") is not None:
-        raise ParameterError("F_D / mu_star", (given["friction"], given["friction_ratio"]),
+        raise ParameterError("friction / friction_ratio", (given["friction"], given["friction_ratio"]),
                              "only one of friction [N] and friction ratio")
     o = merge_options(defaults, given)
     srbs = int(o.get("srbs", 1))

@@ -9,12 +9,12 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from srbdesign.core.floor import Mode
-from srbdesign.design.floor import floor_records
+from srbdesign.design.floor import floor_records, parse_modes
 from srbdesign.design.scaling import MAX_SCALE, SuiteScaling, TargetSpectrum, scale_pairs, scale_records
-from srbdesign.errors import InputError
+from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
-from srbdesign.options import OPTIONS
+from srbdesign.options import OPTIONS, check_option
 
 
 @dataclass(frozen=True)
@@ -33,7 +33,10 @@ def prepare_records(records: Sequence[Record], *, target: TargetSpectrum | None 
     """Scale ``records`` to ``target`` over ``band`` [s] (both or neither), then apply the
     building ``modes`` (floor motions). Scaling is of the ground records: the target is a
     ground (design) spectrum; the floor records keep their ground record's factor."""
-    _both_or_neither(target, band)
+    records = records_given(records)
+    target, band, method, max_scale, max_scale_error = _scaling_checked(target, band, method, max_scale,
+                                                                        max_scale_error)
+    modes = modes_given(modes)
     scaling = None
     out = list(records)
     if target is not None:
@@ -60,7 +63,9 @@ def prepare_pairs(pairs: Sequence[RecordPair], *, target: TargetSpectrum | None 
                   max_scale_error: bool = False) -> PreparedPairs:
     """Scale horizontal ``pairs`` to ``target`` over ``band`` [s] (both or neither): one factor
     per pair on its RotD100 spectrum, both components times it (issue 13)."""
-    _both_or_neither(target, band)
+    pairs = records_given(pairs, RecordPair, "pairs", "record pairs (srbdesign.resolve_pairs)")
+    target, band, method, max_scale, max_scale_error = _scaling_checked(target, band, method, max_scale,
+                                                                        max_scale_error)
     if target is None:
         return PreparedPairs(tuple(pairs), None, ())
     scaling = scale_pairs({p.id: (p.first, p.second) for p in pairs}, target, band, method=method,
@@ -72,3 +77,56 @@ def _both_or_neither(target: TargetSpectrum | None, band: tuple[float, float] | 
     if (target is None) != (band is None):
         raise InputError("target-spectrum scaling needs both a target (--target-spectrum or "
                          "--design-spectrum) and a period band (--scale-band T1:T2)")
+
+
+def records_given(records, kind: type = Record, name: str = "records",
+                  expected: str = "Records (srbdesign.read_record)") -> list:
+    """``records`` as a list of ``kind`` (one alone is a list of one); anything else refused."""
+    if isinstance(records, kind):
+        return [records]
+    if isinstance(records, (str, bytes, dict)) or not hasattr(records, "__iter__"):
+        raise ParameterError(name, records, f"a list of {expected}")
+    out = list(records)
+    bad = [r for r in out if not isinstance(r, kind)]
+    if bad:
+        raise ParameterError(name, bad[0], f"a list of {expected}")
+    return out
+
+
+def _scaling_checked(target, band, method, max_scale, max_scale_error):
+    """The target-spectrum scaling arguments, each checked by its option (``scale_band``,
+    ``scaling``, ``max_scale``, ``max_scale_error``): both target and band, or neither."""
+    if target is not None and not isinstance(target, TargetSpectrum):
+        raise ParameterError("target", target, "a TargetSpectrum (srbdesign.design_target, "
+                             "srbdesign.points_target) or None")
+    band = check_option("scale_band", band)
+    _both_or_neither(target, band)
+    return (target, band, check_option("scaling", method), check_option("max_scale", max_scale),
+            check_option("max_scale_error", max_scale_error))
+
+
+def modes_given(modes) -> tuple[Mode, ...]:
+    """Building ``modes`` as Modes: Modes, ``(period, damping[, participation])`` tuples or the
+    ``--modes`` text ``"T1:Z1:G1,..."``, each value checked by its option (``floor_period``,
+    ``floor_damping``, ``floor_participation``); None or empty: no modes."""
+    if modes is None or isinstance(modes, Mode):
+        return () if modes is None else (modes,)
+    if isinstance(modes, str):
+        return parse_modes(modes, "modes")
+    if not hasattr(modes, "__iter__") or isinstance(modes, dict):
+        raise ParameterError("modes", modes, MODES_EXPECTED)
+    out = []
+    for k, mode in enumerate(modes, start=1):
+        if isinstance(mode, Mode):
+            out.append(mode)
+            continue
+        if not isinstance(mode, (tuple, list)) or len(mode) not in (2, 3):
+            raise ParameterError(f"modes (mode {k})", mode, MODES_EXPECTED)
+        names = ("floor_period", "floor_damping", "floor_participation")
+        values = [check_option(o, v, f"modes (mode {k}) {o.split('_')[1]}") for o, v in zip(names, mode)]
+        out.append(Mode(*values))
+    return tuple(out)
+
+
+MODES_EXPECTED = ("building modes: Modes, (period [s], damping [-], participation [-]) tuples, "
+                  "or the text T1:Z1:G1,T2:Z2:G2")

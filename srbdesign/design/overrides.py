@@ -13,7 +13,9 @@ from srbdesign.design.results import Design, resolved_spec, summary_of
 from srbdesign.design.sizing import SizeOptions, size_design
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.design_check import set_aside_sizing
-from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_KEYS, DESIGN_CHECK_OPTIONS, SECTION33_BEARING
+from srbdesign.options import (
+    BEARING_OPTIONS, DESIGN_CHECK_KEYS, DESIGN_CHECK_OPTIONS, SECTION33_BEARING, check_options,
+)
 from srbdesign.units import G
 
 #: CLI bearing options -> keys of a design file's ``bearing`` block
@@ -71,12 +73,25 @@ def _edit_bearing(b: dict, options: Mapping[str, Any]) -> list[str]:
     return changed
 
 
+#: the options that override a design's values (``verify``'s overrides, a verify job's keys)
+OVERRIDE_OPTIONS = (*OVERRIDE_KEYS, "target", "pga", *DESIGN_CHECK_OPTIONS)
+
+
+def check_overrides(options: Mapping[str, Any]) -> dict[str, Any]:
+    """The overriding options checked by their definitions in :data:`srbdesign.options.OPTIONS`
+    (the same check as ``size``, a design file and a batch config: a capacity of -1 or NaN, a
+    PGA of inf, 0 bearings are refused, never verified); friction in one form only."""
+    options = check_options(options)
+    if options.get("friction") is not None and options.get("friction_ratio") is not None:
+        raise ParameterError("friction / friction_ratio",
+                             (options["friction"], options["friction_ratio"]), "only one of them")
+    return options
+
+
 def override_document(doc: dict, options: Mapping[str, Any]) -> tuple[dict, list[str]]:
     """A design document with the options given (not None) replacing its values; the document
     given is not changed. Returns (new document, ``key: old -> new`` list)."""
-    if options.get("friction") is not None and options.get("friction_ratio") is not None:
-        raise ParameterError("--friction / --friction-ratio",
-                             (options["friction"], options["friction_ratio"]), "only one of them")
+    options = check_overrides(options)
     out = {**doc, "bearing": dict(doc["bearing"])}
     changed = _edit_bearing(out["bearing"], options)
     for key, dkey in {"target": "target_g", "pga": "pga_g", **{o: k for k, o in DESIGN_CHECK_KEYS.items()}}.items():
@@ -93,6 +108,7 @@ def apply_overrides(design: Design, options: Mapping[str, Any]) -> tuple[Design,
     """``design`` with the options given (not None) overriding its values, made consistent
     (friction given as F_D per bearing or mu* replaces the other; R or d given alone makes the
     other follow from continuity). Returns (new design, ``key: old -> new`` list)."""
+    options = check_overrides(options)
     doc, changed = override_document(design.to_dict(), options)
     if any(options.get(opt) is not None for opt in (*OVERRIDE_KEYS, *DESIGN_CHECK_OPTIONS)):
         return synced(doc, note="bearing values overridden after sizing: " + "; ".join(changed)), changed
@@ -120,6 +136,7 @@ def resolve_design(design: Design | None, options: Mapping[str, Any],
       (period, ramp_time, duration, slope_step, beta_max, beta_tol);
     - else ``options["beta"]``: the bearing as given (Section 3.3 defaults for the rest).
     """
+    options = check_overrides(options)
     if design is not None:
         new, changed = apply_overrides(design, options)
         return new, changed, []

@@ -30,7 +30,7 @@ from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
 from srbdesign.io.target_spectrum import DEFAULT_DAMPING, TargetPoints
-from srbdesign.options import OPTIONS
+from srbdesign.options import OPTIONS, check_option
 from srbdesign.units import G
 
 DEFAULT_TL = 8.0  #: [s] long-period transition when --design-spectrum gives only SDS, SD1
@@ -133,16 +133,10 @@ def _times(record: Record, factor: float) -> Record:
     return replace(record, acceleration_g=record.acceleration_g * factor, metadata=meta)
 
 
-def parse_band(text: str) -> tuple[float, float]:
-    """``"T1:T2"`` -> (T1, T2) [s], 0 < T1 < T2."""
-    parts = str(text).split(":")
-    try:
-        t1, t2 = (float(p) for p in parts)
-    except ValueError:
-        raise ParameterError("--scale-band", text, "T1:T2, two periods [s] such as 0.5:3") from None
-    if not (0 < t1 < t2 and math.isfinite(t2)):
-        raise ParameterError("--scale-band", text, "0 < T1 < T2 [s]")
-    return t1, t2
+def parse_band(text: str | tuple[float, float], name: str = "scale_band") -> tuple[float, float]:
+    """``"T1:T2"`` (or ``(T1, T2)``) -> (T1, T2) [s], 0 < T1 < T2: the ``scale_band`` option's
+    check, a refusal naming ``name``."""
+    return check_option("scale_band", text, name)
 
 
 def parse_design_spectrum(text: str) -> TargetSpectrum:

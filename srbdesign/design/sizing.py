@@ -7,25 +7,25 @@ names with underscores. No printing, no files.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
 from srbdesign.budgets import check_harmonic, count_range
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
+from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.integrator import simulate
 from srbdesign.core.sizing import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
-from srbdesign.design.analysis import check_period, harmonic_notes
+from srbdesign.design.analysis import harmonic_notes
 from srbdesign.design.checks import (
     CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
 )
 from srbdesign.design.results import (
     BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
 )
-from srbdesign.errors import DesignError, ParameterError, require_number
+from srbdesign.errors import DesignError, ParameterError
 from srbdesign.io.design_check import hardware_block
-from srbdesign.options import OPTIONS, SIZE_DEFAULTS, BadValue
+from srbdesign.options import OPTIONS, SIZE_DEFAULTS, check_options
 from srbdesign.units import G
 
 
@@ -67,51 +67,25 @@ class SizeOptions:
 
 #: The property-bound options (factors LO, HI [-]; default 1, 1).
 BOUNDS = ("friction_bounds", "inertance_bounds")
+#: The fields of SizeOptions that are options of :data:`srbdesign.options.OPTIONS`
+OPTION_FIELDS = tuple(f.name for f in fields(SizeOptions) if f.name in OPTIONS)
 
 
 def _bounds(opts: SizeOptions) -> dict[str, tuple[float, float]]:
-    """The property bounds, checked by their option (``--friction-bounds`` etc.)."""
-    out = {}
-    for name in BOUNDS:
-        value = opts.get(name)
-        try:
-            out[name] = OPTIONS[name].check(value if isinstance(value, str) else list(value))
-        except (BadValue, TypeError) as bad:
-            raise ParameterError(OPTIONS[name].flag, getattr(opts, name),
-                                 OPTIONS[name].check.expected) from bad
-    return out
+    """The property bounds (checked by :func:`_checked`), the default 1, 1 where not given."""
+    return {name: tuple(opts.get(name)) for name in BOUNDS}
 
 
-def _positive(option: str, value: float | None, unit: str, allow_zero: bool = False) -> None:
-    if value is not None:
-        require_number(option, value, unit, allow_zero=allow_zero)
-
-
-def _check(opts: SizeOptions) -> None:
-    _positive("--pga", opts.pga, "g")
-    if opts.pga is not None and opts.pga > MAX_ACCEL / G:  # named here, in g, not as the core's A_g
-        raise ParameterError("--pga", opts.pga, f"at most {MAX_ACCEL / G:g} g (beyond any recorded "
-                             "ground motion)")
-    _positive("--target", opts.target, "g")
-    _positive("--mass", opts.mass, "kg")
-    _positive("--period", opts.period, "s")
-    _positive("--friction", opts.friction, "N", allow_zero=True)
-    _positive("--friction-ratio", opts.friction_ratio, "-", allow_zero=True)
-    _positive("--slope-step", opts.slope_step, "deg", allow_zero=True)
-    _positive("--beta-tol", opts.beta_tol, "-")
-    _positive("--beta-max", opts.beta_max, "-")
-    _positive("--scan-step", opts.scan_step, "-")
-    _positive("--roller-mass-ratio", opts.roller_mass_ratio, "-", allow_zero=True)
-    _positive("--capacity", opts.capacity, "m")
-    srbs = opts.get("srbs")
-    if not (isinstance(srbs, int) and srbs >= 1):
-        raise ParameterError("--srbs", srbs, "a whole number of bearings, at least 1")
-    for name, val in (("--theta-u", opts.theta_u), ("--theta-l", opts.theta_l)):
-        if val is not None and not (math.isfinite(val) and 0 <= val <= 15):
-            raise ParameterError(name, val, "an angle between 0 and 15 deg")
+def _checked(opts: SizeOptions) -> SizeOptions:
+    """``opts`` with every option checked (and normalised) by its definition in
+    :data:`srbdesign.options.OPTIONS`, as on every other road; a refusal names the keyword."""
+    if opts.pga is None:
+        raise ParameterError("pga", None, OPTIONS["pga"].check.expected, option="pga")
+    opts = replace(opts, **check_options({name: getattr(opts, name) for name in OPTION_FIELDS}))
     if opts.friction is not None and opts.friction_ratio is not None:
-        raise ParameterError("--friction / --friction-ratio", (opts.friction, opts.friction_ratio),
+        raise ParameterError("friction / friction_ratio", (opts.friction, opts.friction_ratio),
                              "only one of them")
+    return opts
 
 
 def _target_g(opts: SizeOptions) -> float:
@@ -119,16 +93,16 @@ def _target_g(opts: SizeOptions) -> float:
     target_g = opts.target
     if target_g is None:
         if opts.theta_l is None or (opts.friction is None and opts.friction_ratio is None):
-            raise ParameterError("--target", None, "an acceleration target [g] (it may be omitted "
-                                 "only when both the slope and the friction are fixed)")
+            raise ParameterError("target", None, "an acceleration target [g] (it may be omitted "
+                                 "only when both the slope and the friction are fixed)", option="target")
         theta_u = math.radians(opts.get("theta_u"))
         hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (issue 11)
         target_g = 0.5 * (theta_u + math.radians(opts.theta_l)) + hi * (
             opts.friction_ratio if opts.friction_ratio is not None
             else opts.friction * opts.get("srbs") / (opts.get("mass") * G))
     if target_g >= opts.pga:
-        raise ParameterError("--target", target_g, f"a target below the PGA demand {opts.pga:g} g "
-                             "(otherwise there is nothing to isolate)")
+        raise ParameterError("target", target_g, f"a target below the PGA demand {opts.pga:g} g "
+                             "(otherwise there is nothing to isolate)", option="target")
     return target_g
 
 
@@ -146,13 +120,12 @@ def _solve_eq10(opts: SizeOptions, target_g: float) -> Eq10Solution:
 
 def _harmonic(opts: SizeOptions) -> Harmonic:
     """Step 2's excitation: eq (16) with A_g = the PGA demand."""
-    check_period(opts.get("period"))
     exc = Harmonic(opts.pga * G, opts.get("period"), opts.ramp_time, opts.duration,
                    opts.samples_per_cycle)
     if exc.duration < exc.ramp_time + 3 * exc.T_g:
-        raise ParameterError("--duration", exc.duration,
+        raise ParameterError("duration", exc.duration,
                              f"at least the ramp time T_0 = {exc.ramp_time:g} s plus 3 periods, so that "
-                             "the harmonic check reaches its full amplitude A_g (eq 16)")
+                             "the harmonic check reaches its full amplitude A_g (eq 16)", option="duration")
     # every run of the beta search counts as duration / T_g cycles of samples_per_cycle steps (the
     # sampled path's work; the exact one takes ~10 sub-steps a cycle, ~5x less time: conservative);
     # at most (beta_max / scan_step + 1) scan runs and ~log2(scan_step / beta_tol) bisections a case
@@ -243,7 +216,7 @@ def _sizing_checks(opts: SizeOptions, design: Bearing, exc: Harmonic, search: Be
 
 def size_design(opts: SizeOptions) -> Design:
     """Run steps 1-2 (and eq 19) of Section 4 on ``opts``; see :func:`size`."""
-    _check(opts)
+    opts = _checked(opts)
     opts = replace(opts, **_bounds(opts))
     target_g = _target_g(opts)
     sol = _solve_eq10(opts, target_g)

@@ -23,9 +23,10 @@ from srbdesign.design.checks import (
 from srbdesign.design.indices import R_a, R_d, mean_max
 from srbdesign.design.results import Design
 from srbdesign.design.scaling import SuiteScaling, secant_periods
-from srbdesign.errors import ParameterError, require_number
+from srbdesign.design.motions import records_given
+from srbdesign.errors import ParameterError
 from srbdesign.io.record import Record
-from srbdesign.options import BETA_SEARCH_DEFAULTS
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_option
 
 #: Record sets of the catalog; any other record is in ``other``.
 RECORD_SETS = ("far-field", "near-fault")
@@ -291,12 +292,10 @@ def check_inputs(records: Sequence, target_g: float | None, tolerance: float, cr
 
     if target_g is None:
         raise InputError("--target: no acceleration target (give --target, or a design file)")
-    if not (math.isfinite(tolerance) and tolerance >= 0):
-        raise ParameterError("--tolerance", tolerance, "zero or a positive fraction (0.2 = 20 %)")
-    if not (math.isfinite(target_g) and target_g > 0):
-        raise ParameterError("--target", target_g, "a positive acceleration [g]")
-    if criterion not in CRITERIA:
-        raise ParameterError("--criterion", criterion, "one of auto, max, mean")
+    check_option("tolerance", tolerance)
+    check_option("target", target_g)
+    if check_option("criterion", criterion) != criterion:
+        raise ParameterError("criterion", criterion, OPTIONS["criterion"].check.expected, option="criterion")
     if not records:
         raise ParameterError("--records", "[]", "at least one record")
 
@@ -343,8 +342,10 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     ``{id: (ari, irm)}`` of the nominal case in ``responses`` (for figures).
     """
     check_inputs(records, design.target_g, tolerance, criterion)
-    if residual_limit is not None:
-        require_number("--residual-limit", residual_limit, "m")
+    residual_limit = check_option("residual_limit", residual_limit)
+    gear_radii = check_option("gear_radii", gear_radii)
+    beta_tol = check_option("beta_tol", beta_tol)
+    records = records_given(records)
     bearing = design.model()
     limit = design.target_g * (1.0 + tolerance)
     cases = cases_of(design.friction_bounds, design.inertance_bounds)

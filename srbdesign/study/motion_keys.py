@@ -49,24 +49,10 @@ def design_spectrum_key(value: Any) -> tuple[float, ...]:
     return values
 
 
-def scale_band_key(value: Any) -> tuple[float, float]:
-    """``"T1:T2"`` or ``[T1, T2]`` [s], 0 < T1 < T2."""
-    from srbdesign.design.scaling import parse_band
-    from srbdesign.errors import ParameterError
-
-    expected = "T1:T2 or [T1, T2], two periods [s] such as 0.5:3"
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        expected += " (YAML reads an unquoted 1:3 as the base-60 number 63: quote it, '1:3', or write [1, 3])"
-    t1, t2 = _numbers(value, ":", (2,), expected)
-    try:
-        return parse_band(f"{t1!r}:{t2!r}")
-    except ParameterError:
-        raise BadValue("0 < T1 < T2 [s]") from None
-
-
 MOTION_KEYS: dict[str, Callable] = {
-    **{k: OPTIONS[k].check for k in ("target_spectrum", "scaling", "max_scale", "max_scale_error", *TEXT_KEYS)},
-    "design_spectrum": design_spectrum_key, "scale_band": scale_band_key,
+    **{k: OPTIONS[k].check for k in ("target_spectrum", "scale_band", "scaling", "max_scale",
+                                     "max_scale_error", *TEXT_KEYS)},
+    "design_spectrum": design_spectrum_key,
 }
 
 

@@ -21,7 +21,7 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
 )
 from srbdesign.report.batch_figures import draw_figure, figure_specs
 from srbdesign.design.verification import RECORD_CSV_COLUMNS
-from srbdesign.errors import ConfigError, SrbdesignError
+from srbdesign.errors import ConfigError, ParameterError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import atomic_write
 from srbdesign.study.budget_check import check_config_budgets
@@ -54,10 +54,20 @@ def _run(task) -> tuple:
     """Worker entry: ("ok", result) or ("error", message, traceback or None)."""
     try:
         return ("ok", _dispatch(task))
+    except ParameterError as err:
+        return ("error", str(in_config(err, task)), None)
     except SrbdesignError as err:
         return ("error", str(err), None)
     except Exception as err:  # a bug: keep the other jobs, show the traceback
         return ("error", f"internal error ({type(err).__name__}: {err})", traceback.format_exc())
+
+
+def in_config(err: ParameterError, task) -> ParameterError:
+    """A refusal of the library naming an option by its keyword (``target``) named as the
+    config spells it (``jobs[1].target``); any other message is kept."""
+    if isinstance(task, JobTask) and err.option is not None and err.name == err.option:
+        return err.spelled(f"jobs[{task.payload['index']}].{err.option}")
+    return err
 
 
 @dataclass(frozen=True)
@@ -255,7 +265,7 @@ def _job_tasks(cfg: Config, job: Job) -> list:
             tasks += [SpectrumTask(record_key(r), float(s["spectra_damping"])) for r in job.records]
         return tasks
     payload = {"kind": job.kind, "options": job.options, "config": cfg.name, "job": job.name,
-               "base": str(cfg.directory)}
+               "index": job.index, "base": str(cfg.directory)}
     if job.kind == "verify":
         payload.update(design=job.design, design_source=job.design_source, records=job.records,
                        missing=job.missing, scaling=job.scaling,

@@ -105,7 +105,7 @@ def test_csv_export_in_gal_converts_to_the_at2_record(peer):
 BAD = [
     (("--design-spectrum", "1.0,0.6"), "needs both a target"),
     (("--design-spectrum", "1.0", "--scale-band", "0.5:3"), "--design-spectrum = '1.0': expected SDS,SD1"),
-    (("--design-spectrum", "1.0,0.6", "--scale-band", "3:0.5"), "--scale-band = '3:0.5': expected 0 < T1 < T2"),
+    (("--design-spectrum", "1.0,0.6", "--scale-band", "3:0.5"), "--scale-band = '3:0.5': expected T1:T2 or [T1, T2], two periods [s] with 0 < T1 < T2"),
     (("--design-spectrum", "1.0,0.6", "--scale-band", "0.5:3", "--scale-pga", 0.3), "exclude each other"),
     (("--design-spectrum", "1.0,0.6", "--scale-band", "0.5:3", "--scaling", "mean"), "--scaling = 'mean'"),
     (("--design-spectrum", "50,30", "--scale-band", "0.5:3", "--max-scale-error"), "--max-scale-error: scale factors above 4"),

@@ -91,14 +91,14 @@ def test_size_replaces_own_file_but_not_others(tmp_path, monkeypatch):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--pga", 0, "--target", 0.1], "--pga = 0.0: expected a positive value [g]"),
-    (["--pga", 0.4, "--target", -0.1], "--target = -0.1: expected a positive value [g]"),
+    (["--pga", 0, "--target", 0.1], "--pga = 0.0: expected a positive acceleration [g]"),
+    (["--pga", 0.4, "--target", -0.1], "--target = -0.1: expected a positive acceleration [g]"),
     (["--pga", 0.4, "--target", 0.5], "expected a target below the PGA demand 0.4 g"),
     (["--pga", 0.4, "--target", 0.05], "no positive slope solves eq (10)"),
     (["--pga", 0.9, "--target", 0.3], "exceeds 15 deg"),
-    (["--pga", 0.4, "--target", 0.1, "--friction", -5], "--friction = -5.0: expected zero or a positive value [N]"),
-    (["--pga", 0.4, "--target", 0.1, "--period", 0], "--period = 0.0: expected a positive value [s]"),
-    (["--pga", 0.4, "--target", 0.1, "--period", -1], "--period = -1.0: expected a positive value [s]"),
+    (["--pga", 0.4, "--target", 0.1, "--friction", -5], "--friction = -5.0: expected zero or a positive friction force per bearing [N]"),
+    (["--pga", 0.4, "--target", 0.1, "--period", 0], "--period = 0.0: expected a period between 0.001 and 1000 s"),
+    (["--pga", 0.4, "--target", 0.1, "--period", -1], "--period = -1.0: expected a period between 0.001 and 1000 s"),
     (["--pga", 0.4, "--target", 0.1, "--gear-radii", "1,2"], "--gear-radii = '1,2': expected four radii"),
     (["--pga", 0.4, "--target", 0.0825, "--theta-l", 3, "--friction-ratio", 0.0561, "--beta-max", 0.01],
      "no beta in [0, 0.01] keeps the peak acceleration at or below the target"),
@@ -137,15 +137,15 @@ def test_analyze_history_csv(tmp_path):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--mass", 0], "m (mass) = 0.0: expected a positive value [kg]"),
-    (["--mass", -3], "m (mass) = -3.0: expected a positive value [kg]"),
-    (["--theta-l", 16], "theta_l = 16.0: expected an angle between 0 and 15 deg"),
+    (["--mass", 0], "--mass = 0.0: expected a positive mass [kg]"),
+    (["--mass", -3], "--mass = -3.0: expected a positive mass [kg]"),
+    (["--theta-l", 16], "--theta-l = 16.0: expected an angle in [0, 15] deg"),
     (["--theta-l", 0], "at least one sloping angle above 0 deg"),
-    (["--friction", -1], "F_D (friction) = -1.0: expected zero or a positive value [N]"),
-    (["--arc-radius", 0], "R (arc radius) = 0.0: expected a positive value [m]"),
-    (["--arc-range", -0.01], "d (arc range) = -0.01: expected a positive value [m]"),
-    (["--roller-mass-ratio", -0.1], "R_m (roller mass ratio) = -0.1: expected zero or a positive value"),
-    (["--beta", -0.2], "beta (inertance ratio) = -0.2: expected zero or a positive value"),
+    (["--friction", -1], "--friction = -1.0: expected zero or a positive friction force per bearing [N]"),
+    (["--arc-radius", 0], "--arc-radius = 0.0: expected a positive arc radius [m]"),
+    (["--arc-range", -0.01], "--arc-range = -0.01: expected a positive arc range [m]"),
+    (["--roller-mass-ratio", -0.1], "--roller-mass-ratio = -0.1: expected zero or a positive roller mass ratio"),
+    (["--beta", -0.2], "--beta = -0.2: expected zero or a positive inertance ratio"),
     (["--friction", 5, "--friction-ratio", 0.05], "only one of friction [N] and friction ratio"),
 ])
 def test_analyze_bad_bearing(args, message):
@@ -156,8 +156,8 @@ def test_analyze_bad_bearing(args, message):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--amplitude", 0, "--period", 1], "--amplitude = 0.0: expected a positive value [g]"),
-    (["--amplitude", 0.3, "--period", -1], "--period = -1.0: expected a positive value [s]"),
+    (["--amplitude", 0, "--period", 1], "--amplitude = 0.0: expected a positive acceleration [g]"),
+    (["--amplitude", 0.3, "--period", -1], "--period = -1.0: expected a period between 0.001 and 1000 s"),
 ])
 def test_analyze_bad_excitation(args, message):
     r = invoke("analyze", "harmonic", *args)

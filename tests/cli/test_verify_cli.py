@@ -137,7 +137,7 @@ def test_verify_without_any_design(tmp_path, monkeypatch):
     ("pga_g: 0.4\ntarget_g: 0.1\n", "bearing: missing"),
     ("bearing:\n  mass_kg: 1000\n", "bearing.theta_u_deg: missing"),
     ("bearing:\n  mass_kg: 1000\n  mass_kg: 2000\n", "duplicate key 'mass_kg'"),
-    ("pga_g: .inf\ntarget_g: 0.1\nbearing: {}\n", "pga_g: got inf, expected a finite number (a positive acceleration [g])"),
+    ("pga_g: .inf\ntarget_g: 0.1\nbearing: {}\n", "pga_g: got inf, expected a finite number (a positive acceleration [g] of at most 20 g, beyond any recorded ground motion)"),
     ("bearing:\n  mass_kg: -4\n", "line 2: bearing.mass_kg: got -4, expected a positive mass [kg]"),
 ])
 def test_bad_design_file(tmp_path, monkeypatch, content, message):
