@@ -224,6 +224,11 @@ def angle_sweep(value):
             vals = [as_number(value[k]) for k in ("start", "stop", "step")]
         except BadValue:
             raise BadValue(expected) from None
+    elif isinstance(value, (tuple, list)) and len(value) == 3:  # as this check returns it
+        try:
+            vals = [as_number(v) for v in value]
+        except BadValue:
+            raise BadValue(expected) from None
     else:
         raise BadValue(expected)
     start, stop, step = vals
@@ -268,7 +273,10 @@ def y_bearing(value):
     for key, val in value.items():
         if key not in Y_LAYER_OPTIONS:
             raise BadValue(f"{expected} (found {key!r})")
-        out[key] = OPTIONS[key].check(val)
+        try:
+            out[key] = OPTIONS[key].check(val)
+        except BadValue as bad:  # named as the y layer's, not the x layer's option
+            raise BadValue(f"the y layer's {key} to be {bad}") from None
     return out
 
 

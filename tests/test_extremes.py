@@ -75,11 +75,11 @@ def test_a_record_with_an_impossible_pgv_is_warned():
 @pytest.mark.parametrize("args, expected", [
     ([*SIZE, "--period", "1", "--pga", "1e308"], "Error: --pga = 1e+308: expected a positive acceleration [g] of at most 20 g, beyond any recorded ground motion"),
     (["analyze", "record", "records/examples/pulse.yaml", "--scale-pga", "1e300"],
-     "Error: --scale-pga = 1e+300: expected a PGA of at most 20 g"),
+     "Error: --scale-pga = 1e+300: expected a positive acceleration [g] of at most 20 g"),
     (["records", "spectrum", "records/examples/pulse.yaml", "--scale-pga", "1e300"],
-     "Error: --scale-pga = 1e+300: expected a PGA of at most 20 g"),
+     "Error: --scale-pga = 1e+300: expected a positive acceleration [g] of at most 20 g"),
     (["verify", "--beta", "0.2", "--target", "0.1", "--records", "records/examples/pulse.yaml",
-      "--scale-pga", "1e300"], "Error: --scale-pga = 1e+300: expected a PGA of at most 20 g"),
+      "--scale-pga", "1e300"], "Error: --scale-pga = 1e+300: expected a positive acceleration [g] of at most 20 g"),
 ])
 def test_messages_name_the_option_typed_in_its_units(args, expected, monkeypatch):
     """--pga 1e308 said "amplitude A_g = inf" in m/s^2; --scale-pga 1e300 blamed "the units of
@@ -94,5 +94,5 @@ def test_messages_name_the_option_typed_in_its_units(args, expected, monkeypatch
 
 def test_scale_pga_in_the_api_names_the_option():
     rec = Record("x", 0.01, np.sin(np.arange(100) * 0.1))
-    with pytest.raises(ParameterError, match=r"--scale-pga = 1e\+300: expected a PGA of at most 20 g"):
+    with pytest.raises(ParameterError, match=r"^scale_pga = 1e\+300: expected a positive acceleration \[g\] of at most 20 g"):
         rec.scaled_to_pga(1e300)

@@ -27,7 +27,7 @@ from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing
 from srbdesign.core.resultant import ResultantHistory, ResultantPeaks, resultant_history, resultant_peaks
-from srbdesign.errors import ParameterError
+from srbdesign.errors import ParameterError, require_number
 from srbdesign.options import MAX_ANGLES, MAX_ANGLES_WHY, angle_count
 from srbdesign.units import G
 
@@ -100,9 +100,22 @@ def _cos_sin(angle: float) -> tuple[float, float]:
     return math.cos(angle), math.sin(angle)
 
 
+#: Largest orientation accepted [rad]: one turn either way holds every orientation (the
+#: ``angle`` option's [-360, 360] deg); NaN or 1e300 rad is no orientation at all
+MAX_ANGLE_RAD = 2.0 * math.pi
+
+
+def check_angle(angle: float, name: str = "angle") -> float:
+    """``angle`` [rad] as a float within one turn either way; else a ParameterError."""
+    a = require_number(f"{name} [rad]", angle, "rad", positive=False)
+    if abs(a) > MAX_ANGLE_RAD * (1.0 + 1e-12):
+        raise ParameterError(f"{name} [rad]", angle, "an orientation within one turn, |angle| <= 2 pi rad")
+    return a
+
+
 def rotate(pair: PairExcitation, angle: float) -> tuple[SampledExcitation, SampledExcitation]:
     """The pair in the bearing axes: ``(x, y)`` ground accelerations [m/s^2] for ``angle`` [rad]."""
-    c, s = _cos_sin(angle)
+    c, s = _cos_sin(check_angle(angle))
     a1, a2 = pair.accel_1, pair.accel_2
     if (c, s) == (1.0, 0.0):
         ax, ay = a1, a2
@@ -254,7 +267,9 @@ class AngleSweep:
 def sweep_angles(bearing_x: Bearing, pair: PairExcitation, angles, *,
                  bearing_y: Bearing | None = None) -> AngleSweep:
     """:func:`check_pair` at every angle [rad] of ``angles`` (at least one); histories are not kept."""
-    angles = tuple(float(a) for a in angles)
+    if isinstance(angles, str) or not hasattr(angles, "__iter__"):
+        raise ParameterError("angles", angles, "a list of orientations [rad]")
+    angles = tuple(check_angle(a, "angles") for a in angles)
     if not angles:
         raise ParameterError("angles", "[]", "at least one angle")
     cases = tuple(check_pair(bearing_x, pair, a, bearing_y=bearing_y) for a in angles)

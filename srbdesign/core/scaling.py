@@ -114,8 +114,12 @@ def scale_to_target(
     sa = np.array([np.asarray(spectra[i], dtype=float) for i in ids])
     if sa.shape[1:] != periods.shape or target.shape != periods.shape:
         raise ParameterError("spectra", sa.shape, f"one value per band period ({periods.size})")
-    if np.any(~(sa > 0)) or np.any(~(target > 0)):
-        raise ParameterError("spectra", "a value <= 0", "positive spectral accelerations")
+    if np.any(~(target > 0)):
+        raise ParameterError("target", "a value <= 0", "positive spectral accelerations")
+    for i, row in zip(ids, sa):
+        if np.any(~(row > 0)):  # an all-zero record has no spectrum to fit: named
+            raise ParameterError(f"spectrum of {i}", "a value <= 0", "positive spectral accelerations over "
+                                 "the band (an all-zero record cannot be scaled to a target)")
     if method == "individual":
         fit = np.exp(np.mean(np.log(target) - np.log(sa), axis=1))
     else:

@@ -27,7 +27,8 @@ from srbdesign.design.verification import (
 from srbdesign.errors import ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
-from srbdesign.options import Y_LAYER_OPTIONS
+from srbdesign.design.motions import records_given
+from srbdesign.options import check_option
 from srbdesign.units import G
 
 #: Columns of the per-pair CSV tables (``verify --csv``, batch ``tables/``).
@@ -54,8 +55,9 @@ class AngleResult:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
-def _angle_result(check: PairCheck) -> AngleResult:
-    return AngleResult(check.ari.angle_deg, check.ari.peak_resultant_acceleration_g,
+def _angle_result(check: PairCheck, angle_deg: float) -> AngleResult:
+    # the angle as given [deg], not back from the core's radians (30 -> 29.999999999999996)
+    return AngleResult(angle_deg, check.ari.peak_resultant_acceleration_g,
                        check.ari.peak_resultant_displacement_m, check.irm.peak_resultant_acceleration_g,
                        check.irm.peak_resultant_displacement_m)
 
@@ -141,7 +143,7 @@ def check_record_pair(design: Design, pair: RecordPair, angles_deg: Sequence[flo
         layers={"x": _layer_row(pair, exc, 0, worst, limit_g), "y": _layer_row(pair, exc, 1, worst, limit_g)},
         passed=ari.peak_resultant_acceleration_g <= limit_g and (ratio is None or ratio <= 1.0),
         displacement_ratio=ratio, notes=exc.notes,
-        by_angle=tuple(_angle_result(c) for c in result.cases) if sweep else None,
+        by_angle=tuple(_angle_result(c, a) for c, a in zip(result.cases, angles_deg)) if sweep else None,
         scale_factor=_scale_factor(pair),
     )
     return row, result
@@ -171,6 +173,7 @@ class PairVerification:
     design_source: str = "srbdesign.verify"
     overridden: tuple[str, ...] = ()
     scaling: SuiteScaling | None = None
+    missing: tuple[str, ...] = ()  #: pairs skipped because a file is missing (``on_missing: skip``)
 
     @property
     def final_passed(self) -> bool:
@@ -191,7 +194,7 @@ class PairVerification:
             "summary": suite_summary(rows, PAIR_SUMMARY_VALUES), "warnings": list(self.warnings),
             "bearing": dict(self.bearing), "bearing_y": dict(self.bearing_y),
             "final_passed": self.final_passed, "design_source": self.design_source,
-            "overridden": list(self.overridden), "missing": [],
+            "overridden": list(self.overridden), "missing": list(self.missing),
             "secant_periods": secant_periods(self.design, [r.peak_resultant_displacement_m
                                                            for r in self.records]),
         }
@@ -205,14 +208,16 @@ def y_layer_design(design: Design, options: Mapping[str, Any] | None) -> tuple[D
     or None (the same as x) when none is given. Returns (design, ``key: old -> new`` list)."""
     from srbdesign.design.overrides import apply_overrides
 
-    options = {k: v for k, v in (options or {}).items() if v is not None}
-    bad = sorted(set(options) - set(Y_LAYER_OPTIONS))
-    if bad:
-        raise ParameterError("--bearing-y", ", ".join(bad),
-                             "bearing options of the y layer: " + ", ".join(Y_LAYER_OPTIONS))
-    if not options:
+    if options is None or (isinstance(options, Mapping) and not any(v is not None for v in options.values())):
         return None, []
-    return apply_overrides(design, options)
+    if isinstance(options, Mapping):
+        options = {k: v for k, v in options.items() if v is not None}
+    options = check_option("bearing_y", options)  # the keys, and each value by its own option
+    try:
+        return apply_overrides(design, options)
+    except ParameterError as err:  # a refusal of the y layer's bearing names the y layer
+        raise ParameterError("bearing_y", options, f"a y layer whose bearing holds ({err.name} = "
+                             f"{err.value!r}: expected {err.expected})", option="bearing_y") from None
 
 
 def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Sequence[float] = (0.0,),
@@ -230,9 +235,14 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
         if bounds is not None and tuple(bounds) != (1.0, 1.0):
             raise ParameterError(name, tuple(bounds), "1,1 for record pairs (property bounds are not "
                                  "available for pairs yet)")
-    angles = tuple(float(a) for a in angles_deg)
+    if isinstance(angles_deg, (int, float)) and not isinstance(angles_deg, bool):
+        angles_deg = (angles_deg,)
+    if isinstance(angles_deg, str) or not hasattr(angles_deg, "__iter__"):
+        raise ParameterError("angles_deg", angles_deg, "a list of orientations [deg]")
+    angles = tuple(check_option("angle", a, "angles_deg") for a in angles_deg)
     if not angles:
-        raise ParameterError("--angles", "[]", "at least one angle")
+        raise ParameterError("angles_deg", "[]", "at least one angle")
+    pairs = records_given(pairs, RecordPair, "pairs", "record pairs (srbdesign.resolve_pairs)")
     design_y, changed_y = y_layer_design(design, bearing_y)
     limit = design.target_g * (1.0 + tolerance)
     rows, sweeps = [], {}
@@ -272,6 +282,7 @@ def orientations_deg(angle: float | None, angles: tuple[float, float, float] | N
 
     if angle is not None and angles is not None:
         raise ParameterError("angle / angles", (angle, angles), "one orientation or a sweep, not both")
+    angle, angles = check_option("angle", angle), check_option("angles", angles)
     if angles is not None:
         return angle_grid(*angles), True
     return (0.0 if angle is None else float(angle),), False

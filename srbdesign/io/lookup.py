@@ -12,6 +12,8 @@ import re
 from pathlib import Path
 from typing import Iterable
 
+import numpy as np
+
 from srbdesign.errors import InputError, RecordFormatError, RecordNotFoundError
 from srbdesign.io.at2 import read_at2
 from srbdesign.io.catalog import (
@@ -21,6 +23,7 @@ from srbdesign.io.catalog import (
 from srbdesign.io.record import Record, RecordSet, check_scale_pga, read_text, show_found, split_lines
 from srbdesign.io.text_record import TEXT_SUFFIXES, TextOptions, read_text_as_record
 from srbdesign.io.yaml_record import YAML_KEYS, read_yaml_record
+from srbdesign.options import MAX_ACCEL_G
 
 SET_SPECS = ("far-field", "near-fault", "all")
 RECORD_SUFFIXES = (".at2", ".yaml", ".yml", *TEXT_SUFFIXES)
@@ -28,7 +31,25 @@ RECORD_SUFFIXES = (".at2", ".yaml", ".yml", *TEXT_SUFFIXES)
 
 def read_record_file(path: Path, text_options: TextOptions | None = None) -> Record:
     """An AT2, YAML or column text record (.csv, .tsv, .txt, .dat, read with ``text_options``),
-    by suffix, then by content (no catalog look-up); a text-suffixed PEER file is read as AT2."""
+    by suffix, then by content (no catalog look-up); a text-suffixed PEER file is read as AT2.
+    Every reader's record is held to the accelerations the core accepts (at most 20 g), so that
+    ``records convert`` writes no file that every consumer then refuses."""
+    return checked_accelerations(_read_record_file(path, text_options), path)
+
+
+def checked_accelerations(record: Record, path: Path) -> Record:
+    """``record`` if its accelerations are at most :data:`~srbdesign.options.MAX_ACCEL_G`, else a
+    RecordFormatError naming the file, the sample and its time."""
+    a = np.abs(record.acceleration_g)
+    i = int(np.argmax(a))
+    if a[i] > MAX_ACCEL_G:
+        raise RecordFormatError(path, f"sample {i} (t = {i * record.dt_s:g} s) is {record.acceleration_g[i]:.6g} g: "
+                                f"expected accelerations of at most {MAX_ACCEL_G:g} g, beyond any recorded "
+                                "ground motion (check the units of the file: --units / units:)")
+    return record
+
+
+def _read_record_file(path: Path, text_options: TextOptions | None = None) -> Record:
     suffix = path.suffix.lower()
     if suffix in TEXT_SUFFIXES and text_options is not None and (
             text_options.dt is not None or text_options.time_column is not None):

@@ -19,7 +19,7 @@ from srbdesign.errors import ParameterError, RecordNotFoundError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.lookup import read_record as read_one
 from srbdesign.io.lookup import records_dir, resolve_record, resolve_records
-from srbdesign.io.record import Record
+from srbdesign.io.record import Record, check_scale_pga
 from srbdesign.io.text_record import TextOptions
 
 PAIR_SUFFIX = "-pair"
@@ -104,12 +104,13 @@ def _scaled(pair: RecordPair, scale_pga: float | None) -> RecordPair:
     """Both components by one factor: the larger component PGA becomes ``scale_pga`` [g]."""
     if scale_pga is None:
         return pair
-    if not (isinstance(scale_pga, (int, float)) and not isinstance(scale_pga, bool) and scale_pga > 0):
-        raise ParameterError("--scale-pga", scale_pga, "a positive PGA in g")
+    scale_pga = check_scale_pga(scale_pga)
     big = max(pair.first.pga_g, pair.second.pga_g)
-    first = pair.first.scaled_to_pga(scale_pga * pair.first.pga_g / big)
-    second = pair.second.scaled_to_pga(scale_pga * pair.second.pga_g / big)
-    return RecordPair(first, second)
+    if not big > 0:
+        raise ParameterError(f"{pair.id}: PGA", big, "a pair with a component that is not all zeros "
+                             "(both components are at rest: there is no PGA to scale)")
+    factor = scale_pga / big  # one factor for both: a component at rest stays at rest
+    return RecordPair(pair.first.scaled_by(factor), pair.second.scaled_by(factor))
 
 
 def resolve_pairs(specs: Iterable[str], records_dir_: str | Path | None = None, *,

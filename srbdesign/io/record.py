@@ -19,6 +19,7 @@ import numpy as np
 
 from srbdesign.core.excitation import MAX_ACCEL
 from srbdesign.errors import ParameterError, RecordFormatError, RecordNotFoundError
+from srbdesign.options import check_option
 from srbdesign.units import G
 
 
@@ -131,8 +132,12 @@ class Record:
         check_scale_pga(pga_g)
         current = self.pga_g
         if current <= 0:
-            raise ParameterError(f"{self.name}: PGA", current, "a record that is not all zeros")
-        factor = float(pga_g) / current
+            raise ParameterError(f"{self.name}: PGA", current, "a record that is not all zeros "
+                                 "(an all-zero record has no PGA to scale)")
+        return self.scaled_by(float(pga_g) / current)
+
+    def scaled_by(self, factor: float) -> "Record":
+        """A copy with every acceleration times ``factor`` [-]; metadata gains ``scale_factor``."""
         meta = dict(self.metadata)
         meta["scale_factor"] = factor * float(meta.get("scale_factor", 1.0))
         old = self._pgv_note()  # the scaled copy makes its own
@@ -140,17 +145,11 @@ class Record:
                        warnings=tuple(w for w in self.warnings if w != old))
 
 
-def check_scale_pga(pga_g: object, name: str = "--scale-pga") -> None:
-    """``pga_g`` [g] as a target PGA of scaling: positive, finite, at most 20 g (the ground
-    motions the core accepts, :data:`srbdesign.core.excitation.MAX_ACCEL`); else a
-    ParameterError naming the option ``name`` typed (not the file's units)."""
-    if isinstance(pga_g, bool) or not isinstance(pga_g, (int, float)) or not (
-        math.isfinite(pga_g) and pga_g > 0
-    ):
-        raise ParameterError(name, pga_g, "a positive PGA in g")
-    if pga_g > MAX_ACCEL / G:
-        raise ParameterError(name, pga_g, f"a PGA of at most {MAX_ACCEL / G:g} g (beyond any "
-                             "recorded ground motion)")
+def check_scale_pga(pga_g: object, name: str = "scale_pga") -> float:
+    """``pga_g`` [g] as a target PGA of scaling, by the ``scale_pga`` option's check (positive,
+    finite, at most 20 g: the ground motions the core accepts); else a ParameterError naming
+    the option as ``name`` (the keyword; the command line spells it ``--scale-pga``)."""
+    return check_option("scale_pga", pga_g, name)
 
 
 @dataclass

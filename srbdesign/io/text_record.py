@@ -3,8 +3,10 @@
 Returns pvlib-style ``(acceleration_g, dt_s, metadata)``. Errors are
 :class:`~srbdesign.errors.RecordFormatError` naming file, line, column, value and what was expected.
 
-Uneven time steps are an error at the first row whose step differs from the first step by more
-than 1e-6 of it: times written as decimals (multiples of dt printed in full) parse to within
+The time step of a time column is its first step rounded to the decimals the times are written
+to (``10.00, 10.02, ...`` -> 0.02 s exactly, as the AT2 of the same record says, not the
+binary difference 0.019999999999999574). Uneven time steps are an error at the first row whose
+step differs from that step by more than 1e-6 of it: times written as decimals (multiples of dt printed in full) parse to within
 ~1e-16 t of the exact value, many orders below 1e-6 dt, while a dropped, repeated or jittered
 sample moves the piecewise-linear record by a visible fraction of a step. (Times must therefore
 carry at least 7 significant digits of dt.)
@@ -15,6 +17,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass
+from decimal import Decimal, InvalidOperation
 from pathlib import Path
 from typing import Any
 
@@ -66,6 +69,29 @@ def _value(path: Path, n: int, fields: list[str], k: int, what: str) -> float:
     if v is None or not math.isfinite(v):
         raise RecordFormatError(path, f"column {k + 1}: {fields[k]!r} is not a finite number ({what})", n)
     return v
+
+
+def _resolution(fields: list[str]) -> int | None:
+    """The decimals the times of a file are written to (``10.02`` -> 2, ``2.5e-3`` -> 4): the
+    finest of ``fields``; None for a form without one (``inf``, ``nan``)."""
+    places = None
+    for f in fields:
+        try:
+            exponent = Decimal(f.strip()).as_tuple().exponent
+        except InvalidOperation:
+            return None
+        if not isinstance(exponent, int):
+            return None
+        places = -exponent if places is None else max(places, -exponent)
+    return places
+
+
+def _step(first_step: float, fields: list[str]) -> float:
+    """The time step [s] of a time column: its first step to the file's own resolution. Times
+    that do not start at 0 (``10.00, 10.02``) differ by ``0.019999999999999574`` in binary; the
+    file says 0.02 s, as the AT2 of the same record does."""
+    places = _resolution(fields)
+    return float(first_step) if places is None else round(float(first_step), places)
 
 
 def _dt_in_range(dt: float) -> bool:
@@ -123,8 +149,13 @@ def read_text_record(
         meta["header"] = header
     if time_column is not None:
         k_t = _column_index(path, time_column, header, head_line, "time_column")
-        t = np.array([_value(path, n, _split(line), k_t, "time in s") for n, line in rows])
-        dt = float(t[1] - t[0])
+        if k_t == k_acc:
+            raise RecordFormatError(path, f"the time column {time_column!r} is also the acceleration "
+                                    f"column (column {column!r}): name the acceleration column "
+                                    "(--column / column:, e.g. 2), or give dt instead of a time column")
+        fields = [_split(line) for _, line in rows]
+        t = np.array([_value(path, n, f, k_t, "time in s") for (n, _), f in zip(rows, fields)])
+        dt = _step(t[1] - t[0], [f[k_t] for f in fields])
         if not dt > 0:
             raise RecordFormatError(path, f"time {t[1]:.10g} after {t[0]:.10g}: expected increasing times", rows[1][0])
         if not _dt_in_range(dt):

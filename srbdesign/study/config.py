@@ -313,9 +313,11 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
         col.add(f"{jpath}.records", "missing, expected a list of records (IDs such as FF-7, sets, paths)")
     elif "records" in o and is_pair_job(o):
         check_pair_keys(col, where, o, True)
-        pairs = resolver.resolve_pairs(col, where["records"], o["records"], o)
+        pairs = resolver.resolve_pairs(col, where["records"], o["records"], o, o.get("on_missing", "error"))
         if pairs is not None:
-            job.records, job.record_warnings = pairs
+            job.records, job.missing, job.record_warnings = pairs
+            if not job.records:
+                col.bad(where["records"], o["records"], "at least one available record pair")
     elif "records" in o:
         check_pair_keys(col, where, o, False)
         recs = resolver.resolve(col, where["records"], o["records"], o, o.get("on_missing", "error"))

@@ -91,20 +91,39 @@ class RecordResolver:
             return None
         scale = opts.get("scale_pga")
         if scale is not None:
-            records = [r.scaled_to_pga(scale) for r in records]
+            try:
+                records = [r.scaled_to_pga(scale) for r in records]
+            except InputError as err:  # an all-zero record: named, with the key path
+                col.add(path, str(err))
+                return None
         present = {r.name for r in records}
         return records, [m for m in missing if m not in present], warnings
 
-    def resolve_pairs(self, col, path: str, specs: list[str], opts: dict):
-        """(record pairs, warnings) of ``A+B`` specs (and, with ``bidirectional``, plain specs
-        paired with their ``X-pair`` files), or None after adding the problem."""
-        from srbdesign.errors import InputError
+    def resolve_pairs(self, col, path: str, specs: list[str], opts: dict, on_missing: str = "error"):
+        """(record pairs, missing specs, warnings) of ``A+B`` specs (and, with ``bidirectional``,
+        plain specs paired with their ``X-pair`` files), or None after adding the problem. With
+        ``on_missing: skip`` a pair one of whose files is missing is listed, not an error."""
+        from srbdesign.errors import InputError, RecordNotFoundError
         from srbdesign.io.pairs import resolve_pairs
 
-        try:
-            found = resolve_pairs(specs, self.directory(opts), bidirectional=bool(opts.get("bidirectional")),
-                                  scale_pga=opts.get("scale_pga"), text_options=text_options_of(opts))
-        except InputError as err:
-            col.add(path, str(err))
-            return None
-        return found.pairs, found.warnings
+        def found_of(some):
+            return resolve_pairs(some, self.directory(opts), bidirectional=bool(opts.get("bidirectional")),
+                                 scale_pga=opts.get("scale_pga"), text_options=text_options_of(opts))
+
+        pairs, missing, warnings = [], [], []
+        for group in ([s] for s in specs) if on_missing == "skip" else [specs]:
+            try:
+                found = found_of(group)
+            except RecordNotFoundError as err:
+                if on_missing != "skip":
+                    col.add(path, str(err))
+                    return None
+                missing.append(str(group[0]))
+                warnings.append(f"skipped (on_missing: skip): {err}")
+                continue
+            except InputError as err:
+                col.add(path, str(err))
+                return None
+            pairs += [p for p in found.pairs if p.id not in {q.id for q in pairs}]
+            warnings += found.warnings
+        return pairs, missing, warnings

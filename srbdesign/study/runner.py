@@ -217,7 +217,8 @@ def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
         tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default),
         keep_histories=payload["record_figures"], warnings=notes,
-        design_source=payload["design_source"], overridden=tuple(overridden), scaling=payload["scaling"])
+        design_source=payload["design_source"], overridden=tuple(overridden), scaling=payload["scaling"],
+        missing=tuple(payload["missing"]))
     doc = result.to_dict()
     for row in doc["records"]:
         for layer in row["layers"].values():
