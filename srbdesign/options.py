@@ -194,6 +194,34 @@ def period_band(value):
 period_band.expected = "T1:T2 [s], 0 < T1 < T2"
 
 
+def building_modes(value):
+    """``"T1:Z1:G1,T2:Z2:G2"`` (period [s], damping [-], participation [-]) -> ``((T, Z, G), ...)``,
+    each value by its own option (``floor_period``, ``floor_damping``, ``floor_participation``)."""
+    expected = "modes T1:Z1:G1[,T2:Z2:G2...] (period [s], damping [-], participation [-]) such as 0.5:0.05:1.3"
+    if not isinstance(value, str) or not value.strip():
+        raise BadValue(expected)
+    modes = []
+    for k, part in enumerate(value.split(","), start=1):
+        fields = part.strip().split(":")
+        if len(fields) != 3:
+            raise BadValue(f"{expected} (mode {k}: {part.strip()!r})")
+        mode = []
+        for name, field in zip(("floor_period", "floor_damping", "floor_participation"), fields):
+            try:
+                number = float(field)
+            except ValueError:
+                raise BadValue(f"{expected} (mode {k}: {part.strip()!r})") from None
+            try:
+                mode.append(OPTIONS[name].check(number))
+            except BadValue as bad:
+                raise BadValue(f"mode {k}'s {name.split('_')[1]} ({number!r}) to be {bad}") from None
+        modes.append(tuple(mode))
+    return tuple(modes)
+
+
+building_modes.expected = "modes T1:Z1:G1,..."
+
+
 #: most orientations of one angle sweep, and why
 MAX_ANGLES = 3600
 MAX_ANGLES_WHY = ("each angle is two full analyses of every pair, and 0.1 deg steps over a turn "
@@ -388,7 +416,7 @@ OPTIONS: dict[str, Option] = _options(
     Option("floor_participation", "-", num("a participation factor [-] with |G| <= 10 (about 1-1.6 at the "
                                            "roof of real buildings)", -10.0, 10.0),
            "Participation factor times mode shape at the floor, G [-].", 1.0),
-    Option("modes", "-", text,
+    Option("modes", "-", building_modes,
            "Several building modes \"T1:Z1:G1,T2:Z2:G2\" (period [s], damping [-], participation [-])."),
     Option("dt", "s", num(TEXT_DT_EXPECTED, *TEXT_DT_RANGE_S), "Text records: time step [s] (or --time-column)."),
     Option("time_column", "-", column_spec, "Text records: the column of times [s], a number from 1 or a header name."),

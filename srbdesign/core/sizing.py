@@ -442,9 +442,9 @@ def find_beta_interval(
         a beta above the one the target allows (the message names both limits).
     """
     if not beta_tol > 0:
-        raise ParameterError("--beta-tol", beta_tol, "a positive tolerance")
+        raise ParameterError("beta_tol", beta_tol, "a positive tolerance", option="beta_tol")
     if capacity is not None and not (math.isfinite(capacity) and capacity > 0):
-        raise ParameterError("--capacity", capacity, "a positive displacement capacity [m]")
+        raise ParameterError("capacity", capacity, "a positive displacement capacity [m]", option="capacity")
     cases = tuple(cases)
     names = [c.name for c in cases]
     if not cases or len(set(names)) != len(names):
@@ -471,6 +471,8 @@ def find_beta_interval(
     else:
         while hi - lo > beta_tol:
             mid = 0.5 * (lo + hi)
+            if not lo < mid < hi:  # the doubles between them are used up (a beta_tol of 1e-300)
+                break
             lo, hi = (mid, hi) if runner.passes(mid, "target", acc_ok) else (lo, mid)
     beta_min = None if capacity is None else _capacity_limit(runner, lo, capacity, target, beta_tol,
                                                             scan_step, beta_max)
@@ -532,6 +534,8 @@ def _capacity_limit(runner: _CaseRunner, beta_hi: float, capacity: float, target
                 "to beta_max): raise the capacity or the target, or --beta-max")
     while good - bad > beta_tol:
         mid = 0.5 * (bad + good)
+        if not bad < mid < good:  # no double between them: as fine as beta can be told apart
+            break
         bad, good = (bad, mid) if runner.passes(mid, "capacity", disp_ok) else (mid, good)
     if good > beta_hi:
         raise DesignError(
@@ -559,6 +563,6 @@ def flywheel_mass(inertance: float, gamma_m: float) -> float:
 def gear_ratio(inertance: float, m_I: float) -> float:
     """Eq (19) inverted: the gear ratio ``gamma_m = sqrt(2 b / m_I)`` a flywheel of mass m_I needs."""
     if not (math.isfinite(m_I) and m_I > 0):
-        raise ParameterError("--flywheel-mass", m_I, "a positive mass [kg]")
+        raise ParameterError("flywheel_mass", m_I, "a positive mass [kg]", option="flywheel_mass")
     return math.sqrt(2.0 * inertance / m_I)
 

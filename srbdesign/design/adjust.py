@@ -11,9 +11,9 @@ from typing import TYPE_CHECKING, Any, Sequence
 from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
-from srbdesign.errors import ParameterError, require_number
+from srbdesign.errors import ParameterError
 from srbdesign.io.record import Record
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_option
 
 if TYPE_CHECKING:
     from srbdesign.design.verification import RecordResult
@@ -28,7 +28,7 @@ MEAN_FROM_RECORDS = 7
 def suite_value(peaks_g: Sequence[float], criterion: str) -> tuple[str, float]:
     """(criterion used, value [g]) of the ARI peak accelerations of a suite."""
     if criterion not in CRITERIA:
-        raise ParameterError("--criterion", criterion, "one of auto, max, mean")
+        raise ParameterError("criterion", criterion, OPTIONS["criterion"].check.expected, option="criterion")
     used = criterion
     if criterion == "auto":
         used = "mean" if len(peaks_g) >= MEAN_FROM_RECORDS else "max"
@@ -104,7 +104,7 @@ def adjust_beta(bearing: Bearing, records: Sequence[Record], *, target_g: float,
     """Lower beta by bisection on the suite criterion until the design passes in every property
     case (Figure 24, last box). A trial's suite value [g] is the largest over the cases, its
     displacements [m] the governing case's per record."""
-    require_number("--beta-tol", beta_tol, "-")
+    beta_tol = check_option("beta_tol", beta_tol)
     limit = target_g * (1.0 + tolerance)
     trace: list[AdjustTrial] = []
     excitations = [SampledExcitation(r.dt_s, r.acceleration_mps2, r.name) for r in records]
@@ -127,7 +127,8 @@ def adjust_beta(bearing: Bearing, records: Sequence[Record], *, target_g: float,
             f"even without an inerter (beta = 0, the IRM-SRB) the suite value is "
             f"{lo.suite_value_g:.4g} g above the limit {limit:.4g} g: lowering beta cannot pass; "
             "revisit the slope and friction (eq 10) or the target"))
-    while hi.beta - lo.beta > beta_tol:
+    while hi.beta - lo.beta > beta_tol and lo.beta < 0.5 * (lo.beta + hi.beta) < hi.beta:
+        # (the second test: no double left between them, as fine as beta can be told apart)
         mid = evaluate(0.5 * (lo.beta + hi.beta))
         if mid.passed:
             lo = mid

@@ -14,7 +14,7 @@ from srbdesign.core.excitation import MAX_ACCEL
 from srbdesign.core.floor import Mode, floor_motion
 from srbdesign.errors import ParameterError
 from srbdesign.io.record import Record
-from srbdesign.options import OPTIONS
+from srbdesign.options import OPTIONS, check_option
 from srbdesign.units import G
 
 #: provenance keys copied from the ground record
@@ -26,24 +26,10 @@ def mode_text(modes: Sequence[Mode]) -> str:
     return ",".join(f"{m.period:g}:{m.damping:g}:{m.participation:g}" for m in modes)
 
 
-def parse_modes(text: str, name: str = "--modes") -> tuple[Mode, ...]:
-    """``"T1:Z1:G1,T2:Z2:G2"`` (period [s], damping [-], participation [-]) -> modes (errors
-    name the option or key ``name``)."""
-    modes = []
-    for k, part in enumerate(str(text).split(","), start=1):
-        fields = part.strip().split(":")
-        try:
-            values = [float(f) for f in fields]
-        except ValueError:
-            values = []
-        if len(values) != 3:
-            raise ParameterError(f"{name} (mode {k})", part.strip(),
-                                 "period:damping:participation such as 0.5:0.05:1.3")
-        try:
-            modes.append(Mode(*values))
-        except ParameterError as err:
-            raise ParameterError(f"{name} (mode {k}) {err.name}", err.value, err.expected) from None
-    return tuple(modes)
+def parse_modes(text: str, name: str = "modes") -> tuple[Mode, ...]:
+    """``"T1:Z1:G1,T2:Z2:G2"`` (period [s], damping [-], participation [-]) -> modes: the
+    ``modes`` option's check, a refusal naming the option or key ``name``."""
+    return tuple(Mode(*m) for m in check_option("modes", text, name))
 
 
 #: the names users know the floor keys by: the options of ``records floor``

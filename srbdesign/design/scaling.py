@@ -146,7 +146,8 @@ def parse_design_spectrum(text: str) -> TargetSpectrum:
     except ValueError:
         values = []
     if len(values) not in (2, 3):
-        raise ParameterError("--design-spectrum", text, "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6")
+        raise ParameterError("design_spectrum", text, "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6",
+                             option="design_spectrum")
     return design_target(*values)
 
 
@@ -173,9 +174,8 @@ def _scale(spectra_g: Mapping[str, np.ndarray], periods: np.ndarray, target: Tar
 
 def _checked(band: tuple[float, float], method: str, max_scale: float, target: TargetSpectrum) -> np.ndarray:
     if method not in METHODS:
-        raise ParameterError("--scaling", method, " or ".join(METHODS))
-    if not (isinstance(max_scale, (int, float)) and math.isfinite(max_scale) and max_scale > 0):
-        raise ParameterError("--max-scale", max_scale, "a positive scale factor")
+        raise ParameterError("scaling", method, " or ".join(METHODS), option="scaling")
+    check_option("max_scale", max_scale)
     return band_periods(band[0], band[1], target.own_periods)
 
 

@@ -297,7 +297,7 @@ def check_inputs(records: Sequence, target_g: float | None, tolerance: float, cr
     if check_option("criterion", criterion) != criterion:
         raise ParameterError("criterion", criterion, OPTIONS["criterion"].check.expected, option="criterion")
     if not records:
-        raise ParameterError("--records", "[]", "at least one record")
+        raise ParameterError("records", "[]", "at least one record")
 
 
 def _record_warnings(row: RecordResult, record: Record, pga_demand_g: float | None) -> list[str]:

@@ -141,7 +141,7 @@ def test_text_record_time_step_out_of_range(tmp_path, dt):
 @pytest.mark.parametrize("args, message", [
     (("--period", 0), "--period = 0.0: expected a positive time [s]"),
     (("--period", 0.5, "--damping", 5), "--damping = 5.0: expected a damping ratio in [0, 1)"),
-    (("--modes", "0.5:0.05:1e300"), "--modes (mode 1) participation = 1e+300: expected a factor [-] with |G| <= 10"),
+    (("--modes", "0.5:0.05:1e300"), "--modes = '0.5:0.05:1e300': expected mode 1's participation (1e+300) to be a participation factor [-] with |G| <= 10"),
 ])
 def test_records_floor_errors_name_its_options(args, message):
     # review: the messages named --floor-period / --floor-damping, options records floor lacks
