@@ -21,10 +21,10 @@ from srbdesign.cli.common import (
     ThetaUOpt,
     command_boundary,
     console,
+    parse_option,
     print_json,
     print_warnings,
 )
-from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
 
 #: srbdesign.core.excitation.DEFAULT_SAMPLES_PER_CYCLE, repeated here so that ``-h`` loads no
@@ -33,11 +33,6 @@ DEFAULT_SAMPLES_PER_CYCLE = 800
 
 analyze_app = typer.Typer(rich_markup_mode=None, help="Analyse one bearing under eq (16) harmonic excitation or a record.",
                           no_args_is_help=True)
-
-
-def check_positive(option: str, value: float, unit: str) -> None:
-    """Edge-unit check so that the message quotes the value the user typed."""
-    require_number(option, value, unit)
 
 
 def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
@@ -119,10 +114,9 @@ def harmonic(
     from srbdesign.core.excitation import Harmonic
     from srbdesign.design.analysis import analyze, bearing_from_options, harmonic_info
 
-    check_positive("--amplitude", amplitude, "g")
-    if amplitude > 20:
-        raise ParameterError("--amplitude", amplitude, "at most 20 g")
-    check_positive("--period", period, "s")
+    for name, value in (("amplitude", amplitude), ("period", period), ("ramp_time", ramp_time),
+                        ("duration", duration)):
+        parse_option(name, value)
     _check_history(history)
     bearing = bearing_from_options(dict(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,

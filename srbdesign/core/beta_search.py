@@ -197,9 +197,9 @@ def find_beta_interval(
         a beta above the one the target allows (the message names both limits).
     """
     if not beta_tol > 0:
-        raise ParameterError("--beta-tol", beta_tol, "a positive tolerance")
+        raise ParameterError("beta_tol", beta_tol, "a positive tolerance", option="beta_tol")
     if capacity is not None and not (math.isfinite(capacity) and capacity > 0):
-        raise ParameterError("--capacity", capacity, "a positive displacement capacity [m]")
+        raise ParameterError("capacity", capacity, "a positive displacement capacity [m]", option="capacity")
     cases = tuple(cases)
     names = [c.name for c in cases]
     if not cases or len(set(names)) != len(names):
@@ -226,6 +226,8 @@ def find_beta_interval(
     else:
         while hi - lo > beta_tol:
             mid = 0.5 * (lo + hi)
+            if not lo < mid < hi:  # the doubles between them are used up (a beta_tol of 1e-300)
+                break
             lo, hi = (mid, hi) if runner.passes(mid, "target", acc_ok) else (lo, mid)
     beta_min = None if capacity is None else _capacity_limit(runner, lo, capacity, target, beta_tol,
                                                             scan_step, beta_max)
@@ -287,6 +289,8 @@ def _capacity_limit(runner: _CaseRunner, beta_hi: float, capacity: float, target
                 "to beta_max): raise the capacity or the target, or --beta-max")
     while good - bad > beta_tol:
         mid = 0.5 * (bad + good)
+        if not bad < mid < good:  # no double between them: as fine as beta can be told apart
+            break
         bad, good = (bad, mid) if runner.passes(mid, "capacity", disp_ok) else (mid, good)
     if good > beta_hi:
         raise DesignError(

@@ -259,5 +259,5 @@ def flywheel_mass(inertance: float, gamma_m: float) -> float:
 def gear_ratio(inertance: float, m_I: float) -> float:
     """Eq (19) inverted: the gear ratio ``gamma_m = sqrt(2 b / m_I)`` a flywheel of mass m_I needs."""
     if not (math.isfinite(m_I) and m_I > 0):
-        raise ParameterError("--flywheel-mass", m_I, "a positive mass [kg]")
+        raise ParameterError("flywheel_mass", m_I, "a positive mass [kg]", option="flywheel_mass")
     return math.sqrt(2.0 * inertance / m_I)

@@ -10,8 +10,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Sequence
 
-from srbdesign.errors import InputError
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
+from srbdesign.errors import InputError, ParameterError
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_option
 
 if TYPE_CHECKING:
     from srbdesign.core.floor import Mode
@@ -100,11 +100,17 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
     Returns a frozen :class:`Verification`; the design given is not changed.
     """
     from srbdesign.design.motions import prepare_records
-    from srbdesign.design.overrides import resolve_design
+    from srbdesign.design.overrides import OVERRIDE_OPTIONS, resolve_design
     from srbdesign.design.verification import verify_records
     from srbdesign.io.lookup import resolve_records
     from srbdesign.io.record import Record
+    from srbdesign.io.text_record import TextOptions
 
+    records = record_specs(records)
+    known_options(options, OVERRIDE_OPTIONS, "an option of the design to override")
+    scale_pga = check_option("scale_pga", scale_pga)
+    if text_options is not None and not isinstance(text_options, TextOptions):
+        raise ParameterError("text_options", text_options, "a TextOptions (srbdesign.design.TextOptions) or None")
     specs = [r for r in records if not isinstance(r, Record)]
     given = [r for r in records if isinstance(r, Record)]
     check_scaling_choice(scale_pga, target_spectrum)
@@ -122,6 +128,36 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
         residual_limit=residual_limit, gear_radii=gear_radii,
         design_source="Design object", overridden=tuple(overridden),
         missing=tuple(found.missing) if found else (), scaling=prepared.scaling)
+
+
+def record_specs(records: Any) -> list:
+    """The ``records`` of :func:`verify` as a list: one ID, path or Record alone is a list of
+    one (a text is never taken letter by letter); each item an ID, a path or a Record."""
+    from srbdesign.io.record import Record
+
+    if isinstance(records, (str, Path, Record)):
+        return [records]
+    if isinstance(records, (bytes, dict)) or not hasattr(records, "__iter__"):
+        raise ParameterError("records", records, "record IDs (FF-7), sets, paths, globs or Records: "
+                             "one, or a list")
+    out = list(records)
+    for r in out:
+        if not isinstance(r, (str, Path, Record)):
+            raise ParameterError("records", r, "record IDs (FF-7), sets, paths, globs or Records")
+    if not out:
+        raise ParameterError("records", out, "at least one record")
+    return out
+
+
+def known_options(options: dict, known: Sequence[str], what: str) -> None:
+    """Refuse a keyword that is none of ``known`` (a typo would be silently ignored)."""
+    from srbdesign.errors import closest_key
+
+    for key in options:
+        if key not in known:
+            close = closest_key(key, known)
+            raise ParameterError(str(key), options[key], what + (f" (did you mean {close}?)" if close else
+                                                               ": " + ", ".join(known)))
 
 
 def check_scaling_choice(scale_pga: float | None, target: TargetSpectrum | None) -> None:

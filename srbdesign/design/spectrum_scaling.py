@@ -14,7 +14,6 @@ Inputs and results in edge units: periods [s], spectral accelerations [g].
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from typing import Any, Mapping, Sequence
 
@@ -35,7 +34,7 @@ from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
 from srbdesign.io.target_spectrum import DEFAULT_DAMPING, TargetPoints
-from srbdesign.options import OPTIONS
+from srbdesign.options import OPTIONS, check_option
 from srbdesign.units import G
 
 DEFAULT_TL = 8.0  #: [s] long-period transition when --design-spectrum gives only SDS, SD1
@@ -138,16 +137,10 @@ def _times(record: Record, factor: float) -> Record:
     return replace(record, acceleration_g=record.acceleration_g * factor, metadata=meta)
 
 
-def parse_band(text: str) -> tuple[float, float]:
-    """``"T1:T2"`` -> (T1, T2) [s], 0 < T1 < T2."""
-    parts = str(text).split(":")
-    try:
-        t1, t2 = (float(p) for p in parts)
-    except ValueError:
-        raise ParameterError("--scale-band", text, "T1:T2, two periods [s] such as 0.5:3") from None
-    if not (0 < t1 < t2 and math.isfinite(t2)):
-        raise ParameterError("--scale-band", text, "0 < T1 < T2 [s]")
-    return t1, t2
+def parse_band(text: str | tuple[float, float], name: str = "scale_band") -> tuple[float, float]:
+    """``"T1:T2"`` (or ``(T1, T2)``) -> (T1, T2) [s], 0 < T1 < T2: the ``scale_band`` option's
+    check, a refusal naming ``name``."""
+    return check_option("scale_band", text, name)
 
 
 def parse_design_spectrum(text: str) -> TargetSpectrum:
@@ -157,7 +150,8 @@ def parse_design_spectrum(text: str) -> TargetSpectrum:
     except ValueError:
         values = []
     if len(values) not in (2, 3):
-        raise ParameterError("--design-spectrum", text, "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6")
+        raise ParameterError("design_spectrum", text, "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6",
+                             option="design_spectrum")
     return design_target(*values)
 
 
@@ -184,9 +178,8 @@ def _scale(spectra_g: Mapping[str, np.ndarray], periods: np.ndarray, target: Tar
 
 def _checked(band: tuple[float, float], method: str, max_scale: float, target: TargetSpectrum) -> np.ndarray:
     if method not in METHODS:
-        raise ParameterError("--scaling", method, " or ".join(METHODS))
-    if not (isinstance(max_scale, (int, float)) and math.isfinite(max_scale) and max_scale > 0):
-        raise ParameterError("--max-scale", max_scale, "a positive scale factor")
+        raise ParameterError("scaling", method, " or ".join(METHODS), option="scaling")
+    check_option("max_scale", max_scale)
     return band_periods(band[0], band[1], target.own_periods)
 
 

@@ -50,7 +50,7 @@ BLOCK_KEYS = {
 }
 #: the keys of the design-check blocks (ASCE 7-16 Chapter 17), ``(keys, how many of the first are required)``:
 #: ``restoring_force`` from its core dataclass; ``cases[]`` (each case) the fields of
-#: design.checks.CaseResult, ``design_checks[]`` (each row) those of its ``_row``, ``governing``
+#: design.check_table.CaseResult, ``design_checks[]`` (each row) those of its ``_row``, ``governing``
 #: those of ``governing`` (io may not import design: tested against them)
 CHECK_BLOCK_KEYS: dict[str, tuple[tuple[str, ...], int]] = {
     "restoring_force": (tuple(f.name for f in fields(RestoringForceCheck)), len(fields(RestoringForceCheck))),

@@ -105,7 +105,7 @@ def test_csv_export_in_gal_converts_to_the_at2_record(peer):
 BAD = [
     (("--design-spectrum", "1.0,0.6"), "needs both a target"),
     (("--design-spectrum", "1.0", "--scale-band", "0.5:3"), "--design-spectrum = '1.0': expected SDS,SD1"),
-    (("--design-spectrum", "1.0,0.6", "--scale-band", "3:0.5"), "--scale-band = '3:0.5': expected 0 < T1 < T2"),
+    (("--design-spectrum", "1.0,0.6", "--scale-band", "3:0.5"), "--scale-band = '3:0.5': expected T1:T2 or [T1, T2], two periods [s] with 0 < T1 < T2"),
     (("--design-spectrum", "1.0,0.6", "--scale-band", "0.5:3", "--scale-pga", 0.3), "exclude each other"),
     (("--design-spectrum", "1.0,0.6", "--scale-band", "0.5:3", "--scaling", "mean"), "--scaling = 'mean'"),
     (("--design-spectrum", "50,30", "--scale-band", "0.5:3", "--max-scale-error"), "--max-scale-error: scale factors above 4"),
@@ -141,7 +141,7 @@ def test_text_record_time_step_out_of_range(tmp_path, dt):
 @pytest.mark.parametrize("args, message", [
     (("--period", 0), "--period = 0.0: expected a positive time [s]"),
     (("--period", 0.5, "--damping", 5), "--damping = 5.0: expected a damping ratio in [0, 1)"),
-    (("--modes", "0.5:0.05:1e300"), "--modes (mode 1) participation = 1e+300: expected a factor [-] with |G| <= 10"),
+    (("--modes", "0.5:0.05:1e300"), "--modes = '0.5:0.05:1e300': expected mode 1's participation (1e+300) to be a participation factor [-] with |G| <= 10"),
 ])
 def test_records_floor_errors_name_its_options(args, message):
     # review: the messages named --floor-period / --floor-damping, options records floor lacks

@@ -57,7 +57,7 @@ def test_size_json_loads_no_tables_yaml_or_plotting(tmp_path):
     assert "numpy" in mods and "srbdesign.design.sizing" in mods  # it did run the sizing
     assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL"} == set()
     assert "rich.table" not in mods
-    for unused in ("srbdesign.design.verification", "srbdesign.design.scaling", "srbdesign.io.catalog",
+    for unused in ("srbdesign.design.verification", "srbdesign.design.spectrum_scaling", "srbdesign.io.catalog",
                    "srbdesign.io.design", "srbdesign.report", "srbdesign.study"):
         assert unused not in mods
 
