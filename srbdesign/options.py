@@ -222,6 +222,32 @@ def building_modes(value):
 building_modes.expected = "modes T1:Z1:G1,..."
 
 
+#: [s] the long-period transition TL of a design spectrum given as SDS,SD1 (ASCE 7-16 11.4.6)
+DEFAULT_TL_S = 8.0
+
+
+def design_spectrum(value):
+    """``"SDS,SD1[,TL]"`` (text) or ``[SDS, SD1(, TL)]`` [g, g, s] -> the numbers as given, each
+    positive and finite, ``TL >= TS = SD1/SDS`` (the ASCE 7-16 11.4.6 shape)."""
+    expected = "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6 or [1.0, 0.6]"
+    parts = value.split(",") if isinstance(value, str) else value
+    if not isinstance(parts, (list, tuple)) or len(parts) not in (2, 3):
+        raise BadValue(expected)
+    try:
+        values = tuple(float(p) if isinstance(p, str) else as_number(p) for p in parts)
+    except (BadValue, ValueError):
+        raise BadValue(expected) from None
+    if not all(0.0 < v < math.inf for v in values):
+        raise BadValue(f"{expected}; each a positive number")
+    TL = values[2] if len(values) == 3 else DEFAULT_TL_S
+    if TL < values[1] / values[0]:
+        raise BadValue(f"{expected}; TL at least TS = SD1/SDS = {values[1] / values[0]:g} s")
+    return values
+
+
+design_spectrum.expected = "SDS,SD1[,TL] [g, g, s]"
+
+
 #: most orientations of one angle sweep, and why
 MAX_ANGLES = 3600
 MAX_ANGLES_WHY = ("each angle is two full analyses of every pair, and 0.1 deg steps over a turn "
@@ -323,6 +349,12 @@ PERIOD_EXPECTED = (f"a period between {PERIOD_LIMITS_S[0]:g} and {PERIOD_LIMITS_
                    "check stands for ground shaking, and no earthquake shakes this fast or slow")
 PERIOD = num(PERIOD_EXPECTED, *PERIOD_LIMITS_S)
 POS_S = num("a positive time [s]", 0, lo_open=True)
+#: [s] building mode periods accepted: no building sways slower than 1000 s (a 1e300 s mode has
+#: omega^2 = 0 in doubles and a NaN floor motion); 1e-6 s is far stiffer than any structure, its
+#: floor already the ground motion to round-off (the rigid limit, tests/test_floor.py)
+FLOOR_PERIOD_LIMITS_S = (1e-6, 1e3)
+FLOOR_PERIOD_EXPECTED = (f"a building period between {FLOOR_PERIOD_LIMITS_S[0]:g} and "
+                         f"{FLOOR_PERIOD_LIMITS_S[1]:g} s")
 NONNEG_S = num("zero or a positive time [s]", 0)
 #: time steps of text records [s]: accelerographs sample at 1e-3 to 0.02 s; below 1e-6 s
 #: (1 MHz) a record is no ground motion but a budget blow-up (its zero tail alone has
@@ -400,7 +432,7 @@ OPTIONS: dict[str, Option] = _options(
     Option("target_spectrum", "-", text,
            "Scale the records to this target spectrum: CSV or YAML of period [s], Sa [g] "
            "(5 % damping unless the file says otherwise)."),
-    Option("design_spectrum", "g", text,
+    Option("design_spectrum", "g", design_spectrum,
            "Scale the records to the ASCE 7-16 11.4.6 design spectrum SDS,SD1[,TL] [g, g, s]."),
     Option("scale_band", "s", period_band,
            "Period band T1:T2 [s] the scaled suite mean must match (e.g. around the secant period)."),
@@ -410,7 +442,8 @@ OPTIONS: dict[str, Option] = _options(
     Option("max_scale", "-", num("a positive scale factor", 0, lo_open=True),
            "Warn about scale factors above this (default 4).", 4.0),
     Option("max_scale_error", "-", boolean, "Refuse scale factors above --max-scale.", False),
-    Option("floor_period", "s", POS_S, "Building mode period T [s] (the floor's oscillator)."),
+    Option("floor_period", "s", num(FLOOR_PERIOD_EXPECTED, *FLOOR_PERIOD_LIMITS_S),
+           "Building mode period T [s] (the floor's oscillator)."),
     Option("floor_damping", "-", num("a damping ratio in [0, 1)", 0, 0.999999),
            "Building mode damping ratio [-] (0.05 = 5 %).", 0.05),
     Option("floor_participation", "-", num("a participation factor [-] with |G| <= 10 (about 1-1.6 at the "

@@ -152,7 +152,7 @@ def test_scaled_to_pga():
     assert scaled.pga_g == pytest.approx(0.6)
     assert scaled.metadata["scale_factor"] == pytest.approx(5.0)
     assert rec.pga_g == pytest.approx(0.12)  # original untouched
-    with pytest.raises(SrbdesignError, match="positive PGA"):
+    with pytest.raises(SrbdesignError, match="a positive acceleration"):
         rec.scaled_to_pga(-1.0)
 
 

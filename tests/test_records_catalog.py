@@ -229,7 +229,7 @@ def test_scale_pga(rdir):
     rs = resolve_records(["FF-7", "NF-1"], records_dir=rdir, scale_pga=0.4)
     assert [r.pga_g for r in rs.records] == pytest.approx([0.4, 0.4])
     assert rs.records[0].metadata["scale_factor"] == pytest.approx(0.4 / 0.152)
-    with pytest.raises(InputError, match="--scale-pga"):
+    with pytest.raises(InputError, match=r"^scale_pga = 0\.0: expected a positive acceleration"):
         resolve_records(["FF-7"], records_dir=rdir, scale_pga=0.0)
 
 

@@ -40,6 +40,12 @@ def checked(name: str, value, flag: str | None = None):
     return check_option(name, value, flag or OPTIONS[name].flag)
 
 
+def _given(value, name: str):
+    """``value`` as typed, or the option's default where not given (an empty text is given:
+    ``--units ""`` is refused, not read as g)."""
+    return OPTIONS[name].default if value is None else value
+
+
 def text_options(dt, time_column, column, units, skip_rows):
     """The :class:`~srbdesign.io.text_record.TextOptions` of the text-record flags (None: not
     given, the default), and the flags given (for :func:`refuse_unused_text_options`)."""
@@ -48,9 +54,9 @@ def text_options(dt, time_column, column, units, skip_rows):
     given = tuple(OPTIONS[name].flag for name, value in (
         ("dt", dt), ("time_column", time_column), ("column", column), ("units", units),
         ("skip_rows", skip_rows)) if value is not None)
-    options = TextOptions(column=checked("column", column or OPTIONS["column"].default),
+    options = TextOptions(column=checked("column", _given(column, "column")),
                           dt=checked("dt", dt), time_column=checked("time_column", time_column),
-                          units=checked("units", units or OPTIONS["units"].default),
+                          units=checked("units", _given(units, "units")),
                           skip_rows=checked("skip_rows", OPTIONS["skip_rows"].default if skip_rows is None
                                             else skip_rows))
     return options, given
@@ -72,7 +78,7 @@ def scaling_options(target, scaling: str | None, max_scale: float | None, max_sc
     if given and target is None:
         raise InputError(f"{', '.join(given)}: only with a target spectrum (--target-spectrum or "
                          "--design-spectrum, and --scale-band)")
-    return dict(method=checked("scaling", scaling or OPTIONS["scaling"].default),
+    return dict(method=checked("scaling", _given(scaling, "scaling")),
                 max_scale=checked("max_scale", OPTIONS["max_scale"].default if max_scale is None
                                   else max_scale),
                 max_scale_error=max_scale_error)
@@ -88,7 +94,7 @@ def target_of(target_spectrum: Path | None, design_spectrum: str | None):
                              "one target, not both")
     if target_spectrum is not None:
         return points_target(read_target_spectrum(target_spectrum))
-    return None if design_spectrum is None else parse_design_spectrum(design_spectrum)
+    return None if design_spectrum is None else parse_design_spectrum(design_spectrum, "--design-spectrum")
 
 
 def band_of(scale_band: str | None):

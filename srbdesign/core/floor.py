@@ -23,6 +23,7 @@ import numpy as np
 
 from srbdesign.core.spectrum import sdof_absolute_acceleration
 from srbdesign.errors import ParameterError
+from srbdesign.options import FLOOR_PERIOD_EXPECTED, FLOOR_PERIOD_LIMITS_S
 
 
 #: largest |G| [-]: participation factor times mode shape is about 1-1.6 at the roof of real
@@ -42,11 +43,14 @@ class Mode:
     participation: float = 1.0
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.period, (int, float)) and math.isfinite(self.period) and self.period > 0):
-            raise ParameterError("period", self.period, "a positive building period [s]")
-        if not (isinstance(self.damping, (int, float)) and 0.0 <= self.damping < 1.0):
+        if not (isinstance(self.period, (int, float)) and not isinstance(self.period, bool)
+                and FLOOR_PERIOD_LIMITS_S[0] <= self.period <= FLOOR_PERIOD_LIMITS_S[1]):
+            raise ParameterError("period", self.period, FLOOR_PERIOD_EXPECTED)
+        if not (isinstance(self.damping, (int, float)) and not isinstance(self.damping, bool)
+                and 0.0 <= self.damping < 1.0):
             raise ParameterError("damping", self.damping, "a damping ratio in [0, 1)")
-        if not (isinstance(self.participation, (int, float)) and abs(self.participation) <= MAX_PARTICIPATION):
+        if not (isinstance(self.participation, (int, float)) and not isinstance(self.participation, bool)
+                and abs(self.participation) <= MAX_PARTICIPATION):
             raise ParameterError("participation", self.participation, PARTICIPATION_EXPECTED)
 
 

@@ -30,10 +30,10 @@ from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
 from srbdesign.io.target_spectrum import DEFAULT_DAMPING, TargetPoints
-from srbdesign.options import OPTIONS, check_option
+from srbdesign.options import DEFAULT_TL_S, OPTIONS, check_option
 from srbdesign.units import G
 
-DEFAULT_TL = 8.0  #: [s] long-period transition when --design-spectrum gives only SDS, SD1
+DEFAULT_TL = DEFAULT_TL_S  #: [s] long-period transition when --design-spectrum gives only SDS, SD1
 MAX_SCALE = OPTIONS["max_scale"].default  #: factors above this are a warning (ASCE 7 practice)
 
 
@@ -139,16 +139,10 @@ def parse_band(text: str | tuple[float, float], name: str = "scale_band") -> tup
     return check_option("scale_band", text, name)
 
 
-def parse_design_spectrum(text: str) -> TargetSpectrum:
-    """``"SDS,SD1[,TL]"`` [g, g, s] -> the design-spectrum target."""
-    try:
-        values = [float(p) for p in str(text).split(",")]
-    except ValueError:
-        values = []
-    if len(values) not in (2, 3):
-        raise ParameterError("design_spectrum", text, "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6",
-                             option="design_spectrum")
-    return design_target(*values)
+def parse_design_spectrum(text: str, name: str = "design_spectrum") -> TargetSpectrum:
+    """``"SDS,SD1[,TL]"`` [g, g, s] -> the design-spectrum target (the ``design_spectrum``
+    option's check, a refusal naming ``name``)."""
+    return design_target(*check_option("design_spectrum", text, name))
 
 
 def _scale(spectra_g: Mapping[str, np.ndarray], periods: np.ndarray, target: TargetSpectrum,

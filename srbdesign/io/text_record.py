@@ -25,7 +25,7 @@ import numpy as np
 
 from srbdesign.errors import ParameterError, RecordFormatError
 from srbdesign.io.record import Record
-from srbdesign.options import TEXT_DT_EXPECTED, TEXT_DT_RANGE_S
+from srbdesign.options import TEXT_DT_EXPECTED, TEXT_DT_RANGE_S, check_option
 from srbdesign.units import G
 
 #: factor from each accepted unit to g
@@ -185,6 +185,17 @@ class TextOptions:
     time_column: int | str | None = None
     units: str = "g"
     skip_rows: int = 0
+
+    def __post_init__(self) -> None:
+        # each field by its option (dt, time_column, column, units, skip_rows), as everywhere
+        for name in ("column", "dt", "time_column", "units", "skip_rows"):
+            value = getattr(self, name)
+            if value is None and name in ("units", "skip_rows"):
+                value = {"units": "g", "skip_rows": 0}[name]
+            object.__setattr__(self, name, check_option(name, value))
+        if self.column is None:
+            raise ParameterError("column", None, "the acceleration column, a number from 1 or a header name",
+                                 option="column")
 
 
 def read_text_as_record(path: str | Path, options: TextOptions | None) -> Record:

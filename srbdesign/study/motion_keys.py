@@ -16,7 +16,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Callable
 
-from srbdesign.options import OPTIONS, BadValue, as_number
+from srbdesign.options import OPTIONS
 
 SCALING_KEYS = ("target_spectrum", "design_spectrum", "scale_band", "scaling", "max_scale", "max_scale_error")
 TEXT_KEYS = ("dt", "time_column", "column", "units", "skip_rows")
@@ -24,35 +24,9 @@ TEXT_KEYS = ("dt", "time_column", "column", "units", "skip_rows")
 TARGET_ONLY_KEYS = ("scaling", "max_scale", "max_scale_error")
 
 
-def _numbers(value: Any, sep: str, counts: tuple[int, ...], expected: str) -> tuple[float, ...]:
-    """A list of numbers, or a text of numbers joined by ``sep``, with one of ``counts`` items."""
-    parts = value.split(sep) if isinstance(value, str) else value
-    if not isinstance(parts, (list, tuple)) or len(parts) not in counts:
-        raise BadValue(expected)
-    try:
-        return tuple(float(p) if isinstance(p, str) else as_number(p) for p in parts)
-    except (BadValue, ValueError):
-        raise BadValue(expected) from None
-
-
-def design_spectrum_key(value: Any) -> tuple[float, ...]:
-    """``"SDS,SD1[,TL]"`` or ``[SDS, SD1(, TL)]`` [g, g, s], checked as the ASCE 7-16 shape."""
-    from srbdesign.design.scaling import design_target
-    from srbdesign.errors import ParameterError
-
-    expected = "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6 or [1.0, 0.6]"
-    values = _numbers(value, ",", (2, 3), expected)
-    try:
-        design_target(*values)
-    except ParameterError as err:
-        raise BadValue(f"{expected}; {err.name}: {err.expected}") from None
-    return values
-
-
 MOTION_KEYS: dict[str, Callable] = {
-    **{k: OPTIONS[k].check for k in ("target_spectrum", "scale_band", "scaling", "max_scale",
-                                     "max_scale_error", *TEXT_KEYS)},
-    "design_spectrum": design_spectrum_key,
+    **{k: OPTIONS[k].check for k in ("target_spectrum", "design_spectrum", "scale_band", "scaling",
+                                     "max_scale", "max_scale_error", *TEXT_KEYS)},
 }
 
 
@@ -98,8 +72,12 @@ def prepare_job_records(col, job, where: dict, base: Path, check_value: Callable
         modes = floor_modes(col, where["floor"], job.options["floor"], check_value)
         if modes is not None and job.records and not isinstance(job.records[0], RecordPair):
             from srbdesign.design.floor import floor_records
+            from srbdesign.errors import InputError
 
-            job.records = floor_records(job.records, modes)
+            try:
+                job.records = floor_records(job.records, modes)
+            except InputError as err:  # a floor motion beyond 20 g: this job's problem, listed
+                col.add(where["floor"], str(err))
 
 
 def scale_job(col, job, where: dict, base: Path) -> None:

@@ -139,7 +139,7 @@ def test_text_record_time_step_out_of_range(tmp_path, dt):
 
 
 @pytest.mark.parametrize("args, message", [
-    (("--period", 0), "--period = 0.0: expected a positive time [s]"),
+    (("--period", 0), "--period = 0.0: expected a building period between 1e-06 and 1000 s"),
     (("--period", 0.5, "--damping", 5), "--damping = 5.0: expected a damping ratio in [0, 1)"),
     (("--modes", "0.5:0.05:1e300"), "--modes = '0.5:0.05:1e300': expected mode 1's participation (1e+300) to be a participation factor [-] with |G| <= 10"),
 ])

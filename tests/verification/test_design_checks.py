@@ -343,7 +343,7 @@ def test_inerter_demand_prefers_exact_fields():
                                    time_limit=-1.0), r"residual time limit = -1\.0"),
     (lambda: solve_eq10(target=1.0, m=1.0, friction_factor=0.8), r"friction factor \(upper friction bound\) = 0\.8"),
     (lambda: find_beta_interval(make_bearing(m=1.0, theta_l_deg=5.0, R=0.1), Harmonic(3.0, 0.5), 1.0,
-                                capacity=-0.01), r"--capacity = -0\.01"),
+                                capacity=-0.01), r"^capacity = -0\.01"),
     (lambda: find_beta_interval(make_bearing(m=1.0, theta_l_deg=5.0, R=0.1), Harmonic(3.0, 0.5), 1.0,
                                 (NOMINAL, NOMINAL)), r"each named once"),
 ])
