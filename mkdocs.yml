@@ -60,6 +60,7 @@ nav:
       - Command reference: cli.md
       - Python API: api.md
       - API reference: reference.md
+      - How values are checked: input-checks.md
   - Background:
       - The model: model.md
       - Validation ledger: validation.md
