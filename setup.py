@@ -69,7 +69,14 @@ setup(
             depends=["srbdesign/core/_ckernel_closed_form.h", "srbdesign/core/_ckernel_harmonic.h"],
             export_symbols=["srb_integrate", "srb_integrate_harmonic", "srb_abi_version", "srb_struct_size"],
             py_limited_api=True,
-        )
+        ),
+        # the exact response-spectrum filter of a history with jumps (platform spectra)
+        Extension(
+            "srbdesign.core._cspectrum",
+            ["srbdesign/core/_cspectrum.c"],
+            export_symbols=["srb_history_spectrum", "srb_history_rotd100", "srb_spectrum_abi"],
+            py_limited_api=True,
+        ),
     ],
     cmdclass={"build_ext": OptionalBuildExt},
     options={"bdist_wheel": {"py_limited_api": "cp310"}},

@@ -12,6 +12,7 @@ from srbdesign.cli.common import (
     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
 )
+from srbdesign.cli.platform_options import DampingOpt, NPeriodsOpt, PlatformSpectrumOpt, TMaxOpt, TMinOpt
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
@@ -47,6 +48,12 @@ def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
     table.add_row("events", ", ".join(f"{k} {v}" for k, v in ev.items()))
     e = doc["energy_J"]
     table.add_row("input work / friction \\[J]", f"{e['input']:.4g} / {e['friction']:.4g}")
+    ps = doc.get("platform_spectrum")
+    if ps is not None:
+        k = max(range(len(ps["periods_s"])), key=lambda i: ps["ari_sa_g"][i])
+        table.add_row(f"platform spectrum: peak SA \\[g] (damping {ps['damping']:g})",
+                      f"{ps['ari_sa_g'][k]:.4f} at {1.0 / ps['periods_s'][k]:.3g} Hz (beta = 0: "
+                      f"{max(ps['irm_sa_g']):.4f})")
     console.print(table)
     b = doc["bearing"]
     console.print(
@@ -126,11 +133,17 @@ def record(
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
     history: HistoryOpt = None,
+    platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
+    t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
-    """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB."""
+    """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB.
+    With --platform-spectrum: the spectra of the transmitted acceleration of this bearing
+    (ari_*) and of the same bearing with beta = 0 (irm_*)."""
+    from srbdesign.cli.platform_options import spectrum_options
     from srbdesign.io.lookup import resolve_record
 
+    spectra, _ = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods)
     _check_history(history)
     rec = resolve_record(spec, records_dir, scale_pga=scale_pga)
     print_warnings(rec.warnings)
@@ -138,5 +151,6 @@ def record(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
         arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta))
     exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
-    doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None)
+    doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None,
+                     platform_spectrum=spectra)
     _report(doc, r, as_json, history)

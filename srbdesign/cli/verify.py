@@ -32,6 +32,10 @@ from srbdesign.cli.motions import (
     SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, refuse_unused_text_options,
     scaling_options, target_of, text_options,
 )
+from srbdesign.cli.platform_options import (
+    Ac156Opt, DampingOpt, NPeriodsOpt, PlatformSpectrumOpt, RequiredSpectrumOpt, SpectrumCsvOpt,
+    TMaxOpt, TMinOpt, spectrum_options,
+)
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output
 
@@ -80,6 +84,10 @@ def verify_command(
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
     bidirectional: BidirectionalOpt = False,
     angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
+    platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
+    t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
+    required_spectrum: RequiredSpectrumOpt = None, ac156: Ac156Opt = None,
+    spectrum_csv: SpectrumCsvOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
@@ -87,7 +95,9 @@ def verify_command(
     specs = list(records or []) + list(more_records or [])
     if not specs:
         raise InputError("--records: no record given (e.g. --records FF-7 NF-34, or far-field)")
-    for path, kind in ((out, "design"), (csv_path, None)):
+    spectra, required = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods,
+                                         required_spectrum, ac156, spectrum_csv)
+    for path, kind in ((out, "design"), (csv_path, None), (spectrum_csv, None)):
         if path is not None:
             guard_output(path, force=force, kind=kind)
     options = dict(mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l, friction=friction,
@@ -111,7 +121,9 @@ def verify_command(
                              bidirectional=bidirectional, scale_pga=scale_pga, angle=angle,
                              angles=angles, bearing_y=bearing_y, tolerance=tolerance,
                              criterion=criterion, csv_path=csv_path, plot=plot, force=force,
-                             as_json=as_json, motions=motions, text_options=texts, text_given=text_given)
+                             as_json=as_json, motions=motions, text_options=texts, text_given=text_given,
+                             spectra=dict(platform_spectrum=spectra or False, required_spectrum=required),
+                             spectrum_csv=spectrum_csv)
         return
     for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
         if given is not None:
@@ -121,9 +133,11 @@ def verify_command(
         text_given=text_given, motions=motions, as_json=as_json,
         check=dict(tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
                    keep_histories=plot is not None, residual_limit=residual_limit,
-                   gear_radii=parse_option("gear_radii", gear_radii)))
+                   gear_radii=parse_option("gear_radii", gear_radii),
+                   platform_spectrum=spectra or False, required_spectrum=required))
     doc = result.to_dict()
-    _write_outputs(result, doc, prepared, out=out, csv_path=csv_path, plot=plot, force=force)
+    _write_outputs(result, doc, prepared, out=out, csv_path=csv_path, plot=plot, force=force,
+                   spectrum_csv=spectrum_csv)
     finish_verify(doc, as_json, _show, result.final_passed)
 
 
@@ -178,7 +192,7 @@ def _verify_records(specs, chosen, *, records_dir, scale_pga, texts, text_given,
     return result, prepared
 
 
-def _write_outputs(result, doc: dict, prepared, *, out, csv_path, plot, force) -> None:
+def _write_outputs(result, doc: dict, prepared, *, out, csv_path, plot, force, spectrum_csv=None) -> None:
     """``--out`` (the adjusted design, atomically), ``--csv`` and ``--plot``; their paths and any
     note go into ``doc``."""
     if out is not None:
@@ -197,15 +211,36 @@ def _write_outputs(result, doc: dict, prepared, *, out, csv_path, plot, force) -
     if csv_path is not None:
         write_csv(csv_path, doc["records"])
         doc["csv"] = str(csv_path)
+    if spectrum_csv is not None:
+        write_spectrum_csv(spectrum_csv, doc)
+        doc["spectrum_csv"] = str(spectrum_csv)
     if plot is not None:
         from srbdesign.report.figures import verify_record_figures
 
-        figs = scaling_figure(result.scaling, plot, force)
+        figs = scaling_figure(result.scaling, plot, force) + platform_figures(doc, plot, force)
         by_name = {r.name: r for r in prepared.records}
         for rid, (ari, irm) in result.responses.items():
             figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta,
                                                             force=force)]
         doc["figures"] = figs
+
+
+def write_spectrum_csv(path: Path, doc: dict) -> None:
+    """The platform-spectrum table of a verification document (one row per period)."""
+    from srbdesign.design.platform import csv_rows
+    from srbdesign.io.csvio import write_table
+
+    columns, rows = csv_rows(doc)
+    write_table(path, "srbdesign verify, platform spectra [g], one row per period", columns, rows)
+
+
+def platform_figures(doc: dict, plot: Path, force: bool) -> list[str]:
+    """The suite's platform-spectrum figure and one per record (none without the spectra)."""
+    if "platform_spectrum" not in doc:
+        return []
+    from srbdesign.report.platform_figures import platform_spectrum_figures
+
+    return [str(p) for p in platform_spectrum_figures(doc, plot, force=force)]
 
 
 def scaling_figure(scaling, plot: Path, force: bool) -> list[str]:
@@ -328,11 +363,45 @@ def _show(res: dict) -> None:
                 f"  --adjust: beta {res['beta']:.4g} -> [bold]{adj['beta']:.4g}[/bold], suite "
                 f"{adj['suite_value_g']:.4f} g; costs {fmt(adj['mean_displacement_increase_pct'], '.1f')} % mean "
                 f"/ {fmt(adj['max_displacement_increase_pct'], '.1f')} % max peak displacement", highlight=False)
-    for key in ("design_file", "csv"):
+    show_platform_spectrum(res)
+    for key in ("design_file", "csv", "spectrum_csv"):
         if key in res:
             console.print(f"  wrote {res[key]}", highlight=False)
     if "figures" in res:
         console.print(f"  wrote {len(res['figures'])} figures", highlight=False)
+
+
+#: frequencies [Hz] of the platform-spectrum summary table (the equipment's 1-33 Hz)
+_SPECTRUM_HZ = (1.0, 2.0, 5.0, 10.0, 20.0, 33.0)
+
+
+def show_platform_spectrum(res: dict) -> None:
+    """The suite's platform SA at a few frequencies, the required spectrum and the ratio."""
+    ps = res.get("platform_spectrum")
+    if ps is None:
+        return
+    import numpy as np
+
+    f = 1.0 / np.asarray(ps["periods_s"])
+    t = Table(title=f"platform spectrum SA \\[g], damping {ps['damping']:g}")
+    for col in ("f \\[Hz]", "ARI mean", "ARI max", "IRM mean", "IRM max",
+                *(["required", "ratio"] if "required_spectrum" in ps else [])):
+        t.add_column(col, justify="right")
+    for hz in _SPECTRUM_HZ:
+        if not f.min() <= hz <= f.max():
+            continue
+        k = int(np.argmin(np.abs(np.log(f / hz))))
+        cells = [f"{f[k]:.3g}", *(f"{ps[key][k]:.3f}" for key in ("mean_ari_sa_g", "max_ari_sa_g",
+                                                                  "mean_irm_sa_g", "max_irm_sa_g"))]
+        if "required_spectrum" in ps:
+            cells += [fmt(ps["required_spectrum"]["sa_g"][k], ".3f"), fmt(ps["spectrum_ratio"][k], ".3f")]
+        t.add_row(*cells)
+    console.print(t)
+    if "required_spectrum" in ps:
+        where = ("" if ps["spectrum_ratio_max"] is None
+                 else f" at {ps['frequency_of_ratio_max_hz']:.3g} Hz")
+        console.print(f"  platform spectrum: {ps['demand']} / {ps['required_spectrum']['description']}: "
+                      f"max {fmt(ps['spectrum_ratio_max'], '.3f')}{where}", highlight=False)
 
 
 def show_scaling(res: dict) -> None:

@@ -11,7 +11,8 @@ from rich.table import Table
 from srbdesign.cli.common import console, parse_option
 from srbdesign.cli.motions import refuse_unused_text_options
 from srbdesign.cli.verify import (
-    finish_verify, fmt, progress_bar, scaling_figure, show_scaling, verdict_of, write_csv,
+    finish_verify, fmt, platform_figures, progress_bar, scaling_figure, show_platform_spectrum,
+    show_scaling, verdict_of, write_csv, write_spectrum_csv,
 )
 from srbdesign.errors import InputError
 
@@ -20,10 +21,13 @@ def verify_pairs_command(specs, design, overridden, notes, source, *, records_di
                          angles: str | None, bearing_y: str | None, tolerance: float,
                          criterion: str, csv_path: Path | None, plot: Path | None, force: bool,
                          as_json: bool, motions: dict, text_options=None,
-                         text_given: tuple[str, ...] = ()) -> None:
+                         text_given: tuple[str, ...] = (), spectra: dict | None = None,
+                         spectrum_csv: Path | None = None) -> None:
     """``motions``: the target-spectrum scaling options of
     :func:`srbdesign.design.motions.prepare_pairs` (one factor per pair on RotD100);
-    ``text_options``: how column text components are read (``text_given``: the flags typed)."""
+    ``text_options``: how column text components are read (``text_given``: the flags typed);
+    ``spectra``: the platform-spectrum keyword arguments of ``verify_pairs`` (``spectrum_csv``:
+    where their table goes)."""
     from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS, orientations_deg, verify_pairs
     from srbdesign.design.motions import prepare_pairs
     from srbdesign.io.pairs import resolve_pairs
@@ -43,17 +47,20 @@ def verify_pairs_command(specs, design, overridden, notes, source, *, records_di
                                      keep_histories=plot is not None, progress=progress_cb,
                                      warnings=list(notes) + ps.warnings + list(prepared.warnings),
                                      design_source=source, overridden=tuple(overridden),
-                                     scaling=prepared.scaling)
+                                     scaling=prepared.scaling, **(spectra or {}))
     finally:
         finish()
     doc = result.to_dict()
     if csv_path is not None:
         write_csv(csv_path, doc["records"], PAIR_CSV_COLUMNS, "record pair")
         doc["csv"] = str(csv_path)
+    if spectrum_csv is not None:
+        write_spectrum_csv(spectrum_csv, doc)
+        doc["spectrum_csv"] = str(spectrum_csv)
     if plot is not None:
         from srbdesign.report.pair_figures import pair_figures
 
-        doc["figures"] = scaling_figure(result.scaling, plot, force)
+        doc["figures"] = scaling_figure(result.scaling, plot, force) + platform_figures(doc, plot, force)
         doc["figures"] += [str(p) for pid, check in worst.items()
                            for p in pair_figures(plot, pid, check, result.target_g, result.limit_g, force=force)]
     finish_verify(doc, as_json, _show, result.final_passed)
@@ -79,11 +86,13 @@ def _show(res: dict) -> None:
                   f"(headroom {res['headroom_pct']:.1f} %; angles "
                   f"{', '.join(f'{a:g}' for a in res['angles_deg'])} deg)", highlight=False)
     show_scaling(res)
+    show_platform_spectrum(res)
     for o in res["overridden"]:
         console.print(f"  overridden: {o}", highlight=False)
     for o in res["bearing_y"]["overridden"]:
         console.print(f"  overridden in the y layer (--bearing-y): {o}", highlight=False)
-    if "csv" in res:
-        console.print(f"  wrote {res['csv']}", highlight=False)
+    for key in ("csv", "spectrum_csv"):
+        if key in res:
+            console.print(f"  wrote {res[key]}", highlight=False)
     if "figures" in res:
         console.print(f"  wrote {len(res['figures'])} figures", highlight=False)

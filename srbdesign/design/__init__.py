@@ -15,6 +15,10 @@ from srbdesign.design.analysis import (
     analyze, bearing_from_options, excitation_info, harmonic_info, merge_options,
 )
 from srbdesign.design.indices import Err_a, Err_d, R_a, R_d
+from srbdesign.design.platform import (
+    PlatformSpectrum, RequiredSpectrum, SpectrumOptions, SuitePlatformSpectrum, ac156_required,
+    required_from_file,
+)
 from srbdesign.design.overrides import apply_overrides, as_given_design, resolve_design, with_beta
 from srbdesign.design.results import (
     BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
@@ -52,6 +56,8 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
            modes: Sequence[Mode] | None = None, text_options: TextOptions | None = None,
            residual_limit: float | None = None,
            gear_radii: tuple[float, float, float, float] | None = None,
+           platform_spectrum: bool | SpectrumOptions = False,
+           required_spectrum: RequiredSpectrum | None = None,
            **options: Any) -> Verification:
     """Verify a design on ground-motion records (Section 3.3): the ARI-SRB against the IRM-SRB
     (same bearing, beta = 0), R_a and R_d by eqs (23), (24).
@@ -71,6 +77,10 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
     text_options : how column text records (.csv, .tsv, .txt, .dat) are read
     residual_limit : largest residual displacement [m] after a record (a pass condition);
         gear_radii : r_gw, r_rp, r_fp, r_fw [m] (eq 19; default: the design's)
+    platform_spectrum : True (or :class:`SpectrumOptions`: damping, t_min, t_max, n_periods) for
+        the response spectra of the transmitted acceleration per record and per suite;
+        required_spectrum : compare the suite's with it (:func:`ac156_required`,
+        :func:`required_from_file`), a design check
     options : bearing options, ``target`` [g], ``pga`` [g], ``friction_bounds``,
         ``inertance_bounds`` (factors LO, HI [-]) or ``capacity`` [m] overriding the design's values
 
@@ -93,6 +103,7 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
         adjust=adjust, beta_tol=beta_tol,
         warnings=tuple(found.warnings if found else ()) + prepared.warnings,
         residual_limit=residual_limit, gear_radii=gear_radii,
+        platform_spectrum=platform_spectrum, required_spectrum=required_spectrum,
         design_source="Design object", overridden=tuple(overridden),
         missing=tuple(found.missing) if found else (), scaling=prepared.scaling)
 
@@ -106,7 +117,8 @@ def check_scaling_choice(scale_pga: float | None, target: TargetSpectrum | None)
 
 
 __all__ = [
-    "AdjustTrial", "Adjustment", "BearingSpec", "BetaSearch", "BetaTrial", "Design", "Eq10Result",
+    "AdjustTrial", "Adjustment", "PlatformSpectrum", "RequiredSpectrum", "SpectrumOptions",
+    "SuitePlatformSpectrum", "ac156_required", "required_from_file", "BearingSpec", "BetaSearch", "BetaTrial", "Design", "Eq10Result",
     "Err_a", "Err_d", "HarmonicCheck", "Mode", "PreparedPairs", "PreparedRecords", "R_a", "R_d", "RecordResult",
     "SizeOptions", "SuiteScaling", "TargetSpectrum", "TextOptions", "Verification",
     "adjust_beta", "analyze", "apply_overrides", "as_given_design", "bearing_from_options",

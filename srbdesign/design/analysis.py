@@ -91,20 +91,30 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
                         R_m=o["roller_mass_ratio"], beta=o["beta"])
 
 
-def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True) -> tuple[dict, Response]:
+def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True,
+            platform_spectrum=None) -> tuple[dict, Response]:
     """One response-history analysis: ``(document, response)``; the document has the keys of
-    ``analyze --json`` (peaks, events, energy, the resolved bearing, the excitation)."""
+    ``analyze --json`` (peaks, events, energy, the resolved bearing, the excitation).
+
+    ``platform_spectrum`` (a :class:`~srbdesign.design.platform.SpectrumOptions`) adds the
+    block ``platform_spectrum`` of verify's rows: ``ari_*`` the bearing as given, ``irm_*`` the
+    same bearing with beta = 0 (one more run)."""
     harmonic = isinstance(excitation, Harmonic)
     if harmonic:
         check_period(excitation.T_g)
     check_excitation(excitation, history=store_history)
-    r = simulate(bearing, excitation, store_history=store_history)
+    r = simulate(bearing, excitation, store_history=store_history or platform_spectrum is not None)
     summary = r.summary()
     doc = {"peak_acceleration_g": summary.pop("peak_acceleration_g"),
            "peak_displacement_m": summary.pop("peak_displacement_m"), **summary,
            "bearing": bearing.describe(), "excitation": info, "warnings": list(r.warnings)}
     if harmonic:
         doc["warnings"] += harmonic_notes(excitation.T_g, doc["peak_displacement_m"])
+    if platform_spectrum is not None:
+        from srbdesign.design.platform import platform_spectrum as spectra_of
+
+        irm = simulate(bearing.with_beta(0.0), excitation, store_history=True)
+        doc["platform_spectrum"] = spectra_of(r, irm, platform_spectrum).to_dict()
     return doc, r
 
 

@@ -11,7 +11,7 @@ command line, e.g. ``{"friction": 600}``). Edge units (g, m, deg); nothing here 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from typing import Any, Callable, Mapping, Sequence
 
 from srbdesign.core.bidirectional import (
@@ -21,6 +21,10 @@ from srbdesign.core.integrator import Response
 from srbdesign.design.results import Design
 from srbdesign.design.scaling import SuiteScaling, secant_periods
 from srbdesign.design.adjust import DEFAULT_TOLERANCE, suite_value
+from srbdesign.design.platform import (
+    PlatformSpectrum, RequiredSpectrum, SpectrumOptions, SuitePlatformSpectrum, check_row,
+    pair_platform_spectra, spectrum_options_of, suite_platform_spectrum,
+)
 from srbdesign.design.verification import (
     RecordResult, check_inputs, record_result, record_set, suite_summary,
 )
@@ -85,9 +89,16 @@ class PairResult:
     notes: tuple[str, ...] = ()
     by_angle: tuple[AngleResult, ...] | None = None
     scale_factor: float = 1.0
+    #: RotD100 of the two layers' platform spectra (``platform_spectrum=True``), else None
+    platform_spectrum: PlatformSpectrum | None = None
 
     def to_dict(self) -> dict:
         doc: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self)}
+        if self.platform_spectrum is None:
+            del doc["platform_spectrum"]
+        else:
+            doc["platform_spectrum"] = {**self.platform_spectrum.to_dict(),
+                                        "combination": "RotD100 of the two layers"}
         doc["components"] = list(self.components)
         doc["layers"] = {k: v.to_dict() for k, v in self.layers.items()}
         doc["notes"] = list(self.notes)
@@ -171,6 +182,8 @@ class PairVerification:
     design_source: str = "srbdesign.verify"
     overridden: tuple[str, ...] = ()
     scaling: SuiteScaling | None = None
+    #: the suite's RotD100 platform spectra and their comparison with a required spectrum
+    platform_spectrum: SuitePlatformSpectrum | None = None
 
     @property
     def final_passed(self) -> bool:
@@ -197,6 +210,11 @@ class PairVerification:
         }
         if self.scaling is not None:
             doc["scaling"] = self.scaling.to_dict()
+        if self.platform_spectrum is not None:
+            doc["platform_spectrum"] = {**self.platform_spectrum.to_dict(),
+                                        "combination": "RotD100 of the two layers"}
+            if self.platform_spectrum.required is not None:
+                doc["design_checks"] = [check_row(self.platform_spectrum)]
         return doc
 
 
@@ -219,12 +237,18 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
                  sweep: bool = False, bearing_y: Mapping[str, Any] | None = None,
                  tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto",
                  keep_histories: bool = False, progress: Callable[[str], None] | None = None,
-                 warnings: Sequence[str] = (), **context: Any) -> tuple[PairVerification, dict]:
+                 warnings: Sequence[str] = (), platform_spectrum: bool | SpectrumOptions = False,
+                 required_spectrum: RequiredSpectrum | None = None,
+                 **context: Any) -> tuple[PairVerification, dict]:
     """Verify ``design`` on record pairs at ``angles_deg`` [deg] (``sweep``: list every angle).
 
     Returns (the verification, ``{pair id: PairCheck}`` at each pair's worst orientation; with
-    ``keep_histories`` rerun there keeping the histories, for figures).
+    ``keep_histories`` rerun there keeping the histories, for figures). ``platform_spectrum``
+    and ``required_spectrum`` as for :func:`~srbdesign.design.verification.verify_records`, at
+    each pair's worst orientation: per layer (each layer's row) and the RotD100 of the two
+    layers (the pair's row, the suite, the comparison with the required spectrum).
     """
+    spectra = spectrum_options_of(platform_spectrum, required_spectrum)
     check_inputs(pairs, design.target_g, tolerance, criterion)
     for name, bounds in (("friction_bounds", design.friction_bounds), ("inertance_bounds", design.inertance_bounds)):
         if bounds is not None and tuple(bounds) != (1.0, 1.0):
@@ -241,12 +265,18 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
                                         sweep=sweep)
         rows.append(row)
         worst = result.worst
-        if keep_histories:
+        if keep_histories or spectra is not None:
             exc = make_pair(pair.first.dt_s, pair.first.acceleration_mps2, pair.second.dt_s,
                             pair.second.acceleration_mps2, pair.components)
             worst = check_pair(design.model(), exc, worst.angle, keep_history=True,
                                bearing_y=None if design_y is None else design_y.model())
-        sweeps[pair.id] = worst
+        if spectra is not None:
+            x, y, rotd = pair_platform_spectra(worst.ari.x, worst.ari.y, worst.irm.x, worst.irm.y, spectra)
+            layers = {"x": replace(row.layers["x"], platform_spectrum=x),
+                      "y": replace(row.layers["y"], platform_spectrum=y)}
+            row = replace(row, layers=layers, platform_spectrum=rotd)
+            rows[-1] = row
+        sweeps[pair.id] = worst if keep_histories else result.worst
         if progress is not None:
             progress(pair.id)
     used, value = suite_value([r.peak_resultant_acceleration_g for r in rows], criterion)
@@ -254,6 +284,10 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
     bearing = design.model()
     # the suite rule on the resultant accelerations; a capacity bounds every resultant displacement
     passed = value <= limit and all(r.displacement_ratio is None or r.displacement_ratio <= 1.0 for r in rows)
+    suite_spectrum = None
+    if spectra is not None:
+        suite_spectrum = suite_platform_spectrum([r.platform_spectrum for r in rows], used, required_spectrum)
+        passed = passed and suite_spectrum.passed
     return PairVerification(
         beta=bearing.beta, passed=passed, criterion=used, criterion_option=criterion,
         suite_value_g=value, target_g=design.target_g, tolerance=tolerance, limit_g=limit,
@@ -261,7 +295,7 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
         warnings=tuple(warnings) + tuple(bearing.warnings) + tuple(notes),
         bearing=design.bearing.to_dict(),
         bearing_y=(design_y or design).bearing.to_dict() | {"overridden": changed_y},
-        design=design, **context,
+        design=design, platform_spectrum=suite_spectrum, **context,
     ), sweeps
 
 

@@ -21,6 +21,10 @@ from srbdesign.design.checks import (
     CaseResult, InerterForce, cases_of, check_rows, governing, restoring_force_doc, worst_residual,
 )
 from srbdesign.design.indices import R_a, R_d, mean_max
+from srbdesign.design.platform import (
+    PlatformSpectrum, RequiredSpectrum, SpectrumOptions, SuitePlatformSpectrum, check_row,
+    platform_spectrum as record_platform_spectrum, spectrum_options_of, suite_platform_spectrum,
+)
 from srbdesign.design.results import Design
 from srbdesign.design.scaling import SuiteScaling, secant_periods
 from srbdesign.errors import ParameterError, require_number
@@ -78,6 +82,8 @@ class RecordResult:
     governing: Mapping = field(default_factory=dict)
     displacement_ratio: float | None = None
     inerter: InerterForce | None = None
+    #: the spectra of the transmitted acceleration (``platform_spectrum=True``), else None
+    platform_spectrum: PlatformSpectrum | None = None
 
     @property
     def governing_peak_acceleration_g(self) -> float:
@@ -90,13 +96,16 @@ class RecordResult:
         return max((c.peak_displacement_m for c in self.cases), default=self.peak_displacement_m)
 
     def to_dict(self) -> dict:
-        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
+        doc = {f.name: getattr(self, f.name) for f in fields(self)
+               if f.name not in ("inerter", "platform_spectrum")}
         doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
         doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
         doc["cases"] = [c.to_dict() for c in self.cases]
         doc["governing"] = dict(self.governing)
         if self.inerter is not None:
             doc.update(self.inerter.to_dict())
+        if self.platform_spectrum is not None:
+            doc["platform_spectrum"] = self.platform_spectrum.to_dict()
         return doc
 
 
@@ -241,6 +250,8 @@ class Verification:
     governing_case: str = NOMINAL.name
     restoring_force: Mapping | None = None
     design_checks: tuple[Mapping, ...] = ()
+    #: the suite's platform spectra and their comparison with a required spectrum (or None)
+    platform_spectrum: SuitePlatformSpectrum | None = None
 
     @property
     def headroom_g(self) -> float:
@@ -278,6 +289,8 @@ class Verification:
         }
         if self.scaling is not None:
             doc["scaling"] = self.scaling.to_dict()
+        if self.platform_spectrum is not None:
+            doc["platform_spectrum"] = self.platform_spectrum.to_dict()
         if self.adjust is not None:
             doc["adjust"] = self.adjust.to_dict()
         doc.update({"final_passed": self.final_passed, "design_source": self.design_source,
@@ -331,6 +344,8 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
                    progress: Callable[[str], None] | None = None, warnings: Sequence[str] = (),
                    residual_limit: float | None = None,
                    gear_radii: tuple[float, float, float, float] | None = None,
+                   platform_spectrum: bool | SpectrumOptions = False,
+                   required_spectrum: RequiredSpectrum | None = None,
                    **context: Any) -> Verification:
     """Verify ``design`` on ``records`` and, with ``adjust``, lower beta until it passes.
 
@@ -341,8 +356,14 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     first in the result's warnings (e.g. from sizing or reading the records); ``context`` sets
     ``design_source``, ``overridden`` and ``missing``. ``keep_histories`` keeps the responses
     ``{id: (ari, irm)}`` of the nominal case in ``responses`` (for figures).
+
+    ``platform_spectrum`` (True, or the :class:`SpectrumOptions`) adds the response spectra of
+    the transmitted acceleration of the nominal ARI-SRB and the IRM-SRB per record and per
+    suite; ``required_spectrum`` (implies them) compares the suite's with it, a design check
+    that must pass (:mod:`srbdesign.design.platform`).
     """
     check_inputs(records, design.target_g, tolerance, criterion)
+    spectra = spectrum_options_of(platform_spectrum, required_spectrum)
     if residual_limit is not None:
         require_number("--residual-limit", residual_limit, "m")
     bearing = design.model()
@@ -353,11 +374,18 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     checks = RecordChecks(cases, design.capacity_m, residual_limit, gear_radii)
     check_records_budget(records, len(cases) + 1)
     rows, responses, notes = _run_records(bearing, records, limit, keep_histories, checks,
-                                          design.pga_g, progress)
+                                          design.pga_g, progress, spectra)
     per_case = suite_cases(rows, cases, criterion, limit)
     gov = max(per_case, key=lambda c: c["suite_value_g"])
     passed = all(c["passed"] for c in per_case) and _records_pass(rows, residual_limit)
     rf, table = _design_checks(bearing, design, rows, per_case, limit, residual_limit)
+    suite_spectrum = None
+    if spectra is not None:
+        suite_spectrum = suite_platform_spectrum([r.platform_spectrum for r in rows], gov["criterion"],
+                                                 required_spectrum)
+        if required_spectrum is not None:
+            table.append(check_row(suite_spectrum))
+            passed = passed and suite_spectrum.passed
     result = Verification(
         beta=bearing.beta, passed=passed, criterion=gov["criterion"], criterion_option=criterion,
         suite_value_g=gov["suite_value_g"], target_g=design.target_g, tolerance=tolerance, limit_g=limit,
@@ -367,11 +395,13 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
         responses=responses if keep_histories else None,
         friction_bounds=design.friction_bounds, inertance_bounds=design.inertance_bounds,
         capacity_m=design.capacity_m, residual_limit_m=residual_limit, cases=tuple(per_case),
-        governing_case=gov["name"], restoring_force=rf, design_checks=tuple(table), **context,
+        governing_case=gov["name"], restoring_force=rf, design_checks=tuple(table),
+        platform_spectrum=suite_spectrum, **context,
     )
     if not adjust:
         return result
-    return _adjusted(result, bearing, records, beta_tol, cases, residual_limit, gear_radii)
+    return _adjusted(result, bearing, records, beta_tol, cases, residual_limit, gear_radii,
+                     dict(platform_spectrum=spectra or False, required_spectrum=required_spectrum))
 
 
 def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | None:
@@ -383,12 +413,16 @@ def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | No
 
 def _run_records(bearing: Bearing, records: Sequence[Record], limit_g: float, keep: bool,
                  checks: RecordChecks, pga_demand_g: float | None,
-                 progress: Callable[[str], None] | None) -> tuple[list, dict, list[str]]:
-    """Every record on the ARI-SRB and the IRM-SRB: the rows, the nominal responses
-    ``{id: (ari, irm)}`` (with ``keep``) and the records' warnings."""
+                 progress: Callable[[str], None] | None,
+                 spectra: SpectrumOptions | None = None) -> tuple[list, dict, list[str]]:
+    """Every record on the ARI-SRB and the IRM-SRB: the rows (with ``spectra``, each with its
+    platform spectrum), the nominal responses ``{id: (ari, irm)}`` (with ``keep``) and the
+    records' warnings."""
     rows, responses, notes = [], {}, []
     for rec in records:
-        row, ari, irm = run_record_pair(bearing, rec, limit_g, keep, checks)
+        row, ari, irm = run_record_pair(bearing, rec, limit_g, keep or spectra is not None, checks)
+        if spectra is not None:
+            row = replace(row, platform_spectrum=record_platform_spectrum(ari, irm, spectra))
         rows.append(row)
         if keep:
             responses[rec.name] = (ari, irm)
@@ -426,7 +460,8 @@ def _design_checks(bearing: Bearing, design: Design, rows: Sequence[RecordResult
 
 def _adjusted(result: Verification, bearing: Bearing, records: Sequence[Record], beta_tol: float,
               cases: Sequence[PropertyCase], residual_limit: float | None,
-              gear_radii: tuple[float, float, float, float] | None) -> Verification:
+              gear_radii: tuple[float, float, float, float] | None,
+              spectra: Mapping | None = None) -> Verification:
     """``result`` with the adjust step: lower beta until the suite passes, then verify the
     adjusted design once more for its other checks (capacity, residual)."""
     from srbdesign.design.overrides import with_beta
@@ -442,10 +477,10 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence[Record],
                                                f"{bearing.beta:.6g} to {adj.beta:.6g}")
     final = verify_records(final_design, records, tolerance=result.tolerance,
                            criterion=result.criterion_option, residual_limit=residual_limit,
-                           gear_radii=gear_radii)
+                           gear_radii=gear_radii, **(spectra or {}))
     more = () if final.passed else (
         f"--adjust: beta {adj.beta:.4g} meets the acceleration limit in every case, but the adjusted "
-        "design fails another check (capacity or residual): see its design checks",)
+        "design fails another check (capacity, residual or platform spectrum): see its design checks",)
     return replace(result, adjust=adj, final_passed=final.passed, design=final_design,
                    warnings=result.warnings + more)
 

@@ -3,7 +3,9 @@
 CSV (comma, tab or whitespace separated; ``#`` lines are comments)::
 
     # damping: 0.05            optional, default 0.05 (5 % of critical)
-    period_s, sa_g             optional header: any names, the first column is T, the second Sa
+    period_s, sa_g             optional header: any names, the first column is T, the second Sa;
+                               a first name with "freq" or "hz" (frequency_hz, f [Hz]) makes the
+                               first column a frequency [Hz] (increasing), read as T = 1 / f
     0.1, 0.85
     ...
 
@@ -76,7 +78,7 @@ def _check_points(path: Path, points: list[tuple[int | None, float, float]]) -> 
 def _read_csv(path: Path, text: str) -> TargetPoints:
     damping = DEFAULT_DAMPING
     points: list[tuple[int | None, float, float]] = []
-    header_seen = False
+    header_seen = frequency = False
     for n, line in enumerate(split_lines(text), start=1):
         m = _DAMPING_COMMENT.match(line)
         if m:
@@ -90,11 +92,20 @@ def _read_csv(path: Path, text: str) -> TargetPoints:
         except ValueError:
             if not points and not header_seen:
                 header_seen = True
+                frequency = bool(fields) and re.search(r"freq|hz", fields[0], re.IGNORECASE) is not None
                 continue
             raise RecordFormatError(path, f"{line.strip()!r}: expected two numbers, period [s] and Sa [g]", n) from None
         if len(values) != 2:
             raise RecordFormatError(path, f"{len(values)} fields, expected two: period [s] and Sa [g]", n)
         points.append((n, values[0], values[1]))
+    if frequency:
+        for (_, f0, _), (line, f1, _) in zip(points, points[1:]):
+            if not f1 > f0:
+                raise RecordFormatError(path, f"frequency {f1:g} Hz after {f0:g} Hz: expected increasing frequencies", line)
+        bad = [(line, f) for line, f, _ in points if not (f > 0 and math.isfinite(f))]
+        if bad:
+            raise RecordFormatError(path, f"frequency {bad[0][1]!r}: expected a positive frequency [Hz]", bad[0][0])
+        points = [(line, 1.0 / f, sa) for line, f, sa in reversed(points)]
     _check_points(path, points)
     return TargetPoints(name=path.stem, periods_s=tuple(p[1] for p in points),
                         sa_g=tuple(p[2] for p in points), damping=damping, source=str(path))

@@ -47,6 +47,11 @@ def figure_specs(p: dict) -> list[tuple]:
              "peak_resultant_acceleration_g" if doc.get("bidirectional") else "peak_acceleration_g")
         from srbdesign.report import pair_figures
 
+        if "platform_spectrum" in doc:
+            records = [(r["id"], r["platform_spectrum"]) for r in doc["records"]]
+            emit("platform_spectrum", platform_spectrum_figure, doc["platform_spectrum"], records,
+                 f"{study}: platform spectra of {p['name']} ({len(records)} records, damping "
+                 f"{100 * doc['platform_spectrum']['damping']:g} %)")
         for pid, check in plot.get("pairs", {}).items():
             where = f"{study}: {pid} at {check.ari.angle_deg:g} deg"
             emit(f"orbits_{pid}", pair_figures.plot_pair_orbits, f"{where}, orbits", check,
@@ -75,12 +80,22 @@ def figure_specs(p: dict) -> list[tuple]:
     return specs
 
 
+def platform_spectrum_figure(out: Path, suite: dict, records: list, title: str) -> Path:
+    """The suite's platform-spectrum figure of a verify job."""
+    from srbdesign.report.platform_figures import plot_suite_platform_spectrum
+
+    return plot_suite_platform_spectrum(suite, records, out, fmt_title=title)
+
+
 def draw_figure(out: str, spec: tuple) -> str:
     """Draw one figure spec into the output folder ``out``; return its relative path."""
     from srbdesign.report import figures as plots
     from srbdesign.report import pair_figures
 
     rel, fn, args, kw = spec
+    if fn == platform_spectrum_figure.__name__:
+        platform_spectrum_figure(Path(out) / rel, *args, **kw)
+        return rel
     module = pair_figures if hasattr(pair_figures, fn) and not hasattr(plots, fn) else plots
     getattr(module, fn)(Path(out) / rel, *args, **kw)
     return rel

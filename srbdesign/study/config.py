@@ -34,6 +34,7 @@ from srbdesign.options import (
 )
 from srbdesign.study.collector import Collector, check_value, dry_bearing
 from srbdesign.study.motion_keys import MOTION_KEYS, prepare_job_records
+from srbdesign.study.spectrum_keys import SPECTRUM_KEYS, prepare_job_spectrum
 from srbdesign.study.records import RecordResolver, check_pair_keys, is_pair_job
 from srbdesign.study.sweep_config import HARMONIC_KEYS, check_sweep
 
@@ -65,7 +66,7 @@ VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list
                **_checks("beta_tol"), "record_figures": boolean, "floor": None, **CHECK_OPTION_KEYS,
                **_checks("residual_limit"), "gear_radii": gear_radii, "bidirectional": boolean,
                **_checks("angle", "angles"), "y": OPTIONS["bearing_y"].check,
-               **MOTION_KEYS}
+               **MOTION_KEYS, **SPECTRUM_KEYS}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
@@ -96,6 +97,7 @@ class Job:
     sweep: dict | None = None                         # sweep: the normalised sweep definition
     invalid: set = field(default_factory=set)         # keys given with a value that failed its check
     scaling: Any = None                               # verify: the target-spectrum SuiteScaling
+    spectra: Any = None                               # verify: (SpectrumOptions, RequiredSpectrum) or None
 
 
 @dataclass
@@ -324,6 +326,7 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
             if not job.records:
                 col.bad(where["records"], o["records"], "at least one available record")
     prepare_job_records(col, job, where, resolver.base, check_value)
+    prepare_job_spectrum(col, job, where, resolver.base)
     if "design" in o:
         ref = o["design"]
         if size_jobs is not None and ref in size_jobs:

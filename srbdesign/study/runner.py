@@ -180,7 +180,8 @@ def _run_verify(payload: dict) -> dict:
         beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
         warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
         missing=tuple(payload["missing"]), residual_limit=o.get("residual_limit"),
-        gear_radii=o.get("gear_radii"), scaling=payload["scaling"])
+        gear_radii=o.get("gear_radii"), scaling=payload["scaling"],
+        **_spectrum_arguments(payload.get("spectra")))
     verify_doc = result.to_dict()
     for row in verify_doc["records"]:
         if row.get("path"):
@@ -195,6 +196,14 @@ def _run_verify(payload: dict) -> dict:
     return {"doc": verify_doc, "plot": {"loops": loops}}
 
 
+def _spectrum_arguments(spectra) -> dict:
+    """The platform-spectrum keyword arguments of ``verify_records`` from a job's ``spectra``."""
+    if spectra is None:
+        return {}
+    options, required = spectra
+    return {"platform_spectrum": options or False, "required_spectrum": required}
+
+
 def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
     """A verify job on record pairs (issue 12): the pass rule on the resultant."""
     from srbdesign.design.bidirectional import orientations_deg, verify_pairs
@@ -207,7 +216,8 @@ def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
         tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default),
         keep_histories=payload["record_figures"], warnings=notes,
-        design_source=payload["design_source"], overridden=tuple(overridden), scaling=payload["scaling"])
+        design_source=payload["design_source"], overridden=tuple(overridden), scaling=payload["scaling"],
+        **_spectrum_arguments(payload.get("spectra")))
     doc = result.to_dict()
     for row in doc["records"]:
         for layer in row["layers"].values():
@@ -258,7 +268,7 @@ def _job_tasks(cfg: Config, job: Job) -> list:
                "base": str(cfg.directory)}
     if job.kind == "verify":
         payload.update(design=job.design, design_source=job.design_source, records=job.records,
-                       missing=job.missing, scaling=job.scaling,
+                       missing=job.missing, scaling=job.scaling, spectra=job.spectra,
                        record_figures=job.options.get("record_figures", len(job.records) <= 8))
     if job.kind == "analyze":
         payload["record"] = job.records[0] if job.records else None
@@ -471,6 +481,12 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
             _csv(p, f"srbdesign run, job {jr.name}: pseudo-acceleration spectra [g], damping "
                  f"{jr.plot['spectra_damping']:g}", ["period_s"] + names, rows)
             files.append(f"tables/{p.name}")
+    if jr.kind == "verify" and "platform_spectrum" in d:
+        from srbdesign.design.platform import csv_rows
+
+        p = t / f"{jr.name}_platform_spectrum.csv"
+        _csv(p, f"srbdesign run, job {jr.name}: platform spectra [g], one row per period", *csv_rows(d))
+        files.append(f"tables/{p.name}")
     return files
 
 

@@ -1,0 +1,57 @@
+"""The platform-spectrum options shared by ``verify`` and ``analyze record`` (declared once),
+turned into :class:`~srbdesign.design.platform.SpectrumOptions` and a required spectrum."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from srbdesign.errors import InputError
+
+PlatformSpectrumOpt = Annotated[bool, typer.Option(
+    "--platform-spectrum", help="Response spectra (PSA, SA) of the transmitted acceleration x_u'' + x_g'': what equipment on the isolated platform feels.")]
+DampingOpt = Annotated[Optional[float], typer.Option(
+    "--damping", help="Platform spectrum: damping ratio of critical [-] (default 0.05).", show_default=False)]
+TMinOpt = Annotated[Optional[float], typer.Option(
+    "--t-min", help="Platform spectrum: shortest period [s] (default 0.01).", show_default=False)]
+TMaxOpt = Annotated[Optional[float], typer.Option(
+    "--t-max", help="Platform spectrum: longest period [s] (default 5).", show_default=False)]
+NPeriodsOpt = Annotated[Optional[int], typer.Option(
+    "--n-periods", help="Platform spectrum: number of periods, log-spaced (default 100).", show_default=False)]
+RequiredSpectrumOpt = Annotated[Optional[Path], typer.Option(
+    "--required-spectrum", help="Required (qualification) spectrum to compare with: CSV/YAML as --target-spectrum (period [s], or frequency [Hz] by a header such as 'frequency_hz', and SA [g]).")]
+Ac156Opt = Annotated[Optional[str], typer.Option(
+    "--ac156", metavar="S_DS,Z/H", help="Required spectrum: the ICC-ES AC156 horizontal RRS for S_DS [g] and the height ratio z/h [-] of the floor in the building, e.g. 1.0,0.5.")]
+SpectrumCsvOpt = Annotated[Optional[Path], typer.Option(
+    "--spectrum-csv", help="Write the platform spectra (suite mean and max, required spectrum, ratio, each record's SA) as CSV.")]
+
+
+def spectrum_options(platform: bool, damping, t_min, t_max, n_periods, required_path=None, ac156=None,
+                     spectrum_csv=None):
+    """(SpectrumOptions or None, RequiredSpectrum or None). An option of the spectra given
+    without ``--platform-spectrum`` (or a required spectrum, which implies it) is refused."""
+    from srbdesign.design.platform import SpectrumOptions, parse_ac156, required_from_file
+
+    if required_path is not None and ac156 is not None:
+        raise InputError("--required-spectrum and --ac156 exclude each other: choose one")
+    required = (required_from_file(required_path) if required_path is not None
+                else parse_ac156(ac156) if ac156 is not None else None)
+    given = {"--damping": damping, "--t-min": t_min, "--t-max": t_max, "--n-periods": n_periods,
+             "--spectrum-csv": spectrum_csv}
+    if not platform and required is None:
+        unused = [k for k, v in given.items() if v is not None]
+        if unused:
+            raise InputError(f"{', '.join(unused)}: options of the platform spectrum; add --platform-spectrum")
+        return None, None
+    defaults = SpectrumOptions()
+    options = SpectrumOptions(
+        damping=defaults.damping if damping is None else damping,
+        t_min=defaults.t_min if t_min is None else t_min,
+        t_max=defaults.t_max if t_max is None else t_max,
+        n_periods=defaults.n_periods if n_periods is None else n_periods)
+    from srbdesign.budgets import check_samples
+
+    check_samples(options.n_periods, f"--n-periods {options.n_periods}", arrays=8)
+    return options, required
