@@ -230,3 +230,29 @@ def test_pairs_per_layer_and_rotd100(design, pulse):
     assert doc["platform_spectrum"]["max_ari_sa_g"] == pytest.approx((sa / G).tolist(), rel=0)
     assert doc["design_checks"][0]["check"] == "platform spectrum"
     assert "platform_spectrum" in doc["records"][0]["layers"]["y"]
+
+
+def test_batch_verify_job_writes_the_platform_table_figures_and_report(tmp_path):
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text(f"""name: c
+jobs:
+  - name: v
+    kind: verify
+    records: [{PULSE}]
+    beta: 0.2
+    target: 0.1
+    platform_spectrum: {{n_periods: 6}}
+    ac156: '1.0,0.5'
+""")
+    res = runner.invoke(app, ["run", str(cfg), "--out", str(tmp_path / "out"), "--jobs", "1"])
+    assert res.exit_code in (0, 1), res.output
+    out = tmp_path / "out"
+    doc = json.loads((out / "jobs" / "v.json").read_text())
+    block = doc["platform_spectrum"]
+    assert len(block["periods_s"]) == 6 and "spectrum_ratio_max" in block
+    table = (out / "tables" / "v_platform_spectrum.csv").read_text().splitlines()
+    assert table[1].startswith("period_s,frequency_hz") and len(table) == 8
+    assert (out / "figures" / "v" / "platform_spectrum.png").is_file()
+    assert (out / "figures" / "v" / "platform_spectrum_pulse.png").is_file()
+    report = (out / "report.md").read_text()
+    assert "Platform spectra" in report and "figures/v/platform_spectrum.png" in report

@@ -52,6 +52,10 @@ def figure_specs(p: dict) -> list[tuple]:
             emit("platform_spectrum", platform_spectrum_figure, doc["platform_spectrum"], records,
                  f"{study}: platform spectra of {p['name']} ({len(records)} records, damping "
                  f"{100 * doc['platform_spectrum']['damping']:g} %)")
+            if plot.get("loops") or plot.get("pairs"):  # the job's record figures are on
+                for rid, spectrum in records:
+                    emit(f"platform_spectrum_{rid}", record_platform_spectrum_figure, rid, spectrum,
+                         doc["platform_spectrum"])
         for pid, check in plot.get("pairs", {}).items():
             where = f"{study}: {pid} at {check.ari.angle_deg:g} deg"
             emit(f"orbits_{pid}", pair_figures.plot_pair_orbits, f"{where}, orbits", check,
@@ -87,14 +91,22 @@ def platform_spectrum_figure(out: Path, suite: dict, records: list, title: str) 
     return plot_suite_platform_spectrum(suite, records, out, fmt_title=title)
 
 
+def record_platform_spectrum_figure(out: Path, name: str, spectrum: dict, suite: dict) -> Path:
+    """One record's platform-spectrum figure of a verify job."""
+    from srbdesign.report.platform_figures import plot_record_platform_spectrum
+
+    return plot_record_platform_spectrum(name, spectrum, suite, out)
+
+
 def draw_figure(out: str, spec: tuple) -> str:
     """Draw one figure spec into the output folder ``out``; return its relative path."""
     from srbdesign.report import figures as plots
     from srbdesign.report import pair_figures
 
     rel, fn, args, kw = spec
-    if fn == platform_spectrum_figure.__name__:
-        platform_spectrum_figure(Path(out) / rel, *args, **kw)
+    own = {f.__name__: f for f in (platform_spectrum_figure, record_platform_spectrum_figure)}
+    if fn in own:
+        own[fn](Path(out) / rel, *args, **kw)
         return rel
     module = pair_figures if hasattr(pair_figures, fn) and not hasattr(plots, fn) else plots
     getattr(module, fn)(Path(out) / rel, *args, **kw)

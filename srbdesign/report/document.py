@@ -139,6 +139,30 @@ def size_blocks(jr) -> list[Block]:
     return out
 
 
+def _platform_blocks(jr) -> list[Block]:
+    """The platform spectra of a verify job (docs/platform-spectrum.md): the comparison with the
+    required spectrum, the suite figure, then each record's."""
+    ps = jr.doc.get("platform_spectrum")
+    if ps is None:
+        return []
+    out: list[Block] = [("h", 3, "Platform spectra (what equipment on the platform feels)")]
+    what = ps.get("combination", "one per record")
+    text = (f"Response spectra of the transmitted acceleration x_u'' + x_g'', damping {ps['damping']:g} "
+            f"({what}): ARI-SRB SA peaks at {max(ps['max_ari_sa_g']):.3f} g (suite max), IRM-SRB at "
+            f"{max(ps['max_irm_sa_g']):.3f} g.")
+    if "required_spectrum" in ps:
+        ratio = ps["spectrum_ratio_max"]
+        text += (f" Against {ps['required_spectrum']['description']}: {ps['demand']} / required at most "
+                 + ("- (no overlap)" if ratio is None else
+                    f"{ratio:.3f} at {ps['frequency_of_ratio_max_hz']:.3g} Hz")
+                 + f": {'passes' if ps['passed'] else 'FAILS'}.")
+    out.append(("p", text))
+    out += [("fig", f, "platform spectra of the suite") for f in _figs(jr.files, "platform_spectrum.")]
+    out += [("fig", f, Path(f).stem.replace("platform_spectrum_", "") + ": platform spectra")
+            for f in _figs(jr.files, "platform_spectrum_")]
+    return out
+
+
 def verify_blocks(jr) -> list[Block]:
     d = jr.doc
     verdict = "PASSES" if d["passed"] else "FAILS"
@@ -176,6 +200,7 @@ def verify_blocks(jr) -> list[Block]:
     for prefix, what in (("orbits_", "orbits"), ("resultant_", "resultant histories")):
         out += [("fig", f, Path(f).stem.replace(prefix, "") + f": {what} at the worst orientation")
                 for f in _figs(jr.files, prefix)]
+    out += _platform_blocks(jr)
     out += [("h", 3, "Warnings")] + _warnings(d)
     return out
 
