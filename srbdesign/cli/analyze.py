@@ -12,7 +12,9 @@ from srbdesign.cli.common import (
     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
     RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
 )
-from srbdesign.cli.platform_options import DampingOpt, NPeriodsOpt, PlatformSpectrumOpt, TMaxOpt, TMinOpt
+from srbdesign.cli.platform_options import (
+    DampingOpt, NPeriodsOpt, PlatformSpectrumOpt, SubdivideOpt, TMaxOpt, TMinOpt,
+)
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
@@ -135,6 +137,7 @@ def record(
     history: HistoryOpt = None,
     platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
     t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
+    subdivide: SubdivideOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB.
@@ -143,7 +146,7 @@ def record(
     from srbdesign.cli.platform_options import spectrum_options
     from srbdesign.io.lookup import resolve_record
 
-    spectra, _ = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods)
+    spectra, _ = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods, subdivide=subdivide)
     _check_history(history)
     rec = resolve_record(spec, records_dir, scale_pga=scale_pga)
     print_warnings(rec.warnings)

@@ -24,12 +24,14 @@ RequiredSpectrumOpt = Annotated[Optional[Path], typer.Option(
     "--required-spectrum", help="Required (qualification) spectrum to compare with: CSV/YAML as --target-spectrum (period [s], or frequency [Hz] by a header such as 'frequency_hz', and SA [g]).")]
 Ac156Opt = Annotated[Optional[str], typer.Option(
     "--ac156", metavar="S_DS,Z/H", help="Required spectrum: the ICC-ES AC156 horizontal RRS for S_DS [g] and the height ratio z/h [-] of the floor in the building, e.g. 1.0,0.5.")]
+SubdivideOpt = Annotated[Optional[int], typer.Option(
+    "--subdivide", help="Platform spectrum: take the peaks also at M equal parts of every interval between rows (the same piecewise-linear input; M times the work; default 1: at the rows, as records spectrum).", show_default=False)]
 SpectrumCsvOpt = Annotated[Optional[Path], typer.Option(
     "--spectrum-csv", help="Write the platform spectra (suite mean and max, required spectrum, ratio, each record's SA) as CSV.")]
 
 
 def spectrum_options(platform: bool, damping, t_min, t_max, n_periods, required_path=None, ac156=None,
-                     spectrum_csv=None):
+                     spectrum_csv=None, subdivide=None):
     """(SpectrumOptions or None, RequiredSpectrum or None). An option of the spectra given
     without ``--platform-spectrum`` (or a required spectrum, which implies it) is refused."""
     from srbdesign.design.platform import SpectrumOptions, parse_ac156, required_from_file
@@ -39,7 +41,7 @@ def spectrum_options(platform: bool, damping, t_min, t_max, n_periods, required_
     required = (required_from_file(required_path) if required_path is not None
                 else parse_ac156(ac156) if ac156 is not None else None)
     given = {"--damping": damping, "--t-min": t_min, "--t-max": t_max, "--n-periods": n_periods,
-             "--spectrum-csv": spectrum_csv}
+             "--spectrum-csv": spectrum_csv, "--subdivide": subdivide}
     if not platform and required is None:
         unused = [k for k, v in given.items() if v is not None]
         if unused:
@@ -50,7 +52,8 @@ def spectrum_options(platform: bool, damping, t_min, t_max, n_periods, required_
         damping=defaults.damping if damping is None else damping,
         t_min=defaults.t_min if t_min is None else t_min,
         t_max=defaults.t_max if t_max is None else t_max,
-        n_periods=defaults.n_periods if n_periods is None else n_periods)
+        n_periods=defaults.n_periods if n_periods is None else n_periods,
+        subdivide=defaults.subdivide if subdivide is None else subdivide)
     from srbdesign.budgets import check_samples
 
     check_samples(options.n_periods, f"--n-periods {options.n_periods}", arrays=8)

@@ -34,7 +34,7 @@ from srbdesign.cli.motions import (
 )
 from srbdesign.cli.platform_options import (
     Ac156Opt, DampingOpt, NPeriodsOpt, PlatformSpectrumOpt, RequiredSpectrumOpt, SpectrumCsvOpt,
-    TMaxOpt, TMinOpt, spectrum_options,
+    SubdivideOpt, TMaxOpt, TMinOpt, spectrum_options,
 )
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output
@@ -87,7 +87,7 @@ def verify_command(
     platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
     t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
     required_spectrum: RequiredSpectrumOpt = None, ac156: Ac156Opt = None,
-    spectrum_csv: SpectrumCsvOpt = None,
+    spectrum_csv: SpectrumCsvOpt = None, subdivide: SubdivideOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
@@ -96,7 +96,7 @@ def verify_command(
     if not specs:
         raise InputError("--records: no record given (e.g. --records FF-7 NF-34, or far-field)")
     spectra, required = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods,
-                                         required_spectrum, ac156, spectrum_csv)
+                                         required_spectrum, ac156, spectrum_csv, subdivide)
     for path, kind in ((out, "design"), (csv_path, None), (spectrum_csv, None)):
         if path is not None:
             guard_output(path, force=force, kind=kind)

@@ -47,7 +47,7 @@
 #define SRB_EXPORT
 #endif
 
-#define SRB_SPECTRUM_ABI 2
+#define SRB_SPECTRUM_ABI 3
 
 SRB_EXPORT int64_t srb_spectrum_abi(void) { return SRB_SPECTRUM_ABI; }
 
@@ -100,14 +100,14 @@ static void advance(int64_t np, double a0, double a1, const double *restrict k,
 /*
  * t[n] (non-decreasing), a[n]: the rows; w[np] > 0 circular frequencies [rad/s]; zeta in [0, 1);
  * h_main [s]: the length most intervals have (a record's dt), h_tol [s]: intervals this close
- * in length share coefficients (one set kept for h_main, one for the last other length). Out:
- * sd[np] = max |u| [m], sa[np] = max |u'' + a| [m/s^2]. work: 20 np doubles. Returns 0, or 1
- * on a decreasing time.
+ * in length share coefficients (one set kept for h_main, one for the last other length);
+ * m >= 1: each interval is taken in m equal parts (the input linear on each: the same input,
+ * the peaks sampled m times as densely). Out: sd[np] = max |u| [m], sa[np] = max |u'' + a|
+ * [m/s^2]. work: 20 np doubles. Returns 0, or 1 on a decreasing time.
  */
 SRB_EXPORT int srb_history_spectrum(const double *t, const double *a, int64_t n, const double *w,
-                                    int64_t np, double zeta, double h_main, double h_tol, double *sd,
-                                    double *sa,
-                                    double *work)
+                                    int64_t np, double zeta, double h_main, double h_tol, int64_t m,
+                                    double *sd, double *sa, double *work)
 {
     double *k_main = work, *k_other = work + 8 * np, *u = work + 16 * np, *v = work + 17 * np;
     double *c = work + 18 * np, *d = work + 19 * np; /* 2 zeta w, w^2 */
@@ -118,7 +118,7 @@ SRB_EXPORT int srb_history_spectrum(const double *t, const double *a, int64_t n,
         c[j] = 2.0 * zeta * w[j];
         d[j] = w[j] * w[j];
         if (h_main > 0.0)
-            coefficients(w[j], zeta, h_main, k_main + j, np);
+            coefficients(w[j], zeta, h_main / (double)m, k_main + j, np);
     }
     for (i = 0; i + 1 < n; i++) {
         double h = t[i + 1] - t[i], a0 = a[i], a1 = a[i + 1];
@@ -130,12 +130,14 @@ SRB_EXPORT int srb_history_spectrum(const double *t, const double *a, int64_t n,
         if (!(h_main > 0.0 && fabs(h - h_main) <= h_tol)) {
             if (!(fabs(h - h_other) <= h_tol)) {
                 for (j = 0; j < np; j++)
-                    coefficients(w[j], zeta, h, k_other + j, np);
+                    coefficients(w[j], zeta, h / (double)m, k_other + j, np);
                 h_other = h;
             }
             k = k_other;
         }
-        advance(np, a0, a1, k, c, d, u, v, sd, sa);
+        for (int64_t sub = 0; sub < m; sub++) /* m equal parts of the interval, a linear on each */
+            advance(np, a0 + (a1 - a0) * ((double)sub / (double)m),
+                    sub + 1 == m ? a1 : a0 + (a1 - a0) * ((double)(sub + 1) / (double)m), k, c, d, u, v, sd, sa);
     }
     return 0;
 }
@@ -174,7 +176,7 @@ static void advance_pair(int64_t np, double a0, double a1, double b0, double b1,
  */
 SRB_EXPORT int srb_history_rotd100(const double *t, const double *a, const double *b, int64_t n,
                                    const double *w, int64_t np, double zeta, double h_main,
-                                   double h_tol, double *sd2, double *sa2, double *work)
+                                   double h_tol, int64_t m, double *sd2, double *sa2, double *work)
 {
     double *k_main = work, *k_other = work + 8 * np, *u = work + 16 * np, *v = work + 17 * np;
     double *p = work + 18 * np, *q = work + 19 * np, *c = work + 20 * np, *d = work + 21 * np;
@@ -185,7 +187,7 @@ SRB_EXPORT int srb_history_rotd100(const double *t, const double *a, const doubl
         c[j] = 2.0 * zeta * w[j];
         d[j] = w[j] * w[j];
         if (h_main > 0.0)
-            coefficients(w[j], zeta, h_main, k_main + j, np);
+            coefficients(w[j], zeta, h_main / (double)m, k_main + j, np);
     }
     for (i = 0; i + 1 < n; i++) {
         double h = t[i + 1] - t[i];
@@ -197,12 +199,18 @@ SRB_EXPORT int srb_history_rotd100(const double *t, const double *a, const doubl
         if (!(h_main > 0.0 && fabs(h - h_main) <= h_tol)) {
             if (!(fabs(h - h_other) <= h_tol)) {
                 for (j = 0; j < np; j++)
-                    coefficients(w[j], zeta, h, k_other + j, np);
+                    coefficients(w[j], zeta, h / (double)m, k_other + j, np);
                 h_other = h;
             }
             k = k_other;
         }
-        advance_pair(np, a[i], a[i + 1], b[i], b[i + 1], k, c, d, u, v, p, q, sd2, sa2);
+        for (int64_t sub = 0; sub < m; sub++) {
+            double fs = (double)sub / (double)m, fe = (double)(sub + 1) / (double)m;
+            int last = sub + 1 == m;
+            advance_pair(np, a[i] + (a[i + 1] - a[i]) * fs, last ? a[i + 1] : a[i] + (a[i + 1] - a[i]) * fe,
+                         b[i] + (b[i + 1] - b[i]) * fs, last ? b[i + 1] : b[i] + (b[i + 1] - b[i]) * fe,
+                         k, c, d, u, v, p, q, sd2, sa2);
+        }
     }
     return 0;
 }

@@ -38,7 +38,7 @@ from srbdesign.core.spectrum import Spectrum, default_periods
 from srbdesign.errors import ParameterError
 
 #: ``SRB_SPECTRUM_ABI`` of _cspectrum.c that this module calls
-_ABI = 2
+_ABI = 3
 _c_filter = None  # srb_history_spectrum once loaded
 _c_rotd100 = None  # srb_history_rotd100
 
@@ -65,10 +65,10 @@ def _load() -> str | None:
         return f"{spec.origin} is a stale build (ABI {int(abi())}, need {_ABI}): rebuild with `pip install -e .`"
     p = ctypes.c_void_p
     fn.argtypes = [p, p, ctypes.c_int64, p, ctypes.c_int64, ctypes.c_double, ctypes.c_double,
-                   ctypes.c_double, p, p, p]
+                   ctypes.c_double, ctypes.c_int64, p, p, p]
     fn.restype = fr.restype = ctypes.c_int
     fr.argtypes = [p, p, p, ctypes.c_int64, p, ctypes.c_int64, ctypes.c_double, ctypes.c_double,
-                   ctypes.c_double, p, p, p]
+                   ctypes.c_double, ctypes.c_int64, p, p, p]
     _c_filter, _c_rotd100 = fn, fr
     return None
 
@@ -109,14 +109,20 @@ def step_coefficients(omega: np.ndarray, zeta: float, h: float) -> np.ndarray:
     return k
 
 
-def _numpy_filter(t, a, omega, zeta, h_main, h_tol):
+def _parts(a0, a1, m):
+    """The input at the ends of the m equal parts of an interval (as _cspectrum.c)."""
+    for sub in range(m):
+        yield a0 + (a1 - a0) * (sub / m), a1 if sub + 1 == m else a0 + (a1 - a0) * ((sub + 1) / m)
+
+
+def _numpy_filter(t, a, omega, zeta, h_main, h_tol, m=1):
     """The steps of ``srb_history_spectrum`` in numpy: (sd, sa) over the rows."""
     u = np.zeros(omega.size)
     v = np.zeros(omega.size)
     sd = np.zeros(omega.size)
     sa = np.zeros(omega.size)
     c, d = 2.0 * zeta * omega, omega * omega
-    k_main = step_coefficients(omega, zeta, h_main).T.copy() if h_main > 0 else None
+    k_main = step_coefficients(omega, zeta, h_main / m).T.copy() if h_main > 0 else None
     k_other, h_other = None, -1.0
     for i in range(t.size - 1):
         h = t[i + 1] - t[i]
@@ -126,23 +132,23 @@ def _numpy_filter(t, a, omega, zeta, h_main, h_tol):
             k = k_main
         else:
             if not abs(h - h_other) <= h_tol:
-                k_other, h_other = step_coefficients(omega, zeta, h).T.copy(), h
+                k_other, h_other = step_coefficients(omega, zeta, h / m).T.copy(), h
             k = k_other
-        a0, a1 = a[i], a[i + 1]
-        un = k[0] * u + k[1] * v + k[2] * a0 + k[3] * a1
-        v = k[4] * u + k[5] * v + k[6] * a0 + k[7] * a1
-        u = un
-        np.maximum(sd, np.abs(u), out=sd)
-        np.maximum(sa, np.abs(c * v + d * u), out=sa)
+        for a0, a1 in _parts(float(a[i]), float(a[i + 1]), m):
+            un = k[0] * u + k[1] * v + k[2] * a0 + k[3] * a1
+            v = k[4] * u + k[5] * v + k[6] * a0 + k[7] * a1
+            u = un
+            np.maximum(sd, np.abs(u), out=sd)
+            np.maximum(sa, np.abs(c * v + d * u), out=sa)
     return sd, sa
 
 
-def _numpy_rotd100(t, a, b, omega, zeta, h_main, h_tol):
+def _numpy_rotd100(t, a, b, omega, zeta, h_main, h_tol, m=1):
     """The steps of ``srb_history_rotd100`` in numpy: (max u1^2 + u2^2, max |u'' + a|^2)."""
     u, v, p, q = (np.zeros(omega.size) for _ in range(4))
     sd2, sa2 = np.zeros(omega.size), np.zeros(omega.size)
     c, d = 2.0 * zeta * omega, omega * omega
-    k_main = step_coefficients(omega, zeta, h_main).T.copy() if h_main > 0 else None
+    k_main = step_coefficients(omega, zeta, h_main / m).T.copy() if h_main > 0 else None
     k_other, h_other = None, -1.0
     for i in range(t.size - 1):
         h = t[i + 1] - t[i]
@@ -152,18 +158,19 @@ def _numpy_rotd100(t, a, b, omega, zeta, h_main, h_tol):
             k = k_main
         else:
             if not abs(h - h_other) <= h_tol:
-                k_other, h_other = step_coefficients(omega, zeta, h).T.copy(), h
+                k_other, h_other = step_coefficients(omega, zeta, h / m).T.copy(), h
             k = k_other
-        a0, a1, b0, b1 = a[i], a[i + 1], b[i], b[i + 1]
-        un = k[0] * u + k[1] * v + k[2] * a0 + k[3] * a1
-        v = k[4] * u + k[5] * v + k[6] * a0 + k[7] * a1
-        u = un
-        pn = k[0] * p + k[1] * q + k[2] * b0 + k[3] * b1
-        q = k[4] * p + k[5] * q + k[6] * b0 + k[7] * b1
-        p = pn
-        e1, e2 = c * v + d * u, c * q + d * p
-        np.maximum(sd2, u * u + p * p, out=sd2)
-        np.maximum(sa2, e1 * e1 + e2 * e2, out=sa2)
+        for (a0, a1), (b0, b1) in zip(_parts(float(a[i]), float(a[i + 1]), m),
+                                      _parts(float(b[i]), float(b[i + 1]), m)):
+            un = k[0] * u + k[1] * v + k[2] * a0 + k[3] * a1
+            v = k[4] * u + k[5] * v + k[6] * a0 + k[7] * a1
+            u = un
+            pn = k[0] * p + k[1] * q + k[2] * b0 + k[3] * b1
+            q = k[4] * p + k[5] * q + k[6] * b0 + k[7] * b1
+            p = pn
+            e1, e2 = c * v + d * u, c * q + d * p
+            np.maximum(sd2, u * u + p * p, out=sd2)
+            np.maximum(sa2, e1 * e1 + e2 * e2, out=sa2)
     return sd2, sa2
 
 
@@ -209,12 +216,21 @@ def _repeated(t: np.ndarray, times: np.ndarray) -> np.ndarray:
     return (np.searchsorted(t, times, side="right") - np.searchsorted(t, times, side="left")) > 1
 
 
-def history_rotd100(t1, a1, t2, a2, periods: np.ndarray, damping: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
+def _subdivide(subdivide) -> int:
+    if isinstance(subdivide, bool) or not isinstance(subdivide, int) or not 1 <= subdivide <= 1000:
+        raise ParameterError("subdivide", subdivide, "an integer from 1 to 1000 (parts of every interval)")
+    return subdivide
+
+
+def history_rotd100(t1, a1, t2, a2, periods: np.ndarray, damping: float = 0.05,
+                    subdivide: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """RotD100 (PSA, SA) [m/s^2] of two orthogonal components given as rows of their own
     (the two layers of a pair): PSA = w^2 max_t |(u1, u2)|, SA = max_t |(u1'' + a1, u2'' + a2)|
     over the common rows (:func:`common_rows`), the maximum over every horizontal direction
     (the oscillator is linear: the input turned by theta gives ``e_theta . (u1, u2)``; its peak
-    over theta is the vector's length, Cauchy-Schwarz). periods [s] > 0; damping [-]."""
+    over theta is the vector's length, Cauchy-Schwarz). periods [s] > 0; damping [-];
+    subdivide as for :func:`history_spectrum`."""
+    m = _subdivide(subdivide)
     t, a, b = common_rows(t1, a1, t2, a2)
     if not (isinstance(damping, (int, float)) and 0.0 <= damping < 1.0):
         raise ParameterError("damping", damping, "a ratio of critical damping in [0, 1)")
@@ -228,9 +244,9 @@ def history_rotd100(t1, a1, t2, a2, periods: np.ndarray, damping: float = 0.05) 
         sd2, sa2 = np.empty(omega.size), np.empty(omega.size)
         work = np.empty(22 * omega.size)
         _c_rotd100(t.ctypes.data, a.ctypes.data, b.ctypes.data, t.size, omega.ctypes.data, omega.size,
-                   float(damping), h_main, h_tol, sd2.ctypes.data, sa2.ctypes.data, work.ctypes.data)
+                   float(damping), h_main, h_tol, m, sd2.ctypes.data, sa2.ctypes.data, work.ctypes.data)
     else:
-        sd2, sa2 = _numpy_rotd100(t, a, b, omega, float(damping), h_main, h_tol)
+        sd2, sa2 = _numpy_rotd100(t, a, b, omega, float(damping), h_main, h_tol, m)
     return omega**2 * np.sqrt(sd2), np.sqrt(sa2)
 
 
@@ -257,15 +273,20 @@ def main_step(t: np.ndarray) -> float:
 
 
 def history_spectrum(t: np.ndarray, a: np.ndarray, periods: np.ndarray | None = None,
-                     damping: float = 0.05) -> Spectrum:
+                     damping: float = 0.05, subdivide: int = 1) -> Spectrum:
     """Response spectrum of the history ``a`` [m/s^2] at rows ``t`` [s] (non-decreasing; a
     repeated time is a jump, its two rows the left and the right limit).
 
     periods [s] >= 0 (default :func:`default_periods`; at T = 0 PSA = SA = max |a|);
     damping [-] in [0, 1). Returns a :class:`~srbdesign.core.spectrum.Spectrum`: SD = max |u|,
     PSA = omega^2 SD, SA = max |u'' + a| over the rows, the oscillator starting from rest at t[0].
-    Exact for input piecewise linear between the rows (module docstring).
+    Exact for input piecewise linear between the rows (module docstring). ``subdivide`` m:
+    the peaks are taken also at m - 1 equally spaced times inside every interval (the input is
+    linear there: the same input, the same recurrence, m times the work), which bounds what a
+    peak between rows can add to ``1 - cos(w h / (2 m))`` of an oscillation at the
+    oscillator's frequency (a jump's ringing); m = 1: at the rows only, as ``records spectrum``.
     """
+    m = _subdivide(subdivide)
     t, a = _rows(t, a)
     if not (isinstance(damping, (int, float)) and 0.0 <= damping < 1.0):
         raise ParameterError("damping", damping, "a ratio of critical damping in [0, 1)")
@@ -285,12 +306,12 @@ def history_spectrum(t: np.ndarray, a: np.ndarray, periods: np.ndarray | None = 
             s_d, s_a = np.empty(pos.size), np.empty(pos.size)
             work = np.empty(20 * pos.size)
             status = _c_filter(t.ctypes.data, a.ctypes.data, t.size, omega.ctypes.data, pos.size,
-                               float(damping), h_main, h_tol, s_d.ctypes.data, s_a.ctypes.data,
+                               float(damping), h_main, h_tol, m, s_d.ctypes.data, s_a.ctypes.data,
                                work.ctypes.data)
             if status != 0:  # _rows refused decreasing times already
                 raise ParameterError("history", "decreasing times", "non-decreasing times")
         else:
-            s_d, s_a = _numpy_filter(t, a, omega, float(damping), h_main, h_tol)
+            s_d, s_a = _numpy_filter(t, a, omega, float(damping), h_main, h_tol, m)
         sd[pos], sa[pos] = s_d, s_a
     psa = np.full(periods.size, peak)
     psa[pos] = omega**2 * sd[pos]

@@ -34,12 +34,15 @@ AC156_F_LOW, AC156_F_FLX, AC156_F_RIG = 1.3, 8.3, 33.3
 @dataclass(frozen=True)
 class SpectrumOptions:
     """The oscillators of a platform spectrum: damping [-], ``n_periods`` log-spaced periods
-    from ``t_min`` to ``t_max`` [s] (as ``srbdesign records spectrum``)."""
+    from ``t_min`` to ``t_max`` [s] (as ``srbdesign records spectrum``); ``subdivide``: peaks
+    also at that many equal parts of every interval between rows
+    (:func:`~srbdesign.core.platform_spectrum.history_spectrum`; 1: at the rows)."""
 
     damping: float = 0.05
     t_min: float = 0.01
     t_max: float = 5.0
     n_periods: int = 100
+    subdivide: int = 1
 
     def __post_init__(self) -> None:
         if not (isinstance(self.damping, (int, float)) and 0.0 <= self.damping < 1.0):
@@ -48,6 +51,8 @@ class SpectrumOptions:
                 and math.isfinite(self.t_max)):
             raise ParameterError("--t-min/--t-max/--n-periods", (self.t_min, self.t_max, self.n_periods),
                                  "0 < t-min < t-max, n >= 2")
+        if isinstance(self.subdivide, bool) or not isinstance(self.subdivide, int) or not 1 <= self.subdivide <= 1000:
+            raise ParameterError("--subdivide", self.subdivide, "an integer from 1 to 1000")
 
     @property
     def periods(self) -> np.ndarray:
@@ -66,6 +71,7 @@ class PlatformSpectrum:
     irm_psa_g: tuple[float, ...]
     ari_sa_g: tuple[float, ...]
     irm_sa_g: tuple[float, ...]
+    subdivide: int = 1  #: the parts of every interval where peaks were also taken
 
     def to_dict(self) -> dict[str, Any]:
         """The ``platform_spectrum`` block of a row of ``verify --json``."""
@@ -78,7 +84,7 @@ def response_spectrum_g(response: Response, options: SpectrumOptions) -> tuple[n
     """(PSA, SA) [g] of one run's transmitted acceleration (its rows, histories kept)."""
     if response.t.size == 0:
         raise InputError("platform spectrum: the run kept no histories (simulate with store_history=True)")
-    s = history_spectrum(response.t, response.a_abs, options.periods, options.damping)
+    s = history_spectrum(response.t, response.a_abs, options.periods, options.damping, options.subdivide)
     return s.psa / G, s.sa / G
 
 
@@ -87,7 +93,8 @@ def platform_spectrum(ari: Response, irm: Response, options: SpectrumOptions) ->
     a_psa, a_sa = response_spectrum_g(ari, options)
     i_psa, i_sa = response_spectrum_g(irm, options)
     return PlatformSpectrum(tuple(options.periods.tolist()), options.damping, tuple(a_psa.tolist()),
-                            tuple(i_psa.tolist()), tuple(a_sa.tolist()), tuple(i_sa.tolist()))
+                            tuple(i_psa.tolist()), tuple(a_sa.tolist()), tuple(i_sa.tolist()),
+                            options.subdivide)
 
 
 def pair_platform_spectra(ari_x: Response, ari_y: Response, irm_x: Response, irm_y: Response,
@@ -100,10 +107,13 @@ def pair_platform_spectra(ari_x: Response, ari_y: Response, irm_x: Response, irm
     x = platform_spectrum(ari_x, irm_x, options)
     y = platform_spectrum(ari_y, irm_y, options)
     periods = options.periods
-    a_psa, a_sa = history_rotd100(ari_x.t, ari_x.a_abs, ari_y.t, ari_y.a_abs, periods, options.damping)
-    i_psa, i_sa = history_rotd100(irm_x.t, irm_x.a_abs, irm_y.t, irm_y.a_abs, periods, options.damping)
+    a_psa, a_sa = history_rotd100(ari_x.t, ari_x.a_abs, ari_y.t, ari_y.a_abs, periods, options.damping,
+                                  options.subdivide)
+    i_psa, i_sa = history_rotd100(irm_x.t, irm_x.a_abs, irm_y.t, irm_y.a_abs, periods, options.damping,
+                                  options.subdivide)
     rotd = PlatformSpectrum(tuple(periods.tolist()), options.damping, tuple((a_psa / G).tolist()),
-                            tuple((i_psa / G).tolist()), tuple((a_sa / G).tolist()), tuple((i_sa / G).tolist()))
+                            tuple((i_psa / G).tolist()), tuple((a_sa / G).tolist()), tuple((i_sa / G).tolist()),
+                            options.subdivide)
     return x, y, rotd
 
 
@@ -230,6 +240,7 @@ class SuitePlatformSpectrum:
     ratio: tuple[float, ...] = field(default=())
     spectrum_ratio_max: float | None = None
     frequency_of_ratio_max_hz: float | None = None
+    subdivide: int = 1
 
     @property
     def passed(self) -> bool:
@@ -242,7 +253,8 @@ class SuitePlatformSpectrum:
 
     def to_dict(self) -> dict[str, Any]:
         """The ``platform_spectrum`` block of ``verify --json``."""
-        doc: dict[str, Any] = {"periods_s": list(self.periods_s), "damping": self.damping}
+        doc: dict[str, Any] = {"periods_s": list(self.periods_s), "damping": self.damping,
+                               "subdivide": self.subdivide}
         for key in KEYS:
             doc[f"mean_{key}"] = list(self.mean[key])
             doc[f"max_{key}"] = list(self.max[key])
@@ -269,7 +281,8 @@ def suite_platform_spectrum(spectra: Sequence[PlatformSpectrum], criterion: str,
     periods = np.asarray(spectra[0].periods_s)
     mean = {k: tuple(np.mean([getattr(s, k) for s in spectra], axis=0).tolist()) for k in KEYS}
     mx = {k: tuple(np.max([getattr(s, k) for s in spectra], axis=0).tolist()) for k in KEYS}
-    out = SuitePlatformSpectrum(tuple(periods.tolist()), spectra[0].damping, criterion, mean, mx)
+    out = SuitePlatformSpectrum(tuple(periods.tolist()), spectra[0].damping, criterion, mean, mx,
+                                subdivide=spectra[0].subdivide)
     if required is None:
         return out
     demand = out.demand_g
@@ -280,7 +293,7 @@ def suite_platform_spectrum(spectra: Sequence[PlatformSpectrum], criterion: str,
         k = int(np.flatnonzero(finite)[np.argmax(ratio[finite])])
         rmax, fmax = float(ratio[k]), float(1.0 / periods[k])
     return SuitePlatformSpectrum(out.periods_s, out.damping, criterion, mean, mx, required,
-                                 tuple(ratio.tolist()), rmax, fmax)
+                                 tuple(ratio.tolist()), rmax, fmax, spectra[0].subdivide)
 
 
 def check_row(suite: SuitePlatformSpectrum) -> dict:

@@ -12,7 +12,7 @@ from typing import Any, Callable
 
 from srbdesign.options import BadValue, text
 
-_FIELDS = ("damping", "t_min", "t_max", "n_periods")
+_FIELDS = ("damping", "t_min", "t_max", "n_periods", "subdivide")
 
 
 def platform_spectrum_key(value: Any):
@@ -23,17 +23,19 @@ def platform_spectrum_key(value: Any):
     from srbdesign.design.platform import SpectrumOptions
     from srbdesign.errors import ParameterError
 
-    expected = ("true, false or a mapping of damping [-], t_min [s], t_max [s], n_periods "
-                "(defaults 0.05, 0.01, 5, 100)")
+    expected = ("true, false or a mapping of damping [-], t_min [s], t_max [s], n_periods, subdivide "
+                "(defaults 0.05, 0.01, 5, 100, 1)")
     if isinstance(value, bool):
         return asdict(SpectrumOptions()) if value else False
     if not isinstance(value, dict) or any(k not in _FIELDS for k in value):
         raise BadValue(expected)
     for k, v in value.items():
-        if isinstance(v, bool) or not isinstance(v, int if k == "n_periods" else (int, float)):
-            raise BadValue(f"{expected}; {k}: {v!r} is not {'an integer' if k == 'n_periods' else 'a number'}")
+        whole = k in ("n_periods", "subdivide")
+        if isinstance(v, bool) or not isinstance(v, int if whole else (int, float)):
+            raise BadValue(f"{expected}; {k}: {v!r} is not {'an integer' if whole else 'a number'}")
     try:
-        return asdict(SpectrumOptions(**{k: (float(v) if k != "n_periods" else v) for k, v in value.items()}))
+        return asdict(SpectrumOptions(**{k: (v if k in ("n_periods", "subdivide") else float(v))
+                                         for k, v in value.items()}))
     except ParameterError as err:
         raise BadValue(f"{expected}; {err.name}: {err.expected}") from None
 

@@ -204,3 +204,48 @@ def test_rotd100_of_two_kernel_layers_compiled_and_numpy_agree(monkeypatch):
     for r in (rx, ry):
         one = ps.history_spectrum(r.t, r.a_abs, periods)
         assert np.all(c[0] >= one.psa * (1 - 1e-12)) and np.all(c[1] >= one.sa * (1 - 1e-12))
+
+
+# --- peaks between rows: subdivide ---------------------------------------------------------------
+
+def test_subdivide_equals_the_same_input_on_refined_rows():
+    # m equal parts of every interval with the input linear on each are rows of the same
+    # piecewise-linear input: the spectrum of the explicitly refined rows (1e-10: the part
+    # lengths differ from h / m by the round-off of the refined times, which the step's
+    # particular solution amplifies as eps / (w h)^2 at long periods: 2e-12 seen at T = 3.6 s)
+    r = kernel_history()
+    m = 4
+    t, a = [r.t[0]], [r.a_abs[0]]
+    for i in range(r.t.size - 1):
+        h = r.t[i + 1] - r.t[i]
+        if h == 0:
+            t.append(r.t[i + 1])
+            a.append(r.a_abs[i + 1])
+            continue
+        for sub in range(1, m + 1):
+            t.append(r.t[i] + h * sub / m if sub < m else r.t[i + 1])
+            a.append(r.a_abs[i] + (r.a_abs[i + 1] - r.a_abs[i]) * (sub / m) if sub < m else r.a_abs[i + 1])
+    periods = default_periods(0.01, 5.0, 20)
+    fine = ps.history_spectrum(np.array(t), np.array(a), periods)
+    sub = ps.history_spectrum(r.t, r.a_abs, periods, subdivide=m)
+    np.testing.assert_allclose(sub.psa, fine.psa, rtol=1e-10)
+    np.testing.assert_allclose(sub.sa, fine.sa, rtol=1e-10)
+    rows = ps.history_spectrum(r.t, r.a_abs, periods)
+    assert np.all(sub.psa >= rows.psa * (1 - 1e-10)) and np.all(sub.sa >= rows.sa * (1 - 1e-10))
+
+
+@pytest.mark.parametrize("m", [1, 4, 16, 64])
+def test_subdivide_bounds_the_peak_a_row_misses(m):
+    # the Chopra step (zeta = 0: u w^2 = D (1 - cos w t) after it) with no row at the peak time
+    # t_j + pi / w (rows every h, offset after the jump): the peak seen misses the true 2 D by at
+    # most D (1 - cos(w h / (2 m))), the phase of half a part
+    period, D, h, tj = 0.02, 1.0, 0.005, 0.3
+    t = np.concatenate([np.arange(0, 61) * h * (tj / (60 * h)), [tj], tj + 0.0013 + np.arange(0, 40) * h])
+    a = np.concatenate([np.zeros(61), [D], np.full(40, D)])
+    s = ps.history_spectrum(t, a, [period], 0.0, subdivide=m)
+    w = 2 * math.pi / period
+    exact = chopra_step_peak(D, 0.0)
+    bound = D * (1 - math.cos(w * h / (2 * m)))
+    assert exact - bound * (1 + 1e-9) <= s.psa[0] <= exact * (1 + 1e-12)
+    if m == 1:
+        assert s.psa[0] < exact * (1 - 0.01)  # the rows alone miss the peak (by 8 % here)
