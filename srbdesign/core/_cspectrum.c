@@ -78,6 +78,47 @@ static void coefficients(double w, double zeta, double h, double *k, int64_t np)
     }
 }
 
+/* The step coefficients of every period for parts h / m of an interval: one set kept for the
+ * main length h_main, one for the last other length (intervals as long to within h_tol share). */
+typedef struct {
+    double *k_main, *k_other;
+    double h_main, h_other, h_tol;
+    const double *w;
+    int64_t np, m;
+    double zeta;
+} coef_cache;
+
+static void cache_start(coef_cache *cc, double *work, const double *w, int64_t np, double zeta,
+                        double h_main, double h_tol, int64_t m)
+{
+    int64_t j;
+    cc->k_main = work;
+    cc->k_other = work + 8 * np;
+    cc->h_main = h_main;
+    cc->h_other = -1.0;
+    cc->h_tol = h_tol;
+    cc->w = w;
+    cc->np = np;
+    cc->m = m;
+    cc->zeta = zeta;
+    if (h_main > 0.0)
+        for (j = 0; j < np; j++)
+            coefficients(w[j], zeta, h_main / (double)m, cc->k_main + j, np);
+}
+
+static const double *coefficients_for(coef_cache *cc, double h)
+{
+    int64_t j;
+    if (cc->h_main > 0.0 && fabs(h - cc->h_main) <= cc->h_tol)
+        return cc->k_main;
+    if (!(fabs(h - cc->h_other) <= cc->h_tol)) {
+        for (j = 0; j < cc->np; j++)
+            coefficients(cc->w[j], cc->zeta, h / (double)cc->m, cc->k_other + j, cc->np);
+        cc->h_other = h;
+    }
+    return cc->k_other;
+}
+
 /* One interval for every period: the state [u, v] and the running peaks (no aliasing: the
  * periods are independent lanes, which the compiler may vectorise without changing a bit). */
 static void advance(int64_t np, double a0, double a1, const double *restrict k,
@@ -109,32 +150,23 @@ SRB_EXPORT int srb_history_spectrum(const double *t, const double *a, int64_t n,
                                     int64_t np, double zeta, double h_main, double h_tol, int64_t m,
                                     double *sd, double *sa, double *work)
 {
-    double *k_main = work, *k_other = work + 8 * np, *u = work + 16 * np, *v = work + 17 * np;
+    double *u = work + 16 * np, *v = work + 17 * np;
     double *c = work + 18 * np, *d = work + 19 * np; /* 2 zeta w, w^2 */
-    double h_other = -1.0;
+    coef_cache cc;
     int64_t i, j;
     for (j = 0; j < np; j++) {
         u[j] = v[j] = sd[j] = sa[j] = 0.0;
         c[j] = 2.0 * zeta * w[j];
         d[j] = w[j] * w[j];
-        if (h_main > 0.0)
-            coefficients(w[j], zeta, h_main / (double)m, k_main + j, np);
     }
+    cache_start(&cc, work, w, np, zeta, h_main, h_tol, m);
     for (i = 0; i + 1 < n; i++) {
         double h = t[i + 1] - t[i], a0 = a[i], a1 = a[i + 1];
         if (h < 0.0)
             return 1;
         if (h == 0.0)
             continue; /* a jump: left and right limit at one time, u and v continuous */
-        const double *k = k_main;
-        if (!(h_main > 0.0 && fabs(h - h_main) <= h_tol)) {
-            if (!(fabs(h - h_other) <= h_tol)) {
-                for (j = 0; j < np; j++)
-                    coefficients(w[j], zeta, h / (double)m, k_other + j, np);
-                h_other = h;
-            }
-            k = k_other;
-        }
+        const double *k = coefficients_for(&cc, h);
         for (int64_t sub = 0; sub < m; sub++) /* m equal parts of the interval, a linear on each */
             advance(np, a0 + (a1 - a0) * ((double)sub / (double)m),
                     sub + 1 == m ? a1 : a0 + (a1 - a0) * ((double)(sub + 1) / (double)m), k, c, d, u, v, sd, sa);
@@ -178,32 +210,23 @@ SRB_EXPORT int srb_history_rotd100(const double *t, const double *a, const doubl
                                    const double *w, int64_t np, double zeta, double h_main,
                                    double h_tol, int64_t m, double *sd2, double *sa2, double *work)
 {
-    double *k_main = work, *k_other = work + 8 * np, *u = work + 16 * np, *v = work + 17 * np;
+    double *u = work + 16 * np, *v = work + 17 * np;
     double *p = work + 18 * np, *q = work + 19 * np, *c = work + 20 * np, *d = work + 21 * np;
-    double h_other = -1.0;
+    coef_cache cc;
     int64_t i, j;
     for (j = 0; j < np; j++) {
         u[j] = v[j] = p[j] = q[j] = sd2[j] = sa2[j] = 0.0;
         c[j] = 2.0 * zeta * w[j];
         d[j] = w[j] * w[j];
-        if (h_main > 0.0)
-            coefficients(w[j], zeta, h_main / (double)m, k_main + j, np);
     }
+    cache_start(&cc, work, w, np, zeta, h_main, h_tol, m);
     for (i = 0; i + 1 < n; i++) {
         double h = t[i + 1] - t[i];
         if (h < 0.0)
             return 1;
         if (h == 0.0)
             continue;
-        const double *k = k_main;
-        if (!(h_main > 0.0 && fabs(h - h_main) <= h_tol)) {
-            if (!(fabs(h - h_other) <= h_tol)) {
-                for (j = 0; j < np; j++)
-                    coefficients(w[j], zeta, h / (double)m, k_other + j, np);
-                h_other = h;
-            }
-            k = k_other;
-        }
+        const double *k = coefficients_for(&cc, h);
         for (int64_t sub = 0; sub < m; sub++) {
             double fs = (double)sub / (double)m, fe = (double)(sub + 1) / (double)m;
             int last = sub + 1 == m;

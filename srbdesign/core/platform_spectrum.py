@@ -115,29 +115,35 @@ def _parts(a0, a1, m):
         yield a0 + (a1 - a0) * (sub / m), a1 if sub + 1 == m else a0 + (a1 - a0) * ((sub + 1) / m)
 
 
-def _numpy_filter(t, a, omega, zeta, h_main, h_tol, m=1):
-    """The steps of ``srb_history_spectrum`` in numpy: (sd, sa) over the rows."""
-    u = np.zeros(omega.size)
-    v = np.zeros(omega.size)
-    sd = np.zeros(omega.size)
-    sa = np.zeros(omega.size)
-    c, d = 2.0 * zeta * omega, omega * omega
+def _intervals(t, omega, zeta, h_main, h_tol, m):
+    """(i, k) for every interval i of positive length, k its (8, n) step coefficients for a
+    part h / m: one set kept for h_main, one for the last other length (as _cspectrum.c)."""
     k_main = step_coefficients(omega, zeta, h_main / m).T.copy() if h_main > 0 else None
     k_other, h_other = None, -1.0
     for i in range(t.size - 1):
         h = t[i + 1] - t[i]
         if h == 0.0:
-            continue
+            continue  # a jump: left and right limit at one time, u and v continuous
         if k_main is not None and abs(h - h_main) <= h_tol:
-            k = k_main
-        else:
-            if not abs(h - h_other) <= h_tol:
-                k_other, h_other = step_coefficients(omega, zeta, h / m).T.copy(), h
-            k = k_other
+            yield i, k_main
+            continue
+        if not abs(h - h_other) <= h_tol:
+            k_other, h_other = step_coefficients(omega, zeta, h / m).T.copy(), h
+        yield i, k_other
+
+
+def _step(k, u, v, a0, a1):
+    """``[u, v] <- A [u, v] + B [a0, a1]`` for every period."""
+    return k[0] * u + k[1] * v + k[2] * a0 + k[3] * a1, k[4] * u + k[5] * v + k[6] * a0 + k[7] * a1
+
+
+def _numpy_filter(t, a, omega, zeta, h_main, h_tol, m=1):
+    """The steps of ``srb_history_spectrum`` in numpy: (sd, sa) over the rows."""
+    u, v, sd, sa = (np.zeros(omega.size) for _ in range(4))
+    c, d = 2.0 * zeta * omega, omega * omega
+    for i, k in _intervals(t, omega, zeta, h_main, h_tol, m):
         for a0, a1 in _parts(float(a[i]), float(a[i + 1]), m):
-            un = k[0] * u + k[1] * v + k[2] * a0 + k[3] * a1
-            v = k[4] * u + k[5] * v + k[6] * a0 + k[7] * a1
-            u = un
+            u, v = _step(k, u, v, a0, a1)
             np.maximum(sd, np.abs(u), out=sd)
             np.maximum(sa, np.abs(c * v + d * u), out=sa)
     return sd, sa
@@ -145,29 +151,13 @@ def _numpy_filter(t, a, omega, zeta, h_main, h_tol, m=1):
 
 def _numpy_rotd100(t, a, b, omega, zeta, h_main, h_tol, m=1):
     """The steps of ``srb_history_rotd100`` in numpy: (max u1^2 + u2^2, max |u'' + a|^2)."""
-    u, v, p, q = (np.zeros(omega.size) for _ in range(4))
-    sd2, sa2 = np.zeros(omega.size), np.zeros(omega.size)
+    u, v, p, q, sd2, sa2 = (np.zeros(omega.size) for _ in range(6))
     c, d = 2.0 * zeta * omega, omega * omega
-    k_main = step_coefficients(omega, zeta, h_main / m).T.copy() if h_main > 0 else None
-    k_other, h_other = None, -1.0
-    for i in range(t.size - 1):
-        h = t[i + 1] - t[i]
-        if h == 0.0:
-            continue
-        if k_main is not None and abs(h - h_main) <= h_tol:
-            k = k_main
-        else:
-            if not abs(h - h_other) <= h_tol:
-                k_other, h_other = step_coefficients(omega, zeta, h / m).T.copy(), h
-            k = k_other
+    for i, k in _intervals(t, omega, zeta, h_main, h_tol, m):
         for (a0, a1), (b0, b1) in zip(_parts(float(a[i]), float(a[i + 1]), m),
                                       _parts(float(b[i]), float(b[i + 1]), m)):
-            un = k[0] * u + k[1] * v + k[2] * a0 + k[3] * a1
-            v = k[4] * u + k[5] * v + k[6] * a0 + k[7] * a1
-            u = un
-            pn = k[0] * p + k[1] * q + k[2] * b0 + k[3] * b1
-            q = k[4] * p + k[5] * q + k[6] * b0 + k[7] * b1
-            p = pn
+            u, v = _step(k, u, v, a0, a1)
+            p, q = _step(k, p, q, b0, b1)
             e1, e2 = c * v + d * u, c * q + d * p
             np.maximum(sd2, u * u + p * p, out=sd2)
             np.maximum(sa2, e1 * e1 + e2 * e2, out=sa2)

@@ -118,7 +118,7 @@ def pair_platform_spectra(ari_x: Response, ari_y: Response, irm_x: Response, irm
 
 
 def spectrum_options_of(platform_spectrum: bool | SpectrumOptions,
-                      required: RequiredSpectrum | None) -> SpectrumOptions | None:
+                        required: RequiredSpectrum | None) -> SpectrumOptions | None:
     """The platform-spectrum oscillators asked for (None: none); a required spectrum asks for
     them and must be at their damping."""
     if isinstance(platform_spectrum, SpectrumOptions):
