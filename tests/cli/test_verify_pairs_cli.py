@@ -228,3 +228,23 @@ def test_pairs_scaled_to_the_design_spectrum_on_rotd100(tmp_path):
     ratio = np.mean(spectra, axis=0) / design_spectrum(T, 1.0, 0.6)
     assert 1.0 - 1e-3 <= ratio.min() <= 1.0 + 1e-3
     assert doc["figures"][0] == str(figs / "scaling.png") and (figs / "scaling.png").is_file()
+
+
+def test_pair_platform_spectrum_per_layer_and_rotd100(pairs_dir, tmp_path):
+    """--platform-spectrum on a pair: each layer's block, the pair's and the suite's RotD100,
+    the required spectrum's check, the table (docs/platform-spectrum.md)."""
+    csv_path = tmp_path / "ps.csv"
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--platform-spectrum", "--n-periods", 7, "--ac156", "1.0,0.5", "--spectrum-csv", csv_path, "--json")
+    assert r.exit_code in (0, 1), r.output
+    doc = json.loads(r.stdout)
+    row = doc["records"][0]
+    rotd = row["platform_spectrum"]
+    assert rotd["combination"] == "RotD100 of the two layers" and len(rotd["ari_sa_g"]) == 7
+    for layer in ("x", "y"):  # the RotD100 is never below either layer's own spectrum
+        own = row["layers"][layer]["platform_spectrum"]
+        assert all(a >= b * (1 - 1e-12) for a, b in zip(rotd["ari_psa_g"], own["ari_psa_g"]))
+    block = doc["platform_spectrum"]
+    assert block["max_ari_sa_g"] == rotd["ari_sa_g"] and "spectrum_ratio_max" in block
+    assert doc["design_checks"][0]["check"] == "platform spectrum"
+    assert len(csv_path.read_text().splitlines()) == 9
