@@ -54,7 +54,7 @@ nav:
       - Two horizontal components: two-components.md
       # the lead adds end-stops.md here at merge
       - Ground-motion records: records.md
-      # the lead adds platform-spectrum.md here at merge
+      - What the equipment feels (platform spectra): platform-spectrum.md
   - Batch configs: batch.md
   - Reference:
       - Command reference: cli.md

@@ -8,12 +8,15 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, replace
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase, make_bearing
 from srbdesign.design.check_table import SIZING_CHECK_KEYS, CaseResult, InerterForce, SizingChecks
 from srbdesign.io.design_check import SUMMARY_KEYS
+
+if TYPE_CHECKING:
+    from srbdesign.design.platform import PlatformSpectrum
 
 
 def _plain(value: Any) -> Any:
@@ -331,6 +334,8 @@ class RecordResult:
     governing: Mapping = field(default_factory=dict)
     displacement_ratio: float | None = None
     inerter: InerterForce | None = None
+    #: the spectra of the transmitted acceleration (``platform_spectrum=True``), else None
+    platform_spectrum: PlatformSpectrum | None = None
 
     @property
     def governing_peak_acceleration_g(self) -> float:
@@ -343,13 +348,16 @@ class RecordResult:
         return max((c.peak_displacement_m for c in self.cases), default=self.peak_displacement_m)
 
     def to_dict(self) -> dict:
-        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
+        doc = {f.name: getattr(self, f.name) for f in fields(self)
+               if f.name not in ("inerter", "platform_spectrum")}
         doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
         doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
         doc["cases"] = [c.to_dict() for c in self.cases]
         doc["governing"] = dict(self.governing)
         if self.inerter is not None:
             doc.update(self.inerter.to_dict())
+        if self.platform_spectrum is not None:
+            doc["platform_spectrum"] = self.platform_spectrum.to_dict()
         return doc
 
 
