@@ -40,6 +40,8 @@ SI) < ``io`` (files) < ``design`` (size, verify, adjust) < ``report`` (figures, 
 < ``study`` (sweeps, batch runner) < ``cli`` (typer).
 """
 
+from typing import Any
+
 __version__ = "0.1.0"
 
 #: Public name -> the module that defines it. Loaded on first use (PEP 562), so that
@@ -69,7 +71,7 @@ _EXPORTS = {
 __all__ = ["__version__", *sorted(_EXPORTS)]
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> Any:
     if name in _EXPORTS:
         import importlib
 

@@ -13,6 +13,7 @@ Accelerations are m/s^2 here; the CLI converts at the edge.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from srbdesign.core.excitation import Harmonic
@@ -144,7 +145,7 @@ class _CaseRunner:
                 self.trace[self.trace.index(old)] = self.done[key]
         return self.done[key]
 
-    def passes(self, beta: float, criterion: str, ok) -> bool:
+    def passes(self, beta: float, criterion: str, ok: Callable[[CaseRun], bool]) -> bool:
         """All cases pass ``ok`` at ``beta``; the first failing case is tried first next time.
         Runs for the target may stop early (their feasibility is that of the full run)."""
         order = self.order[criterion]
@@ -155,7 +156,7 @@ class _CaseRunner:
                 return False
         return True
 
-    def known(self, beta: float, ok) -> bool | None:
+    def known(self, beta: float, ok: Callable[[CaseRun], bool]) -> bool | None:
         """``ok`` (a bound on a peak) at ``beta`` from the runs made: True (all cases pass), False
         (one fails), None. A stopped run's peaks are lower bounds: it can fail, not pass."""
         runs = [self.done.get((c.name, beta)) for c in self.cases]
@@ -266,25 +267,27 @@ def _capacity_limit(runner: _CaseRunner, beta_hi: float, capacity: float, target
 
     if runner.passes(beta_hi, "capacity", disp_ok):
         tried = {b for (_, b) in runner.done if b <= beta_hi}
-        bad = max((b for b in tried if runner.known(b, disp_ok) is False), default=None)
-        if bad is None:
+        failed = max((b for b in tried if runner.known(b, disp_ok) is False), default=None)
+        if failed is None:
             if runner.passes(0.0, "capacity", disp_ok):
                 return 0.0
-            bad = 0.0
+            failed = 0.0
+        bad = failed
         good = min(b for b in tried if b > bad and runner.known(b, disp_ok))
     else:
-        bad, good = beta_hi, None
+        bad, passed = beta_hi, None
         for j in range(1, int(math.floor((beta_max - beta_hi) / scan_step + 1e-9)) + 1):
             beta = round(beta_hi + j * scan_step, 12)
             if runner.passes(beta, "capacity", disp_ok):
-                good = beta
+                passed = beta
                 break
             bad = beta
-        if good is None:
+        if passed is None:
             raise DesignError(
                 f"the target {target / G:.4g} g needs beta <= {beta_hi:.3g}, the capacity "
                 f"{capacity:.3f} m needs beta > {beta_max:g} (the peak displacement stays above it up "
                 "to beta_max): raise the capacity or the target, or --beta-max")
+        good = passed
     while good - bad > beta_tol:
         mid = 0.5 * (bad + good)
         bad, good = (bad, mid) if runner.passes(mid, "capacity", disp_ok) else (mid, good)

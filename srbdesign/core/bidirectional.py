@@ -19,9 +19,11 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
@@ -59,7 +61,7 @@ class PairExcitation:
         return int(self.accel_1.size)
 
 
-def make_pair(dt_1: float, accel_1, dt_2: float, accel_2,
+def make_pair(dt_1: float, accel_1: ArrayLike, dt_2: float, accel_2: ArrayLike,
               names: tuple[str, str] = ("1", "2")) -> PairExcitation:
     """Pair two components [m/s^2] sampled at ``dt_1``, ``dt_2`` [s].
 
@@ -251,7 +253,7 @@ class AngleSweep:
         return self.cases[self.worst_index]
 
 
-def sweep_angles(bearing_x: Bearing, pair: PairExcitation, angles, *,
+def sweep_angles(bearing_x: Bearing, pair: PairExcitation, angles: Iterable[float], *,
                  bearing_y: Bearing | None = None) -> AngleSweep:
     """:func:`check_pair` at every angle [rad] of ``angles`` (at least one); histories are not kept."""
     angles = tuple(float(a) for a in angles)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -22,6 +23,9 @@ from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing, restoring_force
 from srbdesign.errors import ParameterError
 from srbdesign.units import G
+
+if TYPE_CHECKING:
+    from srbdesign.core.integrator import Response
 
 #: ASCE 7 section 17.2.4.4: the restoring force at D exceeds that at D/2 by at least 0.025 W.
 RESTORING_FORCE_REQUIRED = 0.025
@@ -192,7 +196,7 @@ class InerterDemand:
     flywheel: FlywheelDemand | None = None
 
 
-def relative_motion_peaks(response, excitation: Harmonic | SampledExcitation) -> tuple[float, float, bool]:
+def relative_motion_peaks(response: Response, excitation: Harmonic | SampledExcitation) -> tuple[float, float, bool]:
     """``(max|x_u''| [m/s^2], max|x_u'| [m/s], exact)`` of a response to ``excitation``.
 
     The integrator's exact fields ``peak_relative_acceleration`` and ``peak_velocity`` are used
@@ -217,7 +221,7 @@ def relative_motion_peaks(response, excitation: Harmonic | SampledExcitation) ->
     return float(np.abs(rel).max()), float(np.abs(response.v).max()), False
 
 
-def inerter_demand(response, excitation: Harmonic | SampledExcitation, *,
+def inerter_demand(response: Response, excitation: Harmonic | SampledExcitation, *,
                    gear_radii: tuple[float, float, float, float] | None = None) -> InerterDemand:
     """Peak inerter force ``b max|x_u''|`` [N] and relative velocity [m/s] (eqs 19-22).
 

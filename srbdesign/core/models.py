@@ -25,6 +25,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
+from typing import cast
 
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
@@ -289,8 +290,8 @@ def _arc(R: float | None, d: float | None, tu: float, tl: float) -> tuple[float,
         if d < MIN_D:
             raise ParameterError("d (arc range)", d, f"at least {MIN_D:g} m")
     if R is None:
-        R = d / continuous_arc_range(1.0, tu, tl)
-    elif d is None:
+        R = cast(float, d) / continuous_arc_range(1.0, tu, tl)   # d is given when R is not (above)
+    if d is None:
         d = continuous_arc_range(R, tu, tl)
     if R < MIN_R:
         raise ParameterError("R (arc radius)", R, f"at least {MIN_R:g} m")

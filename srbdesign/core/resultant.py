@@ -161,7 +161,8 @@ class _Track:
         return tuple(left), tuple(right), k
 
 
-def _interior(tx: _Track, ty: _Track, kx, ky, t0, t1, which: int) -> tuple[np.ndarray, np.ndarray]:
+def _interior(tx: _Track, ty: _Track, kx: np.ndarray, ky: np.ndarray, t0: np.ndarray, t1: np.ndarray,
+              which: int) -> tuple[np.ndarray, np.ndarray]:
     """The maximum of ``|r|`` inside ``(t0, t1)``, where ``g = r . r'`` goes from + to -.
 
     Newton's method on ``g`` (``g' = r'.r' + r.r''``), safeguarded by bisection on the bracket,

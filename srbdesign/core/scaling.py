@@ -18,6 +18,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from srbdesign.core.models import Bearing, restoring_force
 from srbdesign.errors import ParameterError
@@ -63,7 +64,7 @@ def interpolate_target(periods: np.ndarray, target_periods: np.ndarray, target_s
     return np.exp(np.interp(np.log(T), np.log(tp), np.log(ts)))
 
 
-def band_periods(t1: float, t2: float, target_periods: np.ndarray = (), n: int = 100) -> np.ndarray:
+def band_periods(t1: float, t2: float, target_periods: ArrayLike = (), n: int = 100) -> np.ndarray:
     """``n`` log-spaced periods [s] in [t1, t2] plus the target's own periods inside, sorted."""
     if not (isinstance(t1, (int, float)) and isinstance(t2, (int, float)) and 0 < t1 < t2
             and math.isfinite(t2)):

@@ -19,6 +19,7 @@ PSV = omega SD, PSA = omega^2 SD.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,7 +58,8 @@ def default_periods(t_min: float = 0.01, t_max: float = 5.0, n: int = 100) -> np
     return np.geomspace(t_min, t_max, int(n))
 
 
-def _free_plus_ramp(u0, v0, f0, f1, omega, zeta, dt):
+def _free_plus_ramp(u0: np.ndarray, v0: np.ndarray, f0: np.ndarray, f1: np.ndarray, omega: np.ndarray,
+                    zeta: float, dt: float) -> tuple[np.ndarray, np.ndarray]:
     """Exact state after one step of u'' + 2 zeta w u' + w^2 u = f(t), f linear f0 -> f1.
 
     Arrays broadcast over periods. Particular solution u_p = alpha + beta t with
@@ -129,7 +131,8 @@ def _scan(sdt: np.ndarray, f: np.ndarray) -> np.ndarray:
     return q
 
 
-def _modal_histories(acc: np.ndarray, omega: np.ndarray, zeta: float, dt: float):
+def _modal_histories(acc: np.ndarray, omega: np.ndarray, zeta: float,
+                     dt: float) -> Iterator[tuple[slice, np.ndarray, np.ndarray]]:
     """Yield groups of periods: (slice, modal coordinates q (p, n samples), eigenvalues s (p, 1)).
 
     The recurrence ``x_{n+1} = A x_n + B0 a_n + B1 a_{n+1}`` (x = [u, v]) is diagonalised: the
@@ -169,7 +172,7 @@ def _check(accel_mps2: np.ndarray, dt: float, damping: float) -> np.ndarray:
     return acc
 
 
-def _one_period(accel_mps2: np.ndarray, dt: float, period: float, damping: float):
+def _one_period(accel_mps2: np.ndarray, dt: float, period: float, damping: float) -> tuple[np.ndarray, complex]:
     acc = _check(accel_mps2, dt, damping)
     if not (isinstance(period, (int, float)) and math.isfinite(period) and period > 0):
         raise ParameterError("period", period, "a positive period in s")
