@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 from srbdesign.design import SizeOptions, load_design, size_design
 from srbdesign.errors import SrbdesignError
 from srbdesign.io.design import write_design
-from srbdesign.io.design_check import SIZING_BLOCKS
+from srbdesign.io.design_keys import SIZING_BLOCKS
 
 # the sizing run of the CLI examples (1 t, mu* 0.05, flat upper plate), T_g = 1 s
 OPTS = SizeOptions(pga=0.4, target=0.15, mass=1000.0, theta_u=0.0, friction_ratio=0.05, period=1.0)
@@ -150,12 +150,12 @@ def test_random_edits_are_honoured_or_refused(tmp_path, written, data):
 
 
 def test_the_schema_lists_every_field_of_the_sizing_blocks():
-    """io/design_check.py lists the keys of the sizing blocks (io may not import design): the
+    """io/design_keys.py lists the keys of the sizing blocks (io may not import design): the
     lists must be the dataclasses' fields, so that a new field is read back, not refused."""
     from dataclasses import MISSING, fields
 
     from srbdesign.design.results import BetaSearch, BetaTrial, Eq10Result, HarmonicCheck
-    from srbdesign.io.design_check import BLOCK_KEYS, OPTIONAL_BLOCK_KEYS
+    from srbdesign.io.design_keys import BLOCK_KEYS, OPTIONAL_BLOCK_KEYS
 
     for name, cls, extra in (("eq10", Eq10Result, ()), ("harmonic_check", HarmonicCheck, ()),
                              ("beta_search", BetaSearch, ("runs",)),
@@ -171,7 +171,7 @@ def test_the_schema_lists_every_key_of_the_design_check_blocks():
     from dataclasses import MISSING, fields
 
     from srbdesign.design import check_table as checks
-    from srbdesign.io.design_check import CHECK_BLOCK_KEYS
+    from srbdesign.io.design_keys import CHECK_BLOCK_KEYS
 
     keys, required = CHECK_BLOCK_KEYS["cases[]"]
     assert keys == tuple(f.name for f in fields(checks.CaseResult))
@@ -201,7 +201,7 @@ def test_misspelt_keys_inside_design_check_blocks_are_refused(tmp_path, written,
 
 
 def test_the_schema_lists_every_top_level_key_srbdesign_writes(written):
-    from srbdesign.io.design_check import TOP_KEYS
+    from srbdesign.io.design_keys import TOP_KEYS
 
     assert set(yaml.safe_load(written)) <= set(TOP_KEYS)
 

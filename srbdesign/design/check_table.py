@@ -15,7 +15,7 @@ from srbdesign.core.checks import RestoringForceCheck, inerter_demand
 from srbdesign.core.models import PropertyCase, property_cases
 
 # the top-level keys of the design checks: one list, in the design-file schema
-from srbdesign.io.design_check import SIZING_CHECK_KEYS  # noqa: F401
+from srbdesign.io.design_keys import SIZING_CHECK_KEYS  # noqa: F401
 
 #: Said wherever the restoring-force check is shown (ASCE 7-16 Chapter 17).
 CONSTANT_FORCE_NOTE = (

@@ -12,7 +12,7 @@ from typing import Any, Mapping
 from srbdesign.design.results import Design, resolved_spec, summary_of
 from srbdesign.design.sizing import SizeOptions, size_design
 from srbdesign.errors import InputError, ParameterError
-from srbdesign.io.design_check import set_aside_sizing
+from srbdesign.io.design_keys import set_aside_sizing
 from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_KEYS, DESIGN_CHECK_OPTIONS, SECTION33_BEARING
 from srbdesign.units import G
 

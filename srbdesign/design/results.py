@@ -13,7 +13,7 @@ from typing import Any, Mapping
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase, make_bearing
 from srbdesign.design.check_table import SIZING_CHECK_KEYS, CaseResult, InerterForce, SizingChecks
-from srbdesign.io.design_check import SUMMARY_KEYS
+from srbdesign.io.design_keys import SUMMARY_KEYS
 
 
 def _plain(value: Any) -> Any:

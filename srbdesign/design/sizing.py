@@ -36,7 +36,7 @@ from srbdesign.design.results import (
     HarmonicCheck,
 )
 from srbdesign.errors import DesignError, ParameterError, require_number
-from srbdesign.io.design_check import hardware_block
+from srbdesign.io.design_keys import hardware_block
 from srbdesign.options import OPTIONS, SIZE_DEFAULTS, BadValue
 from srbdesign.units import G
 

@@ -15,7 +15,7 @@ import yaml
 
 from srbdesign import __version__
 from srbdesign.errors import ConfigError
-from srbdesign.io.design_check import FRICTION_KEYS, copy_problems, key_problems, set_aside_sizing
+from srbdesign.io.design_keys import FRICTION_KEYS, copy_problems, key_problems, set_aside_sizing
 from srbdesign.io.files import HASH_TAG, MARKER, atomic_write, guard_output, seal, seal_state
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
 from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, DESIGN_CHECK_KEYS, OPTIONS, POS_G, BadValue
@@ -87,7 +87,7 @@ def read_design(path: str | Path) -> dict:
 
     The values are checked by the same table as batch configs (:data:`srbdesign.options.BEARING_KEYS`);
     unknown keys, and copies that disagree with their source, are refused
-    (:mod:`srbdesign.io.design_check`). A file edited since srbdesign wrote it is read as the
+    (:mod:`srbdesign.io.design_keys`). A file edited since srbdesign wrote it is read as the
     user's input, its sizing blocks set aside under ``sizing_before_changes``.
     """
     p = Path(path)
