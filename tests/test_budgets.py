@@ -64,8 +64,8 @@ def test_sweep_check_of_1e9_points_is_refused_without_making_them(tmp_path):
     """run --check of a 1e9-point sweep took 5 GB and did not finish; the peak of Python
     allocations while refusing it stays below 50 MB (a list of 1e9 floats would be 8 GB+)."""
     from srbdesign.errors import ConfigError
-    from srbdesign.study.budget_check import check_config_budgets
     from srbdesign.study.config import load_config
+    from srbdesign.study.job_budgets import check_config_budgets
 
     cfg = tmp_path / "big.yaml"
     cfg.write_text(textwrap.dedent("""

@@ -40,7 +40,7 @@ def run_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print the summaries as JSON instead of tables.")] = False,
 ) -> None:
     """Run batch configs: size, verify, analyze and sweep jobs, in parallel, with figures and a report."""
-    from srbdesign.study.budget_check import check_config_budgets
+    from srbdesign.study.job_budgets import check_config_budgets
     from srbdesign.study.runner import exit_code, load_config, prepare_output, run_configs
 
     n_workers = jobs if jobs is not None else (os.cpu_count() or 1)

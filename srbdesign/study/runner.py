@@ -21,7 +21,6 @@ from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import atomic_write
 from srbdesign.report.batch_figures import draw_figure, figure_specs
 from srbdesign.study import sweep as sw
-from srbdesign.study.budget_check import check_config_budgets
 from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dict re-exported)
     OUTPUT_MARKER_FILE,
     Config,
@@ -29,6 +28,7 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
     config_from_dict,
     load_config,
 )
+from srbdesign.study.job_budgets import check_config_budgets
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
 # --- tasks -------------------------------------------------------------------------------------

@@ -16,8 +16,8 @@ from srbdesign.options import (
     integer,
 )
 from srbdesign.study import sweep as sw
-from srbdesign.study.budget_check import count_range, range_budget_problem
 from srbdesign.study.collector import check_value, dry_bearing, hint
+from srbdesign.study.job_budgets import count_range, range_budget_problem
 
 HARMONIC_KEYS: dict[str, Callable] = {
     **{k: OPTIONS[k].check for k in ("amplitude", "period", "ramp_time", "duration")},
