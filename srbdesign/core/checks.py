@@ -184,7 +184,6 @@ class InerterDemand:
     inertance : b = beta m [kg]
     peak_relative_acceleration : ``max|x_u''|`` [m/s^2]; peak_relative_velocity : ``max|x_u'|`` [m/s]
     peak_inerter_force : ``b max|x_u''|`` [N]
-    exact : True when the peaks are the integrator's exact ones, False when read off the histories
     flywheel : the eq (19) hardware demand (with gear radii), else None
     """
 
@@ -192,33 +191,7 @@ class InerterDemand:
     peak_relative_acceleration: float
     peak_relative_velocity: float
     peak_inerter_force: float
-    exact: bool
     flywheel: FlywheelDemand | None = None
-
-
-def relative_motion_peaks(response: Response, excitation: Harmonic | SampledExcitation) -> tuple[float, float, bool]:
-    """``(max|x_u''| [m/s^2], max|x_u'| [m/s], exact)`` of a response to ``excitation``.
-
-    The integrator's exact fields ``peak_relative_acceleration`` and ``peak_velocity`` are used
-    when the response has them; otherwise the peaks are read off the histories, with
-    ``x_u'' = a_abs - x_g''`` at the history times and ``x_g''`` interpolated linearly between the
-    excitation's samples (the forcing the integrator integrates exactly). Read off the
-    histories, a peak between two history points is missed (to second order in the spacing).
-
-    Raises
-    ------
-    ParameterError : no exact fields and no histories (simulated with ``store_history=False``).
-    """
-    acc = getattr(response, "peak_relative_acceleration", None)
-    vel = getattr(response, "peak_velocity", None)
-    if acc is not None and vel is not None:
-        return float(acc), float(vel), True
-    if response.t.size == 0:
-        raise ParameterError("response", "no histories",
-                             "a response simulated with store_history=True")
-    t, ag = excitation.samples()
-    rel = response.a_abs - np.interp(response.t, t, ag)
-    return float(np.abs(rel).max()), float(np.abs(response.v).max()), False
 
 
 def inerter_demand(response: Response, excitation: Harmonic | SampledExcitation, *,
@@ -231,9 +204,12 @@ def inerter_demand(response: Response, excitation: Harmonic | SampledExcitation,
 
     Raises
     ------
-    ParameterError : a radius that is not positive; a response without histories or exact peaks.
+    ParameterError : a radius that is not positive; a response without the integrator's exact
+    peaks (``peak_relative_acceleration``, ``peak_velocity``: every :func:`simulate` sets them).
     """
-    acc, vel, exact = relative_motion_peaks(response, excitation)
+    acc, vel = response.peak_relative_acceleration, response.peak_velocity
+    if acc is None or vel is None:
+        raise ParameterError("response", "no exact peaks", "a response of srbdesign.core.simulate")
     b = response.bearing.inertance
     force = b * acc
     flywheel = None
@@ -241,7 +217,7 @@ def inerter_demand(response: Response, excitation: Harmonic | SampledExcitation,
         r_fw = gear_radii[3]
         gamma = gear_ratio_of(*gear_radii)
         flywheel = FlywheelDemand(gamma, flywheel_mass(b, gamma), force * r_fw / gamma, gamma * vel / r_fw)
-    return InerterDemand(b, acc, vel, force, exact, flywheel)
+    return InerterDemand(b, acc, vel, force, flywheel)
 
 
 # --- eq (19): the inerter as hardware -----------------------------------------------------------

@@ -19,7 +19,7 @@ from srbdesign.core.beta_search import find_beta_interval, find_max_beta
 from srbdesign.core.checks import inerter_demand, residual_displacement, restoring_force_check
 from srbdesign.core.eq10 import solve_eq10
 from srbdesign.core.models import NOMINAL, PropertyCase, property_cases, restoring_force
-from srbdesign.errors import DesignError
+from srbdesign.errors import DesignError, ParameterError
 from srbdesign.units import G
 
 BOUNDS = dict(friction_bounds=(0.85, 1.2), inertance_bounds=(0.9, 1.1))
@@ -303,7 +303,6 @@ def test_inerter_force_frictionless_arc_range():
     X = F0 / D2
     gamma = 2 * F0 * w / (h.ramp_time * D2 * D2)
     dem = inerter_demand(r, h)
-    assert dem.exact  # the integrator reports max|x_u"| and max|x_u'| itself (the C and Python kernels)
     force = b.inertance * X * w * w
     assert abs(dem.peak_inerter_force - force) <= b.inertance * Om**2 * 2 * gamma + 1e-4 * force
     assert abs(dem.peak_relative_velocity - X * w) <= Om * 2 * gamma + 1e-4 * X * w
@@ -323,13 +322,17 @@ def test_flywheel_demand_is_eq19():
     assert fw.peak_torque == pytest.approx(J * fw.gamma_m * dem.peak_relative_acceleration / radii[3], rel=1e-13)
 
 
-def test_inerter_demand_prefers_exact_fields():
-    """When the response carries exact peaks they are used as they are (no history needed)."""
+def test_inerter_demand_takes_the_exact_fields():
+    """The response's exact peaks are used as they are (no history needed); a response without
+    them (not made by simulate) is refused rather than read off its histories."""
     b = make_bearing(m=1000.0, theta_l_deg=5.0, R=0.1, beta=0.3)
     resp = SimpleNamespace(bearing=b, peak_relative_acceleration=2.0, peak_velocity=0.25,
                            t=np.empty(0))
     dem = inerter_demand(resp, Harmonic(0.4 * G, 0.5))
-    assert dem.exact and dem.peak_inerter_force == 300.0 * 2.0 and dem.peak_relative_velocity == 0.25
+    assert dem.peak_inerter_force == 300.0 * 2.0 and dem.peak_relative_velocity == 0.25
+    with pytest.raises(ParameterError, match="no exact peaks"):
+        inerter_demand(SimpleNamespace(bearing=b, peak_relative_acceleration=None, peak_velocity=None),
+                       Harmonic(0.4 * G, 0.5))
 
 
 # --- bad input ---------------------------------------------------------------------------------
