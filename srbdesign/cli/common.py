@@ -93,9 +93,10 @@ InertanceBoundsOpt = option("inertance_bounds")
 CapacityOpt = option("capacity")
 
 
-def parse_option(name: str, value: Any) -> Any:
+def parse_option(name: str, value: Any, flag: str | None = None) -> Any:
     """``value`` of option ``name`` as typed (``"0.85,1.2"``), checked by its definition in
-    :data:`srbdesign.options.OPTIONS`; None stays None."""
+    :data:`srbdesign.options.OPTIONS`; None stays None. A bad value is a ParameterError naming the
+    flag (``flag`` where the command spells the option otherwise: ``--period`` of ``records floor``)."""
     from srbdesign.errors import ParameterError
     from srbdesign.options import BadValue
 
@@ -104,7 +105,7 @@ def parse_option(name: str, value: Any) -> Any:
     try:
         return OPTIONS[name].check(value)
     except BadValue as bad:
-        raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
+        raise ParameterError(flag or OPTIONS[name].flag, value, str(bad)) from None
 
 
 def design_checks_table(rows: list[dict], title: str = "design checks (ASCE 7-16 Chapter 17)"):

@@ -9,8 +9,9 @@ from typing import Annotated, Optional
 
 import typer
 
+from srbdesign.cli.common import parse_option
 from srbdesign.errors import InputError, ParameterError
-from srbdesign.options import OPTIONS, BadValue
+from srbdesign.options import OPTIONS
 
 
 def _opt(name: str, kind, flag: str | None = None):
@@ -32,17 +33,6 @@ UnitsOpt = _opt("units", str)
 SkipRowsOpt = _opt("skip_rows", int)
 
 
-def checked(name: str, value, flag: str | None = None):
-    """``value`` through the option's check; a bad one is a ParameterError naming the flag
-    (``flag`` when the command spells the option otherwise, e.g. ``--period`` of ``records floor``)."""
-    if value is None:
-        return None
-    try:
-        return OPTIONS[name].check(value)
-    except BadValue as bad:
-        raise ParameterError(flag or OPTIONS[name].flag, value, str(bad)) from None
-
-
 def text_options(dt, time_column, column, units, skip_rows):
     """The :class:`~srbdesign.io.text_record.TextOptions` of the text-record flags (None: not
     given, the default), and the flags given (for :func:`refuse_unused_text_options`)."""
@@ -51,10 +41,10 @@ def text_options(dt, time_column, column, units, skip_rows):
     given = tuple(OPTIONS[name].flag for name, value in (
         ("dt", dt), ("time_column", time_column), ("column", column), ("units", units),
         ("skip_rows", skip_rows)) if value is not None)
-    options = TextOptions(column=checked("column", column or OPTIONS["column"].default),
-                          dt=checked("dt", dt), time_column=checked("time_column", time_column),
-                          units=checked("units", units or OPTIONS["units"].default),
-                          skip_rows=checked("skip_rows", OPTIONS["skip_rows"].default if skip_rows is None
+    options = TextOptions(column=parse_option("column", column or OPTIONS["column"].default),
+                          dt=parse_option("dt", dt), time_column=parse_option("time_column", time_column),
+                          units=parse_option("units", units or OPTIONS["units"].default),
+                          skip_rows=parse_option("skip_rows", OPTIONS["skip_rows"].default if skip_rows is None
                                             else skip_rows))
     return options, given
 
@@ -75,8 +65,8 @@ def scaling_options(target, scaling: str | None, max_scale: float | None, max_sc
     if given and target is None:
         raise InputError(f"{', '.join(given)}: only with a target spectrum (--target-spectrum or "
                          "--design-spectrum, and --scale-band)")
-    return dict(method=checked("scaling", scaling or OPTIONS["scaling"].default),
-                max_scale=checked("max_scale", OPTIONS["max_scale"].default if max_scale is None
+    return dict(method=parse_option("scaling", scaling or OPTIONS["scaling"].default),
+                max_scale=parse_option("max_scale", OPTIONS["max_scale"].default if max_scale is None
                                   else max_scale),
                 max_scale_error=max_scale_error)
 

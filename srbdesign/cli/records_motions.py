@@ -12,14 +12,21 @@ import typer
 from rich.table import Table
 from rich.text import Text
 
-from srbdesign.cli.common import JsonOpt, command_boundary, console, force_option, print_json, print_warnings
+from srbdesign.cli.common import (
+    JsonOpt,
+    command_boundary,
+    console,
+    force_option,
+    parse_option,
+    print_json,
+    print_warnings,
+)
 from srbdesign.cli.motion_flags import (
     ColumnOpt,
     DtOpt,
     SkipRowsOpt,
     TimeColumnOpt,
     UnitsOpt,
-    checked,
     refuse_unused_text_options,
     text_options,
 )
@@ -92,8 +99,8 @@ def floor_command(
     from srbdesign.design import floor_record, modes_from
     from srbdesign.io.lookup import resolve_record
 
-    chosen = modes_from(checked("floor_period", period, "--period"),
-                        checked("floor_damping", damping, "--damping"), None, modes)
+    chosen = modes_from(parse_option("floor_period", period, "--period"),
+                        parse_option("floor_damping", damping, "--damping"), None, modes)
     texts, given = text_options(dt, time_column, column, units, skip_rows)
     ground = resolve_record(record, records_dir=records_dir, text_options=texts)
     refuse_unused_text_options(given, [ground])
