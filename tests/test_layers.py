@@ -259,18 +259,18 @@ def test_no_c_source_over_600_lines():
     assert long == {}
 
 
-#: Flags that OPTIONS defines but a command still declares inline (its own help text, often its
-#: own default). The list may only shrink: each flag comes from OPTIONS (cli/common.option) in time.
+#: Flags that OPTIONS defines but a command still declares inline: each has a help text of its own
+#: (verify's sizing flags say "Sizing first: ..."), a default shown, or is required. The list may only
+#: shrink: each flag comes from OPTIONS (cli/common.option) once its help is said once.
 INLINE_FLAGS_TODAY = {
-    "analyze.py": {"amplitude", "duration", "period", "ramp_time", "scale_pga"},
+    "analyze.py": {"amplitude", "period", "scale_pga"},
     "motion_flags.py": {"max_scale_error"},
     "records.py": {"scale_pga"},
     "records_motions.py": {"modes", "period"},
-    "size.py": {"beta_max", "beta_tol", "duration", "flywheel_mass", "gear_radii", "period", "pga", "ramp_time",
-                "slope_step", "srbs", "target"},
-    "sweep.py": {"amplitude", "duration", "period", "ramp_time", "target"},
+    "size.py": {"gear_radii", "period", "pga", "target"},
+    "sweep.py": {"period", "target"},
     "verify.py": {"beta_max", "beta_tol", "criterion", "duration", "gear_radii", "period", "pga", "ramp_time",
-                  "scale_pga", "slope_step", "srbs", "target", "tolerance"},
+                  "slope_step", "srbs", "tolerance"},
 }
 
 
@@ -294,3 +294,7 @@ def test_no_new_inline_flag_that_options_defines():
     new = {p.name: sorted(extra) for p in sorted((PKG / "cli").glob("*.py"))
            if (extra := _inline_flags(p) - INLINE_FLAGS_TODAY.get(p.name, set()))}
     assert new == {}
+    # and the list says what is left: a flag moved to OPTIONS leaves it
+    stale = {name: sorted(left) for name, flags in INLINE_FLAGS_TODAY.items()
+             if (left := flags - _inline_flags(PKG / "cli" / name))}
+    assert stale == {}

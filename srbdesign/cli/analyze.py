@@ -21,6 +21,7 @@ from srbdesign.cli.common import (
     ThetaUOpt,
     command_boundary,
     console,
+    option,
     print_json,
     print_warnings,
 )
@@ -102,8 +103,8 @@ HistoryOpt = Annotated[Optional[Path], typer.Option("--history", help="Write t, 
 def harmonic(
     amplitude: Annotated[float, typer.Option("--amplitude", help="Target amplitude A_g of eq (16) [g].")],
     period: Annotated[float, typer.Option("--period", help="Excitation period T_g [s].")],
-    ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="T_0 [s] (default 25 T_g).")] = None,
-    duration: Annotated[Optional[float], typer.Option("--duration", help="T [s] (default 200 T_g).")] = None,
+    ramp_time: option("ramp_time") = None,
+    duration: option("duration") = None,
     samples_per_cycle: Annotated[int, typer.Option(help="History points a cycle; with --sampled also the sampling of the sine.")] = DEFAULT_SAMPLES_PER_CYCLE,
     sampled: Annotated[bool, typer.Option("--sampled", help="Integrate the sine's piecewise-linear samples instead of the sine itself (closed form, the default).")] = False,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,

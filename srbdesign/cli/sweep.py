@@ -31,6 +31,7 @@ from srbdesign.cli.common import (
     ThetaUOpt,
     command_boundary,
     console,
+    option,
     print_json,
 )
 from srbdesign.errors import ParameterError
@@ -71,10 +72,10 @@ def sweep_command(
     max_beta: Annotated[bool, typer.Option("--max-beta", help="Per curve, the largest beta with peak <= target (Figure 11).")] = False,
     records: Annotated[Optional[List[str]], typer.Option("--records", help="Run on records (IDs, sets, paths, globs) instead of eq (16).")] = None,
     records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up.")] = None,
-    amplitude: Annotated[Optional[float], typer.Option("--amplitude", help="Eq (16) amplitude A_g [g].")] = None,
+    amplitude: option("amplitude") = None,
     period: Annotated[Optional[float], typer.Option("--period", help="Eq (16) period T_g [s].")] = None,
-    ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="T_0 [s] (default 25 T_g).")] = None,
-    duration: Annotated[Optional[float], typer.Option("--duration", help="T [s] (default 200 T_g).")] = None,
+    ramp_time: option("ramp_time") = None,
+    duration: option("duration") = None,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
