@@ -230,8 +230,8 @@ def make_bearing(
     m : mass [kg]; theta_u_deg, theta_l_deg : slopes [deg] in [0, 15], not both zero;
     F_D : friction force [N] or mu_star : ``F_D/(m g)`` [-] (exactly one; default mu_star 0);
     R : arc radius [m] and/or d : arc range [m]. Where one is given the other is derived so
-    that the SRB restoring force is continuous at ``|x_u| = d`` (:func:`continuous_arc_range`);
-    where both are given they are used, with a warning if the force jumps by more than 1 %.
+        that the SRB restoring force is continuous at ``|x_u| = d`` (:func:`continuous_arc_range`);
+        where both are given they are used, with a warning if the force jumps by more than 1 %.
     R_m : roller mass ratio [-]; beta : inertance ratio [-].
 
     Raises
