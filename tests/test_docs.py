@@ -60,3 +60,18 @@ def test_readme_is_a_front_door_without_tracker_numbers():
     assert not re.search(r"\bissues? \d", text, re.I)
     for link in re.findall(r"\]\((docs/[^)#]+)", text):
         assert (ROOT / link).is_file(), link
+
+
+def test_no_tracker_numbers_in_source_tests_or_docs():
+    """Code and docs cite the equation, section or standard they implement, never a tracker
+    number a reader cannot resolve ("issue 11" -> "ASCE 7-16 17.2.8.4 property bounds")."""
+    pattern = re.compile(r"\bissues? #?\d+", re.I)
+    here = Path(__file__).resolve()
+    found = []
+    for folder in ("srbdesign", "tests", "docs", ".ci", "configs"):
+        for path in sorted((ROOT / folder).rglob("*")):
+            if path.is_file() and path != here and path.suffix in (".py", ".md", ".c", ".h", ".yaml", ".sh", ""):
+                text = path.read_text(errors="replace")
+                found += [f"{path.relative_to(ROOT)}:{n}" for n, line in enumerate(text.splitlines(), 1)
+                          if pattern.search(line)]
+    assert found == []
