@@ -9,6 +9,7 @@ from typing import Annotated, Optional
 
 import typer
 
+from srbdesign.cli.common import parse_option
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.options import OPTIONS
 
@@ -32,14 +33,6 @@ UnitsOpt = _opt("units", str)
 SkipRowsOpt = _opt("skip_rows", int)
 
 
-def checked(name: str, value, flag: str | None = None):
-    """``value`` through the option's check; a bad one is a ParameterError naming the flag
-    (``flag`` when the command spells the option otherwise, e.g. ``--period`` of ``records floor``)."""
-    from srbdesign.options import check_option
-
-    return check_option(name, value, flag or OPTIONS[name].flag)
-
-
 def _given(value, name: str):
     """``value`` as typed, or the option's default where not given (an empty text is given:
     ``--units ""`` is refused, not read as g)."""
@@ -54,10 +47,10 @@ def text_options(dt, time_column, column, units, skip_rows):
     given = tuple(OPTIONS[name].flag for name, value in (
         ("dt", dt), ("time_column", time_column), ("column", column), ("units", units),
         ("skip_rows", skip_rows)) if value is not None)
-    options = TextOptions(column=checked("column", _given(column, "column")),
-                          dt=checked("dt", dt), time_column=checked("time_column", time_column),
-                          units=checked("units", _given(units, "units")),
-                          skip_rows=checked("skip_rows", OPTIONS["skip_rows"].default if skip_rows is None
+    options = TextOptions(column=parse_option("column", _given(column, "column")),
+                          dt=parse_option("dt", dt), time_column=parse_option("time_column", time_column),
+                          units=parse_option("units", _given(units, "units")),
+                          skip_rows=parse_option("skip_rows", OPTIONS["skip_rows"].default if skip_rows is None
                                             else skip_rows))
     return options, given
 
@@ -78,8 +71,8 @@ def scaling_options(target, scaling: str | None, max_scale: float | None, max_sc
     if given and target is None:
         raise InputError(f"{', '.join(given)}: only with a target spectrum (--target-spectrum or "
                          "--design-spectrum, and --scale-band)")
-    return dict(method=checked("scaling", _given(scaling, "scaling")),
-                max_scale=checked("max_scale", OPTIONS["max_scale"].default if max_scale is None
+    return dict(method=parse_option("scaling", _given(scaling, "scaling")),
+                max_scale=parse_option("max_scale", OPTIONS["max_scale"].default if max_scale is None
                                   else max_scale),
                 max_scale_error=max_scale_error)
 

@@ -17,6 +17,7 @@ from srbdesign.cli.common import (  # rich, imported when a table is drawn
     command_boundary,
     console,
     force_option,
+    parse_option,
     print_json,
     print_warnings,
 )
@@ -26,7 +27,6 @@ from srbdesign.cli.motion_flags import (
     SkipRowsOpt,
     TimeColumnOpt,
     UnitsOpt,
-    checked,
     refuse_unused_text_options,
     text_options,
 )
@@ -99,8 +99,8 @@ def floor_command(
     from srbdesign.design import floor_record, modes_from
     from srbdesign.io.lookup import resolve_record
 
-    chosen = modes_from(checked("floor_period", period, "--period"),
-                        checked("floor_damping", damping, "--damping"), None, modes)
+    chosen = modes_from(parse_option("floor_period", period, "--period"),
+                        parse_option("floor_damping", damping, "--damping"), None, modes)
     texts, given = text_options(dt, time_column, column, units, skip_rows)
     ground = resolve_record(record, records_dir=records_dir, text_options=texts)
     refuse_unused_text_options(given, [ground])

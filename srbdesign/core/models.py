@@ -25,6 +25,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
+from typing import Any, cast
 
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.options import OPTIONS, check_option
@@ -41,7 +42,7 @@ MIN_D = 1e-4
 #: arc frequency squared, about g/R, nears the smallest normal double.
 MAX_R = 1e300
 #: What the bearing options allow, in words (the keywords of make_bearing take these checks)
-OPTIONS_EXPECTED = {name: OPTIONS[name].check.expected for name in
+OPTIONS_EXPECTED = {name: cast(Any, OPTIONS[name].check).expected for name in
                     ("mass", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
                      "arc_range", "roller_mass_ratio", "beta")}
 #: Relative jump of the restoring force at |x_u| = d above which a warning is issued.
@@ -239,8 +240,8 @@ def make_bearing(
     m : mass [kg]; theta_u_deg, theta_l_deg : slopes [deg] in [0, 15], not both zero;
     F_D : friction force [N] or mu_star : ``F_D/(m g)`` [-] (exactly one; default mu_star 0);
     R : arc radius [m] and/or d : arc range [m]. Where one is given the other is derived so
-    that the SRB restoring force is continuous at ``|x_u| = d`` (:func:`continuous_arc_range`);
-    where both are given they are used, with a warning if the force jumps by more than 1 %.
+        that the SRB restoring force is continuous at ``|x_u| = d`` (:func:`continuous_arc_range`);
+        where both are given they are used, with a warning if the force jumps by more than 1 %.
     R_m : roller mass ratio [-]; beta : inertance ratio [-].
 
     Raises
@@ -257,7 +258,7 @@ def make_bearing(
     return Bearing(m, tu, tl, F, R, d, R_m, beta, _force_jump_warnings(bearing))
 
 
-def _option(option: str, name: str, value) -> float:
+def _option(option: str, name: str, value: object) -> float:
     """``value`` checked by the ``option`` of :data:`srbdesign.options.OPTIONS` (None refused:
     a model parameter has no "not given"), the refusal naming the keyword ``name``."""
     if value is None:
@@ -305,8 +306,8 @@ def _arc(R: float | None, d: float | None, tu: float, tl: float) -> tuple[float,
         if d < MIN_D:
             raise ParameterError("d (arc range)", d, f"at least {MIN_D:g} m")
     if R is None:
-        R = d / continuous_arc_range(1.0, tu, tl)
-    elif d is None:
+        R = cast(float, d) / continuous_arc_range(1.0, tu, tl)   # d is given when R is not (above)
+    if d is None:
         d = continuous_arc_range(R, tu, tl)
     if R < MIN_R:
         raise ParameterError("R (arc radius)", R, f"at least {MIN_R:g} m")

@@ -31,6 +31,7 @@ import importlib.util
 import math
 import os
 import sys
+from typing import Any
 
 import numpy as np
 
@@ -39,8 +40,8 @@ from srbdesign.errors import ParameterError
 
 #: ``SRB_SPECTRUM_ABI`` of _cspectrum.c that this module calls
 _ABI = 3
-_c_filter = None  # srb_history_spectrum once loaded
-_c_rotd100 = None  # srb_history_rotd100
+_c_filter: Any = None  # srb_history_spectrum once loaded
+_c_rotd100: Any = None  # srb_history_rotd100
 
 
 def _load() -> str | None:
@@ -109,13 +110,14 @@ def step_coefficients(omega: np.ndarray, zeta: float, h: float) -> np.ndarray:
     return k
 
 
-def _parts(a0, a1, m):
+def _parts(a0: Any, a1: Any, m: int) -> Any:
     """The input at the ends of the m equal parts of an interval (as _cspectrum.c)."""
     for sub in range(m):
         yield a0 + (a1 - a0) * (sub / m), a1 if sub + 1 == m else a0 + (a1 - a0) * ((sub + 1) / m)
 
 
-def _intervals(t, omega, zeta, h_main, h_tol, m):
+def _intervals(t: np.ndarray, omega: np.ndarray, zeta: float, h_main: float, h_tol: float,
+               m: int) -> Any:
     """(i, k) for every interval i of positive length, k its (8, n) step coefficients for a
     part h / m: one set kept for h_main, one for the last other length (as _cspectrum.c)."""
     k_main = step_coefficients(omega, zeta, h_main / m).T.copy() if h_main > 0 else None
@@ -132,12 +134,13 @@ def _intervals(t, omega, zeta, h_main, h_tol, m):
         yield i, k_other
 
 
-def _step(k, u, v, a0, a1):
+def _step(k: np.ndarray, u: np.ndarray, v: np.ndarray, a0: Any, a1: Any) -> Any:
     """``[u, v] <- A [u, v] + B [a0, a1]`` for every period."""
     return k[0] * u + k[1] * v + k[2] * a0 + k[3] * a1, k[4] * u + k[5] * v + k[6] * a0 + k[7] * a1
 
 
-def _numpy_filter(t, a, omega, zeta, h_main, h_tol, m=1):
+def _numpy_filter(t: np.ndarray, a: np.ndarray, omega: np.ndarray, zeta: float, h_main: float,
+                  h_tol: float, m: int = 1) -> Any:
     """The steps of ``srb_history_spectrum`` in numpy: (sd, sa) over the rows."""
     u, v, sd, sa = (np.zeros(omega.size) for _ in range(4))
     c, d = 2.0 * zeta * omega, omega * omega
@@ -149,7 +152,8 @@ def _numpy_filter(t, a, omega, zeta, h_main, h_tol, m=1):
     return sd, sa
 
 
-def _numpy_rotd100(t, a, b, omega, zeta, h_main, h_tol, m=1):
+def _numpy_rotd100(t: np.ndarray, a: np.ndarray, b: np.ndarray, omega: np.ndarray, zeta: float,
+                   h_main: float, h_tol: float, m: int = 1) -> Any:
     """The steps of ``srb_history_rotd100`` in numpy: (max u1^2 + u2^2, max |u'' + a|^2)."""
     u, v, p, q, sd2, sa2 = (np.zeros(omega.size) for _ in range(6))
     c, d = 2.0 * zeta * omega, omega * omega
@@ -181,7 +185,7 @@ def _limits(t: np.ndarray, a: np.ndarray, times: np.ndarray) -> tuple[np.ndarray
     return left, right
 
 
-def common_rows(t1, a1, t2, a2) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def common_rows(t1: np.ndarray, a1: np.ndarray, t2: np.ndarray, a2: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Two histories with rows of their own (jumps as repeated times) on common rows ``(t, a, b)``:
     every time of either, twice where either jumps (the left, then the right limit of each; a
     history continuous there gives its value twice). Both span the same interval."""
@@ -206,13 +210,13 @@ def _repeated(t: np.ndarray, times: np.ndarray) -> np.ndarray:
     return (np.searchsorted(t, times, side="right") - np.searchsorted(t, times, side="left")) > 1
 
 
-def _subdivide(subdivide) -> int:
+def _subdivide(subdivide: Any) -> int:
     if isinstance(subdivide, bool) or not isinstance(subdivide, int) or not 1 <= subdivide <= 1000:
         raise ParameterError("subdivide", subdivide, "an integer from 1 to 1000 (parts of every interval)")
     return subdivide
 
 
-def history_rotd100(t1, a1, t2, a2, periods: np.ndarray, damping: float = 0.05,
+def history_rotd100(t1: np.ndarray, a1: np.ndarray, t2: np.ndarray, a2: np.ndarray, periods: np.ndarray, damping: float = 0.05,
                     subdivide: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """RotD100 (PSA, SA) [m/s^2] of two orthogonal components given as rows of their own
     (the two layers of a pair): PSA = w^2 max_t |(u1, u2)|, SA = max_t |(u1'' + a1, u2'' + a2)|
@@ -240,7 +244,7 @@ def history_rotd100(t1, a1, t2, a2, periods: np.ndarray, damping: float = 0.05,
     return omega**2 * np.sqrt(sd2), np.sqrt(sa2)
 
 
-def _rows(t, a) -> tuple[np.ndarray, np.ndarray]:
+def _rows(t: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     t = np.ascontiguousarray(np.asarray(t, dtype=float).reshape(-1))
     a = np.ascontiguousarray(np.asarray(a, dtype=float).reshape(-1))
     if t.size == 0 or a.size != t.size:
