@@ -1,8 +1,6 @@
 # The manual: `pip install -e ".[docs]" && mkdocs build --strict` (.ci/run builds it so).
 site_name: srbdesign
 site_description: Acceleration-based design of sloped rolling-type bearings with an added rotational inerter (Lai, Wang & Hsu 2023)
-repo_url: https://github.com/srbdesign/srbdesign
-edit_uri: ""
 docs_dir: docs
 site_dir: site
 strict: true
