@@ -10,6 +10,7 @@ error or a failing verify job; 2 on a usage error.
 
 from __future__ import annotations
 
+import functools
 import os
 import time
 from pathlib import Path
@@ -72,7 +73,9 @@ def run_command(
     for o in outs:
         prepare_output(o, force=force)
     t0 = time.perf_counter()
-    results = _run_with_progress(run_configs, loaded, outs, n_workers, quiet=as_json)
+    # no --jobs: up to all cores, with a pool only when the work gains from one (docs/performance.md)
+    run = functools.partial(run_configs, auto_pool=jobs is None)
+    results = _run_with_progress(run, loaded, outs, n_workers, quiet=as_json)
     elapsed = time.perf_counter() - t0
     all_jobs = [jr for rs in results for jr in rs]
     for jr in all_jobs:

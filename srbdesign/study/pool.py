@@ -3,9 +3,10 @@ workers never outlive the run.
 
 A worker that dies (killed, out of memory, a crash in C) breaks a
 :class:`~concurrent.futures.ProcessPoolExecutor`: every unfinished task then fails with
-``BrokenProcessPool``. :func:`execute` keeps the results already in, and runs the unfinished
-tasks again in a fresh pool. Each worker marks the tasks it starts in a shared byte array, so
-the tasks that were running when a pool broke are known: each of them gets one retry; one that
+``BrokenProcessPool``. :class:`Pool` (and :func:`execute`, one pool for one list of tasks)
+keeps the results already in, and runs the unfinished tasks again in a fresh pool. Each worker
+notes the task it is running in its slot of a shared array, so the tasks that were running
+when a pool broke are known: each of them gets one retry; one that
 is running again when a second pool breaks is reported failed (``("error", message, None)``),
 while the tasks that never started are run again without counting against them.
 
@@ -31,8 +32,8 @@ ORPHAN_POLL_S = 0.5
 ATTEMPTS = 2
 
 _PR_SET_PDEATHSIG = 1
-_STARTED: Any = None
-_FN: Callable | None = None
+_SLOTS: Any = None   # per worker: the id of the task it is running, -1 between tasks
+_SLOT = -1           # this worker's index in _SLOTS
 
 LOST = ("the worker process running it died (killed, out of memory or crashed) in two attempts; "
         "the other tasks' results are kept")
@@ -61,59 +62,93 @@ def _die_with_parent(parent: int) -> None:
     threading.Thread(target=watch, name="srbdesign-orphan-watch", daemon=True).start()
 
 
-def _init(parent: int, started, fn: Callable, initializer: Callable | None, initargs: tuple) -> None:
-    global _STARTED, _FN
+def _init(parent: int, slots, counter, initializer: Callable | None, initargs: tuple) -> None:
+    global _SLOTS, _SLOT
     _die_with_parent(parent)
-    _STARTED, _FN = started, fn
+    with counter.get_lock():
+        _SLOT = counter.value
+        counter.value += 1
+    _SLOTS = slots
     if initializer is not None:
         initializer(*initargs)
 
 
-def _call_chunk(chunk: Sequence[tuple[int, Any]]) -> list:
+def _call_chunk(fn: Callable, chunk: Sequence[tuple[int, Any]]) -> list:
     out = []
-    for index, item in chunk:
-        _STARTED[index] = 1
-        out.append(_FN(item))  # type: ignore[misc]
+    for task_id, item in chunk:
+        _SLOTS[_SLOT] = task_id
+        out.append(fn(item))
+    _SLOTS[_SLOT] = -1
     return out
 
 
-def execute(fn: Callable[[Any], Any], items: list, n_workers: int, *,
-            initializer: Callable | None = None, initargs: tuple = (),
+class Pool:
+    """``n_workers`` spawned processes kept for several :meth:`map` calls (the numerics of a
+    run, then its figures: one start-up paid once). A pool that breaks (a worker died) is
+    replaced by a fresh one for the unfinished tasks. Use as a context manager."""
+
+    def __init__(self, n_workers: int, *, initializer: Callable | None = None, initargs: tuple = ()):
+        import multiprocessing
+
+        self.n_workers = n_workers
+        self._ctx = multiprocessing.get_context("spawn")
+        self._init = (initializer, initargs)
+        self._executor: ProcessPoolExecutor | None = None
+        self._slots: Any = None
+        self._next_id = 0
+
+    def _start(self) -> ProcessPoolExecutor:
+        if self._executor is None:
+            self._slots = self._ctx.Array("q", self.n_workers, lock=False)
+            for k in range(self.n_workers):
+                self._slots[k] = -1
+            counter = self._ctx.Value("i", 0)
+            self._executor = ProcessPoolExecutor(
+                max_workers=self.n_workers, mp_context=self._ctx, initializer=_init,
+                initargs=(os.getpid(), self._slots, counter, *self._init))
+        return self._executor
+
+    def close(self) -> None:
+        if self._executor is not None:
+            self._executor.shutdown(wait=True, cancel_futures=True)
+            self._executor = None
+
+    def __enter__(self) -> "Pool":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def map(self, fn: Callable[[Any], Any], items: list, *,
             progress: Callable[[int], None] | None = None, chunksize: int = 1) -> list:
-    """``[fn(item) for item in items]`` in ``n_workers`` spawned processes, in the order of
-    ``items``. ``fn`` must not raise (it returns its errors); an item whose worker died in
-    :data:`ATTEMPTS` pools is ``("error", LOST, None)``. ``progress(n)`` after each result."""
-    import multiprocessing
+        """``[fn(item) for item in items]`` in the workers, in the order of ``items``. ``fn``
+        must not raise (it returns its errors); an item whose worker died in :data:`ATTEMPTS`
+        pools is ``("error", LOST, None)``. ``progress(n)`` after each result."""
+        results: list = [None] * len(items)
+        attempts = [0] * len(items)
+        todo = list(range(len(items)))
+        while todo:
+            todo, running = self._one_pool(fn, items, todo, results, chunksize, progress)
+            suspects = [i for i in todo if i in running] or todo  # nothing marked: all count
+            for i in suspects:
+                attempts[i] += 1
+            for i in [i for i in todo if attempts[i] >= ATTEMPTS]:
+                results[i] = ("error", LOST, None)
+                if progress:
+                    progress(1)
+            todo = [i for i in todo if attempts[i] < ATTEMPTS]
+        return results
 
-    ctx = multiprocessing.get_context("spawn")
-    started = ctx.Array("b", len(items), lock=False)
-    results: list = [None] * len(items)
-    attempts = [0] * len(items)
-    todo = list(range(len(items)))
-    while todo:
-        for i in todo:
-            started[i] = 0
-        todo = _one_pool(ctx, fn, items, todo, results, started, n_workers, chunksize,
-                         (initializer, initargs), progress)
-        suspects = [i for i in todo if started[i]] or todo  # nothing marked: all count
-        for i in suspects:
-            attempts[i] += 1
-        for i in [i for i in todo if attempts[i] >= ATTEMPTS]:
-            results[i] = ("error", LOST, None)
-            if progress:
-                progress(1)
-        todo = [i for i in todo if attempts[i] < ATTEMPTS]
-    return results
-
-
-def _one_pool(ctx, fn, items, todo, results, started, n_workers, chunksize, init, progress) -> list:
-    """Run ``todo`` (indices) in one fresh pool; the indices left unfinished when it broke."""
-    chunks = [todo[k:k + chunksize] for k in range(0, len(todo), chunksize)]
-    left = set(todo)
-    pool = ProcessPoolExecutor(max_workers=n_workers, mp_context=ctx, initializer=_init,
-                               initargs=(os.getpid(), started, fn, *init))
-    try:
-        futures = {pool.submit(_call_chunk, [(i, items[i]) for i in c]): c for c in chunks}
+    def _one_pool(self, fn, items, todo, results, chunksize, progress) -> tuple[list, set]:
+        """Run ``todo`` (indices) in the pool; the indices left unfinished if it broke (it is
+        then shut down, the next call starts a fresh one) and those that were running."""
+        base = self._next_id
+        self._next_id += len(items)
+        chunks = [todo[k:k + chunksize] for k in range(0, len(todo), chunksize)]
+        left = set(todo)
+        pool = self._start()
+        broken = False
+        futures = {pool.submit(_call_chunk, fn, [(base + i, items[i]) for i in c]): c for c in chunks}
         pending = set(futures)
         while pending:
             done, pending = wait(pending, return_when=FIRST_COMPLETED)
@@ -121,12 +156,24 @@ def _one_pool(ctx, fn, items, todo, results, started, n_workers, chunksize, init
                 try:
                     values = fut.result()
                 except BrokenProcessPool:
+                    broken = True
                     continue
                 for i, value in zip(futures[fut], values):
                     results[i] = value
                     left.discard(i)
                     if progress:
                         progress(1)
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
-    return [i for i in todo if i in left]
+        running: set = set()
+        if broken:
+            running = {int(t) - base for t in self._slots if base <= t < base + len(items)}
+            self.close()
+        return [i for i in todo if i in left], running
+
+
+def execute(fn: Callable[[Any], Any], items: list, n_workers: int, *,
+            initializer: Callable | None = None, initargs: tuple = (),
+            progress: Callable[[int], None] | None = None, chunksize: int = 1) -> list:
+    """``[fn(item) for item in items]`` in ``n_workers`` spawned processes (one :class:`Pool`
+    for this call), in the order of ``items``; see :meth:`Pool.map`."""
+    with Pool(n_workers, initializer=initializer, initargs=initargs) as pool:
+        return pool.map(fn, items, progress=progress, chunksize=chunksize)

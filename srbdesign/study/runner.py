@@ -265,33 +265,89 @@ def _job_tasks(cfg: Config, job: Job) -> list:
     return [JobTask(payload)]
 
 
+#: Seconds of work run in this process before deciding whether a pool pays (``auto_pool``).
+PILOT_S = 0.3
+#: Seconds a pool of spawned workers takes before its first result (start-up, imports), on the
+#: 2-core reference machine of docs/performance.md.
+POOL_START_S = 1.0
+
+
+def pool_pays(elapsed_s: float, done: int, left: int, n_workers: int) -> bool:
+    """Whether ``left`` more tasks, at the rate of the ``done`` ones (``elapsed_s`` seconds in
+    this process), finish sooner in a pool of ``n_workers``: ``t`` seconds of serial work take
+    about ``POOL_START_S + t / n`` in a pool, which is less than ``t`` when
+    ``t > POOL_START_S * n / (n - 1)`` (2 s of work for 2 workers)."""
+    if n_workers <= 1 or left <= 0 or done <= 0:
+        return False
+    return elapsed_s / done * left > POOL_START_S * n_workers / (n_workers - 1)
+
+
+class _Executor:
+    """Runs the task lists of a run (its numerics, then its figures) in this process or in one
+    pool of ``n_workers`` kept for the whole run. With ``auto_pool`` (no ``--jobs`` given) the
+    pool is started only when the work is large enough to gain from it: tasks run here for
+    :data:`PILOT_S` seconds first, and the rest goes to a pool when :func:`pool_pays`."""
+
+    def __init__(self, n_workers: int, auto_pool: bool = False):
+        self.n_workers = n_workers
+        self.auto_pool = auto_pool
+        self.pool = None
+
+    def run(self, tasks: list, registry: dict, progress: Callable | None, chunksize: int | None = None) -> list:
+        """Results in the order of ``tasks``, whatever the number of workers."""
+        import time
+
+        out: list = [None] * len(tasks)
+        done = 0
+        if self.pool is None and (self.n_workers <= 1 or len(tasks) <= 1 or self.auto_pool):
+            _init_worker(registry)
+            t0 = time.perf_counter()
+            for t in tasks:
+                out[done] = _run(t)
+                done += 1
+                if progress:
+                    progress(1)
+                if self.auto_pool and done < len(tasks) and (elapsed := time.perf_counter() - t0) >= PILOT_S \
+                        and pool_pays(elapsed, done, len(tasks) - done, self.n_workers):
+                    break
+            if done == len(tasks):
+                return out
+        if self.pool is None:
+            from srbdesign.study.pool import Pool
+
+            self.pool = Pool(self.n_workers, initializer=_init_worker, initargs=(registry,))
+        rest = tasks[done:]
+        chunk = chunksize or max(1, min(16, len(rest) // (4 * self.n_workers)))
+        out[done:] = self.pool.map(_run, rest, progress=progress, chunksize=chunk)
+        return out
+
+    def close(self) -> None:
+        if self.pool is not None:
+            self.pool.close()
+            self.pool = None
+
+
 def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | None,
              chunksize: int | None = None) -> list:
     """Run tasks; results in the order of ``tasks``, whatever the number of workers."""
-    if n_workers <= 1 or len(tasks) <= 1:
-        _init_worker(registry)
-        out = []
-        for t in tasks:
-            out.append(_run(t))
-            if progress:
-                progress(1)
-        return out
-    from srbdesign.study.pool import execute
-
-    chunk = chunksize or max(1, min(16, len(tasks) // (4 * n_workers)))
-    return execute(_run, tasks, n_workers, initializer=_init_worker, initargs=(registry,),
-                   progress=progress, chunksize=chunk)
+    ex = _Executor(n_workers)
+    try:
+        return ex.run(tasks, registry, progress, chunksize)
+    finally:
+        ex.close()
 
 
 def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
-                progress: Callable[[str, int, int], None] | None = None) -> list[list[JobResult]]:
+                progress: Callable[[str, int, int], None] | None = None, *,
+                auto_pool: bool = False) -> list[list[JobResult]]:
     """Run every job of every config; write the results into ``outs`` (one folder per config).
 
-    ``progress(stage, done_increment, total)`` is called as tasks finish.
+    ``progress(stage, done_increment, total)`` is called as tasks finish. Up to ``n_workers``
+    processes: one pool for the numerics and the figures; with ``auto_pool`` only when the work
+    is large enough to gain from it (:class:`_Executor`).
     Returns, per config, its job results (in config order).
     """
     from srbdesign.io.pairs import RecordPair
-    from srbdesign.report import document as report_mod
 
     registry: dict = {}
     plans: list[tuple[Config, Job, list]] = []
@@ -312,7 +368,17 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 unique.append(t)
     total = len(unique)
     tick = (lambda n: progress("running", n, total)) if progress else None
-    raw = _execute(unique, n_workers, registry, tick)
+    ex = _Executor(n_workers, auto_pool)
+    try:
+        return _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progress)
+    finally:
+        ex.close()
+
+
+def _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progress) -> list[list[JobResult]]:
+    from srbdesign.report import document as report_mod
+
+    raw = ex.run(unique, registry, tick)
     results_by_cfg: dict[str, list[JobResult]] = {c.name: [] for c in configs}
     fig_tasks, fig_owner = [], []
     for cfg, job, tasks in plans:
@@ -341,8 +407,8 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
     if progress:
         total = len(unique) + len(fig_tasks)
         progress("figures", 0, total)
-    fig_raw = _execute(fig_tasks, n_workers, {}, (lambda n: progress("figures", n, total)) if progress else None,
-                       chunksize=1)
+    fig_raw = ex.run(fig_tasks, {}, (lambda n: progress("figures", n, total)) if progress else None,
+                     chunksize=1)
     for jr, res in zip(fig_owner, fig_raw):
         if res[0] == "ok":
             jr.files.append(res[1])
