@@ -15,7 +15,24 @@ ARI_COLOR = "#b2182b"  # red family for ARI-SRBs, as in the paper's figures
 IRM_COLOR = "#2166ac"  # blue for the IRM-SRB baseline
 
 
+#: Resolution of every PNG [dots per inch]; figures are laid out at this resolution.
+DPI = 120
+#: savefig's margin around the tight bounding box [in] (matplotlib's default).
+PAD_INCHES = 0.1
+#: zlib level of the PNG encoder. The pixels do not depend on it (PNG is lossless); level 1
+#: encodes these line figures about twice as fast as the default 6, for files about 6 % larger
+#: (docs/performance.md).
+PNG_OPTIONS = {"compress_level": 1}
+
+#: figsize [in] -> this process's Figure of that size, on its own Agg canvas: made once, then
+#: cleared and reused (no pyplot, no figure manager, one renderer a size).
+_FIGURES: dict = {}
+_MAX_FIGURES = 8
+
+
 def pyplot():
+    """matplotlib.pyplot on the Agg backend (for callers that want pyplot itself; the figures
+    of this package are drawn without it: :func:`subplots`)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -24,37 +41,101 @@ def pyplot():
     return plt
 
 
+def figure(figsize: tuple[float, float]):
+    """A blank Figure of ``figsize`` [in] at :data:`DPI`, reused from the last figure of that
+    size in this process (a batch draws dozens: matplotlib's set-up is paid once a size)."""
+    figsize = (float(figsize[0]), float(figsize[1]))
+    fig = _FIGURES.pop(figsize, None)
+    if fig is None:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=figsize, dpi=DPI)
+        FigureCanvasAgg(fig)
+    else:
+        fig.clear()
+        fig.subplotpars.reset()  # a subplots_adjust or tight_layout of the last figure
+    _FIGURES[figsize] = fig
+    while len(_FIGURES) > _MAX_FIGURES:
+        _FIGURES.pop(next(iter(_FIGURES)))
+    return fig
+
+
+def subplots(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float], **kw):
+    """``(figure, axes)`` as ``pyplot.subplots`` returns them, on a reused :func:`figure`."""
+    fig = figure(figsize)
+    return fig, fig.subplots(nrows, ncols, **kw)
+
+
+_LAYOUT_RENDERERS: dict = {}
+
+
+def _layout_renderer(fig):
+    """A renderer of ``fig``'s full size, kept for every figure of that size: text extents are
+    cached per renderer, so the tick labels, axis labels and legend entries that figures share
+    are measured once (the canvas's own renderer is remade at each cropped size)."""
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    w, h = fig.canvas.get_width_height(physical=True)
+    key = (w, h, fig.dpi)
+    r = _LAYOUT_RENDERERS.get(key)
+    if r is None:
+        if len(_LAYOUT_RENDERERS) >= _MAX_FIGURES:
+            _LAYOUT_RENDERERS.pop(next(iter(_LAYOUT_RENDERERS)))
+        r = _LAYOUT_RENDERERS[key] = RendererAgg(w, h, fig.dpi)
+    return r
+
+
+def thin(fig, x, y):
+    """``(x, y)`` reduced to what ``fig``'s pixel columns can show, every peak and jump kept
+    (:func:`srbdesign.report.decimate.envelope`)."""
+    from srbdesign.report.decimate import columns_of, envelope
+
+    return envelope(x, y, columns_of(fig.get_figwidth(), DPI))
+
+
 def save(fig, path: Path, force: bool = False) -> Path:
-    """Save and close (PNG or SVG by the suffix of ``path``).
+    """Save (PNG or SVG by the suffix of ``path``) and clear the figure for its next use.
 
     The srbdesign marker goes into the image metadata, so a later run may replace the figure;
     an existing file srbdesign did not write is refused unless ``force`` (see
     :func:`srbdesign.io.files.guard_output`). No date is written, so reruns compare equal.
+    The PNG is cropped to the figure's tight bounding box, found from one layout pass
+    (``bbox_inches="tight"`` would draw the whole figure once more to find it).
     """
     from srbdesign.io.files import MARKER, atomic_open, guard_output
 
     path = Path(path)
-    plt = pyplot()
     try:
         guard_output(path, force=force)
         svg = path.suffix.lower() == ".svg"
-        meta = {"Date": None, "Creator": MARKER} if svg else {"Software": MARKER}
-        with atomic_open(path, "wb") as fh:
-            fig.savefig(fh, format="svg" if svg else "png", dpi=120, bbox_inches="tight",
-                        metadata=meta)
+        if svg:
+            with atomic_open(path, "wb") as fh:
+                fig.savefig(fh, format="svg", dpi=DPI, bbox_inches="tight",
+                            metadata={"Date": None, "Creator": MARKER})
+        else:
+            if fig.dpi != DPI:  # a figure made elsewhere (pyplot): lay it out as it is saved
+                fig.set_dpi(DPI)
+            bbox = fig.get_tightbbox(_layout_renderer(fig)).padded(PAD_INCHES)
+            with atomic_open(path, "wb") as fh:
+                fig.savefig(fh, format="png", dpi=DPI, bbox_inches=bbox,
+                            metadata={"Software": MARKER}, pil_kwargs=PNG_OPTIONS)
     finally:
-        plt.close(fig)
+        if getattr(fig.canvas, "manager", None) is not None:
+            pyplot().close(fig)
+        else:
+            fig.clear()
     return path
 
 
 def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], force: bool = False) -> Path:
     """Hysteresis loops as the paper's Figure 22: absolute acceleration [g] against relative
     displacement [m] and against relative velocity [m/s]. ``curves``: (label, Response, colour)."""
-    plt = pyplot()
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, (ax1, ax2) = subplots(1, 2, figsize=(11, 4.2))
     for label, resp, color in curves:
-        ax1.plot(resp.x, resp.a_abs / G, color=color, lw=0.8, label=label)
-        ax2.plot(resp.v, resp.a_abs / G, color=color, lw=0.8, label=label)
+        a_g = resp.a_abs / G
+        ax1.plot(*thin(fig, resp.x, a_g), color=color, lw=0.8, label=label)
+        ax2.plot(*thin(fig, resp.v, a_g), color=color, lw=0.8, label=label)
     ax1.set_xlabel("relative displacement x_u [m]")
     ax2.set_xlabel("relative velocity x_u' [m/s]")
     for ax in (ax1, ax2):
@@ -70,13 +151,12 @@ def plot_histories(path: Path, title: str, curves: list[tuple],
     """Time histories: absolute acceleration [g] (with the ground's) and displacement [m].
 
     ``curves``: (label, t [s], absolute acceleration [g], x_u [m], colour)."""
-    plt = pyplot()
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(11, 6), sharex=True)
+    fig, (ax1, ax2) = subplots(2, 1, figsize=(11, 6), sharex=True)
     if ground is not None:
-        ax1.plot(ground[0], ground[1], color="0.7", lw=0.6, label="ground x_g''")
+        ax1.plot(*thin(fig, ground[0], ground[1]), color="0.7", lw=0.6, label="ground x_g''")
     for label, t, a_g, x, color in curves:
-        ax1.plot(t, a_g, color=color, lw=0.8, label=label)
-        ax2.plot(t, x, color=color, lw=0.8, label=label)
+        ax1.plot(*thin(fig, t, a_g), color=color, lw=0.8, label=label)
+        ax2.plot(*thin(fig, t, x), color=color, lw=0.8, label=label)
     ax1.set_ylabel("acceleration [g]")
     ax2.set_ylabel("displacement x_u [m]")
     ax2.set_xlabel("time [s]")
@@ -119,12 +199,11 @@ def shades(cmap: str, n: int, lo: float = 0.35, hi: float = 0.95) -> list:
 def plot_shaded_loops(path: Path, title: str, curves: list[tuple], legend_title: str | None = None) -> Path:
     """Hysteresis loops: absolute acceleration [g] against relative displacement [m] (left) and
     relative velocity [m/s] (right). ``curves``: (label, x [m], v [m/s], a [g], colour, linestyle)."""
-    plt = pyplot()
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(12, 4.4))
+    fig, (ax1, ax2) = subplots(1, 2, figsize=(12, 4.4))
     fig.subplots_adjust(wspace=0.3)
     for label, x, v, a, color, ls in curves:
-        ax1.plot(x, a, color=color, lw=0.8, ls=ls, label=label)
-        ax2.plot(v, a, color=color, lw=0.8, ls=ls, label=label)
+        ax1.plot(*thin(fig, x, a), color=color, lw=0.8, ls=ls, label=label)
+        ax2.plot(*thin(fig, v, a), color=color, lw=0.8, ls=ls, label=label)
     ax1.set_xlabel("relative displacement x_u [m]")
     ax2.set_xlabel("relative velocity x_u' [m/s]")
     for ax in (ax1, ax2):
@@ -146,8 +225,7 @@ def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, li
     (x, y, text, colour) such as the Err_a / Err_d numbers of eqs (17)-(18); ``hlines``:
     (y, label) such as the eq (10) constant acceleration; ``points``: (x, y, label) markers such as
     the Figure 11 maximum beta."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    fig, ax = subplots(figsize=(7.5, 4.8))
     for ln in lines:
         ax.plot(ln["x"], ln["y"], color=ln["color"], ls=ln.get("ls", "-"), marker=ln.get("marker", "o"),
                 ms=3.5, lw=1.2, label=ln["label"])
@@ -171,8 +249,7 @@ def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, li
 def plot_beta_trace(path: Path, title: str, trace: list[dict], target_g: float, beta: float) -> Path:
     """The beta search of ``size``: every harmonic run, peak acceleration [g] and displacement [m]
     against beta, the target and the design beta (Section 4)."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(7.5, 4.6))
+    fig, ax = subplots(figsize=(7.5, 4.6))
     pts = sorted(trace, key=lambda p: p["beta"])
     b = [p["beta"] for p in pts]
     ax.plot(b, [p["peak_acceleration_g"] for p in pts], color=ARI_COLOR, lw=1.0, label="peak acceleration")
@@ -203,8 +280,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
     ``series``: (label, colour, rows) with rows of id, pga_g, pgv_mps and the two indices [%]."""
     from srbdesign.io.catalog import record_number
 
-    plt = pyplot()
-    fig, axes = plt.subplots(2, 3, figsize=(15, 7.5), sharey="row")
+    fig, axes = subplots(2, 3, figsize=(15, 7.5), sharey="row")
     for label, color, rows in series:
         for col, (order, xlab) in enumerate((("No.", "record (ordered by No.)"),
                                              ("pga_g", "PGA [g]"), ("pgv_mps", "PGV [m/s]"))):
@@ -238,8 +314,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
 
 def plot_indices_by_pga(path: Path, title: str, series: list[tuple], key: str) -> Path:
     """One index against PGA over all records, far-field solid and near-fault dotted (Figure 23)."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(8, 4.8))
+    fig, ax = subplots(figsize=(8, 4.8))
     for label, color, rows in series:
         for s, ls in (("far-field", "-"), ("near-fault", ":"), ("other", "--")):
             rs = sorted((r for r in rows if r["set"] == s and r[key] is not None), key=lambda r: r["pga_g"])
@@ -258,8 +333,7 @@ def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float,
                       key: str = "peak_acceleration_g") -> Path:
     """Verification: ARI-SRB and IRM-SRB peak accelerations [g] per record against the target
     (``key``: ``peak_resultant_acceleration_g`` for record pairs)."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(max(5.0, 0.5 * len(rows) + 3), 4.2))
+    fig, ax = subplots(figsize=(max(5.0, 0.5 * len(rows) + 3), 4.2))
     x = np.arange(len(rows))
     ax.bar(x - 0.2, [r[f"irm_{key}"] for r in rows], 0.4, color=IRM_COLOR,
            label="IRM-SRB (beta = 0)")
@@ -279,8 +353,7 @@ def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float,
 
 def plot_spectra_curves(path: Path, title: str, curves: list[tuple], labels: bool = True) -> Path:
     """Pseudo-acceleration spectra [g] against period [s] (Figure 19); ``curves``: (label, T, PSA)."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(8, 4.8))
+    fig, ax = subplots(figsize=(8, 4.8))
     for label, T, psa in curves:
         ax.plot(T, psa, lw=0.7 if not labels else 1.1, label=label if labels else None)
     ax.set_xlabel("period T [s]")

@@ -9,20 +9,19 @@ from pathlib import Path
 import numpy as np
 
 from srbdesign.core.bidirectional import PairCheck
-from srbdesign.report.figures import ARI_COLOR, IRM_COLOR, pyplot, save
+from srbdesign.report.figures import ARI_COLOR, IRM_COLOR, save, subplots, thin
 from srbdesign.units import G
 
 
 def plot_pair_orbits(path: Path, title: str, check: PairCheck, target_g: float, limit_g: float,
                      force: bool = False) -> Path:
     """Acceleration orbit [g] with the target and pass-limit circles, displacement orbit [m]."""
-    plt = pyplot()
-    fig, (ax_a, ax_x) = plt.subplots(1, 2, figsize=(10, 5))
+    fig, (ax_a, ax_x) = subplots(1, 2, figsize=(10, 5))
     for label, resp, color in (("IRM-SRB (beta = 0)", check.irm, IRM_COLOR),
                                (f"ARI-SRB (beta = {check.ari.x.bearing.beta:.3g})", check.ari, ARI_COLOR)):
         h = resp.history
-        ax_a.plot(h.a_x / G, h.a_y / G, color=color, lw=0.6, label=label)
-        ax_x.plot(h.x_x, h.x_y, color=color, lw=0.6, label=label)
+        ax_a.plot(*thin(fig, h.a_x / G, h.a_y / G), color=color, lw=0.6, label=label)
+        ax_x.plot(*thin(fig, h.x_x, h.x_y), color=color, lw=0.6, label=label)
     phi = np.linspace(0, 2 * np.pi, 361)
     for radius, ls, name in ((target_g, ":", "target"), (limit_g, "--", "pass limit")):
         ax_a.plot(radius * np.cos(phi), radius * np.sin(phi), color="0.2", ls=ls, lw=0.9,
@@ -40,13 +39,12 @@ def plot_pair_orbits(path: Path, title: str, check: PairCheck, target_g: float, 
 def plot_resultant_histories(path: Path, title: str, check: PairCheck, limit_g: float,
                              force: bool = False) -> Path:
     """``sqrt(a_x^2 + a_y^2)`` [g] and ``sqrt(x_x^2 + x_y^2)`` [m] against time [s], ARI and IRM."""
-    plt = pyplot()
-    fig, (ax_a, ax_x) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    fig, (ax_a, ax_x) = subplots(2, 1, figsize=(9, 6), sharex=True)
     for label, resp, color in (("IRM-SRB (beta = 0)", check.irm, IRM_COLOR),
                                ("ARI-SRB", check.ari, ARI_COLOR)):
         h = resp.history
-        ax_a.plot(h.t, h.acceleration / G, color=color, lw=0.6, label=label)
-        ax_x.plot(h.t, h.displacement, color=color, lw=0.6, label=label)
+        ax_a.plot(*thin(fig, h.t, h.acceleration / G), color=color, lw=0.6, label=label)
+        ax_x.plot(*thin(fig, h.t, h.displacement), color=color, lw=0.6, label=label)
     ax_a.axhline(limit_g, color="0.2", ls="--", lw=0.9, label=f"pass limit {limit_g:.4g} g")
     ax_a.set_ylabel("resultant acceleration [g]")
     ax_x.set_ylabel("resultant displacement [m]")

@@ -12,7 +12,7 @@ from typing import Sequence
 import numpy as np
 
 from srbdesign.errors import InputError
-from srbdesign.report.figures import pyplot, save
+from srbdesign.report.figures import save, subplots, thin
 
 
 def _check_out(out: str | Path) -> Path:
@@ -35,12 +35,12 @@ def plot_record(
 ) -> Path:
     """Acceleration [g] and integrated velocity [m/s] histories of one record -> PNG/SVG."""
     out = _check_out(out)
-    fig, (ax1, ax2) = pyplot().subplots(2, 1, figsize=(8, 5), sharex=True)
-    ax1.plot(time_s, accel_g, lw=0.6, color="C0")
+    fig, (ax1, ax2) = subplots(2, 1, figsize=(8, 5), sharex=True)
+    ax1.plot(*thin(fig, time_s, accel_g), lw=0.6, color="C0")
     ax1.set_ylabel("acceleration [g]")
     ax1.set_title(title or name)
     ax1.grid(alpha=0.3)
-    ax2.plot(time_s, velocity_mps, lw=0.8, color="C1")
+    ax2.plot(*thin(fig, time_s, velocity_mps), lw=0.8, color="C1")
     ax2.set_ylabel("velocity [m/s]")
     ax2.set_xlabel("time [s]")
     ax2.grid(alpha=0.3)
@@ -56,7 +56,7 @@ def plot_spectra(
 ) -> Path:
     """Pseudo-acceleration spectra [g] vs period [s], one line per record (paper Figure 19)."""
     out = _check_out(out)
-    fig, ax = pyplot().subplots(figsize=(8, 5))
+    fig, ax = subplots(figsize=(8, 5))
     many = len(spectra_g) > 10
     for name, psa in spectra_g:
         ax.plot(periods_s, psa, lw=0.7 if many else 1.2, label=None if many else name)
@@ -78,7 +78,7 @@ def plot_scaling(scaling, out: str | Path, force: bool = False) -> Path:
     Path(out).parent.mkdir(parents=True, exist_ok=True)
     out = _check_out(out)
     T = np.asarray(scaling.periods_s)
-    fig, ax = pyplot().subplots(figsize=(8, 5))
+    fig, ax = subplots(figsize=(8, 5))
     for name, sa in scaling.spectra_g.items():
         ax.plot(T, sa, lw=0.6, color="0.6", label=None)
     what = "pairs, RotD100" if scaling.pairs else "records"
@@ -86,7 +86,9 @@ def plot_scaling(scaling, out: str | Path, force: bool = False) -> Path:
     ax.plot(T, scaling.mean_g, lw=2.0, color="C0", label="suite mean")
     ax.plot(T, scaling.target_g, lw=2.0, ls="--", color="C3", label="target")
     ax.set_xscale("log")
-    ax.xaxis.set_major_formatter(pyplot().matplotlib.ticker.ScalarFormatter())
+    from matplotlib.ticker import ScalarFormatter
+
+    ax.xaxis.set_major_formatter(ScalarFormatter())
     ax.set_xlabel("period T [s]")
     ax.set_ylabel("pseudo-spectral acceleration [g]")
     ax.set_title(f"{scaling.method} scaling, band {scaling.band_s[0]:g}-{scaling.band_s[1]:g} s, "
