@@ -1,0 +1,179 @@
+"""How figures are drawn (docs/performance.md): the min/max envelope that cuts plotted rows to
+the pixel columns, the reused canvas, the one-pass tight crop, and when ``srbdesign run`` starts
+a worker pool."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+
+from srbdesign.report.decimate import envelope
+
+
+def _column_extents(x, y, lo, hi, columns):
+    """(min, max) of y in each of ``columns`` equal columns of [lo, hi] (empty columns left out)."""
+    col = np.minimum(((x - lo) * (columns / (hi - lo))).astype(int), columns - 1)
+    return {c: (y[col == c].min(), y[col == c].max()) for c in np.unique(col)}
+
+
+def _history(n=160_000):
+    """A 200-cycle record-like history with a jump (a time repeated, as at an event)."""
+    rng = np.random.default_rng(7)
+    t = np.linspace(0.0, 100.0, n)
+    y = np.sin(2 * np.pi * t) * (1 + 0.3 * rng.standard_normal(n))
+    t = np.insert(t, n // 2, t[n // 2])  # the event: same time, new value
+    y = np.insert(y, n // 2, 5.0)
+    return t, y
+
+
+def test_envelope_keeps_every_column_extent_of_a_history():
+    """Column by column, the reduced curve spans exactly the values of the full one: its min and
+    max in every pixel column are the same numbers (so the drawn line covers the same pixels),
+    the ends are kept, and the spike of the event (a single sample, 5.0) survives."""
+    t, y = _history()
+    columns = 2 * 1320
+    tr, yr = envelope(t, y, columns)
+    assert tr.size <= 4 * columns < t.size / 10
+    assert (tr[0], yr[0], tr[-1], yr[-1]) == (t[0], y[0], t[-1], y[-1])
+    assert _column_extents(tr, yr, t[0], t[-1], columns) == _column_extents(t, y, t[0], t[-1], columns)
+    assert yr.max() == 5.0 and np.all(np.diff(tr) >= 0)  # the jump kept, the order kept
+
+
+def test_envelope_of_a_loop_keeps_each_crossing():
+    """A parametric curve (a loop drawn against displacement) is reduced along its own order:
+    the points kept are a subsequence of the original, with its extreme accelerations exactly
+    and its extreme displacements to within one column (a column is half a pixel)."""
+    s = np.linspace(0.0, 6 * np.pi, 90_000)
+    x, a = np.sin(s), np.cos(3 * s) + 0.1 * np.sign(np.cos(s))  # a jump at each reversal
+    columns = 400
+    xr, ar = envelope(x, a, columns)
+    assert xr.size < x.size / 10
+    k = 0
+    for xi, ai in zip(xr, ar):  # each kept point found after the previous one
+        while (x[k], a[k]) != (xi, ai):
+            k += 1
+    assert (ar.min(), ar.max()) == (a.min(), a.max())
+    width = (x.max() - x.min()) / columns
+    assert abs(xr.min() - x.min()) <= width and abs(xr.max() - x.max()) <= width
+
+
+@pytest.mark.parametrize("n", [10, 4 * 100])
+def test_envelope_leaves_short_curves_alone(n):
+    """At most 4 points a column there is nothing to gain: the curve is drawn as given."""
+    x = np.linspace(0, 1, n)
+    xr, yr = envelope(x, x**2, 100)
+    assert xr is not None and xr.size == n and np.array_equal(yr, x**2)
+
+
+def test_envelope_leaves_non_finite_curves_alone():
+    x = np.linspace(0, 1, 5000)
+    y = np.where(x > 0.5, np.nan, x)
+    xr, yr = envelope(x, y, 100)
+    assert xr.size == 5000
+
+
+def test_a_reused_figure_starts_blank(tmp_path):
+    """The canvas of a size is reused: the next figure has no axes, no title and the default
+    subplot spacing, whatever the last one set."""
+    from matplotlib import rcParams
+
+    from srbdesign.report.figures import figure, save, subplots
+
+    fig, ax = subplots(figsize=(6, 4))
+    fig.subplots_adjust(wspace=0.7, left=0.3)
+    fig.suptitle("first")
+    ax.plot([0, 1], [0, 1])
+    save(fig, tmp_path / "a.png")
+    again = figure((6, 4))
+    assert again is fig and again.axes == [] and again._suptitle is None
+    assert again.subplotpars.left == rcParams["figure.subplot.left"]
+    assert again.subplotpars.wspace == rcParams["figure.subplot.wspace"]
+
+
+def test_one_pass_crop_is_matplotlibs_tight_crop(tmp_path):
+    """The PNG cropped to the bounding box of one layout pass has the pixels of matplotlib's
+    ``bbox_inches="tight"`` (which draws the figure once more to find it), legend outside the
+    axes included; and it carries the srbdesign marker."""
+    from PIL import Image
+
+    from srbdesign.io.files import MARKER
+    from srbdesign.report.figures import DPI, save, subplots
+
+    def draw():
+        fig, (a1, a2) = subplots(1, 2, figsize=(8, 3))
+        for k in range(6):
+            a1.plot(np.arange(50), np.sin(np.arange(50) / (k + 2)), label=f"curve {k}")
+        a2.plot([0, 1], [1, 0], label="line")
+        a2.legend(loc="center left", bbox_to_anchor=(1.02, 0.5))
+        a1.set_xlabel("time [s]")
+        fig.suptitle("a title")
+        return fig
+
+    ours = save(draw(), tmp_path / "ours.png")
+    fig = draw()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")
+    fig.clear()
+    a = np.asarray(Image.open(ours).convert("RGB"))
+    b = np.asarray(Image.open(buf).convert("RGB"))
+    assert a.shape == b.shape and np.array_equal(a, b)
+    assert Image.open(ours).info.get("Software") == MARKER
+
+
+# --- when srbdesign run starts a pool ------------------------------------------------------------
+
+def test_pool_pays_only_above_its_start_up():
+    """t seconds of serial work take about POOL_START_S + t/n in a pool of n: a pool is started
+    only when that is less than t."""
+    from srbdesign.study.runner import POOL_START_S, pool_pays
+
+    even = POOL_START_S * 2 / (2 - 1)   # 2 workers: break-even at 2 x the start-up
+    assert not pool_pays(0.3, 3, int(0.9 * even / 0.1), 2)
+    assert pool_pays(0.3, 3, int(1.1 * even / 0.1) + 1, 2)
+    assert not pool_pays(10.0, 1, 100, 1)  # one worker: never
+    assert not pool_pays(0.3, 3, 0, 2)     # nothing left
+
+
+class _FakePool:
+    """Stands in for srbdesign.study.pool.Pool: runs here, records that it was started."""
+
+    started = 0
+
+    def __init__(self, n_workers, **kw):
+        type(self).started += 1
+
+    def map(self, fn, items, *, progress=None, chunksize=1):
+        out = []
+        for t in items:
+            out.append(fn(t))
+            if progress:
+                progress(1)
+        return out
+
+    def close(self):
+        pass
+
+
+@pytest.mark.parametrize("seconds_each, n_tasks, pooled", [(0.001, 20, False), (0.1, 40, True)],
+                         ids=["small work: this process", "4 s of work: a pool"])
+def test_auto_pool_starts_a_pool_only_for_large_work(monkeypatch, seconds_each, n_tasks, pooled):
+    """Without --jobs: 20 ms of tasks run here; 4 s of tasks (above the 2 s break-even of 2
+    workers) go to a pool after the 0.3 s pilot, and every result comes back in order."""
+    import time
+
+    from srbdesign.study import pool as pool_mod
+    from srbdesign.study import runner
+
+    monkeypatch.setattr(pool_mod, "Pool", _FakePool)
+    monkeypatch.setattr(_FakePool, "started", 0)
+    monkeypatch.setattr(runner, "_run", lambda t: (time.sleep(seconds_each), ("ok", t))[1])
+    ticks = []
+    ex = runner._Executor(2, auto_pool=True)
+    out = ex.run(list(range(n_tasks)), {}, ticks.append)
+    assert out == [("ok", t) for t in range(n_tasks)] and len(ticks) == n_tasks
+    assert (_FakePool.started == 1) is pooled
+    # the figures that follow reuse the same pool: no second start-up
+    ex.run(list(range(5)), {}, None)
+    assert _FakePool.started == (1 if pooled else 0)
