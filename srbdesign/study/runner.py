@@ -286,7 +286,8 @@ class _Executor:
     """Runs the task lists of a run (its numerics, then its figures) in this process or in one
     pool of ``n_workers`` kept for the whole run. With ``auto_pool`` (no ``--jobs`` given) the
     pool is started only when the work is large enough to gain from it: tasks run here for
-    :data:`PILOT_S` seconds first, and the rest goes to a pool when :func:`pool_pays`."""
+    :data:`PILOT_S` seconds first (after a first task, which pays the imports and is not
+    timed), and the rest goes to a pool when :func:`pool_pays` at their rate."""
 
     def __init__(self, n_workers: int, auto_pool: bool = False):
         self.n_workers = n_workers
@@ -301,14 +302,16 @@ class _Executor:
         done = 0
         if self.pool is None and (self.n_workers <= 1 or len(tasks) <= 1 or self.auto_pool):
             _init_worker(registry)
-            t0 = time.perf_counter()
+            t0 = 0.0
             for t in tasks:
                 out[done] = _run(t)
                 done += 1
                 if progress:
                     progress(1)
-                if self.auto_pool and done < len(tasks) and (elapsed := time.perf_counter() - t0) >= PILOT_S \
-                        and pool_pays(elapsed, done, len(tasks) - done, self.n_workers):
+                if done == 1:  # the first task pays the imports (numerics, matplotlib): not timed
+                    t0 = time.perf_counter()
+                elif self.auto_pool and done < len(tasks) and (elapsed := time.perf_counter() - t0) >= PILOT_S \
+                        and pool_pays(elapsed, done - 1, len(tasks) - done, self.n_workers):
                     break
             if done == len(tasks):
                 return out
