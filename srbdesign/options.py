@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Mapping, Sequence
 
 from srbdesign.errors import ParameterError
 
@@ -498,6 +498,18 @@ def check_option(name: str, value: Any, spelled: str | None = None) -> Any:
         raise ParameterError(spelled or name, value, str(bad), option=name) from None
     except (TypeError, ValueError, OverflowError):  # a type no checker foresaw: still a refusal
         raise ParameterError(spelled or name, value, OPTIONS[name].check.expected, option=name) from None
+
+
+def check_keywords(given: Mapping[str, Any], known: Sequence[str], what: str) -> None:
+    """Refuse a keyword of ``given`` that is none of ``known`` (a typo such as ``capcity`` would
+    be ignored silently), suggesting the closest; ``what`` says what a keyword must be."""
+    from srbdesign.errors import closest_key
+
+    for key in given:
+        if key not in known:
+            close = closest_key(key, known)
+            raise ParameterError(str(key), given[key], what + (f" (did you mean {close}?)" if close
+                                                              else ": " + ", ".join(known)))
 
 
 def check_options(values: Mapping[str, Any]) -> dict[str, Any]:

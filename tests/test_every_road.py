@@ -284,7 +284,7 @@ def test_by_angle_keeps_the_degrees_given(site):
     (lambda d, r: srbdesign.verify(d, ["FF-7"], records_dir=r, modes=[(0.5, 2.0, 1.0)]),
      "modes (mode 1) damping = 2.0: expected a damping ratio in [0, 1)"),
     (lambda d, r: srbdesign.verify(d, ["FF-7"], records_dir=r, capcity=1), "capcity = 1: expected an option"),
-    (lambda d, r: srbdesign.verify(d, 7, records_dir=r), "records = 7: expected record IDs"),
+    (lambda d, r: srbdesign.verify(d, 7, records_dir=r), "records = 7: expected a list of record IDs (FF-7)"),
     (lambda d, r: srbdesign.verify_pairs(d, srbdesign.resolve_pairs(["FF-7+FF-7-pair"], r).pairs,
                                          angles_deg=[math.nan]), "angles_deg = nan: expected a finite number"),
     (lambda d, r: srbdesign.verify_pairs(d, srbdesign.resolve_pairs(["FF-7+FF-7-pair"], r).pairs,

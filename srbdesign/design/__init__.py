@@ -27,7 +27,9 @@ from srbdesign.design.verification import (
 )
 from srbdesign.core.floor import Mode
 from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes
-from srbdesign.design.motions import PreparedPairs, PreparedRecords, prepare_pairs, prepare_records
+from srbdesign.design.motions import (
+    PreparedPairs, PreparedRecords, prepare_pairs, prepare_records, records_given,
+)
 from srbdesign.design.scaling import (
     SuiteScaling, TargetSpectrum, design_target, parse_band, parse_design_spectrum, points_target,
     scale_pairs, scale_records, secant_periods,
@@ -35,7 +37,7 @@ from srbdesign.design.scaling import (
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.record import Record
 from srbdesign.io.text_record import TextOptions
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_option
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_keywords, check_option
 
 
 def load_design(path: str | Path) -> Design:
@@ -80,8 +82,11 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
     """
     from srbdesign.io.lookup import resolve_records
 
-    records = record_specs(records)
-    known_options(options, OVERRIDE_OPTIONS, "an option of the design to override")
+    records = records_given(records, (str, Path, Record), "records",
+                            "record IDs (FF-7), sets, paths, globs or Records")
+    if not records:
+        raise ParameterError("records", records, "at least one record")
+    check_keywords(options, OVERRIDE_OPTIONS, "an option of the design to override")
     scale_pga = check_option("scale_pga", scale_pga)
     if text_options is not None and not isinstance(text_options, TextOptions):
         raise ParameterError("text_options", text_options, "a TextOptions (srbdesign.design.TextOptions) or None")
@@ -102,34 +107,6 @@ def verify(design: Design, records: Sequence[str | Record], *, records_dir: str 
         residual_limit=residual_limit, gear_radii=gear_radii,
         design_source="Design object", overridden=tuple(overridden),
         missing=tuple(found.missing) if found else (), scaling=prepared.scaling)
-
-
-def record_specs(records: Any) -> list:
-    """The ``records`` of :func:`verify` as a list: one ID, path or Record alone is a list of
-    one (a text is never taken letter by letter); each item an ID, a path or a Record."""
-    if isinstance(records, (str, Path, Record)):
-        return [records]
-    if isinstance(records, (bytes, dict)) or not hasattr(records, "__iter__"):
-        raise ParameterError("records", records, "record IDs (FF-7), sets, paths, globs or Records: "
-                             "one, or a list")
-    out = list(records)
-    for r in out:
-        if not isinstance(r, (str, Path, Record)):
-            raise ParameterError("records", r, "record IDs (FF-7), sets, paths, globs or Records")
-    if not out:
-        raise ParameterError("records", out, "at least one record")
-    return out
-
-
-def known_options(options: dict, known: Sequence[str], what: str) -> None:
-    """Refuse a keyword that is none of ``known`` (a typo would be silently ignored)."""
-    from srbdesign.errors import closest_key
-
-    for key in options:
-        if key not in known:
-            close = closest_key(key, known)
-            raise ParameterError(str(key), options[key], what + (f" (did you mean {close}?)" if close else
-                                                               ": " + ", ".join(known)))
 
 
 def check_scaling_choice(scale_pga: float | None, target: TargetSpectrum | None) -> None:

@@ -79,9 +79,10 @@ def _both_or_neither(target: TargetSpectrum | None, band: tuple[float, float] | 
                          "--design-spectrum) and a period band (--scale-band T1:T2)")
 
 
-def records_given(records, kind: type = Record, name: str = "records",
+def records_given(records, kind: type | tuple[type, ...] = Record, name: str = "records",
                   expected: str = "Records (srbdesign.read_record)") -> list:
-    """``records`` as a list of ``kind`` (one alone is a list of one); anything else refused."""
+    """``records`` as a list of ``kind`` (one alone is a list of one: a record ID is never
+    taken letter by letter); anything else refused, naming the keyword ``name``."""
     if isinstance(records, kind):
         return [records]
     if isinstance(records, (str, bytes, dict)) or not hasattr(records, "__iter__"):

@@ -23,9 +23,9 @@ from srbdesign.design.checks import (
 from srbdesign.design.results import (
     BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
 )
-from srbdesign.errors import DesignError, ParameterError, closest_key
+from srbdesign.errors import DesignError, ParameterError
 from srbdesign.io.design_check import hardware_block
-from srbdesign.options import OPTIONS, SIZE_DEFAULTS, check_options
+from srbdesign.options import OPTIONS, SIZE_DEFAULTS, check_keywords, check_options
 from srbdesign.units import G
 
 
@@ -282,10 +282,5 @@ def size(pga: float, target: float | None = None, **options: Any) -> Design:
     Returns a frozen :class:`~srbdesign.design.results.Design`; raises ParameterError or
     DesignError with a message a user can act on.
     """
-    known = [f.name for f in fields(SizeOptions)]
-    for key in options:
-        if key not in known:
-            close = closest_key(key, known)
-            raise ParameterError(str(key), options[key], "an option of size" + (
-                f" (did you mean {close}?)" if close else ": " + ", ".join(known)))
+    check_keywords(options, [f.name for f in fields(SizeOptions)], "an option of size")
     return size_design(SizeOptions(pga=pga, target=target, **options))
