@@ -235,6 +235,8 @@ def test_a_time_column_has_the_step_the_file_says(site):
     out = root / "t10.yaml"
     assert run("records", "convert", path, "--time-column", 1, "--column", 2, "--out", out).exit_code == 0
     assert "dt: 0.01\n" in out.read_text()
+    res = check_config(root, f"records: ['{path}+{recs / 'FF-7-pair_SYNTH-E.AT2'}']\ntime_column: 1\ncolumn: 2\n")
+    assert res.exit_code == 0, res.output
 
 
 # --- 6: records convert writes nothing its consumers refuse ---------------------------------
