@@ -15,7 +15,6 @@ absolute-acceleration ordinate ``sa`` at (T, zeta).
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 

@@ -89,9 +89,7 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
 def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True) -> tuple[dict, Response]:
     """One response-history analysis: ``(document, response)``; the document has the keys of
     ``analyze --json`` (peaks, events, energy, the resolved bearing, the excitation)."""
-    harmonic = isinstance(excitation, Harmonic)
-    if harmonic:
-        check_period(excitation.T_g)
+    harmonic = isinstance(excitation, Harmonic)  # its period is checked by Harmonic itself
     check_excitation(excitation, history=store_history)
     r = simulate(bearing, excitation, store_history=store_history)
     summary = r.summary()

@@ -14,7 +14,6 @@ Inputs and results in edge units: periods [s], spectral accelerations [g].
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from typing import Any, Mapping, Sequence
 

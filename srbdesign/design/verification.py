@@ -15,7 +15,7 @@ from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
 from srbdesign.design.adjust import (
-    CRITERIA, DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases,
+    DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases,
 )
 from srbdesign.design.checks import (
     CaseResult, InerterForce, cases_of, check_rows, governing, restoring_force_doc, worst_residual,

@@ -17,7 +17,6 @@ from pathlib import Path
 
 import numpy as np
 
-from srbdesign.core.excitation import MAX_ACCEL
 from srbdesign.errors import ParameterError, RecordFormatError, RecordNotFoundError
 from srbdesign.options import check_option
 from srbdesign.units import G

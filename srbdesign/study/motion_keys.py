@@ -14,7 +14,7 @@ with its key path.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Callable
+from typing import Callable
 
 from srbdesign.options import OPTIONS
 
