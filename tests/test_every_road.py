@@ -235,6 +235,8 @@ def test_a_time_column_has_the_step_the_file_says(site):
     out = root / "t10.yaml"
     assert run("records", "convert", path, "--time-column", 1, "--column", 2, "--out", out).exit_code == 0
     assert "dt: 0.01\n" in out.read_text()
+    res = check_config(root, f"records: ['{path}+{recs / 'FF-7-pair_SYNTH-E.AT2'}']\ntime_column: 1\ncolumn: 2\n")
+    assert res.exit_code == 0, res.output
 
 
 # --- 6: records convert writes nothing its consumers refuse ---------------------------------
@@ -284,7 +286,7 @@ def test_by_angle_keeps_the_degrees_given(site):
     (lambda d, r: srbdesign.verify(d, ["FF-7"], records_dir=r, modes=[(0.5, 2.0, 1.0)]),
      "modes (mode 1) damping = 2.0: expected a damping ratio in [0, 1)"),
     (lambda d, r: srbdesign.verify(d, ["FF-7"], records_dir=r, capcity=1), "capcity = 1: expected an option"),
-    (lambda d, r: srbdesign.verify(d, 7, records_dir=r), "records = 7: expected record IDs"),
+    (lambda d, r: srbdesign.verify(d, 7, records_dir=r), "records = 7: expected a list of record IDs (FF-7)"),
     (lambda d, r: srbdesign.verify_pairs(d, srbdesign.resolve_pairs(["FF-7+FF-7-pair"], r).pairs,
                                          angles_deg=[math.nan]), "angles_deg = nan: expected a finite number"),
     (lambda d, r: srbdesign.verify_pairs(d, srbdesign.resolve_pairs(["FF-7+FF-7-pair"], r).pairs,

@@ -93,9 +93,7 @@ def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True
     ``platform_spectrum`` (a :class:`~srbdesign.design.platform.SpectrumOptions`) adds the
     block ``platform_spectrum`` of verify's rows: ``ari_*`` the bearing as given, ``irm_*`` the
     same bearing with beta = 0 (one more run)."""
-    harmonic = isinstance(excitation, Harmonic)
-    if harmonic:
-        check_period(excitation.T_g)
+    harmonic = isinstance(excitation, Harmonic)  # its period is checked by Harmonic itself
     check_excitation(excitation, history=store_history)
     r = simulate(bearing, excitation, store_history=store_history or platform_spectrum is not None)
     summary = r.summary()
