@@ -61,8 +61,7 @@ _EXPORTS = {
     "PairExcitation": "srbdesign.core.bidirectional", "make_pair": "srbdesign.core.bidirectional",
     "simulate_pair": "srbdesign.core.bidirectional", "check_pair": "srbdesign.core.bidirectional",
     "sweep_angles": "srbdesign.core.bidirectional",
-    "PairResult": "srbdesign.design.bidirectional", "PairVerification": "srbdesign.design.bidirectional",
-    "verify_pairs": "srbdesign.design.bidirectional",
+    "PairResult": "srbdesign.design",
     "RecordPair": "srbdesign.io.pairs", "resolve_pairs": "srbdesign.io.pairs",
     "G": "srbdesign.units",
 }

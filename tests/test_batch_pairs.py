@@ -83,14 +83,74 @@ def test_pair_keys_are_checked_with_their_path(tmp_path):
     assert "jobs[2].angle" in out and "only with record pairs" in out
 
 
-def test_floor_on_a_pair_job_is_a_key_error_not_a_traceback(tmp_path):
-    # review: floor: on a pair job ran floor_records on RecordPairs (AttributeError); it is a
-    # NOT_FOR_PAIRS key, reported with its path, and the transformation is skipped
+def test_floor_on_a_pair_job_makes_both_components_floor_motions(tmp_path):
+    # review: floor: on a pair job ran floor_records on RecordPairs (AttributeError); both
+    # components are now turned into floor motions (design.motions.floor_pairs)
     cfg, _ = _setup(tmp_path, CONFIG.replace("step: 45}\n", "step: 45}\n    floor: {period: 0.5}\n"))
-    res = CliRunner().invoke(app, ["run", str(cfg), "--check"])
-    out = " ".join(res.output.split())
-    assert res.exit_code == 1 and isinstance(res.exception, SystemExit), res.output
-    assert "jobs[1].floor" in out and "not available for record pairs" in out
+    res = CliRunner().invoke(app, ["run", str(cfg), "--out", str(tmp_path / "out")])
+    assert res.exit_code in (0, 1) and res.exception is None or isinstance(res.exception, SystemExit), res.output
+    doc = json.loads((tmp_path / "out" / "jobs" / "pairs.json").read_text())
+    assert doc["records"][0]["id"] == "FF-7-floor+FF-7-pair-floor"
+
+
+CHECKS_CONFIG = """
+name: checks
+defaults:
+  records_dir: records
+jobs:
+  - name: pairs
+    kind: verify
+    pga: 0.4
+    target: 0.1
+    mass: 4000
+    srbs: 4
+    theta_u: 0
+    records: [FF-7+FF-7-pair]
+    angles: {start: 0, stop: 180, step: 45}
+    friction_bounds: [0.85, 1.2]
+    inertance_bounds: [0.9, 1.1]
+    capacity: 0.3
+    residual_limit: 0.05
+    y: {friction: 700}
+"""
+
+
+def test_pairs_with_bounds_and_capacity_in_a_config_equal_the_cli_and_the_api(tmp_path):
+    """A batch verify job on pairs with bounds, capacity and residual limit runs; its report
+    shows the capacity check; its job JSON, ``verify --json`` and ``srbdesign.verify(...).to_dict()``
+    of the same verification are equal (but for the job's own keys, the relative paths and the
+    design source)."""
+    import srbdesign
+
+    cfg, d = _setup(tmp_path, CHECKS_CONFIG)
+    res = CliRunner().invoke(app, ["run", str(cfg), "--out", str(tmp_path / "out")])
+    assert res.exit_code in (0, 1), res.output
+    job = json.loads((tmp_path / "out" / "jobs" / "pairs.json").read_text())
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert "displacement / capacity" in report and "residual displacement" in report
+    assert len(job["cases"]) == 5 and job["capacity_m"] == 0.3
+    header = (tmp_path / "out" / "tables" / "pairs_records.csv").read_text().splitlines()[1]
+    assert header.endswith("residual_displacement_m,displacement_ratio,peak_inerter_force_N")
+    args = ["verify", "--pga", "0.4", "--target", "0.1", "--mass", "4000", "--srbs", "4", "--theta-u", "0",
+            "--records", "FF-7+FF-7-pair", "--records-dir", str(d), "--angles", "0:180:45",
+            "--friction-bounds", "0.85,1.2", "--inertance-bounds", "0.9,1.1", "--capacity", "0.3",
+            "--residual-limit", "0.05", "--bearing-y", "friction=700", "--json"]
+    cli = json.loads(CliRunner().invoke(app, args).stdout)
+    design = srbdesign.size(pga=0.4, target=0.1, mass=4000, srbs=4, theta_u=0, friction_bounds=(0.85, 1.2),
+                            inertance_bounds=(0.9, 1.1), capacity=0.3)
+    api = json.loads(json.dumps(srbdesign.verify(
+        design, ["FF-7+FF-7-pair"], records_dir=d, angles="0:180:45", residual_limit=0.05,
+        bearing_y={"friction": 700.0}).to_dict()))
+
+    def same(doc):
+        out = {k: v for k, v in doc.items() if k not in ("name", "kind", "title", "options", "design",
+                                                          "design_source", "warnings")}
+        for row in out["records"]:
+            for layer in row["layers"].values():
+                layer["path"] = layer["path"] and layer["path"].rsplit("/", 1)[-1]
+        return out
+
+    assert same(job) == same(cli) == same(api)
 
 
 def test_an_angle_sweep_above_the_cap_is_a_key_error(tmp_path):

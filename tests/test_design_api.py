@@ -70,10 +70,10 @@ def test_docs_api_pair_example_runs():
         '"../shared/records/pairs"', repr(str(pairs_dir)))
     space: dict = {}
     exec(compile(code, "docs/api.md", "exec"), space)
-    check, scaled = space["pair_check"], space["scaled"]
-    assert isinstance(check, srbdesign.PairVerification) and len(check.angles_deg) == 12
+    check = space["pair_check"]
+    assert isinstance(check, srbdesign.Verification) and len(check.angles_deg) == 12
     assert [r.id for r in check.records] == ["FF-12+FF-12-pair", "FF-17+FF-17-pair"]
-    assert [r.scale_factor for r in check.records] == list(scaled.scaling.factors.values())
+    assert [r.scale_factor for r in check.records] == list(check.scaling.factors.values())
     assert check.to_dict()["scaling"]["min_mean_ratio"] == pytest.approx(1.0, abs=1e-12)
 
 

@@ -29,8 +29,8 @@ from srbdesign.cli.common import (
 )
 from srbdesign.cli.motions import (
     ColumnOpt, DesignSpectrumOpt, DtOpt, MaxScaleErrorOpt, MaxScaleOpt, ScaleBandOpt, ScalingOpt,
-    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, refuse_unused_text_options,
-    scaling_options, target_of, text_options,
+    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, scaling_options, target_of,
+    text_options,
 )
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output
@@ -97,34 +97,28 @@ def verify_command(
                    inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity)
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
-    chosen = _choose_design(design, options, sizing)
+    checked, overridden, notes, source = _choose_design(design, options, sizing)
     motions = _motion_options(scale_pga, target_spectrum, design_spectrum, scale_band, scaling,
                               max_scale, max_scale_error)
     texts, text_given = text_options(dt, time_column, column, units, skip_rows)
-    if bidirectional or any("+" in spec for spec in specs):
-        from srbdesign.cli.verify_pairs import verify_pairs_command
+    if angle is not None and angles is not None:
+        raise InputError("--angle / --angles: give one orientation or a sweep, not both")
+    from srbdesign.design.verification import verify
 
-        _refuse_for_pairs(adjust=adjust, out=out, friction_bounds=friction_bounds,
-                          inertance_bounds=inertance_bounds, residual_limit=residual_limit,
-                          gear_radii=gear_radii)
-        verify_pairs_command(specs, *chosen, records_dir=records_dir,
-                             bidirectional=bidirectional, scale_pga=scale_pga, angle=angle,
-                             angles=angles, bearing_y=bearing_y, tolerance=tolerance,
-                             criterion=criterion, csv_path=csv_path, plot=plot, force=force,
-                             as_json=as_json, motions=motions, text_options=texts, text_given=text_given)
-        return
-    for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
-        if given is not None:
-            raise InputError(f"{flag}: applies to record pairs (--records A+B or --bidirectional)")
-    result, prepared = _verify_records(
-        specs, chosen, records_dir=records_dir, scale_pga=scale_pga, texts=texts,
-        text_given=text_given, motions=motions, as_json=as_json,
-        check=dict(tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
-                   keep_histories=plot is not None, residual_limit=residual_limit,
-                   gear_radii=parse_option("gear_radii", gear_radii)))
+    bar = ProgressBar(as_json)
+    try:
+        result = verify(
+            checked, specs, records_dir=records_dir, bidirectional=bidirectional,
+            angle=parse_option("angle", angle), angles=angles, bearing_y=parse_option("bearing_y", bearing_y),
+            scale_pga=scale_pga, tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
+            **motions, text_options=texts, text_flags=text_given, residual_limit=residual_limit,
+            gear_radii=parse_option("gear_radii", gear_radii), keep_histories=plot is not None,
+            progress=bar, warnings=notes, design_source=source, overridden=tuple(overridden))
+    finally:
+        bar.stop()
     doc = result.to_dict()
-    _write_outputs(result, doc, prepared, out=out, csv_path=csv_path, plot=plot, force=force)
-    finish_verify(doc, as_json, _show, result.final_passed)
+    _write_outputs(result, doc, out=out, csv_path=csv_path, plot=plot, force=force)
+    finish_verify(doc, as_json, _show_pairs if result.bidirectional else _show, result.final_passed)
 
 
 def _choose_design(design: Path | None, options: dict, sizing: dict) -> tuple:
@@ -139,73 +133,52 @@ def _choose_design(design: Path | None, options: dict, sizing: dict) -> tuple:
 
 def _motion_options(scale_pga, target_spectrum, design_spectrum, scale_band, scaling, max_scale,
                     max_scale_error) -> dict:
-    """The target-spectrum scaling keyword arguments of ``prepare_records``/``prepare_pairs``."""
+    """The target-spectrum scaling keyword arguments of :func:`srbdesign.verify`."""
     from srbdesign.design import check_scaling_choice
 
     target_sa = target_of(target_spectrum, design_spectrum)
     check_scaling_choice(scale_pga, target_sa)
-    return dict(target=target_sa, band=band_of(scale_band),
-                **scaling_options(target_sa, scaling, max_scale, max_scale_error))
+    return dict(target_spectrum=target_sa, scale_band=band_of(scale_band),
+                **{"scaling" if k == "method" else k: v
+                   for k, v in scaling_options(target_sa, scaling, max_scale, max_scale_error).items()})
 
 
-def _refuse_for_pairs(**given) -> None:
-    """The one-component features that pairs do not have yet, refused rather than ignored."""
-    unsupported = ["--" + name.replace("_", "-") for name, value in given.items()
-                   if value not in (None, False)]
-    if unsupported:
-        raise InputError(f"{', '.join(unsupported)}: not available for record pairs yet "
-                         "(verify pairs without it)")
-
-
-def _verify_records(specs, chosen, *, records_dir, scale_pga, texts, text_given, motions, as_json,
-                    check: dict):
-    """Read, scale and verify the records: (Verification, the prepared records)."""
-    from srbdesign.design import prepare_records, verify_records
-    from srbdesign.io.lookup import resolve_records
-
-    checked, overridden, notes, source = chosen
-    rs = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=texts)
-    refuse_unused_text_options(text_given, rs.records)
-    prepared = prepare_records(rs.records, **motions)
-    progress_cb, finish = progress_bar(len(prepared.records), as_json)
-    try:
-        result = verify_records(checked, prepared.records, **check, progress=progress_cb,
-                                warnings=list(notes) + list(rs.warnings) + list(prepared.warnings),
-                                design_source=source, overridden=tuple(overridden),
-                                missing=tuple(rs.missing), scaling=prepared.scaling)
-    finally:
-        finish()
-    return result, prepared
-
-
-def _write_outputs(result, doc: dict, prepared, *, out, csv_path, plot, force) -> None:
+def _write_outputs(result, doc: dict, *, out, csv_path, plot, force) -> None:
     """``--out`` (the adjusted design, atomically), ``--csv`` and ``--plot``; their paths and any
     note go into ``doc``."""
     if out is not None:
         from srbdesign.io.design import write_design
 
-        record = {k: doc[k] for k in ("passed", "criterion", "suite_value_g", "limit_g", "target_g",
-                                      "tolerance")}
-        record["records"] = [r["id"] for r in doc["records"]]
-        if result.adjust is not None:
-            record["adjusted_beta"] = result.adjust.beta
-        final = replace(result.design, verification=record)
+        final = replace(result.design, verification=result.design_record())
         note = write_design(final.to_dict(), out, force=force, command="srbdesign verify")
         doc["design_file"] = str(out)
         if note:
             doc["warnings"].append(note)
     if csv_path is not None:
-        write_csv(csv_path, doc["records"])
+        from srbdesign.design.verification import PAIR_CSV_COLUMNS
+
+        if result.bidirectional:
+            write_csv(csv_path, doc["records"], PAIR_CSV_COLUMNS, "record pair")
+        else:
+            write_csv(csv_path, doc["records"])
         doc["csv"] = str(csv_path)
     if plot is not None:
-        from srbdesign.report.figures import verify_record_figures
+        doc["figures"] = scaling_figure(result.scaling, plot, force) + _motion_figures(result, plot, force)
 
-        figs = scaling_figure(result.scaling, plot, force)
-        by_name = {r.name: r for r in prepared.records}
-        for rid, (ari, irm) in result.responses.items():
-            figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta,
-                                                            force=force)]
-        doc["figures"] = figs
+
+def _motion_figures(result, plot: Path, force: bool) -> list[str]:
+    """Per record its loops and histories; per pair its orbits and resultant histories at the
+    governing orientation."""
+    if result.bidirectional:
+        from srbdesign.report.pair_figures import pair_figures
+
+        return [str(p) for pid, check in result.responses.items()
+                for p in pair_figures(plot, pid, check, result.target_g, result.limit_g, force=force)]
+    from srbdesign.report.figures import verify_record_figures
+
+    by_name = {r.name: r for r in result.motions}
+    return [str(p) for rid, (ari, irm) in result.responses.items()
+            for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta, force=force)]
 
 
 def scaling_figure(scaling, plot: Path, force: bool) -> list[str]:
@@ -250,16 +223,27 @@ def _design_file(design: Path | None, options: dict):
     return None, "none"
 
 
-def progress_bar(n: int, quiet: bool):
-    """A rich progress bar on stderr when there are more than a few records."""
-    if quiet or n <= 4:
-        return None, lambda: None
-    from rich.progress import Progress
+class ProgressBar:
+    """A rich progress bar on stderr once more than a few motions are run (``(id, done,
+    total)`` calls, as :func:`srbdesign.verify` makes them); quiet with ``--json``."""
 
-    prog = Progress(console=err_console, transient=True)
-    task = prog.add_task("records", total=n)
-    prog.start()
-    return (lambda _rid: prog.advance(task)), prog.stop
+    def __init__(self, quiet: bool):
+        self.quiet, self.bar, self.task = quiet, None, None
+
+    def __call__(self, _id: str, done: int, total: int) -> None:
+        if self.quiet or total <= 4:
+            return
+        if self.bar is None:
+            from rich.progress import Progress
+
+            self.bar = Progress(console=err_console, transient=True)
+            self.task = self.bar.add_task("records", total=total)
+            self.bar.start()
+        self.bar.update(self.task, completed=done)
+
+    def stop(self) -> None:
+        if self.bar is not None:
+            self.bar.stop()
 
 
 def write_csv(path: Path, rows: list[dict], columns=None, what: str = "record") -> None:
@@ -275,23 +259,20 @@ def fmt(v, spec):
 
 
 def _show(res: dict) -> None:
+    """The tables of a verification on records."""
     t = Table(title=f"verification: beta = {res['beta']:.4g}, target {res['target_g']:.4g} g "
                     f"(pass <= {res['limit_g']:.4g} g)")
     for col in ("record", "PGA \\[g]", "PGV \\[m/s]", "ARI acc \\[g]", "ARI disp \\[m]", "IRM acc \\[g]",
                 "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "left arc", "residual \\[m]",
-                *(["disp/capacity"] if res["capacity_m"] is not None else []),
-                *(["governing case"] if len(res["cases"]) > 1 else []), "pass"):
+                *_check_columns(res), "pass"):
         t.add_column(col, justify="right")
     for r in res["records"]:
-        style = None if r["passed"] else "bold red"
-        extra = [f"{r['displacement_ratio']:.3f}"] if res["capacity_m"] is not None else []
-        if len(res["cases"]) > 1:
-            extra.append(r["governing"]["acceleration"])
         t.add_row(r["id"], f"{r['pga_g']:.3f}", f"{r['pgv_mps']:.3f}", f"{r['peak_acceleration_g']:.4f}",
                   f"{r['peak_displacement_m']:.4f}", f"{r['irm_peak_acceleration_g']:.4f}",
                   f"{r['irm_peak_displacement_m']:.4f}", fmt(r["R_a_pct"], ".1f"), fmt(r["R_d_pct"], ".1f"),
-                  "yes" if r["left_arc_range"] else "no", fmt(r["residual_displacement_m"], ".4f"), *extra,
-                  "yes" if r["passed"] else "FAIL", style=style)
+                  "yes" if r["left_arc_range"] else "no", fmt(r["residual_displacement_m"], ".4f"),
+                  *_check_cells(res, r), "yes" if r["passed"] else "FAIL",
+                  style=None if r["passed"] else "bold red")
     console.print(t)
     s = Table(title="summary per set")
     for col in ("set", "n", "mean/max ARI acc \\[g]", "mean/max ARI disp \\[m]", "mean/max R_a \\[%]", "mean/max R_d \\[%]"):
@@ -303,6 +284,49 @@ def _show(res: dict) -> None:
                   f"{fmt(st['mean_R_a_pct'], '.1f')} / {fmt(st['max_R_a_pct'], '.1f')}",
                   f"{fmt(st['mean_R_d_pct'], '.1f')} / {fmt(st['max_R_d_pct'], '.1f')}")
     console.print(s)
+    _show_checks(res)
+
+
+def _show_pairs(res: dict) -> None:
+    """The tables of a verification on record pairs (the pass rule on the resultant)."""
+    t = Table(title=f"bidirectional verification: beta = {res['beta']:.4g}, target "
+                    f"{res['target_g']:.4g} g (pass <= {res['limit_g']:.4g} g on the resultant)")
+    for col in ("pair", "angle \\[deg]", "ARI acc \\[g]", "ARI disp \\[m]", "IRM acc \\[g]",
+                "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "x / y acc \\[g]", "residual \\[m]",
+                *_check_columns(res), "pass"):
+        t.add_column(col, justify="right")
+    for r in res["records"]:
+        lx, ly = r["layers"]["x"], r["layers"]["y"]
+        t.add_row(r["id"], f"{r['angle_deg']:g}", f"{r['peak_resultant_acceleration_g']:.4f}",
+                  f"{r['peak_resultant_displacement_m']:.4f}", f"{r['irm_peak_resultant_acceleration_g']:.4f}",
+                  f"{r['irm_peak_resultant_displacement_m']:.4f}", fmt(r["R_a_pct"], ".1f"),
+                  fmt(r["R_d_pct"], ".1f"),
+                  f"{lx['peak_acceleration_g']:.4f} / {ly['peak_acceleration_g']:.4f}",
+                  fmt(r["residual_displacement_m"], ".4f"), *_check_cells(res, r),
+                  "yes" if r["passed"] else "FAIL", style=None if r["passed"] else "bold red")
+    console.print(t)
+    console.print(f"  angles {', '.join(f'{a:g}' for a in res['angles_deg'])} deg; every check of a "
+                  "property case is its largest over the angles", highlight=False)
+    _show_checks(res)
+    for o in res["bearing_y"]["overridden"]:
+        console.print(f"  overridden in the y layer (--bearing-y): {o}", highlight=False)
+
+
+def _check_columns(res: dict) -> list[str]:
+    return [*(["disp/capacity"] if res["capacity_m"] is not None else []),
+            *(["governing case"] if len(res["cases"]) > 1 else [])]
+
+
+def _check_cells(res: dict, r: dict) -> list[str]:
+    cells = [f"{r['displacement_ratio']:.3f}"] if res["capacity_m"] is not None else []
+    if len(res["cases"]) > 1:
+        cells.append(r["governing"]["acceleration"])
+    return cells
+
+
+def _show_checks(res: dict) -> None:
+    """What follows the table of either kind of motion: the design checks, the verdict, scaling,
+    overrides, the adjustment and the files written."""
     checks, notes = design_checks_table(res["design_checks"])
     console.print(checks)
     for n in notes:

@@ -8,7 +8,6 @@ names with underscores; results are frozen dataclasses (``to_dict()`` at the edg
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Sequence
 
 from srbdesign.design.adjust import Adjustment, AdjustTrial, adjust_beta
 from srbdesign.design.analysis import (
@@ -20,8 +19,9 @@ from srbdesign.design.results import (
     BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
 )
 from srbdesign.design.sizing import SizeOptions, size, size_design
+from srbdesign.design.motion_runs import AngleResult, PairResult, RecordResult, record_set
 from srbdesign.design.verification import (
-    RecordResult, Verification, record_set, suite_summary, verify_records,
+    Verification, check_scaling_choice, suite_summary, verify, verify_records,
 )
 from srbdesign.core.floor import Mode
 from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes
@@ -30,10 +30,7 @@ from srbdesign.design.scaling import (
     SuiteScaling, TargetSpectrum, design_target, parse_band, parse_design_spectrum, points_target,
     scale_pairs, scale_records, secant_periods,
 )
-from srbdesign.errors import InputError
-from srbdesign.io.record import Record
 from srbdesign.io.text_record import TextOptions
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
 
 
 def load_design(path: str | Path) -> Design:
@@ -43,70 +40,8 @@ def load_design(path: str | Path) -> Design:
     return Design.from_dict(read_design(path))
 
 
-def verify(design: Design, records: Sequence[str | Record], *, records_dir: str | Path | None = None,
-           scale_pga: float | None = None, tolerance: float = OPTIONS["tolerance"].default,
-           criterion: str = OPTIONS["criterion"].default, adjust: bool = False,
-           beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], target_spectrum: TargetSpectrum | None = None,
-           scale_band: tuple[float, float] | None = None, scaling: str = OPTIONS["scaling"].default,
-           max_scale: float = OPTIONS["max_scale"].default, max_scale_error: bool = False,
-           modes: Sequence[Mode] | None = None, text_options: TextOptions | None = None,
-           residual_limit: float | None = None,
-           gear_radii: tuple[float, float, float, float] | None = None,
-           **options: Any) -> Verification:
-    """Verify a design on ground-motion records (Section 3.3): the ARI-SRB against the IRM-SRB
-    (same bearing, beta = 0), R_a and R_d by eqs (23), (24).
-
-    Parameters (the ``srbdesign verify`` options with underscores)
-    ----------
-    design : a :class:`Design` (from :func:`size` or :func:`load_design`)
-    records : record IDs (``FF-7``), sets (``far-field``, ``near-fault``, ``all``), paths, globs
-        (looked up in ``records_dir``, else ``$SRBDESIGN_RECORDS``, else ``./records``), or Records
-    scale_pga : scale every record to this PGA [g]; tolerance : pass when the suite value is at
-        most target (1 + tolerance); criterion : ``max``, ``mean`` or ``auto``
-    adjust : lower beta (bisection to ``beta_tol``) until the suite passes in every property case
-    target_spectrum, scale_band : scale the records to this target (:func:`design_target`,
-        :func:`points_target`) over (T1, T2) [s], by ``scaling`` (individual or suite), warning
-        about factors above ``max_scale`` (refusing them with ``max_scale_error``)
-    modes : building modes: verify on the floor motions of the (scaled) records
-    text_options : how column text records (.csv, .tsv, .txt, .dat) are read
-    residual_limit : largest residual displacement [m] after a record (a pass condition);
-        gear_radii : r_gw, r_rp, r_fp, r_fw [m] (eq 19; default: the design's)
-    options : bearing options, ``target`` [g], ``pga`` [g], ``friction_bounds``,
-        ``inertance_bounds`` (factors LO, HI [-]) or ``capacity`` [m] overriding the design's values
-
-    Returns a frozen :class:`Verification`; the design given is not changed.
-    """
-    from srbdesign.io.lookup import resolve_records
-
-    specs = [r for r in records if not isinstance(r, Record)]
-    given = [r for r in records if isinstance(r, Record)]
-    check_scaling_choice(scale_pga, target_spectrum)
-    found = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=text_options) if specs else None
-    if scale_pga is not None:
-        given = [r.scaled_to_pga(scale_pga) for r in given]
-    prepared = prepare_records(given + (found.records if found else []), target=target_spectrum,
-                               band=scale_band, method=scaling, max_scale=max_scale,
-                               max_scale_error=max_scale_error, modes=modes)
-    checked, overridden, _ = resolve_design(design, options)
-    return verify_records(
-        checked, prepared.records, tolerance=tolerance, criterion=criterion,
-        adjust=adjust, beta_tol=beta_tol,
-        warnings=tuple(found.warnings if found else ()) + prepared.warnings,
-        residual_limit=residual_limit, gear_radii=gear_radii,
-        design_source="Design object", overridden=tuple(overridden),
-        missing=tuple(found.missing) if found else (), scaling=prepared.scaling)
-
-
-def check_scaling_choice(scale_pga: float | None, target: TargetSpectrum | None) -> None:
-    """``--scale-pga`` and target-spectrum scaling exclude each other (the second would undo
-    the first)."""
-    if scale_pga is not None and target is not None:
-        raise InputError("--scale-pga and target-spectrum scaling (--target-spectrum, "
-                         "--design-spectrum) exclude each other: choose one")
-
-
 __all__ = [
-    "AdjustTrial", "Adjustment", "BearingSpec", "BetaSearch", "BetaTrial", "Design", "Eq10Result",
+    "AdjustTrial", "Adjustment", "AngleResult", "PairResult", "BearingSpec", "BetaSearch", "BetaTrial", "Design", "Eq10Result",
     "Err_a", "Err_d", "HarmonicCheck", "Mode", "PreparedPairs", "PreparedRecords", "R_a", "R_d", "RecordResult",
     "SizeOptions", "SuiteScaling", "TargetSpectrum", "TextOptions", "Verification",
     "adjust_beta", "analyze", "apply_overrides", "as_given_design", "bearing_from_options",

@@ -6,17 +6,13 @@ Inputs and results in edge units; nothing here changes its inputs.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import Any, Callable, Sequence
 
-from srbdesign.core.excitation import SampledExcitation
-from srbdesign.core.integrator import simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
+from srbdesign.design.motion_runs import RecordChecks, suite_peaks
 from srbdesign.errors import ParameterError, require_number
-from srbdesign.io.record import Record
 from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
 
-if TYPE_CHECKING:
-    from srbdesign.design.verification import RecordResult
 
 #: Default pass tolerance: the paper calls 0.12 g against a 0.1 g target "almost comparable".
 DEFAULT_TOLERANCE = OPTIONS["tolerance"].default
@@ -35,7 +31,7 @@ def suite_value(peaks_g: Sequence[float], criterion: str) -> tuple[str, float]:
     return used, (sum(peaks_g) / len(peaks_g) if used == "mean" else max(peaks_g))
 
 
-def suite_cases(rows: Sequence[RecordResult], cases: Sequence[PropertyCase], criterion: str,
+def suite_cases(rows: Sequence, cases: Sequence[PropertyCase], criterion: str,
                  limit_g: float) -> list[dict]:
     """The suite criterion applied per property case: one row per case."""
     out = []
@@ -97,23 +93,26 @@ class Adjustment:
         return doc
 
 
-def adjust_beta(bearing: Bearing, records: Sequence[Record], *, target_g: float,
+def adjust_beta(bearing: Bearing, records: Sequence, *, target_g: float,
                 tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto",
                 beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"],
-                cases: Sequence[PropertyCase] = (NOMINAL,)) -> Adjustment:
+                cases: Sequence[PropertyCase] = (NOMINAL,), angles_deg: Sequence[float] = (0.0,),
+                bearing_y_at: Callable[[float], Bearing | None] | None = None) -> Adjustment:
     """Lower beta by bisection on the suite criterion until the design passes in every property
     case (Figure 24, last box). A trial's suite value [g] is the largest over the cases, its
-    displacements [m] the governing case's per record."""
+    displacements [m] the governing case's per record. ``records``: Records, or RecordPairs at
+    ``angles_deg`` [deg] (a pair's peak: its largest resultant over them), the y layer at a beta
+    of the x layer being ``bearing_y_at(beta)`` (None: the x layer's bearing)."""
     require_number("--beta-tol", beta_tol, "-")
     limit = target_g * (1.0 + tolerance)
     trace: list[AdjustTrial] = []
-    excitations = [SampledExcitation(r.dt_s, r.acceleration_mps2, r.name) for r in records]
 
     def evaluate(beta: float) -> AdjustTrial:
-        runs = [[simulate(c.apply(bearing.with_beta(beta)), exc, store_history=False) for exc in excitations]
-                for c in cases]
-        value = max(suite_value([r.peak_acceleration_g for r in rs], criterion)[1] for rs in runs)
-        disp = [max(rs[i].peak_displacement for rs in runs) for i in range(len(records))]
+        by = None if bearing_y_at is None else bearing_y_at(beta)
+        runs = suite_peaks(bearing.with_beta(beta), records,
+                           RecordChecks(tuple(cases), angles_deg=tuple(angles_deg), bearing_y=by))
+        value = max(suite_value([a for a, _ in rs], criterion)[1] for rs in runs)
+        disp = [max(rs[i][1] for rs in runs) for i in range(len(records))]
         trial = AdjustTrial(beta, value, value <= limit, sum(disp) / len(disp), max(disp))
         trace.append(trial)
         return trial

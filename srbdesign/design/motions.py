@@ -57,15 +57,25 @@ class PreparedPairs:
 def prepare_pairs(pairs: Sequence[RecordPair], *, target: TargetSpectrum | None = None,
                   band: tuple[float, float] | None = None,
                   method: str = OPTIONS["scaling"].default, max_scale: float = MAX_SCALE,
-                  max_scale_error: bool = False) -> PreparedPairs:
+                  max_scale_error: bool = False, modes: Sequence[Mode] | None = None) -> PreparedPairs:
     """Scale horizontal ``pairs`` to ``target`` over ``band`` [s] (both or neither): one factor
-    per pair on its RotD100 spectrum, both components times it (issue 13)."""
+    per pair on its RotD100 spectrum, both components times it; then apply the building
+    ``modes`` to both components (floor motions, each component through the same modes)."""
     _both_or_neither(target, band)
-    if target is None:
-        return PreparedPairs(tuple(pairs), None, ())
-    scaling = scale_pairs({p.id: (p.first, p.second) for p in pairs}, target, band, method=method,
-                          max_scale=max_scale, max_scale_error=max_scale_error)
-    return PreparedPairs(tuple(scaling.apply_pairs(pairs)), scaling, scaling.warnings)
+    scaling = None
+    out = list(pairs)
+    if target is not None:
+        scaling = scale_pairs({p.id: (p.first, p.second) for p in pairs}, target, band, method=method,
+                              max_scale=max_scale, max_scale_error=max_scale_error)
+        out = scaling.apply_pairs(out)
+    if modes:
+        out = floor_pairs(out, modes)
+    return PreparedPairs(tuple(out), scaling, () if scaling is None else scaling.warnings)
+
+
+def floor_pairs(pairs: Sequence[RecordPair], modes: Sequence[Mode]) -> list[RecordPair]:
+    """Both components of each pair as floor motions of the building ``modes``."""
+    return [RecordPair(*floor_records([p.first, p.second], modes)) for p in pairs]
 
 
 def _both_or_neither(target: TargetSpectrum | None, band: tuple[float, float] | None) -> None:

@@ -1,177 +1,62 @@
-"""Section 3.3 and the last box of Figure 24: response-history verification of a design on
-records, the IRM-SRB (same bearing, beta = 0) as baseline, and ``adjust`` (design/adjust.py):
-lower beta until the suite passes. Inputs and results in edge units; nothing here changes its inputs.
+"""Section 3.3 and the last box of Figure 24: response-history verification of a design on a suite
+of motions, one-component records or horizontal record pairs, the IRM-SRB (same bearing, beta = 0)
+as baseline, and ``adjust`` (design/adjust.py): lower beta until the suite passes.
+
+One road for both kinds of motion: :func:`verify` reads, scales and prepares the motions and
+:func:`verify_records` runs each (motion, property case, orientation) once
+(:mod:`srbdesign.design.motion_runs`) and applies every check to those runs. A suite is either
+records or pairs, not both. Inputs and results in edge units; nothing here changes its inputs.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
 from srbdesign.budgets import STEPS, check_samples
-from srbdesign.core.checks import residual_displacement, restoring_force_check
-from srbdesign.core.excitation import SampledExcitation
-from srbdesign.core.integrator import Response, simulate
-from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
-from srbdesign.design.adjust import (
-    CRITERIA, DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases,
+from srbdesign.core.checks import restoring_force_check
+from srbdesign.core.models import NOMINAL, Bearing
+from srbdesign.design.adjust import CRITERIA, DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases
+from srbdesign.design.checks import cases_of, check_rows, restoring_force_doc
+from srbdesign.design.indices import mean_max
+from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_result, record_set re-exported)
+    RECORD_SETS, AngleResult, PairResult, RecordChecks, RecordResult, record_result, record_set,
+    run_pair, run_record,
 )
-from srbdesign.design.checks import (
-    CaseResult, InerterForce, cases_of, check_rows, governing, restoring_force_doc, worst_residual,
-)
-from srbdesign.design.indices import R_a, R_d, mean_max
 from srbdesign.design.results import Design
 from srbdesign.design.scaling import SuiteScaling, secant_periods
-from srbdesign.errors import ParameterError, require_number
+from srbdesign.errors import InputError, ParameterError, require_number
+from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
-from srbdesign.options import BETA_SEARCH_DEFAULTS
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, Y_LAYER_OPTIONS
 
-#: Record sets of the catalog; any other record is in ``other``.
-RECORD_SETS = ("far-field", "near-fault")
 #: The per-record values summarised per set (mean and max).
 SUMMARY_VALUES = ("peak_acceleration_g", "peak_displacement_m", "governing_peak_acceleration_g",
                   "governing_peak_displacement_m", "irm_peak_acceleration_g",
                   "irm_peak_displacement_m", "R_a_pct", "R_d_pct", "residual_displacement_m",
                   "peak_inerter_force_N")
-
-
-def record_set(record: Record) -> str:
-    """``far-field``, ``near-fault`` or ``other``."""
-    s = record.metadata.get("set")
-    return s if s in RECORD_SETS else "other"
-
-
-@dataclass(frozen=True)
-class RecordResult:
-    """One record: the ARI-SRB (design beta) and IRM-SRB (beta = 0) peaks [g] [m], R_a and R_d
-    [%] (eqs 23, 24; None when the IRM-SRB never moved), whether the record passes, and the
-    factor [-] it was scaled by (--scale-pga or target-spectrum scaling; 1 when unscaled).
-
-    The ARI peaks ``peak_acceleration_g`` / ``peak_displacement_m`` are the nominal case's (the
-    paper's numbers); ``cases`` has every property case's (issue 11), ``governing`` names the
-    case of the largest peak acceleration, displacement and inerter force, and
-    ``governing_peak_acceleration_g`` / ``governing_peak_displacement_m`` are those largest
-    peaks. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the record (the largest over the cases; None when one did not settle within the time limit).
-    ``displacement_ratio``: the governing peak displacement over the capacity (None without one).
-    The record passes when every case meets the acceleration limit, the ratio is at most 1 and
-    the residual is within ``--residual-limit`` (where given).
-    """
-
-    id: str
-    set: str
-    pga_g: float
-    pgv_mps: float
-    peak_acceleration_g: float
-    peak_displacement_m: float
-    irm_peak_acceleration_g: float
-    irm_peak_displacement_m: float
-    R_a_pct: float | None
-    R_d_pct: float | None
-    left_arc_range: bool
-    irm_left_arc_range: bool
-    residual_displacement_m: float | None
-    path: str | None
-    passed: bool
-    scale_factor: float = 1.0
-    cases: tuple[CaseResult, ...] = ()
-    governing: Mapping = field(default_factory=dict)
-    displacement_ratio: float | None = None
-    inerter: InerterForce | None = None
-
-    @property
-    def governing_peak_acceleration_g(self) -> float:
-        """The largest ARI peak acceleration over the property cases [g] (nominal without cases)."""
-        return max((c.peak_acceleration_g for c in self.cases), default=self.peak_acceleration_g)
-
-    @property
-    def governing_peak_displacement_m(self) -> float:
-        """The largest ARI peak displacement over the property cases [m] (nominal without cases)."""
-        return max((c.peak_displacement_m for c in self.cases), default=self.peak_displacement_m)
-
-    def to_dict(self) -> dict:
-        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
-        doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
-        doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
-        doc["cases"] = [c.to_dict() for c in self.cases]
-        doc["governing"] = dict(self.governing)
-        if self.inerter is not None:
-            doc.update(self.inerter.to_dict())
-        return doc
-
-
-@dataclass(frozen=True)
-class RecordChecks:
-    """What a record is checked against (issue 11): the property cases, the capacity [m], the
-    residual limit [m], the gear radii [m] of eq (19)."""
-
-    cases: tuple[PropertyCase, ...] = (NOMINAL,)
-    capacity_m: float | None = None
-    residual_limit_m: float | None = None
-    gear_radii: tuple[float, float, float, float] | None = None
-
-
-def _case_run(bearing: Bearing, case: PropertyCase, exc: SampledExcitation, keep: bool,
-              checks: RecordChecks) -> tuple[CaseResult, Response, InerterForce]:
-    b = case.apply(bearing)
-    r = simulate(b, exc, store_history=keep)
-    force = InerterForce.of(r, exc, checks.gear_radii)
-    rest = residual_displacement(b, exc)
-    return CaseResult(case.name, case.friction_factor, case.inertance_factor, r.peak_acceleration_g,
-                      r.peak_displacement, force.peak_inerter_force_N, rest.residual_displacement,
-                      rest.settled), r, force
-
-
+#: The per-pair values summarised per set (mean and max).
+PAIR_SUMMARY_VALUES = ("peak_resultant_acceleration_g", "peak_resultant_displacement_m",
+                       "irm_peak_resultant_acceleration_g", "irm_peak_resultant_displacement_m",
+                       "R_a_pct", "R_d_pct", "governing_peak_acceleration_g",
+                       "governing_peak_displacement_m", "residual_displacement_m", "peak_inerter_force_N")
 #: The columns of the per-record CSV tables of batch verify jobs (``tables/<job>_records.csv``).
 RECORD_CSV_COLUMNS = ("id", "set", "pga_g", "pgv_mps", "peak_acceleration_g", "peak_displacement_m",
                       "irm_peak_acceleration_g", "irm_peak_displacement_m", "R_a_pct", "R_d_pct",
                       "left_arc_range", "passed")
-#: The columns of ``verify --csv``: those, then scaling and the design checks (issues 11, 13).
+#: The columns of ``verify --csv``: those, then scaling and the design checks.
 VERIFY_CSV_COLUMNS = RECORD_CSV_COLUMNS + ("scale_factor", "residual_displacement_m",
                                            "displacement_ratio", "peak_inerter_force_N")
-
-
-def record_result(ari: Response, irm: Response, *, id: str, set: str, pga_g: float, pgv_mps: float,
-                  path: str | None, passed: bool, residual_displacement_m: float | None,
-                  **checks: Any) -> RecordResult:
-    """The row of one record (or one layer of a pair) from its ARI-SRB and IRM-SRB responses;
-    ``checks``: the design-check fields of :class:`RecordResult` (cases, displacement ratio, ...)."""
-    return RecordResult(
-        id=id, set=set, pga_g=pga_g, pgv_mps=pgv_mps,
-        peak_acceleration_g=ari.peak_acceleration_g, peak_displacement_m=ari.peak_displacement,
-        irm_peak_acceleration_g=irm.peak_acceleration_g, irm_peak_displacement_m=irm.peak_displacement,
-        R_a_pct=R_a(ari.peak_acceleration, irm.peak_acceleration),
-        R_d_pct=R_d(ari.peak_displacement, irm.peak_displacement),
-        left_arc_range=ari.left_arc_range, irm_left_arc_range=irm.left_arc_range,
-        residual_displacement_m=residual_displacement_m, path=path, passed=passed, **checks,
-    )
-
-
-def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
-                    keep_histories: bool = False,
-                    checks: RecordChecks = RecordChecks()) -> tuple[RecordResult, Response, Response]:
-    """ARI-SRB (the bearing's beta, every property case) and IRM-SRB (beta = 0, nominal) on one
-    record: (row, nominal ari, irm)."""
-    exc = SampledExcitation(record.dt_s, record.acceleration_mps2, record.name)
-    runs = [_case_run(bearing, c, exc, keep_histories and c is checks.cases[0], checks)
-            for c in checks.cases]
-    cases = tuple(c for c, _, _ in runs)
-    ari = runs[0][1]
-    irm = simulate(bearing.with_beta(0.0), exc, store_history=keep_histories)
-    D = max(c.peak_displacement_m for c in cases)
-    ratio = None if checks.capacity_m is None else D / checks.capacity_m
-    residual = worst_residual(cases)
-    passed = (all(c.peak_acceleration_g <= limit_g for c in cases) and (ratio is None or ratio <= 1.0)
-              and (checks.residual_limit_m is None
-                   or (residual is not None and residual <= checks.residual_limit_m)))
-    row = record_result(
-        ari, irm, id=record.name, set=record_set(record), pga_g=record.pga_g, pgv_mps=record.pgv_mps,
-        path=record.path, passed=passed, residual_displacement_m=residual,
-        scale_factor=float(record.metadata.get("scale_factor", 1.0)),
-        cases=cases, governing=governing(cases), displacement_ratio=ratio,
-        inerter=InerterForce.worst([f for _, _, f in runs]),
-    )
-    return row, ari, irm
+#: The columns of the per-pair CSV tables (``verify --csv``, batch ``tables/``): the same design
+#: checks as a record's after the resultant peaks.
+PAIR_CSV_COLUMNS = ("id", "set", "angle_deg", "pga_g", "peak_resultant_acceleration_g",
+                    "peak_resultant_displacement_m", "irm_peak_resultant_acceleration_g",
+                    "irm_peak_resultant_displacement_m", "R_a_pct", "R_d_pct", "passed", "scale_factor",
+                    "residual_displacement_m", "displacement_ratio", "peak_inerter_force_N")
+#: The keys of the ``verification`` block ``verify --out`` writes into a design file.
+DESIGN_RECORD_KEYS = ("passed", "criterion", "suite_value_g", "limit_g", "target_g", "tolerance")
 
 
 def by_set(rows: Sequence[dict]) -> dict[str, list[dict]]:
@@ -197,20 +82,25 @@ def suite_summary(rows: Sequence[dict], values: Sequence[str] = SUMMARY_VALUES) 
 
 @dataclass(frozen=True)
 class Verification:
-    """A design checked on a suite of records (Section 3.3).
+    """A design checked on a suite of motions (Section 3.3): one-component records or record pairs.
 
-    ``passed``: the suite value [g] (``criterion``: max or mean of the ARI peaks) is at most
-    ``limit_g`` = target (1 + tolerance); ``records`` has one :class:`RecordResult` per record;
+    ``passed``: the suite value [g] (``criterion``: max or mean of the ARI peaks; of a pair, its
+    resultant peak) is at most ``limit_g`` = target (1 + tolerance) in every property case;
+    ``records`` has one :class:`RecordResult` per record or one :class:`PairResult` per pair;
     ``adjust`` (with ``adjust=True``) the :class:`Adjustment`; ``final_passed`` whether the
     design, adjusted where asked, passes; ``design`` the design after any adjustment;
-    ``scaling`` the target-spectrum scaling of the records (None: not scaled to a target).
+    ``scaling`` the target-spectrum scaling of the motions (None: not scaled to a target).
 
-    Issue 11: the suite criterion is applied per property case (``cases``: one
+    The suite criterion is applied per property case (ASCE 7-22 17.2.8.4 bounds; ``cases``: one
     ``{name, friction_factor, inertance_factor, criterion, suite_value_g, passed}`` each);
     ``suite_value_g`` is the governing case's (``governing_case``); ``passed`` also needs every
-    record within the capacity and the residual limit (where given). ``restoring_force`` is the
+    motion within the capacity and the residual limit (where given). ``restoring_force`` is the
     ASCE 7 17.2.4.4-form check at the suite's governing peak displacement; ``design_checks``
-    the table rows.
+    the table rows. Pairs: ``angles_deg`` the orientations [deg], ``bearing_y`` the y layer's
+    bearing and ``bearing_y_options`` the options that made it (all None for records). ``motions``: the records or pairs as verified (scaled,
+    floor motions); ``responses``: with ``keep_histories``, per motion the nominal runs with
+    histories (records: ``(ari, irm)``; pairs: the :class:`~srbdesign.core.bidirectional.PairCheck`
+    at the governing orientation), for figures.
     """
 
     beta: float
@@ -222,7 +112,7 @@ class Verification:
     tolerance: float
     limit_g: float
     pga_demand_g: float | None
-    records: tuple[RecordResult, ...]
+    records: tuple[RecordResult | PairResult, ...]
     warnings: tuple[str, ...]
     bearing: dict
     final_passed: bool
@@ -241,6 +131,15 @@ class Verification:
     governing_case: str = NOMINAL.name
     restoring_force: Mapping | None = None
     design_checks: tuple[Mapping, ...] = ()
+    angles_deg: tuple[float, ...] | None = None
+    bearing_y: Mapping | None = None
+    bearing_y_options: Mapping | None = None
+    motions: tuple = field(default=(), compare=False, repr=False)
+
+    @property
+    def bidirectional(self) -> bool:
+        """True for a suite of record pairs."""
+        return self.angles_deg is not None
 
     @property
     def headroom_g(self) -> float:
@@ -255,16 +154,27 @@ class Verification:
         return [r.id for r in self.records if not r.passed]
 
     def to_dict(self) -> dict:
-        """The document of ``verify --json`` (without the files the CLI adds)."""
+        """The document of ``verify --json`` (without the files the CLI adds); pairs add
+        ``bidirectional: true``, ``angles_deg`` and ``bearing_y``."""
         rows = [r.to_dict() for r in self.records]
-        doc: dict[str, Any] = {
-            "beta": self.beta, "passed": self.passed, "criterion": self.criterion,
+        doc: dict[str, Any] = {"beta": self.beta, "passed": self.passed}
+        if self.bidirectional:
+            doc["bidirectional"] = True
+        doc.update({
+            "criterion": self.criterion,
             "criterion_option": self.criterion_option, "suite_value_g": self.suite_value_g,
             "target_g": self.target_g, "tolerance": self.tolerance, "limit_g": self.limit_g,
             "pga_demand_g": self.pga_demand_g, "headroom_g": self.headroom_g,
-            "headroom_pct": self.headroom_pct, "failed_records": self.failed_records,
-            "records": rows, "summary": suite_summary(rows), "warnings": list(self.warnings),
-            "bearing": dict(self.bearing),
+            "headroom_pct": self.headroom_pct})
+        if self.bidirectional:
+            doc["angles_deg"] = list(self.angles_deg)
+        doc.update({
+            "failed_records": self.failed_records, "records": rows,
+            "summary": suite_summary(rows, PAIR_SUMMARY_VALUES if self.bidirectional else SUMMARY_VALUES),
+            "warnings": list(self.warnings), "bearing": dict(self.bearing)})
+        if self.bidirectional:
+            doc["bearing_y"] = dict(self.bearing_y)
+        doc.update({
             "secant_periods": secant_periods(
                 self.design, [r.governing_peak_displacement_m for r in self.records],
                 "suite mean peak displacement" if all(len(r.cases) <= 1 for r in self.records)
@@ -275,7 +185,7 @@ class Verification:
             "restoring_force": None if self.restoring_force is None else dict(self.restoring_force),
             "peak_inerter_force_N": max(r.inerter.peak_inerter_force_N for r in self.records),
             "design_checks": [dict(r) for r in self.design_checks],
-        }
+        })
         if self.scaling is not None:
             doc["scaling"] = self.scaling.to_dict()
         if self.adjust is not None:
@@ -284,11 +194,28 @@ class Verification:
                     "overridden": list(self.overridden), "missing": list(self.missing)})
         return doc
 
+    def design_record(self) -> dict:
+        """The ``verification`` block ``verify --out`` writes into the (adjusted) design file:
+        the verdict, the motions, the adjusted beta; for pairs the orientations [deg] and the y
+        layer's options (``--bearing-y``, its beta adjusted with the x layer's)."""
+        record: dict[str, Any] = {"passed": self.passed, "criterion": self.criterion,
+                                  "suite_value_g": self.suite_value_g, "limit_g": self.limit_g,
+                                  "target_g": self.target_g, "tolerance": self.tolerance,
+                                  "records": [r.id for r in self.records]}
+        if self.adjust is not None:
+            record["adjusted_beta"] = self.adjust.beta
+        if self.bidirectional:
+            record["angles_deg"] = list(self.angles_deg)
+            given = dict(self.bearing_y_options or {})
+            if given and self.adjust is not None and self.adjust.beta is not None:
+                given = _y_options_at(given, self.adjust.beta, self.beta)
+            if given:
+                record["bearing_y"] = given
+        return record
+
 
 def check_inputs(records: Sequence, target_g: float | None, tolerance: float, criterion: str) -> None:
     """The target, tolerance and criterion of a verification, and at least one record (or pair)."""
-    from srbdesign.errors import InputError
-
     if target_g is None:
         raise InputError("--target: no acceleration target (give --target, or a design file)")
     if not (math.isfinite(tolerance) and tolerance >= 0):
@@ -301,63 +228,153 @@ def check_inputs(records: Sequence, target_g: float | None, tolerance: float, cr
         raise ParameterError("--records", "[]", "at least one record")
 
 
-def _record_warnings(row: RecordResult, record: Record, pga_demand_g: float | None) -> list[str]:
+def check_one_kind(motions: Sequence) -> bool:
+    """True for a suite of record pairs, False for one of records; a suite of both is refused:
+    ASCE 7-22 17.3.2 applies every record of a suite as a pair (or none)."""
+    pairs = sum(isinstance(m, RecordPair) for m in motions)
+    if 0 < pairs < len(motions):
+        singles = [m.name for m in motions if not isinstance(m, RecordPair)]
+        raise InputError(
+            f"--records: {pairs} record pair(s) and {len(singles)} single record(s) "
+            f"({', '.join(singles[:3])}{', ...' if len(singles) > 3 else ''}): a suite is either "
+            "single records or horizontal pairs, not both; pair every record (A+B, or --bidirectional) "
+            "or verify the two suites apart")
+    return pairs > 0
+
+
+def _record_warnings(row, motion, pga_demand_g: float | None) -> list[str]:
+    name = row.id
+    pga = max(motion.first.pga_g, motion.second.pga_g) if isinstance(motion, RecordPair) else motion.pga_g
     warnings = []
-    if pga_demand_g is not None and record.pga_g > pga_demand_g:
+    if pga_demand_g is not None and pga > pga_demand_g:
         warnings.append(
-            f"{record.name}: PGA {record.pga_g:.3f} g exceeds the design PGA demand {pga_demand_g:g} g; "
+            f"{name}: PGA {pga:.3f} g exceeds the design PGA demand {pga_demand_g:g} g; "
             "the procedure assumes records at or below it (Sections 3.3 and 4); "
             "--scale-pga scales records to a PGA"
         )
-    if not row.left_arc_range:
-        warnings.append(f"{record.name}: the roller stayed in the arc range (peak x_u <= d)")
-    return warnings
+    moved = (any(l.left_arc_range for l in row.layers.values()) if isinstance(row, PairResult)
+             else row.left_arc_range)
+    if not moved:
+        warnings.append(f"{name}: the roller stayed in the arc range (peak x_u <= d)")
+    return warnings + [f"{name}: {n}" for n in getattr(row, "notes", ())]
 
 
-def check_records_budget(records: Sequence[Record], runs: int) -> None:
-    """Refuse records above the budgets before running them: the largest one's history in
-    memory, and ``runs`` runs of every record's points as work."""
-    if records:
-        big = max(records, key=lambda r: r.npts)
+def check_records_budget(records: Sequence, runs: int) -> None:
+    """Refuse motions above the budgets before running them: the largest one's history in
+    memory, and ``runs`` runs of every component's points as work (a pair: both components,
+    at every orientation)."""
+    comps = [r for m in records for r in ((m.first, m.second) if isinstance(m, RecordPair) else (m,))]
+    if comps:
+        big = max(comps, key=lambda r: r.npts)
         check_samples(big.npts, f"record {big.name} ({big.npts} points)")
-        total = sum(r.npts for r in records)
+        total = sum(r.npts for r in comps)
         STEPS.check(total * runs, f"{len(records)} record(s) of {total} points in all, {runs} runs "
-                                  "each (the property cases and beta = 0)")
+                                  "each (the property cases, orientations and beta = 0)")
 
 
-def verify_records(design: Design, records: Sequence[Record], *, tolerance: float = DEFAULT_TOLERANCE,
-                   criterion: str = "auto", adjust: bool = False,
+def y_layer_design(design: Design, options: Mapping[str, Any] | None) -> tuple[Design | None, list[str]]:
+    """The y layer's design: ``design`` with the y options (:data:`Y_LAYER_OPTIONS`) applied,
+    or None (the same as x) when none is given. Returns (design, ``key: old -> new`` list)."""
+    from srbdesign.design.overrides import apply_overrides
+
+    options = {k: v for k, v in (options or {}).items() if v is not None}
+    bad = sorted(set(options) - set(Y_LAYER_OPTIONS))
+    if bad:
+        raise ParameterError("--bearing-y", ", ".join(bad),
+                             "bearing options of the y layer: " + ", ".join(Y_LAYER_OPTIONS))
+    if not options:
+        return None, []
+    return apply_overrides(design, options)
+
+
+def orientations_deg(angle: float | None, angles) -> tuple[tuple[float, ...], bool]:
+    """(angles [deg], whether they are a sweep) from one angle [deg] or ``angles``: a sweep
+    ``"START:STOP:STEP"`` or ``{start, stop, step}`` [deg] (stop excluded), or the angles [deg]
+    themselves (not both; neither: 0 deg)."""
+    from srbdesign.core.bidirectional import angle_grid
+    from srbdesign.options import BadValue
+
+    if angle is not None and angles is not None:
+        raise InputError("--angle / --angles: give one orientation or a sweep, not both")
+    if angles is not None:
+        if isinstance(angles, (str, Mapping)):
+            try:
+                return angle_grid(*OPTIONS["angles"].check(angles)), True
+            except BadValue as bad:
+                raise ParameterError(OPTIONS["angles"].flag, angles, str(bad)) from None
+        out = tuple(float(a) for a in angles)
+        if not out:
+            raise ParameterError("--angles", "[]", "at least one angle")
+        return out, True
+    return (0.0 if angle is None else float(angle),), False
+
+
+def _y_options_at(options: Mapping[str, Any], beta: float, beta0: float) -> dict:
+    """The y layer's options after beta moved from ``beta0`` to ``beta`` on the x layer: a y
+    beta given scales by the same factor (beta_y' = beta_y beta / beta0, the layers' inertances
+    keep their ratio); without one the y layer has the x layer's beta."""
+    out = {k: v for k, v in options.items() if v is not None}
+    if "beta" in out and beta0 > 0:
+        out["beta"] = out["beta"] * (beta / beta0)
+    return out
+
+
+def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
+                   tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto", adjust: bool = False,
                    beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], keep_histories: bool = False,
-                   progress: Callable[[str], None] | None = None, warnings: Sequence[str] = (),
+                   progress: Callable[[str, int, int], None] | None = None, warnings: Sequence[str] = (),
                    residual_limit: float | None = None,
                    gear_radii: tuple[float, float, float, float] | None = None,
+                   angles_deg: Sequence[float] = (0.0,), list_angles: bool = False,
+                   bearing_y: Mapping[str, Any] | None = None,
                    **context: Any) -> Verification:
-    """Verify ``design`` on ``records`` and, with ``adjust``, lower beta until it passes.
+    """Verify ``design`` on prepared ``records`` (one-component :class:`Record`\\ s, or
+    :class:`RecordPair`\\ s at ``angles_deg`` [deg]) and, with ``adjust``, lower beta until it passes.
 
-    Every record runs in every property case of the design's bounds (``friction_bounds``,
+    Every motion runs in every property case of the design's bounds (``friction_bounds``,
     ``inertance_bounds``) and is checked against its ``capacity_m`` [m] and ``residual_limit``
-    [m] (issue 11); ``gear_radii`` [m] (default: the design's) add the flywheel torque and speed.
+    [m]; ``gear_radii`` [m] (default: the design's) add the flywheel torque and speed. Pairs:
+    ``list_angles`` keeps the nominal peaks at every angle (``by_angle``); ``bearing_y`` the y
+    layer's bearing options (:data:`srbdesign.options.Y_LAYER_OPTIONS`; default: the x layer's).
     The design is not changed: the result's ``design`` is the adjusted one. ``warnings`` come
     first in the result's warnings (e.g. from sizing or reading the records); ``context`` sets
-    ``design_source``, ``overridden`` and ``missing``. ``keep_histories`` keeps the responses
-    ``{id: (ari, irm)}`` of the nominal case in ``responses`` (for figures).
+    ``design_source``, ``overridden``, ``missing`` and ``scaling``. ``keep_histories`` keeps the
+    nominal responses in ``responses`` (for figures).
     """
     check_inputs(records, design.target_g, tolerance, criterion)
+    pairs = check_one_kind(records)
     if residual_limit is not None:
         require_number("--residual-limit", residual_limit, "m")
+    angles = tuple(float(a) for a in angles_deg) if pairs else (0.0,)
+    if not angles:
+        raise ParameterError("--angles", "[]", "at least one angle")
+    design_y, changed_y = y_layer_design(design, bearing_y) if pairs else (None, [])
     bearing = design.model()
     limit = design.target_g * (1.0 + tolerance)
     cases = cases_of(design.friction_bounds, design.inertance_bounds)
     if gear_radii is None:
         gear_radii = _design_gear_radii(design)
-    checks = RecordChecks(cases, design.capacity_m, residual_limit, gear_radii)
-    check_records_budget(records, len(cases) + 1)
-    rows, responses, notes = _run_records(bearing, records, limit, keep_histories, checks,
-                                          design.pga_g, progress)
+    checks = RecordChecks(cases, design.capacity_m, residual_limit, gear_radii, angles, list_angles,
+                          None if design_y is None else design_y.model())
+    check_records_budget(records, (len(cases) * 2 + 1) * len(angles) if pairs else len(cases) + 1)
+    rows, responses, notes = [], {}, []
+    for motion in records:
+        run = run_pair if pairs else run_record
+        row, kept = run(bearing, motion, limit, keep_histories, checks)
+        rows.append(row)
+        if keep_histories:
+            responses[row.id] = kept
+        notes += _record_warnings(row, motion, design.pga_g)
+        if progress is not None:
+            progress(row.id, len(rows), len(records))
     per_case = suite_cases(rows, cases, criterion, limit)
     gov = max(per_case, key=lambda c: c["suite_value_g"])
     passed = all(c["passed"] for c in per_case) and _records_pass(rows, residual_limit)
-    rf, table = _design_checks(bearing, design, rows, per_case, limit, residual_limit)
+    layers = [bearing] + ([] if design_y is None else [checks.bearing_y])
+    rf, table = _design_checks(layers, design, rows, per_case, limit, residual_limit)
+    y_doc = None
+    if pairs:
+        y_doc = (design_y or design).bearing.to_dict() | {"overridden": changed_y}
     result = Verification(
         beta=bearing.beta, passed=passed, criterion=gov["criterion"], criterion_option=criterion,
         suite_value_g=gov["suite_value_g"], target_g=design.target_g, tolerance=tolerance, limit_g=limit,
@@ -367,11 +384,14 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
         responses=responses if keep_histories else None,
         friction_bounds=design.friction_bounds, inertance_bounds=design.inertance_bounds,
         capacity_m=design.capacity_m, residual_limit_m=residual_limit, cases=tuple(per_case),
-        governing_case=gov["name"], restoring_force=rf, design_checks=tuple(table), **context,
+        governing_case=gov["name"], restoring_force=rf, design_checks=tuple(table),
+        angles_deg=angles if pairs else None, bearing_y=y_doc,
+        bearing_y_options={k: v for k, v in (bearing_y or {}).items() if v is not None} if pairs else None,
+        motions=tuple(records), **context,
     )
     if not adjust:
         return result
-    return _adjusted(result, bearing, records, beta_tol, cases, residual_limit, gear_radii)
+    return _adjusted(result, bearing, records, beta_tol, checks, gear_radii, dict(bearing_y or {}))
 
 
 def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | None:
@@ -381,25 +401,8 @@ def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | No
     return None
 
 
-def _run_records(bearing: Bearing, records: Sequence[Record], limit_g: float, keep: bool,
-                 checks: RecordChecks, pga_demand_g: float | None,
-                 progress: Callable[[str], None] | None) -> tuple[list, dict, list[str]]:
-    """Every record on the ARI-SRB and the IRM-SRB: the rows, the nominal responses
-    ``{id: (ari, irm)}`` (with ``keep``) and the records' warnings."""
-    rows, responses, notes = [], {}, []
-    for rec in records:
-        row, ari, irm = run_record_pair(bearing, rec, limit_g, keep, checks)
-        rows.append(row)
-        if keep:
-            responses[rec.name] = (ari, irm)
-        notes += _record_warnings(row, rec, pga_demand_g)
-        if progress is not None:
-            progress(rec.name)
-    return rows, responses, notes
-
-
-def _records_pass(rows: Sequence[RecordResult], residual_limit: float | None) -> bool:
-    """Every record within the displacement capacity and the residual limit [m] (where given)."""
+def _records_pass(rows: Sequence, residual_limit: float | None) -> bool:
+    """Every motion within the displacement capacity and the residual limit [m] (where given)."""
     return all(
         (r.displacement_ratio is None or r.displacement_ratio <= 1.0)
         and (residual_limit is None or (r.residual_displacement_m is not None
@@ -407,45 +410,190 @@ def _records_pass(rows: Sequence[RecordResult], residual_limit: float | None) ->
         for r in rows)
 
 
-def _design_checks(bearing: Bearing, design: Design, rows: Sequence[RecordResult],
-                   per_case: Sequence[dict], limit_g: float,
-                   residual_limit: float | None) -> tuple[dict | None, list]:
+def _design_checks(layers: Sequence[Bearing], design: Design, rows: Sequence, per_case: Sequence[dict],
+                   limit_g: float, residual_limit: float | None) -> tuple[dict | None, list]:
     """The restoring-force check at the suite's governing peak displacement (None when no
-    record moved the bearing) and the design-check table rows."""
+    motion moved the bearing; with a y layer of its own, the layer with the smaller margin) and
+    the design-check table rows."""
     D = max(c.peak_displacement_m for r in rows for c in r.cases)
-    rf = restoring_force_doc(restoring_force_check(bearing, D)) if D > 0 else None
+    rf = None
+    if D > 0:
+        rf = restoring_force_doc(min((restoring_force_check(b, D) for b in layers),
+                                     key=lambda chk: chk.delta_over_W))
     residuals = [r.residual_displacement_m for r in rows]
     table = check_rows(
         accelerations=[(c["name"], c["suite_value_g"]) for c in per_case], limit_g=limit_g,
         displacement_m=D, capacity_m=design.capacity_m, restoring_force=rf,
         inerter_force_N=max(r.inerter.peak_inerter_force_N for r in rows),
         residual_m=None if None in residuals else max(residuals), residual_limit_m=residual_limit,
-        residual_checked=True, arc_range_m=bearing.d)
+        residual_checked=True, arc_range_m=min(b.d for b in layers))
     return rf, table
 
 
-def _adjusted(result: Verification, bearing: Bearing, records: Sequence[Record], beta_tol: float,
-              cases: Sequence[PropertyCase], residual_limit: float | None,
-              gear_radii: tuple[float, float, float, float] | None) -> Verification:
-    """``result`` with the adjust step: lower beta until the suite passes, then verify the
-    adjusted design once more for its other checks (capacity, residual)."""
+def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_tol: float,
+              checks: RecordChecks, gear_radii, y_options: dict) -> Verification:
+    """``result`` with the adjust step: lower beta until the suite passes (the y layer's beta
+    with it, :func:`_y_options_at`), then verify the adjusted design once more for its other
+    checks (capacity, residual)."""
     from srbdesign.design.overrides import with_beta
 
     design = result.design
+    pairs = result.bidirectional
+
+    def y_at(beta: float) -> Bearing | None:
+        if checks.bearing_y is None:
+            return None
+        return checks.bearing_y.with_beta(_y_options_at(y_options, beta, bearing.beta).get("beta", beta))
+
     adj = adjust_beta(bearing, records, target_g=design.target_g, tolerance=result.tolerance,
-                      criterion=result.criterion_option, beta_tol=beta_tol, cases=cases)
+                      criterion=result.criterion_option, beta_tol=beta_tol, cases=checks.cases,
+                      angles_deg=checks.angles_deg, bearing_y_at=y_at)
     if not adj.needed:
         return replace(result, adjust=adj)
     if adj.beta is None:
         return replace(result, adjust=adj, final_passed=False)
     final_design = with_beta(design, adj.beta, f"beta adjusted by verify --adjust from "
                                                f"{bearing.beta:.6g} to {adj.beta:.6g}")
+    final_y = _y_options_at(y_options, adj.beta, bearing.beta) if pairs else None
     final = verify_records(final_design, records, tolerance=result.tolerance,
-                           criterion=result.criterion_option, residual_limit=residual_limit,
-                           gear_radii=gear_radii)
+                           criterion=result.criterion_option, residual_limit=checks.residual_limit_m,
+                           gear_radii=gear_radii, angles_deg=checks.angles_deg, bearing_y=final_y)
     more = () if final.passed else (
         f"--adjust: beta {adj.beta:.4g} meets the acceleration limit in every case, but the adjusted "
         "design fails another check (capacity or residual): see its design checks",)
     return replace(result, adjust=adj, final_passed=final.passed, design=final_design,
                    warnings=result.warnings + more)
 
+
+def check_scaling_choice(scale_pga: float | None, target) -> None:
+    """``--scale-pga`` and target-spectrum scaling exclude each other (the second would undo
+    the first)."""
+    if scale_pga is not None and target is not None:
+        raise InputError("--scale-pga and target-spectrum scaling (--target-spectrum, "
+                         "--design-spectrum) exclude each other: choose one")
+
+
+def verify(design: Design, records, *, records_dir: str | Path | None = None,
+           bidirectional: bool = False, angle: float | None = None, angles=None,
+           bearing_y: Mapping[str, Any] | None = None, scale_pga: float | None = None,
+           tolerance: float = OPTIONS["tolerance"].default, criterion: str = OPTIONS["criterion"].default,
+           adjust: bool = False, beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"],
+           target_spectrum=None, design_spectrum: Sequence[float] | None = None,
+           scale_band: tuple[float, float] | None = None, scaling: str = OPTIONS["scaling"].default,
+           max_scale: float = OPTIONS["max_scale"].default, max_scale_error: bool = False,
+           modes=None, text_options=None, text_flags: Sequence[str] = (),
+           residual_limit: float | None = None, gear_radii: tuple[float, float, float, float] | None = None,
+           keep_histories: bool = False, progress: Callable[[str, int, int], None] | None = None,
+           warnings: Sequence[str] = (), design_source: str = "Design object",
+           overridden: Sequence[str] = (), missing: Sequence[str] = (), **options: Any) -> Verification:
+    """Verify a design on ground motions (Section 3.3): the ARI-SRB against the IRM-SRB (same
+    bearing, beta = 0), R_a and R_d by eqs (23), (24), and every design check. The one road of
+    the library, the CLI (``srbdesign verify``) and batch configs, for records and pairs.
+
+    Parameters (the ``srbdesign verify`` options with underscores)
+    ----------
+    design : a :class:`Design` (from :func:`size` or :func:`load_design`)
+    records : record IDs (``FF-7``), sets (``far-field``, ``near-fault``, ``all``), paths, globs
+        (looked up in ``records_dir``, else ``$SRBDESIGN_RECORDS``, else ``./records``), pairs
+        ``A+B`` (``FF-7+FF-7-pair``), Records, RecordPairs, or the result of
+        :func:`prepare_records` / :func:`prepare_pairs` (verified as prepared); records or pairs, not both
+    bidirectional : pair every plain spec with its ``X-pair`` file
+    angle, angles : pairs' orientation [deg], or a sweep: ``(start, stop, step)`` [deg] or a
+        sequence of angles [deg] (listed per pair in ``by_angle``); default 0
+    bearing_y : the y layer's bearing options of pairs (``{"friction": 600}``; default: the x layer's)
+    scale_pga : scale every record (a pair: its larger component) to this PGA [g];
+        tolerance : pass when the suite value is at most target (1 + tolerance); criterion :
+        ``max``, ``mean`` or ``auto``
+    adjust : lower beta (bisection to ``beta_tol``) until the suite passes in every property case
+        (a y layer's own beta by the same factor)
+    target_spectrum, design_spectrum, scale_band : scale the motions to a target
+        (:func:`design_target`, :func:`points_target`, or ``design_spectrum = (SDS, SD1[, TL])``)
+        over (T1, T2) [s], by ``scaling`` (individual or suite; pairs on RotD100), warning about
+        factors above ``max_scale`` (refusing them with ``max_scale_error``)
+    modes : building modes: verify on the floor motions of the (scaled) records, both
+        components of a pair
+    text_options : how column text records (.csv, .tsv, .txt, .dat) are read; text_flags : the
+        names of the text options the caller gave (refused when no record is a text file)
+    residual_limit : largest residual displacement [m] after a motion (a pass condition);
+        gear_radii : r_gw, r_rp, r_fp, r_fw [m] (eq 19; default: the design's)
+    keep_histories : keep the nominal responses for figures (``responses``); progress :
+        called ``(motion id, done, total)`` after each motion
+    warnings, design_source, overridden, missing : go into the result as they are (first)
+    options : bearing options, ``target`` [g], ``pga`` [g], ``friction_bounds``,
+        ``inertance_bounds`` (factors LO, HI [-]) or ``capacity`` [m] overriding the design's values
+
+    Returns a frozen :class:`Verification`; the design given is not changed.
+    """
+    from srbdesign.design.motions import PreparedPairs, PreparedRecords, prepare_pairs, prepare_records
+    from srbdesign.design.overrides import resolve_design
+    from srbdesign.design.scaling import design_target
+
+    angles_deg, sweep = orientations_deg(angle, angles)
+    target = target_spectrum
+    if design_spectrum is not None:
+        if target_spectrum is not None:
+            raise ParameterError("target_spectrum/design_spectrum", design_spectrum, "one target, not both")
+        target = design_target(*design_spectrum)
+    check_scaling_choice(scale_pga, target)
+    notes, missing = list(warnings), list(missing)
+    if isinstance(records, (PreparedRecords, PreparedPairs)):
+        prepared = records
+        motions = list(prepared.pairs if isinstance(prepared, PreparedPairs) else prepared.records)
+    else:
+        motions, found_notes, not_found = resolve_motions(records, records_dir, bidirectional=bidirectional,
+                                                        scale_pga=scale_pga, text_options=text_options,
+                                                        text_flags=text_flags)
+        notes += found_notes
+        missing += not_found
+        pairs = check_one_kind(motions)
+        prepare = prepare_pairs if pairs else prepare_records
+        prepared = prepare(motions, target=target, band=scale_band, method=scaling, max_scale=max_scale,
+                           max_scale_error=max_scale_error, modes=modes)
+        notes += prepared.warnings
+        motions = list(prepared.pairs if pairs else prepared.records)
+    pairs = check_one_kind(motions)
+    if not pairs:
+        for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
+            if given is not None:
+                raise InputError(f"{flag}: applies to record pairs (--records A+B or --bidirectional)")
+    checked, changed, _ = resolve_design(design, options)
+    return verify_records(
+        checked, motions, tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
+        keep_histories=keep_histories, progress=progress, warnings=notes,
+        residual_limit=residual_limit, gear_radii=gear_radii, angles_deg=angles_deg, list_angles=sweep,
+        bearing_y=bearing_y, design_source=design_source,
+        overridden=tuple(overridden) + tuple(changed), missing=tuple(missing), scaling=prepared.scaling)
+
+
+def resolve_motions(records, records_dir: str | Path | None = None, *, bidirectional: bool = False,
+                    scale_pga: float | None = None, text_options=None,
+                    text_flags: Sequence[str] = ()) -> tuple[list, list[str], list[str]]:
+    """(motions, warnings, missing IDs) of record specs, Records and RecordPairs: specs with a
+    ``+`` (or all of them, with ``bidirectional``) are pairs; ``scale_pga`` [g] scales each
+    record (a pair by one factor: its larger component to it)."""
+    from srbdesign.io.lookup import resolve_records
+    from srbdesign.io.pairs import resolve_pairs, scale_pair
+
+    if isinstance(records, (str, Record, RecordPair)):
+        records = [records]
+    specs = [str(r) for r in records if not isinstance(r, (Record, RecordPair))]
+    given = [r for r in records if isinstance(r, (Record, RecordPair))]
+    if scale_pga is not None:
+        given = [scale_pair(r, scale_pga) if isinstance(r, RecordPair) else r.scaled_to_pga(scale_pga)
+                 for r in given]
+    motions, notes, missing = list(given), [], []
+    if specs and (bidirectional or any("+" in s for s in specs)):
+        found = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga,
+                              text_options=text_options)
+        motions += found.pairs
+        notes += found.warnings
+    elif specs:
+        found = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=text_options)
+        motions += found.records
+        notes += found.warnings
+        missing = list(found.missing)
+    components = [c for m in motions for c in ((m.first, m.second) if isinstance(m, RecordPair) else (m,))]
+    if text_flags and not any(c.metadata.get("format") == "text" for c in components):
+        raise InputError(f"{', '.join(text_flags)}: {'applies' if len(text_flags) == 1 else 'apply'} to "
+                         "column text records only (.csv, .tsv, .txt, .dat); none given")
+    return motions, notes, missing

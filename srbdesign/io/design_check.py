@@ -21,7 +21,7 @@ from srbdesign.core.checks import RestoringForceCheck
 from srbdesign.core.models import make_bearing
 from srbdesign.core.sizing import flywheel_mass, gear_ratio, gear_ratio_of
 from srbdesign.errors import SrbdesignError, closest_key
-from srbdesign.options import DESIGN_CHECK_KEYS, OPTIONS
+from srbdesign.options import DESIGN_CHECK_KEYS, OPTIONS, Y_LAYER_OPTIONS
 from srbdesign.units import G
 
 #: summary values of a design document (copies of the bearing block and values derived from it)
@@ -69,7 +69,8 @@ OPEN_BLOCK_KEYS = {
                  "flywheel_mass_given_kg", "gamma_m_needed"),
     "hardware.gear_radii_m": ("r_gw", "r_rp", "r_fp", "r_fw"),
     "verification": ("passed", "criterion", "suite_value_g", "limit_g", "target_g", "tolerance",
-                     "records", "adjusted_beta"),
+                     "records", "adjusted_beta", "angles_deg", "bearing_y"),
+    "verification.bearing_y": Y_LAYER_OPTIONS,
     "sizing_before_changes": ("note", *SIZING_BLOCKS),
 }
 #: option names a sizing run records under ``inputs.given`` / ``inputs.defaults_used``

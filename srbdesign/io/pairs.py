@@ -100,7 +100,7 @@ def _check_components(pair: RecordPair, warnings: list[str]) -> None:
                         "motion along 45 deg, sqrt(2) times the record, not two horizontal components")
 
 
-def _scaled(pair: RecordPair, scale_pga: float | None) -> RecordPair:
+def scale_pair(pair: RecordPair, scale_pga: float | None) -> RecordPair:
     """Both components by one factor: the larger component PGA becomes ``scale_pga`` [g]."""
     if scale_pga is None:
         return pair
@@ -147,7 +147,7 @@ def resolve_pairs(specs: Iterable[str], records_dir_: str | Path | None = None, 
                 continue
             seen.add(pair.id)
             _check_components(pair, out.warnings)
-            pair = _scaled(pair, scale_pga)
+            pair = scale_pair(pair, scale_pga)
             out.pairs.append(pair)
             out.warnings.extend(pair.first.warnings + pair.second.warnings)
     return out

@@ -110,10 +110,12 @@ def prepare_job_records(col, job, where: dict, base: Path, check_value: Callable
     scale_job(col, job, where, base)
     if "floor" in job.options:
         modes = floor_modes(col, where["floor"], job.options["floor"], check_value)
-        if modes is not None and job.records and not isinstance(job.records[0], RecordPair):
+        if modes is not None and job.records:
             from srbdesign.design.floor import floor_records
+            from srbdesign.design.motions import floor_pairs
 
-            job.records = floor_records(job.records, modes)
+            pairs = isinstance(job.records[0], RecordPair)
+            job.records = (floor_pairs if pairs else floor_records)(job.records, modes)
 
 
 def scale_job(col, job, where: dict, base: Path) -> None:

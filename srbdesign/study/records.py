@@ -9,9 +9,8 @@ from srbdesign.io.catalog import normalise_id
 from srbdesign.study.motion_keys import text_options_of
 
 
-#: Keys of verify jobs that need record pairs, and keys not available for pairs (yet).
+#: Keys of verify jobs that need record pairs.
 PAIR_ONLY_KEYS = ("angle", "angles", "y")
-NOT_FOR_PAIRS = ("adjust", "friction_bounds", "inertance_bounds", "residual_limit", "gear_radii", "floor")
 
 
 def is_pair_job(opts: dict) -> bool:
@@ -20,15 +19,12 @@ def is_pair_job(opts: dict) -> bool:
 
 
 def check_pair_keys(col, where: dict, opts: dict, pairs: bool) -> None:
-    """Report keys that need pairs (``pairs`` False) or that pairs do not take (``pairs`` True)."""
+    """Report keys that need pairs (``pairs`` False), and both ``angle`` and ``angles`` (pairs)."""
     if not pairs:
         for key in PAIR_ONLY_KEYS:
             if key in opts:
                 col.bad(where[key], opts[key], "only with record pairs (records: [A+B] or bidirectional: true)")
         return
-    for key in NOT_FOR_PAIRS:
-        if key in opts and opts[key] not in (False, None):
-            col.bad(where[key], opts[key], "not available for record pairs yet (leave it out)")
     if "angle" in opts and "angles" in opts:
         col.bad(where["angles"], opts["angles"], "either angle or angles, not both")
 

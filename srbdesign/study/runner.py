@@ -155,8 +155,13 @@ def _size_loops(design) -> dict:
 
 
 def _run_verify(payload: dict) -> dict:
-    from srbdesign.design import Design, resolve_design, size_design, verify_records
+    """A verify job: its design chosen (a size job, a design file, sized here or as given), then
+    :func:`srbdesign.design.verification.verify` on the job's prepared motions; the result formatted."""
+    from srbdesign.core.bidirectional import angle_grid
+    from srbdesign.design import Design, resolve_design, size_design
+    from srbdesign.design.motions import PreparedPairs, PreparedRecords
     from srbdesign.design.overrides import SIZING_OPTIONS
+    from srbdesign.design.verification import verify
     from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_OPTIONS, OPTIONS
     from srbdesign.study.records import is_pair_job
 
@@ -172,50 +177,31 @@ def _run_verify(payload: dict) -> dict:
         given = Design.from_dict(source["design_file"])
     sizing = {k: o.get(k) for k in SIZING_OPTIONS}
     checked, overridden, more = resolve_design(given, options, sizing)
-    if is_pair_job(o):
-        return _run_verify_pairs(payload, checked, overridden, notes + more)
-    result = verify_records(
-        checked, payload["records"], tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
+    pairs = is_pair_job(o)
+    motions = (PreparedPairs if pairs else PreparedRecords)(tuple(payload["records"]), payload["scaling"], ())
+    result = verify(
+        checked, motions, angle=o.get("angle"),
+        angles=None if o.get("angles") is None else angle_grid(*o["angles"]), bearing_y=o.get("y"),
+        tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
-        beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
-        warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
-        missing=tuple(payload["missing"]), residual_limit=o.get("residual_limit"),
-        gear_radii=o.get("gear_radii"), scaling=payload["scaling"])
-    verify_doc = result.to_dict()
-    for row in verify_doc["records"]:
-        if row.get("path"):
-            row["path"] = os.path.relpath(row["path"], payload["base"])
-    verify_doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
-                            "beta": result.design.beta}
+        beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), residual_limit=o.get("residual_limit"),
+        gear_radii=o.get("gear_radii"), keep_histories=payload["record_figures"], warnings=notes + more,
+        design_source=payload["design_source"], overridden=tuple(overridden), missing=payload["missing"])
+    doc = result.to_dict()
+    for row in doc["records"]:
+        for item in (row["layers"].values() if pairs else (row,)):
+            if item.get("path"):
+                item["path"] = os.path.relpath(item["path"], payload["base"])
+    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
+                     "beta": result.design.beta}
     responses = result.responses or {}
+    if pairs:
+        return {"doc": doc, "plot": {"loops": {}, "pairs": responses}}
     loops = {}
     for rid, (ari, irm) in responses.items():
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
                       "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
-    return {"doc": verify_doc, "plot": {"loops": loops}}
-
-
-def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
-    """A verify job on record pairs (issue 12): the pass rule on the resultant."""
-    from srbdesign.design.bidirectional import orientations_deg, verify_pairs
-    from srbdesign.options import OPTIONS
-
-    o = payload["options"]
-    angles_deg, sweep = orientations_deg(o.get("angle"), o.get("angles"))
-    result, worst = verify_pairs(
-        checked, payload["records"], angles_deg=angles_deg, sweep=sweep, bearing_y=o.get("y"),
-        tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
-        criterion=o.get("criterion", OPTIONS["criterion"].default),
-        keep_histories=payload["record_figures"], warnings=notes,
-        design_source=payload["design_source"], overridden=tuple(overridden), scaling=payload["scaling"])
-    doc = result.to_dict()
-    for row in doc["records"]:
-        for layer in row["layers"].values():
-            if layer.get("path"):
-                layer["path"] = os.path.relpath(layer["path"], payload["base"])
-    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
-                     "beta": result.design.beta}
-    return {"doc": doc, "plot": {"loops": {}, "pairs": worst if payload["record_figures"] else {}}}
+    return {"doc": doc, "plot": {"loops": loops}}
 
 
 # --- running -----------------------------------------------------------------------------------
@@ -411,7 +397,7 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
              ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"], d["beta_search"]["trace"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify" and d.get("bidirectional"):
-        from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS
+        from srbdesign.design.verification import PAIR_CSV_COLUMNS
 
         p = t / f"{jr.name}_records.csv"
         _csv(p, f"srbdesign run, job {jr.name}: one row per record pair", PAIR_CSV_COLUMNS, d["records"])

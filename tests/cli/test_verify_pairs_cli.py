@@ -93,9 +93,7 @@ def test_bearing_y_changes_the_y_layer_only(pairs_dir):
     (("--records", "FF-7", "--angle", 30), "--angle: applies to record pairs"),
     (("--records", "FF-8", "--bidirectional"), "FF-8: --bidirectional found no second component FF-8-pair_*.AT2"),
     (("--records", "FF-7+FF-9-pair"), "FF-9-pair: no file FF-9-pair_*.AT2"),
-    (("--records", "FF-7+FF-7-pair", "--adjust"), "--adjust: not available for record pairs yet"),
-    (("--records", "FF-7+FF-7-pair", "--units", "gal", "--friction-bounds", "0.9,1.1"),
-     "--friction-bounds: not available for record pairs yet"),
+    (("--records", "FF-7+FF-7-pair", "FF-8"), "FF-8: not a pair; join two records with '+'"),
     (("--records", "FF-7+FF-7-pair", "--design-spectrum", "1.0,0.6"), "needs both a target"),
     (("--records", "FF-7+FF-7-pair", "--design-spectrum", "1.0,0.6", "--scale-band", "0.5:3",
       "--scale-pga", 0.3), "exclude each other"),
@@ -228,3 +226,47 @@ def test_pairs_scaled_to_the_design_spectrum_on_rotd100(tmp_path):
     ratio = np.mean(spectra, axis=0) / design_spectrum(T, 1.0, 0.6)
     assert 1.0 - 1e-3 <= ratio.min() <= 1.0 + 1e-3
     assert doc["figures"][0] == str(figs / "scaling.png") and (figs / "scaling.png").is_file()
+
+
+def test_every_design_check_on_pairs(pairs_dir):
+    """Bounds, residual limit and gear radii on pairs: 5 property cases per pair and in the
+    suite, the flywheel torque per layer and pair, the residual row of the design checks."""
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--friction-bounds", "0.85,1.2", "--inertance-bounds", "0.9,1.1", "--residual-limit", 0.05,
+               "--gear-radii", "0.1,0.02,0.02,0.1", "--capacity", 0.3, "--json")
+    assert r.exit_code in (0, 1), r.output
+    doc = json.loads(r.stdout)
+    row = doc["records"][0]
+    assert len(doc["cases"]) == len(row["cases"]) == 5 and doc["friction_bounds"] == [0.85, 1.2]
+    assert row["governing"]["acceleration"] in {c["name"] for c in row["cases"]}
+    assert row["displacement_ratio"] == max(c["peak_displacement_m"] for c in row["cases"]) / 0.3
+    assert row["residual_displacement_m"] == max(c["residual_displacement_m"] for c in row["cases"])
+    assert row["flywheel_torque_Nm"] > 0 and row["layers"]["y"]["flywheel_torque_Nm"] > 0
+    checks = {c["check"]: c for c in doc["design_checks"]}
+    assert checks["residual displacement"]["limit"] == 0.05 and "displacement / capacity" in checks
+    assert r.exit_code == (0 if doc["passed"] else 1)
+    text = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+                  "--friction-bounds", "0.85,1.2").stdout
+    flat = " ".join(text.split())
+    assert "design checks" in flat and "acceleration (friction-hi)" in flat and " (case " in flat
+
+
+def test_adjust_and_out_on_pairs_round_trip(pairs_dir, tmp_path):
+    """--adjust on pairs lowers beta until the resultant suite passes; --out writes the adjusted
+    design (with the orientations in its verification block), and --design reads it back: the
+    same pairs then pass at that beta, with the suite value of the adjusted trial."""
+    out = tmp_path / "adjusted.yaml"
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--tolerance", 0.5, "--adjust", "--out", out, "--json")
+    doc = json.loads(r.stdout)
+    adj = doc["adjust"]
+    assert not doc["passed"] and adj["needed"] and adj["beta"] < doc["beta"], doc["suite_value_g"]
+    assert r.exit_code == 0 and doc["final_passed"] and doc["design_file"] == str(out)
+    back = json.loads(invoke("verify", "--design", out, "--records", "FF-7+FF-7-pair", "--records-dir",
+                             pairs_dir, "--tolerance", 0.5, "--json").stdout)
+    assert back["beta"] == adj["beta"] and back["passed"]
+    assert back["suite_value_g"] == adj["suite_value_g"]
+    import yaml
+
+    block = yaml.safe_load(out.read_text())["verification"]
+    assert block["adjusted_beta"] == adj["beta"] and block["angles_deg"] == [0.0]

@@ -1,0 +1,420 @@
+"""The runs of a verification and the rows they give (Section 3.3): every motion, a one-component
+record or a horizontal pair, run once per property case and orientation, for the ARI-SRB and its
+IRM-SRB baseline (beta = 0, nominal properties); every check reads from those runs.
+
+- A record drives the x layer alone: its row is a :class:`RecordResult`.
+- A pair (:class:`~srbdesign.io.pairs.RecordPair`) is turned into the bearing axes by each angle
+  (:func:`srbdesign.core.bidirectional.rotate`) and drives both layers; its row is a
+  :class:`PairResult`. In a property case a pair's values are the largest over the orientations
+  (the record may arrive from any of them): the resultant peak acceleration and displacement
+  (:mod:`srbdesign.core.resultant`), the larger layer's inerter force, and the resultant of the
+  layers' residual displacements where both come to rest. The row's own peaks, R_a and R_d
+  (eqs 23, 24) and layer rows are those of the governing orientation, the largest nominal ARI
+  resultant acceleration.
+
+A pair whose second component is zero gives its x layer's and its own values bit for bit equal
+to the one-component row of the first component (the y layer never moves, so the resultant is the
+x peak, ``hypot(r, 0) = r``). Edge units (g, m, N, deg); nothing here changes its inputs.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields, replace
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from srbdesign.core.bidirectional import PairCheck, PairExcitation, PairResponse, make_pair, rotate
+from srbdesign.core.checks import Residual, residual_displacement
+from srbdesign.core.excitation import SampledExcitation
+from srbdesign.core.integrator import Response, simulate
+from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
+from srbdesign.core.resultant import ResultantPeaks, resultant_peaks
+from srbdesign.design.checks import CaseResult, InerterForce, governing, worst_residual
+from srbdesign.design.indices import R_a, R_d
+from srbdesign.io.pairs import RecordPair
+from srbdesign.io.record import Record
+from srbdesign.units import G
+
+#: Record sets of the catalog; any other record is in ``other``.
+RECORD_SETS = ("far-field", "near-fault")
+
+
+def record_set(record: Record) -> str:
+    """``far-field``, ``near-fault`` or ``other``."""
+    s = record.metadata.get("set")
+    return s if s in RECORD_SETS else "other"
+
+
+@dataclass(frozen=True)
+class RecordResult:
+    """One record: the ARI-SRB (design beta) and IRM-SRB (beta = 0) peaks [g] [m], R_a and R_d
+    [%] (eqs 23, 24; None when the IRM-SRB never moved), whether the record passes, and the
+    factor [-] it was scaled by (--scale-pga or target-spectrum scaling; 1 when unscaled).
+
+    The ARI peaks ``peak_acceleration_g`` / ``peak_displacement_m`` are the nominal case's (the
+    paper's numbers); ``cases`` has every property case's (ASCE 7-22 17.2.8.4 bounds), ``governing``
+    names the case of the largest peak acceleration, displacement and inerter force, and
+    ``governing_peak_acceleration_g`` / ``governing_peak_displacement_m`` are those largest
+    peaks. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the
+    record (the largest over the cases; None when one did not settle within the time limit).
+    ``displacement_ratio``: the governing peak displacement over the capacity (None without one).
+    The record passes when every case meets the acceleration limit, the ratio is at most 1 and
+    the residual is within ``--residual-limit`` (where given).
+    """
+
+    id: str
+    set: str
+    pga_g: float
+    pgv_mps: float
+    peak_acceleration_g: float
+    peak_displacement_m: float
+    irm_peak_acceleration_g: float
+    irm_peak_displacement_m: float
+    R_a_pct: float | None
+    R_d_pct: float | None
+    left_arc_range: bool
+    irm_left_arc_range: bool
+    residual_displacement_m: float | None
+    path: str | None
+    passed: bool
+    scale_factor: float = 1.0
+    cases: tuple[CaseResult, ...] = ()
+    governing: Mapping = field(default_factory=dict)
+    displacement_ratio: float | None = None
+    inerter: InerterForce | None = None
+
+    @property
+    def governing_peak_acceleration_g(self) -> float:
+        """The largest ARI peak acceleration over the property cases [g] (nominal without cases)."""
+        return max((c.peak_acceleration_g for c in self.cases), default=self.peak_acceleration_g)
+
+    @property
+    def governing_peak_displacement_m(self) -> float:
+        """The largest ARI peak displacement over the property cases [m] (nominal without cases)."""
+        return max((c.peak_displacement_m for c in self.cases), default=self.peak_displacement_m)
+
+    def to_dict(self) -> dict:
+        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
+        doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
+        doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
+        doc["cases"] = [c.to_dict() for c in self.cases]
+        doc["governing"] = dict(self.governing)
+        if self.inerter is not None:
+            doc.update(self.inerter.to_dict())
+        return doc
+
+
+@dataclass(frozen=True)
+class AngleResult:
+    """Resultant peaks [g] [m] of the ARI-SRB and the IRM-SRB at one orientation [deg] (nominal)."""
+
+    angle_deg: float
+    peak_resultant_acceleration_g: float
+    peak_resultant_displacement_m: float
+    irm_peak_resultant_acceleration_g: float
+    irm_peak_resultant_displacement_m: float
+
+    def to_dict(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+@dataclass(frozen=True)
+class PairResult:
+    """One record pair: at its governing orientation ``angle_deg`` [deg] the resultant peaks [g]
+    [m] of the ARI-SRB and IRM-SRB, R_a and R_d [%] on them and each layer's one-component row
+    (``layers``: x and y, with their cases, residual and inerter force at that orientation); with
+    a sweep the nominal peaks at every angle (``by_angle``); ``scale_factor`` [-]: the factor both
+    components were scaled by (--scale-pga or target-spectrum scaling on RotD100; 1 when unscaled).
+
+    The checks, per property case (``cases``, ``governing``) and over every orientation: the
+    resultant peak acceleration against the limit, ``displacement_ratio`` (the largest resultant
+    displacement over the capacity), ``residual_displacement_m`` (the resultant of both layers'
+    residuals where both come to rest; None where one did not), ``inerter`` (the larger layer's
+    force; the layers' own in ``layers``). ``passed`` as for a record.
+    """
+
+    id: str
+    set: str
+    components: tuple[str, str]
+    angle_deg: float
+    pga_g: float
+    peak_resultant_acceleration_g: float
+    peak_resultant_displacement_m: float
+    irm_peak_resultant_acceleration_g: float
+    irm_peak_resultant_displacement_m: float
+    R_a_pct: float | None
+    R_d_pct: float | None
+    layers: Mapping[str, RecordResult]
+    passed: bool
+    displacement_ratio: float | None = None
+    notes: tuple[str, ...] = ()
+    by_angle: tuple[AngleResult, ...] | None = None
+    scale_factor: float = 1.0
+    cases: tuple[CaseResult, ...] = ()
+    governing: Mapping = field(default_factory=dict)
+    residual_displacement_m: float | None = None
+    inerter: InerterForce | None = None
+
+    @property
+    def governing_peak_acceleration_g(self) -> float:
+        """The largest ARI resultant peak acceleration over the cases and orientations [g]."""
+        return max((c.peak_acceleration_g for c in self.cases), default=self.peak_resultant_acceleration_g)
+
+    @property
+    def governing_peak_displacement_m(self) -> float:
+        """The largest ARI resultant peak displacement over the cases and orientations [m]."""
+        return max((c.peak_displacement_m for c in self.cases), default=self.peak_resultant_displacement_m)
+
+    def to_dict(self) -> dict:
+        doc: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
+        doc["components"] = list(self.components)
+        doc["layers"] = {k: v.to_dict() for k, v in self.layers.items()}
+        doc["notes"] = list(self.notes)
+        if self.by_angle is None:
+            del doc["by_angle"]
+        else:
+            doc["by_angle"] = [a.to_dict() for a in self.by_angle]
+        doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
+        doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
+        doc["cases"] = [c.to_dict() for c in self.cases]
+        doc["governing"] = dict(self.governing)
+        if self.inerter is not None:
+            doc.update(self.inerter.to_dict())
+        return doc
+
+
+@dataclass(frozen=True)
+class RecordChecks:
+    """What every motion is checked against: the property cases, the capacity [m], the residual
+    limit [m], the gear radii [m] of eq (19), the orientations [deg] of pairs (``list_angles``:
+    keep the nominal peaks at every angle) and the y layer's bearing (None: the x layer's)."""
+
+    cases: tuple[PropertyCase, ...] = (NOMINAL,)
+    capacity_m: float | None = None
+    residual_limit_m: float | None = None
+    gear_radii: tuple[float, float, float, float] | None = None
+    angles_deg: tuple[float, ...] = (0.0,)
+    list_angles: bool = False
+    bearing_y: Bearing | None = None
+
+
+@dataclass(frozen=True)
+class LayerRun:
+    """One layer in one property case at one orientation: the ARI response (peaks; histories
+    where kept), its inerter demand, and where it comes to rest after the motion."""
+
+    response: Response
+    inerter: InerterForce
+    residual: Residual
+
+
+def _layer_run(bearing: Bearing, exc: SampledExcitation, checks: RecordChecks, keep: bool) -> LayerRun:
+    r = simulate(bearing, exc, store_history=keep)
+    return LayerRun(r, InerterForce.of(r, exc, checks.gear_radii), residual_displacement(bearing, exc))
+
+
+def _layer_case(case: PropertyCase, run: LayerRun) -> CaseResult:
+    r, rest = run.response, run.residual
+    return CaseResult(case.name, case.friction_factor, case.inertance_factor, r.peak_acceleration_g,
+                      r.peak_displacement, run.inerter.peak_inerter_force_N, rest.residual_displacement,
+                      rest.settled)
+
+
+def record_result(ari: Response, irm: Response, *, id: str, set: str, pga_g: float, pgv_mps: float,
+                  path: str | None, passed: bool, residual_displacement_m: float | None,
+                  **checks: Any) -> RecordResult:
+    """The row of one record (or one layer of a pair) from its ARI-SRB and IRM-SRB responses;
+    ``checks``: the design-check fields of :class:`RecordResult` (cases, displacement ratio, ...)."""
+    return RecordResult(
+        id=id, set=set, pga_g=pga_g, pgv_mps=pgv_mps,
+        peak_acceleration_g=ari.peak_acceleration_g, peak_displacement_m=ari.peak_displacement,
+        irm_peak_acceleration_g=irm.peak_acceleration_g, irm_peak_displacement_m=irm.peak_displacement,
+        R_a_pct=R_a(ari.peak_acceleration, irm.peak_acceleration),
+        R_d_pct=R_d(ari.peak_displacement, irm.peak_displacement),
+        left_arc_range=ari.left_arc_range, irm_left_arc_range=irm.left_arc_range,
+        residual_displacement_m=residual_displacement_m, path=path, passed=passed, **checks,
+    )
+
+
+def _passes(cases: Sequence[CaseResult], limit_g: float, ratio: float | None, residual: float | None,
+            checks: RecordChecks) -> bool:
+    """Every case within the acceleration limit, the ratio at most 1, the residual within its limit."""
+    return (all(c.peak_acceleration_g <= limit_g for c in cases) and (ratio is None or ratio <= 1.0)
+            and (checks.residual_limit_m is None
+                 or (residual is not None and residual <= checks.residual_limit_m)))
+
+
+def _ratio(cases: Sequence[CaseResult], checks: RecordChecks) -> float | None:
+    return None if checks.capacity_m is None else max(c.peak_displacement_m for c in cases) / checks.capacity_m
+
+
+def _layer_row(runs: Sequence[LayerRun], irm: Response, checks: RecordChecks, limit_g: float, *,
+               record: Record, set_: str, scale_factor: float) -> RecordResult:
+    """The one-component row of ``record`` from its runs (one per property case) and IRM run."""
+    cases = tuple(_layer_case(c, run) for c, run in zip(checks.cases, runs))
+    ratio = _ratio(cases, checks)
+    residual = worst_residual(cases)
+    return record_result(
+        runs[0].response, irm, id=record.name, set=set_, pga_g=record.pga_g, pgv_mps=record.pgv_mps,
+        path=record.path, passed=_passes(cases, limit_g, ratio, residual, checks),
+        residual_displacement_m=residual, scale_factor=scale_factor, cases=cases,
+        governing=governing(cases), displacement_ratio=ratio,
+        inerter=InerterForce.worst([run.inerter for run in runs]))
+
+
+def _scale_factor(record: Record) -> float:
+    return float(record.metadata.get("scale_factor", 1.0))
+
+
+def run_record(bearing: Bearing, record: Record, limit_g: float = math.inf, keep_histories: bool = False,
+               checks: RecordChecks = RecordChecks()) -> tuple[RecordResult, tuple[Response, Response]]:
+    """ARI-SRB (the bearing's beta, every property case) and IRM-SRB (beta = 0, nominal) on one
+    record: (row, (nominal ARI, IRM) responses; histories with ``keep_histories``)."""
+    exc = SampledExcitation(record.dt_s, record.acceleration_mps2, record.name)
+    runs = [_layer_run(c.apply(bearing), exc, checks, keep_histories and c is checks.cases[0])
+            for c in checks.cases]
+    irm = simulate(bearing.with_beta(0.0), exc, store_history=keep_histories)
+    row = _layer_row(runs, irm, checks, limit_g, record=record, set_=record_set(record),
+                     scale_factor=_scale_factor(record))
+    return row, (runs[0].response, irm)
+
+
+# --- pairs -------------------------------------------------------------------------------------
+
+def pair_excitation(pair: RecordPair) -> PairExcitation:
+    """The two components of ``pair`` on one time base (the shorter padded with zeros, noted)."""
+    return make_pair(pair.first.dt_s, pair.first.acceleration_mps2, pair.second.dt_s,
+                     pair.second.acceleration_mps2, pair.components)
+
+
+def _orientation(bx: Bearing, by: Bearing, ground: tuple[SampledExcitation, SampledExcitation],
+                 checks: RecordChecks) -> tuple[LayerRun, LayerRun, ResultantPeaks]:
+    """Both layers at one orientation (each run once, with the histories the resultant needs,
+    then dropped) and their resultant peaks."""
+    (ex, ey) = ground
+    x, y = _layer_run(bx, ex, checks, True), _layer_run(by, ey, checks, True)
+    peaks = resultant_peaks(x.response, ex.samples(), y.response, ey.samples())
+    return _peaks_only(x), _peaks_only(y), peaks
+
+
+def _peaks_only(run: LayerRun) -> LayerRun:
+    empty = np.empty(0)
+    return replace(run, response=replace(run.response, t=empty, x=empty, v=empty, a_abs=empty))
+
+
+def _resultant(bx: Bearing, by: Bearing, ground: tuple[SampledExcitation, SampledExcitation]) -> ResultantPeaks:
+    ex, ey = ground
+    rx, ry = simulate(bx, ex), simulate(by, ey)
+    return resultant_peaks(rx, ex.samples(), ry, ey.samples())
+
+
+def _pair_case(case: PropertyCase, runs: Sequence[tuple[LayerRun, LayerRun]],
+               peaks: Sequence[ResultantPeaks]) -> CaseResult:
+    """A pair's values in one case: the largest over the orientations (see the module docstring)."""
+    acc = max(p.acceleration for p in peaks) / G
+    disp = max(p.displacement for p in peaks)
+    force = max(max(x.inerter.peak_inerter_force_N, y.inerter.peak_inerter_force_N) for x, y in runs)
+    settled = all(x.residual.settled and y.residual.settled for x, y in runs)
+    rest = max(math.hypot(x.residual.residual_displacement, y.residual.residual_displacement)
+               for x, y in runs) if settled else None
+    return CaseResult(case.name, case.friction_factor, case.inertance_factor, acc, disp, force, rest, settled)
+
+
+def _layer_record(name: str, ground: SampledExcitation, source: Record) -> Record:
+    """A layer's ground motion at an orientation as a record (its PGA, PGV; the source's path)."""
+    return Record(name, ground.dt, ground.accel / G, path=source.path)
+
+
+def run_pair(bearing: Bearing, pair: RecordPair, limit_g: float = math.inf, keep_histories: bool = False,
+             checks: RecordChecks = RecordChecks()) -> tuple[PairResult, PairCheck]:
+    """The ARI-SRB layers in every property case and the IRM-SRB (beta = 0 on both layers,
+    nominal) on ``pair`` at every orientation of ``checks``: (row, the :class:`PairCheck` at the
+    governing orientation, with histories where ``keep_histories``)."""
+    exc = pair_excitation(pair)
+    angles = checks.angles_deg
+    grounds = [rotate(exc, math.radians(a)) for a in angles]
+    by0 = bearing if checks.bearing_y is None else checks.bearing_y
+    runs, peaks = [], []
+    for case in checks.cases:
+        bx, by = case.apply(bearing), case.apply(by0)
+        at = [_orientation(bx, by, g, checks) for g in grounds]
+        runs.append([(x, y) for x, y, _ in at])
+        peaks.append([p for _, _, p in at])
+    nominal = peaks[0]
+    worst = max(range(len(angles)), key=lambda i: (nominal[i].acceleration, -i))
+    irm_x, irm_y = bearing.with_beta(0.0), by0.with_beta(0.0)
+    irm_at = {i: _irm(irm_x, irm_y, grounds[i]) for i in (range(len(angles)) if checks.list_angles else (worst,))}
+    check = _pair_check(angles[worst], runs[0][worst], nominal[worst], irm_at[worst])
+    if keep_histories:
+        from srbdesign.core.bidirectional import check_pair
+
+        check = check_pair(bearing, exc, math.radians(angles[worst]), bearing_y=checks.bearing_y,
+                           keep_history=True)
+    cases = tuple(_pair_case(c, r, p) for c, r, p in zip(checks.cases, runs, peaks))
+    ratio = _ratio(cases, checks)
+    residual = worst_residual(cases)
+    layers = {axis: _layer_row([r[worst][k] for r in runs], irm_at[worst][k][0], checks, limit_g,
+                               record=_layer_record(pair.components[k], grounds[worst][k],
+                                                    (pair.first, pair.second)[k]),
+                               set_=record_set(pair.first), scale_factor=_scale_factor(pair.first))
+              for k, axis in enumerate("xy")}
+    row = PairResult(
+        id=pair.id, set=record_set(pair.first), components=pair.components, angle_deg=angles[worst],
+        pga_g=max(pair.first.pga_g, pair.second.pga_g),
+        peak_resultant_acceleration_g=check.ari.peak_resultant_acceleration_g,
+        peak_resultant_displacement_m=check.ari.peak_resultant_displacement_m,
+        irm_peak_resultant_acceleration_g=check.irm.peak_resultant_acceleration_g,
+        irm_peak_resultant_displacement_m=check.irm.peak_resultant_displacement_m,
+        R_a_pct=check.R_a_pct, R_d_pct=check.R_d_pct, layers=layers,
+        passed=_passes(cases, limit_g, ratio, residual, checks), displacement_ratio=ratio, notes=exc.notes,
+        by_angle=tuple(_angle_result(a, nominal[i], irm_at[i][2]) for i, a in enumerate(angles))
+        if checks.list_angles else None,
+        scale_factor=_scale_factor(pair.first), cases=cases, governing=governing(cases),
+        residual_displacement_m=residual,
+        inerter=InerterForce.worst([run.inerter for r in runs for pa in r for run in pa]),
+    )
+    return row, check
+
+
+def _irm(bx: Bearing, by: Bearing, ground) -> tuple:
+    """The IRM-SRB at one orientation: ((x response, ground), (y response, ground), resultant)."""
+    ex, ey = ground
+    rx, ry = simulate(bx, ex), simulate(by, ey)
+    return (rx, ex), (ry, ey), resultant_peaks(rx, ex.samples(), ry, ey.samples())
+
+
+def _pair_check(angle_deg: float, ari: tuple[LayerRun, LayerRun], ari_peaks: ResultantPeaks,
+                irm: tuple) -> PairCheck:
+    angle = math.radians(angle_deg)
+    return PairCheck(PairResponse(angle, ari[0].response, ari[1].response, ari_peaks),
+                     PairResponse(angle, irm[0][0], irm[1][0], irm[2]))
+
+
+def _angle_result(angle_deg: float, ari: ResultantPeaks, irm: ResultantPeaks) -> AngleResult:
+    return AngleResult(angle_deg, ari.acceleration / G, ari.displacement, irm.acceleration / G,
+                       irm.displacement)
+
+
+def suite_peaks(bearing: Bearing, motions: Sequence[Record | RecordPair],
+                checks: RecordChecks) -> list[list[tuple[float, float]]]:
+    """``[case][motion] -> (peak acceleration [g], peak displacement [m])`` of the ARI-SRB (a
+    pair's: the largest resultant over the orientations), for the suite criterion of ``adjust``;
+    the y layer's beta scales with the x layer's (``checks.bearing_y`` at the design beta)."""
+    out = []
+    excs = [SampledExcitation(m.dt_s, m.acceleration_mps2, m.name) if isinstance(m, Record)
+            else pair_excitation(m) for m in motions]
+    for case in checks.cases:
+        bx = case.apply(bearing)
+        by = case.apply(bearing if checks.bearing_y is None else checks.bearing_y)
+        row = []
+        for exc in excs:
+            if isinstance(exc, SampledExcitation):
+                r = simulate(bx, exc, store_history=False)
+                row.append((r.peak_acceleration_g, r.peak_displacement))
+                continue
+            peaks = [_resultant(bx, by, rotate(exc, math.radians(a))) for a in checks.angles_deg]
+            row.append((max(p.acceleration for p in peaks) / G, max(p.displacement for p in peaks)))
+        out.append(row)
+    return out
