@@ -155,12 +155,10 @@ def _write_outputs(result, doc: dict, *, out, csv_path, plot, force) -> None:
         if note:
             doc["warnings"].append(note)
     if csv_path is not None:
-        from srbdesign.design.verification import PAIR_CSV_COLUMNS
+        from srbdesign.design.verification import csv_columns
 
-        if result.bidirectional:
-            write_csv(csv_path, doc["records"], PAIR_CSV_COLUMNS, "record pair")
-        else:
-            write_csv(csv_path, doc["records"])
+        write_csv(csv_path, doc["records"], csv_columns(result.bidirectional),
+                  "record pair" if result.bidirectional else "record")
         doc["csv"] = str(csv_path)
     if plot is not None:
         doc["figures"] = scaling_figure(result.scaling, plot, force) + _motion_figures(result, plot, force)

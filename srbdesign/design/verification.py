@@ -55,6 +55,12 @@ PAIR_CSV_COLUMNS = ("id", "set", "angle_deg", "pga_g", "peak_resultant_accelerat
                     "peak_resultant_displacement_m", "irm_peak_resultant_acceleration_g",
                     "irm_peak_resultant_displacement_m", "R_a_pct", "R_d_pct", "passed", "scale_factor",
                     "residual_displacement_m", "displacement_ratio", "peak_inerter_force_N")
+def csv_columns(bidirectional: bool) -> tuple[str, ...]:
+    """The columns of a verification's per-motion CSV table (``verify --csv``, batch
+    ``tables/<job>_records.csv``): the peaks of its kind, then the same design checks."""
+    return PAIR_CSV_COLUMNS if bidirectional else VERIFY_CSV_COLUMNS
+
+
 #: The keys of the ``verification`` block ``verify --out`` writes into a design file.
 DESIGN_RECORD_KEYS = ("passed", "criterion", "suite_value_g", "limit_g", "target_g", "tolerance")
 

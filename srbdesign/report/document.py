@@ -148,19 +148,18 @@ def verify_blocks(jr) -> list[Block]:
                   f"{_f(b.get('theta_l_deg'))} deg, F_D = {_f(b.get('F_D_N'))} N per SRB, m = {_f(b.get('mass_kg'))} kg. "
                   f"Target {_f(d['target_g'])} g, tolerance {100 * d['tolerance']:g} % -> pass limit "
                   f"{_f(d['limit_g'])} g; suite rule {d['criterion']} ({d['criterion_option']})."),
-            ("p", f"**Verdict: the design {verdict}**: suite {d['criterion']} {d['suite_value_g']:.4f} g against "
-                  f"{d['limit_g']:.4f} g (headroom {d['headroom_pct']:.1f} %).")]
+            ("p", f"**Verdict: the design {verdict}**: suite {d['criterion']} {d['suite_value_g']:.4f} g"
+                  + (f" (case {d['governing_case']})" if len(d.get("cases", ())) > 1 else "")
+                  + f" against {d['limit_g']:.4f} g (headroom {d['headroom_pct']:.1f} %).")]
     if d.get("overridden"):
         out += [("p", "Overridden from the design:"), ("list", list(d["overridden"]))]
     if d.get("missing"):
         out.append(("p", "Missing records (reported, not run): " + ", ".join(d["missing"]) + "."))
-    out += [("h", 3, "Verification table"), _pair_table(d) if d.get("bidirectional") else
-            ("table", ["record", "set", "PGA [g]", "PGV [m/s]", "ARI acc [g]", "ARI disp [m]", "IRM acc [g]",
-                       "IRM disp [m]", "R_a [%]", "R_d [%]", "left arc", "pass"],
-             [[r["id"], r["set"], _f(r["pga_g"], ".3f"), _f(r["pgv_mps"], ".3f"), _f(r["peak_acceleration_g"], ".4f"),
-               _f(r["peak_displacement_m"], ".4f"), _f(r["irm_peak_acceleration_g"], ".4f"),
-               _f(r["irm_peak_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"), _f(r["R_d_pct"], ".1f"),
-               _f(r["left_arc_range"]), "yes" if r["passed"] else "FAIL"] for r in d["records"]])]
+    out += [("h", 3, "Verification table"), _verification_table(d)]
+    if d.get("bidirectional"):
+        out.append(("p", "Orientations " + ", ".join(f"{a:g}" for a in d["angles_deg"]) + " deg; a pair's "
+                    "peaks and R_a, R_d are at its governing orientation, each check of a property case "
+                    "the largest over the orientations."))
     out += _design_checks(d)
     adj = d.get("adjust")
     if adj:
@@ -362,11 +361,31 @@ def write_report(cfg, out: Path, jrs) -> list[Path]:
     return [md, page]
 
 
-def _pair_table(d: dict) -> Block:
-    """The verification table of record pairs: resultant peaks at the worst orientation (issue 12)."""
-    return ("table", ["pair", "set", "angle [deg]", "ARI resultant acc [g]", "ARI resultant disp [m]",
-                      "IRM resultant acc [g]", "IRM resultant disp [m]", "R_a [%]", "R_d [%]", "pass"],
-            [[r["id"], r["set"], _f(r["angle_deg"], "g"), _f(r["peak_resultant_acceleration_g"], ".4f"),
-              _f(r["peak_resultant_displacement_m"], ".4f"), _f(r["irm_peak_resultant_acceleration_g"], ".4f"),
-              _f(r["irm_peak_resultant_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"),
-              _f(r["R_d_pct"], ".1f"), "yes" if r["passed"] else "FAIL"] for r in d["records"]])
+def _verification_table(d: dict) -> Block:
+    """The verification table: per record its peaks, or per pair its resultant peaks at the
+    governing orientation; then for both kinds the same check columns (residual, displacement /
+    capacity with a capacity, the governing case with property bounds) and the verdict."""
+    if d.get("bidirectional"):
+        head = ["pair", "set", "angle [deg]", "ARI resultant acc [g]", "ARI resultant disp [m]",
+                "IRM resultant acc [g]", "IRM resultant disp [m]", "R_a [%]", "R_d [%]"]
+        rows = [[r["id"], r["set"], _f(r["angle_deg"], "g"), _f(r["peak_resultant_acceleration_g"], ".4f"),
+                 _f(r["peak_resultant_displacement_m"], ".4f"), _f(r["irm_peak_resultant_acceleration_g"], ".4f"),
+                 _f(r["irm_peak_resultant_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"),
+                 _f(r["R_d_pct"], ".1f")] for r in d["records"]]
+    else:
+        head = ["record", "set", "PGA [g]", "PGV [m/s]", "ARI acc [g]", "ARI disp [m]", "IRM acc [g]",
+                "IRM disp [m]", "R_a [%]", "R_d [%]", "left arc"]
+        rows = [[r["id"], r["set"], _f(r["pga_g"], ".3f"), _f(r["pgv_mps"], ".3f"), _f(r["peak_acceleration_g"], ".4f"),
+                 _f(r["peak_displacement_m"], ".4f"), _f(r["irm_peak_acceleration_g"], ".4f"),
+                 _f(r["irm_peak_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"), _f(r["R_d_pct"], ".1f"),
+                 _f(r["left_arc_range"])] for r in d["records"]]
+    capacity, cases = d.get("capacity_m") is not None, len(d.get("cases", ())) > 1
+    head += ["residual [m]", *(["disp/capacity"] if capacity else []), *(["governing case"] if cases else []), "pass"]
+    for row, r in zip(rows, d["records"]):
+        row.append(_f(r.get("residual_displacement_m"), ".4f"))
+        if capacity:
+            row.append(_f(r.get("displacement_ratio"), ".3f"))
+        if cases:
+            row.append(r["governing"]["acceleration"])
+        row.append("yes" if r["passed"] else "FAIL")
+    return ("table", head, rows)

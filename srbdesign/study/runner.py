@@ -20,7 +20,6 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
     OUTPUT_MARKER_FILE, Config, Job, config_from_dict, load_config,
 )
 from srbdesign.report.batch_figures import draw_figure, figure_specs
-from srbdesign.design.verification import RECORD_CSV_COLUMNS
 from srbdesign.errors import ConfigError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import atomic_write
@@ -396,15 +395,13 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
         _csv(p, f"srbdesign run, job {jr.name}: beta search (harmonic runs in order)",
              ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"], d["beta_search"]["trace"])
         files.append(f"tables/{p.name}")
-    elif jr.kind == "verify" and d.get("bidirectional"):
-        from srbdesign.design.verification import PAIR_CSV_COLUMNS
-
-        p = t / f"{jr.name}_records.csv"
-        _csv(p, f"srbdesign run, job {jr.name}: one row per record pair", PAIR_CSV_COLUMNS, d["records"])
-        files.append(f"tables/{p.name}")
     elif jr.kind == "verify":
+        from srbdesign.design.verification import csv_columns
+
+        what = "record pair" if d.get("bidirectional") else "record"
         p = t / f"{jr.name}_records.csv"
-        _csv(p, f"srbdesign run, job {jr.name}: one row per record", RECORD_CSV_COLUMNS, d["records"])
+        _csv(p, f"srbdesign run, job {jr.name}: one row per {what}", csv_columns(bool(d.get("bidirectional"))),
+             d["records"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "analyze":
         p = t / f"{jr.name}.csv"
