@@ -31,10 +31,13 @@ from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
 from srbdesign.core.resultant import ResultantPeaks, resultant_peaks
+from srbdesign.design.results import Design
 from srbdesign.design.checks import CaseResult, InerterForce, governing, worst_residual
 from srbdesign.design.indices import R_a, R_d
 from srbdesign.io.pairs import RecordPair
+from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.record import Record
+from srbdesign.options import OPTIONS, Y_LAYER_OPTIONS
 from srbdesign.units import G
 
 #: Record sets of the catalog; any other record is in ``other``.
@@ -279,6 +282,55 @@ def run_record(bearing: Bearing, record: Record, limit_g: float = math.inf, keep
     row = _layer_row(runs, irm, checks, limit_g, record=record, set_=record_set(record),
                      scale_factor=_scale_factor(record))
     return row, (runs[0].response, irm)
+
+
+# --- the orientations and the y layer of pairs ---------------------------------------------
+
+def y_layer_design(design: Design, options: Mapping[str, Any] | None) -> tuple[Design | None, list[str]]:
+    """The y layer's design: ``design`` with the y options (:data:`Y_LAYER_OPTIONS`) applied,
+    or None (the same as x) when none is given. Returns (design, ``key: old -> new`` list)."""
+    from srbdesign.design.overrides import apply_overrides
+
+    options = {k: v for k, v in (options or {}).items() if v is not None}
+    bad = sorted(set(options) - set(Y_LAYER_OPTIONS))
+    if bad:
+        raise ParameterError("--bearing-y", ", ".join(bad),
+                             "bearing options of the y layer: " + ", ".join(Y_LAYER_OPTIONS))
+    if not options:
+        return None, []
+    return apply_overrides(design, options)
+
+
+def orientations_deg(angle: float | None, angles) -> tuple[tuple[float, ...], bool]:
+    """(angles [deg], whether they are a sweep) from one angle [deg] or ``angles``: a sweep
+    ``"START:STOP:STEP"`` or ``{start, stop, step}`` [deg] (stop excluded), or the angles [deg]
+    themselves (not both; neither: 0 deg)."""
+    from srbdesign.core.bidirectional import angle_grid
+    from srbdesign.options import BadValue
+
+    if angle is not None and angles is not None:
+        raise InputError("--angle / --angles: give one orientation or a sweep, not both")
+    if angles is not None:
+        if isinstance(angles, (str, Mapping)):
+            try:
+                return angle_grid(*OPTIONS["angles"].check(angles)), True
+            except BadValue as bad:
+                raise ParameterError(OPTIONS["angles"].flag, angles, str(bad)) from None
+        out = tuple(float(a) for a in angles)
+        if not out:
+            raise ParameterError("--angles", "[]", "at least one angle")
+        return out, True
+    return (0.0 if angle is None else float(angle),), False
+
+
+def y_options_at(options: Mapping[str, Any], beta: float, beta0: float) -> dict:
+    """The y layer's options after beta moved from ``beta0`` to ``beta`` on the x layer: a y
+    beta given scales by the same factor (beta_y' = beta_y beta / beta0, the layers' inertances
+    keep their ratio); without one the y layer has the x layer's beta."""
+    out = {k: v for k, v in options.items() if v is not None}
+    if "beta" in out and beta0 > 0:
+        out["beta"] = out["beta"] * (beta / beta0)
+    return out
 
 
 # --- pairs -------------------------------------------------------------------------------------

@@ -22,15 +22,15 @@ from srbdesign.design.adjust import CRITERIA, DEFAULT_TOLERANCE, Adjustment, adj
 from srbdesign.design.checks import cases_of, check_rows, restoring_force_doc
 from srbdesign.design.indices import mean_max
 from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_result, record_set re-exported)
-    RECORD_SETS, AngleResult, PairResult, RecordChecks, RecordResult, record_result, record_set,
-    run_pair, run_record,
+    RECORD_SETS, AngleResult, PairResult, RecordChecks, RecordResult, orientations_deg, record_result,
+    record_set, run_pair, run_record, y_layer_design, y_options_at,
 )
 from srbdesign.design.results import Design
 from srbdesign.design.scaling import SuiteScaling, secant_periods
 from srbdesign.errors import InputError, ParameterError, require_number
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, Y_LAYER_OPTIONS
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
 
 #: The per-record values summarised per set (mean and max).
 SUMMARY_VALUES = ("peak_acceleration_g", "peak_displacement_m", "governing_peak_acceleration_g",
@@ -214,7 +214,7 @@ class Verification:
             record["angles_deg"] = list(self.angles_deg)
             given = dict(self.bearing_y_options or {})
             if given and self.adjust is not None and self.adjust.beta is not None:
-                given = _y_options_at(given, self.adjust.beta, self.beta)
+                given = y_options_at(given, self.adjust.beta, self.beta)
             if given:
                 record["bearing_y"] = given
         return record
@@ -276,53 +276,6 @@ def check_records_budget(records: Sequence, runs: int) -> None:
         total = sum(r.npts for r in comps)
         STEPS.check(total * runs, f"{len(records)} record(s) of {total} points in all, {runs} runs "
                                   "each (the property cases, orientations and beta = 0)")
-
-
-def y_layer_design(design: Design, options: Mapping[str, Any] | None) -> tuple[Design | None, list[str]]:
-    """The y layer's design: ``design`` with the y options (:data:`Y_LAYER_OPTIONS`) applied,
-    or None (the same as x) when none is given. Returns (design, ``key: old -> new`` list)."""
-    from srbdesign.design.overrides import apply_overrides
-
-    options = {k: v for k, v in (options or {}).items() if v is not None}
-    bad = sorted(set(options) - set(Y_LAYER_OPTIONS))
-    if bad:
-        raise ParameterError("--bearing-y", ", ".join(bad),
-                             "bearing options of the y layer: " + ", ".join(Y_LAYER_OPTIONS))
-    if not options:
-        return None, []
-    return apply_overrides(design, options)
-
-
-def orientations_deg(angle: float | None, angles) -> tuple[tuple[float, ...], bool]:
-    """(angles [deg], whether they are a sweep) from one angle [deg] or ``angles``: a sweep
-    ``"START:STOP:STEP"`` or ``{start, stop, step}`` [deg] (stop excluded), or the angles [deg]
-    themselves (not both; neither: 0 deg)."""
-    from srbdesign.core.bidirectional import angle_grid
-    from srbdesign.options import BadValue
-
-    if angle is not None and angles is not None:
-        raise InputError("--angle / --angles: give one orientation or a sweep, not both")
-    if angles is not None:
-        if isinstance(angles, (str, Mapping)):
-            try:
-                return angle_grid(*OPTIONS["angles"].check(angles)), True
-            except BadValue as bad:
-                raise ParameterError(OPTIONS["angles"].flag, angles, str(bad)) from None
-        out = tuple(float(a) for a in angles)
-        if not out:
-            raise ParameterError("--angles", "[]", "at least one angle")
-        return out, True
-    return (0.0 if angle is None else float(angle),), False
-
-
-def _y_options_at(options: Mapping[str, Any], beta: float, beta0: float) -> dict:
-    """The y layer's options after beta moved from ``beta0`` to ``beta`` on the x layer: a y
-    beta given scales by the same factor (beta_y' = beta_y beta / beta0, the layers' inertances
-    keep their ratio); without one the y layer has the x layer's beta."""
-    out = {k: v for k, v in options.items() if v is not None}
-    if "beta" in out and beta0 > 0:
-        out["beta"] = out["beta"] * (beta / beta0)
-    return out
 
 
 def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
@@ -439,7 +392,7 @@ def _design_checks(layers: Sequence[Bearing], design: Design, rows: Sequence, pe
 def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_tol: float,
               checks: RecordChecks, gear_radii, y_options: dict) -> Verification:
     """``result`` with the adjust step: lower beta until the suite passes (the y layer's beta
-    with it, :func:`_y_options_at`), then verify the adjusted design once more for its other
+    with it, :func:`y_options_at`), then verify the adjusted design once more for its other
     checks (capacity, residual)."""
     from srbdesign.design.overrides import with_beta
 
@@ -449,7 +402,7 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_to
     def y_at(beta: float) -> Bearing | None:
         if checks.bearing_y is None:
             return None
-        return checks.bearing_y.with_beta(_y_options_at(y_options, beta, bearing.beta).get("beta", beta))
+        return checks.bearing_y.with_beta(y_options_at(y_options, beta, bearing.beta).get("beta", beta))
 
     adj = adjust_beta(bearing, records, target_g=design.target_g, tolerance=result.tolerance,
                       criterion=result.criterion_option, beta_tol=beta_tol, cases=checks.cases,
@@ -460,7 +413,7 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_to
         return replace(result, adjust=adj, final_passed=False)
     final_design = with_beta(design, adj.beta, f"beta adjusted by verify --adjust from "
                                                f"{bearing.beta:.6g} to {adj.beta:.6g}")
-    final_y = _y_options_at(y_options, adj.beta, bearing.beta) if pairs else None
+    final_y = y_options_at(y_options, adj.beta, bearing.beta) if pairs else None
     final = verify_records(final_design, records, tolerance=result.tolerance,
                            criterion=result.criterion_option, residual_limit=checks.residual_limit_m,
                            gear_radii=gear_radii, angles_deg=checks.angles_deg, bearing_y=final_y)
