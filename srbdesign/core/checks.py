@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from srbdesign.budgets import check_samples
+from srbdesign.core import _kernel
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing, restoring_force
 from srbdesign.core.sizing import flywheel_mass, gear_ratio_of
@@ -104,9 +105,32 @@ class Residual:
     time_limit: float
 
 
+#: Relative margin on F_D by which the holding force must stay inside it for
+#: :func:`residual_displacement` to take a run that ends stuck as at rest for good.
+HOLD_MARGIN = 1e-9
+
+
+def _held_after(bearing: Bearing, record: SampledExcitation, response) -> bool:
+    """Whether ``response`` (``simulate(bearing, record)`` from rest) ends stuck such that the
+    zero tail cannot move it: stuck at the end (the last event a stick, or never moved, at zero
+    velocity) and the holding force ``|c x_g'' + F_r(x)|`` within ``F_D (1 - HOLD_MARGIN)`` over
+    the ramp of the ground acceleration from its last sample to zero and after it (eqs 20-22;
+    ``F_r`` taken as the larger of both ranges' forces near ``|x| = d``)."""
+    if response.v_end != 0.0 or response.stopped:
+        return False
+    if response.event_kind.size and int(response.event_kind[-1]) != _kernel.EV_STICK:
+        return False
+    x = response.x_end
+    Fr = bearing.k_arc * abs(x)
+    if abs(x) >= (1.0 - 1e-9) * bearing.d:
+        Fr = max(Fr, bearing.F_slope)
+    hold = bearing.F_D * (1.0 - HOLD_MARGIN)
+    return Fr + bearing.c * abs(float(record.accel[-1])) <= hold and abs(restoring_force(bearing, x)) <= bearing.F_D
+
+
 def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
                           time_limit: float = RESIDUAL_TIME_LIMIT,
-                          chunk: float = RESIDUAL_CHUNK) -> Residual:
+                          chunk: float = RESIDUAL_CHUNK, response=None) -> Residual:
     """Continue ``record`` with zero ground acceleration until the bearing sticks for good.
 
     The record is extended by ``chunk`` [s] of zeros at its own time step and analysed from
@@ -114,6 +138,11 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
     the end, the zero tail is doubled, up to ``time_limit`` [s] after the record. The bearing is
     at rest for good when its last event is a stick (or it never moved) and the static
     restoring force ``|F_r(x)|`` does not exceed ``F_D``. Frictionless bearings never settle.
+
+    ``response``: the record's own run from rest, where at hand. The kernel is causal (each
+    sample interval sees only its two samples), so a rerun repeats that run to the record's end;
+    where it ends stuck with a holding force inside F_D over the zero tail (:func:`_held_after`)
+    the rerun would add no event, and its result is returned without it (the same values).
 
     Raises
     ------
@@ -130,6 +159,11 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
     check_samples(n_most, f"the residual-displacement analysis ({time_limit:g} s of free vibration "
                   f"after record {record.name!r} at dt = {record.dt:g} s)", arrays=1)
     free = min(chunk, time_limit)
+    if response is not None and _held_after(bearing, record, response):
+        n_free = int(math.ceil(free / record.dt - 1e-9))
+        t_rest = float(response.event_t[-1]) if response.event_kind.size else 0.0
+        x = response.x_end
+        return Residual(True, abs(x), x, t_rest, x, response.v_end, n_free * record.dt, time_limit)
     while True:
         n_free = int(math.ceil(free / record.dt - 1e-9))
         accel = np.concatenate([record.accel, np.zeros(n_free)])

@@ -215,7 +215,8 @@ class LayerRun:
 
 def _layer_run(bearing: Bearing, exc: SampledExcitation, checks: RecordChecks, keep: bool) -> LayerRun:
     r = simulate(bearing, exc, store_history=keep)
-    return LayerRun(r, InerterForce.of(r, exc, checks.gear_radii), residual_displacement(bearing, exc))
+    return LayerRun(r, InerterForce.of(r, exc, checks.gear_radii),
+                    residual_displacement(bearing, exc, response=r))
 
 
 def _layer_case(case: PropertyCase, run: LayerRun) -> CaseResult:

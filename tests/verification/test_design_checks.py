@@ -272,6 +272,31 @@ def test_residual_is_the_rest_position(theta_l, mu):
         assert res.residual_displacement <= b.F_D / b.k_arc
 
 
+@pytest.mark.parametrize("theta_l, mu", [(5.0, 0.0561), (8.0, 0.02), (3.0, 0.08)])
+@pytest.mark.parametrize("amplitude, t_pulse, t_total", [(2.0, 0.3, 0.3), (2.0, 0.3, 6.0), (0.3, 1.0, 4.0),
+                                                         (4.0, 0.8, 3.0)])
+def test_residual_from_the_records_own_run_is_the_rerun(theta_l, mu, amplitude, t_pulse, t_total):
+    """Given the record's own run, residual_displacement skips the rerun from rest where the
+    run ends stuck and held over the zero tail, and gives the rerun's values bit for bit (the
+    kernel is causal, so the rerun repeats the run to the record's end and adds no event);
+    where the record ends while the bearing moves it reruns."""
+    b = make_bearing(m=1000.0, theta_l_deg=theta_l, mu_star=mu, R=0.1, R_m=0.005, beta=0.3)
+    rec = pulse(amplitude, t_pulse, t_total)
+    run = simulate(b, rec, store_history=False)
+    assert residual_displacement(b, rec, response=run) == residual_displacement(b, rec)
+
+
+def test_residual_rerun_only_where_the_record_ends_in_motion():
+    """Both branches of the test above: a recentring bearing at rest after a quiet tail is held
+    (no rerun); a record that ends while the bearing moves is not."""
+    from srbdesign.core.checks import _held_after
+
+    b = make_bearing(m=1000.0, theta_l_deg=8.0, mu_star=0.02, R=0.1, R_m=0.005, beta=0.3)
+    quiet, moving = pulse(2.0, 0.3, 6.0), pulse(2.0, 0.3, 0.3)
+    assert _held_after(b, quiet, simulate(b, quiet, store_history=False))
+    assert not _held_after(b, moving, simulate(b, moving, store_history=False))
+
+
 def test_frictionless_never_settles():
     """F_D = 0: nothing can hold the bearing off centre and nothing dissipates: it never sticks."""
     b = make_bearing(m=1000.0, theta_l_deg=5.0, mu_star=0.0, R=0.1, R_m=0.005, beta=0.3)
