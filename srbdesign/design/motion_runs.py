@@ -50,8 +50,35 @@ def record_set(record: Record) -> str:
     return s if s in RECORD_SETS else "other"
 
 
+class _Checked:
+    """The design-check values every row has (``cases``, ``governing``, ``inerter``): the
+    governing peaks over the property cases, and their keys in the row's document."""
+
+    #: the row's nominal peak acceleration [g] and displacement [m] fields (used without cases)
+    nominal_fields = ("peak_acceleration_g", "peak_displacement_m")
+
+    @property
+    def governing_peak_acceleration_g(self) -> float:
+        """The largest ARI peak acceleration over the property cases [g] (nominal without cases)."""
+        return max((c.peak_acceleration_g for c in self.cases), default=getattr(self, self.nominal_fields[0]))
+
+    @property
+    def governing_peak_displacement_m(self) -> float:
+        """The largest ARI peak displacement over the property cases [m] (nominal without cases)."""
+        return max((c.peak_displacement_m for c in self.cases), default=getattr(self, self.nominal_fields[1]))
+
+    def _check_keys(self, doc: dict) -> dict:
+        doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
+        doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
+        doc["cases"] = [c.to_dict() for c in self.cases]
+        doc["governing"] = dict(self.governing)
+        if self.inerter is not None:
+            doc.update(self.inerter.to_dict())
+        return doc
+
+
 @dataclass(frozen=True)
-class RecordResult:
+class RecordResult(_Checked):
     """One record: the ARI-SRB (design beta) and IRM-SRB (beta = 0) peaks [g] [m], R_a and R_d
     [%] (eqs 23, 24; None when the IRM-SRB never moved), whether the record passes, and the
     factor [-] it was scaled by (--scale-pga or target-spectrum scaling; 1 when unscaled).
@@ -88,25 +115,8 @@ class RecordResult:
     displacement_ratio: float | None = None
     inerter: InerterForce | None = None
 
-    @property
-    def governing_peak_acceleration_g(self) -> float:
-        """The largest ARI peak acceleration over the property cases [g] (nominal without cases)."""
-        return max((c.peak_acceleration_g for c in self.cases), default=self.peak_acceleration_g)
-
-    @property
-    def governing_peak_displacement_m(self) -> float:
-        """The largest ARI peak displacement over the property cases [m] (nominal without cases)."""
-        return max((c.peak_displacement_m for c in self.cases), default=self.peak_displacement_m)
-
     def to_dict(self) -> dict:
-        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
-        doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
-        doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
-        doc["cases"] = [c.to_dict() for c in self.cases]
-        doc["governing"] = dict(self.governing)
-        if self.inerter is not None:
-            doc.update(self.inerter.to_dict())
-        return doc
+        return self._check_keys({f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"})
 
 
 @dataclass(frozen=True)
@@ -124,7 +134,7 @@ class AngleResult:
 
 
 @dataclass(frozen=True)
-class PairResult:
+class PairResult(_Checked):
     """One record pair: at its governing orientation ``angle_deg`` [deg] the resultant peaks [g]
     [m] of the ARI-SRB and IRM-SRB, R_a and R_d [%] on them and each layer's one-component row
     (``layers``: x and y, with their cases, residual and inerter force at that orientation); with
@@ -160,15 +170,7 @@ class PairResult:
     residual_displacement_m: float | None = None
     inerter: InerterForce | None = None
 
-    @property
-    def governing_peak_acceleration_g(self) -> float:
-        """The largest ARI resultant peak acceleration over the cases and orientations [g]."""
-        return max((c.peak_acceleration_g for c in self.cases), default=self.peak_resultant_acceleration_g)
-
-    @property
-    def governing_peak_displacement_m(self) -> float:
-        """The largest ARI resultant peak displacement over the cases and orientations [m]."""
-        return max((c.peak_displacement_m for c in self.cases), default=self.peak_resultant_displacement_m)
+    nominal_fields = ("peak_resultant_acceleration_g", "peak_resultant_displacement_m")
 
     def to_dict(self) -> dict:
         doc: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
@@ -179,13 +181,7 @@ class PairResult:
             del doc["by_angle"]
         else:
             doc["by_angle"] = [a.to_dict() for a in self.by_angle]
-        doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
-        doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
-        doc["cases"] = [c.to_dict() for c in self.cases]
-        doc["governing"] = dict(self.governing)
-        if self.inerter is not None:
-            doc.update(self.inerter.to_dict())
-        return doc
+        return self._check_keys(doc)
 
 
 @dataclass(frozen=True)
