@@ -270,3 +270,22 @@ def test_adjust_and_out_on_pairs_round_trip(pairs_dir, tmp_path):
 
     block = yaml.safe_load(out.read_text())["verification"]
     assert block["adjusted_beta"] == adj["beta"] and block["angles_deg"] == [0.0]
+
+
+def test_angle_90_with_bearing_y_swaps_the_layers(pairs_dir):
+    """--angle 90 with --bearing-y: the x layer (the design's bearing) carries the second
+    component and the y layer minus the first, so each layer's peaks are those of 0 deg with the
+    bearings swapped, exactly (the bearing as given, so that no sizing differs)."""
+    bearing = ("--target", 0.1, "--mass", 4000, "--srbs", 4, "--theta-u", 0, "--theta-l", 5, "--beta", 0.29375)
+    turned = json.loads(invoke("verify", *bearing, "--friction", 550, "--records", "FF-7+FF-7-pair",
+                               "--records-dir", pairs_dir, "--angle", 90, "--bearing-y", "friction=700",
+                               "--json").stdout)["records"][0]
+    swapped = json.loads(invoke("verify", *bearing, "--friction", 700, "--records", "FF-7+FF-7-pair",
+                                "--records-dir", pairs_dir, "--bearing-y", "friction=550",
+                                "--json").stdout)["records"][0]
+    assert turned["angle_deg"] == 90.0
+    for mine, other in (("x", "y"), ("y", "x")):
+        for key in ("peak_acceleration_g", "peak_displacement_m", "irm_peak_acceleration_g",
+                    "residual_displacement_m", "cases"):
+            assert turned["layers"][mine][key] == swapped["layers"][other][key], (mine, key)
+    assert turned["peak_resultant_acceleration_g"] == swapped["peak_resultant_acceleration_g"]
