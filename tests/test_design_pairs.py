@@ -159,3 +159,18 @@ def test_floor_motions_on_both_components(design):
 def test_a_suite_of_records_and_pairs_is_refused(design):
     with pytest.raises(InputError, match="a suite is either single records or horizontal pairs, not both"):
         srbdesign.verify(design, [_record("A", 1), _zero_pair(_record("C", 5))])
+
+
+def test_kept_histories_of_a_pair_are_its_governing_case(bounded):
+    """For figures (orbits per governing case): with bounds the pair's runs kept with histories
+    are those of its governing property case at that case's governing orientation; the row's
+    own values stay the nominal ones."""
+    pair = srbdesign.RecordPair(_record("A", 2), _record("B", 3))
+    plain = verify_records(bounded, [pair], angles_deg=(0.0, 45.0, 90.0))
+    kept = verify_records(bounded, [pair], angles_deg=(0.0, 45.0, 90.0), keep_histories=True)
+    assert kept.records == plain.records
+    row, check = kept.records[0], kept.responses[pair.id]
+    case = next(c for c in property_cases(*BOUNDS.values()) if c.name == row.governing["acceleration"])
+    assert check.ari.x.bearing == case.apply(bounded.model())
+    assert check.ari.peak_resultant_acceleration_g == row.governing_peak_acceleration_g
+    assert check.ari.x.t.size > 0

@@ -170,8 +170,10 @@ def _motion_figures(result, plot: Path, force: bool) -> list[str]:
     if result.bidirectional:
         from srbdesign.report.pair_figures import pair_figures
 
+        governing = {r.id: r.governing.get("acceleration") for r in result.records}
         return [str(p) for pid, check in result.responses.items()
-                for p in pair_figures(plot, pid, check, result.target_g, result.limit_g, force=force)]
+                for p in pair_figures(plot, pid, check, result.target_g, result.limit_g, force=force,
+                                      case=governing[pid])]
     from srbdesign.report.figures import verify_record_figures
 
     by_name = {r.name: r for r in result.motions}

@@ -396,12 +396,8 @@ def run_pair(bearing: Bearing, pair: RecordPair, limit_g: float = math.inf, keep
     irm_x, irm_y = bearing.with_beta(0.0), by0.with_beta(0.0)
     irm_at = {i: _irm(irm_x, irm_y, grounds[i]) for i in (range(len(angles)) if checks.list_angles else (worst,))}
     check = _pair_check(angles[worst], runs[0][worst], nominal[worst], irm_at[worst])
-    if keep_histories:
-        from srbdesign.core.bidirectional import check_pair
-
-        check = check_pair(bearing, exc, math.radians(angles[worst]), bearing_y=checks.bearing_y,
-                           keep_history=True)
     cases = tuple(_pair_case(c, r, p) for c, r, p in zip(checks.cases, runs, peaks))
+    kept = _governing_check(bearing, by0, exc, checks, cases, peaks) if keep_histories else check
     ratio = _ratio(cases, checks)
     residual = worst_residual(cases)
     layers = {axis: _layer_row([r[worst][k] for r in runs], irm_at[worst][k][0], checks, limit_g,
@@ -424,7 +420,21 @@ def run_pair(bearing: Bearing, pair: RecordPair, limit_g: float = math.inf, keep
         residual_displacement_m=residual,
         inerter=InerterForce.worst([run.inerter for r in runs for pa in r for run in pa]),
     )
-    return row, check
+    return row, kept
+
+
+def _governing_check(bearing: Bearing, by0: Bearing, exc: PairExcitation, checks: RecordChecks,
+                     cases: Sequence[CaseResult], peaks: Sequence[Sequence[ResultantPeaks]]) -> PairCheck:
+    """The pair's runs kept with histories, for figures: in its governing property case (the
+    largest resultant acceleration) at that case's governing orientation, the ARI-SRB and its
+    IRM-SRB (beta = 0, the case's friction); nominal properties without bounds."""
+    from srbdesign.core.bidirectional import check_pair
+
+    ci = max(range(len(cases)), key=lambda i: (cases[i].peak_acceleration_g, -i))
+    ai = max(range(len(peaks[ci])), key=lambda i: (peaks[ci][i].acceleration, -i))
+    case = checks.cases[ci]
+    return check_pair(case.apply(bearing), exc, math.radians(checks.angles_deg[ai]),
+                      bearing_y=None if checks.bearing_y is None else case.apply(by0), keep_history=True)
 
 
 def _irm(bx: Bearing, by: Bearing, ground) -> tuple:

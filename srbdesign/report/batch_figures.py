@@ -47,8 +47,10 @@ def figure_specs(p: dict) -> list[tuple]:
              "peak_resultant_acceleration_g" if doc.get("bidirectional") else "peak_acceleration_g")
         from srbdesign.report import pair_figures
 
+        governing = {r["id"]: r["governing"]["acceleration"] for r in doc["records"] if r.get("governing")}
         for pid, check in plot.get("pairs", {}).items():
-            where = f"{study}: {pid} at {check.ari.angle_deg:g} deg"
+            case = governing.get(pid, "nominal")
+            where = f"{study}: {pid} at {check.ari.angle_deg:g} deg" + (f", case {case}" if case != "nominal" else "")
             emit(f"orbits_{pid}", pair_figures.plot_pair_orbits, f"{where}, orbits", check,
                  doc["target_g"], doc["limit_g"])
             emit(f"resultant_{pid}", pair_figures.plot_resultant_histories,

@@ -59,10 +59,11 @@ def plot_resultant_histories(path: Path, title: str, check: PairCheck, limit_g: 
 
 
 def pair_figures(out_dir: Path, pair_id: str, check: PairCheck, target_g: float, limit_g: float,
-                 fmt: str = "png", force: bool = False) -> list[Path]:
-    """Per pair at its worst orientation: the orbits and the resultant histories."""
+                 fmt: str = "png", force: bool = False, case: str | None = None) -> list[Path]:
+    """Per pair at its worst orientation (of its governing property ``case``, named where not
+    nominal): the orbits and the resultant histories."""
     out_dir = Path(out_dir)
-    where = f"{pair_id} at {check.ari.angle_deg:g} deg"
+    where = f"{pair_id} at {check.ari.angle_deg:g} deg" + (f", case {case}" if case not in (None, "nominal") else "")
     return [plot_pair_orbits(out_dir / f"{pair_id}_orbits.{fmt}", f"{where}: orbits", check,
                              target_g, limit_g, force=force),
             plot_resultant_histories(out_dir / f"{pair_id}_resultant.{fmt}",
