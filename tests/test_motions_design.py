@@ -1,4 +1,4 @@
-"""Issue 13 in the design layer: target-spectrum scaling of records, floor records, text records
+"""Ground motions as engineers prepare them, in the design layer: target-spectrum scaling of records, floor records, text records
 in the record look-up, target-spectrum files."""
 
 from __future__ import annotations
@@ -11,8 +11,17 @@ import pytest
 from srbdesign.core.scaling import design_spectrum
 from srbdesign.core.spectrum import response_spectrum, sdof_absolute_acceleration
 from srbdesign.design import (
-    design_target, floor_record, modes_from, parse_band, parse_design_spectrum, parse_modes,
-    points_target, prepare_pairs, prepare_records, scale_pairs, scale_records,
+    design_target,
+    floor_record,
+    modes_from,
+    parse_band,
+    parse_design_spectrum,
+    parse_modes,
+    points_target,
+    prepare_pairs,
+    prepare_records,
+    scale_pairs,
+    scale_records,
 )
 from srbdesign.errors import InputError, ParameterError, RecordFormatError
 from srbdesign.io.lookup import read_record, resolve_records
@@ -32,7 +41,7 @@ def _noise(seed: int, n: int = 1500, dt: float = 0.01) -> Record:
 
 @pytest.mark.parametrize("method", ["individual", "suite"])
 def test_scaled_mean_touches_the_design_spectrum_from_above(method):
-    # the issue's rule, checked with spectra recomputed independently from the scaled records
+    # the ASCE 7-16 16.2.3 rule, checked with spectra recomputed independently from the scaled records
     # and the ASCE 7-16 shape evaluated here: mean >= target in the band, = somewhere (1e-9:
     # the same spectra, the factors only rescale them; round-off)
     records = [_noise(s) for s in (1, 2, 3)]
@@ -158,9 +167,9 @@ def test_text_records_in_the_lookup(tmp_path):
 def test_batch_floor_block_turns_every_record_into_its_floor_motion(tmp_path):
     # a verify job's floor: block applies core.floor to each record (the same function as
     # records floor: identical arrays); its problems are listed with their key paths
+    from records_fixtures import EXAMPLES
     from srbdesign.errors import ConfigError
     from srbdesign.study.runner import load_config
-    from records_fixtures import EXAMPLES
 
     pulse = EXAMPLES / "pulse.yaml"
     cfg_path = tmp_path / "study.yaml"
@@ -191,7 +200,7 @@ def test_floor_record_above_20_g_is_refused():
 def test_floor_errors_name_the_keys_of_the_block():
     # review: "--floor-period" / "either --modes or --period" named options that batch configs and
     # records floor do not have; the CLI names its options, a block its key paths
-    from srbdesign.design.floor import modes_from_block
+    from srbdesign.design.floor_records import modes_from_block
     with pytest.raises(ParameterError, match=r"^--damping = 5.0"):
         modes_from(0.5, 5.0)
     with pytest.raises(ParameterError, match=r"either jobs\[0\].floor.modes or jobs\[0\].floor.period"):

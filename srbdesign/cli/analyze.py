@@ -6,24 +6,33 @@ from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
-from rich.table import Table
 
 from srbdesign.cli.common import (
-    ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
-    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
+    ArcRadiusOpt,
+    ArcRangeOpt,
+    BetaOpt,
+    FrictionOpt,
+    FrictionRatioOpt,
+    JsonOpt,
+    MassOpt,
+    RollerMassOpt,
+    Table,  # rich, imported when a table is drawn
+    ThetaLOpt,
+    ThetaUOpt,
+    command_boundary,
+    console,
+    parse_option,
+    print_json,
+    print_warnings,
 )
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
-from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
-from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info, harmonic_info
+
+#: srbdesign.core.excitation.DEFAULT_SAMPLES_PER_CYCLE, repeated here so that ``-h`` loads no
+#: numpy (tests/cli/test_startup.py holds the two equal).
+DEFAULT_SAMPLES_PER_CYCLE = 800
 
 analyze_app = typer.Typer(rich_markup_mode=None, help="Analyse one bearing under eq (16) harmonic excitation or a record.",
                           no_args_is_help=True)
-
-
-def check_positive(option: str, value: float, unit: str) -> None:
-    """Edge-unit check so that the message quotes the value the user typed."""
-    require_number(option, value, unit)
 
 
 def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
@@ -102,10 +111,12 @@ def harmonic(
     as_json: JsonOpt = False,
 ) -> None:
     """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB (srbdesign.options.TABLE1_OPTIONS)."""
-    check_positive("--amplitude", amplitude, "g")
-    if amplitude > 20:
-        raise ParameterError("--amplitude", amplitude, "at most 20 g")
-    check_positive("--period", period, "s")
+    from srbdesign.core.excitation import Harmonic
+    from srbdesign.design.analysis import analyze, bearing_from_options, harmonic_info
+
+    for name, value in (("amplitude", amplitude), ("period", period), ("ramp_time", ramp_time),
+                        ("duration", duration)):
+        parse_option(name, value)
     _check_history(history)
     bearing = bearing_from_options(dict(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
@@ -129,6 +140,8 @@ def record(
     as_json: JsonOpt = False,
 ) -> None:
     """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB."""
+    from srbdesign.core.excitation import SampledExcitation
+    from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info
     from srbdesign.io.lookup import resolve_record
 
     _check_history(history)

@@ -13,10 +13,9 @@ import sys
 from typing import Any, Callable
 
 import typer
-from rich.console import Console
 
-from srbdesign.errors import SrbdesignError
-from srbdesign.io.jsonio import dumps_json
+from srbdesign.errors import ParameterError, SrbdesignError
+
 
 def _width() -> int | None:
     # piped output (CI logs, files) gets a wide table rather than rich's 80-column default
@@ -25,8 +24,43 @@ def _width() -> int | None:
     return 140
 
 
-console = Console(width=_width())
-err_console = Console(stderr=True, width=_width())
+class _LazyConsole:
+    """A rich ``Console`` made on first use: a command that prints no table (``--version``,
+    ``-h``, ``--json``) never imports rich."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        self._kwargs = kwargs
+        self._console = None
+
+    @property
+    def rich(self):
+        """The ``rich.console.Console`` itself (for rich's own widgets: progress bars)."""
+        if self._console is None:
+            from rich.console import Console
+
+            self._console = Console(width=_width(), **self._kwargs)
+        return self._console
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.rich, name)
+
+
+console = _LazyConsole()
+err_console = _LazyConsole(stderr=True)
+
+
+def Table(*args: Any, **kwargs: Any):  # noqa: N802 (stands in for the class it returns)
+    """``rich.table.Table(...)``, imported when a command draws its first table."""
+    from rich.table import Table as _Table
+
+    return _Table(*args, **kwargs)
+
+
+def Text(*args: Any, **kwargs: Any):  # noqa: N802
+    """``rich.text.Text(...)``, imported when first used."""
+    from rich.text import Text as _Text
+
+    return _Text(*args, **kwargs)
 
 
 def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:
@@ -38,6 +72,8 @@ def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         try:
             return fn(*args, **kwargs)
+        except ParameterError as exc:
+            message = str(on_the_command_line(exc))
         except SrbdesignError as exc:
             message = str(exc)
         except MemoryError:
@@ -53,8 +89,20 @@ def command_boundary(fn: Callable[..., Any]) -> Callable[..., Any]:
     return wrapper
 
 
+def on_the_command_line(exc: ParameterError) -> ParameterError:
+    """A refusal of the library, which names an option as its keyword (``capacity``), named as
+    the command line spells it (``--capacity``); one the command already named is kept."""
+    if exc.option is not None and exc.name == exc.option:
+        from srbdesign.options import OPTIONS
+
+        return exc.spelled(OPTIONS[exc.option].flag)
+    return exc
+
+
 def print_json(obj: Any) -> None:
     """Print a JSON document on stdout (plain, no rich markup)."""
+    from srbdesign.io.jsonio import dumps_json
+
     typer.echo(dumps_json(obj))
 
 
@@ -95,22 +143,14 @@ CapacityOpt = option("capacity")
 def parse_option(name: str, value: Any) -> Any:
     """``value`` of option ``name`` as typed (``"0.85,1.2"``), checked by its definition in
     :data:`srbdesign.options.OPTIONS`; None stays None."""
-    from srbdesign.errors import ParameterError
-    from srbdesign.options import BadValue
+    from srbdesign.options import check_option
 
-    if value is None:
-        return None
-    try:
-        return OPTIONS[name].check(value)
-    except BadValue as bad:
-        raise ParameterError(OPTIONS[name].flag, value, str(bad)) from None
+    return check_option(name, value, OPTIONS[name].flag)
 
 
-def design_checks_table(rows: list[dict], title: str = "design checks (issue 11)"):
+def design_checks_table(rows: list[dict], title: str = "design checks (ASCE 7-16 Chapter 17)"):
     """The "design checks" table (check, value, limit, status) and the notes under it."""
-    from rich.table import Table
-
-    from srbdesign.design.checks import check_notes, format_check_row
+    from srbdesign.design.check_table import check_notes, format_check_row
 
     t = Table(title=title)
     for col in ("check", "value", "limit", "status"):

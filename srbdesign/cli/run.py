@@ -16,10 +16,16 @@ from pathlib import Path
 from typing import Annotated, List, Optional
 
 import typer
-from rich.table import Table
 
 from srbdesign.cli.common import (
-    FolderForceOpt, command_boundary, failed_checks, console, err_console, print_json, print_warnings,
+    FolderForceOpt,
+    Table,  # rich, imported when a table is drawn
+    command_boundary,
+    console,
+    err_console,
+    failed_checks,
+    print_json,
+    print_warnings,
 )
 from srbdesign.errors import ConfigError, InputError
 
@@ -97,7 +103,7 @@ def _run_with_progress(fn, loaded, outs, n_workers, quiet: bool):
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                  console=err_console, transient=True) as prog:
+                  console=err_console.rich, transient=True) as prog:
         task = prog.add_task("srbdesign run", total=None)
 
         def tick(stage: str, n: int, total: int) -> None:

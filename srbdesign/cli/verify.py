@@ -19,17 +19,52 @@ from pathlib import Path
 from typing import Annotated, List, Optional
 
 import typer
-from rich.table import Table
 
 from srbdesign.cli.common import (
-    failed_checks, force_option, AngleOpt, AnglesOpt, ArcRadiusOpt, ArcRangeOpt, BearingYOpt, BetaOpt,
-    BidirectionalOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt, ThetaLOpt,
-    ThetaUOpt, command_boundary, console, err_console, print_json, print_warnings, CapacityOpt,
-    FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table, option,
+    AngleOpt,
+    AnglesOpt,
+    ArcRadiusOpt,
+    ArcRangeOpt,
+    BearingYOpt,
+    BetaOpt,
+    BidirectionalOpt,
+    CapacityOpt,
+    FrictionBoundsOpt,
+    FrictionOpt,
+    FrictionRatioOpt,
+    InertanceBoundsOpt,
+    JsonOpt,
+    MassOpt,
+    RollerMassOpt,
+    Table,  # rich, imported when a table is drawn
+    ThetaLOpt,
+    ThetaUOpt,
+    command_boundary,
+    console,
+    design_checks_table,
+    err_console,
+    failed_checks,
+    force_option,
+    option,
+    parse_option,
+    print_json,
+    print_warnings,
 )
-from srbdesign.cli.motions import (
-    ColumnOpt, DesignSpectrumOpt, DtOpt, MaxScaleErrorOpt, MaxScaleOpt, ScaleBandOpt, ScalingOpt,
-    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, scaling_options, target_of,
+from srbdesign.cli.motion_flags import (
+    ColumnOpt,
+    DesignSpectrumOpt,
+    DtOpt,
+    MaxScaleErrorOpt,
+    MaxScaleOpt,
+    ScaleBandOpt,
+    ScalingOpt,
+    SkipRowsOpt,
+    TargetSpectrumOpt,
+    TimeColumnOpt,
+    UnitsOpt,
+    band_of,
+    scaling_options,
+    target_of,
     text_options,
 )
 from srbdesign.errors import InputError
@@ -236,7 +271,7 @@ class ProgressBar:
         if self.bar is None:
             from rich.progress import Progress
 
-            self.bar = Progress(console=err_console, transient=True)
+            self.bar = Progress(console=err_console.rich, transient=True)
             self.task = self.bar.add_task("records", total=total)
             self.bar.start()
         self.bar.update(self.task, completed=done)
@@ -379,3 +414,4 @@ def show_scaling(res: dict) -> None:
 def register(app: typer.Typer) -> None:
     """Add ``verify`` to the main app."""
     app.command("verify")(command_boundary(verify_command))
+

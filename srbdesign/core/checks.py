@@ -1,12 +1,13 @@
-"""Design checks an engineer signs (issue 11), in SI units: pure numerics, no files, no printing.
+"""Design checks an engineer signs (ASCE 7-16 Chapter 17), in SI units: pure numerics, no files, no printing.
 
 - Property bounds (ASCE 7 section 17.2.8.4 style): :func:`srbdesign.core.models.property_cases`
-  (used by :func:`srbdesign.core.sizing.find_beta_interval`).
+  (used by :func:`srbdesign.core.beta_search.find_beta_interval`).
 - Restoring force (ASCE 7 section 17.2.4.4 style): :func:`restoring_force_check`,
   ``[F_r(D) - F_r(D/2)] / W >= 0.025`` with ``F_r`` of eqs (10)-(15), (20)-(22).
 - Re-centring: :func:`residual_displacement`, where the bearing comes to rest after a record.
 - Inerter and hardware demand: :func:`inerter_demand`, ``b max|x_u''|`` and, through eq (19), the
-  flywheel torque and speed.
+  flywheel torque and speed; eq (19) itself: :func:`gear_ratio_of`, :func:`flywheel_mass`,
+  :func:`gear_ratio`.
 """
 
 from __future__ import annotations
@@ -20,7 +21,6 @@ from srbdesign.budgets import check_samples
 from srbdesign.core import _kernel
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing, restoring_force
-from srbdesign.core.sizing import flywheel_mass, gear_ratio_of
 from srbdesign.errors import ParameterError
 from srbdesign.units import G
 
@@ -256,7 +256,7 @@ def inerter_demand(response, excitation: Harmonic | SampledExcitation, *,
     """Peak inerter force ``b max|x_u''|`` [N] and relative velocity [m/s] (eqs 19-22).
 
     ``gear_radii = (r_gw, r_rp, r_fp, r_fw)`` [m], as in
-    :func:`srbdesign.core.sizing.gear_ratio_of`, adds the flywheel torque [N m] and angular speed
+    :func:`gear_ratio_of`, adds the flywheel torque [N m] and angular speed
     [rad/s] they imply through eq (19) (see :class:`FlywheelDemand`).
 
     Raises
@@ -272,3 +272,26 @@ def inerter_demand(response, excitation: Harmonic | SampledExcitation, *,
         gamma = gear_ratio_of(*gear_radii)
         flywheel = FlywheelDemand(gamma, flywheel_mass(b, gamma), force * r_fw / gamma, gamma * vel / r_fw)
     return InerterDemand(b, acc, vel, force, exact, flywheel)
+
+
+# --- eq (19): the inerter as hardware -----------------------------------------------------------
+
+def gear_ratio_of(r_gw: float, r_rp: float, r_fp: float, r_fw: float) -> float:
+    """Eq (19): ``gamma_m = (r_gw r_fw) / (r_rp r_fp)`` from the gear-wheel, rack-pinion,
+    flywheel-pinion and flywheel radii [m]."""
+    for name, r in (("r_gw", r_gw), ("r_rp", r_rp), ("r_fp", r_fp), ("r_fw", r_fw)):
+        if not (math.isfinite(r) and r > 0):
+            raise ParameterError(name, r, "a positive radius [m]")
+    return (r_gw * r_fw) / (r_rp * r_fp)
+
+
+def flywheel_mass(inertance: float, gamma_m: float) -> float:
+    """Eq (19): ``b = (1/2) m_I gamma_m^2`` -> flywheel mass ``m_I = 2 b / gamma_m^2`` [kg]."""
+    return 2.0 * inertance / gamma_m**2
+
+
+def gear_ratio(inertance: float, m_I: float) -> float:
+    """Eq (19) inverted: the gear ratio ``gamma_m = sqrt(2 b / m_I)`` a flywheel of mass m_I needs."""
+    if not (math.isfinite(m_I) and m_I > 0):
+        raise ParameterError("flywheel_mass", m_I, "a positive mass [kg]", option="flywheel_mass")
+    return math.sqrt(2.0 * inertance / m_I)

@@ -1,4 +1,4 @@
-"""Target-spectrum scaling of record suites (issue 13), the ASCE 7-16 design spectrum, and the
+"""Target-spectrum scaling of record suites (ASCE 7-16 11.4.6, 16.2.3), the ASCE 7-16 design spectrum, and the
 secant period of a bearing at a design displacement.
 
 Pure numerics in SI: periods [s], spectral pseudo-accelerations [m/s^2]. The callers compute the
@@ -69,7 +69,7 @@ def band_periods(t1: float, t2: float, target_periods: np.ndarray = (), n: int =
             and math.isfinite(t2)):
         raise ParameterError("band", (t1, t2), "0 < T1 < T2 [s]")
     if n < 100:
-        raise ParameterError("n", n, "at least 100 band periods (issue 13)")
+        raise ParameterError("n", n, "at least 100 band periods")
     tp = np.asarray(target_periods, dtype=float).reshape(-1)
     return np.unique(np.concatenate([np.geomspace(t1, t2, n), tp[(tp >= t1) & (tp <= t2)]]))
 
@@ -114,8 +114,12 @@ def scale_to_target(
     sa = np.array([np.asarray(spectra[i], dtype=float) for i in ids])
     if sa.shape[1:] != periods.shape or target.shape != periods.shape:
         raise ParameterError("spectra", sa.shape, f"one value per band period ({periods.size})")
-    if np.any(~(sa > 0)) or np.any(~(target > 0)):
-        raise ParameterError("spectra", "a value <= 0", "positive spectral accelerations")
+    if np.any(~(target > 0)):
+        raise ParameterError("target", "a value <= 0", "positive spectral accelerations")
+    for i, row in zip(ids, sa):
+        if np.any(~(row > 0)):  # an all-zero record has no spectrum to fit: named
+            raise ParameterError(f"spectrum of {i}", "a value <= 0", "positive spectral accelerations over "
+                                 "the band (an all-zero record cannot be scaled to a target)")
     if method == "individual":
         fit = np.exp(np.mean(np.log(target) - np.log(sa), axis=1))
     else:

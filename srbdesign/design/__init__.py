@@ -8,33 +8,52 @@ names with underscores; results are frozen dataclasses (``to_dict()`` at the edg
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from srbdesign.design.adjust import Adjustment, AdjustTrial, adjust_beta
-from srbdesign.design.analysis import (
-    analyze, bearing_from_options, excitation_info, harmonic_info, merge_options,
-)
-from srbdesign.design.indices import Err_a, Err_d, R_a, R_d
-from srbdesign.design.overrides import apply_overrides, as_given_design, resolve_design, with_beta
-from srbdesign.design.results import (
-    BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
-)
-from srbdesign.design.sizing import SizeOptions, size, size_design
-from srbdesign.design.motion_runs import AngleResult, PairResult, RecordResult, record_set
-from srbdesign.design.verification import (
-    Verification, check_scaling_choice, suite_summary, verify, verify_records,
-)
-from srbdesign.core.floor import Mode
-from srbdesign.design.floor import floor_record, floor_records, modes_from, parse_modes
-from srbdesign.design.motions import PreparedPairs, PreparedRecords, prepare_pairs, prepare_records
-from srbdesign.design.scaling import (
-    SuiteScaling, TargetSpectrum, design_target, parse_band, parse_design_spectrum, points_target,
-    scale_pairs, scale_records, secant_periods,
-)
-from srbdesign.io.text_record import TextOptions
+if TYPE_CHECKING:
+    from srbdesign.design.results import Design
+
+# Public name -> the module that defines it, loaded on first use (PEP 562): ``srbdesign size``
+# loads the sizing steps without the verification, scaling and record readers.
+_EXPORTS = {
+    "Adjustment": "srbdesign.design.adjust", "AdjustTrial": "srbdesign.design.adjust",
+    "adjust_beta": "srbdesign.design.adjust",
+    "analyze": "srbdesign.design.analysis", "bearing_from_options": "srbdesign.design.analysis",
+    "excitation_info": "srbdesign.design.analysis", "harmonic_info": "srbdesign.design.analysis",
+    "merge_options": "srbdesign.design.analysis",
+    "Err_a": "srbdesign.design.indices", "Err_d": "srbdesign.design.indices",
+    "R_a": "srbdesign.design.indices", "R_d": "srbdesign.design.indices",
+    "apply_overrides": "srbdesign.design.overrides",
+    "as_given_design": "srbdesign.design.overrides", "resolve_design": "srbdesign.design.overrides",
+    "with_beta": "srbdesign.design.overrides",
+    "BearingSpec": "srbdesign.design.results", "BetaSearch": "srbdesign.design.results",
+    "BetaTrial": "srbdesign.design.results", "Design": "srbdesign.design.results",
+    "Eq10Result": "srbdesign.design.results", "HarmonicCheck": "srbdesign.design.results",
+    "SizeOptions": "srbdesign.design.sizing", "size": "srbdesign.design.sizing",
+    "size_design": "srbdesign.design.sizing",
+    "AngleResult": "srbdesign.design.motion_runs", "PairResult": "srbdesign.design.motion_runs",
+    "RecordResult": "srbdesign.design.motion_runs", "record_set": "srbdesign.design.motion_runs",
+    "Verification": "srbdesign.design.verification", "suite_summary": "srbdesign.design.verification",
+    "verify": "srbdesign.design.verification", "verify_records": "srbdesign.design.verification",
+    "check_scaling_choice": "srbdesign.design.verification",
+    "Mode": "srbdesign.core.floor",
+    "floor_record": "srbdesign.design.floor_records", "floor_records": "srbdesign.design.floor_records",
+    "modes_from": "srbdesign.design.floor_records", "parse_modes": "srbdesign.design.floor_records",
+    "PreparedPairs": "srbdesign.design.motions", "PreparedRecords": "srbdesign.design.motions",
+    "prepare_pairs": "srbdesign.design.motions", "prepare_records": "srbdesign.design.motions",
+    "SuiteScaling": "srbdesign.design.spectrum_scaling", "TargetSpectrum": "srbdesign.design.spectrum_scaling",
+    "design_target": "srbdesign.design.spectrum_scaling", "parse_band": "srbdesign.design.spectrum_scaling",
+    "parse_design_spectrum": "srbdesign.design.spectrum_scaling",
+    "points_target": "srbdesign.design.spectrum_scaling", "scale_pairs": "srbdesign.design.spectrum_scaling",
+    "scale_records": "srbdesign.design.spectrum_scaling", "secant_periods": "srbdesign.design.spectrum_scaling",
+}
+
+_EXPORTS.update({"Record": "srbdesign.io.record", "TextOptions": "srbdesign.io.text_record"})
 
 
 def load_design(path: str | Path) -> Design:
     """Read and check a design file (written by ``srbdesign size``) -> Design."""
+    from srbdesign.design.results import Design
     from srbdesign.io.design import read_design
 
     return Design.from_dict(read_design(path))
@@ -51,3 +70,17 @@ __all__ = [
     "resolve_design", "scale_pairs", "scale_records", "secant_periods", "size", "size_design",
     "suite_summary", "verify", "verify_records", "with_beta",
 ]
+
+
+def __getattr__(name: str):
+    if name in _EXPORTS:
+        import importlib
+
+        value = getattr(importlib.import_module(_EXPORTS[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'srbdesign.design' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_EXPORTS))

@@ -10,9 +10,8 @@ from typing import Any, Callable, Sequence
 
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
 from srbdesign.design.motion_runs import RecordChecks, suite_peaks
-from srbdesign.errors import ParameterError, require_number
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
-
+from srbdesign.errors import ParameterError
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_option
 
 #: Default pass tolerance: the paper calls 0.12 g against a 0.1 g target "almost comparable".
 DEFAULT_TOLERANCE = OPTIONS["tolerance"].default
@@ -24,7 +23,7 @@ MEAN_FROM_RECORDS = 7
 def suite_value(peaks_g: Sequence[float], criterion: str) -> tuple[str, float]:
     """(criterion used, value [g]) of the ARI peak accelerations of a suite."""
     if criterion not in CRITERIA:
-        raise ParameterError("--criterion", criterion, "one of auto, max, mean")
+        raise ParameterError("criterion", criterion, OPTIONS["criterion"].check.expected, option="criterion")
     used = criterion
     if criterion == "auto":
         used = "mean" if len(peaks_g) >= MEAN_FROM_RECORDS else "max"
@@ -103,7 +102,7 @@ def adjust_beta(bearing: Bearing, records: Sequence, *, target_g: float,
     displacements [m] the governing case's per record. ``records``: Records, or RecordPairs at
     ``angles_deg`` [deg] (a pair's peak: its largest resultant over them), the y layer at a beta
     of the x layer being ``bearing_y_at(beta)`` (None: the x layer's bearing)."""
-    require_number("--beta-tol", beta_tol, "-")
+    beta_tol = check_option("beta_tol", beta_tol)
     limit = target_g * (1.0 + tolerance)
     trace: list[AdjustTrial] = []
 
@@ -126,7 +125,8 @@ def adjust_beta(bearing: Bearing, records: Sequence, *, target_g: float,
             f"even without an inerter (beta = 0, the IRM-SRB) the suite value is "
             f"{lo.suite_value_g:.4g} g above the limit {limit:.4g} g: lowering beta cannot pass; "
             "revisit the slope and friction (eq 10) or the target"))
-    while hi.beta - lo.beta > beta_tol:
+    while hi.beta - lo.beta > beta_tol and lo.beta < 0.5 * (lo.beta + hi.beta) < hi.beta:
+        # (the second test: no double left between them, as fine as beta can be told apart)
         mid = evaluate(0.5 * (lo.beta + hi.beta))
         if mid.passed:
             lo = mid

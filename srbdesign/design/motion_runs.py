@@ -32,12 +32,12 @@ from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
 from srbdesign.core.resultant import ResultantPeaks, resultant_peaks
 from srbdesign.design.results import Design
-from srbdesign.design.checks import CaseResult, InerterForce, governing, worst_residual
+from srbdesign.design.check_table import CaseResult, InerterForce, governing, worst_residual
 from srbdesign.design.indices import R_a, R_d
 from srbdesign.io.pairs import RecordPair
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.record import Record
-from srbdesign.options import OPTIONS, Y_LAYER_OPTIONS
+from srbdesign.options import check_option
 from srbdesign.units import G
 
 #: Record sets of the catalog; any other record is in ``other``.
@@ -288,34 +288,36 @@ def y_layer_design(design: Design, options: Mapping[str, Any] | None) -> tuple[D
     or None (the same as x) when none is given. Returns (design, ``key: old -> new`` list)."""
     from srbdesign.design.overrides import apply_overrides
 
-    options = {k: v for k, v in (options or {}).items() if v is not None}
-    bad = sorted(set(options) - set(Y_LAYER_OPTIONS))
-    if bad:
-        raise ParameterError("--bearing-y", ", ".join(bad),
-                             "bearing options of the y layer: " + ", ".join(Y_LAYER_OPTIONS))
-    if not options:
+    if options is None or (isinstance(options, Mapping) and not any(v is not None for v in options.values())):
         return None, []
-    return apply_overrides(design, options)
+    if isinstance(options, Mapping):
+        options = {k: v for k, v in options.items() if v is not None}
+    options = check_option("bearing_y", options)  # the keys, and each value by its own option
+    try:
+        return apply_overrides(design, options)
+    except ParameterError as err:  # a refusal of the y layer's bearing names the y layer
+        raise ParameterError("bearing_y", options, f"a y layer whose bearing holds ({err.name} = "
+                             f"{err.value!r}: expected {err.expected})", option="bearing_y") from None
 
 
 def orientations_deg(angle: float | None, angles) -> tuple[tuple[float, ...], bool]:
     """(angles [deg], whether they are a sweep) from one angle [deg] or ``angles``: a sweep
     ``"START:STOP:STEP"`` or ``{start, stop, step}`` [deg] (stop excluded), or the angles [deg]
-    themselves (not both; neither: 0 deg)."""
+    themselves (not both; neither: 0 deg). Each value checked by its option."""
     from srbdesign.core.bidirectional import angle_grid
-    from srbdesign.options import BadValue
 
     if angle is not None and angles is not None:
         raise InputError("--angle / --angles: give one orientation or a sweep, not both")
+    angle = check_option("angle", angle)
     if angles is not None:
         if isinstance(angles, (str, Mapping)):
-            try:
-                return angle_grid(*OPTIONS["angles"].check(angles)), True
-            except BadValue as bad:
-                raise ParameterError(OPTIONS["angles"].flag, angles, str(bad)) from None
-        out = tuple(float(a) for a in angles)
+            return angle_grid(*check_option("angles", angles)), True
+        if isinstance(angles, bytes) or not hasattr(angles, "__iter__"):
+            raise ParameterError("angles", angles, "a sweep START:STOP:STEP [deg] or a list of angles [deg]",
+                                 option="angles")
+        out = tuple(float(check_option("angle", a, "angles")) for a in angles)
         if not out:
-            raise ParameterError("--angles", "[]", "at least one angle")
+            raise ParameterError("angles", "[]", "at least one angle", option="angles")
         return out, True
     return (0.0 if angle is None else float(angle),), False
 

@@ -18,19 +18,20 @@ from typing import Any, Callable, Mapping, Sequence
 from srbdesign.budgets import STEPS, check_samples
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.models import NOMINAL, Bearing
-from srbdesign.design.adjust import CRITERIA, DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases
-from srbdesign.design.checks import cases_of, check_rows, restoring_force_doc
+from srbdesign.design.adjust import DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases
+from srbdesign.design.check_table import cases_of, check_rows, restoring_force_doc
 from srbdesign.design.indices import mean_max
 from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_result, record_set re-exported)
     RECORD_SETS, AngleResult, PairResult, RecordChecks, RecordResult, orientations_deg, record_result,
     record_set, run_pair, run_record, y_layer_design, y_options_at,
 )
+from srbdesign.design.motions import records_given
 from srbdesign.design.results import Design
-from srbdesign.design.scaling import SuiteScaling, secant_periods
-from srbdesign.errors import InputError, ParameterError, require_number
+from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
+from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_option
 
 #: The per-record values summarised per set (mean and max).
 SUMMARY_VALUES = ("peak_acceleration_g", "peak_displacement_m", "governing_peak_acceleration_g",
@@ -224,14 +225,12 @@ def check_inputs(records: Sequence, target_g: float | None, tolerance: float, cr
     """The target, tolerance and criterion of a verification, and at least one record (or pair)."""
     if target_g is None:
         raise InputError("--target: no acceleration target (give --target, or a design file)")
-    if not (math.isfinite(tolerance) and tolerance >= 0):
-        raise ParameterError("--tolerance", tolerance, "zero or a positive fraction (0.2 = 20 %)")
-    if not (math.isfinite(target_g) and target_g > 0):
-        raise ParameterError("--target", target_g, "a positive acceleration [g]")
-    if criterion not in CRITERIA:
-        raise ParameterError("--criterion", criterion, "one of auto, max, mean")
+    check_option("tolerance", tolerance)
+    check_option("target", target_g)
+    if check_option("criterion", criterion) != criterion:
+        raise ParameterError("criterion", criterion, OPTIONS["criterion"].check.expected, option="criterion")
     if not records:
-        raise ParameterError("--records", "[]", "at least one record")
+        raise ParameterError("records", "[]", "at least one record")
 
 
 def check_one_kind(motions: Sequence) -> bool:
@@ -301,12 +300,14 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     nominal responses in ``responses`` (for figures).
     """
     check_inputs(records, design.target_g, tolerance, criterion)
+    residual_limit = check_option("residual_limit", residual_limit)
+    gear_radii = check_option("gear_radii", gear_radii)
+    beta_tol = check_option("beta_tol", beta_tol)
+    records = records_given(records, (Record, RecordPair), "records", "Records or RecordPairs")
     pairs = check_one_kind(records)
-    if residual_limit is not None:
-        require_number("--residual-limit", residual_limit, "m")
-    angles = tuple(float(a) for a in angles_deg) if pairs else (0.0,)
+    angles = tuple(float(check_option("angle", a, "angles_deg")) for a in angles_deg) if pairs else (0.0,)
     if not angles:
-        raise ParameterError("--angles", "[]", "at least one angle")
+        raise ParameterError("angles_deg", "[]", "at least one angle", option="angles")
     design_y, changed_y = y_layer_design(design, bearing_y) if pairs else (None, [])
     bearing = design.model()
     limit = design.target_g * (1.0 + tolerance)
@@ -484,9 +485,16 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
     Returns a frozen :class:`Verification`; the design given is not changed.
     """
     from srbdesign.design.motions import PreparedPairs, PreparedRecords, prepare_pairs, prepare_records
-    from srbdesign.design.overrides import resolve_design
-    from srbdesign.design.scaling import design_target
+    from srbdesign.design.overrides import OVERRIDE_OPTIONS, resolve_design
+    from srbdesign.design.spectrum_scaling import design_target
+    from srbdesign.io.text_record import TextOptions
 
+    if not isinstance(records, (PreparedRecords, PreparedPairs)):
+        records = record_specs(records)
+    known_options(options, OVERRIDE_OPTIONS, "an option of the design to override")
+    scale_pga = check_option("scale_pga", scale_pga)
+    if text_options is not None and not isinstance(text_options, TextOptions):
+        raise ParameterError("text_options", text_options, "a TextOptions (srbdesign.design.TextOptions) or None")
     angles_deg, sweep = orientations_deg(angle, angles)
     target = target_spectrum
     if design_spectrum is not None:
@@ -522,6 +530,36 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         residual_limit=residual_limit, gear_radii=gear_radii, angles_deg=angles_deg, list_angles=sweep,
         bearing_y=bearing_y, design_source=design_source,
         overridden=tuple(overridden) + tuple(changed), missing=tuple(missing), scaling=prepared.scaling)
+
+
+def record_specs(records: Any) -> list:
+    """The ``records`` of :func:`verify` as a list: one ID, path, Record or RecordPair alone is a
+    list of one (a text is never taken letter by letter); each item an ID, a path, ``A+B``, a
+    Record or a RecordPair."""
+    kinds = (str, Path, Record, RecordPair)
+    expected = "record IDs (FF-7), pairs (FF-7+FF-7-pair), sets, paths, globs, Records or RecordPairs"
+    if isinstance(records, kinds):
+        return [records]
+    if isinstance(records, (bytes, dict)) or not hasattr(records, "__iter__"):
+        raise ParameterError("records", records, expected + ": one, or a list")
+    out = list(records)
+    for r in out:
+        if not isinstance(r, kinds):
+            raise ParameterError("records", r, expected)
+    if not out:
+        raise ParameterError("records", out, "at least one record")
+    return out
+
+
+def known_options(options: dict, known: Sequence[str], what: str) -> None:
+    """Refuse a keyword that is none of ``known`` (a typo would be silently ignored)."""
+    from srbdesign.errors import closest_key
+
+    for key in options:
+        if key not in known:
+            close = closest_key(key, known)
+            raise ParameterError(str(key), options[key], what + (f" (did you mean {close}?)" if close else
+                                                               ": " + ", ".join(known)))
 
 
 def resolve_motions(records, records_dir: str | Path | None = None, *, bidirectional: bool = False,

@@ -72,14 +72,14 @@ def plot_spectra(
 
 
 def plot_scaling(scaling, out: str | Path, force: bool = False) -> Path:
-    """Target-spectrum scaling (a :class:`~srbdesign.design.scaling.SuiteScaling`): the target,
+    """Target-spectrum scaling (a :class:`~srbdesign.design.spectrum_scaling.SuiteScaling`): the target,
     each scaled spectrum and the suite mean over the band, Sa [g] vs period [s] -> PNG/SVG
     (the folder is made, as for the other verify figures)."""
     Path(out).parent.mkdir(parents=True, exist_ok=True)
     out = _check_out(out)
     T = np.asarray(scaling.periods_s)
     fig, ax = pyplot().subplots(figsize=(8, 5))
-    for name, sa in scaling.spectra_g.items():
+    for sa in scaling.spectra_g.values():
         ax.plot(T, sa, lw=0.6, color="0.6", label=None)
     what = "pairs, RotD100" if scaling.pairs else "records"
     ax.plot([], [], lw=0.6, color="0.6", label=f"scaled {what} ({len(scaling.spectra_g)})")

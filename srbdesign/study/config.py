@@ -30,11 +30,20 @@ from typing import Any, Callable
 
 from srbdesign.errors import ConfigError
 from srbdesign.options import (
-    BEARING_KEYS, DESIGN_CHECK_OPTIONS, INVALID, OPTIONS, boolean, choice, gear_radii, num, str_list, text,
+    BEARING_KEYS,
+    DESIGN_CHECK_OPTIONS,
+    INVALID,
+    OPTIONS,
+    boolean,
+    choice,
+    gear_radii,
+    num,
+    str_list,
+    text,
 )
 from srbdesign.study.collector import Collector, check_value, dry_bearing
 from srbdesign.study.motion_keys import MOTION_KEYS, prepare_job_records
-from srbdesign.study.records import RecordResolver, check_pair_keys, is_pair_job
+from srbdesign.study.record_resolver import RecordResolver, check_pair_keys, is_pair_job
 from srbdesign.study.sweep_config import HARMONIC_KEYS, check_sweep
 
 KINDS = ("size", "verify", "analyze", "sweep")
@@ -55,7 +64,7 @@ BETA_SEARCH_KEYS: dict[str, Callable] = _checks("beta_tol", "beta_max", "scan_st
 #: Options of the harmonic check when a job sizes (size jobs, verify jobs sizing first).
 SIZING_KEYS = _checks("pga", "target", "period", "ramp_time", "duration", "slope_step")
 
-#: issue 11: property bounds and the displacement capacity (as in design files)
+#: property bounds (ASCE 7-16 17.2.8.4) and the displacement capacity (as in design files)
 CHECK_OPTION_KEYS = _checks(*DESIGN_CHECK_OPTIONS)
 
 SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"}, **SIZING_KEYS,
@@ -313,9 +322,11 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
         col.add(f"{jpath}.records", "missing, expected a list of records (IDs such as FF-7, sets, paths)")
     elif "records" in o and is_pair_job(o):
         check_pair_keys(col, where, o, True)
-        pairs = resolver.resolve_pairs(col, where["records"], o["records"], o)
+        pairs = resolver.resolve_pairs(col, where["records"], o["records"], o, o.get("on_missing", "error"))
         if pairs is not None:
-            job.records, job.record_warnings = pairs
+            job.records, job.missing, job.record_warnings = pairs
+            if not job.records:
+                col.bad(where["records"], o["records"], "at least one available record pair")
     elif "records" in o:
         check_pair_keys(col, where, o, False)
         recs = resolver.resolve(col, where["records"], o["records"], o, o.get("on_missing", "error"))

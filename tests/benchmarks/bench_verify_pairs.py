@@ -28,7 +28,7 @@ from srbdesign.core.bidirectional import rotate
 from srbdesign.core.checks import residual_displacement
 from srbdesign.core.integrator import simulate
 from srbdesign.core.resultant import resultant_peaks
-from srbdesign.design.checks import cases_of
+from srbdesign.design.check_table import cases_of
 from srbdesign.design.motion_runs import pair_excitation
 from srbdesign.design.verification import resolve_motions
 

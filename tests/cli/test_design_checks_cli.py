@@ -1,8 +1,8 @@
-"""Issue 11 through the CLI and the design layer: property bounds, capacity, residual, restoring
+"""The design checks (ASCE 7-16 Chapter 17) through the CLI and the design layer: property bounds, capacity, residual, restoring
 force and inerter force in ``size --json``, design files, ``verify --json`` rows, batch configs
 and the report.
 
-Sources: the issue's definitions (eq 10 at HI friction; cases; beta interval; residual = rest
+Sources: the definitions of docs/checks.md (eq 10 at HI friction; cases; beta interval; residual = rest
 position; ASCE 7 17.2.4.4 form). The numerics themselves are proved in
 tests/verification/test_design_checks.py; here each JSON value is checked against an independent
 call of the core function it reports (exact equality where the same arithmetic is repeated).
@@ -51,7 +51,7 @@ def bounded(tmp_path_factory):
 
 
 def test_size_json_carries_the_checks(bounded):
-    """Issue 11 keys in ``size --json``: five named cases, governing names among them, the feasible
+    """Design-check keys in ``size --json``: five named cases, governing names among them, the feasible
     interval with the design at beta_max, the required capacity the governing peak, the restoring
     force at D = that peak, the governing inerter force; eq (10) holds at HI friction."""
     _, doc = bounded
@@ -89,7 +89,7 @@ def test_design_file_keeps_bounds_and_capacity(bounded):
 
 def test_size_without_bounds_keeps_the_old_values():
     """No bounds: one nominal case equal to the harmonic check, no lower beta limit, the design
-    example's restoring force (issue 11: 0.0439 - 0.0268 = 0.017 < 0.025, not met; printed digits)."""
+    example's restoring force (ASCE 7-16 17.2.4.4 form: 0.0439 - 0.0268 = 0.017 < 0.025, not met; printed digits)."""
     r = invoke(*SIZE, "--no-out", "--json")
     assert r.exit_code == 0, r.output
     doc = json.loads(r.stdout)
@@ -114,7 +114,7 @@ def test_size_without_bounds_keeps_the_old_values():
     (["--capacity", "-1"], "--capacity"),
 ])
 def test_size_refuses_what_cannot_be_met(args, message):
-    """Exit 1 and a message naming the limits (issue 11: 0.0561 x 1.8 = 0.101 g > 0.1 g)."""
+    """Exit 1 and a message naming the limits (eq (10) at upper-bound friction: 0.0561 x 1.8 = 0.101 g > 0.1 g)."""
     r = invoke(*SIZE, "--no-out", *args)
     assert r.exit_code == 1 and message in r.stderr and "Traceback" not in r.output
 
@@ -162,6 +162,7 @@ def test_verify_nominal_and_governing_values(verified):
     largest over the cases; the summary adds their mean/max (existing keys unchanged) and the
     secant period at the suite displacement uses the governing one (exact: the same numbers)."""
     import numpy as np
+
     from srbdesign.core.scaling import secant_period
     from srbdesign.design import load_design
 
@@ -235,8 +236,8 @@ def test_changed_beta_moves_the_sizing_checks(bounded):
 def test_batch_config_takes_the_same_keys(tmp_path):
     """Batch size/verify jobs take friction_bounds, inertance_bounds, capacity (and verify
     residual_limit) with the same checks as the options."""
-    from srbdesign.study.config import load_config
     from srbdesign.errors import ConfigError
+    from srbdesign.study.config import load_config
 
     p = tmp_path / "s.yaml"
     p.write_text(textwrap.dedent(f"""

@@ -1,4 +1,4 @@
-"""Target-spectrum scaling of a record suite (issue 13; ASCE 7-16 Chapters 16 to 18, EN 1998).
+"""Target-spectrum scaling of a record suite (ASCE 7-16 11.4.6, 16.2.3 and 17.3.3; EN 1998-1 3.2.3.1).
 
 A target is the ASCE 7-16 section 11.4.6 design spectrum (SDS, SD1, TL) or a file of points; the
 records' spectra are the project's own (Nigam-Jennings, :mod:`srbdesign.core.spectrum`) at the
@@ -14,23 +14,27 @@ Inputs and results in edge units: periods [s], spectral accelerations [g].
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from srbdesign.core.scaling import (
-    METHODS, band_periods, design_spectrum, interpolate_target, scale_to_target, secant_period,
-)
 from srbdesign.core.bidirectional import make_pair
+from srbdesign.core.scaling import (
+    METHODS,
+    band_periods,
+    design_spectrum,
+    interpolate_target,
+    scale_to_target,
+    secant_period,
+)
 from srbdesign.core.spectrum import response_spectrum, rotd100
 from srbdesign.design.results import Design
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
 from srbdesign.io.target_spectrum import DEFAULT_DAMPING, TargetPoints
-from srbdesign.options import OPTIONS
+from srbdesign.options import OPTIONS, check_option
 from srbdesign.units import G
 
 DEFAULT_TL = 8.0  #: [s] long-period transition when --design-spectrum gives only SDS, SD1
@@ -133,16 +137,10 @@ def _times(record: Record, factor: float) -> Record:
     return replace(record, acceleration_g=record.acceleration_g * factor, metadata=meta)
 
 
-def parse_band(text: str) -> tuple[float, float]:
-    """``"T1:T2"`` -> (T1, T2) [s], 0 < T1 < T2."""
-    parts = str(text).split(":")
-    try:
-        t1, t2 = (float(p) for p in parts)
-    except ValueError:
-        raise ParameterError("--scale-band", text, "T1:T2, two periods [s] such as 0.5:3") from None
-    if not (0 < t1 < t2 and math.isfinite(t2)):
-        raise ParameterError("--scale-band", text, "0 < T1 < T2 [s]")
-    return t1, t2
+def parse_band(text: str | tuple[float, float], name: str = "scale_band") -> tuple[float, float]:
+    """``"T1:T2"`` (or ``(T1, T2)``) -> (T1, T2) [s], 0 < T1 < T2: the ``scale_band`` option's
+    check, a refusal naming ``name``."""
+    return check_option("scale_band", text, name)
 
 
 def parse_design_spectrum(text: str) -> TargetSpectrum:
@@ -152,7 +150,8 @@ def parse_design_spectrum(text: str) -> TargetSpectrum:
     except ValueError:
         values = []
     if len(values) not in (2, 3):
-        raise ParameterError("--design-spectrum", text, "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6")
+        raise ParameterError("design_spectrum", text, "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6",
+                             option="design_spectrum")
     return design_target(*values)
 
 
@@ -179,9 +178,8 @@ def _scale(spectra_g: Mapping[str, np.ndarray], periods: np.ndarray, target: Tar
 
 def _checked(band: tuple[float, float], method: str, max_scale: float, target: TargetSpectrum) -> np.ndarray:
     if method not in METHODS:
-        raise ParameterError("--scaling", method, " or ".join(METHODS))
-    if not (isinstance(max_scale, (int, float)) and math.isfinite(max_scale) and max_scale > 0):
-        raise ParameterError("--max-scale", max_scale, "a positive scale factor")
+        raise ParameterError("scaling", method, " or ".join(METHODS), option="scaling")
+    check_option("max_scale", max_scale)
     return band_periods(band[0], band[1], target.own_periods)
 
 
@@ -224,7 +222,7 @@ def secant_periods(design: Design, peak_displacements_m: Sequence[float],
     """The secant period ``2 pi sqrt(m D / (F_r(D) + F_D))`` [s] at the design displacements:
     the harmonic check's peak (when the design has one) and the mean of ``peak_displacements_m``
     [m] (the suite's ARI peaks, of the governing property case: what ``suite_source`` says).
-    A guide to the scaling band (see the README)."""
+    A guide to the scaling band (docs/records.md, "Choosing the band")."""
     bearing = design.model()
     out = []
     candidates = [("harmonic check peak displacement", design.peak_displacement_m)]
