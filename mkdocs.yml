@@ -1,8 +1,6 @@
 # The manual: `pip install -e ".[docs]" && mkdocs build --strict` (.ci/run builds it so).
 site_name: srbdesign
 site_description: Acceleration-based design of sloped rolling-type bearings with an added rotational inerter (Lai, Wang & Hsu 2023)
-repo_url: https://github.com/srbdesign/srbdesign
-edit_uri: ""
 docs_dir: docs
 site_dir: site
 strict: true
@@ -36,7 +34,7 @@ plugins:
       handlers:
         python:
           options:
-            docstring_style: sphinx
+            docstring_style: numpy
             show_source: false
             show_root_heading: true
             show_root_full_path: false
@@ -55,12 +53,13 @@ nav:
       - Verification, records and pairs: verification.md
       # the lead adds end-stops.md here at merge
       - Ground-motion records: records.md
-      # the lead adds platform-spectrum.md here at merge
+      - What the equipment feels (platform spectra): platform-spectrum.md
   - Batch configs: batch.md
   - Reference:
       - Command reference: cli.md
       - Python API: api.md
       - API reference: reference.md
+      - How values are checked: input-checks.md
   - Background:
       - The model: model.md
       - Validation ledger: validation.md

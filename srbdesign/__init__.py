@@ -40,6 +40,8 @@ SI) < ``io`` (files) < ``design`` (size, verify, adjust) < ``report`` (figures, 
 < ``study`` (sweeps, batch runner) < ``cli`` (typer).
 """
 
+from typing import Any
+
 __version__ = "0.1.0"
 
 #: Public name -> the module that defines it. Loaded on first use (PEP 562), so that
@@ -55,6 +57,9 @@ _EXPORTS = {
     "size": "srbdesign.design", "verify": "srbdesign.design",
     "design_target": "srbdesign.design", "points_target": "srbdesign.design",
     "prepare_pairs": "srbdesign.design", "prepare_records": "srbdesign.design",
+    "SpectrumOptions": "srbdesign.design", "ac156_required": "srbdesign.design",
+    "required_from_file": "srbdesign.design",
+    "history_spectrum": "srbdesign.core.platform_spectrum",
     "SrbdesignError": "srbdesign.errors",
     "Record": "srbdesign.io", "load_catalog": "srbdesign.io", "read_record": "srbdesign.io",
     "resolve_records": "srbdesign.io",
@@ -68,7 +73,7 @@ _EXPORTS = {
 __all__ = ["__version__", *sorted(_EXPORTS)]
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> Any:
     if name in _EXPORTS:
         import importlib
 

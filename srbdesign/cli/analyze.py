@@ -21,9 +21,18 @@ from srbdesign.cli.common import (
     ThetaUOpt,
     command_boundary,
     console,
+    option,
     parse_option,
     print_json,
     print_warnings,
+)
+from srbdesign.cli.platform_options import (
+    DampingOpt,
+    NPeriodsOpt,
+    PlatformSpectrumOpt,
+    SubdivideOpt,
+    TMaxOpt,
+    TMinOpt,
 )
 from srbdesign.units import G
 
@@ -56,6 +65,12 @@ def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
     table.add_row("events", ", ".join(f"{k} {v}" for k, v in ev.items()))
     e = doc["energy_J"]
     table.add_row("input work / friction \\[J]", f"{e['input']:.4g} / {e['friction']:.4g}")
+    ps = doc.get("platform_spectrum")
+    if ps is not None:
+        k = max(range(len(ps["periods_s"])), key=lambda i: ps["ari_sa_g"][i])
+        table.add_row(f"platform spectrum: peak SA \\[g] (damping {ps['damping']:g})",
+                      f"{ps['ari_sa_g'][k]:.4f} at {1.0 / ps['periods_s'][k]:.3g} Hz (beta = 0: "
+                      f"{max(ps['irm_sa_g']):.4f})")
     console.print(table)
     b = doc["bearing"]
     console.print(
@@ -99,8 +114,8 @@ HistoryOpt = Annotated[Optional[Path], typer.Option("--history", help="Write t, 
 def harmonic(
     amplitude: Annotated[float, typer.Option("--amplitude", help="Target amplitude A_g of eq (16) [g].")],
     period: Annotated[float, typer.Option("--period", help="Excitation period T_g [s].")],
-    ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="T_0 [s] (default 25 T_g).")] = None,
-    duration: Annotated[Optional[float], typer.Option("--duration", help="T [s] (default 200 T_g).")] = None,
+    ramp_time: option("ramp_time") = None,
+    duration: option("duration") = None,
     samples_per_cycle: Annotated[int, typer.Option(help="History points a cycle; with --sampled also the sampling of the sine.")] = DEFAULT_SAMPLES_PER_CYCLE,
     sampled: Annotated[bool, typer.Option("--sampled", help="Integrate the sine's piecewise-linear samples instead of the sine itself (closed form, the default).")] = False,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
@@ -137,13 +152,20 @@ def record(
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
     history: HistoryOpt = None,
+    platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
+    t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
+    subdivide: SubdivideOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
-    """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB."""
+    """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB.
+    With --platform-spectrum: the spectra of the transmitted acceleration of this bearing
+    (ari_*) and of the same bearing with beta = 0 (irm_*)."""
+    from srbdesign.cli.platform_options import spectrum_options
     from srbdesign.core.excitation import SampledExcitation
     from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info
     from srbdesign.io.lookup import resolve_record
 
+    spectra, _ = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods, subdivide=subdivide)
     _check_history(history)
     rec = resolve_record(spec, records_dir, scale_pga=scale_pga)
     print_warnings(rec.warnings)
@@ -151,5 +173,6 @@ def record(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
         arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta))
     exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
-    doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None)
+    doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None,
+                     platform_spectrum=spectra)
     _report(doc, r, as_json, history)

@@ -140,12 +140,13 @@ InertanceBoundsOpt = option("inertance_bounds")
 CapacityOpt = option("capacity")
 
 
-def parse_option(name: str, value: Any) -> Any:
+def parse_option(name: str, value: Any, flag: str | None = None) -> Any:
     """``value`` of option ``name`` as typed (``"0.85,1.2"``), checked by its definition in
-    :data:`srbdesign.options.OPTIONS`; None stays None."""
+    :data:`srbdesign.options.OPTIONS`; None stays None. A bad value is a ParameterError naming the
+    flag (``flag`` where the command spells the option otherwise: ``--period`` of ``records floor``)."""
     from srbdesign.options import check_option
 
-    return check_option(name, value, OPTIONS[name].flag)
+    return check_option(name, value, flag or OPTIONS[name].flag)
 
 
 def design_checks_table(rows: list[dict], title: str = "design checks (ASCE 7-16 Chapter 17)"):

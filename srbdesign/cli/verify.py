@@ -67,6 +67,18 @@ from srbdesign.cli.motion_flags import (
     target_of,
     text_options,
 )
+from srbdesign.cli.platform_options import (
+    Ac156Opt,
+    DampingOpt,
+    NPeriodsOpt,
+    PlatformSpectrumOpt,
+    RequiredSpectrumOpt,
+    SpectrumCsvOpt,
+    SubdivideOpt,
+    TMaxOpt,
+    TMinOpt,
+    spectrum_options,
+)
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output
 
@@ -78,7 +90,7 @@ def verify_command(
     more_records: Annotated[Optional[List[str]], typer.Argument(metavar="[RECORDS]...", help="More records (after --records).", show_default=False)] = None,
     design: Annotated[Optional[Path], typer.Option("--design", help="Design file written by `srbdesign size` (default ./design.yaml where it exists).")] = None,
     pga: Annotated[Optional[float], typer.Option("--pga", help="PGA demand [g]: with --target, size first; with a design, override it.")] = None,
-    target: Annotated[Optional[float], typer.Option("--target", help="Acceleration target [g].")] = None,
+    target: option("target") = None,
     mass: MassOpt = None,
     srbs: Annotated[Optional[int], typer.Option("--srbs", help="Number of friction bearings sharing F_D.")] = None,
     theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
@@ -91,7 +103,7 @@ def verify_command(
     slope_step: Annotated[Optional[float], typer.Option("--slope-step", help="Sizing first: slope rounding step [deg].")] = None,
     beta_max: Annotated[Optional[float], typer.Option("--beta-max", help="Sizing first: largest beta scanned.")] = None,
     records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up (else $SRBDESIGN_RECORDS, else ./records).")] = None,
-    scale_pga: Annotated[Optional[float], typer.Option("--scale-pga", help="Scale every record to this PGA [g].")] = None,
+    scale_pga: option("scale_pga") = None,
     tolerance: Annotated[float, typer.Option("--tolerance", help="Pass when peak <= target x (1 + tolerance).")] = 0.2,
     criterion: Annotated[str, typer.Option("--criterion", help="Suite rule: max, mean, or auto (mean from 7 records, else max).")] = "auto",
     adjust: Annotated[bool, typer.Option("--adjust", help="If the design fails, lower beta (bisection on the suite rule) until it passes.")] = False,
@@ -115,6 +127,10 @@ def verify_command(
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
     bidirectional: BidirectionalOpt = False,
     angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
+    platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
+    t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
+    required_spectrum: RequiredSpectrumOpt = None, ac156: Ac156Opt = None,
+    spectrum_csv: SpectrumCsvOpt = None, subdivide: SubdivideOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
@@ -122,7 +138,9 @@ def verify_command(
     specs = list(records or []) + list(more_records or [])
     if not specs:
         raise InputError("--records: no record given (e.g. --records FF-7 NF-34, or far-field)")
-    for path, kind in ((out, "design"), (csv_path, None)):
+    spectra, required = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods,
+                                         required_spectrum, ac156, spectrum_csv, subdivide)
+    for path, kind in ((out, "design"), (csv_path, None), (spectrum_csv, None)):
         if path is not None:
             guard_output(path, force=force, kind=kind)
     options = dict(mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l, friction=friction,
@@ -148,11 +166,12 @@ def verify_command(
             scale_pga=scale_pga, tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
             **motions, text_options=texts, text_flags=text_given, residual_limit=residual_limit,
             gear_radii=parse_option("gear_radii", gear_radii), keep_histories=plot is not None,
-            progress=bar, warnings=notes, design_source=source, overridden=tuple(overridden))
+            progress=bar, warnings=notes, design_source=source, overridden=tuple(overridden),
+            platform_spectrum=spectra or False, required_spectrum=required)
     finally:
         bar.stop()
     doc = result.to_dict()
-    _write_outputs(result, doc, out=out, csv_path=csv_path, plot=plot, force=force)
+    _write_outputs(result, doc, out=out, csv_path=csv_path, plot=plot, force=force, spectrum_csv=spectrum_csv)
     finish_verify(doc, as_json, _show_pairs if result.bidirectional else _show, result.final_passed)
 
 
@@ -178,7 +197,7 @@ def _motion_options(scale_pga, target_spectrum, design_spectrum, scale_band, sca
                    for k, v in scaling_options(target_sa, scaling, max_scale, max_scale_error).items()})
 
 
-def _write_outputs(result, doc: dict, *, out, csv_path, plot, force) -> None:
+def _write_outputs(result, doc: dict, *, out, csv_path, plot, force, spectrum_csv=None) -> None:
     """``--out`` (the adjusted design, atomically), ``--csv`` and ``--plot``; their paths and any
     note go into ``doc``."""
     if out is not None:
@@ -195,8 +214,13 @@ def _write_outputs(result, doc: dict, *, out, csv_path, plot, force) -> None:
         write_csv(csv_path, doc["records"], csv_columns(result.bidirectional),
                   "record pair" if result.bidirectional else "record")
         doc["csv"] = str(csv_path)
+    if spectrum_csv is not None:
+        write_spectrum_csv(spectrum_csv, doc)
+        doc["spectrum_csv"] = str(spectrum_csv)
     if plot is not None:
-        doc["figures"] = scaling_figure(result.scaling, plot, force) + _motion_figures(result, plot, force)
+        doc["figures"] = (scaling_figure(result.scaling, plot, force) + platform_figures(doc, plot, force)
+                          + _motion_figures(result, plot, force))
+
 
 
 def _motion_figures(result, plot: Path, force: bool) -> list[str]:
@@ -214,6 +238,24 @@ def _motion_figures(result, plot: Path, force: bool) -> list[str]:
     by_name = {r.name: r for r in result.motions}
     return [str(p) for rid, (ari, irm) in result.responses.items()
             for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta, force=force)]
+
+
+def write_spectrum_csv(path: Path, doc: dict) -> None:
+    """The platform-spectrum table of a verification document (one row per period)."""
+    from srbdesign.design.platform import csv_rows
+    from srbdesign.io.csvio import write_table
+
+    columns, rows = csv_rows(doc)
+    write_table(path, "srbdesign verify, platform spectra [g], one row per period", columns, rows)
+
+
+def platform_figures(doc: dict, plot: Path, force: bool) -> list[str]:
+    """The suite's platform-spectrum figure and one per record (none without the spectra)."""
+    if "platform_spectrum" not in doc:
+        return []
+    from srbdesign.report.platform_figures import platform_spectrum_figures
+
+    return [str(p) for p in platform_spectrum_figures(doc, plot, force=force)]
 
 
 def scaling_figure(scaling, plot: Path, force: bool) -> list[str]:
@@ -387,11 +429,45 @@ def _show_checks(res: dict) -> None:
                 f"  --adjust: beta {res['beta']:.4g} -> [bold]{adj['beta']:.4g}[/bold], suite "
                 f"{adj['suite_value_g']:.4f} g; costs {fmt(adj['mean_displacement_increase_pct'], '.1f')} % mean "
                 f"/ {fmt(adj['max_displacement_increase_pct'], '.1f')} % max peak displacement", highlight=False)
-    for key in ("design_file", "csv"):
+    show_platform_spectrum(res)
+    for key in ("design_file", "csv", "spectrum_csv"):
         if key in res:
             console.print(f"  wrote {res[key]}", highlight=False)
     if "figures" in res:
         console.print(f"  wrote {len(res['figures'])} figures", highlight=False)
+
+
+#: frequencies [Hz] of the platform-spectrum summary table (the equipment's 1-33 Hz)
+_SPECTRUM_HZ = (1.0, 2.0, 5.0, 10.0, 20.0, 33.0)
+
+
+def show_platform_spectrum(res: dict) -> None:
+    """The suite's platform SA at a few frequencies, the required spectrum and the ratio."""
+    ps = res.get("platform_spectrum")
+    if ps is None:
+        return
+    import numpy as np
+
+    f = 1.0 / np.asarray(ps["periods_s"])
+    t = Table(title=f"platform spectrum SA \\[g], damping {ps['damping']:g}")
+    for col in ("f \\[Hz]", "ARI mean", "ARI max", "IRM mean", "IRM max",
+                *(["required", "ratio"] if "required_spectrum" in ps else [])):
+        t.add_column(col, justify="right")
+    for hz in _SPECTRUM_HZ:
+        if not f.min() <= hz <= f.max():
+            continue
+        k = int(np.argmin(np.abs(np.log(f / hz))))
+        cells = [f"{f[k]:.3g}", *(f"{ps[key][k]:.3f}" for key in ("mean_ari_sa_g", "max_ari_sa_g",
+                                                                  "mean_irm_sa_g", "max_irm_sa_g"))]
+        if "required_spectrum" in ps:
+            cells += [fmt(ps["required_spectrum"]["sa_g"][k], ".3f"), fmt(ps["spectrum_ratio"][k], ".3f")]
+        t.add_row(*cells)
+    console.print(t)
+    if "required_spectrum" in ps:
+        where = ("" if ps["spectrum_ratio_max"] is None
+                 else f" at {ps['frequency_of_ratio_max_hz']:.3g} Hz")
+        console.print(f"  platform spectrum: {ps['demand']} / {ps['required_spectrum']['description']}: "
+                      f"max {fmt(ps['spectrum_ratio_max'], '.3f')}{where}", highlight=False)
 
 
 def show_scaling(res: dict) -> None:
@@ -414,4 +490,3 @@ def show_scaling(res: dict) -> None:
 def register(app: typer.Typer) -> None:
     """Add ``verify`` to the main app."""
     app.command("verify")(command_boundary(verify_command))
-

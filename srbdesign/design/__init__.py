@@ -16,6 +16,9 @@ if TYPE_CHECKING:
 # Public name -> the module that defines it, loaded on first use (PEP 562): ``srbdesign size``
 # loads the sizing steps without the verification, scaling and record readers.
 _EXPORTS = {
+    **{name: "srbdesign.design.platform" for name in (
+        "PlatformSpectrum", "RequiredSpectrum", "SpectrumOptions", "SuitePlatformSpectrum",
+        "ac156_required", "required_from_file")},
     "Adjustment": "srbdesign.design.adjust", "AdjustTrial": "srbdesign.design.adjust",
     "adjust_beta": "srbdesign.design.adjust",
     "analyze": "srbdesign.design.analysis", "bearing_from_options": "srbdesign.design.analysis",
@@ -60,7 +63,9 @@ def load_design(path: str | Path) -> Design:
 
 
 __all__ = [
-    "AdjustTrial", "Adjustment", "AngleResult", "PairResult", "BearingSpec", "BetaSearch", "BetaTrial", "Design", "Eq10Result",
+    "AdjustTrial", "Adjustment", "AngleResult", "PairResult", "PlatformSpectrum", "RequiredSpectrum",
+    "SpectrumOptions", "SuitePlatformSpectrum", "ac156_required", "required_from_file", "BearingSpec",
+    "BetaSearch", "BetaTrial", "Design", "Eq10Result",
     "Err_a", "Err_d", "HarmonicCheck", "Mode", "PreparedPairs", "PreparedRecords", "R_a", "R_d", "RecordResult",
     "SizeOptions", "SuiteScaling", "TargetSpectrum", "TextOptions", "Verification",
     "adjust_beta", "analyze", "apply_overrides", "as_given_design", "bearing_from_options",

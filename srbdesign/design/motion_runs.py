@@ -31,6 +31,9 @@ from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
 from srbdesign.core.resultant import ResultantPeaks, resultant_peaks
+from srbdesign.budgets import STEPS, check_samples
+from srbdesign.design.platform import PlatformSpectrum, SpectrumOptions, pair_platform_spectra
+from srbdesign.design.platform import platform_spectrum as record_platform_spectrum
 from srbdesign.design.results import Design
 from srbdesign.design.check_table import CaseResult, InerterForce, governing, worst_residual
 from srbdesign.design.indices import R_a, R_d
@@ -114,9 +117,15 @@ class RecordResult(_Checked):
     governing: Mapping = field(default_factory=dict)
     displacement_ratio: float | None = None
     inerter: InerterForce | None = None
+    #: the spectra of the transmitted acceleration (``platform_spectrum=True``), else None
+    platform_spectrum: PlatformSpectrum | None = None
 
     def to_dict(self) -> dict:
-        return self._check_keys({f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"})
+        doc = self._check_keys({f.name: getattr(self, f.name) for f in fields(self)
+                                if f.name not in ("inerter", "platform_spectrum")})
+        if self.platform_spectrum is not None:
+            doc["platform_spectrum"] = self.platform_spectrum.to_dict()
+        return doc
 
 
 @dataclass(frozen=True)
@@ -169,11 +178,18 @@ class PairResult(_Checked):
     governing: Mapping = field(default_factory=dict)
     residual_displacement_m: float | None = None
     inerter: InerterForce | None = None
+    #: RotD100 of the two layers' platform spectra (``platform_spectrum=True``; nominal case at the
+    #: governing orientation, each layer's in ``layers``), else None
+    platform_spectrum: PlatformSpectrum | None = None
 
     nominal_fields = ("peak_resultant_acceleration_g", "peak_resultant_displacement_m")
 
     def to_dict(self) -> dict:
-        doc: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
+        doc: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self)
+                               if f.name not in ("inerter", "platform_spectrum")}
+        if self.platform_spectrum is not None:
+            doc["platform_spectrum"] = {**self.platform_spectrum.to_dict(),
+                                        "combination": "RotD100 of the two layers"}
         doc["components"] = list(self.components)
         doc["layers"] = {k: v.to_dict() for k, v in self.layers.items()}
         doc["notes"] = list(self.notes)
@@ -301,24 +317,17 @@ def y_layer_design(design: Design, options: Mapping[str, Any] | None) -> tuple[D
 
 
 def orientations_deg(angle: float | None, angles) -> tuple[tuple[float, ...], bool]:
-    """(angles [deg], whether they are a sweep) from one angle [deg] or ``angles``: a sweep
-    ``"START:STOP:STEP"`` or ``{start, stop, step}`` [deg] (stop excluded), or the angles [deg]
-    themselves (not both; neither: 0 deg). Each value checked by its option."""
+    """(angles [deg], whether they are a sweep) from one angle [deg] or the sweep ``angles``:
+    ``"START:STOP:STEP"``, ``{start, stop, step}`` or ``(start, stop, step)`` [deg] (stop
+    excluded; not both; neither: 0 deg), each checked by its option. (:func:`verify_records`
+    takes the angles themselves, ``angles_deg``.)"""
     from srbdesign.core.bidirectional import angle_grid
 
     if angle is not None and angles is not None:
         raise InputError("--angle / --angles: give one orientation or a sweep, not both")
     angle = check_option("angle", angle)
     if angles is not None:
-        if isinstance(angles, (str, Mapping)):
-            return angle_grid(*check_option("angles", angles)), True
-        if isinstance(angles, bytes) or not hasattr(angles, "__iter__"):
-            raise ParameterError("angles", angles, "a sweep START:STOP:STEP [deg] or a list of angles [deg]",
-                                 option="angles")
-        out = tuple(float(check_option("angle", a, "angles")) for a in angles)
-        if not out:
-            raise ParameterError("angles", "[]", "at least one angle", option="angles")
-        return out, True
+        return angle_grid(*check_option("angles", angles)), True
     return (0.0 if angle is None else float(angle),), False
 
 
@@ -479,3 +488,63 @@ def suite_peaks(bearing: Bearing, motions: Sequence[Record | RecordPair],
             row.append((max(p.acceleration for p in peaks) / G, max(p.displacement for p in peaks)))
         out.append(row)
     return out
+
+
+# --- checks of a suite's motions and their platform spectra -------------------------------
+
+def check_one_kind(motions: Sequence) -> bool:
+    """True for a suite of record pairs, False for one of records; a suite of both is refused:
+    ASCE 7-22 17.3.2 applies every record of a suite as a pair (or none)."""
+    pairs = sum(isinstance(m, RecordPair) for m in motions)
+    if 0 < pairs < len(motions):
+        singles = [m.name for m in motions if not isinstance(m, RecordPair)]
+        raise InputError(
+            f"--records: {pairs} record pair(s) and {len(singles)} single record(s) "
+            f"({', '.join(singles[:3])}{', ...' if len(singles) > 3 else ''}): a suite is either "
+            "single records or horizontal pairs, not both; pair every record (A+B, or --bidirectional) "
+            "or verify the two suites apart")
+    return pairs > 0
+
+
+def motion_warnings(row, motion, pga_demand_g: float | None) -> list[str]:
+    name = row.id
+    pga = max(motion.first.pga_g, motion.second.pga_g) if isinstance(motion, RecordPair) else motion.pga_g
+    warnings = []
+    if pga_demand_g is not None and pga > pga_demand_g:
+        warnings.append(
+            f"{name}: PGA {pga:.3f} g exceeds the design PGA demand {pga_demand_g:g} g; "
+            "the procedure assumes records at or below it (Sections 3.3 and 4); "
+            "--scale-pga scales records to a PGA"
+        )
+    moved = (any(l.left_arc_range for l in row.layers.values()) if isinstance(row, PairResult)
+             else row.left_arc_range)
+    if not moved:
+        warnings.append(f"{name}: the roller stayed in the arc range (peak x_u <= d)")
+    return warnings + [f"{name}: {n}" for n in getattr(row, "notes", ())]
+
+
+def check_records_budget(records: Sequence, runs: int) -> None:
+    """Refuse motions above the budgets before running them: the largest one's history in
+    memory, and ``runs`` runs of every component's points as work (a pair: both components,
+    at every orientation)."""
+    comps = [r for m in records for r in ((m.first, m.second) if isinstance(m, RecordPair) else (m,))]
+    if comps:
+        big = max(comps, key=lambda r: r.npts)
+        check_samples(big.npts, f"record {big.name} ({big.npts} points)")
+        total = sum(r.npts for r in comps)
+        STEPS.check(total * runs, f"{len(records)} record(s) of {total} points in all, {runs} runs "
+                                  "each (the property cases, orientations and beta = 0)")
+
+
+def with_spectra(row, kept, motion, bearing: Bearing, checks: RecordChecks, spectra: SpectrumOptions):
+    """``row`` with its platform spectra: a record's from its nominal runs (``kept``), a pair's
+    per layer and their RotD100 from its nominal runs at its governing orientation."""
+    if isinstance(row, RecordResult):
+        return replace(row, platform_spectrum=record_platform_spectrum(*kept, spectra))
+    from srbdesign.core.bidirectional import check_pair
+
+    c = check_pair(bearing, pair_excitation(motion), math.radians(row.angle_deg), bearing_y=checks.bearing_y,
+                   keep_history=True)
+    x, y, rotd = pair_platform_spectra(c.ari.x, c.ari.y, c.irm.x, c.irm.y, spectra)
+    return replace(row, layers={"x": replace(row.layers["x"], platform_spectrum=x),
+                                "y": replace(row.layers["y"], platform_spectrum=y)}, platform_spectrum=rotd)

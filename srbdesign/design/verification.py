@@ -10,22 +10,25 @@ records or pairs, not both. Inputs and results in edge units; nothing here chang
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
-from srbdesign.budgets import STEPS, check_samples
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.models import NOMINAL, Bearing
 from srbdesign.design.adjust import DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases
 from srbdesign.design.check_table import cases_of, check_rows, restoring_force_doc
 from srbdesign.design.indices import mean_max
 from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_result, record_set re-exported)
-    RECORD_SETS, AngleResult, PairResult, RecordChecks, RecordResult, orientations_deg, record_result,
-    record_set, run_pair, run_record, y_layer_design, y_options_at,
+    RECORD_SETS, AngleResult, PairResult, RecordChecks, RecordResult, check_one_kind, check_records_budget,
+    motion_warnings, orientations_deg, record_result, record_set, run_pair, run_record, with_spectra,
+    y_layer_design, y_options_at,
 )
 from srbdesign.design.motions import records_given
+from srbdesign.design.platform import (
+    RequiredSpectrum, SpectrumOptions, SuitePlatformSpectrum, check_row, spectrum_options_of,
+    suite_platform_spectrum,
+)
 from srbdesign.design.results import Design
 from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
 from srbdesign.errors import InputError, ParameterError
@@ -141,6 +144,8 @@ class Verification:
     angles_deg: tuple[float, ...] | None = None
     bearing_y: Mapping | None = None
     bearing_y_options: Mapping | None = None
+    #: the suite's platform spectra and their comparison with a required spectrum (or None)
+    platform_spectrum: SuitePlatformSpectrum | None = None
     motions: tuple = field(default=(), compare=False, repr=False)
 
     @property
@@ -195,6 +200,10 @@ class Verification:
         })
         if self.scaling is not None:
             doc["scaling"] = self.scaling.to_dict()
+        if self.platform_spectrum is not None:
+            doc["platform_spectrum"] = self.platform_spectrum.to_dict()
+            if self.bidirectional:
+                doc["platform_spectrum"]["combination"] = "RotD100 of the two layers"
         if self.adjust is not None:
             doc["adjust"] = self.adjust.to_dict()
         doc.update({"final_passed": self.final_passed, "design_source": self.design_source,
@@ -233,50 +242,6 @@ def check_inputs(records: Sequence, target_g: float | None, tolerance: float, cr
         raise ParameterError("records", "[]", "at least one record")
 
 
-def check_one_kind(motions: Sequence) -> bool:
-    """True for a suite of record pairs, False for one of records; a suite of both is refused:
-    ASCE 7-22 17.3.2 applies every record of a suite as a pair (or none)."""
-    pairs = sum(isinstance(m, RecordPair) for m in motions)
-    if 0 < pairs < len(motions):
-        singles = [m.name for m in motions if not isinstance(m, RecordPair)]
-        raise InputError(
-            f"--records: {pairs} record pair(s) and {len(singles)} single record(s) "
-            f"({', '.join(singles[:3])}{', ...' if len(singles) > 3 else ''}): a suite is either "
-            "single records or horizontal pairs, not both; pair every record (A+B, or --bidirectional) "
-            "or verify the two suites apart")
-    return pairs > 0
-
-
-def _record_warnings(row, motion, pga_demand_g: float | None) -> list[str]:
-    name = row.id
-    pga = max(motion.first.pga_g, motion.second.pga_g) if isinstance(motion, RecordPair) else motion.pga_g
-    warnings = []
-    if pga_demand_g is not None and pga > pga_demand_g:
-        warnings.append(
-            f"{name}: PGA {pga:.3f} g exceeds the design PGA demand {pga_demand_g:g} g; "
-            "the procedure assumes records at or below it (Sections 3.3 and 4); "
-            "--scale-pga scales records to a PGA"
-        )
-    moved = (any(l.left_arc_range for l in row.layers.values()) if isinstance(row, PairResult)
-             else row.left_arc_range)
-    if not moved:
-        warnings.append(f"{name}: the roller stayed in the arc range (peak x_u <= d)")
-    return warnings + [f"{name}: {n}" for n in getattr(row, "notes", ())]
-
-
-def check_records_budget(records: Sequence, runs: int) -> None:
-    """Refuse motions above the budgets before running them: the largest one's history in
-    memory, and ``runs`` runs of every component's points as work (a pair: both components,
-    at every orientation)."""
-    comps = [r for m in records for r in ((m.first, m.second) if isinstance(m, RecordPair) else (m,))]
-    if comps:
-        big = max(comps, key=lambda r: r.npts)
-        check_samples(big.npts, f"record {big.name} ({big.npts} points)")
-        total = sum(r.npts for r in comps)
-        STEPS.check(total * runs, f"{len(records)} record(s) of {total} points in all, {runs} runs "
-                                  "each (the property cases, orientations and beta = 0)")
-
-
 def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
                    tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto", adjust: bool = False,
                    beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], keep_histories: bool = False,
@@ -285,6 +250,8 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
                    gear_radii: tuple[float, float, float, float] | None = None,
                    angles_deg: Sequence[float] = (0.0,), list_angles: bool = False,
                    bearing_y: Mapping[str, Any] | None = None,
+                   platform_spectrum: bool | SpectrumOptions = False,
+                   required_spectrum: RequiredSpectrum | None = None,
                    **context: Any) -> Verification:
     """Verify ``design`` on prepared ``records`` (one-component :class:`Record`\\ s, or
     :class:`RecordPair`\\ s at ``angles_deg`` [deg]) and, with ``adjust``, lower beta until it passes.
@@ -298,8 +265,15 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     first in the result's warnings (e.g. from sizing or reading the records); ``context`` sets
     ``design_source``, ``overridden``, ``missing`` and ``scaling``. ``keep_histories`` keeps the
     nominal responses in ``responses`` (for figures).
+
+    ``platform_spectrum`` (True, or the :class:`SpectrumOptions`) adds the response spectra of
+    the transmitted acceleration of the nominal ARI-SRB and the IRM-SRB per motion (a pair: per
+    layer and their RotD100, at its governing orientation) and per suite; ``required_spectrum``
+    (implies them) compares the suite's with it, a design check that must pass
+    (:mod:`srbdesign.design.platform`).
     """
     check_inputs(records, design.target_g, tolerance, criterion)
+    spectra = spectrum_options_of(platform_spectrum, required_spectrum)
     residual_limit = check_option("residual_limit", residual_limit)
     gear_radii = check_option("gear_radii", gear_radii)
     beta_tol = check_option("beta_tol", beta_tol)
@@ -320,11 +294,13 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     rows, responses, notes = [], {}, []
     for motion in records:
         run = run_pair if pairs else run_record
-        row, kept = run(bearing, motion, limit, keep_histories, checks)
+        row, kept = run(bearing, motion, limit, keep_histories or (spectra is not None and not pairs), checks)
+        if spectra is not None:
+            row = with_spectra(row, kept, motion, bearing, checks, spectra)
         rows.append(row)
         if keep_histories:
             responses[row.id] = kept
-        notes += _record_warnings(row, motion, design.pga_g)
+        notes += motion_warnings(row, motion, design.pga_g)
         if progress is not None:
             progress(row.id, len(rows), len(records))
     per_case = suite_cases(rows, cases, criterion, limit)
@@ -332,6 +308,13 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     passed = all(c["passed"] for c in per_case) and _records_pass(rows, residual_limit)
     layers = [bearing] + ([] if design_y is None else [checks.bearing_y])
     rf, table = _design_checks(layers, design, rows, per_case, limit, residual_limit)
+    suite_spectrum = None
+    if spectra is not None:
+        suite_spectrum = suite_platform_spectrum([r.platform_spectrum for r in rows], gov["criterion"],
+                                                 required_spectrum)
+        if required_spectrum is not None:
+            table.append(check_row(suite_spectrum))
+            passed = passed and suite_spectrum.passed
     y_doc = None
     if pairs:
         y_doc = (design_y or design).bearing.to_dict() | {"overridden": changed_y}
@@ -347,11 +330,12 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
         governing_case=gov["name"], restoring_force=rf, design_checks=tuple(table),
         angles_deg=angles if pairs else None, bearing_y=y_doc,
         bearing_y_options={k: v for k, v in (bearing_y or {}).items() if v is not None} if pairs else None,
-        motions=tuple(records), **context,
+        platform_spectrum=suite_spectrum, motions=tuple(records), **context,
     )
     if not adjust:
         return result
-    return _adjusted(result, bearing, records, beta_tol, checks, gear_radii, dict(bearing_y or {}))
+    return _adjusted(result, bearing, records, beta_tol, checks, gear_radii, dict(bearing_y or {}),
+                     dict(platform_spectrum=spectra or False, required_spectrum=required_spectrum))
 
 
 def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | None:
@@ -391,7 +375,7 @@ def _design_checks(layers: Sequence[Bearing], design: Design, rows: Sequence, pe
 
 
 def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_tol: float,
-              checks: RecordChecks, gear_radii, y_options: dict) -> Verification:
+              checks: RecordChecks, gear_radii, y_options: dict, spectra: Mapping | None = None) -> Verification:
     """``result`` with the adjust step: lower beta until the suite passes (the y layer's beta
     with it, :func:`y_options_at`), then verify the adjusted design once more for its other
     checks (capacity, residual)."""
@@ -417,10 +401,11 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_to
     final_y = y_options_at(y_options, adj.beta, bearing.beta) if pairs else None
     final = verify_records(final_design, records, tolerance=result.tolerance,
                            criterion=result.criterion_option, residual_limit=checks.residual_limit_m,
-                           gear_radii=gear_radii, angles_deg=checks.angles_deg, bearing_y=final_y)
+                           gear_radii=gear_radii, angles_deg=checks.angles_deg, bearing_y=final_y,
+                           **(spectra or {}))
     more = () if final.passed else (
         f"--adjust: beta {adj.beta:.4g} meets the acceleration limit in every case, but the adjusted "
-        "design fails another check (capacity or residual): see its design checks",)
+        "design fails another check (capacity, residual or platform spectrum): see its design checks",)
     return replace(result, adjust=adj, final_passed=final.passed, design=final_design,
                    warnings=result.warnings + more)
 
@@ -445,7 +430,9 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
            residual_limit: float | None = None, gear_radii: tuple[float, float, float, float] | None = None,
            keep_histories: bool = False, progress: Callable[[str, int, int], None] | None = None,
            warnings: Sequence[str] = (), design_source: str = "Design object",
-           overridden: Sequence[str] = (), missing: Sequence[str] = (), **options: Any) -> Verification:
+           overridden: Sequence[str] = (), missing: Sequence[str] = (),
+           platform_spectrum: bool | SpectrumOptions = False, required_spectrum: RequiredSpectrum | None = None,
+           **options: Any) -> Verification:
     """Verify a design on ground motions (Section 3.3): the ARI-SRB against the IRM-SRB (same
     bearing, beta = 0), R_a and R_d by eqs (23), (24), and every design check. The one road of
     the library, the CLI (``srbdesign verify``) and batch configs, for records and pairs.
@@ -458,8 +445,9 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         ``A+B`` (``FF-7+FF-7-pair``), Records, RecordPairs, or the result of
         :func:`prepare_records` / :func:`prepare_pairs` (verified as prepared); records or pairs, not both
     bidirectional : pair every plain spec with its ``X-pair`` file
-    angle, angles : pairs' orientation [deg], or a sweep: ``(start, stop, step)`` [deg] or a
-        sequence of angles [deg] (listed per pair in ``by_angle``); default 0
+    angle, angles : pairs' orientation [deg], or a sweep ``"START:STOP:STEP"``, ``{start, stop,
+        step}`` or ``(start, stop, step)`` [deg], stop excluded (listed per pair in ``by_angle``);
+        default 0 (:func:`verify_records` takes the angles themselves)
     bearing_y : the y layer's bearing options of pairs (``{"friction": 600}``; default: the x layer's)
     scale_pga : scale every record (a pair: its larger component) to this PGA [g];
         tolerance : pass when the suite value is at most target (1 + tolerance); criterion :
@@ -476,6 +464,10 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         names of the text options the caller gave (refused when no record is a text file)
     residual_limit : largest residual displacement [m] after a motion (a pass condition);
         gear_radii : r_gw, r_rp, r_fp, r_fw [m] (eq 19; default: the design's)
+    platform_spectrum : True (or :class:`SpectrumOptions`: damping, t_min, t_max, n_periods) for
+        the response spectra of the transmitted acceleration per motion and per suite (pairs: per
+        layer and RotD100); required_spectrum : compare the suite's with it
+        (:func:`ac156_required`, :func:`required_from_file`), a design check
     keep_histories : keep the nominal responses for figures (``responses``); progress :
         called ``(motion id, done, total)`` after each motion
     warnings, design_source, overridden, missing : go into the result as they are (first)
@@ -528,7 +520,8 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         checked, motions, tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
         keep_histories=keep_histories, progress=progress, warnings=notes,
         residual_limit=residual_limit, gear_radii=gear_radii, angles_deg=angles_deg, list_angles=sweep,
-        bearing_y=bearing_y, design_source=design_source,
+        bearing_y=bearing_y, design_source=design_source, platform_spectrum=platform_spectrum,
+        required_spectrum=required_spectrum,
         overridden=tuple(overridden) + tuple(changed), missing=tuple(missing), scaling=prepared.scaling)
 
 

@@ -20,7 +20,6 @@ from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import atomic_write
 from srbdesign.report.batch_figures import draw_figure, figure_specs
 from srbdesign.study import sweep as sw
-from srbdesign.study.budget_check import check_config_budgets
 from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dict re-exported)
     OUTPUT_MARKER_FILE,
     Config,
@@ -28,6 +27,7 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
     config_from_dict,
     load_config,
 )
+from srbdesign.study.job_budgets import check_config_budgets
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
 # --- tasks -------------------------------------------------------------------------------------
@@ -170,7 +170,6 @@ def _size_loops(design) -> dict:
 def _run_verify(payload: dict) -> dict:
     """A verify job: its design chosen (a size job, a design file, sized here or as given), then
     :func:`srbdesign.design.verification.verify` on the job's prepared motions; the result formatted."""
-    from srbdesign.core.bidirectional import angle_grid
     from srbdesign.design import Design, resolve_design, size_design
     from srbdesign.design.motions import PreparedPairs, PreparedRecords
     from srbdesign.design.overrides import SIZING_OPTIONS
@@ -193,13 +192,13 @@ def _run_verify(payload: dict) -> dict:
     pairs = is_pair_job(o)
     motions = (PreparedPairs if pairs else PreparedRecords)(tuple(payload["records"]), payload["scaling"], ())
     result = verify(
-        checked, motions, angle=o.get("angle"),
-        angles=None if o.get("angles") is None else angle_grid(*o["angles"]), bearing_y=o.get("y"),
+        checked, motions, angle=o.get("angle"), angles=o.get("angles"), bearing_y=o.get("y"),
         tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
         beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), residual_limit=o.get("residual_limit"),
         gear_radii=o.get("gear_radii"), keep_histories=payload["record_figures"], warnings=notes + more,
-        design_source=payload["design_source"], overridden=tuple(overridden), missing=payload["missing"])
+        design_source=payload["design_source"], overridden=tuple(overridden), missing=payload["missing"],
+        **_spectrum_arguments(payload.get("spectra")))
     doc = result.to_dict()
     for row in doc["records"]:
         for item in (row["layers"].values() if pairs else (row,)):
@@ -215,6 +214,14 @@ def _run_verify(payload: dict) -> dict:
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
                       "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
     return {"doc": doc, "plot": {"loops": loops}}
+
+
+def _spectrum_arguments(spectra) -> dict:
+    """The platform-spectrum keyword arguments of ``verify`` from a job's ``spectra``."""
+    if spectra is None:
+        return {}
+    options, required = spectra
+    return {"platform_spectrum": options or False, "required_spectrum": required}
 
 
 # --- running -----------------------------------------------------------------------------------
@@ -257,7 +264,7 @@ def _job_tasks(cfg: Config, job: Job) -> list:
                "index": job.index, "base": str(cfg.directory)}
     if job.kind == "verify":
         payload.update(design=job.design, design_source=job.design_source, records=job.records,
-                       missing=job.missing, scaling=job.scaling,
+                       missing=job.missing, scaling=job.scaling, spectra=job.spectra,
                        record_figures=job.options.get("record_figures", len(job.records) <= 8))
     if job.kind == "analyze":
         payload["record"] = job.records[0] if job.records else None
@@ -468,6 +475,12 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
             _csv(p, f"srbdesign run, job {jr.name}: pseudo-acceleration spectra [g], damping "
                  f"{jr.plot['spectra_damping']:g}", ["period_s"] + names, rows)
             files.append(f"tables/{p.name}")
+    if jr.kind == "verify" and "platform_spectrum" in d:
+        from srbdesign.design.platform import csv_rows
+
+        p = t / f"{jr.name}_platform_spectrum.csv"
+        _csv(p, f"srbdesign run, job {jr.name}: platform spectra [g], one row per period", *csv_rows(d))
+        files.append(f"tables/{p.name}")
     return files
 
 
