@@ -308,5 +308,5 @@ def test_pair_platform_spectrum_per_layer_and_rotd100(pairs_dir, tmp_path):
         assert all(a >= b * (1 - 1e-12) for a, b in zip(rotd["ari_psa_g"], own["ari_psa_g"]))
     block = doc["platform_spectrum"]
     assert block["max_ari_sa_g"] == rotd["ari_sa_g"] and "spectrum_ratio_max" in block
-    assert doc["design_checks"][0]["check"] == "platform spectrum"
+    assert doc["design_checks"][-1]["check"] == "platform spectrum"  # after the checks of every pair
     assert len(csv_path.read_text().splitlines()) == 9
