@@ -64,5 +64,5 @@ nav:
       - The model: model.md
       - Validation ledger: validation.md
       - The kernel: kernel.md
-      # the lead adds performance.md here at merge
+      - Performance: performance.md
       - Code layout: layout.md

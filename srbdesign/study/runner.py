@@ -29,6 +29,7 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
 )
 from srbdesign.study.job_budgets import check_config_budgets
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
+from srbdesign.study.pool import Executor
 
 # --- tasks -------------------------------------------------------------------------------------
 
@@ -271,33 +272,22 @@ def _job_tasks(cfg: Config, job: Job) -> list:
     return [JobTask(payload)]
 
 
-def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | None,
-             chunksize: int | None = None) -> list:
-    """Run tasks; results in the order of ``tasks``, whatever the number of workers."""
-    if n_workers <= 1 or len(tasks) <= 1:
-        _init_worker(registry)
-        out = []
-        for t in tasks:
-            out.append(_run(t))
-            if progress:
-                progress(1)
-        return out
-    from srbdesign.study.pool import execute
-
-    chunk = chunksize or max(1, min(16, len(tasks) // (4 * n_workers)))
-    return execute(_run, tasks, n_workers, initializer=_init_worker, initargs=(registry,),
-                   progress=progress, chunksize=chunk)
+def _Executor(n_workers: int, auto_pool: bool = False) -> Executor:
+    """The run's :class:`srbdesign.study.pool.Executor`, running this module's tasks."""
+    return Executor(n_workers, auto_pool, run=_run, init=_init_worker)
 
 
 def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
-                progress: Callable[[str, int, int], None] | None = None) -> list[list[JobResult]]:
+                progress: Callable[[str, int, int], None] | None = None, *,
+                auto_pool: bool = False) -> list[list[JobResult]]:
     """Run every job of every config; write the results into ``outs`` (one folder per config).
 
-    ``progress(stage, done_increment, total)`` is called as tasks finish.
+    ``progress(stage, done_increment, total)`` is called as tasks finish. Up to ``n_workers``
+    processes: one pool for the numerics and the figures; with ``auto_pool`` only when the work
+    is large enough to gain from it (:class:`srbdesign.study.pool.Executor`).
     Returns, per config, its job results (in config order).
     """
     from srbdesign.io.pairs import RecordPair
-    from srbdesign.report import document as report_mod
 
     registry: dict = {}
     plans: list[tuple[Config, Job, list]] = []
@@ -318,7 +308,17 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 unique.append(t)
     total = len(unique)
     tick = (lambda n: progress("running", n, total)) if progress else None
-    raw = _execute(unique, n_workers, registry, tick)
+    ex = _Executor(n_workers, auto_pool)
+    try:
+        return _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progress)
+    finally:
+        ex.close()
+
+
+def _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progress) -> list[list[JobResult]]:
+    from srbdesign.report import document as report_mod
+
+    raw = ex.run(unique, registry, tick)
     results_by_cfg: dict[str, list[JobResult]] = {c.name: [] for c in configs}
     fig_tasks, fig_owner = [], []
     for cfg, job, tasks in plans:
@@ -347,8 +347,8 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
     if progress:
         total = len(unique) + len(fig_tasks)
         progress("figures", 0, total)
-    fig_raw = _execute(fig_tasks, n_workers, {}, (lambda n: progress("figures", n, total)) if progress else None,
-                       chunksize=1)
+    fig_raw = ex.run(fig_tasks, {}, (lambda n: progress("figures", n, total)) if progress else None,
+                     chunksize=1)
     for jr, res in zip(fig_owner, fig_raw):
         if res[0] == "ok":
             jr.files.append(res[1])
