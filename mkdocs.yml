@@ -50,6 +50,7 @@ nav:
       - The design procedure: design.md
       - Design checks: checks.md
       - Two horizontal components: two-components.md
+      - Verification, records and pairs: verification.md
       # the lead adds end-stops.md here at merge
       - Ground-motion records: records.md
       - What the equipment feels (platform spectra): platform-spectrum.md

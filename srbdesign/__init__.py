@@ -66,8 +66,7 @@ _EXPORTS = {
     "PairExcitation": "srbdesign.core.bidirectional", "make_pair": "srbdesign.core.bidirectional",
     "simulate_pair": "srbdesign.core.bidirectional", "check_pair": "srbdesign.core.bidirectional",
     "sweep_angles": "srbdesign.core.bidirectional",
-    "PairResult": "srbdesign.design.pair_verification", "PairVerification": "srbdesign.design.pair_verification",
-    "verify_pairs": "srbdesign.design.pair_verification",
+    "PairResult": "srbdesign.design",
     "RecordPair": "srbdesign.io.pairs", "resolve_pairs": "srbdesign.io.pairs",
     "G": "srbdesign.units",
 }

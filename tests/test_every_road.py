@@ -194,7 +194,7 @@ def test_an_angle_step_whose_count_overflows_is_refused(site):
     assert "at most 3600 angles (this gives inf)" in refused(res, "Error: --angles = '0:180:1e-320'")
     res = check_config(root, "records: [FF-7+FF-7-pair]\nangles: '0:180:1e-320'\n")
     assert res.exit_code == 1 and "jobs[0].angles: got '0:180:1e-320'" in res.stderr
-    from srbdesign.design.pair_verification import orientations_deg
+    from srbdesign.design.motion_runs import orientations_deg
 
     with pytest.raises(ParameterError, match=r"^angles = "):
         orientations_deg(None, (0.0, 180.0, 1e-320))
@@ -273,7 +273,8 @@ def test_by_angle_keeps_the_degrees_given(site):
     assert doc["angles_deg"] == [0.0, 30.0, 60.0]
     assert [a["angle_deg"] for a in doc["records"][0]["by_angle"]] == [0.0, 30.0, 60.0]
     pairs = srbdesign.resolve_pairs(["FF-7+FF-7-pair"], recs).pairs
-    result, _ = srbdesign.verify_pairs(srbdesign.load_design(design), pairs, angles_deg=(30.0, 60.0), sweep=True)
+    result = srbdesign.design.verify_records(srbdesign.load_design(design), pairs, angles_deg=(30.0, 60.0),
+                                             list_angles=True)
     assert [a.angle_deg for a in result.records[0].by_angle] == [30.0, 60.0]
 
 
@@ -287,10 +288,10 @@ def test_by_angle_keeps_the_degrees_given(site):
      "modes (mode 1) damping = 2.0: expected a damping ratio in [0, 1)"),
     (lambda d, r: srbdesign.verify(d, ["FF-7"], records_dir=r, capcity=1), "capcity = 1: expected an option"),
     (lambda d, r: srbdesign.verify(d, 7, records_dir=r), "records = 7: expected a list of record IDs (FF-7)"),
-    (lambda d, r: srbdesign.verify_pairs(d, srbdesign.resolve_pairs(["FF-7+FF-7-pair"], r).pairs,
-                                         angles_deg=[math.nan]), "angles_deg = nan: expected a finite number"),
-    (lambda d, r: srbdesign.verify_pairs(d, srbdesign.resolve_pairs(["FF-7+FF-7-pair"], r).pairs,
-                                         angles_deg=[1e300]), "angles_deg = 1e+300: expected an angle in [-360, 360] deg"),
+    (lambda d, r: srbdesign.design.verify_records(d, srbdesign.resolve_pairs(["FF-7+FF-7-pair"], r).pairs,
+                                                  angles_deg=[math.nan]), "angles_deg = nan: expected a finite number"),
+    (lambda d, r: srbdesign.design.verify_records(d, srbdesign.resolve_pairs(["FF-7+FF-7-pair"], r).pairs,
+                                                  angles_deg=[1e300]), "angles_deg = 1e+300: expected an angle in [-360, 360] deg"),
     (lambda d, r: srbdesign.prepare_records("FF-7"), "records = 'FF-7': expected a list of Records"),
 ])
 def test_api_arguments_are_refused_with_the_keyword(site, call, start):

@@ -271,14 +271,14 @@ def _api_call(road: str, name: str, value, site):
               {"scaling": "scaling", "max_scale": "max_scale", "scale_band": "scale_band"}[name]: value}
         return (lambda: srbdesign.verify(d, ["FF-7"], records_dir=recs, **kw)), name
     if road == "pairs":
-        from srbdesign.design.pair_verification import orientations_deg
+        from srbdesign.design.motion_runs import orientations_deg
 
         pairs = LOADED["pairs"]
         if name == "angle":
-            return (lambda: srbdesign.verify_pairs(d, pairs, angles_deg=[value])), "angles_deg"
+            return (lambda: srbdesign.design.verify_records(d, pairs, angles_deg=[value])), "angles_deg"
         if name == "angles":
             return (lambda: orientations_deg(None, value)), name
-        return (lambda: srbdesign.verify_pairs(d, pairs, bearing_y=value)), name
+        return (lambda: srbdesign.design.verify_records(d, pairs, bearing_y=value)), name
     if road == "floor":
         if name == "modes":
             return (lambda: srbdesign.verify(d, ["FF-7"], records_dir=recs, modes=value)), name

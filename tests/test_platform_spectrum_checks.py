@@ -216,8 +216,9 @@ def test_pairs_per_layer_and_rotd100(design, pulse):
 
     pair = RecordPair(pulse, replace(pulse.scaled_to_pga(pulse.pga_g / 2), name="pulse-half"))
     options = pf.SpectrumOptions(n_periods=8)
-    v, worst = srbdesign.verify_pairs(design, [pair], platform_spectrum=options, keep_histories=True,
-                                      required_spectrum=pf.ac156_required(1.0, 0.5))
+    v = srbdesign.design.verify_records(design, [pair], platform_spectrum=options, keep_histories=True,
+                                        required_spectrum=pf.ac156_required(1.0, 0.5))
+    worst = v.responses
     row = v.records[0]
     ari = simulate(design.model(), SampledExcitation(pulse.dt_s, pulse.acceleration_mps2, "x"))
     s = history_spectrum(ari.t, ari.a_abs, options.periods)
@@ -228,7 +229,7 @@ def test_pairs_per_layer_and_rotd100(design, pulse):
     doc = v.to_dict()
     assert doc["platform_spectrum"]["combination"] == "RotD100 of the two layers"
     assert doc["platform_spectrum"]["max_ari_sa_g"] == pytest.approx((sa / G).tolist(), rel=0)
-    assert doc["design_checks"][0]["check"] == "platform spectrum"
+    assert doc["design_checks"][-1]["check"] == "platform spectrum"  # after the checks of every pair
     assert "platform_spectrum" in doc["records"][0]["layers"]["y"]
 
 

@@ -8,19 +8,10 @@ names with underscores; results are frozen dataclasses (``to_dict()`` at the edg
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Sequence
-
-from srbdesign.errors import InputError, ParameterError
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_keywords, check_option
+from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from srbdesign.core.floor import Mode
-    from srbdesign.design.platform import RequiredSpectrum, SpectrumOptions
     from srbdesign.design.results import Design
-    from srbdesign.design.spectrum_scaling import TargetSpectrum
-    from srbdesign.design.verification import Verification
-    from srbdesign.io.record import Record
-    from srbdesign.io.text_record import TextOptions
 
 # Public name -> the module that defines it, loaded on first use (PEP 562): ``srbdesign size``
 # loads the sizing steps without the verification, scaling and record readers.
@@ -43,10 +34,11 @@ _EXPORTS = {
     "Eq10Result": "srbdesign.design.results", "HarmonicCheck": "srbdesign.design.results",
     "SizeOptions": "srbdesign.design.sizing", "size": "srbdesign.design.sizing",
     "size_design": "srbdesign.design.sizing",
-    "RecordResult": "srbdesign.design.results",
-    "Verification": "srbdesign.design.verification", "record_set": "srbdesign.design.verification",
-    "suite_summary": "srbdesign.design.verification",
-    "verify_records": "srbdesign.design.verification",
+    "AngleResult": "srbdesign.design.motion_runs", "PairResult": "srbdesign.design.motion_runs",
+    "RecordResult": "srbdesign.design.motion_runs", "record_set": "srbdesign.design.motion_runs",
+    "Verification": "srbdesign.design.verification", "suite_summary": "srbdesign.design.verification",
+    "verify": "srbdesign.design.verification", "verify_records": "srbdesign.design.verification",
+    "check_scaling_choice": "srbdesign.design.verification",
     "Mode": "srbdesign.core.floor",
     "floor_record": "srbdesign.design.floor_records", "floor_records": "srbdesign.design.floor_records",
     "modes_from": "srbdesign.design.floor_records", "parse_modes": "srbdesign.design.floor_records",
@@ -70,91 +62,10 @@ def load_design(path: str | Path) -> Design:
     return Design.from_dict(read_design(path))
 
 
-def verify(design: Design, records: Sequence[str | Record], *, records_dir: str | Path | None = None,
-           scale_pga: float | None = None, tolerance: float = OPTIONS["tolerance"].default,
-           criterion: str = OPTIONS["criterion"].default, adjust: bool = False,
-           beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], target_spectrum: TargetSpectrum | None = None,
-           scale_band: tuple[float, float] | None = None, scaling: str = OPTIONS["scaling"].default,
-           max_scale: float = OPTIONS["max_scale"].default, max_scale_error: bool = False,
-           modes: Sequence[Mode] | None = None, text_options: TextOptions | None = None,
-           residual_limit: float | None = None,
-           gear_radii: tuple[float, float, float, float] | None = None,
-           platform_spectrum: bool | SpectrumOptions = False,
-           required_spectrum: RequiredSpectrum | None = None,
-           **options: Any) -> Verification:
-    """Verify a design on ground-motion records (Section 3.3): the ARI-SRB against the IRM-SRB
-    (same bearing, beta = 0), R_a and R_d by eqs (23), (24).
-
-    Parameters (the ``srbdesign verify`` options with underscores)
-    ----------
-    design : a :class:`Design` (from :func:`size` or :func:`load_design`)
-    records : record IDs (``FF-7``), sets (``far-field``, ``near-fault``, ``all``), paths, globs
-        (looked up in ``records_dir``, else ``$SRBDESIGN_RECORDS``, else ``./records``), or Records
-    scale_pga : scale every record to this PGA [g]; tolerance : pass when the suite value is at
-        most target (1 + tolerance); criterion : ``max``, ``mean`` or ``auto``
-    adjust : lower beta (bisection to ``beta_tol``) until the suite passes in every property case
-    target_spectrum, scale_band : scale the records to this target (:func:`design_target`,
-        :func:`points_target`) over (T1, T2) [s], by ``scaling`` (individual or suite), warning
-        about factors above ``max_scale`` (refusing them with ``max_scale_error``)
-    modes : building modes: verify on the floor motions of the (scaled) records
-    text_options : how column text records (.csv, .tsv, .txt, .dat) are read
-    residual_limit : largest residual displacement [m] after a record (a pass condition);
-        gear_radii : r_gw, r_rp, r_fp, r_fw [m] (eq 19; default: the design's)
-    platform_spectrum : True (or :class:`SpectrumOptions`: damping, t_min, t_max, n_periods) for
-        the response spectra of the transmitted acceleration per record and per suite;
-        required_spectrum : compare the suite's with it (:func:`ac156_required`,
-        :func:`required_from_file`), a design check
-    options : bearing options, ``target`` [g], ``pga`` [g], ``friction_bounds``,
-        ``inertance_bounds`` (factors LO, HI [-]) or ``capacity`` [m] overriding the design's values
-
-    Returns a frozen :class:`Verification`; the design given is not changed.
-    """
-    from srbdesign.design.motions import prepare_records, records_given
-    from srbdesign.design.overrides import OVERRIDE_OPTIONS, resolve_design
-    from srbdesign.design.verification import verify_records
-    from srbdesign.io.lookup import resolve_records
-    from srbdesign.io.record import Record
-    from srbdesign.io.text_record import TextOptions
-
-    records = records_given(records, (str, Path, Record), "records",
-                            "record IDs (FF-7), sets, paths, globs or Records")
-    if not records:
-        raise ParameterError("records", records, "at least one record")
-    check_keywords(options, OVERRIDE_OPTIONS, "an option of the design to override")
-    scale_pga = check_option("scale_pga", scale_pga)
-    if text_options is not None and not isinstance(text_options, TextOptions):
-        raise ParameterError("text_options", text_options, "a TextOptions (srbdesign.design.TextOptions) or None")
-    specs = [r for r in records if not isinstance(r, Record)]
-    given = [r for r in records if isinstance(r, Record)]
-    check_scaling_choice(scale_pga, target_spectrum)
-    found = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=text_options) if specs else None
-    if scale_pga is not None:
-        given = [r.scaled_to_pga(scale_pga) for r in given]
-    prepared = prepare_records(given + (found.records if found else []), target=target_spectrum,
-                               band=scale_band, method=scaling, max_scale=max_scale,
-                               max_scale_error=max_scale_error, modes=modes)
-    checked, overridden, _ = resolve_design(design, options)
-    return verify_records(
-        checked, prepared.records, tolerance=tolerance, criterion=criterion,
-        adjust=adjust, beta_tol=beta_tol,
-        warnings=tuple(found.warnings if found else ()) + prepared.warnings,
-        residual_limit=residual_limit, gear_radii=gear_radii,
-        platform_spectrum=platform_spectrum, required_spectrum=required_spectrum,
-        design_source="Design object", overridden=tuple(overridden),
-        missing=tuple(found.missing) if found else (), scaling=prepared.scaling)
-
-
-def check_scaling_choice(scale_pga: float | None, target: TargetSpectrum | None) -> None:
-    """``--scale-pga`` and target-spectrum scaling exclude each other (the second would undo
-    the first)."""
-    if scale_pga is not None and target is not None:
-        raise InputError("--scale-pga and target-spectrum scaling (--target-spectrum, "
-                         "--design-spectrum) exclude each other: choose one")
-
-
 __all__ = [
-    "AdjustTrial", "Adjustment", "PlatformSpectrum", "RequiredSpectrum", "SpectrumOptions",
-    "SuitePlatformSpectrum", "ac156_required", "required_from_file", "BearingSpec", "BetaSearch", "BetaTrial", "Design", "Eq10Result",
+    "AdjustTrial", "Adjustment", "AngleResult", "PairResult", "PlatformSpectrum", "RequiredSpectrum",
+    "SpectrumOptions", "SuitePlatformSpectrum", "ac156_required", "required_from_file", "BearingSpec",
+    "BetaSearch", "BetaTrial", "Design", "Eq10Result",
     "Err_a", "Err_d", "HarmonicCheck", "Mode", "PreparedPairs", "PreparedRecords", "R_a", "R_d", "RecordResult",
     "SizeOptions", "SuiteScaling", "TargetSpectrum", "TextOptions", "Verification",
     "adjust_beta", "analyze", "apply_overrides", "as_given_design", "bearing_from_options",

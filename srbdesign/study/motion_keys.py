@@ -70,12 +70,14 @@ def prepare_job_records(col, job, where: dict, base: Path, check_value: Callable
     scale_job(col, job, where, base)
     if "floor" in job.options:
         modes = floor_modes(col, where["floor"], job.options["floor"], check_value)
-        if modes is not None and job.records and not isinstance(job.records[0], RecordPair):
+        if modes is not None and job.records:
             from srbdesign.design.floor_records import floor_records
+            from srbdesign.design.motions import floor_pairs
             from srbdesign.errors import InputError
 
+            pairs = isinstance(job.records[0], RecordPair)
             try:
-                job.records = floor_records(job.records, modes)
+                job.records = (floor_pairs if pairs else floor_records)(job.records, modes)
             except InputError as err:  # a floor motion beyond 20 g: this job's problem, listed
                 col.add(where["floor"], str(err))
 

@@ -15,7 +15,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from srbdesign.design.verification import RECORD_CSV_COLUMNS
 from srbdesign.errors import ConfigError, ParameterError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import atomic_write
@@ -170,8 +169,12 @@ def _size_loops(design) -> dict:
 
 
 def _run_verify(payload: dict) -> dict:
-    from srbdesign.design import Design, resolve_design, size_design, verify_records
+    """A verify job: its design chosen (a size job, a design file, sized here or as given), then
+    :func:`srbdesign.design.verification.verify` on the job's prepared motions; the result formatted."""
+    from srbdesign.design import Design, resolve_design, size_design
+    from srbdesign.design.motions import PreparedPairs, PreparedRecords
     from srbdesign.design.overrides import SIZING_OPTIONS
+    from srbdesign.design.verification import verify
     from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_OPTIONS, OPTIONS
     from srbdesign.study.record_resolver import is_pair_job
 
@@ -187,60 +190,39 @@ def _run_verify(payload: dict) -> dict:
         given = Design.from_dict(source["design_file"])
     sizing = {k: o.get(k) for k in SIZING_OPTIONS}
     checked, overridden, more = resolve_design(given, options, sizing)
-    if is_pair_job(o):
-        return _run_verify_pairs(payload, checked, overridden, notes + more)
-    result = verify_records(
-        checked, payload["records"], tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
+    pairs = is_pair_job(o)
+    motions = (PreparedPairs if pairs else PreparedRecords)(tuple(payload["records"]), payload["scaling"], ())
+    result = verify(
+        checked, motions, angle=o.get("angle"), angles=o.get("angles"), bearing_y=o.get("y"),
+        tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
-        beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
-        warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
-        missing=tuple(payload["missing"]), residual_limit=o.get("residual_limit"),
-        gear_radii=o.get("gear_radii"), scaling=payload["scaling"],
+        beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), residual_limit=o.get("residual_limit"),
+        gear_radii=o.get("gear_radii"), keep_histories=payload["record_figures"], warnings=notes + more,
+        design_source=payload["design_source"], overridden=tuple(overridden), missing=payload["missing"],
         **_spectrum_arguments(payload.get("spectra")))
-    verify_doc = result.to_dict()
-    for row in verify_doc["records"]:
-        if row.get("path"):
-            row["path"] = os.path.relpath(row["path"], payload["base"])
-    verify_doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
-                            "beta": result.design.beta}
+    doc = result.to_dict()
+    for row in doc["records"]:
+        for item in (row["layers"].values() if pairs else (row,)):
+            if item.get("path"):
+                item["path"] = os.path.relpath(item["path"], payload["base"])
+    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
+                     "beta": result.design.beta}
     responses = result.responses or {}
+    if pairs:
+        return {"doc": doc, "plot": {"loops": {}, "pairs": responses}}
     loops = {}
     for rid, (ari, irm) in responses.items():
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
                       "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
-    return {"doc": verify_doc, "plot": {"loops": loops}}
+    return {"doc": doc, "plot": {"loops": loops}}
 
 
 def _spectrum_arguments(spectra) -> dict:
-    """The platform-spectrum keyword arguments of ``verify_records`` from a job's ``spectra``."""
+    """The platform-spectrum keyword arguments of ``verify`` from a job's ``spectra``."""
     if spectra is None:
         return {}
     options, required = spectra
     return {"platform_spectrum": options or False, "required_spectrum": required}
-
-
-def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
-    """A verify job on record pairs: the pass rule on the resultant."""
-    from srbdesign.design.pair_verification import orientations_deg, verify_pairs
-    from srbdesign.options import OPTIONS
-
-    o = payload["options"]
-    angles_deg, sweep = orientations_deg(o.get("angle"), o.get("angles"))
-    result, worst = verify_pairs(
-        checked, payload["records"], angles_deg=angles_deg, sweep=sweep, bearing_y=o.get("y"),
-        tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
-        criterion=o.get("criterion", OPTIONS["criterion"].default),
-        keep_histories=payload["record_figures"], warnings=notes,
-        design_source=payload["design_source"], overridden=tuple(overridden), scaling=payload["scaling"],
-        missing=tuple(payload["missing"]), **_spectrum_arguments(payload.get("spectra")))
-    doc = result.to_dict()
-    for row in doc["records"]:
-        for layer in row["layers"].values():
-            if layer.get("path"):
-                layer["path"] = os.path.relpath(layer["path"], payload["base"])
-    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
-                     "beta": result.design.beta}
-    return {"doc": doc, "plot": {"loops": {}, "pairs": worst if payload["record_figures"] else {}}}
 
 
 # --- running -----------------------------------------------------------------------------------
@@ -434,15 +416,13 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
         _csv(p, f"srbdesign run, job {jr.name}: beta search (harmonic runs in order)",
              ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"], d["beta_search"]["trace"])
         files.append(f"tables/{p.name}")
-    elif jr.kind == "verify" and d.get("bidirectional"):
-        from srbdesign.design.pair_verification import PAIR_CSV_COLUMNS
-
-        p = t / f"{jr.name}_records.csv"
-        _csv(p, f"srbdesign run, job {jr.name}: one row per record pair", PAIR_CSV_COLUMNS, d["records"])
-        files.append(f"tables/{p.name}")
     elif jr.kind == "verify":
+        from srbdesign.design.verification import csv_columns
+
+        what = "record pair" if d.get("bidirectional") else "record"
         p = t / f"{jr.name}_records.csv"
-        _csv(p, f"srbdesign run, job {jr.name}: one row per record", RECORD_CSV_COLUMNS, d["records"])
+        _csv(p, f"srbdesign run, job {jr.name}: one row per {what}", csv_columns(bool(d.get("bidirectional"))),
+             d["records"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "analyze":
         p = t / f"{jr.name}.csv"
