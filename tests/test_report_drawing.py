@@ -127,7 +127,7 @@ def test_one_pass_crop_is_matplotlibs_tight_crop(tmp_path):
 def test_pool_pays_only_above_its_start_up():
     """t seconds of serial work take about POOL_START_S + t/n in a pool of n: a pool is started
     only when that is less than t."""
-    from srbdesign.study.runner import POOL_START_S, pool_pays
+    from srbdesign.study.executor import POOL_START_S, pool_pays
 
     even = POOL_START_S * 2 / (2 - 1)   # 2 workers: break-even at 2 x the start-up
     assert not pool_pays(0.3, 3, int(0.9 * even / 0.1), 2)
@@ -164,13 +164,13 @@ def test_auto_pool_starts_a_pool_only_for_large_work(monkeypatch, seconds_each, 
     import time
 
     from srbdesign.study import pool as pool_mod
-    from srbdesign.study import runner
+    from srbdesign.study.executor import Executor
 
     monkeypatch.setattr(pool_mod, "Pool", _FakePool)
     monkeypatch.setattr(_FakePool, "started", 0)
-    monkeypatch.setattr(runner, "_run", lambda t: (time.sleep(seconds_each), ("ok", t))[1])
     ticks = []
-    ex = runner._Executor(2, auto_pool=True)
+    ex = Executor(2, lambda t: (time.sleep(seconds_each), ("ok", t))[1], lambda registry: None,
+                  auto_pool=True)
     out = ex.run(list(range(n_tasks)), {}, ticks.append)
     assert out == [("ok", t) for t in range(n_tasks)] and len(ticks) == n_tasks
     assert (_FakePool.started == 1) is pooled

@@ -25,6 +25,7 @@ from srbdesign.errors import ConfigError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import atomic_write
 from srbdesign.study.budget_check import check_config_budgets
+from srbdesign.study.executor import Executor
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
 # --- tasks -------------------------------------------------------------------------------------
@@ -265,75 +266,10 @@ def _job_tasks(cfg: Config, job: Job) -> list:
     return [JobTask(payload)]
 
 
-#: Seconds of work run in this process before deciding whether a pool pays (``auto_pool``).
-PILOT_S = 0.3
-#: Seconds a pool of spawned workers takes before its first result (start-up, imports), on the
-#: 2-core reference machine of docs/performance.md.
-POOL_START_S = 1.0
-
-
-def pool_pays(elapsed_s: float, done: int, left: int, n_workers: int) -> bool:
-    """Whether ``left`` more tasks, at the rate of the ``done`` ones (``elapsed_s`` seconds in
-    this process), finish sooner in a pool of ``n_workers``: ``t`` seconds of serial work take
-    about ``POOL_START_S + t / n`` in a pool, which is less than ``t`` when
-    ``t > POOL_START_S * n / (n - 1)`` (2 s of work for 2 workers)."""
-    if n_workers <= 1 or left <= 0 or done <= 0:
-        return False
-    return elapsed_s / done * left > POOL_START_S * n_workers / (n_workers - 1)
-
-
-class _Executor:
-    """Runs the task lists of a run (its numerics, then its figures) in this process or in one
-    pool of ``n_workers`` kept for the whole run. With ``auto_pool`` (no ``--jobs`` given) the
-    pool is started only when the work is large enough to gain from it: tasks run here for
-    :data:`PILOT_S` seconds first (after a first task, which pays the imports and is not
-    timed), and the rest goes to a pool when :func:`pool_pays` at their rate."""
-
-    def __init__(self, n_workers: int, auto_pool: bool = False):
-        self.n_workers = n_workers
-        self.auto_pool = auto_pool
-        self.pool = None
-
-    def run(self, tasks: list, registry: dict, progress: Callable | None, chunksize: int | None = None) -> list:
-        """Results in the order of ``tasks``, whatever the number of workers."""
-        import time
-
-        out: list = [None] * len(tasks)
-        done = 0
-        if self.pool is None and (self.n_workers <= 1 or len(tasks) <= 1 or self.auto_pool):
-            _init_worker(registry)
-            t0 = 0.0
-            for t in tasks:
-                out[done] = _run(t)
-                done += 1
-                if progress:
-                    progress(1)
-                if done == 1:  # the first task pays the imports (numerics, matplotlib): not timed
-                    t0 = time.perf_counter()
-                elif self.auto_pool and done < len(tasks) and (elapsed := time.perf_counter() - t0) >= PILOT_S \
-                        and pool_pays(elapsed, done - 1, len(tasks) - done, self.n_workers):
-                    break
-            if done == len(tasks):
-                return out
-        if self.pool is None:
-            from srbdesign.study.pool import Pool
-
-            self.pool = Pool(self.n_workers, initializer=_init_worker, initargs=(registry,))
-        rest = tasks[done:]
-        chunk = chunksize or max(1, min(16, len(rest) // (4 * self.n_workers)))
-        out[done:] = self.pool.map(_run, rest, progress=progress, chunksize=chunk)
-        return out
-
-    def close(self) -> None:
-        if self.pool is not None:
-            self.pool.close()
-            self.pool = None
-
-
 def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | None,
              chunksize: int | None = None) -> list:
     """Run tasks; results in the order of ``tasks``, whatever the number of workers."""
-    ex = _Executor(n_workers)
+    ex = Executor(n_workers, _run, _init_worker)
     try:
         return ex.run(tasks, registry, progress, chunksize)
     finally:
@@ -347,7 +283,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
 
     ``progress(stage, done_increment, total)`` is called as tasks finish. Up to ``n_workers``
     processes: one pool for the numerics and the figures; with ``auto_pool`` only when the work
-    is large enough to gain from it (:class:`_Executor`).
+    is large enough to gain from it (:class:`~srbdesign.study.executor.Executor`).
     Returns, per config, its job results (in config order).
     """
     from srbdesign.io.pairs import RecordPair
@@ -371,7 +307,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 unique.append(t)
     total = len(unique)
     tick = (lambda n: progress("running", n, total)) if progress else None
-    ex = _Executor(n_workers, auto_pool)
+    ex = Executor(n_workers, _run, _init_worker, auto_pool=auto_pool)
     try:
         return _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progress)
     finally:
