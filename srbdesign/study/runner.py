@@ -266,16 +266,6 @@ def _job_tasks(cfg: Config, job: Job) -> list:
     return [JobTask(payload)]
 
 
-def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | None,
-             chunksize: int | None = None) -> list:
-    """Run tasks; results in the order of ``tasks``, whatever the number of workers."""
-    ex = Executor(n_workers, _run, _init_worker)
-    try:
-        return ex.run(tasks, registry, progress, chunksize)
-    finally:
-        ex.close()
-
-
 def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 progress: Callable[[str, int, int], None] | None = None, *,
                 auto_pool: bool = False) -> list[list[JobResult]]:
