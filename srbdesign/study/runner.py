@@ -27,9 +27,9 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
     config_from_dict,
     load_config,
 )
+from srbdesign.study.executor import Executor
 from srbdesign.study.job_budgets import check_config_budgets
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
-from srbdesign.study.pool import Executor
 
 # --- tasks -------------------------------------------------------------------------------------
 
@@ -272,11 +272,6 @@ def _job_tasks(cfg: Config, job: Job) -> list:
     return [JobTask(payload)]
 
 
-def _Executor(n_workers: int, auto_pool: bool = False) -> Executor:
-    """The run's :class:`srbdesign.study.pool.Executor`, running this module's tasks."""
-    return Executor(n_workers, auto_pool, run=_run, init=_init_worker)
-
-
 def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 progress: Callable[[str, int, int], None] | None = None, *,
                 auto_pool: bool = False) -> list[list[JobResult]]:
@@ -284,7 +279,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
 
     ``progress(stage, done_increment, total)`` is called as tasks finish. Up to ``n_workers``
     processes: one pool for the numerics and the figures; with ``auto_pool`` only when the work
-    is large enough to gain from it (:class:`srbdesign.study.pool.Executor`).
+    is large enough to gain from it (:class:`~srbdesign.study.executor.Executor`).
     Returns, per config, its job results (in config order).
     """
     from srbdesign.io.pairs import RecordPair
@@ -308,7 +303,7 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 unique.append(t)
     total = len(unique)
     tick = (lambda n: progress("running", n, total)) if progress else None
-    ex = _Executor(n_workers, auto_pool)
+    ex = Executor(n_workers, _run, _init_worker, auto_pool=auto_pool)
     try:
         return _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progress)
     finally:
