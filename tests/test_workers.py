@@ -142,3 +142,14 @@ def test_workers_die_with_a_killed_parent(tmp_path):
     while any(_alive(k) for k in kids) and time.monotonic() < deadline:
         time.sleep(0.05)
     assert not [k for k in kids if _alive(k)]
+
+
+def test_the_worker_initializer_travels_by_name():
+    """Unpickling a function imports its module; the worker arms its death signal first, so a
+    module-level initializer is sent as (module, name) and resolved after (a closure or lambda
+    as itself)."""
+    from srbdesign.study import pool, runner
+
+    assert pool._by_name(runner._init_worker) == ("srbdesign.study.runner", "_init_worker")
+    f = lambda registry: None  # noqa: E731
+    assert pool._by_name(f) is f and pool._by_name(None) is None

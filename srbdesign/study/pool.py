@@ -62,13 +62,27 @@ def _die_with_parent(parent: int) -> None:
     threading.Thread(target=watch, name="srbdesign-orphan-watch", daemon=True).start()
 
 
-def _init(parent: int, slots, counter, initializer: Callable | None, initargs: tuple) -> None:
+def _by_name(fn: Callable | None) -> Callable | tuple[str, str] | None:
+    """A module-level function as its ``(module, name)``: unpickling a function imports its
+    module, and the worker must arm its death signal before paying that import (``srbdesign.study.
+    runner`` takes most of a second), so the initializer travels by name."""
+    if fn is None or "." in getattr(fn, "__qualname__", ".") or not getattr(fn, "__module__", None):
+        return fn
+    return (fn.__module__, fn.__qualname__)
+
+
+def _init(parent: int, slots, counter, initializer: Callable | tuple[str, str] | None,
+          initargs: tuple) -> None:
     global _SLOTS, _SLOT
     _die_with_parent(parent)
     with counter.get_lock():
         _SLOT = counter.value
         counter.value += 1
     _SLOTS = slots
+    if isinstance(initializer, tuple):
+        import importlib
+
+        initializer = getattr(importlib.import_module(initializer[0]), initializer[1])
     if initializer is not None:
         initializer(*initargs)
 
@@ -92,7 +106,7 @@ class Pool:
 
         self.n_workers = n_workers
         self._ctx = multiprocessing.get_context("spawn")
-        self._init = (initializer, initargs)
+        self._init = (_by_name(initializer), initargs)
         self._executor: ProcessPoolExecutor | None = None
         self._slots: Any = None
         self._next_id = 0
