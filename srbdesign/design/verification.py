@@ -34,7 +34,7 @@ from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_option
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_keywords, check_option
 
 #: The per-record values summarised per set (mean and max).
 SUMMARY_VALUES = ("peak_acceleration_g", "peak_displacement_m", "governing_peak_acceleration_g",
@@ -482,8 +482,12 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
     from srbdesign.io.text_record import TextOptions
 
     if not isinstance(records, (PreparedRecords, PreparedPairs)):
-        records = record_specs(records)
-    known_options(options, OVERRIDE_OPTIONS, "an option of the design to override")
+        records = records_given(records, (str, Path, Record, RecordPair), "records",
+                                "record IDs (FF-7), pairs (FF-7+FF-7-pair), sets, paths, globs, Records "
+                                "or RecordPairs")
+        if not records:
+            raise ParameterError("records", records, "at least one record")
+    check_keywords(options, OVERRIDE_OPTIONS, "an option of the design to override")
     scale_pga = check_option("scale_pga", scale_pga)
     if text_options is not None and not isinstance(text_options, TextOptions):
         raise ParameterError("text_options", text_options, "a TextOptions (srbdesign.design.TextOptions) or None")
@@ -523,36 +527,6 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         bearing_y=bearing_y, design_source=design_source, platform_spectrum=platform_spectrum,
         required_spectrum=required_spectrum,
         overridden=tuple(overridden) + tuple(changed), missing=tuple(missing), scaling=prepared.scaling)
-
-
-def record_specs(records: Any) -> list:
-    """The ``records`` of :func:`verify` as a list: one ID, path, Record or RecordPair alone is a
-    list of one (a text is never taken letter by letter); each item an ID, a path, ``A+B``, a
-    Record or a RecordPair."""
-    kinds = (str, Path, Record, RecordPair)
-    expected = "record IDs (FF-7), pairs (FF-7+FF-7-pair), sets, paths, globs, Records or RecordPairs"
-    if isinstance(records, kinds):
-        return [records]
-    if isinstance(records, (bytes, dict)) or not hasattr(records, "__iter__"):
-        raise ParameterError("records", records, expected + ": one, or a list")
-    out = list(records)
-    for r in out:
-        if not isinstance(r, kinds):
-            raise ParameterError("records", r, expected)
-    if not out:
-        raise ParameterError("records", out, "at least one record")
-    return out
-
-
-def known_options(options: dict, known: Sequence[str], what: str) -> None:
-    """Refuse a keyword that is none of ``known`` (a typo would be silently ignored)."""
-    from srbdesign.errors import closest_key
-
-    for key in options:
-        if key not in known:
-            close = closest_key(key, known)
-            raise ParameterError(str(key), options[key], what + (f" (did you mean {close}?)" if close else
-                                                               ": " + ", ".join(known)))
 
 
 def resolve_motions(records, records_dir: str | Path | None = None, *, bidirectional: bool = False,
