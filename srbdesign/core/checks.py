@@ -114,7 +114,7 @@ class Residual:
 HOLD_MARGIN = 1e-9
 
 
-def _held_after(bearing: Bearing, record: SampledExcitation, response) -> bool:
+def _held_after(bearing: Bearing, record: SampledExcitation, response: Response) -> bool:
     """Whether ``response`` (``simulate(bearing, record)`` from rest) ends stuck such that the
     zero tail cannot move it: stuck at the end (the last event a stick, or never moved, at zero
     velocity) and the holding force ``|c x_g'' + F_r(x)|`` within ``F_D (1 - HOLD_MARGIN)`` over
@@ -134,7 +134,7 @@ def _held_after(bearing: Bearing, record: SampledExcitation, response) -> bool:
 
 def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
                           time_limit: float = RESIDUAL_TIME_LIMIT,
-                          chunk: float = RESIDUAL_CHUNK, response=None) -> Residual:
+                          chunk: float = RESIDUAL_CHUNK, response: Response | None = None) -> Residual:
     """Continue ``record`` with zero ground acceleration until the bearing sticks for good.
 
     The record is extended by ``chunk`` [s] of zeros at its own time step and analysed from

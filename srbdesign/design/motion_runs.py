@@ -25,20 +25,20 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
+from srbdesign.budgets import STEPS, check_samples
 from srbdesign.core.bidirectional import PairCheck, PairExcitation, PairResponse, make_pair, rotate
 from srbdesign.core.checks import Residual, residual_displacement
 from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
 from srbdesign.core.resultant import ResultantPeaks, resultant_peaks
-from srbdesign.budgets import STEPS, check_samples
+from srbdesign.design.check_table import CaseResult, InerterForce, governing, worst_residual
+from srbdesign.design.indices import R_a, R_d
 from srbdesign.design.platform import PlatformSpectrum, SpectrumOptions, pair_platform_spectra
 from srbdesign.design.platform import platform_spectrum as record_platform_spectrum
 from srbdesign.design.results import Design
-from srbdesign.design.check_table import CaseResult, InerterForce, governing, worst_residual
-from srbdesign.design.indices import R_a, R_d
-from srbdesign.io.pairs import RecordPair
 from srbdesign.errors import InputError, ParameterError
+from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
 from srbdesign.options import check_option
 from srbdesign.units import G
@@ -516,7 +516,7 @@ def motion_warnings(row, motion, pga_demand_g: float | None) -> list[str]:
             "the procedure assumes records at or below it (Sections 3.3 and 4); "
             "--scale-pga scales records to a PGA"
         )
-    moved = (any(l.left_arc_range for l in row.layers.values()) if isinstance(row, PairResult)
+    moved = (any(layer.left_arc_range for layer in row.layers.values()) if isinstance(row, PairResult)
              else row.left_arc_range)
     if not moved:
         warnings.append(f"{name}: the roller stayed in the arc range (peak x_u <= d)")

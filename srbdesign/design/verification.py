@@ -20,13 +20,30 @@ from srbdesign.design.adjust import DEFAULT_TOLERANCE, Adjustment, adjust_beta, 
 from srbdesign.design.check_table import cases_of, check_rows, restoring_force_doc
 from srbdesign.design.indices import mean_max
 from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_result, record_set re-exported)
-    RECORD_SETS, AngleResult, PairResult, RecordChecks, RecordResult, check_one_kind, check_records_budget,
-    motion_warnings, orientations_deg, record_result, record_set, run_pair, run_record, with_spectra,
-    y_layer_design, y_options_at,
+    RECORD_SETS,
+    AngleResult,
+    PairResult,
+    RecordChecks,
+    RecordResult,
+    check_one_kind,
+    check_records_budget,
+    motion_warnings,
+    orientations_deg,
+    record_result,
+    record_set,
+    run_pair,
+    run_record,
+    with_spectra,
+    y_layer_design,
+    y_options_at,
 )
 from srbdesign.design.motions import records_given
 from srbdesign.design.platform import (
-    RequiredSpectrum, SpectrumOptions, SuitePlatformSpectrum, check_row, spectrum_options_of,
+    RequiredSpectrum,
+    SpectrumOptions,
+    SuitePlatformSpectrum,
+    check_row,
+    spectrum_options_of,
     suite_platform_spectrum,
 )
 from srbdesign.design.results import Design
@@ -482,11 +499,7 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
     from srbdesign.io.text_record import TextOptions
 
     if not isinstance(records, (PreparedRecords, PreparedPairs)):
-        records = records_given(records, (str, Path, Record, RecordPair), "records",
-                                "record IDs (FF-7), pairs (FF-7+FF-7-pair), sets, paths, globs, Records "
-                                "or RecordPairs")
-        if not records:
-            raise ParameterError("records", records, "at least one record")
+        records = record_specs(records)
     check_keywords(options, OVERRIDE_OPTIONS, "an option of the design to override")
     scale_pga = check_option("scale_pga", scale_pga)
     if text_options is not None and not isinstance(text_options, TextOptions):
@@ -527,6 +540,20 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         bearing_y=bearing_y, design_source=design_source, platform_spectrum=platform_spectrum,
         required_spectrum=required_spectrum,
         overridden=tuple(overridden) + tuple(changed), missing=tuple(missing), scaling=prepared.scaling)
+
+
+def record_specs(records: Any) -> list:
+    """The ``records`` of :func:`verify` as a list (:func:`srbdesign.design.motions.records_given`):
+    one ID, path, Record or RecordPair alone is a list of one (a text is never taken letter by
+    letter); each item an ID, a path, ``A+B``, a Record or a RecordPair."""
+    from srbdesign.design.motions import records_given
+
+    out = records_given(records, (str, Path, Record, RecordPair), "records",
+                        "record IDs (FF-7), pairs (FF-7+FF-7-pair), sets, paths, globs, Records or "
+                        "RecordPairs")
+    if not out:
+        raise ParameterError("records", out, "at least one record")
+    return out
 
 
 def resolve_motions(records, records_dir: str | Path | None = None, *, bidirectional: bool = False,

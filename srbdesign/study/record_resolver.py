@@ -8,7 +8,6 @@ from pathlib import Path
 from srbdesign.io.catalog import normalise_id
 from srbdesign.study.motion_keys import text_options_of
 
-
 #: Keys of verify jobs that need record pairs.
 PAIR_ONLY_KEYS = ("angle", "angles", "y")
 
