@@ -528,6 +528,13 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         notes += prepared.warnings
         motions = list(prepared.pairs if pairs else prepared.records)
     pairs = check_one_kind(motions)
+    kept_y = (design.verification or {}).get("bearing_y")
+    if pairs and bearing_y is None and kept_y:
+        # a design written by verify --out on pairs keeps its y layer (its beta adjusted with x's)
+        bearing_y = dict(kept_y)
+        notes.append("the y layer of the design file's verification block: "
+                     + ", ".join(f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}"
+                                 for k, v in bearing_y.items()) + " (--bearing-y to change it)")
     if not pairs:
         for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
             if given is not None:

@@ -310,3 +310,26 @@ def test_pair_platform_spectrum_per_layer_and_rotd100(pairs_dir, tmp_path):
     assert block["max_ari_sa_g"] == rotd["ari_sa_g"] and "spectrum_ratio_max" in block
     assert doc["design_checks"][-1]["check"] == "platform spectrum"  # after the checks of every pair
     assert len(csv_path.read_text().splitlines()) == 9
+
+
+def test_out_keeps_the_y_layer_for_design(pairs_dir, tmp_path):
+    """--out on pairs writes the y layer (--bearing-y, its beta scaled with the x layer's by
+    --adjust) into the verification block, and --design applies it again without --bearing-y:
+    the same suite value as the adjusted trial, the same y layer, and a note saying where it came
+    from; an explicit --bearing-y still wins."""
+    out = tmp_path / "adjusted.yaml"
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--tolerance", 0.5, "--bearing-y", "beta=0.25", "--adjust", "--out", out, "--json")
+    doc = json.loads(r.stdout)
+    assert doc["adjust"]["needed"] and doc["final_passed"], doc["suite_value_g"]
+    beta_y = 0.25 * doc["adjust"]["beta"] / doc["beta"]   # the y layer's beta scales with x's
+    r2 = invoke("verify", "--design", out, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+                "--tolerance", 0.5, "--json")
+    back = json.loads(r2.stdout)
+    assert back["beta"] == doc["adjust"]["beta"] and back["passed"]
+    assert back["suite_value_g"] == doc["adjust"]["suite_value_g"]
+    assert f"y layer of the design file's verification block: beta={beta_y:g}" in " ".join(r2.stderr.split())
+    explicit = json.loads(invoke("verify", "--design", out, "--records", "FF-7+FF-7-pair", "--records-dir",
+                                 pairs_dir, "--tolerance", 0.5, "--bearing-y", "beta=0.05",
+                                 "--json").stdout)
+    assert explicit["suite_value_g"] != back["suite_value_g"]
