@@ -55,7 +55,7 @@ def test_size_json_loads_no_tables_yaml_or_plotting(tmp_path):
     code, mods = _loaded(["size", "--pga", "0.4", "--target", "0.1", "--no-out", "--json"], tmp_path)
     assert code == 0
     assert "numpy" in mods and "srbdesign.design.sizing" in mods  # it did run the sizing
-    assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL"} == set()
+    assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic"} == set()
     assert "rich.table" not in mods
     for unused in ("srbdesign.design.verification", "srbdesign.design.spectrum_scaling", "srbdesign.io.catalog",
                    "srbdesign.io.design", "srbdesign.report", "srbdesign.study"):
