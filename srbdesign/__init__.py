@@ -40,7 +40,7 @@ SI) < ``io`` (files) < ``design`` (size, verify, adjust) < ``report`` (figures, 
 < ``study`` (sweeps, batch runner) < ``cli`` (typer).
 """
 
-from typing import Any
+from srbdesign.exports import lazy_exports
 
 __version__ = "0.1.0"
 
@@ -73,15 +73,4 @@ _EXPORTS = {
 __all__ = ["__version__", *sorted(_EXPORTS)]
 
 
-def __getattr__(name: str) -> Any:
-    if name in _EXPORTS:
-        import importlib
-
-        value = getattr(importlib.import_module(_EXPORTS[name]), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module 'srbdesign' has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_EXPORTS))
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())

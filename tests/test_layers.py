@@ -1,7 +1,7 @@
 """The layer boundaries of STYLE.md, checked statically over every module.
 
 Order (a module may import only its own layer and those below it):
-units, errors, options, budgets < core < io < design < report < study < cli
+units, errors, options, budgets, exports < core < io < design < report < study < cli
 (report sits below study because the batch runner writes the report and its figures).
 typer/rich only in cli/, YAML only in io/, matplotlib only in report/; no module
 imports another module's private ``_names``.
@@ -48,7 +48,7 @@ def test_core_loads_no_cli_yaml_plotting_or_numba_at_run_time():
 
 PKG = CORE.parent
 #: layer of each top-level name under srbdesign; a module outside these is an error
-LAYERS = {"units": 0, "errors": 0, "options": 0, "budgets": 0, "core": 1, "io": 2, "design": 3, "report": 4,
+LAYERS = {"units": 0, "errors": 0, "options": 0, "budgets": 0, "exports": 0, "core": 1, "io": 2, "design": 3, "report": 4,
           "study": 5, "cli": 6}
 ONLY_IN = {"typer": ("cli",), "rich": ("cli",), "click": ("cli",), "yaml": ("io",),
            "matplotlib": ("report",)}

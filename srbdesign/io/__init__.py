@@ -8,6 +8,8 @@
 - :mod:`~srbdesign.io.files`: output files (marker, no silent overwrite)
 """
 
+from srbdesign.exports import lazy_exports
+
 # Public name -> the module that defines it, loaded on first use (PEP 562): importing one
 # reader (``srbdesign.io.jsonio``, ``srbdesign.io.files``) loads neither numpy nor YAML.
 _EXPORTS = {
@@ -37,15 +39,4 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str):
-    if name in _EXPORTS:
-        import importlib
-
-        value = getattr(importlib.import_module(_EXPORTS[name]), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module 'srbdesign.io' has no attribute {name!r}")
-
-
-def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(_EXPORTS))
+__getattr__, __dir__ = lazy_exports(__name__, _EXPORTS, globals())
