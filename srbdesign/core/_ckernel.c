@@ -69,6 +69,9 @@
 #define EV_REVERSAL 3
 #define EV_ENTER_SLOPE 4
 #define EV_ENTER_ARC 5
+#define EV_STOP_IMPACT 6    /* end stop: arrival at |x| = D_s (contact begins) */
+#define EV_STOP_RELEASE 7   /* end stop: contact ends (|x| = D_s or F_s = 0) */
+#define EV_STOP_RECONTACT 8 /* end stop: contact resumes beyond D_s after a release at F_s = 0 */
 
 #define STATUS_OK 0
 #define STATUS_STOPPED 1
@@ -80,6 +83,8 @@
 #define END_VELOCITY_ZERO 1
 #define END_BOUNDARY 2
 #define END_BREAKAWAY 3
+#define END_STOP_EDGE 4  /* end stop: |x| = D_s */
+#define END_STOP_FORCE 5 /* end stop: the contact force k_s delta + c_s delta' crosses zero */
 
 static const double HALF_PI = 0.5 * 3.14159265358979323846;
 
@@ -100,6 +105,9 @@ typedef struct {
     int64_t n_points;
     int64_t store;     /* nonzero: keep the histories */
     double stop_above; /* > 0: stop once max |x'' + f| exceeds it [m/s^2] (0 or inf: never) */
+    double stop_D;     /* end stop at |x| = stop_D [m] (0: none; see _ckernel_stop.h) */
+    double stop_k;     /* its contact stiffness k_s [N/m] */
+    double stop_c;     /* its contact damping c_s [N s/m] */
 } srb_problem;
 
 /* Output buffers, preallocated by the caller (capacities hcap, ecap), and the results. */
@@ -117,13 +125,18 @@ typedef struct {
     double x_end, v_end;           /* state at the end [m], [m/s] */
     double W_in, E_f;              /* work of the ground, friction dissipation [J] */
     int64_t n_steps;               /* sub-steps taken */
+    int64_t n_impacts;             /* end stop: arrivals at |x| = D_s */
+    double peak_v_impact;          /* max |x'| at an arrival [m/s] */
+    double peak_F_stop;            /* max |F_s| [N] */
+    double W_stop;                 /* work done on the stop, \int F_s x' dt [J] */
+    int64_t stop_end;              /* in contact at the end: the side (+1/-1), else 0 */
 } srb_result;
 
 /* The interface version: raise it with every change to a struct above or in
  * _ckernel_harmonic.h, or to an exported signature. _kernel.py refuses a library whose version
  * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
  * build/ folder -- rather than pass it structs of another layout. */
-#define SRB_ABI_VERSION 5
+#define SRB_ABI_VERSION 6
 
 SRB_EXPORT int64_t srb_abi_version(void) { return SRB_ABI_VERSION; }
 
@@ -139,6 +152,8 @@ typedef struct {
     int64_t mode;      /* 0 stick, +1/-1 slip direction */
     int64_t zone;      /* 0 arc range, +1/-1 sloped range on that side */
     double tc;         /* current time [s] */
+    int64_t stop;      /* end stop: the side (+1/-1) while |x| >= D_s there, else 0 */
+    int64_t stop_on;   /* 1 while in contact with it (F_s > 0) */
 } state;
 
 /* The forcing over the current sub-step: f(tc + tau) = f0 + f1 tau for 0 <= tau <= hr. */
@@ -162,9 +177,10 @@ typedef struct {
 /* eqs (20)-(22): restoring force in the current range */
 static inline double restoring(const srb_problem *p, const state *s)
 {
-    if (s->zone == 0)
-        return p->k * s->x;
-    return p->F_slope * (double)s->zone;
+    double F = (s->zone == 0) ? p->k * s->x : p->F_slope * (double)s->zone;
+    if (s->stop_on) /* end stop in contact: F_s = k_s (x - s D_s) + c_s x' */
+        F += p->stop_k * (s->x - (double)s->stop * p->stop_D) + p->stop_c * s->v;
+    return F;
 }
 
 static inline void note_peak_a(srb_result *r, double a, double t)
@@ -289,8 +305,7 @@ static int slip_restart(const srb_problem *p, const substep *q, state *s, srb_re
     /* From rest the bearing moves in direction s only if x''(0) pushes that way, or is zero and
      * about to: where |H| only touches F_D and turns back (a breakaway or reversal found at a
      * sample where the forcing kinks) it stays. */
-    double a_start = (s->zone == 0) ? -(sd * p->F_D + p->c * q->f0 + p->k * s->x) / p->M
-                                    : -(sd * p->F_D + p->c * q->f0 + p->F_slope * (double)s->zone) / p->M;
+    double a_start = -(sd * p->F_D + p->c * q->f0 + q->Fr) / p->M; /* q->Fr = restoring() */
     double jerk = -p->c * q->f1 / p->M;
     double tol_a = 1e-12 * (p->F_D + fabs(p->c * q->f0) + fabs(q->Fr)) / p->M;
     if (sd * a_start > tol_a || (sd * a_start >= -tol_a && sd * jerk > 0.0))
@@ -332,9 +347,15 @@ static void arc_step(const srb_problem *p, const arc_consts *ac, const substep *
     double tau = (tau_v >= 0.0) ? tau_v : he;
     double xe = x_arc(tau, x, v, a0, j0, w);
     e->kind = END_NONE;
-    if (sd * xe > p->d) {
-        tau = solve_crossing(1, sd * p->d, 0.0, tau, x, v, a0, j0, w);
-        e->kind = END_BOUNDARY;
+    double xb = p->d;
+    int kb = END_BOUNDARY;
+    if (p->stop_D > 0.0 && p->stop_D <= xb) { /* an end stop inside the arc range */
+        xb = p->stop_D;
+        kb = END_STOP_EDGE;
+    }
+    if (sd * xe > xb) {
+        tau = solve_crossing(1, sd * xb, 0.0, tau, x, v, a0, j0, w);
+        e->kind = kb;
     } else if (tau_v >= 0.0) {
         e->kind = END_VELOCITY_ZERO;
     }
@@ -402,6 +423,10 @@ static void slope_step(const srb_problem *p, const substep *q, const state *s, s
         } else if (tau_v >= 0.0) {
             e->kind = END_VELOCITY_ZERO;
         }
+    } else if (p->stop_D > 0.0 && sgd * x_slope(tau, x, v, a0, a1) > p->stop_D) {
+        /* moving out onto the end stop */
+        tau = solve_crossing(0, sgd * p->stop_D, 0.0, tau, x, v, a0, a1, 0.0);
+        e->kind = END_STOP_EDGE;
     } else if (tau_v >= 0.0) {
         e->kind = END_VELOCITY_ZERO;
     }
@@ -444,6 +469,8 @@ static int advance(const srb_problem *p, state *s, srb_result *r, step_end *e, d
         e->xn = (s->zone == 0) ? (double)s->mode * p->d : (double)s->zone * p->d;
     if (e->kind == END_VELOCITY_ZERO)
         e->vn = 0.0;
+    if (e->kind == END_STOP_EDGE)
+        e->xn = (double)(s->stop != 0 ? s->stop : s->mode) * p->stop_D;
     if (e->tn > te)
         e->tn = te;
     s->x = e->xn;
@@ -458,6 +485,11 @@ static int advance(const srb_problem *p, state *s, srb_result *r, step_end *e, d
     note_max(&r->peak_rel_a, e->r_left);
     return !push || push_row(r, s->tc, s->x, s->v, e->a_left);
 }
+
+/* ---- end stops (_ckernel_stop.h, included at the end) ---- */
+static int64_t stop_event(const srb_problem *p, state *s, srb_result *r, const step_end *e);
+static void stop_slip(const srb_problem *p, const substep *q, const state *s, srb_result *r,
+                      step_end *e);
 
 /* The new regime after an event at s->tc, and its right-limit acceleration (fe = f there);
  * 0 when an output array is full. */
@@ -487,6 +519,9 @@ static int apply_event(const srb_problem *p, state *s, srb_result *r, const step
             s->zone = 0;
             kind = EV_ENTER_ARC;
         }
+        Fr = restoring(p, s);
+    } else if (e->kind >= END_STOP_EDGE) {
+        kind = stop_event(p, s, r, e);
         Fr = restoring(p, s);
     } else { /* breakaway */
         int64_t ne = r->n_events;
@@ -541,6 +576,11 @@ static void start_result(const srb_problem *p, srb_result *r)
     r->peak_v = 0.0;
     r->peak_rel_a = 0.0;
     r->n_steps = 0;
+    r->n_impacts = 0;
+    r->peak_v_impact = 0.0;
+    r->peak_F_stop = 0.0;
+    r->W_stop = 0.0;
+    r->stop_end = 0;
     if (p->store)
         push_row(r, p->t[0], 0.0, 0.0, p->ag[0]);
 }
@@ -560,7 +600,7 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     ac.w2 = ac.w * ac.w;
     ac.h_arc_max = HALF_PI / ac.w;
 
-    state s = {0.0, 0.0, 0, 0, t[0]};
+    state s = {0.0, 0.0, 0, 0, t[0], 0, 0};
     start_result(p, r);
     int status = STATUS_OK;
 
@@ -595,6 +635,8 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
                     continue;
                 if ((double)s.mode * s.v < 0.0)
                     overshoot_step(p, &q, &s, &e);
+                else if (s.stop != 0)
+                    stop_slip(p, &q, &s, r, &e);
                 else if (s.zone == 0)
                     arc_step(p, &ac, &q, &s, r, &e);
                 else
@@ -608,7 +650,9 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     }
     r->x_end = s.x;
     r->v_end = s.v;
+    r->stop_end = s.stop_on ? s.stop : 0;
     return status;
 }
 
 #include "_ckernel_harmonic.h"
+#include "_ckernel_stop.h"

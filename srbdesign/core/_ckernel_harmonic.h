@@ -548,7 +548,7 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
     double W = 2.0 * 3.14159265358979323846 / hm->T_g;
     double h_cap = 1.0 / py_max(w, W);
     double h_max = (hm->h_max > 0.0 && hm->h_max < h_cap) ? hm->h_max : h_cap;
-    state s = {0.0, 0.0, 0, 0, t[0]};
+    state s = {0.0, 0.0, 0, 0, t[0], 0, 0};
     start_result(p, r);
     int status = STATUS_OK;
     double F[HN_MAX + 2];

@@ -34,6 +34,9 @@ EV_BREAKAWAY = 2
 EV_REVERSAL = 3
 EV_ENTER_SLOPE = 4
 EV_ENTER_ARC = 5
+EV_STOP_IMPACT = 6  #: end stop: arrival at |x| = D_s, contact begins
+EV_STOP_RELEASE = 7  #: end stop: contact ends (|x| = D_s or F_s = 0)
+EV_STOP_RECONTACT = 8  #: end stop: contact resumes beyond D_s after a release at F_s = 0
 
 EVENT_NAMES = {
     EV_STICK: "stick",
@@ -41,6 +44,9 @@ EVENT_NAMES = {
     EV_REVERSAL: "reversal",
     EV_ENTER_SLOPE: "enter_slope",
     EV_ENTER_ARC: "enter_arc",
+    EV_STOP_IMPACT: "stop_impact",
+    EV_STOP_RELEASE: "stop_release",
+    EV_STOP_RECONTACT: "stop_recontact",
 }
 
 STATUS_OK = 0
@@ -50,7 +56,7 @@ STATUS_FULL = 3
 
 ENV = "SRBDESIGN_KERNEL"
 #: the ``SRB_ABI_VERSION`` of _ckernel.c this module's structs mirror
-ABI_VERSION = 5
+ABI_VERSION = 6
 
 _MISSING = ("the compiled integrator kernel srbdesign.core._ckernel is not built (no C compiler "
             "at install time?)")
@@ -85,6 +91,11 @@ class KernelResult:
     input_work: float  #: [J]
     friction_work: float  #: [J]
     n_substeps: int
+    n_impacts: int = 0  #: end stop: arrivals at |x| = D_s
+    peak_impact_velocity: float = 0.0  #: max |x'| at an arrival [m/s]
+    peak_stop_force: float = 0.0  #: max |F_s| [N]
+    stop_work: float = 0.0  #: work done on the stop, \int F_s x' dt [J]
+    stop_end: int = 0  #: in contact at the end: the side (+1/-1), else 0
 
 
 # pointer fields are passed as addresses (ints): c_void_p has the layout of double * and
@@ -98,7 +109,8 @@ class _Problem(ctypes.Structure):
     _fields_ = [("M", ctypes.c_double), ("c", ctypes.c_double), ("F_D", ctypes.c_double),
                 ("k", ctypes.c_double), ("F_slope", ctypes.c_double), ("d", ctypes.c_double),
                 ("t", _ptr), ("ag", _ptr), ("n_points", ctypes.c_int64), ("store", ctypes.c_int64),
-                ("stop_above", ctypes.c_double)]
+                ("stop_above", ctypes.c_double), ("stop_D", ctypes.c_double),
+                ("stop_k", ctypes.c_double), ("stop_c", ctypes.c_double)]
 
 
 class _Result(ctypes.Structure):
@@ -112,7 +124,10 @@ class _Result(ctypes.Structure):
                 ("peak_x", ctypes.c_double), ("t_peak_x", ctypes.c_double),
                 ("peak_v", ctypes.c_double), ("peak_rel_a", ctypes.c_double),
                 ("x_end", ctypes.c_double), ("v_end", ctypes.c_double),
-                ("W_in", ctypes.c_double), ("E_f", ctypes.c_double), ("n_steps", ctypes.c_int64)]
+                ("W_in", ctypes.c_double), ("E_f", ctypes.c_double), ("n_steps", ctypes.c_int64),
+                ("n_impacts", ctypes.c_int64), ("peak_v_impact", ctypes.c_double),
+                ("peak_F_stop", ctypes.c_double), ("W_stop", ctypes.c_double),
+                ("stop_end", ctypes.c_int64)]
 
 
 class _Harmonic(ctypes.Structure):
@@ -204,7 +219,8 @@ def backend() -> str:
 
 
 def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float,
-              F_slope: float, d: float, store: bool, stop_above: float = 0.0) -> KernelResult:
+              F_slope: float, d: float, store: bool, stop_above: float = 0.0,
+              stop: tuple[float, float, float] | None = None) -> KernelResult:
     """Integrate from rest at ``t[0]``; ``ag`` [m/s^2] piecewise linear on ``t`` [s].
 
     Parameters: ``M`` inertia [kg], ``c`` ground-inertia coefficient [kg], ``F_D`` [N],
@@ -213,14 +229,16 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     ``stop_above`` [m/s^2]: when positive, the run ends (status ``STATUS_STOPPED``) at the end of
     the sub-step where the running peak ``|x'' + f|`` first exceeds it; everything up to there is
     the full run's (0 or inf: never stop).
+    ``stop``: an end stop ``(D_s [m], k_s [N/m], c_s [N s/m])`` at ``|x| = D_s`` (see
+    ``_ckernel_stop.h``), or None for none.
     """
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
     if backend() == "python":
         from srbdesign.core import _pykernel
 
-        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above)
-    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above)
+        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop)
+    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop=stop)
 
 
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float,
@@ -260,7 +278,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
 
 
 def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0,
-                 n_steps=0) -> KernelResult:
+                 n_steps=0, stop=None) -> KernelResult:
     """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
     output arrays while one fills up (``n_rows`` history rows expected besides those at ``t``
     and at events; ``n_steps`` sub-steps expected besides those at ``t``, which bound the events
@@ -268,7 +286,8 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
     t = np.ascontiguousarray(t, dtype=np.float64)
     ag = np.ascontiguousarray(ag, dtype=np.float64)
     n = t.size
-    problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data, ag.ctypes.data, n, 1 if store else 0, stop_above)
+    problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data, ag.ctypes.data, n, 1 if store else 0, stop_above,
+                       *(stop or (0.0, 0.0, 0.0)))
     hcap = 2 * max(n, n_rows) + 1024 if store else 1
     ecap = max(n // 4, n_steps) + 4096
     while True:
@@ -291,5 +310,6 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
     return KernelResult(
         int(status), *(a[:nh] for a in hist), *(a[:ne] for a in evs),
         res.peak_a, res.t_peak_a, res.peak_x, res.t_peak_x, res.peak_v, res.peak_rel_a,
-        res.x_end, res.v_end, res.W_in, res.E_f, int(res.n_steps),
+        res.x_end, res.v_end, res.W_in, res.E_f, int(res.n_steps), int(res.n_impacts),
+        res.peak_v_impact, res.peak_F_stop, res.W_stop, int(res.stop_end),
     )

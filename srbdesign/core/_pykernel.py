@@ -31,6 +31,8 @@ END_NONE = 0
 END_VELOCITY_ZERO = 1
 END_BOUNDARY = 2
 END_BREAKAWAY = 3
+END_STOP_EDGE = 4  # end stop: |x| = D_s
+END_STOP_FORCE = 5  # end stop: k_s delta + c_s delta' crosses zero
 
 _HALF_PI = 0.5 * math.pi
 _NAN = math.nan
@@ -40,20 +42,24 @@ _cos, _sin, _tan, _atan = math.cos, math.sin, math.tan, math.atan
 class _Problem:
     """``srb_problem``: the bearing (eqs 10-15) and the arc constants derived from it."""
 
-    __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "w", "w2", "h_arc_max")
+    __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "w", "w2", "h_arc_max", "stop_D", "stop_k",
+                 "stop_c")
 
-    def __init__(self, M, c, F_D, k, F_slope, d):
+    def __init__(self, M, c, F_D, k, F_slope, d, stop=None):
         self.M, self.c, self.F_D, self.k, self.F_slope, self.d = M, c, F_D, k, F_slope, d
+        # an end stop at |x| = stop_D (0: none), k_s, c_s (_ckernel_stop.h)
+        self.stop_D, self.stop_k, self.stop_c = (float(v) for v in (stop or (0.0, 0.0, 0.0)))
         self.w = math.sqrt(k / M)
         self.w2 = self.w * self.w
-        self.h_arc_max = _HALF_PI / self.w
+        self.h_arc_max = _HALF_PI / self.w if self.w > 0.0 else math.inf  # as C: pi/2 / 0 = inf
 
 
 class _Result:
     """``srb_result``: the event log, the histories, the peaks and the energies."""
 
     __slots__ = ("Et", "Ek", "Ex", "Ev", "Ht", "Hx", "Hv", "Ha", "peak_a", "t_peak_a", "peak_x",
-                 "t_peak_x", "peak_v", "peak_rel_a", "W_in", "E_f")
+                 "t_peak_x", "peak_v", "peak_rel_a", "W_in", "E_f", "side", "on", "n_impacts",
+                 "peak_v_impact", "peak_F_stop", "W_stop")
 
     def __init__(self, t0, a0):
         self.Et, self.Ek, self.Ex, self.Ev = [], [], [], []
@@ -64,6 +70,13 @@ class _Result:
         self.peak_rel_a = 0.0
         self.W_in = 0.0
         self.E_f = 0.0
+        # the end stop (state.stop, state.stop_on of _ckernel.c, kept here) and its results
+        self.side = 0
+        self.on = 0
+        self.n_impacts = 0
+        self.peak_v_impact = 0.0
+        self.peak_F_stop = 0.0
+        self.W_stop = 0.0
 
     def push_event(self, t, kind, x, v):
         self.Et.append(t)
@@ -105,6 +118,7 @@ class _Result:
             np.array(self.Ha, f8), np.array(self.Et, f8), np.array(self.Ek, np.int64),
             np.array(self.Ex, f8), np.array(self.Ev, f8), self.peak_a, self.t_peak_a, self.peak_x,
             self.t_peak_x, self.peak_v, self.peak_rel_a, x_end, v_end, self.W_in, self.E_f, n_steps,
+            self.n_impacts, self.peak_v_impact, self.peak_F_stop, self.W_stop, self.side if self.on else 0,
         )
 
 
@@ -305,10 +319,7 @@ def _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
         return False, mode, zone
     # From rest the bearing moves in direction s only if x''(0) pushes that way, or is zero and
     # about to: where |H| only touches F_D and turns back it stays.
-    if zone == 0:
-        a_start = -(sd * p.F_D + p.c * f0 + p.k * x) / p.M
-    else:
-        a_start = -(sd * p.F_D + p.c * f0 + p.F_slope * zone) / p.M
+    a_start = -(sd * p.F_D + p.c * f0 + Fr) / p.M  # Fr = the restoring force (with the stop's)
     jerk = -p.c * f1 / p.M
     tol_a = 1e-12 * (p.F_D + abs(p.c * f0) + abs(Fr)) / p.M
     if sd * a_start > tol_a or (sd * a_start >= -tol_a and sd * jerk > 0.0):
@@ -342,9 +353,12 @@ def _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r):
     tau = tau_v if tau_v >= 0.0 else he
     xe = _x_arc(tau, x, v, a0, j0, w)
     kind = END_NONE
-    if sd * xe > p.d:
-        tau = _solve_crossing(True, sd * p.d, 0.0, tau, x, v, a0, j0, w)
-        kind = END_BOUNDARY
+    xb, kb = p.d, END_BOUNDARY
+    if p.stop_D > 0.0 and p.stop_D <= xb:  # an end stop inside the arc range
+        xb, kb = p.stop_D, END_STOP_EDGE
+    if sd * xe > xb:
+        tau = _solve_crossing(True, sd * xb, 0.0, tau, x, v, a0, j0, w)
+        kind = kb
     elif tau_v >= 0.0:
         kind = END_VELOCITY_ZERO
     th = w * tau
@@ -403,6 +417,9 @@ def _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
             kind = END_BOUNDARY
         elif tau_v >= 0.0:
             kind = END_VELOCITY_ZERO
+    elif p.stop_D > 0.0 and sgd * _x_slope(tau, x, v, a0, a1) > p.stop_D:  # out onto the end stop
+        tau = _solve_crossing(False, sgd * p.stop_D, 0.0, tau, x, v, a0, a1, 0.0)
+        kind = END_STOP_EDGE
     elif tau_v >= 0.0:
         kind = END_VELOCITY_ZERO
     xn = _x_slope(tau, x, v, a0, a1)
@@ -430,13 +447,16 @@ def _overshoot(p, f0, Fr, mode, x, tc):
     return END_VELOCITY_ZERO, tc, x, 0.0, a_rel + f0, a_rel, 0
 
 
-def _snap(p, kind, xn, vn, mode, zone, tn, te):
-    """``(x, v, t)`` at the end of a sub-step: on the boundary after a boundary event, at rest
-    after a velocity zero, and never past the sample ``te``."""
+def _snap(p, kind, xn, vn, mode, zone, tn, te, side=0):
+    """``(x, v, t)`` at the end of a sub-step: on the boundary after a boundary event (on
+    ``|x| = D_s`` at an end stop's edge, ``side`` the stop's while in its zone), at rest after a
+    velocity zero, and never past the sample ``te``."""
     if kind == END_BOUNDARY:
         xn = mode * p.d if zone == 0 else zone * p.d
     elif kind == END_VELOCITY_ZERO:
         vn = 0.0
+    elif kind == END_STOP_EDGE:
+        xn = float(side if side != 0 else mode) * p.stop_D
     return xn, vn, (te if tn > te else tn)
 
 
@@ -444,6 +464,8 @@ def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     """The new regime after an event at ``tc`` and its right-limit acceleration (``fe`` = f
     there). Returns ``(mode, zone)``."""
     Fr = p.k * x if zone == 0 else p.F_slope * zone
+    if r.on:  # end stop in contact: F_s = k_s (x - s D_s) + c_s x'
+        Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
     logged = 0
     if kind == END_VELOCITY_ZERO:
         H = p.c * fe + Fr
@@ -462,6 +484,15 @@ def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
             zone = 0
             logged = EV_ENTER_ARC
         Fr = p.k * x if zone == 0 else p.F_slope * zone
+        if r.on:
+            Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
+    elif kind >= END_STOP_EDGE:
+        from srbdesign.core._pystop import stop_event
+
+        logged = stop_event(p, kind, x, v, mode, r)
+        Fr = p.k * x if zone == 0 else p.F_slope * zone
+        if r.on:
+            Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
     else:  # breakaway
         if r.Ek and r.Ek[-1] == EV_STICK and r.Et[-1] == tc:
             r.Ek[-1] = EV_REVERSAL  # stuck for no time at all: it was a reversal
@@ -480,9 +511,11 @@ def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     return mode, zone
 
 
-def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0) -> KernelResult:
+def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None) -> KernelResult:
     """Integrate from rest at ``t[0]``; as :func:`srbdesign.core._kernel.integrate`."""
-    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
+    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop)
+    if p.stop_D > 0.0:
+        from srbdesign.core._pystop import stop_slip
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
     r = _Result(t[0], ag[0])
@@ -506,6 +539,8 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0) -> KernelR
             hr = te - tc
             f0 = agi + f1 * (tc - ti)
             Fr = p.k * x if zone == 0 else p.F_slope * zone
+            if r.on:  # end stop in contact: F_s = k_s (x - s D_s) + c_s x'
+                Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
             if mode == 0:
                 kind, tn, xn, vn, a_left, r_left, snew = _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc)
             else:
@@ -515,12 +550,14 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0) -> KernelR
                 if mode * v < 0.0:
                     v = 0.0
                     kind, tn, xn, vn, a_left, r_left, snew = _overshoot(p, f0, Fr, mode, x, tc)
+                elif r.side != 0:
+                    kind, tn, xn, vn, a_left, r_left, snew = stop_slip(p, f0, f1, hr, te, x, v, mode, zone, tc, r)
                 elif zone == 0:
                     kind, tn, xn, vn, a_left, r_left, snew = _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r)
                 else:
                     kind, tn, xn, vn, a_left, r_left, snew = _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r)
             # advance to the end of the sub-step (left limits)
-            x, v, tc = _snap(p, kind, xn, vn, mode, zone, tn, te)
+            x, v, tc = _snap(p, kind, xn, vn, mode, zone, tn, te, r.side)
             r.note_peak(a_left, r_left, x, v, tc)
             if store:
                 r.push_row(tc, x, v, a_left)

@@ -1,0 +1,202 @@
+/*
+ * End stops for the kernel of _ckernel.c, which includes this file once at its end (after
+ * _ckernel_harmonic.h, whose polynomial tools it uses); docs/end-stops.md states the model.
+ *
+ * A stop at |x| = D_s on each side (p->stop_D > 0). With delta = s x - D_s (s the side) the
+ * bearing is in contact while delta > 0 and the Kelvin-Voigt force k_s delta + c_s delta'
+ * pushes (it never pulls): F_s = k_s (x - s D_s) + c_s x' joins the restoring force of eqs
+ * (20)-(22) (restoring() adds it), so that in contact
+ *
+ *     M x'' + c_s x' + (k + k_s) x = -F_D sgn(x') - c f(t) + k_s s D_s    (k = 0 in a sloped range,
+ *                                                                   F_r = F_slope sgn x there)
+ *
+ * a damped linear oscillator with the forcing of the rest of the kernel. Contact begins where
+ * the free motion (arc_step, slope_step) reaches |x| = D_s (END_STOP_EDGE: an impact) and ends
+ * at the first of |x| = D_s and F_s = 0 (END_STOP_FORCE); after a release at F_s = 0 (only with
+ * c_s > 0) the bearing moves free beyond D_s until it leaves the stop zone (|x| = D_s, no
+ * event logged) or until k_s delta + c_s delta' rises through zero again (a re-contact). Stick
+ * inside contact is the kernel's stick step with the stop's spring force in the holding force.
+ *
+ * The motion in the stop zone (state.stop != 0) is the closed-form solution of that oscillator
+ * evaluated by its Taylor series about the sub-step's start, from the recurrence
+ *
+ *     (n+1)(n+2) X_{n+2} = p_n - (c_s/M) (n+1) X_{n+1} - ((k + k_s)/M) X_n,
+ *
+ * on sub-steps of at most h = 1/lambda, lambda = max |root of M l^2 + c_s l + k + k_s|, with
+ * the terms cut where rho = lambda h gives rho^n/n! < 2e-17 (taylor_terms, as on the exact
+ * harmonic path): one formula for under-, critically and over-damped contact and for the free
+ * motion beyond D_s (c_s = k_s = 0 there), with no discretization error. Events are first
+ * roots of polynomials (poly_first_root, poly_monotone_root) refined to round-off; peaks of
+ * |x'' + f|, |x'|, |x''| and |F_s| at the interior roots of their derivatives (poly_peak); the
+ * work of the ground and the work done on the stop, \int F_s x' dt, are polynomial products
+ * integrated exactly.
+ */
+
+/* The event at the end of a stop sub-step (END_STOP_EDGE or END_STOP_FORCE) changes the
+ * contact state; returns the event to log (0: none). */
+static int64_t stop_event(const srb_problem *p, state *s, srb_result *r, const step_end *e)
+{
+    (void)p;
+    if (e->kind == END_STOP_EDGE) {
+        if (s->stop == 0) { /* arrival at |x| = D_s: an impact */
+            s->stop = s->mode;
+            s->stop_on = 1;
+            r->n_impacts += 1;
+            note_max(&r->peak_v_impact, s->v);
+            return EV_STOP_IMPACT;
+        }
+        int64_t was_on = s->stop_on; /* back at |x| = D_s: the stop zone is left */
+        s->stop = 0;
+        s->stop_on = 0;
+        return was_on ? EV_STOP_RELEASE : 0;
+    }
+    if (s->stop_on) { /* F_s falls to zero beyond D_s: released */
+        s->stop_on = 0;
+        return EV_STOP_RELEASE;
+    }
+    s->stop_on = 1; /* k_s delta + c_s delta' rises through zero beyond D_s */
+    return EV_STOP_RECONTACT;
+}
+
+/* An event at tau = 0 for a function that starts at g0 with slope g1 and must stay >= 0
+ * (within round-off tol of zero the slope decides, as the stick test does). */
+static inline int starts_negative(double g0, double g1, double tol)
+{
+    return g0 < -tol || (g0 <= tol && g1 < 0.0);
+}
+
+/* Slip in the stop zone (in contact, or free beyond D_s after a release) under the forcing
+ * f = F[0] + F[1] tau over the sub-step q. */
+static void stop_slip(const srb_problem *p, const substep *q, const state *s, srb_result *r,
+                      step_end *e)
+{
+    double sd = (double)s->mode, sg = (double)s->stop;
+    int on = s->stop_on != 0;
+    double ks = on ? p->stop_k : 0.0, cs = on ? p->stop_c : 0.0;
+    double Km = (((s->zone == 0) ? p->k : 0.0) + ks) / p->M, Cm = cs / p->M;
+    double p0 = (-sd * p->F_D - ((s->zone == 0) ? 0.0 : p->F_slope * (double)s->zone)
+                 + ks * sg * p->stop_D) / p->M;
+    double cm = p->c / p->M;
+    double disc = 0.25 * Cm * Cm - Km;
+    double lam = (disc > 0.0) ? 0.5 * Cm + sqrt(disc) : sqrt(Km);
+    double he = (lam > 0.0 && 1.0 / lam < q->hr) ? 1.0 / lam : q->hr;
+    int n = taylor_terms(lam * he);
+    int nx = n + 2;
+    double X[HN_MAX + 2], V[HN_MAX + 2], Rl[HN_MAX + 2], Aa[HN_MAX + 2], Ff[HN_MAX + 2];
+    double g[HN_MAX + 2];
+    X[0] = s->x;
+    X[1] = s->v;
+    for (int k = 0; k < n; k++) {
+        double pk = (k == 0) ? -cm * q->f0 + p0 : ((k == 1) ? -cm * q->f1 : 0.0);
+        X[k + 2] = ((pk - Cm * kd[k + 1] * X[k + 1]) - Km * X[k]) * inv2[k];
+        if (k == 0 && s->v == 0.0 && sd * X[2] < 0.0)
+            X[2] = 0.0; /* from rest x''(0) cannot oppose the motion (round-off at breakaway) */
+    }
+    for (int k = 0; k + 1 < nx; k++)
+        V[k] = kd[k + 1] * X[k + 1];
+    V[nx - 1] = 0.0;
+    for (int k = 0; k + 2 < nx; k++) {
+        Rl[k] = (double)((k + 1) * (k + 2)) * X[k + 2];
+        Aa[k] = Rl[k] + ((k == 0) ? q->f0 : ((k == 1) ? q->f1 : 0.0));
+    }
+    /* the contact force k_s delta + c_s delta' (signed as x), with the stop's own constants */
+    for (int k = 0; k < nx; k++)
+        Ff[k] = p->stop_k * X[k] + p->stop_c * V[k];
+    Ff[0] = p->stop_k * (X[0] - sg * p->stop_D) + p->stop_c * V[0];
+    double tol_F = 1e-12 * (fabs(p->stop_k * (X[0] - sg * p->stop_D)) + fabs(p->stop_c * V[0]));
+
+    /* velocity zero: first root of s x'(tau) (divided by tau while it starts at zero) */
+    int lead = 0;
+    while (lead < 2 && V[lead] == 0.0)
+        lead++;
+    for (int k = 0; k + lead < nx - 1; k++)
+        g[k] = sd * V[k + lead];
+    double tau_v = poly_first_root(g, nx - 1 - lead, 0.0, he);
+    if (tau_v == 0.0)
+        tau_v = -1.0;
+    double hb = (tau_v >= 0.0) ? tau_v : he;
+    /* back at |x| = D_s (moving inwards: s x - D_s non-increasing until the velocity zero) */
+    double tau_e = -1.0;
+    if (s->mode == -s->stop) {
+        for (int k = 0; k < nx; k++)
+            g[k] = sg * X[k];
+        g[0] = sg * X[0] - p->stop_D;
+        tau_e = (g[0] <= 0.0) ? 0.0 : poly_monotone_root(g, nx, hb);
+    }
+    /* the contact force: s F_s falls to zero (release) or, free, rises through it (re-contact) */
+    double tau_f = -1.0;
+    if (!on || s->mode == -s->stop) {
+        double sf = on ? sg : -sg;
+        for (int k = 0; k < nx; k++)
+            g[k] = sf * Ff[k];
+        if (starts_negative(g[0], g[1], tol_F)) {
+            tau_f = 0.0;
+        } else {
+            g[0] = py_max(g[0], 0.0);
+            tau_f = poly_first_root(g, nx, 0.0, he);
+        }
+    }
+    /* the arc/slope boundary |x| = d inside the stop zone (a stop inside the arc range) */
+    double tau_b = -1.0;
+    if ((s->zone == 0 && s->mode == s->stop) || (s->zone != 0 && s->mode == -s->zone)) {
+        double sb = (s->zone == 0) ? -sd : (double)s->zone;
+        for (int k = 0; k < nx; k++)
+            g[k] = sb * X[k];
+        g[0] = (s->zone == 0) ? p->d - sd * X[0] : (double)s->zone * X[0] - p->d;
+        tau_b = poly_monotone_root(g, nx, hb);
+    }
+    /* the first of them (at a tie: boundary, edge, force, velocity zero) */
+    double taus[4] = {tau_b, tau_e, tau_f, tau_v};
+    const int kinds[4] = {END_BOUNDARY, END_STOP_EDGE, END_STOP_FORCE, END_VELOCITY_ZERO};
+    double tau = he;
+    e->kind = END_NONE;
+    for (int j = 0; j < 4; j++) {
+        if (taus[j] >= 0.0 && (e->kind == END_NONE || taus[j] < tau)) {
+            tau = taus[j];
+            e->kind = kinds[j];
+        }
+    }
+    e->xn = poly_at(X, nx, tau);
+    e->vn = poly_at(V, nx - 1, tau);
+    e->r_left = poly_at(Rl, nx - 2, tau);
+    e->a_left = poly_at(Aa, nx - 2, tau);
+    double unused = 0.0;
+    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, curv_bound(Aa, nx - 2, tau));
+    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, curv_bound(V, nx - 1, tau));
+    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, curv_bound(Rl, nx - 2, tau));
+    double P[2 * HN_MAX + 4];
+    int nv = nx - 1;
+    /* work of the ground: -c int f x' dtau (f linear) */
+    for (int m = 0; m <= nv; m++)
+        P[m] = 0.0;
+    for (int j = 0; j < nv; j++) {
+        P[j] += q->f0 * V[j];
+        P[j + 1] += q->f1 * V[j];
+    }
+    double I = 0.0;
+    for (int m = nv; m >= 0; m--)
+        I = I * tau + P[m] * inv1[m];
+    r->W_in -= p->c * (I * tau);
+    r->E_f += p->F_D * fabs(e->xn - s->x);
+    if (on) {
+        /* the stop force: its peaks and the work done on the stop int F_s x' dtau */
+        double F_end = poly_at(Ff, nx, tau);
+        note_max(&r->peak_F_stop, Ff[0]);
+        note_max(&r->peak_F_stop, F_end);
+        poly_peak(Ff, nx, tau, F_end, s->tc, &r->peak_F_stop, &unused, curv_bound(Ff, nx, tau));
+        int mp = nx + nv - 1;
+        for (int m = 0; m < mp; m++)
+            P[m] = 0.0;
+        for (int i = 0; i < nx; i++)
+            for (int j = 0; j < nv; j++)
+                P[i + j] += Ff[i] * V[j];
+        double Is = 0.0;
+        for (int m = mp - 1; m >= 0; m--)
+            Is = Is * tau + P[m] * inv1[m];
+        r->W_stop += Is * tau;
+    }
+    if (e->kind == END_NONE)
+        e->tn = (he >= q->hr) ? q->te : s->tc + he;
+    else
+        e->tn = event_time(s->tc, tau, q->te);
+}

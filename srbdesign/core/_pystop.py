@@ -1,0 +1,167 @@
+"""End stops in plain Python: the fallback of ``_ckernel_stop.h``.
+
+A statement-by-statement port of that file (same functions, same branch order, same
+tolerances; the model and the algorithm are described there and in docs/end-stops.md): in the
+stop zone the motion is the Taylor series of the closed-form damped-oscillator solution, its
+events first roots of polynomials refined to round-off. The contact state (``state.stop`` and
+``state.stop_on`` in C) is kept on the result object as ``side`` and ``on``.
+"""
+
+from __future__ import annotations
+
+import math
+
+from srbdesign.core._kernel import EV_STOP_IMPACT, EV_STOP_RECONTACT, EV_STOP_RELEASE
+from srbdesign.core._pyharmonic import (
+    _INV1,
+    _INV2,
+    _curv_bound,
+    _poly_at,
+    _poly_first_root,
+    _poly_monotone_root,
+    _poly_peak,
+    _taylor_terms,
+)
+from srbdesign.core._pykernel import (
+    END_BOUNDARY,
+    END_NONE,
+    END_STOP_EDGE,
+    END_STOP_FORCE,
+    END_VELOCITY_ZERO,
+    _event_time,
+)
+
+_sqrt = math.sqrt
+
+
+def stop_event(p, kind, x, v, mode, r):
+    """The contact state after an END_STOP_EDGE / END_STOP_FORCE event (``stop_event``);
+    returns the event to log (0: none)."""
+    if kind == END_STOP_EDGE:
+        if r.side == 0:  # arrival at |x| = D_s: an impact
+            r.side, r.on = mode, 1
+            r.n_impacts += 1
+            if abs(v) > r.peak_v_impact:
+                r.peak_v_impact = abs(v)
+            return EV_STOP_IMPACT
+        was_on = r.on  # back at |x| = D_s: the stop zone is left
+        r.side, r.on = 0, 0
+        return EV_STOP_RELEASE if was_on else 0
+    if r.on:  # F_s falls to zero beyond D_s: released
+        r.on = 0
+        return EV_STOP_RELEASE
+    r.on = 1  # k_s delta + c_s delta' rises through zero beyond D_s
+    return EV_STOP_RECONTACT
+
+
+def _starts_negative(g0, g1, tol):
+    return g0 < -tol or (g0 <= tol and g1 < 0.0)
+
+
+def stop_slip(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
+    """Slip in the stop zone under f = f0 + f1 tau; returns ``(kind, tn, xn, vn, a_left,
+    r_left, snew)`` as the other steps of :mod:`srbdesign.core._pykernel`."""
+    sd, sg = float(mode), float(r.side)
+    on = r.on != 0
+    ks = p.stop_k if on else 0.0
+    cs = p.stop_c if on else 0.0
+    Km = ((p.k if zone == 0 else 0.0) + ks) / p.M
+    Cm = cs / p.M
+    p0 = (-sd * p.F_D - (0.0 if zone == 0 else p.F_slope * float(zone)) + ks * sg * p.stop_D) / p.M
+    cm = p.c / p.M
+    disc = 0.25 * Cm * Cm - Km
+    lam = 0.5 * Cm + _sqrt(disc) if disc > 0.0 else _sqrt(Km)
+    he = 1.0 / lam if (lam > 0.0 and 1.0 / lam < hr) else hr
+    n = _taylor_terms(lam * he)
+    nx = n + 2
+    X = [x, v] + [0.0] * n
+    for k in range(n):
+        pk = -cm * f0 + p0 if k == 0 else (-cm * f1 if k == 1 else 0.0)
+        X[k + 2] = ((pk - Cm * float(k + 1) * X[k + 1]) - Km * X[k]) * _INV2[k]
+        if k == 0 and v == 0.0 and sd * X[2] < 0.0:
+            X[2] = 0.0  # from rest x''(0) cannot oppose the motion (round-off at breakaway)
+    V = [float(k + 1) * X[k + 1] for k in range(nx - 1)] + [0.0]
+    Rl = [float((k + 1) * (k + 2)) * X[k + 2] for k in range(nx - 2)]
+    Aa = [Rl[k] + (f0 if k == 0 else (f1 if k == 1 else 0.0)) for k in range(nx - 2)]
+    Ff = [p.stop_k * X[k] + p.stop_c * V[k] for k in range(nx)]
+    Ff[0] = p.stop_k * (X[0] - sg * p.stop_D) + p.stop_c * V[0]
+    tol_F = 1e-12 * (abs(p.stop_k * (X[0] - sg * p.stop_D)) + abs(p.stop_c * V[0]))
+    # velocity zero: first root of s x'(tau) (divided by tau while it starts at zero)
+    lead = 0
+    while lead < 2 and V[lead] == 0.0:
+        lead += 1
+    g = [sd * V[k + lead] for k in range(nx - 1 - lead)]
+    tau_v = _poly_first_root(g, nx - 1 - lead, 0.0, he)
+    if tau_v == 0.0:
+        tau_v = -1.0
+    hb = tau_v if tau_v >= 0.0 else he
+    # back at |x| = D_s
+    tau_e = -1.0
+    if mode == -r.side:
+        g = [sg * c for c in X]
+        g[0] = sg * X[0] - p.stop_D
+        tau_e = 0.0 if g[0] <= 0.0 else _poly_monotone_root(g, nx, hb)
+    # the contact force: release, or re-contact when free
+    tau_f = -1.0
+    if not on or mode == -r.side:
+        sf = sg if on else -sg
+        g = [sf * c for c in Ff]
+        if _starts_negative(g[0], g[1], tol_F):
+            tau_f = 0.0
+        else:
+            g[0] = max(g[0], 0.0)
+            tau_f = _poly_first_root(g, nx, 0.0, he)
+    # the arc/slope boundary |x| = d inside the stop zone
+    tau_b = -1.0
+    if (zone == 0 and mode == r.side) or (zone != 0 and mode == -zone):
+        sb = -sd if zone == 0 else float(zone)
+        g = [sb * c for c in X]
+        g[0] = p.d - sd * X[0] if zone == 0 else float(zone) * X[0] - p.d
+        tau_b = _poly_monotone_root(g, nx, hb)
+    tau, kind = he, END_NONE
+    for tj, kj in ((tau_b, END_BOUNDARY), (tau_e, END_STOP_EDGE), (tau_f, END_STOP_FORCE),
+                   (tau_v, END_VELOCITY_ZERO)):
+        if tj >= 0.0 and (kind == END_NONE or tj < tau):
+            tau, kind = tj, kj
+    xn = _poly_at(X, nx, tau)
+    vn = _poly_at(V, nx - 1, tau)
+    r_left = _poly_at(Rl, nx - 2, tau)
+    a_left = _poly_at(Aa, nx - 2, tau)
+    r.peak_a, r.t_peak_a = _poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
+    r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
+    r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    nv = nx - 1
+    # work of the ground: -c int f x' dtau (f linear)
+    P = [0.0] * (nv + 1)
+    for j in range(nv):
+        P[j] += f0 * V[j]
+        P[j + 1] += f1 * V[j]
+    I = 0.0  # noqa: E741 (the integral)
+    for m in range(nv, -1, -1):
+        I = I * tau + P[m] * _INV1[m]
+    r.W_in -= p.c * (I * tau)
+    r.E_f += p.F_D * abs(xn - x)
+    if on:
+        F_end = _poly_at(Ff, nx, tau)
+        if abs(Ff[0]) > r.peak_F_stop:
+            r.peak_F_stop = abs(Ff[0])
+        if abs(F_end) > r.peak_F_stop:
+            r.peak_F_stop = abs(F_end)
+        r.peak_F_stop = _poly_peak(Ff, nx, tau, F_end, tc, r.peak_F_stop, 0.0)[0]
+        mp = nx + nv - 1
+        P = [0.0] * mp
+        for i in range(nx):
+            for j in range(nv):
+                P[i + j] += Ff[i] * V[j]
+        Is = 0.0
+        for m in range(mp - 1, -1, -1):
+            Is = Is * tau + P[m] * _INV1[m]
+        r.W_stop += Is * tau
+    if kind == END_NONE:
+        tn = te if he >= hr else tc + he
+    else:
+        tn = _event_time(tc, tau, te)
+    return kind, tn, xn, vn, a_left, r_left, 0
+
+
+__all__ = ["stop_event", "stop_slip", "_curv_bound"]
