@@ -77,6 +77,11 @@ class Response:
     peak_velocity: float | None = None  #: set by simulate; None where not computed
     peak_relative_acceleration: float | None = None
     stopped: bool = False  #: the run ended early, its peak acceleration past ``stop_above``
+    impacts: int = 0  #: end stops: arrivals at ``|x_u| = D_s``
+    peak_impact_velocity: float = 0.0  #: max ``|x_u'|`` at an arrival [m/s]
+    peak_stop_force: float = 0.0  #: max ``|F_s|`` [N]
+    stop_work: float = 0.0  #: work done on the stops, ``\int F_s x_u' dt`` [J] (dissipated + stored)
+    stop_contact_end: int = 0  #: in contact at the end: the side (+1/-1), else 0
 
     @property
     def peak_acceleration_g(self) -> float:
@@ -104,6 +109,35 @@ class Response:
         return potential_energy(self.bearing, self.x_end)
 
     @property
+    def stop_stored_energy(self) -> float:
+        """``k_s (|x| - D_s)^2 / 2`` at the end, in contact, else 0 [J]."""
+        stop = self.bearing.stop
+        return 0.0 if stop is None else stop.stored_energy(self.x_end, self.stop_contact_end != 0)
+
+    @property
+    def stop_dissipated_energy(self) -> float:
+        """Work the stops dissipated (their damping, and the spring energy of a release at
+        ``F_s = 0``) [J]."""
+        return self.stop_work - self.stop_stored_energy
+
+    @property
+    def stop_force(self) -> np.ndarray:
+        """The contact force ``|F_s|`` at the history rows [N] (zeros without stops): ``k_s delta +
+        c_s delta'`` where ``delta = |x| - D_s > 0`` and that is positive, the left limit 0 at an
+        impact (the first of two rows at one time on ``|x| = D_s``)."""
+        stop = self.bearing.stop
+        if stop is None or self.x.size == 0:
+            return np.zeros_like(self.x)
+        sgn = np.sign(self.x)
+        delta = np.abs(self.x) - stop.D_s
+        F = stop.k_s * delta + stop.c_s(self.bearing.M) * sgn * self.v
+        F = np.where((delta >= 0.0) & (F > 0.0), F, 0.0)
+        first = np.zeros(self.t.size, dtype=bool)
+        first[:-1] = (self.t[:-1] == self.t[1:]) & (delta[:-1] == 0.0)
+        F[first] = 0.0
+        return F
+
+    @property
     def events(self) -> list[Event]:
         """The event log as objects."""
         names = _kernel.EVENT_NAMES
@@ -125,14 +159,23 @@ class Response:
             "left_arc_range": self.left_arc_range,
             "residual_displacement_m": self.x_end,
             "duration_s": self.duration,
-            "events": {name: self.count(name) for name in _kernel.EVENT_NAMES.values()},
+            "events": {name: self.count(name) for code, name in _kernel.EVENT_NAMES.items()
+                       if self.bearing.stop is not None or code < _kernel.EV_STOP_IMPACT},
             "energy_J": {
                 "input": self.input_work,
                 "friction": self.friction_work,
                 "kinetic_end": self.kinetic_energy,
                 "potential_end": self.potential_energy,
+                **({"stop_dissipated": self.stop_dissipated_energy, "stop_stored_end": self.stop_stored_energy}
+                   if self.bearing.stop is not None else {}),
             },
+            **(self.stop_summary() if self.bearing.stop is not None else {}),
         }
+
+    def stop_summary(self) -> dict:
+        """The end-stop results at the edge units (JSON keys of every run and verify row)."""
+        return {"impacts": self.impacts, "peak_impact_velocity_mps": self.peak_impact_velocity,
+                "peak_stop_force_N": self.peak_stop_force, "stop_energy_J": self.stop_work}
 
 
 def potential_energy(bearing: Bearing, x: float) -> float:
@@ -160,7 +203,11 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     stop = 0.0 if stop_above is None else float(stop_above)
     if not stop >= 0.0:
         raise ParameterError("stop_above", stop_above, "a non-negative acceleration [m/s^2] or None")
+    stop_args = None if b.stop is None else b.stop.kernel(b.M)
     if isinstance(excitation, Harmonic) and excitation.exact:
+        if stop_args is not None:
+            raise ParameterError("stop", b.stop.D_s, "no end stop with the exact eq (16) harmonic "
+                                 "path (not built yet): sample the sine (exact=False) instead")
         t, ag = excitation.knots()
         k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,
                                        b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history),
@@ -169,7 +216,7 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     else:
         t, ag = excitation.samples()
         k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),
-                              b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history), stop)
+                              b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history), stop, stop_args)
     if k.status not in (_kernel.STATUS_OK, _kernel.STATUS_STOPPED):
         raise SrbdesignError(
             f"the integrator made no progress near t = {float(k.event_t[-1]) if k.event_t.size else 0.0:g} s "
@@ -185,4 +232,6 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         duration=float(t[-1] - t[0]), warnings=b.warnings,
         peak_velocity=k.peak_velocity, peak_relative_acceleration=k.peak_relative_acceleration,
         stopped=k.status == _kernel.STATUS_STOPPED,
+        impacts=k.n_impacts, peak_impact_velocity=k.peak_impact_velocity,
+        peak_stop_force=k.peak_stop_force, stop_work=k.stop_work, stop_contact_end=k.stop_end,
     )

@@ -26,6 +26,7 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 
+from srbdesign.core.stops import EndStop
 from srbdesign.errors import ParameterError, require_number
 from srbdesign.units import G
 
@@ -69,6 +70,8 @@ class Bearing:
     R_m : roller mass ratio ``m_r / m`` [-] (eqs 13-15)
     beta : inertance ratio ``b / m`` of the added rotational inerter [-] (eq 19)
     warnings : messages produced while resolving the parameters
+    stop : the end stops at ``|x_u| = D_s`` (:mod:`srbdesign.core.stops`), or None for a
+        bearing whose stroke never ends
     """
 
     m: float
@@ -80,6 +83,7 @@ class Bearing:
     R_m: float = 0.0
     beta: float = 0.0
     warnings: tuple[str, ...] = field(default=(), compare=False)
+    stop: EndStop | None = None
 
     # --- coefficients of the equation of motion -------------------------------------
     @property
@@ -143,7 +147,11 @@ class Bearing:
         """The same bearing with another inertance ratio (validated)."""
         beta = _non_negative("beta", beta, "-")
         return Bearing(self.m, self.theta_u, self.theta_l, self.F_D, self.R, self.d,
-                       self.R_m, beta, self.warnings)
+                       self.R_m, beta, self.warnings, self.stop)
+
+    def with_stop(self, stop: EndStop | None) -> "Bearing":
+        """The same bearing with end stops (None: none)."""
+        return dataclasses.replace(self, stop=stop)
 
     def describe(self) -> dict:
         """Resolved parameters at the edge units (deg, N, m) for output."""
@@ -164,6 +172,7 @@ class Bearing:
             else "both plates sloped (eqs 11, 14, 21)",
             "constant_acceleration_g": self.constant_acceleration / G,
             "arc_period_s": self.arc_period,
+            **(self.stop.describe() if self.stop is not None else {}),
         }
 
 
@@ -221,6 +230,7 @@ def make_bearing(
     d: float | None = None,
     R_m: float = 0.0,
     beta: float = 0.0,
+    stop: EndStop | None = None,
 ) -> Bearing:
     """Validate edge-unit inputs and resolve a :class:`Bearing`.
 
@@ -231,7 +241,8 @@ def make_bearing(
     R : arc radius [m] and/or d : arc range [m]. Where one is given the other is derived so
     that the SRB restoring force is continuous at ``|x_u| = d`` (:func:`continuous_arc_range`);
     where both are given they are used, with a warning if the force jumps by more than 1 %.
-    R_m : roller mass ratio [-]; beta : inertance ratio [-].
+    R_m : roller mass ratio [-]; beta : inertance ratio [-]; stop : end stops
+    (:func:`srbdesign.core.stops.make_stop`) or None.
 
     Raises
     ------
@@ -244,7 +255,7 @@ def make_bearing(
     beta = _non_negative("beta (inertance ratio)", beta, "-")
     R, d = _arc(R, d, tu, tl)
     bearing = Bearing(m, tu, tl, F, R, d, R_m, beta)
-    return Bearing(m, tu, tl, F, R, d, R_m, beta, _force_jump_warnings(bearing))
+    return Bearing(m, tu, tl, F, R, d, R_m, beta, _force_jump_warnings(bearing), stop)
 
 
 def _slopes(theta_u_deg: float, theta_l_deg: float) -> tuple[float, float]:
