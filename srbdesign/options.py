@@ -366,6 +366,17 @@ OPTIONS: dict[str, Option] = _options(
     Option("angles", "deg", angle_sweep,
            "Sweep the orientation of record pairs START:STOP:STEP [deg] (stop excluded; 0:180:15) "
            "and report the worst."),
+    # end stops (docs/end-stops.md): a finite stroke and the bumper it ends on
+    Option("stop", "m", num("a positive stroke to the end stop [m]", 0, lo_open=True),
+           "End stop at |x_u| = D_s on each side [m] (a finite stroke; default: none)."),
+    Option("stop_stiffness", "N/m", num("a positive contact stiffness [N/m]", 0, lo_open=True),
+           "Contact stiffness k_s of the end stop [N/m] (with --stop)."),
+    Option("stop_restitution", "-", num("a coefficient of restitution in (0, 1]", 0, 1, lo_open=True),
+           "Coefficient of restitution e of an impact on the stop [-] (default 1; or --stop-damping)."),
+    Option("stop_damping", "-", num("zero or a positive damping ratio [-]", 0),
+           "Damping ratio zeta_s = c_s/(2 sqrt(k_s M)) of the stop contact [-] (or --stop-restitution)."),
+    Option("stop_rating", "N", num("a positive force [N]", 0, lo_open=True),
+           "Force capacity of the end stop [N]: the 'stop force' design check."),
     Option("bearing_y", "-", y_bearing,
            "The y layer's own bearing values, KEY=VALUE[,...] (theta_l, friction, beta, ...); "
            "default: the same as x."),
@@ -377,9 +388,12 @@ DESIGN_CHECK_OPTIONS = ("friction_bounds", "inertance_bounds", "capacity")
 DESIGN_CHECK_KEYS = {"friction_bounds": "friction_bounds", "inertance_bounds": "inertance_bounds",
                      "capacity_m": "capacity"}
 
+#: The end-stop options (docs/end-stops.md), part of the bearing.
+STOP_OPTIONS = ("stop", "stop_stiffness", "stop_restitution", "stop_damping", "stop_rating")
+
 #: Bearing options, named as on the command line (``--theta-l`` -> ``theta_l``).
 BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
-                   "arc_radius", "arc_range", "roller_mass_ratio", "beta")
+                   "arc_radius", "arc_range", "roller_mass_ratio", "beta", *STOP_OPTIONS)
 
 #: What each bearing option must be (option names as on the command line, underscores).
 BEARING_KEYS: dict[str, Callable] = {k: OPTIONS[k].check for k in BEARING_OPTIONS}
@@ -416,4 +430,8 @@ DESIGN_BEARING_KEYS = {"mass_kg": "mass", "srbs": "srbs", "theta_u_deg": "theta_
                        "theta_l_deg": "theta_l", "F_D_N": "friction", "F_D_total_N": "friction",
                        "mu_star": "friction_ratio", "arc_radius_m": "arc_radius",
                        "arc_range_m": "arc_range", "roller_mass_ratio": "roller_mass_ratio",
-                       "beta": "beta"}
+                       "beta": "beta", "stop_m": "stop", "stop_stiffness_N_per_m": "stop_stiffness",
+                       "stop_restitution": "stop_restitution", "stop_damping": "stop_damping",
+                       "stop_rating_N": "stop_rating"}
+#: The end-stop keys of a design's ``bearing`` block (optional, left out without stops).
+DESIGN_STOP_KEYS = ("stop_m", "stop_stiffness_N_per_m", "stop_restitution", "stop_damping", "stop_rating_N")

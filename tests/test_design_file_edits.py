@@ -157,7 +157,7 @@ def test_the_schema_lists_every_field_of_the_sizing_blocks():
     from srbdesign.design.results import BetaSearch, BetaTrial, Eq10Result, HarmonicCheck
     from srbdesign.io.design_check import BLOCK_KEYS, OPTIONAL_BLOCK_KEYS
 
-    for name, cls, extra in (("eq10", Eq10Result, ()), ("harmonic_check", HarmonicCheck, ()),
+    for name, cls, extra in (("eq10", Eq10Result, ()), ("harmonic_check", HarmonicCheck, ("ground_velocity_mps",)),
                              ("beta_search", BetaSearch, ("runs",)),
                              ("beta_search.trace[]", BetaTrial, ())):
         assert set(BLOCK_KEYS[name]) == {f.name for f in fields(cls)} | set(extra), name

@@ -10,7 +10,8 @@ from rich.table import Table
 
 from srbdesign.cli.common import (
     ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
-    RollerMassOpt, ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
+    RollerMassOpt, StopDampingOpt, StopOpt, StopRatingOpt, StopRestitutionOpt, StopStiffnessOpt,
+    ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
 )
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.errors import ParameterError, require_number
@@ -47,6 +48,11 @@ def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
     table.add_row("events", ", ".join(f"{k} {v}" for k, v in ev.items()))
     e = doc["energy_J"]
     table.add_row("input work / friction \\[J]", f"{e['input']:.4g} / {e['friction']:.4g}")
+    if "impacts" in doc:  # end stops
+        table.add_row("impacts on the stops", str(doc["impacts"]))
+        table.add_row("peak impact velocity \\[m/s]", f"{doc['peak_impact_velocity_mps']:.4g}")
+        table.add_row("peak stop force \\[N]", f"{doc['peak_stop_force_N']:.4g}")
+        table.add_row("work on the stops \\[J]", f"{doc['stop_energy_J']:.4g}")
     console.print(table)
     b = doc["bearing"]
     console.print(
@@ -65,11 +71,16 @@ def _write_history(response, path: Path) -> None:
     from srbdesign.io.files import MARKER, atomic_open, guard_output
 
     note = guard_output(path, force=True)  # checked (without force) before the run
-    data = np.column_stack([response.t, response.x, response.v, response.a_abs / G])
+    cols = [response.t, response.x, response.v, response.a_abs / G]
+    names = "t_s,x_u_m,v_mps,a_abs_g"
+    if response.bearing.stop is not None:  # the contact force of the end stops
+        cols.append(response.stop_force)
+        names += ",stop_force_N"
+    data = np.column_stack(cols)
     with atomic_open(path) as fh:
         np.savetxt(fh, data, delimiter=",", fmt="%.10g", comments="",
                    header=f"# {MARKER}: response history (times repeat at events with a jump)\n"
-                          "t_s,x_u_m,v_mps,a_abs_g")
+                          + names)
     if note:
         print_warnings([note])
 
@@ -98,6 +109,9 @@ def harmonic(
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
+    stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
+    stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
+    stop_rating: StopRatingOpt = None,
     history: HistoryOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
@@ -109,7 +123,9 @@ def harmonic(
     _check_history(history)
     bearing = bearing_from_options(dict(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
-        arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta))
+        arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta,
+        stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
+        stop_damping=stop_damping, stop_rating=stop_rating))
     exc = Harmonic(amplitude * G, period, ramp_time, duration, samples_per_cycle, exact=not sampled)
     doc, r = analyze(bearing, exc, harmonic_info(exc), store_history=history is not None)
     _report(doc, r, as_json, history)
@@ -125,6 +141,9 @@ def record(
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
+    stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
+    stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
+    stop_rating: StopRatingOpt = None,
     history: HistoryOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
@@ -136,7 +155,9 @@ def record(
     print_warnings(rec.warnings)
     bearing = bearing_from_options(dict(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
-        arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta))
+        arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta,
+        stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
+        stop_damping=stop_damping, stop_rating=stop_rating))
     exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
     doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None)
     _report(doc, r, as_json, history)

@@ -90,6 +90,11 @@ BidirectionalOpt = Annotated[bool, typer.Option(OPTIONS["bidirectional"].flag, h
 FrictionBoundsOpt = option("friction_bounds")
 InertanceBoundsOpt = option("inertance_bounds")
 CapacityOpt = option("capacity")
+StopOpt = option("stop")
+StopStiffnessOpt = option("stop_stiffness")
+StopRestitutionOpt = option("stop_restitution")
+StopDampingOpt = option("stop_damping")
+StopRatingOpt = option("stop_rating")
 
 
 def parse_option(name: str, value: Any) -> Any:

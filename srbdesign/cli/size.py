@@ -12,6 +12,7 @@ from srbdesign.cli.common import (
     force_option,     ArcRadiusOpt, ArcRangeOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt,
     ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
     CapacityOpt, FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table,
+    StopDampingOpt, StopOpt, StopRatingOpt, StopRestitutionOpt, StopStiffnessOpt,
 )
 from srbdesign.errors import ParameterError
 
@@ -51,6 +52,9 @@ def size_command(
     friction_bounds: FrictionBoundsOpt = None,
     inertance_bounds: InertanceBoundsOpt = None,
     capacity: CapacityOpt = None,
+    stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
+    stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
+    stop_rating: StopRatingOpt = None,
     out: Annotated[Path, typer.Option("--out", help="Write the design here (read back by verify --design).")] = Path("design.yaml"),
     no_out: Annotated[bool, typer.Option("--no-out", help="Do not write a design file.")] = False,
     force: force_option("--out") = False,
@@ -72,6 +76,8 @@ def size_command(
         beta_max=beta_max, gear_radii=parse_gear_radii(gear_radii), flywheel_mass=flywheel_mass,
         friction_bounds=parse_option("friction_bounds", friction_bounds),
         inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
+        stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
+        stop_damping=stop_damping, stop_rating=stop_rating,
     )
     doc = size_design(opts).to_dict()
     note = None
@@ -111,6 +117,11 @@ def show_design(doc: dict) -> None:
     t.add_row("[bold]inertance ratio beta[/bold]", f"[bold]{doc['beta']:.4f}[/bold] (b = {doc['inertance_kg']:.4g} kg)")
     t.add_row(f"harmonic check A_g = {h['A_g_g']:g} g, T_g = {h['T_g_s']:g} s",
               f"peak {h['peak_acceleration_g']:.5f} g, {h['peak_displacement_m']:.4f} m")
+    t.add_row("  ground velocity the sine implies A_g T_g / 2 pi",
+              f"{h['ground_velocity_mps']:.3f} m/s (records of higher PGV move further)")
+    if b.get("stop_m") is not None:
+        t.add_row("  end stops D_s \\[m]", f"{b['stop_m']:.4g} ("
+                  + ("stays off them" if h["peak_displacement_m"] <= b["stop_m"] else "REACHES them") + ")")
     t.add_row("  roller left the arc range", "yes" if h["left_arc_range"] else "NO")
     hw = doc["hardware"]
     if "flywheel_mass_kg" in hw:

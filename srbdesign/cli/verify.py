@@ -26,6 +26,7 @@ from srbdesign.cli.common import (
     BidirectionalOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt, ThetaLOpt,
     ThetaUOpt, command_boundary, console, err_console, print_json, print_warnings, CapacityOpt,
     FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table, option,
+    StopDampingOpt, StopOpt, StopRatingOpt, StopRestitutionOpt, StopStiffnessOpt,
 )
 from srbdesign.cli.motions import (
     ColumnOpt, DesignSpectrumOpt, DtOpt, MaxScaleErrorOpt, MaxScaleOpt, ScaleBandOpt, ScalingOpt,
@@ -76,6 +77,9 @@ def verify_command(
     friction_bounds: FrictionBoundsOpt = None,
     inertance_bounds: InertanceBoundsOpt = None,
     capacity: CapacityOpt = None,
+    stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
+    stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
+    stop_rating: StopRatingOpt = None,
     residual_limit: option("residual_limit") = None,
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
     bidirectional: BidirectionalOpt = False,
@@ -94,7 +98,9 @@ def verify_command(
                    friction_ratio=friction_ratio, arc_radius=arc_radius, arc_range=arc_range,
                    roller_mass_ratio=roller_mass_ratio, beta=beta, target=target, pga=pga,
                    friction_bounds=parse_option("friction_bounds", friction_bounds),
-                   inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity)
+                   inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
+                   stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
+                   stop_damping=stop_damping, stop_rating=stop_rating)
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
     chosen = _choose_design(design, options, sizing)
@@ -275,18 +281,22 @@ def fmt(v, spec):
 
 
 def _show(res: dict) -> None:
+    stops = bool(res["records"]) and "impacts" in res["records"][0]  # the bearing has end stops
     t = Table(title=f"verification: beta = {res['beta']:.4g}, target {res['target_g']:.4g} g "
                     f"(pass <= {res['limit_g']:.4g} g)")
     for col in ("record", "PGA \\[g]", "PGV \\[m/s]", "ARI acc \\[g]", "ARI disp \\[m]", "IRM acc \\[g]",
                 "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "left arc", "residual \\[m]",
                 *(["disp/capacity"] if res["capacity_m"] is not None else []),
-                *(["governing case"] if len(res["cases"]) > 1 else []), "pass"):
+                *(["governing case"] if len(res["cases"]) > 1 else []),
+                *(["impacts", "stop force \\[N]"] if stops else []), "pass"):
         t.add_column(col, justify="right")
     for r in res["records"]:
         style = None if r["passed"] else "bold red"
         extra = [f"{r['displacement_ratio']:.3f}"] if res["capacity_m"] is not None else []
         if len(res["cases"]) > 1:
             extra.append(r["governing"]["acceleration"])
+        if stops:
+            extra += [str(r["impacts"]), f"{r['peak_stop_force_N']:.4g}"]
         t.add_row(r["id"], f"{r['pga_g']:.3f}", f"{r['pgv_mps']:.3f}", f"{r['peak_acceleration_g']:.4f}",
                   f"{r['peak_displacement_m']:.4f}", f"{r['irm_peak_acceleration_g']:.4f}",
                   f"{r['irm_peak_displacement_m']:.4f}", fmt(r["R_a_pct"], ".1f"), fmt(r["R_d_pct"], ".1f"),

@@ -7,9 +7,10 @@ from srbdesign.budgets import check_harmonic, check_samples
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.stops import EndStop, make_stop
 from srbdesign.errors import ParameterError
 from srbdesign.io.record import Record
-from srbdesign.options import BEARING_OPTIONS, TABLE1_OPTIONS
+from srbdesign.options import BEARING_OPTIONS, OPTIONS, STOP_OPTIONS, TABLE1_OPTIONS
 from srbdesign.units import G
 
 
@@ -73,6 +74,23 @@ def merge_options(base: dict, overrides: dict) -> dict:
     return out
 
 
+def stop_from_options(opts: dict) -> EndStop | None:
+    """The end stops of the options ``stop`` [m], ``stop_stiffness`` [N/m], ``stop_restitution``
+    or ``stop_damping`` [-], ``stop_rating`` [N] (None = not given), or None without ``stop``."""
+    if opts.get("stop") is None:
+        for k in STOP_OPTIONS[1:]:
+            if opts.get(k) is not None:
+                raise ParameterError(OPTIONS[k].flag, opts[k], "--stop D_s [m] as well (the end stop it describes)")
+        return None
+    if opts.get("stop_stiffness") is None:
+        raise ParameterError("--stop", opts["stop"], "--stop-stiffness k_s [N/m] as well (the contact stiffness)")
+    if opts.get("stop_restitution") is not None and opts.get("stop_damping") is not None:
+        raise ParameterError("--stop-restitution / --stop-damping",
+                             (opts["stop_restitution"], opts["stop_damping"]), "only one of them")
+    return make_stop(opts["stop"], opts["stop_stiffness"], restitution=opts.get("stop_restitution"),
+                     damping=opts.get("stop_damping"), rating=opts.get("stop_rating"))
+
+
 def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing:
     """Bearing (SI) from edge-unit options (None = not given); unset options take ``defaults``.
 
@@ -88,7 +106,7 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
     return make_bearing(m=o["mass"], theta_u_deg=o["theta_u"], theta_l_deg=o["theta_l"], F_D=F_D,
                         mu_star=o.get("friction_ratio") if F_D is None else None,
                         R=o.get("arc_radius"), d=o.get("arc_range"),
-                        R_m=o["roller_mass_ratio"], beta=o["beta"])
+                        R_m=o["roller_mass_ratio"], beta=o["beta"], stop=stop_from_options(given))
 
 
 def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True) -> tuple[dict, Response]:

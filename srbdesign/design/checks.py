@@ -131,10 +131,12 @@ def check_rows(*, accelerations: Sequence[tuple[str, float]], limit_g: float,
                displacement_m: float, capacity_m: float | None,
                restoring_force: Mapping | None, inerter_force_N: float | None,
                residual_m: float | None = None, residual_limit_m: float | None = None,
-               residual_checked: bool = False, arc_range_m: float | None = None) -> list[dict]:
+               residual_checked: bool = False, arc_range_m: float | None = None,
+               stop_force_N: float | None = None, stop_rating_N: float | None = None) -> list[dict]:
     """The "design checks" table: ``{check, value, limit, unit, status[, note]}`` rows, status
     ``pass`` / ``fail`` (a limit), ``met`` / ``not met`` (the restoring force) or ``reported``
-    (no limit given). ``accelerations``: (case name, peak [g]) against ``limit_g`` [g]."""
+    (no limit given). ``accelerations``: (case name, peak [g]) against ``limit_g`` [g].
+    ``stop_force_N``: the peak end-stop force [N] (None: no stops) against ``stop_rating_N``."""
     rows = [_row(f"acceleration ({name})", acc, limit_g, "g", _pass(acc, limit_g))
             for name, acc in accelerations]
     if capacity_m is None:
@@ -162,6 +164,12 @@ def check_rows(*, accelerations: Sequence[tuple[str, float]], limit_g: float,
                 note = f"D/2 = {rf['D_m'] / 2:.4g} m > d = {arc_range_m:.4g} m: " + note
         rows.append(_row(f"restoring force at D = {rf['D_m']:.4g} m (ASCE 7 17.2.4.4 form)",
                          rf["delta_over_W"], rf["required"], "W", "met" if rf["met"] else "not met", note))
+    if stop_force_N is not None:
+        if stop_rating_N is None:
+            rows.append(_row("stop force", stop_force_N, None, "N", "reported",
+                             "no --stop-rating given: the peak force the stops and their bumpers must carry"))
+        else:
+            rows.append(_row("stop force", stop_force_N, stop_rating_N, "N", _pass(stop_force_N, stop_rating_N)))
     if inerter_force_N is not None:
         rows.append(_row("inerter force b max|x_u''|", inerter_force_N, None, "N", "reported",
                          "the force the rack, gears and flywheel shaft must carry (eq 19)"))

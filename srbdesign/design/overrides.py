@@ -21,6 +21,8 @@ OVERRIDE_KEYS = {
     "mass": "mass_kg", "srbs": "srbs", "theta_u": "theta_u_deg", "theta_l": "theta_l_deg",
     "friction": "F_D_N", "friction_ratio": "mu_star", "arc_radius": "arc_radius_m",
     "arc_range": "arc_range_m", "roller_mass_ratio": "roller_mass_ratio", "beta": "beta",
+    "stop": "stop_m", "stop_stiffness": "stop_stiffness_N_per_m", "stop_restitution": "stop_restitution",
+    "stop_damping": "stop_damping", "stop_rating": "stop_rating_N",
 }
 #: options of ``size`` that a verification passes on when it sizes first
 SIZING_OPTIONS = ("period", "ramp_time", "duration", "slope_step", "beta_max", "beta_tol")
@@ -65,6 +67,11 @@ def _edit_bearing(b: dict, options: Mapping[str, Any]) -> list[str]:
         b["arc_range_m"] = None
     if options.get("arc_range") is not None and options.get("arc_radius") is None:
         b["arc_radius_m"] = None
+    # the stop's damping is given one way: a new one replaces the other
+    if options.get("stop_restitution") is not None and options.get("stop_damping") is None:
+        b.pop("stop_damping", None)
+    if options.get("stop_damping") is not None and options.get("stop_restitution") is None:
+        b.pop("stop_restitution", None)
     if (options.get("theta_u") is not None or options.get("theta_l") is not None) and \
             options.get("arc_range") is None and b.get("arc_radius_m") is not None:
         b["arc_range_m"] = None  # new slope: d follows from R again

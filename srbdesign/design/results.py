@@ -30,6 +30,9 @@ def _row_dict(obj: Any) -> dict:
     return {f.name: _plain(getattr(obj, f.name)) for f in fields(obj)}
 
 
+from srbdesign.options import DESIGN_STOP_KEYS as STOP_KEYS  # noqa: E402 (left out of a block where not given)
+
+
 @dataclass(frozen=True)
 class BearingSpec:
     """The bearing of a design in edge units (the ``bearing`` block of a design file).
@@ -37,7 +40,9 @@ class BearingSpec:
     mass_kg [kg] carried by ``srbs`` friction bearings; theta_u_deg, theta_l_deg [deg] slopes
     (eq 10); F_D_N [N] friction per bearing, F_D_total_N [N] in total, mu_star [-] = F_D/(m g);
     arc_radius_m R [m] and arc_range_m d [m] (eqs 11, 12; None: from continuity); roller mass
-    ratio R_m [-] (eqs 13-15); beta [-] inertance ratio (eqs 19-22).
+    ratio R_m [-] (eqs 13-15); beta [-] inertance ratio (eqs 19-22); the end stops
+    (docs/end-stops.md, None: none): stop_m D_s [m], stop_stiffness_N_per_m k_s [N/m],
+    stop_restitution e or stop_damping zeta_s [-], stop_rating_N [N].
     """
 
     mass_kg: float
@@ -51,6 +56,19 @@ class BearingSpec:
     arc_range_m: float | None
     roller_mass_ratio: float
     beta: float
+    stop_m: float | None = None
+    stop_stiffness_N_per_m: float | None = None
+    stop_restitution: float | None = None
+    stop_damping: float | None = None
+    stop_rating_N: float | None = None
+
+    def stop(self):
+        """The :class:`~srbdesign.core.stops.EndStop` of the block, or None."""
+        from srbdesign.design.analysis import stop_from_options
+
+        return stop_from_options({"stop": self.stop_m, "stop_stiffness": self.stop_stiffness_N_per_m,
+                                  "stop_restitution": self.stop_restitution,
+                                  "stop_damping": self.stop_damping, "stop_rating": self.stop_rating_N})
 
     def to_model(self) -> Bearing:
         """The core :class:`~srbdesign.core.models.Bearing` (SI), validated."""
@@ -61,10 +79,15 @@ class BearingSpec:
             m=self.mass_kg, theta_u_deg=self.theta_u_deg, theta_l_deg=self.theta_l_deg,
             F_D=F_total, mu_star=None if F_total is not None else self.mu_star,
             R=self.arc_radius_m, d=self.arc_range_m, R_m=self.roller_mass_ratio, beta=self.beta,
+            stop=self.stop(),
         )
 
     def to_dict(self) -> dict:
-        return _row_dict(self)
+        doc = _row_dict(self)
+        for k in STOP_KEYS:  # a bearing without stops keeps the block it always had
+            if doc.get(k) is None:
+                doc.pop(k, None)
+        return doc
 
     @classmethod
     def from_dict(cls, block: Mapping) -> "BearingSpec":
@@ -111,8 +134,18 @@ class HarmonicCheck:
         return Harmonic(self.A_g_g * G, self.T_g_s, self.T_0_s, self.T_s, self.samples_per_cycle,
                         exact=self.exact)
 
+    @property
+    def ground_velocity_mps(self) -> float:
+        """The ground velocity amplitude eq (16) implies, ``A_g T_g / (2 pi)`` [m/s]: a record of
+        higher PGV moves a constant-force isolator further (as PGV^2, Newmark's sliding block)."""
+        import math
+
+        from srbdesign.units import G
+
+        return self.A_g_g * G * self.T_g_s / (2.0 * math.pi)
+
     def to_dict(self) -> dict:
-        return _row_dict(self)
+        return {**_row_dict(self), "ground_velocity_mps": self.ground_velocity_mps}
 
 
 @dataclass(frozen=True)
@@ -247,7 +280,8 @@ class Design:
         return cls(
             bearing=spec, pga_g=doc.get("pga_g"), target_g=doc.get("target_g"), **summary,
             eq10=None if eq is None else Eq10Result(**eq),
-            harmonic_check=None if hc is None else HarmonicCheck(**{"exact": False, **hc}),
+            harmonic_check=None if hc is None else HarmonicCheck(
+                **{"exact": False, **{k: v for k, v in hc.items() if k != "ground_velocity_mps"}}),
             beta_search=None if bs is None else BetaSearch(
                 beta_tol=bs["beta_tol"], scan_step=bs["scan_step"], beta_max=bs["beta_max"],
                 capped_at_beta_max=bs["capped_at_beta_max"],
@@ -275,6 +309,14 @@ def summary_of(spec: BearingSpec) -> dict:
             "beta": model.beta, "inertance_kg": model.inertance}
 
 
+def stop_fields(stop) -> dict:
+    """The ``bearing`` block keys of an :class:`~srbdesign.core.stops.EndStop` (none for None)."""
+    if stop is None:
+        return {}
+    damping = {"stop_restitution": stop.restitution} if stop.restitution is not None else {"stop_damping": stop.zeta_s}
+    return {"stop_m": stop.D_s, "stop_stiffness_N_per_m": stop.k_s, **damping, "stop_rating_N": stop.rating}
+
+
 def resolved_spec(spec: BearingSpec) -> BearingSpec:
     """``spec`` with the friction forms and R / d resolved by its model."""
     model = spec.to_model()
@@ -291,5 +333,5 @@ def design_of_bearing(bearing: Bearing, *, target_g: float, pga_g: float | None 
         mass_kg=bearing.m, srbs=srbs, theta_u_deg=math.degrees(bearing.theta_u),
         theta_l_deg=math.degrees(bearing.theta_l), F_D_N=bearing.F_D / srbs, F_D_total_N=bearing.F_D,
         mu_star=bearing.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
-        roller_mass_ratio=bearing.R_m, beta=bearing.beta)
+        roller_mass_ratio=bearing.R_m, beta=bearing.beta, **stop_fields(bearing.stop))
     return Design(bearing=spec, pga_g=pga_g, target_g=target_g, **summary_of(spec))

@@ -16,16 +16,16 @@ from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.integrator import simulate
 from srbdesign.core.sizing import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
-from srbdesign.design.analysis import check_period, harmonic_notes
+from srbdesign.design.analysis import check_period, harmonic_notes, stop_from_options
 from srbdesign.design.checks import (
     CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
 )
 from srbdesign.design.results import (
-    BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck,
+    BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck, stop_fields,
 )
 from srbdesign.errors import DesignError, ParameterError, require_number
 from srbdesign.io.design_check import hardware_block
-from srbdesign.options import OPTIONS, SIZE_DEFAULTS, BadValue
+from srbdesign.options import OPTIONS, SIZE_DEFAULTS, STOP_OPTIONS, BadValue
 from srbdesign.units import G
 
 
@@ -57,6 +57,11 @@ class SizeOptions:
     friction_bounds: tuple[float, float] | None = None   # factors LO, HI on F_D [-] (default 1, 1)
     inertance_bounds: tuple[float, float] | None = None  # factors LO, HI on b [-] (default 1, 1)
     capacity: float | None = None   # [m] displacement capacity: a lower limit on beta
+    stop: float | None = None       # [m] end stops at |x_u| = D_s (docs/end-stops.md)
+    stop_stiffness: float | None = None  # [N/m]
+    stop_restitution: float | None = None  # [-]
+    stop_damping: float | None = None  # [-]
+    stop_rating: float | None = None  # [N]
 
     def get(self, name: str) -> Any:
         value = getattr(self, name)
@@ -103,6 +108,7 @@ def _check(opts: SizeOptions) -> None:
     _positive("--scan-step", opts.scan_step, "-")
     _positive("--roller-mass-ratio", opts.roller_mass_ratio, "-", allow_zero=True)
     _positive("--capacity", opts.capacity, "m")
+    stop_from_options({k: getattr(opts, k) for k in STOP_OPTIONS})  # the end-stop options together
     srbs = opts.get("srbs")
     if not (isinstance(srbs, int) and srbs >= 1):
         raise ParameterError("--srbs", srbs, "a whole number of bearings, at least 1")
@@ -252,6 +258,7 @@ def size_design(opts: SizeOptions) -> Design:
         F_D=sol.F_D_total, R=opts.arc_radius if (opts.arc_radius is not None or opts.arc_range is not None)
         else SIZE_DEFAULTS["arc_radius"], d=opts.arc_range, R_m=opts.get("roller_mass_ratio"), beta=0.0,
     )
+    stop = stop_from_options({k: getattr(opts, k) for k in STOP_OPTIONS})
     exc = _harmonic(opts)
     search = _search_beta(opts, bearing, exc, target_g)
     design = bearing.with_beta(search.beta)
@@ -260,7 +267,7 @@ def size_design(opts: SizeOptions) -> Design:
         mass_kg=opts.get("mass"), srbs=opts.get("srbs"), theta_u_deg=math.degrees(design.theta_u),
         theta_l_deg=math.degrees(design.theta_l), F_D_N=sol.F_D_per_bearing, F_D_total_N=sol.F_D_total,
         mu_star=sol.mu_star, arc_radius_m=design.R, arc_range_m=design.d,
-        roller_mass_ratio=design.R_m, beta=design.beta,
+        roller_mass_ratio=design.R_m, beta=design.beta, **stop_fields(stop),
     )
     return Design(
         bearing=spec, pga_g=opts.pga, target_g=target_g,
@@ -289,8 +296,22 @@ def size_design(opts: SizeOptions) -> Design:
         checks=_sizing_checks(opts, design, exc, search),
         **_bounds(opts), capacity_m=opts.capacity,
         inputs=_inputs(opts, sol), hardware=_hardware(opts, design.inertance),
-        warnings=_warnings(bearing, design, search, sol, exc),
+        warnings=_warnings(bearing, design, search, sol, exc) + _stop_warnings(stop, search),
     )
+
+
+def _stop_warnings(stop, search: BetaInterval) -> tuple[str, ...]:
+    """With end stops: the design beta (the largest meeting the target) gives the smallest peak
+    displacement (Section 3.2.1), so the sizing run stays off the stops if any feasible beta
+    does; where it does not, say so (the harmonic check's numbers are then those of a bearing
+    without stops, which it reached)."""
+    if stop is None or search.required_capacity <= stop.D_s:
+        return ()
+    return (f"the sizing run reaches the end stops: its peak |x_u| = {search.required_capacity:.4g} m > "
+            f"D_s = {stop.D_s:.4g} m at the largest beta meeting the target ({search.beta:.4g}; a smaller beta "
+            "moves more); no beta keeps the harmonic check off the stops. Its peaks are those of the "
+            "bearing without stops (the eq (16) check does not run into them): lengthen the stroke, "
+            "raise the target, or verify the impacts on records",)
 
 
 def size(pga: float, target: float | None = None, **options: Any) -> Design:

@@ -78,6 +78,7 @@ class RecordResult:
     governing: Mapping = field(default_factory=dict)
     displacement_ratio: float | None = None
     inerter: InerterForce | None = None
+    stop: Mapping | None = None  #: end stops: impacts, peak impact velocity, stop force and energy (worst case)
 
     @property
     def governing_peak_acceleration_g(self) -> float:
@@ -90,7 +91,9 @@ class RecordResult:
         return max((c.peak_displacement_m for c in self.cases), default=self.peak_displacement_m)
 
     def to_dict(self) -> dict:
-        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "inerter"}
+        doc = {f.name: getattr(self, f.name) for f in fields(self) if f.name not in ("inerter", "stop")}
+        if self.stop is not None:
+            doc.update(self.stop)
         doc["governing_peak_acceleration_g"] = self.governing_peak_acceleration_g
         doc["governing_peak_displacement_m"] = self.governing_peak_displacement_m
         doc["cases"] = [c.to_dict() for c in self.cases]
@@ -161,17 +164,33 @@ def run_record_pair(bearing: Bearing, record: Record, limit_g: float = math.inf,
     D = max(c.peak_displacement_m for c in cases)
     ratio = None if checks.capacity_m is None else D / checks.capacity_m
     residual = worst_residual(cases)
+    stop = stop_row([r for _, r, _ in runs])
     passed = (all(c.peak_acceleration_g <= limit_g for c in cases) and (ratio is None or ratio <= 1.0)
               and (checks.residual_limit_m is None
-                   or (residual is not None and residual <= checks.residual_limit_m)))
+                   or (residual is not None and residual <= checks.residual_limit_m))
+              and (stop is None or stop.get("stop_force_ratio") is None or stop["stop_force_ratio"] <= 1.0))
     row = record_result(
         ari, irm, id=record.name, set=record_set(record), pga_g=record.pga_g, pgv_mps=record.pgv_mps,
         path=record.path, passed=passed, residual_displacement_m=residual,
         scale_factor=float(record.metadata.get("scale_factor", 1.0)),
         cases=cases, governing=governing(cases), displacement_ratio=ratio,
-        inerter=InerterForce.worst([f for _, _, f in runs]),
+        inerter=InerterForce.worst([f for _, _, f in runs]), stop=stop,
     )
     return row, ari, irm
+
+
+def stop_row(responses: Sequence[Response]) -> dict | None:
+    """The end-stop keys of a verify row, the worst over the property cases: ``impacts``,
+    ``peak_impact_velocity_mps``, ``peak_stop_force_N``, ``stop_energy_J`` and, with a rating,
+    ``stop_force_ratio`` (peak force over rating); None for a bearing without stops."""
+    stop = responses[0].bearing.stop
+    if stop is None:
+        return None
+    rows = [r.stop_summary() for r in responses]
+    out = {k: max(row[k] for row in rows) for k in rows[0]}
+    if stop.rating is not None:
+        out["stop_force_ratio"] = out["peak_stop_force_N"] / stop.rating
+    return out
 
 
 def by_set(rows: Sequence[dict]) -> dict[str, list[dict]]:
@@ -311,6 +330,10 @@ def _record_warnings(row: RecordResult, record: Record, pga_demand_g: float | No
         )
     if not row.left_arc_range:
         warnings.append(f"{record.name}: the roller stayed in the arc range (peak x_u <= d)")
+    if row.stop is not None and row.stop["impacts"] > 0:
+        warnings.append(f"{record.name} (PGV {record.pgv_mps:.3g} m/s) reaches the end stops: "
+                        f"{row.stop['impacts']} impact(s), up to {row.stop['peak_impact_velocity_mps']:.3g} m/s, "
+                        f"peak stop force {row.stop['peak_stop_force_N']:.4g} N")
     return warnings
 
 
@@ -402,6 +425,7 @@ def _records_pass(rows: Sequence[RecordResult], residual_limit: float | None) ->
     """Every record within the displacement capacity and the residual limit [m] (where given)."""
     return all(
         (r.displacement_ratio is None or r.displacement_ratio <= 1.0)
+        and (r.stop is None or r.stop.get("stop_force_ratio") is None or r.stop["stop_force_ratio"] <= 1.0)
         and (residual_limit is None or (r.residual_displacement_m is not None
                                         and r.residual_displacement_m <= residual_limit))
         for r in rows)
@@ -420,7 +444,9 @@ def _design_checks(bearing: Bearing, design: Design, rows: Sequence[RecordResult
         displacement_m=D, capacity_m=design.capacity_m, restoring_force=rf,
         inerter_force_N=max(r.inerter.peak_inerter_force_N for r in rows),
         residual_m=None if None in residuals else max(residuals), residual_limit_m=residual_limit,
-        residual_checked=True, arc_range_m=bearing.d)
+        residual_checked=True, arc_range_m=bearing.d,
+        stop_force_N=None if bearing.stop is None else max(r.stop["peak_stop_force_N"] for r in rows),
+        stop_rating_N=None if bearing.stop is None else bearing.stop.rating)
     return rf, table
 
 

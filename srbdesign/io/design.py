@@ -18,6 +18,7 @@ from srbdesign.errors import ConfigError
 from srbdesign.io.files import HASH_TAG, MARKER, atomic_write, guard_output, seal, seal_state
 from srbdesign.io.design_check import FRICTION_KEYS, copy_problems, key_problems, set_aside_sizing
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
+from srbdesign.options import DESIGN_STOP_KEYS as STOP_KEYS
 from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, DESIGN_CHECK_KEYS, OPTIONS, POS_G, BadValue
 
 FORMAT_KEY = "srbdesign_design"
@@ -113,8 +114,8 @@ def read_design(path: str | Path) -> dict:
                 if key in REQUIRED_BEARING_KEYS:
                     problems.append(f"bearing.{key}: missing (expected {check.expected})")
                 continue
-            if b[key] is None and key in FRICTION_KEYS + ("arc_radius_m", "arc_range_m"):
-                continue  # a form or a length left to be derived
+            if b[key] is None and key in FRICTION_KEYS + ("arc_radius_m", "arc_range_m") + STOP_KEYS:
+                continue  # a form or a length left to be derived, or no end stop
             try:
                 b[key] = check(b[key])
             except BadValue as bad:

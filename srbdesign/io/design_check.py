@@ -45,7 +45,7 @@ BLOCK_KEYS = {
     "eq10": ("solved", "theta_l_exact_deg", "slope_step_deg", "slope_share_g", "friction_share_g",
              "constant_acceleration_g", "recentres"),
     "harmonic_check": ("A_g_g", "T_g_s", "T_0_s", "T_s", "samples_per_cycle", "exact",
-                       "peak_acceleration_g", "peak_displacement_m", "left_arc_range"),
+                       "peak_acceleration_g", "peak_displacement_m", "left_arc_range", "ground_velocity_mps"),
     "beta_search": ("beta_tol", "scan_step", "beta_max", "capped_at_beta_max", "runs", "trace"),
     "beta_search.trace[]": ("beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"),
 }
@@ -61,7 +61,7 @@ CHECK_BLOCK_KEYS: dict[str, tuple[tuple[str, ...], int]] = {
     "design_checks[]": (("check", "value", "limit", "unit", "status", "note"), 5),
 }
 #: keys of those blocks that have a default (may be missing)
-OPTIONAL_BLOCK_KEYS = ("case",)
+OPTIONAL_BLOCK_KEYS = ("case", "ground_velocity_mps")
 #: keys of the other blocks srbdesign writes (``None``: any sub-keys; all optional)
 OPEN_BLOCK_KEYS = {
     "inputs": ("given", "defaults_used"),

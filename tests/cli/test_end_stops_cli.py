@@ -1,0 +1,136 @@
+"""End stops through the CLI, design files, batch configs and the API (docs/end-stops.md).
+
+The numerics are proved in tests/verification/test_end_stops.py; here each option reaches the
+run (the JSON equals an independent core call with the same stop), the JSON keys are the
+public ones, the ``stop force`` design check reads ``--stop-rating``, a design file keeps the
+stop and verify reads it back, and bad input gets a clear error. The synthetic pulse record
+(0.3 g, one cycle of 1 s: 0.23 m on the Table 1 bearing without a stop) keeps it fast.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from srbdesign.cli import app
+from srbdesign.core.excitation import SampledExcitation
+from srbdesign.core.integrator import simulate
+from srbdesign.core.stops import make_stop
+from srbdesign.design.analysis import bearing_from_options
+from srbdesign.io import read_record
+
+runner = CliRunner()
+REPO = Path(__file__).resolve().parents[2]
+PULSE = str(REPO / "records" / "examples" / "pulse.yaml")
+STOP = ["--stop", "0.05", "--stop-stiffness", "2e6", "--stop-restitution", "0.6"]
+STOP_KEYS = {"impacts", "peak_impact_velocity_mps", "peak_stop_force_N", "stop_energy_J"}
+
+
+def invoke(*args):
+    return runner.invoke(app, [str(a) for a in args])
+
+
+def test_analyze_json_keys_and_values():
+    r = invoke("analyze", "record", PULSE, *STOP, "--json")
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert STOP_KEYS <= set(doc)
+    # the same run by the API: Table 1 bearing with the stop
+    rec = read_record(PULSE)
+    b = bearing_from_options({}).with_stop(make_stop(0.05, 2e6, restitution=0.6))
+    resp = simulate(b, SampledExcitation(rec.dt_s, rec.acceleration_mps2))
+    assert doc["impacts"] == resp.impacts >= 1
+    assert doc["peak_stop_force_N"] == resp.peak_stop_force
+    assert doc["stop_energy_J"] == resp.stop_work
+    assert doc["peak_acceleration_g"] == resp.peak_acceleration_g  # the impact spike included
+    assert doc["bearing"]["stop_m"] == 0.05 and doc["bearing"]["stop_restitution"] == 0.6
+    assert doc["events"]["stop_impact"] == resp.impacts
+
+
+def test_analyze_without_stop_has_no_stop_keys():
+    r = invoke("analyze", "record", PULSE, "--json")
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert not STOP_KEYS & set(doc)
+    assert "stop_impact" not in doc["events"] and "stop_m" not in doc["bearing"]
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--stop-stiffness", "1e6"], "--stop-stiffness = 1000000.0: expected --stop D_s"),
+    (["--stop", "0.05"], "--stop = 0.05: expected --stop-stiffness"),
+    (["--stop", "0.05", "--stop-stiffness", "1e6", "--stop-restitution", "0.5", "--stop-damping", "0.1"],
+     "only one of them"),
+    (["--stop", "-0.05", "--stop-stiffness", "1e6"], "positive"),
+])
+def test_bad_stop_options(args, message):
+    r = invoke("analyze", "record", PULSE, *args)
+    assert r.exit_code == 1
+    assert message in r.output
+    assert "Traceback" not in r.output
+
+
+def test_exact_harmonic_with_a_stop_is_refused():
+    r = invoke("analyze", "harmonic", "--amplitude", "0.3", "--period", "1", *STOP)
+    assert r.exit_code == 1 and "sample the sine" in r.output
+    r = invoke("analyze", "harmonic", "--amplitude", "0.3", "--period", "1", "--sampled", *STOP, "--json")
+    assert r.exit_code == 0, r.output
+    assert STOP_KEYS <= set(json.loads(r.stdout))
+
+
+def test_history_carries_the_stop_force(tmp_path):
+    out = tmp_path / "h.csv"
+    r = invoke("analyze", "record", PULSE, *STOP, "--history", out)
+    assert r.exit_code == 0, r.output
+    header = out.read_text().splitlines()[1]
+    assert header == "t_s,x_u_m,v_mps,a_abs_g,stop_force_N"
+
+
+def test_size_writes_the_stop_and_verify_reads_it(tmp_path):
+    design = tmp_path / "design.yaml"
+    r = invoke("size", "--pga", "0.4", "--target", "0.1", "--mass", "4000", *STOP, "--out", design, "--json")
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    h = doc["harmonic_check"]
+    assert h["ground_velocity_mps"] == pytest.approx(0.4 * 9.81 * h["T_g_s"] / (2 * 3.141592653589793), rel=1e-12)
+    block = yaml.safe_load(design.read_text())["bearing"]
+    assert block["stop_m"] == 0.05 and block["stop_stiffness_N_per_m"] == 2e6 and block["stop_restitution"] == 0.6
+    # verify on the pulse: rows carry the stop keys; the stop force check reads --stop-rating
+    r = invoke("verify", "--design", design, "--records", PULSE, "--stop-rating", "1", "--json")
+    assert r.exit_code == 1, r.output  # a 1 N rating fails
+    v = json.loads(r.stdout)
+    row = v["records"][0]
+    assert STOP_KEYS <= set(row) and row["impacts"] >= 1
+    assert row["stop_force_ratio"] == row["peak_stop_force_N"] / 1.0
+    check = [c for c in v["design_checks"] if c["check"] == "stop force"][0]
+    assert check["status"] == "fail" and check["limit"] == 1.0
+    assert any("reaches the end stops" in w and "PGV" in w for w in v["warnings"])
+    r = invoke("verify", "--design", design, "--records", PULSE, "--stop-rating", "1e9", "--json")
+    check = [c for c in json.loads(r.stdout)["design_checks"] if c["check"] == "stop force"][0]
+    assert check["status"] == "pass"
+
+
+def test_batch_config_accepts_stop_keys(tmp_path):
+    cfg = tmp_path / "study.yaml"
+    cfg.write_text(yaml.safe_dump({
+        "name": "stops",
+        "defaults": {"bearing": {"mass": 1000, "theta_l": 3, "friction": 550, "arc_radius": 0.1,
+                                 "stop": 0.05, "stop_stiffness": 2.0e+6, "stop_damping": 0.1}},
+        "jobs": [{"name": "pulse", "kind": "analyze", "record": PULSE}],
+    }))
+    from srbdesign.study.config import load_config
+
+    config = load_config(cfg)
+    job = config.jobs[0]
+    assert job.options["stop"] == 0.05 and job.options["stop_damping"] == 0.1
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump({
+        "name": "stops", "defaults": {"bearing": {"mass": 1000, "theta_l": 3, "friction": 550, "stop": -1}},
+        "jobs": [{"name": "pulse", "kind": "analyze", "record": PULSE}]}))
+    from srbdesign.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="stop"):
+        load_config(bad)
