@@ -147,6 +147,8 @@ static int emit_rows(const srb_problem *p, const state *s, srb_result *r, row_cu
                 ok = push_row(r, rc->t[rc->j], s->x, 0.0, f);
             } else {
                 double Fr = (s->zone == 0) ? p->k * x[j] : p->F_slope * (double)s->zone;
+                if (s->stop_on) /* end stop in contact */
+                    Fr += p->stop_k * (x[j] - (double)s->stop * p->stop_D) + p->stop_c * v[j];
                 ok = push_row(r, rc->t[rc->j], x[j], v[j], -(sF + p->c * f + Fr) / p->M + f);
             }
             if (!ok)
@@ -457,6 +459,14 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
         double hb = (tau_v >= 0.0) ? tau_v : hr;
         tau_b = poly_monotone_root(g, nx, hb);
     }
+    /* end stop: |x| = D_s reached moving out (non-increasing D_s - s x, as above) */
+    double tau_s = -1.0;
+    if (p->stop_D > 0.0 && (s->zone == 0 || s->mode == s->zone)) {
+        for (int k = 0; k < nx; k++)
+            g[k] = -sd * X[k];
+        g[0] = p->stop_D - sd * X[0];
+        tau_s = poly_monotone_root(g, nx, (tau_v >= 0.0) ? tau_v : hr);
+    }
     double tau = hr;
     e->kind = END_NONE;
     if (tau_b >= 0.0) {
@@ -465,6 +475,10 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     } else if (tau_v >= 0.0) {
         tau = tau_v;
         e->kind = END_VELOCITY_ZERO;
+    }
+    if (tau_s >= 0.0 && (e->kind == END_NONE || tau_s <= tau)) {
+        tau = tau_s;
+        e->kind = END_STOP_EDGE;
     }
     /* from here on only [0, tau] counts: the terms that reach round-off there (an event ends
      * the sub-step early: fewer) */
@@ -532,6 +546,11 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
     return emit_rows(p, s, r, rc, py_min(e->tn, q->te), X, V, nx);
 }
 
+/* end stops (_ckernel_stop.h, included after this file) */
+static int stop_motion(const srb_problem *p, const substep *q, const state *s, srb_result *r,
+                       step_end *e, const double *F, int nf, double wr, row_cursor *rc);
+static inline double stop_rate(const srb_problem *p, const state *s);
+
 /*
  * Integrate p under eq (16) from rest at t[0]: t[] are the knots every sub-step ends at (the
  * ramp end T_0 and the last time among them), ag[] eq (16) there. Between knots a sub-step runs
@@ -576,6 +595,8 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
             }
             q.hr = q.te - s.tc;
             q.wr = py_max((s.mode != 0 && s.zone == 0) ? w : 0.0, W);
+            if (s.stop != 0 && s.mode != 0) /* end stop: the contact's rate as well */
+                q.wr = py_max(q.wr, stop_rate(p, &s));
             int nf = taylor_terms(q.wr * q.hr);
             harmonic_coeffs(hm, ti, s.tc, nf, F);
             q.f0 = F[0];
@@ -595,6 +616,8 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
                     continue;
                 if ((double)s.mode * s.v < 0.0)
                     overshoot_step(p, &q, &s, &e);
+                else if (s.stop != 0)
+                    rows_ok = stop_motion(p, &q, &s, r, &e, F, nf, q.wr, &rc);
                 else
                     rows_ok = harmonic_slip(p, (s.zone == 0) ? w2 : 0.0, F, nf, &q, &s, r, &e, &rc);
             }
@@ -613,5 +636,6 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
     }
     r->x_end = s.x;
     r->v_end = s.v;
+    r->stop_end = s.stop_on ? s.stop : 0;
     return status;
 }

@@ -66,9 +66,11 @@ static inline int starts_negative(double g0, double g1, double tol)
 }
 
 /* Slip in the stop zone (in contact, or free beyond D_s after a release) under the forcing
- * f = F[0] + F[1] tau over the sub-step q. */
-static void stop_slip(const srb_problem *p, const substep *q, const state *s, srb_result *r,
-                      step_end *e)
+ * f = sum_k F[k] tau^k (nf terms; F[k] = 0 beyond) over the sub-step q, whose forcing has terms
+ * at the rate wr (0 for a record's linear forcing, max(w, W) on the exact harmonic path). With
+ * rc (the harmonic path), the history rows inside the sub-step; 0 when they are full. */
+static int stop_motion(const srb_problem *p, const substep *q, const state *s, srb_result *r,
+                       step_end *e, const double *F, int nf, double wr, row_cursor *rc)
 {
     double sd = (double)s->mode, sg = (double)s->stop;
     int on = s->stop_on != 0;
@@ -80,14 +82,16 @@ static void stop_slip(const srb_problem *p, const substep *q, const state *s, sr
     double disc = 0.25 * Cm * Cm - Km;
     double lam = (disc > 0.0) ? 0.5 * Cm + sqrt(disc) : sqrt(Km);
     double he = (lam > 0.0 && 1.0 / lam < q->hr) ? 1.0 / lam : q->hr;
-    int n = taylor_terms(lam * he);
+    int n = taylor_terms(py_max(lam, wr) * he);
     int nx = n + 2;
     double X[HN_MAX + 2], V[HN_MAX + 2], Rl[HN_MAX + 2], Aa[HN_MAX + 2], Ff[HN_MAX + 2];
     double g[HN_MAX + 2];
     X[0] = s->x;
     X[1] = s->v;
     for (int k = 0; k < n; k++) {
-        double pk = (k == 0) ? -cm * q->f0 + p0 : ((k == 1) ? -cm * q->f1 : 0.0);
+        double pk = (k < nf) ? -cm * F[k] : 0.0;
+        if (k == 0)
+            pk += p0;
         X[k + 2] = ((pk - Cm * kd[k + 1] * X[k + 1]) - Km * X[k]) * inv2[k];
         if (k == 0 && s->v == 0.0 && sd * X[2] < 0.0)
             X[2] = 0.0; /* from rest x''(0) cannot oppose the motion (round-off at breakaway) */
@@ -97,7 +101,7 @@ static void stop_slip(const srb_problem *p, const substep *q, const state *s, sr
     V[nx - 1] = 0.0;
     for (int k = 0; k + 2 < nx; k++) {
         Rl[k] = (double)((k + 1) * (k + 2)) * X[k + 2];
-        Aa[k] = Rl[k] + ((k == 0) ? q->f0 : ((k == 1) ? q->f1 : 0.0));
+        Aa[k] = Rl[k] + ((k < nf) ? F[k] : 0.0);
     }
     /* the contact force k_s delta + c_s delta' (signed as x), with the stop's own constants */
     for (int k = 0; k < nx; k++)
@@ -166,15 +170,16 @@ static void stop_slip(const srb_problem *p, const substep *q, const state *s, sr
     poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, curv_bound(Rl, nx - 2, tau));
     double P[2 * HN_MAX + 4];
     int nv = nx - 1;
-    /* work of the ground: -c int f x' dtau (f linear) */
-    for (int m = 0; m <= nv; m++)
+    /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly */
+    int nfe = (nf < n) ? nf : n;
+    int mf = nfe + nv - 1;
+    for (int m = 0; m < mf; m++)
         P[m] = 0.0;
-    for (int j = 0; j < nv; j++) {
-        P[j] += q->f0 * V[j];
-        P[j + 1] += q->f1 * V[j];
-    }
+    for (int i = 0; i < nfe; i++)
+        for (int j = 0; j < nv; j++)
+            P[i + j] += F[i] * V[j];
     double I = 0.0;
-    for (int m = nv; m >= 0; m--)
+    for (int m = mf - 1; m >= 0; m--)
         I = I * tau + P[m] * inv1[m];
     r->W_in -= p->c * (I * tau);
     r->E_f += p->F_D * fabs(e->xn - s->x);
@@ -199,4 +204,23 @@ static void stop_slip(const srb_problem *p, const substep *q, const state *s, sr
         e->tn = (he >= q->hr) ? q->te : s->tc + he;
     else
         e->tn = event_time(s->tc, tau, q->te);
+    return (rc == NULL) ? 1 : emit_rows(p, s, r, rc, py_min(e->tn, q->te), X, V, nx);
+}
+
+/* The record kernel's stop step: f = q->f0 + q->f1 tau. */
+static void stop_slip(const srb_problem *p, const substep *q, const state *s, srb_result *r,
+                      step_end *e)
+{
+    double F[2] = {q->f0, q->f1};
+    stop_motion(p, q, s, r, e, F, 2, 0.0, NULL);
+}
+
+/* The rate max |root| of M l^2 + c_s l + k + k_s of the motion in the stop zone (on the exact
+ * harmonic path, a bound on the rate of its Taylor terms beside W). */
+static inline double stop_rate(const srb_problem *p, const state *s)
+{
+    double ks = s->stop_on ? p->stop_k : 0.0, cs = s->stop_on ? p->stop_c : 0.0;
+    double Km = (((s->zone == 0) ? p->k : 0.0) + ks) / p->M, Cm = cs / p->M;
+    double disc = 0.25 * Cm * Cm - Km;
+    return (disc > 0.0) ? 0.5 * Cm + sqrt(disc) : sqrt(Km);
 }

@@ -244,7 +244,8 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float,
                        c: float, F_D: float, k: float, F_slope: float, d: float,
                        store: bool, rows: tuple[np.ndarray, np.ndarray] | None = None,
-                       stop_above: float = 0.0, h_max: float | None = None) -> KernelResult:
+                       stop_above: float = 0.0, h_max: float | None = None,
+                       stop: tuple[float, float, float] | None = None) -> KernelResult:
     """Integrate from rest at ``t[0]`` under eq (16) exactly (``A_g`` [m/s^2], ``T_g`` [s],
     ramp ``T_0`` [s], 0 for none); ``t`` are the knots [s] every sub-step ends at (``T_0`` and
     the last time among them, see :meth:`Harmonic.knots`), ``ag`` eq (16) at ``t``. Between
@@ -254,7 +255,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     ``rows[1]`` eq (16) there [m/s^2]), each evaluated inside the sub-step that covers it, and
     at events; ``rows`` defaults to the knots (then only they and the events are rows; pass
     :meth:`Harmonic.samples` for a grid). The other parameters (``stop_above`` too) as for
-    :func:`integrate`."""
+    :func:`integrate` (``stop`` too)."""
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
     row_t, row_ag = (t, ag) if rows is None else rows
@@ -267,14 +268,14 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
         from srbdesign.core import _pyharmonic
 
         return _pyharmonic.integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store,
-                                              (row_t, row_ag), stop_above, h_max)
+                                              (row_t, row_ag), stop_above, h_max, stop)
     row_t = np.ascontiguousarray(row_t, dtype=np.float64)
     row_ag = np.ascontiguousarray(row_ag, dtype=np.float64)
     harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data, row_ag.ctypes.data, row_t.size,
                          h_max)
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
                         lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size,
-                        int(min((t[-1] - t[0]) / h_max, 1e6)) if h_max > 0.0 else 0)
+                        int(min((t[-1] - t[0]) / h_max, 1e6)) if h_max > 0.0 else 0, stop)
 
 
 def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0,

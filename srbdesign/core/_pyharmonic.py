@@ -19,6 +19,7 @@ from srbdesign.core._kernel import STATUS_OK, STATUS_STALLED, STATUS_STOPPED, Ke
 from srbdesign.core._pykernel import (
     END_BOUNDARY,
     END_NONE,
+    END_STOP_EDGE,
     END_VELOCITY_ZERO,
     _apply_event,
     _event_time,
@@ -98,8 +99,11 @@ class _Rows:
         tau = t[j0:j] - tc
         xs = _poly_rows(X, nx, tau)
         Fr = p.k * xs if zone == 0 else p.F_slope * float(zone)
+        vs = _poly_rows(V, nx - 1, tau)
+        if r.on:  # end stop in contact
+            Fr = Fr + (p.stop_k * (xs - r.side * p.stop_D) + p.stop_c * vs)
         r.Hx.extend(xs.tolist())
-        r.Hv.extend(_poly_rows(V, nx - 1, tau).tolist())
+        r.Hv.extend(vs.tolist())
         r.Ha.extend((-(float(mode) * p.F_D + p.c * f + Fr) / p.M + f).tolist())
 
 
@@ -322,11 +326,19 @@ def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
         g = [sg * c for c in X]
         g[0] = p.d - sd * X[0] if zone == 0 else float(zone) * X[0] - p.d
         tau_b = _poly_monotone_root(g, nx, tau_v if tau_v >= 0.0 else hr)  # monotone up to tau_v
+    # end stop: |x| = D_s reached moving out
+    tau_s = -1.0
+    if p.stop_D > 0.0 and (zone == 0 or mode == zone):
+        g = [-sd * c for c in X]
+        g[0] = p.stop_D - sd * X[0]
+        tau_s = _poly_monotone_root(g, nx, tau_v if tau_v >= 0.0 else hr)
     tau, kind = hr, END_NONE
     if tau_b >= 0.0:
         tau, kind = tau_b, END_BOUNDARY
     elif tau_v >= 0.0:
         tau, kind = tau_v, END_VELOCITY_ZERO
+    if tau_s >= 0.0 and (kind == END_NONE or tau_s <= tau):
+        tau, kind = tau_s, END_STOP_EDGE
     # from here on only [0, tau] counts: the terms that reach round-off there
     if tau < hr:
         n = min(_taylor_terms(wr * tau), n)
@@ -358,10 +370,12 @@ def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
 
 
 def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, rows=None,
-                       stop_above=0.0, h_max=None) -> KernelResult:
+                       stop_above=0.0, h_max=None, stop=None) -> KernelResult:
     """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots,
     ``h_max`` :func:`~srbdesign.core.excitation.harmonic_substep`)."""
-    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
+    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop)
+    if p.stop_D > 0.0:
+        from srbdesign.core._pystop import stop_motion, stop_rate
     A_g, T_g, T_0 = float(A_g), float(T_g), float(T_0)
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
@@ -400,9 +414,13 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
                 te, ag_end = tk, ag[i + 1]
             hr = te - tc
             wr = max(w if (mode != 0 and zone == 0) else 0.0, W)
+            if r.side != 0 and mode != 0:  # end stop: the contact's rate as well
+                wr = max(wr, stop_rate(p, zone, r))
             F = _harmonic_coeffs(A_g, T_g, T_0, ti, tc, _taylor_terms(wr * hr))
             f0, f1 = F[0], F[1]
             Fr = p.k * x if zone == 0 else p.F_slope * zone
+            if r.on:  # end stop in contact: F_s = k_s (x - s D_s) + c_s x'
+                Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
             if mode == 0:
                 kind, tn, xn, vn, a_left, r_left, snew = _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, cursor)
             else:
@@ -412,13 +430,16 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
                 if mode * v < 0.0:
                     v = 0.0
                     kind, tn, xn, vn, a_left, r_left, snew = _overshoot(p, f0, Fr, mode, x, tc)
+                elif r.side != 0:
+                    kind, tn, xn, vn, a_left, r_left, snew = stop_motion(
+                        p, F, wr, hr, te, x, v, mode, zone, tc, r, cursor)
                 else:
                     kind, tn, xn, vn, a_left, r_left, snew = _harmonic_slip(
                         p, w2 if zone == 0 else 0.0, wr, F, hr, te, x, v, mode, zone, tc, r, cursor)
             # a row at the end of the sub-step at an event, or where the grid has one
             on_row = bool(cursor.j < cursor.n and cursor.t[cursor.j] == min(tn, te))
             cursor.j += on_row
-            x, v, tc = _snap(p, kind, xn, vn, mode, zone, tn, te)
+            x, v, tc = _snap(p, kind, xn, vn, mode, zone, tn, te, r.side)
             r.note_peak(a_left, r_left, x, v, tc)
             if store and (on_row or kind != END_NONE):
                 r.push_row(tc, x, v, a_left)

@@ -59,8 +59,25 @@ def _starts_negative(g0, g1, tol):
 
 
 def stop_slip(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
-    """Slip in the stop zone under f = f0 + f1 tau; returns ``(kind, tn, xn, vn, a_left,
-    r_left, snew)`` as the other steps of :mod:`srbdesign.core._pykernel`."""
+    """The record kernel's stop step, f = f0 + f1 tau (``stop_slip``)."""
+    return stop_motion(p, (f0, f1), 0.0, hr, te, x, v, mode, zone, tc, r, None)
+
+
+def stop_rate(p, zone, r):
+    """Max |root| of M l^2 + c_s l + k + k_s in the stop zone (``stop_rate``)."""
+    ks = p.stop_k if r.on else 0.0
+    cs = p.stop_c if r.on else 0.0
+    Km = ((p.k if zone == 0 else 0.0) + ks) / p.M
+    Cm = cs / p.M
+    disc = 0.25 * Cm * Cm - Km
+    return 0.5 * Cm + _sqrt(disc) if disc > 0.0 else _sqrt(Km)
+
+
+def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
+    """Slip in the stop zone under f = sum_k F[k] tau^k (``stop_motion``; ``wr`` the rate of the
+    forcing's terms, ``rows`` the harmonic path's history cursor or None); returns ``(kind, tn,
+    xn, vn, a_left, r_left, snew)`` as the other steps of :mod:`srbdesign.core._pykernel`."""
+    nf = len(F)
     sd, sg = float(mode), float(r.side)
     on = r.on != 0
     ks = p.stop_k if on else 0.0
@@ -72,17 +89,19 @@ def stop_slip(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
     disc = 0.25 * Cm * Cm - Km
     lam = 0.5 * Cm + _sqrt(disc) if disc > 0.0 else _sqrt(Km)
     he = 1.0 / lam if (lam > 0.0 and 1.0 / lam < hr) else hr
-    n = _taylor_terms(lam * he)
+    n = _taylor_terms(max(lam, wr) * he)
     nx = n + 2
     X = [x, v] + [0.0] * n
     for k in range(n):
-        pk = -cm * f0 + p0 if k == 0 else (-cm * f1 if k == 1 else 0.0)
+        pk = -cm * F[k] if k < nf else 0.0
+        if k == 0:
+            pk += p0
         X[k + 2] = ((pk - Cm * float(k + 1) * X[k + 1]) - Km * X[k]) * _INV2[k]
         if k == 0 and v == 0.0 and sd * X[2] < 0.0:
             X[2] = 0.0  # from rest x''(0) cannot oppose the motion (round-off at breakaway)
     V = [float(k + 1) * X[k + 1] for k in range(nx - 1)] + [0.0]
     Rl = [float((k + 1) * (k + 2)) * X[k + 2] for k in range(nx - 2)]
-    Aa = [Rl[k] + (f0 if k == 0 else (f1 if k == 1 else 0.0)) for k in range(nx - 2)]
+    Aa = [Rl[k] + (F[k] if k < nf else 0.0) for k in range(nx - 2)]
     Ff = [p.stop_k * X[k] + p.stop_c * V[k] for k in range(nx)]
     Ff[0] = p.stop_k * (X[0] - sg * p.stop_D) + p.stop_c * V[0]
     tol_F = 1e-12 * (abs(p.stop_k * (X[0] - sg * p.stop_D)) + abs(p.stop_c * V[0]))
@@ -131,13 +150,15 @@ def stop_slip(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
     r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
     r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
     nv = nx - 1
-    # work of the ground: -c int f x' dtau (f linear)
-    P = [0.0] * (nv + 1)
-    for j in range(nv):
-        P[j] += f0 * V[j]
-        P[j + 1] += f1 * V[j]
+    # work of the ground: -c int f x' dtau, a polynomial product integrated exactly
+    nfe = min(nf, n)
+    mf = nfe + nv - 1
+    P = [0.0] * mf
+    for i in range(nfe):
+        for j in range(nv):
+            P[i + j] += F[i] * V[j]
     I = 0.0  # noqa: E741 (the integral)
-    for m in range(nv, -1, -1):
+    for m in range(mf - 1, -1, -1):
         I = I * tau + P[m] * _INV1[m]
     r.W_in -= p.c * (I * tau)
     r.E_f += p.F_D * abs(xn - x)
@@ -161,6 +182,8 @@ def stop_slip(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
         tn = te if he >= hr else tc + he
     else:
         tn = _event_time(tc, tau, te)
+    if rows is not None:
+        rows.emit(p, r, min(tn, te), X, V, nx, x, mode, zone, tc)
     return kind, tn, xn, vn, a_left, r_left, 0
 
 

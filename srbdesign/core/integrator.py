@@ -205,14 +205,11 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         raise ParameterError("stop_above", stop_above, "a non-negative acceleration [m/s^2] or None")
     stop_args = None if b.stop is None else b.stop.kernel(b.M)
     if isinstance(excitation, Harmonic) and excitation.exact:
-        if stop_args is not None:
-            raise ParameterError("stop", b.stop.D_s, "no end stop with the exact eq (16) harmonic "
-                                 "path (not built yet): sample the sine (exact=False) instead")
         t, ag = excitation.knots()
         k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,
                                        b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history),
                                        excitation.samples() if store_history else None, stop,
-                                       excitation.max_substep(math.sqrt(b.k_arc / b.M)))
+                                       excitation.max_substep(math.sqrt(b.k_arc / b.M)), stop_args)
     else:
         t, ag = excitation.samples()
         k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),

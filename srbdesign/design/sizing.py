@@ -296,22 +296,24 @@ def size_design(opts: SizeOptions) -> Design:
         checks=_sizing_checks(opts, design, exc, search),
         **_bounds(opts), capacity_m=opts.capacity,
         inputs=_inputs(opts, sol), hardware=_hardware(opts, design.inertance),
-        warnings=_warnings(bearing, design, search, sol, exc) + _stop_warnings(stop, search),
+        warnings=_warnings(bearing, design, search, sol, exc) + _stop_warnings(stop, search, design, exc),
     )
 
 
-def _stop_warnings(stop, search: BetaInterval) -> tuple[str, ...]:
+def _stop_warnings(stop, search: BetaInterval, design: Bearing, exc: Harmonic) -> tuple[str, ...]:
     """With end stops: the design beta (the largest meeting the target) gives the smallest peak
     displacement (Section 3.2.1), so the sizing run stays off the stops if any feasible beta
-    does; where it does not, say so (the harmonic check's numbers are then those of a bearing
-    without stops, which it reached)."""
+    does (and is then the same with and without them); where it does not, say so, with the
+    nominal run on the stops."""
     if stop is None or search.required_capacity <= stop.D_s:
         return ()
+    hit = simulate(design.with_stop(stop), exc, store_history=False)
     return (f"the sizing run reaches the end stops: its peak |x_u| = {search.required_capacity:.4g} m > "
             f"D_s = {stop.D_s:.4g} m at the largest beta meeting the target ({search.beta:.4g}; a smaller beta "
-            "moves more); no beta keeps the harmonic check off the stops. Its peaks are those of the "
-            "bearing without stops (the eq (16) check does not run into them): lengthen the stroke, "
-            "raise the target, or verify the impacts on records",)
+            "moves more), so no beta keeps the harmonic check off them. The harmonic check above is the "
+            f"bearing without stops; on them it gives {hit.peak_acceleration_g:.4g} g with {hit.impacts} "
+            f"impact(s), a peak stop force of {hit.peak_stop_force:.4g} N: lengthen the stroke, raise the "
+            "target, or verify the impacts on records",)
 
 
 def size(pga: float, target: float | None = None, **options: Any) -> Design:

@@ -73,12 +73,16 @@ def test_bad_stop_options(args, message):
     assert "Traceback" not in r.output
 
 
-def test_exact_harmonic_with_a_stop_is_refused():
-    r = invoke("analyze", "harmonic", "--amplitude", "0.3", "--period", "1", *STOP)
-    assert r.exit_code == 1 and "sample the sine" in r.output
-    r = invoke("analyze", "harmonic", "--amplitude", "0.3", "--period", "1", "--sampled", *STOP, "--json")
-    assert r.exit_code == 0, r.output
-    assert STOP_KEYS <= set(json.loads(r.stdout))
+def test_harmonic_with_a_stop_exact_and_sampled():
+    docs = []
+    for extra in ([], ["--sampled", "--samples-per-cycle", "4000"]):
+        r = invoke("analyze", "harmonic", "--amplitude", "0.3", "--period", "1", *STOP, *extra, "--json")
+        assert r.exit_code == 0, r.output
+        docs.append(json.loads(r.stdout))
+    exact, sampled = docs
+    assert STOP_KEYS <= set(exact) and exact["impacts"] == sampled["impacts"] >= 1
+    # the sampling error of 4000 samples a cycle, O(h^2): ~1e-7
+    assert exact["peak_stop_force_N"] == pytest.approx(sampled["peak_stop_force_N"], rel=1e-5)
 
 
 def test_history_carries_the_stop_force(tmp_path):
@@ -134,3 +138,16 @@ def test_batch_config_accepts_stop_keys(tmp_path):
 
     with pytest.raises(ConfigError, match="stop"):
         load_config(bad)
+
+
+def test_size_says_when_no_beta_keeps_off_the_stops():
+    """The design beta gives the smallest displacement that meets the target: where it still
+    reaches D_s, size says so with the run on the stops; where it does not, nothing is said."""
+    base = ["size", "--pga", "0.4", "--target", "0.15", "--mass", "4000", "--period", "1", "--no-out", "--json"]
+    r = invoke(*base, "--stop", "0.02", "--stop-stiffness", "1e7")
+    assert r.exit_code == 0, r.output
+    doc = json.loads(r.stdout)
+    assert doc["harmonic_check"]["peak_displacement_m"] > 0.02
+    assert any("reaches the end stops" in w and "impact(s)" in w for w in doc["warnings"])
+    r = invoke(*base, "--stop", "1.0", "--stop-stiffness", "1e7")
+    assert not any("end stops" in w for w in json.loads(r.stdout)["warnings"])

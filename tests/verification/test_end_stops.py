@@ -207,3 +207,45 @@ def test_no_stop_no_keys():
     assert not {"impacts", "peak_stop_force_N", "stop_energy_J"} & set(s)
     assert "stop_impact" not in s["events"]
     assert r.impacts == 0 and r.stop_work == 0.0
+
+
+def harmonic_cases():
+    """Eq (16) ramps onto stops: inside and beyond the arc range, undamped to overdamped."""
+    from srbdesign.core import Harmonic
+
+    rng = np.random.default_rng(2)
+    for i in range(6):
+        b = make_bearing(m=4000.0, theta_l_deg=rng.uniform(1, 8), theta_u_deg=rng.uniform(0, 5),
+                         mu_star=rng.uniform(0, 0.1), R=rng.uniform(0.3, 3), beta=rng.uniform(0, 0.4))
+        stop = make_stop(rng.uniform(0.5, 2.0) * b.d, 10 ** rng.uniform(5, 7.5),
+                         damping=[0.0, 0.05, 0.3, 1.0, 2.5, 0.1][i])
+        kw = dict(A_g=rng.uniform(2, 5), T_g=rng.uniform(0.5, 2), T=8.0, T_0=2.0)
+        yield b.with_stop(stop), kw
+
+
+@pytest.mark.parametrize("bearing,kw", list(harmonic_cases()), ids=[f"case{i}" for i in range(6)])
+def test_exact_harmonic_with_stops(bearing, kw):
+    """The exact eq (16) path with stops: the same as the finely sampled sine (20000 samples a
+    cycle: the piecewise-linear sampling error, O(h^2), is ~1e-8 there; seen <= 6e-8, bound 1e-6),
+    the energy balance to 1e-12, and C = Python bit for bit."""
+    from srbdesign.core import Harmonic
+
+    exact = simulate(bearing, Harmonic(**kw))
+    rhs = exact.kinetic_energy + exact.potential_energy + exact.friction_work + exact.stop_work
+    assert abs(exact.input_work - rhs) <= 1e-12 * exact.input_work
+    fine = simulate(bearing, Harmonic(**kw, samples_per_cycle=20000, exact=False), store_history=False)
+    assert exact.impacts == fine.impacts
+    for name in ("peak_acceleration", "peak_displacement", "peak_stop_force", "stop_work"):
+        a, b = getattr(exact, name), getattr(fine, name)
+        assert abs(a - b) <= 1e-6 * max(abs(a), 1e-30) or a == b == 0.0, name
+    if _kernel.c_kernel_error() is None:
+        import os
+
+        os.environ[_kernel.ENV] = "python"
+        try:
+            py = simulate(bearing, Harmonic(**kw))
+        finally:
+            del os.environ[_kernel.ENV]
+        for f in ("t", "x", "v", "a_abs", "event_t", "event_kind", "peak_acceleration", "input_work",
+                  "friction_work", "stop_work", "peak_stop_force", "impacts", "x_end", "v_end"):
+            assert np.array_equal(np.asarray(getattr(exact, f)), np.asarray(getattr(py, f))), f
