@@ -377,6 +377,10 @@ OPTIONS: dict[str, Option] = _options(
            "Damping ratio zeta_s = c_s/(2 sqrt(k_s M)) of the stop contact [-] (or --stop-restitution)."),
     Option("stop_rating", "N", num("a positive force [N]", 0, lo_open=True),
            "Force capacity of the end stop [N]: the 'stop force' design check."),
+    Option("mce_scale", "-", num("a positive scale factor (1.5: the ASCE 7 ratio of MCE_R to the design earthquake)",
+                                 0, 20, lo_open=True),
+           "Also run every record scaled by this factor (MCE level) for the displacement, capacity and "
+           "stop checks; the acceleration target stays at the design level."),
     Option("bearing_y", "-", y_bearing,
            "The y layer's own bearing values, KEY=VALUE[,...] (theta_l, friction, beta, ...); "
            "default: the same as x."),

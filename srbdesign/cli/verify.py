@@ -81,6 +81,7 @@ def verify_command(
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
     residual_limit: option("residual_limit") = None,
+    mce_scale: option("mce_scale") = None,
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
     bidirectional: BidirectionalOpt = False,
     angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
@@ -112,7 +113,7 @@ def verify_command(
 
         _refuse_for_pairs(adjust=adjust, out=out, friction_bounds=friction_bounds,
                           inertance_bounds=inertance_bounds, residual_limit=residual_limit,
-                          gear_radii=gear_radii)
+                          gear_radii=gear_radii, mce_scale=mce_scale)
         verify_pairs_command(specs, *chosen, records_dir=records_dir,
                              bidirectional=bidirectional, scale_pga=scale_pga, angle=angle,
                              angles=angles, bearing_y=bearing_y, tolerance=tolerance,
@@ -127,7 +128,8 @@ def verify_command(
         text_given=text_given, motions=motions, as_json=as_json,
         check=dict(tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
                    keep_histories=plot is not None, residual_limit=residual_limit,
-                   gear_radii=parse_option("gear_radii", gear_radii)))
+                   gear_radii=parse_option("gear_radii", gear_radii),
+                   mce_scale=parse_option("mce_scale", mce_scale)))
     doc = result.to_dict()
     _write_outputs(result, doc, prepared, out=out, csv_path=csv_path, plot=plot, force=force)
     finish_verify(doc, as_json, _show, result.final_passed)
@@ -280,6 +282,28 @@ def fmt(v, spec):
     return "-" if v is None else format(v, spec)
 
 
+def _show_mce(res: dict, stops: bool) -> None:
+    """The design level and the MCE level side by side (displacement, capacity, stops)."""
+    mce = res["mce"]
+    cap = res["capacity_m"] is not None
+    t = Table(title=f"design level and MCE level (records x {mce['scale']:g}): displacement, capacity"
+                    + (" and stop checks" if stops else " checks") + " (the acceleration target: design level only)")
+    for col in ("record", "PGV \\[m/s]", "PGV MCE \\[m/s]", "disp \\[m]", "disp MCE \\[m]",
+                *(["disp/capacity MCE"] if cap else []),
+                *(["impacts", "impacts MCE", "stop force \\[N]", "stop force MCE \\[N]"] if stops else []),
+                "MCE pass"):
+        t.add_column(col, justify="right")
+    for r, m in zip(res["records"], mce["records"]):
+        extra = [f"{m['displacement_ratio']:.3f}"] if cap else []
+        if stops:
+            extra += [str(r["impacts"]), str(m["impacts"]), f"{r['peak_stop_force_N']:.4g}",
+                      f"{m['peak_stop_force_N']:.4g}"]
+        t.add_row(r["id"], f"{r['pgv_mps']:.3f}", f"{m['pgv_mps']:.3f}",
+                  f"{r['governing_peak_displacement_m']:.4f}", f"{m['peak_displacement_m']:.4f}", *extra,
+                  "yes" if m["passed"] else "FAIL", style=None if m["passed"] else "bold red")
+    console.print(t)
+
+
 def _show(res: dict) -> None:
     stops = bool(res["records"]) and "impacts" in res["records"][0]  # the bearing has end stops
     t = Table(title=f"verification: beta = {res['beta']:.4g}, target {res['target_g']:.4g} g "
@@ -303,6 +327,8 @@ def _show(res: dict) -> None:
                   "yes" if r["left_arc_range"] else "no", fmt(r["residual_displacement_m"], ".4f"), *extra,
                   "yes" if r["passed"] else "FAIL", style=style)
     console.print(t)
+    if res.get("mce") is not None:
+        _show_mce(res, stops)
     s = Table(title="summary per set")
     for col in ("set", "n", "mean/max ARI acc \\[g]", "mean/max ARI disp \\[m]", "mean/max R_a \\[%]", "mean/max R_d \\[%]"):
         s.add_column(col, justify="right")

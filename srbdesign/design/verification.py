@@ -260,6 +260,7 @@ class Verification:
     governing_case: str = NOMINAL.name
     restoring_force: Mapping | None = None
     design_checks: tuple[Mapping, ...] = ()
+    mce: Mapping | None = None  #: the suite scaled to the MCE level (``verify --mce-scale``), or None
 
     @property
     def headroom_g(self) -> float:
@@ -295,6 +296,8 @@ class Verification:
             "peak_inerter_force_N": max(r.inerter.peak_inerter_force_N for r in self.records),
             "design_checks": [dict(r) for r in self.design_checks],
         }
+        if self.mce is not None:
+            doc["mce"] = dict(self.mce)
         if self.scaling is not None:
             doc["scaling"] = self.scaling.to_dict()
         if self.adjust is not None:
@@ -354,6 +357,7 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
                    progress: Callable[[str], None] | None = None, warnings: Sequence[str] = (),
                    residual_limit: float | None = None,
                    gear_radii: tuple[float, float, float, float] | None = None,
+                   mce_scale: float | None = None,
                    **context: Any) -> Verification:
     """Verify ``design`` on ``records`` and, with ``adjust``, lower beta until it passes.
 
@@ -363,7 +367,10 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     The design is not changed: the result's ``design`` is the adjusted one. ``warnings`` come
     first in the result's warnings (e.g. from sizing or reading the records); ``context`` sets
     ``design_source``, ``overridden`` and ``missing``. ``keep_histories`` keeps the responses
-    ``{id: (ari, irm)}`` of the nominal case in ``responses`` (for figures).
+    ``{id: (ari, irm)}`` of the nominal case in ``responses`` (for figures). ``mce_scale`` F [-]:
+    every record is also run scaled by F (e.g. 1.5, the ASCE 7 ratio of MCE_R to the design
+    earthquake) for the displacement, capacity and stop checks only (the acceleration target
+    stays at the design level): the result's ``mce``; the design passes only if those pass too.
     """
     check_inputs(records, design.target_g, tolerance, criterion)
     if residual_limit is not None:
@@ -374,13 +381,20 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
     if gear_radii is None:
         gear_radii = _design_gear_radii(design)
     checks = RecordChecks(cases, design.capacity_m, residual_limit, gear_radii)
-    check_records_budget(records, len(cases) + 1)
+    if mce_scale is not None:
+        require_number("--mce-scale", mce_scale, "-")
+    check_records_budget(records, (len(cases) + 1) * (2 if mce_scale is not None else 1))
     rows, responses, notes = _run_records(bearing, records, limit, keep_histories, checks,
                                           design.pga_g, progress)
     per_case = suite_cases(rows, cases, criterion, limit)
     gov = max(per_case, key=lambda c: c["suite_value_g"])
     passed = all(c["passed"] for c in per_case) and _records_pass(rows, residual_limit)
     rf, table = _design_checks(bearing, design, rows, per_case, limit, residual_limit)
+    mce = None
+    if mce_scale is not None:
+        mce, mce_rows = _mce_level(bearing, records, mce_scale, checks, progress)
+        passed = passed and mce["passed"]
+        table = list(table) + mce_rows
     result = Verification(
         beta=bearing.beta, passed=passed, criterion=gov["criterion"], criterion_option=criterion,
         suite_value_g=gov["suite_value_g"], target_g=design.target_g, tolerance=tolerance, limit_g=limit,
@@ -390,11 +404,51 @@ def verify_records(design: Design, records: Sequence[Record], *, tolerance: floa
         responses=responses if keep_histories else None,
         friction_bounds=design.friction_bounds, inertance_bounds=design.inertance_bounds,
         capacity_m=design.capacity_m, residual_limit_m=residual_limit, cases=tuple(per_case),
-        governing_case=gov["name"], restoring_force=rf, design_checks=tuple(table), **context,
+        governing_case=gov["name"], restoring_force=rf, design_checks=tuple(table), mce=mce, **context,
     )
     if not adjust:
         return result
     return _adjusted(result, bearing, records, beta_tol, cases, residual_limit, gear_radii)
+
+
+def _mce_level(bearing: Bearing, records: Sequence[Record], scale: float, checks: RecordChecks,
+               progress: Callable[[str], None] | None) -> tuple[dict, list[dict]]:
+    """Every record scaled by ``scale`` [-] in every property case, checked for the
+    displacement capacity and the stop force only (no acceleration limit, no residual limit):
+    the ``mce`` block and its design-check rows."""
+    from srbdesign.design.checks import _pass, _row
+
+    level = RecordChecks(checks.cases, checks.capacity_m, None, checks.gear_radii)
+    out = []
+    for rec in records:
+        scaled = rec.scaled_to_pga(rec.pga_g * scale)
+        row, _, _ = run_record_pair(bearing, scaled, math.inf, False, level)
+        doc = {"id": rec.name, "pga_g": scaled.pga_g, "pgv_mps": scaled.pgv_mps,
+               "peak_displacement_m": row.governing_peak_displacement_m,
+               "displacement_ratio": row.displacement_ratio,
+               "peak_acceleration_g": row.governing_peak_acceleration_g, "passed": row.passed}
+        if row.stop is not None:
+            doc.update(row.stop)
+        out.append(doc)
+        if progress is not None:
+            progress(f"{rec.name} x {scale:g}")
+    D = max(r["peak_displacement_m"] for r in out)
+    label = f"at MCE (x {scale:g})"
+    if checks.capacity_m is None:
+        rows = [_row(f"displacement {label} (required capacity)", D, None, "m", "reported",
+                     "no --capacity given: the MCE-level peak is the capacity the bearing needs")]
+    else:
+        rows = [_row(f"displacement / capacity {label}", D, checks.capacity_m, "m", _pass(D, checks.capacity_m))]
+    stop = bearing.stop
+    F = None
+    if stop is not None:
+        F = max(r["peak_stop_force_N"] for r in out)
+        rows.append(_row(f"stop force {label}", F, stop.rating, "N",
+                         "reported" if stop.rating is None else _pass(F, stop.rating)))
+    mce = {"scale": scale, "passed": all(r["passed"] for r in out), "records": out,
+           "max_peak_displacement_m": D, "max_peak_stop_force_N": F,
+           "reaching_stops": [r["id"] for r in out if r.get("impacts", 0) > 0]}
+    return mce, rows
 
 
 def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | None:
@@ -468,7 +522,8 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence[Record],
                                                f"{bearing.beta:.6g} to {adj.beta:.6g}")
     final = verify_records(final_design, records, tolerance=result.tolerance,
                            criterion=result.criterion_option, residual_limit=residual_limit,
-                           gear_radii=gear_radii)
+                           gear_radii=gear_radii,
+                           mce_scale=None if result.mce is None else result.mce["scale"])
     more = () if final.passed else (
         f"--adjust: beta {adj.beta:.4g} meets the acceleration limit in every case, but the adjusted "
         "design fails another check (capacity or residual): see its design checks",)

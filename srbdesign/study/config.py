@@ -63,7 +63,7 @@ SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "be
 VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list, "design": text,
                **SIZING_KEYS, **_checks("beta_max", "tolerance", "criterion"), "adjust": boolean,
                **_checks("beta_tol"), "record_figures": boolean, "floor": None, **CHECK_OPTION_KEYS,
-               **_checks("residual_limit"), "gear_radii": gear_radii, "bidirectional": boolean,
+               **_checks("residual_limit", "mce_scale"), "gear_radii": gear_radii, "bidirectional": boolean,
                **_checks("angle", "angles"), "y": OPTIONS["bearing_y"].check,
                **MOTION_KEYS}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}

@@ -180,7 +180,7 @@ def _run_verify(payload: dict) -> dict:
         beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
         warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
         missing=tuple(payload["missing"]), residual_limit=o.get("residual_limit"),
-        gear_radii=o.get("gear_radii"), scaling=payload["scaling"])
+        gear_radii=o.get("gear_radii"), scaling=payload["scaling"], mce_scale=o.get("mce_scale"))
     verify_doc = result.to_dict()
     for row in verify_doc["records"]:
         if row.get("path"):

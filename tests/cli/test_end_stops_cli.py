@@ -151,3 +151,39 @@ def test_size_says_when_no_beta_keeps_off_the_stops():
     assert any("reaches the end stops" in w and "impact(s)" in w for w in doc["warnings"])
     r = invoke(*base, "--stop", "1.0", "--stop-stiffness", "1e7")
     assert not any("end stops" in w for w in json.loads(r.stdout)["warnings"])
+
+
+def test_verify_mce_scale(tmp_path):
+    """verify --mce-scale F: every record also run x F for the displacement, capacity and stop
+    checks only; the MCE row's peaks equal an independent run of the scaled record, its
+    acceleration is not held to the target, and the design fails where the MCE level fails."""
+    design = tmp_path / "design.yaml"
+    r = invoke("size", "--pga", "0.4", "--target", "0.1", "--mass", "4000", *STOP, "--out", design)
+    assert r.exit_code == 0, r.output
+    r = invoke("verify", "--design", design, "--records", PULSE, "--mce-scale", "1.5", "--capacity", "10", "--json")
+    doc = json.loads(r.stdout)
+    mce = doc["mce"]
+    assert mce["scale"] == 1.5 and mce["passed"] is True
+    row, m = doc["records"][0], mce["records"][0]
+    assert m["pga_g"] == pytest.approx(1.5 * row["pga_g"], rel=1e-12)
+    rec = read_record(PULSE)
+    from srbdesign.io.design import read_design
+    from srbdesign.design.results import Design
+
+    bearing = Design.from_dict(read_design(design)).model()
+    ref = simulate(bearing, SampledExcitation(rec.dt_s, rec.acceleration_mps2 * 1.5))
+    assert m["peak_displacement_m"] == pytest.approx(ref.peak_displacement, rel=1e-12)
+    assert m["impacts"] == ref.impacts and m["peak_stop_force_N"] == pytest.approx(ref.peak_stop_force, rel=1e-12)
+    assert m["displacement_ratio"] == pytest.approx(ref.peak_displacement / 10, rel=1e-12)
+    checks = {c["check"]: c for c in doc["design_checks"]}
+    assert checks["displacement / capacity at MCE (x 1.5)"]["status"] == "pass"
+    assert "stop force at MCE (x 1.5)" in checks
+    # a capacity between the two levels: the design level passes it, the MCE level does not
+    cap = 0.5 * (row["governing_peak_displacement_m"] + m["peak_displacement_m"])
+    assert row["governing_peak_displacement_m"] < cap < m["peak_displacement_m"]
+    r = invoke("verify", "--design", design, "--records", PULSE, "--mce-scale", "1.5", "--capacity", cap, "--json")
+    doc = json.loads(r.stdout)
+    assert doc["records"][0]["displacement_ratio"] <= 1.0
+    assert doc["mce"]["passed"] is False and doc["passed"] is False and r.exit_code == 1
+    r = invoke("verify", "--design", design, "--records", PULSE, "--mce-scale", "0")
+    assert r.exit_code == 1 and "--mce-scale" in r.output
