@@ -51,6 +51,16 @@ extrema of ``a_abs`` located as (non-terminal) events of its time derivative
 ``d a_abs/dt = (-Fr'(x) x' + (M - c) x_g'''(t)) / M``; during sticking the
 peak of ``|x_g''|`` over the stick interval is used.
 
+End stops (docs/end-stops.md), optional: ``stop=(D_s, k_s, c_s)``.  In
+contact (entered where |x| reaches D_s moving out) the Kelvin-Voigt force
+``F_s = k_s (x - sD_s) + c_s x'`` (s the side) joins Fr; contact ends at the
+first of |x| = D_s and F_s = 0 (it never pulls); after a release at F_s = 0
+the bearing is free beyond D_s until |x| = D_s or until ``k_s (x - sD_s) +
+c_s x'`` rises through zero (re-contact).  Each is a terminal event of
+solve_ivp; while stuck in contact the holding force includes the stop's
+spring.  Peaks of the stop force at every step, event and interior extremum
+(the zeros of dF_s/dt = k_s x' + c_s x'').
+
 Slow but accurate; not meant for production use.
 """
 
@@ -207,14 +217,26 @@ def _sgn(v):
 # core
 # --------------------------------------------------------------------------
 def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
-              max_step=None, method="DOP853", window_start=None):
+              max_step=None, method="DOP853", window_start=None, stop=None):
     mdl = model
     F_D, M, c, d = mdl.F_D, mdl.M, mdl.c, mdl.d
+    D_s, k_s, c_s = (None, 0.0, 0.0) if stop is None else (float(v) for v in stop)
+    st = dict(side=0, free=0, impacts=0, v_imp=0.0, F=0.0)  # contact side; free beyond D_s: its side
+
+    def Fs(x, v):
+        """The stop force (0 out of contact)."""
+        if st["side"] == 0:
+            return 0.0
+        return k_s * (x - st["side"] * D_s) + c_s * v
+
+    def note_F(F):
+        st["F"] = max(st["F"], abs(F))
     t_end = exc.t_end
     max_step = np.inf if max_step is None else float(max_step)
 
     events = []
-    counts = dict(stick=0, breakaway=0, reversal=0, enter_slope=0, enter_arc=0)
+    counts = dict(stick=0, breakaway=0, reversal=0, enter_slope=0, enter_arc=0, stop_impact=0,
+                  stop_release=0, stop_recontact=0)
     peak = dict(a=0.0, t_a=t0, x=abs(x0), a_win=0.0)
     t_win = np.inf if window_start is None else float(window_start)
 
@@ -230,7 +252,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         counts[kind] += 1
 
     def H_of(t, x, zone):
-        return c * exc.ag(t) + mdl.Fr(x, zone)
+        return c * exc.ag(t) + mdl.Fr(x, zone) + Fs(x, 0.0)
 
     t, x, v = float(t0), float(x0), float(v0)
     zone = 0 if abs(x) <= d else int(_sgn(x))
@@ -274,7 +296,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
                                f"v={v}, mode={mode}, s={s}, zone={zone}, "
                                f"last events={events[-6:]}")
         if mode == "stick":
-            tb, amax, tamax = _find_breakaway(exc, mdl, x, zone, t, t_end)
+            tb, amax, tamax = _find_breakaway(exc, mdl, x, zone, t, t_end, Fs(x, 0.0))
             note_a(amax, tamax)
             if tb is None:
                 t = t_end
@@ -306,13 +328,16 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
             (lambda xx, F=mdl.F_slope * zone: F)
         fric = F_D * s
         k_zone = mdl.k_arc if zone == 0 else 0.0
+        side = st["side"]
+        ks_on, cs_on = (k_s, c_s) if side else (0.0, 0.0)
+        xs0 = side * D_s if side else 0.0
 
         def rhs(tt, y, ag=ag, Fr_zone=Fr_zone, fric=fric):
-            return [y[1], (-fric - c * ag(tt) - Fr_zone(y[0])) / M]
+            return [y[1], (-fric - c * ag(tt) - Fr_zone(y[0]) - ks_on * (y[0] - xs0) - cs_on * y[1]) / M]
 
-        def a_abs(tt, xx, ag=ag, Fr_zone=Fr_zone, fric=fric):
+        def a_abs(tt, xx, vv=0.0, ag=ag, Fr_zone=Fr_zone, fric=fric):
             a = ag(tt)
-            return (-fric - c * a - Fr_zone(xx)) / M + a
+            return (-fric - c * a - Fr_zone(xx) - ks_on * (xx - xs0) - cs_on * vv) / M + a
 
         def ev_v(tt, y):
             return y[1]
@@ -342,18 +367,45 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
             ev_b.direction = -zone
             ev_list += [ev_b]
             bnd_idx = {1: 0}
+        # end stops: impact, release (edge or force), leaving the zone, re-contact
+        stop_idx = {}
+        if D_s is not None:
+            def add_stop_event(kind, fn, direction):
+                fn.terminal = True
+                fn.direction = direction
+                stop_idx[len(ev_list)] = kind
+                ev_list.append(fn)
+
+            if side:
+                add_stop_event("edge", lambda tt, y, sg=side: sg * y[0] - D_s, -1.0)
+                add_stop_event("force", lambda tt, y, sg=side: sg * (k_s * (y[0] - sg * D_s) + c_s * y[1]), -1.0)
+            elif st["free"]:
+                sg = st["free"]
+                add_stop_event("leave", lambda tt, y, sg=sg: sg * y[0] - D_s, -1.0)
+                add_stop_event("recontact", lambda tt, y, sg=sg: sg * (k_s * (y[0] - sg * D_s) + c_s * y[1]), 1.0)
+            else:
+                add_stop_event("impact+", lambda tt, y: y[0] - D_s, 1.0)
+                add_stop_event("impact-", lambda tt, y: y[0] + D_s, -1.0)
         jerk_idx = None
+        fpk_idx = None
         mc = M - c
-        # d a_abs / dt = (-k v + (M - c) ag'(t)) / M ; skip if identically 0
-        jerk_trivial = (zone != 0 and (mc == 0.0 or
-                                       (isinstance(exc, _Record) and agd(t) == 0.0)))
+        # d a_abs / dt = (-k v - c_s x'' + (M - c) ag'(t)) / M ; skip if identically 0
+        jerk_trivial = (zone != 0 and side == 0 and (mc == 0.0 or
+                                                     (isinstance(exc, _Record) and agd(t) == 0.0)))
         if not jerk_trivial:
-            def ev_j(tt, y, k=k_zone, agd=agd):
-                return -k * y[1] + mc * agd(tt)
+            def ev_j(tt, y, k=k_zone + ks_on, agd=agd):
+                return -k * y[1] - cs_on * rhs(tt, y)[1] + mc * agd(tt)
 
             ev_j.terminal = False
             ev_list.append(ev_j)
             jerk_idx = len(ev_list) - 1
+        if side:
+            def ev_fpk(tt, y):  # interior extrema of the stop force
+                return k_s * y[1] + c_s * rhs(tt, y)[1]
+
+            ev_fpk.terminal = False
+            ev_list.append(ev_fpk)
+            fpk_idx = len(ev_list) - 1
 
         # A terminal event function that is exactly zero at the segment start
         # (v = 0 after breakaway/reversal, x = +-d right after a transition)
@@ -369,34 +421,88 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
             if g0 == 0.0 and (i == 0 or ev_list[i].direction * v < 0.0):
                 solve_events[i] = _divided_event(ev_list[i], t,
                                                  a0 if i == 0 else v)
-        note_a(a_abs(t, x), t)  # one-sided value at segment start
+        note_a(a_abs(t, x, v), t)  # one-sided value at segment start
+        if side:
+            note_F(Fs(x, v))
         sol = solve_ivp(rhs, (t, t_stop), [x, v], method=method, rtol=rtol,
-                        atol=atol, max_step=max_step, events=solve_events)
+                        atol=atol, max_step=max_step, events=solve_events,
+                        dense_output=bool(stop_idx))
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed at t={t}: {sol.message}")
         xs, vs = sol.y
-        peak["x"] = max(peak["x"], float(np.max(np.abs(xs))))
-        for tt, xx in zip(sol.t, xs):
-            note_a(a_abs(tt, xx), tt)
-        if jerk_idx is not None:
-            for tt, yy in zip(sol.t_events[jerk_idx], sol.y_events[jerk_idx]):
-                note_a(a_abs(tt, yy[0]), tt)
         t_new = float(sol.t[-1])
         x, v = float(xs[-1]), float(vs[-1])
+        cut = None  # a stop's |x| = D_s that one solver step crossed twice before a velocity zero
+        if sol.status == 1 and stop_idx and len(sol.t_events[0]) and sol.t_events[0][-1] == t_new:
+            # the motion is monotone up to the velocity zero: one crossing, found on the dense output
+            for i, kind in stop_idx.items():
+                if kind in ("force", "recontact"):
+                    continue
+                g, dr = ev_list[i], ev_list[i].direction
+                if g(t, [xs[0], vs[0]]) * dr < 0.0 and g(t_new, [x, v]) * dr >= 0.0:
+                    t_new = brentq(lambda tt, g=g: g(tt, sol.sol(tt)), t, t_new, xtol=1e-15,
+                                   rtol=4 * np.finfo(float).eps, maxiter=200)
+                    x, v = (float(u) for u in sol.sol(t_new))
+                    cut = i
+                    break
+        keep = sol.t <= t_new
+        peak["x"] = max(peak["x"], float(np.max(np.abs(xs[keep]))), abs(x))
+        for tt, xx, vv in zip(sol.t[keep], xs[keep], vs[keep]):
+            note_a(a_abs(tt, xx, vv), tt)
+            if side:
+                note_F(Fs(xx, vv))
+        if jerk_idx is not None:
+            for tt, yy in zip(sol.t_events[jerk_idx], sol.y_events[jerk_idx]):
+                if tt <= t_new:
+                    note_a(a_abs(tt, yy[0], yy[1]), tt)
+        if fpk_idx is not None:
+            for tt, yy in zip(sol.t_events[fpk_idx], sol.y_events[fpk_idx]):
+                if tt <= t_new:
+                    note_F(Fs(yy[0], yy[1]))
         fresh = False
 
         if sol.status == 1:
             # find the terminal event that fired at t_new
-            fired = None
+            fired = cut
             for i, ev in enumerate(ev_list):
-                if getattr(ev, "terminal", False) and len(sol.t_events[i]) and \
+                if fired is None and getattr(ev, "terminal", False) and len(sol.t_events[i]) and \
                         sol.t_events[i][-1] == t_new:
                     fired = i
                     break
             if fired is None:
                 raise RuntimeError("terminal event not identified")
             t = t_new
-            note_a(a_abs(t, x), t)  # one-sided value before the event
+            note_a(a_abs(t, x, v), t)  # one-sided value before the event
+            if side:
+                note_F(Fs(x, v))
+            if fired in stop_idx:
+                kind = stop_idx[fired]
+                if kind.startswith("impact"):
+                    sg = 1 if kind == "impact+" else -1
+                    x = sg * D_s
+                    st["side"], st["impacts"] = sg, st["impacts"] + 1
+                    st["v_imp"] = max(st["v_imp"], abs(v))
+                    add_event(t, "stop_impact", x)
+                elif kind == "edge":
+                    x = side * D_s
+                    st["side"], st["free"] = 0, 0
+                    add_event(t, "stop_release", x)
+                elif kind == "force":
+                    st["side"], st["free"] = 0, side
+                    add_event(t, "stop_release", x)
+                elif kind == "leave":
+                    x = st["free"] * D_s
+                    st["free"] = 0
+                else:  # re-contact
+                    st["side"], st["free"] = st["free"], 0
+                    add_event(t, "stop_recontact", x)
+                peak["x"] = max(peak["x"], abs(x))
+                # one-sided value after (the damper's jump at an impact)
+                a = exc.ag(t)
+                Fsa = Fs(x, v)
+                note_F(Fsa)
+                note_a((-F_D * s - c * a - mdl.Fr(x, zone) - Fsa) / M + a, t)
+                continue
             if fired == 0:
                 v = 0.0
                 mode, s = velocity_zero(t, x, zone)
@@ -411,7 +517,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
                     add_event(t, "enter_slope", x)
                 zone = new_zone
                 # one-sided value after the transition
-                note_a((-F_D * s - c * exc.ag(t) - mdl.Fr(x, zone)) / M + exc.ag(t), t)
+                note_a((-F_D * s - c * exc.ag(t) - mdl.Fr(x, zone) - Fs(x, v)) / M + exc.ag(t), t)
         else:
             t = t_new
 
@@ -431,6 +537,9 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         x_end=float(x),
         v_end=float(v if mode == "slip" else 0.0),
         events=events,
+        n_impacts=st["impacts"],
+        peak_impact_velocity_mps=st["v_imp"],
+        peak_stop_force_N=st["F"],
     )
 
 
@@ -448,13 +557,13 @@ def _divided_event(ev, t0, deriv0):
     return g
 
 
-def _find_breakaway(exc, mdl, x, zone, t_s, t_end):
-    """First t >= t_s with |c ag(t) + Fr(x)| > F_D (x frozen).
+def _find_breakaway(exc, mdl, x, zone, t_s, t_end, F_extra=0.0):
+    """First t >= t_s with |c ag(t) + Fr(x) + F_extra| > F_D (x frozen; F_extra: a stop's spring).
 
     Returns (t_b or None, max |ag| over the stick interval, time of that max).
     """
     F_D, c = mdl.F_D, mdl.c
-    Fr = mdl.Fr(x, zone)
+    Fr = mdl.Fr(x, zone) + F_extra
 
     def excess(t):
         return abs(c * exc.ag(t) + Fr) - F_D
@@ -558,7 +667,7 @@ def _find_breakaway(exc, mdl, x, zone, t_s, t_end):
 # --------------------------------------------------------------------------
 def reference_simulate(*, m, theta_u_deg, theta_l_deg, F_D, R, d, R_m=0.0,
                        beta=0.0, harmonic=None, record=None, rtol=1e-10,
-                       atol=1e-13, max_step=None, method="DOP853"):
+                       atol=1e-13, max_step=None, method="DOP853", stop=None):
     """Reference time-history of an SRB / IRM-SRB / ARI-SRB, exact Coulomb friction.
 
     Parameters
@@ -591,5 +700,5 @@ def reference_simulate(*, m, theta_u_deg, theta_l_deg, F_D, R, d, R_m=0.0,
     else:
         exc = _Record(record["dt"], record["accel_mps2"])
     return _simulate(model, exc, rtol=rtol, atol=atol, max_step=max_step,
-                     method=method,
+                     method=method, stop=stop,
                      window_start=exc.T_0 if harmonic is not None else None)

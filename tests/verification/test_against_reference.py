@@ -85,3 +85,51 @@ def test_real_record_against_reference(shared_peer_dir):
     ref = reference_simulate(**ref_kwargs(4000.0, kw), record=dict(dt=rec.dt_s, accel_mps2=a))
     core = simulate(make_bearing(m=4000.0, **kw), SampledExcitation(rec.dt_s, a))
     compare(core, ref, 1e-9)
+
+
+STOP_CASES = [
+    # (seed, bearing, D_s [m], k_s [N/m], zeta_s): undamped to overdamped, stops beyond the arc
+    # range and (the last) inside it; random records of 0.6 g that reach them
+    (1, dict(theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105, R_m=0.005, beta=0.45), 0.03, 1e6, 0.0),
+    (2, dict(theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105), 0.04, 3e6, 0.2),
+    (3, dict(theta_u_deg=2.0, theta_l_deg=2.0, F_D=100.0, R=0.2, R_m=0.3, beta=1.0), 0.02, 2e5, 1.5),
+    (4, dict(theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.05), 0.03, 1e6, 0.1),
+]
+
+
+@pytest.mark.parametrize("seed, kw, D_s, k_s, zeta", STOP_CASES, ids=["undamped", "damped", "overdamped", "inside-arc"])
+def test_record_with_stops_against_reference(seed, kw, D_s, k_s, zeta):
+    """End stops (docs/end-stops.md) against the reference's own stop events (solve_ivp with the
+    Kelvin-Voigt force, impact / release / re-contact as terminal events): the tolerances of
+    the record cases above (peaks 1e-9, the same events, their times to 1e-9 s; seen 2e-10 and
+    7e-10), and the stop's own results (impacts exactly, peak force and impact velocity 1e-9)."""
+    from srbdesign.core.stops import make_stop
+
+    dt, a = noise_record(seed, pga=0.6)
+    b = make_bearing(m=1000.0, **kw)
+    stop = make_stop(D_s, k_s, damping=zeta)
+    ref = reference_simulate(**ref_kwargs(1000.0, kw), record=dict(dt=dt, accel_mps2=a), stop=stop.kernel(b.M))
+    core = simulate(b.with_stop(stop), SampledExcitation(dt, a))
+    assert core.impacts == ref["n_impacts"] > 0
+    compare(core, ref, 1e-9)
+    assert core.peak_stop_force == pytest.approx(ref["peak_stop_force_N"], rel=1e-9)
+    assert core.peak_impact_velocity == pytest.approx(ref["peak_impact_velocity_mps"], rel=1e-9)
+    kinds = {"stick": 1, "breakaway": 2, "reversal": 3, "enter_slope": 4, "enter_arc": 5,
+             "stop_impact": 6, "stop_release": 7, "stop_recontact": 8}
+    np.testing.assert_array_equal(core.event_kind, [kinds[e[1]] for e in ref["events"]])
+    np.testing.assert_allclose(core.event_t, [e[0] for e in ref["events"]], rtol=0, atol=1e-9)
+
+
+def test_harmonic_with_stops_against_reference():
+    """The exact eq (16) path with stops against the reference (the harmonic cases' 1e-5)."""
+    from srbdesign.core.stops import make_stop
+
+    kw = dict(theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105, R_m=0.005, beta=0.24)
+    b = make_bearing(m=1000.0, **kw)
+    stop = make_stop(0.02, 1e6, restitution=0.6)
+    ref = reference_simulate(**ref_kwargs(1000.0, kw), harmonic=dict(A_g_mps2=0.4 * G, T_g=1.0, T_0=3.0, T=8.0),
+                             stop=stop.kernel(b.M))
+    core = simulate(b.with_stop(stop), Harmonic(0.4 * G, 1.0, 3.0, 8.0, samples_per_cycle=4000))
+    assert core.impacts == ref["n_impacts"] > 0
+    compare(core, ref, 1e-5)
+    assert core.peak_stop_force == pytest.approx(ref["peak_stop_force_N"], rel=1e-5)
