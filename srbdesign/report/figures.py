@@ -55,6 +55,11 @@ def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], fo
     for label, resp, color in curves:
         ax1.plot(resp.x, resp.a_abs / G, color=color, lw=0.8, label=label)
         ax2.plot(resp.v, resp.a_abs / G, color=color, lw=0.8, label=label)
+    stops = {resp.bearing.stop.D_s for _, resp, _ in curves if getattr(resp.bearing, "stop", None) is not None}
+    for D_s in sorted(stops):  # the loop bends where the bearing meets its end stops
+        for side in (-1.0, 1.0):
+            ax1.axvline(side * D_s, color="0.45", ls="--", lw=0.7,
+                        label=f"end stops |x_u| = {D_s:g} m" if side > 0 else None)
     ax1.set_xlabel("relative displacement x_u [m]")
     ax2.set_xlabel("relative velocity x_u' [m/s]")
     for ax in (ax1, ax2):
@@ -66,10 +71,12 @@ def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], fo
 
 
 def plot_histories(path: Path, title: str, curves: list[tuple],
-                   ground: tuple[np.ndarray, np.ndarray] | None = None, force: bool = False) -> Path:
+                   ground: tuple[np.ndarray, np.ndarray] | None = None, force: bool = False,
+                   stop_D: float | None = None) -> Path:
     """Time histories: absolute acceleration [g] (with the ground's) and displacement [m].
 
-    ``curves``: (label, t [s], absolute acceleration [g], x_u [m], colour)."""
+    ``curves``: (label, t [s], absolute acceleration [g], x_u [m], colour); ``stop_D`` [m]: the
+    end stops, drawn on the displacement panel (None: none)."""
     plt = pyplot()
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(11, 6), sharex=True)
     if ground is not None:
@@ -77,6 +84,10 @@ def plot_histories(path: Path, title: str, curves: list[tuple],
     for label, t, a_g, x, color in curves:
         ax1.plot(t, a_g, color=color, lw=0.8, label=label)
         ax2.plot(t, x, color=color, lw=0.8, label=label)
+    if stop_D is not None:
+        for side in (-1.0, 1.0):
+            ax2.axhline(side * stop_D, color="0.45", ls="--", lw=0.7,
+                        label=f"end stops |x_u| = {stop_D:g} m" if side > 0 else None)
     ax1.set_ylabel("acceleration [g]")
     ax2.set_ylabel("displacement x_u [m]")
     ax2.set_xlabel("time [s]")
@@ -97,7 +108,8 @@ def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str
     hist = plot_histories(out_dir / f"{record.name}_histories.{fmt}",
                           f"{record.name}: response histories",
                           [(label, r.t, r.a_abs / G, r.x, color) for label, r, color in curves],
-                          ground=(record.time, np.asarray(record.acceleration_g)), force=force)
+                          ground=(record.time, np.asarray(record.acceleration_g)), force=force,
+                          stop_D=None if ari.bearing.stop is None else ari.bearing.stop.D_s)
     return [loops, hist]
 
 
