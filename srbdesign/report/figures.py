@@ -47,6 +47,12 @@ def save(fig, path: Path, force: bool = False) -> Path:
     return path
 
 
+def _stop_D(resp) -> float | None:
+    """The end stops' D_s [m] of a response's bearing (None: none)."""
+    stop = getattr(getattr(resp, "bearing", None), "stop", None)
+    return None if stop is None else stop.D_s
+
+
 def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], force: bool = False) -> Path:
     """Hysteresis loops as the paper's Figure 22: absolute acceleration [g] against relative
     displacement [m] and against relative velocity [m/s]. ``curves``: (label, Response, colour)."""
@@ -55,7 +61,7 @@ def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], fo
     for label, resp, color in curves:
         ax1.plot(resp.x, resp.a_abs / G, color=color, lw=0.8, label=label)
         ax2.plot(resp.v, resp.a_abs / G, color=color, lw=0.8, label=label)
-    stops = {resp.bearing.stop.D_s for _, resp, _ in curves if getattr(resp.bearing, "stop", None) is not None}
+    stops = {_stop_D(resp) for _, resp, _ in curves} - {None}
     for D_s in sorted(stops):  # the loop bends where the bearing meets its end stops
         for side in (-1.0, 1.0):
             ax1.axvline(side * D_s, color="0.45", ls="--", lw=0.7,
@@ -109,7 +115,7 @@ def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str
                           f"{record.name}: response histories",
                           [(label, r.t, r.a_abs / G, r.x, color) for label, r, color in curves],
                           ground=(record.time, np.asarray(record.acceleration_g)), force=force,
-                          stop_D=None if ari.bearing.stop is None else ari.bearing.stop.D_s)
+                          stop_D=_stop_D(ari))
     return [loops, hist]
 
 

@@ -187,3 +187,20 @@ def test_verify_mce_scale(tmp_path):
     assert doc["mce"]["passed"] is False and doc["passed"] is False and r.exit_code == 1
     r = invoke("verify", "--design", design, "--records", PULSE, "--mce-scale", "0")
     assert r.exit_code == 1 and "--mce-scale" in r.output
+
+
+def test_figures_mark_the_stops(tmp_path, monkeypatch):
+    """The loops draw |x_u| = D_s where the loop bends, the displacement history the stops."""
+    from srbdesign.report import figures
+
+    seen = []
+    monkeypatch.setattr(figures, "save", lambda fig, path, force=False: seen.append(fig) or path)
+    rec = read_record(PULSE)
+    b = bearing_from_options({}).with_stop(make_stop(0.05, 2e6))
+    resp = simulate(b, SampledExcitation(rec.dt_s, rec.acceleration_mps2))
+    figures.plot_loops(tmp_path / "l.png", "loops", [("ARI", resp, "red")])
+    figures.plot_histories(tmp_path / "h.png", "histories", [("ARI", resp.t, resp.a_abs, resp.x, "red")],
+                           stop_D=0.05)
+    loops_ax, hist_ax = seen[0].axes[0], seen[1].axes[1]
+    assert {tuple(line.get_xdata()) for line in loops_ax.get_lines()} >= {(0.05, 0.05), (-0.05, -0.05)}
+    assert {tuple(line.get_ydata()) for line in hist_ax.get_lines()} >= {(0.05, 0.05), (-0.05, -0.05)}
