@@ -275,7 +275,12 @@ def write_csv(path: Path, rows: list[dict], columns=None, what: str = "record") 
     from srbdesign.design.verification import VERIFY_CSV_COLUMNS
     from srbdesign.io.csvio import write_table
 
-    write_table(path, f"srbdesign verify, one row per {what}", columns or VERIFY_CSV_COLUMNS, rows)
+    if columns is None:
+        columns = VERIFY_CSV_COLUMNS
+        if rows and "impacts" in rows[0]:  # end stops
+            columns += tuple(k for k in ("impacts", "peak_impact_velocity_mps", "peak_stop_force_N",
+                                         "stop_energy_J", "stop_force_ratio") if k in rows[0])
+    write_table(path, f"srbdesign verify, one row per {what}", columns, rows)
 
 
 def fmt(v, spec):

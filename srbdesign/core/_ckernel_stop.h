@@ -65,6 +65,23 @@ static inline int starts_negative(double g0, double g1, double tol)
     return g0 < -tol || (g0 <= tol && g1 < 0.0);
 }
 
+/* int_0^tau A(u) B(u) du of two polynomials (na, nb terms; na + nb <= 2 HN_MAX + 5), their
+ * product formed exactly and integrated term by term. */
+static double product_integral(const double *A, int na, const double *B, int nb, double tau)
+{
+    double P[2 * HN_MAX + 4];
+    int mp = na + nb - 1;
+    for (int m = 0; m < mp; m++)
+        P[m] = 0.0;
+    for (int i = 0; i < na; i++)
+        for (int j = 0; j < nb; j++)
+            P[i + j] += A[i] * B[j];
+    double I = 0.0;
+    for (int m = mp - 1; m >= 0; m--)
+        I = I * tau + P[m] * inv1[m];
+    return I * tau;
+}
+
 /* Slip in the stop zone (in contact, or free beyond D_s after a release) under the forcing
  * f = sum_k F[k] tau^k (nf terms; F[k] = 0 beyond) over the sub-step q, whose forcing has terms
  * at the rate wr (0 for a record's linear forcing, max(w, W) on the exact harmonic path). With
@@ -168,20 +185,9 @@ static int stop_motion(const srb_problem *p, const substep *q, const state *s, s
     poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, curv_bound(Aa, nx - 2, tau));
     poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, curv_bound(V, nx - 1, tau));
     poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, curv_bound(Rl, nx - 2, tau));
-    double P[2 * HN_MAX + 4];
     int nv = nx - 1;
-    /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly */
-    int nfe = (nf < n) ? nf : n;
-    int mf = nfe + nv - 1;
-    for (int m = 0; m < mf; m++)
-        P[m] = 0.0;
-    for (int i = 0; i < nfe; i++)
-        for (int j = 0; j < nv; j++)
-            P[i + j] += F[i] * V[j];
-    double I = 0.0;
-    for (int m = mf - 1; m >= 0; m--)
-        I = I * tau + P[m] * inv1[m];
-    r->W_in -= p->c * (I * tau);
+    /* work of the ground: -c int f x' dtau */
+    r->W_in -= p->c * product_integral(F, (nf < n) ? nf : n, V, nv, tau);
     r->E_f += p->F_D * fabs(e->xn - s->x);
     if (on) {
         /* the stop force: its peaks and the work done on the stop int F_s x' dtau */
@@ -189,16 +195,7 @@ static int stop_motion(const srb_problem *p, const substep *q, const state *s, s
         note_max(&r->peak_F_stop, Ff[0]);
         note_max(&r->peak_F_stop, F_end);
         poly_peak(Ff, nx, tau, F_end, s->tc, &r->peak_F_stop, &unused, curv_bound(Ff, nx, tau));
-        int mp = nx + nv - 1;
-        for (int m = 0; m < mp; m++)
-            P[m] = 0.0;
-        for (int i = 0; i < nx; i++)
-            for (int j = 0; j < nv; j++)
-                P[i + j] += Ff[i] * V[j];
-        double Is = 0.0;
-        for (int m = mp - 1; m >= 0; m--)
-            Is = Is * tau + P[m] * inv1[m];
-        r->W_stop += Is * tau;
+        r->W_stop += product_integral(Ff, nx, V, nv, tau);
     }
     if (e->kind == END_NONE)
         e->tn = (he >= q->hr) ? q->te : s->tc + he;

@@ -54,6 +54,19 @@ def stop_event(p, kind, x, v, mode, r):
     return EV_STOP_RECONTACT
 
 
+def _product_integral(A, na, B, nb, tau):
+    """int_0^tau A B du of two polynomials (``product_integral``)."""
+    mp = na + nb - 1
+    P = [0.0] * mp
+    for i in range(na):
+        for j in range(nb):
+            P[i + j] += A[i] * B[j]
+    total = 0.0
+    for m in range(mp - 1, -1, -1):
+        total = total * tau + P[m] * _INV1[m]
+    return total * tau
+
+
 def _starts_negative(g0, g1, tol):
     return g0 < -tol or (g0 <= tol and g1 < 0.0)
 
@@ -150,17 +163,8 @@ def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
     r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
     r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
     nv = nx - 1
-    # work of the ground: -c int f x' dtau, a polynomial product integrated exactly
-    nfe = min(nf, n)
-    mf = nfe + nv - 1
-    P = [0.0] * mf
-    for i in range(nfe):
-        for j in range(nv):
-            P[i + j] += F[i] * V[j]
-    I = 0.0  # noqa: E741 (the integral)
-    for m in range(mf - 1, -1, -1):
-        I = I * tau + P[m] * _INV1[m]
-    r.W_in -= p.c * (I * tau)
+    # work of the ground: -c int f x' dtau
+    r.W_in -= p.c * _product_integral(F, min(nf, n), V, nv, tau)
     r.E_f += p.F_D * abs(xn - x)
     if on:
         F_end = _poly_at(Ff, nx, tau)
@@ -169,15 +173,7 @@ def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
         if abs(F_end) > r.peak_F_stop:
             r.peak_F_stop = abs(F_end)
         r.peak_F_stop = _poly_peak(Ff, nx, tau, F_end, tc, r.peak_F_stop, 0.0)[0]
-        mp = nx + nv - 1
-        P = [0.0] * mp
-        for i in range(nx):
-            for j in range(nv):
-                P[i + j] += Ff[i] * V[j]
-        Is = 0.0
-        for m in range(mp - 1, -1, -1):
-            Is = Is * tau + P[m] * _INV1[m]
-        r.W_stop += Is * tau
+        r.W_stop += _product_integral(Ff, nx, V, nv, tau)
     if kind == END_NONE:
         tn = te if he >= hr else tc + he
     else:
