@@ -58,11 +58,12 @@ static int64_t stop_event(const srb_problem *p, state *s, srb_result *r, const s
     return EV_STOP_RECONTACT;
 }
 
-/* An event at tau = 0 for a function that starts at g0 with slope g1 and must stay >= 0
- * (within round-off tol of zero the slope decides, as the stick test does). */
-static inline int starts_negative(double g0, double g1, double tol)
+/* An event at tau = 0 for a function that starts at g0 with slope g1 and must stay >= 0:
+ * below zero, or within round-off tol0 of it and falling faster than round-off tol1 (as the
+ * stick test; a slope within tol1 is a grazing zero, which stop_motion searches past). */
+static inline int starts_negative(double g0, double g1, double tol0, double tol1)
 {
-    return g0 < -tol || (g0 <= tol && g1 < 0.0);
+    return g0 < -tol0 || (g0 <= tol0 && g1 < -tol1);
 }
 
 /* int_0^tau A(u) B(u) du of two polynomials (na, nb terms; na + nb <= 2 HN_MAX + 5), their
@@ -124,7 +125,10 @@ static int stop_motion(const srb_problem *p, const substep *q, const state *s, s
     for (int k = 0; k < nx; k++)
         Ff[k] = p->stop_k * X[k] + p->stop_c * V[k];
     Ff[0] = p->stop_k * (X[0] - sg * p->stop_D) + p->stop_c * V[0];
-    double tol_F = 1e-12 * (fabs(p->stop_k * (X[0] - sg * p->stop_D)) + fabs(p->stop_c * V[0]));
+    /* its round-off: relative, and k_s times a few ulps of x (delta = |x| - D_s is a difference) */
+    double tol_F = 1e-12 * (fabs(p->stop_k * (X[0] - sg * p->stop_D)) + fabs(p->stop_c * V[0]))
+                   + 1e-15 * p->stop_k * (fabs(X[0]) + p->stop_D);
+    double tol_F1 = 1e-12 * (fabs(p->stop_k * V[0]) + fabs(p->stop_c * Rl[0])); /* of its slope */
 
     /* velocity zero: first root of s x'(tau) (divided by tau while it starts at zero) */
     int lead = 0;
@@ -150,10 +154,13 @@ static int stop_motion(const srb_problem *p, const substep *q, const state *s, s
         double sf = on ? sg : -sg;
         for (int k = 0; k < nx; k++)
             g[k] = sf * Ff[k];
-        if (starts_negative(g[0], g[1], tol_F)) {
+        if (starts_negative(g[0], g[1], tol_F, tol_F1)) {
             tau_f = 0.0;
+        } else if (g[0] <= tol_F) {
+            /* starting on the zero (just released or re-contacted, or a grazing touch): the
+             * next crossing, past round-off (as the velocity zero from rest in arc_step) */
+            tau_f = poly_first_root(g, nx, 1e-13 * he, he);
         } else {
-            g[0] = py_max(g[0], 0.0);
             tau_f = poly_first_root(g, nx, 0.0, he);
         }
     }

@@ -67,8 +67,8 @@ def _product_integral(A, na, B, nb, tau):
     return total * tau
 
 
-def _starts_negative(g0, g1, tol):
-    return g0 < -tol or (g0 <= tol and g1 < 0.0)
+def _starts_negative(g0, g1, tol0, tol1):
+    return g0 < -tol0 or (g0 <= tol0 and g1 < -tol1)
 
 
 def stop_slip(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
@@ -117,7 +117,10 @@ def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
     Aa = [Rl[k] + (F[k] if k < nf else 0.0) for k in range(nx - 2)]
     Ff = [p.stop_k * X[k] + p.stop_c * V[k] for k in range(nx)]
     Ff[0] = p.stop_k * (X[0] - sg * p.stop_D) + p.stop_c * V[0]
-    tol_F = 1e-12 * (abs(p.stop_k * (X[0] - sg * p.stop_D)) + abs(p.stop_c * V[0]))
+    # its round-off: relative, and k_s times a few ulps of x (delta = |x| - D_s is a difference)
+    tol_F = (1e-12 * (abs(p.stop_k * (X[0] - sg * p.stop_D)) + abs(p.stop_c * V[0]))
+             + 1e-15 * p.stop_k * (abs(X[0]) + p.stop_D))
+    tol_F1 = 1e-12 * (abs(p.stop_k * V[0]) + abs(p.stop_c * Rl[0]))  # of its slope
     # velocity zero: first root of s x'(tau) (divided by tau while it starts at zero)
     lead = 0
     while lead < 2 and V[lead] == 0.0:
@@ -138,10 +141,11 @@ def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
     if not on or mode == -r.side:
         sf = sg if on else -sg
         g = [sf * c for c in Ff]
-        if _starts_negative(g[0], g[1], tol_F):
+        if _starts_negative(g[0], g[1], tol_F, tol_F1):
             tau_f = 0.0
+        elif g[0] <= tol_F:  # starting on the zero: the next crossing, past round-off
+            tau_f = _poly_first_root(g, nx, 1e-13 * he, he)
         else:
-            g[0] = max(g[0], 0.0)
             tau_f = _poly_first_root(g, nx, 0.0, he)
     # the arc/slope boundary |x| = d inside the stop zone
     tau_b = -1.0

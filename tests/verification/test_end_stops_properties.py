@@ -1,0 +1,67 @@
+"""Property-based checks of the end stops over random bearings, stops and records (hypothesis),
+as tests/verification/test_core_properties.py does without them: the kernel finishes (no
+stall), keeps the energy balance with the stop terms (W_in = KE + PE + E_f + W_stop) to 1e-9 of
+the input work (seen ~1e-14; the looser bound covers motions of a few nanometres, see that
+file), never lets the velocity change sign between history points, keeps every history value
+within its reported peak, the stop force included, and never lets the stop pull.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from srbdesign.core import SampledExcitation, make_bearing, simulate
+from srbdesign.core.stops import make_stop
+from srbdesign.units import G
+
+bearings = st.fixed_dictionaries({
+    "m": st.floats(100.0, 1e5),
+    "theta_u_deg": st.sampled_from([0.0, 0.5, 2.0]),
+    "theta_l_deg": st.floats(0.5, 10.0),
+    "mu_star": st.floats(0.0, 0.15),
+    "R": st.floats(0.02, 1.0),
+    "R_m": st.sampled_from([0.0, 0.005, 0.2]),
+    "beta": st.floats(0.0, 2.0),
+})
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(kw=bearings, seed=st.integers(0, 2**32 - 1), pga=st.floats(0.1, 1.5),
+       dt=st.sampled_from([0.001, 0.005, 0.02]), smooth=st.integers(1, 12),
+       stroke=st.floats(0.2, 3.0), stiffness=st.floats(2.0, 6.0), zeta=st.sampled_from([0.0, 0.02, 0.3, 1.0, 3.0]))
+def test_random_bearings_stops_and_records(kw, seed, pga, dt, smooth, stroke, stiffness, zeta):
+    rng = np.random.default_rng(seed)
+    a = np.convolve(rng.standard_normal(400), np.ones(smooth) / smooth, mode="same")
+    a = a / np.abs(a).max() * pga * G
+    b = make_bearing(**kw)
+    # the stroke relative to the arc range, the stiffness relative to the weight per metre
+    b = b.with_stop(make_stop(stroke * b.d, 10**stiffness * b.m * G, damping=zeta))
+    r = simulate(b, SampledExcitation(dt, a))
+    rhs = r.friction_work + r.kinetic_energy + r.potential_energy + r.stop_work
+    scale = max(r.input_work, b.F_D * 1e-6, 1e-12)
+    assert abs(r.input_work - rhs) <= 1e-9 * scale
+    assert r.stop_dissipated_energy >= -1e-9 * scale
+    assert np.all(np.abs(r.x) <= r.peak_displacement * (1 + 1e-12) + 1e-15)
+    assert np.all(np.abs(r.a_abs) <= r.peak_acceleration * (1 + 1e-12) + 1e-15)
+    assert np.all(np.abs(r.v) <= r.peak_velocity * (1 + 1e-12) + 1e-15)
+    assert np.all(r.stop_force <= r.peak_stop_force * (1 + 1e-12) + 1e-9)
+    assert not np.any(r.v[1:] * r.v[:-1] < 0)
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(kw=bearings, A_g=st.floats(0.1, 1.5), T_g=st.floats(0.2, 3.0), stroke=st.floats(0.2, 3.0),
+       stiffness=st.floats(2.0, 6.0), zeta=st.sampled_from([0.0, 0.02, 0.3, 1.0, 3.0]))
+def test_random_bearings_stops_and_exact_sines(kw, A_g, T_g, stroke, stiffness, zeta):
+    """The same on the exact eq (16) path (a short ramp and 6 cycles)."""
+    from srbdesign.core import Harmonic
+
+    b = make_bearing(**kw)
+    b = b.with_stop(make_stop(stroke * b.d, 10**stiffness * b.m * G, damping=zeta))
+    r = simulate(b, Harmonic(A_g * G, T_g, 2 * T_g, 6 * T_g, samples_per_cycle=200))
+    rhs = r.friction_work + r.kinetic_energy + r.potential_energy + r.stop_work
+    assert abs(r.input_work - rhs) <= 1e-9 * max(r.input_work, b.F_D * 1e-6, 1e-12)
+    assert np.all(np.abs(r.a_abs) <= r.peak_acceleration * (1 + 1e-12) + 1e-15)
+    assert np.all(r.stop_force <= r.peak_stop_force * (1 + 1e-12) + 1e-9)
+    assert not np.any(r.v[1:] * r.v[:-1] < 0)
