@@ -22,7 +22,7 @@ from srbdesign.design.results import Design
 from srbdesign.design.scaling import SuiteScaling, secant_periods
 from srbdesign.design.adjust import DEFAULT_TOLERANCE, suite_value
 from srbdesign.design.verification import (
-    RecordResult, check_inputs, record_result, record_set, suite_summary,
+    RecordResult, check_inputs, record_result, record_set, stop_row, suite_summary,
 )
 from srbdesign.errors import ParameterError
 from srbdesign.io.pairs import RecordPair
@@ -106,10 +106,12 @@ def _layer_row(pair: RecordPair, exc: PairExcitation, axis: int, check: PairChec
     ground = rotate(exc, check.angle)[axis]
     name = pair.components[axis]
     rec = Record(name, ground.dt, ground.accel / G)
+    stop = stop_row([ari])  # end stops: each layer's own, along its axis
+    ok_stop = stop is None or stop.get("stop_force_ratio") is None or stop["stop_force_ratio"] <= 1.0
     return record_result(ari, irm, id=name, set=record_set(pair.first), pga_g=rec.pga_g,
                          pgv_mps=rec.pgv_mps, path=(pair.first, pair.second)[axis].path,
-                         passed=ari.peak_acceleration_g <= limit_g, residual_displacement_m=None,
-                         scale_factor=_scale_factor(pair))
+                         passed=ari.peak_acceleration_g <= limit_g and ok_stop, residual_displacement_m=None,
+                         scale_factor=_scale_factor(pair), stop=stop)
 
 
 def _scale_factor(pair: RecordPair) -> float:
