@@ -25,6 +25,7 @@ from srbdesign.core._pykernel import (
     _event_time,
     _overshoot,
     _Problem,
+    _restoring,
     _Result,
     _slip_restart,
     _snap,
@@ -418,9 +419,7 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
                 wr = max(wr, stop_rate(p, zone, r))
             F = _harmonic_coeffs(A_g, T_g, T_0, ti, tc, _taylor_terms(wr * hr))
             f0, f1 = F[0], F[1]
-            Fr = p.k * x if zone == 0 else p.F_slope * zone
-            if r.on:  # end stop in contact: F_s = k_s (x - s D_s) + c_s x'
-                Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
+            Fr = _restoring(p, r, x, v, zone)
             if mode == 0:
                 kind, tn, xn, vn, a_left, r_left, snew = _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, cursor)
             else:

@@ -122,6 +122,14 @@ class _Result:
         )
 
 
+def _restoring(p, r, x, v, zone):
+    """``restoring``: eqs (20)-(22), and an end stop's F_s = k_s (x - s D_s) + c_s x' in contact."""
+    Fr = p.k * x if zone == 0 else p.F_slope * zone
+    if r.on:
+        Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
+    return Fr
+
+
 def _quad_roots(c0, c1, c2):
     """Real roots of c0 + c1 u + c2 u^2 (numerically stable); NaN where absent."""
     if c2 == 0.0:
@@ -463,9 +471,7 @@ def _snap(p, kind, xn, vn, mode, zone, tn, te, side=0):
 def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     """The new regime after an event at ``tc`` and its right-limit acceleration (``fe`` = f
     there). Returns ``(mode, zone)``."""
-    Fr = p.k * x if zone == 0 else p.F_slope * zone
-    if r.on:  # end stop in contact: F_s = k_s (x - s D_s) + c_s x'
-        Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
+    Fr = _restoring(p, r, x, v, zone)
     logged = 0
     if kind == END_VELOCITY_ZERO:
         H = p.c * fe + Fr
@@ -483,16 +489,12 @@ def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
         else:
             zone = 0
             logged = EV_ENTER_ARC
-        Fr = p.k * x if zone == 0 else p.F_slope * zone
-        if r.on:
-            Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
+        Fr = _restoring(p, r, x, v, zone)
     elif kind >= END_STOP_EDGE:
         from srbdesign.core._pystop import stop_event
 
         logged = stop_event(p, kind, x, v, mode, r)
-        Fr = p.k * x if zone == 0 else p.F_slope * zone
-        if r.on:
-            Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
+        Fr = _restoring(p, r, x, v, zone)
     else:  # breakaway
         if r.Ek and r.Ek[-1] == EV_STICK and r.Et[-1] == tc:
             r.Ek[-1] = EV_REVERSAL  # stuck for no time at all: it was a reversal
@@ -538,9 +540,7 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None)
                 break
             hr = te - tc
             f0 = agi + f1 * (tc - ti)
-            Fr = p.k * x if zone == 0 else p.F_slope * zone
-            if r.on:  # end stop in contact: F_s = k_s (x - s D_s) + c_s x'
-                Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
+            Fr = _restoring(p, r, x, v, zone)
             if mode == 0:
                 kind, tn, xn, vn, a_left, r_left, snew = _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc)
             else:
