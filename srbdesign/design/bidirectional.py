@@ -114,6 +114,11 @@ def _layer_row(pair: RecordPair, exc: PairExcitation, axis: int, check: PairChec
                          scale_factor=_scale_factor(pair), stop=stop)
 
 
+def _stop_ok(row: RecordResult) -> bool:
+    """A layer's end-stop force within the stop's rating (True without stops or a rating)."""
+    return row.stop is None or row.stop.get("stop_force_ratio") is None or row.stop["stop_force_ratio"] <= 1.0
+
+
 def _scale_factor(pair: RecordPair) -> float:
     """The factor [-] both components of ``pair`` were scaled by (1 when unscaled)."""
     return float(pair.first.metadata.get("scale_factor", 1.0))
@@ -132,6 +137,7 @@ def check_record_pair(design: Design, pair: RecordPair, angles_deg: Sequence[flo
     worst = result.worst
     ari, irm = worst.ari, worst.irm
     ratio = None if design.capacity_m is None else ari.peak_resultant_displacement_m / design.capacity_m
+    layers = {"x": _layer_row(pair, exc, 0, worst, limit_g), "y": _layer_row(pair, exc, 1, worst, limit_g)}
     row = PairResult(
         id=pair.id, set=record_set(pair.first), components=pair.components,
         angle_deg=angles_deg[result.worst_index], pga_g=max(pair.first.pga_g, pair.second.pga_g),
@@ -140,8 +146,9 @@ def check_record_pair(design: Design, pair: RecordPair, angles_deg: Sequence[flo
         irm_peak_resultant_acceleration_g=irm.peak_resultant_acceleration_g,
         irm_peak_resultant_displacement_m=irm.peak_resultant_displacement_m,
         R_a_pct=worst.R_a_pct, R_d_pct=worst.R_d_pct,
-        layers={"x": _layer_row(pair, exc, 0, worst, limit_g), "y": _layer_row(pair, exc, 1, worst, limit_g)},
-        passed=ari.peak_resultant_acceleration_g <= limit_g and (ratio is None or ratio <= 1.0),
+        layers=layers,
+        passed=(ari.peak_resultant_acceleration_g <= limit_g and (ratio is None or ratio <= 1.0)
+                and all(_stop_ok(layer) for layer in layers.values())),
         displacement_ratio=ratio, notes=exc.notes,
         by_angle=tuple(_angle_result(c) for c in result.cases) if sweep else None,
         scale_factor=_scale_factor(pair),
@@ -255,7 +262,8 @@ def verify_pairs(design: Design, pairs: Sequence[RecordPair], *, angles_deg: Seq
     notes = [f"{r.id}: {n}" for r in rows for n in r.notes]
     bearing = design.model()
     # the suite rule on the resultant accelerations; a capacity bounds every resultant displacement
-    passed = value <= limit and all(r.displacement_ratio is None or r.displacement_ratio <= 1.0 for r in rows)
+    passed = value <= limit and all(r.displacement_ratio is None or r.displacement_ratio <= 1.0 for r in rows) \
+        and all(_stop_ok(layer) for r in rows for layer in r.layers.values())
     return PairVerification(
         beta=bearing.beta, passed=passed, criterion=used, criterion_option=criterion,
         suite_value_g=value, target_g=design.target_g, tolerance=tolerance, limit_g=limit,

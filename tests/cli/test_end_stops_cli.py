@@ -204,3 +204,17 @@ def test_figures_mark_the_stops(tmp_path, monkeypatch):
     loops_ax, hist_ax = seen[0].axes[0], seen[1].axes[1]
     assert {tuple(line.get_xdata()) for line in loops_ax.get_lines()} >= {(0.05, 0.05), (-0.05, -0.05)}
     assert {tuple(line.get_ydata()) for line in hist_ax.get_lines()} >= {(0.05, 0.05), (-0.05, -0.05)}
+
+
+def test_record_pairs_carry_the_stops():
+    """Pairs: each layer runs into its own stops along its axis; its row has the stop keys, and
+    a stop force above the rating fails the pair and the suite."""
+    pair = f"{PULSE}+{REPO / 'records' / 'examples' / 'sine-burst.yaml'}"
+    base = ["verify", "--records", pair, "--target", "5", "--beta", "0.2", "--stop", "0.05",
+            "--stop-stiffness", "2e6", "--json"]
+    for rating, ok in (("1", False), ("1e9", True)):
+        r = invoke(*base, "--stop-rating", rating)
+        doc = json.loads(r.stdout)
+        x = doc["records"][0]["layers"]["x"]
+        assert STOP_KEYS <= set(x) and x["impacts"] >= 1
+        assert doc["records"][0]["passed"] is ok and doc["passed"] is ok
