@@ -418,7 +418,9 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify":
         p = t / f"{jr.name}_records.csv"
-        _csv(p, f"srbdesign run, job {jr.name}: one row per record", RECORD_CSV_COLUMNS, d["records"])
+        stop_cols = tuple(k for k in ("impacts", "peak_impact_velocity_mps", "peak_stop_force_N", "stop_energy_J",
+                                      "stop_force_ratio") if d["records"] and k in d["records"][0])
+        _csv(p, f"srbdesign run, job {jr.name}: one row per record", RECORD_CSV_COLUMNS + stop_cols, d["records"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "analyze":
         p = t / f"{jr.name}.csv"
