@@ -218,3 +218,29 @@ def test_record_pairs_carry_the_stops():
         x = doc["records"][0]["layers"]["x"]
         assert STOP_KEYS <= set(x) and x["impacts"] >= 1
         assert doc["records"][0]["passed"] is ok and doc["passed"] is ok
+
+
+def test_batch_run_with_stops_and_mce(tmp_path):
+    """A batch verify job with stops and mce_scale: its table has the stop columns, its document
+    the mce block and the stop-force checks, the same numbers as the verify command."""
+    cfg = tmp_path / "study.yaml"
+    cfg.write_text(yaml.safe_dump({
+        "name": "stops",
+        "defaults": {"bearing": {"mass": 1000, "theta_l": 3, "friction": 550, "arc_radius": 0.1, "stop": 0.05,
+                                 "stop_stiffness": 2.0e+6, "stop_restitution": 0.6, "stop_rating": 1.0e+4}},
+        "jobs": [{"name": "v", "kind": "verify", "records": [PULSE], "target": 0.2, "beta": 0.2, "mce_scale": 1.5}],
+    }))
+    out = tmp_path / "out"
+    r = invoke("run", cfg, "--out", out)
+    assert r.exit_code in (0, 1), r.output
+    header = (out / "tables" / "v_records.csv").read_text().splitlines()[1].split(",")
+    assert {"impacts", "peak_stop_force_N", "stop_force_ratio"} <= set(header)
+    job = json.loads(next((out / "jobs").glob("v*.json")).read_text())
+    doc = job.get("result", job)
+    assert doc["mce"]["scale"] == 1.5
+    direct = json.loads(invoke("verify", "--records", PULSE, "--target", "0.2", "--beta", "0.2", "--mass", "1000",
+                               "--theta-l", "3", "--friction", "550", "--arc-radius", "0.1", "--stop", "0.05",
+                               "--stop-stiffness", "2e6", "--stop-restitution", "0.6", "--stop-rating", "1e4",
+                               "--mce-scale", "1.5", "--json").stdout)
+    assert doc["records"][0]["peak_stop_force_N"] == direct["records"][0]["peak_stop_force_N"]
+    assert doc["mce"]["records"][0]["peak_stop_force_N"] == direct["mce"]["records"][0]["peak_stop_force_N"]
