@@ -1,4 +1,4 @@
-"""Design-file edits are honoured or refused, never ignored (issue 14).
+"""Design-file edits are honoured or refused, never ignored.
 
 A sized design is written by srbdesign; the tests edit it as a user would (a value, a
 misspelt key, a deleted key, a cut) and check that reading it either fails with an error
@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 from srbdesign.design import SizeOptions, load_design, size_design
 from srbdesign.errors import SrbdesignError
 from srbdesign.io.design import write_design
-from srbdesign.io.design_check import SIZING_BLOCKS
+from srbdesign.io.design_keys import SIZING_BLOCKS
 
 # the sizing run of the CLI examples (1 t, mu* 0.05, flat upper plate), T_g = 1 s
 OPTS = SizeOptions(pga=0.4, target=0.15, mass=1000.0, theta_u=0.0, friction_ratio=0.05, period=1.0)
@@ -55,8 +55,8 @@ def _set(path):
     (("beta",), 0.3, r"line 11: beta: 0.3 disagrees with bearing.beta = "),
     (("bearing", "mass_kg"), 2000.0, r"bearing.mu_star: 0.05 disagrees with bearing.F_D_total_N = 490.5"),
 ])
-def test_the_issue_edits_are_refused_naming_both_keys(tmp_path, written, path, value, message):
-    """The issue's examples: each changed nothing before; now each names the key and its source."""
+def test_edits_are_refused_naming_both_keys(tmp_path, written, path, value, message):
+    """The examples: each changed nothing before; now each names the key and its source."""
     p = _write_edited(tmp_path, written, lambda d: _set(path)(d, value))
     with pytest.raises(SrbdesignError, match=message):
         load_design(p)
@@ -150,12 +150,12 @@ def test_random_edits_are_honoured_or_refused(tmp_path, written, data):
 
 
 def test_the_schema_lists_every_field_of_the_sizing_blocks():
-    """io/design_check.py lists the keys of the sizing blocks (io may not import design): the
+    """io/design_keys.py lists the keys of the sizing blocks (io may not import design): the
     lists must be the dataclasses' fields, so that a new field is read back, not refused."""
     from dataclasses import MISSING, fields
 
     from srbdesign.design.results import BetaSearch, BetaTrial, Eq10Result, HarmonicCheck
-    from srbdesign.io.design_check import BLOCK_KEYS, OPTIONAL_BLOCK_KEYS
+    from srbdesign.io.design_keys import BLOCK_KEYS, OPTIONAL_BLOCK_KEYS
 
     for name, cls, extra in (("eq10", Eq10Result, ()), ("harmonic_check", HarmonicCheck, ("ground_velocity_mps",)),
                              ("beta_search", BetaSearch, ("runs",)),
@@ -165,13 +165,13 @@ def test_the_schema_lists_every_field_of_the_sizing_blocks():
 
 
 def test_the_schema_lists_every_key_of_the_design_check_blocks():
-    """The inner keys of the design-check blocks (issue 11) are the fields of the dataclasses
+    """The inner keys of the design-check blocks (ASCE 7-16 Chapter 17) are the fields of the dataclasses
     and functions that write them; the required ones are those without a default."""
     import inspect
     from dataclasses import MISSING, fields
 
-    from srbdesign.design import checks
-    from srbdesign.io.design_check import CHECK_BLOCK_KEYS
+    from srbdesign.design import check_table as checks
+    from srbdesign.io.design_keys import CHECK_BLOCK_KEYS
 
     keys, required = CHECK_BLOCK_KEYS["cases[]"]
     assert keys == tuple(f.name for f in fields(checks.CaseResult))
@@ -201,7 +201,7 @@ def test_misspelt_keys_inside_design_check_blocks_are_refused(tmp_path, written,
 
 
 def test_the_schema_lists_every_top_level_key_srbdesign_writes(written):
-    from srbdesign.io.design_check import TOP_KEYS
+    from srbdesign.io.design_keys import TOP_KEYS
 
     assert set(yaml.safe_load(written)) <= set(TOP_KEYS)
 

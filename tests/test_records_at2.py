@@ -6,8 +6,8 @@ import re
 
 import numpy as np
 import pytest
-from records_fixtures import BAD, GOOD, PEER_DIR, V12, manifest_params, manifest_rows, require_peer_dir
 
+from records_fixtures import BAD, GOOD, PEER_DIR, V12, manifest_params, manifest_rows, require_peer_dir
 from srbdesign.errors import RecordFormatError, RecordNotFoundError, SrbdesignError
 from srbdesign.io import Record, read_at2, read_record
 from srbdesign.units import G
@@ -152,7 +152,7 @@ def test_scaled_to_pga():
     assert scaled.pga_g == pytest.approx(0.6)
     assert scaled.metadata["scale_factor"] == pytest.approx(5.0)
     assert rec.pga_g == pytest.approx(0.12)  # original untouched
-    with pytest.raises(SrbdesignError, match="positive PGA"):
+    with pytest.raises(SrbdesignError, match="a positive acceleration"):
         rec.scaled_to_pga(-1.0)
 
 

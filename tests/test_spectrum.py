@@ -8,9 +8,9 @@ import sys
 
 import numpy as np
 import pytest
-from records_fixtures import manifest_rows, require_peer_dir
 from scipy.linalg import expm
 
+from records_fixtures import manifest_rows, require_peer_dir
 from srbdesign.core.spectrum import (
     default_periods,
     nigam_jennings_coefficients,
@@ -87,7 +87,7 @@ def _van_loan(omega, zeta, dt):
     b = np.array([0.0, -1.0])
     big = np.zeros((4, 4))
     big[:2, :2] = M * dt
-    big[:2, 2] = b * dt  # load value f0 ... 
+    big[:2, 2] = b * dt  # load value f0 ...
     big[2, 3] = 1.0      # ... plus its slope over the step (tau / dt)
     E = expm(big)
     phi, g0, g1 = E[:2, :2], E[:2, 2], E[:2, 3]
@@ -128,7 +128,7 @@ def test_bad_arguments(kwargs, name):
 
 
 def test_core_spectrum_loads_no_cli_or_file_libraries():
-    # numba is gone (issue 10) and scipy.signal costs ~0.5 s of import: neither may load
+    # numba is no dependency and scipy.signal costs ~0.5 s of import: neither may load
     code = ("import sys, srbdesign.core.spectrum; print(sorted(m for m in "
             "('typer', 'rich', 'matplotlib', 'yaml', 'numba', 'scipy.signal', 'srbdesign.io', "
             "'srbdesign.cli') if m in sys.modules))")

@@ -6,25 +6,47 @@ from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
-from rich.table import Table
 
 from srbdesign.cli.common import (
-    ArcRadiusOpt, ArcRangeOpt, BetaOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt,
-    RollerMassOpt, StopDampingOpt, StopOpt, StopRatingOpt, StopRestitutionOpt, StopStiffnessOpt,
-    ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
+    ArcRadiusOpt,
+    ArcRangeOpt,
+    BetaOpt,
+    FrictionOpt,
+    FrictionRatioOpt,
+    JsonOpt,
+    MassOpt,
+    RollerMassOpt,
+    StopDampingOpt,
+    StopOpt,
+    StopRatingOpt,
+    StopRestitutionOpt,
+    StopStiffnessOpt,
+    Table,  # rich, imported when a table is drawn
+    ThetaLOpt,
+    ThetaUOpt,
+    command_boundary,
+    console,
+    option,
+    parse_option,
+    print_json,
+    print_warnings,
 )
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
-from srbdesign.errors import ParameterError, require_number
+from srbdesign.cli.platform_options import (
+    DampingOpt,
+    NPeriodsOpt,
+    PlatformSpectrumOpt,
+    SubdivideOpt,
+    TMaxOpt,
+    TMinOpt,
+)
 from srbdesign.units import G
-from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info, harmonic_info
+
+#: srbdesign.core.excitation.DEFAULT_SAMPLES_PER_CYCLE, repeated here so that ``-h`` loads no
+#: numpy (tests/cli/test_startup.py holds the two equal).
+DEFAULT_SAMPLES_PER_CYCLE = 800
 
 analyze_app = typer.Typer(rich_markup_mode=None, help="Analyse one bearing under eq (16) harmonic excitation or a record.",
                           no_args_is_help=True)
-
-
-def check_positive(option: str, value: float, unit: str) -> None:
-    """Edge-unit check so that the message quotes the value the user typed."""
-    require_number(option, value, unit)
 
 
 def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
@@ -53,6 +75,12 @@ def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
         table.add_row("peak impact velocity \\[m/s]", f"{doc['peak_impact_velocity_mps']:.4g}")
         table.add_row("peak stop force \\[N]", f"{doc['peak_stop_force_N']:.4g}")
         table.add_row("work on the stops \\[J]", f"{doc['stop_energy_J']:.4g}")
+    ps = doc.get("platform_spectrum")
+    if ps is not None:
+        k = max(range(len(ps["periods_s"])), key=lambda i: ps["ari_sa_g"][i])
+        table.add_row(f"platform spectrum: peak SA \\[g] (damping {ps['damping']:g})",
+                      f"{ps['ari_sa_g'][k]:.4f} at {1.0 / ps['periods_s'][k]:.3g} Hz (beta = 0: "
+                      f"{max(ps['irm_sa_g']):.4f})")
     console.print(table)
     b = doc["bearing"]
     console.print(
@@ -101,8 +129,8 @@ HistoryOpt = Annotated[Optional[Path], typer.Option("--history", help="Write t, 
 def harmonic(
     amplitude: Annotated[float, typer.Option("--amplitude", help="Target amplitude A_g of eq (16) [g].")],
     period: Annotated[float, typer.Option("--period", help="Excitation period T_g [s].")],
-    ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="T_0 [s] (default 25 T_g).")] = None,
-    duration: Annotated[Optional[float], typer.Option("--duration", help="T [s] (default 200 T_g).")] = None,
+    ramp_time: option("ramp_time") = None,
+    duration: option("duration") = None,
     samples_per_cycle: Annotated[int, typer.Option(help="History points a cycle; with --sampled also the sampling of the sine.")] = DEFAULT_SAMPLES_PER_CYCLE,
     sampled: Annotated[bool, typer.Option("--sampled", help="Integrate the sine's piecewise-linear samples instead of the sine itself (closed form, the default).")] = False,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
@@ -116,10 +144,12 @@ def harmonic(
     as_json: JsonOpt = False,
 ) -> None:
     """Eq (16) harmonic ramp. Bearing defaults: the paper's Table 1 SRB (srbdesign.options.TABLE1_OPTIONS)."""
-    check_positive("--amplitude", amplitude, "g")
-    if amplitude > 20:
-        raise ParameterError("--amplitude", amplitude, "at most 20 g")
-    check_positive("--period", period, "s")
+    from srbdesign.core.excitation import Harmonic
+    from srbdesign.design.analysis import analyze, bearing_from_options, harmonic_info
+
+    for name, value in (("amplitude", amplitude), ("period", period), ("ramp_time", ramp_time),
+                        ("duration", duration)):
+        parse_option(name, value)
     _check_history(history)
     bearing = bearing_from_options(dict(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
@@ -145,11 +175,20 @@ def record(
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
     history: HistoryOpt = None,
+    platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
+    t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
+    subdivide: SubdivideOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
-    """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB."""
+    """A ground-motion record, piecewise linear between samples. Bearing defaults: Table 1 SRB.
+    With --platform-spectrum: the spectra of the transmitted acceleration of this bearing
+    (ari_*) and of the same bearing with beta = 0 (irm_*)."""
+    from srbdesign.cli.platform_options import spectrum_options
+    from srbdesign.core.excitation import SampledExcitation
+    from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info
     from srbdesign.io.lookup import resolve_record
 
+    spectra, _ = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods, subdivide=subdivide)
     _check_history(history)
     rec = resolve_record(spec, records_dir, scale_pga=scale_pga)
     print_warnings(rec.warnings)
@@ -159,5 +198,6 @@ def record(
         stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
         stop_damping=stop_damping, stop_rating=stop_rating))
     exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
-    doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None)
+    doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None,
+                     platform_spectrum=spectra)
     _report(doc, r, as_json, history)

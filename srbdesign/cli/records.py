@@ -7,15 +7,23 @@ Warnings go to stderr in yellow; errors are ``Error: ...`` on stderr with exit c
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any, Optional
+from typing import TYPE_CHECKING, Annotated, Any, Optional
 
-import numpy as np
 import typer
-from rich.table import Table
-from rich.text import Text
 
-from srbdesign.cli.common import force_option, command_boundary, console, err_console, print_json
+from srbdesign.cli.common import (  # rich, imported when a table is drawn
+    Table,
+    Text,
+    command_boundary,
+    console,
+    err_console,
+    force_option,
+    print_json,
+)
 from srbdesign.units import G
+
+if TYPE_CHECKING:
+    import numpy as np
 
 records_app = typer.Typer(
     rich_markup_mode=None,
@@ -275,6 +283,8 @@ def _spectra(records: list, periods: np.ndarray, damping: float, n_periods: int)
 
 def _spectrum_table(periods: np.ndarray, spectra: list[tuple], damping: float) -> Table:
     """The table of ``records spectrum``: each record's peak PSA [g] and PSA at a few periods [s]."""
+    import numpy as np
+
     table = Table(title=_t(f"Pseudo-acceleration spectra [g], damping {damping:g}"))
     table.add_column("Record")
     table.add_column(_t("PGA [g]"), justify="right")

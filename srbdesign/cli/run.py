@@ -10,16 +10,23 @@ error or a failing verify job; 2 on a usage error.
 
 from __future__ import annotations
 
+import functools
 import os
 import time
 from pathlib import Path
 from typing import Annotated, List, Optional
 
 import typer
-from rich.table import Table
 
 from srbdesign.cli.common import (
-    FolderForceOpt, command_boundary, failed_checks, console, err_console, print_json, print_warnings,
+    FolderForceOpt,
+    Table,  # rich, imported when a table is drawn
+    command_boundary,
+    console,
+    err_console,
+    failed_checks,
+    print_json,
+    print_warnings,
 )
 from srbdesign.errors import ConfigError, InputError
 
@@ -34,7 +41,7 @@ def run_command(
     as_json: Annotated[bool, typer.Option("--json", help="Print the summaries as JSON instead of tables.")] = False,
 ) -> None:
     """Run batch configs: size, verify, analyze and sweep jobs, in parallel, with figures and a report."""
-    from srbdesign.study.budget_check import check_config_budgets
+    from srbdesign.study.job_budgets import check_config_budgets
     from srbdesign.study.runner import exit_code, load_config, prepare_output, run_configs
 
     n_workers = jobs if jobs is not None else (os.cpu_count() or 1)
@@ -72,7 +79,9 @@ def run_command(
     for o in outs:
         prepare_output(o, force=force)
     t0 = time.perf_counter()
-    results = _run_with_progress(run_configs, loaded, outs, n_workers, quiet=as_json)
+    # no --jobs: up to all cores, with a pool only when the work gains from one (docs/performance.md)
+    run = functools.partial(run_configs, auto_pool=jobs is None)
+    results = _run_with_progress(run, loaded, outs, n_workers, quiet=as_json)
     elapsed = time.perf_counter() - t0
     all_jobs = [jr for rs in results for jr in rs]
     for jr in all_jobs:
@@ -97,7 +106,7 @@ def _run_with_progress(fn, loaded, outs, n_workers, quiet: bool):
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                  console=err_console, transient=True) as prog:
+                  console=err_console.rich, transient=True) as prog:
         task = prog.add_task("srbdesign run", total=None)
 
         def tick(stage: str, n: int, total: int) -> None:

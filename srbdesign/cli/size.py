@@ -6,13 +6,34 @@ from pathlib import Path
 from typing import Annotated, Optional
 
 import typer
-from rich.table import Table
 
 from srbdesign.cli.common import (
-    force_option,     ArcRadiusOpt, ArcRangeOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt,
-    ThetaLOpt, ThetaUOpt, command_boundary, console, print_json, print_warnings,
-    CapacityOpt, FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table,
-    StopDampingOpt, StopOpt, StopRatingOpt, StopRestitutionOpt, StopStiffnessOpt,
+    ArcRadiusOpt,
+    ArcRangeOpt,
+    CapacityOpt,
+    FrictionBoundsOpt,
+    FrictionOpt,
+    FrictionRatioOpt,
+    InertanceBoundsOpt,
+    JsonOpt,
+    MassOpt,
+    RollerMassOpt,
+    StopDampingOpt,
+    StopOpt,
+    StopRatingOpt,
+    StopRestitutionOpt,
+    StopStiffnessOpt,
+    Table,  # rich, imported when a table is drawn
+    ThetaLOpt,
+    ThetaUOpt,
+    command_boundary,
+    console,
+    design_checks_table,
+    force_option,
+    option,
+    parse_option,
+    print_json,
+    print_warnings,
 )
 from srbdesign.errors import ParameterError
 
@@ -36,19 +57,19 @@ def size_command(
     pga: Annotated[float, typer.Option("--pga", help="PGA demand [g]: amplitude A_g of the eq (16) harmonic check.")],
     target: Annotated[Optional[float], typer.Option("--target", help="Acceleration target [g] (default: the eq (10) constant when slope and friction are both fixed).")] = None,
     mass: MassOpt = None,
-    srbs: Annotated[Optional[int], typer.Option("--srbs", help="Number of friction bearings sharing F_D (default 1).")] = None,
+    srbs: option("srbs") = None,
     theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None,
     period: Annotated[Optional[float], typer.Option("--period", help="Period T_g of the harmonic check [s] (default 0.5).")] = None,
-    ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="T_0 [s] (default 25 T_g).")] = None,
-    duration: Annotated[Optional[float], typer.Option("--duration", help="T [s] (default 200 T_g).")] = None,
-    slope_step: Annotated[Optional[float], typer.Option("--slope-step", help="Round the solved slope down to this step [deg] (default 0.5; 0 = exact).")] = None,
-    beta_tol: Annotated[Optional[float], typer.Option("--beta-tol", help="Bisection tolerance on beta (default 1e-3).")] = None,
-    beta_max: Annotated[Optional[float], typer.Option("--beta-max", help="Largest beta scanned (default 2).")] = None,
+    ramp_time: option("ramp_time") = None,
+    duration: option("duration") = None,
+    slope_step: option("slope_step") = None,
+    beta_tol: option("beta_tol") = None,
+    beta_max: option("beta_max") = None,
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): report the flywheel mass needed.")] = None,
-    flywheel_mass: Annotated[Optional[float], typer.Option("--flywheel-mass", help="Flywheel mass m_I [kg] (eq 19): report the gear ratio needed.")] = None,
+    flywheel_mass: option("flywheel_mass") = None,
     friction_bounds: FrictionBoundsOpt = None,
     inertance_bounds: InertanceBoundsOpt = None,
     capacity: CapacityOpt = None,
@@ -62,9 +83,8 @@ def size_command(
 ) -> None:
     """Size an ARI-SRB: eq (10) slope and friction, then the largest beta meeting the target
     under eq (16) harmonic excitation with amplitude = PGA demand (Section 4)."""
-    from srbdesign.io.design import write_design
+    from srbdesign.design.sizing import SizeOptions, size_design
     from srbdesign.io.files import guard_output
-    from srbdesign.design import SizeOptions, size_design
 
     if not no_out:
         guard_output(out, force=force, kind="design")  # fail before computing, not after
@@ -82,6 +102,8 @@ def size_command(
     doc = size_design(opts).to_dict()
     note = None
     if not no_out:
+        from srbdesign.io.design import write_design  # YAML, only when a file is written
+
         note = write_design(doc, out, force=force)
         doc["design_file"] = str(out)
     print_warnings(doc["warnings"])
@@ -130,11 +152,11 @@ def show_design(doc: dict) -> None:
         t.add_row("eq (19) gear ratio for the given flywheel", f"gamma_m = {hw['gamma_m_needed']:.4g}")
     console.print(t)
     tr = Table(title=f"beta search ({doc['beta_search']['runs']} harmonic runs)")
-    for col in ("beta", "peak acc. \\[g]", "peak disp. \\[m]", "meets target"):
-        tr.add_column(col, justify="right")
+    for col in ("beta", "case", "peak acc. \\[g]", "peak disp. \\[m]", "meets target"):
+        tr.add_column(col, justify="left" if col == "case" else "right")
     for p in doc["beta_search"]["trace"]:
-        tr.add_row(f"{p['beta']:.4f}", f"{p['peak_acceleration_g']:.5f}", f"{p['peak_displacement_m']:.4f}",
-                   "yes" if p["feasible"] else "no")
+        tr.add_row(f"{p['beta']:.4f}", p["case"], f"{p['peak_acceleration_g']:.5f}",
+                   f"{p['peak_displacement_m']:.4f}", "yes" if p["feasible"] else "no")
     console.print(tr)
     show_checks(doc)
 
@@ -143,22 +165,31 @@ def show_checks(doc: dict) -> None:
     """The property cases at the design beta and the "design checks" table of a design document."""
     if "cases" not in doc:
         return
-    lo, hi = doc["beta_interval"]
-    cs = Table(title=f"property cases at beta = {doc['beta']:.4f} (feasible beta "
-                     f"{'-' if lo is None else format(lo, '.4f')} .. {hi:.4f})")
-    for col in ("case", "F_D factor", "b factor", "peak acc. \\[g]", "peak disp. \\[m]", "inerter force \\[N]"):
-        cs.add_column(col, justify="right")
+    cs = Table(title=f"property cases at beta = {doc['beta']:.4f}", caption=beta_interval_words(doc))
+    for col in ("case", "F_D factor", "b factor", "peak acc. \\[g]", "peak disp. \\[m]", "inerter force \\[N]",
+                "governs"):
+        cs.add_column(col, justify="left" if col in ("case", "governs") else "right")
     gov = doc["governing"]
     for c in doc["cases"]:
         tags = [k for k, v in gov.items() if v == c["name"]]
-        cs.add_row(c["name"] + (f" (governs {', '.join(tags)})" if tags else ""), f"{c['friction_factor']:g}",
-                   f"{c['inertance_factor']:g}", f"{c['peak_acceleration_g']:.5f}",
-                   f"{c['peak_displacement_m']:.4f}", f"{c['peak_inerter_force_N']:.4g}")
+        cs.add_row(c["name"], f"{c['friction_factor']:g}", f"{c['inertance_factor']:g}",
+                   f"{c['peak_acceleration_g']:.5f}", f"{c['peak_displacement_m']:.4f}",
+                   f"{c['peak_inerter_force_N']:.4g}", ", ".join(tags).replace("_", " ") or "-")
     console.print(cs)
     table, notes = design_checks_table(doc["design_checks"])
     console.print(table)
     for n in notes:
         console.print(f"  {n}", highlight=False)
+
+
+def beta_interval_words(doc: dict) -> str:
+    """The feasible betas of a design document in words: "beta up to 0.2937; no capacity given"
+    or "beta from 0.1203 (capacity 0.15 m) up to 0.2937 (target 0.1 g)"."""
+    lo, hi = doc["beta_interval"]
+    if lo is None:
+        return f"feasible: beta up to {hi:.4f} (target {doc['target_g']:.4g} g); no capacity given"
+    return (f"feasible: beta from {lo:.4f} (capacity {doc['capacity_m']:g} m) up to {hi:.4f} "
+            f"(target {doc['target_g']:.4g} g)")
 
 
 def register(app: typer.Typer) -> None:

@@ -19,19 +19,70 @@ from pathlib import Path
 from typing import Annotated, List, Optional
 
 import typer
-from rich.table import Table
 
 from srbdesign.cli.common import (
-    failed_checks, force_option, AngleOpt, AnglesOpt, ArcRadiusOpt, ArcRangeOpt, BearingYOpt, BetaOpt,
-    BidirectionalOpt, FrictionOpt, FrictionRatioOpt, JsonOpt, MassOpt, RollerMassOpt, ThetaLOpt,
-    ThetaUOpt, command_boundary, console, err_console, print_json, print_warnings, CapacityOpt,
-    FrictionBoundsOpt, InertanceBoundsOpt, parse_option, design_checks_table, option,
-    StopDampingOpt, StopOpt, StopRatingOpt, StopRestitutionOpt, StopStiffnessOpt,
+    AngleOpt,
+    AnglesOpt,
+    ArcRadiusOpt,
+    ArcRangeOpt,
+    BearingYOpt,
+    BetaOpt,
+    BidirectionalOpt,
+    CapacityOpt,
+    FrictionBoundsOpt,
+    FrictionOpt,
+    FrictionRatioOpt,
+    InertanceBoundsOpt,
+    JsonOpt,
+    MassOpt,
+    RollerMassOpt,
+    StopDampingOpt,
+    StopOpt,
+    StopRatingOpt,
+    StopRestitutionOpt,
+    StopStiffnessOpt,
+    Table,  # rich, imported when a table is drawn
+    ThetaLOpt,
+    ThetaUOpt,
+    command_boundary,
+    console,
+    design_checks_table,
+    err_console,
+    failed_checks,
+    force_option,
+    option,
+    parse_option,
+    print_json,
+    print_warnings,
 )
-from srbdesign.cli.motions import (
-    ColumnOpt, DesignSpectrumOpt, DtOpt, MaxScaleErrorOpt, MaxScaleOpt, ScaleBandOpt, ScalingOpt,
-    SkipRowsOpt, TargetSpectrumOpt, TimeColumnOpt, UnitsOpt, band_of, refuse_unused_text_options,
-    scaling_options, target_of, text_options,
+from srbdesign.cli.motion_flags import (
+    ColumnOpt,
+    DesignSpectrumOpt,
+    DtOpt,
+    MaxScaleErrorOpt,
+    MaxScaleOpt,
+    ScaleBandOpt,
+    ScalingOpt,
+    SkipRowsOpt,
+    TargetSpectrumOpt,
+    TimeColumnOpt,
+    UnitsOpt,
+    band_of,
+    scaling_options,
+    target_of,
+    text_options,
+)
+from srbdesign.cli.platform_options import (
+    Ac156Opt,
+    DampingOpt,
+    NPeriodsOpt,
+    PlatformSpectrumOpt,
+    RequiredSpectrumOpt,
+    SpectrumCsvOpt,
+    SubdivideOpt,
+    TMaxOpt,
+    TMinOpt,
+    spectrum_options,
 )
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output
@@ -44,7 +95,7 @@ def verify_command(
     more_records: Annotated[Optional[List[str]], typer.Argument(metavar="[RECORDS]...", help="More records (after --records).", show_default=False)] = None,
     design: Annotated[Optional[Path], typer.Option("--design", help="Design file written by `srbdesign size` (default ./design.yaml where it exists).")] = None,
     pga: Annotated[Optional[float], typer.Option("--pga", help="PGA demand [g]: with --target, size first; with a design, override it.")] = None,
-    target: Annotated[Optional[float], typer.Option("--target", help="Acceleration target [g].")] = None,
+    target: option("target") = None,
     mass: MassOpt = None,
     srbs: Annotated[Optional[int], typer.Option("--srbs", help="Number of friction bearings sharing F_D.")] = None,
     theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
@@ -57,7 +108,7 @@ def verify_command(
     slope_step: Annotated[Optional[float], typer.Option("--slope-step", help="Sizing first: slope rounding step [deg].")] = None,
     beta_max: Annotated[Optional[float], typer.Option("--beta-max", help="Sizing first: largest beta scanned.")] = None,
     records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up (else $SRBDESIGN_RECORDS, else ./records).")] = None,
-    scale_pga: Annotated[Optional[float], typer.Option("--scale-pga", help="Scale every record to this PGA [g].")] = None,
+    scale_pga: option("scale_pga") = None,
     tolerance: Annotated[float, typer.Option("--tolerance", help="Pass when peak <= target x (1 + tolerance).")] = 0.2,
     criterion: Annotated[str, typer.Option("--criterion", help="Suite rule: max, mean, or auto (mean from 7 records, else max).")] = "auto",
     adjust: Annotated[bool, typer.Option("--adjust", help="If the design fails, lower beta (bisection on the suite rule) until it passes.")] = False,
@@ -85,6 +136,10 @@ def verify_command(
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
     bidirectional: BidirectionalOpt = False,
     angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
+    platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
+    t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
+    required_spectrum: RequiredSpectrumOpt = None, ac156: Ac156Opt = None,
+    spectrum_csv: SpectrumCsvOpt = None, subdivide: SubdivideOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
@@ -92,7 +147,9 @@ def verify_command(
     specs = list(records or []) + list(more_records or [])
     if not specs:
         raise InputError("--records: no record given (e.g. --records FF-7 NF-34, or far-field)")
-    for path, kind in ((out, "design"), (csv_path, None)):
+    spectra, required = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods,
+                                         required_spectrum, ac156, spectrum_csv, subdivide)
+    for path, kind in ((out, "design"), (csv_path, None), (spectrum_csv, None)):
         if path is not None:
             guard_output(path, force=force, kind=kind)
     options = dict(mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l, friction=friction,
@@ -104,35 +161,30 @@ def verify_command(
                    stop_damping=stop_damping, stop_rating=stop_rating)
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
-    chosen = _choose_design(design, options, sizing)
+    checked, overridden, notes, source = _choose_design(design, options, sizing)
     motions = _motion_options(scale_pga, target_spectrum, design_spectrum, scale_band, scaling,
                               max_scale, max_scale_error)
     texts, text_given = text_options(dt, time_column, column, units, skip_rows)
-    if bidirectional or any("+" in spec for spec in specs):
-        from srbdesign.cli.verify_pairs import verify_pairs_command
+    if angle is not None and angles is not None:
+        raise InputError("--angle / --angles: give one orientation or a sweep, not both")
+    from srbdesign.design.verification import verify
 
-        _refuse_for_pairs(adjust=adjust, out=out, friction_bounds=friction_bounds,
-                          inertance_bounds=inertance_bounds, residual_limit=residual_limit,
-                          gear_radii=gear_radii, mce_scale=mce_scale)
-        verify_pairs_command(specs, *chosen, records_dir=records_dir,
-                             bidirectional=bidirectional, scale_pga=scale_pga, angle=angle,
-                             angles=angles, bearing_y=bearing_y, tolerance=tolerance,
-                             criterion=criterion, csv_path=csv_path, plot=plot, force=force,
-                             as_json=as_json, motions=motions, text_options=texts, text_given=text_given)
-        return
-    for flag, given in (("--angle", angle), ("--angles", angles), ("--bearing-y", bearing_y)):
-        if given is not None:
-            raise InputError(f"{flag}: applies to record pairs (--records A+B or --bidirectional)")
-    result, prepared = _verify_records(
-        specs, chosen, records_dir=records_dir, scale_pga=scale_pga, texts=texts,
-        text_given=text_given, motions=motions, as_json=as_json,
-        check=dict(tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
-                   keep_histories=plot is not None, residual_limit=residual_limit,
-                   gear_radii=parse_option("gear_radii", gear_radii),
-                   mce_scale=parse_option("mce_scale", mce_scale)))
+    bar = ProgressBar(as_json)
+    try:
+        result = verify(
+            checked, specs, records_dir=records_dir, bidirectional=bidirectional,
+            angle=parse_option("angle", angle), angles=angles, bearing_y=parse_option("bearing_y", bearing_y),
+            scale_pga=scale_pga, tolerance=tolerance, criterion=criterion, adjust=adjust, beta_tol=beta_tol,
+            **motions, text_options=texts, text_flags=text_given, residual_limit=residual_limit,
+            gear_radii=parse_option("gear_radii", gear_radii), keep_histories=plot is not None,
+            progress=bar, warnings=notes, design_source=source, overridden=tuple(overridden),
+            platform_spectrum=spectra or False, required_spectrum=required,
+            mce_scale=parse_option("mce_scale", mce_scale))
+    finally:
+        bar.stop()
     doc = result.to_dict()
-    _write_outputs(result, doc, prepared, out=out, csv_path=csv_path, plot=plot, force=force)
-    finish_verify(doc, as_json, _show, result.final_passed)
+    _write_outputs(result, doc, out=out, csv_path=csv_path, plot=plot, force=force, spectrum_csv=spectrum_csv)
+    finish_verify(doc, as_json, _show_pairs if result.bidirectional else _show, result.final_passed)
 
 
 def _choose_design(design: Path | None, options: dict, sizing: dict) -> tuple:
@@ -147,73 +199,75 @@ def _choose_design(design: Path | None, options: dict, sizing: dict) -> tuple:
 
 def _motion_options(scale_pga, target_spectrum, design_spectrum, scale_band, scaling, max_scale,
                     max_scale_error) -> dict:
-    """The target-spectrum scaling keyword arguments of ``prepare_records``/``prepare_pairs``."""
+    """The target-spectrum scaling keyword arguments of :func:`srbdesign.verify`."""
     from srbdesign.design import check_scaling_choice
 
     target_sa = target_of(target_spectrum, design_spectrum)
     check_scaling_choice(scale_pga, target_sa)
-    return dict(target=target_sa, band=band_of(scale_band),
-                **scaling_options(target_sa, scaling, max_scale, max_scale_error))
+    return dict(target_spectrum=target_sa, scale_band=band_of(scale_band),
+                **{"scaling" if k == "method" else k: v
+                   for k, v in scaling_options(target_sa, scaling, max_scale, max_scale_error).items()})
 
 
-def _refuse_for_pairs(**given) -> None:
-    """The one-component features that pairs do not have yet, refused rather than ignored."""
-    unsupported = ["--" + name.replace("_", "-") for name, value in given.items()
-                   if value not in (None, False)]
-    if unsupported:
-        raise InputError(f"{', '.join(unsupported)}: not available for record pairs yet "
-                         "(verify pairs without it)")
-
-
-def _verify_records(specs, chosen, *, records_dir, scale_pga, texts, text_given, motions, as_json,
-                    check: dict):
-    """Read, scale and verify the records: (Verification, the prepared records)."""
-    from srbdesign.design import prepare_records, verify_records
-    from srbdesign.io.lookup import resolve_records
-
-    checked, overridden, notes, source = chosen
-    rs = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=texts)
-    refuse_unused_text_options(text_given, rs.records)
-    prepared = prepare_records(rs.records, **motions)
-    progress_cb, finish = progress_bar(len(prepared.records), as_json)
-    try:
-        result = verify_records(checked, prepared.records, **check, progress=progress_cb,
-                                warnings=list(notes) + list(rs.warnings) + list(prepared.warnings),
-                                design_source=source, overridden=tuple(overridden),
-                                missing=tuple(rs.missing), scaling=prepared.scaling)
-    finally:
-        finish()
-    return result, prepared
-
-
-def _write_outputs(result, doc: dict, prepared, *, out, csv_path, plot, force) -> None:
+def _write_outputs(result, doc: dict, *, out, csv_path, plot, force, spectrum_csv=None) -> None:
     """``--out`` (the adjusted design, atomically), ``--csv`` and ``--plot``; their paths and any
     note go into ``doc``."""
     if out is not None:
         from srbdesign.io.design import write_design
 
-        record = {k: doc[k] for k in ("passed", "criterion", "suite_value_g", "limit_g", "target_g",
-                                      "tolerance")}
-        record["records"] = [r["id"] for r in doc["records"]]
-        if result.adjust is not None:
-            record["adjusted_beta"] = result.adjust.beta
-        final = replace(result.design, verification=record)
+        final = replace(result.design, verification=result.design_record())
         note = write_design(final.to_dict(), out, force=force, command="srbdesign verify")
         doc["design_file"] = str(out)
         if note:
             doc["warnings"].append(note)
     if csv_path is not None:
-        write_csv(csv_path, doc["records"])
-        doc["csv"] = str(csv_path)
-    if plot is not None:
-        from srbdesign.report.figures import verify_record_figures
+        from srbdesign.design.verification import csv_columns
 
-        figs = scaling_figure(result.scaling, plot, force)
-        by_name = {r.name: r for r in prepared.records}
-        for rid, (ari, irm) in result.responses.items():
-            figs += [str(p) for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta,
-                                                            force=force)]
-        doc["figures"] = figs
+        write_csv(csv_path, doc["records"], csv_columns(result.bidirectional, doc["records"]),
+                  "record pair" if result.bidirectional else "record")
+        doc["csv"] = str(csv_path)
+    if spectrum_csv is not None:
+        write_spectrum_csv(spectrum_csv, doc)
+        doc["spectrum_csv"] = str(spectrum_csv)
+    if plot is not None:
+        doc["figures"] = (scaling_figure(result.scaling, plot, force) + platform_figures(doc, plot, force)
+                          + _motion_figures(result, plot, force))
+
+
+
+def _motion_figures(result, plot: Path, force: bool) -> list[str]:
+    """Per record its loops and histories; per pair its orbits and resultant histories at the
+    governing orientation."""
+    if result.bidirectional:
+        from srbdesign.report.pair_figures import pair_figures
+
+        governing = {r.id: r.governing.get("acceleration") for r in result.records}
+        return [str(p) for pid, check in result.responses.items()
+                for p in pair_figures(plot, pid, check, result.target_g, result.limit_g, force=force,
+                                      case=governing[pid])]
+    from srbdesign.report.figures import verify_record_figures
+
+    by_name = {r.name: r for r in result.motions}
+    return [str(p) for rid, (ari, irm) in result.responses.items()
+            for p in verify_record_figures(plot, by_name[rid], ari, irm, result.beta, force=force)]
+
+
+def write_spectrum_csv(path: Path, doc: dict) -> None:
+    """The platform-spectrum table of a verification document (one row per period)."""
+    from srbdesign.design.platform import csv_rows
+    from srbdesign.io.csvio import write_table
+
+    columns, rows = csv_rows(doc)
+    write_table(path, "srbdesign verify, platform spectra [g], one row per period", columns, rows)
+
+
+def platform_figures(doc: dict, plot: Path, force: bool) -> list[str]:
+    """The suite's platform-spectrum figure and one per record (none without the spectra)."""
+    if "platform_spectrum" not in doc:
+        return []
+    from srbdesign.report.platform_figures import platform_spectrum_figures
+
+    return [str(p) for p in platform_spectrum_figures(doc, plot, force=force)]
 
 
 def scaling_figure(scaling, plot: Path, force: bool) -> list[str]:
@@ -258,16 +312,27 @@ def _design_file(design: Path | None, options: dict):
     return None, "none"
 
 
-def progress_bar(n: int, quiet: bool):
-    """A rich progress bar on stderr when there are more than a few records."""
-    if quiet or n <= 4:
-        return None, lambda: None
-    from rich.progress import Progress
+class ProgressBar:
+    """A rich progress bar on stderr once more than a few motions are run (``(id, done,
+    total)`` calls, as :func:`srbdesign.verify` makes them); quiet with ``--json``."""
 
-    prog = Progress(console=err_console, transient=True)
-    task = prog.add_task("records", total=n)
-    prog.start()
-    return (lambda _rid: prog.advance(task)), prog.stop
+    def __init__(self, quiet: bool):
+        self.quiet, self.bar, self.task = quiet, None, None
+
+    def __call__(self, _id: str, done: int, total: int) -> None:
+        if self.quiet or total <= 4:
+            return
+        if self.bar is None:
+            from rich.progress import Progress
+
+            self.bar = Progress(console=err_console.rich, transient=True)
+            self.task = self.bar.add_task("records", total=total)
+            self.bar.start()
+        self.bar.update(self.task, completed=done)
+
+    def stop(self) -> None:
+        if self.bar is not None:
+            self.bar.stop()
 
 
 def write_csv(path: Path, rows: list[dict], columns=None, what: str = "record") -> None:
@@ -277,9 +342,6 @@ def write_csv(path: Path, rows: list[dict], columns=None, what: str = "record") 
 
     if columns is None:
         columns = VERIFY_CSV_COLUMNS
-        if rows and "impacts" in rows[0]:  # end stops
-            columns += tuple(k for k in ("impacts", "peak_impact_velocity_mps", "peak_stop_force_N",
-                                         "stop_energy_J", "stop_force_ratio") if k in rows[0])
     write_table(path, f"srbdesign verify, one row per {what}", columns, rows)
 
 
@@ -291,7 +353,7 @@ def _show_mce(res: dict, stops: bool) -> None:
     """The design level and the MCE level side by side (displacement, capacity, stops)."""
     mce = res["mce"]
     cap = res["capacity_m"] is not None
-    t = Table(title=f"design level and MCE level (records x {mce['scale']:g}): displacement, capacity"
+    t = Table(title=f"design level and MCE level (motions x {mce['scale']:g}): displacement, capacity"
                     + (" and stop checks" if stops else " checks") + " (the acceleration target: design level only)")
     for col in ("record", "PGV \\[m/s]", "PGV MCE \\[m/s]", "disp \\[m]", "disp MCE \\[m]",
                 *(["disp/capacity MCE"] if cap else []),
@@ -303,37 +365,30 @@ def _show_mce(res: dict, stops: bool) -> None:
         if stops:
             extra += [str(r["impacts"]), str(m["impacts"]), f"{r['peak_stop_force_N']:.4g}",
                       f"{m['peak_stop_force_N']:.4g}"]
-        t.add_row(r["id"], f"{r['pgv_mps']:.3f}", f"{m['pgv_mps']:.3f}",
+        t.add_row(r["id"], fmt(r.get("pgv_mps"), ".3f"), fmt(m.get("pgv_mps"), ".3f"),
                   f"{r['governing_peak_displacement_m']:.4f}", f"{m['peak_displacement_m']:.4f}", *extra,
                   "yes" if m["passed"] else "FAIL", style=None if m["passed"] else "bold red")
     console.print(t)
 
 
 def _show(res: dict) -> None:
-    stops = bool(res["records"]) and "impacts" in res["records"][0]  # the bearing has end stops
+    """The tables of a verification on records."""
     t = Table(title=f"verification: beta = {res['beta']:.4g}, target {res['target_g']:.4g} g "
                     f"(pass <= {res['limit_g']:.4g} g)")
     for col in ("record", "PGA \\[g]", "PGV \\[m/s]", "ARI acc \\[g]", "ARI disp \\[m]", "IRM acc \\[g]",
                 "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "left arc", "residual \\[m]",
-                *(["disp/capacity"] if res["capacity_m"] is not None else []),
-                *(["governing case"] if len(res["cases"]) > 1 else []),
-                *(["impacts", "stop force \\[N]"] if stops else []), "pass"):
+                *_check_columns(res), "pass"):
         t.add_column(col, justify="right")
     for r in res["records"]:
-        style = None if r["passed"] else "bold red"
-        extra = [f"{r['displacement_ratio']:.3f}"] if res["capacity_m"] is not None else []
-        if len(res["cases"]) > 1:
-            extra.append(r["governing"]["acceleration"])
-        if stops:
-            extra += [str(r["impacts"]), f"{r['peak_stop_force_N']:.4g}"]
         t.add_row(r["id"], f"{r['pga_g']:.3f}", f"{r['pgv_mps']:.3f}", f"{r['peak_acceleration_g']:.4f}",
                   f"{r['peak_displacement_m']:.4f}", f"{r['irm_peak_acceleration_g']:.4f}",
                   f"{r['irm_peak_displacement_m']:.4f}", fmt(r["R_a_pct"], ".1f"), fmt(r["R_d_pct"], ".1f"),
-                  "yes" if r["left_arc_range"] else "no", fmt(r["residual_displacement_m"], ".4f"), *extra,
-                  "yes" if r["passed"] else "FAIL", style=style)
+                  "yes" if r["left_arc_range"] else "no", fmt(r["residual_displacement_m"], ".4f"),
+                  *_check_cells(res, r), "yes" if r["passed"] else "FAIL",
+                  style=None if r["passed"] else "bold red")
     console.print(t)
     if res.get("mce") is not None:
-        _show_mce(res, stops)
+        _show_mce(res, _has_stops(res))
     s = Table(title="summary per set")
     for col in ("set", "n", "mean/max ARI acc \\[g]", "mean/max ARI disp \\[m]", "mean/max R_a \\[%]", "mean/max R_d \\[%]"):
         s.add_column(col, justify="right")
@@ -344,6 +399,59 @@ def _show(res: dict) -> None:
                   f"{fmt(st['mean_R_a_pct'], '.1f')} / {fmt(st['max_R_a_pct'], '.1f')}",
                   f"{fmt(st['mean_R_d_pct'], '.1f')} / {fmt(st['max_R_d_pct'], '.1f')}")
     console.print(s)
+    _show_checks(res)
+
+
+def _show_pairs(res: dict) -> None:
+    """The tables of a verification on record pairs (the pass rule on the resultant)."""
+    t = Table(title=f"bidirectional verification: beta = {res['beta']:.4g}, target "
+                    f"{res['target_g']:.4g} g (pass <= {res['limit_g']:.4g} g on the resultant)")
+    for col in ("pair", "angle \\[deg]", "ARI acc \\[g]", "ARI disp \\[m]", "IRM acc \\[g]",
+                "IRM disp \\[m]", "R_a \\[%]", "R_d \\[%]", "x / y acc \\[g]", "residual \\[m]",
+                *_check_columns(res), "pass"):
+        t.add_column(col, justify="right")
+    for r in res["records"]:
+        lx, ly = r["layers"]["x"], r["layers"]["y"]
+        t.add_row(r["id"], f"{r['angle_deg']:g}", f"{r['peak_resultant_acceleration_g']:.4f}",
+                  f"{r['peak_resultant_displacement_m']:.4f}", f"{r['irm_peak_resultant_acceleration_g']:.4f}",
+                  f"{r['irm_peak_resultant_displacement_m']:.4f}", fmt(r["R_a_pct"], ".1f"),
+                  fmt(r["R_d_pct"], ".1f"),
+                  f"{lx['peak_acceleration_g']:.4f} / {ly['peak_acceleration_g']:.4f}",
+                  fmt(r["residual_displacement_m"], ".4f"), *_check_cells(res, r),
+                  "yes" if r["passed"] else "FAIL", style=None if r["passed"] else "bold red")
+    console.print(t)
+    console.print(f"  angles {', '.join(f'{a:g}' for a in res['angles_deg'])} deg; every check of a "
+                  "property case is its largest over the angles", highlight=False)
+    if res.get("mce") is not None:
+        _show_mce(res, _has_stops(res))
+    _show_checks(res)
+    for o in res["bearing_y"]["overridden"]:
+        console.print(f"  overridden in the y layer (--bearing-y): {o}", highlight=False)
+
+
+def _has_stops(res: dict) -> bool:
+    """The bearing has end stops (its rows carry the stop keys)."""
+    return bool(res["records"]) and "impacts" in res["records"][0]
+
+
+def _check_columns(res: dict) -> list[str]:
+    return [*(["disp/capacity"] if res["capacity_m"] is not None else []),
+            *(["governing case"] if len(res["cases"]) > 1 else []),
+            *(["impacts", "stop force \\[N]"] if _has_stops(res) else [])]
+
+
+def _check_cells(res: dict, r: dict) -> list[str]:
+    cells = [f"{r['displacement_ratio']:.3f}"] if res["capacity_m"] is not None else []
+    if len(res["cases"]) > 1:
+        cells.append(r["governing"]["acceleration"])
+    if _has_stops(res):
+        cells += [str(r["impacts"]), f"{r['peak_stop_force_N']:.4g}"]
+    return cells
+
+
+def _show_checks(res: dict) -> None:
+    """What follows the table of either kind of motion: the design checks, the verdict, scaling,
+    overrides, the adjustment and the files written."""
     checks, notes = design_checks_table(res["design_checks"])
     console.print(checks)
     for n in notes:
@@ -369,11 +477,45 @@ def _show(res: dict) -> None:
                 f"  --adjust: beta {res['beta']:.4g} -> [bold]{adj['beta']:.4g}[/bold], suite "
                 f"{adj['suite_value_g']:.4f} g; costs {fmt(adj['mean_displacement_increase_pct'], '.1f')} % mean "
                 f"/ {fmt(adj['max_displacement_increase_pct'], '.1f')} % max peak displacement", highlight=False)
-    for key in ("design_file", "csv"):
+    show_platform_spectrum(res)
+    for key in ("design_file", "csv", "spectrum_csv"):
         if key in res:
             console.print(f"  wrote {res[key]}", highlight=False)
     if "figures" in res:
         console.print(f"  wrote {len(res['figures'])} figures", highlight=False)
+
+
+#: frequencies [Hz] of the platform-spectrum summary table (the equipment's 1-33 Hz)
+_SPECTRUM_HZ = (1.0, 2.0, 5.0, 10.0, 20.0, 33.0)
+
+
+def show_platform_spectrum(res: dict) -> None:
+    """The suite's platform SA at a few frequencies, the required spectrum and the ratio."""
+    ps = res.get("platform_spectrum")
+    if ps is None:
+        return
+    import numpy as np
+
+    f = 1.0 / np.asarray(ps["periods_s"])
+    t = Table(title=f"platform spectrum SA \\[g], damping {ps['damping']:g}")
+    for col in ("f \\[Hz]", "ARI mean", "ARI max", "IRM mean", "IRM max",
+                *(["required", "ratio"] if "required_spectrum" in ps else [])):
+        t.add_column(col, justify="right")
+    for hz in _SPECTRUM_HZ:
+        if not f.min() <= hz <= f.max():
+            continue
+        k = int(np.argmin(np.abs(np.log(f / hz))))
+        cells = [f"{f[k]:.3g}", *(f"{ps[key][k]:.3f}" for key in ("mean_ari_sa_g", "max_ari_sa_g",
+                                                                  "mean_irm_sa_g", "max_irm_sa_g"))]
+        if "required_spectrum" in ps:
+            cells += [fmt(ps["required_spectrum"]["sa_g"][k], ".3f"), fmt(ps["spectrum_ratio"][k], ".3f")]
+        t.add_row(*cells)
+    console.print(t)
+    if "required_spectrum" in ps:
+        where = ("" if ps["spectrum_ratio_max"] is None
+                 else f" at {ps['frequency_of_ratio_max_hz']:.3g} Hz")
+        console.print(f"  platform spectrum: {ps['demand']} / {ps['required_spectrum']['description']}: "
+                      f"max {fmt(ps['spectrum_ratio_max'], '.3f')}{where}", highlight=False)
 
 
 def show_scaling(res: dict) -> None:

@@ -1,27 +1,32 @@
-"""Design checks an engineer signs (issue 11), in SI units: pure numerics, no files, no printing.
+"""Design checks an engineer signs (ASCE 7-16 Chapter 17), in SI units: pure numerics, no files, no printing.
 
 - Property bounds (ASCE 7 section 17.2.8.4 style): :func:`srbdesign.core.models.property_cases`
-  (used by :func:`srbdesign.core.sizing.find_beta_interval`).
+  (used by :func:`srbdesign.core.beta_search.find_beta_interval`).
 - Restoring force (ASCE 7 section 17.2.4.4 style): :func:`restoring_force_check`,
   ``[F_r(D) - F_r(D/2)] / W >= 0.025`` with ``F_r`` of eqs (10)-(15), (20)-(22).
 - Re-centring: :func:`residual_displacement`, where the bearing comes to rest after a record.
 - Inerter and hardware demand: :func:`inerter_demand`, ``b max|x_u''|`` and, through eq (19), the
-  flywheel torque and speed.
+  flywheel torque and speed; eq (19) itself: :func:`gear_ratio_of`, :func:`flywheel_mass`,
+  :func:`gear_ratio`.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from srbdesign.budgets import check_samples
+from srbdesign.core import _kernel
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing, restoring_force
-from srbdesign.core.sizing import flywheel_mass, gear_ratio_of
 from srbdesign.errors import ParameterError
 from srbdesign.units import G
+
+if TYPE_CHECKING:
+    from srbdesign.core.integrator import Response
 
 #: ASCE 7 section 17.2.4.4: the restoring force at D exceeds that at D/2 by at least 0.025 W.
 RESTORING_FORCE_REQUIRED = 0.025
@@ -104,9 +109,32 @@ class Residual:
     time_limit: float
 
 
+#: Relative margin on F_D by which the holding force must stay inside it for
+#: :func:`residual_displacement` to take a run that ends stuck as at rest for good.
+HOLD_MARGIN = 1e-9
+
+
+def _held_after(bearing: Bearing, record: SampledExcitation, response: Response) -> bool:
+    """Whether ``response`` (``simulate(bearing, record)`` from rest) ends stuck such that the
+    zero tail cannot move it: stuck at the end (the last event a stick, or never moved, at zero
+    velocity) and the holding force ``|c x_g'' + F_r(x)|`` within ``F_D (1 - HOLD_MARGIN)`` over
+    the ramp of the ground acceleration from its last sample to zero and after it (eqs 20-22;
+    ``F_r`` taken as the larger of both ranges' forces near ``|x| = d``)."""
+    if response.v_end != 0.0 or response.stopped:
+        return False
+    if response.event_kind.size and int(response.event_kind[-1]) != _kernel.EV_STICK:
+        return False
+    x = response.x_end
+    Fr = bearing.k_arc * abs(x)
+    if abs(x) >= (1.0 - 1e-9) * bearing.d:
+        Fr = max(Fr, bearing.F_slope)
+    hold = bearing.F_D * (1.0 - HOLD_MARGIN)
+    return Fr + bearing.c * abs(float(record.accel[-1])) <= hold and abs(restoring_force(bearing, x)) <= bearing.F_D
+
+
 def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
                           time_limit: float = RESIDUAL_TIME_LIMIT,
-                          chunk: float = RESIDUAL_CHUNK) -> Residual:
+                          chunk: float = RESIDUAL_CHUNK, response: Response | None = None) -> Residual:
     """Continue ``record`` with zero ground acceleration until the bearing sticks for good.
 
     The record is extended by ``chunk`` [s] of zeros at its own time step and analysed from
@@ -114,6 +142,11 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
     the end, the zero tail is doubled, up to ``time_limit`` [s] after the record. The bearing is
     at rest for good when its last event is a stick (or it never moved) and the static
     restoring force ``|F_r(x)|`` does not exceed ``F_D``. Frictionless bearings never settle.
+
+    ``response``: the record's own run from rest, where at hand. The kernel is causal (each
+    sample interval sees only its two samples), so a rerun repeats that run to the record's end;
+    where it ends stuck with a holding force inside F_D over the zero tail (:func:`_held_after`)
+    the rerun would add no event, and its result is returned without it (the same values).
 
     Raises
     ------
@@ -130,6 +163,11 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
     check_samples(n_most, f"the residual-displacement analysis ({time_limit:g} s of free vibration "
                   f"after record {record.name!r} at dt = {record.dt:g} s)", arrays=1)
     free = min(chunk, time_limit)
+    if response is not None and _held_after(bearing, record, response):
+        n_free = int(math.ceil(free / record.dt - 1e-9))
+        t_rest = float(response.event_t[-1]) if response.event_kind.size else 0.0
+        x = response.x_end
+        return Residual(True, abs(x), x, t_rest, x, response.v_end, n_free * record.dt, time_limit)
     while True:
         n_free = int(math.ceil(free / record.dt - 1e-9))
         accel = np.concatenate([record.accel, np.zeros(n_free)])
@@ -180,7 +218,6 @@ class InerterDemand:
     inertance : b = beta m [kg]
     peak_relative_acceleration : ``max|x_u''|`` [m/s^2]; peak_relative_velocity : ``max|x_u'|`` [m/s]
     peak_inerter_force : ``b max|x_u''|`` [N]
-    exact : True when the peaks are the integrator's exact ones, False when read off the histories
     flywheel : the eq (19) hardware demand (with gear radii), else None
     """
 
@@ -188,48 +225,25 @@ class InerterDemand:
     peak_relative_acceleration: float
     peak_relative_velocity: float
     peak_inerter_force: float
-    exact: bool
     flywheel: FlywheelDemand | None = None
 
 
-def relative_motion_peaks(response, excitation: Harmonic | SampledExcitation) -> tuple[float, float, bool]:
-    """``(max|x_u''| [m/s^2], max|x_u'| [m/s], exact)`` of a response to ``excitation``.
-
-    The integrator's exact fields ``peak_relative_acceleration`` and ``peak_velocity`` are used
-    when the response has them; otherwise the peaks are read off the histories, with
-    ``x_u'' = a_abs - x_g''`` at the history times and ``x_g''`` interpolated linearly between the
-    excitation's samples (the forcing the integrator integrates exactly). Read off the
-    histories, a peak between two history points is missed (to second order in the spacing).
-
-    Raises
-    ------
-    ParameterError : no exact fields and no histories (simulated with ``store_history=False``).
-    """
-    acc = getattr(response, "peak_relative_acceleration", None)
-    vel = getattr(response, "peak_velocity", None)
-    if acc is not None and vel is not None:
-        return float(acc), float(vel), True
-    if response.t.size == 0:
-        raise ParameterError("response", "no histories",
-                             "a response simulated with store_history=True")
-    t, ag = excitation.samples()
-    rel = response.a_abs - np.interp(response.t, t, ag)
-    return float(np.abs(rel).max()), float(np.abs(response.v).max()), False
-
-
-def inerter_demand(response, excitation: Harmonic | SampledExcitation, *,
+def inerter_demand(response: Response, excitation: Harmonic | SampledExcitation, *,
                    gear_radii: tuple[float, float, float, float] | None = None) -> InerterDemand:
     """Peak inerter force ``b max|x_u''|`` [N] and relative velocity [m/s] (eqs 19-22).
 
     ``gear_radii = (r_gw, r_rp, r_fp, r_fw)`` [m], as in
-    :func:`srbdesign.core.sizing.gear_ratio_of`, adds the flywheel torque [N m] and angular speed
+    :func:`gear_ratio_of`, adds the flywheel torque [N m] and angular speed
     [rad/s] they imply through eq (19) (see :class:`FlywheelDemand`).
 
     Raises
     ------
-    ParameterError : a radius that is not positive; a response without histories or exact peaks.
+    ParameterError : a radius that is not positive; a response without the integrator's exact
+    peaks (``peak_relative_acceleration``, ``peak_velocity``: every :func:`simulate` sets them).
     """
-    acc, vel, exact = relative_motion_peaks(response, excitation)
+    acc, vel = response.peak_relative_acceleration, response.peak_velocity
+    if acc is None or vel is None:
+        raise ParameterError("response", "no exact peaks", "a response of srbdesign.core.simulate")
     b = response.bearing.inertance
     force = b * acc
     flywheel = None
@@ -237,4 +251,27 @@ def inerter_demand(response, excitation: Harmonic | SampledExcitation, *,
         r_fw = gear_radii[3]
         gamma = gear_ratio_of(*gear_radii)
         flywheel = FlywheelDemand(gamma, flywheel_mass(b, gamma), force * r_fw / gamma, gamma * vel / r_fw)
-    return InerterDemand(b, acc, vel, force, exact, flywheel)
+    return InerterDemand(b, acc, vel, force, flywheel)
+
+
+# --- eq (19): the inerter as hardware -----------------------------------------------------------
+
+def gear_ratio_of(r_gw: float, r_rp: float, r_fp: float, r_fw: float) -> float:
+    """Eq (19): ``gamma_m = (r_gw r_fw) / (r_rp r_fp)`` from the gear-wheel, rack-pinion,
+    flywheel-pinion and flywheel radii [m]."""
+    for name, r in (("r_gw", r_gw), ("r_rp", r_rp), ("r_fp", r_fp), ("r_fw", r_fw)):
+        if not (math.isfinite(r) and r > 0):
+            raise ParameterError(name, r, "a positive radius [m]")
+    return (r_gw * r_fw) / (r_rp * r_fp)
+
+
+def flywheel_mass(inertance: float, gamma_m: float) -> float:
+    """Eq (19): ``b = (1/2) m_I gamma_m^2`` -> flywheel mass ``m_I = 2 b / gamma_m^2`` [kg]."""
+    return 2.0 * inertance / gamma_m**2
+
+
+def gear_ratio(inertance: float, m_I: float) -> float:
+    """Eq (19) inverted: the gear ratio ``gamma_m = sqrt(2 b / m_I)`` a flywheel of mass m_I needs."""
+    if not (math.isfinite(m_I) and m_I > 0):
+        raise ParameterError("flywheel_mass", m_I, "a positive mass [kg]", option="flywheel_mass")
+    return math.sqrt(2.0 * inertance / m_I)

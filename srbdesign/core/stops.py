@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from srbdesign.errors import ParameterError
 
@@ -116,27 +117,32 @@ def make_stop(D_s: float, k_s: float | None, *, restitution: float | None = None
     """Validate and build an :class:`EndStop`: ``D_s`` [m] > 0, ``k_s`` [N/m] > 0, one of
     ``restitution`` e in (0, 1] or ``damping`` zeta_s >= 0 (neither: e = 1, no damping),
     ``rating`` [N] > 0 or None."""
-    def positive(name, value, unit):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-            raise ParameterError(name, value, f"a positive value [{unit}]")
-        return float(value)
+    from srbdesign.options import check_option
 
-    D_s = positive("stop D_s", D_s, "m")
-    if k_s is None:
-        raise ParameterError("stop stiffness k_s", None, "a contact stiffness [N/m] (--stop-stiffness) with --stop")
-    k_s = positive("stop stiffness k_s", k_s, "N/m")
+    def checked(option: str, name: str, value: object) -> float:
+        # the option's one check (docs/input-checks.md), the refusal naming the keyword
+        if value is None:
+            raise ParameterError(name, None, _expected(option), option=option)
+        return float(check_option(option, value, name))
+
+    D_s = checked("stop", "D_s", D_s)
+    k_s = checked("stop_stiffness", "k_s", k_s)
     if restitution is not None and damping is not None:
-        raise ParameterError("stop damping", f"restitution {restitution} and damping {damping}",
-                             "one of --stop-restitution and --stop-damping, not both")
+        raise ParameterError("restitution / damping", (restitution, damping), "one of them, not both")
     if damping is not None:
-        if isinstance(damping, bool) or not isinstance(damping, (int, float)) or not math.isfinite(damping) or damping < 0:
-            raise ParameterError("stop damping zeta_s", damping, "zero or a positive damping ratio [-]")
-        zeta, e = float(damping), None
+        zeta, e = checked("stop_damping", "damping", damping), None
     elif restitution is not None:
-        e = float(restitution)
+        e = checked("stop_restitution", "restitution", restitution)
         zeta = zeta_of_restitution(e)
     else:
         zeta, e = 0.0, None
     if rating is not None:
-        rating = positive("stop rating", rating, "N")
+        rating = checked("stop_rating", "rating", rating)
     return EndStop(D_s, k_s, zeta, e, rating)
+
+
+def _expected(option: str) -> str:
+    from srbdesign.options import OPTIONS
+
+    check: Any = OPTIONS[option].check
+    return str(check.expected)

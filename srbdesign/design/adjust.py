@@ -6,17 +6,12 @@ Inputs and results in edge units; nothing here changes its inputs.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
-from typing import TYPE_CHECKING, Any, Sequence
+from typing import Any, Callable, Sequence
 
-from srbdesign.core.excitation import SampledExcitation
-from srbdesign.core.integrator import simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
-from srbdesign.errors import ParameterError, require_number
-from srbdesign.io.record import Record
-from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS
-
-if TYPE_CHECKING:
-    from srbdesign.design.verification import RecordResult
+from srbdesign.design.motion_runs import RecordChecks, suite_peaks
+from srbdesign.errors import ParameterError
+from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_option
 
 #: Default pass tolerance: the paper calls 0.12 g against a 0.1 g target "almost comparable".
 DEFAULT_TOLERANCE = OPTIONS["tolerance"].default
@@ -28,14 +23,14 @@ MEAN_FROM_RECORDS = 7
 def suite_value(peaks_g: Sequence[float], criterion: str) -> tuple[str, float]:
     """(criterion used, value [g]) of the ARI peak accelerations of a suite."""
     if criterion not in CRITERIA:
-        raise ParameterError("--criterion", criterion, "one of auto, max, mean")
+        raise ParameterError("criterion", criterion, OPTIONS["criterion"].check.expected, option="criterion")
     used = criterion
     if criterion == "auto":
         used = "mean" if len(peaks_g) >= MEAN_FROM_RECORDS else "max"
     return used, (sum(peaks_g) / len(peaks_g) if used == "mean" else max(peaks_g))
 
 
-def suite_cases(rows: Sequence[RecordResult], cases: Sequence[PropertyCase], criterion: str,
+def suite_cases(rows: Sequence, cases: Sequence[PropertyCase], criterion: str,
                  limit_g: float) -> list[dict]:
     """The suite criterion applied per property case: one row per case."""
     out = []
@@ -97,23 +92,26 @@ class Adjustment:
         return doc
 
 
-def adjust_beta(bearing: Bearing, records: Sequence[Record], *, target_g: float,
+def adjust_beta(bearing: Bearing, records: Sequence, *, target_g: float,
                 tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto",
                 beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"],
-                cases: Sequence[PropertyCase] = (NOMINAL,)) -> Adjustment:
+                cases: Sequence[PropertyCase] = (NOMINAL,), angles_deg: Sequence[float] = (0.0,),
+                bearing_y_at: Callable[[float], Bearing | None] | None = None) -> Adjustment:
     """Lower beta by bisection on the suite criterion until the design passes in every property
     case (Figure 24, last box). A trial's suite value [g] is the largest over the cases, its
-    displacements [m] the governing case's per record."""
-    require_number("--beta-tol", beta_tol, "-")
+    displacements [m] the governing case's per record. ``records``: Records, or RecordPairs at
+    ``angles_deg`` [deg] (a pair's peak: its largest resultant over them), the y layer at a beta
+    of the x layer being ``bearing_y_at(beta)`` (None: the x layer's bearing)."""
+    beta_tol = check_option("beta_tol", beta_tol)
     limit = target_g * (1.0 + tolerance)
     trace: list[AdjustTrial] = []
-    excitations = [SampledExcitation(r.dt_s, r.acceleration_mps2, r.name) for r in records]
 
     def evaluate(beta: float) -> AdjustTrial:
-        runs = [[simulate(c.apply(bearing.with_beta(beta)), exc, store_history=False) for exc in excitations]
-                for c in cases]
-        value = max(suite_value([r.peak_acceleration_g for r in rs], criterion)[1] for rs in runs)
-        disp = [max(rs[i].peak_displacement for rs in runs) for i in range(len(records))]
+        by = None if bearing_y_at is None else bearing_y_at(beta)
+        runs = suite_peaks(bearing.with_beta(beta), records,
+                           RecordChecks(tuple(cases), angles_deg=tuple(angles_deg), bearing_y=by))
+        value = max(suite_value([a for a, _ in rs], criterion)[1] for rs in runs)
+        disp = [max(rs[i][1] for rs in runs) for i in range(len(records))]
         trial = AdjustTrial(beta, value, value <= limit, sum(disp) / len(disp), max(disp))
         trace.append(trial)
         return trial
@@ -127,7 +125,8 @@ def adjust_beta(bearing: Bearing, records: Sequence[Record], *, target_g: float,
             f"even without an inerter (beta = 0, the IRM-SRB) the suite value is "
             f"{lo.suite_value_g:.4g} g above the limit {limit:.4g} g: lowering beta cannot pass; "
             "revisit the slope and friction (eq 10) or the target"))
-    while hi.beta - lo.beta > beta_tol:
+    while hi.beta - lo.beta > beta_tol and lo.beta < 0.5 * (lo.beta + hi.beta) < hi.beta:
+        # (the second test: no double left between them, as fine as beta can be told apart)
         mid = evaluate(0.5 * (lo.beta + hi.beta))
         if mid.passed:
             lo = mid

@@ -10,16 +10,19 @@ from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.stops import EndStop, make_stop
 from srbdesign.errors import ParameterError
 from srbdesign.io.record import Record
-from srbdesign.options import BEARING_OPTIONS, OPTIONS, STOP_OPTIONS, TABLE1_OPTIONS
+from srbdesign.options import (  # noqa: F401 (PERIOD_LIMITS_S: re-exported)
+    BEARING_OPTIONS,
+    PERIOD_LIMITS_S,
+    STOP_OPTIONS,
+    TABLE1_OPTIONS,
+    check_option,
+    check_options,
+)
 from srbdesign.units import G
-
 
 #: [s] eq (16) periods within which earthquake shaking and building periods lie (spectra are
 #: given from 0.05 s, pulses and long-period motions reach ~10-20 s); a period outside is warned
 PERIOD_RANGE_S = (0.05, 20.0)
-#: [s] eq (16) periods refused: no ground shaking is this fast or slow (a 1e6 s "cycle" has a
-#: ground displacement of 1e11 m; 1e-6 s moves the bearing by 1e-13 m)
-PERIOD_LIMITS_S = (1e-3, 1e3)
 #: [m] a peak displacement below 1 um is below any physical resolution of a rolling bearing
 #: (the finish of its plates): its peaks and beta then mean nothing
 RESOLUTION_M = 1e-6
@@ -27,12 +30,10 @@ RESOLUTION_M = 1e-6
 STROKE_M = 10.0
 
 
-def check_period(T_g: float, flag: str = "--period") -> None:
-    """Refuse an eq (16) period ``T_g`` [s] outside :data:`PERIOD_LIMITS_S`, naming ``flag``."""
-    lo, hi = PERIOD_LIMITS_S
-    if not lo <= T_g <= hi:
-        raise ParameterError(flag, T_g, f"a period between {lo:g} and {hi:g} s: the harmonic check "
-                             "stands for ground shaking, and no earthquake shakes this fast or slow")
+def check_period(T_g: float, flag: str = "period") -> None:
+    """Refuse an eq (16) period ``T_g`` [s] outside :data:`~srbdesign.options.PERIOD_LIMITS_S`
+    (the ``period`` option's check), naming ``flag``."""
+    check_option("period", T_g, flag)
 
 
 def harmonic_notes(T_g: float, peak_x: float, flag: str = "--period") -> list[str]:
@@ -80,12 +81,13 @@ def stop_from_options(opts: dict) -> EndStop | None:
     if opts.get("stop") is None:
         for k in STOP_OPTIONS[1:]:
             if opts.get(k) is not None:
-                raise ParameterError(OPTIONS[k].flag, opts[k], "--stop D_s [m] as well (the end stop it describes)")
+                raise ParameterError(k, opts[k], "--stop D_s [m] as well (the end stop it describes)", option=k)
         return None
     if opts.get("stop_stiffness") is None:
-        raise ParameterError("--stop", opts["stop"], "--stop-stiffness k_s [N/m] as well (the contact stiffness)")
+        raise ParameterError("stop", opts["stop"], "--stop-stiffness k_s [N/m] as well (the contact stiffness)",
+                             option="stop")
     if opts.get("stop_restitution") is not None and opts.get("stop_damping") is not None:
-        raise ParameterError("--stop-restitution / --stop-damping",
+        raise ParameterError("stop_restitution / stop_damping",
                              (opts["stop_restitution"], opts["stop_damping"]), "only one of them")
     return make_stop(opts["stop"], opts["stop_stiffness"], restitution=opts.get("stop_restitution"),
                      damping=opts.get("stop_damping"), rating=opts.get("stop_rating"))
@@ -96,9 +98,9 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
 
     ``friction`` is per friction bearing (``srbs`` of them share the mass), as in ``size``.
     """
-    given = {k: v for k, v in opts.items() if v is not None and k in BEARING_OPTIONS}
+    given = check_options({k: v for k, v in opts.items() if v is not None and k in BEARING_OPTIONS})
     if given.get("friction") is not None and given.get("friction_ratio") is not None:
-        raise ParameterError("F_D / mu_star", (given["friction"], given["friction_ratio"]),
+        raise ParameterError("friction / friction_ratio", (given["friction"], given["friction_ratio"]),
                              "only one of friction [N] and friction ratio")
     o = merge_options(defaults, given)
     srbs = int(o.get("srbs", 1))
@@ -109,20 +111,28 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
                         R_m=o["roller_mass_ratio"], beta=o["beta"], stop=stop_from_options(given))
 
 
-def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True) -> tuple[dict, Response]:
+def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True,
+            platform_spectrum=None) -> tuple[dict, Response]:
     """One response-history analysis: ``(document, response)``; the document has the keys of
-    ``analyze --json`` (peaks, events, energy, the resolved bearing, the excitation)."""
-    harmonic = isinstance(excitation, Harmonic)
-    if harmonic:
-        check_period(excitation.T_g)
+    ``analyze --json`` (peaks, events, energy, the resolved bearing, the excitation).
+
+    ``platform_spectrum`` (a :class:`~srbdesign.design.platform.SpectrumOptions`) adds the
+    block ``platform_spectrum`` of verify's rows: ``ari_*`` the bearing as given, ``irm_*`` the
+    same bearing with beta = 0 (one more run)."""
+    harmonic = isinstance(excitation, Harmonic)  # its period is checked by Harmonic itself
     check_excitation(excitation, history=store_history)
-    r = simulate(bearing, excitation, store_history=store_history)
+    r = simulate(bearing, excitation, store_history=store_history or platform_spectrum is not None)
     summary = r.summary()
     doc = {"peak_acceleration_g": summary.pop("peak_acceleration_g"),
            "peak_displacement_m": summary.pop("peak_displacement_m"), **summary,
            "bearing": bearing.describe(), "excitation": info, "warnings": list(r.warnings)}
     if harmonic:
         doc["warnings"] += harmonic_notes(excitation.T_g, doc["peak_displacement_m"])
+    if platform_spectrum is not None:
+        from srbdesign.design.platform import platform_spectrum as spectra_of
+
+        irm = simulate(bearing.with_beta(0.0), excitation, store_history=True)
+        doc["platform_spectrum"] = spectra_of(r, irm, platform_spectrum).to_dict()
     return doc, r
 
 

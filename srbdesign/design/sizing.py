@@ -7,25 +7,38 @@ names with underscores. No printing, no files.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
 from srbdesign.budgets import check_harmonic, count_range
-from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, MAX_ACCEL, Harmonic
-from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.beta_search import BetaInterval, find_beta_interval
 from srbdesign.core.checks import restoring_force_check
+from srbdesign.core.eq10 import DEFAULT_MU_STAR, Eq10Solution, fixed_eq10_excess, solve_eq10
+from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.integrator import simulate
-from srbdesign.core.sizing import DEFAULT_MU_STAR, BetaInterval, Eq10Solution, find_beta_interval, solve_eq10
-from srbdesign.design.analysis import check_period, harmonic_notes, stop_from_options
-from srbdesign.design.checks import (
-    CaseResult, InerterForce, SizingChecks, cases_of, check_rows, governing, restoring_force_doc,
+from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.design.analysis import harmonic_notes, stop_from_options
+from srbdesign.design.check_table import (
+    CaseResult,
+    InerterForce,
+    SizingChecks,
+    cases_of,
+    check_rows,
+    governing,
+    restoring_force_doc,
 )
 from srbdesign.design.results import (
-    BearingSpec, BetaSearch, BetaTrial, Design, Eq10Result, HarmonicCheck, stop_fields,
+    BearingSpec,
+    BetaSearch,
+    BetaTrial,
+    Design,
+    Eq10Result,
+    HarmonicCheck,
+    stop_fields,
 )
-from srbdesign.errors import DesignError, ParameterError, require_number
-from srbdesign.io.design_check import hardware_block
-from srbdesign.options import OPTIONS, SIZE_DEFAULTS, STOP_OPTIONS, BadValue
+from srbdesign.errors import DesignError, ParameterError
+from srbdesign.io.design_keys import hardware_block
+from srbdesign.options import OPTIONS, SIZE_DEFAULTS, STOP_OPTIONS, check_keywords, check_options
 from srbdesign.units import G
 
 
@@ -72,52 +85,26 @@ class SizeOptions:
 
 #: The property-bound options (factors LO, HI [-]; default 1, 1).
 BOUNDS = ("friction_bounds", "inertance_bounds")
+#: The fields of SizeOptions that are options of :data:`srbdesign.options.OPTIONS`
+OPTION_FIELDS = tuple(f.name for f in fields(SizeOptions) if f.name in OPTIONS)
 
 
 def _bounds(opts: SizeOptions) -> dict[str, tuple[float, float]]:
-    """The property bounds, checked by their option (``--friction-bounds`` etc.)."""
-    out = {}
-    for name in BOUNDS:
-        value = opts.get(name)
-        try:
-            out[name] = OPTIONS[name].check(value if isinstance(value, str) else list(value))
-        except (BadValue, TypeError) as bad:
-            raise ParameterError(OPTIONS[name].flag, getattr(opts, name),
-                                 OPTIONS[name].check.expected) from bad
-    return out
+    """The property bounds (checked by :func:`_checked`), the default 1, 1 where not given."""
+    return {name: tuple(opts.get(name)) for name in BOUNDS}
 
 
-def _positive(option: str, value: float | None, unit: str, allow_zero: bool = False) -> None:
-    if value is not None:
-        require_number(option, value, unit, allow_zero=allow_zero)
-
-
-def _check(opts: SizeOptions) -> None:
-    _positive("--pga", opts.pga, "g")
-    if opts.pga is not None and opts.pga > MAX_ACCEL / G:  # named here, in g, not as the core's A_g
-        raise ParameterError("--pga", opts.pga, f"at most {MAX_ACCEL / G:g} g (beyond any recorded "
-                             "ground motion)")
-    _positive("--target", opts.target, "g")
-    _positive("--mass", opts.mass, "kg")
-    _positive("--period", opts.period, "s")
-    _positive("--friction", opts.friction, "N", allow_zero=True)
-    _positive("--friction-ratio", opts.friction_ratio, "-", allow_zero=True)
-    _positive("--slope-step", opts.slope_step, "deg", allow_zero=True)
-    _positive("--beta-tol", opts.beta_tol, "-")
-    _positive("--beta-max", opts.beta_max, "-")
-    _positive("--scan-step", opts.scan_step, "-")
-    _positive("--roller-mass-ratio", opts.roller_mass_ratio, "-", allow_zero=True)
-    _positive("--capacity", opts.capacity, "m")
-    stop_from_options({k: getattr(opts, k) for k in STOP_OPTIONS})  # the end-stop options together
-    srbs = opts.get("srbs")
-    if not (isinstance(srbs, int) and srbs >= 1):
-        raise ParameterError("--srbs", srbs, "a whole number of bearings, at least 1")
-    for name, val in (("--theta-u", opts.theta_u), ("--theta-l", opts.theta_l)):
-        if val is not None and not (math.isfinite(val) and 0 <= val <= 15):
-            raise ParameterError(name, val, "an angle between 0 and 15 deg")
+def _checked(opts: SizeOptions) -> SizeOptions:
+    """``opts`` with every option checked (and normalised) by its definition in
+    :data:`srbdesign.options.OPTIONS`, as on every other road; a refusal names the keyword."""
+    if opts.pga is None:
+        raise ParameterError("pga", None, OPTIONS["pga"].check.expected, option="pga")
+    opts = replace(opts, **check_options({name: getattr(opts, name) for name in OPTION_FIELDS}))
     if opts.friction is not None and opts.friction_ratio is not None:
-        raise ParameterError("--friction / --friction-ratio", (opts.friction, opts.friction_ratio),
+        raise ParameterError("friction / friction_ratio", (opts.friction, opts.friction_ratio),
                              "only one of them")
+    stop_from_options({k: getattr(opts, k) for k in STOP_OPTIONS})  # the end-stop options together
+    return opts
 
 
 def _target_g(opts: SizeOptions) -> float:
@@ -125,16 +112,16 @@ def _target_g(opts: SizeOptions) -> float:
     target_g = opts.target
     if target_g is None:
         if opts.theta_l is None or (opts.friction is None and opts.friction_ratio is None):
-            raise ParameterError("--target", None, "an acceleration target [g] (it may be omitted "
-                                 "only when both the slope and the friction are fixed)")
+            raise ParameterError("target", None, "an acceleration target [g] (it may be omitted "
+                                 "only when both the slope and the friction are fixed)", option="target")
         theta_u = math.radians(opts.get("theta_u"))
-        hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (issue 11)
+        hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (ASCE 7-16 17.2.8.4)
         target_g = 0.5 * (theta_u + math.radians(opts.theta_l)) + hi * (
             opts.friction_ratio if opts.friction_ratio is not None
             else opts.friction * opts.get("srbs") / (opts.get("mass") * G))
     if target_g >= opts.pga:
-        raise ParameterError("--target", target_g, f"a target below the PGA demand {opts.pga:g} g "
-                             "(otherwise there is nothing to isolate)")
+        raise ParameterError("target", target_g, f"a target below the PGA demand {opts.pga:g} g "
+                             "(otherwise there is nothing to isolate)", option="target")
     return target_g
 
 
@@ -152,13 +139,12 @@ def _solve_eq10(opts: SizeOptions, target_g: float) -> Eq10Solution:
 
 def _harmonic(opts: SizeOptions) -> Harmonic:
     """Step 2's excitation: eq (16) with A_g = the PGA demand."""
-    check_period(opts.get("period"))
     exc = Harmonic(opts.pga * G, opts.get("period"), opts.ramp_time, opts.duration,
                    opts.samples_per_cycle)
     if exc.duration < exc.ramp_time + 3 * exc.T_g:
-        raise ParameterError("--duration", exc.duration,
+        raise ParameterError("duration", exc.duration,
                              f"at least the ramp time T_0 = {exc.ramp_time:g} s plus 3 periods, so that "
-                             "the harmonic check reaches its full amplitude A_g (eq 16)")
+                             "the harmonic check reaches its full amplitude A_g (eq 16)", option="duration")
     # every run of the beta search counts as duration / T_g cycles of samples_per_cycle steps (the
     # sampled path's work; the exact one takes ~10 sub-steps a cycle, ~5x less time: conservative);
     # at most (beta_max / scan_step + 1) scan runs and ~log2(scan_step / beta_tol) bisections a case
@@ -189,7 +175,8 @@ def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: f
 
 def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10Solution,
               exc: Harmonic) -> tuple[str, ...]:
-    warnings = list(bearing.warnings) + list(search.warnings)
+    warnings = list(bearing.warnings) + [_fixed_eq10_warning(sol, search.target)] + list(search.warnings)
+    warnings = [w for w in warnings if w]
     best = search.at_design[0]
     if not best.left_arc_range:
         warnings.append(
@@ -205,6 +192,22 @@ def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10
             "offset can remain after shaking"
         )
     return tuple(warnings)
+
+
+def _fixed_eq10_warning(sol: Eq10Solution, target: float) -> str | None:
+    """Slope and friction both fixed with eq (10) above the target [m/s^2]: say by how much, and
+    that the beta search decided (None otherwise)."""
+    excess = fixed_eq10_excess(sol, target)
+    if sol.solved != "none" or excess == 0.0:
+        return None
+    hi = sol.friction_factor
+    where = "eq (10)" if hi == 1.0 else f"eq (10) at upper-bound friction ({hi:g} x F_D)"
+    return (f"{where}: g(theta_u+theta_l)/2 + {'' if hi == 1.0 else f'{hi:g} '}F_D/m = "
+            f"{sol.slope_share / G:.4g} g + {hi * sol.friction_share / G:.4g} g = "
+            f"{sol.upper_bound_acceleration / G:.5g} g exceeds the target {target / G:.5g} g by "
+            f"{excess / G:.2g} g ({100 * excess / target:.2g} %); slope and friction are both fixed, so "
+            "nothing is solved and the beta search decides: the inerter lowers the sloped-range term "
+            "(F_D + F_r)/M, M = (1 + 3 R_m/8 + beta) m (eqs 20-22), below that constant")
 
 
 def _hardware(opts: SizeOptions, inertance: float) -> dict:
@@ -225,7 +228,7 @@ def _inputs(opts: SizeOptions, sol: Eq10Solution) -> dict:
 
 
 def _sizing_checks(opts: SizeOptions, design: Bearing, exc: Harmonic, search: BetaInterval) -> SizingChecks:
-    """Issue 11 at the design beta: every case's peaks and inerter force (eq 19), the governing
+    """The design checks at the design beta: every case's peaks and inerter force (eq 19), the governing
     cases, the required capacity, the restoring force at D = the governing peak displacement."""
     cases, forces = [], []
     for case, run in zip(search.cases, search.at_design):
@@ -249,7 +252,7 @@ def _sizing_checks(opts: SizeOptions, design: Bearing, exc: Harmonic, search: Be
 
 def size_design(opts: SizeOptions) -> Design:
     """Run steps 1-2 (and eq 19) of Section 4 on ``opts``; see :func:`size`."""
-    _check(opts)
+    opts = _checked(opts)
     opts = replace(opts, **_bounds(opts))
     target_g = _target_g(opts)
     sol = _solve_eq10(opts, target_g)
@@ -332,4 +335,5 @@ def size(pga: float, target: float | None = None, **options: Any) -> Design:
     Returns a frozen :class:`~srbdesign.design.results.Design`; raises ParameterError or
     DesignError with a message a user can act on.
     """
+    check_keywords(options, [f.name for f in fields(SizeOptions)], "an option of size")
     return size_design(SizeOptions(pga=pga, target=target, **options))

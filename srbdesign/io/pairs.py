@@ -1,4 +1,4 @@
-"""Horizontal record pairs (issue 12): ``A+B`` specs and ``X-pair`` files.
+"""Horizontal record pairs: ``A+B`` specs and ``X-pair`` files.
 
 - ``A+B``: two IDs, paths or globs (each naming one record) joined by ``+``;
 - a name ``X-pair`` (``X`` a catalog ID) is looked up as ``X-pair_*.AT2``, ``X-pair.AT2`` or
@@ -19,7 +19,7 @@ from srbdesign.errors import ParameterError, RecordNotFoundError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.lookup import read_record as read_one
 from srbdesign.io.lookup import records_dir, resolve_record, resolve_records
-from srbdesign.io.record import Record
+from srbdesign.io.record import Record, check_scale_pga
 from srbdesign.io.text_record import TextOptions
 
 PAIR_SUFFIX = "-pair"
@@ -100,16 +100,17 @@ def _check_components(pair: RecordPair, warnings: list[str]) -> None:
                         "motion along 45 deg, sqrt(2) times the record, not two horizontal components")
 
 
-def _scaled(pair: RecordPair, scale_pga: float | None) -> RecordPair:
+def scale_pair(pair: RecordPair, scale_pga: float | None) -> RecordPair:
     """Both components by one factor: the larger component PGA becomes ``scale_pga`` [g]."""
     if scale_pga is None:
         return pair
-    if not (isinstance(scale_pga, (int, float)) and not isinstance(scale_pga, bool) and scale_pga > 0):
-        raise ParameterError("--scale-pga", scale_pga, "a positive PGA in g")
+    scale_pga = check_scale_pga(scale_pga)
     big = max(pair.first.pga_g, pair.second.pga_g)
-    first = pair.first.scaled_to_pga(scale_pga * pair.first.pga_g / big)
-    second = pair.second.scaled_to_pga(scale_pga * pair.second.pga_g / big)
-    return RecordPair(first, second)
+    if not big > 0:
+        raise ParameterError(f"{pair.id}: PGA", big, "a pair with a component that is not all zeros "
+                             "(both components are at rest: there is no PGA to scale)")
+    factor = scale_pga / big  # one factor for both: a component at rest stays at rest
+    return RecordPair(pair.first.scaled_by(factor), pair.second.scaled_by(factor))
 
 
 def resolve_pairs(specs: Iterable[str], records_dir_: str | Path | None = None, *,
@@ -147,7 +148,7 @@ def resolve_pairs(specs: Iterable[str], records_dir_: str | Path | None = None, 
                 continue
             seen.add(pair.id)
             _check_components(pair, out.warnings)
-            pair = _scaled(pair, scale_pga)
+            pair = scale_pair(pair, scale_pga)
             out.pairs.append(pair)
             out.warnings.extend(pair.first.warnings + pair.second.warnings)
     return out

@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from srbdesign.design.analysis import bearing_from_options
-from srbdesign.units import G
 from srbdesign.io.catalog import normalise_id
+from srbdesign.units import G
 
 # --- figures -----------------------------------------------------------------------------------
 
@@ -47,8 +47,19 @@ def figure_specs(p: dict) -> list[tuple]:
              "peak_resultant_acceleration_g" if doc.get("bidirectional") else "peak_acceleration_g")
         from srbdesign.report import pair_figures
 
+        if "platform_spectrum" in doc:
+            records = [(r["id"], r["platform_spectrum"]) for r in doc["records"]]
+            emit("platform_spectrum", platform_spectrum_figure, doc["platform_spectrum"], records,
+                 f"{study}: platform spectra of {p['name']} ({len(records)} records, damping "
+                 f"{100 * doc['platform_spectrum']['damping']:g} %)")
+            if plot.get("loops") or plot.get("pairs"):  # the job's record figures are on
+                for rid, spectrum in records:
+                    emit(f"platform_spectrum_{rid}", record_platform_spectrum_figure, rid, spectrum,
+                         doc["platform_spectrum"])
+        governing = {r["id"]: r["governing"]["acceleration"] for r in doc["records"] if r.get("governing")}
         for pid, check in plot.get("pairs", {}).items():
-            where = f"{study}: {pid} at {check.ari.angle_deg:g} deg"
+            case = governing.get(pid, "nominal")
+            where = f"{study}: {pid} at {check.ari.angle_deg:g} deg" + (f", case {case}" if case != "nominal" else "")
             emit(f"orbits_{pid}", pair_figures.plot_pair_orbits, f"{where}, orbits", check,
                  doc["target_g"], doc["limit_g"])
             emit(f"resultant_{pid}", pair_figures.plot_resultant_histories,
@@ -75,12 +86,30 @@ def figure_specs(p: dict) -> list[tuple]:
     return specs
 
 
+def platform_spectrum_figure(out: Path, suite: dict, records: list, title: str) -> Path:
+    """The suite's platform-spectrum figure of a verify job."""
+    from srbdesign.report.platform_figures import plot_suite_platform_spectrum
+
+    return plot_suite_platform_spectrum(suite, records, out, fmt_title=title)
+
+
+def record_platform_spectrum_figure(out: Path, name: str, spectrum: dict, suite: dict) -> Path:
+    """One record's platform-spectrum figure of a verify job."""
+    from srbdesign.report.platform_figures import plot_record_platform_spectrum
+
+    return plot_record_platform_spectrum(name, spectrum, suite, out)
+
+
 def draw_figure(out: str, spec: tuple) -> str:
     """Draw one figure spec into the output folder ``out``; return its relative path."""
     from srbdesign.report import figures as plots
     from srbdesign.report import pair_figures
 
     rel, fn, args, kw = spec
+    own = {f.__name__: f for f in (platform_spectrum_figure, record_platform_spectrum_figure)}
+    if fn in own:
+        own[fn](Path(out) / rel, *args, **kw)
+        return rel
     module = pair_figures if hasattr(pair_figures, fn) and not hasattr(plots, fn) else plots
     getattr(module, fn)(Path(out) / rel, *args, **kw)
     return rel
@@ -267,7 +296,7 @@ def _record_sweep_figures(p: dict, emit) -> None:
         base = plot["baseline_loops"].get((0, rk))
         if base is not None:
             curves.append((doc["baseline"]["name"], *plots_arrays(base), plots.IRM_COLOR, "-"))
-        for (i, v, key), lp in sorted(((k, l) for k, l in plot["loops"].items() if k[2] == rk),
+        for (i, v, _key), lp in sorted(((k, loop) for k, loop in plot["loops"].items() if k[2] == rk),
                                       key=lambda kv: (kv[0][0], doc["values"].index(kv[0][1]))):
             j = flat.index(next(f for f in flat if f[0] is doc["series"][i] and f[1]["value"] == v))
             curves.append((labels[j], *plots_arrays(lp), colors[j], "-"))

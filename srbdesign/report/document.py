@@ -57,8 +57,8 @@ def _options_table(options: dict) -> Block:
 
 
 def _design_checks(doc: dict) -> list[Block]:
-    """The "design checks" table of a size or verify document (issue 11) and its notes."""
-    from srbdesign.design.checks import check_notes, format_check_row
+    """The "design checks" table of a size or verify document (ASCE 7-16 Chapter 17) and its notes."""
+    from srbdesign.design.check_table import check_notes, format_check_row
 
     rows = doc.get("design_checks")
     if not rows:
@@ -102,8 +102,8 @@ def size_blocks(jr) -> list[Block]:
                   f"(scan step {_f(bs['scan_step'])}, bisection to {_f(bs['beta_tol'])}"
                   + (", capped at beta_max" if bs["capped_at_beta_max"] else "") + ").")]
     out += [("fig", f, "beta search trace") for f in _figs(jr.files, "beta_search")]
-    out.append(("table", ["run", "beta", "peak acc. [g]", "peak disp. [m]", "meets target"],
-                [[str(i + 1), f"{p['beta']:.4f}", f"{p['peak_acceleration_g']:.5f}",
+    out.append(("table", ["run", "beta", "case", "peak acc. [g]", "peak disp. [m]", "meets target"],
+                [[str(i + 1), f"{p['beta']:.4f}", p["case"], f"{p['peak_acceleration_g']:.5f}",
                   f"{p['peak_displacement_m']:.4f}", _f(p["feasible"])] for i, p in enumerate(bs["trace"])]))
     out += [("h", 3, "Harmonic check"),
             ("table", ["quantity", "value"], [
@@ -139,6 +139,30 @@ def size_blocks(jr) -> list[Block]:
     return out
 
 
+def _platform_blocks(jr) -> list[Block]:
+    """The platform spectra of a verify job (docs/platform-spectrum.md): the comparison with the
+    required spectrum, the suite figure, then each record's."""
+    ps = jr.doc.get("platform_spectrum")
+    if ps is None:
+        return []
+    out: list[Block] = [("h", 3, "Platform spectra (what equipment on the platform feels)")]
+    what = ps.get("combination", "one per record")
+    text = (f"Response spectra of the transmitted acceleration x_u'' + x_g'', damping {ps['damping']:g} "
+            f"({what}): ARI-SRB SA peaks at {max(ps['max_ari_sa_g']):.3f} g (suite max), IRM-SRB at "
+            f"{max(ps['max_irm_sa_g']):.3f} g.")
+    if "required_spectrum" in ps:
+        ratio = ps["spectrum_ratio_max"]
+        text += (f" Against {ps['required_spectrum']['description']}: {ps['demand']} / required at most "
+                 + ("- (no overlap)" if ratio is None else
+                    f"{ratio:.3f} at {ps['frequency_of_ratio_max_hz']:.3g} Hz")
+                 + f": {'passes' if ps['passed'] else 'FAILS'}.")
+    out.append(("p", text))
+    out += [("fig", f, "platform spectra of the suite") for f in _figs(jr.files, "platform_spectrum.")]
+    out += [("fig", f, Path(f).stem.replace("platform_spectrum_", "") + ": platform spectra")
+            for f in _figs(jr.files, "platform_spectrum_")]
+    return out
+
+
 def verify_blocks(jr) -> list[Block]:
     d = jr.doc
     verdict = "PASSES" if d["passed"] else "FAILS"
@@ -148,19 +172,18 @@ def verify_blocks(jr) -> list[Block]:
                   f"{_f(b.get('theta_l_deg'))} deg, F_D = {_f(b.get('F_D_N'))} N per SRB, m = {_f(b.get('mass_kg'))} kg. "
                   f"Target {_f(d['target_g'])} g, tolerance {100 * d['tolerance']:g} % -> pass limit "
                   f"{_f(d['limit_g'])} g; suite rule {d['criterion']} ({d['criterion_option']})."),
-            ("p", f"**Verdict: the design {verdict}**: suite {d['criterion']} {d['suite_value_g']:.4f} g against "
-                  f"{d['limit_g']:.4f} g (headroom {d['headroom_pct']:.1f} %).")]
+            ("p", f"**Verdict: the design {verdict}**: suite {d['criterion']} {d['suite_value_g']:.4f} g"
+                  + (f" (case {d['governing_case']})" if len(d.get("cases", ())) > 1 else "")
+                  + f" against {d['limit_g']:.4f} g (headroom {d['headroom_pct']:.1f} %).")]
     if d.get("overridden"):
         out += [("p", "Overridden from the design:"), ("list", list(d["overridden"]))]
     if d.get("missing"):
         out.append(("p", "Missing records (reported, not run): " + ", ".join(d["missing"]) + "."))
-    out += [("h", 3, "Verification table"), _pair_table(d) if d.get("bidirectional") else
-            ("table", ["record", "set", "PGA [g]", "PGV [m/s]", "ARI acc [g]", "ARI disp [m]", "IRM acc [g]",
-                       "IRM disp [m]", "R_a [%]", "R_d [%]", "left arc", "pass"],
-             [[r["id"], r["set"], _f(r["pga_g"], ".3f"), _f(r["pgv_mps"], ".3f"), _f(r["peak_acceleration_g"], ".4f"),
-               _f(r["peak_displacement_m"], ".4f"), _f(r["irm_peak_acceleration_g"], ".4f"),
-               _f(r["irm_peak_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"), _f(r["R_d_pct"], ".1f"),
-               _f(r["left_arc_range"]), "yes" if r["passed"] else "FAIL"] for r in d["records"]])]
+    out += [("h", 3, "Verification table"), _verification_table(d)]
+    if d.get("bidirectional"):
+        out.append(("p", "Orientations " + ", ".join(f"{a:g}" for a in d["angles_deg"]) + " deg; a pair's "
+                    "peaks and R_a, R_d are at its governing orientation, each check of a property case "
+                    "the largest over the orientations."))
     out += _design_checks(d)
     adj = d.get("adjust")
     if adj:
@@ -176,6 +199,7 @@ def verify_blocks(jr) -> list[Block]:
     for prefix, what in (("orbits_", "orbits"), ("resultant_", "resultant histories")):
         out += [("fig", f, Path(f).stem.replace(prefix, "") + f": {what} at the worst orientation")
                 for f in _figs(jr.files, prefix)]
+    out += _platform_blocks(jr)
     out += [("h", 3, "Warnings")] + _warnings(d)
     return out
 
@@ -362,11 +386,31 @@ def write_report(cfg, out: Path, jrs) -> list[Path]:
     return [md, page]
 
 
-def _pair_table(d: dict) -> Block:
-    """The verification table of record pairs: resultant peaks at the worst orientation (issue 12)."""
-    return ("table", ["pair", "set", "angle [deg]", "ARI resultant acc [g]", "ARI resultant disp [m]",
-                      "IRM resultant acc [g]", "IRM resultant disp [m]", "R_a [%]", "R_d [%]", "pass"],
-            [[r["id"], r["set"], _f(r["angle_deg"], "g"), _f(r["peak_resultant_acceleration_g"], ".4f"),
-              _f(r["peak_resultant_displacement_m"], ".4f"), _f(r["irm_peak_resultant_acceleration_g"], ".4f"),
-              _f(r["irm_peak_resultant_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"),
-              _f(r["R_d_pct"], ".1f"), "yes" if r["passed"] else "FAIL"] for r in d["records"]])
+def _verification_table(d: dict) -> Block:
+    """The verification table: per record its peaks, or per pair its resultant peaks at the
+    governing orientation; then for both kinds the same check columns (residual, displacement /
+    capacity with a capacity, the governing case with property bounds) and the verdict."""
+    if d.get("bidirectional"):
+        head = ["pair", "set", "angle [deg]", "ARI resultant acc [g]", "ARI resultant disp [m]",
+                "IRM resultant acc [g]", "IRM resultant disp [m]", "R_a [%]", "R_d [%]"]
+        rows = [[r["id"], r["set"], _f(r["angle_deg"], "g"), _f(r["peak_resultant_acceleration_g"], ".4f"),
+                 _f(r["peak_resultant_displacement_m"], ".4f"), _f(r["irm_peak_resultant_acceleration_g"], ".4f"),
+                 _f(r["irm_peak_resultant_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"),
+                 _f(r["R_d_pct"], ".1f")] for r in d["records"]]
+    else:
+        head = ["record", "set", "PGA [g]", "PGV [m/s]", "ARI acc [g]", "ARI disp [m]", "IRM acc [g]",
+                "IRM disp [m]", "R_a [%]", "R_d [%]", "left arc"]
+        rows = [[r["id"], r["set"], _f(r["pga_g"], ".3f"), _f(r["pgv_mps"], ".3f"), _f(r["peak_acceleration_g"], ".4f"),
+                 _f(r["peak_displacement_m"], ".4f"), _f(r["irm_peak_acceleration_g"], ".4f"),
+                 _f(r["irm_peak_displacement_m"], ".4f"), _f(r["R_a_pct"], ".1f"), _f(r["R_d_pct"], ".1f"),
+                 _f(r["left_arc_range"])] for r in d["records"]]
+    capacity, cases = d.get("capacity_m") is not None, len(d.get("cases", ())) > 1
+    head += ["residual [m]", *(["disp/capacity"] if capacity else []), *(["governing case"] if cases else []), "pass"]
+    for row, r in zip(rows, d["records"]):
+        row.append(_f(r.get("residual_displacement_m"), ".4f"))
+        if capacity:
+            row.append(_f(r.get("displacement_ratio"), ".3f"))
+        if cases:
+            row.append(r["governing"]["acceleration"])
+        row.append("yes" if r["passed"] else "FAIL")
+    return ("table", head, rows)

@@ -30,11 +30,21 @@ from typing import Any, Callable
 
 from srbdesign.errors import ConfigError
 from srbdesign.options import (
-    BEARING_KEYS, DESIGN_CHECK_OPTIONS, INVALID, OPTIONS, boolean, choice, gear_radii, num, str_list, text,
+    BEARING_KEYS,
+    DESIGN_CHECK_OPTIONS,
+    INVALID,
+    OPTIONS,
+    boolean,
+    choice,
+    gear_radii,
+    num,
+    str_list,
+    text,
 )
 from srbdesign.study.collector import Collector, check_value, dry_bearing
 from srbdesign.study.motion_keys import MOTION_KEYS, prepare_job_records
-from srbdesign.study.records import RecordResolver, check_pair_keys, is_pair_job
+from srbdesign.study.record_resolver import RecordResolver, check_pair_keys, is_pair_job
+from srbdesign.study.spectrum_keys import SPECTRUM_KEYS, prepare_job_spectrum
 from srbdesign.study.sweep_config import HARMONIC_KEYS, check_sweep
 
 KINDS = ("size", "verify", "analyze", "sweep")
@@ -55,7 +65,7 @@ BETA_SEARCH_KEYS: dict[str, Callable] = _checks("beta_tol", "beta_max", "scan_st
 #: Options of the harmonic check when a job sizes (size jobs, verify jobs sizing first).
 SIZING_KEYS = _checks("pga", "target", "period", "ramp_time", "duration", "slope_step")
 
-#: issue 11: property bounds and the displacement capacity (as in design files)
+#: property bounds (ASCE 7-16 17.2.8.4) and the displacement capacity (as in design files)
 CHECK_OPTION_KEYS = _checks(*DESIGN_CHECK_OPTIONS)
 
 SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"}, **SIZING_KEYS,
@@ -65,7 +75,7 @@ VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list
                **_checks("beta_tol"), "record_figures": boolean, "floor": None, **CHECK_OPTION_KEYS,
                **_checks("residual_limit", "mce_scale"), "gear_radii": gear_radii, "bidirectional": boolean,
                **_checks("angle", "angles"), "y": OPTIONS["bearing_y"].check,
-               **MOTION_KEYS}
+               **MOTION_KEYS, **SPECTRUM_KEYS}
 ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
@@ -96,6 +106,7 @@ class Job:
     sweep: dict | None = None                         # sweep: the normalised sweep definition
     invalid: set = field(default_factory=set)         # keys given with a value that failed its check
     scaling: Any = None                               # verify: the target-spectrum SuiteScaling
+    spectra: Any = None                               # verify: (SpectrumOptions, RequiredSpectrum) or None
 
 
 @dataclass
@@ -313,9 +324,11 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
         col.add(f"{jpath}.records", "missing, expected a list of records (IDs such as FF-7, sets, paths)")
     elif "records" in o and is_pair_job(o):
         check_pair_keys(col, where, o, True)
-        pairs = resolver.resolve_pairs(col, where["records"], o["records"], o)
+        pairs = resolver.resolve_pairs(col, where["records"], o["records"], o, o.get("on_missing", "error"))
         if pairs is not None:
-            job.records, job.record_warnings = pairs
+            job.records, job.missing, job.record_warnings = pairs
+            if not job.records:
+                col.bad(where["records"], o["records"], "at least one available record pair")
     elif "records" in o:
         check_pair_keys(col, where, o, False)
         recs = resolver.resolve(col, where["records"], o["records"], o, o.get("on_missing", "error"))
@@ -324,6 +337,7 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
             if not job.records:
                 col.bad(where["records"], o["records"], "at least one available record")
     prepare_job_records(col, job, where, resolver.base, check_value)
+    prepare_job_spectrum(col, job, where, resolver.base)
     if "design" in o:
         ref = o["design"]
         if size_jobs is not None and ref in size_jobs:

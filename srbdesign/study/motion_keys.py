@@ -1,4 +1,4 @@
-"""Ground-motion keys of verify jobs in batch configs (issue 13): target-spectrum scaling
+"""Ground-motion keys of verify jobs in batch configs (ASCE 7-16 11.4.6, 16.2.3): target-spectrum scaling
 (``target_spectrum`` or ``design_spectrum``, ``scale_band``, ``scaling``, ``max_scale``,
 ``max_scale_error``) and column text records (``dt``, ``time_column``, ``column``, ``units``,
 ``skip_rows``), for one-component and pair jobs, as the ``verify`` options of the same names;
@@ -14,9 +14,9 @@ with its key path.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Callable
+from typing import Callable
 
-from srbdesign.options import OPTIONS, BadValue, as_number
+from srbdesign.options import OPTIONS
 
 SCALING_KEYS = ("target_spectrum", "design_spectrum", "scale_band", "scaling", "max_scale", "max_scale_error")
 TEXT_KEYS = ("dt", "time_column", "column", "units", "skip_rows")
@@ -24,49 +24,9 @@ TEXT_KEYS = ("dt", "time_column", "column", "units", "skip_rows")
 TARGET_ONLY_KEYS = ("scaling", "max_scale", "max_scale_error")
 
 
-def _numbers(value: Any, sep: str, counts: tuple[int, ...], expected: str) -> tuple[float, ...]:
-    """A list of numbers, or a text of numbers joined by ``sep``, with one of ``counts`` items."""
-    parts = value.split(sep) if isinstance(value, str) else value
-    if not isinstance(parts, (list, tuple)) or len(parts) not in counts:
-        raise BadValue(expected)
-    try:
-        return tuple(float(p) if isinstance(p, str) else as_number(p) for p in parts)
-    except (BadValue, ValueError):
-        raise BadValue(expected) from None
-
-
-def design_spectrum_key(value: Any) -> tuple[float, ...]:
-    """``"SDS,SD1[,TL]"`` or ``[SDS, SD1(, TL)]`` [g, g, s], checked as the ASCE 7-16 shape."""
-    from srbdesign.design.scaling import design_target
-    from srbdesign.errors import ParameterError
-
-    expected = "SDS,SD1 or SDS,SD1,TL ([g], [g], [s]) such as 1.0,0.6 or [1.0, 0.6]"
-    values = _numbers(value, ",", (2, 3), expected)
-    try:
-        design_target(*values)
-    except ParameterError as err:
-        raise BadValue(f"{expected}; {err.name}: {err.expected}") from None
-    return values
-
-
-def scale_band_key(value: Any) -> tuple[float, float]:
-    """``"T1:T2"`` or ``[T1, T2]`` [s], 0 < T1 < T2."""
-    from srbdesign.design.scaling import parse_band
-    from srbdesign.errors import ParameterError
-
-    expected = "T1:T2 or [T1, T2], two periods [s] such as 0.5:3"
-    if isinstance(value, (int, float)) and not isinstance(value, bool):
-        expected += " (YAML reads an unquoted 1:3 as the base-60 number 63: quote it, '1:3', or write [1, 3])"
-    t1, t2 = _numbers(value, ":", (2,), expected)
-    try:
-        return parse_band(f"{t1!r}:{t2!r}")
-    except ParameterError:
-        raise BadValue("0 < T1 < T2 [s]") from None
-
-
 MOTION_KEYS: dict[str, Callable] = {
-    **{k: OPTIONS[k].check for k in ("target_spectrum", "scaling", "max_scale", "max_scale_error", *TEXT_KEYS)},
-    "design_spectrum": design_spectrum_key, "scale_band": scale_band_key,
+    **{k: OPTIONS[k].check for k in ("target_spectrum", "design_spectrum", "scale_band", "scaling",
+                                     "max_scale", "max_scale_error", *TEXT_KEYS)},
 }
 
 
@@ -110,10 +70,16 @@ def prepare_job_records(col, job, where: dict, base: Path, check_value: Callable
     scale_job(col, job, where, base)
     if "floor" in job.options:
         modes = floor_modes(col, where["floor"], job.options["floor"], check_value)
-        if modes is not None and job.records and not isinstance(job.records[0], RecordPair):
-            from srbdesign.design.floor import floor_records
+        if modes is not None and job.records:
+            from srbdesign.design.floor_records import floor_records
+            from srbdesign.design.motions import floor_pairs
+            from srbdesign.errors import InputError
 
-            job.records = floor_records(job.records, modes)
+            pairs = isinstance(job.records[0], RecordPair)
+            try:
+                job.records = (floor_pairs if pairs else floor_records)(job.records, modes)
+            except InputError as err:  # a floor motion beyond 20 g: this job's problem, listed
+                col.add(where["floor"], str(err))
 
 
 def scale_job(col, job, where: dict, base: Path) -> None:
@@ -122,7 +88,7 @@ def scale_job(col, job, where: dict, base: Path) -> None:
     (a target without a band, both targets, scale_pga as well, an unreadable target file, a
     factor above max_scale with max_scale_error) go to ``col`` with their key paths."""
     from srbdesign.design.motions import prepare_pairs, prepare_records
-    from srbdesign.design.scaling import design_target, points_target
+    from srbdesign.design.spectrum_scaling import design_target, points_target
     from srbdesign.errors import InputError
     from srbdesign.io.pairs import RecordPair
     from srbdesign.io.target_spectrum import read_target_spectrum

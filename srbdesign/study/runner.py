@@ -15,16 +15,20 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-from srbdesign.study import sweep as sw
-from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dict re-exported)
-    OUTPUT_MARKER_FILE, Config, Job, config_from_dict, load_config,
-)
-from srbdesign.report.batch_figures import draw_figure, figure_specs
-from srbdesign.design.verification import RECORD_CSV_COLUMNS
-from srbdesign.errors import ConfigError, SrbdesignError
+from srbdesign.errors import ConfigError, ParameterError, SrbdesignError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.files import atomic_write
-from srbdesign.study.budget_check import check_config_budgets
+from srbdesign.report.batch_figures import draw_figure, figure_specs
+from srbdesign.study import sweep as sw
+from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dict re-exported)
+    OUTPUT_MARKER_FILE,
+    Config,
+    Job,
+    config_from_dict,
+    load_config,
+)
+from srbdesign.study.executor import Executor
+from srbdesign.study.job_budgets import check_config_budgets
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
 # --- tasks -------------------------------------------------------------------------------------
@@ -54,10 +58,20 @@ def _run(task) -> tuple:
     """Worker entry: ("ok", result) or ("error", message, traceback or None)."""
     try:
         return ("ok", _dispatch(task))
+    except ParameterError as err:
+        return ("error", str(in_config(err, task)), None)
     except SrbdesignError as err:
         return ("error", str(err), None)
     except Exception as err:  # a bug: keep the other jobs, show the traceback
         return ("error", f"internal error ({type(err).__name__}: {err})", traceback.format_exc())
+
+
+def in_config(err: ParameterError, task) -> ParameterError:
+    """A refusal of the library naming an option by its keyword (``target``) named as the
+    config spells it (``jobs[1].target``); any other message is kept."""
+    if isinstance(task, JobTask) and err.option is not None and err.name == err.option:
+        return err.spelled(f"jobs[{task.payload['index']}].{err.option}")
+    return err
 
 
 @dataclass(frozen=True)
@@ -155,10 +169,14 @@ def _size_loops(design) -> dict:
 
 
 def _run_verify(payload: dict) -> dict:
-    from srbdesign.design import Design, resolve_design, size_design, verify_records
+    """A verify job: its design chosen (a size job, a design file, sized here or as given), then
+    :func:`srbdesign.design.verification.verify` on the job's prepared motions; the result formatted."""
+    from srbdesign.design import Design, resolve_design, size_design
+    from srbdesign.design.motions import PreparedPairs, PreparedRecords
     from srbdesign.design.overrides import SIZING_OPTIONS
+    from srbdesign.design.verification import verify
     from srbdesign.options import BEARING_OPTIONS, DESIGN_CHECK_OPTIONS, OPTIONS
-    from srbdesign.study.records import is_pair_job
+    from srbdesign.study.record_resolver import is_pair_job
 
     o = payload["options"]
     source = payload["design"]
@@ -172,50 +190,39 @@ def _run_verify(payload: dict) -> dict:
         given = Design.from_dict(source["design_file"])
     sizing = {k: o.get(k) for k in SIZING_OPTIONS}
     checked, overridden, more = resolve_design(given, options, sizing)
-    if is_pair_job(o):
-        return _run_verify_pairs(payload, checked, overridden, notes + more)
-    result = verify_records(
-        checked, payload["records"], tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
+    pairs = is_pair_job(o)
+    motions = (PreparedPairs if pairs else PreparedRecords)(tuple(payload["records"]), payload["scaling"], ())
+    result = verify(
+        checked, motions, angle=o.get("angle"), angles=o.get("angles"), bearing_y=o.get("y"),
+        tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
         criterion=o.get("criterion", OPTIONS["criterion"].default), adjust=bool(o.get("adjust")),
-        beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), keep_histories=payload["record_figures"],
-        warnings=notes + more, design_source=payload["design_source"], overridden=tuple(overridden),
-        missing=tuple(payload["missing"]), residual_limit=o.get("residual_limit"),
-        gear_radii=o.get("gear_radii"), scaling=payload["scaling"], mce_scale=o.get("mce_scale"))
-    verify_doc = result.to_dict()
-    for row in verify_doc["records"]:
-        if row.get("path"):
-            row["path"] = os.path.relpath(row["path"], payload["base"])
-    verify_doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
-                            "beta": result.design.beta}
+        beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), residual_limit=o.get("residual_limit"),
+        gear_radii=o.get("gear_radii"), keep_histories=payload["record_figures"], warnings=notes + more,
+        design_source=payload["design_source"], overridden=tuple(overridden), missing=payload["missing"],
+        mce_scale=o.get("mce_scale"), **_spectrum_arguments(payload.get("spectra")))
+    doc = result.to_dict()
+    for row in doc["records"]:
+        for item in (row["layers"].values() if pairs else (row,)):
+            if item.get("path"):
+                item["path"] = os.path.relpath(item["path"], payload["base"])
+    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
+                     "beta": result.design.beta}
     responses = result.responses or {}
+    if pairs:
+        return {"doc": doc, "plot": {"loops": {}, "pairs": responses}}
     loops = {}
     for rid, (ari, irm) in responses.items():
         loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
                       "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
-    return {"doc": verify_doc, "plot": {"loops": loops}}
+    return {"doc": doc, "plot": {"loops": loops}}
 
 
-def _run_verify_pairs(payload, checked, overridden, notes) -> dict:
-    """A verify job on record pairs (issue 12): the pass rule on the resultant."""
-    from srbdesign.design.bidirectional import orientations_deg, verify_pairs
-    from srbdesign.options import OPTIONS
-
-    o = payload["options"]
-    angles_deg, sweep = orientations_deg(o.get("angle"), o.get("angles"))
-    result, worst = verify_pairs(
-        checked, payload["records"], angles_deg=angles_deg, sweep=sweep, bearing_y=o.get("y"),
-        tolerance=o.get("tolerance", OPTIONS["tolerance"].default),
-        criterion=o.get("criterion", OPTIONS["criterion"].default),
-        keep_histories=payload["record_figures"], warnings=notes,
-        design_source=payload["design_source"], overridden=tuple(overridden), scaling=payload["scaling"])
-    doc = result.to_dict()
-    for row in doc["records"]:
-        for layer in row["layers"].values():
-            if layer.get("path"):
-                layer["path"] = os.path.relpath(layer["path"], payload["base"])
-    doc["design"] = {"pga_g": result.design.pga_g, "target_g": result.design.target_g,
-                     "beta": result.design.beta}
-    return {"doc": doc, "plot": {"loops": {}, "pairs": worst if payload["record_figures"] else {}}}
+def _spectrum_arguments(spectra) -> dict:
+    """The platform-spectrum keyword arguments of ``verify`` from a job's ``spectra``."""
+    if spectra is None:
+        return {}
+    options, required = spectra
+    return {"platform_spectrum": options or False, "required_spectrum": required}
 
 
 # --- running -----------------------------------------------------------------------------------
@@ -255,43 +262,27 @@ def _job_tasks(cfg: Config, job: Job) -> list:
             tasks += [SpectrumTask(record_key(r), float(s["spectra_damping"])) for r in job.records]
         return tasks
     payload = {"kind": job.kind, "options": job.options, "config": cfg.name, "job": job.name,
-               "base": str(cfg.directory)}
+               "index": job.index, "base": str(cfg.directory)}
     if job.kind == "verify":
         payload.update(design=job.design, design_source=job.design_source, records=job.records,
-                       missing=job.missing, scaling=job.scaling,
+                       missing=job.missing, scaling=job.scaling, spectra=job.spectra,
                        record_figures=job.options.get("record_figures", len(job.records) <= 8))
     if job.kind == "analyze":
         payload["record"] = job.records[0] if job.records else None
     return [JobTask(payload)]
 
 
-def _execute(tasks: list, n_workers: int, registry: dict, progress: Callable | None,
-             chunksize: int | None = None) -> list:
-    """Run tasks; results in the order of ``tasks``, whatever the number of workers."""
-    if n_workers <= 1 or len(tasks) <= 1:
-        _init_worker(registry)
-        out = []
-        for t in tasks:
-            out.append(_run(t))
-            if progress:
-                progress(1)
-        return out
-    from srbdesign.study.pool import execute
-
-    chunk = chunksize or max(1, min(16, len(tasks) // (4 * n_workers)))
-    return execute(_run, tasks, n_workers, initializer=_init_worker, initargs=(registry,),
-                   progress=progress, chunksize=chunk)
-
-
 def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
-                progress: Callable[[str, int, int], None] | None = None) -> list[list[JobResult]]:
+                progress: Callable[[str, int, int], None] | None = None, *,
+                auto_pool: bool = False) -> list[list[JobResult]]:
     """Run every job of every config; write the results into ``outs`` (one folder per config).
 
-    ``progress(stage, done_increment, total)`` is called as tasks finish.
+    ``progress(stage, done_increment, total)`` is called as tasks finish. Up to ``n_workers``
+    processes: one pool for the numerics and the figures; with ``auto_pool`` only when the work
+    is large enough to gain from it (:class:`~srbdesign.study.executor.Executor`).
     Returns, per config, its job results (in config order).
     """
     from srbdesign.io.pairs import RecordPair
-    from srbdesign.report import document as report_mod
 
     registry: dict = {}
     plans: list[tuple[Config, Job, list]] = []
@@ -312,7 +303,17 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
                 unique.append(t)
     total = len(unique)
     tick = (lambda n: progress("running", n, total)) if progress else None
-    raw = _execute(unique, n_workers, registry, tick)
+    ex = Executor(n_workers, _run, _init_worker, auto_pool=auto_pool)
+    try:
+        return _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progress)
+    finally:
+        ex.close()
+
+
+def _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progress) -> list[list[JobResult]]:
+    from srbdesign.report import document as report_mod
+
+    raw = ex.run(unique, registry, tick)
     results_by_cfg: dict[str, list[JobResult]] = {c.name: [] for c in configs}
     fig_tasks, fig_owner = [], []
     for cfg, job, tasks in plans:
@@ -341,8 +342,8 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
     if progress:
         total = len(unique) + len(fig_tasks)
         progress("figures", 0, total)
-    fig_raw = _execute(fig_tasks, n_workers, {}, (lambda n: progress("figures", n, total)) if progress else None,
-                       chunksize=1)
+    fig_raw = ex.run(fig_tasks, {}, (lambda n: progress("figures", n, total)) if progress else None,
+                     chunksize=1)
     for jr, res in zip(fig_owner, fig_raw):
         if res[0] == "ok":
             jr.files.append(res[1])
@@ -408,19 +409,15 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
     if jr.kind == "size":
         p = t / f"{jr.name}_beta_search.csv"
         _csv(p, f"srbdesign run, job {jr.name}: beta search (harmonic runs in order)",
-             ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible"], d["beta_search"]["trace"])
-        files.append(f"tables/{p.name}")
-    elif jr.kind == "verify" and d.get("bidirectional"):
-        from srbdesign.design.bidirectional import PAIR_CSV_COLUMNS
-
-        p = t / f"{jr.name}_records.csv"
-        _csv(p, f"srbdesign run, job {jr.name}: one row per record pair", PAIR_CSV_COLUMNS, d["records"])
+             ["beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"], d["beta_search"]["trace"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "verify":
+        from srbdesign.design.verification import csv_columns
+
+        what = "record pair" if d.get("bidirectional") else "record"
         p = t / f"{jr.name}_records.csv"
-        stop_cols = tuple(k for k in ("impacts", "peak_impact_velocity_mps", "peak_stop_force_N", "stop_energy_J",
-                                      "stop_force_ratio") if d["records"] and k in d["records"][0])
-        _csv(p, f"srbdesign run, job {jr.name}: one row per record", RECORD_CSV_COLUMNS + stop_cols, d["records"])
+        _csv(p, f"srbdesign run, job {jr.name}: one row per {what}", csv_columns(bool(d.get("bidirectional")), d["records"]),
+             d["records"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "analyze":
         p = t / f"{jr.name}.csv"
@@ -473,6 +470,12 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
             _csv(p, f"srbdesign run, job {jr.name}: pseudo-acceleration spectra [g], damping "
                  f"{jr.plot['spectra_damping']:g}", ["period_s"] + names, rows)
             files.append(f"tables/{p.name}")
+    if jr.kind == "verify" and "platform_spectrum" in d:
+        from srbdesign.design.platform import csv_rows
+
+        p = t / f"{jr.name}_platform_spectrum.csv"
+        _csv(p, f"srbdesign run, job {jr.name}: platform spectra [g], one row per period", *csv_rows(d))
+        files.append(f"tables/{p.name}")
     return files
 
 

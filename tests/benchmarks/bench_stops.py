@@ -61,8 +61,8 @@ def main() -> None:
     print(f"kernel: {_kernel.backend()}")
     for name, exc in records():
         for store in (False, True):
-            free = best_of(lambda: simulate(bearing, exc, store_history=store))
-            hit = best_of(lambda: simulate(stops, exc, store_history=store))
+            free = best_of(lambda exc=exc, store=store: simulate(bearing, exc, store_history=store))
+            hit = best_of(lambda exc=exc, store=store: simulate(stops, exc, store_history=store))
             r = simulate(stops, exc, store_history=False)
             print(f"{name}, histories {'on ' if store else 'off'}: without stops {free * 1e3:.2f} ms, "
                   f"with stops {hit * 1e3:.2f} ms ({r.impacts} impacts, peak stop force "

@@ -167,8 +167,8 @@ def test_verify_mce_scale(tmp_path):
     row, m = doc["records"][0], mce["records"][0]
     assert m["pga_g"] == pytest.approx(1.5 * row["pga_g"], rel=1e-12)
     rec = read_record(PULSE)
-    from srbdesign.io.design import read_design
     from srbdesign.design.results import Design
+    from srbdesign.io.design import read_design
 
     bearing = Design.from_dict(read_design(design)).model()
     ref = simulate(bearing, SampledExcitation(rec.dt_s, rec.acceleration_mps2 * 1.5))
@@ -244,3 +244,28 @@ def test_batch_run_with_stops_and_mce(tmp_path):
                                "--mce-scale", "1.5", "--json").stdout)
     assert doc["records"][0]["peak_stop_force_N"] == direct["records"][0]["peak_stop_force_N"]
     assert doc["mce"]["records"][0]["peak_stop_force_N"] == direct["mce"]["records"][0]["peak_stop_force_N"]
+
+
+def test_record_pairs_stop_check_and_mce_through_the_one_road():
+    """Pairs on the one verification road: the pair's row has the largest stop keys over both
+    layers (at least each layer's, which are at the governing orientation only), the design
+    checks have the ``stop force`` row, and ``--mce-scale`` runs both components scaled by F: the
+    MCE pair's stop force is that of the same pair verified with its components scaled by F
+    (``--scale-pga`` of F times its larger PGA), bit for bit."""
+    second = REPO / "records" / "examples" / "sine-burst.yaml"
+    pair = f"{PULSE}+{second}"
+    base = ["verify", "--target", "5", "--beta", "0.2", "--stop", "0.05", "--stop-stiffness", "2e6",
+            "--stop-rating", "1e9", "--json"]
+    doc = json.loads(invoke(*base, "--records", pair, "--mce-scale", "1.5").stdout)
+    row = doc["records"][0]
+    for layer in row["layers"].values():
+        assert row["peak_stop_force_N"] >= layer["peak_stop_force_N"]
+        assert row["impacts"] >= layer["impacts"]
+    stop_rows = [c for c in doc["design_checks"] if c["check"] == "stop force"]
+    assert len(stop_rows) == 1 and stop_rows[0]["value"] == row["peak_stop_force_N"]
+    mce = doc["mce"]["records"][0]
+    pga = max(read_record(PULSE).pga_g, read_record(second).pga_g)
+    assert mce["pga_g"] == pytest.approx(1.5 * pga, rel=1e-12)
+    scaled = json.loads(invoke(*base, "--records", pair, "--scale-pga", repr(1.5 * pga)).stdout)
+    assert mce["peak_stop_force_N"] == scaled["records"][0]["peak_stop_force_N"]
+    assert mce["peak_displacement_m"] == scaled["records"][0]["governing_peak_displacement_m"]

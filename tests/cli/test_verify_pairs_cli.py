@@ -1,5 +1,5 @@
-"""CLI tests for ``verify`` on record pairs (issue 12): ``--records A+B``, ``--bidirectional``,
-``--angle`` / ``--angles``, ``--bearing-y``; JSON keys named by the issue; pass rule on the resultant;
+"""CLI tests for ``verify`` on record pairs: ``--records A+B``, ``--bidirectional``,
+``--angle`` / ``--angles``, ``--bearing-y``; JSON keys of the public interface; pass rule on the resultant;
 exit codes and error texts. Records: synthetic AT2 files written under ``tmp_path``."""
 
 from __future__ import annotations
@@ -8,9 +8,10 @@ import json
 
 import numpy as np
 import pytest
-from records_fixtures import SHARED, at2_text, synthetic_motion as _motion
 from typer.testing import CliRunner
 
+from records_fixtures import SHARED, at2_text
+from records_fixtures import synthetic_motion as _motion
 from srbdesign.cli import app
 
 runner = CliRunner()
@@ -34,7 +35,7 @@ def pairs_dir(tmp_path):
     return d
 
 
-def test_pair_json_has_the_keys_of_the_issue(pairs_dir):
+def test_pair_json_has_its_public_keys(pairs_dir):
     r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir, "--json")
     assert r.exit_code in (0, 1), r.output
     doc = json.loads(r.stdout)
@@ -93,9 +94,7 @@ def test_bearing_y_changes_the_y_layer_only(pairs_dir):
     (("--records", "FF-7", "--angle", 30), "--angle: applies to record pairs"),
     (("--records", "FF-8", "--bidirectional"), "FF-8: --bidirectional found no second component FF-8-pair_*.AT2"),
     (("--records", "FF-7+FF-9-pair"), "FF-9-pair: no file FF-9-pair_*.AT2"),
-    (("--records", "FF-7+FF-7-pair", "--adjust"), "--adjust: not available for record pairs yet"),
-    (("--records", "FF-7+FF-7-pair", "--units", "gal", "--friction-bounds", "0.9,1.1"),
-     "--friction-bounds: not available for record pairs yet"),
+    (("--records", "FF-7+FF-7-pair", "FF-8"), "FF-8: not a pair; join two records with '+'"),
     (("--records", "FF-7+FF-7-pair", "--design-spectrum", "1.0,0.6"), "needs both a target"),
     (("--records", "FF-7+FF-7-pair", "--design-spectrum", "1.0,0.6", "--scale-band", "0.5:3",
       "--scale-pga", 0.3), "exclude each other"),
@@ -146,7 +145,7 @@ def test_plot_writes_orbits_and_resultant_histories(pairs_dir, tmp_path):
 
 
 def test_capacity_bounds_the_resultant_displacement(pairs_dir):
-    """Issue 12 with issue 11: --capacity applies to the resultant displacement of a pair (the
+    """The displacement capacity on pairs: --capacity applies to the resultant displacement of a pair (the
     design example's bearing as given, so that the capacity does not change the sizing)."""
     as_given = ("--target", 0.1, "--mass", 4000, "--srbs", 4, "--theta-u", 0, "--theta-l", 5,
               "--friction", 550, "--beta", 0.29375)
@@ -164,7 +163,7 @@ def test_capacity_bounds_the_resultant_displacement(pairs_dir):
 
 
 def test_text_components_read_like_the_at2_pair(pairs_dir, tmp_path):
-    """Issue 13 with issue 12: column text files as pair components (--dt, --units) give the
+    """Scaling and text records on pairs: column text files as pair components (--dt, --units) give the
     AT2 pair's result. The CSV holds the AT2 values in gal (x 100 G), so the records agree to
     round-off of one multiplication and division (1e-12 relative on the peaks)."""
     from srbdesign.io.lookup import read_record
@@ -192,7 +191,7 @@ PAIRS_DIR = SHARED / "records" / "pairs"
 
 @pytest.mark.shared
 def test_pairs_scaled_to_the_design_spectrum_on_rotd100(tmp_path):
-    """Issue 13 for pairs: one factor per pair on RotD100, both components times it; the scaled
+    """Target-spectrum scaling for pairs: one factor per pair on RotD100, both components times it; the scaled
     suite-mean RotD100 is >= the ASCE 7-16 target over 0.5-3 s and equal somewhere (1e-3).
     Checked independently of the scaling code: each component re-read, times its pair's reported
     factor, zero-padded to the longer one (FF-4's differ by one sample) and the RotD100 recomputed
@@ -228,3 +227,86 @@ def test_pairs_scaled_to_the_design_spectrum_on_rotd100(tmp_path):
     ratio = np.mean(spectra, axis=0) / design_spectrum(T, 1.0, 0.6)
     assert 1.0 - 1e-3 <= ratio.min() <= 1.0 + 1e-3
     assert doc["figures"][0] == str(figs / "scaling.png") and (figs / "scaling.png").is_file()
+
+
+def test_every_design_check_on_pairs(pairs_dir):
+    """Bounds, residual limit and gear radii on pairs: 5 property cases per pair and in the
+    suite, the flywheel torque per layer and pair, the residual row of the design checks."""
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--friction-bounds", "0.85,1.2", "--inertance-bounds", "0.9,1.1", "--residual-limit", 0.05,
+               "--gear-radii", "0.1,0.02,0.02,0.1", "--capacity", 0.3, "--json")
+    assert r.exit_code in (0, 1), r.output
+    doc = json.loads(r.stdout)
+    row = doc["records"][0]
+    assert len(doc["cases"]) == len(row["cases"]) == 5 and doc["friction_bounds"] == [0.85, 1.2]
+    assert row["governing"]["acceleration"] in {c["name"] for c in row["cases"]}
+    assert row["displacement_ratio"] == max(c["peak_displacement_m"] for c in row["cases"]) / 0.3
+    assert row["residual_displacement_m"] == max(c["residual_displacement_m"] for c in row["cases"])
+    assert row["flywheel_torque_Nm"] > 0 and row["layers"]["y"]["flywheel_torque_Nm"] > 0
+    checks = {c["check"]: c for c in doc["design_checks"]}
+    assert checks["residual displacement"]["limit"] == 0.05 and "displacement / capacity" in checks
+    assert r.exit_code == (0 if doc["passed"] else 1)
+    text = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+                  "--friction-bounds", "0.85,1.2").stdout
+    flat = " ".join(text.split())
+    assert "design checks" in flat and "acceleration (friction-hi)" in flat and " (case " in flat
+
+
+def test_adjust_and_out_on_pairs_round_trip(pairs_dir, tmp_path):
+    """--adjust on pairs lowers beta until the resultant suite passes; --out writes the adjusted
+    design (with the orientations in its verification block), and --design reads it back: the
+    same pairs then pass at that beta, with the suite value of the adjusted trial."""
+    out = tmp_path / "adjusted.yaml"
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--tolerance", 0.5, "--adjust", "--out", out, "--json")
+    doc = json.loads(r.stdout)
+    adj = doc["adjust"]
+    assert not doc["passed"] and adj["needed"] and adj["beta"] < doc["beta"], doc["suite_value_g"]
+    assert r.exit_code == 0 and doc["final_passed"] and doc["design_file"] == str(out)
+    back = json.loads(invoke("verify", "--design", out, "--records", "FF-7+FF-7-pair", "--records-dir",
+                             pairs_dir, "--tolerance", 0.5, "--json").stdout)
+    assert back["beta"] == adj["beta"] and back["passed"]
+    assert back["suite_value_g"] == adj["suite_value_g"]
+    import yaml
+
+    block = yaml.safe_load(out.read_text())["verification"]
+    assert block["adjusted_beta"] == adj["beta"] and block["angles_deg"] == [0.0]
+
+
+def test_angle_90_with_bearing_y_swaps_the_layers(pairs_dir):
+    """--angle 90 with --bearing-y: the x layer (the design's bearing) carries the second
+    component and the y layer minus the first, so each layer's peaks are those of 0 deg with the
+    bearings swapped, exactly (the bearing as given, so that no sizing differs)."""
+    bearing = ("--target", 0.1, "--mass", 4000, "--srbs", 4, "--theta-u", 0, "--theta-l", 5, "--beta", 0.29375)
+    turned = json.loads(invoke("verify", *bearing, "--friction", 550, "--records", "FF-7+FF-7-pair",
+                               "--records-dir", pairs_dir, "--angle", 90, "--bearing-y", "friction=700",
+                               "--json").stdout)["records"][0]
+    swapped = json.loads(invoke("verify", *bearing, "--friction", 700, "--records", "FF-7+FF-7-pair",
+                                "--records-dir", pairs_dir, "--bearing-y", "friction=550",
+                                "--json").stdout)["records"][0]
+    assert turned["angle_deg"] == 90.0
+    for mine, other in (("x", "y"), ("y", "x")):
+        for key in ("peak_acceleration_g", "peak_displacement_m", "irm_peak_acceleration_g",
+                    "residual_displacement_m", "cases"):
+            assert turned["layers"][mine][key] == swapped["layers"][other][key], (mine, key)
+    assert turned["peak_resultant_acceleration_g"] == swapped["peak_resultant_acceleration_g"]
+
+
+def test_pair_platform_spectrum_per_layer_and_rotd100(pairs_dir, tmp_path):
+    """--platform-spectrum on a pair: each layer's block, the pair's and the suite's RotD100,
+    the required spectrum's check, the table (docs/platform-spectrum.md)."""
+    csv_path = tmp_path / "ps.csv"
+    r = invoke("verify", *DESIGN, "--records", "FF-7+FF-7-pair", "--records-dir", pairs_dir,
+               "--platform-spectrum", "--n-periods", 7, "--ac156", "1.0,0.5", "--spectrum-csv", csv_path, "--json")
+    assert r.exit_code in (0, 1), r.output
+    doc = json.loads(r.stdout)
+    row = doc["records"][0]
+    rotd = row["platform_spectrum"]
+    assert rotd["combination"] == "RotD100 of the two layers" and len(rotd["ari_sa_g"]) == 7
+    for layer in ("x", "y"):  # the RotD100 is never below either layer's own spectrum
+        own = row["layers"][layer]["platform_spectrum"]
+        assert all(a >= b * (1 - 1e-12) for a, b in zip(rotd["ari_psa_g"], own["ari_psa_g"]))
+    block = doc["platform_spectrum"]
+    assert block["max_ari_sa_g"] == rotd["ari_sa_g"] and "spectrum_ratio_max" in block
+    assert doc["design_checks"][-1]["check"] == "platform spectrum"  # after the checks of every pair
+    assert len(csv_path.read_text().splitlines()) == 9

@@ -332,10 +332,10 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         ks_on, cs_on = (k_s, c_s) if side else (0.0, 0.0)
         xs0 = side * D_s if side else 0.0
 
-        def rhs(tt, y, ag=ag, Fr_zone=Fr_zone, fric=fric):
+        def rhs(tt, y, ag=ag, Fr_zone=Fr_zone, fric=fric, ks_on=ks_on, cs_on=cs_on, xs0=xs0):
             return [y[1], (-fric - c * ag(tt) - Fr_zone(y[0]) - ks_on * (y[0] - xs0) - cs_on * y[1]) / M]
 
-        def a_abs(tt, xx, vv=0.0, ag=ag, Fr_zone=Fr_zone, fric=fric):
+        def a_abs(tt, xx, vv=0.0, ag=ag, Fr_zone=Fr_zone, fric=fric, ks_on=ks_on, cs_on=cs_on, xs0=xs0):
             a = ag(tt)
             return (-fric - c * a - Fr_zone(xx) - ks_on * (xx - xs0) - cs_on * vv) / M + a
 
@@ -370,7 +370,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         # end stops: impact, release (edge or force), leaving the zone, re-contact
         stop_idx = {}
         if D_s is not None:
-            def add_stop_event(kind, fn, direction):
+            def add_stop_event(kind, fn, direction, stop_idx=stop_idx, ev_list=ev_list):
                 fn.terminal = True
                 fn.direction = direction
                 stop_idx[len(ev_list)] = kind
@@ -393,7 +393,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         jerk_trivial = (zone != 0 and side == 0 and (mc == 0.0 or
                                                      (isinstance(exc, _Record) and agd(t) == 0.0)))
         if not jerk_trivial:
-            def ev_j(tt, y, k=k_zone + ks_on, agd=agd):
+            def ev_j(tt, y, k=k_zone + ks_on, agd=agd, mc=mc, cs_on=cs_on, rhs=rhs):
                 return -k * y[1] - cs_on * rhs(tt, y)[1] + mc * agd(tt)
 
             ev_j.terminal = False
@@ -440,7 +440,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
                     continue
                 g, dr = ev_list[i], ev_list[i].direction
                 if g(t, [xs[0], vs[0]]) * dr < 0.0 and g(t_new, [x, v]) * dr >= 0.0:
-                    t_new = brentq(lambda tt, g=g: g(tt, sol.sol(tt)), t, t_new, xtol=1e-15,
+                    t_new = brentq(lambda tt, g=g, sol=sol: g(tt, sol.sol(tt)), t, t_new, xtol=1e-15,
                                    rtol=4 * np.finfo(float).eps, maxiter=200)
                     x, v = (float(u) for u in sol.sol(t_new))
                     cut = i

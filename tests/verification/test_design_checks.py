@@ -1,4 +1,4 @@
-"""Issue 11 design checks (srbdesign.core.checks, find_beta_interval, eq 10 at upper-bound friction).
+"""Design checks (ASCE 7-16 Chapter 17; srbdesign.core.checks, find_beta_interval, eq 10 at upper-bound friction).
 
 Sources: the paper's equations (10)-(22) and its Section 4 design example; ASCE 7 section 17.2.4.4
 for the form of the restoring-force check; closed forms of the linear oscillator for the inerter
@@ -15,10 +15,11 @@ import numpy as np
 import pytest
 
 from srbdesign.core import Harmonic, SampledExcitation, make_bearing, simulate
+from srbdesign.core.beta_search import find_beta_interval, find_max_beta
 from srbdesign.core.checks import inerter_demand, residual_displacement, restoring_force_check
+from srbdesign.core.eq10 import fixed_eq10_excess, solve_eq10
 from srbdesign.core.models import NOMINAL, PropertyCase, property_cases, restoring_force
-from srbdesign.core.sizing import find_beta_interval, find_max_beta, solve_eq10
-from srbdesign.errors import DesignError
+from srbdesign.errors import DesignError, ParameterError
 from srbdesign.units import G
 
 BOUNDS = dict(friction_bounds=(0.85, 1.2), inertance_bounds=(0.9, 1.1))
@@ -27,7 +28,7 @@ BOUNDS = dict(friction_bounds=(0.85, 1.2), inertance_bounds=(0.9, 1.1))
 @pytest.fixture(scope="module")
 def design_example():
     """Section 4: 4 t on four SRBs, PGA 0.4 g, target 0.1 g -> theta_l = 5 deg, F_D = 550 N each;
-    R = 0.1 m and R_m = 0.005 as `srbdesign size --pga 0.4 --target 0.1` (README); beta from eq (16)
+    R = 0.1 m and R_m = 0.005 as `srbdesign size --pga 0.4 --target 0.1` (docs/design.md); beta from eq (16)
     at T_g = 0.5 s."""
     sol = solve_eq10(target=0.1 * G, m=4000.0, n_srbs=4)
     b = make_bearing(m=4000.0, theta_l_deg=math.degrees(sol.theta_l), F_D=sol.F_D_total, R=0.1, R_m=0.005)
@@ -39,11 +40,11 @@ def design_example():
 # --- restoring force (ASCE 7 section 17.2.4.4 form) -------------------------------------------
 
 def test_restoring_force_design_example(design_example):
-    """Issue 11: D = 0.0213 m, d = 0.0175 m gives 0.0439 - 0.0268 = 0.017 < 0.025: not met.
+    """ASCE 7-16 17.2.4.4 form: D = 0.0213 m, d = 0.0175 m gives 0.0439 - 0.0268 = 0.017 < 0.025: not met.
     The forces over W are recomputed here from the paper's equations: sloped range (eq 20)
     (theta_u+theta_l)/2 + R_m theta_l/2 at D; arc range with one plate flat (eq 22)
     (1 + R_m) (D/2)/(4R) at D/2. Computed vs equations: 1e-14 (same arithmetic, other order);
-    vs the issue's printed values: half a unit of the last printed digit."""
+    vs the printed values: half a unit of the last printed digit."""
     b, h, search = design_example
     D = simulate(b.with_beta(search.beta), h, store_history=False).peak_displacement
     assert D == pytest.approx(0.0213, abs=5e-5) and b.d == pytest.approx(0.0175, abs=5e-5)
@@ -84,7 +85,7 @@ def test_restoring_force_constant_in_sloped_range():
                             "friction-hi/inertance-lo", "friction-hi/inertance-hi"]),
 ])
 def test_property_cases_names(fb, ib, names):
-    """Issue 11: nominal plus every corner, no duplicate of nominal, trivial bounds left out of names."""
+    """ASCE 7-16 17.2.8.4: nominal plus every corner, no duplicate of nominal, trivial bounds left out of names."""
     cases = property_cases(fb, ib)
     assert [c.name for c in cases] == names
     assert len({(c.friction_factor, c.inertance_factor) for c in cases}) == len(cases)
@@ -122,7 +123,7 @@ def test_eq10_at_upper_friction_solves_the_friction():
 
 
 def test_eq10_default_friction_fails_at_hi_1_8():
-    """Issue 11: 0.0561 x 1.8 = 0.101 g > 0.1 g: a DesignError naming the largest friction ratio
+    """Eq (10) at upper-bound friction: 0.0561 x 1.8 = 0.101 g > 0.1 g: a DesignError naming the largest friction ratio
     that can, here (0.1 - 0.5 deg in rad / 2) / 1.8 rounded down to 4 digits; that ratio works and
     one unit more in its 4th digit does not."""
     step = math.radians(0.5)
@@ -138,20 +139,19 @@ def test_eq10_default_friction_fails_at_hi_1_8():
 
 
 @pytest.mark.parametrize("hi, target_g", [(1.2, 0.1), (1.0, 0.09)], ids=["upper-bound", "nominal"])
-def test_eq10_slope_and_friction_both_fixed_must_meet_the_target(hi, target_g):
-    """Review: theta_l = 5 deg, mu* = 0.0561 fixed give g theta/2 + HI mu* g = 0.111 g (HI 1.2) or
-    0.0997 g (nominal) above the target: a DesignError naming the largest friction ratio that
-    can, (target - theta/2) / HI rounded down to 4 digits; that ratio passes (eq 10 <= target)."""
+def test_eq10_slope_and_friction_both_fixed_is_not_refused(hi, target_g):
+    """Eq (10) with nothing solved for is not a lower bound on the ARI-SRB's peak (the inerter
+    lowers the sloped-range term, eqs 20-22), so theta_l = 5 deg, mu* = 0.0561 fixed (eq 10 =
+    0.111 g at HI 1.2, 0.0997 g nominal, above the target) are returned unsolved, and
+    ``fixed_eq10_excess`` is eq (10) at HI minus the target (round-off: 1e-15 relative)."""
     theta = math.radians(5.0)
-    mu_max = (target_g - theta / 2) / hi
-    shown = math.floor(mu_max * 1e5) / 1e5
-    with pytest.raises(DesignError, match=re.escape(
-            f"exceeds the target {target_g:g} g; the largest friction ratio that can meet it is mu* = {shown:.4g}")):
-        solve_eq10(target=target_g * G, m=1000.0, theta_l=theta, mu_star=0.0561, friction_factor=hi)
-    ok = solve_eq10(target=target_g * G, m=1000.0, theta_l=theta, mu_star=shown, friction_factor=hi)
-    assert ok.solved == "none" and ok.upper_bound_acceleration <= target_g * G
-    with pytest.raises(DesignError, match="the slope share alone reaches it"):
-        solve_eq10(target=0.04 * G, m=1000.0, theta_l=theta, mu_star=0.01, friction_factor=hi)
+    sol = solve_eq10(target=target_g * G, m=1000.0, theta_l=theta, mu_star=0.0561, friction_factor=hi)
+    assert sol.solved == "none" and sol.theta_l == theta and sol.mu_star == pytest.approx(0.0561, rel=1e-15)
+    excess = fixed_eq10_excess(sol, target_g * G)
+    assert excess == pytest.approx(G * (theta / 2 + hi * 0.0561 - target_g), rel=1e-12) and excess > 0
+    # within the target (to the 1e-9 of a target derived from the same slope and friction): no excess
+    assert fixed_eq10_excess(sol, sol.upper_bound_acceleration) == 0.0
+    assert fixed_eq10_excess(sol, sol.upper_bound_acceleration * (1 - 1e-10)) == 0.0
 
 
 def test_sloped_range_plateau_at_hi_friction():
@@ -214,7 +214,7 @@ def test_beta_interval_governing_and_run_count(interval, design_example):
 
 @pytest.mark.parametrize("capacity", [None, 0.025], ids=["target", "target+capacity"])
 def test_early_stop_finds_the_same_interval(interval, capacity):
-    """Early-stopped feasibility runs (issue 15) decide exactly as full ones: a run stops only once
+    """Early-stopped feasibility runs decide exactly as full ones: a run stops only once
     its running peak, a lower bound of the full peak, exceeds the target. So the same betas, the
     same runs in the same order, bit-identical design runs, and every run that is not stopped
     equal to the full search's; the stopped ones are infeasible with fewer sub-steps spent."""
@@ -273,6 +273,31 @@ def test_residual_is_the_rest_position(theta_l, mu):
         assert res.residual_displacement <= b.F_D / b.k_arc
 
 
+@pytest.mark.parametrize("theta_l, mu", [(5.0, 0.0561), (8.0, 0.02), (3.0, 0.08)])
+@pytest.mark.parametrize("amplitude, t_pulse, t_total", [(2.0, 0.3, 0.3), (2.0, 0.3, 6.0), (0.3, 1.0, 4.0),
+                                                         (4.0, 0.8, 3.0)])
+def test_residual_from_the_records_own_run_is_the_rerun(theta_l, mu, amplitude, t_pulse, t_total):
+    """Given the record's own run, residual_displacement skips the rerun from rest where the
+    run ends stuck and held over the zero tail, and gives the rerun's values bit for bit (the
+    kernel is causal, so the rerun repeats the run to the record's end and adds no event);
+    where the record ends while the bearing moves it reruns."""
+    b = make_bearing(m=1000.0, theta_l_deg=theta_l, mu_star=mu, R=0.1, R_m=0.005, beta=0.3)
+    rec = pulse(amplitude, t_pulse, t_total)
+    run = simulate(b, rec, store_history=False)
+    assert residual_displacement(b, rec, response=run) == residual_displacement(b, rec)
+
+
+def test_residual_rerun_only_where_the_record_ends_in_motion():
+    """Both branches of the test above: a recentring bearing at rest after a quiet tail is held
+    (no rerun); a record that ends while the bearing moves is not."""
+    from srbdesign.core.checks import _held_after
+
+    b = make_bearing(m=1000.0, theta_l_deg=8.0, mu_star=0.02, R=0.1, R_m=0.005, beta=0.3)
+    quiet, moving = pulse(2.0, 0.3, 6.0), pulse(2.0, 0.3, 0.3)
+    assert _held_after(b, quiet, simulate(b, quiet, store_history=False))
+    assert not _held_after(b, moving, simulate(b, moving, store_history=False))
+
+
 def test_frictionless_never_settles():
     """F_D = 0: nothing can hold the bearing off centre and nothing dissipates: it never sticks."""
     b = make_bearing(m=1000.0, theta_l_deg=5.0, mu_star=0.0, R=0.1, R_m=0.005, beta=0.3)
@@ -302,7 +327,6 @@ def test_inerter_force_frictionless_arc_range():
     X = F0 / D2
     gamma = 2 * F0 * w / (h.ramp_time * D2 * D2)
     dem = inerter_demand(r, h)
-    assert dem.exact  # the integrator reports max|x_u"| and max|x_u'| itself (issue 10 kernel)
     force = b.inertance * X * w * w
     assert abs(dem.peak_inerter_force - force) <= b.inertance * Om**2 * 2 * gamma + 1e-4 * force
     assert abs(dem.peak_relative_velocity - X * w) <= Om * 2 * gamma + 1e-4 * X * w
@@ -322,13 +346,17 @@ def test_flywheel_demand_is_eq19():
     assert fw.peak_torque == pytest.approx(J * fw.gamma_m * dem.peak_relative_acceleration / radii[3], rel=1e-13)
 
 
-def test_inerter_demand_prefers_exact_fields():
-    """When the response carries exact peaks they are used as they are (no history needed)."""
+def test_inerter_demand_takes_the_exact_fields():
+    """The response's exact peaks are used as they are (no history needed); a response without
+    them (not made by simulate) is refused rather than read off its histories."""
     b = make_bearing(m=1000.0, theta_l_deg=5.0, R=0.1, beta=0.3)
     resp = SimpleNamespace(bearing=b, peak_relative_acceleration=2.0, peak_velocity=0.25,
                            t=np.empty(0))
     dem = inerter_demand(resp, Harmonic(0.4 * G, 0.5))
-    assert dem.exact and dem.peak_inerter_force == 300.0 * 2.0 and dem.peak_relative_velocity == 0.25
+    assert dem.peak_inerter_force == 300.0 * 2.0 and dem.peak_relative_velocity == 0.25
+    with pytest.raises(ParameterError, match="no exact peaks"):
+        inerter_demand(SimpleNamespace(bearing=b, peak_relative_acceleration=None, peak_velocity=None),
+                       Harmonic(0.4 * G, 0.5))
 
 
 # --- bad input ---------------------------------------------------------------------------------
@@ -343,7 +371,7 @@ def test_inerter_demand_prefers_exact_fields():
                                    time_limit=-1.0), r"residual time limit = -1\.0"),
     (lambda: solve_eq10(target=1.0, m=1.0, friction_factor=0.8), r"friction factor \(upper friction bound\) = 0\.8"),
     (lambda: find_beta_interval(make_bearing(m=1.0, theta_l_deg=5.0, R=0.1), Harmonic(3.0, 0.5), 1.0,
-                                capacity=-0.01), r"--capacity = -0\.01"),
+                                capacity=-0.01), r"^capacity = -0\.01"),
     (lambda: find_beta_interval(make_bearing(m=1.0, theta_l_deg=5.0, R=0.1), Harmonic(3.0, 0.5), 1.0,
                                 (NOMINAL, NOMINAL)), r"each named once"),
 ])

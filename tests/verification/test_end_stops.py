@@ -25,8 +25,7 @@ import math
 import numpy as np
 import pytest
 
-from srbdesign.core import SampledExcitation, simulate
-from srbdesign.core import _kernel
+from srbdesign.core import SampledExcitation, _kernel, simulate
 from srbdesign.core.models import Bearing, make_bearing
 from srbdesign.core.stops import (
     anagnostopoulos_zeta,
@@ -42,8 +41,10 @@ D_S = 0.05
 
 
 def flat_bearing(beta: float = 0.0, stop=None) -> Bearing:
-    """Flat plates, no friction: between impacts nothing acts on the bearing."""
-    return Bearing(M_KG, 0.0, 0.0, 0.0, 1e300, 10.0, 0.0, beta, (), stop)
+    """Flat plates, no friction: between impacts nothing acts on the bearing. (A slope of
+    1 mrad on the lower plate, which a Bearing needs, acts only beyond the 10 m arc range; in
+    it the force k_arc x_u, k_arc = m g / (4 R) at R = 1e300 m, is below 1e-295 N.)"""
+    return Bearing(M_KG, 0.0, 1e-3, 0.0, 1e300, 10.0, 0.0, beta, (), stop)
 
 
 def pulse(A: float = 2.0, dt: float = 0.01, n_on: int = 10, n: int = 300) -> SampledExcitation:
@@ -189,7 +190,7 @@ def test_stick_against_the_stop(kernel):
     """A steady push onto the stop: it comes to rest pressed on it, held by friction, with
     |c A - k_s delta| <= F_D (Sections 2.2, 3.1 with the stop's spring in the holding force)."""
     F_D, k_s, A = 800.0, 2e6, 1.5
-    b = Bearing(M_KG, 0.0, 0.0, F_D, 1e300, 10.0, 0.0, 0.0, (), make_stop(D_S, k_s, damping=0.4))
+    b = Bearing(M_KG, 0.0, 1e-3, F_D, 1e300, 10.0, 0.0, 0.0, (), make_stop(D_S, k_s, damping=0.4))
     r = simulate(b, SampledExcitation(0.01, np.full(600, -A)))
     assert r.v_end == 0.0 and r.stop_contact_end == 1
     delta = r.x_end - D_S
@@ -211,7 +212,6 @@ def test_no_stop_no_keys():
 
 def harmonic_cases():
     """Eq (16) ramps onto stops: inside and beyond the arc range, undamped to overdamped."""
-    from srbdesign.core import Harmonic
 
     rng = np.random.default_rng(2)
     for i in range(6):
