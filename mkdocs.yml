@@ -51,7 +51,7 @@ nav:
       - Design checks: checks.md
       - Two horizontal components: two-components.md
       - Verification, records and pairs: verification.md
-      # the lead adds end-stops.md here at merge
+      - End stops: end-stops.md
       - Ground-motion records: records.md
       - What the equipment feels (platform spectra): platform-spectrum.md
   - Batch configs: batch.md

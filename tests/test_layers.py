@@ -127,9 +127,11 @@ def test_no_module_over_600_lines():
 
 #: The kernel twins import each other (``_kernel`` dispatches to ``_pykernel``/``_pyharmonic``,
 #: which take the event codes and ``KernelResult`` from it) and ``_pyharmonic`` uses private helpers
-#: of ``_pykernel``. The kernel's contract moves to a leaf module of its own, and the C files are
+#: of ``_pykernel``; ``_pystop`` (the end stops' twin of ``_ckernel_stop.h``) is called from both and
+#: uses their helpers, as its C file shares theirs. The kernel's contract moves to a leaf module of its own, and the C files are
 #: split, once the kernel branches have landed; until then these are the only exceptions.
-KERNEL_CYCLE = {"srbdesign.core._kernel", "srbdesign.core._pykernel", "srbdesign.core._pyharmonic"}
+KERNEL_CYCLE = {"srbdesign.core._kernel", "srbdesign.core._pykernel", "srbdesign.core._pyharmonic",
+                "srbdesign.core._pystop"}
 C_SPLIT_LATER = {"_ckernel.c", "_ckernel_harmonic.h"}
 
 

@@ -46,12 +46,17 @@ SIZE = ["mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc
         "beta_max", "scan_step", "flywheel_mass", "gear_radii", "friction_bounds", "inertance_bounds", "capacity"]
 VERIFY = ["mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius", "arc_range",
           "roller_mass_ratio", "beta", "pga", "target", "friction_bounds", "inertance_bounds", "capacity",
-          "tolerance", "criterion", "scale_pga", "residual_limit", "gear_radii", "beta_tol"]
+          "tolerance", "criterion", "scale_pga", "residual_limit", "gear_radii", "beta_tol", "mce_scale"]
 ANALYZE = ["amplitude", "period", "ramp_time", "duration"]
 TEXT = ["dt", "time_column", "column", "units", "skip_rows"]
 SCALING = ["design_spectrum", "scale_band", "scaling", "max_scale"]
 PAIRS = ["angle", "angles", "bearing_y"]
 FLOOR = ["floor_period", "floor_damping", "floor_participation", "modes"]
+#: the end stops (docs/end-stops.md): each against a bearing with stops (the others given), so
+#: that an accepted value runs the stop kernel; a size run (its harmonic check meets the stops)
+STOPS = ["stop", "stop_stiffness", "stop_restitution", "stop_damping", "stop_rating"]
+#: the end stop every value of the stops road completes (D_s [m], k_s [N/m])
+STOP_BASE = {"stop": 0.02, "stop_stiffness": 1e6}
 #: options no road of this module gives a value to, and why
 ELSEWHERE = {"target_spectrum": "a file path (its reader is fuzzed in test_records_fuzz)",
              "max_scale_error": "a flag on the command line (a boolean key in configs, checked below)",
@@ -78,7 +83,7 @@ def command_built_once():
 
 
 def test_every_option_has_a_road():
-    roads = set(SIZE + VERIFY + ANALYZE + TEXT + SCALING + PAIRS + FLOOR) | set(ELSEWHERE)
+    roads = set(SIZE + VERIFY + ANALYZE + TEXT + SCALING + PAIRS + FLOOR + STOPS) | set(ELSEWHERE)
     assert roads == set(OPTIONS)
 
 
@@ -132,6 +137,8 @@ def _job(road: str, name: str, value, root):
     key, where = name, name
     if road == "size":
         job = {"kind": "size", "pga": 0.4, "target": 0.1}
+    elif road == "stops":
+        job = {"kind": "size", "pga": 0.4, "target": 0.1, **STOP_BASE}
     elif road == "analyze":
         job = {"kind": "analyze", "amplitude": 0.3, "period": 1.0}
     else:
@@ -156,7 +163,7 @@ def _job(road: str, name: str, value, root):
 
 
 ROADS = {"size": SIZE, "verify": VERIFY, "analyze": ANALYZE, "text": TEXT, "scaling": SCALING,
-         "pairs": PAIRS, "floor": FLOOR, "flags": ["max_scale_error", "bidirectional"]}
+         "pairs": PAIRS, "floor": FLOOR, "stops": STOPS, "flags": ["max_scale_error", "bidirectional"]}
 
 
 @pytest.mark.parametrize("road", list(ROADS))
@@ -193,6 +200,10 @@ def _cli_args(road: str, name: str, typed: str, site):
     flag = FLOOR_FLAGS.get(name, OPTIONS[name].flag)
     if road == "size":
         base = ["size", "--pga", "0.4", "--target", "0.1", "--no-out", "--json"]
+    elif road == "stops":
+        base = ["size", "--pga", "0.4", "--target", "0.1", "--no-out", "--json"]
+        for key, value in STOP_BASE.items():
+            base += [OPTIONS[key].flag, str(value)]
     elif road == "analyze":
         base = ["analyze", "harmonic", "--amplitude", "0.3", "--period", "1", "--json"]
     elif road == "text":
@@ -254,8 +265,8 @@ def _api_call(road: str, name: str, value, site):
     """(callable, the name its refusal must start with)."""
     root, recs, design = site
     d = LOADED["design"]
-    if road == "size":
-        kw = {"pga": 0.4, "target": 0.1, "scan_step": 0.1, name: value}
+    if road in ("size", "stops"):
+        kw = {"pga": 0.4, "target": 0.1, "scan_step": 0.1, **(STOP_BASE if road == "stops" else {}), name: value}
         return (lambda: srbdesign.size(**kw)), name
     if road == "verify":
         return (lambda: srbdesign.verify(d, ["FF-7"], records_dir=recs, **{name: value})), name

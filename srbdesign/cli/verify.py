@@ -36,6 +36,11 @@ from srbdesign.cli.common import (
     JsonOpt,
     MassOpt,
     RollerMassOpt,
+    StopDampingOpt,
+    StopOpt,
+    StopRatingOpt,
+    StopRestitutionOpt,
+    StopStiffnessOpt,
     Table,  # rich, imported when a table is drawn
     ThetaLOpt,
     ThetaUOpt,
@@ -123,7 +128,11 @@ def verify_command(
     friction_bounds: FrictionBoundsOpt = None,
     inertance_bounds: InertanceBoundsOpt = None,
     capacity: CapacityOpt = None,
+    stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
+    stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
+    stop_rating: StopRatingOpt = None,
     residual_limit: option("residual_limit") = None,
+    mce_scale: option("mce_scale") = None,
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
     bidirectional: BidirectionalOpt = False,
     angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
@@ -147,7 +156,9 @@ def verify_command(
                    friction_ratio=friction_ratio, arc_radius=arc_radius, arc_range=arc_range,
                    roller_mass_ratio=roller_mass_ratio, beta=beta, target=target, pga=pga,
                    friction_bounds=parse_option("friction_bounds", friction_bounds),
-                   inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity)
+                   inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
+                   stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
+                   stop_damping=stop_damping, stop_rating=stop_rating)
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
     checked, overridden, notes, source = _choose_design(design, options, sizing)
@@ -167,7 +178,8 @@ def verify_command(
             **motions, text_options=texts, text_flags=text_given, residual_limit=residual_limit,
             gear_radii=parse_option("gear_radii", gear_radii), keep_histories=plot is not None,
             progress=bar, warnings=notes, design_source=source, overridden=tuple(overridden),
-            platform_spectrum=spectra or False, required_spectrum=required)
+            platform_spectrum=spectra or False, required_spectrum=required,
+            mce_scale=parse_option("mce_scale", mce_scale))
     finally:
         bar.stop()
     doc = result.to_dict()
@@ -211,7 +223,7 @@ def _write_outputs(result, doc: dict, *, out, csv_path, plot, force, spectrum_cs
     if csv_path is not None:
         from srbdesign.design.verification import csv_columns
 
-        write_csv(csv_path, doc["records"], csv_columns(result.bidirectional),
+        write_csv(csv_path, doc["records"], csv_columns(result.bidirectional, doc["records"]),
                   "record pair" if result.bidirectional else "record")
         doc["csv"] = str(csv_path)
     if spectrum_csv is not None:
@@ -328,11 +340,35 @@ def write_csv(path: Path, rows: list[dict], columns=None, what: str = "record") 
     from srbdesign.design.verification import VERIFY_CSV_COLUMNS
     from srbdesign.io.csvio import write_table
 
-    write_table(path, f"srbdesign verify, one row per {what}", columns or VERIFY_CSV_COLUMNS, rows)
+    if columns is None:
+        columns = VERIFY_CSV_COLUMNS
+    write_table(path, f"srbdesign verify, one row per {what}", columns, rows)
 
 
 def fmt(v, spec):
     return "-" if v is None else format(v, spec)
+
+
+def _show_mce(res: dict, stops: bool) -> None:
+    """The design level and the MCE level side by side (displacement, capacity, stops)."""
+    mce = res["mce"]
+    cap = res["capacity_m"] is not None
+    t = Table(title=f"design level and MCE level (motions x {mce['scale']:g}): displacement, capacity"
+                    + (" and stop checks" if stops else " checks") + " (the acceleration target: design level only)")
+    for col in ("record", "PGV \\[m/s]", "PGV MCE \\[m/s]", "disp \\[m]", "disp MCE \\[m]",
+                *(["disp/capacity MCE"] if cap else []),
+                *(["impacts", "impacts MCE", "stop force \\[N]", "stop force MCE \\[N]"] if stops else []),
+                "MCE pass"):
+        t.add_column(col, justify="right")
+    for r, m in zip(res["records"], mce["records"]):
+        extra = [f"{m['displacement_ratio']:.3f}"] if cap else []
+        if stops:
+            extra += [str(r["impacts"]), str(m["impacts"]), f"{r['peak_stop_force_N']:.4g}",
+                      f"{m['peak_stop_force_N']:.4g}"]
+        t.add_row(r["id"], fmt(r.get("pgv_mps"), ".3f"), fmt(m.get("pgv_mps"), ".3f"),
+                  f"{r['governing_peak_displacement_m']:.4f}", f"{m['peak_displacement_m']:.4f}", *extra,
+                  "yes" if m["passed"] else "FAIL", style=None if m["passed"] else "bold red")
+    console.print(t)
 
 
 def _show(res: dict) -> None:
@@ -351,6 +387,8 @@ def _show(res: dict) -> None:
                   *_check_cells(res, r), "yes" if r["passed"] else "FAIL",
                   style=None if r["passed"] else "bold red")
     console.print(t)
+    if res.get("mce") is not None:
+        _show_mce(res, _has_stops(res))
     s = Table(title="summary per set")
     for col in ("set", "n", "mean/max ARI acc \\[g]", "mean/max ARI disp \\[m]", "mean/max R_a \\[%]", "mean/max R_d \\[%]"):
         s.add_column(col, justify="right")
@@ -384,20 +422,30 @@ def _show_pairs(res: dict) -> None:
     console.print(t)
     console.print(f"  angles {', '.join(f'{a:g}' for a in res['angles_deg'])} deg; every check of a "
                   "property case is its largest over the angles", highlight=False)
+    if res.get("mce") is not None:
+        _show_mce(res, _has_stops(res))
     _show_checks(res)
     for o in res["bearing_y"]["overridden"]:
         console.print(f"  overridden in the y layer (--bearing-y): {o}", highlight=False)
 
 
+def _has_stops(res: dict) -> bool:
+    """The bearing has end stops (its rows carry the stop keys)."""
+    return bool(res["records"]) and "impacts" in res["records"][0]
+
+
 def _check_columns(res: dict) -> list[str]:
     return [*(["disp/capacity"] if res["capacity_m"] is not None else []),
-            *(["governing case"] if len(res["cases"]) > 1 else [])]
+            *(["governing case"] if len(res["cases"]) > 1 else []),
+            *(["impacts", "stop force \\[N]"] if _has_stops(res) else [])]
 
 
 def _check_cells(res: dict, r: dict) -> list[str]:
     cells = [f"{r['displacement_ratio']:.3f}"] if res["capacity_m"] is not None else []
     if len(res["cases"]) > 1:
         cells.append(r["governing"]["acceleration"])
+    if _has_stops(res):
+        cells += [str(r["impacts"]), f"{r['peak_stop_force_N']:.4g}"]
     return cells
 
 

@@ -113,6 +113,14 @@ def _pass(value: float, limit: float) -> str:
     return "pass" if value <= limit else "fail"
 
 
+def limit_row(check: str, value: float, limit: float | None, unit: str, note: str | None = None) -> dict:
+    """A "design checks" row of ``value`` against ``limit`` (``pass`` / ``fail``; ``reported``
+    with the ``note`` where no limit is given)."""
+    if limit is None:
+        return _row(check, value, None, unit, "reported", note)
+    return _row(check, value, limit, unit, _pass(value, limit))
+
+
 def format_check_row(row: Mapping) -> tuple[str, str, str, str]:
     """A "design checks" row as text: (check, value, limit, status), e.g. ``<= 0.1 g``."""
     unit = "x W" if row["unit"] == "W" else row["unit"]
@@ -132,10 +140,12 @@ def check_rows(*, accelerations: Sequence[tuple[str, float]], limit_g: float,
                displacement_m: float, capacity_m: float | None,
                restoring_force: Mapping | None, inerter_force_N: float | None,
                residual_m: float | None = None, residual_limit_m: float | None = None,
-               residual_checked: bool = False, arc_range_m: float | None = None) -> list[dict]:
+               residual_checked: bool = False, arc_range_m: float | None = None,
+               stop_force_N: float | None = None, stop_rating_N: float | None = None) -> list[dict]:
     """The "design checks" table: ``{check, value, limit, unit, status[, note]}`` rows, status
     ``pass`` / ``fail`` (a limit), ``met`` / ``not met`` (the restoring force) or ``reported``
-    (no limit given). ``accelerations``: (case name, peak [g]) against ``limit_g`` [g]."""
+    (no limit given). ``accelerations``: (case name, peak [g]) against ``limit_g`` [g].
+    ``stop_force_N``: the peak end-stop force [N] (None: no stops) against ``stop_rating_N``."""
     rows = [_row(f"acceleration ({name})", acc, limit_g, "g", _pass(acc, limit_g))
             for name, acc in accelerations]
     if capacity_m is None:
@@ -163,6 +173,12 @@ def check_rows(*, accelerations: Sequence[tuple[str, float]], limit_g: float,
                 note = f"D/2 = {rf['D_m'] / 2:.4g} m > d = {arc_range_m:.4g} m: " + note
         rows.append(_row(f"restoring force at D = {rf['D_m']:.4g} m (ASCE 7 17.2.4.4 form)",
                          rf["delta_over_W"], rf["required"], "W", "met" if rf["met"] else "not met", note))
+    if stop_force_N is not None:
+        if stop_rating_N is None:
+            rows.append(_row("stop force", stop_force_N, None, "N", "reported",
+                             "no --stop-rating given: the peak force the stops and their bumpers must carry"))
+        else:
+            rows.append(_row("stop force", stop_force_N, stop_rating_N, "N", _pass(stop_force_N, stop_rating_N)))
     if inerter_force_N is not None:
         rows.append(_row("inerter force b max|x_u''|", inerter_force_N, None, "N", "reported",
                          "the force the rack, gears and flywheel shaft must carry (eq 19)"))

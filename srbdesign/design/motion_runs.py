@@ -93,8 +93,9 @@ class RecordResult(_Checked):
     peaks. ``residual_displacement_m``: ``|x_u|`` where the bearing comes to rest after the
     record (the largest over the cases; None when one did not settle within the time limit).
     ``displacement_ratio``: the governing peak displacement over the capacity (None without one).
-    The record passes when every case meets the acceleration limit, the ratio is at most 1 and
-    the residual is within ``--residual-limit`` (where given).
+    The record passes when every case meets the acceleration limit, the ratio is at most 1,
+    the residual is within ``--residual-limit`` (where given) and, with end stops, the peak stop
+    force is within the stop's rating (``stop``: :func:`stop_row`, its keys in the document).
     """
 
     id: str
@@ -119,10 +120,14 @@ class RecordResult(_Checked):
     inerter: InerterForce | None = None
     #: the spectra of the transmitted acceleration (``platform_spectrum=True``), else None
     platform_spectrum: PlatformSpectrum | None = None
+    #: end stops: impacts, peak impact velocity, stop force and energy (worst case; :func:`stop_row`)
+    stop: Mapping | None = None
 
     def to_dict(self) -> dict:
         doc = self._check_keys({f.name: getattr(self, f.name) for f in fields(self)
-                                if f.name not in ("inerter", "platform_spectrum")})
+                                if f.name not in ("inerter", "platform_spectrum", "stop")})
+        if self.stop is not None:
+            doc.update(self.stop)
         if self.platform_spectrum is not None:
             doc["platform_spectrum"] = self.platform_spectrum.to_dict()
         return doc
@@ -154,7 +159,9 @@ class PairResult(_Checked):
     resultant peak acceleration against the limit, ``displacement_ratio`` (the largest resultant
     displacement over the capacity), ``residual_displacement_m`` (the resultant of both layers'
     residuals where both come to rest; None where one did not), ``inerter`` (the larger layer's
-    force; the layers' own in ``layers``). ``passed`` as for a record.
+    force; the layers' own in ``layers``), ``stop`` (end stops: the largest over both layers,
+    every case and orientation; the layers' own at the governing orientation in ``layers``).
+    ``passed`` as for a record.
     """
 
     id: str
@@ -181,12 +188,16 @@ class PairResult(_Checked):
     #: RotD100 of the two layers' platform spectra (``platform_spectrum=True``; nominal case at the
     #: governing orientation, each layer's in ``layers``), else None
     platform_spectrum: PlatformSpectrum | None = None
+    #: end stops: the worst of the two layers' stop keys (:func:`stop_row`; each layer's in ``layers``)
+    stop: Mapping | None = None
 
     nominal_fields = ("peak_resultant_acceleration_g", "peak_resultant_displacement_m")
 
     def to_dict(self) -> dict:
         doc: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self)
-                               if f.name not in ("inerter", "platform_spectrum")}
+                               if f.name not in ("inerter", "platform_spectrum", "stop")}
+        if self.stop is not None:
+            doc.update(self.stop)
         if self.platform_spectrum is not None:
             doc["platform_spectrum"] = {**self.platform_spectrum.to_dict(),
                                         "combination": "RotD100 of the two layers"}
@@ -254,12 +265,33 @@ def record_result(ari: Response, irm: Response, *, id: str, set: str, pga_g: flo
     )
 
 
+def stop_row(responses: Sequence[Response]) -> dict | None:
+    """The end-stop keys of a verify row, the worst over the property cases: ``impacts``,
+    ``peak_impact_velocity_mps``, ``peak_stop_force_N``, ``stop_energy_J`` and, with a rating,
+    ``stop_force_ratio`` (peak force over rating); None for a bearing without stops."""
+    stop = responses[0].bearing.stop
+    if stop is None:
+        return None
+    rows = [r.stop_summary() for r in responses]
+    out = {k: max(row[k] for row in rows) for k in rows[0]}
+    if stop.rating is not None:
+        out["stop_force_ratio"] = out["peak_stop_force_N"] / stop.rating
+    return out
+
+
+def stop_ok(stop: Mapping | None) -> bool:
+    """The peak end-stop force within the stop's rating (True without stops or a rating)."""
+    return stop is None or stop.get("stop_force_ratio") is None or stop["stop_force_ratio"] <= 1.0
+
+
 def _passes(cases: Sequence[CaseResult], limit_g: float, ratio: float | None, residual: float | None,
-            checks: RecordChecks) -> bool:
-    """Every case within the acceleration limit, the ratio at most 1, the residual within its limit."""
+            checks: RecordChecks, stop: Mapping | None = None) -> bool:
+    """Every case within the acceleration limit, the ratio at most 1, the residual within its
+    limit, the stop force within the stop's rating."""
     return (all(c.peak_acceleration_g <= limit_g for c in cases) and (ratio is None or ratio <= 1.0)
             and (checks.residual_limit_m is None
-                 or (residual is not None and residual <= checks.residual_limit_m)))
+                 or (residual is not None and residual <= checks.residual_limit_m))
+            and stop_ok(stop))
 
 
 def _ratio(cases: Sequence[CaseResult], checks: RecordChecks) -> float | None:
@@ -272,12 +304,13 @@ def _layer_row(runs: Sequence[LayerRun], irm: Response, checks: RecordChecks, li
     cases = tuple(_layer_case(c, run) for c, run in zip(checks.cases, runs))
     ratio = _ratio(cases, checks)
     residual = worst_residual(cases)
+    stop = stop_row([run.response for run in runs])  # end stops: a pair's layer its own, along its axis
     return record_result(
         runs[0].response, irm, id=record.name, set=set_, pga_g=record.pga_g, pgv_mps=record.pgv_mps,
-        path=record.path, passed=_passes(cases, limit_g, ratio, residual, checks),
+        path=record.path, passed=_passes(cases, limit_g, ratio, residual, checks, stop),
         residual_displacement_m=residual, scale_factor=scale_factor, cases=cases,
         governing=governing(cases), displacement_ratio=ratio,
-        inerter=InerterForce.worst([run.inerter for run in runs]))
+        inerter=InerterForce.worst([run.inerter for run in runs]), stop=stop)
 
 
 def _scale_factor(record: Record) -> float:
@@ -416,6 +449,8 @@ def run_pair(bearing: Bearing, pair: RecordPair, limit_g: float = math.inf, keep
                                                     (pair.first, pair.second)[k]),
                                set_=record_set(pair.first), scale_factor=_scale_factor(pair.first))
               for k, axis in enumerate("xy")}
+    # end stops: the worst over both layers, every case and orientation (as the resultant peaks)
+    stop = stop_row([run.response for r in runs for pa in r for run in pa])
     row = PairResult(
         id=pair.id, set=record_set(pair.first), components=pair.components, angle_deg=angles[worst],
         pga_g=max(pair.first.pga_g, pair.second.pga_g),
@@ -424,12 +459,12 @@ def run_pair(bearing: Bearing, pair: RecordPair, limit_g: float = math.inf, keep
         irm_peak_resultant_acceleration_g=check.irm.peak_resultant_acceleration_g,
         irm_peak_resultant_displacement_m=check.irm.peak_resultant_displacement_m,
         R_a_pct=check.R_a_pct, R_d_pct=check.R_d_pct, layers=layers,
-        passed=_passes(cases, limit_g, ratio, residual, checks), displacement_ratio=ratio, notes=exc.notes,
+        passed=_passes(cases, limit_g, ratio, residual, checks, stop), displacement_ratio=ratio, notes=exc.notes,
         by_angle=tuple(_angle_result(a, nominal[i], irm_at[i][2]) for i, a in enumerate(angles))
         if checks.list_angles else None,
         scale_factor=_scale_factor(pair.first), cases=cases, governing=governing(cases),
         residual_displacement_m=residual,
-        inerter=InerterForce.worst([run.inerter for r in runs for pa in r for run in pa]),
+        inerter=InerterForce.worst([run.inerter for r in runs for pa in r for run in pa]), stop=stop,
     )
     return row, kept
 
@@ -520,6 +555,13 @@ def motion_warnings(row, motion, pga_demand_g: float | None) -> list[str]:
              else row.left_arc_range)
     if not moved:
         warnings.append(f"{name}: the roller stayed in the arc range (peak x_u <= d)")
+    stop = row.stop
+    if stop is not None and stop["impacts"] > 0:
+        pgv = (max(motion.first.pgv_mps, motion.second.pgv_mps) if isinstance(motion, RecordPair)
+               else motion.pgv_mps)
+        warnings.append(f"{name} (PGV {pgv:.3g} m/s) reaches the end stops: "
+                        f"{stop['impacts']} impact(s), up to {stop['peak_impact_velocity_mps']:.3g} m/s, "
+                        f"peak stop force {stop['peak_stop_force_N']:.4g} N")
     return warnings + [f"{name}: {n}" for n in getattr(row, "notes", ())]
 
 

@@ -6,7 +6,8 @@ motions. One function for the library, the CLI and batch configs.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
+from pathlib import Path
+from typing import Any, Sequence
 
 from srbdesign.core.floor import Mode
 from srbdesign.design.floor_records import floor_records, parse_modes
@@ -142,3 +143,49 @@ def modes_given(modes) -> tuple[Mode, ...]:
 
 MODES_EXPECTED = ("building modes: Modes, (period [s], damping [-], participation [-]) tuples, "
                   "or the text T1:Z1:G1,T2:Z2:G2")
+
+
+def record_specs(records: Any) -> list:
+    """The ``records`` of :func:`verify` as a list (:func:`srbdesign.design.motions.records_given`):
+    one ID, path, Record or RecordPair alone is a list of one (a text is never taken letter by
+    letter); each item an ID, a path, ``A+B``, a Record or a RecordPair."""
+    out = records_given(records, (str, Path, Record, RecordPair), "records",
+                        "record IDs (FF-7), pairs (FF-7+FF-7-pair), sets, paths, globs, Records or "
+                        "RecordPairs")
+    if not out:
+        raise ParameterError("records", out, "at least one record")
+    return out
+
+
+def resolve_motions(records, records_dir: str | Path | None = None, *, bidirectional: bool = False,
+                    scale_pga: float | None = None, text_options=None,
+                    text_flags: Sequence[str] = ()) -> tuple[list, list[str], list[str]]:
+    """(motions, warnings, missing IDs) of record specs, Records and RecordPairs: specs with a
+    ``+`` (or all of them, with ``bidirectional``) are pairs; ``scale_pga`` [g] scales each
+    record (a pair by one factor: its larger component to it)."""
+    from srbdesign.io.lookup import resolve_records
+    from srbdesign.io.pairs import resolve_pairs, scale_pair
+
+    if isinstance(records, (str, Record, RecordPair)):
+        records = [records]
+    specs = [str(r) for r in records if not isinstance(r, (Record, RecordPair))]
+    given = [r for r in records if isinstance(r, (Record, RecordPair))]
+    if scale_pga is not None:
+        given = [scale_pair(r, scale_pga) if isinstance(r, RecordPair) else r.scaled_to_pga(scale_pga)
+                 for r in given]
+    motions, notes, missing = list(given), [], []
+    if specs and (bidirectional or any("+" in s for s in specs)):
+        found = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga,
+                              text_options=text_options)
+        motions += found.pairs
+        notes += found.warnings
+    elif specs:
+        found = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=text_options)
+        motions += found.records
+        notes += found.warnings
+        missing = list(found.missing)
+    components = [c for m in motions for c in ((m.first, m.second) if isinstance(m, RecordPair) else (m,))]
+    if text_flags and not any(c.metadata.get("format") == "text" for c in components):
+        raise InputError(f"{', '.join(text_flags)}: {'applies' if len(text_flags) == 1 else 'apply'} to "
+                         "column text records only (.csv, .tsv, .txt, .dat); none given")
+    return motions, notes, missing

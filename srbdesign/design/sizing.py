@@ -17,7 +17,7 @@ from srbdesign.core.eq10 import DEFAULT_MU_STAR, Eq10Solution, fixed_eq10_excess
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.integrator import simulate
 from srbdesign.core.models import Bearing, make_bearing
-from srbdesign.design.analysis import harmonic_notes
+from srbdesign.design.analysis import harmonic_notes, stop_from_options
 from srbdesign.design.check_table import (
     CaseResult,
     InerterForce,
@@ -34,10 +34,11 @@ from srbdesign.design.results import (
     Design,
     Eq10Result,
     HarmonicCheck,
+    stop_fields,
 )
 from srbdesign.errors import DesignError, ParameterError
 from srbdesign.io.design_keys import hardware_block
-from srbdesign.options import OPTIONS, SIZE_DEFAULTS, check_keywords, check_options
+from srbdesign.options import OPTIONS, SIZE_DEFAULTS, STOP_OPTIONS, check_keywords, check_options
 from srbdesign.units import G
 
 
@@ -69,6 +70,11 @@ class SizeOptions:
     friction_bounds: tuple[float, float] | None = None   # factors LO, HI on F_D [-] (default 1, 1)
     inertance_bounds: tuple[float, float] | None = None  # factors LO, HI on b [-] (default 1, 1)
     capacity: float | None = None   # [m] displacement capacity: a lower limit on beta
+    stop: float | None = None       # [m] end stops at |x_u| = D_s (docs/end-stops.md)
+    stop_stiffness: float | None = None  # [N/m]
+    stop_restitution: float | None = None  # [-]
+    stop_damping: float | None = None  # [-]
+    stop_rating: float | None = None  # [N]
 
     def get(self, name: str) -> Any:
         value = getattr(self, name)
@@ -97,6 +103,7 @@ def _checked(opts: SizeOptions) -> SizeOptions:
     if opts.friction is not None and opts.friction_ratio is not None:
         raise ParameterError("friction / friction_ratio", (opts.friction, opts.friction_ratio),
                              "only one of them")
+    stop_from_options({k: getattr(opts, k) for k in STOP_OPTIONS})  # the end-stop options together
     return opts
 
 
@@ -254,6 +261,7 @@ def size_design(opts: SizeOptions) -> Design:
         F_D=sol.F_D_total, R=opts.arc_radius if (opts.arc_radius is not None or opts.arc_range is not None)
         else SIZE_DEFAULTS["arc_radius"], d=opts.arc_range, R_m=opts.get("roller_mass_ratio"), beta=0.0,
     )
+    stop = stop_from_options({k: getattr(opts, k) for k in STOP_OPTIONS})
     exc = _harmonic(opts)
     search = _search_beta(opts, bearing, exc, target_g)
     design = bearing.with_beta(search.beta)
@@ -262,7 +270,7 @@ def size_design(opts: SizeOptions) -> Design:
         mass_kg=opts.get("mass"), srbs=opts.get("srbs"), theta_u_deg=math.degrees(design.theta_u),
         theta_l_deg=math.degrees(design.theta_l), F_D_N=sol.F_D_per_bearing, F_D_total_N=sol.F_D_total,
         mu_star=sol.mu_star, arc_radius_m=design.R, arc_range_m=design.d,
-        roller_mass_ratio=design.R_m, beta=design.beta,
+        roller_mass_ratio=design.R_m, beta=design.beta, **stop_fields(stop),
     )
     return Design(
         bearing=spec, pga_g=opts.pga, target_g=target_g,
@@ -291,8 +299,24 @@ def size_design(opts: SizeOptions) -> Design:
         checks=_sizing_checks(opts, design, exc, search),
         **_bounds(opts), capacity_m=opts.capacity,
         inputs=_inputs(opts, sol), hardware=_hardware(opts, design.inertance),
-        warnings=_warnings(bearing, design, search, sol, exc),
+        warnings=_warnings(bearing, design, search, sol, exc) + _stop_warnings(stop, search, design, exc),
     )
+
+
+def _stop_warnings(stop, search: BetaInterval, design: Bearing, exc: Harmonic) -> tuple[str, ...]:
+    """With end stops: the design beta (the largest meeting the target) gives the smallest peak
+    displacement (Section 3.2.1), so the sizing run stays off the stops if any feasible beta
+    does (and is then the same with and without them); where it does not, say so, with the
+    nominal run on the stops."""
+    if stop is None or search.required_capacity <= stop.D_s:
+        return ()
+    hit = simulate(design.with_stop(stop), exc, store_history=False)
+    return (f"the sizing run reaches the end stops: its peak |x_u| = {search.required_capacity:.4g} m > "
+            f"D_s = {stop.D_s:.4g} m at the largest beta meeting the target ({search.beta:.4g}; a smaller beta "
+            "moves more), so no beta keeps the harmonic check off them. The harmonic check above is the "
+            f"bearing without stops; on them it gives {hit.peak_acceleration_g:.4g} g with {hit.impacts} "
+            f"impact(s), a peak stop force of {hit.peak_stop_force:.4g} N: lengthen the stroke, raise the "
+            "target, or verify the impacts on records",)
 
 
 def size(pga: float, target: float | None = None, **options: Any) -> Design:

@@ -19,6 +19,7 @@ from srbdesign.core.models import NOMINAL, Bearing
 from srbdesign.design.adjust import DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases
 from srbdesign.design.check_table import cases_of, check_rows, restoring_force_doc
 from srbdesign.design.indices import mean_max
+from srbdesign.design.mce_level import mce_level
 from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_result, record_set re-exported)
     RECORD_SETS,
     AngleResult,
@@ -33,11 +34,12 @@ from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_r
     record_set,
     run_pair,
     run_record,
+    stop_ok,
     with_spectra,
     y_layer_design,
     y_options_at,
 )
-from srbdesign.design.motions import records_given
+from srbdesign.design.motions import record_specs, records_given, resolve_motions  # noqa: F401 (re-exported)
 from srbdesign.design.platform import (
     RequiredSpectrum,
     SpectrumOptions,
@@ -76,10 +78,17 @@ PAIR_CSV_COLUMNS = ("id", "set", "angle_deg", "pga_g", "peak_resultant_accelerat
                     "peak_resultant_displacement_m", "irm_peak_resultant_acceleration_g",
                     "irm_peak_resultant_displacement_m", "R_a_pct", "R_d_pct", "passed", "scale_factor",
                     "residual_displacement_m", "displacement_ratio", "peak_inerter_force_N")
-def csv_columns(bidirectional: bool) -> tuple[str, ...]:
+#: The end-stop columns the CSV tables gain when the bearing has stops (docs/end-stops.md).
+STOP_CSV_COLUMNS = ("impacts", "peak_impact_velocity_mps", "peak_stop_force_N", "stop_energy_J",
+                    "stop_force_ratio")
+
+
+def csv_columns(bidirectional: bool, rows: Sequence[Mapping] = ()) -> tuple[str, ...]:
     """The columns of a verification's per-motion CSV table (``verify --csv``, batch
-    ``tables/<job>_records.csv``): the peaks of its kind, then the same design checks."""
-    return PAIR_CSV_COLUMNS if bidirectional else VERIFY_CSV_COLUMNS
+    ``tables/<job>_records.csv``): the peaks of its kind, then the same design checks, then
+    the end-stop columns the rows (their documents) carry."""
+    base = PAIR_CSV_COLUMNS if bidirectional else VERIFY_CSV_COLUMNS
+    return base + tuple(k for k in STOP_CSV_COLUMNS if rows and k in rows[0])
 
 
 #: The keys of the ``verification`` block ``verify --out`` writes into a design file.
@@ -158,6 +167,7 @@ class Verification:
     governing_case: str = NOMINAL.name
     restoring_force: Mapping | None = None
     design_checks: tuple[Mapping, ...] = ()
+    mce: Mapping | None = None  #: the suite scaled to the MCE level (``verify --mce-scale``), or None
     angles_deg: tuple[float, ...] | None = None
     bearing_y: Mapping | None = None
     bearing_y_options: Mapping | None = None
@@ -215,6 +225,8 @@ class Verification:
             "peak_inerter_force_N": max(r.inerter.peak_inerter_force_N for r in self.records),
             "design_checks": [dict(r) for r in self.design_checks],
         })
+        if self.mce is not None:
+            doc["mce"] = dict(self.mce)
         if self.scaling is not None:
             doc["scaling"] = self.scaling.to_dict()
         if self.platform_spectrum is not None:
@@ -269,6 +281,7 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
                    bearing_y: Mapping[str, Any] | None = None,
                    platform_spectrum: bool | SpectrumOptions = False,
                    required_spectrum: RequiredSpectrum | None = None,
+                   mce_scale: float | None = None,
                    **context: Any) -> Verification:
     """Verify ``design`` on prepared ``records`` (one-component :class:`Record`\\ s, or
     :class:`RecordPair`\\ s at ``angles_deg`` [deg]) and, with ``adjust``, lower beta until it passes.
@@ -288,6 +301,11 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     layer and their RotD100, at its governing orientation) and per suite; ``required_spectrum``
     (implies them) compares the suite's with it, a design check that must pass
     (:mod:`srbdesign.design.platform`).
+
+    ``mce_scale`` F [-]: every motion is also run scaled by F (e.g. 1.5, the ASCE 7 ratio of MCE_R
+    to the design earthquake) for the displacement, capacity and stop checks only (the
+    acceleration target stays at the design level): the result's ``mce``; the design passes
+    only if those pass too.
     """
     check_inputs(records, design.target_g, tolerance, criterion)
     spectra = spectrum_options_of(platform_spectrum, required_spectrum)
@@ -307,7 +325,9 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
         gear_radii = _design_gear_radii(design)
     checks = RecordChecks(cases, design.capacity_m, residual_limit, gear_radii, angles, list_angles,
                           None if design_y is None else design_y.model())
-    check_records_budget(records, (len(cases) * 2 + 1) * len(angles) if pairs else len(cases) + 1)
+    mce_scale = check_option("mce_scale", mce_scale)
+    runs = (len(cases) * 2 + 1) * len(angles) if pairs else len(cases) + 1
+    check_records_budget(records, runs * (2 if mce_scale is not None else 1))
     rows, responses, notes = [], {}, []
     for motion in records:
         run = run_pair if pairs else run_record
@@ -332,6 +352,11 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
         if required_spectrum is not None:
             table.append(check_row(suite_spectrum))
             passed = passed and suite_spectrum.passed
+    mce = None
+    if mce_scale is not None:
+        mce, mce_rows = mce_level(bearing, records, mce_scale, checks)
+        passed = passed and mce["passed"]
+        table = list(table) + mce_rows
     y_doc = None
     if pairs:
         y_doc = (design_y or design).bearing.to_dict() | {"overridden": changed_y}
@@ -347,7 +372,7 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
         governing_case=gov["name"], restoring_force=rf, design_checks=tuple(table),
         angles_deg=angles if pairs else None, bearing_y=y_doc,
         bearing_y_options={k: v for k, v in (bearing_y or {}).items() if v is not None} if pairs else None,
-        platform_spectrum=suite_spectrum, motions=tuple(records), **context,
+        platform_spectrum=suite_spectrum, motions=tuple(records), mce=mce, **context,
     )
     if not adjust:
         return result
@@ -363,9 +388,11 @@ def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | No
 
 
 def _records_pass(rows: Sequence, residual_limit: float | None) -> bool:
-    """Every motion within the displacement capacity and the residual limit [m] (where given)."""
+    """Every motion within the displacement capacity, the stop rating and the residual limit [m]
+    (where given)."""
     return all(
         (r.displacement_ratio is None or r.displacement_ratio <= 1.0)
+        and stop_ok(r.stop)
         and (residual_limit is None or (r.residual_displacement_m is not None
                                         and r.residual_displacement_m <= residual_limit))
         for r in rows)
@@ -382,12 +409,15 @@ def _design_checks(layers: Sequence[Bearing], design: Design, rows: Sequence, pe
         rf = restoring_force_doc(min((restoring_force_check(b, D) for b in layers),
                                      key=lambda chk: chk.delta_over_W))
     residuals = [r.residual_displacement_m for r in rows]
+    stop = layers[0].stop  # the y layer's bearing is the x layer's with other options: the same stops
     table = check_rows(
         accelerations=[(c["name"], c["suite_value_g"]) for c in per_case], limit_g=limit_g,
         displacement_m=D, capacity_m=design.capacity_m, restoring_force=rf,
         inerter_force_N=max(r.inerter.peak_inerter_force_N for r in rows),
         residual_m=None if None in residuals else max(residuals), residual_limit_m=residual_limit,
-        residual_checked=True, arc_range_m=min(b.d for b in layers))
+        residual_checked=True, arc_range_m=min(b.d for b in layers),
+        stop_force_N=None if stop is None else max(r.stop["peak_stop_force_N"] for r in rows),
+        stop_rating_N=None if stop is None else stop.rating)
     return rf, table
 
 
@@ -418,7 +448,8 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_to
     final_y = y_options_at(y_options, adj.beta, bearing.beta) if pairs else None
     final = verify_records(final_design, records, tolerance=result.tolerance,
                            criterion=result.criterion_option, residual_limit=checks.residual_limit_m,
-                           gear_radii=gear_radii, angles_deg=checks.angles_deg, bearing_y=final_y,
+                           gear_radii=gear_radii, mce_scale=None if result.mce is None else result.mce["scale"],
+                           angles_deg=checks.angles_deg, bearing_y=final_y,
                            **(spectra or {}))
     more = () if final.passed else (
         f"--adjust: beta {adj.beta:.4g} meets the acceleration limit in every case, but the adjusted "
@@ -449,7 +480,7 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
            warnings: Sequence[str] = (), design_source: str = "Design object",
            overridden: Sequence[str] = (), missing: Sequence[str] = (),
            platform_spectrum: bool | SpectrumOptions = False, required_spectrum: RequiredSpectrum | None = None,
-           **options: Any) -> Verification:
+           mce_scale: float | None = None, **options: Any) -> Verification:
     """Verify a design on ground motions (Section 3.3): the ARI-SRB against the IRM-SRB (same
     bearing, beta = 0), R_a and R_d by eqs (23), (24), and every design check. The one road of
     the library, the CLI (``srbdesign verify``) and batch configs, for records and pairs.
@@ -485,6 +516,8 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         the response spectra of the transmitted acceleration per motion and per suite (pairs: per
         layer and RotD100); required_spectrum : compare the suite's with it
         (:func:`ac156_required`, :func:`required_from_file`), a design check
+    mce_scale : also run every motion scaled by this factor [-] (1.5: the ASCE 7 ratio of MCE_R
+        to the design earthquake) for the displacement, capacity and stop checks (``mce``)
     keep_histories : keep the nominal responses for figures (``responses``); progress :
         called ``(motion id, done, total)`` after each motion
     warnings, design_source, overridden, missing : go into the result as they are (first)
@@ -545,53 +578,5 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         keep_histories=keep_histories, progress=progress, warnings=notes,
         residual_limit=residual_limit, gear_radii=gear_radii, angles_deg=angles_deg, list_angles=sweep,
         bearing_y=bearing_y, design_source=design_source, platform_spectrum=platform_spectrum,
-        required_spectrum=required_spectrum,
+        required_spectrum=required_spectrum, mce_scale=mce_scale,
         overridden=tuple(overridden) + tuple(changed), missing=tuple(missing), scaling=prepared.scaling)
-
-
-def record_specs(records: Any) -> list:
-    """The ``records`` of :func:`verify` as a list (:func:`srbdesign.design.motions.records_given`):
-    one ID, path, Record or RecordPair alone is a list of one (a text is never taken letter by
-    letter); each item an ID, a path, ``A+B``, a Record or a RecordPair."""
-    from srbdesign.design.motions import records_given
-
-    out = records_given(records, (str, Path, Record, RecordPair), "records",
-                        "record IDs (FF-7), pairs (FF-7+FF-7-pair), sets, paths, globs, Records or "
-                        "RecordPairs")
-    if not out:
-        raise ParameterError("records", out, "at least one record")
-    return out
-
-
-def resolve_motions(records, records_dir: str | Path | None = None, *, bidirectional: bool = False,
-                    scale_pga: float | None = None, text_options=None,
-                    text_flags: Sequence[str] = ()) -> tuple[list, list[str], list[str]]:
-    """(motions, warnings, missing IDs) of record specs, Records and RecordPairs: specs with a
-    ``+`` (or all of them, with ``bidirectional``) are pairs; ``scale_pga`` [g] scales each
-    record (a pair by one factor: its larger component to it)."""
-    from srbdesign.io.lookup import resolve_records
-    from srbdesign.io.pairs import resolve_pairs, scale_pair
-
-    if isinstance(records, (str, Record, RecordPair)):
-        records = [records]
-    specs = [str(r) for r in records if not isinstance(r, (Record, RecordPair))]
-    given = [r for r in records if isinstance(r, (Record, RecordPair))]
-    if scale_pga is not None:
-        given = [scale_pair(r, scale_pga) if isinstance(r, RecordPair) else r.scaled_to_pga(scale_pga)
-                 for r in given]
-    motions, notes, missing = list(given), [], []
-    if specs and (bidirectional or any("+" in s for s in specs)):
-        found = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga,
-                              text_options=text_options)
-        motions += found.pairs
-        notes += found.warnings
-    elif specs:
-        found = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=text_options)
-        motions += found.records
-        notes += found.warnings
-        missing = list(found.missing)
-    components = [c for m in motions for c in ((m.first, m.second) if isinstance(m, RecordPair) else (m,))]
-    if text_flags and not any(c.metadata.get("format") == "text" for c in components):
-        raise InputError(f"{', '.join(text_flags)}: {'applies' if len(text_flags) == 1 else 'apply'} to "
-                         "column text records only (.csv, .tsv, .txt, .dat); none given")
-    return motions, notes, missing

@@ -128,6 +128,12 @@ def save(fig, path: Path, force: bool = False) -> Path:
     return path
 
 
+def _stop_D(resp) -> float | None:
+    """The end stops' D_s [m] of a response's bearing (None: none)."""
+    stop = getattr(getattr(resp, "bearing", None), "stop", None)
+    return None if stop is None else stop.D_s
+
+
 def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], force: bool = False) -> Path:
     """Hysteresis loops as the paper's Figure 22: absolute acceleration [g] against relative
     displacement [m] and against relative velocity [m/s]. ``curves``: (label, Response, colour)."""
@@ -136,6 +142,11 @@ def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], fo
         a_g = resp.a_abs / G
         ax1.plot(*thin(fig, resp.x, a_g), color=color, lw=0.8, label=label)
         ax2.plot(*thin(fig, resp.v, a_g), color=color, lw=0.8, label=label)
+    stops = {_stop_D(resp) for _, resp, _ in curves} - {None}
+    for D_s in sorted(stops):  # the loop bends where the bearing meets its end stops
+        for side in (-1.0, 1.0):
+            ax1.axvline(side * D_s, color="0.45", ls="--", lw=0.7,
+                        label=f"end stops |x_u| = {D_s:g} m" if side > 0 else None)
     ax1.set_xlabel("relative displacement x_u [m]")
     ax2.set_xlabel("relative velocity x_u' [m/s]")
     for ax in (ax1, ax2):
@@ -147,16 +158,22 @@ def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], fo
 
 
 def plot_histories(path: Path, title: str, curves: list[tuple],
-                   ground: tuple[np.ndarray, np.ndarray] | None = None, force: bool = False) -> Path:
+                   ground: tuple[np.ndarray, np.ndarray] | None = None, force: bool = False,
+                   stop_D: float | None = None) -> Path:
     """Time histories: absolute acceleration [g] (with the ground's) and displacement [m].
 
-    ``curves``: (label, t [s], absolute acceleration [g], x_u [m], colour)."""
+    ``curves``: (label, t [s], absolute acceleration [g], x_u [m], colour); ``stop_D`` [m]: the
+    end stops, drawn on the displacement panel (None: none)."""
     fig, (ax1, ax2) = subplots(2, 1, figsize=(11, 6), sharex=True)
     if ground is not None:
         ax1.plot(*thin(fig, ground[0], ground[1]), color="0.7", lw=0.6, label="ground x_g''")
     for label, t, a_g, x, color in curves:
         ax1.plot(*thin(fig, t, a_g), color=color, lw=0.8, label=label)
         ax2.plot(*thin(fig, t, x), color=color, lw=0.8, label=label)
+    if stop_D is not None:
+        for side in (-1.0, 1.0):
+            ax2.axhline(side * stop_D, color="0.45", ls="--", lw=0.7,
+                        label=f"end stops |x_u| = {stop_D:g} m" if side > 0 else None)
     ax1.set_ylabel("acceleration [g]")
     ax2.set_ylabel("displacement x_u [m]")
     ax2.set_xlabel("time [s]")
@@ -177,7 +194,8 @@ def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str
     hist = plot_histories(out_dir / f"{record.name}_histories.{fmt}",
                           f"{record.name}: response histories",
                           [(label, r.t, r.a_abs / G, r.x, color) for label, r, color in curves],
-                          ground=(record.time, np.asarray(record.acceleration_g)), force=force)
+                          ground=(record.time, np.asarray(record.acceleration_g)), force=force,
+                          stop_D=_stop_D(ari))
     return [loops, hist]
 
 

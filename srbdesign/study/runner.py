@@ -117,12 +117,12 @@ def _dispatch(task):
 
 def _size_options(o: dict):
     from srbdesign.design.sizing import SizeOptions
-    from srbdesign.options import DESIGN_CHECK_OPTIONS
+    from srbdesign.options import DESIGN_CHECK_OPTIONS, STOP_OPTIONS
 
     return SizeOptions(**{k: o.get(k) for k in (
         "pga", "target", "mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
         "arc_range", "roller_mass_ratio", "period", "ramp_time", "duration", "slope_step", "beta_tol",
-        "beta_max", "scan_step", "gear_radii", "flywheel_mass", *DESIGN_CHECK_OPTIONS)})
+        "beta_max", "scan_step", "gear_radii", "flywheel_mass", *DESIGN_CHECK_OPTIONS, *STOP_OPTIONS)})
 
 
 def _run_job(payload: dict) -> dict:
@@ -199,7 +199,7 @@ def _run_verify(payload: dict) -> dict:
         beta_tol=o.get("beta_tol", OPTIONS["beta_tol"].default), residual_limit=o.get("residual_limit"),
         gear_radii=o.get("gear_radii"), keep_histories=payload["record_figures"], warnings=notes + more,
         design_source=payload["design_source"], overridden=tuple(overridden), missing=payload["missing"],
-        **_spectrum_arguments(payload.get("spectra")))
+        mce_scale=o.get("mce_scale"), **_spectrum_arguments(payload.get("spectra")))
     doc = result.to_dict()
     for row in doc["records"]:
         for item in (row["layers"].values() if pairs else (row,)):
@@ -416,7 +416,7 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
 
         what = "record pair" if d.get("bidirectional") else "record"
         p = t / f"{jr.name}_records.csv"
-        _csv(p, f"srbdesign run, job {jr.name}: one row per {what}", csv_columns(bool(d.get("bidirectional"))),
+        _csv(p, f"srbdesign run, job {jr.name}: one row per {what}", csv_columns(bool(d.get("bidirectional")), d["records"]),
              d["records"])
         files.append(f"tables/{p.name}")
     elif jr.kind == "analyze":
