@@ -108,6 +108,14 @@ typedef struct {
     double stop_D;     /* end stop at |x| = stop_D [m] (0: none; see _ckernel_stop.h) */
     double stop_k;     /* its contact stiffness k_s [N/m] */
     double stop_c;     /* its contact damping c_s [N s/m] */
+    /* The state at t[0] (srb_integrate only; all zero: from rest, stuck at x = 0): a previous
+     * run's end state (srb_result x_end, v_end, mode_end, zone_end, stop_side_end, and
+     * stop_end != 0 for stop_on0) continues that run bit for bit over further samples. */
+    double x0, v0;     /* [m], [m/s] */
+    int64_t mode0;     /* 0 stick, +1/-1 slip direction */
+    int64_t zone0;     /* 0 arc range, +1/-1 sloped range on that side */
+    int64_t stop0;     /* end stop: the side while |x| >= D_s there, else 0 */
+    int64_t stop_on0;  /* 1 while in contact with it */
 } srb_problem;
 
 /* Output buffers, preallocated by the caller (capacities hcap, ecap), and the results. */
@@ -130,13 +138,15 @@ typedef struct {
     double peak_F_stop;            /* max |F_s| [N] */
     double W_stop;                 /* work done on the stop, \int F_s x' dt [J] */
     int64_t stop_end;              /* in contact at the end: the side (+1/-1), else 0 */
+    int64_t mode_end, zone_end;    /* regime at the end: stick/slip direction, range */
+    int64_t stop_side_end;         /* end stop: the side while |x| >= D_s at the end, else 0 */
 } srb_result;
 
 /* The interface version: raise it with every change to a struct above or in
  * _ckernel_harmonic.h, or to an exported signature. _kernel.py refuses a library whose version
  * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
  * build/ folder -- rather than pass it structs of another layout. */
-#define SRB_ABI_VERSION 6
+#define SRB_ABI_VERSION 7
 
 SRB_EXPORT int64_t srb_abi_version(void) { return SRB_ABI_VERSION; }
 
@@ -562,7 +572,7 @@ static int end_substep(const srb_problem *p, state *s, srb_result *r, step_end *
     return stopped(p, r) ? STATUS_STOPPED : STATUS_OK;
 }
 
-/* Empty output, at rest at t[0] (the first history row). */
+/* Empty output, at x0, v0 at t[0] (the first history row). */
 static void start_result(const srb_problem *p, srb_result *r)
 {
     r->n_history = 0;
@@ -582,7 +592,7 @@ static void start_result(const srb_problem *p, srb_result *r)
     r->W_stop = 0.0;
     r->stop_end = 0;
     if (p->store)
-        push_row(r, p->t[0], 0.0, 0.0, p->ag[0]);
+        push_row(r, p->t[0], p->x0, p->v0, p->ag[0]);
 }
 
 /*
@@ -600,7 +610,7 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     ac.w2 = ac.w * ac.w;
     ac.h_arc_max = HALF_PI / ac.w;
 
-    state s = {0.0, 0.0, 0, 0, t[0], 0, 0};
+    state s = {p->x0, p->v0, p->mode0, p->zone0, t[0], p->stop0, p->stop_on0};
     start_result(p, r);
     int status = STATUS_OK;
 
@@ -651,6 +661,9 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     r->x_end = s.x;
     r->v_end = s.v;
     r->stop_end = s.stop_on ? s.stop : 0;
+    r->mode_end = s.mode;
+    r->zone_end = s.zone;
+    r->stop_side_end = s.stop;
     return status;
 }
 

@@ -637,5 +637,8 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
     r->x_end = s.x;
     r->v_end = s.v;
     r->stop_end = s.stop_on ? s.stop : 0;
+    r->mode_end = s.mode;
+    r->zone_end = s.zone;
+    r->stop_side_end = s.stop;
     return status;
 }

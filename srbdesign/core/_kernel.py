@@ -56,7 +56,7 @@ STATUS_FULL = 3
 
 ENV = "SRBDESIGN_KERNEL"
 #: the ``SRB_ABI_VERSION`` of _ckernel.c this module's structs mirror
-ABI_VERSION = 6
+ABI_VERSION = 7
 
 _MISSING = ("the compiled integrator kernel srbdesign.core._ckernel is not built (no C compiler "
             "at install time?)")
@@ -96,6 +96,34 @@ class KernelResult:
     peak_stop_force: float = 0.0  #: max |F_s| [N]
     stop_work: float = 0.0  #: work done on the stop, \int F_s x' dt [J]
     stop_end: int = 0  #: in contact at the end: the side (+1/-1), else 0
+    mode_end: int = 0  #: regime at the end: 0 stick, +1/-1 slip direction
+    zone_end: int = 0  #: range at the end: 0 arc, +1/-1 sloped range on that side
+    stop_side_end: int = 0  #: end stop: the side while ``|x| >= D_s`` at the end, else 0
+
+    def end_state(self, t_end: float) -> KernelState:
+        """The state at the end (time ``t_end`` [s], the last sample's) that continues this run."""
+        return KernelState(t_end, self.x_end, self.v_end, self.mode_end, self.zone_end,
+                           self.stop_side_end, 1 if self.stop_end != 0 else 0)
+
+
+@dataclass(frozen=True)
+class KernelState:
+    """The integrator's whole state at a sample time: a run that starts from it over the samples
+    after ``t`` continues the run that ended there bit for bit (the kernel is causal: a sample
+    interval sees its two samples and this state only). At rest: ``KernelState(t, 0, 0, 0, 0, 0, 0)``.
+
+    ``t`` [s]; ``x`` [m]; ``v`` [m/s]; ``mode`` 0 stick, +1/-1 slip direction; ``zone`` 0 arc
+    range, +1/-1 sloped range on that side; ``stop_side`` end stop: the side while
+    ``|x| >= D_s`` there, else 0; ``stop_on`` 1 while in contact with it.
+    """
+
+    t: float
+    x: float
+    v: float
+    mode: int
+    zone: int
+    stop_side: int = 0
+    stop_on: int = 0
 
 
 # pointer fields are passed as addresses (ints): c_void_p has the layout of double * and
@@ -110,7 +138,9 @@ class _Problem(ctypes.Structure):
                 ("k", ctypes.c_double), ("F_slope", ctypes.c_double), ("d", ctypes.c_double),
                 ("t", _ptr), ("ag", _ptr), ("n_points", ctypes.c_int64), ("store", ctypes.c_int64),
                 ("stop_above", ctypes.c_double), ("stop_D", ctypes.c_double),
-                ("stop_k", ctypes.c_double), ("stop_c", ctypes.c_double)]
+                ("stop_k", ctypes.c_double), ("stop_c", ctypes.c_double),
+                ("x0", ctypes.c_double), ("v0", ctypes.c_double), ("mode0", ctypes.c_int64),
+                ("zone0", ctypes.c_int64), ("stop0", ctypes.c_int64), ("stop_on0", ctypes.c_int64)]
 
 
 class _Result(ctypes.Structure):
@@ -127,7 +157,8 @@ class _Result(ctypes.Structure):
                 ("W_in", ctypes.c_double), ("E_f", ctypes.c_double), ("n_steps", ctypes.c_int64),
                 ("n_impacts", ctypes.c_int64), ("peak_v_impact", ctypes.c_double),
                 ("peak_F_stop", ctypes.c_double), ("W_stop", ctypes.c_double),
-                ("stop_end", ctypes.c_int64)]
+                ("stop_end", ctypes.c_int64), ("mode_end", ctypes.c_int64),
+                ("zone_end", ctypes.c_int64), ("stop_side_end", ctypes.c_int64)]
 
 
 class _Harmonic(ctypes.Structure):
@@ -220,8 +251,9 @@ def backend() -> str:
 
 def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float,
               F_slope: float, d: float, store: bool, stop_above: float = 0.0,
-              stop: tuple[float, float, float] | None = None) -> KernelResult:
-    """Integrate from rest at ``t[0]``; ``ag`` [m/s^2] piecewise linear on ``t`` [s].
+              stop: tuple[float, float, float] | None = None,
+              start: KernelState | None = None) -> KernelResult:
+    """Integrate from rest at ``t[0]`` (or from ``start``); ``ag`` [m/s^2] piecewise linear on ``t`` [s].
 
     Parameters: ``M`` inertia [kg], ``c`` ground-inertia coefficient [kg], ``F_D`` [N],
     ``k`` arc stiffness [N/m], ``F_slope`` sloped-range force [N], ``d`` arc range [m],
@@ -231,14 +263,20 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     the full run's (0 or inf: never stop).
     ``stop``: an end stop ``(D_s [m], k_s [N/m], c_s [N s/m])`` at ``|x| = D_s`` (see
     ``_ckernel_stop.h``), or None for none.
+    ``start``: the state at ``t[0]`` (``start.t == t[0]``), a previous run's
+    :meth:`KernelResult.end_state`: the run continues that one bit for bit (its event log, peaks
+    and energies are those of the continuation alone); None: from rest. Not with ``store``.
     """
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
+    if start is not None and (store or start.t != float(t[0])):
+        raise ValueError(f"a run from a given state starts at its time {start.t!r} (t[0] = {float(t[0])!r}) "
+                         "and keeps no histories")
     if backend() == "python":
         from srbdesign.core import _pykernel
 
-        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop)
-    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop=stop)
+        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop, start)
+    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop=stop, start=start)
 
 
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float,
@@ -279,7 +317,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
 
 
 def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0,
-                 n_steps=0, stop=None) -> KernelResult:
+                 n_steps=0, stop=None, start=None) -> KernelResult:
     """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
     output arrays while one fills up (``n_rows`` history rows expected besides those at ``t``
     and at events; ``n_steps`` sub-steps expected besides those at ``t``, which bound the events
@@ -289,6 +327,9 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
     n = t.size
     problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data, ag.ctypes.data, n, 1 if store else 0, stop_above,
                        *(stop or (0.0, 0.0, 0.0)))
+    if start is not None:
+        problem.x0, problem.v0, problem.mode0, problem.zone0 = start.x, start.v, start.mode, start.zone
+        problem.stop0, problem.stop_on0 = start.stop_side, start.stop_on
     hcap = 2 * max(n, n_rows) + 1024 if store else 1
     ecap = max(n // 4, n_steps) + 4096
     while True:
@@ -313,4 +354,5 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
         res.peak_a, res.t_peak_a, res.peak_x, res.t_peak_x, res.peak_v, res.peak_rel_a,
         res.x_end, res.v_end, res.W_in, res.E_f, int(res.n_steps), int(res.n_impacts),
         res.peak_v_impact, res.peak_F_stop, res.W_stop, int(res.stop_end),
+        int(res.mode_end), int(res.zone_end), int(res.stop_side_end),
     )

@@ -450,4 +450,4 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
                 break
         if status != STATUS_OK:
             break
-    return r.result(status, x, v, n_steps)
+    return r.result(status, x, v, n_steps, mode, zone)

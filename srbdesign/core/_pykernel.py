@@ -110,7 +110,7 @@ class _Result:
         """The running peak acceleration has passed ``stop_above`` (``stopped`` in C)."""
         return stop_above > 0.0 and self.peak_a > stop_above
 
-    def result(self, status, x_end, v_end, n_steps):
+    def result(self, status, x_end, v_end, n_steps, mode=0, zone=0):
         """The :class:`KernelResult`."""
         f8 = np.float64
         return KernelResult(
@@ -119,6 +119,7 @@ class _Result:
             np.array(self.Ex, f8), np.array(self.Ev, f8), self.peak_a, self.t_peak_a, self.peak_x,
             self.t_peak_x, self.peak_v, self.peak_rel_a, x_end, v_end, self.W_in, self.E_f, n_steps,
             self.n_impacts, self.peak_v_impact, self.peak_F_stop, self.W_stop, self.side if self.on else 0,
+            int(mode), int(zone), int(self.side),
         )
 
 
@@ -513,18 +514,21 @@ def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     return mode, zone
 
 
-def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None) -> KernelResult:
-    """Integrate from rest at ``t[0]``; as :func:`srbdesign.core._kernel.integrate`."""
+def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None, start=None) -> KernelResult:
+    """Integrate from rest at ``t[0]`` (or from ``start``); as :func:`srbdesign.core._kernel.integrate`."""
     p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop)
     if p.stop_D > 0.0:
         from srbdesign.core._pystop import stop_slip
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
     r = _Result(t[0], ag[0])
-    if store:
-        r.push_row(t[0], 0.0, 0.0, ag[0])
     x = v = 0.0
     mode = zone = 0  # stick / arc range
+    if start is not None:  # srb_problem x0, v0, mode0, zone0, stop0, stop_on0
+        x, v, mode, zone = float(start.x), float(start.v), int(start.mode), int(start.zone)
+        r.side, r.on = int(start.stop_side), int(start.stop_on)
+    if store:
+        r.push_row(t[0], x, v, ag[0])
     status = STATUS_OK
     n_steps = 0
     for i in range(len(t) - 1):
@@ -569,4 +573,4 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None)
                 break
         if status != STATUS_OK:
             break
-    return r.result(status, x, v, n_steps)
+    return r.result(status, x, v, n_steps, mode, zone)

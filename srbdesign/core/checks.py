@@ -22,7 +22,7 @@ from srbdesign.budgets import check_samples
 from srbdesign.core import _kernel
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing, restoring_force
-from srbdesign.errors import ParameterError
+from srbdesign.errors import ParameterError, SrbdesignError
 from srbdesign.units import G
 
 if TYPE_CHECKING:
@@ -137,16 +137,19 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
                           chunk: float = RESIDUAL_CHUNK, response: Response | None = None) -> Residual:
     """Continue ``record`` with zero ground acceleration until the bearing sticks for good.
 
-    The record is extended by ``chunk`` [s] of zeros at its own time step and analysed from
-    rest with :func:`srbdesign.core.integrator.simulate`; while the bearing is still moving at
+    The record is followed by ``chunk`` [s] of zeros at its own time step, analysed with the
+    kernel of :func:`srbdesign.core.integrator.simulate`; while the bearing is still moving at
     the end, the zero tail is doubled, up to ``time_limit`` [s] after the record. The bearing is
     at rest for good when its last event is a stick (or it never moved) and the static
-    restoring force ``|F_r(x)|`` does not exceed ``F_D``. Frictionless bearings never settle.
+    restoring force ``|F_r(x)| <= F_D``. Frictionless bearings never settle.
 
-    ``response``: the record's own run from rest, where at hand. The kernel is causal (each
-    sample interval sees only its two samples), so a rerun repeats that run to the record's end;
-    where it ends stuck with a holding force inside F_D over the zero tail (:func:`_held_after`)
-    the rerun would add no event, and its result is returned without it (the same values).
+    The record runs once: the zeros are analysed from the record run's end state
+    (:attr:`Response.end_state`), each doubling from the previous tail's end. The kernel is
+    causal (each sample interval sees only its two samples and the state at its start), so this
+    is, bit for bit, the run of ``record + zeros`` from rest. ``response``: the record's own run
+    from rest (:func:`simulate`, no ``stop_above``), where at hand; else it is run here. Where it
+    ends stuck with a holding force inside F_D over the zero tail (:func:`_held_after`) the zeros
+    add no event, and its end is returned without analysing them (the same values).
 
     Raises
     ------
@@ -159,27 +162,48 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
     for name, value in (("residual time limit", time_limit), ("residual chunk", chunk)):
         if not (math.isfinite(value) and value > 0.0):
             raise ParameterError(name, value, "a positive time [s]")
-    n_most = record.accel.size + math.ceil(time_limit / record.dt)
+    n = record.accel.size
+    n_most = n + math.ceil(time_limit / record.dt)
     check_samples(n_most, f"the residual-displacement analysis ({time_limit:g} s of free vibration "
                   f"after record {record.name!r} at dt = {record.dt:g} s)", arrays=1)
     free = min(chunk, time_limit)
-    if response is not None and _held_after(bearing, record, response):
+    t_last = float(np.float64(n - 1) * record.dt)
+    if response is None or response.end_state is None or response.end_state.t != t_last:
+        response = simulate(bearing, record, store_history=False)
+    if _held_after(bearing, record, response):
         n_free = int(math.ceil(free / record.dt - 1e-9))
         t_rest = float(response.event_t[-1]) if response.event_kind.size else 0.0
         x = response.x_end
         return Residual(True, abs(x), x, t_rest, x, response.v_end, n_free * record.dt, time_limit)
+    b = bearing
+    stop = None if b.stop is None else b.stop.kernel(b.M)
+    state = response.end_state
+    assert state is not None  # a run without stop_above has one
+    last = (int(response.event_kind[-1]), float(response.event_t[-1])) if response.event_kind.size else None
+    done = 0  # zero samples analysed so far
+    last_accel = float(record.accel[-1])
     while True:
         n_free = int(math.ceil(free / record.dt - 1e-9))
-        accel = np.concatenate([record.accel, np.zeros(n_free)])
-        r = simulate(bearing, SampledExcitation(record.dt, accel, record.name), store_history=False)
+        # samples n - 1 + done .. n - 1 + n_free of record + zeros, times as SampledExcitation's
+        t = np.arange(n - 1 + done, n + n_free, dtype=float) * record.dt
+        ag = np.zeros(t.size)
+        if done == 0:
+            ag[0] = last_accel
+        k = _kernel.integrate(t, ag, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False, stop=stop, start=state)
+        if k.status != _kernel.STATUS_OK:
+            raise SrbdesignError(f"the integrator made no progress after record {record.name!r} "
+                                 "(please report this case)")
+        state, done = k.end_state(float(t[-1])), n_free
+        if k.event_kind.size:
+            last = (int(k.event_kind[-1]), float(k.event_t[-1]))
         free_time = n_free * record.dt
-        last_stick = r.event_kind.size > 0 and r.events[-1].kind == "stick"
-        at_rest = (last_stick or r.event_kind.size == 0) and r.v_end == 0.0
-        if at_rest and abs(restoring_force(bearing, r.x_end)) <= bearing.F_D:
-            t_rest = float(r.event_t[-1]) if last_stick else 0.0
-            return Residual(True, abs(r.x_end), r.x_end, t_rest, r.x_end, r.v_end, free_time, time_limit)
+        last_stick = last is not None and last[0] == _kernel.EV_STICK
+        at_rest = (last_stick or last is None) and k.v_end == 0.0
+        if at_rest and abs(restoring_force(bearing, k.x_end)) <= bearing.F_D:
+            t_rest = last[1] if last is not None else 0.0
+            return Residual(True, abs(k.x_end), k.x_end, t_rest, k.x_end, k.v_end, free_time, time_limit)
         if free >= time_limit:
-            return Residual(False, None, None, None, r.x_end, r.v_end, free_time, time_limit)
+            return Residual(False, None, None, None, k.x_end, k.v_end, free_time, time_limit)
         free = min(2.0 * free, time_limit)
 
 

@@ -83,6 +83,9 @@ class Response:
     peak_stop_force: float = 0.0  #: max ``|F_s|`` [N]
     stop_work: float = 0.0  #: work done on the stops, ``\int F_s x_u' dt`` [J] (dissipated + stored)
     stop_contact_end: int = 0  #: in contact at the end: the side (+1/-1), else 0
+    #: the kernel's whole state at the last sample (None after a ``stop_above`` stop): a run from
+    #: it over further samples continues this one bit for bit (``_kernel.integrate(start=...)``)
+    end_state: _kernel.KernelState | None = None
 
     @property
     def peak_acceleration_g(self) -> float:
@@ -252,4 +255,5 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         stopped=k.status == _kernel.STATUS_STOPPED,
         impacts=k.n_impacts, peak_impact_velocity=k.peak_impact_velocity,
         peak_stop_force=k.peak_stop_force, stop_work=k.stop_work, stop_contact_end=k.stop_end,
+        end_state=None if k.status == _kernel.STATUS_STOPPED else k.end_state(float(t[-1])),
     )

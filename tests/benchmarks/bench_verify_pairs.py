@@ -9,8 +9,9 @@ FF-4, FF-5, FF-10, FF-12, FF-15 with their ``-pair`` components) scaled to the A
 spectrum (SDS 1.0, SD1 0.6) over 0.5-3 s on RotD100, at the 12 orientations 0:180:15 deg, in one
 ``verify`` call. Reported: the whole call (wall, CPU) and its parts, each measured on its own in
 this run (CPU time: the machine is shared): reading the pairs; the layer runs (ARI in every case and orientation, and
-the IRM); the residuals, rerun from rest and taken from each run's end (a rerun only where
-the record ends while the bearing moves); the resultant peaks. These machines are shared and noisy: compare
+the IRM); the residuals, by the previous algorithm (each record rerun from rest with its zero
+tail, doubled until rest) and as verify does (from each run's end: the zero tail alone,
+continued from the run's end state; the records run again then counted, zero); the resultant peaks. These machines are shared and noisy: compare
 the shares, not the absolute times. Goal (a verification an engineer reruns while designing):
 under 3 s wall on a 2-core machine.
 """
@@ -22,8 +23,10 @@ import os
 import sys
 import time
 from pathlib import Path
+from unittest import mock
 
 import srbdesign
+from srbdesign.core import _kernel, integrator
 from srbdesign.core.bidirectional import rotate
 from srbdesign.core.checks import residual_displacement
 from srbdesign.core.integrator import simulate
@@ -37,11 +40,22 @@ PAIRS = Path(os.environ.get("SRBDESIGN_SHARED", REPO.parent / "shared")) / "reco
 SPECS = [f"FF-{i}+FF-{i}-pair" for i in (2, 3, 4, 5, 10, 12, 15)]
 ANGLES = "0:180:15"
 
+sys.path.insert(0, str(REPO / "tests" / "verification"))
+from test_residual_continuation import rerun_from_rest  # noqa: E402  (the previous algorithm)
+
 
 def timed(fn, *args, **kw):
     w, c = time.perf_counter(), time.process_time()
     out = fn(*args, **kw)
     return time.perf_counter() - w, time.process_time() - c, out
+
+
+def counting(fn, count):
+    """``fn``, counting its calls in ``count[0]``."""
+    def wrapped(*args, **kw):
+        count[0] += 1
+        return fn(*args, **kw)
+    return wrapped
 
 
 def parts(design, check) -> dict[str, float]:
@@ -58,15 +72,20 @@ def parts(design, check) -> dict[str, float]:
     ari = [(c.apply(bx), ex, ey, rx, ry) for c, (rx, ry, ex, ey) in
            zip([c for c in cases for _ in grounds], runs)]
     t = time.process_time()
+    record_runs = 0
     for b, ex, ey, _, _ in ari:
-        residual_displacement(b, ex)
-        residual_displacement(b, ey)
-    out["residuals, each record rerun from rest with its zero tail"] = time.process_time() - t
-    t = time.process_time()
-    for b, ex, ey, rx, ry in ari:
-        residual_displacement(b, ex, response=rx)
-        residual_displacement(b, ey, response=ry)
-    out["residuals from each run's end (as verify does)"] = time.process_time() - t
+        record_runs += rerun_from_rest(b, ex)[1] + rerun_from_rest(b, ey)[1]
+    out[f"residuals, each record rerun from rest with its zero tail ({record_runs} runs of "
+        f"{2 * len(ari)} records)"] = time.process_time() - t
+    calls, tails = [0], [0]
+    with mock.patch.object(integrator, "simulate", counting(integrator.simulate, calls)), \
+            mock.patch.object(_kernel, "integrate", counting(_kernel.integrate, tails)):
+        t = time.process_time()
+        for b, ex, ey, rx, ry in ari:
+            residual_displacement(b, ex, response=rx)
+            residual_displacement(b, ey, response=ry)
+        out[f"residuals from each run's end (as verify does: {calls[0]} records run again, "
+            f"{tails[0]} zero tails continued)"] = time.process_time() - t
     t = time.process_time()
     for rx, ry, ex, ey in runs:
         resultant_peaks(rx, ex.samples(), ry, ey.samples())
