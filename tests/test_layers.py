@@ -125,13 +125,12 @@ def test_no_module_over_600_lines():
     assert long == {}
 
 
-#: The kernel twins import each other (``_kernel`` dispatches to ``_pykernel``/``_pyharmonic``,
-#: which take the event codes and ``KernelResult`` from it) and ``_pyharmonic`` uses private helpers
-#: of ``_pykernel``; ``_pystop`` (the end stops' twin of ``_ckernel_stop.h``) is called from both and
-#: uses their helpers, as its C file shares theirs. The kernel's contract moves to a leaf module of its own, and the C files are
-#: split, once the kernel branches have landed; until then these are the only exceptions.
-KERNEL_CYCLE = {"srbdesign.core._kernel", "srbdesign.core._pykernel", "srbdesign.core._pyharmonic",
-                "srbdesign.core._pystop"}
+#: The Python kernel twins import each other: ``_pyharmonic`` uses private helpers of ``_pykernel``,
+#: and ``_pystop`` (the end stops' twin of ``_ckernel_stop.h``) is called from both and uses their
+#: helpers, as its C file shares theirs. The contract (codes, ABI version, ``KernelResult``) is the
+#: leaf ``kernel_contract``, so the dispatcher ``_kernel`` is out of the cycle; the twins stay the only
+#: exception until the C files are split.
+KERNEL_CYCLE = {"srbdesign.core._pykernel", "srbdesign.core._pyharmonic", "srbdesign.core._pystop"}
 C_SPLIT_LATER = {"_ckernel.c", "_ckernel_harmonic.h"}
 
 

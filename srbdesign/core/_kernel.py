@@ -22,41 +22,31 @@ import importlib.util
 import math
 import os
 import sys
-from dataclasses import dataclass
 
 import numpy as np
 
 from srbdesign.core.excitation import harmonic_substep
+
+# the contract, re-exported: callers use _kernel.EV_STICK, _kernel.KernelResult, ...
+from srbdesign.core.kernel_contract import ABI_VERSION as ABI_VERSION
+from srbdesign.core.kernel_contract import EV_BREAKAWAY as EV_BREAKAWAY
+from srbdesign.core.kernel_contract import EV_ENTER_ARC as EV_ENTER_ARC
+from srbdesign.core.kernel_contract import EV_ENTER_SLOPE as EV_ENTER_SLOPE
+from srbdesign.core.kernel_contract import EV_REVERSAL as EV_REVERSAL
+from srbdesign.core.kernel_contract import EV_STICK as EV_STICK
+from srbdesign.core.kernel_contract import EV_STOP_IMPACT as EV_STOP_IMPACT
+from srbdesign.core.kernel_contract import EV_STOP_RECONTACT as EV_STOP_RECONTACT
+from srbdesign.core.kernel_contract import EV_STOP_RELEASE as EV_STOP_RELEASE
+from srbdesign.core.kernel_contract import EVENT_NAMES as EVENT_NAMES
+from srbdesign.core.kernel_contract import STATUS_FULL as STATUS_FULL
+from srbdesign.core.kernel_contract import STATUS_OK as STATUS_OK
+from srbdesign.core.kernel_contract import STATUS_STALLED as STATUS_STALLED
+from srbdesign.core.kernel_contract import STATUS_STOPPED as STATUS_STOPPED
+from srbdesign.core.kernel_contract import KernelResult as KernelResult
+from srbdesign.core.kernel_contract import KernelState as KernelState
 from srbdesign.errors import SrbdesignError
 
-EV_STICK = 1
-EV_BREAKAWAY = 2
-EV_REVERSAL = 3
-EV_ENTER_SLOPE = 4
-EV_ENTER_ARC = 5
-EV_STOP_IMPACT = 6  #: end stop: arrival at |x| = D_s, contact begins
-EV_STOP_RELEASE = 7  #: end stop: contact ends (|x| = D_s or F_s = 0)
-EV_STOP_RECONTACT = 8  #: end stop: contact resumes beyond D_s after a release at F_s = 0
-
-EVENT_NAMES = {
-    EV_STICK: "stick",
-    EV_BREAKAWAY: "breakaway",
-    EV_REVERSAL: "reversal",
-    EV_ENTER_SLOPE: "enter_slope",
-    EV_ENTER_ARC: "enter_arc",
-    EV_STOP_IMPACT: "stop_impact",
-    EV_STOP_RELEASE: "stop_release",
-    EV_STOP_RECONTACT: "stop_recontact",
-}
-
-STATUS_OK = 0
-STATUS_STOPPED = 1  #: the running peak acceleration passed ``stop_above``: the run ended there
-STATUS_STALLED = 2
-STATUS_FULL = 3
-
 ENV = "SRBDESIGN_KERNEL"
-#: the ``SRB_ABI_VERSION`` of _ckernel.c this module's structs mirror
-ABI_VERSION = 7
 
 _MISSING = ("the compiled integrator kernel srbdesign.core._ckernel is not built (no C compiler "
             "at install time?)")
@@ -65,65 +55,6 @@ _SLOW_NOTE = ("srbdesign: using the slow Python integrator kernel (the C kernel 
               "`pip install --force-reinstall --no-deps srbdesign` (or `pip install -e .` in a clone)\n")
 _STALE = ("{path} is a stale build of the C kernel ({why}); rebuild it (`pip install -e .` or "
           "`python setup.py build_ext --inplace` in a clone, after deleting any build/ folder) or delete it")
-
-
-@dataclass(frozen=True)
-class KernelResult:
-    """Raw output of one kernel run (SI units; histories empty unless kept)."""
-
-    status: int
-    t: np.ndarray
-    x: np.ndarray
-    v: np.ndarray
-    a_abs: np.ndarray
-    event_t: np.ndarray
-    event_kind: np.ndarray
-    event_x: np.ndarray
-    event_v: np.ndarray
-    peak_acceleration: float  #: max |x'' + f| [m/s^2]
-    t_peak_acceleration: float  #: [s]
-    peak_displacement: float  #: max |x| [m]
-    t_peak_displacement: float  #: [s]
-    peak_velocity: float  #: max |x'| [m/s]
-    peak_relative_acceleration: float  #: max |x''| [m/s^2]
-    x_end: float  #: [m]
-    v_end: float  #: [m/s]
-    input_work: float  #: [J]
-    friction_work: float  #: [J]
-    n_substeps: int
-    n_impacts: int = 0  #: end stop: arrivals at |x| = D_s
-    peak_impact_velocity: float = 0.0  #: max |x'| at an arrival [m/s]
-    peak_stop_force: float = 0.0  #: max |F_s| [N]
-    stop_work: float = 0.0  #: work done on the stop, \int F_s x' dt [J]
-    stop_end: int = 0  #: in contact at the end: the side (+1/-1), else 0
-    mode_end: int = 0  #: regime at the end: 0 stick, +1/-1 slip direction
-    zone_end: int = 0  #: range at the end: 0 arc, +1/-1 sloped range on that side
-    stop_side_end: int = 0  #: end stop: the side while ``|x| >= D_s`` at the end, else 0
-
-    def end_state(self, t_end: float) -> KernelState:
-        """The state at the end (time ``t_end`` [s], the last sample's) that continues this run."""
-        return KernelState(t_end, self.x_end, self.v_end, self.mode_end, self.zone_end,
-                           self.stop_side_end, 1 if self.stop_end != 0 else 0)
-
-
-@dataclass(frozen=True)
-class KernelState:
-    """The integrator's whole state at a sample time: a run that starts from it over the samples
-    after ``t`` continues the run that ended there bit for bit (the kernel is causal: a sample
-    interval sees its two samples and this state only). At rest: ``KernelState(t, 0, 0, 0, 0, 0, 0)``.
-
-    ``t`` [s]; ``x`` [m]; ``v`` [m/s]; ``mode`` 0 stick, +1/-1 slip direction; ``zone`` 0 arc
-    range, +1/-1 sloped range on that side; ``stop_side`` end stop: the side while
-    ``|x| >= D_s`` there, else 0; ``stop_on`` 1 while in contact with it.
-    """
-
-    t: float
-    x: float
-    v: float
-    mode: int
-    zone: int
-    stop_side: int = 0
-    stop_on: int = 0
 
 
 # pointer fields are passed as addresses (ints): c_void_p has the layout of double * and

@@ -15,12 +15,7 @@ import math
 
 import numpy as np
 
-from srbdesign.core._kernel import STATUS_OK, STATUS_STALLED, STATUS_STOPPED, KernelResult
 from srbdesign.core._pykernel import (
-    END_BOUNDARY,
-    END_NONE,
-    END_STOP_EDGE,
-    END_VELOCITY_ZERO,
     _apply_event,
     _event_time,
     _overshoot,
@@ -32,6 +27,16 @@ from srbdesign.core._pykernel import (
     _stick_end,
 )
 from srbdesign.core.excitation import harmonic_substep
+from srbdesign.core.kernel_contract import (
+    END_BOUNDARY,
+    END_NONE,
+    END_STOP_EDGE,
+    END_VELOCITY_ZERO,
+    STATUS_OK,
+    STATUS_STALLED,
+    STATUS_STOPPED,
+    KernelResult,
+)
 
 HN_MAX = 26
 _TWO_PI = 2.0 * 3.14159265358979323846

@@ -15,7 +15,12 @@ import math
 
 import numpy as np
 
-from srbdesign.core._kernel import (
+from srbdesign.core.kernel_contract import (
+    END_BOUNDARY,
+    END_BREAKAWAY,
+    END_NONE,
+    END_STOP_EDGE,
+    END_VELOCITY_ZERO,
     EV_BREAKAWAY,
     EV_ENTER_ARC,
     EV_ENTER_SLOPE,
@@ -26,13 +31,6 @@ from srbdesign.core._kernel import (
     STATUS_STOPPED,
     KernelResult,
 )
-
-END_NONE = 0
-END_VELOCITY_ZERO = 1
-END_BOUNDARY = 2
-END_BREAKAWAY = 3
-END_STOP_EDGE = 4  # end stop: |x| = D_s
-END_STOP_FORCE = 5  # end stop: k_s delta + c_s delta' crosses zero
 
 _HALF_PI = 0.5 * math.pi
 _NAN = math.nan

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import math
 
-from srbdesign.core._kernel import EV_STOP_IMPACT, EV_STOP_RECONTACT, EV_STOP_RELEASE
 from srbdesign.core._pyharmonic import (
     _INV1,
     _INV2,
@@ -22,13 +21,16 @@ from srbdesign.core._pyharmonic import (
     _poly_peak,
     _taylor_terms,
 )
-from srbdesign.core._pykernel import (
+from srbdesign.core._pykernel import _event_time
+from srbdesign.core.kernel_contract import (
     END_BOUNDARY,
     END_NONE,
     END_STOP_EDGE,
     END_STOP_FORCE,
     END_VELOCITY_ZERO,
-    _event_time,
+    EV_STOP_IMPACT,
+    EV_STOP_RECONTACT,
+    EV_STOP_RELEASE,
 )
 
 _sqrt = math.sqrt
