@@ -16,28 +16,17 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from random_cases import bearings, random_record
 
 from srbdesign.core import SampledExcitation, make_bearing, simulate
 from srbdesign.units import G
-
-bearings = st.fixed_dictionaries({
-    "m": st.floats(100.0, 1e5),
-    "theta_u_deg": st.sampled_from([0.0, 0.5, 2.0]),
-    "theta_l_deg": st.floats(0.5, 10.0),
-    "mu_star": st.floats(0.0, 0.15),
-    "R": st.floats(0.02, 1.0),
-    "R_m": st.sampled_from([0.0, 0.005, 0.2]),
-    "beta": st.floats(0.0, 2.0),
-})
 
 
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(kw=bearings, seed=st.integers(0, 2**32 - 1), pga=st.floats(0.02, 1.5),
        dt=st.sampled_from([0.001, 0.005, 0.02, 0.1]), smooth=st.integers(1, 12))
 def test_random_bearings_and_records(kw, seed, pga, dt, smooth):
-    rng = np.random.default_rng(seed)
-    a = np.convolve(rng.standard_normal(400), np.ones(smooth) / smooth, mode="same")
-    a = a / np.abs(a).max() * pga * G
+    a = random_record(seed, pga, smooth)
     b = make_bearing(**kw)
     r = simulate(b, SampledExcitation(dt, a))
     # energy balance (closed-form work and dissipation)

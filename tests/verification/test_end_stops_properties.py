@@ -11,20 +11,11 @@ from __future__ import annotations
 import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from random_cases import bearings, random_record
 
 from srbdesign.core import SampledExcitation, make_bearing, simulate
 from srbdesign.core.stops import make_stop
 from srbdesign.units import G
-
-bearings = st.fixed_dictionaries({
-    "m": st.floats(100.0, 1e5),
-    "theta_u_deg": st.sampled_from([0.0, 0.5, 2.0]),
-    "theta_l_deg": st.floats(0.5, 10.0),
-    "mu_star": st.floats(0.0, 0.15),
-    "R": st.floats(0.02, 1.0),
-    "R_m": st.sampled_from([0.0, 0.005, 0.2]),
-    "beta": st.floats(0.0, 2.0),
-})
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -32,9 +23,7 @@ bearings = st.fixed_dictionaries({
        dt=st.sampled_from([0.001, 0.005, 0.02]), smooth=st.integers(1, 12),
        stroke=st.floats(0.2, 3.0), stiffness=st.floats(2.0, 6.0), zeta=st.sampled_from([0.0, 0.02, 0.3, 1.0, 3.0]))
 def test_random_bearings_stops_and_records(kw, seed, pga, dt, smooth, stroke, stiffness, zeta):
-    rng = np.random.default_rng(seed)
-    a = np.convolve(rng.standard_normal(400), np.ones(smooth) / smooth, mode="same")
-    a = a / np.abs(a).max() * pga * G
+    a = random_record(seed, pga, smooth)
     b = make_bearing(**kw)
     # the stroke relative to the arc range, the stiffness relative to the weight per metre
     b = b.with_stop(make_stop(stroke * b.d, 10**stiffness * b.m * G, damping=zeta))
