@@ -75,7 +75,7 @@ def test_stale_version_falls_back_naming_the_file(monkeypatch, capsys, fresh_loa
     and the one note names the stale file and how to rebuild it."""
     if _kernel.c_kernel_error() is not None:
         pytest.skip("the C kernel is not built")
-    path = _kernel._extension_path()
+    path = _kernel.extension_path()
     monkeypatch.setattr(_kernel, "_c_function", None)
     monkeypatch.setattr(_kernel, "ABI_VERSION", _kernel.ABI_VERSION + 1)
     b = make_bearing(m=1000.0, theta_l_deg=3.0, F_D=550.0, R=0.1)
@@ -95,7 +95,7 @@ def test_stale_library_without_version_is_refused_under_forced_c(monkeypatch, tm
     with another layout) is refused with SRBDESIGN_KERNEL=c, naming the file."""
     lib = stale_library(tmp_path, "int srb_integrate(void *p, void *r) { return 0; }\n"
                                   "int srb_integrate_harmonic(void *p, void *h, void *r) { return 0; }\n")
-    monkeypatch.setattr(_kernel, "_extension_path", lambda: lib)
+    monkeypatch.setattr(_kernel, "extension_path", lambda module="srbdesign.core._ckernel": lib)
     monkeypatch.setenv(_kernel.ENV, "c")
     with pytest.raises(SrbdesignError, match=rf"SRBDESIGN_KERNEL=c but {re.escape(lib)} is a stale build "
                                              r"of the C kernel \(no srb_abi_version"):
@@ -109,6 +109,6 @@ def test_struct_size_mismatch_is_stale(monkeypatch, tmp_path, fresh_load):
                                   "int srb_integrate_harmonic(void *p, void *h, void *r) { return 0; }\n"
                                   f"int64_t srb_abi_version(void) {{ return {_kernel.ABI_VERSION}; }}\n"
                                   "int64_t srb_struct_size(int64_t which) { return 8; }\n")
-    monkeypatch.setattr(_kernel, "_extension_path", lambda: lib)
+    monkeypatch.setattr(_kernel, "extension_path", lambda module="srbdesign.core._ckernel": lib)
     assert "srb_problem is 8 bytes there" in _kernel.c_kernel_error()
     assert _kernel.backend() == "python"

@@ -105,10 +105,11 @@ _c_error = None  # why the compiled kernel cannot be used, once found
 _noted_slow = False
 
 
-def _extension_path() -> str | None:
-    """The file of the built extension ``srbdesign.core._ckernel``, or None."""
+def extension_path(module: str = "srbdesign.core._ckernel") -> str | None:
+    """The file of the built extension ``module`` (the kernel, or the spectrum filter
+    ``srbdesign.core._cspectrum``), or None."""
     try:
-        spec = importlib.util.find_spec("srbdesign.core._ckernel")
+        spec = importlib.util.find_spec(module)
     except (ImportError, ValueError):
         return None
     if spec is None or not spec.origin or not spec.has_location:
@@ -141,7 +142,7 @@ def c_kernel_error() -> str | None:
         return None
     if _c_error is not None:
         return _c_error
-    path = _extension_path()
+    path = extension_path()
     if path is None:
         return _MISSING
     try:
@@ -160,14 +161,21 @@ def c_kernel_error() -> str | None:
     return None
 
 
+def kernel_choice() -> str:
+    """``SRBDESIGN_KERNEL``: ``"auto"`` (unset or empty), ``"c"`` or ``"python"``; anything else is
+    an error. The compiled spectrum filter follows the same choice."""
+    choice = os.environ.get(ENV, "auto").strip().lower() or "auto"
+    if choice not in ("c", "python", "auto"):
+        raise SrbdesignError(f"{ENV}={os.environ[ENV]!r}: expected 'c', 'python' or 'auto'")
+    return choice
+
+
 def backend() -> str:
     """``"c"`` or ``"python"``: the kernel :func:`integrate` uses now (see ``SRBDESIGN_KERNEL``)."""
     global _noted_slow
-    choice = os.environ.get(ENV, "auto").strip().lower() or "auto"
+    choice = kernel_choice()
     if choice == "python":
         return "python"
-    if choice not in ("c", "auto"):
-        raise SrbdesignError(f"{ENV}={os.environ[ENV]!r}: expected 'c', 'python' or 'auto'")
     error = c_kernel_error()
     if error is None:
         return "c"

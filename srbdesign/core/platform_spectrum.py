@@ -27,16 +27,15 @@ jump content that governs the short periods.
 from __future__ import annotations
 
 import ctypes
-import importlib.util
 import math
-import os
 import sys
 from typing import Any
 
 import numpy as np
 
+from srbdesign.core._kernel import ENV, extension_path, kernel_choice
 from srbdesign.core.spectrum import Spectrum, default_periods
-from srbdesign.errors import ParameterError
+from srbdesign.errors import ParameterError, SrbdesignError
 
 #: ``SRB_SPECTRUM_ABI`` of _cspectrum.c that this module calls
 _ABI = 3
@@ -50,20 +49,17 @@ def _load() -> str | None:
     global _c_filter, _c_rotd100
     if _c_filter is not None:
         return None
-    try:
-        spec = importlib.util.find_spec("srbdesign.core._cspectrum")
-    except (ImportError, ValueError):
-        spec = None
-    if spec is None or not spec.origin or not spec.has_location:
+    path = extension_path("srbdesign.core._cspectrum")
+    if path is None:
         return "the compiled spectrum filter srbdesign.core._cspectrum is not built"
     try:
-        lib = ctypes.CDLL(spec.origin)
+        lib = ctypes.CDLL(path)
         abi, fn, fr = lib.srb_spectrum_abi, lib.srb_history_spectrum, lib.srb_history_rotd100
     except (OSError, AttributeError) as exc:
-        return f"{spec.origin} cannot be loaded ({exc})"
+        return f"{path} cannot be loaded ({exc})"
     abi.argtypes, abi.restype = [], ctypes.c_int64
     if int(abi()) != _ABI:
-        return f"{spec.origin} is a stale build (ABI {int(abi())}, need {_ABI}): rebuild with `pip install -e .`"
+        return f"{path} is a stale build (ABI {int(abi())}, need {_ABI}): rebuild with `pip install -e .`"
     p = ctypes.c_void_p
     fn.argtypes = [p, p, ctypes.c_int64, p, ctypes.c_int64, ctypes.c_double, ctypes.c_double,
                    ctypes.c_double, ctypes.c_int64, p, p, p]
@@ -76,16 +72,14 @@ def _load() -> str | None:
 
 def filter_backend() -> str:
     """``"c"`` or ``"numpy"``: the filter :func:`history_spectrum` uses now."""
-    choice = os.environ.get("SRBDESIGN_KERNEL", "auto").strip().lower()
+    choice = kernel_choice()
     if choice == "python":
         return "numpy"
     why = _load()
     if why is None:
         return "c"
     if choice == "c":
-        from srbdesign.errors import SrbdesignError
-
-        raise SrbdesignError(f"SRBDESIGN_KERNEL=c but {why}: reinstall with a C compiler available")
+        raise SrbdesignError(f"{ENV}=c but {why}: reinstall with a C compiler available")
     return "numpy"
 
 
