@@ -157,11 +157,14 @@ class SampledExcitation:
     dt : sampling interval [s]
     accel : acceleration samples [m/s^2]
     name : label for output
+    vertical : vertical ground acceleration ``z_g''`` [m/s^2], up positive, at the same samples,
+        or None (gravity stays ``g``)
     """
 
     dt: float
     accel: np.ndarray
     name: str = "record"
+    vertical: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         if not (isinstance(self.dt, (int, float)) and math.isfinite(self.dt) and self.dt > 0):
@@ -177,6 +180,19 @@ class SampledExcitation:
             raise ParameterError("record", f"sample {bad} = {a[bad] / G:g} g",
                                  "accelerations of at most 20 g (check the units of the file)")
         object.__setattr__(self, "accel", a)
+        if self.vertical is not None:
+            z = np.asarray(self.vertical, dtype=float)
+            if z.shape != a.shape:
+                raise ParameterError("vertical record", f"{z.size} samples",
+                                     f"{a.size} samples, as the horizontal record")
+            if not np.all(np.isfinite(z)):
+                bad = int(np.flatnonzero(~np.isfinite(z))[0])
+                raise ParameterError("vertical record", f"sample {bad} = {z[bad]}", "finite accelerations")
+            if np.abs(z).max() > MAX_ACCEL:
+                bad = int(np.argmax(np.abs(z)))
+                raise ParameterError("vertical record", f"sample {bad} = {z[bad] / G:g} g",
+                                     "accelerations of at most 20 g (check the units of the file)")
+            object.__setattr__(self, "vertical", z)
 
     @property
     def duration(self) -> float:

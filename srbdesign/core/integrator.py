@@ -225,6 +225,9 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     stop = 0.0 if stop_above is None else float(stop_above)
     if not stop >= 0.0:
         raise ParameterError("stop_above", stop_above, "a non-negative acceleration [m/s^2] or None")
+    if isinstance(excitation, SampledExcitation) and excitation.vertical is not None:
+        raise ParameterError("vertical record", excitation.name,
+                             "no vertical component: the kernel does not integrate g_eff(t) yet")
     stop_args = None if b.stop is None else b.stop.kernel(b.M)
     if isinstance(excitation, Harmonic):
         _check_harmonic_work(b, excitation, store_history)

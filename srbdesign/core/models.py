@@ -34,6 +34,10 @@ from srbdesign.units import G
 
 #: Largest sloping angle accepted [deg]: eq (10) rests on small angles (sin theta ~ theta).
 MAX_ANGLE_DEG = 15.0
+#: How the friction damping force responds to the normal force: ``constant`` (a preloaded
+#: damper, F_D fixed; the paper's device) or ``normal`` (F_D(t) = mu* m g_eff(t), proportional
+#: to the normal force under vertical ground motion).
+FRICTION_MODELS = ("constant", "normal")
 #: Smallest arc radius and arc range accepted [m]: below these the arc-range frequency
 #: sqrt(k/M) is so high that no physical bearing is meant (and the integrator would crawl).
 MIN_R = 1e-3
@@ -64,6 +68,8 @@ class Bearing:
     R_m : roller mass ratio ``m_r / m`` [-] (eqs 13-15)
     beta : inertance ratio ``b / m`` of the added rotational inerter [-] (eq 19)
     warnings : messages produced while resolving the parameters
+    friction_model : ``"constant"`` or ``"normal"`` (:data:`FRICTION_MODELS`); matters only
+        under vertical ground motion
     stop : the end stops at ``|x_u| = D_s`` (:mod:`srbdesign.core.stops`), or None for a
         bearing whose stroke never ends
     """
@@ -78,6 +84,7 @@ class Bearing:
     beta: float = 0.0
     warnings: tuple[str, ...] = field(default=(), compare=False)
     stop: EndStop | None = None
+    friction_model: str = "constant"
 
     def __post_init__(self) -> None:
         # whoever builds one (make_bearing, dataclasses.replace, by hand): nothing that divides
@@ -95,6 +102,9 @@ class Bearing:
         if self.theta_u == 0.0 and self.theta_l == 0.0:
             raise ParameterError("Bearing.theta_u, theta_l", (self.theta_u, self.theta_l),
                                  "at least one sloping angle above 0 (eq 10 needs a slope)")
+        if self.friction_model not in FRICTION_MODELS:
+            raise ParameterError("Bearing.friction_model", self.friction_model,
+                                 " or ".join(repr(m) for m in FRICTION_MODELS))
 
     # --- coefficients of the equation of motion -------------------------------------
     @property
