@@ -67,8 +67,9 @@ setup(
             "srbdesign.core._ckernel",
             ["srbdesign/core/_ckernel.c"],
             depends=["srbdesign/core/_ckernel_closed_form.h", "srbdesign/core/_ckernel_harmonic.h",
-                     "srbdesign/core/_ckernel_stop.h"],
-            export_symbols=["srb_integrate", "srb_integrate_harmonic", "srb_abi_version", "srb_struct_size"],
+                     "srbdesign/core/_ckernel_stop.h", "srbdesign/core/_ckernel_vertical.h"],
+            export_symbols=["srb_integrate", "srb_integrate_harmonic", "srb_integrate_vertical",
+                            "srb_abi_version", "srb_struct_size", "srb_vertical_struct_size"],
             py_limited_api=True,
         ),
         # the exact response-spectrum filter of a history with jumps (platform spectra)

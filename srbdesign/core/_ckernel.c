@@ -77,6 +77,7 @@
 #define STATUS_STOPPED 1
 #define STATUS_STALLED 2
 #define STATUS_FULL 3
+#define STATUS_LIFT_OFF 4 /* vertical ground motion: g_eff reached 0 (_ckernel_vertical.h) */
 
 /* what ends a sub-step */
 #define END_NONE 0
@@ -146,7 +147,7 @@ typedef struct {
  * _ckernel_harmonic.h, or to an exported signature. _kernel.py refuses a library whose version
  * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
  * build/ folder -- rather than pass it structs of another layout. */
-#define SRB_ABI_VERSION 7
+#define SRB_ABI_VERSION 8
 
 SRB_EXPORT int64_t srb_abi_version(void) { return SRB_ABI_VERSION; }
 
@@ -669,3 +670,4 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
 
 #include "_ckernel_harmonic.h"
 #include "_ckernel_stop.h"
+#include "_ckernel_vertical.h"

@@ -18,6 +18,7 @@ never called: it counts as missing, and the note names the file and how to rebui
 from __future__ import annotations
 
 import ctypes
+import dataclasses
 import importlib.util
 import math
 import os
@@ -39,6 +40,7 @@ from srbdesign.core.kernel_contract import EV_STOP_RECONTACT as EV_STOP_RECONTAC
 from srbdesign.core.kernel_contract import EV_STOP_RELEASE as EV_STOP_RELEASE
 from srbdesign.core.kernel_contract import EVENT_NAMES as EVENT_NAMES
 from srbdesign.core.kernel_contract import STATUS_FULL as STATUS_FULL
+from srbdesign.core.kernel_contract import STATUS_LIFT_OFF as STATUS_LIFT_OFF
 from srbdesign.core.kernel_contract import STATUS_OK as STATUS_OK
 from srbdesign.core.kernel_contract import STATUS_STALLED as STATUS_STALLED
 from srbdesign.core.kernel_contract import STATUS_STOPPED as STATUS_STOPPED
@@ -99,8 +101,17 @@ class _Harmonic(ctypes.Structure):
                 ("row_t", _ptr), ("row_ag", _ptr), ("n_rows", ctypes.c_int64), ("h_max", ctypes.c_double)]
 
 
+class _Vertical(ctypes.Structure):
+    """``srb_vertical`` of ``_ckernel_vertical.h``: the gravity ratio at the samples, the friction
+    model, and the lift-off time, the vertical work, ``s`` and the time where the run ended (out)."""
+
+    _fields_ = [("s", _ptr), ("normal", ctypes.c_int64), ("t_lift", ctypes.c_double),
+                ("W_v", ctypes.c_double), ("s_end", ctypes.c_double), ("t_end", ctypes.c_double)]
+
+
 _c_function = None  # srb_integrate, loaded on first use
 _c_harmonic = None  # srb_integrate_harmonic
+_c_vertical = None  # srb_integrate_vertical
 _c_error = None  # why the compiled kernel cannot be used, once found
 _noted_slow = False
 
@@ -132,12 +143,19 @@ def _stale_reason(lib) -> str | None:
                                             ("srb_harmonic", _Harmonic))):
         if int(size(which)) != ctypes.sizeof(struct):
             return f"{name} is {int(size(which))} bytes there, {ctypes.sizeof(struct)} here"
+    try:
+        vsize = lib.srb_vertical_struct_size
+    except AttributeError:
+        return "no srb_integrate_vertical: built from an older srbdesign"
+    vsize.argtypes, vsize.restype = [], ctypes.c_int64
+    if int(vsize()) != ctypes.sizeof(_Vertical):
+        return f"srb_vertical is {int(vsize())} bytes there, {ctypes.sizeof(_Vertical)} here"
     return None
 
 
 def c_kernel_error() -> str | None:
     """Why the compiled kernel cannot be used (not built, or a stale build), or None when it can."""
-    global _c_function, _c_harmonic, _c_error
+    global _c_function, _c_harmonic, _c_vertical, _c_error
     if _c_function is not None:
         return None
     if _c_error is not None:
@@ -156,8 +174,10 @@ def c_kernel_error() -> str | None:
         return _c_error
     fn.argtypes = [ctypes.POINTER(_Problem), ctypes.POINTER(_Result)]
     fh.argtypes = [ctypes.POINTER(_Problem), ctypes.POINTER(_Harmonic), ctypes.POINTER(_Result)]
-    fn.restype = fh.restype = ctypes.c_int
-    _c_function, _c_harmonic = fn, fh
+    fv = lib.srb_integrate_vertical  # there: srb_vertical_struct_size was (_stale_reason)
+    fv.argtypes = [ctypes.POINTER(_Problem), ctypes.POINTER(_Vertical), ctypes.POINTER(_Result)]
+    fn.restype = fh.restype = fv.restype = ctypes.c_int
+    _c_function, _c_harmonic, _c_vertical = fn, fh, fv
     return None
 
 
@@ -253,6 +273,39 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
                         lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size,
                         int(min((t[-1] - t[0]) / h_max, 1e6)) if h_max > 0.0 else 0, stop)
+
+
+def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: bool, M: float, c: float,
+                       F_D: float, k: float, F_slope: float, d: float, store: bool,
+                       stop_above: float = 0.0, start: KernelState | None = None) -> KernelResult:
+    """:func:`integrate` under vertical ground motion (``_ckernel_vertical.h``): ``s`` [-] the
+    gravity ratio ``g_eff / g = 1 + z_g''/g`` at the times ``t`` (linear in between, float64 of
+    ``t``'s size), ``normal`` friction ``F_D s(t)`` (else ``F_D`` fixed). The run ends at the
+    first ``s = 0`` with ``STATUS_LIFT_OFF`` (``KernelResult.t_lift_off``). No end stops."""
+    if t.size < 1 or ag.size != t.size or s.size != t.size:
+        raise ValueError(f"t, ag and s need the same size >= 1 (got {t.size}, {ag.size} and {s.size})")
+    if start is not None and (store or start.t != float(t[0])):
+        raise ValueError(f"a run from a given state starts at its time {start.t!r} (t[0] = {float(t[0])!r}) "
+                         "and keeps no histories")
+    if backend() == "python":
+        from srbdesign.core import _pyvertical
+
+        return _pyvertical.integrate_vertical(t, ag, s, normal, M, c, F_D, k, F_slope, d, store, stop_above,
+                                              start)
+    return _c_integrate_vertical(t, ag, s, normal, M, c, F_D, k, F_slope, d, store, stop_above, start)
+
+
+def _c_integrate_vertical(t, ag, s, normal, M, c, F_D, k, F_slope, d, store, stop_above=0.0,
+                          start=None) -> KernelResult:
+    """The C kernel's ``srb_integrate_vertical`` (:func:`integrate_vertical`)."""
+    s = np.ascontiguousarray(s, dtype=np.float64)
+    vertical = _Vertical(s.ctypes.data, 1 if normal else 0)
+    k_res = _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
+                         lambda pr, res: _c_vertical(pr, ctypes.byref(vertical), res), start=start)
+    t_lift = float(vertical.t_lift)
+    return dataclasses.replace(k_res, t_lift_off=None if math.isnan(t_lift) else t_lift,
+                               vertical_work=float(vertical.W_v), s_end=float(vertical.s_end),
+                               t_end=float(vertical.t_end))
 
 
 def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0,

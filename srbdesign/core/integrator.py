@@ -86,6 +86,13 @@ class Response:
     #: the kernel's whole state at the last sample (None after a ``stop_above`` stop): a run from
     #: it over further samples continues this one bit for bit (``_kernel.integrate(start=...)``)
     end_state: _kernel.KernelState | None = None
+    #: vertical ground motion (``SampledExcitation.vertical``; docs/vertical.md): the first time
+    #: ``g_eff = g + z_g''`` reached 0 [s], where the run ended (nothing past it is computed), or None
+    lift_off_time: float | None = None
+    #: ``min g_eff / g`` over the run, exact on the piecewise-linear input [-] (None: no vertical)
+    min_normal_force_ratio: float | None = None
+    vertical_work: float = 0.0  #: work of the vertical motion ``\int s'(t) V(x_u) dt``, ``s = g_eff/g`` [J]
+    normal_force_ratio_end: float = 1.0  #: ``g_eff / g`` where the run ended [-]
 
     @property
     def peak_acceleration_g(self) -> float:
@@ -109,8 +116,14 @@ class Response:
 
     @property
     def potential_energy(self) -> float:
-        """Energy stored by the restoring force at the end, ``\\int_0^x F_r dx`` [J]."""
-        return potential_energy(self.bearing, self.x_end)
+        """Energy stored by the restoring force at the end, ``\\int_0^x F_r dx`` [J] (under
+        vertical motion at the gravity there: times ``normal_force_ratio_end``)."""
+        return self.normal_force_ratio_end * potential_energy(self.bearing, self.x_end)
+
+    @property
+    def lift_off(self) -> bool:
+        """True when ``g_eff`` reached 0 and the run ended there (``lift_off_time``)."""
+        return self.lift_off_time is not None
 
     @property
     def stop_stored_energy(self) -> float:
@@ -172,7 +185,11 @@ class Response:
                 "potential_end": self.potential_energy,
                 **({"stop_dissipated": self.stop_dissipated_energy, "stop_stored_end": self.stop_stored_energy}
                    if self.bearing.stop is not None else {}),
+                **({"vertical": self.vertical_work} if self.min_normal_force_ratio is not None else {}),
             },
+            **({"lift_off": self.lift_off, "t_lift_off_s": self.lift_off_time,
+                "min_normal_force_ratio": self.min_normal_force_ratio}
+               if self.min_normal_force_ratio is not None else {}),
             **(self.stop_summary() if self.bearing.stop is not None else {}),
         }
 
@@ -225,9 +242,10 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     stop = 0.0 if stop_above is None else float(stop_above)
     if not stop >= 0.0:
         raise ParameterError("stop_above", stop_above, "a non-negative acceleration [m/s^2] or None")
-    if isinstance(excitation, SampledExcitation) and excitation.vertical is not None:
-        raise ParameterError("vertical record", excitation.name,
-                             "no vertical component: the kernel does not integrate g_eff(t) yet")
+    vertical = excitation.vertical if isinstance(excitation, SampledExcitation) else None
+    if vertical is not None and b.stop is not None:
+        raise ParameterError("end stops under the vertical record", getattr(excitation, "name", ""),
+                             "a bearing without end stops (the stop model is not scaled with g_eff)")
     stop_args = None if b.stop is None else b.stop.kernel(b.M)
     if isinstance(excitation, Harmonic):
         _check_harmonic_work(b, excitation, store_history)
@@ -237,11 +255,17 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
                                        b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history),
                                        excitation.samples() if store_history else None, stop,
                                        excitation.max_substep(math.sqrt(b.k_arc / b.M)), stop_args)
+    elif vertical is not None:
+        t, ag = excitation.samples()
+        s = (G + vertical) / G  # g_eff / g at the samples, linear in between
+        k = _kernel.integrate_vertical(t, np.ascontiguousarray(ag, dtype=np.float64), s,
+                                       b.friction_model == "normal", b.M, b.c, b.F_D, b.k_arc, b.F_slope,
+                                       b.d, bool(store_history), stop)
     else:
         t, ag = excitation.samples()
         k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),
                               b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history), stop, stop_args)
-    if k.status not in (_kernel.STATUS_OK, _kernel.STATUS_STOPPED):
+    if k.status not in (_kernel.STATUS_OK, _kernel.STATUS_STOPPED, _kernel.STATUS_LIFT_OFF):
         raise SrbdesignError(
             f"the integrator made no progress near t = {float(k.event_t[-1]) if k.event_t.size else 0.0:g} s "
             "(please report this case)"
@@ -258,5 +282,16 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         stopped=k.status == _kernel.STATUS_STOPPED,
         impacts=k.n_impacts, peak_impact_velocity=k.peak_impact_velocity,
         peak_stop_force=k.peak_stop_force, stop_work=k.stop_work, stop_contact_end=k.stop_end,
-        end_state=None if k.status == _kernel.STATUS_STOPPED else k.end_state(float(t[-1])),
+        end_state=None if k.status != _kernel.STATUS_OK else k.end_state(float(t[-1])),
+        **(_vertical_fields(k, t, s) if vertical is not None else {}),
     )
+
+
+def _vertical_fields(k: _kernel.KernelResult, t: np.ndarray, s: np.ndarray) -> dict:
+    """The :class:`Response` fields of a run under vertical motion: lift-off, ``min g_eff / g``
+    over the run (at its samples and where it ended: the minimum of a piecewise-linear function),
+    the vertical work and ``g_eff / g`` at the end."""
+    t_end = float(k.t_end) if k.t_end is not None else float(t[-1])
+    return {"lift_off_time": k.t_lift_off, "vertical_work": k.vertical_work,
+            "min_normal_force_ratio": min(float(s[t <= t_end].min()), k.s_end),
+            "normal_force_ratio_end": k.s_end}

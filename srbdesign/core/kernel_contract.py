@@ -36,6 +36,7 @@ STATUS_OK = 0
 STATUS_STOPPED = 1  #: the running peak acceleration passed ``stop_above``: the run ended there
 STATUS_STALLED = 2
 STATUS_FULL = 3
+STATUS_LIFT_OFF = 4  #: vertical ground motion: g_eff reached 0 (lift-off): the run ended there
 
 #: how a sub-step ends (internal to the kernel twins, as in ``_ckernel.c``)
 END_NONE = 0
@@ -46,7 +47,7 @@ END_STOP_EDGE = 4  # end stop: |x| = D_s
 END_STOP_FORCE = 5  # end stop: k_s delta + c_s delta' crosses zero
 
 #: the ``SRB_ABI_VERSION`` of _ckernel.c whose structs ``_kernel`` mirrors
-ABI_VERSION = 7
+ABI_VERSION = 8
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,14 @@ class KernelResult:
     mode_end: int = 0  #: regime at the end: 0 stick, +1/-1 slip direction
     zone_end: int = 0  #: range at the end: 0 arc, +1/-1 sloped range on that side
     stop_side_end: int = 0  #: end stop: the side while ``|x| >= D_s`` at the end, else 0
+    #: vertical ground motion (``integrate_vertical``): the lift-off time [s] (first g_eff = 0,
+    #: where the run ended) or None; the work of the vertical motion ``\int s'(t) V(x) dt`` [J]
+    #: (``s = g_eff / g``, ``V`` the potential of eqs 20-22 at g); ``s`` and the time where the run
+    #: ended [-], [s] (None: not a vertical run)
+    t_lift_off: float | None = None
+    vertical_work: float = 0.0
+    s_end: float = 1.0
+    t_end: float | None = None
 
     def end_state(self, t_end: float) -> KernelState:
         """The state at the end (time ``t_end`` [s], the last sample's) that continues this run."""

@@ -61,6 +61,14 @@ solve_ivp; while stuck in contact the holding force includes the stop's
 spring.  Peaks of the stop force at every step, event and interior extremum
 (the zeros of dF_s/dt = k_s x' + c_s x'').
 
+Vertical ground motion (docs/vertical.md), optional for records: ``vertical=`` the
+samples of z_g'' (up positive).  Gravity is g s(t), s = 1 + z_g''/g linear between the
+samples, in every restoring term (Fr s(t)) and, with ``friction_model="normal"``, in the
+friction (F_D s(t)); the stick test is |c x_g'' + s Fr| <= F_D(t), both sides linear between
+samples with x frozen (breakaway: the root of a linear function).  The run ends at the first
+s = 0 (lift-off, ``t_lift_off``), on its linear piece.  The work of the vertical motion is
+not computed here (the core's energy balance is checked in test_vertical.py).
+
 Slow but accurate; not meant for production use.
 """
 
@@ -138,17 +146,57 @@ class _Harmonic:
     def ag(self, t):
         return float(self.ag_vec(np.array([t]))[0])
 
+    normal = False
+
+    def sfuncs(self, t0, t1):
+        return _ONE, _ZERO
+
+    def s_at(self, t):
+        return 1.0
+
+
+def _ONE(t):
+    return 1.0
+
+
+def _ZERO(t):
+    return 0.0
+
 
 class _Record:
-    """Sampled record, piecewise linear between samples (np.interp semantics)."""
+    """Sampled record, piecewise linear between samples (np.interp semantics); with
+    ``vertical`` the gravity ratio s = 1 + z_g''/g at the samples, the run ending at the first
+    s = 0."""
 
-    def __init__(self, dt, accel_mps2):
+    def __init__(self, dt, accel_mps2, vertical=None, normal=False):
         self.dt = float(dt)
         self.a = np.asarray(accel_mps2, dtype=float).ravel()
         if self.a.size < 2:
             raise ValueError("record needs at least two samples")
         self.times = np.arange(self.a.size) * self.dt
         self.t_end = float(self.times[-1])
+        self.normal = bool(normal)
+        self.s = None if vertical is None else 1.0 + np.asarray(vertical, dtype=float).ravel() / G
+        self.t_lift = None
+        if self.s is not None:
+            down = np.nonzero(self.s <= 0.0)[0]
+            if down.size:
+                k = int(down[0])
+                self.t_lift = 0.0 if k == 0 else float(
+                    self.times[k - 1] + self.dt * self.s[k - 1] / (self.s[k - 1] - self.s[k]))
+                self.t_end = self.t_lift
+
+    def sfuncs(self, t0, t1):
+        """(s, s') on the smooth piece [t0, t1]."""
+        if self.s is None:
+            return _ONE, _ZERO
+        i = self._interval(0.5 * (t0 + t1))
+        ti, si = self.times[i], float(self.s[i])
+        slope = float((self.s[i + 1] - self.s[i]) / self.dt)
+        return (lambda t: si + slope * (t - ti)), (lambda t: slope)
+
+    def s_at(self, t):
+        return 1.0 if self.s is None else float(np.interp(t, self.times, self.s))
 
     def next_break(self, t):
         k = int(np.searchsorted(self.times, t, side="right"))
@@ -251,8 +299,12 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         events.append((float(t), kind, float(x)))
         counts[kind] += 1
 
+    def FD_at(t):
+        """The friction force at t: F_D s(t) with friction proportional to the normal force."""
+        return F_D * exc.s_at(t) if exc.normal else F_D
+
     def H_of(t, x, zone):
-        return c * exc.ag(t) + mdl.Fr(x, zone) + Fs(x, 0.0)
+        return c * exc.ag(t) + exc.s_at(t) * mdl.Fr(x, zone) + Fs(x, 0.0)
 
     t, x, v = float(t0), float(x0), float(v0)
     zone = 0 if abs(x) <= d else int(_sgn(x))
@@ -275,16 +327,17 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
     def velocity_zero(t, x, zone):
         """Decide stick or reversal at a velocity zero.  Returns (mode, s)."""
         H = H_of(t, x, zone)
-        if abs(H) <= F_D:
+        if abs(H) <= FD_at(t):
             add_event(t, "stick", x)
             note_a(exc.ag(t), t)  # after sticking a_abs = x_g''
             return "stick", 0.0
         s_new = -_sgn(H)
         add_event(t, "reversal", x)
         ag = exc.ag(t)
-        note_a((-F_D * s_new - H) / M + ag, t)  # one-sided value after
+        note_a((-FD_at(t) * s_new - H) / M + ag, t)  # one-sided value after
         return "slip", s_new
 
+    vert = getattr(exc, "s", None) is not None  # vertical ground motion (records only)
     stall = 0
     t_prev = None
     while t < t_end:
@@ -296,7 +349,10 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
                                f"v={v}, mode={mode}, s={s}, zone={zone}, "
                                f"last events={events[-6:]}")
         if mode == "stick":
-            tb, amax, tamax = _find_breakaway(exc, mdl, x, zone, t, t_end, Fs(x, 0.0))
+            if vert:
+                tb, amax, tamax = _find_breakaway_vertical(exc, mdl, x, zone, t, t_end)
+            else:
+                tb, amax, tamax = _find_breakaway(exc, mdl, x, zone, t, t_end, Fs(x, 0.0))
             note_a(amax, tamax)
             if tb is None:
                 t = t_end
@@ -338,6 +394,18 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         def a_abs(tt, xx, vv=0.0, ag=ag, Fr_zone=Fr_zone, fric=fric, ks_on=ks_on, cs_on=cs_on, xs0=xs0):
             a = ag(tt)
             return (-fric - c * a - Fr_zone(xx) - ks_on * (xx - xs0) - cs_on * vv) / M + a
+
+        if vert:  # gravity g s(t): s F_r, and F_D s(t) with normal friction (no end stops)
+            sv, svd = exc.sfuncs(t, t_stop)
+            fs = 1.0 if exc.normal else 0.0
+
+            def rhs(tt, y, ag=ag, Fr_zone=Fr_zone, fric=fric, sv=sv, fs=fs):
+                st_ = sv(tt)
+                return [y[1], (-fric * (fs * st_ + 1.0 - fs) - c * ag(tt) - st_ * Fr_zone(y[0])) / M]
+
+            def a_abs(tt, xx, vv=0.0, ag=ag, Fr_zone=Fr_zone, fric=fric, sv=sv, fs=fs):
+                a, st_ = ag(tt), sv(tt)
+                return (-fric * (fs * st_ + 1.0 - fs) - c * a - st_ * Fr_zone(xx)) / M + a
 
         def ev_v(tt, y):
             return y[1]
@@ -395,6 +463,10 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         if not jerk_trivial:
             def ev_j(tt, y, k=k_zone + ks_on, agd=agd, mc=mc, cs_on=cs_on, rhs=rhs):
                 return -k * y[1] - cs_on * rhs(tt, y)[1] + mc * agd(tt)
+
+            if vert:
+                def ev_j(tt, y, k=k_zone, agd=agd, mc=mc, sv=sv, svd=svd, fs=fs, fric=fric, Fr_zone=Fr_zone):
+                    return -sv(tt) * k * y[1] - svd(tt) * (Fr_zone(y[0]) + fs * fric) + mc * agd(tt)
 
             ev_j.terminal = False
             ev_list.append(ev_j)
@@ -501,7 +573,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
                 a = exc.ag(t)
                 Fsa = Fs(x, v)
                 note_F(Fsa)
-                note_a((-F_D * s - c * a - mdl.Fr(x, zone) - Fsa) / M + a, t)
+                note_a((-FD_at(t) * s - c * a - exc.s_at(t) * mdl.Fr(x, zone) - Fsa) / M + a, t)
                 continue
             if fired == 0:
                 v = 0.0
@@ -517,7 +589,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
                     add_event(t, "enter_slope", x)
                 zone = new_zone
                 # one-sided value after the transition
-                note_a((-F_D * s - c * exc.ag(t) - mdl.Fr(x, zone) - Fs(x, v)) / M + exc.ag(t), t)
+                note_a((-FD_at(t) * s - c * exc.ag(t) - exc.s_at(t) * mdl.Fr(x, zone) - Fs(x, v)) / M + exc.ag(t), t)
         else:
             t = t_new
 
@@ -540,6 +612,7 @@ def _simulate(model, exc, *, x0=0.0, v0=0.0, t0=0.0, rtol=1e-10, atol=1e-13,
         n_impacts=st["impacts"],
         peak_impact_velocity_mps=st["v_imp"],
         peak_stop_force_N=st["F"],
+        t_lift_off=getattr(exc, "t_lift", None),
     )
 
 
@@ -555,6 +628,52 @@ def _divided_event(ev, t0, deriv0):
     g.terminal = getattr(ev, "terminal", False)
     g.direction = getattr(ev, "direction", 0.0)
     return g
+
+
+def _find_breakaway_vertical(exc, mdl, x, zone, t_s, t_end):
+    """First t >= t_s with |c ag(t) + s(t) Fr(x)| > F_D(t) on a record with a vertical (x frozen):
+    both sides linear between samples (and up to t_end, a lift-off between samples), the root
+    of sgn(H) H - F_D(t) between the last point inside and the first outside.
+
+    Returns (t_b or None, max |ag| over the stick interval, time of that max).
+    """
+    F_D, c = mdl.F_D, mdl.c
+    Fr = mdl.Fr(x, zone)
+
+    def H(t):
+        return c * exc.ag(t) + exc.s_at(t) * Fr
+
+    def B(t):
+        return F_D * exc.s_at(t) if exc.normal else F_D
+
+    def excess(t):
+        return abs(H(t)) - B(t)
+
+    amax, tamax = abs(exc.ag(t_s)), t_s
+    if excess(t_s) > 0.0:
+        return t_s, amax, tamax
+    times = exc.times[(exc.times > t_s) & (exc.times <= t_end)]
+    if times.size == 0 or times[-1] < t_end:
+        times = np.append(times, t_end)
+    tp = t_s
+    for tk in times:
+        tk = float(tk)
+        if excess(tk) > 0.0:
+            sg = math.copysign(1.0, H(tk))
+            phi_p, phi_k = sg * H(tp) - B(tp), sg * H(tk) - B(tk)
+            tau = min(max(-phi_p / (phi_k - phi_p), 0.0), 1.0)
+            tb = tp + tau * (tk - tp)
+            for _ in range(64):  # make sure the bearing really is past the threshold
+                if excess(tb) > 0.0 or tb >= tk:
+                    break
+                tb = float(np.nextafter(tb, np.inf))
+            if abs(exc.ag(tb)) > amax:
+                amax, tamax = abs(exc.ag(tb)), tb
+            return tb, amax, tamax
+        if abs(exc.ag(tk)) > amax:
+            amax, tamax = abs(exc.ag(tk)), tk
+        tp = tk
+    return None, amax, tamax
 
 
 def _find_breakaway(exc, mdl, x, zone, t_s, t_end, F_extra=0.0):
@@ -667,7 +786,8 @@ def _find_breakaway(exc, mdl, x, zone, t_s, t_end, F_extra=0.0):
 # --------------------------------------------------------------------------
 def reference_simulate(*, m, theta_u_deg, theta_l_deg, F_D, R, d, R_m=0.0,
                        beta=0.0, harmonic=None, record=None, rtol=1e-10,
-                       atol=1e-13, max_step=None, method="DOP853", stop=None):
+                       atol=1e-13, max_step=None, method="DOP853", stop=None,
+                       vertical=None, friction_model="constant"):
     """Reference time-history of an SRB / IRM-SRB / ARI-SRB, exact Coulomb friction.
 
     Parameters
@@ -682,6 +802,8 @@ def reference_simulate(*, m, theta_u_deg, theta_l_deg, F_D, R, d, R_m=0.0,
     record : dict(dt=..., accel_mps2=array) -- piecewise linear between
              samples, simulation ends at the last sample.
     Exactly one of ``harmonic`` / ``record`` must be given.
+    vertical : z_g'' [m/s^2] (up positive) at the record's samples, or None;
+    friction_model : "constant" (F_D fixed) or "normal" (F_D times g_eff / g).
     Initial state: x = 0, x' = 0 (stuck) at t = 0.
 
     Returns a dict with keys peak_acceleration_mps2, peak_displacement_m,
@@ -698,7 +820,7 @@ def reference_simulate(*, m, theta_u_deg, theta_l_deg, F_D, R, d, R_m=0.0,
     if harmonic is not None:
         exc = _Harmonic(**harmonic)
     else:
-        exc = _Record(record["dt"], record["accel_mps2"])
+        exc = _Record(record["dt"], record["accel_mps2"], vertical, friction_model == "normal")
     return _simulate(model, exc, rtol=rtol, atol=atol, max_step=max_step,
                      method=method, stop=stop,
                      window_start=exc.T_0 if harmonic is not None else None)

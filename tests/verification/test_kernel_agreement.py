@@ -166,3 +166,71 @@ def test_stop_above(kind, exact):
         assert same.status == _kernel.STATUS_OK
         assert same.peak_acceleration == full.peak_acceleration
         assert same.peak_displacement == full.peak_displacement
+
+
+# --- vertical ground motion (_ckernel_vertical.h against _pyvertical) --------------------------
+
+VERTICAL_FIELDS = ("t_lift_off", "s_end", "t_end")
+
+
+def agree_vertical(b, dt, a, z, normal, store=False):
+    """Both kernels under a vertical ``z`` [m/s^2] (gravity ratio ``1 + z/g``): RTOL on the peaks,
+    the energies and the vertical work, exact event counts, the lift-off time and end ratio."""
+    from srbdesign.core import _pyvertical
+
+    t = np.arange(a.size) * dt
+    args = (t, np.asarray(a, float), (G + np.asarray(z, float)) / G, normal, b.M, b.c, b.F_D, b.k_arc,
+            b.F_slope, b.d, store)
+    c = _kernel._c_integrate_vertical(*args)
+    p = _pyvertical.integrate_vertical(*args)
+    assert c.status == p.status in (_kernel.STATUS_OK, _kernel.STATUS_LIFT_OFF)
+    for name in (*PEAKS, "vertical_work"):
+        vc, vp = getattr(c, name), getattr(p, name)
+        assert abs(vc - vp) <= RTOL * max(abs(vc), 1e-300), (name, vc, vp)
+    for name in VERTICAL_FIELDS:
+        assert getattr(c, name) == getattr(p, name), name
+    for code in _kernel.EVENT_NAMES:
+        assert np.count_nonzero(c.event_kind == code) == np.count_nonzero(p.event_kind == code)
+    if store:
+        for name in ("t", "x", "v", "a_abs", "event_t", "event_x", "event_v"):
+            vc, vp = getattr(c, name), getattr(p, name)
+            assert vc.size == vp.size and np.all(np.abs(vc - vp) <= RTOL * max(np.abs(vc).max(), 1e-300)), name
+    return c
+
+
+@pytest.mark.parametrize("normal", [False, True], ids=["constant", "normal"])
+@pytest.mark.parametrize("kind,seed", CASES, ids=[f"{k}-{s}" for k, s in CASES])
+def test_vertical_synthetic_record(kind, seed, normal):
+    """Random bearings under random horizontal and vertical noise (the vertical up to 1.3 g, so
+    that some runs end in lift-off), with histories on the first seed."""
+    rng = np.random.default_rng(200 + seed)
+    b = random_bearing(rng, kind)
+    smooth = int(rng.integers(1, 12))
+    a = np.convolve(rng.standard_normal(2000), np.ones(smooth) / smooth, mode="same")
+    a[rng.integers(0, a.size, size=200)] = 0.0  # flat stretches: stick and breakaway at samples
+    z = np.convolve(rng.standard_normal(2000), np.ones(smooth) / smooth, mode="same")
+    r = agree_vertical(b, 0.01, a / np.abs(a).max() * float(rng.uniform(0.05, 1.2)) * G,
+                       z / np.abs(z).max() * float(rng.uniform(0.1, 1.3)) * G, normal, store=seed == 0)
+    assert r.event_t.size > 0
+
+
+def _vertical_params():
+    from vertical_cases import vertical_rows
+
+    rows = vertical_rows()[::5]
+    if not rows:
+        return [pytest.param(None, id="no-shared", marks=pytest.mark.skip(
+            reason="shared vertical records not found (../shared/records/vertical)"))]
+    return [pytest.param(row, id=row["id"]) for row in rows]
+
+
+@pytest.mark.shared
+@pytest.mark.parametrize("row", _vertical_params())
+def test_vertical_real_record(row):
+    """Real three-component records (the shared PEER verticals), both friction models."""
+    from vertical_cases import three_component
+
+    dt, a, z = three_component(row)
+    b = random_bearing(np.random.default_rng(len(row["id"])), "ari")
+    for normal in (False, True):
+        agree_vertical(b, dt, a, z, normal)

@@ -1,0 +1,370 @@
+/*
+ * Vertical ground motion for the record kernel of _ckernel.c, which includes this file once at
+ * its end (after _ckernel_harmonic.h and _ckernel_stop.h, whose polynomial tools it uses);
+ * docs/vertical.md states the model. srbdesign/core/_pyvertical.py is its Python twin.
+ *
+ * Gravity becomes g_eff(t) = g + z_g''(t) (up positive), piecewise linear between the samples
+ * like the horizontal x_g''; with s(t) = g_eff / g (given at the samples, s[i] = 1 + z_g''/g)
+ * every term of eqs (10)-(15), (20)-(22) that gravity makes scales with it:
+ *
+ *     M x'' = -F_D(t) sgn(x') - c x_g''(t) - s(t) F_r(x),
+ *
+ * F_r the restoring force of eqs (20)-(22) (the roller-mass terms of eqs 13-15 included: the
+ * sloped range's F_slope sgn x and the arc range's k x, both plates sloped or one flat), and
+ * F_D(t) = F_D s(t) with friction proportional to the normal force (vt->normal), F_D with a
+ * preloaded damper. M and c (inertia, the inerter of eq 19) do not involve gravity. Within one
+ * sub-step f = f0 + f1 tau, s = s0 + s1 tau, F_D(t) = fd0 + fd1 tau:
+ *
+ * - stick (Sections 2.2, 3.1): x'' = 0 while |c f + s F_r(x)| <= F_D(t); both sides are linear
+ *   in time, so breakaway is the first root of one of two linear functions (vertical_stick);
+ * - sloped range (eq 20): x'' = a0 + a1 tau stays linear in time, x a cubic, the closed form
+ *   of slope_step with those coefficients (vertical_slope);
+ * - arc range (eqs 21/22): x'' + w^2 (s0 + s1 tau) x = P0 + P1 tau, an Airy-type equation whose
+ *   solution is entire: evaluated by its Taylor series about the sub-step's start from
+ *   (n+1)(n+2) X_{n+2} = p_n - w^2 (s0 X_n + s1 X_{n-1}), on sub-steps of at most
+ *   h = 1 / (w sqrt(2 s_max)) (s_max the larger of s at the interval's ends), where
+ *   A = w^2 h^2 max(s0, |s1| h) <= 1/2, so every later term is at most 2A/((n+1)(n+2)) < 1/2
+ *   of the larger of the two before it: the series is cut where three consecutive terms
+ *   b_k = |X_k| h^k, and k (k-1) b_k (the acceleration's), are below 1e-17 of the largest
+ *   (the rest of it below 2e-17 of that); sub-steps that do not get there in NV_TERMS terms
+ *   are halved (vertical_arc). Events (velocity zero, |x| = d) are first roots of these
+ *   polynomials refined to round-off (poly_first_root, poly_monotone_root), peaks at the
+ *   interior roots of their derivatives (poly_peak), as on the exact harmonic path.
+ *
+ * Everything at an instant (the restoring force, the stick/reversal decision at a velocity
+ * zero, the right-limit acceleration after an event) is the record kernel's own code run on the
+ * problem scaled to that instant (scaled_problem: k, F_slope and, with vt->normal, F_D times
+ * s(t)); slip_restart's test of a start from rest sees the holding force's whole rate.
+ *
+ * Lift-off: where g_eff <= 0 the rollers unload and the model does not hold. The run ends at
+ * the first time s = 0, on its linear piece (t_i + s_i (t_{i+1} - t_i) / (s_i - s_{i+1})),
+ * with STATUS_LIFT_OFF and vt->t_lift; nothing past it is computed.
+ *
+ * Energies: the work of the ground -c \int f x' dt and the friction dissipation
+ * \int F_D(t) |x'| dt as in the kernel, and the work of the vertical motion on the restoring
+ * force, W_v = \int s'(t) V(x) dt with V = \int_0^x F_r the potential of eqs (20)-(22): then
+ * W_in + W_v = E_f + M v^2/2 + s V(x) at every time (tests/verification/test_vertical.py).
+ * No end stops (refused by simulate): the stop is horizontal and its model is not scaled here.
+ */
+
+#define NV_TERMS 28 /* Taylor coefficients of x at most (poly_first_root's arrays) */
+
+/* The vertical ground motion (mirrored by _Vertical in _kernel.py). */
+typedef struct {
+    const double *s; /* g_eff / g at the sample times p->t [-] (n_points of them) */
+    int64_t normal;  /* 1: F_D(t) = F_D s(t) (friction proportional to the normal force) */
+    double t_lift;   /* out: the lift-off time (first s = 0) [s], NaN where none */
+    double W_v;      /* out: the work of the vertical motion \int s'(t) V(x) dt [J] */
+    double s_end;    /* out: s where the run ended [-] */
+    double t_end;    /* out: where the run ended [s] */
+} srb_vertical;
+
+/* The gravity ratio over the sub-step: s = s0 + s1 tau, F_D(t) = fd0 + fd1 tau. */
+typedef struct {
+    double s0, s1, fd0, fd1;
+} vsub;
+
+/* The problem at an instant where the gravity ratio is sv: the record kernel's functions run
+ * on it (restoring, slip_restart, overshoot_step, apply_event) see F_r and F_D there. */
+static inline srb_problem scaled_problem(const srb_problem *p, double sv, int64_t normal)
+{
+    srb_problem ps = *p;
+    ps.k = p->k * sv;
+    ps.F_slope = p->F_slope * sv;
+    if (normal)
+        ps.F_D = p->F_D * sv;
+    return ps;
+}
+
+/* The potential V(x) = \int_0^x F_r of eqs (20)-(22) at g (zone 0 the arc range). */
+static inline double v_potential(const srb_problem *p, double x, int64_t zone)
+{
+    if (zone == 0)
+        return 0.5 * p->k * x * x;
+    return 0.5 * p->k * p->d * p->d + p->F_slope * ((double)zone * x - p->d);
+}
+
+/* Stick: x'' = 0 while |H| <= F_D(t), H = c f + s F_r(x), both linear in tau. */
+static void vertical_stick(const srb_problem *p, const substep *q, const vsub *g, const state *s,
+                           srb_vertical *vt, step_end *e)
+{
+    double Fr1 = ((s->zone == 0) ? p->k * s->x : p->F_slope * (double)s->zone) * g->s1;
+    double H0 = p->c * q->f0 + q->Fr; /* q->Fr = s0 F_r(x) */
+    double dH = p->c * q->f1 + Fr1;
+    double g1 = g->fd0 - H0, d1 = g->fd1 - dH; /* F_D - H >= 0 */
+    double g2 = g->fd0 + H0, d2 = g->fd1 + dH; /* F_D + H >= 0 */
+    double tol_H = 1e-12 * (g->fd0 + fabs(p->c * q->f0) + fabs(q->Fr));
+    double tau = -1.0;
+    e->snew = 0;
+    if (g1 < -tol_H) {
+        tau = 0.0;
+        e->snew = -1;
+    } else if (g2 < -tol_H) {
+        tau = 0.0;
+        e->snew = 1;
+    } else {
+        /* the first zero of either (a root a round-off before tau = 0 is a breakaway now) */
+        double r1 = (d1 < 0.0) ? g1 / -d1 : INFINITY, r2 = (d2 < 0.0) ? g2 / -d2 : INFINITY;
+        if (r1 <= q->hr && r1 <= r2) {
+            tau = py_max(r1, 0.0);
+            e->snew = -1;
+        } else if (r2 <= q->hr) {
+            tau = py_max(r2, 0.0);
+            e->snew = 1;
+        }
+    }
+    stick_end(q, s, e, tau, q->f0 + q->f1 * tau);
+    double dt = (tau < 0.0) ? q->hr : py_min(tau, q->hr);
+    vt->W_v += g->s1 * v_potential(p, s->x, s->zone) * dt;
+}
+
+/* Sloped range, eq (20) with s(t): x'' = a0 + a1 tau (slope_step's closed form). */
+static void vertical_slope(const srb_problem *p, const substep *q, const vsub *g, const state *s,
+                           srb_result *r, srb_vertical *vt, step_end *e)
+{
+    double sd = (double)s->mode, sgd = (double)s->zone;
+    double f0 = q->f0, f1 = q->f1, x = s->x, v = s->v;
+    double a0 = (-sd * g->fd0 - p->c * f0 - p->F_slope * g->s0 * sgd) / p->M;
+    double a1 = (-sd * g->fd1 - p->c * f1 - p->F_slope * g->s1 * sgd) / p->M;
+    if (v == 0.0 && sd * a0 < 0.0)
+        a0 = 0.0; /* round-off at breakaway, as slope_step */
+    double umin = (v == 0.0) ? 1e-13 * q->hr : 0.0;
+    double tau_v = first_root(v, a0, 0.5 * a1, umin, q->hr);
+    double tau = (tau_v >= 0.0) ? tau_v : q->hr;
+    e->kind = END_NONE;
+    if (s->mode == -s->zone && sgd * x_slope(tau, x, v, a0, a1) < p->d) {
+        tau = solve_crossing(0, sgd * p->d, 0.0, tau, x, v, a0, a1, 0.0);
+        e->kind = END_BOUNDARY;
+    } else if (tau_v >= 0.0) {
+        e->kind = END_VELOCITY_ZERO;
+    }
+    e->xn = x_slope(tau, x, v, a0, a1);
+    e->vn = v_slope(tau, v, a0, a1);
+    e->a_left = a0 + a1 * tau + f0 + f1 * tau;
+    e->r_left = a0 + a1 * tau;
+    if (a1 != 0.0) { /* interior extremum of |x'| (x'' = 0) */
+        double tm = -a0 / a1;
+        if (0.0 < tm && tm < tau)
+            note_max(&r->peak_v, v_slope(tm, v, a0, a1));
+    }
+    double t2 = tau * tau, dx = e->xn - x;
+    double I = tau * (f0 * v + tau * (0.5 * (f0 * a0 + f1 * v)
+                                      + tau * ((0.5 * f0 * a1 + f1 * a0) / 3.0 + tau * f1 * a1 / 8.0)));
+    r->W_in -= p->c * I;
+    /* int tau x' = v tau^2/2 + a0 tau^3/3 + a1 tau^4/8; int x = x tau + v tau^2/2 + ... */
+    double Itx = t2 * (0.5 * v + tau * (a0 / 3.0 + tau * a1 / 8.0));
+    r->E_f += fabs(g->fd0 * dx + g->fd1 * Itx);
+    double Ix = tau * (x + tau * (0.5 * v + tau * (a0 / 6.0 + tau * a1 / 24.0)));
+    vt->W_v += g->s1 * ((0.5 * p->k * p->d * p->d - p->F_slope * p->d) * tau + p->F_slope * sgd * Ix);
+    e->tn = (e->kind == END_NONE) ? q->te : event_time(s->tc, tau, q->te);
+}
+
+/* The Taylor coefficients X[0..nx) of the arc-range motion over [0, h]; 0 where NV_TERMS do not
+ * reach round-off (the caller halves h). */
+static int vertical_series(double w2, const vsub *g, double P0, double P1, double sd, double x,
+                           double v, double h, double *X, int *nx)
+{
+    double a = w2 * g->s0, b = w2 * g->s1;
+    X[0] = x;
+    X[1] = v;
+    X[2] = (P0 - a * x) * inv2[0];
+    if (v == 0.0 && sd * X[2] < 0.0)
+        X[2] = 0.0; /* from rest x''(0) cannot oppose the motion (round-off at breakaway) */
+    X[3] = (P1 - a * v - b * x) * inv2[1];
+    double hk[NV_TERMS], B = 0.0, C = 0.0;
+    hk[0] = 1.0;
+    for (int k = 1; k < NV_TERMS; k++)
+        hk[k] = hk[k - 1] * h;
+    for (int k = 0; k < 4; k++) {
+        double bk = fabs(X[k]) * hk[k];
+        B = py_max(B, bk);
+        C = py_max(C, kk1[k] * bk);
+    }
+    int small = 0;
+    for (int k = 4; k < NV_TERMS; k++) {
+        X[k] = -(a * X[k - 2] + b * X[k - 3]) * inv2[k - 2];
+        double bk = fabs(X[k]) * hk[k];
+        if (bk <= 1e-17 * B && kk1[k] * bk <= 1e-17 * C) {
+            if (++small == 3) {
+                *nx = k + 1;
+                return 1;
+            }
+        } else {
+            small = 0;
+            B = py_max(B, bk);
+            C = py_max(C, kk1[k] * bk);
+        }
+    }
+    return 0;
+}
+
+/* Arc range, eqs (21)/(22) with s(t): the Taylor series of the Airy-type motion. */
+static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, const state *s,
+                         srb_result *r, srb_vertical *vt, step_end *e, double h_cap)
+{
+    double sd = (double)s->mode, w2 = p->k / p->M;
+    double X[NV_TERMS + 2], V[NV_TERMS + 2], Rl[NV_TERMS + 2], Aa[NV_TERMS + 2], gg[NV_TERMS + 2];
+    double P0 = (-sd * g->fd0 - p->c * q->f0) / p->M, P1 = (-sd * g->fd1 - p->c * q->f1) / p->M;
+    double hr = py_min(q->hr, h_cap);
+    int nx = NV_TERMS;
+    for (int halve = 0; halve < 64 && !vertical_series(w2, g, P0, P1, sd, s->x, s->v, hr, X, &nx); halve++)
+        hr *= 0.5;
+    for (int k = 0; k + 1 < nx; k++)
+        V[k] = kd[k + 1] * X[k + 1];
+    for (int k = 0; k + 2 < nx; k++)
+        Aa[k] = Rl[k] = (double)((k + 1) * (k + 2)) * X[k + 2];
+    Aa[0] += q->f0;
+    Aa[1] += q->f1;
+    /* velocity zero: first root of s x' (divided by tau while it starts at zero) */
+    int lead = 0;
+    while (lead < 2 && V[lead] == 0.0)
+        lead++;
+    for (int k = 0; k + lead < nx - 1; k++)
+        gg[k] = sd * V[k + lead];
+    double tau_v = poly_first_root(gg, nx - 1 - lead, 0.0, hr);
+    if (tau_v == 0.0)
+        tau_v = -1.0;
+    /* |x| = d: d - s x is non-increasing up to the velocity's first zero */
+    for (int k = 0; k < nx; k++)
+        gg[k] = -sd * X[k];
+    gg[0] = p->d - sd * X[0];
+    double tau_b = poly_monotone_root(gg, nx, (tau_v >= 0.0) ? tau_v : hr);
+    double tau = hr;
+    e->kind = END_NONE;
+    if (tau_b >= 0.0) {
+        tau = tau_b;
+        e->kind = END_BOUNDARY;
+    } else if (tau_v >= 0.0) {
+        tau = tau_v;
+        e->kind = END_VELOCITY_ZERO;
+    }
+    e->xn = poly_at(X, nx, tau);
+    e->vn = poly_at(V, nx - 1, tau);
+    e->r_left = poly_at(Rl, nx - 2, tau);
+    e->a_left = poly_at(Aa, nx - 2, tau);
+    double unused = 0.0;
+    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, curv_bound(Aa, nx - 2, tau));
+    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, curv_bound(V, nx - 1, tau));
+    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, curv_bound(Rl, nx - 2, tau));
+    /* int_0^tau u x'(u) du = tau^2 sum V_k tau^k / (k + 2) */
+    double Itx = 0.0;
+    for (int k = nx - 2; k >= 0; k--)
+        Itx = Itx * tau + V[k] * inv1[k + 1];
+    Itx *= tau * tau;
+    double dx = e->xn - s->x;
+    r->W_in -= p->c * (q->f0 * dx + q->f1 * Itx);
+    r->E_f += fabs(g->fd0 * dx + g->fd1 * Itx);
+    if (g->s1 != 0.0)
+        vt->W_v += g->s1 * 0.5 * p->k * product_integral(X, nx, X, nx, tau);
+    if (e->kind == END_NONE)
+        e->tn = (hr >= q->hr) ? q->te : s->tc + hr;
+    else
+        e->tn = event_time(s->tc, tau, q->te);
+}
+
+/* s from the samples at time t of interval i (as f: the sample plus the slope times the time). */
+static inline double s_at(const double *S, int64_t i, double s1, double ti, double t)
+{
+    return S[i] + s1 * (t - ti);
+}
+
+/*
+ * Integrate p from rest at t[0] (or from p's start state) under the horizontal p->ag and the
+ * vertical vt->s; returns as srb_integrate, or STATUS_LIFT_OFF where s reached 0 (vt->t_lift).
+ */
+SRB_EXPORT int srb_integrate_vertical(const srb_problem *p, srb_vertical *vt, srb_result *r)
+{
+    const double *t = p->t, *ag = p->ag, *S = vt->s;
+    int64_t n = p->n_points - 1, normal = vt->normal;
+    double w = sqrt(p->k / p->M);
+    state s = {p->x0, p->v0, p->mode0, p->zone0, t[0], p->stop0, p->stop_on0};
+    start_result(p, r);
+    vt->t_lift = NAN;
+    vt->W_v = 0.0;
+    vt->s_end = S[0];
+    int status = STATUS_OK;
+    if (!(S[0] > 0.0)) {
+        status = STATUS_LIFT_OFF;
+        vt->t_lift = t[0];
+        n = 0;
+    }
+    for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
+        double ti = t[i];
+        substep q;
+        q.te = t[i + 1];
+        q.ag_end = ag[i + 1];
+        q.f1 = (ag[i + 1] - ag[i]) / (q.te - ti);
+        double s1 = (S[i + 1] - S[i]) / (q.te - ti);
+        int lift = !(S[i + 1] > 0.0);
+        if (lift) { /* the first s = 0, on the linear piece */
+            q.te = ti + (q.te - ti) * (S[i] / (S[i] - S[i + 1]));
+            q.ag_end = ag[i] + q.f1 * (q.te - ti);
+        }
+        double s_max = py_max(S[i], lift ? 0.0 : S[i + 1]);
+        double h_cap = 1.0 / (w * sqrt(2.0 * s_max)); /* inf where w = 0 */
+        s.tc = ti;
+        int64_t guard = 0;
+        while (s.tc < q.te) {
+            guard += 1;
+            r->n_steps += 1;
+            if (guard > 100000) {
+                status = STATUS_STALLED;
+                break;
+            }
+            q.hr = q.te - s.tc;
+            q.f0 = ag[i] + q.f1 * (s.tc - ti);
+            vsub g;
+            g.s0 = s_at(S, i, s1, ti, s.tc);
+            g.s1 = s1;
+            g.fd0 = normal ? p->F_D * g.s0 : p->F_D;
+            g.fd1 = normal ? p->F_D * s1 : 0.0;
+            srb_problem ps = scaled_problem(p, g.s0, normal);
+            q.Fr = restoring(&ps, &s);
+            step_end e = {END_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, 0};
+            if (s.mode == 0) {
+                vertical_stick(p, &q, &g, &s, vt, &e);
+            } else {
+                /* slip_restart tests a start from rest by the jerk -c f1 / M: the holding
+                 * force's whole rate, c f1 + s' F_r + sgn F_D', in its place */
+                substep qr = q;
+                double Fr1 = ((s.zone == 0) ? p->k * s.x : p->F_slope * (double)s.zone) * s1;
+                qr.f1 = q.f1 + ((double)s.mode * g.fd1 + Fr1) / p->c;
+                int restart = slip_restart(&ps, &qr, &s, r);
+                if (restart < 0) {
+                    status = STATUS_FULL;
+                    break;
+                }
+                if (restart > 0)
+                    continue;
+                if ((double)s.mode * s.v < 0.0)
+                    overshoot_step(&ps, &q, &s, &e);
+                else if (s.zone == 0)
+                    vertical_arc(p, &q, &g, &s, r, vt, &e, h_cap);
+                else
+                    vertical_slope(p, &q, &g, &s, r, vt, &e);
+            }
+            double tev = py_min(e.tn, q.te);
+            double fe = ag[i] + q.f1 * (tev - ti);
+            srb_problem pe = scaled_problem(p, s_at(S, i, s1, ti, tev), normal);
+            status = end_substep(&pe, &s, r, &e, q.te, (int)p->store, fe);
+            if (status != STATUS_OK)
+                break;
+        }
+        vt->s_end = (lift && s.tc >= q.te) ? 0.0 : s_at(S, i, s1, ti, s.tc);
+        if (lift && status == STATUS_OK) {
+            status = STATUS_LIFT_OFF;
+            vt->t_lift = q.te;
+        }
+    }
+    vt->t_end = s.tc;
+    r->x_end = s.x;
+    r->v_end = s.v;
+    r->stop_end = s.stop_on ? s.stop : 0;
+    r->mode_end = s.mode;
+    r->zone_end = s.zone;
+    r->stop_side_end = s.stop;
+    return status;
+}
+
+/* sizeof(srb_vertical), checked by _kernel.py on load */
+SRB_EXPORT int64_t srb_vertical_struct_size(void) { return (int64_t)sizeof(srb_vertical); }

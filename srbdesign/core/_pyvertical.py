@@ -1,0 +1,337 @@
+"""Vertical ground motion in plain Python: the fallback of ``_ckernel_vertical.h``.
+
+A statement-by-statement port of that file (same functions, same branch order, same
+tolerances; the model and the algorithm are described there and in docs/vertical.md): gravity
+``g_eff(t) = g s(t)``, ``s`` piecewise linear between the samples, scales the restoring force of
+eqs (20)-(22) and, with ``normal`` friction, ``F_D``; stick and the sloped range stay closed form,
+the arc range (an Airy-type equation) is its Taylor series; the run ends at the first ``s = 0``
+(lift-off). The stick/slip bookkeeping is :mod:`srbdesign.core._pykernel`'s, run on the problem
+scaled to the instant.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from srbdesign.core._pyharmonic import (
+    _INV1,
+    _INV2,
+    _KK1,
+    _poly_at,
+    _poly_first_root,
+    _poly_monotone_root,
+    _poly_peak,
+)
+from srbdesign.core._pykernel import (
+    _apply_event,
+    _event_time,
+    _first_root,
+    _overshoot,
+    _Problem,
+    _restoring,
+    _Result,
+    _slip_restart,
+    _snap,
+    _solve_crossing,
+    _stick_end,
+    _v_slope,
+    _x_slope,
+)
+from srbdesign.core._pystop import _product_integral
+from srbdesign.core.kernel_contract import (
+    END_BOUNDARY,
+    END_NONE,
+    END_VELOCITY_ZERO,
+    STATUS_LIFT_OFF,
+    STATUS_OK,
+    STATUS_STALLED,
+    STATUS_STOPPED,
+    KernelResult,
+    KernelState,
+)
+
+NV_TERMS = 28
+#: ``(s0, s1, fd0, fd1)``: s = s0 + s1 tau, F_D(t) = fd0 + fd1 tau over a sub-step (``vsub``)
+Gravity = tuple[float, float, float, float]
+#: how a sub-step ends: ``(kind, tn, xn, vn, a_left, r_left, snew)``, as in _pykernel
+Step = tuple[int, float, float, float, float, float, int]
+_INF = math.inf
+
+
+class _Scaled:
+    """``scaled_problem``: the problem at an instant where the gravity ratio is ``sv``."""
+
+    __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "stop_D", "stop_k", "stop_c")
+
+    def __init__(self, p: _Problem, sv: float, normal: bool) -> None:
+        self.M, self.c, self.d = p.M, p.c, p.d
+        self.stop_D, self.stop_k, self.stop_c = p.stop_D, p.stop_k, p.stop_c
+        self.k = p.k * sv
+        self.F_slope = p.F_slope * sv
+        self.F_D = p.F_D * sv if normal else p.F_D
+
+
+def _v_potential(p: _Problem, x: float, zone: int) -> float:
+    """V(x) = int_0^x F_r of eqs (20)-(22) at g."""
+    if zone == 0:
+        return 0.5 * p.k * x * x
+    return 0.5 * p.k * p.d * p.d + p.F_slope * (float(zone) * x - p.d)
+
+
+class _Acc:
+    """The vertical run's own output (``srb_vertical``'s out fields)."""
+
+    __slots__ = ("W_v",)
+
+    def __init__(self) -> None:
+        self.W_v = 0.0
+
+
+def _vertical_stick(p: _Problem, f0: float, f1: float, hr: float, te: float, ag_end: float, Fr: float, x: float,
+                    zone: int, tc: float, g: Gravity, vt: _Acc) -> Step:
+    """Stick: x'' = 0 while |H| <= F_D(t), both linear in tau (``vertical_stick``)."""
+    s0, s1, fd0, fd1 = g
+    Fr1 = (p.k * x if zone == 0 else p.F_slope * float(zone)) * s1
+    H0 = p.c * f0 + Fr
+    dH = p.c * f1 + Fr1
+    g1, d1 = fd0 - H0, fd1 - dH
+    g2, d2 = fd0 + H0, fd1 + dH
+    tol_H = 1e-12 * (fd0 + abs(p.c * f0) + abs(Fr))
+    tau, snew = -1.0, 0
+    if g1 < -tol_H:
+        tau, snew = 0.0, -1
+    elif g2 < -tol_H:
+        tau, snew = 0.0, 1
+    else:
+        r1 = g1 / -d1 if d1 < 0.0 else _INF
+        r2 = g2 / -d2 if d2 < 0.0 else _INF
+        if r1 <= hr and r1 <= r2:
+            tau, snew = max(r1, 0.0), -1
+        elif r2 <= hr:
+            tau, snew = max(r2, 0.0), 1
+    out = _stick_end(tau, hr, te, tc, x, ag_end, f0 + f1 * tau, snew)
+    dt = hr if tau < 0.0 else min(tau, hr)
+    vt.W_v += s1 * _v_potential(p, x, zone) * dt
+    return out
+
+
+def _vertical_slope(p: _Problem, f0: float, f1: float, hr: float, te: float, x: float, v: float, mode: int,
+                    zone: int, tc: float, g: Gravity, r: _Result, vt: _Acc) -> Step:
+    """Sloped range, eq (20) with s(t) (``vertical_slope``)."""
+    s0, s1, fd0, fd1 = g
+    sd, sgd = float(mode), float(zone)
+    a0 = (-sd * fd0 - p.c * f0 - p.F_slope * s0 * sgd) / p.M
+    a1 = (-sd * fd1 - p.c * f1 - p.F_slope * s1 * sgd) / p.M
+    if v == 0.0 and sd * a0 < 0.0:
+        a0 = 0.0
+    umin = 1e-13 * hr if v == 0.0 else 0.0
+    tau_v = _first_root(v, a0, 0.5 * a1, umin, hr)
+    tau = tau_v if tau_v >= 0.0 else hr
+    kind = END_NONE
+    if mode == -zone and sgd * _x_slope(tau, x, v, a0, a1) < p.d:
+        tau = _solve_crossing(False, sgd * p.d, 0.0, tau, x, v, a0, a1, 0.0)
+        kind = END_BOUNDARY
+    elif tau_v >= 0.0:
+        kind = END_VELOCITY_ZERO
+    xn = _x_slope(tau, x, v, a0, a1)
+    vn = _v_slope(tau, v, a0, a1)
+    a_left = a0 + a1 * tau + f0 + f1 * tau
+    r_left = a0 + a1 * tau
+    if a1 != 0.0:
+        tm = -a0 / a1
+        if 0.0 < tm < tau:
+            vm = abs(_v_slope(tm, v, a0, a1))
+            if vm > r.peak_v:
+                r.peak_v = vm
+    t2, dx = tau * tau, xn - x
+    I = tau * (f0 * v + tau * (0.5 * (f0 * a0 + f1 * v)  # noqa: E741 (the integral)
+                               + tau * ((0.5 * f0 * a1 + f1 * a0) / 3.0 + tau * f1 * a1 / 8.0)))
+    r.W_in -= p.c * I
+    Itx = t2 * (0.5 * v + tau * (a0 / 3.0 + tau * a1 / 8.0))
+    r.E_f += abs(fd0 * dx + fd1 * Itx)
+    Ix = tau * (x + tau * (0.5 * v + tau * (a0 / 6.0 + tau * a1 / 24.0)))
+    vt.W_v += s1 * ((0.5 * p.k * p.d * p.d - p.F_slope * p.d) * tau + p.F_slope * sgd * Ix)
+    return kind, te if kind == END_NONE else _event_time(tc, tau, te), xn, vn, a_left, r_left, 0
+
+
+def _vertical_series(w2: float, g: Gravity, P0: float, P1: float, sd: float, x: float, v: float, h: float,
+                     X: list[float]) -> tuple[bool, int]:
+    """The Taylor coefficients of the arc-range motion into X; ``(ok, nx)`` (``vertical_series``)."""
+    a, b = w2 * g[0], w2 * g[1]
+    X[0] = x
+    X[1] = v
+    X[2] = (P0 - a * x) * _INV2[0]
+    if v == 0.0 and sd * X[2] < 0.0:
+        X[2] = 0.0
+    X[3] = (P1 - a * v - b * x) * _INV2[1]
+    hk = [1.0] * NV_TERMS
+    for k in range(1, NV_TERMS):
+        hk[k] = hk[k - 1] * h
+    B = C = 0.0
+    for k in range(4):
+        bk = abs(X[k]) * hk[k]
+        B = max(B, bk)
+        C = max(C, _KK1[k] * bk)
+    small = 0
+    for k in range(4, NV_TERMS):
+        X[k] = -(a * X[k - 2] + b * X[k - 3]) * _INV2[k - 2]
+        bk = abs(X[k]) * hk[k]
+        if bk <= 1e-17 * B and _KK1[k] * bk <= 1e-17 * C:
+            small += 1
+            if small == 3:
+                return True, k + 1
+        else:
+            small = 0
+            B = max(B, bk)
+            C = max(C, _KK1[k] * bk)
+    return False, NV_TERMS
+
+
+def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x: float, v: float, mode: int,
+                  tc: float, g: Gravity, r: _Result, vt: _Acc, h_cap: float) -> Step:
+    """Arc range, eqs (21)/(22) with s(t): the Taylor series (``vertical_arc``)."""
+    s0, s1, fd0, fd1 = g
+    sd, w2 = float(mode), p.k / p.M
+    X = [0.0] * (NV_TERMS + 2)
+    P0 = (-sd * fd0 - p.c * f0) / p.M
+    P1 = (-sd * fd1 - p.c * f1) / p.M
+    hr = min(hr_in, h_cap)
+    nx = NV_TERMS
+    for _ in range(64):
+        ok, n_ok = _vertical_series(w2, g, P0, P1, sd, x, v, hr, X)
+        if ok:
+            nx = n_ok
+            break
+        hr *= 0.5
+    V = [float(k + 1) * X[k + 1] for k in range(nx - 1)]
+    Rl = [float((k + 1) * (k + 2)) * X[k + 2] for k in range(nx - 2)]
+    Aa = list(Rl)
+    Aa[0] += f0
+    Aa[1] += f1
+    lead = 0
+    while lead < 2 and V[lead] == 0.0:
+        lead += 1
+    gg = [sd * V[k + lead] for k in range(nx - 1 - lead)]
+    tau_v = _poly_first_root(gg, nx - 1 - lead, 0.0, hr)
+    if tau_v == 0.0:
+        tau_v = -1.0
+    gg = [-sd * X[k] for k in range(nx)]
+    gg[0] = p.d - sd * X[0]
+    tau_b = _poly_monotone_root(gg, nx, tau_v if tau_v >= 0.0 else hr)
+    tau, kind = hr, END_NONE
+    if tau_b >= 0.0:
+        tau, kind = tau_b, END_BOUNDARY
+    elif tau_v >= 0.0:
+        tau, kind = tau_v, END_VELOCITY_ZERO
+    xn = _poly_at(X, nx, tau)
+    vn = _poly_at(V, nx - 1, tau)
+    r_left = _poly_at(Rl, nx - 2, tau)
+    a_left = _poly_at(Aa, nx - 2, tau)
+    r.peak_a, r.t_peak_a = _poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
+    r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
+    r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    Itx = 0.0
+    for k in range(nx - 2, -1, -1):
+        Itx = Itx * tau + V[k] * _INV1[k + 1]
+    Itx *= tau * tau
+    dx = xn - x
+    r.W_in -= p.c * (f0 * dx + f1 * Itx)
+    r.E_f += abs(fd0 * dx + fd1 * Itx)
+    if s1 != 0.0:
+        vt.W_v += s1 * 0.5 * p.k * _product_integral(X, nx, X, nx, tau)
+    if kind == END_NONE:
+        tn = te if hr >= hr_in else tc + hr
+    else:
+        tn = _event_time(tc, tau, te)
+    return kind, tn, xn, vn, a_left, r_left, 0
+
+
+def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: bool, M: float, c: float, F_D: float,
+                       k: float, F_slope: float, d: float, store: bool, stop_above: float = 0.0,
+                       start: KernelState | None = None) -> KernelResult:
+    """As :func:`srbdesign.core._kernel.integrate_vertical`."""
+    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
+    normal = bool(normal)
+    t = np.asarray(t, dtype=np.float64).tolist()
+    ag = np.asarray(ag, dtype=np.float64).tolist()
+    S = np.asarray(s, dtype=np.float64).tolist()
+    w = math.sqrt(p.k / p.M)
+    r = _Result(t[0], ag[0])
+    vt = _Acc()
+    x = v = 0.0
+    mode = zone = 0
+    if start is not None:
+        x, v, mode, zone = float(start.x), float(start.v), int(start.mode), int(start.zone)
+    if store:
+        r.push_row(t[0], x, v, ag[0])
+    status = STATUS_OK
+    n_steps = 0
+    t_lift, s_end, tc = math.nan, S[0], t[0]
+    n = len(t) - 1
+    if not S[0] > 0.0:
+        status, t_lift, n = STATUS_LIFT_OFF, t[0], 0
+    for i in range(n):
+        ti, te, agi, ag_end = t[i], t[i + 1], ag[i], ag[i + 1]
+        f1 = (ag_end - agi) / (te - ti)
+        s1 = (S[i + 1] - S[i]) / (te - ti)
+        lift = not S[i + 1] > 0.0
+        if lift:
+            te = ti + (te - ti) * (S[i] / (S[i] - S[i + 1]))
+            ag_end = agi + f1 * (te - ti)
+        s_max = max(S[i], 0.0 if lift else S[i + 1])
+        den = w * math.sqrt(2.0 * s_max)
+        h_cap = 1.0 / den if den != 0.0 else _INF
+        tc = ti
+        guard = 0
+        while tc < te:
+            guard += 1
+            n_steps += 1
+            if guard > 100000:
+                status = STATUS_STALLED
+                break
+            hr = te - tc
+            f0 = agi + f1 * (tc - ti)
+            s0 = S[i] + s1 * (tc - ti)
+            g = (s0, s1, p.F_D * s0 if normal else p.F_D, p.F_D * s1 if normal else 0.0)
+            ps = _Scaled(p, s0, normal)
+            Fr = _restoring(ps, r, x, v, zone)
+            if mode == 0:
+                kind, tn, xn, vn, a_left, r_left, snew = _vertical_stick(p, f0, f1, hr, te, ag_end, Fr, x, zone,
+                                                                         tc, g, vt)
+            else:
+                Fr1 = (p.k * x if zone == 0 else p.F_slope * float(zone)) * s1
+                f1r = f1 + (float(mode) * g[3] + Fr1) / p.c
+                restart, mode, zone = _slip_restart(ps, f0, f1r, Fr, x, v, mode, zone, tc, r)
+                if restart:
+                    continue
+                if mode * v < 0.0:
+                    v = 0.0
+                    kind, tn, xn, vn, a_left, r_left, snew = _overshoot(ps, f0, Fr, mode, x, tc)
+                elif zone == 0:
+                    kind, tn, xn, vn, a_left, r_left, snew = _vertical_arc(p, f0, f1, hr, te, x, v, mode, tc, g, r,
+                                                                           vt, h_cap)
+                else:
+                    kind, tn, xn, vn, a_left, r_left, snew = _vertical_slope(p, f0, f1, hr, te, x, v, mode, zone,
+                                                                             tc, g, r, vt)
+            x, v, tc = _snap(p, kind, xn, vn, mode, zone, tn, te)
+            r.note_peak(a_left, r_left, x, v, tc)
+            if store:
+                r.push_row(tc, x, v, a_left)
+            if kind != END_NONE:
+                pe = _Scaled(p, S[i] + s1 * (tc - ti), normal)
+                mode, zone = _apply_event(pe, kind, snew, a_left, agi + f1 * (tc - ti), x, v, mode, zone,
+                                          tc, r, store)
+            if r.stopped(stop_above):
+                status = STATUS_STOPPED
+                break
+        s_end = 0.0 if (lift and tc >= te) else S[i] + s1 * (tc - ti)
+        if lift and status == STATUS_OK:
+            status, t_lift = STATUS_LIFT_OFF, te
+        if status != STATUS_OK:
+            break
+    res = r.result(status, x, v, n_steps, mode, zone)
+    return dataclasses.replace(res, t_lift_off=None if math.isnan(t_lift) else t_lift, vertical_work=vt.W_v,
+                               s_end=s_end, t_end=tc)
