@@ -421,7 +421,7 @@ OPTIONS: dict[str, Option] = _options(
            "Largest beta scanned (default 2).", 2.0),
     Option("scan_step", "-", num("a positive scan step on beta", 0, lo_open=True),
            "Scan step of the beta search (default 0.05).", 0.05),
-    Option("scale_pga", "g", POS_G, "Scale every record to this PGA [g]."),
+    Option("scale_pga", "g", POS_G, "Scale each record to this PGA [g]."),
     Option("tolerance", "-", num("zero or a positive fraction (0.2 = 20 %)", 0),
            "Pass when peak <= target x (1 + tolerance).", 0.2),
     Option("criterion", "-", choice("auto", "max", "mean"),

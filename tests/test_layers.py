@@ -260,19 +260,9 @@ def test_no_c_source_over_600_lines():
     assert long == {}
 
 
-#: Flags that OPTIONS defines but a command still declares inline: each has a help text of its own
-#: (verify's sizing flags say "Sizing first: ..."), a default shown, or is required. The list may only
-#: shrink: each flag comes from OPTIONS (cli/common.option) once its help is said once.
-INLINE_FLAGS_TODAY = {
-    "analyze.py": {"amplitude", "period", "scale_pga"},
-    "motion_flags.py": {"max_scale_error"},
-    "records.py": {"scale_pga"},
-    "records_motions.py": {"modes", "period"},
-    "size.py": {"gear_radii", "period", "pga", "target"},
-    "sweep.py": {"period", "target"},
-    "verify.py": {"beta_max", "beta_tol", "criterion", "duration", "gear_radii", "period", "pga", "ramp_time",
-                  "slope_step", "srbs", "tolerance"},
-}
+#: Flags that OPTIONS defines but a command still declares inline (each comes from
+#: cli/common.option, with its one help text): none left, and none may come back.
+INLINE_FLAGS_TODAY: dict[str, set[str]] = {}
 
 
 def _inline_flags(path: Path) -> set[str]:

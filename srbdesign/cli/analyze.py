@@ -127,8 +127,8 @@ HistoryOpt = Annotated[Optional[Path], typer.Option("--history", help="Write t, 
 @analyze_app.command("harmonic")
 @command_boundary
 def harmonic(
-    amplitude: Annotated[float, typer.Option("--amplitude", help="Target amplitude A_g of eq (16) [g].")],
-    period: Annotated[float, typer.Option("--period", help="Excitation period T_g [s].")],
+    amplitude: option("amplitude", required=True),
+    period: option("period", required=True),
     ramp_time: option("ramp_time") = None,
     duration: option("duration") = None,
     samples_per_cycle: Annotated[int, typer.Option(help="History points a cycle; with --sampled also the sampling of the sine.")] = DEFAULT_SAMPLES_PER_CYCLE,
@@ -166,7 +166,7 @@ def harmonic(
 def record(
     spec: Annotated[str, typer.Argument(metavar="FILE-OR-ID", help="A record file (AT2/YAML) or a catalog ID such as FF-7.")],
     records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up (else $SRBDESIGN_RECORDS, else ./records).")] = None,
-    scale_pga: Annotated[Optional[float], typer.Option("--scale-pga", help="Scale the record to this PGA [g].")] = None,
+    scale_pga: option("scale_pga") = None,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,

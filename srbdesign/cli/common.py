@@ -107,19 +107,34 @@ def print_json(obj: Any) -> None:
 
 
 # --- options shared by several commands, derived from srbdesign.options (one definition each) ---
+from pathlib import Path  # noqa: E402
 from typing import Annotated, Optional  # noqa: E402
 
-from srbdesign.options import OPTIONS  # noqa: E402
+from srbdesign.options import OPTIONS, boolean  # noqa: E402
 
+#: the Python type a flag's text becomes (float where not named here; a ``boolean`` option is a flag)
 _TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str,
-          "angles": str, "bearing_y": str}
+          "angles": str, "bearing_y": str, "gear_radii": str, "modes": str, "target_spectrum": Path,
+          "design_spectrum": str, "scale_band": str, "scaling": str, "time_column": str,
+          "column": str, "units": str, "skip_rows": int}
 
 
-def option(name: str, help: str | None = None):
-    """The typer option of :data:`srbdesign.options.OPTIONS` ``[name]`` (optional, no default
-    shown); ``help`` replaces its help text where a command uses it differently."""
+def option(name: str, *, flag: str | None = None, required: bool = False,
+           show_default: str | bool = False) -> Any:
+    """The typer option of :data:`srbdesign.options.OPTIONS` ``[name]``, with its one help text.
+
+    Optional (the command's parameter default None: not given) unless ``required``; a
+    ``boolean`` option is an on/off flag. ``flag`` names it where a command spells it otherwise
+    (``records floor --period`` is ``floor_period``). ``show_default`` is what the help says of
+    the default: nothing (False), the command's parameter default itself (True: ``verify
+    --tolerance``'s 0.2), or a text for a default that is no one value (``size --target``: the
+    eq (10) constant of a fixed slope and friction)."""
     opt = OPTIONS[name]
-    return Annotated[Optional[_TYPES.get(name, float)], typer.Option(opt.flag, help=help or opt.help)]
+    if opt.check is boolean:
+        return Annotated[bool, typer.Option(flag or opt.flag, help=opt.help)]
+    kind = _TYPES.get(name, float)
+    return Annotated[kind if required else Optional[kind],
+                     typer.Option(flag or opt.flag, help=opt.help, show_default=required or show_default)]
 
 
 MassOpt = option("mass")
@@ -134,7 +149,7 @@ BetaOpt = option("beta")
 AngleOpt = option("angle")
 AnglesOpt = option("angles")
 BearingYOpt = option("bearing_y")
-BidirectionalOpt = Annotated[bool, typer.Option(OPTIONS["bidirectional"].flag, help=OPTIONS["bidirectional"].help)]
+BidirectionalOpt = option("bidirectional")
 FrictionBoundsOpt = option("friction_bounds")
 InertanceBoundsOpt = option("inertance_bounds")
 CapacityOpt = option("capacity")

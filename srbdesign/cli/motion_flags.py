@@ -5,32 +5,23 @@ and their conversion to the library's typed values."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Optional
 
-import typer
-
-from srbdesign.cli.common import parse_option
+from srbdesign.cli.common import option, parse_option
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.options import OPTIONS
 
-
-def _opt(name: str, kind, flag: str | None = None):
-    o = OPTIONS[name]
-    return Annotated[Optional[kind], typer.Option(flag or o.flag, help=o.help)]
-
-
-TargetSpectrumOpt = _opt("target_spectrum", Path)
-DesignSpectrumOpt = _opt("design_spectrum", str)
-ScaleBandOpt = _opt("scale_band", str)
+TargetSpectrumOpt = option("target_spectrum")
+DesignSpectrumOpt = option("design_spectrum")
+ScaleBandOpt = option("scale_band")
 # defaults None: resolved below (scaling_options, text_options), so a value given is told apart
-ScalingOpt = _opt("scaling", str)
-MaxScaleOpt = _opt("max_scale", float)
-MaxScaleErrorOpt = Annotated[bool, typer.Option("--max-scale-error", help=OPTIONS["max_scale_error"].help)]
-DtOpt = _opt("dt", float)
-TimeColumnOpt = _opt("time_column", str)
-ColumnOpt = _opt("column", str)
-UnitsOpt = _opt("units", str)
-SkipRowsOpt = _opt("skip_rows", int)
+ScalingOpt = option("scaling")
+MaxScaleOpt = option("max_scale")
+MaxScaleErrorOpt = option("max_scale_error")
+DtOpt = option("dt")
+TimeColumnOpt = option("time_column")
+ColumnOpt = option("column")
+UnitsOpt = option("units")
+SkipRowsOpt = option("skip_rows")
 
 
 def _given(value, name: str):

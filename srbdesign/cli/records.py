@@ -18,6 +18,7 @@ from srbdesign.cli.common import (  # rich, imported when a table is drawn
     console,
     err_console,
     force_option,
+    option,
     print_json,
 )
 from srbdesign.units import G
@@ -41,10 +42,7 @@ RecordsDirOpt = Annotated[
 ]
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print JSON on stdout instead of tables.")]
 ForceOpt = force_option("--plot")
-ScaleOpt = Annotated[
-    Optional[float],
-    typer.Option("--scale-pga", help="Scale each record to this PGA [g] before use."),
-]
+ScaleOpt = option("scale_pga")
 
 
 def _t(value: object) -> Text:

@@ -17,6 +17,7 @@ from srbdesign.cli.common import (  # rich, imported when a table is drawn
     command_boundary,
     console,
     force_option,
+    option,
     parse_option,
     print_json,
     print_warnings,
@@ -30,7 +31,6 @@ from srbdesign.cli.motion_flags import (
     refuse_unused_text_options,
     text_options,
 )
-from srbdesign.options import OPTIONS
 
 RecordsDirOpt = Annotated[Optional[Path], typer.Option(
     "--records-dir", help="Directory with the record files (else $SRBDESIGN_RECORDS, else ./records).")]
@@ -84,9 +84,9 @@ def _finish(record, source, out: Path | None, force: bool, command: str, as_json
 
 def floor_command(
     record: Annotated[str, typer.Argument(help="The ground record: an ID (FF-7), a file or a glob matching one file.")],
-    period: Annotated[Optional[float], typer.Option("--period", help=OPTIONS["floor_period"].help)] = None,
-    damping: Annotated[Optional[float], typer.Option("--damping", help=OPTIONS["floor_damping"].help)] = None,
-    modes: Annotated[Optional[str], typer.Option("--modes", help=OPTIONS["modes"].help)] = None,
+    period: option("floor_period", flag="--period") = None,
+    damping: option("floor_damping", flag="--damping") = None,
+    modes: option("modes") = None,
     out: Annotated[Optional[Path], typer.Option("--out", help="Write the floor record (YAML, g) here.")] = None,
     records_dir: RecordsDirOpt = None,
     dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,

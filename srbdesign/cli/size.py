@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
@@ -36,6 +36,7 @@ from srbdesign.cli.common import (
     print_warnings,
 )
 from srbdesign.errors import ParameterError
+from srbdesign.options import SIZE_DEFAULTS
 
 
 def parse_gear_radii(text: str | None) -> tuple[float, float, float, float] | None:
@@ -54,21 +55,21 @@ def parse_gear_radii(text: str | None) -> tuple[float, float, float, float] | No
 
 
 def size_command(
-    pga: Annotated[float, typer.Option("--pga", help="PGA demand [g]: amplitude A_g of the eq (16) harmonic check.")],
-    target: Annotated[Optional[float], typer.Option("--target", help="Acceleration target [g] (default: the eq (10) constant when slope and friction are both fixed).")] = None,
+    pga: option("pga", required=True),
+    target: option("target", show_default="the eq (10) constant when slope and friction are both fixed") = None,
     mass: MassOpt = None,
     srbs: option("srbs") = None,
     theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None,
-    period: Annotated[Optional[float], typer.Option("--period", help="Period T_g of the harmonic check [s] (default 0.5).")] = None,
+    period: option("period", show_default=f"{SIZE_DEFAULTS['period']:g}") = None,
     ramp_time: option("ramp_time") = None,
     duration: option("duration") = None,
     slope_step: option("slope_step") = None,
     beta_tol: option("beta_tol") = None,
     beta_max: option("beta_max") = None,
-    gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): report the flywheel mass needed.")] = None,
+    gear_radii: option("gear_radii") = None,
     flywheel_mass: option("flywheel_mass") = None,
     friction_bounds: FrictionBoundsOpt = None,
     inertance_bounds: InertanceBoundsOpt = None,

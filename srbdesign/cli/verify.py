@@ -86,6 +86,7 @@ from srbdesign.cli.platform_options import (
 )
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output
+from srbdesign.options import OPTIONS, SIZE_DEFAULTS
 
 DEFAULT_DESIGN = Path("design.yaml")
 
@@ -94,25 +95,25 @@ def verify_command(
     records: Annotated[Optional[List[str]], typer.Option("--records", help="Record IDs, sets (far-field, near-fault, all), paths or globs; more may follow as arguments: --records FF-7 NF-34. Pairs of horizontal components: FF-7+FF-7-pair.")] = None,
     more_records: Annotated[Optional[List[str]], typer.Argument(metavar="[RECORDS]...", help="More records (after --records).", show_default=False)] = None,
     design: Annotated[Optional[Path], typer.Option("--design", help="Design file written by `srbdesign size` (default ./design.yaml where it exists).")] = None,
-    pga: Annotated[Optional[float], typer.Option("--pga", help="PGA demand [g]: with --target, size first; with a design, override it.")] = None,
+    pga: option("pga") = None,
     target: option("target") = None,
     mass: MassOpt = None,
-    srbs: Annotated[Optional[int], typer.Option("--srbs", help="Number of friction bearings sharing F_D.")] = None,
+    srbs: option("srbs") = None,
     theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
-    period: Annotated[Optional[float], typer.Option("--period", help="Sizing first: T_g of the harmonic check [s].")] = None,
-    ramp_time: Annotated[Optional[float], typer.Option("--ramp-time", help="Sizing first: T_0 [s].")] = None,
-    duration: Annotated[Optional[float], typer.Option("--duration", help="Sizing first: T [s].")] = None,
-    slope_step: Annotated[Optional[float], typer.Option("--slope-step", help="Sizing first: slope rounding step [deg].")] = None,
-    beta_max: Annotated[Optional[float], typer.Option("--beta-max", help="Sizing first: largest beta scanned.")] = None,
+    period: option("period", show_default=f"{SIZE_DEFAULTS['period']:g}") = None,
+    ramp_time: option("ramp_time") = None,
+    duration: option("duration") = None,
+    slope_step: option("slope_step") = None,
+    beta_max: option("beta_max") = None,
     records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up (else $SRBDESIGN_RECORDS, else ./records).")] = None,
     scale_pga: option("scale_pga") = None,
-    tolerance: Annotated[float, typer.Option("--tolerance", help="Pass when peak <= target x (1 + tolerance).")] = 0.2,
-    criterion: Annotated[str, typer.Option("--criterion", help="Suite rule: max, mean, or auto (mean from 7 records, else max).")] = "auto",
+    tolerance: option("tolerance", show_default=True) = OPTIONS["tolerance"].default,
+    criterion: option("criterion", show_default=True) = OPTIONS["criterion"].default,
     adjust: Annotated[bool, typer.Option("--adjust", help="If the design fails, lower beta (bisection on the suite rule) until it passes.")] = False,
-    beta_tol: Annotated[float, typer.Option("--beta-tol", help="Bisection tolerance on beta (sizing first, and --adjust).")] = 1e-3,
+    beta_tol: option("beta_tol") = OPTIONS["beta_tol"].default,
     out: Annotated[Optional[Path], typer.Option("--out", help="Write the (adjusted) design here.")] = None,
     force: force_option("--out, --csv and --plot files") = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
@@ -133,7 +134,7 @@ def verify_command(
     stop_rating: StopRatingOpt = None,
     residual_limit: option("residual_limit") = None,
     mce_scale: option("mce_scale") = None,
-    gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
+    gear_radii: option("gear_radii", show_default="the design's") = None,
     bidirectional: BidirectionalOpt = False,
     angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
     platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
@@ -143,7 +144,12 @@ def verify_command(
     as_json: JsonOpt = False,
 ) -> None:
     """Verify (and with --adjust, adjust) an ARI-SRB design on ground-motion records; the
-    IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24)."""
+    IRM-SRB (same bearing, beta = 0) is the baseline (R_a, R_d of eqs 23, 24).
+
+    With a design (--design, or ./design.yaml), --pga, --target and the bearing options override
+    its values. Without one, --pga and --target size first, as srbdesign size does (with
+    --period, --ramp-time, --duration, --slope-step, --beta-max and --beta-tol); --beta alone
+    verifies the bearing as given."""
     specs = list(records or []) + list(more_records or [])
     if not specs:
         raise InputError("--records: no record given (e.g. --records FF-7 NF-34, or far-field)")
