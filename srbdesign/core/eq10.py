@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from srbdesign.core.models import MAX_ANGLE_DEG
+from srbdesign.core.models import MAX_ANGLE_DEG, friction_forms
 from srbdesign.errors import DesignError, ParameterError, require_number
 from srbdesign.units import G
 
@@ -42,13 +42,13 @@ class Eq10Solution:
 
     @property
     def F_D_per_bearing(self) -> float:
-        """Friction per SRB [N]."""
-        return self.F_D_total / self.n_srbs
+        """Friction per SRB [N] (:func:`~srbdesign.core.models.friction_forms`)."""
+        return friction_forms(self.m, self.n_srbs, total=self.F_D_total).per_bearing
 
     @property
     def mu_star(self) -> float:
-        """``F_D / (m g)`` of the system [-]."""
-        return self.F_D_total / (self.m * G)
+        """``F_D / (m g)`` of the system [-] (Section 2.3.2)."""
+        return friction_forms(self.m, self.n_srbs, total=self.F_D_total).mu_star
 
     @property
     def constant_acceleration(self) -> float:
@@ -115,7 +115,7 @@ def solve_eq10(
     F_total = _given_friction(m, n_srbs, F_D_per_bearing, mu_star)
     if theta_l is None:
         if F_total is None:
-            F_total = DEFAULT_MU_STAR * m * G
+            F_total = friction_forms(m, n_srbs, mu_star=DEFAULT_MU_STAR).total
         return _solve_slope(target, m, n_srbs, theta_u, F_total, slope_step, friction_factor)
     if F_total is None:
         return _solve_friction(target, m, n_srbs, theta_u, theta_l, friction_factor)
@@ -129,11 +129,9 @@ def _given_friction(m: float, n_srbs: int, F_D_per_bearing: float | None,
     if F_D_per_bearing is not None and mu_star is not None:
         raise ParameterError("--friction / --friction-ratio", (F_D_per_bearing, mu_star),
                              "only one of them")
-    if F_D_per_bearing is not None:
-        return F_D_per_bearing * n_srbs
-    if mu_star is not None:
-        return mu_star * m * G
-    return None
+    if F_D_per_bearing is None and mu_star is None:
+        return None
+    return friction_forms(m, n_srbs, per_bearing=F_D_per_bearing, mu_star=mu_star).total
 
 
 def _solve_slope(target: float, m: float, n_srbs: int, theta_u: float, F_total: float,
@@ -145,7 +143,7 @@ def _solve_slope(target: float, m: float, n_srbs: int, theta_u: float, F_total: 
     theta_sum = 2.0 * (target - share) / G
     theta_exact = theta_sum - theta_u
     if friction_factor != 1.0 and theta_exact < max(slope_step, 0.0) * (1 - 1e-12):
-        raise DesignError(_upper_friction_message(target, theta_u, F_total / (m * G),
+        raise DesignError(_upper_friction_message(target, theta_u, friction_forms(m, total=F_total).mu_star,
                                                   friction_factor, slope_step))
     if theta_exact <= 0.0:
         raise DesignError(

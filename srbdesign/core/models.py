@@ -136,8 +136,8 @@ class Bearing:
 
     @property
     def mu_star(self) -> float:
-        """Normalised friction ``F_D / (m g)`` [-]."""
-        return self.F_D / (self.m * G)
+        """Normalised friction ``F_D / (m g)`` [-] (Section 2.3.2; :func:`friction_forms`)."""
+        return friction_forms(self.m, total=self.F_D).mu_star
 
     @property
     def inertance(self) -> float:
@@ -240,6 +240,48 @@ def restoring_force(bearing: Bearing, x: float) -> float:
     return math.copysign(bearing.F_slope, x)
 
 
+@dataclass(frozen=True)
+class Friction:
+    """The friction damping force in its three forms (SI), made by :func:`friction_forms`:
+    ``total``, the F_D of eqs (10)-(22) [N], shared by the ``srbs`` friction bearings that carry
+    the mass ``m`` [kg] together; :attr:`per_bearing` [N] (the design example of Section 4: 550 N
+    for each of four SRBs) and :attr:`mu_star` [-] (Section 2.3.2). The form given is kept as
+    given (``given``, ``value``); the others are derived when asked for."""
+
+    m: float
+    srbs: int
+    total: float
+    given: str = "total"
+    value: float | None = None
+
+    @property
+    def per_bearing(self) -> float:
+        """F_D of one friction bearing [N]: ``total / srbs``."""
+        return cast(float, self.value) if self.given == "per_bearing" else self.total / self.srbs
+
+    @property
+    def mu_star(self) -> float:
+        """``F_D / (m g)`` [-] (Section 2.3.2)."""
+        return cast(float, self.value) if self.given == "mu_star" else self.total / (self.m * G)
+
+
+def friction_forms(m: float, srbs: int = 1, *, per_bearing: float | None = None,
+                   total: float | None = None, mu_star: float | None = None) -> Friction:
+    """The one conversion between the friction forms, from exactly one of them (values as
+    given, unchecked): ``total = per_bearing srbs`` (the F_D of eq 10 is the sum over the
+    ``srbs`` bearings), ``total = mu* m g`` (Section 2.3.2); and back ``per_bearing = total /
+    srbs``, ``mu* = total / (m g)``. ``m`` [kg] is the total mass carried."""
+    given = {k: v for k, v in (("per_bearing", per_bearing), ("total", total), ("mu_star", mu_star))
+             if v is not None}
+    if len(given) != 1:
+        raise ValueError("friction_forms takes exactly one of per_bearing, total and mu_star")
+    if per_bearing is not None:  # eq (10): the F_D of the system, srbs bearings of per_bearing each
+        return Friction(m, srbs, per_bearing * srbs, "per_bearing", per_bearing)
+    if mu_star is not None:  # Section 2.3.2: mu* = F_D / (m g)
+        return Friction(m, srbs, mu_star * m * G, "mu_star", mu_star)
+    return Friction(m, srbs, cast(float, total))
+
+
 def make_bearing(
     *,
     m: float,
@@ -306,7 +348,7 @@ def _friction(m: float, F_D: float | None, mu_star: float | None) -> float:
     if F_D is not None:
         return _option("friction", "F_D (friction)", F_D)
     if mu_star is not None:
-        return _option("friction_ratio", "mu_star (friction ratio)", mu_star) * m * G
+        return friction_forms(m, mu_star=_option("friction_ratio", "mu_star (friction ratio)", mu_star)).total
     return 0.0
 
 

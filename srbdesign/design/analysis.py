@@ -6,7 +6,7 @@ from __future__ import annotations
 from srbdesign.budgets import check_harmonic, check_samples
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.integrator import Response, simulate
-from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.models import Bearing, friction_forms, make_bearing
 from srbdesign.core.stops import EndStop, make_stop
 from srbdesign.errors import ParameterError
 from srbdesign.io.record import Record
@@ -104,7 +104,8 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
                              "only one of friction [N] and friction ratio")
     o = merge_options(defaults, given)
     srbs = int(o.get("srbs", 1))
-    F_D = o["friction"] * srbs if o.get("friction") is not None else None
+    F_D = (friction_forms(o["mass"], srbs, per_bearing=o["friction"]).total
+           if o.get("friction") is not None else None)
     return make_bearing(m=o["mass"], theta_u_deg=o["theta_u"], theta_l_deg=o["theta_l"], F_D=F_D,
                         mu_star=o.get("friction_ratio") if F_D is None else None,
                         R=o.get("arc_radius"), d=o.get("arc_range"),

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
+from srbdesign.core.models import friction_forms
 from srbdesign.design.results import Design, resolved_spec, summary_of
 from srbdesign.design.sizing import SizeOptions, size_design
 from srbdesign.errors import InputError, ParameterError
@@ -20,7 +21,6 @@ from srbdesign.options import (
     SECTION33_BEARING,
     check_options,
 )
-from srbdesign.units import G
 
 #: CLI bearing options -> keys of a design file's ``bearing`` block
 OVERRIDE_KEYS = {
@@ -64,11 +64,11 @@ def _edit_bearing(b: dict, options: Mapping[str, Any]) -> list[str]:
         b[key] = val
     if options.get("friction") is not None or options.get("srbs") is not None or options.get("mass") is not None:
         if options.get("friction_ratio") is None and b.get("F_D_N") is not None:
-            b["F_D_total_N"] = b["F_D_N"] * b.get("srbs", 1)
-            b["mu_star"] = b["F_D_total_N"] / (b["mass_kg"] * G)
+            friction = friction_forms(b["mass_kg"], b.get("srbs", 1), per_bearing=b["F_D_N"])
+            b["F_D_total_N"], b["mu_star"] = friction.total, friction.mu_star
     if options.get("friction_ratio") is not None:
-        b["F_D_total_N"] = b["mu_star"] * b["mass_kg"] * G
-        b["F_D_N"] = b["F_D_total_N"] / b.get("srbs", 1)
+        friction = friction_forms(b["mass_kg"], b.get("srbs", 1), mu_star=b["mu_star"])
+        b["F_D_total_N"], b["F_D_N"] = friction.total, friction.per_bearing
     if options.get("arc_radius") is not None and options.get("arc_range") is None:
         b["arc_range_m"] = None
     if options.get("arc_range") is not None and options.get("arc_radius") is None:

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field, fields, replace
 from typing import Any, Mapping
 
 from srbdesign.core.excitation import Harmonic
-from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.models import Bearing, friction_forms, make_bearing
 from srbdesign.design.check_table import SIZING_CHECK_KEYS, SizingChecks
 from srbdesign.io.design_keys import SUMMARY_KEYS
 
@@ -74,7 +74,7 @@ class BearingSpec:
         """The core :class:`~srbdesign.core.models.Bearing` (SI), validated."""
         F_total = self.F_D_total_N
         if F_total is None and self.F_D_N is not None:
-            F_total = self.F_D_N * self.srbs
+            F_total = friction_forms(self.mass_kg, self.srbs, per_bearing=self.F_D_N).total
         return make_bearing(
             m=self.mass_kg, theta_u_deg=self.theta_u_deg, theta_l_deg=self.theta_l_deg,
             F_D=F_total, mu_star=None if F_total is not None else self.mu_star,
@@ -303,8 +303,9 @@ def summary_of(spec: BearingSpec) -> dict:
     from srbdesign.units import G
 
     model = spec.to_model()
+    friction = friction_forms(model.m, spec.srbs, total=model.F_D)
     return {"theta_u_deg": spec.theta_u_deg, "theta_l_deg": spec.theta_l_deg,
-            "mu_star": model.mu_star, "F_D_N": model.F_D / spec.srbs, "F_D_total_N": model.F_D,
+            "mu_star": friction.mu_star, "F_D_N": friction.per_bearing, "F_D_total_N": friction.total,
             "constant_acceleration_g": model.constant_acceleration / G,
             "beta": model.beta, "inertance_kg": model.inertance}
 
@@ -320,7 +321,8 @@ def stop_fields(stop) -> dict:
 def resolved_spec(spec: BearingSpec) -> BearingSpec:
     """``spec`` with the friction forms and R / d resolved by its model."""
     model = spec.to_model()
-    return replace(spec, F_D_total_N=model.F_D, F_D_N=model.F_D / spec.srbs, mu_star=model.mu_star,
+    friction = friction_forms(model.m, spec.srbs, total=model.F_D)
+    return replace(spec, F_D_total_N=friction.total, F_D_N=friction.per_bearing, mu_star=friction.mu_star,
                    arc_radius_m=model.R, arc_range_m=model.d)
 
 
@@ -329,9 +331,10 @@ def design_of_bearing(bearing: Bearing, *, target_g: float, pga_g: float | None 
     """A design for a core Bearing given as is (no sizing run): to verify it on records."""
     import math
 
+    friction = friction_forms(bearing.m, srbs, total=bearing.F_D)
     spec = BearingSpec(
         mass_kg=bearing.m, srbs=srbs, theta_u_deg=math.degrees(bearing.theta_u),
-        theta_l_deg=math.degrees(bearing.theta_l), F_D_N=bearing.F_D / srbs, F_D_total_N=bearing.F_D,
-        mu_star=bearing.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
+        theta_l_deg=math.degrees(bearing.theta_l), F_D_N=friction.per_bearing, F_D_total_N=friction.total,
+        mu_star=friction.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
         roller_mass_ratio=bearing.R_m, beta=bearing.beta, **stop_fields(bearing.stop))
     return Design(bearing=spec, pga_g=pga_g, target_g=target_g, **summary_of(spec))

@@ -16,7 +16,7 @@ from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.eq10 import DEFAULT_MU_STAR, Eq10Solution, fixed_eq10_excess, solve_eq10
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.integrator import simulate
-from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.models import Bearing, friction_forms, make_bearing
 from srbdesign.design.analysis import harmonic_notes, stop_from_options
 from srbdesign.design.check_table import (
     CaseResult,
@@ -118,7 +118,7 @@ def _target_g(opts: SizeOptions) -> float:
         hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (ASCE 7-16 17.2.8.4)
         target_g = 0.5 * (theta_u + math.radians(opts.theta_l)) + hi * (
             opts.friction_ratio if opts.friction_ratio is not None
-            else opts.friction * opts.get("srbs") / (opts.get("mass") * G))
+            else friction_forms(opts.get("mass"), opts.get("srbs"), per_bearing=opts.friction).mu_star)
     if target_g >= opts.pga:
         raise ParameterError("target", target_g, f"a target below the PGA demand {opts.pga:g} g "
                              "(otherwise there is nothing to isolate)", option="target")

@@ -18,7 +18,7 @@ from dataclasses import fields
 from typing import Any
 
 from srbdesign.core.checks import RestoringForceCheck, flywheel_mass, gear_ratio, gear_ratio_of
-from srbdesign.core.models import make_bearing
+from srbdesign.core.models import friction_forms, make_bearing
 from srbdesign.errors import SrbdesignError, closest_key
 from srbdesign.options import DESIGN_CHECK_KEYS, OPTIONS, Y_LAYER_OPTIONS
 from srbdesign.units import G
@@ -75,6 +75,8 @@ OPEN_BLOCK_KEYS = {
 #: option names a sizing run records under ``inputs.given`` / ``inputs.defaults_used``
 INPUT_KEYS = (*OPTIONS, "gear_radii", "samples_per_cycle")
 FRICTION_KEYS = ("F_D_total_N", "F_D_N", "mu_star")
+#: Each friction key -> its form in :func:`srbdesign.core.models.friction_forms`
+FRICTION_FORMS = {"F_D_total_N": "total", "F_D_N": "per_bearing", "mu_star": "mu_star"}
 #: relative tolerance of a copy: srbdesign writes floats exactly (repr), so only an edit differs
 REL_TOL = 1e-9
 
@@ -174,9 +176,8 @@ def copy_problems(doc: dict) -> list[str]:
     problems: list[str] = []
     if given:
         src = given[0]
-        total = {"F_D_total_N": b[src], "F_D_N": b[src] * srbs,
-                 "mu_star": b[src] * b["mass_kg"] * G}[src]
-        derived = {"F_D_total_N": total, "F_D_N": total / srbs, "mu_star": total / (b["mass_kg"] * G)}
+        friction = friction_forms(b["mass_kg"], srbs, **{FRICTION_FORMS[src]: b[src]})
+        derived = {"F_D_total_N": friction.total, "F_D_N": friction.per_bearing, "mu_star": friction.mu_star}
         how = {"F_D_total_N": "", "F_D_N": f" with bearing.srbs = {srbs}",
                "mu_star": f" with bearing.mass_kg = {b['mass_kg']!r} and g = {G}"}
         for k in given[1:]:
@@ -192,12 +193,13 @@ def copy_problems(doc: dict) -> list[str]:
                          R=b.get("arc_radius_m"), d=b.get("arc_range_m"),
                          R_m=b["roller_mass_ratio"], beta=b["beta"])
     fsrc = f"bearing.{given[0]}" if given else "bearing (no friction: mu* = 0)"
+    friction = friction_forms(model.m, srbs, total=model.F_D)  # the summary copies, from the model
     sources = {
         "theta_u_deg": ("bearing.theta_u_deg", b["theta_u_deg"]),
         "theta_l_deg": ("bearing.theta_l_deg", b["theta_l_deg"]),
         "beta": ("bearing.beta", b["beta"]),
-        "mu_star": (fsrc, model.mu_star), "F_D_N": (fsrc, model.F_D / srbs),
-        "F_D_total_N": (fsrc, model.F_D),
+        "mu_star": (fsrc, friction.mu_star), "F_D_N": (fsrc, friction.per_bearing),
+        "F_D_total_N": (fsrc, friction.total),
         "constant_acceleration_g": ("eq (10) of bearing.theta_l_deg, theta_u_deg and friction",
                                     model.constant_acceleration / G),
         "inertance_kg": ("bearing.beta x bearing.mass_kg", model.inertance),
