@@ -3,7 +3,7 @@ units users write (g, deg, N, kg, m, s).
 
 From :data:`OPTIONS` derive the command-line options (:mod:`srbdesign.cli.options`), the checks
 of batch configs (:mod:`srbdesign.study.config`) and of design files
-(:mod:`srbdesign.io.design`), and the design-file keys (:data:`DESIGN_BEARING_KEYS`).
+(:mod:`srbdesign.design.design_file`), and the design-file keys (:data:`DESIGN_BEARING_KEYS`).
 
 A checker takes a value as read (YAML, a keyword) and returns it normalised, or raises
 :class:`BadValue` whose text is what was expected. :func:`check_option` is the one road every

@@ -85,7 +85,7 @@ def test_verify_dict_is_the_cli_json_and_the_design_is_not_changed(design, tmp_p
     assert check.adjust.needed and check.design.beta == check.adjust.beta < design.beta
     assert check.design.harmonic_check is None and "verify --adjust" in check.design.sizing_before_changes["note"]
     path = tmp_path / "design.yaml"
-    from srbdesign.io.design import write_design
+    from srbdesign.design.design_file import write_design
 
     write_design(design.to_dict(), path)
     cli = _cli_json("verify", "--design", str(path), "--records", "FF-7", "FF-24", "NF-9",

@@ -15,9 +15,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from srbdesign.design import SizeOptions, load_design, size_design
+from srbdesign.design.design_file import write_design
+from srbdesign.design.design_keys import SIZING_BLOCKS
 from srbdesign.errors import SrbdesignError
-from srbdesign.io.design import write_design
-from srbdesign.io.design_keys import SIZING_BLOCKS
 
 # the sizing run of the CLI examples (1 t, mu* 0.05, flat upper plate), T_g = 1 s
 OPTS = SizeOptions(pga=0.4, target=0.15, mass=1000.0, theta_u=0.0, friction_ratio=0.05, period=1.0)
@@ -150,18 +150,56 @@ def test_random_edits_are_honoured_or_refused(tmp_path, written, data):
 
 
 def test_the_schema_lists_every_field_of_the_sizing_blocks():
-    """io/design_keys.py lists the keys of the sizing blocks (io may not import design): the
-    lists must be the dataclasses' fields, so that a new field is read back, not refused."""
+    """design/design_keys.py derives the keys of the sizing blocks from their dataclasses: they
+    are the fields (and the derived values to_dict writes), so that a new field is read back,
+    not refused."""
     from dataclasses import MISSING, fields
 
+    from srbdesign.design.design_keys import BLOCK_KEYS, OPTIONAL_BLOCK_KEYS
     from srbdesign.design.results import BetaSearch, BetaTrial, Eq10Result, HarmonicCheck
-    from srbdesign.io.design_keys import BLOCK_KEYS, OPTIONAL_BLOCK_KEYS
 
     for name, cls, extra in (("eq10", Eq10Result, ()), ("harmonic_check", HarmonicCheck, ("ground_velocity_mps",)),
                              ("beta_search", BetaSearch, ("runs",)),
                              ("beta_search.trace[]", BetaTrial, ())):
         assert set(BLOCK_KEYS[name]) == {f.name for f in fields(cls)} | set(extra), name
         assert {f.name for f in fields(cls) if f.default is not MISSING} <= set(OPTIONAL_BLOCK_KEYS)
+
+
+def test_the_bearing_block_and_the_summary_are_the_dataclasses_fields():
+    """The keys of a design's bearing block (options.DESIGN_BEARING_KEYS, which maps each to the
+    option that checks it) are BearingSpec's fields, and the summary keys are the Design fields
+    so marked, in the order the document writes them."""
+    from dataclasses import fields
+
+    from srbdesign.design.results import SUMMARY_KEYS, BearingSpec, Design
+    from srbdesign.options import DESIGN_BEARING_KEYS, DESIGN_STOP_KEYS
+
+    assert tuple(DESIGN_BEARING_KEYS) == tuple(f.name for f in fields(BearingSpec))
+    assert set(DESIGN_STOP_KEYS) <= set(DESIGN_BEARING_KEYS)
+    names = [f.name for f in fields(Design)]
+    assert set(SUMMARY_KEYS) <= set(names) and SUMMARY_KEYS == (
+        "theta_u_deg", "theta_l_deg", "mu_star", "F_D_N", "F_D_total_N", "constant_acceleration_g",
+        "beta", "inertance_kg")
+    doc = size_design(SizeOptions(pga=0.4, target=0.1)).to_dict()
+    assert tuple(doc)[:len(SUMMARY_KEYS)] == SUMMARY_KEYS
+
+
+def test_size_options_are_built_from_their_fields():
+    """SizeOptions.from_options takes every field that is an option (the CLI's flags and a batch
+    job's keys are named as the options) and leaves out the rest; the one field that is no
+    option, samples_per_cycle, is passed by name."""
+    from dataclasses import fields
+
+    from srbdesign.design.sizing import OPTION_FIELDS
+    from srbdesign.options import OPTIONS
+
+    names = [f.name for f in fields(SizeOptions)]
+    assert [n for n in names if n not in OPTIONS] == ["samples_per_cycle"]
+    assert OPTION_FIELDS == tuple(n for n in names if n in OPTIONS)
+    values = {n: float(k) for k, n in enumerate(OPTION_FIELDS)} | {"name": "job", "kind": "size"}
+    opts = SizeOptions.from_options(values, samples_per_cycle=64)
+    assert all(getattr(opts, n) == values[n] for n in OPTION_FIELDS) and opts.samples_per_cycle == 64
+    assert SizeOptions.from_options({"pga": 0.4}) == SizeOptions(pga=0.4)
 
 
 def test_the_schema_lists_every_key_of_the_design_check_blocks():
@@ -171,7 +209,7 @@ def test_the_schema_lists_every_key_of_the_design_check_blocks():
     from dataclasses import MISSING, fields
 
     from srbdesign.design import check_table as checks
-    from srbdesign.io.design_keys import CHECK_BLOCK_KEYS
+    from srbdesign.design.design_keys import CHECK_BLOCK_KEYS
 
     keys, required = CHECK_BLOCK_KEYS["cases[]"]
     assert keys == tuple(f.name for f in fields(checks.CaseResult))
@@ -201,7 +239,7 @@ def test_misspelt_keys_inside_design_check_blocks_are_refused(tmp_path, written,
 
 
 def test_the_schema_lists_every_top_level_key_srbdesign_writes(written):
-    from srbdesign.io.design_keys import TOP_KEYS
+    from srbdesign.design.design_keys import TOP_KEYS
 
     assert set(yaml.safe_load(written)) <= set(TOP_KEYS)
 

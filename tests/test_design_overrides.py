@@ -46,7 +46,7 @@ def test_friction_overrides(design):
 def test_overridden_design_is_consistent_and_rereads(design, tmp_path):
     """A design written back after overrides: top-level keys follow the bearing, the sizing
     blocks that described the old bearing are set aside, and read_design accepts it."""
-    from srbdesign.io.design import read_design, write_design
+    from srbdesign.design.design_file import read_design, write_design
 
     new, changed = apply_overrides(design, {"theta_l": 3.0})
     doc = new.to_dict()

@@ -84,26 +84,20 @@ def size_command(
 ) -> None:
     """Size an ARI-SRB: eq (10) slope and friction, then the largest beta meeting the target
     under eq (16) harmonic excitation with amplitude = PGA demand (Section 4)."""
+    flags = dict(locals())  # the size options as given (the flags are named as the options)
     from srbdesign.design.sizing import SizeOptions, size_design
     from srbdesign.io.files import guard_output
 
     if not no_out:
         guard_output(out, force=force, kind="design")  # fail before computing, not after
-    opts = SizeOptions(
-        pga=pga, target=target, mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l,
-        friction=friction, friction_ratio=friction_ratio, arc_radius=arc_radius,
-        arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, period=period,
-        ramp_time=ramp_time, duration=duration, slope_step=slope_step, beta_tol=beta_tol,
-        beta_max=beta_max, gear_radii=parse_gear_radii(gear_radii), flywheel_mass=flywheel_mass,
-        friction_bounds=parse_option("friction_bounds", friction_bounds),
-        inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
-        stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
-        stop_damping=stop_damping, stop_rating=stop_rating,
-    )
+    opts = SizeOptions.from_options({
+        **flags, "gear_radii": parse_gear_radii(gear_radii),
+        "friction_bounds": parse_option("friction_bounds", friction_bounds),
+        "inertance_bounds": parse_option("inertance_bounds", inertance_bounds)})
     doc = size_design(opts).to_dict()
     note = None
     if not no_out:
-        from srbdesign.io.design import write_design  # YAML, only when a file is written
+        from srbdesign.design.design_file import write_design  # YAML, only when a file is written
 
         note = write_design(doc, out, force=force)
         doc["design_file"] = str(out)

@@ -219,7 +219,7 @@ def _write_outputs(result, doc: dict, *, out, csv_path, plot, force, spectrum_cs
     """``--out`` (the adjusted design, atomically), ``--csv`` and ``--plot``; their paths and any
     note go into ``doc``."""
     if out is not None:
-        from srbdesign.io.design import write_design
+        from srbdesign.design.design_file import write_design
 
         final = replace(result.design, verification=result.design_record())
         note = write_design(final.to_dict(), out, force=force, command="srbdesign verify")

@@ -58,8 +58,8 @@ _EXPORTS.update({"Record": "srbdesign.io.record", "TextOptions": "srbdesign.io.t
 
 def load_design(path: str | Path) -> Design:
     """Read and check a design file (written by ``srbdesign size``) -> Design."""
+    from srbdesign.design.design_file import read_design
     from srbdesign.design.results import Design
-    from srbdesign.io.design import read_design
 
     return Design.from_dict(read_design(path))
 

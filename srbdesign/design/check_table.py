@@ -8,14 +8,12 @@ this module turns their results into frozen edge-unit records and table rows.
 
 from __future__ import annotations
 
+import inspect
 from dataclasses import dataclass, fields
 from typing import Any, Mapping, Sequence
 
 from srbdesign.core.checks import RestoringForceCheck, inerter_demand
 from srbdesign.core.models import PropertyCase, property_cases
-
-# the top-level keys of the design checks: one list, in the design-file schema
-from srbdesign.io.design_keys import SIZING_CHECK_KEYS  # noqa: F401
 
 #: Said wherever the restoring-force check is shown (ASCE 7-16 Chapter 17).
 CONSTANT_FORCE_NOTE = (
@@ -48,6 +46,10 @@ class CaseResult:
         if self.residual_settled is None:
             del doc["residual_displacement_m"], doc["residual_settled"]
         return doc
+
+
+#: the keys of :func:`governing`, the first two always there (inerter_force with an inerter force)
+GOVERNING_KEYS = ("acceleration", "displacement", "inerter_force")
 
 
 def governing(cases: Sequence[CaseResult]) -> dict:
@@ -107,6 +109,12 @@ def _row(check: str, value: float | None, limit: float | None, unit: str, status
     if note:
         row["note"] = note
     return row
+
+
+#: the keys of a "design checks" row, the parameters of the one function that makes rows, and
+#: how many of them every row has (``note`` only where there is one)
+CHECK_ROW_KEYS = tuple(inspect.signature(_row).parameters)
+CHECK_ROW_REQUIRED = sum(p.default is p.empty for p in inspect.signature(_row).parameters.values())
 
 
 def _pass(value: float, limit: float) -> str:
@@ -222,6 +230,12 @@ class SizingChecks:
                    dict(doc["governing"]), doc["required_capacity_m"], dict(doc["restoring_force"]),
                    InerterForce(*(doc.get(f.name) for f in fields(InerterForce))),
                    tuple(dict(r) for r in doc["design_checks"]))
+
+
+#: the top-level keys of the design checks in a design document, in the order written
+#: (:meth:`SizingChecks.to_dict`: the inerter's fields flat among them)
+SIZING_CHECK_KEYS = tuple(name for f in fields(SizingChecks)
+                          for name in ((g.name for g in fields(InerterForce)) if f.name == "inerter" else (f.name,)))
 
 
 def worst_residual(cases: Sequence[CaseResult]) -> float | None:

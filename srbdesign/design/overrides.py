@@ -10,10 +10,10 @@ from __future__ import annotations
 from typing import Any, Mapping
 
 from srbdesign.core.models import friction_forms
+from srbdesign.design.design_keys import set_aside_sizing
 from srbdesign.design.results import Design, resolved_spec, summary_of
 from srbdesign.design.sizing import SizeOptions, size_design
 from srbdesign.errors import InputError, ParameterError
-from srbdesign.io.design_keys import set_aside_sizing
 from srbdesign.options import (
     BEARING_OPTIONS,
     DESIGN_CHECK_KEYS,

@@ -2,7 +2,7 @@
 
 ``to_dict()`` gives the JSON/YAML documents of ``size --json`` and ``verify --json``;
 ``Design.from_dict`` reads a design document back (a design file, after
-:func:`srbdesign.io.design.read_design` has checked it). Dictionaries exist only there.
+:func:`srbdesign.design.design_file.read_design` has checked it). Dictionaries exist only there.
 """
 
 from __future__ import annotations
@@ -13,7 +13,6 @@ from typing import Any, Mapping
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.models import Bearing, friction_forms, make_bearing
 from srbdesign.design.check_table import SIZING_CHECK_KEYS, SizingChecks
-from srbdesign.io.design_keys import SUMMARY_KEYS
 
 
 def _plain(value: Any) -> Any:
@@ -183,7 +182,10 @@ class BetaSearch:
                 "trace": [t.to_dict() for t in self.trace]}
 
 
-_FILE_KEYS = ("srbdesign_design", "srbdesign_version", "design_file")
+#: keys of a design file that are the file's, not the design's (format, writer, path)
+FILE_KEYS = ("srbdesign_design", "srbdesign_version", "design_file")
+#: metadata of the summary fields of a Design: copies of its bearing and values derived from it
+_SUMMARY = {"summary": True}
 
 
 @dataclass(frozen=True)
@@ -201,14 +203,14 @@ class Design:
     bearing: BearingSpec
     pga_g: float | None
     target_g: float
-    theta_u_deg: float
-    theta_l_deg: float
-    mu_star: float
-    F_D_N: float
-    F_D_total_N: float
-    constant_acceleration_g: float
-    beta: float
-    inertance_kg: float
+    theta_u_deg: float = field(metadata=_SUMMARY)
+    theta_l_deg: float = field(metadata=_SUMMARY)
+    mu_star: float = field(metadata=_SUMMARY)
+    F_D_N: float = field(metadata=_SUMMARY)
+    F_D_total_N: float = field(metadata=_SUMMARY)
+    constant_acceleration_g: float = field(metadata=_SUMMARY)
+    beta: float = field(metadata=_SUMMARY)
+    inertance_kg: float = field(metadata=_SUMMARY)
     eq10: Eq10Result | None = None
     harmonic_check: HarmonicCheck | None = None
     beta_search: BetaSearch | None = None
@@ -276,7 +278,7 @@ class Design:
             summary = summary_of(spec)
         hc, bs, eq = doc.get("harmonic_check"), doc.get("beta_search"), doc.get("eq10")
         known = set(SUMMARY_KEYS) | {f.name for f in fields(cls)} | {
-            "peak_acceleration_g", "peak_displacement_m"} | set(_FILE_KEYS) | set(SIZING_CHECK_KEYS)
+            "peak_acceleration_g", "peak_displacement_m"} | set(FILE_KEYS) | set(SIZING_CHECK_KEYS)
         return cls(
             bearing=spec, pga_g=doc.get("pga_g"), target_g=doc.get("target_g"), **summary,
             eq10=None if eq is None else Eq10Result(**eq),
@@ -295,6 +297,10 @@ class Design:
             inertance_bounds=tuple(doc.get("inertance_bounds") or (1.0, 1.0)),
             capacity_m=doc.get("capacity_m"), checks=SizingChecks.from_dict(doc),
         )
+
+
+#: the summary values of a design document, in the order written (the Design fields so marked)
+SUMMARY_KEYS = tuple(f.name for f in fields(Design) if f.metadata.get("summary"))
 
 
 def summary_of(spec: BearingSpec) -> dict:

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, fields, replace
-from typing import Any
+from typing import Any, Mapping
 
 from srbdesign.budgets import check_harmonic, count_range
 from srbdesign.core.beta_search import BetaInterval, find_beta_interval
@@ -27,6 +27,7 @@ from srbdesign.design.check_table import (
     governing,
     restoring_force_doc,
 )
+from srbdesign.design.design_keys import hardware_block
 from srbdesign.design.results import (
     BearingSpec,
     BetaSearch,
@@ -37,7 +38,6 @@ from srbdesign.design.results import (
     stop_fields,
 )
 from srbdesign.errors import DesignError, ParameterError
-from srbdesign.io.design_keys import hardware_block
 from srbdesign.options import OPTIONS, SIZE_DEFAULTS, STOP_OPTIONS, check_keywords, check_options
 from srbdesign.units import G
 
@@ -75,6 +75,14 @@ class SizeOptions:
     stop_restitution: float | None = None  # [-]
     stop_damping: float | None = None  # [-]
     stop_rating: float | None = None  # [N]
+
+    @classmethod
+    def from_options(cls, values: Mapping[str, Any], **more: Any) -> "SizeOptions":
+        """The size options among ``values`` (a command's flags, a batch job's keys: each field
+        that is an option of :data:`srbdesign.options.OPTIONS`, :data:`OPTION_FIELDS`; absent or
+        None: not given; other keys are not size options and are left out), ``more`` the other
+        fields (``samples_per_cycle``)."""
+        return cls(**{name: values.get(name) for name in OPTION_FIELDS}, **more)
 
     def get(self, name: str) -> Any:
         value = getattr(self, name)

@@ -4,7 +4,8 @@
 - :mod:`~srbdesign.io.at2`: PEER ``.AT2`` files; :mod:`~srbdesign.io.yaml_record`: YAML records
 - :mod:`~srbdesign.io.catalog`: the paper's 66-record catalog (package data) and record sources
 - :mod:`~srbdesign.io.lookup`: records by ID, set, path or glob in a records directory
-- :mod:`~srbdesign.io.yamlio`: the one YAML loader; :mod:`~srbdesign.io.design`: design files
+- :mod:`~srbdesign.io.yamlio`: the one YAML loader and writer (design files, the document of a
+  design, are :mod:`srbdesign.design.design_file`)
 - :mod:`~srbdesign.io.files`: output files (marker, no silent overwrite)
 """
 

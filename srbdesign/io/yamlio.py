@@ -154,3 +154,9 @@ def load_yaml_with_lines(path: str | Path) -> tuple[Any, dict[str, int]]:
         raise ConfigError(f"{p}: cannot read ({exc})") from None
     data, node = parse_yaml(text, fail)
     return data, key_lines(node)
+
+
+def dump_yaml(data: Any) -> str:
+    """``data`` (plain Python: dicts, lists, numbers, text) as block-style YAML, keys in their
+    order, lines up to 100 characters (design files)."""
+    return yaml.safe_dump(data, sort_keys=False, default_flow_style=False, width=100)

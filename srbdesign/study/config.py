@@ -349,7 +349,7 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
                 col.bad(where["design"], ref, "the name of a size job of this config or a design file "
                         f"(no such job, and no file {dpath})")
             else:
-                from srbdesign.io.design import read_design
+                from srbdesign.design.design_file import read_design
 
                 try:
                     job.design = {"design_file": read_design(dpath)}

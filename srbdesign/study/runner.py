@@ -115,23 +115,13 @@ def _dispatch(task):
     raise ValueError(f"unknown task {task!r}")  # a bug: tasks are made by _job_tasks and run_configs
 
 
-def _size_options(o: dict):
-    from srbdesign.design.sizing import SizeOptions
-    from srbdesign.options import DESIGN_CHECK_OPTIONS, STOP_OPTIONS
-
-    return SizeOptions(**{k: o.get(k) for k in (
-        "pga", "target", "mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
-        "arc_range", "roller_mass_ratio", "period", "ramp_time", "duration", "slope_step", "beta_tol",
-        "beta_max", "scan_step", "gear_radii", "flywheel_mass", *DESIGN_CHECK_OPTIONS, *STOP_OPTIONS)})
-
-
 def _run_job(payload: dict) -> dict:
     """One size, verify or analyze job (in edge units); the loops for the figures ride along."""
-    from srbdesign.design.sizing import size_design
+    from srbdesign.design.sizing import SizeOptions, size_design
 
     kind, o = payload["kind"], payload["options"]
     if kind == "size":
-        design = size_design(_size_options(o))
+        design = size_design(SizeOptions.from_options(o))
         return {"doc": design.to_dict(), "plot": {"loops": _size_loops(design)}}
     if kind == "verify":
         return _run_verify(payload)
@@ -171,7 +161,7 @@ def _size_loops(design) -> dict:
 def _run_verify(payload: dict) -> dict:
     """A verify job: its design chosen (a size job, a design file, sized here or as given), then
     :func:`srbdesign.design.verification.verify` on the job's prepared motions; the result formatted."""
-    from srbdesign.design import Design, resolve_design, size_design
+    from srbdesign.design import Design, SizeOptions, resolve_design, size_design
     from srbdesign.design.motions import PreparedPairs, PreparedRecords
     from srbdesign.design.overrides import SIZING_OPTIONS
     from srbdesign.design.verification import verify
@@ -184,7 +174,7 @@ def _run_verify(payload: dict) -> dict:
     options = {k: o.get(k) for k in (*BEARING_OPTIONS, "target", "pga", *DESIGN_CHECK_OPTIONS)}
     given = None
     if "size_job" in source:
-        given = size_design(_size_options(source["options"]))
+        given = size_design(SizeOptions.from_options(source["options"]))
         notes += given.warnings
     elif "design_file" in source:
         given = Design.from_dict(source["design_file"])

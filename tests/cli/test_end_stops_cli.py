@@ -167,8 +167,8 @@ def test_verify_mce_scale(tmp_path):
     row, m = doc["records"][0], mce["records"][0]
     assert m["pga_g"] == pytest.approx(1.5 * row["pga_g"], rel=1e-12)
     rec = read_record(PULSE)
+    from srbdesign.design.design_file import read_design
     from srbdesign.design.results import Design
-    from srbdesign.io.design import read_design
 
     bearing = Design.from_dict(read_design(design)).model()
     ref = simulate(bearing, SampledExcitation(rec.dt_s, rec.acceleration_mps2 * 1.5))

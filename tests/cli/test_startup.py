@@ -58,7 +58,7 @@ def test_size_json_loads_no_tables_yaml_or_plotting(tmp_path):
     assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic"} == set()
     assert "rich.table" not in mods
     for unused in ("srbdesign.design.verification", "srbdesign.design.spectrum_scaling", "srbdesign.io.catalog",
-                   "srbdesign.io.design", "srbdesign.report", "srbdesign.study"):
+                   "srbdesign.design.design_file", "srbdesign.report", "srbdesign.study"):
         assert unused not in mods
 
 

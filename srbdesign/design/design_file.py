@@ -4,6 +4,10 @@ The first line marks the file as srbdesign's own (:data:`srbdesign.io.files.MARK
 line holds a hash of the content before it (:func:`srbdesign.io.files.seal`). A later ``size``
 replaces only such a file with its hash intact; an edited one is read as the user's input but never
 overwritten without ``--force``; one whose hash line is missing (cut short) is refused.
+
+The file is the document of a :class:`~srbdesign.design.results.Design`, so it lives with it: its
+schema (:mod:`srbdesign.design.design_keys`) is derived from the design's dataclasses, and the
+YAML and the sealed, atomic write come from io.
 """
 
 from __future__ import annotations
@@ -11,13 +15,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from srbdesign import __version__
+from srbdesign.design.design_keys import FRICTION_KEYS, copy_problems, key_problems, set_aside_sizing
 from srbdesign.errors import ConfigError
-from srbdesign.io.design_keys import FRICTION_KEYS, copy_problems, key_problems, set_aside_sizing
 from srbdesign.io.files import HASH_TAG, MARKER, atomic_write, guard_output, seal, seal_state
-from srbdesign.io.yamlio import line_of, load_yaml_with_lines
+from srbdesign.io.yamlio import dump_yaml, line_of, load_yaml_with_lines
 from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, DESIGN_CHECK_KEYS, OPTIONS, POS_G, BadValue
 from srbdesign.options import DESIGN_STOP_KEYS as STOP_KEYS
 
@@ -33,7 +35,7 @@ def write_design(doc: dict, path: str | Path, force: bool = False, command: str 
     body = {FORMAT_KEY: FORMAT_VERSION, "srbdesign_version": __version__, **doc}
     text = (f"# {MARKER} ({command}); `srbdesign verify --design {p.name}` reads it back.\n"
             "# Units: g, deg, N, kg, m, s. Edit with care: `verify` re-checks every value.\n")
-    text += yaml.safe_dump(_plain(body), sort_keys=False, default_flow_style=False, width=100)
+    text += dump_yaml(_plain(body))
     atomic_write(p, seal(text))
     return note
 
@@ -88,7 +90,7 @@ def read_design(path: str | Path) -> dict:
 
     The values are checked by the same table as batch configs (:data:`srbdesign.options.BEARING_KEYS`);
     unknown keys, and copies that disagree with their source, are refused
-    (:mod:`srbdesign.io.design_keys`). A file edited since srbdesign wrote it is read as the
+    (:mod:`srbdesign.design.design_keys`). A file edited since srbdesign wrote it is read as the
     user's input, its sizing blocks set aside under ``sizing_before_changes``.
     """
     p = Path(path)

@@ -14,53 +14,64 @@
 from __future__ import annotations
 
 import math
-from dataclasses import fields
+from dataclasses import MISSING, fields
 from typing import Any
 
 from srbdesign.core.checks import RestoringForceCheck, flywheel_mass, gear_ratio, gear_ratio_of
 from srbdesign.core.models import friction_forms, make_bearing
+from srbdesign.design.check_table import (
+    CHECK_ROW_KEYS,
+    CHECK_ROW_REQUIRED,
+    GOVERNING_KEYS,
+    SIZING_CHECK_KEYS,
+    CaseResult,
+)
+from srbdesign.design.results import FILE_KEYS, SUMMARY_KEYS, BetaSearch, BetaTrial, Eq10Result, HarmonicCheck
 from srbdesign.errors import SrbdesignError, closest_key
 from srbdesign.options import DESIGN_CHECK_KEYS, OPTIONS, Y_LAYER_OPTIONS
 from srbdesign.units import G
 
-#: summary values of a design document (copies of the bearing block and values derived from it)
-SUMMARY_KEYS = ("theta_u_deg", "theta_l_deg", "mu_star", "F_D_N", "F_D_total_N",
-                "constant_acceleration_g", "beta", "inertance_kg")
-#: the design checks of a sizing run (ASCE 7-16 Chapter 17; :mod:`srbdesign.design.check_table`)
-SIZING_CHECK_KEYS = ("beta_interval", "cases", "governing", "required_capacity_m", "restoring_force",
-                     "peak_inerter_force_N", "peak_relative_velocity_mps", "flywheel_torque_Nm",
-                     "flywheel_speed_rad_s", "design_checks")
+
+def _names(cls: type) -> tuple[str, ...]:
+    return tuple(f.name for f in fields(cls))
+
+
+def _required(cls: type) -> int:
+    """How many fields of ``cls`` have no default (they come first in a dataclass)."""
+    return sum(f.default is MISSING and f.default_factory is MISSING for f in fields(cls))
+
+
 #: blocks of a sized design that describe the sizing run, not the bearing as it now is (the
 #: eq (19) hardware is that of the sized inertance)
 SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m",
                  "hardware", *SIZING_CHECK_KEYS)
 #: every top-level key of a design document (``Design.to_dict`` and the file's own keys)
-TOP_KEYS = ("srbdesign_design", "srbdesign_version", "design_file", *SUMMARY_KEYS,
+TOP_KEYS = (*FILE_KEYS, *SUMMARY_KEYS,
             "peak_acceleration_g", "peak_displacement_m", "target_g", "pga_g", "inputs", "bearing",
             "eq10", "harmonic_check", "beta_search", "hardware", "warnings",
             "sizing_before_changes", "verification", *SIZING_CHECK_KEYS, *DESIGN_CHECK_KEYS)
-#: the keys of the blocks that record the sizing run (their dataclasses in design/results.py)
+#: the keys of the blocks that record the sizing run: the fields of their dataclasses, and the
+#: derived values their ``to_dict`` writes too (the ground velocity of eq 16; the run count,
+#: written before the trace)
 BLOCK_KEYS = {
-    "eq10": ("solved", "theta_l_exact_deg", "slope_step_deg", "slope_share_g", "friction_share_g",
-             "constant_acceleration_g", "recentres"),
-    "harmonic_check": ("A_g_g", "T_g_s", "T_0_s", "T_s", "samples_per_cycle", "exact",
-                       "peak_acceleration_g", "peak_displacement_m", "left_arc_range", "ground_velocity_mps"),
-    "beta_search": ("beta_tol", "scan_step", "beta_max", "capped_at_beta_max", "runs", "trace"),
-    "beta_search.trace[]": ("beta", "peak_acceleration_g", "peak_displacement_m", "feasible", "case"),
+    "eq10": _names(Eq10Result),
+    "harmonic_check": (*_names(HarmonicCheck), "ground_velocity_mps"),
+    "beta_search": (*(n for n in _names(BetaSearch) if n != "trace"), "runs", "trace"),
+    "beta_search.trace[]": _names(BetaTrial),
 }
-#: the keys of the design-check blocks (ASCE 7-16 Chapter 17), ``(keys, how many of the first are required)``:
-#: ``restoring_force`` from its core dataclass; ``cases[]`` (each case) the fields of
-#: design.check_table.CaseResult, ``design_checks[]`` (each row) those of its ``_row``, ``governing``
-#: those of ``governing`` (io may not import design: tested against them)
+#: keys of those blocks that may be missing: the fields with a default, and the derived ground
+#: velocity (files written before it was reported)
+OPTIONAL_BLOCK_KEYS = (*(f.name for cls in (Eq10Result, HarmonicCheck, BetaSearch, BetaTrial)
+                         for f in fields(cls)[_required(cls):]), "ground_velocity_mps")
+#: the keys of the design-check blocks (ASCE 7-16 Chapter 17), ``(keys, how many of the first are
+#: required)``: the fields of their dataclasses (``restoring_force``: the core's check,
+#: ``cases[]``: each case), the keys of ``governing`` and of a ``design_checks[]`` row
 CHECK_BLOCK_KEYS: dict[str, tuple[tuple[str, ...], int]] = {
-    "restoring_force": (tuple(f.name for f in fields(RestoringForceCheck)), len(fields(RestoringForceCheck))),
-    "governing": (("acceleration", "displacement", "inerter_force"), 2),
-    "cases[]": (("name", "friction_factor", "inertance_factor", "peak_acceleration_g", "peak_displacement_m",
-                 "peak_inerter_force_N", "residual_displacement_m", "residual_settled"), 5),
-    "design_checks[]": (("check", "value", "limit", "unit", "status", "note"), 5),
+    "restoring_force": (_names(RestoringForceCheck), len(fields(RestoringForceCheck))),
+    "governing": (GOVERNING_KEYS, 2),
+    "cases[]": (_names(CaseResult), _required(CaseResult)),
+    "design_checks[]": (CHECK_ROW_KEYS, CHECK_ROW_REQUIRED),
 }
-#: keys of those blocks that have a default (may be missing)
-OPTIONAL_BLOCK_KEYS = ("case", "ground_velocity_mps")
 #: keys of the other blocks srbdesign writes (``None``: any sub-keys; all optional)
 OPEN_BLOCK_KEYS = {
     "inputs": ("given", "defaults_used"),
