@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Callable, Mapping, Protocol, Sequence, cast
 
 from srbdesign.errors import ParameterError
 
@@ -26,6 +26,23 @@ INVALID = object()  #: placeholder of a value that failed its check (no follow-u
 
 class BadValue(Exception):
     """A value that does not fit; ``str`` is what was expected."""
+
+
+class Checker(Protocol):
+    """A value check: called with a value as read, it returns it normalised or raises
+    :class:`BadValue`; ``expected`` says what it allows, in words."""
+
+    expected: str
+
+    def __call__(self, value: Any, /) -> Any: ...
+
+
+def expects(expected: str) -> Callable[[Callable[[Any], Any]], Checker]:
+    """Decorator: the function itself, a :class:`Checker` whose ``expected`` is ``expected``."""
+    def mark(fn: Callable[[Any], Any]) -> Checker:
+        fn.__dict__["expected"] = expected  # a function attribute, as Checker declares it
+        return cast(Checker, fn)
+    return mark
 
 
 def as_number(value: Any) -> float:
@@ -56,8 +73,7 @@ def num(expected: str, lo: float | None = None, hi: float | None = None, lo_open
         if hi is not None and v > hi:
             raise BadValue(expected)
         return v
-    check.expected = expected
-    return check
+    return expects(expected)(check)
 
 
 def integer(expected: str, lo: int):
@@ -65,8 +81,7 @@ def integer(expected: str, lo: int):
         if isinstance(value, bool) or not isinstance(value, int) or value < lo:
             raise BadValue(expected)
         return int(value)
-    check.expected = expected
-    return check
+    return expects(expected)(check)
 
 
 def choice(*options: str):
@@ -76,28 +91,24 @@ def choice(*options: str):
         if not isinstance(value, str) or value.lower() not in options:
             raise BadValue(expected)
         return value.lower()
-    check.expected = expected
-    return check
+    return expects(expected)(check)
 
 
+@expects("true or false")
 def boolean(value):
     if not isinstance(value, bool):
         raise BadValue("true or false")
     return value
 
 
-boolean.expected = "true or false"
-
-
+@expects("a text")
 def text(value):
     if not isinstance(value, str) or not value.strip():
         raise BadValue("a text")
     return value
 
 
-text.expected = "a text"
-
-
+@expects("a list of records")
 def str_list(value):
     if isinstance(value, str):
         value = [value]
@@ -108,9 +119,7 @@ def str_list(value):
     return [str(v) for v in value]
 
 
-str_list.expected = "a list of records"
-
-
+@expects("four radii [m]")
 def gear_radii(value):
     if isinstance(value, str):
         value = [p.strip() for p in value.split(",")]
@@ -134,9 +143,7 @@ def gear_radii(value):
     return tuple(out)
 
 
-gear_radii.expected = "four radii [m]"
-
-
+@expects("a column number counted from 1, or a header name")
 def column_spec(value):
     """A column counted from 1 (``3`` or ``"3"``) or a header name -> int or str."""
     if isinstance(value, str) and value.strip().isdigit():
@@ -150,7 +157,7 @@ def column_spec(value):
     raise BadValue("a column number counted from 1, or a header name")
 
 
-column_spec.expected = "a column number counted from 1, or a header name"
+@expects("two factors LO,HI with 0 < LO <= 1 <= HI")
 def factor_bounds(value):
     """Property-modification factors ``LO,HI`` [-] (text ``"0.85,1.2"`` or a list of two)."""
     expected = "two factors LO,HI with 0 < LO <= 1 <= HI (e.g. 0.85,1.2)"
@@ -170,9 +177,7 @@ def factor_bounds(value):
     return (lo, hi)
 
 
-factor_bounds.expected = "two factors LO,HI with 0 < LO <= 1 <= HI"
-
-
+@expects("T1:T2 [s], 0 < T1 < T2")
 def period_band(value):
     """``"T1:T2"`` (text) or ``[T1, T2]`` [s] -> ``(T1, T2)`` with ``0 < T1 < T2`` finite."""
     expected = "T1:T2 or [T1, T2], two periods [s] with 0 < T1 < T2, such as 0.5:3"
@@ -191,9 +196,7 @@ def period_band(value):
     return t1, t2
 
 
-period_band.expected = "T1:T2 [s], 0 < T1 < T2"
-
-
+@expects("modes T1:Z1:G1,...")
 def building_modes(value):
     """``"T1:Z1:G1,T2:Z2:G2"`` (period [s], damping [-], participation [-]) -> ``((T, Z, G), ...)``,
     each value by its own option (``floor_period``, ``floor_damping``, ``floor_participation``)."""
@@ -219,13 +222,13 @@ def building_modes(value):
     return tuple(modes)
 
 
-building_modes.expected = "modes T1:Z1:G1,..."
 
 
 #: [s] the long-period transition TL of a design spectrum given as SDS,SD1 (ASCE 7-16 11.4.6)
 DEFAULT_TL_S = 8.0
 
 
+@expects("SDS,SD1[,TL] [g, g, s]")
 def design_spectrum(value):
     """``"SDS,SD1[,TL]"`` (text) or ``[SDS, SD1(, TL)]`` [g, g, s] -> the numbers as given, each
     positive and finite, ``TL >= TS = SD1/SDS`` (the ASCE 7-16 11.4.6 shape)."""
@@ -245,7 +248,6 @@ def design_spectrum(value):
     return values
 
 
-design_spectrum.expected = "SDS,SD1[,TL] [g, g, s]"
 
 
 #: most orientations of one angle sweep, and why
@@ -261,6 +263,7 @@ def angle_count(start: float, stop: float, step: float) -> float:
     return float(max(1, math.ceil(n))) if math.isfinite(n) else math.inf
 
 
+@expects("START:STOP:STEP [deg]")
 def angle_sweep(value):
     """``START:STOP:STEP`` [deg] (text) or ``{start, stop, step}`` -> ``(start, stop, step)``;
     stop excluded, a positive step."""
@@ -296,13 +299,13 @@ def angle_sweep(value):
     return start, stop, step
 
 
-angle_sweep.expected = "START:STOP:STEP [deg]"
 
 #: Bearing options the y layer of a pair may change (same mass, same bearings).
 Y_LAYER_OPTIONS = ("theta_u", "theta_l", "friction", "friction_ratio", "arc_radius", "arc_range",
                    "roller_mass_ratio", "beta")
 
 
+@expects("y-layer bearing options KEY=VALUE")
 def y_bearing(value):
     """``KEY=VALUE,...`` (text) or a mapping of y-layer bearing options -> ``{option: value}``."""
     expected = ("bearing options of the y layer as KEY=VALUE[,KEY=VALUE] with KEY one of "
@@ -334,7 +337,6 @@ def y_bearing(value):
     return out
 
 
-y_bearing.expected = "y-layer bearing options KEY=VALUE"
 
 
 #: Largest ground acceleration accepted [g]: beyond any recorded motion
@@ -375,7 +377,7 @@ class Option:
 
     name: str
     unit: str
-    check: Callable
+    check: Checker
     help: str
     default: Any = None
 
@@ -550,7 +552,7 @@ BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_r
                    "arc_radius", "arc_range", "roller_mass_ratio", "beta", *STOP_OPTIONS)
 
 #: What each bearing option must be (option names as on the command line, underscores).
-BEARING_KEYS: dict[str, Callable] = {k: OPTIONS[k].check for k in BEARING_OPTIONS}
+BEARING_KEYS: dict[str, Checker] = {k: OPTIONS[k].check for k in BEARING_OPTIONS}
 
 #: The beta search of ``size`` (and ``verify --adjust``): tolerance, scan step, largest beta [-].
 BETA_SEARCH_DEFAULTS = {k: OPTIONS[k].default for k in ("beta_tol", "scan_step", "beta_max")}

@@ -77,6 +77,8 @@ class Adjustment:
             doc["reason"] = self.reason
             return doc
         a, d = self.adjusted, self.design_trial
+        if a is None or d is None:
+            raise ValueError("an adjustment without a reason has its adjusted and its design trial")
 
         def pct(x, y):
             return (x / y - 1.0) * 100.0 if y > 0 else None

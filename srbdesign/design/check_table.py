@@ -24,7 +24,8 @@ CONSTANT_FORCE_NOTE = (
 
 def cases_of(friction_bounds: Sequence[float], inertance_bounds: Sequence[float]) -> tuple[PropertyCase, ...]:
     """The property cases of the bounds (factors [-]): ``nominal`` and every corner."""
-    return property_cases(tuple(friction_bounds), tuple(inertance_bounds))
+    (f_lo, f_hi), (b_lo, b_hi) = friction_bounds, inertance_bounds
+    return property_cases((f_lo, f_hi), (b_lo, b_hi))
 
 
 @dataclass(frozen=True)
@@ -56,9 +57,9 @@ def governing(cases: Sequence[CaseResult]) -> dict:
     """The names of the cases with the largest peak acceleration and displacement (and inerter force)."""
     out = {"acceleration": max(cases, key=lambda c: c.peak_acceleration_g).name,
            "displacement": max(cases, key=lambda c: c.peak_displacement_m).name}
-    forces = [c for c in cases if c.peak_inerter_force_N is not None]
+    forces = [(force, c.name) for c in cases if (force := c.peak_inerter_force_N) is not None]
     if forces:
-        out["inerter_force"] = max(forces, key=lambda c: c.peak_inerter_force_N).name
+        out["inerter_force"] = max(forces, key=lambda fc: fc[0])[1]
     return out
 
 
@@ -73,8 +74,8 @@ class InerterForce:
     flywheel_speed_rad_s: float | None = None
 
     def to_dict(self) -> dict:
-        doc = {"peak_inerter_force_N": self.peak_inerter_force_N,
-               "peak_relative_velocity_mps": self.peak_relative_velocity_mps}
+        doc: dict[str, float | None] = {"peak_inerter_force_N": self.peak_inerter_force_N,
+                                        "peak_relative_velocity_mps": self.peak_relative_velocity_mps}
         if self.flywheel_torque_Nm is not None:
             doc.update(flywheel_torque_Nm=self.flywheel_torque_Nm,
                        flywheel_speed_rad_s=self.flywheel_speed_rad_s)
@@ -196,6 +197,11 @@ def check_rows(*, accelerations: Sequence[tuple[str, float]], limit_g: float,
 
 
 
+def _field_values(cls: type, doc: Mapping) -> dict[str, Any]:
+    """The fields of dataclass ``cls`` read from a checked document (None where absent)."""
+    return {f.name: doc.get(f.name) for f in fields(cls)}
+
+
 @dataclass(frozen=True)
 class SizingChecks:
     """The checks of a sizing run at the design beta (ASCE 7-16 Chapter 17).
@@ -228,7 +234,7 @@ class SizingChecks:
             return None
         return cls(tuple(doc["beta_interval"]), tuple(CaseResult(**c) for c in doc["cases"]),
                    dict(doc["governing"]), doc["required_capacity_m"], dict(doc["restoring_force"]),
-                   InerterForce(*(doc.get(f.name) for f in fields(InerterForce))),
+                   InerterForce(**_field_values(InerterForce, doc)),
                    tuple(dict(r) for r in doc["design_checks"]))
 
 
@@ -242,4 +248,4 @@ def worst_residual(cases: Sequence[CaseResult]) -> float | None:
     """The largest residual displacement [m] over cases; None when one did not come to rest."""
     if not all(c.residual_settled for c in cases):
         return None
-    return max(c.residual_displacement_m for c in cases)
+    return max(r for c in cases if (r := c.residual_displacement_m) is not None)

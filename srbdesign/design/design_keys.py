@@ -161,9 +161,10 @@ def check_block_problems(doc: dict) -> list[str]:
 
 
 def _block(doc: dict, path: str) -> Any:
+    block: Any = doc
     for k in path.split("."):
-        doc = doc.get(k) if isinstance(doc, dict) else None
-    return doc
+        block = block.get(k) if isinstance(block, dict) else None
+    return block
 
 
 def _differs(a: Any, b: Any) -> bool:

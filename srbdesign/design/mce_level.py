@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
-from typing import Sequence
+from typing import Any, Sequence
 
 from srbdesign.core.models import Bearing
 from srbdesign.design.check_table import limit_row
@@ -27,7 +27,7 @@ def mce_level(bearing: Bearing, motions: Sequence[Record | RecordPair], scale: f
         if isinstance(motion, RecordPair):
             pair = scale_pair(motion, max(motion.first.pga_g, motion.second.pga_g) * scale)
             row: RecordResult | PairResult = run_pair(bearing, pair, math.inf, False, level)[0]
-            doc = {"id": row.id, "pga_g": row.pga_g}
+            doc: dict[str, Any] = {"id": row.id, "pga_g": row.pga_g}
         else:
             scaled = motion.scaled_to_pga(motion.pga_g * scale)
             row = run_record(bearing, scaled, math.inf, False, level)[0]

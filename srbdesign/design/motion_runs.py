@@ -59,6 +59,10 @@ class _Checked:
 
     #: the row's nominal peak acceleration [g] and displacement [m] fields (used without cases)
     nominal_fields = ("peak_acceleration_g", "peak_displacement_m")
+    # the fields of the rows (RecordResult, PairResult) that these values are read from
+    cases: tuple[CaseResult, ...]
+    governing: Mapping
+    inerter: InerterForce | None
 
     @property
     def governing_peak_acceleration_g(self) -> float:
@@ -410,8 +414,8 @@ def _pair_case(case: PropertyCase, runs: Sequence[tuple[LayerRun, LayerRun]],
     disp = max(p.displacement for p in peaks)
     force = max(max(x.inerter.peak_inerter_force_N, y.inerter.peak_inerter_force_N) for x, y in runs)
     settled = all(x.residual.settled and y.residual.settled for x, y in runs)
-    rest = max(math.hypot(x.residual.residual_displacement, y.residual.residual_displacement)
-               for x, y in runs) if settled else None
+    rests = [(x.residual.residual_displacement, y.residual.residual_displacement) for x, y in runs]
+    rest = max(math.hypot(rx, ry) for rx, ry in rests if rx is not None and ry is not None) if settled else None
     return CaseResult(case.name, case.friction_factor, case.inertance_factor, acc, disp, force, rest, settled)
 
 
@@ -582,7 +586,8 @@ def with_spectra(row, kept, motion, bearing: Bearing, checks: RecordChecks, spec
     """``row`` with its platform spectra: a record's from its nominal runs (``kept``), a pair's
     per layer and their RotD100 from its nominal runs at its governing orientation."""
     if isinstance(row, RecordResult):
-        return replace(row, platform_spectrum=record_platform_spectrum(*kept, spectra))
+        ari, irm = kept  # the nominal ARI-SRB and IRM-SRB responses (run_record)
+        return replace(row, platform_spectrum=record_platform_spectrum(ari, irm, spectra))
     from srbdesign.core.bidirectional import check_pair
 
     c = check_pair(bearing, pair_excitation(motion), math.radians(row.angle_deg), bearing_y=checks.bearing_y,

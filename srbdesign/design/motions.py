@@ -175,10 +175,10 @@ def resolve_motions(records, records_dir: str | Path | None = None, *, bidirecti
                  for r in given]
     motions, notes, missing = list(given), [], []
     if specs and (bidirectional or any("+" in s for s in specs)):
-        found = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga,
+        pairs = resolve_pairs(specs, records_dir, bidirectional=bidirectional, scale_pga=scale_pga,
                               text_options=text_options)
-        motions += found.pairs
-        notes += found.warnings
+        motions += pairs.pairs
+        notes += pairs.warnings
     elif specs:
         found = resolve_records(specs, records_dir, scale_pga=scale_pga, text_options=text_options)
         motions += found.records

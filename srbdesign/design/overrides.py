@@ -153,7 +153,8 @@ def resolve_design(design: Design | None, options: Mapping[str, Any],
         return new, changed, []
     if options.get("pga") is not None and options.get("beta") is None:
         keys = ("pga", "target", *DESIGN_CHECK_OPTIONS) + tuple(k for k in BEARING_OPTIONS if k != "beta")
-        sized = size_design(SizeOptions(**{k: options.get(k) for k in keys}, **(sizing or {})))
+        given: dict[str, Any] = {k: options.get(k) for k in keys}
+        sized = size_design(SizeOptions(**given, **(sizing or {})))
         return sized, [], list(sized.warnings)
     if options.get("beta") is not None:
         return as_given_design(options), [], []

@@ -153,6 +153,8 @@ class RequiredSpectrum:
         T = np.asarray(periods, dtype=float)
         if self.ac156 is not None:
             return ac156_sa_g(1.0 / T, *self.ac156)
+        if self.points is None:
+            raise ValueError(f"{self.description}: a required spectrum needs AC156 values or points")
         tp, ts = (np.asarray(p, dtype=float) for p in self.points)
         out = np.full(T.shape, np.nan)
         inside = (T >= tp[0] * (1 - 1e-12)) & (T <= tp[-1] * (1 + 1e-12))
@@ -297,7 +299,9 @@ def suite_platform_spectrum(spectra: Sequence[PlatformSpectrum], criterion: str,
 
 
 def check_row(suite: SuitePlatformSpectrum) -> dict:
-    """The ``platform spectrum`` row of the design-checks table."""
+    """The ``platform spectrum`` row of the design-checks table (a suite with a required spectrum)."""
+    if suite.required is None:
+        raise ValueError("the platform spectrum check needs a required spectrum")
     note = (f"{suite.demand_g.size} periods; demand ARI SA suite {suite.criterion} over "
             f"{suite.required.description}")
     if suite.spectrum_ratio_max is None:

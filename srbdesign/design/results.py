@@ -90,7 +90,8 @@ class BearingSpec:
 
     @classmethod
     def from_dict(cls, block: Mapping) -> "BearingSpec":
-        return cls(**{f.name: block.get(f.name) for f in fields(cls)} | {"srbs": block.get("srbs", 1)})
+        values: dict[str, Any] = {f.name: block.get(f.name) for f in fields(cls)}
+        return cls(**values | {"srbs": block.get("srbs", 1)})
 
 
 @dataclass(frozen=True)
@@ -202,7 +203,7 @@ class Design:
 
     bearing: BearingSpec
     pga_g: float | None
-    target_g: float
+    target_g: float | None
     theta_u_deg: float = field(metadata=_SUMMARY)
     theta_l_deg: float = field(metadata=_SUMMARY)
     mu_star: float = field(metadata=_SUMMARY)
@@ -293,10 +294,16 @@ class Design:
             sizing_before_changes=doc.get("sizing_before_changes"),
             verification=doc.get("verification"),
             extra={k: v for k, v in doc.items() if k not in known},
-            friction_bounds=tuple(doc.get("friction_bounds") or (1.0, 1.0)),
-            inertance_bounds=tuple(doc.get("inertance_bounds") or (1.0, 1.0)),
+            friction_bounds=_bounds(doc.get("friction_bounds")),
+            inertance_bounds=_bounds(doc.get("inertance_bounds")),
             capacity_m=doc.get("capacity_m"), checks=SizingChecks.from_dict(doc),
         )
+
+
+def _bounds(value: Any) -> tuple[float, float]:
+    """Property-bound factors ``(LO, HI)`` of a document (1, 1: nominal only, where not given)."""
+    lo, hi = value or (1.0, 1.0)
+    return lo, hi
 
 
 #: the summary values of a design document, in the order written (the Design fields so marked)

@@ -82,7 +82,8 @@ class SizeOptions:
         that is an option of :data:`srbdesign.options.OPTIONS`, :data:`OPTION_FIELDS`; absent or
         None: not given; other keys are not size options and are left out), ``more`` the other
         fields (``samples_per_cycle``)."""
-        return cls(**{name: values.get(name) for name in OPTION_FIELDS}, **more)
+        given: dict[str, Any] = {name: values.get(name) for name in OPTION_FIELDS}
+        return cls(**given, **more)
 
     def get(self, name: str) -> Any:
         value = getattr(self, name)
@@ -97,7 +98,7 @@ BOUNDS = ("friction_bounds", "inertance_bounds")
 OPTION_FIELDS = tuple(f.name for f in fields(SizeOptions) if f.name in OPTIONS)
 
 
-def _bounds(opts: SizeOptions) -> dict[str, tuple[float, float]]:
+def _bounds(opts: SizeOptions) -> dict[str, Any]:
     """The property bounds (checked by :func:`_checked`), the default 1, 1 where not given."""
     return {name: tuple(opts.get(name)) for name in BOUNDS}
 
@@ -183,8 +184,7 @@ def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: f
 
 def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10Solution,
               exc: Harmonic) -> tuple[str, ...]:
-    warnings = list(bearing.warnings) + [_fixed_eq10_warning(sol, search.target)] + list(search.warnings)
-    warnings = [w for w in warnings if w]
+    warnings = [w for w in (*bearing.warnings, _fixed_eq10_warning(sol, search.target), *search.warnings) if w]
     best = search.at_design[0]
     if not best.left_arc_range:
         warnings.append(

@@ -58,7 +58,8 @@ class TargetSpectrum:
         """Target Sa [g] at ``periods`` [s]."""
         if self.design is not None:
             return design_spectrum(periods, *self.design) / G
-        return interpolate_target(periods, np.asarray(self.points[0]), np.asarray(self.points[1]))
+        periods_s, sa = self._points()
+        return interpolate_target(periods, np.asarray(periods_s), np.asarray(sa))
 
     @property
     def own_periods(self) -> np.ndarray:
@@ -66,7 +67,13 @@ class TargetSpectrum:
         if self.design is not None:
             SDS, SD1, TL = self.design
             return np.array([0.2 * SD1 / SDS, SD1 / SDS, TL])
-        return np.asarray(self.points[0], dtype=float)
+        return np.asarray(self._points()[0], dtype=float)
+
+    def _points(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """``points``, which a target without ``design`` has (:func:`points_target`)."""
+        if self.points is None:
+            raise ValueError(f"{self.description}: a target spectrum needs design values or points")
+        return self.points
 
 
 def design_target(SDS: float, SD1: float, TL: float = DEFAULT_TL) -> TargetSpectrum:

@@ -205,14 +205,14 @@ class Verification:
             "target_g": self.target_g, "tolerance": self.tolerance, "limit_g": self.limit_g,
             "pga_demand_g": self.pga_demand_g, "headroom_g": self.headroom_g,
             "headroom_pct": self.headroom_pct})
-        if self.bidirectional:
+        if self.angles_deg is not None:  # bidirectional
             doc["angles_deg"] = list(self.angles_deg)
         doc.update({
             "failed_records": self.failed_records, "records": rows,
             "summary": suite_summary(rows, PAIR_SUMMARY_VALUES if self.bidirectional else SUMMARY_VALUES),
             "warnings": list(self.warnings), "bearing": dict(self.bearing)})
         if self.bidirectional:
-            doc["bearing_y"] = dict(self.bearing_y)
+            doc["bearing_y"] = dict(self.bearing_y or {})
         doc.update({
             "secant_periods": secant_periods(
                 self.design, [r.governing_peak_displacement_m for r in self.records],
@@ -222,7 +222,7 @@ class Verification:
             "capacity_m": self.capacity_m, "residual_limit_m": self.residual_limit_m,
             "cases": [dict(c) for c in self.cases], "governing_case": self.governing_case,
             "restoring_force": None if self.restoring_force is None else dict(self.restoring_force),
-            "peak_inerter_force_N": max(r.inerter.peak_inerter_force_N for r in self.records),
+            "peak_inerter_force_N": max(r.inerter.peak_inerter_force_N for r in self.records if r.inerter is not None),
             "design_checks": [dict(r) for r in self.design_checks],
         })
         if self.mce is not None:
@@ -249,7 +249,7 @@ class Verification:
                                   "records": [r.id for r in self.records]}
         if self.adjust is not None:
             record["adjusted_beta"] = self.adjust.beta
-        if self.bidirectional:
+        if self.angles_deg is not None:  # bidirectional
             record["angles_deg"] = list(self.angles_deg)
             given = dict(self.bearing_y_options or {})
             if given and self.adjust is not None and self.adjust.beta is not None:
@@ -259,8 +259,9 @@ class Verification:
         return record
 
 
-def check_inputs(records: Sequence, target_g: float | None, tolerance: float, criterion: str) -> None:
-    """The target, tolerance and criterion of a verification, and at least one record (or pair)."""
+def check_inputs(records: Sequence, target_g: float | None, tolerance: float, criterion: str) -> float:
+    """The target, tolerance and criterion of a verification, and at least one record (or pair);
+    returns the target [g]."""
     if target_g is None:
         raise InputError("--target: no acceleration target (give --target, or a design file)")
     check_option("tolerance", tolerance)
@@ -269,6 +270,7 @@ def check_inputs(records: Sequence, target_g: float | None, tolerance: float, cr
         raise ParameterError("criterion", criterion, OPTIONS["criterion"].check.expected, option="criterion")
     if not records:
         raise ParameterError("records", "[]", "at least one record")
+    return target_g
 
 
 def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
@@ -307,7 +309,7 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     acceleration target stays at the design level): the result's ``mce``; the design passes
     only if those pass too.
     """
-    check_inputs(records, design.target_g, tolerance, criterion)
+    target_g = check_inputs(records, design.target_g, tolerance, criterion)
     spectra = spectrum_options_of(platform_spectrum, required_spectrum)
     residual_limit = check_option("residual_limit", residual_limit)
     gear_radii = check_option("gear_radii", gear_radii)
@@ -319,7 +321,7 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
         raise ParameterError("angles_deg", "[]", "at least one angle", option="angles")
     design_y, changed_y = y_layer_design(design, bearing_y) if pairs else (None, [])
     bearing = design.model()
-    limit = design.target_g * (1.0 + tolerance)
+    limit = target_g * (1.0 + tolerance)
     cases = cases_of(design.friction_bounds, design.inertance_bounds)
     if gear_radii is None:
         gear_radii = _design_gear_radii(design)
@@ -343,11 +345,12 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     per_case = suite_cases(rows, cases, criterion, limit)
     gov = max(per_case, key=lambda c: c["suite_value_g"])
     passed = all(c["passed"] for c in per_case) and _records_pass(rows, residual_limit)
-    layers = [bearing] + ([] if design_y is None else [checks.bearing_y])
+    layers = [bearing] if checks.bearing_y is None else [bearing, checks.bearing_y]  # the y layer's own
     rf, table = _design_checks(layers, design, rows, per_case, limit, residual_limit)
     suite_spectrum = None
     if spectra is not None:
-        suite_spectrum = suite_platform_spectrum([r.platform_spectrum for r in rows], gov["criterion"],
+        suite_spectrum = suite_platform_spectrum([s for r in rows if (s := r.platform_spectrum) is not None],
+                                                 gov["criterion"],
                                                  required_spectrum)
         if required_spectrum is not None:
             table.append(check_row(suite_spectrum))
@@ -362,7 +365,7 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
         y_doc = (design_y or design).bearing.to_dict() | {"overridden": changed_y}
     result = Verification(
         beta=bearing.beta, passed=passed, criterion=gov["criterion"], criterion_option=criterion,
-        suite_value_g=gov["suite_value_g"], target_g=design.target_g, tolerance=tolerance, limit_g=limit,
+        suite_value_g=gov["suite_value_g"], target_g=target_g, tolerance=tolerance, limit_g=limit,
         pga_demand_g=design.pga_g, records=tuple(rows),
         warnings=tuple(warnings) + tuple(bearing.warnings) + tuple(notes),
         bearing=design.bearing.to_dict(), final_passed=passed, design=design,
@@ -436,7 +439,7 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_to
             return None
         return checks.bearing_y.with_beta(y_options_at(y_options, beta, bearing.beta).get("beta", beta))
 
-    adj = adjust_beta(bearing, records, target_g=design.target_g, tolerance=result.tolerance,
+    adj = adjust_beta(bearing, records, target_g=result.target_g, tolerance=result.tolerance,
                       criterion=result.criterion_option, beta_tol=beta_tol, cases=checks.cases,
                       angles_deg=checks.angles_deg, bearing_y_at=y_at)
     if not adj.needed:
@@ -545,6 +548,7 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         target = design_target(*design_spectrum)
     check_scaling_choice(scale_pga, target)
     notes, missing = list(warnings), list(missing)
+    motions: list[Any]  # Records or RecordPairs (check_one_kind says which)
     if isinstance(records, (PreparedRecords, PreparedPairs)):
         prepared = records
         motions = list(prepared.pairs if isinstance(prepared, PreparedPairs) else prepared.records)
@@ -559,7 +563,7 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         prepared = prepare(motions, target=target, band=scale_band, method=scaling, max_scale=max_scale,
                            max_scale_error=max_scale_error, modes=modes)
         notes += prepared.warnings
-        motions = list(prepared.pairs if pairs else prepared.records)
+        motions = list(prepared.pairs if isinstance(prepared, PreparedPairs) else prepared.records)
     pairs = check_one_kind(motions)
     kept_y = (design.verification or {}).get("bearing_y")
     if pairs and bearing_y is None and kept_y:

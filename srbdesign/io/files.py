@@ -23,7 +23,7 @@ import re
 import stat
 import tempfile
 from pathlib import Path
-from typing import IO, Iterator
+from typing import IO, Any, Iterator
 
 from srbdesign.errors import OutputExistsError, OutputWriteError
 
@@ -144,7 +144,7 @@ def atomic_open(path: str | Path, mode: str = "w", *, newline: str | None = None
     """
     p = Path(path)
     binary = "b" in mode
-    kwargs = {} if binary else {"newline": newline, "encoding": encoding}
+    kwargs: dict[str, Any] = {} if binary else {"newline": newline, "encoding": encoding}
     try:
         if p.exists() and not stat.S_ISREG(p.stat().st_mode):
             with open(p, mode, **kwargs) as fh:

@@ -5,15 +5,13 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 from typing import Any
 
 
 def json_safe(obj: Any) -> Any:
     """Make an object JSON-safe: numpy scalars/arrays to Python, NaN/inf to None."""
-    try:
-        import numpy as np
-    except ImportError:  # pragma: no cover
-        np = None
+    np = sys.modules.get("numpy")  # a numpy value exists only once numpy is loaded
     if isinstance(obj, dict):
         return {str(k): json_safe(v) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):

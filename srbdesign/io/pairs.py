@@ -78,8 +78,8 @@ def _second_of(record: Record, directory: Path) -> Record:
 
 def _component(spec: str, directory: Path, text_options: TextOptions | None) -> Record:
     key = spec.strip()
-    if key.lower().endswith(PAIR_SUFFIX) and normalise_id(key[: -len(PAIR_SUFFIX)]):
-        ident = normalise_id(key[: -len(PAIR_SUFFIX)])
+    ident = normalise_id(key[: -len(PAIR_SUFFIX)]) if key.lower().endswith(PAIR_SUFFIX) else None
+    if ident:
         path = _pair_file(ident, directory)
         if path is None:
             raise RecordNotFoundError(f"{key}: no file {ident}{PAIR_SUFFIX}_*.AT2 or "

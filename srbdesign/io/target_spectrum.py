@@ -99,13 +99,13 @@ def _read_csv(path: Path, text: str) -> TargetPoints:
             raise RecordFormatError(path, f"{len(values)} fields, expected two: period [s] and Sa [g]", n)
         points.append((n, values[0], values[1]))
     if frequency:
-        for (_, f0, _), (line, f1, _) in zip(points, points[1:]):
+        for (_, f0, _), (n1, f1, _) in zip(points, points[1:]):
             if not f1 > f0:
-                raise RecordFormatError(path, f"frequency {f1:g} Hz after {f0:g} Hz: expected increasing frequencies", line)
-        bad = [(line, f) for line, f, _ in points if not (f > 0 and math.isfinite(f))]
+                raise RecordFormatError(path, f"frequency {f1:g} Hz after {f0:g} Hz: expected increasing frequencies", n1)
+        bad = [(n1, f) for n1, f, _ in points if not (f > 0 and math.isfinite(f))]
         if bad:
             raise RecordFormatError(path, f"frequency {bad[0][1]!r}: expected a positive frequency [Hz]", bad[0][0])
-        points = [(line, 1.0 / f, sa) for line, f, sa in reversed(points)]
+        points = [(n1, 1.0 / f, sa) for n1, f, sa in reversed(points)]
     _check_points(path, points)
     return TargetPoints(name=path.stem, periods_s=tuple(p[1] for p in points),
                         sa_g=tuple(p[2] for p in points), damping=damping, source=str(path))

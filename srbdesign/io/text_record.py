@@ -168,6 +168,7 @@ def read_text_record(
                 path, f"uneven time step: {t[i] - t[i - 1]:.10g} s from time {t[i - 1]:.10g} to "
                 f"{t[i]:.10g}, expected dt = {dt:.10g} s (the first step) to a relative {DT_TOLERANCE:g}", rows[i][0])
         meta.update(time_column=time_column, t0_s=float(t[0]))
+    assert dt is not None  # exactly one of dt and time_column (refused above otherwise)
     meta["dt_s"] = float(dt)
     return acc * UNITS_TO_G[units], float(dt), meta
 
