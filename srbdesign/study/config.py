@@ -34,6 +34,7 @@ from srbdesign.options import (
     DESIGN_CHECK_OPTIONS,
     INVALID,
     OPTIONS,
+    Checker,
     boolean,
     choice,
     gear_radii,
@@ -53,7 +54,7 @@ OUTPUT_MARKER_FILE = ".srbdesign-output"
 FORMATS = ("png", "svg")
 
 
-def _checks(*names: str) -> dict[str, Callable]:
+def _checks(*names: str) -> dict[str, Checker]:
     """The checks of options defined in :data:`srbdesign.options.OPTIONS` (one definition each)."""
     return {name: OPTIONS[name].check for name in names}
 
@@ -61,29 +62,31 @@ def _checks(*names: str) -> dict[str, Callable]:
 RECORD_KEYS: dict[str, Callable] = {"records_dir": text, **_checks("scale_pga"),
                                     "on_missing": choice("error", "skip")}
 COMMON_KEYS: dict[str, Callable] = {"name": text, "kind": choice(*KINDS), "title": text}
-BETA_SEARCH_KEYS: dict[str, Callable] = _checks("beta_tol", "beta_max", "scan_step")
+BETA_SEARCH_KEYS: dict[str, Checker] = _checks("beta_tol", "beta_max", "scan_step")
 #: Options of the harmonic check when a job sizes (size jobs, verify jobs sizing first).
 SIZING_KEYS = _checks("pga", "target", "period", "ramp_time", "duration", "slope_step")
 
 #: property bounds (ASCE 7-16 17.2.8.4) and the displacement capacity (as in design files)
 CHECK_OPTION_KEYS = _checks(*DESIGN_CHECK_OPTIONS)
 
-SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"}, **SIZING_KEYS,
+#: each key of a job -> its check (None: a block checked by its own code: values, series, floor, ...)
+KeyChecks = dict[str, Callable[[Any], Any] | None]
+SIZE_KEYS: KeyChecks = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"}, **SIZING_KEYS,
              **BETA_SEARCH_KEYS, "gear_radii": gear_radii, **_checks("flywheel_mass"), **CHECK_OPTION_KEYS}
-VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list, "design": text,
+VERIFY_KEYS: KeyChecks = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list, "design": text,
                **SIZING_KEYS, **_checks("beta_max", "tolerance", "criterion"), "adjust": boolean,
                **_checks("beta_tol"), "record_figures": boolean, "floor": None, **CHECK_OPTION_KEYS,
                **_checks("residual_limit", "mce_scale"), "gear_radii": gear_radii, "bidirectional": boolean,
                **_checks("angle", "angles"), "y": OPTIONS["bearing_y"].check,
                **MOTION_KEYS, **SPECTRUM_KEYS}
-ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
-SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
+ANALYZE_KEYS: KeyChecks = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
+SWEEP_KEYS: KeyChecks = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
               "compare": choice("err", "r"), **_checks("target"), "max_beta": boolean, "loops": boolean,
               "loops_ranges": None, "loops_records": str_list, "spectra": boolean,
               "spectra_records": str_list, "spectra_damping": num("a damping ratio in [0, 1)", 0, 0.99),
               "pga_lines": None}
-KIND_KEYS = {"size": SIZE_KEYS, "verify": VERIFY_KEYS, "analyze": ANALYZE_KEYS, "sweep": SWEEP_KEYS}
+KIND_KEYS: dict[str, KeyChecks] = {"size": SIZE_KEYS, "verify": VERIFY_KEYS, "analyze": ANALYZE_KEYS, "sweep": SWEEP_KEYS}
 TOP_KEYS = ("name", "title", "description", "formats", "defaults", "jobs")
 ALL_JOB_KEYS = sorted({k for keys in KIND_KEYS.values() for k in keys} | {"bearing"})
 

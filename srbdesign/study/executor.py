@@ -6,7 +6,10 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from srbdesign.study.pool import Pool
 
 #: Seconds of work run in this process before deciding whether a pool pays (``auto_pool``).
 PILOT_S = 0.3
@@ -38,7 +41,7 @@ class Executor:
         self.fn = fn              # task -> result; never raises (it returns its errors)
         self.initializer = initializer  # registry -> None: here, and in each worker
         self.auto_pool = auto_pool
-        self.pool = None
+        self.pool: Pool | None = None  # made when the tasks are worth one (run)
 
     def run(self, tasks: list, registry: dict, progress: Callable | None, chunksize: int | None = None) -> list:
         """Results in the order of ``tasks``, whatever the number of workers."""

@@ -87,7 +87,7 @@ def scale_job(col, job, where: dict, base: Path) -> None:
     replaced, ``job.scaling`` set, the warnings added to the job's record warnings. Problems
     (a target without a band, both targets, scale_pga as well, an unreadable target file, a
     factor above max_scale with max_scale_error) go to ``col`` with their key paths."""
-    from srbdesign.design.motions import prepare_pairs, prepare_records
+    from srbdesign.design.motions import PreparedPairs, prepare_pairs, prepare_records
     from srbdesign.design.spectrum_scaling import design_target, points_target
     from srbdesign.errors import InputError
     from srbdesign.io.pairs import RecordPair
@@ -134,6 +134,6 @@ def scale_job(col, job, where: dict, base: Path) -> None:
     except InputError as err:
         col.add(where.get("max_scale_error", where[key]), str(err))
         return
-    job.records = list(prepared.pairs if pairs else prepared.records)
+    job.records = list(prepared.pairs if isinstance(prepared, PreparedPairs) else prepared.records)
     job.scaling = prepared.scaling
     job.record_warnings = list(job.record_warnings) + list(prepared.warnings)

@@ -99,13 +99,15 @@ class RecordResolver:
         plain specs paired with their ``X-pair`` files), or None after adding the problem. With
         ``on_missing: skip`` a pair one of whose files is missing is listed, not an error."""
         from srbdesign.errors import InputError, RecordNotFoundError
-        from srbdesign.io.pairs import resolve_pairs
+        from srbdesign.io.pairs import RecordPair, resolve_pairs
 
         def found_of(some):
             return resolve_pairs(some, self.directory(opts), bidirectional=bool(opts.get("bidirectional")),
                                  scale_pga=opts.get("scale_pga"), text_options=text_options_of(opts))
 
-        pairs, missing, warnings = [], [], []
+        pairs: list[RecordPair] = []
+        missing: list[str] = []
+        warnings: list[str] = []
         for group in ([s] for s in specs) if on_missing == "skip" else [specs]:
             try:
                 found = found_of(group)

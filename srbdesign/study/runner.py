@@ -126,19 +126,21 @@ def _run_job(payload: dict) -> dict:
     if kind == "verify":
         return _run_verify(payload)
     if kind == "analyze":
-        from srbdesign.core.excitation import SampledExcitation
+        from srbdesign.core.excitation import Harmonic, SampledExcitation
         from srbdesign.design.analysis import analyze, excitation_info, harmonic_info
 
         bearing = sw.bearing_from_options(o)
+        exc: SampledExcitation | Harmonic
+        period = None  # [s] of an eq (16) harmonic (its loops are its last cycles)
         if payload.get("record") is not None:
             rec = payload["record"]
             exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
             info = excitation_info(rec)
         else:
-            exc = sw.harmonic_from_options(o)
-            info = harmonic_info(exc)
+            harmonic = sw.harmonic_from_options(o)
+            exc, info, period = harmonic, harmonic_info(harmonic), harmonic.T_g
         doc, r = analyze(bearing, exc, info)
-        loop = sw.last_cycles(r, exc.T_g) if payload.get("record") is None else \
+        loop = sw.last_cycles(r, period) if period is not None else \
             {"x": r.x, "v": r.v, "a_g": r.a_abs / sw.G}
         hist = {"t": r.t, "x": r.x, "a_g": r.a_abs / sw.G}
         return {"doc": doc, "plot": {"loops": loop, "history": hist}}
@@ -240,6 +242,7 @@ class JobResult:
 
 def _job_tasks(cfg: Config, job: Job) -> list:
     if job.kind == "sweep":
+        assert job.sweep is not None  # a sweep job has its sweep definition (config)
         s = dict(job.sweep)
         if job.records:
             s["records"] = [record_key(r) for r in job.records]
@@ -350,6 +353,7 @@ def _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progre
 def _assemble(cfg: Config, job: Job, tasks: list, results: list) -> tuple[dict, dict]:
     head = {"name": job.name, "kind": job.kind, "title": job.title}
     if job.kind == "sweep":
+        assert job.sweep is not None  # a sweep job has its sweep definition (config)
         by_key = dict(zip(tasks, results))
         info = {record_key(r): record_columns(r) for r in job.records}
         doc, plot = sw.assemble(job.sweep, by_key, info)
@@ -395,6 +399,7 @@ def _csv(path: Path, header_note: str, columns, rows: list[dict]) -> None:
 
 def _write_tables(out: Path, jr: JobResult) -> list[str]:
     d, files = jr.doc, []
+    assert d is not None  # a job that ran has its document
     t = out / "tables"
     if jr.kind == "size":
         p = t / f"{jr.name}_beta_search.csv"
@@ -451,14 +456,15 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
                  ["series", "beta", "target_g", "peak_acceleration_g", "peak_displacement_m",
                   "capped_at_beta_max", "runs"], mb)
             files.append(f"tables/{p.name}")
-        spectra = (jr.plot or {}).get("spectra")
+        plot = jr.plot or {}
+        spectra = plot.get("spectra")
         if spectra:
             names = list(spectra)
             periods = spectra[names[0]]["periods_s"]
             rows = [{"period_s": T, **{n: spectra[n]["psa_g"][i] for n in names}} for i, T in enumerate(periods)]
             p = t / f"{jr.name}_spectra.csv"
             _csv(p, f"srbdesign run, job {jr.name}: pseudo-acceleration spectra [g], damping "
-                 f"{jr.plot['spectra_damping']:g}", ["period_s"] + names, rows)
+                 f"{plot['spectra_damping']:g}", ["period_s"] + names, rows)
             files.append(f"tables/{p.name}")
     if jr.kind == "verify" and "platform_spectrum" in d:
         from srbdesign.design.platform import csv_rows
@@ -518,10 +524,10 @@ def _write_summary(cfg: Config, out: Path, jrs: list[JobResult]) -> None:
         entry["files"] = list(jr.files)
         jobs.append(entry)
     code = exit_code(jrs)
+    report = ["report.md", "report.html"]
     body = {"config": cfg.path.name, "name": cfg.name, "title": cfg.title, "ok": code == 0,
-            "exit_code": code, "jobs": jobs,
-            "report": ["report.md", "report.html"]}
-    write_manifest(out, [*body["report"], *(f for j in jrs for f in j.files)])
+            "exit_code": code, "jobs": jobs, "report": report}
+    write_manifest(out, [*report, *(f for j in jrs for f in j.files)])
     atomic_write(out / "summary.json", dumps_json(body) + "\n")  # last: only a finished run has one
 
 

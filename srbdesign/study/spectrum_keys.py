@@ -33,9 +33,9 @@ def platform_spectrum_key(value: Any):
         whole = k in ("n_periods", "subdivide")
         if isinstance(v, bool) or not isinstance(v, int if whole else (int, float)):
             raise BadValue(f"{expected}; {k}: {v!r} is not {'an integer' if whole else 'a number'}")
+    given: dict[str, Any] = {k: (v if k in ("n_periods", "subdivide") else float(v)) for k, v in value.items()}
     try:
-        return asdict(SpectrumOptions(**{k: (v if k in ("n_periods", "subdivide") else float(v))
-                                         for k, v in value.items()}))
+        return asdict(SpectrumOptions(**given))
     except ParameterError as err:
         raise BadValue(f"{expected}; {err.name}: {err.expected}") from None
 
@@ -88,7 +88,7 @@ def prepare_job_spectrum(col, job, where: dict, base: Path) -> None:
     options = SpectrumOptions(**o["platform_spectrum"]) if o.get("platform_spectrum") else None
     if options is None and required is not None:
         options = SpectrumOptions()
-    if required is not None and abs(required.damping - options.damping) > 1e-12:
+    if required is not None and options is not None and abs(required.damping - options.damping) > 1e-12:
         col.add(where.get("platform_spectrum", where.get("ac156", where.get("required_spectrum"))),
                 f"the required spectrum is at damping {required.damping:g}, the platform spectra at "
                 f"{options.damping:g}: give platform_spectrum: {{damping: {required.damping:g}}}")

@@ -139,7 +139,9 @@ def _run_sim(task: SimTask, registry: dict) -> dict:
     from srbdesign.core.integrator import simulate
 
     bearing = bearing_from_options(dict(task.bearing))
+    exc: Harmonic | SampledExcitation
     if task.record is None:
+        assert task.harmonic is not None  # a task without a record is a harmonic one
         exc = harmonic_from_options(dict(task.harmonic))
     else:
         name, dt, acc = registry[task.record]
@@ -149,7 +151,7 @@ def _run_sim(task: SimTask, registry: dict) -> dict:
            "left_arc_range": r.left_arc_range, "residual_displacement_m": r.x_end,
            "model": bearing.describe()["model"], "warnings": list(bearing.warnings)}
     if task.loops:
-        if task.record is None:
+        if isinstance(exc, Harmonic):
             out["loop"] = last_cycles(r, exc.T_g)
         else:
             out["loop"] = {"x": r.x.copy(), "v": r.v.copy(), "a_g": r.a_abs / G, "t": r.t.copy()}
@@ -264,6 +266,7 @@ def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple
         if job.get("records") is None:
             point = _harmonic_point(job, results, i, v, opts, base, plot, warnings)
         else:
+            assert record_info is not None  # a sweep over records has their columns
             point = _records_point(job, results, record_info, i, v, opts, base, plot)
         sweep_doc["series"][i]["points"].append(point)
     if job.get("max_beta"):
@@ -292,7 +295,7 @@ def _head(job: dict, record_info: dict | None) -> dict:
         "excitation": ({"kind": "harmonic (eq 16)",
                         **{k: job["base"].get(k) for k in HARMONIC_OPTIONS if job["base"].get(k) is not None}}
                        if records is None else
-                       {"kind": "records", "records": [record_info[k]["id"] for k in records],
+                       {"kind": "records", "records": [(record_info or {})[k]["id"] for k in records],
                         "missing": list(job.get("missing", [])), "scale_pga": job["base"].get("scale_pga")}),
         "bearing": {k: job["base"][k] for k in BEARING_OPTIONS if job["base"].get(k) is not None},
         "baseline": None if base_txt is None else {"name": base_txt["label"], "overrides": base_txt["overrides"]},

@@ -3,7 +3,7 @@ harmonic keys, every grid point) -> the normalised sweep definition in ``job.swe
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from typing import Any
 
 from srbdesign.io.catalog import normalise_id
 from srbdesign.options import (
@@ -12,6 +12,7 @@ from srbdesign.options import (
     OPTIONS,
     POS_G,
     BadValue,
+    Checker,
     as_number,
     integer,
 )
@@ -19,7 +20,7 @@ from srbdesign.study import sweep as sw
 from srbdesign.study.collector import check_value, dry_bearing, hint
 from srbdesign.study.job_budgets import count_range, range_budget_problem
 
-HARMONIC_KEYS: dict[str, Callable] = {
+HARMONIC_KEYS: dict[str, Checker] = {
     **{k: OPTIONS[k].check for k in ("amplitude", "period", "ramp_time", "duration")},
     "samples_per_cycle": integer("a whole number of samples per cycle, at least 8", 8),
 }
