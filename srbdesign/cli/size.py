@@ -35,23 +35,7 @@ from srbdesign.cli.common import (
     print_json,
     print_warnings,
 )
-from srbdesign.errors import ParameterError
 from srbdesign.options import SIZE_DEFAULTS
-
-
-def parse_gear_radii(text: str | None) -> tuple[float, float, float, float] | None:
-    """``"r_gw,r_rp,r_fp,r_fw"`` [m] -> four floats (eq 19)."""
-    if text is None:
-        return None
-    parts = [p.strip() for p in text.split(",")]
-    try:
-        vals = tuple(float(p) for p in parts)
-    except ValueError:
-        vals = ()
-    if len(vals) != 4:
-        raise ParameterError("--gear-radii", text, "four radii r_gw,r_rp,r_fp,r_fw in metres, "
-                             "e.g. 0.1,0.02,0.02,0.15")
-    return vals  # type: ignore[return-value]
 
 
 def size_command(
@@ -91,7 +75,7 @@ def size_command(
     if not no_out:
         guard_output(out, force=force, kind="design")  # fail before computing, not after
     opts = SizeOptions.from_options({
-        **flags, "gear_radii": parse_gear_radii(gear_radii),
+        **flags, "gear_radii": parse_option("gear_radii", gear_radii),
         "friction_bounds": parse_option("friction_bounds", friction_bounds),
         "inertance_bounds": parse_option("inertance_bounds", inertance_bounds)})
     doc = size_design(opts).to_dict()

@@ -51,3 +51,33 @@ def test_size_help_shows_units():
     text = " ".join(CliRunner().invoke(app, ["size", "--help"]).stdout.split())
     for fragment in ("Total mass carried, m [kg]", "theta_l [deg]", "PGA demand [g]", "T_0 [s]", "R [m]"):
         assert fragment in text
+
+
+#: flags a command spells otherwise than their option (``records floor --period`` is the building
+#: period, option floor_period; its --damping, floor_damping, is no option's flag)
+RESPELLED = {("records", "floor", "--period"): "floor_period"}
+
+
+def test_every_flag_an_option_defines_has_the_options_one_help_text():
+    """Every flag of every command whose name is a flag of srbdesign.options.OPTIONS says that
+    option's help, word for word (one help text per option; the layer test forbids the inline
+    declarations, this holds the texts on the click commands themselves, however declared)."""
+    from srbdesign.options import OPTIONS
+
+    by_flag = {o.flag: o for o in OPTIONS.values()}
+    found: list[str] = []
+    wrong: list[tuple[str, str, str | None]] = []
+
+    def walk(cmd, path):
+        for param in getattr(cmd, "params", ()):
+            for flag in (f for f in getattr(param, "opts", ()) if f in by_flag):
+                opt = OPTIONS[RESPELLED.get((*path, flag), by_flag[flag].name)]
+                found.append(flag)
+                if param.help != opt.help:
+                    wrong.append((" ".join(path), flag, param.help))
+        for name, sub in getattr(cmd, "commands", {}).items():
+            walk(sub, (*path, name))
+
+    walk(typer.main.get_command(app), ())
+    assert wrong == []
+    assert len(found) >= 100, len(found)  # the commands' option flags were reached (135 when written)
