@@ -157,7 +157,7 @@ def _loop_curves(doc: dict, plot: dict, i: int, ser: dict, vals: list, colors: l
     (once, first, when the baseline overrides the swept parameter)."""
     sym = doc["symbol"]
     base_name = doc["baseline"]["name"] if doc["baseline"] else None
-    curves = []
+    curves: list[tuple] = []  # (label, *arrays, colour, line style)
     drawn_base = set()
     for v, c in zip(vals, colors):
         pt = next(q for q in ser["points"] if q["value"] == v)

@@ -6,10 +6,14 @@ Every figure has axis labels with units, a legend and a title naming the study.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 
 from srbdesign.units import G
+
+if TYPE_CHECKING:
+    from srbdesign.core.integrator import Response
 
 ARI_COLOR = "#b2182b"  # red family for ARI-SRBs, as in the paper's figures
 IRM_COLOR = "#2166ac"  # blue for the IRM-SRB baseline
@@ -134,7 +138,7 @@ def _stop_D(resp) -> float | None:
     return None if stop is None else stop.D_s
 
 
-def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], force: bool = False) -> Path:
+def plot_loops(path: Path, title: str, curves: list[tuple[str, Response, str]], force: bool = False) -> Path:
     """Hysteresis loops as the paper's Figure 22: absolute acceleration [g] against relative
     displacement [m] and against relative velocity [m/s]. ``curves``: (label, Response, colour)."""
     fig, (ax1, ax2) = subplots(1, 2, figsize=(11, 4.2))
@@ -142,7 +146,7 @@ def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], fo
         a_g = resp.a_abs / G
         ax1.plot(*thin(fig, resp.x, a_g), color=color, lw=0.8, label=label)
         ax2.plot(*thin(fig, resp.v, a_g), color=color, lw=0.8, label=label)
-    stops = {_stop_D(resp) for _, resp, _ in curves} - {None}
+    stops = {D_s for _, resp, _ in curves if (D_s := _stop_D(resp)) is not None}
     for D_s in sorted(stops):  # the loop bends where the bearing meets its end stops
         for side in (-1.0, 1.0):
             ax1.axvline(side * D_s, color="0.45", ls="--", lw=0.7,
@@ -235,8 +239,8 @@ def plot_shaded_loops(path: Path, title: str, curves: list[tuple], legend_title:
 
 
 def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, lines: list[dict],
-                            annotations: list[tuple] = (), hlines: list[tuple] = (),
-                            points: list[tuple] = (), logx: bool = False) -> Path:
+                            annotations: Sequence[tuple] = (), hlines: Sequence[tuple] = (),
+                            points: Sequence[tuple] = (), logx: bool = False) -> Path:
     """Peaks against a swept parameter (Figures 5c-d, 6b-c, 7c-d, 11, 12, 14, 15, 17, 18).
 
     ``lines``: dicts with label, x, y, color and optional ls, marker; ``annotations``:

@@ -20,6 +20,8 @@ def plot_pair_orbits(path: Path, title: str, check: PairCheck, target_g: float, 
     for label, resp, color in (("IRM-SRB (beta = 0)", check.irm, IRM_COLOR),
                                (f"ARI-SRB (beta = {check.ari.x.bearing.beta:.3g})", check.ari, ARI_COLOR)):
         h = resp.history
+        if h is None:
+            raise ValueError("pair figures need the pair run with its histories (keep_history=True)")
         ax_a.plot(*thin(fig, h.a_x / G, h.a_y / G), color=color, lw=0.6, label=label)
         ax_x.plot(*thin(fig, h.x_x, h.x_y), color=color, lw=0.6, label=label)
     phi = np.linspace(0, 2 * np.pi, 361)
@@ -43,6 +45,8 @@ def plot_resultant_histories(path: Path, title: str, check: PairCheck, limit_g: 
     for label, resp, color in (("IRM-SRB (beta = 0)", check.irm, IRM_COLOR),
                                ("ARI-SRB", check.ari, ARI_COLOR)):
         h = resp.history
+        if h is None:
+            raise ValueError("pair figures need the pair run with its histories (keep_history=True)")
         ax_a.plot(*thin(fig, h.t, h.acceleration / G), color=color, lw=0.6, label=label)
         ax_x.plot(*thin(fig, h.t, h.displacement), color=color, lw=0.6, label=label)
     ax_a.axhline(limit_g, color="0.2", ls="--", lw=0.9, label=f"pass limit {limit_g:.4g} g")
