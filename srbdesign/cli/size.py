@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated
 
 import typer
 
@@ -35,40 +35,25 @@ from srbdesign.cli.common import (
     print_json,
     print_warnings,
 )
-from srbdesign.errors import ParameterError
-
-
-def parse_gear_radii(text: str | None) -> tuple[float, float, float, float] | None:
-    """``"r_gw,r_rp,r_fp,r_fw"`` [m] -> four floats (eq 19)."""
-    if text is None:
-        return None
-    parts = [p.strip() for p in text.split(",")]
-    try:
-        vals = tuple(float(p) for p in parts)
-    except ValueError:
-        vals = ()
-    if len(vals) != 4:
-        raise ParameterError("--gear-radii", text, "four radii r_gw,r_rp,r_fp,r_fw in metres, "
-                             "e.g. 0.1,0.02,0.02,0.15")
-    return vals  # type: ignore[return-value]
+from srbdesign.options import SIZE_DEFAULTS
 
 
 def size_command(
-    pga: Annotated[float, typer.Option("--pga", help="PGA demand [g]: amplitude A_g of the eq (16) harmonic check.")],
-    target: Annotated[Optional[float], typer.Option("--target", help="Acceleration target [g] (default: the eq (10) constant when slope and friction are both fixed).")] = None,
+    pga: option("pga", required=True),
+    target: option("target", show_default="the eq (10) constant when slope and friction are both fixed") = None,
     mass: MassOpt = None,
     srbs: option("srbs") = None,
     theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None,
-    period: Annotated[Optional[float], typer.Option("--period", help="Period T_g of the harmonic check [s] (default 0.5).")] = None,
+    period: option("period", show_default=f"{SIZE_DEFAULTS['period']:g}") = None,
     ramp_time: option("ramp_time") = None,
     duration: option("duration") = None,
     slope_step: option("slope_step") = None,
     beta_tol: option("beta_tol") = None,
     beta_max: option("beta_max") = None,
-    gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): report the flywheel mass needed.")] = None,
+    gear_radii: option("gear_radii") = None,
     flywheel_mass: option("flywheel_mass") = None,
     friction_bounds: FrictionBoundsOpt = None,
     inertance_bounds: InertanceBoundsOpt = None,
@@ -83,26 +68,20 @@ def size_command(
 ) -> None:
     """Size an ARI-SRB: eq (10) slope and friction, then the largest beta meeting the target
     under eq (16) harmonic excitation with amplitude = PGA demand (Section 4)."""
+    flags = dict(locals())  # the size options as given (the flags are named as the options)
     from srbdesign.design.sizing import SizeOptions, size_design
     from srbdesign.io.files import guard_output
 
     if not no_out:
         guard_output(out, force=force, kind="design")  # fail before computing, not after
-    opts = SizeOptions(
-        pga=pga, target=target, mass=mass, srbs=srbs, theta_u=theta_u, theta_l=theta_l,
-        friction=friction, friction_ratio=friction_ratio, arc_radius=arc_radius,
-        arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, period=period,
-        ramp_time=ramp_time, duration=duration, slope_step=slope_step, beta_tol=beta_tol,
-        beta_max=beta_max, gear_radii=parse_gear_radii(gear_radii), flywheel_mass=flywheel_mass,
-        friction_bounds=parse_option("friction_bounds", friction_bounds),
-        inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
-        stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
-        stop_damping=stop_damping, stop_rating=stop_rating,
-    )
+    opts = SizeOptions.from_options({
+        **flags, "gear_radii": parse_option("gear_radii", gear_radii),
+        "friction_bounds": parse_option("friction_bounds", friction_bounds),
+        "inertance_bounds": parse_option("inertance_bounds", inertance_bounds)})
     doc = size_design(opts).to_dict()
     note = None
     if not no_out:
-        from srbdesign.io.design import write_design  # YAML, only when a file is written
+        from srbdesign.design.design_file import write_design  # YAML, only when a file is written
 
         note = write_design(doc, out, force=force)
         doc["design_file"] = str(out)

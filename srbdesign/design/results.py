@@ -2,7 +2,7 @@
 
 ``to_dict()`` gives the JSON/YAML documents of ``size --json`` and ``verify --json``;
 ``Design.from_dict`` reads a design document back (a design file, after
-:func:`srbdesign.io.design.read_design` has checked it). Dictionaries exist only there.
+:func:`srbdesign.design.design_file.read_design` has checked it). Dictionaries exist only there.
 """
 
 from __future__ import annotations
@@ -11,9 +11,8 @@ from dataclasses import dataclass, field, fields, replace
 from typing import Any, Mapping
 
 from srbdesign.core.excitation import Harmonic
-from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.models import Bearing, friction_forms, make_bearing
 from srbdesign.design.check_table import SIZING_CHECK_KEYS, SizingChecks
-from srbdesign.io.design_keys import SUMMARY_KEYS
 
 
 def _plain(value: Any) -> Any:
@@ -74,7 +73,7 @@ class BearingSpec:
         """The core :class:`~srbdesign.core.models.Bearing` (SI), validated."""
         F_total = self.F_D_total_N
         if F_total is None and self.F_D_N is not None:
-            F_total = self.F_D_N * self.srbs
+            F_total = friction_forms(self.mass_kg, self.srbs, per_bearing=self.F_D_N).total
         return make_bearing(
             m=self.mass_kg, theta_u_deg=self.theta_u_deg, theta_l_deg=self.theta_l_deg,
             F_D=F_total, mu_star=None if F_total is not None else self.mu_star,
@@ -91,7 +90,8 @@ class BearingSpec:
 
     @classmethod
     def from_dict(cls, block: Mapping) -> "BearingSpec":
-        return cls(**{f.name: block.get(f.name) for f in fields(cls)} | {"srbs": block.get("srbs", 1)})
+        values: dict[str, Any] = {f.name: block.get(f.name) for f in fields(cls)}
+        return cls(**values | {"srbs": block.get("srbs", 1)})
 
 
 @dataclass(frozen=True)
@@ -183,7 +183,10 @@ class BetaSearch:
                 "trace": [t.to_dict() for t in self.trace]}
 
 
-_FILE_KEYS = ("srbdesign_design", "srbdesign_version", "design_file")
+#: keys of a design file that are the file's, not the design's (format, writer, path)
+FILE_KEYS = ("srbdesign_design", "srbdesign_version", "design_file")
+#: metadata of the summary fields of a Design: copies of its bearing and values derived from it
+_SUMMARY = {"summary": True}
 
 
 @dataclass(frozen=True)
@@ -200,15 +203,15 @@ class Design:
 
     bearing: BearingSpec
     pga_g: float | None
-    target_g: float
-    theta_u_deg: float
-    theta_l_deg: float
-    mu_star: float
-    F_D_N: float
-    F_D_total_N: float
-    constant_acceleration_g: float
-    beta: float
-    inertance_kg: float
+    target_g: float | None
+    theta_u_deg: float = field(metadata=_SUMMARY)
+    theta_l_deg: float = field(metadata=_SUMMARY)
+    mu_star: float = field(metadata=_SUMMARY)
+    F_D_N: float = field(metadata=_SUMMARY)
+    F_D_total_N: float = field(metadata=_SUMMARY)
+    constant_acceleration_g: float = field(metadata=_SUMMARY)
+    beta: float = field(metadata=_SUMMARY)
+    inertance_kg: float = field(metadata=_SUMMARY)
     eq10: Eq10Result | None = None
     harmonic_check: HarmonicCheck | None = None
     beta_search: BetaSearch | None = None
@@ -276,7 +279,7 @@ class Design:
             summary = summary_of(spec)
         hc, bs, eq = doc.get("harmonic_check"), doc.get("beta_search"), doc.get("eq10")
         known = set(SUMMARY_KEYS) | {f.name for f in fields(cls)} | {
-            "peak_acceleration_g", "peak_displacement_m"} | set(_FILE_KEYS) | set(SIZING_CHECK_KEYS)
+            "peak_acceleration_g", "peak_displacement_m"} | set(FILE_KEYS) | set(SIZING_CHECK_KEYS)
         return cls(
             bearing=spec, pga_g=doc.get("pga_g"), target_g=doc.get("target_g"), **summary,
             eq10=None if eq is None else Eq10Result(**eq),
@@ -291,10 +294,20 @@ class Design:
             sizing_before_changes=doc.get("sizing_before_changes"),
             verification=doc.get("verification"),
             extra={k: v for k, v in doc.items() if k not in known},
-            friction_bounds=tuple(doc.get("friction_bounds") or (1.0, 1.0)),
-            inertance_bounds=tuple(doc.get("inertance_bounds") or (1.0, 1.0)),
+            friction_bounds=_bounds(doc.get("friction_bounds")),
+            inertance_bounds=_bounds(doc.get("inertance_bounds")),
             capacity_m=doc.get("capacity_m"), checks=SizingChecks.from_dict(doc),
         )
+
+
+def _bounds(value: Any) -> tuple[float, float]:
+    """Property-bound factors ``(LO, HI)`` of a document (1, 1: nominal only, where not given)."""
+    lo, hi = value or (1.0, 1.0)
+    return lo, hi
+
+
+#: the summary values of a design document, in the order written (the Design fields so marked)
+SUMMARY_KEYS = tuple(f.name for f in fields(Design) if f.metadata.get("summary"))
 
 
 def summary_of(spec: BearingSpec) -> dict:
@@ -303,8 +316,9 @@ def summary_of(spec: BearingSpec) -> dict:
     from srbdesign.units import G
 
     model = spec.to_model()
+    friction = friction_forms(model.m, spec.srbs, total=model.F_D)
     return {"theta_u_deg": spec.theta_u_deg, "theta_l_deg": spec.theta_l_deg,
-            "mu_star": model.mu_star, "F_D_N": model.F_D / spec.srbs, "F_D_total_N": model.F_D,
+            "mu_star": friction.mu_star, "F_D_N": friction.per_bearing, "F_D_total_N": friction.total,
             "constant_acceleration_g": model.constant_acceleration / G,
             "beta": model.beta, "inertance_kg": model.inertance}
 
@@ -320,7 +334,8 @@ def stop_fields(stop) -> dict:
 def resolved_spec(spec: BearingSpec) -> BearingSpec:
     """``spec`` with the friction forms and R / d resolved by its model."""
     model = spec.to_model()
-    return replace(spec, F_D_total_N=model.F_D, F_D_N=model.F_D / spec.srbs, mu_star=model.mu_star,
+    friction = friction_forms(model.m, spec.srbs, total=model.F_D)
+    return replace(spec, F_D_total_N=friction.total, F_D_N=friction.per_bearing, mu_star=friction.mu_star,
                    arc_radius_m=model.R, arc_range_m=model.d)
 
 
@@ -329,9 +344,10 @@ def design_of_bearing(bearing: Bearing, *, target_g: float, pga_g: float | None 
     """A design for a core Bearing given as is (no sizing run): to verify it on records."""
     import math
 
+    friction = friction_forms(bearing.m, srbs, total=bearing.F_D)
     spec = BearingSpec(
         mass_kg=bearing.m, srbs=srbs, theta_u_deg=math.degrees(bearing.theta_u),
-        theta_l_deg=math.degrees(bearing.theta_l), F_D_N=bearing.F_D / srbs, F_D_total_N=bearing.F_D,
-        mu_star=bearing.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
+        theta_l_deg=math.degrees(bearing.theta_l), F_D_N=friction.per_bearing, F_D_total_N=friction.total,
+        mu_star=friction.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
         roller_mass_ratio=bearing.R_m, beta=bearing.beta, **stop_fields(bearing.stop))
     return Design(bearing=spec, pga_g=pga_g, target_g=target_g, **summary_of(spec))

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, fields, replace
-from typing import Any
+from typing import Any, Mapping
 
 from srbdesign.budgets import check_harmonic, count_range
 from srbdesign.core.beta_search import BetaInterval, find_beta_interval
@@ -16,7 +16,7 @@ from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.eq10 import DEFAULT_MU_STAR, Eq10Solution, fixed_eq10_excess, solve_eq10
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic
 from srbdesign.core.integrator import simulate
-from srbdesign.core.models import Bearing, make_bearing
+from srbdesign.core.models import Bearing, friction_forms, make_bearing
 from srbdesign.design.analysis import harmonic_notes, stop_from_options
 from srbdesign.design.check_table import (
     CaseResult,
@@ -27,6 +27,7 @@ from srbdesign.design.check_table import (
     governing,
     restoring_force_doc,
 )
+from srbdesign.design.design_keys import hardware_block
 from srbdesign.design.results import (
     BearingSpec,
     BetaSearch,
@@ -37,7 +38,6 @@ from srbdesign.design.results import (
     stop_fields,
 )
 from srbdesign.errors import DesignError, ParameterError
-from srbdesign.io.design_keys import hardware_block
 from srbdesign.options import OPTIONS, SIZE_DEFAULTS, STOP_OPTIONS, check_keywords, check_options
 from srbdesign.units import G
 
@@ -76,6 +76,15 @@ class SizeOptions:
     stop_damping: float | None = None  # [-]
     stop_rating: float | None = None  # [N]
 
+    @classmethod
+    def from_options(cls, values: Mapping[str, Any], **more: Any) -> "SizeOptions":
+        """The size options among ``values`` (a command's flags, a batch job's keys: each field
+        that is an option of :data:`srbdesign.options.OPTIONS`, :data:`OPTION_FIELDS`; absent or
+        None: not given; other keys are not size options and are left out), ``more`` the other
+        fields (``samples_per_cycle``)."""
+        given: dict[str, Any] = {name: values.get(name) for name in OPTION_FIELDS}
+        return cls(**given, **more)
+
     def get(self, name: str) -> Any:
         value = getattr(self, name)
         if value is None:
@@ -89,7 +98,7 @@ BOUNDS = ("friction_bounds", "inertance_bounds")
 OPTION_FIELDS = tuple(f.name for f in fields(SizeOptions) if f.name in OPTIONS)
 
 
-def _bounds(opts: SizeOptions) -> dict[str, tuple[float, float]]:
+def _bounds(opts: SizeOptions) -> dict[str, Any]:
     """The property bounds (checked by :func:`_checked`), the default 1, 1 where not given."""
     return {name: tuple(opts.get(name)) for name in BOUNDS}
 
@@ -118,7 +127,7 @@ def _target_g(opts: SizeOptions) -> float:
         hi = opts.get("friction_bounds")[1]   # eq (10) at upper-bound friction (ASCE 7-16 17.2.8.4)
         target_g = 0.5 * (theta_u + math.radians(opts.theta_l)) + hi * (
             opts.friction_ratio if opts.friction_ratio is not None
-            else opts.friction * opts.get("srbs") / (opts.get("mass") * G))
+            else friction_forms(opts.get("mass"), opts.get("srbs"), per_bearing=opts.friction).mu_star)
     if target_g >= opts.pga:
         raise ParameterError("target", target_g, f"a target below the PGA demand {opts.pga:g} g "
                              "(otherwise there is nothing to isolate)", option="target")
@@ -175,8 +184,7 @@ def _search_beta(opts: SizeOptions, bearing: Bearing, exc: Harmonic, target_g: f
 
 def _warnings(bearing: Bearing, design: Bearing, search: BetaInterval, sol: Eq10Solution,
               exc: Harmonic) -> tuple[str, ...]:
-    warnings = list(bearing.warnings) + [_fixed_eq10_warning(sol, search.target)] + list(search.warnings)
-    warnings = [w for w in warnings if w]
+    warnings = [w for w in (*bearing.warnings, _fixed_eq10_warning(sol, search.target), *search.warnings) if w]
     best = search.at_design[0]
     if not best.left_arc_range:
         warnings.append(
