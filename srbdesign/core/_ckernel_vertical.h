@@ -44,6 +44,8 @@
  * \int F_D(t) |x'| dt as in the kernel, and the work of the vertical motion on the restoring
  * force, W_v = \int s'(t) V(x) dt with V = \int_0^x F_r the potential of eqs (20)-(22): then
  * W_in + W_v = E_f + M v^2/2 + s V(x) at every time (tests/verification/test_vertical.py).
+ * In the arc range W_v needs \int x^2: the square of the series without its last three terms
+ * (each below 1e-17 of the largest: their products are round-off), integrated exactly.
  * No end stops (refused by simulate): the stop is horizontal and its model is not scaled here.
  */
 
@@ -159,10 +161,29 @@ static void vertical_slope(const srb_problem *p, const substep *q, const vsub *g
     e->tn = (e->kind == END_NONE) ? q->te : event_time(s->tc, tau, q->te);
 }
 
+/* int_0^tau x(u)^2 du of x = sum_{k<K} X_k u^k, the square formed with each cross term once. */
+static double square_integral(const double *X, int K, double tau)
+{
+    double P[2 * NV_TERMS];
+    int mp = 2 * K - 1;
+    for (int m = 0; m < mp; m++)
+        P[m] = 0.0;
+    for (int i = 0; i < K; i++) {
+        P[2 * i] += X[i] * X[i];
+        double xi2 = 2.0 * X[i];
+        for (int j = i + 1; j < K; j++)
+            P[i + j] += xi2 * X[j];
+    }
+    double I = 0.0;
+    for (int m = mp - 1; m >= 0; m--)
+        I = I * tau + P[m] * inv1[m];
+    return I * tau;
+}
+
 /* The Taylor coefficients X[0..nx) of the arc-range motion over [0, h]; 0 where NV_TERMS do not
  * reach round-off (the caller halves h). */
 static int vertical_series(double w2, const vsub *g, double P0, double P1, double sd, double x,
-                           double v, double h, double *X, int *nx)
+                           double v, double h, double *X, int *nx, double *reach)
 {
     double a = w2 * g->s0, b = w2 * g->s1;
     X[0] = x;
@@ -171,22 +192,22 @@ static int vertical_series(double w2, const vsub *g, double P0, double P1, doubl
     if (v == 0.0 && sd * X[2] < 0.0)
         X[2] = 0.0; /* from rest x''(0) cannot oppose the motion (round-off at breakaway) */
     X[3] = (P1 - a * v - b * x) * inv2[1];
-    double hk[NV_TERMS], B = 0.0, C = 0.0;
-    hk[0] = 1.0;
-    for (int k = 1; k < NV_TERMS; k++)
-        hk[k] = hk[k - 1] * h;
-    for (int k = 0; k < 4; k++) {
-        double bk = fabs(X[k]) * hk[k];
+    double hk = 1.0, B = 0.0, C = 0.0, sum = 0.0; /* hk = h^k */
+    for (int k = 0; k < 4; k++, hk *= h) {
+        double bk = fabs(X[k]) * hk;
         B = py_max(B, bk);
         C = py_max(C, kk1[k] * bk);
+        sum += (k > 0) ? bk : 0.0;
     }
     int small = 0;
-    for (int k = 4; k < NV_TERMS; k++) {
+    for (int k = 4; k < NV_TERMS; k++, hk *= h) {
         X[k] = -(a * X[k - 2] + b * X[k - 3]) * inv2[k - 2];
-        double bk = fabs(X[k]) * hk[k];
+        double bk = fabs(X[k]) * hk;
+        sum += bk;
         if (bk <= 1e-17 * B && kk1[k] * bk <= 1e-17 * C) {
             if (++small == 3) {
                 *nx = k + 1;
+                *reach = sum; /* sum_k>=1 |X_k| h^k >= |x(tau) - x| on [0, h] */
                 return 1;
             }
         } else {
@@ -200,14 +221,17 @@ static int vertical_series(double w2, const vsub *g, double P0, double P1, doubl
 
 /* Arc range, eqs (21)/(22) with s(t): the Taylor series of the Airy-type motion. */
 static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, const state *s,
-                         srb_result *r, srb_vertical *vt, step_end *e, double h_cap)
+                         srb_result *r, srb_vertical *vt, step_end *e, double w, double s_max)
 {
     double sd = (double)s->mode, w2 = p->k / p->M;
+    double h_cap = 1.0 / (w * sqrt(2.0 * s_max)); /* inf where w = 0 */
     double X[NV_TERMS + 2], V[NV_TERMS + 2], Rl[NV_TERMS + 2], Aa[NV_TERMS + 2], gg[NV_TERMS + 2];
     double P0 = (-sd * g->fd0 - p->c * q->f0) / p->M, P1 = (-sd * g->fd1 - p->c * q->f1) / p->M;
     double hr = py_min(q->hr, h_cap);
     int nx = NV_TERMS;
-    for (int halve = 0; halve < 64 && !vertical_series(w2, g, P0, P1, sd, s->x, s->v, hr, X, &nx); halve++)
+    double reach = INFINITY;
+    for (int halve = 0; halve < 64 && !vertical_series(w2, g, P0, P1, sd, s->x, s->v, hr, X, &nx, &reach);
+         halve++)
         hr *= 0.5;
     for (int k = 0; k + 1 < nx; k++)
         V[k] = kd[k + 1] * X[k + 1];
@@ -224,11 +248,15 @@ static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, 
     double tau_v = poly_first_root(gg, nx - 1 - lead, 0.0, hr);
     if (tau_v == 0.0)
         tau_v = -1.0;
-    /* |x| = d: d - s x is non-increasing up to the velocity's first zero */
-    for (int k = 0; k < nx; k++)
-        gg[k] = -sd * X[k];
-    gg[0] = p->d - sd * X[0];
-    double tau_b = poly_monotone_root(gg, nx, (tau_v >= 0.0) ? tau_v : hr);
+    /* |x| = d: d - s x is non-increasing up to the velocity's first zero (none where x cannot
+     * get there, by the sum of the series' terms with a margin far beyond round-off) */
+    double tau_b = -1.0;
+    if (sd * X[0] + reach >= p->d * (1.0 - 1e-12)) {
+        for (int k = 0; k < nx; k++)
+            gg[k] = -sd * X[k];
+        gg[0] = p->d - sd * X[0];
+        tau_b = poly_monotone_root(gg, nx, (tau_v >= 0.0) ? tau_v : hr);
+    }
     double tau = hr;
     e->kind = END_NONE;
     if (tau_b >= 0.0) {
@@ -238,24 +266,38 @@ static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, 
         tau = tau_v;
         e->kind = END_VELOCITY_ZERO;
     }
-    e->xn = poly_at(X, nx, tau);
-    e->vn = poly_at(V, nx - 1, tau);
-    e->r_left = poly_at(Rl, nx - 2, tau);
-    e->a_left = poly_at(Aa, nx - 2, tau);
+    /* x, x', x'' and x'' + f at tau, and the curv_bound of the last three: Horner chains in one
+     * loop (the shorter ones padded with leading zeros, which leave them exactly as poly_at and
+     * curv_bound make them) */
+    V[nx - 1] = Rl[nx - 2] = Rl[nx - 1] = Aa[nx - 2] = Aa[nx - 1] = 0.0;
+    double yx = 0.0, yv = 0.0, yr = 0.0, ya = 0.0, La = 0.0, Lv = 0.0, Lr = 0.0, yi = 0.0;
+    for (int k = nx - 1; k >= 0; k--) {
+        yx = yx * tau + X[k];
+        yi = yi * tau + V[k] * inv1[k + 1]; /* int_0^tau u x' du = tau^2 sum V_k tau^k / (k + 2) */
+        yv = yv * tau + V[k];
+        yr = yr * tau + Rl[k];
+        ya = ya * tau + Aa[k];
+        if (k >= 2) {
+            La = La * tau + kk1[k] * fabs(Aa[k]);
+            Lv = Lv * tau + kk1[k] * fabs(V[k]);
+            Lr = Lr * tau + kk1[k] * fabs(Rl[k]);
+        }
+    }
+    e->xn = yx;
+    e->vn = yv;
+    e->r_left = yr;
+    e->a_left = ya;
     double unused = 0.0;
-    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, curv_bound(Aa, nx - 2, tau));
-    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, curv_bound(V, nx - 1, tau));
-    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, curv_bound(Rl, nx - 2, tau));
-    /* int_0^tau u x'(u) du = tau^2 sum V_k tau^k / (k + 2) */
-    double Itx = 0.0;
-    for (int k = nx - 2; k >= 0; k--)
-        Itx = Itx * tau + V[k] * inv1[k + 1];
-    Itx *= tau * tau;
+    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, La);
+    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, Lv);
+    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, Lr);
+    double Itx = yi * (tau * tau);
     double dx = e->xn - s->x;
     r->W_in -= p->c * (q->f0 * dx + q->f1 * Itx);
     r->E_f += fabs(g->fd0 * dx + g->fd1 * Itx);
+    /* the terms from nx - 3 on are below 1e-17 of the largest: their products are round-off */
     if (g->s1 != 0.0)
-        vt->W_v += g->s1 * 0.5 * p->k * product_integral(X, nx, X, nx, tau);
+        vt->W_v += g->s1 * 0.5 * p->k * square_integral(X, nx - 3, tau);
     if (e->kind == END_NONE)
         e->tn = (hr >= q->hr) ? q->te : s->tc + hr;
     else
@@ -301,7 +343,6 @@ SRB_EXPORT int srb_integrate_vertical(const srb_problem *p, srb_vertical *vt, sr
             q.ag_end = ag[i] + q.f1 * (q.te - ti);
         }
         double s_max = py_max(S[i], lift ? 0.0 : S[i + 1]);
-        double h_cap = 1.0 / (w * sqrt(2.0 * s_max)); /* inf where w = 0 */
         s.tc = ti;
         int64_t guard = 0;
         while (s.tc < q.te) {
@@ -318,12 +359,13 @@ SRB_EXPORT int srb_integrate_vertical(const srb_problem *p, srb_vertical *vt, sr
             g.s1 = s1;
             g.fd0 = normal ? p->F_D * g.s0 : p->F_D;
             g.fd1 = normal ? p->F_D * s1 : 0.0;
-            srb_problem ps = scaled_problem(p, g.s0, normal);
-            q.Fr = restoring(&ps, &s);
+            /* restoring() on the problem scaled to tc (no end stops) */
+            q.Fr = (s.zone == 0) ? (p->k * g.s0) * s.x : (p->F_slope * g.s0) * (double)s.zone;
             step_end e = {END_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, 0};
             if (s.mode == 0) {
                 vertical_stick(p, &q, &g, &s, vt, &e);
             } else {
+                srb_problem ps = scaled_problem(p, g.s0, normal);
                 /* slip_restart tests a start from rest by the jerk -c f1 / M: the holding
                  * force's whole rate, c f1 + s' F_r + sgn F_D', in its place */
                 substep qr = q;
@@ -339,14 +381,18 @@ SRB_EXPORT int srb_integrate_vertical(const srb_problem *p, srb_vertical *vt, sr
                 if ((double)s.mode * s.v < 0.0)
                     overshoot_step(&ps, &q, &s, &e);
                 else if (s.zone == 0)
-                    vertical_arc(p, &q, &g, &s, r, vt, &e, h_cap);
+                    vertical_arc(p, &q, &g, &s, r, vt, &e, w, s_max);
                 else
                     vertical_slope(p, &q, &g, &s, r, vt, &e);
             }
             double tev = py_min(e.tn, q.te);
             double fe = ag[i] + q.f1 * (tev - ti);
-            srb_problem pe = scaled_problem(p, s_at(S, i, s1, ti, tev), normal);
-            status = end_substep(&pe, &s, r, &e, q.te, (int)p->store, fe);
+            if (e.kind == END_NONE) { /* no event: only the arc range and the output sizes are read */
+                status = end_substep(p, &s, r, &e, q.te, (int)p->store, fe);
+            } else {
+                srb_problem pe = scaled_problem(p, s_at(S, i, s1, ti, tev), normal);
+                status = end_substep(&pe, &s, r, &e, q.te, (int)p->store, fe);
+            }
             if (status != STATUS_OK)
                 break;
         }

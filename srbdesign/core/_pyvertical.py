@@ -31,7 +31,6 @@ from srbdesign.core._pykernel import (
     _first_root,
     _overshoot,
     _Problem,
-    _restoring,
     _Result,
     _slip_restart,
     _snap,
@@ -40,7 +39,6 @@ from srbdesign.core._pykernel import (
     _v_slope,
     _x_slope,
 )
-from srbdesign.core._pystop import _product_integral
 from srbdesign.core.kernel_contract import (
     END_BOUNDARY,
     END_NONE,
@@ -157,9 +155,25 @@ def _vertical_slope(p: _Problem, f0: float, f1: float, hr: float, te: float, x: 
     return kind, te if kind == END_NONE else _event_time(tc, tau, te), xn, vn, a_left, r_left, 0
 
 
+def _square_integral(X: list[float], K: int, tau: float) -> float:
+    """int_0^tau x(u)^2 du of x = sum_{k<K} X_k u^k (``square_integral``)."""
+    mp = 2 * K - 1
+    P = [0.0] * mp
+    for i in range(K):
+        P[2 * i] += X[i] * X[i]
+        xi2 = 2.0 * X[i]
+        for j in range(i + 1, K):
+            P[i + j] += xi2 * X[j]
+    total = 0.0
+    for m in range(mp - 1, -1, -1):
+        total = total * tau + P[m] * _INV1[m]
+    return total * tau
+
+
 def _vertical_series(w2: float, g: Gravity, P0: float, P1: float, sd: float, x: float, v: float, h: float,
-                     X: list[float]) -> tuple[bool, int]:
-    """The Taylor coefficients of the arc-range motion into X; ``(ok, nx)`` (``vertical_series``)."""
+                     X: list[float]) -> tuple[bool, int, float]:
+    """The Taylor coefficients of the arc-range motion into X; ``(ok, nx, reach)``
+    (``vertical_series``)."""
     a, b = w2 * g[0], w2 * g[1]
     X[0] = x
     X[1] = v
@@ -167,43 +181,46 @@ def _vertical_series(w2: float, g: Gravity, P0: float, P1: float, sd: float, x: 
     if v == 0.0 and sd * X[2] < 0.0:
         X[2] = 0.0
     X[3] = (P1 - a * v - b * x) * _INV2[1]
-    hk = [1.0] * NV_TERMS
-    for k in range(1, NV_TERMS):
-        hk[k] = hk[k - 1] * h
-    B = C = 0.0
+    hk, B, C, total = 1.0, 0.0, 0.0, 0.0  # hk = h^k
     for k in range(4):
-        bk = abs(X[k]) * hk[k]
+        bk = abs(X[k]) * hk
         B = max(B, bk)
         C = max(C, _KK1[k] * bk)
+        total += bk if k > 0 else 0.0
+        hk *= h
     small = 0
     for k in range(4, NV_TERMS):
         X[k] = -(a * X[k - 2] + b * X[k - 3]) * _INV2[k - 2]
-        bk = abs(X[k]) * hk[k]
+        bk = abs(X[k]) * hk
+        total += bk
         if bk <= 1e-17 * B and _KK1[k] * bk <= 1e-17 * C:
             small += 1
             if small == 3:
-                return True, k + 1
+                return True, k + 1, total
         else:
             small = 0
             B = max(B, bk)
             C = max(C, _KK1[k] * bk)
-    return False, NV_TERMS
+        hk *= h
+    return False, NV_TERMS, _INF
 
 
 def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x: float, v: float, mode: int,
-                  tc: float, g: Gravity, r: _Result, vt: _Acc, h_cap: float) -> Step:
+                  tc: float, g: Gravity, r: _Result, vt: _Acc, w: float, s_max: float) -> Step:
     """Arc range, eqs (21)/(22) with s(t): the Taylor series (``vertical_arc``)."""
     s0, s1, fd0, fd1 = g
     sd, w2 = float(mode), p.k / p.M
+    den = w * math.sqrt(2.0 * s_max)
+    h_cap = 1.0 / den if den != 0.0 else _INF
     X = [0.0] * (NV_TERMS + 2)
     P0 = (-sd * fd0 - p.c * f0) / p.M
     P1 = (-sd * fd1 - p.c * f1) / p.M
     hr = min(hr_in, h_cap)
-    nx = NV_TERMS
+    nx, reach = NV_TERMS, _INF
     for _ in range(64):
-        ok, n_ok = _vertical_series(w2, g, P0, P1, sd, x, v, hr, X)
+        ok, n_ok, reach_ok = _vertical_series(w2, g, P0, P1, sd, x, v, hr, X)
         if ok:
-            nx = n_ok
+            nx, reach = n_ok, reach_ok
             break
         hr *= 0.5
     V = [float(k + 1) * X[k + 1] for k in range(nx - 1)]
@@ -218,9 +235,11 @@ def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x:
     tau_v = _poly_first_root(gg, nx - 1 - lead, 0.0, hr)
     if tau_v == 0.0:
         tau_v = -1.0
-    gg = [-sd * X[k] for k in range(nx)]
-    gg[0] = p.d - sd * X[0]
-    tau_b = _poly_monotone_root(gg, nx, tau_v if tau_v >= 0.0 else hr)
+    tau_b = -1.0
+    if sd * X[0] + reach >= p.d * (1.0 - 1e-12):
+        gg = [-sd * X[k] for k in range(nx)]
+        gg[0] = p.d - sd * X[0]
+        tau_b = _poly_monotone_root(gg, nx, tau_v if tau_v >= 0.0 else hr)
     tau, kind = hr, END_NONE
     if tau_b >= 0.0:
         tau, kind = tau_b, END_BOUNDARY
@@ -236,12 +255,12 @@ def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x:
     Itx = 0.0
     for k in range(nx - 2, -1, -1):
         Itx = Itx * tau + V[k] * _INV1[k + 1]
-    Itx *= tau * tau
+    Itx = Itx * (tau * tau)
     dx = xn - x
     r.W_in -= p.c * (f0 * dx + f1 * Itx)
     r.E_f += abs(fd0 * dx + fd1 * Itx)
     if s1 != 0.0:
-        vt.W_v += s1 * 0.5 * p.k * _product_integral(X, nx, X, nx, tau)
+        vt.W_v += s1 * 0.5 * p.k * _square_integral(X, nx - 3, tau)
     if kind == END_NONE:
         tn = te if hr >= hr_in else tc + hr
     else:
@@ -282,8 +301,6 @@ def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: boo
             te = ti + (te - ti) * (S[i] / (S[i] - S[i + 1]))
             ag_end = agi + f1 * (te - ti)
         s_max = max(S[i], 0.0 if lift else S[i + 1])
-        den = w * math.sqrt(2.0 * s_max)
-        h_cap = 1.0 / den if den != 0.0 else _INF
         tc = ti
         guard = 0
         while tc < te:
@@ -296,14 +313,14 @@ def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: boo
             f0 = agi + f1 * (tc - ti)
             s0 = S[i] + s1 * (tc - ti)
             g = (s0, s1, p.F_D * s0 if normal else p.F_D, p.F_D * s1 if normal else 0.0)
-            ps = _Scaled(p, s0, normal)
-            Fr = _restoring(ps, r, x, v, zone)
+            Fr = (p.k * s0) * x if zone == 0 else (p.F_slope * s0) * float(zone)  # _restoring, scaled to tc
             if mode == 0:
                 kind, tn, xn, vn, a_left, r_left, snew = _vertical_stick(p, f0, f1, hr, te, ag_end, Fr, x, zone,
                                                                          tc, g, vt)
             else:
                 Fr1 = (p.k * x if zone == 0 else p.F_slope * float(zone)) * s1
                 f1r = f1 + (float(mode) * g[3] + Fr1) / p.c
+                ps = _Scaled(p, s0, normal)
                 restart, mode, zone = _slip_restart(ps, f0, f1r, Fr, x, v, mode, zone, tc, r)
                 if restart:
                     continue
@@ -312,7 +329,7 @@ def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: boo
                     kind, tn, xn, vn, a_left, r_left, snew = _overshoot(ps, f0, Fr, mode, x, tc)
                 elif zone == 0:
                     kind, tn, xn, vn, a_left, r_left, snew = _vertical_arc(p, f0, f1, hr, te, x, v, mode, tc, g, r,
-                                                                           vt, h_cap)
+                                                                           vt, w, s_max)
                 else:
                     kind, tn, xn, vn, a_left, r_left, snew = _vertical_slope(p, f0, f1, hr, te, x, v, mode, zone,
                                                                              tc, g, r, vt)

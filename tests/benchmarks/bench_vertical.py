@@ -53,10 +53,12 @@ def records() -> list[tuple[str, float, np.ndarray, np.ndarray]]:
 
 
 def run_all(b, cases, vertical: bool) -> float:
-    t0 = time.perf_counter()
+    """CPU time [s] of the runs of every case (process time: on a machine shared with other
+    work the wall time mostly measures the waiting)."""
+    t0 = time.process_time()
     for _id, dt, a, z in cases:
         simulate(b, SampledExcitation(dt, a, vertical=z if vertical else None), store_history=False)
-    return time.perf_counter() - t0
+    return time.process_time() - t0
 
 
 def main() -> None:
@@ -73,7 +75,7 @@ def main() -> None:
     med = {k: statistics.median(v) for k, v in times.items()}
     samples = sum(a.size for _i, _dt, a, _z in cases)
     print(f"{len(cases)} three-component records ({samples} samples), design-example ARI-SRB, C kernel:")
-    print(f"  without the vertical: {med['without'] * 1e3:.1f} ms")
+    print(f"  without the vertical: {med['without'] * 1e3:.1f} ms CPU (median of 7)")
     for k in ("constant", "normal"):
         print(f"  with it, friction {k}: {med[k] * 1e3:.1f} ms ({med[k] / med['without']:.2f}x)")
 
