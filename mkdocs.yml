@@ -50,6 +50,7 @@ nav:
       - The design procedure: design.md
       - Design checks: checks.md
       - Two horizontal components: two-components.md
+      - "Vertical ground motion: the model": vertical-model.md
       - Verification, records and pairs: verification.md
       - End stops: end-stops.md
       - Ground-motion records: records.md

@@ -1,7 +1,7 @@
 /*
  * Vertical ground motion for the record kernel of _ckernel.c, which includes this file once at
  * its end (after _ckernel_harmonic.h and _ckernel_stop.h, whose polynomial tools it uses);
- * docs/vertical.md states the model. srbdesign/core/_pyvertical.py is its Python twin.
+ * docs/vertical-model.md states the model. srbdesign/core/_pyvertical.py is its Python twin.
  *
  * Gravity becomes g_eff(t) = g + z_g''(t) (up positive), piecewise linear between the samples
  * like the horizontal x_g''; with s(t) = g_eff / g (given at the samples, s[i] = 1 + z_g''/g)
@@ -24,10 +24,11 @@
  *   (n+1)(n+2) X_{n+2} = p_n - w^2 (s0 X_n + s1 X_{n-1}), on sub-steps of at most
  *   h = 1 / (w sqrt(2 s_max)) (s_max the larger of s at the interval's ends), where
  *   A = w^2 h^2 max(s0, |s1| h) <= 1/2, so every later term is at most 2A/((n+1)(n+2)) < 1/2
- *   of the larger of the two before it: the series is cut where three consecutive terms
- *   b_k = |X_k| h^k, and k (k-1) b_k (the acceleration's), are below 1e-17 of the largest
- *   (the rest of it below 2e-17 of that); sub-steps that do not get there in NV_TERMS terms
- *   are halved (vertical_arc). Events (velocity zero, |x| = d) are first roots of these
+ *   of the larger of the two before it: the series is cut after the first term b_k =
+ *   |X_k| h^k that, with the recurrence's bounds on the next two, is below 1e-17 of the largest
+ *   (and so k (k-1) b_k, the acceleration's): every later term is smaller still, the rest of
+ *   the series below 2e-17 of the largest; sub-steps that do not get there in NV_TERMS terms
+ *   are halved (vertical_arc; never on the 29 shared records, which took 7-17 terms). Events (velocity zero, |x| = d) are first roots of these
  *   polynomials refined to round-off (poly_first_root, poly_monotone_root), peaks at the
  *   interior roots of their derivatives (poly_peak), as on the exact harmonic path.
  *
@@ -44,8 +45,9 @@
  * \int F_D(t) |x'| dt as in the kernel, and the work of the vertical motion on the restoring
  * force, W_v = \int s'(t) V(x) dt with V = \int_0^x F_r the potential of eqs (20)-(22): then
  * W_in + W_v = E_f + M v^2/2 + s V(x) at every time (tests/verification/test_vertical.py).
- * In the arc range W_v needs \int x^2: the square of the series without its last three terms
- * (each below 1e-17 of the largest: their products are round-off), integrated exactly.
+ * In the arc range W_v needs \int x^2: the square of the series without its last term and
+ * without the products of two terms below sqrt(1e-17) of the largest (all round-off),
+ * integrated exactly.
  * No end stops (refused by simulate): the stop is horizontal and its model is not scaled here.
  */
 
@@ -161,14 +163,16 @@ static void vertical_slope(const srb_problem *p, const substep *q, const vsub *g
     e->tn = (e->kind == END_NONE) ? q->te : event_time(s->tc, tau, q->te);
 }
 
-/* int_0^tau x(u)^2 du of x = sum_{k<K} X_k u^k, the square formed with each cross term once. */
-static double square_integral(const double *X, int K, double tau)
+/* int_0^tau x(u)^2 du of x = sum_{k<K} X_k u^k, the square formed with each cross term once and
+ * without the products of two terms from m1 on (each below sqrt(1e-17) of the largest term:
+ * their products are round-off). */
+static double square_integral(const double *X, int K, int m1, double tau)
 {
     double P[2 * NV_TERMS];
-    int mp = 2 * K - 1;
+    int mp = m1 + K - 1;
     for (int m = 0; m < mp; m++)
         P[m] = 0.0;
-    for (int i = 0; i < K; i++) {
+    for (int i = 0; i < m1; i++) {
         P[2 * i] += X[i] * X[i];
         double xi2 = 2.0 * X[i];
         for (int j = i + 1; j < K; j++)
@@ -183,7 +187,7 @@ static double square_integral(const double *X, int K, double tau)
 /* The Taylor coefficients X[0..nx) of the arc-range motion over [0, h]; 0 where NV_TERMS do not
  * reach round-off (the caller halves h). */
 static int vertical_series(double w2, const vsub *g, double P0, double P1, double sd, double x,
-                           double v, double h, double *X, int *nx, double *reach)
+                           double v, double h, double *X, int *nx, double *reach, int *m1)
 {
     double a = w2 * g->s0, b = w2 * g->s1;
     X[0] = x;
@@ -192,28 +196,33 @@ static int vertical_series(double w2, const vsub *g, double P0, double P1, doubl
     if (v == 0.0 && sd * X[2] < 0.0)
         X[2] = 0.0; /* from rest x''(0) cannot oppose the motion (round-off at breakaway) */
     X[3] = (P1 - a * v - b * x) * inv2[1];
-    double hk = 1.0, B = 0.0, C = 0.0, sum = 0.0; /* hk = h^k */
+    double hk = 1.0, B = 0.0, C = 0.0, sum = 0.0, bt[NV_TERMS]; /* hk = h^k, bt[k] = |X_k| h^k */
     for (int k = 0; k < 4; k++, hk *= h) {
-        double bk = fabs(X[k]) * hk;
-        B = py_max(B, bk);
-        C = py_max(C, kk1[k] * bk);
-        sum += (k > 0) ? bk : 0.0;
+        bt[k] = fabs(X[k]) * hk;
+        B = py_max(B, bt[k]);
+        C = py_max(C, kk1[k] * bt[k]);
+        sum += (k > 0) ? bt[k] : 0.0;
     }
-    int small = 0;
+    double ah = fabs(a) * h * h, bh = fabs(b) * h * h * h; /* b_{k+2} <= (ah b_k + bh b_{k-1}) inv2[k] */
     for (int k = 4; k < NV_TERMS; k++, hk *= h) {
         X[k] = -(a * X[k - 2] + b * X[k - 3]) * inv2[k - 2];
-        double bk = fabs(X[k]) * hk;
-        sum += bk;
-        if (bk <= 1e-17 * B && kk1[k] * bk <= 1e-17 * C) {
-            if (++small == 3) {
+        bt[k] = fabs(X[k]) * hk;
+        sum += bt[k];
+        B = py_max(B, bt[k]);
+        C = py_max(C, kk1[k] * bt[k]);
+        if (bt[k] <= 1e-17 * B && kk1[k] * bt[k] <= 1e-17 * C) {
+            /* the two terms after it, bounded by the recurrence, small too: then every later one is */
+            double e1 = (ah * bt[k - 1] + bh * bt[k - 2]) * inv2[k - 1];
+            double e2 = (ah * bt[k] + bh * bt[k - 1]) * inv2[k];
+            if (e1 <= 1e-17 * B && e2 <= 1e-17 * B && kk1[k + 1] * e1 <= 1e-17 * C && kk1[k + 2] * e2 <= 1e-17 * C) {
                 *nx = k + 1;
-                *reach = sum; /* sum_k>=1 |X_k| h^k >= |x(tau) - x| on [0, h] */
+                *reach = sum + e1 + e2 + 1e-17 * B; /* >= sum_k>=1 |X_k| h^k >= |x(tau) - x| on [0, h] */
+                int m = k;
+                while (m > 0 && bt[m - 1] <= 3.2e-9 * B)
+                    m--;
+                *m1 = m;
                 return 1;
             }
-        } else {
-            small = 0;
-            B = py_max(B, bk);
-            C = py_max(C, kk1[k] * bk);
         }
     }
     return 0;
@@ -228,9 +237,9 @@ static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, 
     double X[NV_TERMS + 2], V[NV_TERMS + 2], Rl[NV_TERMS + 2], Aa[NV_TERMS + 2], gg[NV_TERMS + 2];
     double P0 = (-sd * g->fd0 - p->c * q->f0) / p->M, P1 = (-sd * g->fd1 - p->c * q->f1) / p->M;
     double hr = py_min(q->hr, h_cap);
-    int nx = NV_TERMS;
+    int nx = NV_TERMS, m1 = NV_TERMS;
     double reach = INFINITY;
-    for (int halve = 0; halve < 64 && !vertical_series(w2, g, P0, P1, sd, s->x, s->v, hr, X, &nx, &reach);
+    for (int halve = 0; halve < 64 && !vertical_series(w2, g, P0, P1, sd, s->x, s->v, hr, X, &nx, &reach, &m1);
          halve++)
         hr *= 0.5;
     for (int k = 0; k + 1 < nx; k++)
@@ -295,9 +304,9 @@ static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, 
     double dx = e->xn - s->x;
     r->W_in -= p->c * (q->f0 * dx + q->f1 * Itx);
     r->E_f += fabs(g->fd0 * dx + g->fd1 * Itx);
-    /* the terms from nx - 3 on are below 1e-17 of the largest: their products are round-off */
+    /* the last term is below 1e-17 of the largest: its products are round-off */
     if (g->s1 != 0.0)
-        vt->W_v += g->s1 * 0.5 * p->k * square_integral(X, nx - 3, tau);
+        vt->W_v += g->s1 * 0.5 * p->k * square_integral(X, nx - 1, (m1 < nx - 1) ? m1 : nx - 1, tau);
     if (e->kind == END_NONE)
         e->tn = (hr >= q->hr) ? q->te : s->tc + hr;
     else

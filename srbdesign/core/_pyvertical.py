@@ -1,7 +1,7 @@
 """Vertical ground motion in plain Python: the fallback of ``_ckernel_vertical.h``.
 
 A statement-by-statement port of that file (same functions, same branch order, same
-tolerances; the model and the algorithm are described there and in docs/vertical.md): gravity
+tolerances; the model and the algorithm are described there and in docs/vertical-model.md): gravity
 ``g_eff(t) = g s(t)``, ``s`` piecewise linear between the samples, scales the restoring force of
 eqs (20)-(22) and, with ``normal`` friction, ``F_D``; stick and the sloped range stay closed form,
 the arc range (an Airy-type equation) is its Taylor series; the run ends at the first ``s = 0``
@@ -155,11 +155,12 @@ def _vertical_slope(p: _Problem, f0: float, f1: float, hr: float, te: float, x: 
     return kind, te if kind == END_NONE else _event_time(tc, tau, te), xn, vn, a_left, r_left, 0
 
 
-def _square_integral(X: list[float], K: int, tau: float) -> float:
-    """int_0^tau x(u)^2 du of x = sum_{k<K} X_k u^k (``square_integral``)."""
-    mp = 2 * K - 1
+def _square_integral(X: list[float], K: int, m1: int, tau: float) -> float:
+    """int_0^tau x(u)^2 du of x = sum_{k<K} X_k u^k without the products of two terms from m1 on
+    (``square_integral``)."""
+    mp = m1 + K - 1
     P = [0.0] * mp
-    for i in range(K):
+    for i in range(m1):
         P[2 * i] += X[i] * X[i]
         xi2 = 2.0 * X[i]
         for j in range(i + 1, K):
@@ -171,8 +172,8 @@ def _square_integral(X: list[float], K: int, tau: float) -> float:
 
 
 def _vertical_series(w2: float, g: Gravity, P0: float, P1: float, sd: float, x: float, v: float, h: float,
-                     X: list[float]) -> tuple[bool, int, float]:
-    """The Taylor coefficients of the arc-range motion into X; ``(ok, nx, reach)``
+                     X: list[float]) -> tuple[bool, int, float, int]:
+    """The Taylor coefficients of the arc-range motion into X; ``(ok, nx, reach, m1)``
     (``vertical_series``)."""
     a, b = w2 * g[0], w2 * g[1]
     X[0] = x
@@ -182,27 +183,30 @@ def _vertical_series(w2: float, g: Gravity, P0: float, P1: float, sd: float, x: 
         X[2] = 0.0
     X[3] = (P1 - a * v - b * x) * _INV2[1]
     hk, B, C, total = 1.0, 0.0, 0.0, 0.0  # hk = h^k
+    bt = [0.0] * NV_TERMS  # |X_k| h^k
     for k in range(4):
-        bk = abs(X[k]) * hk
-        B = max(B, bk)
-        C = max(C, _KK1[k] * bk)
-        total += bk if k > 0 else 0.0
+        bt[k] = abs(X[k]) * hk
+        B = max(B, bt[k])
+        C = max(C, _KK1[k] * bt[k])
+        total += bt[k] if k > 0 else 0.0
         hk *= h
-    small = 0
+    ah, bh = abs(a) * h * h, abs(b) * h * h * h
     for k in range(4, NV_TERMS):
         X[k] = -(a * X[k - 2] + b * X[k - 3]) * _INV2[k - 2]
-        bk = abs(X[k]) * hk
-        total += bk
-        if bk <= 1e-17 * B and _KK1[k] * bk <= 1e-17 * C:
-            small += 1
-            if small == 3:
-                return True, k + 1, total
-        else:
-            small = 0
-            B = max(B, bk)
-            C = max(C, _KK1[k] * bk)
+        bt[k] = abs(X[k]) * hk
+        total += bt[k]
+        B = max(B, bt[k])
+        C = max(C, _KK1[k] * bt[k])
+        if bt[k] <= 1e-17 * B and _KK1[k] * bt[k] <= 1e-17 * C:
+            e1 = (ah * bt[k - 1] + bh * bt[k - 2]) * _INV2[k - 1]
+            e2 = (ah * bt[k] + bh * bt[k - 1]) * _INV2[k]
+            if e1 <= 1e-17 * B and e2 <= 1e-17 * B and _KK1[k + 1] * e1 <= 1e-17 * C and _KK1[k + 2] * e2 <= 1e-17 * C:
+                m = k
+                while m > 0 and bt[m - 1] <= 3.2e-9 * B:
+                    m -= 1
+                return True, k + 1, total + e1 + e2 + 1e-17 * B, m
         hk *= h
-    return False, NV_TERMS, _INF
+    return False, NV_TERMS, _INF, NV_TERMS
 
 
 def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x: float, v: float, mode: int,
@@ -216,11 +220,11 @@ def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x:
     P0 = (-sd * fd0 - p.c * f0) / p.M
     P1 = (-sd * fd1 - p.c * f1) / p.M
     hr = min(hr_in, h_cap)
-    nx, reach = NV_TERMS, _INF
+    nx, reach, m1 = NV_TERMS, _INF, NV_TERMS
     for _ in range(64):
-        ok, n_ok, reach_ok = _vertical_series(w2, g, P0, P1, sd, x, v, hr, X)
+        ok, n_ok, reach_ok, m1_ok = _vertical_series(w2, g, P0, P1, sd, x, v, hr, X)
         if ok:
-            nx, reach = n_ok, reach_ok
+            nx, reach, m1 = n_ok, reach_ok, m1_ok
             break
         hr *= 0.5
     V = [float(k + 1) * X[k + 1] for k in range(nx - 1)]
@@ -260,7 +264,7 @@ def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x:
     r.W_in -= p.c * (f0 * dx + f1 * Itx)
     r.E_f += abs(fd0 * dx + fd1 * Itx)
     if s1 != 0.0:
-        vt.W_v += s1 * 0.5 * p.k * _square_integral(X, nx - 3, tau)
+        vt.W_v += s1 * 0.5 * p.k * _square_integral(X, nx - 1, min(m1, nx - 1), tau)
     if kind == END_NONE:
         tn = te if hr >= hr_in else tc + hr
     else:

@@ -86,7 +86,7 @@ class Response:
     #: the kernel's whole state at the last sample (None after a ``stop_above`` stop): a run from
     #: it over further samples continues this one bit for bit (``_kernel.integrate(start=...)``)
     end_state: _kernel.KernelState | None = None
-    #: vertical ground motion (``SampledExcitation.vertical``; docs/vertical.md): the first time
+    #: vertical ground motion (``SampledExcitation.vertical``; docs/vertical-model.md): the first time
     #: ``g_eff = g + z_g''`` reached 0 [s], where the run ended (nothing past it is computed), or None
     lift_off_time: float | None = None
     #: ``min g_eff / g`` over the run, exact on the piecewise-linear input [-] (None: no vertical)

@@ -69,13 +69,13 @@ def main() -> None:
     times: dict[str, list[float]] = {k: [] for k in runs}
     for bb, vert in runs.values():  # warm-up
         run_all(bb, cases, vert)
-    for _ in range(7):  # interleaved, so that load changes hit all three alike
+    for _ in range(15):  # interleaved, so that load changes hit all three alike
         for name, (bb, vert) in runs.items():
             times[name].append(run_all(bb, cases, vert))
     med = {k: statistics.median(v) for k, v in times.items()}
     samples = sum(a.size for _i, _dt, a, _z in cases)
     print(f"{len(cases)} three-component records ({samples} samples), design-example ARI-SRB, C kernel:")
-    print(f"  without the vertical: {med['without'] * 1e3:.1f} ms CPU (median of 7)")
+    print(f"  without the vertical: {med['without'] * 1e3:.1f} ms CPU (median of 15)")
     for k in ("constant", "normal"):
         print(f"  with it, friction {k}: {med[k] * 1e3:.1f} ms ({med[k] / med['without']:.2f}x)")
 

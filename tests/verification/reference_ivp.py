@@ -61,7 +61,7 @@ solve_ivp; while stuck in contact the holding force includes the stop's
 spring.  Peaks of the stop force at every step, event and interior extremum
 (the zeros of dF_s/dt = k_s x' + c_s x'').
 
-Vertical ground motion (docs/vertical.md), optional for records: ``vertical=`` the
+Vertical ground motion (docs/vertical-model.md), optional for records: ``vertical=`` the
 samples of z_g'' (up positive).  Gravity is g s(t), s = 1 + z_g''/g linear between the
 samples, in every restoring term (Fr s(t)) and, with ``friction_model="normal"``, in the
 friction (F_D s(t)); the stick test is |c x_g'' + s Fr| <= F_D(t), both sides linear between

@@ -234,3 +234,26 @@ def test_vertical_real_record(row):
     b = random_bearing(np.random.default_rng(len(row["id"])), "ari")
     for normal in (False, True):
         agree_vertical(b, dt, a, z, normal)
+
+
+@pytest.mark.parametrize("normal", [False, True], ids=["constant", "normal"])
+def test_vertical_stop_above(normal):
+    """``stop_above`` under a vertical: both kernels stop at the same sub-step with the same values
+    (RTOL as above), a prefix of the full run (fewer sub-steps, peak in (stop, full peak])."""
+    from srbdesign.core import _pyvertical
+
+    b = random_bearing(np.random.default_rng(11), "ari")
+    rng = np.random.default_rng(12)
+    a = np.convolve(rng.standard_normal(3000), np.ones(6) / 6, mode="same")
+    z = np.convolve(rng.standard_normal(3000), np.ones(6) / 6, mode="same")
+    full = agree_vertical(b, 0.01, a / np.abs(a).max() * 0.6 * G, z / np.abs(z).max() * 0.5 * G, normal)
+    t = np.arange(a.size) * 0.01
+    args = (t, a / np.abs(a).max() * 0.6 * G, (G + z / np.abs(z).max() * 0.5 * G) / G, normal, b.M, b.c, b.F_D,
+            b.k_arc, b.F_slope, b.d, False, 0.5 * full.peak_acceleration)
+    c, p = _kernel._c_integrate_vertical(*args), _pyvertical.integrate_vertical(*args)
+    assert c.status == p.status == _kernel.STATUS_STOPPED
+    assert c.n_substeps == p.n_substeps < full.n_substeps
+    for name in (*PEAKS, "vertical_work", "s_end", "t_end"):
+        vc, vp = getattr(c, name), getattr(p, name)
+        assert abs(vc - vp) <= RTOL * max(abs(vc), 1e-300), (name, vc, vp)
+    assert 0.5 * full.peak_acceleration < c.peak_acceleration <= full.peak_acceleration

@@ -1,4 +1,4 @@
-"""Vertical ground motion (docs/vertical.md): the kernel of ``_ckernel_vertical.h`` / ``_pyvertical``.
+"""Vertical ground motion (docs/vertical-model.md): the kernel of ``_ckernel_vertical.h`` / ``_pyvertical``.
 
 - An exact identity of the model: a constant vertical acceleration ``a0`` multiplies gravity by
   ``f = 1 + a0/g`` wherever it acts, which is the same as a bearing with ``theta_u, theta_l``
@@ -55,7 +55,7 @@ def test_constant_vertical_is_the_scaled_bearing(name, a0_g, friction_model):
     exact): both runs solve the same equation to round-off (~1e-16 a step) by different
     arithmetic over ~3000 samples; an error grows at most through the event times, whose
     sensitivity to round-off is bounded by the ~1e3 ratio of the record's acceleration to its
-    rate over a step. Seen: 3e-13 at most."""
+    rate over a step. Seen: 4.3e-12 (peak acceleration), 6e-14 (event times)."""
     a = noise(7)
     b = bearing(name, friction_model)
     f = 1.0 + a0_g
@@ -196,3 +196,28 @@ def test_against_reference_with_real_verticals(kw, which, friction_model, scale)
     kinds = {"stick": 1, "breakaway": 2, "reversal": 3, "enter_slope": 4, "enter_arc": 5}
     np.testing.assert_array_equal(core.event_kind, [kinds[e[1]] for e in ref["events"]])
     np.testing.assert_allclose(core.event_t, [e[0] for e in ref["events"]], rtol=0, atol=1e-9)
+
+
+def test_a_run_continues_from_its_end_state_bit_for_bit():
+    """The vertical kernel is causal as the record kernel is (a sample interval sees its samples
+    and the state only): a run over the first part of a record, continued from its
+    ``end_state`` over the rest (``_kernel.integrate_vertical(start=...)``), ends where the whole
+    run ends, with the same events after the split, bit for bit (both friction models)."""
+    from srbdesign.core import _kernel
+
+    dt, n, k = 0.01, 2000, 1234
+    t = np.arange(n) * dt
+    a, z = noise(11, n, pga_g=0.6), noise(12, n, pga_g=0.5)
+    s = (G + z) / G
+    b = bearing("ari-flat")
+    for normal in (False, True):
+        args = (b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
+        whole = _kernel.integrate_vertical(t, a, s, normal, *args)
+        first = _kernel.integrate_vertical(t[:k + 1], a[:k + 1], s[:k + 1], normal, *args)
+        rest = _kernel.integrate_vertical(t[k:], a[k:], s[k:], normal, *args, start=first.end_state(float(t[k])))
+        assert (rest.x_end, rest.v_end, rest.mode_end, rest.zone_end) == (whole.x_end, whole.v_end, whole.mode_end,
+                                                                          whole.zone_end)
+        after = whole.event_t > t[k]
+        np.testing.assert_array_equal(rest.event_t[rest.event_t > t[k]], whole.event_t[after])
+        assert first.s_end == s[k] and rest.s_end == whole.s_end
+        assert first.vertical_work + rest.vertical_work == pytest.approx(whole.vertical_work, rel=1e-12)
