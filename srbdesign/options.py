@@ -470,6 +470,15 @@ OPTIONS: dict[str, Option] = _options(
            "Largest residual displacement |x_u| at rest after a record [m] (a pass condition)."),
     Option("bidirectional", "-", boolean,
            "Pair every record X with the file X-pair_*.AT2 in the records directory (two layers)."),
+    # vertical ground motion (docs/vertical.md): g_eff(t) = g + z_g''(t) in every gravity term
+    Option("vertical", "-", text, "Add the vertical ground motion z_g'' (up positive): verify: each "
+           "record X takes X-up_*.AT2 (records directory, else ../vertical); analyze record: the FILE."),
+    Option("vertical_scale", "-", num("a positive scale factor [-] of at most 20", 0, 20, lo_open=True),
+           "Scale factor of the vertical component [-] (default: the horizontal's own factor)."),
+    Option("vertical_factor", "-", num("a factor f [-] with -1 < f <= 1 (gravity g (1 + f) > 0)", -1.0, 1.0, True),
+           "Also size under gravity g (1 + f), e.g. f = 0.2 S_DS (ASCE 7-16 12.4.2.2), beside the nominal design."),
+    Option("friction_model", "-", choice("constant", "normal"), "Friction under vertical motion: constant "
+           "(preloaded damper, F_D fixed; default) or normal (F_D(t) = mu* m g_eff(t)).", "constant"),
     Option("angle", "deg", num("an angle in [-360, 360] deg (one turn holds every orientation)", -360.0, 360.0),
            "Orientation of record pairs [deg]: the first component's angle from the x bearings.", 0.0),
     Option("angles", "deg", angle_sweep,
@@ -547,7 +556,7 @@ STOP_OPTIONS = ("stop", "stop_stiffness", "stop_restitution", "stop_damping", "s
 
 #: Bearing options, named as on the command line (``--theta-l`` -> ``theta_l``).
 BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
-                   "arc_radius", "arc_range", "roller_mass_ratio", "beta", *STOP_OPTIONS)
+                   "arc_radius", "arc_range", "roller_mass_ratio", "beta", *STOP_OPTIONS, "friction_model")
 
 #: What each bearing option must be (option names as on the command line, underscores).
 BEARING_KEYS: dict[str, Callable] = {k: OPTIONS[k].check for k in BEARING_OPTIONS}
@@ -586,6 +595,6 @@ DESIGN_BEARING_KEYS = {"mass_kg": "mass", "srbs": "srbs", "theta_u_deg": "theta_
                        "arc_range_m": "arc_range", "roller_mass_ratio": "roller_mass_ratio",
                        "beta": "beta", "stop_m": "stop", "stop_stiffness_N_per_m": "stop_stiffness",
                        "stop_restitution": "stop_restitution", "stop_damping": "stop_damping",
-                       "stop_rating_N": "stop_rating"}
+                       "stop_rating_N": "stop_rating", "friction_model": "friction_model"}
 #: The end-stop keys of a design's ``bearing`` block (optional, left out without stops).
 DESIGN_STOP_KEYS = ("stop_m", "stop_stiffness_N_per_m", "stop_restitution", "stop_damping", "stop_rating_N")

@@ -39,14 +39,17 @@ TYPED = ["-1", "0", "0.5", "3", "nan", "inf", "-inf", "1e300", "1e-300", "x", ""
 #: the command-line type of each option (typer), the rest are floats
 CLI_TYPES = {"srbs": int, "skip_rows": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str,
              "angles": str, "bearing_y": str, "gear_radii": str, "scale_band": str, "design_spectrum": str,
-             "scaling": str, "units": str, "time_column": str, "column": str, "modes": str}
+             "scaling": str, "units": str, "time_column": str, "column": str, "modes": str,
+             "friction_model": str}
 
 SIZE = ["mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius", "arc_range",
         "roller_mass_ratio", "pga", "target", "period", "ramp_time", "duration", "slope_step", "beta_tol",
-        "beta_max", "scan_step", "flywheel_mass", "gear_radii", "friction_bounds", "inertance_bounds", "capacity"]
+        "beta_max", "scan_step", "flywheel_mass", "gear_radii", "friction_bounds", "inertance_bounds", "capacity",
+        "friction_model", "vertical_factor"]
 VERIFY = ["mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius", "arc_range",
           "roller_mass_ratio", "beta", "pga", "target", "friction_bounds", "inertance_bounds", "capacity",
-          "tolerance", "criterion", "scale_pga", "residual_limit", "gear_radii", "beta_tol", "mce_scale"]
+          "tolerance", "criterion", "scale_pga", "residual_limit", "gear_radii", "beta_tol", "mce_scale",
+          "friction_model"]
 ANALYZE = ["amplitude", "period", "ramp_time", "duration"]
 TEXT = ["dt", "time_column", "column", "units", "skip_rows"]
 SCALING = ["design_spectrum", "scale_band", "scaling", "max_scale"]
@@ -60,7 +63,10 @@ STOP_BASE = {"stop": 0.02, "stop_stiffness": 1e6}
 #: options no road of this module gives a value to, and why
 ELSEWHERE = {"target_spectrum": "a file path (its reader is fuzzed in test_records_fuzz)",
              "max_scale_error": "a flag on the command line (a boolean key in configs, checked below)",
-             "bidirectional": "a flag on the command line (a boolean key in configs, checked below)"}
+             "bidirectional": "a flag on the command line (a boolean key in configs, checked below)",
+             "vertical": "a switch of verify, a file of analyze record (the loader and its refusals: "
+                         "tests/test_vertical_inputs.py)",
+             "vertical_scale": "applies only beside a vertical component (tests/test_vertical_inputs.py)"}
 #: the command line's flags where a command spells an option otherwise
 FLOOR_FLAGS = {"floor_period": "--period", "floor_damping": "--damping", "modes": "--modes"}
 FLOOR_KEYS = {"floor_period": "period", "floor_damping": "damping", "floor_participation": "participation",

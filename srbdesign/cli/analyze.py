@@ -11,6 +11,7 @@ from srbdesign.cli.common import (
     ArcRadiusOpt,
     ArcRangeOpt,
     BetaOpt,
+    FrictionModelOpt,
     FrictionOpt,
     FrictionRatioOpt,
     JsonOpt,
@@ -24,6 +25,8 @@ from srbdesign.cli.common import (
     Table,  # rich, imported when a table is drawn
     ThetaLOpt,
     ThetaUOpt,
+    VerticalFileOpt,
+    VerticalScaleOpt,
     command_boundary,
     console,
     option,
@@ -174,6 +177,8 @@ def record(
     stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
+    friction_model: FrictionModelOpt = None,
+    vertical: VerticalFileOpt = None, vertical_scale: VerticalScaleOpt = None,
     history: HistoryOpt = None,
     platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
     t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
@@ -184,7 +189,6 @@ def record(
     With --platform-spectrum: the spectra of the transmitted acceleration of this bearing
     (ari_*) and of the same bearing with beta = 0 (irm_*)."""
     from srbdesign.cli.platform_options import spectrum_options
-    from srbdesign.core.excitation import SampledExcitation
     from srbdesign.design.analysis import analyze, bearing_from_options, excitation_info
     from srbdesign.io.lookup import resolve_record
 
@@ -192,12 +196,25 @@ def record(
     _check_history(history)
     rec = resolve_record(spec, records_dir, scale_pga=scale_pga)
     print_warnings(rec.warnings)
+    if vertical is not None or vertical_scale is not None:
+        from srbdesign.design.vertical_rows import record_with_vertical
+
+        rec, notes = record_with_vertical(rec, parse_option("vertical", vertical), records_dir,
+                                          parse_option("vertical_scale", vertical_scale))
+        print_warnings(notes)
     bearing = bearing_from_options(dict(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
         arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta,
         stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
-        stop_damping=stop_damping, stop_rating=stop_rating))
-    exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
+        stop_damping=stop_damping, stop_rating=stop_rating,
+        friction_model=parse_option("friction_model", friction_model)))
+    from srbdesign.design.vertical_rows import record_excitation
+
+    exc = record_excitation(rec)
     doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None,
                      platform_spectrum=spectra)
+    if rec.vertical is not None:
+        from srbdesign.design.vertical_rows import vertical_motion
+
+        doc.update(vertical_motion(rec.vertical).keys())
     _report(doc, r, as_json, history)

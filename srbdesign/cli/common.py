@@ -112,7 +112,7 @@ from typing import Annotated, Optional  # noqa: E402
 from srbdesign.options import OPTIONS  # noqa: E402
 
 _TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str,
-          "angles": str, "bearing_y": str}
+          "angles": str, "bearing_y": str, "friction_model": str, "vertical": str}
 
 
 def option(name: str, help: str | None = None):
@@ -143,6 +143,11 @@ StopStiffnessOpt = option("stop_stiffness")
 StopRestitutionOpt = option("stop_restitution")
 StopDampingOpt = option("stop_damping")
 StopRatingOpt = option("stop_rating")
+FrictionModelOpt = option("friction_model")
+VerticalScaleOpt = option("vertical_scale")
+#: ``verify --vertical``: each record X takes its X-up file; ``analyze record --vertical FILE``
+VerticalFlagOpt = Annotated[bool, typer.Option(OPTIONS["vertical"].flag, help=OPTIONS["vertical"].help)]
+VerticalFileOpt = option("vertical")
 
 
 def parse_option(name: str, value: Any, flag: str | None = None) -> Any:

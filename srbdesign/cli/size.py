@@ -12,6 +12,7 @@ from srbdesign.cli.common import (
     ArcRangeOpt,
     CapacityOpt,
     FrictionBoundsOpt,
+    FrictionModelOpt,
     FrictionOpt,
     FrictionRatioOpt,
     InertanceBoundsOpt,
@@ -76,6 +77,8 @@ def size_command(
     stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
+    friction_model: FrictionModelOpt = None,
+    vertical_factor: option("vertical_factor") = None,
     out: Annotated[Path, typer.Option("--out", help="Write the design here (read back by verify --design).")] = Path("design.yaml"),
     no_out: Annotated[bool, typer.Option("--no-out", help="Do not write a design file.")] = False,
     force: force_option("--out") = False,
@@ -98,6 +101,7 @@ def size_command(
         inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
         stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
         stop_damping=stop_damping, stop_rating=stop_rating,
+        friction_model=parse_option("friction_model", friction_model), vertical_factor=vertical_factor,
     )
     doc = size_design(opts).to_dict()
     note = None
@@ -159,6 +163,28 @@ def show_design(doc: dict) -> None:
                    f"{p['peak_displacement_m']:.4f}", "yes" if p["feasible"] else "no")
     console.print(tr)
     show_checks(doc)
+    show_vertical_factor(doc)
+
+
+def show_vertical_factor(doc: dict) -> None:
+    """The design under gravity g (1 + f) beside the nominal one (``size --vertical-factor``)."""
+    v = doc.get("vertical_factor")
+    if v is None:
+        return
+    t = Table(title=f"under gravity g (1 + f), f = {v['factor']:g} (ASCE 7-16 12.4.2.2; friction "
+                    f"{v['friction_model']})")
+    t.add_column("value")
+    t.add_column("nominal (g)", justify="right")
+    t.add_column(f"g (1 + {v['factor']:g})", justify="right")
+    t.add_row("eq (10) constant acceleration \\[g]", f"{v['nominal_constant_acceleration_g']:.5f}",
+              f"{v['constant_acceleration_g']:.5f}")
+    t.add_row(f"harmonic check at beta = {v['design_beta']:.4f} \\[g]",
+              f"{doc['harmonic_check']['peak_acceleration_g']:.5f}", f"{v['harmonic_peak_acceleration_g']:.5f}")
+    t.add_row("  peak displacement \\[m]", f"{doc['harmonic_check']['peak_displacement_m']:.4f}",
+              f"{v['harmonic_peak_displacement_m']:.4f}")
+    t.add_row("largest beta meeting the target", f"{doc['beta']:.4f}",
+              "none" if v["beta_max"] is None else f"{v['beta_max']:.4f}")
+    console.print(t)
 
 
 def show_checks(doc: dict) -> None:

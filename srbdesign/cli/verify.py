@@ -30,6 +30,7 @@ from srbdesign.cli.common import (
     BidirectionalOpt,
     CapacityOpt,
     FrictionBoundsOpt,
+    FrictionModelOpt,
     FrictionOpt,
     FrictionRatioOpt,
     InertanceBoundsOpt,
@@ -44,6 +45,8 @@ from srbdesign.cli.common import (
     Table,  # rich, imported when a table is drawn
     ThetaLOpt,
     ThetaUOpt,
+    VerticalFlagOpt,
+    VerticalScaleOpt,
     command_boundary,
     console,
     design_checks_table,
@@ -135,6 +138,8 @@ def verify_command(
     mce_scale: option("mce_scale") = None,
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
     bidirectional: BidirectionalOpt = False,
+    vertical: VerticalFlagOpt = False, vertical_scale: VerticalScaleOpt = None,
+    friction_model: FrictionModelOpt = None,
     angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
     platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
     t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
@@ -158,7 +163,8 @@ def verify_command(
                    friction_bounds=parse_option("friction_bounds", friction_bounds),
                    inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
                    stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
-                   stop_damping=stop_damping, stop_rating=stop_rating)
+                   stop_damping=stop_damping, stop_rating=stop_rating,
+                   friction_model=parse_option("friction_model", friction_model))
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
     checked, overridden, notes, source = _choose_design(design, options, sizing)
@@ -179,7 +185,8 @@ def verify_command(
             gear_radii=parse_option("gear_radii", gear_radii), keep_histories=plot is not None,
             progress=bar, warnings=notes, design_source=source, overridden=tuple(overridden),
             platform_spectrum=spectra or False, required_spectrum=required,
-            mce_scale=parse_option("mce_scale", mce_scale))
+            mce_scale=parse_option("mce_scale", mce_scale), vertical=vertical,
+            vertical_scale=parse_option("vertical_scale", vertical_scale))
     finally:
         bar.stop()
     doc = result.to_dict()

@@ -47,6 +47,8 @@ class PairExcitation:
     accel_1, accel_2 : the two components [m/s^2], of equal length (read-only arrays)
     names : labels of the two components
     notes : what was done to make them a pair (zero padding)
+    vertical : the vertical ground acceleration z_g'' [m/s^2] (up positive) on the same samples,
+        which both layers feel (the same g_eff), or None
     """
 
     dt: float
@@ -54,6 +56,7 @@ class PairExcitation:
     accel_2: np.ndarray
     names: tuple[str, str] = ("1", "2")
     notes: tuple[str, ...] = field(default=())
+    vertical: np.ndarray | None = None
 
     @property
     def npts(self) -> int:
@@ -123,8 +126,9 @@ def rotate(pair: PairExcitation, angle: float) -> tuple[SampledExcitation, Sampl
         ax, ay = a1, a2
     else:
         ax, ay = c * a1 + s * a2, c * a2 - s * a1
-    return (SampledExcitation(pair.dt, ax, f"{pair.names[0]}@x"),
-            SampledExcitation(pair.dt, ay, f"{pair.names[1]}@y"))
+    # both layers carry the same mass on the same rollers: the same g_eff = g + z_g''
+    return (SampledExcitation(pair.dt, ax, f"{pair.names[0]}@x", vertical=pair.vertical),
+            SampledExcitation(pair.dt, ay, f"{pair.names[1]}@y", vertical=pair.vertical))
 
 
 @dataclass(frozen=True)

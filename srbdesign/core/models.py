@@ -168,7 +168,7 @@ class Bearing:
         """The same bearing with another inertance ratio (validated)."""
         beta = _option("beta", "beta", beta)
         return Bearing(self.m, self.theta_u, self.theta_l, self.F_D, self.R, self.d,
-                       self.R_m, beta, self.warnings, self.stop)
+                       self.R_m, beta, self.warnings, self.stop, friction_model=self.friction_model)
 
     def with_stop(self, stop: EndStop | None) -> "Bearing":
         """The same bearing with end stops (None: none)."""
@@ -194,6 +194,8 @@ class Bearing:
             "constant_acceleration_g": self.constant_acceleration / G,
             "arc_period_s": self.arc_period,
             **(self.stop.describe() if self.stop is not None else {}),
+            # the default (constant) is left out: every document without it stays as it was
+            **({"friction_model": self.friction_model} if self.friction_model != "constant" else {}),
         }
 
 
@@ -252,6 +254,7 @@ def make_bearing(
     R_m: float = 0.0,
     beta: float = 0.0,
     stop: EndStop | None = None,
+    friction_model: str = "constant",
 ) -> Bearing:
     """Validate edge-unit inputs and resolve a :class:`Bearing`.
 
@@ -263,7 +266,8 @@ def make_bearing(
         that the SRB restoring force is continuous at ``|x_u| = d`` (:func:`continuous_arc_range`);
         where both are given they are used, with a warning if the force jumps by more than 1 %.
     R_m : roller mass ratio [-]; beta : inertance ratio [-]; stop : end stops
-    (:func:`srbdesign.core.stops.make_stop`) or None.
+    (:func:`srbdesign.core.stops.make_stop`) or None; friction_model : ``constant`` or
+    ``normal`` (:data:`FRICTION_MODELS`; matters only under vertical ground motion).
 
     Raises
     ------
@@ -276,7 +280,8 @@ def make_bearing(
     beta = _option("beta", "beta (inertance ratio)", beta)
     R, d = _arc(R, d, tu, tl)
     bearing = Bearing(m, tu, tl, F, R, d, R_m, beta)
-    return Bearing(m, tu, tl, F, R, d, R_m, beta, _force_jump_warnings(bearing), stop)
+    return Bearing(m, tu, tl, F, R, d, R_m, beta, _force_jump_warnings(bearing), stop,
+                   friction_model=friction_model)
 
 
 def _option(option: str, name: str, value: object) -> float:

@@ -37,6 +37,7 @@ from srbdesign.design.indices import R_a, R_d
 from srbdesign.design.platform import PlatformSpectrum, SpectrumOptions, pair_platform_spectra
 from srbdesign.design.platform import platform_spectrum as record_platform_spectrum
 from srbdesign.design.results import Design
+from srbdesign.design.vertical_rows import VerticalMotion, record_excitation, with_vertical_row
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
@@ -122,12 +123,14 @@ class RecordResult(_Checked):
     platform_spectrum: PlatformSpectrum | None = None
     #: end stops: impacts, peak impact velocity, stop force and energy (worst case; :func:`stop_row`)
     stop: Mapping | None = None
+    vertical: VerticalMotion | None = None  #: its vertical component, lift-off (docs/vertical.md)
 
     def to_dict(self) -> dict:
         doc = self._check_keys({f.name: getattr(self, f.name) for f in fields(self)
-                                if f.name not in ("inerter", "platform_spectrum", "stop")})
+                                if f.name not in ("inerter", "platform_spectrum", "stop", "vertical")})
         if self.stop is not None:
             doc.update(self.stop)
+        doc.update({} if self.vertical is None else self.vertical.keys())
         if self.platform_spectrum is not None:
             doc["platform_spectrum"] = self.platform_spectrum.to_dict()
         return doc
@@ -190,14 +193,16 @@ class PairResult(_Checked):
     platform_spectrum: PlatformSpectrum | None = None
     #: end stops: the worst of the two layers' stop keys (:func:`stop_row`; each layer's in ``layers``)
     stop: Mapping | None = None
+    vertical: VerticalMotion | None = None  #: the vertical both layers feel (docs/vertical.md)
 
     nominal_fields = ("peak_resultant_acceleration_g", "peak_resultant_displacement_m")
 
     def to_dict(self) -> dict:
         doc: dict[str, Any] = {f.name: getattr(self, f.name) for f in fields(self)
-                               if f.name not in ("inerter", "platform_spectrum", "stop")}
+                               if f.name not in ("inerter", "platform_spectrum", "stop", "vertical")}
         if self.stop is not None:
             doc.update(self.stop)
+        doc.update({} if self.vertical is None else self.vertical.keys())
         if self.platform_spectrum is not None:
             doc["platform_spectrum"] = {**self.platform_spectrum.to_dict(),
                                         "combination": "RotD100 of the two layers"}
@@ -321,13 +326,13 @@ def run_record(bearing: Bearing, record: Record, limit_g: float = math.inf, keep
                checks: RecordChecks = RecordChecks()) -> tuple[RecordResult, tuple[Response, Response]]:
     """ARI-SRB (the bearing's beta, every property case) and IRM-SRB (beta = 0, nominal) on one
     record: (row, (nominal ARI, IRM) responses; histories with ``keep_histories``)."""
-    exc = SampledExcitation(record.dt_s, record.acceleration_mps2, record.name)
+    exc = record_excitation(record)
     runs = [_layer_run(c.apply(bearing), exc, checks, keep_histories and c is checks.cases[0])
             for c in checks.cases]
     irm = simulate(bearing.with_beta(0.0), exc, store_history=keep_histories)
     row = _layer_row(runs, irm, checks, limit_g, record=record, set_=record_set(record),
                      scale_factor=_scale_factor(record))
-    return row, (runs[0].response, irm)
+    return with_vertical_row(row, record.vertical), (runs[0].response, irm)
 
 
 # --- the orientations and the y layer of pairs ---------------------------------------------
@@ -377,9 +382,11 @@ def y_options_at(options: Mapping[str, Any], beta: float, beta0: float) -> dict:
 # --- pairs -------------------------------------------------------------------------------------
 
 def pair_excitation(pair: RecordPair) -> PairExcitation:
-    """The two components of ``pair`` on one time base (the shorter padded with zeros, noted)."""
-    return make_pair(pair.first.dt_s, pair.first.acceleration_mps2, pair.second.dt_s,
-                     pair.second.acceleration_mps2, pair.components)
+    """The two components of ``pair`` on one time base (the shorter padded with zeros, noted),
+    with the vertical both layers feel where the pair has one (on the same samples already)."""
+    exc = make_pair(pair.first.dt_s, pair.first.acceleration_mps2, pair.second.dt_s,
+                    pair.second.acceleration_mps2, pair.components)
+    return exc if pair.vertical is None else replace(exc, vertical=pair.vertical.acceleration_mps2)
 
 
 def _orientation(bx: Bearing, by: Bearing, ground: tuple[SampledExcitation, SampledExcitation],
@@ -466,7 +473,7 @@ def run_pair(bearing: Bearing, pair: RecordPair, limit_g: float = math.inf, keep
         residual_displacement_m=residual,
         inerter=InerterForce.worst([run.inerter for r in runs for pa in r for run in pa]), stop=stop,
     )
-    return row, kept
+    return with_vertical_row(row, pair.vertical), kept
 
 
 def _governing_check(bearing: Bearing, by0: Bearing, exc: PairExcitation, checks: RecordChecks,
@@ -508,8 +515,7 @@ def suite_peaks(bearing: Bearing, motions: Sequence[Record | RecordPair],
     pair's: the largest resultant over the orientations), for the suite criterion of ``adjust``;
     the y layer's beta scales with the x layer's (``checks.bearing_y`` at the design beta)."""
     out = []
-    excs = [SampledExcitation(m.dt_s, m.acceleration_mps2, m.name) if isinstance(m, Record)
-            else pair_excitation(m) for m in motions]
+    excs = [record_excitation(m) if isinstance(m, Record) else pair_excitation(m) for m in motions]
     for case in checks.cases:
         bx = case.apply(bearing)
         by = case.apply(bearing if checks.bearing_y is None else checks.bearing_y)
@@ -562,6 +568,8 @@ def motion_warnings(row, motion, pga_demand_g: float | None) -> list[str]:
         warnings.append(f"{name} (PGV {pgv:.3g} m/s) reaches the end stops: "
                         f"{stop['impacts']} impact(s), up to {stop['peak_impact_velocity_mps']:.3g} m/s, "
                         f"peak stop force {stop['peak_stop_force_N']:.4g} N")
+    if row.vertical is not None and row.vertical.lift_off:
+        warnings.append(row.vertical.reason(name))
     return warnings + [f"{name}: {n}" for n in getattr(row, "notes", ())]
 
 

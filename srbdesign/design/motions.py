@@ -38,6 +38,7 @@ def prepare_records(records: Sequence[Record], *, target: TargetSpectrum | None 
     target, band, method, max_scale, max_scale_error = _scaling_checked(target, band, method, max_scale,
                                                                         max_scale_error)
     modes = modes_given(modes)
+    no_vertical_floor(modes, records)
     scaling = None
     out = list(records)
     if target is not None:
@@ -69,6 +70,7 @@ def prepare_pairs(pairs: Sequence[RecordPair], *, target: TargetSpectrum | None 
     target, band, method, max_scale, max_scale_error = _scaling_checked(target, band, method, max_scale,
                                                                         max_scale_error)
     modes = modes_given(modes)
+    no_vertical_floor(modes, pairs)
     scaling = None
     out = list(pairs)
     if target is not None:
@@ -78,6 +80,16 @@ def prepare_pairs(pairs: Sequence[RecordPair], *, target: TargetSpectrum | None 
     if modes:
         out = floor_pairs(out, modes)
     return PreparedPairs(tuple(out), scaling, () if scaling is None else scaling.warnings)
+
+
+def no_vertical_floor(modes: Sequence[Mode], motions: Sequence) -> None:
+    """Floor motions of a record with a vertical component are refused: srbdesign has no vertical
+    floor mode (the building's vertical response would change ``g_eff`` at the floor)."""
+    if modes and any(m.vertical is not None for m in motions):
+        raise InputError("--modes: floor motions with a vertical component are out of scope (srbdesign "
+                         "has no vertical floor mode: the building's vertical response to z_g'' is not "
+                         "modelled); verify the floor motions without --vertical, or the ground motions "
+                         "with it")
 
 
 def floor_pairs(pairs: Sequence[RecordPair], modes: Sequence[Mode]) -> list[RecordPair]:
@@ -159,15 +171,91 @@ def record_specs(records: Any) -> list:
 
 def resolve_motions(records, records_dir: str | Path | None = None, *, bidirectional: bool = False,
                     scale_pga: float | None = None, text_options=None,
-                    text_flags: Sequence[str] = ()) -> tuple[list, list[str], list[str]]:
+                    text_flags: Sequence[str] = (), vertical: bool = False,
+                    vertical_scale: float | None = None) -> tuple[list, list[str], list[str]]:
     """(motions, warnings, missing IDs) of record specs, Records and RecordPairs: specs with a
     ``+`` (or all of them, with ``bidirectional``) are pairs; ``scale_pga`` [g] scales each
-    record (a pair by one factor: its larger component to it)."""
+    record (a pair by one factor: its larger component to it). A spec ``H^V`` (``A+B^V``) takes
+    the vertical ``V``; ``vertical``: every other motion its ``X-up`` file
+    (:mod:`srbdesign.io.vertical`), scaled as its horizontal or by ``vertical_scale`` [-]."""
+    if isinstance(records, (str, Record, RecordPair)):
+        records = [records]
+    vertical = bool(vertical) if vertical is None else vertical
+    if not isinstance(vertical, bool):  # verify's --vertical is a switch (analyze record's names a FILE)
+        raise ParameterError("vertical", vertical, "true or false (each record X takes its X-up file); "
+                             "name one record's vertical file as HORIZONTAL^FILE", option="vertical")
+    vertical_scale = check_option("vertical_scale", vertical_scale)
+    from srbdesign.io.vertical import VERTICAL_SEP
+
+    explicit = any(VERTICAL_SEP in str(r) for r in records if not isinstance(r, (Record, RecordPair)))
+    if not (vertical or explicit):
+        if vertical_scale is not None:
+            raise InputError("--vertical-scale: applies to a vertical component (--vertical, or a record "
+                             "named HORIZONTAL^VERTICAL); none given")
+        return _horizontal_motions(records, records_dir, bidirectional, scale_pga, text_options, text_flags)
+    return _with_verticals(records, records_dir, bidirectional, scale_pga, text_options, text_flags,
+                           vertical, vertical_scale)
+
+
+def _with_verticals(records, records_dir, bidirectional, scale_pga, text_options, text_flags, vertical,
+                    vertical_scale) -> tuple[list, list[str], list[str]]:
+    """:func:`resolve_motions` with vertical components: each ``H^V`` spec resolved alone (one
+    record or pair) and given its ``V``; with ``vertical`` every other motion its ``X-up``."""
+    from srbdesign.io.lookup import records_dir as directory_of
+    from srbdesign.io.vertical import own_vertical, read_vertical, split_spec, with_vertical
+
+    directory = directory_of(records_dir)
+    motions, notes, missing, batch = [], [], [], []
+
+    def flush() -> None:
+        if batch:
+            found = _horizontal_motions(list(batch), records_dir, bidirectional, scale_pga, text_options, ())
+            motions.extend((m, None) for m in found[0])
+            notes.extend(found[1])
+            missing.extend(found[2])
+            batch.clear()
+
+    for spec in records:
+        if isinstance(spec, (Record, RecordPair)):
+            batch.append(spec)
+            continue
+        h, v = split_spec(str(spec))
+        if v is None:
+            batch.append(spec)
+            continue
+        flush()
+        found, more, _ = _horizontal_motions([h], records_dir, bidirectional, scale_pga, text_options, ())
+        if len(found) != 1:
+            raise InputError(f"{spec}: {h} names {len(found)} motions; a vertical ({v}) goes with one record "
+                             "or one pair")
+        motions.append((found[0], v))
+        notes.extend(more)
+    flush()
+    out = []
+    for motion, v in motions:
+        if v is None and not vertical:
+            out.append(motion)
+            continue
+        has = motion.vertical is not None
+        if has and v is None:
+            out.append(motion)  # a Record / RecordPair given with its vertical keeps it
+            continue
+        up, up_notes = read_vertical(v, directory) if v is not None else own_vertical(motion, directory)
+        motion, pad_notes = with_vertical(motion, up, vertical_scale)
+        out.append(motion)
+        notes.extend(up_notes + pad_notes)
+    components = [c for m in out for c in ((m.first, m.second) if isinstance(m, RecordPair) else (m,))]
+    if text_flags and not any(c.metadata.get("format") == "text" for c in components):
+        raise InputError(f"{', '.join(text_flags)}: {'applies' if len(text_flags) == 1 else 'apply'} to "
+                         "column text records only (.csv, .tsv, .txt, .dat); none given")
+    return out, notes, missing
+
+
+def _horizontal_motions(records, records_dir, bidirectional, scale_pga, text_options,
+                        text_flags) -> tuple[list, list[str], list[str]]:
     from srbdesign.io.lookup import resolve_records
     from srbdesign.io.pairs import resolve_pairs, scale_pair
 
-    if isinstance(records, (str, Record, RecordPair)):
-        records = [records]
     specs = [str(r) for r in records if not isinstance(r, (Record, RecordPair))]
     given = [r for r in records if isinstance(r, (Record, RecordPair))]
     if scale_pga is not None:

@@ -28,7 +28,7 @@ OVERRIDE_KEYS = {
     "friction": "F_D_N", "friction_ratio": "mu_star", "arc_radius": "arc_radius_m",
     "arc_range": "arc_range_m", "roller_mass_ratio": "roller_mass_ratio", "beta": "beta",
     "stop": "stop_m", "stop_stiffness": "stop_stiffness_N_per_m", "stop_restitution": "stop_restitution",
-    "stop_damping": "stop_damping", "stop_rating": "stop_rating_N",
+    "stop_damping": "stop_damping", "stop_rating": "stop_rating_N", "friction_model": "friction_model",
 }
 #: options of ``size`` that a verification passes on when it sizes first
 SIZING_OPTIONS = ("period", "ramp_time", "duration", "slope_step", "beta_max", "beta_tol")
@@ -121,7 +121,9 @@ def apply_overrides(design: Design, options: Mapping[str, Any]) -> tuple[Design,
     other follow from continuity). Returns (new design, ``key: old -> new`` list)."""
     options = check_overrides(options)
     doc, changed = override_document(design.to_dict(), options)
-    if any(options.get(opt) is not None for opt in (*OVERRIDE_KEYS, *DESIGN_CHECK_OPTIONS)):
+    # the friction model changes no nominal number (it acts under vertical motion only): the
+    # sizing run still describes the bearing
+    if any(options.get(opt) is not None for opt in (*OVERRIDE_KEYS, *DESIGN_CHECK_OPTIONS) if opt != "friction_model"):
         return synced(doc, note="bearing values overridden after sizing: " + "; ".join(changed)), changed
     return Design.from_dict(doc), changed
 

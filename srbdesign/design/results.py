@@ -61,6 +61,9 @@ class BearingSpec:
     stop_restitution: float | None = None
     stop_damping: float | None = None
     stop_rating_N: float | None = None
+    #: ``constant`` (a preloaded damper) or ``normal`` (F_D proportional to the normal force);
+    #: matters only under vertical ground motion (docs/vertical.md)
+    friction_model: str = "constant"
 
     def stop(self):
         """The :class:`~srbdesign.core.stops.EndStop` of the block, or None."""
@@ -79,7 +82,7 @@ class BearingSpec:
             m=self.mass_kg, theta_u_deg=self.theta_u_deg, theta_l_deg=self.theta_l_deg,
             F_D=F_total, mu_star=None if F_total is not None else self.mu_star,
             R=self.arc_radius_m, d=self.arc_range_m, R_m=self.roller_mass_ratio, beta=self.beta,
-            stop=self.stop(),
+            stop=self.stop(), friction_model=self.friction_model or "constant",
         )
 
     def to_dict(self) -> dict:
@@ -87,11 +90,14 @@ class BearingSpec:
         for k in STOP_KEYS:  # a bearing without stops keeps the block it always had
             if doc.get(k) is None:
                 doc.pop(k, None)
+        if doc.get("friction_model") in (None, "constant"):  # the default: the block it always had
+            doc.pop("friction_model", None)
         return doc
 
     @classmethod
     def from_dict(cls, block: Mapping) -> "BearingSpec":
-        return cls(**{f.name: block.get(f.name) for f in fields(cls)} | {"srbs": block.get("srbs", 1)})
+        return cls(**{f.name: block.get(f.name) for f in fields(cls)}
+                   | {"srbs": block.get("srbs", 1), "friction_model": block.get("friction_model") or "constant"})
 
 
 @dataclass(frozen=True)

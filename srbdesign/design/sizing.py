@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, fields, replace
-from typing import Any
+from typing import Any, Mapping
 
 from srbdesign.budgets import check_harmonic, count_range
 from srbdesign.core.beta_search import BetaInterval, find_beta_interval
@@ -75,11 +75,13 @@ class SizeOptions:
     stop_restitution: float | None = None  # [-]
     stop_damping: float | None = None  # [-]
     stop_rating: float | None = None  # [N]
+    friction_model: str | None = None  # constant (default) or normal: F_D under vertical motion
+    vertical_factor: float | None = None  # [-] f: also size with gravity g (1 + f) (docs/vertical.md)
 
     def get(self, name: str) -> Any:
         value = getattr(self, name)
         if value is None:
-            return OPTIONS[name].default if name in BOUNDS else SIZE_DEFAULTS[name]
+            return OPTIONS[name].default if name in BOUNDS or name not in SIZE_DEFAULTS else SIZE_DEFAULTS[name]
         return value
 
 
@@ -260,6 +262,7 @@ def size_design(opts: SizeOptions) -> Design:
         m=opts.get("mass"), theta_u_deg=math.degrees(sol.theta_u), theta_l_deg=math.degrees(sol.theta_l),
         F_D=sol.F_D_total, R=opts.arc_radius if (opts.arc_radius is not None or opts.arc_range is not None)
         else SIZE_DEFAULTS["arc_radius"], d=opts.arc_range, R_m=opts.get("roller_mass_ratio"), beta=0.0,
+        friction_model=opts.get("friction_model"),
     )
     stop = stop_from_options({k: getattr(opts, k) for k in STOP_OPTIONS})
     exc = _harmonic(opts)
@@ -271,7 +274,10 @@ def size_design(opts: SizeOptions) -> Design:
         theta_l_deg=math.degrees(design.theta_l), F_D_N=sol.F_D_per_bearing, F_D_total_N=sol.F_D_total,
         mu_star=sol.mu_star, arc_radius_m=design.R, arc_range_m=design.d,
         roller_mass_ratio=design.R_m, beta=design.beta, **stop_fields(stop),
+        friction_model=design.friction_model,
     )
+    vertical = {} if opts.vertical_factor is None else {
+        "vertical_factor": vertical_sizing(opts, sol, bearing, design, exc, target_g).to_dict()}
     return Design(
         bearing=spec, pga_g=opts.pga, target_g=target_g,
         theta_u_deg=math.degrees(sol.theta_u), theta_l_deg=math.degrees(sol.theta_l),
@@ -299,8 +305,105 @@ def size_design(opts: SizeOptions) -> Design:
         checks=_sizing_checks(opts, design, exc, search),
         **_bounds(opts), capacity_m=opts.capacity,
         inputs=_inputs(opts, sol), hardware=_hardware(opts, design.inertance),
-        warnings=_warnings(bearing, design, search, sol, exc) + _stop_warnings(stop, search, design, exc),
+        warnings=_warnings(bearing, design, search, sol, exc) + _stop_warnings(stop, search, design, exc)
+        + tuple(vertical["vertical_factor"]["warnings"] if vertical else ()),
+        extra=vertical,
     )
+
+
+@dataclass(frozen=True)
+class VerticalSizing:
+    """The design under gravity ``g (1 + f)`` (a vertical acceleration ``f g`` held constant, e.g.
+    ``f = 0.2 S_DS`` after ASCE 7-16 12.4.2.2), beside the nominal one.
+
+    By the exact identity of the model (eqs 10-15, 20-22, every gravity term ``m g``): gravity
+    ``g (1 + f)`` is the nominal gravity with ``theta_u, theta_l`` times ``1 + f``, ``R`` divided
+    by it, ``d`` as given and, with ``friction_model: normal``, ``F_D`` times it. ``bearing``: that
+    equivalent bearing (edge units); ``constant_acceleration_g`` eq (10) under ``g (1 + f)`` [g];
+    ``harmonic_*`` the eq (16) check at the nominal design beta; ``beta_max`` [-] the largest beta
+    meeting the target under ``g (1 + f)`` (None: none does, ``reason``); ``beta_min`` [-] the
+    smallest within the capacity (None without one)."""
+
+    factor: float
+    friction_model: str
+    bearing: Mapping[str, Any]
+    constant_acceleration_g: float
+    nominal_constant_acceleration_g: float
+    design_beta: float
+    harmonic_peak_acceleration_g: float
+    harmonic_peak_displacement_m: float
+    meets_target_at_design_beta: bool
+    beta_max: float | None
+    beta_min: float | None
+    reason: str | None
+    warnings: tuple[str, ...] = ()
+
+    def to_dict(self) -> dict:
+        return {"factor": self.factor, "gravity_factor": 1.0 + self.factor,
+                "basis": "gravity g (1 + f) in eq (10) and the eq (16) check; f = 0.2 S_DS after "
+                         "ASCE 7-16 12.4.2.2 (vertical seismic load effect E_v = 0.2 S_DS D)",
+                "friction_model": self.friction_model, "bearing": dict(self.bearing),
+                "constant_acceleration_g": self.constant_acceleration_g,
+                "nominal_constant_acceleration_g": self.nominal_constant_acceleration_g,
+                "design_beta": self.design_beta,
+                "harmonic_peak_acceleration_g": self.harmonic_peak_acceleration_g,
+                "harmonic_peak_displacement_m": self.harmonic_peak_displacement_m,
+                "meets_target_at_design_beta": self.meets_target_at_design_beta,
+                "beta_max": self.beta_max, "beta_min": self.beta_min, "reason": self.reason,
+                "warnings": list(self.warnings)}
+
+
+def gravity_scaled(bearing: Bearing, factor: float) -> Bearing:
+    """``bearing`` under gravity ``g (1 + factor)`` as a bearing under ``g`` (the exact identity of
+    eqs 10-15 and 20-22: every restoring term is ``m g theta`` or ``m g x / R``): ``theta_u,
+    theta_l`` [deg] times ``1 + factor``, ``R`` [m] divided by it, ``d`` [m] as given, ``F_D`` [N]
+    times it with ``friction_model: normal`` (F_D = mu* m g_eff). Built as ``size`` builds a
+    bearing (degrees in), so that a ``size`` run given these values is the same run."""
+    k = 1.0 + factor
+    return make_bearing(
+        m=bearing.m, theta_u_deg=math.degrees(bearing.theta_u) * k,
+        theta_l_deg=math.degrees(bearing.theta_l) * k,
+        F_D=bearing.F_D * k if bearing.friction_model == "normal" else bearing.F_D,
+        R=bearing.R / k, d=bearing.d, R_m=bearing.R_m, beta=bearing.beta, stop=bearing.stop,
+        friction_model=bearing.friction_model)
+
+
+def vertical_sizing(opts: SizeOptions, sol: Eq10Solution, bearing: Bearing, design: Bearing, exc: Harmonic,
+                    target_g: float) -> VerticalSizing:
+    """Eq (10) and the harmonic beta search of ``bearing`` (beta = 0, the nominal sizing's) under
+    gravity ``g (1 + opts.vertical_factor)``; ``design``: the nominal design (its beta)."""
+    f = float(opts.vertical_factor or 0.0)
+    try:
+        scaled = gravity_scaled(bearing, f)
+    except ParameterError as err:
+        raise ParameterError("vertical_factor", f, f"a factor whose equivalent bearing holds ({err.name} = "
+                             f"{err.value!r}: expected {err.expected})", option="vertical_factor") from None
+    at_design = simulate(scaled.with_beta(design.beta), exc, store_history=False)
+    beta_max = beta_min = reason = None
+    warnings = []
+    try:
+        search = _search_beta(opts, scaled, exc, target_g)
+    except DesignError as err:
+        reason = str(err)
+    else:
+        beta_max, beta_min = search.beta_max, search.beta_min
+    meets = at_design.peak_acceleration <= target_g * G
+    if not meets:
+        warnings.append(
+            f"under gravity g (1 + {f:g}) (vertical factor, ASCE 7-16 12.4.2.2) the design beta "
+            f"{design.beta:.4g} gives {at_design.peak_acceleration_g:.4g} g in the harmonic check, above the "
+            f"target {target_g:.4g} g (eq 10 rises from {sol.constant_acceleration / G:.4g} g to "
+            f"{scaled.constant_acceleration / G:.4g} g); "
+            + (f"beta up to {beta_max:.4g} meets it" if beta_max is not None else "no beta meets it"))
+    return VerticalSizing(
+        factor=f, friction_model=bearing.friction_model,
+        bearing={k: v for k, v in scaled.describe().items() if k in (
+            "theta_u_deg", "theta_l_deg", "F_D_N", "mu_star", "arc_radius_m", "arc_range_m")},
+        constant_acceleration_g=scaled.constant_acceleration / G,
+        nominal_constant_acceleration_g=bearing.constant_acceleration / G, design_beta=design.beta,
+        harmonic_peak_acceleration_g=at_design.peak_acceleration_g,
+        harmonic_peak_displacement_m=at_design.peak_displacement, meets_target_at_design_beta=meets,
+        beta_max=beta_max, beta_min=beta_min, reason=reason, warnings=tuple(warnings))
 
 
 def _stop_warnings(stop, search: BetaInterval, design: Bearing, exc: Harmonic) -> tuple[str, ...]:

@@ -32,7 +32,7 @@ from srbdesign.core.spectrum import response_spectrum, rotd100
 from srbdesign.design.results import Design
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
-from srbdesign.io.record import Record
+from srbdesign.io.record import Record, vertical_times
 from srbdesign.io.target_spectrum import DEFAULT_DAMPING, TargetPoints
 from srbdesign.options import DEFAULT_TL_S, OPTIONS, check_option
 from srbdesign.units import G
@@ -118,7 +118,8 @@ class SuiteScaling:
 
     def apply_pairs(self, pairs: Sequence[RecordPair]) -> list[RecordPair]:
         """Both components of each pair times the pair's factor (by pair id ``A+B``)."""
-        return [RecordPair(_times(p.first, self.factors[p.id]), _times(p.second, self.factors[p.id]))
+        return [RecordPair(_times(p.first, self.factors[p.id]), _times(p.second, self.factors[p.id]),
+                           vertical_times(p.vertical, self.factors[p.id]))
                 for p in pairs]
 
     def to_dict(self) -> dict[str, Any]:
@@ -134,7 +135,8 @@ def _times(record: Record, factor: float) -> Record:
     """``record`` times ``factor`` [-]; its metadata ``scale_factor`` multiplies."""
     meta = dict(record.metadata)
     meta["scale_factor"] = factor * float(meta.get("scale_factor", 1.0))
-    return replace(record, acceleration_g=record.acceleration_g * factor, metadata=meta)
+    return replace(record, acceleration_g=record.acceleration_g * factor, metadata=meta,
+                   vertical=vertical_times(record.vertical, factor))
 
 
 def parse_band(text: str | tuple[float, float], name: str = "scale_band") -> tuple[float, float]:

@@ -389,10 +389,11 @@ def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | No
 
 def _records_pass(rows: Sequence, residual_limit: float | None) -> bool:
     """Every motion within the displacement capacity, the stop rating and the residual limit [m]
-    (where given)."""
+    (where given), and none lifting off (docs/vertical.md)."""
     return all(
         (r.displacement_ratio is None or r.displacement_ratio <= 1.0)
         and stop_ok(r.stop)
+        and not (r.vertical is not None and r.vertical.lift_off)  # the model holds only before lift-off
         and (residual_limit is None or (r.residual_displacement_m is not None
                                         and r.residual_displacement_m <= residual_limit))
         for r in rows)
@@ -480,7 +481,8 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
            warnings: Sequence[str] = (), design_source: str = "Design object",
            overridden: Sequence[str] = (), missing: Sequence[str] = (),
            platform_spectrum: bool | SpectrumOptions = False, required_spectrum: RequiredSpectrum | None = None,
-           mce_scale: float | None = None, **options: Any) -> Verification:
+           mce_scale: float | None = None, vertical: bool = False, vertical_scale: float | None = None,
+           **options: Any) -> Verification:
     """Verify a design on ground motions (Section 3.3): the ARI-SRB against the IRM-SRB (same
     bearing, beta = 0), R_a and R_d by eqs (23), (24), and every design check. The one road of
     the library, the CLI (``srbdesign verify``) and batch configs, for records and pairs.
@@ -493,6 +495,10 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
         ``A+B`` (``FF-7+FF-7-pair``), Records, RecordPairs, or the result of
         :func:`prepare_records` / :func:`prepare_pairs` (verified as prepared); records or pairs, not both
     bidirectional : pair every plain spec with its ``X-pair`` file
+    vertical : every motion ``X`` also takes its vertical component ``X-up`` (records directory,
+        else ``../vertical`` beside it; a spec ``H^V`` names one explicitly): gravity
+        ``g_eff = g + z_g''`` (docs/vertical.md); vertical_scale : the verticals' own scale
+        factor [-] (default: their horizontal's)
     angle, angles : pairs' orientation [deg], or a sweep ``"START:STOP:STEP"``, ``{start, stop,
         step}`` or ``(start, stop, step)`` [deg], stop excluded (listed per pair in ``by_angle``);
         default 0 (:func:`verify_records` takes the angles themselves)
@@ -551,7 +557,8 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
     else:
         motions, found_notes, not_found = resolve_motions(records, records_dir, bidirectional=bidirectional,
                                                         scale_pga=scale_pga, text_options=text_options,
-                                                        text_flags=text_flags)
+                                                        text_flags=text_flags, vertical=vertical,
+                                                        vertical_scale=vertical_scale)
         notes += found_notes
         missing += not_found
         pairs = check_one_kind(motions)

@@ -190,7 +190,8 @@ def copy_problems(doc: dict) -> list[str]:
     model = make_bearing(m=b["mass_kg"], theta_u_deg=b["theta_u_deg"], theta_l_deg=b["theta_l_deg"],
                          F_D=None if not given else derived["F_D_total_N"],
                          R=b.get("arc_radius_m"), d=b.get("arc_range_m"),
-                         R_m=b["roller_mass_ratio"], beta=b["beta"])
+                         R_m=b["roller_mass_ratio"], beta=b["beta"],
+                         friction_model=b.get("friction_model") or "constant")
     fsrc = f"bearing.{given[0]}" if given else "bearing (no friction: mu* = 0)"
     sources = {
         "theta_u_deg": ("bearing.theta_u_deg", b["theta_u_deg"]),

@@ -19,7 +19,7 @@ from srbdesign.errors import ParameterError, RecordNotFoundError
 from srbdesign.io.catalog import normalise_id
 from srbdesign.io.lookup import read_record as read_one
 from srbdesign.io.lookup import records_dir, resolve_record, resolve_records
-from srbdesign.io.record import Record, check_scale_pga
+from srbdesign.io.record import Record, check_scale_pga, vertical_times
 from srbdesign.io.text_record import TextOptions
 
 PAIR_SUFFIX = "-pair"
@@ -27,10 +27,12 @@ PAIR_SUFFIX = "-pair"
 
 @dataclass(frozen=True, eq=False)
 class RecordPair:
-    """Two horizontal components of one station and event: ``first`` along x at angle 0."""
+    """Two horizontal components of one station and event: ``first`` along x at angle 0;
+    ``vertical``: the station's vertical component on the same samples (up positive), or None."""
 
     first: Record
     second: Record
+    vertical: Record | None = None
 
     @property
     def id(self) -> str:
@@ -110,7 +112,8 @@ def scale_pair(pair: RecordPair, scale_pga: float | None) -> RecordPair:
         raise ParameterError(f"{pair.id}: PGA", big, "a pair with a component that is not all zeros "
                              "(both components are at rest: there is no PGA to scale)")
     factor = scale_pga / big  # one factor for both: a component at rest stays at rest
-    return RecordPair(pair.first.scaled_by(factor), pair.second.scaled_by(factor))
+    return RecordPair(pair.first.scaled_by(factor), pair.second.scaled_by(factor),
+                      vertical_times(pair.vertical, factor))
 
 
 def resolve_pairs(specs: Iterable[str], records_dir_: str | Path | None = None, *,

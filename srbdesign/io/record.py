@@ -48,6 +48,9 @@ class Record:
     metadata : earthquake, station, component, year, set, source, table_pga_g, table_pgv_mps, ...
         where known
     warnings : messages for the user (never printed here)
+    vertical : the vertical ground acceleration on the same samples [g], up positive, as a
+        Record (:mod:`srbdesign.io.vertical`), or None; scaled with this record unless its own
+        factor was given (``metadata["scale_fixed"]``)
 
     ``eq=False``: records compare by identity (an array field has no single truth value).
     """
@@ -58,6 +61,7 @@ class Record:
     path: str | None = None
     metadata: dict = field(default_factory=dict)
     warnings: tuple[str, ...] = ()
+    vertical: "Record | None" = None
 
     def __post_init__(self) -> None:
         accel = np.array(self.acceleration_g, dtype=float).reshape(-1)
@@ -141,7 +145,16 @@ class Record:
         meta["scale_factor"] = factor * float(meta.get("scale_factor", 1.0))
         old = self._pgv_note()  # the scaled copy makes its own
         return replace(self, acceleration_g=self.acceleration_g * factor, metadata=meta,
-                       warnings=tuple(w for w in self.warnings if w != old))
+                       warnings=tuple(w for w in self.warnings if w != old),
+                       vertical=vertical_times(self.vertical, factor))
+
+
+def vertical_times(vertical: Record | None, factor: float) -> Record | None:
+    """A horizontal's ``vertical`` after the horizontal was scaled by ``factor`` [-]: scaled by it
+    too, unless the vertical has its own factor (``--vertical-scale``: ``scale_fixed``)."""
+    if vertical is None or vertical.metadata.get("scale_fixed"):
+        return vertical
+    return vertical.scaled_by(factor)
 
 
 def check_scale_pga(pga_g: object, name: str = "scale_pga") -> float:

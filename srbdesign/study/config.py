@@ -69,14 +69,15 @@ SIZING_KEYS = _checks("pga", "target", "period", "ramp_time", "duration", "slope
 CHECK_OPTION_KEYS = _checks(*DESIGN_CHECK_OPTIONS)
 
 SIZE_KEYS = {**COMMON_KEYS, **{k: v for k, v in BEARING_KEYS.items() if k != "beta"}, **SIZING_KEYS,
-             **BETA_SEARCH_KEYS, "gear_radii": gear_radii, **_checks("flywheel_mass"), **CHECK_OPTION_KEYS}
+             **BETA_SEARCH_KEYS, "gear_radii": gear_radii, **_checks("flywheel_mass", "vertical_factor"), **CHECK_OPTION_KEYS}
 VERIFY_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **RECORD_KEYS, "records": str_list, "design": text,
                **SIZING_KEYS, **_checks("beta_max", "tolerance", "criterion"), "adjust": boolean,
                **_checks("beta_tol"), "record_figures": boolean, "floor": None, **CHECK_OPTION_KEYS,
                **_checks("residual_limit", "mce_scale"), "gear_radii": gear_radii, "bidirectional": boolean,
                **_checks("angle", "angles"), "y": OPTIONS["bearing_y"].check,
-               **MOTION_KEYS, **SPECTRUM_KEYS}
-ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text}
+               **MOTION_KEYS, **SPECTRUM_KEYS, "vertical": boolean, **_checks("vertical_scale")}
+ANALYZE_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, "record": text,
+                "vertical": lambda v: v if isinstance(v, bool) else text(v), **_checks("vertical_scale")}
 SWEEP_KEYS = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECORD_KEYS, **BETA_SEARCH_KEYS,
               "records": str_list, "parameter": text, "values": None, "series": None, "baseline": None,
               "compare": choice("err", "r"), **_checks("target"), "max_beta": boolean, "loops": boolean,
@@ -310,12 +311,43 @@ def _check_analyze(col, job: Job, where, jpath, resolver) -> None:
             job.records, job.missing, job.record_warnings = recs
             if len(job.records) != 1:
                 col.bad(f"{jpath}.record", o["record"], "one record (an ID, a file or a glob matching one file)")
+            else:
+                _job_verticals(col, job, where, resolver)
     else:
         for k in ("amplitude", "period"):
             if k not in where:
                 col.add(f"{jpath}.{k}", f"missing, expected {HARMONIC_KEYS[k].expected} (or give record)")
     if not job.invalid:
         dry_bearing(col, jpath, o)
+
+
+def _job_verticals(col, job: Job, where, resolver) -> None:
+    """``vertical`` (verify: true, each record's ``X-up`` file; analyze: true or a file) and
+    ``vertical_scale``: the job's records with their vertical components (docs/vertical.md)."""
+    from srbdesign.errors import InputError
+    from srbdesign.io.vertical import attach_own_verticals, read_vertical, with_vertical
+
+    o = job.options
+    v = o.get("vertical")
+    if v is None or v is False:
+        if "vertical_scale" in o:
+            col.bad(where["vertical_scale"], o["vertical_scale"], "only with vertical (a vertical component)")
+        return
+    if not job.records or job.invalid:
+        return
+    directory = resolver.directory(o)
+    try:
+        if v is True:
+            records, notes = attach_own_verticals(job.records, directory, o.get("vertical_scale"))
+        else:
+            up, notes = read_vertical(str(v), directory)
+            one, more = with_vertical(job.records[0], up, o.get("vertical_scale"))
+            records, notes = [one], notes + more
+    except InputError as err:
+        col.add(where["vertical"], str(err))
+        return
+    job.records = records
+    job.record_warnings = list(job.record_warnings) + notes
 
 
 def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None:
@@ -336,6 +368,7 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
             job.records, job.missing, job.record_warnings = recs
             if not job.records:
                 col.bad(where["records"], o["records"], "at least one available record")
+    _job_verticals(col, job, where, resolver)
     prepare_job_records(col, job, where, resolver.base, check_value)
     prepare_job_spectrum(col, job, where, resolver.base)
     if "design" in o:

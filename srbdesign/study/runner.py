@@ -122,7 +122,8 @@ def _size_options(o: dict):
     return SizeOptions(**{k: o.get(k) for k in (
         "pga", "target", "mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
         "arc_range", "roller_mass_ratio", "period", "ramp_time", "duration", "slope_step", "beta_tol",
-        "beta_max", "scan_step", "gear_radii", "flywheel_mass", *DESIGN_CHECK_OPTIONS, *STOP_OPTIONS)})
+        "beta_max", "scan_step", "gear_radii", "flywheel_mass", *DESIGN_CHECK_OPTIONS, *STOP_OPTIONS,
+        "friction_model", "vertical_factor")})
 
 
 def _run_job(payload: dict) -> dict:
@@ -136,18 +137,22 @@ def _run_job(payload: dict) -> dict:
     if kind == "verify":
         return _run_verify(payload)
     if kind == "analyze":
-        from srbdesign.core.excitation import SampledExcitation
         from srbdesign.design.analysis import analyze, excitation_info, harmonic_info
+        from srbdesign.design.vertical_rows import record_excitation
 
         bearing = sw.bearing_from_options(o)
         if payload.get("record") is not None:
             rec = payload["record"]
-            exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
+            exc = record_excitation(rec)
             info = excitation_info(rec)
         else:
             exc = sw.harmonic_from_options(o)
             info = harmonic_info(exc)
         doc, r = analyze(bearing, exc, info)
+        if payload.get("record") is not None and payload["record"].vertical is not None:
+            from srbdesign.design.vertical_rows import vertical_motion
+
+            doc.update(vertical_motion(payload["record"].vertical).keys())
         loop = sw.last_cycles(r, exc.T_g) if payload.get("record") is None else \
             {"x": r.x, "v": r.v, "a_g": r.a_abs / sw.G}
         hist = {"t": r.t, "x": r.x, "a_g": r.a_abs / sw.G}
