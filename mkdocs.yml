@@ -52,6 +52,7 @@ nav:
       - Two horizontal components: two-components.md
       - Verification, records and pairs: verification.md
       - End stops: end-stops.md
+      - Vertical excitation: vertical.md
       - Ground-motion records: records.md
       - What the equipment feels (platform spectra): platform-spectrum.md
   - Batch configs: batch.md

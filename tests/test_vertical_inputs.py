@@ -263,3 +263,38 @@ def test_without_vertical_no_new_key(site):
     normal = srbdesign.size(0.5, 0.12, friction_model="normal").to_dict()
     assert normal["bearing"]["friction_model"] == "normal"
     assert srbdesign.Design.from_dict(normal).model().friction_model == "normal"
+
+
+@pytest.mark.parametrize("model, plateau", [("constant", 0.1215), ("normal", 0.1495)])
+def test_design_example_plateau_under_half_g_up(model, plateau):
+    """The design example (theta_l = 5 deg, F_D = 550 N on 1 t: eq 10 gives 0.0997 g) under a
+    vertical acceleration of +0.5 g: 0.1215 g with a preloaded damper, 0.1495 g with friction
+    proportional to the normal force (the figures the vertical-excitation text gives, 4 digits)."""
+    d = srbdesign.size(0.5, 0.12, theta_l=5.0, friction=550.0, friction_model=model, vertical_factor=0.5)
+    v = d.extra["vertical_factor"]
+    assert abs(v["nominal_constant_acceleration_g"] - 0.0997) <= 5e-5  # printed to 4 digits
+    assert abs(v["constant_acceleration_g"] - plateau) <= 5e-5
+
+
+# --- batch configs ----------------------------------------------------------------------------
+
+def test_batch_keys_are_checked(site):
+    """``vertical``, ``vertical_scale``, ``vertical_factor`` and ``friction_model`` in a config:
+    accepted where they apply, each problem reported by its key path (``run --check``)."""
+    import yaml
+
+    jobs = [{"name": "s", "kind": "size", "pga": 0.5, "target": 0.12, "vertical_factor": 0.2,
+             "friction_model": "normal"},
+            {"name": "v", "kind": "verify", "design": "s", "records": ["FF-7"], "vertical": True},
+            {"name": "a", "kind": "analyze", "record": "FF-7", "vertical": "FF-7-up", "vertical_scale": 0.5},
+            {"name": "bad1", "kind": "verify", "design": "s", "records": ["FF-8"], "vertical_scale": 2},
+            {"name": "bad2", "kind": "verify", "design": "s", "records": ["FF-9"], "vertical": True},
+            {"name": "bad3", "kind": "size", "pga": 0.5, "target": 0.12, "friction_model": "viscous"}]
+    cfg = site / "v.yaml"
+    cfg.write_text(yaml.safe_dump({"name": "v", "defaults": {"records_dir": "peer"}, "jobs": jobs}))
+    r = invoke("run", cfg, "--check")
+    assert r.exit_code == 1
+    err = r.stderr
+    assert "jobs[3].vertical_scale" in err and "jobs[4].vertical" in err and "dt = 0.02 s" in err
+    assert "jobs[5].friction_model" in err
+    assert not any(f"jobs[{i}]" in err for i in range(3)), err

@@ -83,12 +83,16 @@ STOP_CSV_COLUMNS = ("impacts", "peak_impact_velocity_mps", "peak_stop_force_N", 
                     "stop_force_ratio")
 
 
+#: The vertical-component columns the CSV tables gain when the motions have one (docs/vertical.md).
+VERTICAL_CSV_COLUMNS = ("peak_vertical_acceleration_g", "min_normal_force_ratio", "lift_off", "t_lift_off_s")
+
+
 def csv_columns(bidirectional: bool, rows: Sequence[Mapping] = ()) -> tuple[str, ...]:
     """The columns of a verification's per-motion CSV table (``verify --csv``, batch
     ``tables/<job>_records.csv``): the peaks of its kind, then the same design checks, then
     the end-stop columns the rows (their documents) carry."""
     base = PAIR_CSV_COLUMNS if bidirectional else VERIFY_CSV_COLUMNS
-    return base + tuple(k for k in STOP_CSV_COLUMNS if rows and k in rows[0])
+    return base + tuple(k for k in STOP_CSV_COLUMNS + VERTICAL_CSV_COLUMNS if rows and k in rows[0])
 
 
 #: The keys of the ``verification`` block ``verify --out`` writes into a design file.

@@ -64,6 +64,9 @@ def figure_specs(p: dict) -> list[tuple]:
                  doc["target_g"], doc["limit_g"])
             emit(f"resultant_{pid}", pair_figures.plot_resultant_histories,
                  f"{where}, resultant histories", check, doc["limit_g"])
+        for rid, (t, ratio) in plot.get("vertical", {}).items():
+            emit(f"normal_force_{rid}", plots.plot_normal_force,
+                 f"{study}: {rid}, normal force g_eff / g (vertical component)", t, ratio)
         for rid, lp in plot.get("loops", {}).items():
             emit(f"loops_{rid}", plots.plot_shaded_loops, f"{study}: {rid}, hysteresis loops (cf. Figure 22)",
                  [("IRM-SRB (beta = 0)", *plots_arrays(lp["IRM"]), plots.IRM_COLOR, "-"),

@@ -159,12 +159,17 @@ def plot_loops(path: Path, title: str, curves: list[tuple[str, object, str]], fo
 
 def plot_histories(path: Path, title: str, curves: list[tuple],
                    ground: tuple[np.ndarray, np.ndarray] | None = None, force: bool = False,
-                   stop_D: float | None = None) -> Path:
+                   stop_D: float | None = None, geff: tuple[np.ndarray, np.ndarray] | None = None) -> Path:
     """Time histories: absolute acceleration [g] (with the ground's) and displacement [m].
 
     ``curves``: (label, t [s], absolute acceleration [g], x_u [m], colour); ``stop_D`` [m]: the
-    end stops, drawn on the displacement panel (None: none)."""
-    fig, (ax1, ax2) = subplots(2, 1, figsize=(11, 6), sharex=True)
+    end stops, drawn on the displacement panel (None: none); ``geff``: (t [s], g_eff / g [-])
+    of a vertical component, a third panel (docs/vertical.md)."""
+    if geff is not None:
+        fig, (ax1, ax2, ax3) = subplots(3, 1, figsize=(11, 8), sharex=True)
+        normal_force_panel(fig, ax3, *geff)
+    else:
+        fig, (ax1, ax2) = subplots(2, 1, figsize=(11, 6), sharex=True)
     if ground is not None:
         ax1.plot(*thin(fig, ground[0], ground[1]), color="0.7", lw=0.6, label="ground x_g''")
     for label, t, a_g, x, color in curves:
@@ -184,6 +189,33 @@ def plot_histories(path: Path, title: str, curves: list[tuple],
     return save(fig, path, force=force)
 
 
+def normal_force_panel(fig, ax, t: np.ndarray, ratio: np.ndarray) -> None:
+    """``g_eff / g = N / (m g)`` [-] against time [s], with 1 (gravity alone) and 0 (lift-off)."""
+    ax.plot(*thin(fig, t, ratio), color="C2", lw=0.7, label="g_eff / g = 1 + z_g''/g (normal force N / m g)")
+    ax.axhline(1.0, color="0.6", lw=0.6)
+    ax.axhline(0.0, color="C3", ls="--", lw=0.8, label="lift-off (g_eff = 0)")
+    ax.set_ylabel("g_eff / g [-]")
+    ax.set_xlabel("time [s]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="upper right")
+
+
+def plot_normal_force(path: Path, title: str, t: np.ndarray, ratio: np.ndarray) -> Path:
+    """The normal-force history ``g_eff / g`` [-] of a motion with a vertical component."""
+    fig, ax = subplots(figsize=(11, 3.2))
+    normal_force_panel(fig, ax, t, ratio)
+    fig.suptitle(title)
+    return save(fig, path)
+
+
+def geff_history(record) -> tuple[np.ndarray, np.ndarray] | None:
+    """(t [s], g_eff / g [-]) of a record's (or a pair's) vertical component, or None."""
+    if getattr(record, "vertical", None) is None:
+        return None
+    base = getattr(record, "first", record)
+    return base.time, (G + record.vertical.acceleration_mps2) / G
+
+
 def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str = "png",
                           force: bool = False) -> list[Path]:
     """Per record: the loops (ARI and IRM overlaid) and the time histories."""
@@ -195,7 +227,7 @@ def verify_record_figures(out_dir: Path, record, ari, irm, beta: float, fmt: str
                           f"{record.name}: response histories",
                           [(label, r.t, r.a_abs / G, r.x, color) for label, r, color in curves],
                           ground=(record.time, np.asarray(record.acceleration_g)), force=force,
-                          stop_D=_stop_D(ari))
+                          stop_D=_stop_D(ari), geff=geff_history(record))
     return [loops, hist]
 
 

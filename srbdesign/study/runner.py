@@ -214,12 +214,17 @@ def _run_verify(payload: dict) -> dict:
                      "beta": result.design.beta}
     responses = result.responses or {}
     if pairs:
-        return {"doc": doc, "plot": {"loops": {}, "pairs": responses}}
-    loops = {}
-    for rid, (ari, irm) in responses.items():
-        loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
-                      "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
-    return {"doc": doc, "plot": {"loops": loops}}
+        plot: dict = {"loops": {}, "pairs": responses}
+    else:
+        plot = {"loops": {rid: {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
+                                "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
+                          for rid, (ari, irm) in responses.items()}}
+    if payload["record_figures"] and any(m.vertical is not None for m in result.motions):
+        from srbdesign.report.figures import geff_history
+
+        plot["vertical"] = {getattr(m, "id", None) or m.name: geff_history(m)
+                            for m in result.motions if m.vertical is not None}
+    return {"doc": doc, "plot": plot}
 
 
 def _spectrum_arguments(spectra) -> dict:
