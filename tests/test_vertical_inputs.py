@@ -298,3 +298,16 @@ def test_batch_keys_are_checked(site):
     assert "jobs[3].vertical_scale" in err and "jobs[4].vertical" in err and "dt = 0.02 s" in err
     assert "jobs[5].friction_model" in err
     assert not any(f"jobs[{i}]" in err for i in range(3)), err
+
+
+def test_a_design_file_keeps_the_friction_model_and_the_vertical_block(tmp_path, site):
+    """size --friction-model normal --vertical-factor 0.2 --out f: the file reads back (its
+    vertical block a known key), verify --design f checks the normal-friction bearing."""
+    f = tmp_path / "d.yaml"
+    r = invoke("size", "--pga", 0.5, "--target", 0.12, "--friction-model", "normal", "--vertical-factor", 0.2,
+               "--out", f)
+    assert r.exit_code == 0, r.output
+    d = srbdesign.load_design(f)
+    assert d.bearing.friction_model == "normal" and d.extra["vertical_factor"]["factor"] == 0.2
+    r = invoke("verify", "--design", f, "--records", "FF-7", "--records-dir", site / "peer", "--json")
+    assert r.exit_code in (0, 1) and json.loads(r.stdout)["bearing"]["friction_model"] == "normal"

@@ -33,12 +33,13 @@ SIZING_CHECK_KEYS = ("beta_interval", "cases", "governing", "required_capacity_m
 #: blocks of a sized design that describe the sizing run, not the bearing as it now is (the
 #: eq (19) hardware is that of the sized inertance)
 SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m",
-                 "hardware", *SIZING_CHECK_KEYS)
+                 "hardware", *SIZING_CHECK_KEYS, "vertical_factor")
 #: every top-level key of a design document (``Design.to_dict`` and the file's own keys)
 TOP_KEYS = ("srbdesign_design", "srbdesign_version", "design_file", *SUMMARY_KEYS,
             "peak_acceleration_g", "peak_displacement_m", "target_g", "pga_g", "inputs", "bearing",
             "eq10", "harmonic_check", "beta_search", "hardware", "warnings",
-            "sizing_before_changes", "verification", *SIZING_CHECK_KEYS, *DESIGN_CHECK_KEYS)
+            "sizing_before_changes", "verification", *SIZING_CHECK_KEYS, *DESIGN_CHECK_KEYS,
+            "vertical_factor")
 #: the keys of the blocks that record the sizing run (their dataclasses in design/results.py)
 BLOCK_KEYS = {
     "eq10": ("solved", "theta_l_exact_deg", "slope_step_deg", "slope_share_g", "friction_share_g",
@@ -71,6 +72,12 @@ OPEN_BLOCK_KEYS = {
                      "records", "adjusted_beta", "angles_deg", "bearing_y"),
     "verification.bearing_y": Y_LAYER_OPTIONS,
     "sizing_before_changes": ("note", *SIZING_BLOCKS),
+    # size --vertical-factor: the design under gravity g (1 + f) (design/sizing.py VerticalSizing)
+    "vertical_factor": ("factor", "gravity_factor", "basis", "friction_model", "bearing", "constant_acceleration_g",
+                        "nominal_constant_acceleration_g", "design_beta", "harmonic_peak_acceleration_g",
+                        "harmonic_peak_displacement_m", "meets_target_at_design_beta", "beta_max", "beta_min",
+                        "reason", "warnings"),
+    "vertical_factor.bearing": ("theta_u_deg", "theta_l_deg", "F_D_N", "mu_star", "arc_radius_m", "arc_range_m"),
 }
 #: option names a sizing run records under ``inputs.given`` / ``inputs.defaults_used``
 INPUT_KEYS = (*OPTIONS, "gear_radii", "samples_per_cycle")
