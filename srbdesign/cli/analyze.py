@@ -214,7 +214,7 @@ def record(
     doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None,
                      platform_spectrum=spectra)
     if rec.vertical is not None:
-        from srbdesign.design.vertical_rows import vertical_motion
+        from srbdesign.design.vertical_rows import with_vertical_keys
 
-        doc.update(vertical_motion(rec.vertical).keys())
+        with_vertical_keys(doc, rec.vertical)
     _report(doc, r, as_json, history)

@@ -444,7 +444,13 @@ def _has_stops(res: dict) -> bool:
 def _check_columns(res: dict) -> list[str]:
     return [*(["disp/capacity"] if res["capacity_m"] is not None else []),
             *(["governing case"] if len(res["cases"]) > 1 else []),
-            *(["impacts", "stop force \\[N]"] if _has_stops(res) else [])]
+            *(["impacts", "stop force \\[N]"] if _has_stops(res) else []),
+            *(["vertical \\[g]", "min N/mg", "lift-off \\[s]"] if _has_vertical(res) else [])]
+
+
+def _has_vertical(res: dict) -> bool:
+    """The motions carry a vertical component (docs/vertical.md)."""
+    return any("lift_off" in r for r in res["records"])
 
 
 def _check_cells(res: dict, r: dict) -> list[str]:
@@ -453,6 +459,9 @@ def _check_cells(res: dict, r: dict) -> list[str]:
         cells.append(r["governing"]["acceleration"])
     if _has_stops(res):
         cells += [str(r["impacts"]), f"{r['peak_stop_force_N']:.4g}"]
+    if _has_vertical(res):
+        cells += ([f"{r['peak_vertical_acceleration_g']:.3f}", f"{r['min_normal_force_ratio']:.3f}",
+                   "no" if not r["lift_off"] else f"{r['t_lift_off_s']:.4g}"] if "lift_off" in r else ["-"] * 3)
     return cells
 
 

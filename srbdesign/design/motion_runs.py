@@ -27,7 +27,7 @@ import numpy as np
 
 from srbdesign.budgets import STEPS, check_samples
 from srbdesign.core.bidirectional import PairCheck, PairExcitation, PairResponse, make_pair, rotate
-from srbdesign.core.checks import Residual, residual_displacement
+from srbdesign.core.checks import Residual
 from srbdesign.core.excitation import SampledExcitation
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
@@ -37,7 +37,7 @@ from srbdesign.design.indices import R_a, R_d
 from srbdesign.design.platform import PlatformSpectrum, SpectrumOptions, pair_platform_spectra
 from srbdesign.design.platform import platform_spectrum as record_platform_spectrum
 from srbdesign.design.results import Design
-from srbdesign.design.vertical_rows import VerticalMotion, record_excitation, with_vertical_row
+from srbdesign.design.vertical_rows import VerticalMotion, record_excitation, residual_after, with_vertical_row
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
@@ -243,8 +243,7 @@ class LayerRun:
 
 def _layer_run(bearing: Bearing, exc: SampledExcitation, checks: RecordChecks, keep: bool) -> LayerRun:
     r = simulate(bearing, exc, store_history=keep)
-    return LayerRun(r, InerterForce.of(r, exc, checks.gear_radii),
-                    residual_displacement(bearing, exc, response=r))
+    return LayerRun(r, InerterForce.of(r, exc, checks.gear_radii), residual_after(bearing, exc, r))
 
 
 def _layer_case(case: PropertyCase, run: LayerRun) -> CaseResult:
@@ -332,7 +331,7 @@ def run_record(bearing: Bearing, record: Record, limit_g: float = math.inf, keep
     irm = simulate(bearing.with_beta(0.0), exc, store_history=keep_histories)
     row = _layer_row(runs, irm, checks, limit_g, record=record, set_=record_set(record),
                      scale_factor=_scale_factor(record))
-    return with_vertical_row(row, record.vertical), (runs[0].response, irm)
+    return with_vertical_row(row, record.vertical, runs[0].response), (runs[0].response, irm)
 
 
 # --- the orientations and the y layer of pairs ---------------------------------------------
@@ -473,7 +472,7 @@ def run_pair(bearing: Bearing, pair: RecordPair, limit_g: float = math.inf, keep
         residual_displacement_m=residual,
         inerter=InerterForce.worst([run.inerter for r in runs for pa in r for run in pa]), stop=stop,
     )
-    return with_vertical_row(row, pair.vertical), kept
+    return with_vertical_row(row, pair.vertical, runs[0][worst][0].response), kept
 
 
 def _governing_check(bearing: Bearing, by0: Bearing, exc: PairExcitation, checks: RecordChecks,

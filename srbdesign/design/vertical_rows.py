@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from srbdesign.core.checks import Residual, residual_displacement
 from srbdesign.core.excitation import SampledExcitation
 from srbdesign.errors import InputError
 from srbdesign.io.record import Record
@@ -110,10 +111,38 @@ def record_excitation(record: Record) -> SampledExcitation:
                              vertical=None if record.vertical is None else record.vertical.acceleration_mps2)
 
 
-def with_vertical_row(row, vertical: Record | None):
+def with_vertical_row(row, vertical: Record | None, response=None):
     """``row`` (a verify row) with the keys of its motion's vertical component; lift-off fails
-    it (the model no longer holds past it: never a number passed silently)."""
+    it (the model no longer holds past it: never a number passed silently). Where the kernel's
+    ``response`` (a run on this vertical) reports lift-off and the smallest ``g_eff / g`` (up to
+    where the run ended), those are the row's; they agree with the series' (tests)."""
     if vertical is None:
         return row
     v = vertical_motion(vertical)
+    if response is not None and getattr(response, "min_normal_force_ratio", None) is not None:
+        v = replace(v, min_normal_force_ratio=response.min_normal_force_ratio,
+                    lift_off=response.lift_off_time is not None, t_lift_off_s=response.lift_off_time)
     return replace(row, vertical=v, passed=row.passed and not v.lift_off)
+
+
+def residual_after(bearing, exc: SampledExcitation, response) -> Residual:
+    """Where the bearing comes to rest after ``exc`` (:func:`residual_displacement`); after a
+    lift-off nothing past it is computed: not settled (the row fails on the lift-off)."""
+    if getattr(response, "lift_off_time", None) is not None:
+        return Residual(False, None, None, None, response.x_end, response.v_end, 0.0, 0.0)
+    return residual_displacement(bearing, exc, response=response)
+
+
+def with_vertical_keys(doc: dict, vertical: Record | None) -> dict:
+    """An ``analyze`` document with the vertical keys (the kernel's where its summary has them)
+    and, after a lift-off, a warning that the run ended there."""
+    if vertical is None:
+        return doc
+    v = vertical_motion(vertical)
+    for key, value in v.keys().items():
+        doc.setdefault(key, value)
+    if doc["lift_off"]:
+        doc.setdefault("warnings", []).append(
+            replace(v, t_lift_off_s=doc["t_lift_off_s"]).reason(vertical.name.removesuffix("-up"))
+            .replace("so the record fails the pass rule", "so the run ended there"))
+    return doc

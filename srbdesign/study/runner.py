@@ -149,10 +149,10 @@ def _run_job(payload: dict) -> dict:
             exc = sw.harmonic_from_options(o)
             info = harmonic_info(exc)
         doc, r = analyze(bearing, exc, info)
-        if payload.get("record") is not None and payload["record"].vertical is not None:
-            from srbdesign.design.vertical_rows import vertical_motion
+        if payload.get("record") is not None:
+            from srbdesign.design.vertical_rows import with_vertical_keys
 
-            doc.update(vertical_motion(payload["record"].vertical).keys())
+            with_vertical_keys(doc, payload["record"].vertical)
         loop = sw.last_cycles(r, exc.T_g) if payload.get("record") is None else \
             {"x": r.x, "v": r.v, "a_g": r.a_abs / sw.G}
         hist = {"t": r.t, "x": r.x, "a_g": r.a_abs / sw.G}
