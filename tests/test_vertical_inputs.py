@@ -311,3 +311,22 @@ def test_a_design_file_keeps_the_friction_model_and_the_vertical_block(tmp_path,
     assert d.bearing.friction_model == "normal" and d.extra["vertical_factor"]["factor"] == 0.2
     r = invoke("verify", "--design", f, "--records", "FF-7", "--records-dir", site / "peer", "--json")
     assert r.exit_code in (0, 1) and json.loads(r.stdout)["bearing"]["friction_model"] == "normal"
+
+
+def test_histories_figure_gains_the_normal_force_panel(tmp_path, monkeypatch):
+    """With a vertical the response-history figure has a third panel, g_eff/g with 1 and 0
+    (lift-off) marked; without one it keeps its two panels."""
+    from srbdesign.report import figures
+
+    seen = []
+    real = figures.save
+    monkeypatch.setattr(figures, "save", lambda fig, path, force=False: (seen.append(len(fig.axes)), real(fig, path, force=force))[1])
+    t = np.arange(50) * 0.01
+    curve = [("ARI", t, np.sin(t), 0.01 * np.sin(t), "C0")]
+    rec = Record("H", 0.01, np.sin(t))
+    v, _ = with_vertical(rec, Record("H-up", 0.01, np.full(50, -0.3)))
+    ratio = figures.geff_history(v)[1]
+    assert np.array_equal(ratio, (G + v.vertical.acceleration_mps2) / G)
+    figures.plot_histories(tmp_path / "a.png", "t", curve, geff=figures.geff_history(v))
+    figures.plot_histories(tmp_path / "b.png", "t", curve, geff=figures.geff_history(rec))
+    assert seen == [3, 2] and (tmp_path / "a.png").is_file()
