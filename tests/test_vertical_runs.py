@@ -171,3 +171,56 @@ def test_vertical_scale_reaches_the_kernel():
     one = verify_records(design, [rec]).records[0]
     ref = verify_records(design, [replace(h)]).records[0]
     assert one.peak_acceleration_g == ref.peak_acceleration_g and one.peak_displacement_m == ref.peak_displacement_m
+
+
+def test_the_row_values_agree_with_the_kernel(shared_vertical):
+    """The series' min g_eff/g and lift-off time (srbdesign.design.vertical_rows, from the samples)
+    and the kernel's (Response): equal bit for bit without lift-off on every shared vertical (the
+    same min of the same (G + z)/G); with lift-off (a vertical scaled by 2, NF-7's 0.958 g up and
+    down) the same time to 1e-12 rel. (two formulas for the zero of one linear piece)."""
+    from srbdesign.design.motions import resolve_motions
+    from srbdesign.design.vertical_rows import record_excitation, vertical_motion
+
+    b = make_bearing(m=1000.0, theta_l_deg=4.0, F_D=550.0, R=0.1, beta=0.2)
+    motions, _, _ = resolve_motions(["FF-7", "NF-7", "FF-2"], shared_vertical / "peer", vertical=True)
+    for rec in motions:
+        r = simulate(b, record_excitation(rec), store_history=False)
+        v = vertical_motion(rec.vertical)
+        assert r.min_normal_force_ratio == v.min_normal_force_ratio and r.lift_off_time is None is v.t_lift_off_s
+    nf7 = next(m for m in motions if m.name == "NF-7")
+    down = replace(nf7, vertical=replace(nf7.vertical, acceleration_g=-2.0 * nf7.vertical.acceleration_g))
+    r = simulate(b, record_excitation(down), store_history=False)
+    v = vertical_motion(down.vertical)
+    assert v.lift_off and math.isclose(r.lift_off_time, v.t_lift_off_s, rel_tol=1e-12)
+    row = verify_records(design_of_bearing(b, target_g=1.0), [down]).records[0]
+    assert row.vertical.t_lift_off_s == r.lift_off_time and not row.passed
+
+
+def test_end_stops_under_a_vertical_are_refused(tmp_path):
+    """The kernel does not scale the end-stop model with g_eff: a clear refusal, exit 1."""
+    d = tmp_path / "peer"
+    d.mkdir()
+    (d / "FF-7_SYNTH.AT2").write_text(at2_text(_motion(1, 600)))
+    (tmp_path / "up.AT2").write_text(at2_text([0.2 * v for v in _motion(5, 600)]))
+    r = invoke("verify", "--beta", 0.2, "--target", 0.15, "--records", f"FF-7^{tmp_path / 'up.AT2'}",
+               "--records-dir", d, "--stop", 0.05, "--stop-stiffness", 1e6)
+    assert r.exit_code == 1 and "end stops" in r.stderr and "Traceback" not in r.output
+
+
+def test_batch_verify_with_vertical_writes_rows_and_the_normal_force_figure(tmp_path):
+    import yaml
+
+    peer, vert = tmp_path / "peer", tmp_path / "vertical"
+    peer.mkdir()
+    vert.mkdir()
+    (peer / "FF-7_SYNTH.AT2").write_text(at2_text(_motion(1, 600)))
+    (vert / "FF-7-up_SYNTH.AT2").write_text(at2_text([0.2 * v for v in _motion(5, 600)]))
+    cfg = tmp_path / "v.yaml"
+    cfg.write_text(yaml.safe_dump({"name": "v", "defaults": {"records_dir": "peer"}, "formats": ["png"], "jobs": [
+        {"name": "check", "kind": "verify", "beta": 0.2, "target": 0.15, "records": ["FF-7"], "vertical": True,
+         "record_figures": True}]}))
+    r = invoke("run", cfg, "--out", tmp_path / "out", "--jobs", 1, "--json")
+    assert r.exit_code in (0, 1), r.output
+    doc = json.loads((tmp_path / "out" / "jobs" / "check.json").read_text())
+    assert all(k in doc["records"][0] for k in VERTICAL_KEYS)
+    assert list((tmp_path / "out" / "figures").rglob("normal_force_FF-7.png"))

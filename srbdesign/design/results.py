@@ -339,5 +339,6 @@ def design_of_bearing(bearing: Bearing, *, target_g: float, pga_g: float | None 
         mass_kg=bearing.m, srbs=srbs, theta_u_deg=math.degrees(bearing.theta_u),
         theta_l_deg=math.degrees(bearing.theta_l), F_D_N=bearing.F_D / srbs, F_D_total_N=bearing.F_D,
         mu_star=bearing.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
-        roller_mass_ratio=bearing.R_m, beta=bearing.beta, **stop_fields(bearing.stop))
+        roller_mass_ratio=bearing.R_m, beta=bearing.beta, **stop_fields(bearing.stop),
+        friction_model=bearing.friction_model)
     return Design(bearing=spec, pga_g=pga_g, target_g=target_g, **summary_of(spec))

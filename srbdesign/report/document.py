@@ -196,6 +196,10 @@ def verify_blocks(jr) -> list[Block]:
     out += [("fig", f, "peak accelerations per record") for f in _figs(jr.files, "peaks")]
     out += [("h", 3, "Loops")] + [("fig", f, Path(f).stem.replace("loops_", "") + ": hysteresis loops")
                                   for f in _figs(jr.files, "loops_")]
+    normal = _figs(jr.files, "normal_force_")  # motions with a vertical component (docs/vertical.md)
+    if normal:
+        out += [("h", 3, "Normal force (vertical component)")] + [
+            ("fig", f, Path(f).stem.replace("normal_force_", "") + ": g_eff / g = N / (m g)") for f in normal]
     for prefix, what in (("orbits_", "orbits"), ("resultant_", "resultant histories")):
         out += [("fig", f, Path(f).stem.replace(prefix, "") + f": {what} at the worst orientation")
                 for f in _figs(jr.files, prefix)]
