@@ -330,3 +330,18 @@ def test_histories_figure_gains_the_normal_force_panel(tmp_path, monkeypatch):
     figures.plot_histories(tmp_path / "a.png", "t", curve, geff=figures.geff_history(v))
     figures.plot_histories(tmp_path / "b.png", "t", curve, geff=figures.geff_history(rec))
     assert seen == [3, 2] and (tmp_path / "a.png").is_file()
+
+
+def test_a_set_runs_the_records_that_have_a_vertical(tmp_path):
+    """``far-field --vertical``: records without an ``X-up`` file are left out with a warning and
+    listed as missing (as a set runs the records that are there); a named ID without one is an
+    error (test_a_missing_up_file_names_both_directories)."""
+    peer, vert = tmp_path / "peer", tmp_path / "vertical"
+    peer.mkdir()
+    vert.mkdir()
+    (peer / "FF-7_SYNTH.AT2").write_text(at2_text(_motion(1, 300)))
+    (peer / "FF-10_SYNTH.AT2").write_text(at2_text(_motion(2, 300)))
+    (vert / "FF-7-up_SYNTH.AT2").write_text(at2_text(_up(300)))
+    motions, notes, missing = resolve_motions(["far-field"], peer, vertical=True)
+    assert [m.name for m in motions] == ["FF-7"] and "FF-10" in missing
+    assert any("left out of the suite" in n and "FF-10" in n for n in notes)

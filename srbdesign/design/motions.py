@@ -201,16 +201,18 @@ def _with_verticals(records, records_dir, bidirectional, scale_pga, text_options
                     vertical_scale) -> tuple[list, list[str], list[str]]:
     """:func:`resolve_motions` with vertical components: each ``H^V`` spec resolved alone (one
     record or pair) and given its ``V``; with ``vertical`` every other motion its ``X-up``."""
+    from srbdesign.errors import RecordNotFoundError
+    from srbdesign.io.lookup import SET_SPECS
     from srbdesign.io.lookup import records_dir as directory_of
     from srbdesign.io.vertical import own_vertical, read_vertical, split_spec, with_vertical
 
     directory = directory_of(records_dir)
-    motions, notes, missing, batch = [], [], [], []
+    motions, notes, missing, batch, skipped = [], [], [], [], []
 
-    def flush() -> None:
+    def flush(mark=None) -> None:
         if batch:
             found = _horizontal_motions(list(batch), records_dir, bidirectional, scale_pga, text_options, ())
-            motions.extend((m, None) for m in found[0])
+            motions.extend((m, mark) for m in found[0])
             notes.extend(found[1])
             missing.extend(found[2])
             batch.clear()
@@ -220,6 +222,11 @@ def _with_verticals(records, records_dir, bidirectional, scale_pga, text_options
             batch.append(spec)
             continue
         h, v = split_spec(str(spec))
+        if v is None and vertical and h.strip().lower() in SET_SPECS:
+            flush()  # a set runs the records that have a vertical, as it runs those that are there
+            batch.append(spec)
+            flush(_FROM_SET)
+            continue
         if v is None:
             batch.append(spec)
             continue
@@ -240,15 +247,30 @@ def _with_verticals(records, records_dir, bidirectional, scale_pga, text_options
         if has and v is None:
             out.append(motion)  # a Record / RecordPair given with its vertical keeps it
             continue
-        up, up_notes = read_vertical(v, directory) if v is not None else own_vertical(motion, directory)
+        try:
+            up, up_notes = read_vertical(v, directory) if isinstance(v, str) else own_vertical(motion, directory)
+        except RecordNotFoundError:
+            if v is not _FROM_SET:
+                raise
+            skipped.append(motion.id if isinstance(motion, RecordPair) else motion.name)
+            continue
         motion, pad_notes = with_vertical(motion, up, vertical_scale)
         out.append(motion)
         notes.extend(up_notes + pad_notes)
+    if skipped:
+        notes.append(f"--vertical: {len(skipped)} record(s) of a set have no vertical component (X-up_*.AT2) in "
+                     f"{directory} or {directory.parent / 'vertical'}: left out of the suite, listed as missing: "
+                     + ", ".join(skipped))
+        missing.extend(skipped)
     components = [c for m in out for c in ((m.first, m.second) if isinstance(m, RecordPair) else (m,))]
     if text_flags and not any(c.metadata.get("format") == "text" for c in components):
         raise InputError(f"{', '.join(text_flags)}: {'applies' if len(text_flags) == 1 else 'apply'} to "
                          "column text records only (.csv, .tsv, .txt, .dat); none given")
     return out, notes, missing
+
+
+#: the mark of motions from a set (``far-field``, ...): one without a vertical is left out, not an error
+_FROM_SET = object()
 
 
 def _horizontal_motions(records, records_dir, bidirectional, scale_pga, text_options,
