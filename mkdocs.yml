@@ -53,6 +53,7 @@ nav:
       - "Vertical ground motion: the model": vertical-model.md
       - Verification, records and pairs: verification.md
       - End stops: end-stops.md
+      - Vertical excitation: vertical.md
       - Ground-motion records: records.md
       - What the equipment feels (platform spectra): platform-spectrum.md
   - Batch configs: batch.md

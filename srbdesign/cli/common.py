@@ -116,7 +116,7 @@ from srbdesign.options import OPTIONS, boolean  # noqa: E402
 _TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str,
           "angles": str, "bearing_y": str, "gear_radii": str, "modes": str, "target_spectrum": Path,
           "design_spectrum": str, "scale_band": str, "scaling": str, "time_column": str,
-          "column": str, "units": str, "skip_rows": int}
+          "column": str, "units": str, "skip_rows": int, "friction_model": str, "vertical": str}
 
 
 def option(name: str, *, flag: str | None = None, required: bool = False,
@@ -158,6 +158,11 @@ StopStiffnessOpt = option("stop_stiffness")
 StopRestitutionOpt = option("stop_restitution")
 StopDampingOpt = option("stop_damping")
 StopRatingOpt = option("stop_rating")
+FrictionModelOpt = option("friction_model")
+VerticalScaleOpt = option("vertical_scale")
+#: ``verify --vertical``: each record X takes its X-up file; ``analyze record --vertical FILE``
+VerticalFlagOpt = Annotated[bool, typer.Option(OPTIONS["vertical"].flag, help=OPTIONS["vertical"].help)]
+VerticalFileOpt = option("vertical")
 
 
 def parse_option(name: str, value: Any, flag: str | None = None) -> Any:

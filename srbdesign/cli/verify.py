@@ -30,6 +30,7 @@ from srbdesign.cli.common import (
     BidirectionalOpt,
     CapacityOpt,
     FrictionBoundsOpt,
+    FrictionModelOpt,
     FrictionOpt,
     FrictionRatioOpt,
     InertanceBoundsOpt,
@@ -44,6 +45,8 @@ from srbdesign.cli.common import (
     Table,  # rich, imported when a table is drawn
     ThetaLOpt,
     ThetaUOpt,
+    VerticalFlagOpt,
+    VerticalScaleOpt,
     command_boundary,
     console,
     design_checks_table,
@@ -136,6 +139,8 @@ def verify_command(
     mce_scale: option("mce_scale") = None,
     gear_radii: option("gear_radii", show_default="the design's") = None,
     bidirectional: BidirectionalOpt = False,
+    vertical: VerticalFlagOpt = False, vertical_scale: VerticalScaleOpt = None,
+    friction_model: FrictionModelOpt = None,
     angle: AngleOpt = None, angles: AnglesOpt = None, bearing_y: BearingYOpt = None,
     platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
     t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
@@ -164,7 +169,8 @@ def verify_command(
                    friction_bounds=parse_option("friction_bounds", friction_bounds),
                    inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
                    stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
-                   stop_damping=stop_damping, stop_rating=stop_rating)
+                   stop_damping=stop_damping, stop_rating=stop_rating,
+                   friction_model=parse_option("friction_model", friction_model))
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
     checked, overridden, notes, source = _choose_design(design, options, sizing)
@@ -185,7 +191,8 @@ def verify_command(
             gear_radii=parse_option("gear_radii", gear_radii), keep_histories=plot is not None,
             progress=bar, warnings=notes, design_source=source, overridden=tuple(overridden),
             platform_spectrum=spectra or False, required_spectrum=required,
-            mce_scale=parse_option("mce_scale", mce_scale))
+            mce_scale=parse_option("mce_scale", mce_scale), vertical=vertical,
+            vertical_scale=parse_option("vertical_scale", vertical_scale))
     finally:
         bar.stop()
     doc = result.to_dict()
@@ -443,7 +450,13 @@ def _has_stops(res: dict) -> bool:
 def _check_columns(res: dict) -> list[str]:
     return [*(["disp/capacity"] if res["capacity_m"] is not None else []),
             *(["governing case"] if len(res["cases"]) > 1 else []),
-            *(["impacts", "stop force \\[N]"] if _has_stops(res) else [])]
+            *(["impacts", "stop force \\[N]"] if _has_stops(res) else []),
+            *(["vertical \\[g]", "min N/mg", "lift-off \\[s]"] if _has_vertical(res) else [])]
+
+
+def _has_vertical(res: dict) -> bool:
+    """The motions carry a vertical component (docs/vertical.md)."""
+    return any("lift_off" in r for r in res["records"])
 
 
 def _check_cells(res: dict, r: dict) -> list[str]:
@@ -452,6 +465,9 @@ def _check_cells(res: dict, r: dict) -> list[str]:
         cells.append(r["governing"]["acceleration"])
     if _has_stops(res):
         cells += [str(r["impacts"]), f"{r['peak_stop_force_N']:.4g}"]
+    if _has_vertical(res):
+        cells += ([f"{r['peak_vertical_acceleration_g']:.3f}", f"{r['min_normal_force_ratio']:.3f}",
+                   "no" if not r["lift_off"] else f"{r['t_lift_off_s']:.4g}"] if "lift_off" in r else ["-"] * 3)
     return cells
 
 

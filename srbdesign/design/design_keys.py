@@ -44,12 +44,13 @@ def _required(cls: type) -> int:
 #: blocks of a sized design that describe the sizing run, not the bearing as it now is (the
 #: eq (19) hardware is that of the sized inertance)
 SIZING_BLOCKS = ("eq10", "harmonic_check", "beta_search", "peak_acceleration_g", "peak_displacement_m",
-                 "hardware", *SIZING_CHECK_KEYS)
+                 "hardware", *SIZING_CHECK_KEYS, "vertical_factor")
 #: every top-level key of a design document (``Design.to_dict`` and the file's own keys)
 TOP_KEYS = (*FILE_KEYS, *SUMMARY_KEYS,
             "peak_acceleration_g", "peak_displacement_m", "target_g", "pga_g", "inputs", "bearing",
             "eq10", "harmonic_check", "beta_search", "hardware", "warnings",
-            "sizing_before_changes", "verification", *SIZING_CHECK_KEYS, *DESIGN_CHECK_KEYS)
+            "sizing_before_changes", "verification", *SIZING_CHECK_KEYS, *DESIGN_CHECK_KEYS,
+            "vertical_factor")
 #: the keys of the blocks that record the sizing run: the fields of their dataclasses, and the
 #: derived values their ``to_dict`` writes too (the ground velocity of eq 16; the run count,
 #: written before the trace)
@@ -82,6 +83,12 @@ OPEN_BLOCK_KEYS = {
                      "records", "adjusted_beta", "angles_deg", "bearing_y"),
     "verification.bearing_y": Y_LAYER_OPTIONS,
     "sizing_before_changes": ("note", *SIZING_BLOCKS),
+    # size --vertical-factor: the design under gravity g (1 + f) (design/sizing.py VerticalSizing)
+    "vertical_factor": ("factor", "gravity_factor", "basis", "friction_model", "bearing", "constant_acceleration_g",
+                        "nominal_constant_acceleration_g", "design_beta", "harmonic_peak_acceleration_g",
+                        "harmonic_peak_displacement_m", "meets_target_at_design_beta", "beta_max", "beta_min",
+                        "reason", "warnings"),
+    "vertical_factor.bearing": ("theta_u_deg", "theta_l_deg", "F_D_N", "mu_star", "arc_radius_m", "arc_range_m"),
 }
 #: option names a sizing run records under ``inputs.given`` / ``inputs.defaults_used``
 INPUT_KEYS = (*OPTIONS, "gear_radii", "samples_per_cycle")
@@ -203,7 +210,8 @@ def copy_problems(doc: dict) -> list[str]:
     model = make_bearing(m=b["mass_kg"], theta_u_deg=b["theta_u_deg"], theta_l_deg=b["theta_l_deg"],
                          F_D=None if not given else derived["F_D_total_N"],
                          R=b.get("arc_radius_m"), d=b.get("arc_range_m"),
-                         R_m=b["roller_mass_ratio"], beta=b["beta"])
+                         R_m=b["roller_mass_ratio"], beta=b["beta"],
+                         friction_model=b.get("friction_model") or "constant")
     fsrc = f"bearing.{given[0]}" if given else "bearing (no friction: mu* = 0)"
     friction = friction_forms(model.m, srbs, total=model.F_D)  # the summary copies, from the model
     sources = {

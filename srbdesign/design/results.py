@@ -60,6 +60,9 @@ class BearingSpec:
     stop_restitution: float | None = None
     stop_damping: float | None = None
     stop_rating_N: float | None = None
+    #: ``constant`` (a preloaded damper) or ``normal`` (F_D proportional to the normal force);
+    #: matters only under vertical ground motion (docs/vertical.md)
+    friction_model: str = "constant"
 
     def stop(self):
         """The :class:`~srbdesign.core.stops.EndStop` of the block, or None."""
@@ -78,7 +81,7 @@ class BearingSpec:
             m=self.mass_kg, theta_u_deg=self.theta_u_deg, theta_l_deg=self.theta_l_deg,
             F_D=F_total, mu_star=None if F_total is not None else self.mu_star,
             R=self.arc_radius_m, d=self.arc_range_m, R_m=self.roller_mass_ratio, beta=self.beta,
-            stop=self.stop(),
+            stop=self.stop(), friction_model=self.friction_model or "constant",
         )
 
     def to_dict(self) -> dict:
@@ -86,12 +89,15 @@ class BearingSpec:
         for k in STOP_KEYS:  # a bearing without stops keeps the block it always had
             if doc.get(k) is None:
                 doc.pop(k, None)
+        if doc.get("friction_model") in (None, "constant"):  # the default: the block it always had
+            doc.pop("friction_model", None)
         return doc
 
     @classmethod
     def from_dict(cls, block: Mapping) -> "BearingSpec":
         values: dict[str, Any] = {f.name: block.get(f.name) for f in fields(cls)}
-        return cls(**values | {"srbs": block.get("srbs", 1)})
+        values |= {"srbs": block.get("srbs", 1), "friction_model": block.get("friction_model") or "constant"}
+        return cls(**values)
 
 
 @dataclass(frozen=True)
@@ -349,5 +355,6 @@ def design_of_bearing(bearing: Bearing, *, target_g: float, pga_g: float | None 
         mass_kg=bearing.m, srbs=srbs, theta_u_deg=math.degrees(bearing.theta_u),
         theta_l_deg=math.degrees(bearing.theta_l), F_D_N=friction.per_bearing, F_D_total_N=friction.total,
         mu_star=friction.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
-        roller_mass_ratio=bearing.R_m, beta=bearing.beta, **stop_fields(bearing.stop))
+        roller_mass_ratio=bearing.R_m, beta=bearing.beta, **stop_fields(bearing.stop),
+        friction_model=bearing.friction_model)
     return Design(bearing=spec, pga_g=pga_g, target_g=target_g, **summary_of(spec))

@@ -128,18 +128,23 @@ def _run_job(payload: dict) -> dict:
     if kind == "analyze":
         from srbdesign.core.excitation import Harmonic, SampledExcitation
         from srbdesign.design.analysis import analyze, excitation_info, harmonic_info
+        from srbdesign.design.vertical_rows import record_excitation
 
         bearing = sw.bearing_from_options(o)
         exc: SampledExcitation | Harmonic
         period = None  # [s] of an eq (16) harmonic (its loops are its last cycles)
         if payload.get("record") is not None:
             rec = payload["record"]
-            exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
+            exc = record_excitation(rec)
             info = excitation_info(rec)
         else:
             harmonic = sw.harmonic_from_options(o)
             exc, info, period = harmonic, harmonic_info(harmonic), harmonic.T_g
         doc, r = analyze(bearing, exc, info)
+        if payload.get("record") is not None:
+            from srbdesign.design.vertical_rows import with_vertical_keys
+
+            with_vertical_keys(doc, payload["record"].vertical)
         loop = sw.last_cycles(r, period) if period is not None else \
             {"x": r.x, "v": r.v, "a_g": r.a_abs / sw.G}
         hist = {"t": r.t, "x": r.x, "a_g": r.a_abs / sw.G}
@@ -201,12 +206,17 @@ def _run_verify(payload: dict) -> dict:
                      "beta": result.design.beta}
     responses = result.responses or {}
     if pairs:
-        return {"doc": doc, "plot": {"loops": {}, "pairs": responses}}
-    loops = {}
-    for rid, (ari, irm) in responses.items():
-        loops[rid] = {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
-                      "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
-    return {"doc": doc, "plot": {"loops": loops}}
+        plot: dict = {"loops": {}, "pairs": responses}
+    else:
+        plot = {"loops": {rid: {"ARI": {"x": ari.x, "v": ari.v, "a_g": ari.a_abs / sw.G, "t": ari.t},
+                                "IRM": {"x": irm.x, "v": irm.v, "a_g": irm.a_abs / sw.G, "t": irm.t}}
+                          for rid, (ari, irm) in responses.items()}}
+    if payload["record_figures"] and any(m.vertical is not None for m in result.motions):
+        from srbdesign.report.figures import geff_history
+
+        plot["vertical"] = {getattr(m, "id", None) or m.name: geff_history(m)
+                            for m in result.motions if m.vertical is not None}
+    return {"doc": doc, "plot": plot}
 
 
 def _spectrum_arguments(spectra) -> dict:
