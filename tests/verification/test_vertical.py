@@ -48,7 +48,7 @@ def bearing(name: str, friction_model: str = "constant"):
 
 
 @pytest.mark.parametrize("friction_model", ["constant", "normal"])
-@pytest.mark.parametrize("a0_g", [0.4, -0.3])
+@pytest.mark.parametrize("a0_g", [0.4, 0.0, -0.3])
 @pytest.mark.parametrize("name", list(BEARINGS))
 def test_constant_vertical_is_the_scaled_bearing(name, a0_g, friction_model):
     """Tolerance 1e-10 relative on the peaks, the end state and every event time (event kinds
