@@ -26,9 +26,6 @@ from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_r
     PairResult,
     RecordChecks,
     RecordResult,
-    check_one_kind,
-    check_records_budget,
-    motion_warnings,
     orientations_deg,
     record_result,
     record_set,
@@ -50,6 +47,7 @@ from srbdesign.design.platform import (
 )
 from srbdesign.design.results import Design
 from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
+from srbdesign.design.suite_checks import check_one_kind, check_records_budget, motion_warnings
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
