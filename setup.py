@@ -67,7 +67,7 @@ setup(
             "srbdesign.core._ckernel",
             ["srbdesign/core/_ckernel.c"],
             depends=["srbdesign/core/_ckernel_closed_form.h", "srbdesign/core/_ckernel_harmonic.h",
-                     "srbdesign/core/_ckernel_stop.h"],
+                     "srbdesign/core/_ckernel_stop.h", "srbdesign/core/_ckernel_preslip.h"],
             export_symbols=["srb_integrate", "srb_integrate_harmonic", "srb_abi_version", "srb_struct_size"],
             py_limited_api=True,
         ),

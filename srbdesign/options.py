@@ -489,6 +489,12 @@ OPTIONS: dict[str, Option] = _options(
            "Damping ratio zeta_s = c_s/(2 sqrt(k_s M)) of the stop contact [-] (or --stop-restitution)."),
     Option("stop_rating", "N", num("a positive force [N]", 0, lo_open=True),
            "Force capacity of the end stop [N]: the 'stop force' design check."),
+    # pre-slip friction (docs/model.md): k_0 at most 1e10 N/m (the elastic regime's sub-steps are
+    # sqrt(M/k_0): 0.3 ms on 1 t; a stiffer element is the ideal Coulomb one to well below 1e-3)
+    Option("friction_stiffness", "N/m", num("a positive pre-slip stiffness of at most 1e10 N/m", 0, 1e10,
+                                            lo_open=True),
+           "Pre-slip stiffness k_0 of the friction element [N/m] (elastic-perfectly-plastic friction; "
+           "default: ideal Coulomb)."),
     Option("mce_scale", "-", num("a positive scale factor (1.5: the ASCE 7 ratio of MCE_R to the design earthquake)",
                                  0, 20, lo_open=True),
            "Also run every record scaled by this factor (MCE level) for the displacement, capacity and "

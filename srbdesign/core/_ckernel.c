@@ -85,6 +85,7 @@
 #define END_BREAKAWAY 3
 #define END_STOP_EDGE 4  /* end stop: |x| = D_s */
 #define END_STOP_FORCE 5 /* end stop: the contact force k_s delta + c_s delta' crosses zero */
+#define END_ELASTIC_RANGE 6 /* pre-slip friction: |x| = d in the elastic regime */
 
 static const double HALF_PI = 0.5 * 3.14159265358979323846;
 
@@ -116,6 +117,8 @@ typedef struct {
     int64_t zone0;     /* 0 arc range, +1/-1 sloped range on that side */
     int64_t stop0;     /* end stop: the side while |x| >= D_s there, else 0 */
     int64_t stop_on0;  /* 1 while in contact with it */
+    double k0;         /* pre-slip friction stiffness k_0 [N/m] (0: ideal Coulomb; _ckernel_preslip.h) */
+    double xa0, fa0;   /* its anchor at t[0]: where it last stuck [m], its force there [N] */
 } srb_problem;
 
 /* Output buffers, preallocated by the caller (capacities hcap, ecap), and the results. */
@@ -140,13 +143,14 @@ typedef struct {
     int64_t stop_end;              /* in contact at the end: the side (+1/-1), else 0 */
     int64_t mode_end, zone_end;    /* regime at the end: stick/slip direction, range */
     int64_t stop_side_end;         /* end stop: the side while |x| >= D_s at the end, else 0 */
+    double xa_end, fa_end;         /* pre-slip friction: the element's anchor at the end [m], [N] */
 } srb_result;
 
 /* The interface version: raise it with every change to a struct above or in
  * _ckernel_harmonic.h, or to an exported signature. _kernel.py refuses a library whose version
  * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
  * build/ folder -- rather than pass it structs of another layout. */
-#define SRB_ABI_VERSION 7
+#define SRB_ABI_VERSION 8
 
 SRB_EXPORT int64_t srb_abi_version(void) { return SRB_ABI_VERSION; }
 
@@ -164,6 +168,7 @@ typedef struct {
     double tc;         /* current time [s] */
     int64_t stop;      /* end stop: the side (+1/-1) while |x| >= D_s there, else 0 */
     int64_t stop_on;   /* 1 while in contact with it (F_s > 0) */
+    double xa, fa;     /* pre-slip friction: where the element last stuck [m], its force there [N] */
 } state;
 
 /* The forcing over the current sub-step: f(tc + tau) = f0 + f1 tau for 0 <= tau <= hr. */
@@ -327,6 +332,10 @@ static int slip_restart(const srb_problem *p, const substep *q, state *s, srb_re
         r->Ek[ne - 1] = EV_STICK; /* it stopped rather than reversed */
     } else if (!push_event(r, s->tc, EV_STICK, s->x, s->v)) {
         return -1;
+    }
+    if (p->k0 > 0.0) { /* pre-slip friction: the element sticks here at sd F_D */
+        s->xa = s->x;
+        s->fa = sd * p->F_D;
     }
     s->mode = 0;
     return 1;
@@ -500,11 +509,18 @@ static int advance(const srb_problem *p, state *s, srb_result *r, step_end *e, d
 static int64_t stop_event(const srb_problem *p, state *s, srb_result *r, const step_end *e);
 static void stop_slip(const srb_problem *p, const substep *q, const state *s, srb_result *r,
                       step_end *e);
+/* ---- pre-slip friction (_ckernel_preslip.h, included at the end) ---- */
+static int preslip_event(const srb_problem *p, state *s, srb_result *r, const step_end *e, double fe);
+static int preslip_record(const srb_problem *p, const substep *q, state *s, srb_result *r,
+                          step_end *e);
+static void preslip_start(const srb_problem *p, const state *s, srb_result *r);
 
 /* The new regime after an event at s->tc, and its right-limit acceleration (fe = f there);
  * 0 when an output array is full. */
 static int apply_event(const srb_problem *p, state *s, srb_result *r, const step_end *e, double fe)
 {
+    if (p->k0 > 0.0) /* pre-slip friction: its own rule */
+        return preslip_event(p, s, r, e, fe);
     double Fr = restoring(p, s);
     int64_t kind = 0;
     if (e->kind == END_VELOCITY_ZERO) {
@@ -610,8 +626,10 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     ac.w2 = ac.w * ac.w;
     ac.h_arc_max = HALF_PI / ac.w;
 
-    state s = {p->x0, p->v0, p->mode0, p->zone0, t[0], p->stop0, p->stop_on0};
+    state s = {p->x0, p->v0, p->mode0, p->zone0, t[0], p->stop0, p->stop_on0, p->xa0, p->fa0};
     start_result(p, r);
+    if (p->k0 > 0.0 && s.mode == 0)
+        preslip_start(p, &s, r);
     int status = STATUS_OK;
 
     for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
@@ -633,7 +651,15 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
             q.f0 = ag[i] + q.f1 * (s.tc - ti);
             q.Fr = restoring(p, &s);
             step_end e = {END_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, 0};
-            if (s.mode == 0) {
+            if (s.mode == 0 && p->k0 > 0.0) { /* pre-slip friction: the elastic regime */
+                int restart = preslip_record(p, &q, &s, r, &e);
+                if (restart < 0) {
+                    status = STATUS_FULL;
+                    break;
+                }
+                if (restart > 0)
+                    continue;
+            } else if (s.mode == 0) {
                 stick_step(p, &q, &s, &e);
             } else {
                 int restart = slip_restart(p, &q, &s, r);
@@ -664,8 +690,11 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     r->mode_end = s.mode;
     r->zone_end = s.zone;
     r->stop_side_end = s.stop;
+    r->xa_end = s.xa;
+    r->fa_end = s.fa;
     return status;
 }
 
 #include "_ckernel_harmonic.h"
 #include "_ckernel_stop.h"
+#include "_ckernel_preslip.h"

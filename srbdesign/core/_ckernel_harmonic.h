@@ -550,6 +550,11 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
 static int stop_motion(const srb_problem *p, const substep *q, const state *s, srb_result *r,
                        step_end *e, const double *F, int nf, double wr, row_cursor *rc);
 static inline double stop_rate(const srb_problem *p, const state *s);
+/* pre-slip friction (_ckernel_preslip.h, included after this file) */
+static int preslip_restart(const srb_problem *p, const substep *q, state *s, srb_result *r);
+static int preslip_motion(const srb_problem *p, const substep *q, const state *s, srb_result *r,
+                          step_end *e, const double *F, int nf, double wr, row_cursor *rc);
+static inline double preslip_rate(const srb_problem *p, const state *s);
 
 /*
  * Integrate p under eq (16) from rest at t[0]: t[] are the knots every sub-step ends at (the
@@ -597,6 +602,8 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
             q.wr = py_max((s.mode != 0 && s.zone == 0) ? w : 0.0, W);
             if (s.stop != 0 && s.mode != 0) /* end stop: the contact's rate as well */
                 q.wr = py_max(q.wr, stop_rate(p, &s));
+            if (p->k0 > 0.0 && s.mode == 0) /* pre-slip friction: the elastic regime's rate */
+                q.wr = py_max(q.wr, preslip_rate(p, &s));
             int nf = taylor_terms(q.wr * q.hr);
             harmonic_coeffs(hm, ti, s.tc, nf, F);
             q.f0 = F[0];
@@ -604,7 +611,16 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
             q.Fr = restoring(p, &s);
             step_end e = {END_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, 0};
             int rows_ok = 1;
-            if (s.mode == 0) {
+            if (s.mode == 0 && p->k0 > 0.0) { /* pre-slip friction: the elastic regime */
+                int restart = preslip_restart(p, &q, &s, r);
+                if (restart < 0) {
+                    status = STATUS_FULL;
+                    break;
+                }
+                if (restart > 0)
+                    continue;
+                rows_ok = preslip_motion(p, &q, &s, r, &e, F, nf, q.wr, &rc);
+            } else if (s.mode == 0) {
                 rows_ok = harmonic_stick(p, F, nf, &q, &s, r, &e, &rc);
             } else {
                 int restart = slip_restart(p, &q, &s, r);
@@ -640,5 +656,7 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
     r->mode_end = s.mode;
     r->zone_end = s.zone;
     r->stop_side_end = s.stop;
+    r->xa_end = s.xa;
+    r->fa_end = s.fa;
     return status;
 }

@@ -71,7 +71,8 @@ class _Problem(ctypes.Structure):
                 ("stop_above", ctypes.c_double), ("stop_D", ctypes.c_double),
                 ("stop_k", ctypes.c_double), ("stop_c", ctypes.c_double),
                 ("x0", ctypes.c_double), ("v0", ctypes.c_double), ("mode0", ctypes.c_int64),
-                ("zone0", ctypes.c_int64), ("stop0", ctypes.c_int64), ("stop_on0", ctypes.c_int64)]
+                ("zone0", ctypes.c_int64), ("stop0", ctypes.c_int64), ("stop_on0", ctypes.c_int64),
+                ("k0", ctypes.c_double), ("xa0", ctypes.c_double), ("fa0", ctypes.c_double)]
 
 
 class _Result(ctypes.Structure):
@@ -89,7 +90,8 @@ class _Result(ctypes.Structure):
                 ("n_impacts", ctypes.c_int64), ("peak_v_impact", ctypes.c_double),
                 ("peak_F_stop", ctypes.c_double), ("W_stop", ctypes.c_double),
                 ("stop_end", ctypes.c_int64), ("mode_end", ctypes.c_int64),
-                ("zone_end", ctypes.c_int64), ("stop_side_end", ctypes.c_int64)]
+                ("zone_end", ctypes.c_int64), ("stop_side_end", ctypes.c_int64),
+                ("xa_end", ctypes.c_double), ("fa_end", ctypes.c_double)]
 
 
 class _Harmonic(ctypes.Structure):
@@ -191,7 +193,7 @@ def backend() -> str:
 def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float,
               F_slope: float, d: float, store: bool, stop_above: float = 0.0,
               stop: tuple[float, float, float] | None = None,
-              start: KernelState | None = None) -> KernelResult:
+              start: KernelState | None = None, k0: float = 0.0) -> KernelResult:
     """Integrate from rest at ``t[0]`` (or from ``start``); ``ag`` [m/s^2] piecewise linear on ``t`` [s].
 
     Parameters: ``M`` inertia [kg], ``c`` ground-inertia coefficient [kg], ``F_D`` [N],
@@ -205,6 +207,8 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     ``start``: the state at ``t[0]`` (``start.t == t[0]``), a previous run's
     :meth:`KernelResult.end_state`: the run continues that one bit for bit (its event log, peaks
     and energies are those of the continuation alone); None: from rest. Not with ``store``.
+    ``k0`` [N/m]: pre-slip friction, the elastic-perfectly-plastic friction element's stiffness
+    (``_ckernel_preslip.h``); 0: ideal Coulomb friction. Not with ``stop``.
     """
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
@@ -214,15 +218,15 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     if backend() == "python":
         from srbdesign.core import _pykernel
 
-        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop, start)
-    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop=stop, start=start)
+        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop, start, k0)
+    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop=stop, start=start, k0=k0)
 
 
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float,
                        c: float, F_D: float, k: float, F_slope: float, d: float,
                        store: bool, rows: tuple[np.ndarray, np.ndarray] | None = None,
                        stop_above: float = 0.0, h_max: float | None = None,
-                       stop: tuple[float, float, float] | None = None) -> KernelResult:
+                       stop: tuple[float, float, float] | None = None, k0: float = 0.0) -> KernelResult:
     """Integrate from rest at ``t[0]`` under eq (16) exactly (``A_g`` [m/s^2], ``T_g`` [s],
     ramp ``T_0`` [s], 0 for none); ``t`` are the knots [s] every sub-step ends at (``T_0`` and
     the last time among them, see :meth:`Harmonic.knots`), ``ag`` eq (16) at ``t``. Between
@@ -232,7 +236,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     ``rows[1]`` eq (16) there [m/s^2]), each evaluated inside the sub-step that covers it, and
     at events; ``rows`` defaults to the knots (then only they and the events are rows; pass
     :meth:`Harmonic.samples` for a grid). The other parameters (``stop_above`` too) as for
-    :func:`integrate` (``stop`` too)."""
+    :func:`integrate` (``stop`` and ``k0`` too)."""
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
     row_t, row_ag = (t, ag) if rows is None else rows
@@ -245,18 +249,18 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
         from srbdesign.core import _pyharmonic
 
         return _pyharmonic.integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store,
-                                              (row_t, row_ag), stop_above, h_max, stop)
+                                              (row_t, row_ag), stop_above, h_max, stop, k0)
     row_t = np.ascontiguousarray(row_t, dtype=np.float64)
     row_ag = np.ascontiguousarray(row_ag, dtype=np.float64)
     harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data, row_ag.ctypes.data, row_t.size,
                          h_max)
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
                         lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size,
-                        int(min((t[-1] - t[0]) / h_max, 1e6)) if h_max > 0.0 else 0, stop)
+                        int(min((t[-1] - t[0]) / h_max, 1e6)) if h_max > 0.0 else 0, stop, k0=k0)
 
 
 def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0,
-                 n_steps=0, stop=None, start=None) -> KernelResult:
+                 n_steps=0, stop=None, start=None, k0=0.0) -> KernelResult:
     """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
     output arrays while one fills up (``n_rows`` history rows expected besides those at ``t``
     and at events; ``n_steps`` sub-steps expected besides those at ``t``, which bound the events
@@ -266,9 +270,11 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
     n = t.size
     problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data, ag.ctypes.data, n, 1 if store else 0, stop_above,
                        *(stop or (0.0, 0.0, 0.0)))
+    problem.k0 = k0
     if start is not None:
         problem.x0, problem.v0, problem.mode0, problem.zone0 = start.x, start.v, start.mode, start.zone
         problem.stop0, problem.stop_on0 = start.stop_side, start.stop_on
+        problem.xa0, problem.fa0 = start.anchor_x, start.anchor_f
     hcap = 2 * max(n, n_rows) + 1024 if store else 1
     ecap = max(n // 4, n_steps) + 4096
     while True:
@@ -293,5 +299,5 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
         res.peak_a, res.t_peak_a, res.peak_x, res.t_peak_x, res.peak_v, res.peak_rel_a,
         res.x_end, res.v_end, res.W_in, res.E_f, int(res.n_steps), int(res.n_impacts),
         res.peak_v_impact, res.peak_F_stop, res.W_stop, int(res.stop_end),
-        int(res.mode_end), int(res.zone_end), int(res.stop_side_end),
+        int(res.mode_end), int(res.zone_end), int(res.stop_side_end), res.xa_end, res.fa_end,
     )

@@ -376,12 +376,14 @@ def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
 
 
 def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, rows=None,
-                       stop_above=0.0, h_max=None, stop=None) -> KernelResult:
+                       stop_above=0.0, h_max=None, stop=None, k0=0.0) -> KernelResult:
     """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots,
     ``h_max`` :func:`~srbdesign.core.excitation.harmonic_substep`)."""
-    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop)
+    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop, k0)
     if p.stop_D > 0.0:
         from srbdesign.core._pystop import stop_motion, stop_rate
+    if p.k0 > 0.0:
+        from srbdesign.core._pypreslip import preslip_motion, preslip_rate, preslip_restart
     A_g, T_g, T_0 = float(A_g), float(T_g), float(T_0)
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
@@ -422,10 +424,18 @@ def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, ro
             wr = max(w if (mode != 0 and zone == 0) else 0.0, W)
             if r.side != 0 and mode != 0:  # end stop: the contact's rate as well
                 wr = max(wr, stop_rate(p, zone, r))
+            if p.k0 > 0.0 and mode == 0:  # pre-slip friction: the elastic regime's rate as well
+                wr = max(wr, preslip_rate(p, zone))
             F = _harmonic_coeffs(A_g, T_g, T_0, ti, tc, _taylor_terms(wr * hr))
             f0, f1 = F[0], F[1]
             Fr = _restoring(p, r, x, v, zone)
-            if mode == 0:
+            if mode == 0 and p.k0 > 0.0:  # pre-slip friction: the elastic regime (_pypreslip)
+                restart, mode, zone = preslip_restart(p, f0, f1, Fr, x, v, zone, tc, r)
+                if restart:
+                    continue
+                kind, tn, xn, vn, a_left, r_left, snew = preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r,
+                                                                        cursor)
+            elif mode == 0:
                 kind, tn, xn, vn, a_left, r_left, snew = _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, cursor)
             else:
                 restart, mode, zone = _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r)

@@ -41,10 +41,11 @@ class _Problem:
     """``srb_problem``: the bearing (eqs 10-15) and the arc constants derived from it."""
 
     __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "w", "w2", "h_arc_max", "stop_D", "stop_k",
-                 "stop_c")
+                 "stop_c", "k0")
 
-    def __init__(self, M, c, F_D, k, F_slope, d, stop=None):
+    def __init__(self, M, c, F_D, k, F_slope, d, stop=None, k0=0.0):
         self.M, self.c, self.F_D, self.k, self.F_slope, self.d = M, c, F_D, k, F_slope, d
+        self.k0 = float(k0)  # pre-slip friction stiffness k_0 (0: ideal Coulomb; _ckernel_preslip.h)
         # an end stop at |x| = stop_D (0: none), k_s, c_s (_ckernel_stop.h)
         self.stop_D, self.stop_k, self.stop_c = (float(v) for v in (stop or (0.0, 0.0, 0.0)))
         self.w = math.sqrt(k / M)
@@ -57,7 +58,7 @@ class _Result:
 
     __slots__ = ("Et", "Ek", "Ex", "Ev", "Ht", "Hx", "Hv", "Ha", "peak_a", "t_peak_a", "peak_x",
                  "t_peak_x", "peak_v", "peak_rel_a", "W_in", "E_f", "side", "on", "n_impacts",
-                 "peak_v_impact", "peak_F_stop", "W_stop")
+                 "peak_v_impact", "peak_F_stop", "W_stop", "xa", "fa")
 
     def __init__(self, t0, a0):
         self.Et, self.Ek, self.Ex, self.Ev = [], [], [], []
@@ -75,6 +76,7 @@ class _Result:
         self.peak_v_impact = 0.0
         self.peak_F_stop = 0.0
         self.W_stop = 0.0
+        self.xa = self.fa = 0.0  # pre-slip friction: the element's anchor (state.xa, state.fa in C)
 
     def push_event(self, t, kind, x, v):
         self.Et.append(t)
@@ -117,7 +119,7 @@ class _Result:
             np.array(self.Ex, f8), np.array(self.Ev, f8), self.peak_a, self.t_peak_a, self.peak_x,
             self.t_peak_x, self.peak_v, self.peak_rel_a, x_end, v_end, self.W_in, self.E_f, n_steps,
             self.n_impacts, self.peak_v_impact, self.peak_F_stop, self.W_stop, self.side if self.on else 0,
-            int(mode), int(zone), int(self.side),
+            int(mode), int(zone), int(self.side), self.xa, self.fa,
         )
 
 
@@ -338,6 +340,8 @@ def _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
         r.Ek[-1] = EV_STICK  # it stopped rather than reversed
     else:
         r.push_event(tc, EV_STICK, x, v)
+    if p.k0 > 0.0:  # pre-slip friction: the element sticks here at sd F_D
+        r.xa, r.fa = x, sd * p.F_D
     return True, 0, zone
 
 
@@ -470,6 +474,10 @@ def _snap(p, kind, xn, vn, mode, zone, tn, te, side=0):
 def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     """The new regime after an event at ``tc`` and its right-limit acceleration (``fe`` = f
     there). Returns ``(mode, zone)``."""
+    if p.k0 > 0.0:  # pre-slip friction: its own rule (_pypreslip)
+        from srbdesign.core._pypreslip import preslip_event
+
+        return preslip_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store)
     Fr = _restoring(p, r, x, v, zone)
     logged = 0
     if kind == END_VELOCITY_ZERO:
@@ -512,11 +520,14 @@ def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     return mode, zone
 
 
-def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None, start=None) -> KernelResult:
+def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None, start=None,
+              k0=0.0) -> KernelResult:
     """Integrate from rest at ``t[0]`` (or from ``start``); as :func:`srbdesign.core._kernel.integrate`."""
-    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop)
+    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop, k0)
     if p.stop_D > 0.0:
         from srbdesign.core._pystop import stop_slip
+    if p.k0 > 0.0:
+        from srbdesign.core._pypreslip import preslip_motion, preslip_restart
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
     r = _Result(t[0], ag[0])
@@ -525,8 +536,13 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None,
     if start is not None:  # srb_problem x0, v0, mode0, zone0, stop0, stop_on0
         x, v, mode, zone = float(start.x), float(start.v), int(start.mode), int(start.zone)
         r.side, r.on = int(start.stop_side), int(start.stop_on)
+        r.xa, r.fa = float(start.anchor_x), float(start.anchor_f)
     if store:
         r.push_row(t[0], x, v, ag[0])
+    if p.k0 > 0.0 and mode == 0:
+        from srbdesign.core._pypreslip import preslip_start
+
+        preslip_start(p, r, x, v, zone, ag[0])
     status = STATUS_OK
     n_steps = 0
     for i in range(len(t) - 1):
@@ -543,7 +559,13 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None,
             hr = te - tc
             f0 = agi + f1 * (tc - ti)
             Fr = _restoring(p, r, x, v, zone)
-            if mode == 0:
+            if mode == 0 and p.k0 > 0.0:  # pre-slip friction: the elastic regime (_pypreslip)
+                restart, mode, zone = preslip_restart(p, f0, f1, Fr, x, v, zone, tc, r)
+                if restart:
+                    continue
+                kind, tn, xn, vn, a_left, r_left, snew = preslip_motion(p, (f0, f1), 0.0, hr, te, x, v, zone, tc,
+                                                                        r, None)
+            elif mode == 0:
                 kind, tn, xn, vn, a_left, r_left, snew = _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc)
             else:
                 restart, mode, zone = _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r)

@@ -189,7 +189,8 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
         ag = np.zeros(t.size)
         if done == 0:
             ag[0] = last_accel
-        k = _kernel.integrate(t, ag, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False, stop=stop, start=state)
+        k = _kernel.integrate(t, ag, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False, stop=stop, start=state,
+                              k0=0.0 if b.friction_stiffness is None else b.friction_stiffness)
         if k.status != _kernel.STATUS_OK:
             raise SrbdesignError(f"the integrator made no progress after record {record.name!r} "
                                  "(please report this case)")

@@ -113,6 +113,16 @@ class Response:
         return potential_energy(self.bearing, self.x_end)
 
     @property
+    def friction_element_energy(self) -> float:
+        """Pre-slip friction: the element's elastic energy ``f^2 / (2 k_0)`` at the end, else 0 [J]."""
+        k0, s = self.bearing.friction_stiffness, self.end_state
+        if k0 is None or s is None:
+            return 0.0
+        F_D = self.bearing.F_D
+        f = s.mode * F_D if s.mode != 0 else min(max(s.anchor_f + k0 * (s.x - s.anchor_x), -F_D), F_D)
+        return 0.5 * f * f / k0
+
+    @property
     def stop_stored_energy(self) -> float:
         """``k_s (|x| - D_s)^2 / 2`` at the end, in contact, else 0 [J]."""
         stop = self.bearing.stop
@@ -172,6 +182,8 @@ class Response:
                 "potential_end": self.potential_energy,
                 **({"stop_dissipated": self.stop_dissipated_energy, "stop_stored_end": self.stop_stored_energy}
                    if self.bearing.stop is not None else {}),
+                **({"friction_element_end": self.friction_element_energy}
+                   if self.bearing.friction_stiffness is not None else {}),
             },
             **(self.stop_summary() if self.bearing.stop is not None else {}),
         }
@@ -229,6 +241,7 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         raise ParameterError("vertical record", excitation.name,
                              "no vertical component: the kernel does not integrate g_eff(t) yet")
     stop_args = None if b.stop is None else b.stop.kernel(b.M)
+    k0 = 0.0 if b.friction_stiffness is None else b.friction_stiffness  # pre-slip friction
     if isinstance(excitation, Harmonic):
         _check_harmonic_work(b, excitation, store_history)
     if isinstance(excitation, Harmonic) and excitation.exact:
@@ -236,11 +249,12 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,
                                        b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history),
                                        excitation.samples() if store_history else None, stop,
-                                       excitation.max_substep(math.sqrt(b.k_arc / b.M)), stop_args)
+                                       excitation.max_substep(math.sqrt(b.k_arc / b.M)), stop_args, k0=k0)
     else:
         t, ag = excitation.samples()
         k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),
-                              b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history), stop, stop_args)
+                              b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history), stop, stop_args,
+                              k0=k0)
     if k.status not in (_kernel.STATUS_OK, _kernel.STATUS_STOPPED):
         raise SrbdesignError(
             f"the integrator made no progress near t = {float(k.event_t[-1]) if k.event_t.size else 0.0:g} s "

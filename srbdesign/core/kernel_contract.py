@@ -44,9 +44,10 @@ END_BOUNDARY = 2
 END_BREAKAWAY = 3
 END_STOP_EDGE = 4  # end stop: |x| = D_s
 END_STOP_FORCE = 5  # end stop: k_s delta + c_s delta' crosses zero
+END_ELASTIC_RANGE = 6  # pre-slip friction: |x| = d in the elastic regime
 
 #: the ``SRB_ABI_VERSION`` of _ckernel.c whose structs ``_kernel`` mirrors
-ABI_VERSION = 7
+ABI_VERSION = 8
 
 
 @dataclass(frozen=True)
@@ -81,11 +82,14 @@ class KernelResult:
     mode_end: int = 0  #: regime at the end: 0 stick, +1/-1 slip direction
     zone_end: int = 0  #: range at the end: 0 arc, +1/-1 sloped range on that side
     stop_side_end: int = 0  #: end stop: the side while ``|x| >= D_s`` at the end, else 0
+    anchor_x_end: float = 0.0  #: pre-slip friction: where the element last stuck [m]
+    anchor_f_end: float = 0.0  #: pre-slip friction: its force there [N]
 
     def end_state(self, t_end: float) -> KernelState:
         """The state at the end (time ``t_end`` [s], the last sample's) that continues this run."""
         return KernelState(t_end, self.x_end, self.v_end, self.mode_end, self.zone_end,
-                           self.stop_side_end, 1 if self.stop_end != 0 else 0)
+                           self.stop_side_end, 1 if self.stop_end != 0 else 0, self.anchor_x_end,
+                           self.anchor_f_end)
 
 
 @dataclass(frozen=True)
@@ -96,7 +100,9 @@ class KernelState:
 
     ``t`` [s]; ``x`` [m]; ``v`` [m/s]; ``mode`` 0 stick, +1/-1 slip direction; ``zone`` 0 arc
     range, +1/-1 sloped range on that side; ``stop_side`` end stop: the side while
-    ``|x| >= D_s`` there, else 0; ``stop_on`` 1 while in contact with it.
+    ``|x| >= D_s`` there, else 0; ``stop_on`` 1 while in contact with it; ``anchor_x`` [m],
+    ``anchor_f`` [N] pre-slip friction: where the friction element last stuck and its force
+    there (at rest from the start: 0, 0).
     """
 
     t: float
@@ -106,3 +112,5 @@ class KernelState:
     zone: int
     stop_side: int = 0
     stop_on: int = 0
+    anchor_x: float = 0.0
+    anchor_f: float = 0.0

@@ -72,6 +72,9 @@ class Bearing:
         under vertical ground motion
     stop : the end stops at ``|x_u| = D_s`` (:mod:`srbdesign.core.stops`), or None for a
         bearing whose stroke never ends
+    friction_stiffness : pre-slip friction, the stiffness ``k_0`` [N/m] of the
+        elastic-perfectly-plastic friction element (docs/model.md, "Pre-slip friction"), or None
+        for ideal Coulomb friction
     """
 
     m: float
@@ -85,6 +88,7 @@ class Bearing:
     warnings: tuple[str, ...] = field(default=(), compare=False)
     stop: EndStop | None = None
     friction_model: str = "constant"
+    friction_stiffness: float | None = None
 
     def __post_init__(self) -> None:
         # whoever builds one (make_bearing, dataclasses.replace, by hand): nothing that divides
@@ -105,6 +109,12 @@ class Bearing:
         if self.friction_model not in FRICTION_MODELS:
             raise ParameterError("Bearing.friction_model", self.friction_model,
                                  " or ".join(repr(m) for m in FRICTION_MODELS))
+        if self.friction_stiffness is not None:
+            check_option("friction_stiffness", self.friction_stiffness, "Bearing.friction_stiffness")
+            if self.stop is not None:
+                raise ParameterError("friction_stiffness with stop", (self.friction_stiffness, self.stop.D_s),
+                                     "one of them: pre-slip friction (--friction-stiffness) and end stops "
+                                     "(--stop) are not integrated together (docs/model.md)")
 
     # --- coefficients of the equation of motion -------------------------------------
     @property
@@ -167,8 +177,7 @@ class Bearing:
     def with_beta(self, beta: float) -> "Bearing":
         """The same bearing with another inertance ratio (validated)."""
         beta = _option("beta", "beta", beta)
-        return Bearing(self.m, self.theta_u, self.theta_l, self.F_D, self.R, self.d,
-                       self.R_m, beta, self.warnings, self.stop)
+        return dataclasses.replace(self, beta=beta)
 
     def with_stop(self, stop: EndStop | None) -> "Bearing":
         """The same bearing with end stops (None: none)."""
@@ -194,6 +203,8 @@ class Bearing:
             "constant_acceleration_g": self.constant_acceleration / G,
             "arc_period_s": self.arc_period,
             **(self.stop.describe() if self.stop is not None else {}),
+            **({"friction_stiffness_N_per_m": self.friction_stiffness}
+               if self.friction_stiffness is not None else {}),
         }
 
 
@@ -252,6 +263,7 @@ def make_bearing(
     R_m: float = 0.0,
     beta: float = 0.0,
     stop: EndStop | None = None,
+    friction_stiffness: float | None = None,
 ) -> Bearing:
     """Validate edge-unit inputs and resolve a :class:`Bearing`.
 
@@ -263,7 +275,8 @@ def make_bearing(
         that the SRB restoring force is continuous at ``|x_u| = d`` (:func:`continuous_arc_range`);
         where both are given they are used, with a warning if the force jumps by more than 1 %.
     R_m : roller mass ratio [-]; beta : inertance ratio [-]; stop : end stops
-    (:func:`srbdesign.core.stops.make_stop`) or None.
+    (:func:`srbdesign.core.stops.make_stop`) or None; friction_stiffness : pre-slip friction
+    ``k_0`` [N/m] (docs/model.md, "Pre-slip friction"), or None for ideal Coulomb friction.
 
     Raises
     ------
@@ -276,7 +289,10 @@ def make_bearing(
     beta = _option("beta", "beta (inertance ratio)", beta)
     R, d = _arc(R, d, tu, tl)
     bearing = Bearing(m, tu, tl, F, R, d, R_m, beta)
-    return Bearing(m, tu, tl, F, R, d, R_m, beta, _force_jump_warnings(bearing), stop)
+    k0 = None if friction_stiffness is None else check_option("friction_stiffness", friction_stiffness,
+                                                              "friction_stiffness")
+    return Bearing(m, tu, tl, F, R, d, R_m, beta, _force_jump_warnings(bearing), stop,
+                   friction_stiffness=k0)
 
 
 def _option(option: str, name: str, value: object) -> float:

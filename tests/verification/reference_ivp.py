@@ -702,3 +702,134 @@ def reference_simulate(*, m, theta_u_deg, theta_l_deg, F_D, R, d, R_m=0.0,
     return _simulate(model, exc, rtol=rtol, atol=atol, max_step=max_step,
                      method=method, stop=stop,
                      window_start=exc.T_0 if harmonic is not None else None)
+
+
+# --------------------------------------------------------------------------
+# pre-slip friction (docs/model.md, "Pre-slip friction"), written from the model statement
+# --------------------------------------------------------------------------
+def reference_preslip(*, m, theta_u_deg, theta_l_deg, F_D, R, d, k0, R_m=0.0, beta=0.0,
+                      harmonic=None, record=None, rtol=1e-10, atol=1e-13):
+    """Reference time-history with an elastic-perfectly-plastic friction element of stiffness
+    ``k0`` [N/m] in place of the ideal Coulomb one.
+
+    The element force f is a third state: while |f| < F_D it is elastic, f' = k0 x'; when it
+    reaches +-F_D with the motion loading it further, the element slips (f = F_D sgn x', Coulomb
+    sliding); at the velocity zero of a slip it sticks again at f = +-F_D. The equation of motion
+    is that of the paper with f in place of F_D sgn(x'):
+
+        M x'' = -f - c x_g''(t) - Fr(x)
+
+    Each smooth piece (between samples, events: f = +-F_D, x' = 0 in slip, |x| = d) is solved
+    by solve_ivp (DOP853); peaks of |x'' + x_g''| at every solver step, every event and at the
+    zeros of its derivative ((-f' - Fr'(x) x' + (M - c) x_g''')/M). Starts at rest, f = 0.
+    Returns peak_acceleration_mps2, peak_displacement_m, x_end, v_end, f_end, events
+    (list of (t, kind, x), kind in stick / breakaway / enter_slope / enter_arc).
+    """
+    if (harmonic is None) == (record is None):
+        raise ValueError("give exactly one of harmonic= or record=")
+    mdl = _Model(m, theta_u_deg, theta_l_deg, F_D, R, d, R_m, beta)
+    exc = _Harmonic(**harmonic) if harmonic is not None else _Record(record["dt"], record["accel_mps2"])
+    F_D, M, c, d, k0 = mdl.F_D, mdl.M, mdl.c, mdl.d, float(k0)
+    t, x, v, f = 0.0, 0.0, 0.0, 0.0
+    zone, s = 0, 0  # s: 0 elastic, +-1 slipping
+    events = []
+    peak = {"a": 0.0, "x": 0.0}
+
+    def a_abs(tt, xx, ff, zz, ag):
+        a = ag(tt)
+        return (-ff - c * a - mdl.Fr(xx, zz)) / M + a
+
+    while t < exc.t_end:
+        t_stop = min(exc.next_break(t), exc.t_end)
+        if t_stop <= t:
+            break
+        ag, agd = exc.funcs(t, t_stop)
+        zz, ss = zone, s
+        if len(events) > 3 and events[-1][0] == events[-3][0] == t:
+            raise RuntimeError(f"stalled at {t}: {events[-4:]}, x={x}, v={v}, f={f}")
+        kz = mdl.k_arc if zz == 0 else 0.0
+
+        def rhs(tt, y, zz=zz, ss=ss, ag=ag):
+            ff = y[2] if ss == 0 else F_D * ss
+            return [y[1], (-ff - c * ag(tt) - mdl.Fr(y[0], zz)) / M, k0 * y[1] if ss == 0 else 0.0]
+
+        evs = []
+        if ss == 0:
+            # the element reaches +F_D loading (f rising) or -F_D (f falling)
+            def e_hi(tt, y):
+                return y[2] - F_D
+
+            def e_lo(tt, y):
+                return y[2] + F_D
+
+            e_hi.direction, e_lo.direction = 1.0, -1.0
+            evs += [("slip+", e_hi), ("slip-", e_lo)]
+        else:
+            def e_v(tt, y, ss=ss):
+                return y[1]
+
+            e_v.direction = -ss
+            evs.append(("stick", e_v))
+        if zz == 0:
+            def e_p(tt, y):
+                return y[0] - d
+
+            def e_m(tt, y):
+                return y[0] + d
+
+            e_p.direction, e_m.direction = 1.0, -1.0
+            evs += [("slope+", e_p), ("slope-", e_m)]
+        else:
+            def e_b(tt, y, zz=zz):
+                return y[0] - zz * d
+
+            e_b.direction = -zz
+            evs.append(("arc", e_b))
+        for _, e in evs:
+            e.terminal = True
+
+        def e_j(tt, y, zz=zz, ss=ss, kz=kz, agd=agd):  # d a_abs / dt
+            fd = k0 * y[1] if ss == 0 else 0.0
+            return (-fd - kz * y[1] + (M - c) * agd(tt)) / M
+
+        def e_x(tt, y):  # extrema of |x| (x' = 0: in the elastic regime no event of its own)
+            return y[1]
+
+        e_j.terminal = e_x.terminal = False
+        sol = solve_ivp(rhs, (t, t_stop), [x, v, f], method="DOP853", rtol=rtol, atol=atol,
+                        events=[e for _, e in evs] + [e_x, e_j])
+        for y in sol.y_events[-2]:
+            peak["x"] = max(peak["x"], abs(y[0]))
+        for tt, y in zip(sol.t, sol.y.T):
+            peak["a"] = max(peak["a"], abs(a_abs(tt, y[0], y[2] if ss == 0 else F_D * ss, zz, ag)))
+            peak["x"] = max(peak["x"], abs(y[0]))
+        for tt, y in zip(sol.t_events[-1], sol.y_events[-1]):
+            peak["a"] = max(peak["a"], abs(a_abs(tt, y[0], y[2] if ss == 0 else F_D * ss, zz, ag)))
+        t, (x, v, f) = float(sol.t[-1]), (float(u) for u in sol.y[:, -1])
+        if ss != 0:
+            f = F_D * ss
+        if sol.status != 1:
+            continue
+        name = next(nm for (nm, _), te in zip(evs, sol.t_events) if len(te) and te[-1] == t)
+        if name.startswith("slip"):
+            s = 1 if name == "slip+" else -1
+            f = F_D * s
+            events.append((t, "breakaway", x))
+        elif name == "stick":
+            v, s = 0.0, 0
+            events.append((t, "stick", x))
+            # loaded on at once (the acceleration still in the slip direction): slip on
+            if ss * rhs(t, [x, v, f], zone, 0)[1] > 0.0:
+                s = ss
+                events.append((t, "breakaway", x))
+        elif name.startswith("slope"):
+            x = d if name == "slope+" else -d
+            zone = 1 if name == "slope+" else -1
+            events.append((t, "enter_slope", x))
+        else:
+            x = zone * d
+            zone = 0
+            events.append((t, "enter_arc", x))
+        peak["a"] = max(peak["a"], abs(a_abs(t, x, f if s == 0 else F_D * s, zone, ag)))
+    return {"peak_acceleration_mps2": peak["a"], "peak_displacement_m": peak["x"], "x_end": x,
+            "v_end": v, "f_end": f if s == 0 else F_D * s, "events": events}

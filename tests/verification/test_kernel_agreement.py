@@ -166,3 +166,50 @@ def test_stop_above(kind, exact):
         assert same.status == _kernel.STATUS_OK
         assert same.peak_acceleration == full.peak_acceleration
         assert same.peak_displacement == full.peak_displacement
+
+
+def _bitwise(p, c):
+    """Every field of two KernelResults equal bit for bit (arrays and scalars)."""
+    return [f for f in p.__dataclass_fields__
+            if not np.array_equal(np.asarray(getattr(p, f)), np.asarray(getattr(c, f)))]
+
+
+@pytest.mark.parametrize("k0", [1e5, 1e7, 1e9])
+@pytest.mark.parametrize("kind,seed", CASES[::2], ids=[f"{k}-{s}" for k, s in CASES[::2]])
+def test_preslip_record_bit_identical(kind, seed, k0):
+    """Pre-slip friction (_ckernel_preslip.h against _pypreslip) on a record, histories kept:
+    every output bit for bit (same operations in the same order; this platform's libm is the
+    one both call)."""
+    rng = np.random.default_rng(seed)
+    b = random_bearing(rng, kind)
+    a = np.convolve(rng.standard_normal(600), np.ones(5) / 5, mode="same")
+    a = a / np.abs(a).max() * float(rng.uniform(0.1, 0.8)) * G
+    t = np.arange(a.size) * 0.01
+    args = (t, a, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, True)
+    assert _bitwise(_pykernel.integrate(*args, k0=k0), _kernel._c_integrate(*args, k0=k0)) == []
+
+
+@pytest.mark.parametrize("k0", [1e5, 1e8])
+@pytest.mark.parametrize("kind", ["srb", "ari"])
+def test_preslip_exact_harmonic_bit_identical(kind, k0):
+    """The exact eq (16) path with pre-slip friction (_ckernel_harmonic.h + _ckernel_preslip.h
+    against _pyharmonic + _pypreslip), histories on a 200-a-cycle grid: bit for bit."""
+    b = random_bearing(np.random.default_rng(7), kind)
+    h = Harmonic(0.4 * G, 0.8, 2.4, 6.4, samples_per_cycle=200)
+    t, ag = h.knots()
+    args = (t, ag, h.A_g, h.T_g, h.ramp_time, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, True, h.samples())
+    c = _kernel.integrate_harmonic(*args, k0=k0)
+    p = _pyharmonic.integrate_harmonic(*args, 0.0, None, None, k0)
+    assert c.event_t.size > 0 and _bitwise(p, c) == []
+
+
+def test_preslip_absent_is_coulomb_bit_for_bit():
+    """k_0 absent (0) takes the Coulomb branches only: both kernels give today's result, and the
+    C kernel's k0=0 equals its call without the argument."""
+    b = random_bearing(np.random.default_rng(3), "ari")
+    a = np.convolve(np.random.default_rng(3).standard_normal(500), np.ones(5) / 5, mode="same") * G
+    t = np.arange(a.size) * 0.01
+    args = (t, a, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, True)
+    c = _kernel._c_integrate(*args)
+    assert _bitwise(_kernel._c_integrate(*args, k0=0.0), c) == []
+    assert _bitwise(_pykernel.integrate(*args), c) == []
