@@ -489,10 +489,8 @@ OPTIONS: dict[str, Option] = _options(
            "Damping ratio zeta_s = c_s/(2 sqrt(k_s M)) of the stop contact [-] (or --stop-restitution)."),
     Option("stop_rating", "N", num("a positive force [N]", 0, lo_open=True),
            "Force capacity of the end stop [N]: the 'stop force' design check."),
-    # pre-slip friction (docs/model.md): k_0 at most 1e10 N/m (the elastic regime's sub-steps are
-    # sqrt(M/k_0): 0.3 ms on 1 t; a stiffer element is the ideal Coulomb one to well below 1e-3)
-    Option("friction_stiffness", "N/m", num("a positive pre-slip stiffness of at most 1e10 N/m", 0, 1e10,
-                                            lo_open=True),
+    # pre-slip friction (docs/model.md): k_0 at most 1e10 N/m (elastic sub-steps sqrt(M/k_0): 0.3 ms on 1 t)
+    Option("friction_stiffness", "N/m", num("a positive pre-slip stiffness of at most 1e10 N/m", 0, 1e10, lo_open=True),
            "Pre-slip stiffness k_0 of the friction element [N/m] (elastic-perfectly-plastic friction; "
            "default: ideal Coulomb)."),
     Option("mce_scale", "-", num("a positive scale factor (1.5: the ASCE 7 ratio of MCE_R to the design earthquake)",
@@ -553,7 +551,8 @@ STOP_OPTIONS = ("stop", "stop_stiffness", "stop_restitution", "stop_damping", "s
 
 #: Bearing options, named as on the command line (``--theta-l`` -> ``theta_l``).
 BEARING_OPTIONS = ("mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio",
-                   "arc_radius", "arc_range", "roller_mass_ratio", "beta", *STOP_OPTIONS)
+                   "arc_radius", "arc_range", "roller_mass_ratio", "beta", *STOP_OPTIONS,
+                   "friction_stiffness")
 
 #: What each bearing option must be (option names as on the command line, underscores).
 BEARING_KEYS: dict[str, Callable] = {k: OPTIONS[k].check for k in BEARING_OPTIONS}
@@ -592,6 +591,9 @@ DESIGN_BEARING_KEYS = {"mass_kg": "mass", "srbs": "srbs", "theta_u_deg": "theta_
                        "arc_range_m": "arc_range", "roller_mass_ratio": "roller_mass_ratio",
                        "beta": "beta", "stop_m": "stop", "stop_stiffness_N_per_m": "stop_stiffness",
                        "stop_restitution": "stop_restitution", "stop_damping": "stop_damping",
-                       "stop_rating_N": "stop_rating"}
+                       "stop_rating_N": "stop_rating", "friction_stiffness_N_per_m": "friction_stiffness"}
 #: The end-stop keys of a design's ``bearing`` block (optional, left out without stops).
 DESIGN_STOP_KEYS = ("stop_m", "stop_stiffness_N_per_m", "stop_restitution", "stop_damping", "stop_rating_N")
+#: The optional keys of a design's ``bearing`` block (left out when not given): the end stops' and
+#: the pre-slip friction stiffness k_0 (docs/model.md).
+DESIGN_OPTIONAL_KEYS = (*DESIGN_STOP_KEYS, "friction_stiffness_N_per_m")

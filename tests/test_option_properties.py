@@ -43,10 +43,12 @@ CLI_TYPES = {"srbs": int, "skip_rows": int, "criterion": str, "friction_bounds":
 
 SIZE = ["mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius", "arc_range",
         "roller_mass_ratio", "pga", "target", "period", "ramp_time", "duration", "slope_step", "beta_tol",
-        "beta_max", "scan_step", "flywheel_mass", "gear_radii", "friction_bounds", "inertance_bounds", "capacity"]
+        "beta_max", "scan_step", "flywheel_mass", "gear_radii", "friction_bounds", "inertance_bounds", "capacity",
+        "friction_stiffness"]
 VERIFY = ["mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius", "arc_range",
           "roller_mass_ratio", "beta", "pga", "target", "friction_bounds", "inertance_bounds", "capacity",
-          "tolerance", "criterion", "scale_pga", "residual_limit", "gear_radii", "beta_tol", "mce_scale"]
+          "tolerance", "criterion", "scale_pga", "residual_limit", "gear_radii", "beta_tol", "mce_scale",
+          "friction_stiffness"]
 ANALYZE = ["amplitude", "period", "ramp_time", "duration"]
 TEXT = ["dt", "time_column", "column", "units", "skip_rows"]
 SCALING = ["design_spectrum", "scale_band", "scaling", "max_scale"]

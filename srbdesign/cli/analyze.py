@@ -13,6 +13,7 @@ from srbdesign.cli.common import (
     BetaOpt,
     FrictionOpt,
     FrictionRatioOpt,
+    FrictionStiffnessOpt,
     JsonOpt,
     MassOpt,
     RollerMassOpt,
@@ -140,6 +141,7 @@ def harmonic(
     stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
+    friction_stiffness: FrictionStiffnessOpt = None,
     history: HistoryOpt = None,
     as_json: JsonOpt = False,
 ) -> None:
@@ -155,7 +157,7 @@ def harmonic(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
         arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta,
         stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
-        stop_damping=stop_damping, stop_rating=stop_rating))
+        stop_damping=stop_damping, stop_rating=stop_rating, friction_stiffness=friction_stiffness))
     exc = Harmonic(amplitude * G, period, ramp_time, duration, samples_per_cycle, exact=not sampled)
     doc, r = analyze(bearing, exc, harmonic_info(exc), store_history=history is not None)
     _report(doc, r, as_json, history)
@@ -174,6 +176,7 @@ def record(
     stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
+    friction_stiffness: FrictionStiffnessOpt = None,
     history: HistoryOpt = None,
     platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
     t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
@@ -196,7 +199,7 @@ def record(
         mass=mass, theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
         arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta,
         stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
-        stop_damping=stop_damping, stop_rating=stop_rating))
+        stop_damping=stop_damping, stop_rating=stop_rating, friction_stiffness=friction_stiffness))
     exc = SampledExcitation(rec.dt_s, rec.acceleration_mps2, rec.name)
     doc, r = analyze(bearing, exc, {**excitation_info(rec), "path": rec.path}, store_history=history is not None,
                      platform_spectrum=spectra)

@@ -143,6 +143,7 @@ StopStiffnessOpt = option("stop_stiffness")
 StopRestitutionOpt = option("stop_restitution")
 StopDampingOpt = option("stop_damping")
 StopRatingOpt = option("stop_rating")
+FrictionStiffnessOpt = option("friction_stiffness")
 
 
 def parse_option(name: str, value: Any, flag: str | None = None) -> Any:

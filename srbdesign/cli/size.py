@@ -14,6 +14,7 @@ from srbdesign.cli.common import (
     FrictionBoundsOpt,
     FrictionOpt,
     FrictionRatioOpt,
+    FrictionStiffnessOpt,
     InertanceBoundsOpt,
     JsonOpt,
     MassOpt,
@@ -76,6 +77,7 @@ def size_command(
     stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
+    friction_stiffness: FrictionStiffnessOpt = None,
     out: Annotated[Path, typer.Option("--out", help="Write the design here (read back by verify --design).")] = Path("design.yaml"),
     no_out: Annotated[bool, typer.Option("--no-out", help="Do not write a design file.")] = False,
     force: force_option("--out") = False,
@@ -97,7 +99,7 @@ def size_command(
         friction_bounds=parse_option("friction_bounds", friction_bounds),
         inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
         stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
-        stop_damping=stop_damping, stop_rating=stop_rating,
+        stop_damping=stop_damping, stop_rating=stop_rating, friction_stiffness=friction_stiffness,
     )
     doc = size_design(opts).to_dict()
     note = None

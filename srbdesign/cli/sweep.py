@@ -23,6 +23,7 @@ from srbdesign.cli.common import (
     FolderForceOpt,
     FrictionOpt,
     FrictionRatioOpt,
+    FrictionStiffnessOpt,
     JsonOpt,
     MassOpt,
     RollerMassOpt,
@@ -80,6 +81,7 @@ def sweep_command(
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
+    friction_stiffness: FrictionStiffnessOpt = None,
     out: Annotated[Optional[Path], typer.Option("--out", help="Results folder (default results/sweep-<parameter>/).")] = None,
     jobs: Annotated[Optional[int], typer.Option("--jobs", help="Worker processes (default: all CPU cores).")] = None,
     force: FolderForceOpt = False,
@@ -100,7 +102,8 @@ def sweep_command(
     options = dict(compare=compare, target=target, records=records, records_dir=records_dir and str(records_dir),
                    amplitude=amplitude, period=period, ramp_time=ramp_time, duration=duration, mass=mass,
                    theta_u=theta_u, theta_l=theta_l, friction=friction, friction_ratio=friction_ratio,
-                   arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta)
+                   arc_radius=arc_radius, arc_range=arc_range, roller_mass_ratio=roller_mass_ratio, beta=beta,
+                   friction_stiffness=friction_stiffness)
     job.update({k: v for k, v in options.items() if v is not None})
     if max_beta:
         job["max_beta"] = True

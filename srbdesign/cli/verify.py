@@ -32,6 +32,7 @@ from srbdesign.cli.common import (
     FrictionBoundsOpt,
     FrictionOpt,
     FrictionRatioOpt,
+    FrictionStiffnessOpt,
     InertanceBoundsOpt,
     JsonOpt,
     MassOpt,
@@ -131,6 +132,7 @@ def verify_command(
     stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
+    friction_stiffness: FrictionStiffnessOpt = None,
     residual_limit: option("residual_limit") = None,
     mce_scale: option("mce_scale") = None,
     gear_radii: Annotated[Optional[str], typer.Option("--gear-radii", help="r_gw,r_rp,r_fp,r_fw [m] (eq 19): flywheel torque and speed per record (default: the design's).")] = None,
@@ -158,7 +160,8 @@ def verify_command(
                    friction_bounds=parse_option("friction_bounds", friction_bounds),
                    inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
                    stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
-                   stop_damping=stop_damping, stop_rating=stop_rating)
+                   stop_damping=stop_damping, stop_rating=stop_rating,
+                   friction_stiffness=friction_stiffness)
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
     checked, overridden, notes, source = _choose_design(design, options, sizing)

@@ -28,6 +28,11 @@
  * x'' + f_g = -(f + F_r)/M + (1 - c/M) f_g (eqs 20-22 with the element's force).
  */
 
+/* History rows a record's elastic sub-step keeps inside it (the step is 1/lambda: ~50 rows a period
+ * of the element's ringing, so that the rows' linear interpolant, which the platform spectrum
+ * filters exactly, is within (2 pi/50)^2/8 = 0.2 % of it); peaks and events do not depend on them. */
+#define PRESLIP_ROWS 8
+
 /* where the element force f_a + k_0 (x - x_a) reaches -F_D (x_lo) and +F_D (x_hi) */
 static inline void slip_limits(const srb_problem *p, const state *s, double *x_lo, double *x_hi)
 {
@@ -192,6 +197,13 @@ static int preslip_motion(const srb_problem *p, const substep *q, const state *s
         e->tn = (he >= q->hr) ? q->te : s->tc + he;
     else
         e->tn = event_time(s->tc, tau, q->te);
+    if (rc == NULL && p->store) { /* a record's rows inside the sub-step */
+        for (int j = 1; j < PRESLIP_ROWS; j++) {
+            double tj = tau * (double)j / (double)PRESLIP_ROWS;
+            if (!push_row(r, s->tc + tj, poly_at(X, nx, tj), poly_at(V, nx - 1, tj), poly_at(Aa, nx - 2, tj)))
+                return 0;
+        }
+    }
     return (rc == NULL) ? 1 : preslip_rows(p, s, r, rc, py_min(e->tn, q->te), X, V, nx);
 }
 
@@ -213,8 +225,7 @@ static int preslip_record(const srb_problem *p, const substep *q, state *s, srb_
     if (restart != 0)
         return restart;
     double F[2] = {q->f0, q->f1};
-    preslip_motion(p, q, s, r, e, F, 2, 0.0, NULL);
-    return 0;
+    return preslip_motion(p, q, s, r, e, F, 2, 0.0, NULL) ? 0 : -1;
 }
 
 /* The new regime after an event at s->tc with pre-slip friction (in place of apply_event's

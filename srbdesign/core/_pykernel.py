@@ -564,7 +564,7 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None,
                 if restart:
                     continue
                 kind, tn, xn, vn, a_left, r_left, snew = preslip_motion(p, (f0, f1), 0.0, hr, te, x, v, zone, tc,
-                                                                        r, None)
+                                                                        r, None, store)
             elif mode == 0:
                 kind, tn, xn, vn, a_left, r_left, snew = _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc)
             else:

@@ -38,6 +38,7 @@ from srbdesign.core.kernel_contract import (
 )
 
 _sqrt = math.sqrt
+PRESLIP_ROWS = 8  # a record's history rows inside an elastic sub-step (_ckernel_preslip.h)
 
 
 def slip_limits(p, r):
@@ -109,9 +110,10 @@ def _first_crossing(g, nx, he):
     return _poly_first_root(g, nx, 1e-13 * he if g[0] <= 0.0 else 0.0, he)
 
 
-def preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r, rows):
+def preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r, rows, store=False):
     """The elastic regime under f = sum_k F[k] tau^k (``preslip_motion``; ``wr`` the rate of the
-    forcing's terms, ``rows`` the harmonic path's history cursor or None); returns ``(kind, tn,
+    forcing's terms, ``rows`` the harmonic path's history cursor or None, ``store``: a record's
+    rows inside the sub-step); returns ``(kind, tn,
     xn, vn, a_left, r_left, snew)`` as the other steps of :mod:`srbdesign.core._pykernel`."""
     nf = len(F)
     Km = (p.k0 + (p.k if zone == 0 else 0.0)) / p.M
@@ -159,6 +161,10 @@ def preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r, rows):
         tn = te if he >= hr else tc + he
     else:
         tn = _event_time(tc, tau, te)
+    if rows is None and store:  # a record's rows inside the sub-step
+        for j in range(1, PRESLIP_ROWS):
+            tj = tau * float(j) / float(PRESLIP_ROWS)
+            r.push_row(tc + tj, _poly_at(X, nx, tj), _poly_at(V, nx - 1, tj), _poly_at(Aa, nx - 2, tj))
     if rows is not None:
         preslip_rows(p, r, rows, min(tn, te), X, V, nx, zone, tc)
     return kind, tn, xn, vn, a_left, r_left, snew

@@ -108,7 +108,8 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
     return make_bearing(m=o["mass"], theta_u_deg=o["theta_u"], theta_l_deg=o["theta_l"], F_D=F_D,
                         mu_star=o.get("friction_ratio") if F_D is None else None,
                         R=o.get("arc_radius"), d=o.get("arc_range"),
-                        R_m=o["roller_mass_ratio"], beta=o["beta"], stop=stop_from_options(given))
+                        R_m=o["roller_mass_ratio"], beta=o["beta"], stop=stop_from_options(given),
+                        friction_stiffness=given.get("friction_stiffness"))
 
 
 def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True,

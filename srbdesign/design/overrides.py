@@ -29,6 +29,7 @@ OVERRIDE_KEYS = {
     "arc_range": "arc_range_m", "roller_mass_ratio": "roller_mass_ratio", "beta": "beta",
     "stop": "stop_m", "stop_stiffness": "stop_stiffness_N_per_m", "stop_restitution": "stop_restitution",
     "stop_damping": "stop_damping", "stop_rating": "stop_rating_N",
+    "friction_stiffness": "friction_stiffness_N_per_m",
 }
 #: options of ``size`` that a verification passes on when it sizes first
 SIZING_OPTIONS = ("period", "ramp_time", "duration", "slope_step", "beta_max", "beta_tol")

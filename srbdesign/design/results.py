@@ -30,7 +30,7 @@ def _row_dict(obj: Any) -> dict:
     return {f.name: _plain(getattr(obj, f.name)) for f in fields(obj)}
 
 
-from srbdesign.options import DESIGN_STOP_KEYS as STOP_KEYS  # noqa: E402 (left out of a block where not given)
+from srbdesign.options import DESIGN_OPTIONAL_KEYS as STOP_KEYS  # noqa: E402 (left out of a block where not given)
 
 
 @dataclass(frozen=True)
@@ -42,7 +42,8 @@ class BearingSpec:
     arc_radius_m R [m] and arc_range_m d [m] (eqs 11, 12; None: from continuity); roller mass
     ratio R_m [-] (eqs 13-15); beta [-] inertance ratio (eqs 19-22); the end stops
     (docs/end-stops.md, None: none): stop_m D_s [m], stop_stiffness_N_per_m k_s [N/m],
-    stop_restitution e or stop_damping zeta_s [-], stop_rating_N [N].
+    stop_restitution e or stop_damping zeta_s [-], stop_rating_N [N]; friction_stiffness_N_per_m
+    k_0 [N/m] pre-slip friction (docs/model.md, None: ideal Coulomb).
     """
 
     mass_kg: float
@@ -61,6 +62,7 @@ class BearingSpec:
     stop_restitution: float | None = None
     stop_damping: float | None = None
     stop_rating_N: float | None = None
+    friction_stiffness_N_per_m: float | None = None
 
     def stop(self):
         """The :class:`~srbdesign.core.stops.EndStop` of the block, or None."""
@@ -79,7 +81,7 @@ class BearingSpec:
             m=self.mass_kg, theta_u_deg=self.theta_u_deg, theta_l_deg=self.theta_l_deg,
             F_D=F_total, mu_star=None if F_total is not None else self.mu_star,
             R=self.arc_radius_m, d=self.arc_range_m, R_m=self.roller_mass_ratio, beta=self.beta,
-            stop=self.stop(),
+            stop=self.stop(), friction_stiffness=self.friction_stiffness_N_per_m,
         )
 
     def to_dict(self) -> dict:
@@ -333,5 +335,6 @@ def design_of_bearing(bearing: Bearing, *, target_g: float, pga_g: float | None 
         mass_kg=bearing.m, srbs=srbs, theta_u_deg=math.degrees(bearing.theta_u),
         theta_l_deg=math.degrees(bearing.theta_l), F_D_N=bearing.F_D / srbs, F_D_total_N=bearing.F_D,
         mu_star=bearing.mu_star, arc_radius_m=bearing.R, arc_range_m=bearing.d,
-        roller_mass_ratio=bearing.R_m, beta=bearing.beta, **stop_fields(bearing.stop))
+        roller_mass_ratio=bearing.R_m, beta=bearing.beta, **stop_fields(bearing.stop),
+        friction_stiffness_N_per_m=bearing.friction_stiffness)
     return Design(bearing=spec, pga_g=pga_g, target_g=target_g, **summary_of(spec))

@@ -75,6 +75,7 @@ class SizeOptions:
     stop_restitution: float | None = None  # [-]
     stop_damping: float | None = None  # [-]
     stop_rating: float | None = None  # [N]
+    friction_stiffness: float | None = None  # [N/m] pre-slip friction k_0 (docs/model.md)
 
     def get(self, name: str) -> Any:
         value = getattr(self, name)
@@ -260,6 +261,7 @@ def size_design(opts: SizeOptions) -> Design:
         m=opts.get("mass"), theta_u_deg=math.degrees(sol.theta_u), theta_l_deg=math.degrees(sol.theta_l),
         F_D=sol.F_D_total, R=opts.arc_radius if (opts.arc_radius is not None or opts.arc_range is not None)
         else SIZE_DEFAULTS["arc_radius"], d=opts.arc_range, R_m=opts.get("roller_mass_ratio"), beta=0.0,
+        friction_stiffness=opts.friction_stiffness,
     )
     stop = stop_from_options({k: getattr(opts, k) for k in STOP_OPTIONS})
     exc = _harmonic(opts)
@@ -271,6 +273,7 @@ def size_design(opts: SizeOptions) -> Design:
         theta_l_deg=math.degrees(design.theta_l), F_D_N=sol.F_D_per_bearing, F_D_total_N=sol.F_D_total,
         mu_star=sol.mu_star, arc_radius_m=design.R, arc_range_m=design.d,
         roller_mass_ratio=design.R_m, beta=design.beta, **stop_fields(stop),
+        friction_stiffness_N_per_m=opts.friction_stiffness,
     )
     return Design(
         bearing=spec, pga_g=opts.pga, target_g=target_g,

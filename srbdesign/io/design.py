@@ -19,7 +19,7 @@ from srbdesign.io.design_keys import FRICTION_KEYS, copy_problems, key_problems,
 from srbdesign.io.files import HASH_TAG, MARKER, atomic_write, guard_output, seal, seal_state
 from srbdesign.io.yamlio import line_of, load_yaml_with_lines
 from srbdesign.options import BEARING_KEYS, DESIGN_BEARING_KEYS, DESIGN_CHECK_KEYS, OPTIONS, POS_G, BadValue
-from srbdesign.options import DESIGN_STOP_KEYS as STOP_KEYS
+from srbdesign.options import DESIGN_OPTIONAL_KEYS as STOP_KEYS
 
 FORMAT_KEY = "srbdesign_design"
 FORMAT_VERSION = 1
@@ -115,7 +115,7 @@ def read_design(path: str | Path) -> dict:
                     problems.append(f"bearing.{key}: missing (expected {check.expected})")
                 continue
             if b[key] is None and key in FRICTION_KEYS + ("arc_radius_m", "arc_range_m") + STOP_KEYS:
-                continue  # a form or a length left to be derived, or no end stop
+                continue  # a form or a length left to be derived, or no end stop / pre-slip
             try:
                 b[key] = check(b[key])
             except BadValue as bad:

@@ -122,7 +122,8 @@ def _size_options(o: dict):
     return SizeOptions(**{k: o.get(k) for k in (
         "pga", "target", "mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius",
         "arc_range", "roller_mass_ratio", "period", "ramp_time", "duration", "slope_step", "beta_tol",
-        "beta_max", "scan_step", "gear_radii", "flywheel_mass", *DESIGN_CHECK_OPTIONS, *STOP_OPTIONS)})
+        "beta_max", "scan_step", "gear_radii", "flywheel_mass", *DESIGN_CHECK_OPTIONS, *STOP_OPTIONS,
+        "friction_stiffness")})
 
 
 def _run_job(payload: dict) -> dict:

@@ -41,6 +41,7 @@ PARAMETERS: dict[str, tuple[str, str]] = {
     "arc_range": ("d", "arc range d [m]"),
     "roller_mass_ratio": ("R_m", "roller mass ratio R_m [-]"),
     "beta": ("beta", "inertance ratio beta [-]"),
+    "friction_stiffness": ("k_0", "pre-slip friction stiffness k_0 [N/m]"),
     "amplitude": ("A_g", "harmonic amplitude A_g [g]"),
     "period": ("T_g", "harmonic period T_g [s]"),
     "ramp_time": ("T_0", "ramp time T_0 [s]"),
