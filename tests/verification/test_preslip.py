@@ -91,10 +91,12 @@ def test_energy_balance(k0):
 def test_stiff_element_tends_to_coulomb():
     """k_0 -> infinity: the displacement history tends to the ideal Coulomb one (the element's
     elastic excursions are 2 F_D/k_0). Measured on a random record (400 samples, 0.4 g): the
-    peak and the end displacement's distance to the Coulomb run falls by ~4x a decade of k_0
-    (rate ~k_0^-0.6) and is below 2e-3 relative at k_0 = 1e11; the peak acceleration does not
-    converge (the element rings undamped at sqrt(k_0/M) after each stick, with the amplitude of
-    the Coulomb jump it replaces), so it is held only to stay within twice the Coulomb one."""
+    peak displacement's distance to the Coulomb run is 8.8e-3, 2.2e-3, 5.9e-4, 1.7e-4 relative
+    at k_0 = 1e8 ... 1e11 (~3.7x a decade: rate ~k_0^-0.57; the end displacement's ~k_0^-1);
+    held below 1e-3 at 1e11 with a rate in (0.3, 1.2). The peak acceleration came to 1.0008 ...
+    0.99998 of the Coulomb one here, but need not converge in general (the element rings
+    undamped at sqrt(k_0/M) after each stick, with the amplitude of the Coulomb jump it
+    replaces): it is held within twice the Coulomb one."""
     kw = dict(m=1000.0, theta_l_deg=3.0, mu_star=0.05, R=0.1, R_m=0.2, beta=0.5)
     exc = SampledExcitation(0.01, random_record(1, 0.4, 5))
     coulomb = simulate(make_bearing(**kw), exc)
@@ -108,6 +110,6 @@ def test_stiff_element_tends_to_coulomb():
         errors.append(abs(r.peak_displacement - coulomb.peak_displacement) / coulomb.peak_displacement)
         assert r.peak_acceleration <= 2.0 * coulomb.peak_acceleration
     assert all(e1 < e0 for e0, e1 in zip(errors, errors[1:]))
-    assert errors[-1] < 2e-3
+    assert errors[-1] < 1e-3
     rate = -math.log10(errors[-1] / errors[0]) / 3.0
     assert 0.3 < rate < 1.2
