@@ -14,8 +14,9 @@ from hypothesis import strategies as st
 from random_cases import bearings, random_record
 from reference_ivp import reference_preslip
 
-from srbdesign.core import SampledExcitation, _kernel, make_bearing, simulate
+from srbdesign.core import Harmonic, SampledExcitation, _kernel, make_bearing, simulate
 from srbdesign.core.kernel_contract import KernelState
+from srbdesign.units import G
 
 KINDS = {"stick": 1, "breakaway": 2, "enter_slope": 4, "enter_arc": 5}
 
@@ -113,3 +114,37 @@ def test_stiff_element_tends_to_coulomb():
     assert errors[-1] < 1e-3
     rate = -math.log10(errors[-1] / errors[0]) / 3.0
     assert 0.3 < rate < 1.2
+
+
+@pytest.mark.parametrize("k0", [1e5, 1e8])
+def test_continuation_from_the_end_state(k0):
+    """The kernel is causal: a run from a run's end state (its anchor included: KernelState
+    anchor_x, anchor_f) over the further samples ends where the whole run ends, bit for bit (the
+    residual check continues a record's run this way over its zero tail)."""
+    b = make_bearing(m=1500.0, theta_l_deg=4.0, mu_star=0.06, R=0.2, R_m=0.005, beta=0.3)
+    a = random_record(9, 0.5, 5)
+    t = np.arange(a.size) * 0.01
+    args = (b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False)
+    whole = _kernel.integrate(t, a, *args, k0=k0)
+    n = 211
+    first = _kernel.integrate(t[:n], a[:n], *args, k0=k0)
+    rest = _kernel.integrate(t[n - 1:], a[n - 1:], *args, k0=k0, start=first.end_state(float(t[n - 1])))
+    assert abs(first.anchor_f_end) == b.F_D  # anchored by a stick before the split: the anchor matters
+    assert (rest.x_end, rest.v_end, rest.mode_end, rest.zone_end, rest.anchor_x_end, rest.anchor_f_end) == \
+        (whole.x_end, whole.v_end, whole.mode_end, whole.zone_end, whole.anchor_x_end, whole.anchor_f_end)
+    assert max(first.peak_displacement, rest.peak_displacement) == whole.peak_displacement
+
+
+@pytest.mark.parametrize("k0", [1e5, 1e6])
+def test_exact_harmonic_against_the_reference(k0):
+    """The exact eq (16) path with pre-slip friction (_ckernel_harmonic.h + _ckernel_preslip.h)
+    against the DOP853 reference with the element under the exact sine (Table 1 ARI-SRB, beta =
+    0.24, A_g = 0.3 g, T_g = 1 s, ramp 3 s, 8 s). Tolerance 1e-8 on the peaks (the harmonic
+    reference tests hold 1e-5; the reference's rtol 1e-10 sets what agrees here: seen 2e-10),
+    the same event log length."""
+    kw = dict(theta_u_deg=0.0, theta_l_deg=3.0, F_D=550.0, R=0.1, d=0.0105, R_m=0.005, beta=0.24)
+    ref = reference_preslip(m=1000.0, k0=k0, harmonic=dict(A_g_mps2=0.3 * G, T_g=1.0, T_0=3.0, T=8.0), **kw)
+    core = simulate(make_bearing(m=1000.0, **kw, friction_stiffness=k0), Harmonic(0.3 * G, 1.0, 3.0, 8.0))
+    assert core.peak_acceleration == pytest.approx(ref["peak_acceleration_mps2"], rel=1e-8)
+    assert core.peak_displacement == pytest.approx(ref["peak_displacement_m"], rel=1e-8)
+    assert core.event_kind.tolist() == [KINDS[e[1]] for e in ref["events"]]
