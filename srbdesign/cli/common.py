@@ -163,6 +163,7 @@ VerticalScaleOpt = option("vertical_scale")
 #: ``verify --vertical``: each record X takes its X-up file; ``analyze record --vertical FILE``
 VerticalFlagOpt = Annotated[bool, typer.Option(OPTIONS["vertical"].flag, help=OPTIONS["vertical"].help)]
 VerticalFileOpt = option("vertical")
+FrictionStiffnessOpt = option("friction_stiffness")
 
 
 def parse_option(name: str, value: Any, flag: str | None = None) -> Any:

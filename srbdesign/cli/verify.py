@@ -33,6 +33,7 @@ from srbdesign.cli.common import (
     FrictionModelOpt,
     FrictionOpt,
     FrictionRatioOpt,
+    FrictionStiffnessOpt,
     InertanceBoundsOpt,
     JsonOpt,
     MassOpt,
@@ -135,6 +136,7 @@ def verify_command(
     stop: StopOpt = None, stop_stiffness: StopStiffnessOpt = None,
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
+    friction_stiffness: FrictionStiffnessOpt = None,
     residual_limit: option("residual_limit") = None,
     mce_scale: option("mce_scale") = None,
     gear_radii: option("gear_radii", show_default="the design's") = None,
@@ -170,7 +172,8 @@ def verify_command(
                    inertance_bounds=parse_option("inertance_bounds", inertance_bounds), capacity=capacity,
                    stop=stop, stop_stiffness=stop_stiffness, stop_restitution=stop_restitution,
                    stop_damping=stop_damping, stop_rating=stop_rating,
-                   friction_model=parse_option("friction_model", friction_model))
+                   friction_model=parse_option("friction_model", friction_model),
+                   friction_stiffness=friction_stiffness)
     sizing = dict(period=period, ramp_time=ramp_time, duration=duration, slope_step=slope_step,
                   beta_max=beta_max, beta_tol=beta_tol)
     checked, overridden, notes, source = _choose_design(design, options, sizing)

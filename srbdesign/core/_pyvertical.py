@@ -62,10 +62,11 @@ _INF = math.inf
 class _Scaled:
     """``scaled_problem``: the problem at an instant where the gravity ratio is ``sv``."""
 
-    __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "stop_D", "stop_k", "stop_c")
+    __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "stop_D", "stop_k", "stop_c", "k0")
 
     def __init__(self, p: _Problem, sv: float, normal: bool) -> None:
         self.M, self.c, self.d = p.M, p.c, p.d
+        self.k0 = p.k0  # pre-slip friction: 0 under a vertical (simulate refuses the pair)
         self.stop_D, self.stop_k, self.stop_c = p.stop_D, p.stop_k, p.stop_c
         self.k = p.k * sv
         self.F_slope = p.F_slope * sv

@@ -110,7 +110,8 @@ def bearing_from_options(opts: dict, defaults: dict = TABLE1_OPTIONS) -> Bearing
                         mu_star=o.get("friction_ratio") if F_D is None else None,
                         R=o.get("arc_radius"), d=o.get("arc_range"),
                         R_m=o["roller_mass_ratio"], beta=o["beta"], stop=stop_from_options(given),
-                        friction_model=o.get("friction_model") or "constant")
+                        friction_model=o.get("friction_model") or "constant",
+                        friction_stiffness=given.get("friction_stiffness"))
 
 
 def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True,

@@ -77,6 +77,7 @@ class SizeOptions:
     stop_rating: float | None = None  # [N]
     friction_model: str | None = None  # constant (default) or normal: F_D under vertical motion
     vertical_factor: float | None = None  # [-] f: also size with gravity g (1 + f) (docs/vertical.md)
+    friction_stiffness: float | None = None  # [N/m] pre-slip friction k_0 (docs/model.md)
 
     @classmethod
     def from_options(cls, values: Mapping[str, Any], **more: Any) -> "SizeOptions":
@@ -271,6 +272,7 @@ def size_design(opts: SizeOptions) -> Design:
         F_D=sol.F_D_total, R=opts.arc_radius if (opts.arc_radius is not None or opts.arc_range is not None)
         else SIZE_DEFAULTS["arc_radius"], d=opts.arc_range, R_m=opts.get("roller_mass_ratio"), beta=0.0,
         friction_model=opts.get("friction_model"),
+        friction_stiffness=opts.friction_stiffness,
     )
     stop = stop_from_options({k: getattr(opts, k) for k in STOP_OPTIONS})
     exc = _harmonic(opts)
@@ -283,6 +285,7 @@ def size_design(opts: SizeOptions) -> Design:
         mu_star=sol.mu_star, arc_radius_m=design.R, arc_range_m=design.d,
         roller_mass_ratio=design.R_m, beta=design.beta, **stop_fields(stop),
         friction_model=design.friction_model,
+        friction_stiffness_N_per_m=opts.friction_stiffness,
     )
     vertical = {} if opts.vertical_factor is None else {
         "vertical_factor": vertical_sizing(opts, sol, bearing, design, exc, target_g).to_dict()}

@@ -138,6 +138,17 @@ def test_lift_off_at_the_first_sample_and_no_stops():
         simulate(stopped, SampledExcitation(0.01, a, vertical=np.zeros(100), name="NF-9"))
 
 
+def test_pre_slip_friction_under_a_vertical_is_refused():
+    """The elastic-plastic friction element (docs/model.md, pre-slip friction) is not integrated
+    with g_eff(t): a bearing with friction_stiffness under a vertical record is refused, naming
+    both, rather than run as if the vertical were absent; without the vertical it runs."""
+    a = noise(2, 100)
+    pre = dataclasses.replace(bearing("ari-flat"), friction_stiffness=1e7)
+    with pytest.raises(ParameterError, match="pre-slip friction .friction_stiffness. under the vertical record"):
+        simulate(pre, SampledExcitation(0.01, a, vertical=np.zeros(100), name="NF-9"))
+    assert simulate(pre, SampledExcitation(0.01, a)).peak_displacement > 0.0
+
+
 def _real_params():
     rows = vertical_rows()[::7]
     if not rows:
