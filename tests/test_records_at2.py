@@ -204,3 +204,25 @@ def test_only_three_shared_files_warn():
     peer = require_peer_dir()
     warned = {row["id"] for row in manifest_rows() if read_record(peer / row["file"]).warnings}
     assert warned == {"NF-1", "NF-4", "NF-9"}
+
+
+def test_plain_files_read_in_one_pass_give_the_token_by_token_values(tmp_path, monkeypatch):
+    """The one-pass reading of plain numbers (srbdesign.io.at2._plain_values, every PEER file)
+    gives the values of the token-by-token reading bit for bit, and the same last data line;
+    anything else (a 'D' exponent, fused Fortran fields, text, an overflow to inf) is left to the
+    token-by-token reading. Exact: both read each token with the same ``float``."""
+    from srbdesign.io import at2
+
+    rng = np.random.default_rng(3)
+    v = rng.standard_normal(997) * 10.0 ** rng.integers(-9, 3, 997)
+    styles = ["{:.7E}", "{:.6e}", "{:+.5f}", "{:g}", "{:.3E}"]
+    tokens = [styles[i % 5].format(x) for i, x in enumerate(v)] + [".5", "-.25E-02", "3", "7."]
+    lines = [" ".join(tokens[i:i + 5]) for i in range(0, len(tokens), 5)] + ["", "   "]
+    plain = at2._plain_values(lines, 5)
+    assert plain is not None
+    for odd in (["1.0D-02  2.0"], ["-.1E-02-.2E-02"], ["1.0 nan"], ["1.0 1e999"], ["1_0 2"]):
+        assert at2._plain_values(odd, 5) is None
+    monkeypatch.setattr(at2, "_plain_values", lambda lines, first_line: None)  # token by token
+    expected, expected_last = at2._parse_values(tmp_path / "x.AT2", lines, 5)
+    assert [x.hex() for x in plain[0]] == [x.hex() for x in expected] and plain[1] == expected_last
+    assert expected_last == 5 + len(lines) - 3

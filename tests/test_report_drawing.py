@@ -122,6 +122,51 @@ def test_one_pass_crop_is_matplotlibs_tight_crop(tmp_path):
     assert Image.open(ours).info.get("Software") == MARKER
 
 
+def _text_heavy(fig):
+    """A figure with the texts the batch figures have: tick labels (some rotated 90 deg, as the
+    record IDs of Figures 20-21), axis labels, a legend with a title outside the axes, a
+    suptitle, annotations, markers."""
+    a1, a2 = fig.subplots(1, 2)
+    for k in range(5):
+        a1.plot(np.linspace(0, 3, 40), np.sin(np.linspace(0, 3, 40) * (k + 1)), marker="o", ms=3,
+                label=f"alpha = {k / 7:.3g}")
+    a1.annotate("12.5%", (1.0, 0.5), textcoords="offset points", xytext=(0, 6), fontsize=6.5)
+    a2.bar([0, 1, 2], [3, 1, 2])
+    a2.set_xticks([0, 1, 2])
+    a2.set_xticklabels(["FF-7", "NF-34", "FF-24"], rotation=90, fontsize=6)
+    a1.set_xlabel("relative displacement x_u [m]")
+    a2.set_ylabel("peak absolute acceleration [g]")
+    a1.legend(fontsize=7, title="darker = larger beta", title_fontsize=7, loc="center left",
+              bbox_to_anchor=(1.02, 0.5), ncol=2)
+    fig.suptitle("a title, with glyphs: x_u'' [m/s^2] (cf. Figure 22)")
+
+
+def test_cached_text_draws_matplotlibs_pixels():
+    """The Agg canvas that measures, shapes and rasterises each text once a process
+    (srbdesign.report.agg_text) draws the pixels of matplotlib's own FigureCanvasAgg, byte for
+    byte, with its caches cold and warm (the second draw takes every extent, shape and glyph
+    from them). Exact: each cached value is what matplotlib computes."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from srbdesign.report import agg_text
+
+    def pixels(canvas_class):
+        fig = Figure(figsize=(7, 3), dpi=120)
+        canvas = canvas_class(fig)
+        _text_heavy(fig)
+        canvas.draw()
+        return np.asarray(canvas.buffer_rgba()).copy()
+
+    agg_text.clear_caches()
+    plain = pixels(FigureCanvasAgg)
+    cold = pixels(agg_text.Canvas)
+    assert len(agg_text._GLYPHS) > 50 or not agg_text.GLYPH_PATH  # the glyphs were cached
+    warm = pixels(agg_text.Canvas)
+    assert plain.shape == cold.shape == warm.shape
+    assert np.array_equal(plain, cold) and np.array_equal(plain, warm)
+
+
 # --- when srbdesign run starts a pool ------------------------------------------------------------
 
 def test_pool_pays_only_above_its_start_up():

@@ -99,12 +99,44 @@ def _parse_npts_dt(path: Path, line: str) -> tuple[int, float]:
     return npts, dt
 
 
+# characters of data lines that hold only plain numbers (no 'D' exponent, nothing float() reads
+# that _NUM does not: no letters but e, no '_')
+_PLAIN = str.maketrans("", "", "0123456789.+-eE \t\r\n\f\v")
+
+
+def _plain_values(lines: list[str], first_line: int) -> tuple[list[float], int] | None:
+    """:func:`_parse_values` of a file whose tokens are all plain finite numbers (every PEER
+    file): ``float`` of each blank-separated token, in one pass. None when a token is anything
+    else (fused Fortran fields, 'D' exponents, text, a non-finite value): the token-by-token
+    reading then gives the values or the error. The same values either way: a token of these
+    characters that ``float`` accepts is one that ``_NUM`` matches in full (Python's float
+    syntax without '_'), read by the same ``float``."""
+    text = "\n".join(lines)
+    if text.translate(_PLAIN):  # a character left over
+        return None
+    try:
+        values = list(map(float, text.split()))
+    except ValueError:
+        return None
+    if not all(map(math.isfinite, values)):
+        return None
+    last = first_line - 1
+    for offset in range(len(lines) - 1, -1, -1):
+        if lines[offset].split():
+            last = first_line + offset
+            break
+    return values, last
+
+
 def _parse_values(path: Path, lines: list[str], first_line: int) -> tuple[list[float], int]:
     """Numbers from data lines; returns the values and, per value, nothing else.
 
     Tokens are separated by blanks; a Fortran field that runs into the next (``-.1E-02-.2E-02``)
     is split. Returns ``(values, last_line_with_values)``.
     """
+    plain = _plain_values(lines, first_line)
+    if plain is not None:
+        return plain
     values: list[float] = []
     last = first_line - 1
     for offset, line in enumerate(lines):

@@ -47,18 +47,27 @@ def figure(figsize: tuple[float, float]):
     figsize = (float(figsize[0]), float(figsize[1]))
     fig = _FIGURES.pop(figsize, None)
     if fig is None:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
 
+        from srbdesign.report.agg_text import Canvas
+
         fig = Figure(figsize=figsize, dpi=DPI)
-        FigureCanvasAgg(fig)
+        Canvas(fig)
     else:
-        fig.clear()
+        _clear(fig)
         fig.subplotpars.reset()  # a subplots_adjust or tight_layout of the last figure
     _FIGURES[figsize] = fig
     while len(_FIGURES) > _MAX_FIGURES:
         _FIGURES.pop(next(iter(_FIGURES)))
     return fig
+
+
+def _clear(fig) -> None:
+    """Empty ``fig`` for its next use: its axes dropped without being cleared first (what
+    ``Figure.clear`` would do to each, to no purpose: they are discarded)."""
+    for ax in list(fig.axes):
+        fig.delaxes(ax)
+    fig.clear()
 
 
 def subplots(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float], **kw):
@@ -74,7 +83,7 @@ def _layout_renderer(fig):
     """A renderer of ``fig``'s full size, kept for every figure of that size: text extents are
     cached per renderer, so the tick labels, axis labels and legend entries that figures share
     are measured once (the canvas's own renderer is remade at each cropped size)."""
-    from matplotlib.backends.backend_agg import RendererAgg
+    from srbdesign.report.agg_text import Renderer
 
     w, h = fig.canvas.get_width_height(physical=True)
     key = (w, h, fig.dpi)
@@ -82,8 +91,24 @@ def _layout_renderer(fig):
     if r is None:
         if len(_LAYOUT_RENDERERS) >= _MAX_FIGURES:
             _LAYOUT_RENDERERS.pop(next(iter(_LAYOUT_RENDERERS)))
-        r = _LAYOUT_RENDERERS[key] = RendererAgg(w, h, fig.dpi)
+        r = _LAYOUT_RENDERERS[key] = Renderer(w, h, fig.dpi)
     return r
+
+
+def _ticks_once(fig) -> list:
+    """Have each axis of ``fig`` place its ticks once for the layout pass and the drawing of
+    one save (matplotlib places them again at every bounding box and every draw, several times
+    a pass). The ticks depend on the view limits and the axes' size, which saving does not
+    change (the crop only translates the figure). Returns the axes to restore (delete the
+    instance attribute) after saving."""
+    axes = [axis for ax in fig.axes for axis in (ax.xaxis, ax.yaxis)]
+    for axis in axes:
+        def once(place=axis._update_ticks, done: list = []):  # noqa: B006 (one list per axis)
+            if not done:
+                done.append(place())
+            return done[0]
+        axis._update_ticks = once
+    return axes
 
 
 def thin(fig, x, y):
@@ -116,15 +141,20 @@ def save(fig, path: Path, force: bool = False) -> Path:
         else:
             if fig.dpi != DPI:  # a figure made elsewhere (pyplot): lay it out as it is saved
                 fig.set_dpi(DPI)
-            bbox = fig.get_tightbbox(_layout_renderer(fig)).padded(PAD_INCHES)
-            with atomic_open(path, "wb") as fh:
-                fig.savefig(fh, format="png", dpi=DPI, bbox_inches=bbox,
-                            metadata={"Software": MARKER}, pil_kwargs=PNG_OPTIONS)
+            axes = _ticks_once(fig)
+            try:
+                bbox = fig.get_tightbbox(_layout_renderer(fig)).padded(PAD_INCHES)
+                with atomic_open(path, "wb") as fh:
+                    fig.savefig(fh, format="png", dpi=DPI, bbox_inches=bbox,
+                                metadata={"Software": MARKER}, pil_kwargs=PNG_OPTIONS)
+            finally:
+                for axis in axes:
+                    del axis._update_ticks
     finally:
         if getattr(fig.canvas, "manager", None) is not None:
             pyplot().close(fig)
         else:
-            fig.clear()
+            _clear(fig)
     return path
 
 

@@ -19,7 +19,7 @@ _PROBE = """
 import atexit, json, runpy, sys
 def _report():
     mods = sorted(m for m in sys.modules if m.split(".")[0] in
-                  ("numpy", "rich", "yaml", "matplotlib", "srbdesign", "scipy", "PIL"))
+                  ("numpy", "rich", "yaml", "matplotlib", "srbdesign", "scipy", "PIL", "typer"))
     sys.stdout.write("\\n" + json.dumps(mods) + "\\n")
 atexit.register(_report)
 sys.argv = ["srbdesign", *json.loads(sys.argv[1])]
@@ -47,6 +47,25 @@ def test_version_and_help_load_no_numerics(args, tmp_path):
     heavy = {m for m in mods if m.startswith(("srbdesign.core", "srbdesign.design", "srbdesign.report",
                                               "srbdesign.study"))}
     assert heavy == set()
+
+
+def test_version_is_answered_before_the_command_line_is_imported(tmp_path):
+    """``srbdesign --version`` alone loads neither typer nor any srbdesign module but the
+    package itself, and prints exactly what the typer ``--version`` option prints (the option
+    still answers ``--version`` given with other arguments)."""
+    from typer.testing import CliRunner
+
+    from srbdesign.cli import app
+
+    code, mods = _loaded(["--version"], tmp_path)
+    assert code == 0 and "typer" not in mods
+    assert {m for m in mods if m.startswith("srbdesign.")} <= {"srbdesign.__main__", "srbdesign.exports"}
+    fast = subprocess.run([sys.executable, "-m", "srbdesign", "--version"], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=60)
+    assert fast.returncode == 0 and fast.stderr == ""
+    assert fast.stdout == CliRunner().invoke(app, ["--version"]).stdout
+    code, mods = _loaded(["-h"], tmp_path)
+    assert code == 0 and "typer" in mods
 
 
 def test_size_json_loads_no_tables_yaml_or_plotting(tmp_path):
