@@ -91,6 +91,31 @@ def _figure_choices(repeats: int) -> None:
     print(f"a 38-curve loop figure, saving: bbox_inches='tight' {1e3 * tight6:.0f} ms CPU, one layout "
           f"pass {1e3 * one6:.0f} ms ({tight6 / one6:.2f}x), and PNG level 1 {1e3 * one1:.0f} ms "
           f"({one6 / one1:.2f}x over level 6)")
+    _text_cache(draw, repeats)
+
+
+def _text_cache(draw, repeats: int) -> None:
+    """The same figure drawn whole (``canvas.draw()``) by matplotlib's FigureCanvasAgg and by
+    srbdesign's canvas with the text caches (srbdesign.report.agg_text), warm as in a batch."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from srbdesign.report import agg_text
+
+    def timed(canvas_class) -> float:
+        cpu = []
+        for _ in range(repeats):
+            fig = draw()
+            canvas = canvas_class(fig)
+            t0 = time.process_time()
+            canvas.draw()
+            cpu.append(time.process_time() - t0)
+            fig.clear()
+        return statistics.median(cpu)
+
+    timed(agg_text.Canvas)  # warm the caches, as the figures before it in a batch do
+    plain, cached = timed(FigureCanvasAgg), timed(agg_text.Canvas)
+    print(f"the same figure drawn: matplotlib's Agg canvas {1e3 * plain:.0f} ms CPU, with the text caches "
+          f"{1e3 * cached:.0f} ms ({plain / cached:.2f}x)")
 
 
 def main() -> int:
