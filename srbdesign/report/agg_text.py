@@ -25,6 +25,7 @@ extents are cached and the drawing is matplotlib's own.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
@@ -159,12 +160,15 @@ def _font_heights(prop, dpi: float) -> tuple:
     from matplotlib.font_manager import fontManager, get_font
 
     font = get_font(fontManager._find_fonts_by_props(prop))
+    tables: dict[str, Any] = {"OS/2": font.get_sfnt_table("OS/2"), "hhea": font.get_sfnt_table("hhea")}
     for table_name, linegap_key, ascent_key, descent_key in (
             ("OS/2", "sTypoLineGap", "sTypoAscender", "sTypoDescender"), ("hhea", "lineGap", "ascent", "descent")):
-        table = font.get_sfnt_table(table_name)
+        table = tables[table_name]
         if table is None:
             continue
-        scale = 1 / font.get_sfnt_table("head")["unitsPerEm"] * prop.get_size_in_points() * dpi / 72
+        head = font.get_sfnt_table("head")
+        assert head is not None  # a font with an OS/2 or hhea table has a head table
+        scale = 1 / head["unitsPerEm"] * prop.get_size_in_points() * dpi / 72
         return table[ascent_key] * scale, -table[descent_key] * scale, table[linegap_key] * scale
     return None, None, None
 

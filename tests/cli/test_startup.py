@@ -59,6 +59,7 @@ def test_version_is_answered_before_the_command_line_is_imported(tmp_path):
 
     code, mods = _loaded(["--version"], tmp_path)
     assert code == 0 and "typer" not in mods
+    assert _packages(mods) & {"numpy", "rich", "yaml", "matplotlib", "scipy", "PIL"} == set(), mods
     assert {m for m in mods if m.startswith("srbdesign.")} <= {"srbdesign.__main__", "srbdesign.exports"}
     fast = subprocess.run([sys.executable, "-m", "srbdesign", "--version"], cwd=tmp_path, capture_output=True,
                           text=True, timeout=60)
@@ -79,6 +80,57 @@ def test_size_json_loads_no_tables_yaml_or_plotting(tmp_path):
     for unused in ("srbdesign.design.verification", "srbdesign.design.spectrum_scaling", "srbdesign.io.catalog",
                    "srbdesign.design.design_file", "srbdesign.report", "srbdesign.study"):
         assert unused not in mods
+    # the lazy command group: only the command that runs is imported
+    assert {m for m in mods if m.startswith("srbdesign.cli.")} == {"srbdesign.cli.common", "srbdesign.cli.size"}
+
+
+_COMMAND_MODULES = {"srbdesign.cli.analyze", "srbdesign.cli.size", "srbdesign.cli.verify", "srbdesign.cli.records",
+                    "srbdesign.cli.records_motions", "srbdesign.cli.run", "srbdesign.cli.sweep"}
+
+
+@pytest.mark.parametrize(("args", "expected"), [
+    (["-h"], set()),
+    (["size", "-h"], {"srbdesign.cli.size"}),
+    (["analyze", "-h"], {"srbdesign.cli.analyze"}),
+    (["records", "-h"], {"srbdesign.cli.records", "srbdesign.cli.records_motions"}),
+], ids=["help", "size-help", "analyze-help", "records-help"])
+def test_help_imports_only_the_command_shown(args, expected, tmp_path):
+    """``-h`` lists the commands from the root group's table without importing any command
+    module; a command's help imports that command's module and no other."""
+    code, mods = _loaded(args, tmp_path)
+    assert code == 0
+    assert mods & _COMMAND_MODULES == expected
+
+
+def test_command_table_is_the_commands_own_help():
+    """The root group's table (names, order, the first paragraph ``-h`` shortens) equals what
+    the commands themselves say: built the eager way (every command registered on one typer
+    app, as typer does), the ``-h`` page is the same character for character, at two widths."""
+    import typer
+    from typer.testing import CliRunner
+
+    from srbdesign.cli import COMMANDS, SETTINGS, _root, load_command
+
+    eager = typer.Typer(name="srbdesign", no_args_is_help=True, add_completion=False,
+                        help="Design sloped rolling-type bearings with an added rotational inerter (ARI-SRB).",
+                        **SETTINGS)
+    eager.callback()(_root)
+    for add, _ in COMMANDS.values():
+        add(eager)
+    built = typer.main.get_command(eager)
+    assert list(built.commands) == list(COMMANDS)
+    for name, (_, first_paragraph) in COMMANDS.items():
+        command = built.commands[name]
+        assert " ".join(command.help.split("\n\n")[0].split()) == first_paragraph, name
+        assert command.short_help is None and not command.hidden and not command.deprecated
+        assert load_command(name).help == command.help
+    from srbdesign.cli import app
+
+    for width in (80, 200):
+        lazy = CliRunner().invoke(app, ["-h"], terminal_width=width, env={"COLUMNS": str(width)})
+        full = CliRunner().invoke(eager, ["-h"], terminal_width=width, env={"COLUMNS": str(width)})
+        assert lazy.exit_code == full.exit_code == 0
+        assert lazy.output == full.output
 
 
 def test_analyze_default_sampling_matches_the_core():
