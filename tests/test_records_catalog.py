@@ -240,3 +240,23 @@ def test_shared_all_set():
     assert len(rs.records) == 42 and len(rs.missing) == 24
     assert {r.name for r in rs.records} == {row["id"] for row in manifest_rows()}
     assert all(np.isfinite(r.pga_g) for r in rs.records)
+
+
+def test_packaged_catalog_reader_gives_what_the_checked_reader_gives():
+    """The packaged catalog is read with libyaml's parser (``parse_yaml(..., packaged=True)``,
+    docs/performance.md): the same ``safe_load`` constructor and resolver, so the data must be
+    equal to what the pure-Python UniqueKeyLoader builds, value for value (exact: both are the
+    same Python objects' reprs); duplicate keys are still refused with their line."""
+    from srbdesign.io.catalog import _read_catalog_text
+    from srbdesign.io.yamlio import parse_yaml
+
+    text, _ = _read_catalog_text()
+
+    def fail(message, line):
+        return ValueError(f"{line}: {message}")
+
+    checked, _ = parse_yaml(text, fail)
+    packaged, _ = parse_yaml(text, fail, packaged=True)
+    assert packaged == checked and repr(packaged) == repr(checked)
+    with pytest.raises(ValueError, match=r"^3: invalid YAML: duplicate key 'a' \(first at line 1\)"):
+        parse_yaml("a: 1\nb: 2\na: 3\n", fail, packaged=True)

@@ -160,7 +160,7 @@ def _parse_entry(row: Any, where: str, sources: dict[str, Source], problems: lis
 def _load_catalog_cached() -> tuple[CatalogEntry, ...]:
     text, where = _read_catalog_text()
     data, _ = parse_yaml(text, lambda message, line: ConfigError(
-        f"{where}{f':{line}' if line else ''}: {message}"))
+        f"{where}{f':{line}' if line else ''}: {message}"), packaged=True)
     problems: list[str] = []
     sources = _parse_sources(data, problems)
     rows = data.get("records") if isinstance(data, dict) else None

@@ -84,11 +84,31 @@ def _construct_unique_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, d
 
 UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique_mapping)
 
+if getattr(yaml, "__with_libyaml__", False):
+    from yaml.cyaml import CParser
 
-def parse_yaml(text: str, fail: Callable[[str, int | None], Exception]) -> tuple[Any, Any]:
-    """YAML text -> (data, root node); problems raise ``fail(message, line)``."""
+    class PackagedDataLoader(CParser, yaml.constructor.SafeConstructor, yaml.resolver.Resolver):
+        """:class:`UniqueKeyLoader` on libyaml's parser (the same ``safe_load`` constructor and
+        resolver, duplicate keys rejected) for srbdesign's own package data: its scanner is
+        C, about ten times faster; it has no alias guard, which data shipped with the package
+        does not need. ``tests/test_records_catalog.py`` compares the two on the catalog."""
+
+        def __init__(self, stream):
+            CParser.__init__(self, stream)
+            yaml.constructor.SafeConstructor.__init__(self)
+            yaml.resolver.Resolver.__init__(self)
+
+    PackagedDataLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_unique_mapping)
+else:  # PyYAML built without libyaml
+    PackagedDataLoader = UniqueKeyLoader  # type: ignore[misc]
+
+
+def parse_yaml(text: str, fail: Callable[[str, int | None], Exception], *,
+               packaged: bool = False) -> tuple[Any, Any]:
+    """YAML text -> (data, root node); problems raise ``fail(message, line)``. ``packaged``:
+    srbdesign's own package data (the record catalog), read by :class:`PackagedDataLoader`."""
     try:
-        loader = UniqueKeyLoader(text)
+        loader = (PackagedDataLoader if packaged else UniqueKeyLoader)(text)
     except yaml.YAMLError as exc:  # e.g. ReaderError: a character YAML does not accept
         raise fail(f"invalid YAML: {exc}", None) from None
     try:
