@@ -66,9 +66,10 @@ setup(
         Extension(
             "srbdesign.core._ckernel",
             ["srbdesign/core/_ckernel.c"],
-            depends=["srbdesign/core/_ckernel_closed_form.h", "srbdesign/core/_ckernel_harmonic.h",
-                     "srbdesign/core/_ckernel_stop.h", "srbdesign/core/_ckernel_vertical.h",
-                     "srbdesign/core/_ckernel_preslip.h"],
+            # the fragments _ckernel.c includes (definitions, one translation unit: *.inc.c,
+            # docs/kernel.md), in its include order
+            depends=[f"srbdesign/core/_ckernel_{name}.inc.c" for name in (
+                "closed_form", "events", "record", "taylor", "harmonic", "stop", "vertical", "preslip")],
             export_symbols=["srb_integrate", "srb_integrate_harmonic", "srb_integrate_vertical",
                             "srb_abi_version", "srb_struct_size", "srb_vertical_struct_size"],
             py_limited_api=True,

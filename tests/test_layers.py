@@ -126,15 +126,15 @@ def test_no_module_over_600_lines():
 
 
 #: The Python kernel twins import each other: ``_pyharmonic`` uses private helpers of ``_pykernel``,
-#: and ``_pystop`` (the end stops' twin of ``_ckernel_stop.h``) is called from both and uses their
+#: and ``_pystop`` (the end stops' twin of ``_ckernel_stop.inc.c``) is called from both and uses their
 #: helpers, as its C file shares theirs (``_pypreslip``, pre-slip friction, likewise). The contract (codes, ABI version, ``KernelResult``) is the
 #: leaf ``kernel_contract``, so the dispatcher ``_kernel`` is out of the cycle; the twins stay the only
 #: exception until the C files are split.
 KERNEL_CYCLE = {"srbdesign.core._pykernel", "srbdesign.core._pyharmonic", "srbdesign.core._pystop",
                 "srbdesign.core._pypreslip"}
-C_SPLIT_LATER = {"_ckernel.c", "_ckernel_harmonic.h"}
+C_SPLIT_LATER: set[str] = set()
 #: The twins that share private helpers (no cycle): ``_pyvertical`` (the twin of
-#: ``_ckernel_vertical.h``, which uses the record, harmonic and stop kernels' helpers as its C
+#: ``_ckernel_vertical.inc.c``, which uses the record, harmonic and stop kernels' helpers as its C
 #: fragment does) imports those of the three above and is imported by none of them.
 KERNEL_TWINS = KERNEL_CYCLE | {"srbdesign.core._pyvertical"}
 

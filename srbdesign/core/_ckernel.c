@@ -77,7 +77,7 @@
 #define STATUS_STOPPED 1
 #define STATUS_STALLED 2
 #define STATUS_FULL 3
-#define STATUS_LIFT_OFF 4 /* vertical ground motion: g_eff reached 0 (_ckernel_vertical.h) */
+#define STATUS_LIFT_OFF 4 /* vertical ground motion: g_eff reached 0 (_ckernel_vertical.inc.c) */
 
 /* what ends a sub-step */
 #define END_NONE 0
@@ -90,7 +90,7 @@
 
 static const double HALF_PI = 0.5 * 3.14159265358979323846;
 
-#include "_ckernel_closed_form.h"
+#include "_ckernel_closed_form.inc.c"
 
 /* ---- the interface (mirrored by _Problem and _Result in srbdesign/core/_kernel.py) ---- */
 
@@ -107,7 +107,7 @@ typedef struct {
     int64_t n_points;
     int64_t store;     /* nonzero: keep the histories */
     double stop_above; /* > 0: stop once max |x'' + f| exceeds it [m/s^2] (0 or inf: never) */
-    double stop_D;     /* end stop at |x| = stop_D [m] (0: none; see _ckernel_stop.h) */
+    double stop_D;     /* end stop at |x| = stop_D [m] (0: none; see _ckernel_stop.inc.c) */
     double stop_k;     /* its contact stiffness k_s [N/m] */
     double stop_c;     /* its contact damping c_s [N s/m] */
     /* The state at t[0] (srb_integrate only; all zero: from rest, stuck at x = 0): a previous
@@ -118,7 +118,7 @@ typedef struct {
     int64_t zone0;     /* 0 arc range, +1/-1 sloped range on that side */
     int64_t stop0;     /* end stop: the side while |x| >= D_s there, else 0 */
     int64_t stop_on0;  /* 1 while in contact with it */
-    double k0;         /* pre-slip friction stiffness k_0 [N/m] (0: ideal Coulomb; _ckernel_preslip.h) */
+    double k0;         /* pre-slip friction stiffness k_0 [N/m] (0: ideal Coulomb; _ckernel_preslip.inc.c) */
     double xa0, fa0;   /* its anchor at t[0]: where it last stuck [m], its force there [N] */
 } srb_problem;
 
@@ -148,7 +148,7 @@ typedef struct {
 } srb_result;
 
 /* The interface version: raise it with every change to a struct above or in
- * _ckernel_harmonic.h, or to an exported signature. _kernel.py refuses a library whose version
+ * _ckernel_harmonic.inc.c, or to an exported signature. _kernel.py refuses a library whose version
  * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
  * build/ folder -- rather than pass it structs of another layout. */
 #define SRB_ABI_VERSION 9
@@ -506,197 +506,11 @@ static int advance(const srb_problem *p, state *s, srb_result *r, step_end *e, d
     return !push || push_row(r, s->tc, s->x, s->v, e->a_left);
 }
 
-/* ---- end stops (_ckernel_stop.h, included at the end) ---- */
-static int64_t stop_event(const srb_problem *p, state *s, srb_result *r, const step_end *e);
-static void stop_slip(const srb_problem *p, const substep *q, const state *s, srb_result *r,
-                      step_end *e);
-/* ---- pre-slip friction (_ckernel_preslip.h, included at the end) ---- */
-static int preslip_event(const srb_problem *p, state *s, srb_result *r, const step_end *e, double fe);
-static int preslip_record(const srb_problem *p, const substep *q, state *s, srb_result *r,
-                          step_end *e);
-static void preslip_start(const srb_problem *p, const state *s, srb_result *r);
-
-/* The new regime after an event at s->tc, and its right-limit acceleration (fe = f there);
- * 0 when an output array is full. */
-static int apply_event(const srb_problem *p, state *s, srb_result *r, const step_end *e, double fe)
-{
-    if (p->k0 > 0.0) /* pre-slip friction: its own rule */
-        return preslip_event(p, s, r, e, fe);
-    double Fr = restoring(p, s);
-    int64_t kind = 0;
-    if (e->kind == END_VELOCITY_ZERO) {
-        double H = p->c * fe + Fr;
-        int64_t snew = 0;
-        if (H > p->F_D)
-            snew = -1;
-        else if (H < -p->F_D)
-            snew = 1;
-        if (snew != 0 && snew == -s->mode) {
-            kind = EV_REVERSAL;
-            s->mode = snew;
-        } else {
-            kind = EV_STICK;
-            s->mode = 0;
-        }
-    } else if (e->kind == END_BOUNDARY) {
-        if (s->zone == 0) {
-            s->zone = s->mode;
-            kind = EV_ENTER_SLOPE;
-        } else {
-            s->zone = 0;
-            kind = EV_ENTER_ARC;
-        }
-        Fr = restoring(p, s);
-    } else if (e->kind >= END_STOP_EDGE) {
-        kind = stop_event(p, s, r, e);
-        Fr = restoring(p, s);
-    } else { /* breakaway */
-        int64_t ne = r->n_events;
-        if (ne > 0 && r->Ek[ne - 1] == EV_STICK && r->Et[ne - 1] == s->tc) {
-            r->Ek[ne - 1] = EV_REVERSAL; /* stuck for no time at all: it was a reversal */
-            kind = 0;
-        } else {
-            kind = EV_BREAKAWAY;
-        }
-        s->mode = e->snew;
-    }
-    if (kind != 0 && !push_event(r, s->tc, kind, s->x, s->v))
-        return 0;
-    double r_right = (s->mode == 0) ? 0.0 : -((double)s->mode * p->F_D + p->c * fe + Fr) / p->M;
-    double a_right = (s->mode == 0) ? fe : r_right + fe;
-    note_peak_a(r, a_right, s->tc);
-    note_max(&r->peak_rel_a, r_right);
-    return !p->store || a_right == e->a_left || push_row(r, s->tc, s->x, s->v, a_right);
-}
-
-/* The running peak acceleration has passed p->stop_above (a caller that only asks whether the
- * peak stays at or below it needs no more). */
-static inline int stopped(const srb_problem *p, const srb_result *r)
-{
-    return p->stop_above > 0.0 && r->peak_a > p->stop_above;
-}
-
-/* The end of every sub-step of both integrators: advance to te (a row there when push), the
- * new regime at an event (fe = f at the event time min(e->tn, te), read only at an event),
- * and the stop test. STATUS_OK to go on, else the run's status. */
-static int end_substep(const srb_problem *p, state *s, srb_result *r, step_end *e, double te,
-                       int push, double fe)
-{
-    if (!advance(p, s, r, e, te, push))
-        return STATUS_FULL;
-    if (e->kind != END_NONE && !apply_event(p, s, r, e, fe))
-        return STATUS_FULL;
-    return stopped(p, r) ? STATUS_STOPPED : STATUS_OK;
-}
-
-/* Empty output, at x0, v0 at t[0] (the first history row). */
-static void start_result(const srb_problem *p, srb_result *r)
-{
-    r->n_history = 0;
-    r->n_events = 0;
-    r->W_in = 0.0;
-    r->E_f = 0.0;
-    r->peak_a = fabs(p->ag[0]);
-    r->t_peak_a = p->t[0];
-    r->peak_x = 0.0;
-    r->t_peak_x = p->t[0];
-    r->peak_v = 0.0;
-    r->peak_rel_a = 0.0;
-    r->n_steps = 0;
-    r->n_impacts = 0;
-    r->peak_v_impact = 0.0;
-    r->peak_F_stop = 0.0;
-    r->W_stop = 0.0;
-    r->stop_end = 0;
-    if (p->store)
-        push_row(r, p->t[0], p->x0, p->v0, p->ag[0]);
-}
-
-/*
- * Integrate p from rest at t[0] into r; returns STATUS_OK, STATUS_STOPPED (the running peak
- * acceleration exceeded p->stop_above: the output so far is that of the full run up to the
- * sub-step that crossed it), STATUS_STALLED (no progress), or STATUS_FULL (an output array is
- * full: the caller retries with larger ones).
- */
-SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
-{
-    const double *t = p->t, *ag = p->ag;
-    int64_t n = p->n_points - 1;
-    arc_consts ac;
-    ac.w = sqrt(p->k / p->M);
-    ac.w2 = ac.w * ac.w;
-    ac.h_arc_max = HALF_PI / ac.w;
-
-    state s = {p->x0, p->v0, p->mode0, p->zone0, t[0], p->stop0, p->stop_on0, p->xa0, p->fa0};
-    start_result(p, r);
-    if (p->k0 > 0.0 && s.mode == 0)
-        preslip_start(p, &s, r);
-    int status = STATUS_OK;
-
-    for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
-        double ti = t[i];
-        substep q;
-        q.te = t[i + 1];
-        q.ag_end = ag[i + 1];
-        q.f1 = (ag[i + 1] - ag[i]) / (q.te - ti);
-        s.tc = ti;
-        int64_t guard = 0;
-        while (s.tc < q.te) {
-            guard += 1;
-            r->n_steps += 1;
-            if (guard > 100000) {
-                status = STATUS_STALLED;
-                break;
-            }
-            q.hr = q.te - s.tc;
-            q.f0 = ag[i] + q.f1 * (s.tc - ti);
-            q.Fr = restoring(p, &s);
-            step_end e = {END_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, 0};
-            if (s.mode == 0 && p->k0 > 0.0) { /* pre-slip friction: the elastic regime */
-                int restart = preslip_record(p, &q, &s, r, &e);
-                if (restart < 0) {
-                    status = STATUS_FULL;
-                    break;
-                }
-                if (restart > 0)
-                    continue;
-            } else if (s.mode == 0) {
-                stick_step(p, &q, &s, &e);
-            } else {
-                int restart = slip_restart(p, &q, &s, r);
-                if (restart < 0) {
-                    status = STATUS_FULL;
-                    break;
-                }
-                if (restart > 0)
-                    continue;
-                if ((double)s.mode * s.v < 0.0)
-                    overshoot_step(p, &q, &s, &e);
-                else if (s.stop != 0)
-                    stop_slip(p, &q, &s, r, &e);
-                else if (s.zone == 0)
-                    arc_step(p, &ac, &q, &s, r, &e);
-                else
-                    slope_step(p, &q, &s, r, &e);
-            }
-            double fe = ag[i] + q.f1 * (py_min(e.tn, q.te) - ti);
-            status = end_substep(p, &s, r, &e, q.te, (int)p->store, fe);
-            if (status != STATUS_OK)
-                break;
-        }
-    }
-    r->x_end = s.x;
-    r->v_end = s.v;
-    r->stop_end = s.stop_on ? s.stop : 0;
-    r->mode_end = s.mode;
-    r->zone_end = s.zone;
-    r->stop_side_end = s.stop;
-    r->xa_end = s.xa;
-    r->fa_end = s.fa;
-    return status;
-}
-
-#include "_ckernel_harmonic.h"
-#include "_ckernel_stop.h"
-#include "_ckernel_vertical.h"
-#include "_ckernel_preslip.h"
+/* ---- the included fragments: definitions of this one translation unit (docs/kernel.md) ---- */
+#include "_ckernel_events.inc.c"
+#include "_ckernel_record.inc.c"
+#include "_ckernel_taylor.inc.c"
+#include "_ckernel_harmonic.inc.c"
+#include "_ckernel_stop.inc.c"
+#include "_ckernel_vertical.inc.c"
+#include "_ckernel_preslip.inc.c"

@@ -97,14 +97,14 @@ class _Result(ctypes.Structure):
 
 
 class _Harmonic(ctypes.Structure):
-    """``srb_harmonic`` of ``_ckernel_harmonic.h``: eq (16)."""
+    """``srb_harmonic`` of ``_ckernel_harmonic.inc.c``: eq (16)."""
 
     _fields_ = [("A_g", ctypes.c_double), ("T_g", ctypes.c_double), ("T_0", ctypes.c_double),
                 ("row_t", _ptr), ("row_ag", _ptr), ("n_rows", ctypes.c_int64), ("h_max", ctypes.c_double)]
 
 
 class _Vertical(ctypes.Structure):
-    """``srb_vertical`` of ``_ckernel_vertical.h``: the gravity ratio at the samples, the friction
+    """``srb_vertical`` of ``_ckernel_vertical.inc.c``: the gravity ratio at the samples, the friction
     model, and the lift-off time, the vertical work, ``s`` and the time where the run ended (out)."""
 
     _fields_ = [("s", _ptr), ("normal", ctypes.c_int64), ("t_lift", ctypes.c_double),
@@ -223,12 +223,12 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     the sub-step where the running peak ``|x'' + f|`` first exceeds it; everything up to there is
     the full run's (0 or inf: never stop).
     ``stop``: an end stop ``(D_s [m], k_s [N/m], c_s [N s/m])`` at ``|x| = D_s`` (see
-    ``_ckernel_stop.h``), or None for none.
+    ``_ckernel_stop.inc.c``), or None for none.
     ``start``: the state at ``t[0]`` (``start.t == t[0]``), a previous run's
     :meth:`KernelResult.end_state`: the run continues that one bit for bit (its event log, peaks
     and energies are those of the continuation alone); None: from rest. Not with ``store``.
     ``k0`` [N/m]: pre-slip friction, the elastic-perfectly-plastic friction element's stiffness
-    (``_ckernel_preslip.h``); 0: ideal Coulomb friction. Not with ``stop``.
+    (``_ckernel_preslip.inc.c``); 0: ideal Coulomb friction. Not with ``stop``.
     """
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
@@ -282,7 +282,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
 def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: bool, M: float, c: float,
                        F_D: float, k: float, F_slope: float, d: float, store: bool,
                        stop_above: float = 0.0, start: KernelState | None = None) -> KernelResult:
-    """:func:`integrate` under vertical ground motion (``_ckernel_vertical.h``): ``s`` [-] the
+    """:func:`integrate` under vertical ground motion (``_ckernel_vertical.inc.c``): ``s`` [-] the
     gravity ratio ``g_eff / g = 1 + z_g''/g`` at the times ``t`` (linear in between, float64 of
     ``t``'s size), ``normal`` friction ``F_D s(t)`` (else ``F_D`` fixed). The run ends at the
     first ``s = 0`` with ``STATUS_LIFT_OFF`` (``KernelResult.t_lift_off``). No end stops."""

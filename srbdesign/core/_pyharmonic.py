@@ -1,4 +1,4 @@
-"""Exact eq (16) forcing in plain Python: the fallback of ``_ckernel_harmonic.h``.
+"""Exact eq (16) forcing in plain Python: the fallback of ``_ckernel_harmonic.inc.c``.
 
 A statement-by-statement port of that file (same functions, same branch order, same
 tolerances; the algorithm is described there): within one regime the closed-form motion under
@@ -227,7 +227,7 @@ def _poly_peak(q, n, hi, q_end, tc, peak, t_peak):
     return peak, t_peak
 
 
-#: rho_n = (2e-17 n!)^(1/n) (to 17 digits, n >= 4), as rho_terms in _ckernel_harmonic.h
+#: rho_n = (2e-17 n!)^(1/n) (to 17 digits, n >= 4), as rho_terms in _ckernel_harmonic.inc.c
 _RHO_TERMS = (0.0, 0.0, 0.0, 0.0,
               0.00014801656089845705, 0.0011913578981670916, 0.0049324241486609402, 0.013910780714804479,
               0.03078355801572517, 0.05785092887164149, 0.096845468146142934, 0.14891072359220596,
@@ -357,7 +357,7 @@ def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
     r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
     r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
     # work of the ground: -c int f x' dtau, a polynomial product integrated exactly, to the
-    # degree that reaches round-off (as _ckernel_harmonic.h)
+    # degree that reaches round-off (as _ckernel_harmonic.inc.c)
     nv = nx - 1
     mp = _product_terms(2.0 * wr * tau, n + nv - 1)
     P = [0.0] * mp

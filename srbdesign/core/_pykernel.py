@@ -45,8 +45,8 @@ class _Problem:
 
     def __init__(self, M, c, F_D, k, F_slope, d, stop=None, k0=0.0):
         self.M, self.c, self.F_D, self.k, self.F_slope, self.d = M, c, F_D, k, F_slope, d
-        self.k0 = float(k0)  # pre-slip friction stiffness k_0 (0: ideal Coulomb; _ckernel_preslip.h)
-        # an end stop at |x| = stop_D (0: none), k_s, c_s (_ckernel_stop.h)
+        self.k0 = float(k0)  # pre-slip friction stiffness k_0 (0: ideal Coulomb; _ckernel_preslip.inc.c)
+        # an end stop at |x| = stop_D (0: none), k_s, c_s (_ckernel_stop.inc.c)
         self.stop_D, self.stop_k, self.stop_c = (float(v) for v in (stop or (0.0, 0.0, 0.0)))
         self.w = math.sqrt(k / M)
         self.w2 = self.w * self.w
@@ -169,7 +169,7 @@ def _v_slope(tau, v0, a0, a1):
 
 
 # eqs (21)/(22): arc range, x'' + w^2 x = P0 + P1 tau about the start of the step (x0, v0,
-# a0 = x''(0), j0 = x'''(0)), accurate as w -> 0 (see _ckernel_closed_form.h):
+# a0 = x''(0), j0 = x'''(0)), accurate as w -> 0 (see _ckernel_closed_form.inc.c):
 #     x = x0 + v0 tau + a0 C2 + j0 C3,  x' = v0 + a0 S1 + j0 C2,  x'' = a0 cos(w tau) + j0 S1
 def _sinc(th):
     return 1.0 if th == 0.0 else _sin(th) / th

@@ -1,4 +1,4 @@
-"""Pre-slip friction in plain Python: the fallback of ``_ckernel_preslip.h``.
+"""Pre-slip friction in plain Python: the fallback of ``_ckernel_preslip.inc.c``.
 
 A statement-by-statement port of that file (same functions, same branch order, same
 tolerances; the model and the algorithm are described there and in docs/model.md, "Pre-slip
@@ -38,7 +38,7 @@ from srbdesign.core.kernel_contract import (
 )
 
 _sqrt = math.sqrt
-PRESLIP_ROWS = 8  # a record's history rows inside an elastic sub-step (_ckernel_preslip.h)
+PRESLIP_ROWS = 8  # a record's history rows inside an elastic sub-step (_ckernel_preslip.inc.c)
 
 
 def slip_limits(p, r):

@@ -1,4 +1,4 @@
-"""End stops in plain Python: the fallback of ``_ckernel_stop.h``.
+"""End stops in plain Python: the fallback of ``_ckernel_stop.inc.c``.
 
 A statement-by-statement port of that file (same functions, same branch order, same
 tolerances; the model and the algorithm are described there and in docs/end-stops.md): in the

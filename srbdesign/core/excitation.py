@@ -4,7 +4,7 @@
   ``x_g'' = A_0(t) sin(2 pi t / T_g)``, ``A_0 = A_g t / T_0`` for ``t <= T_0``, ``A_g`` up to ``T``
   (defaults ``T_0 = 25 T_g``, ``T = 200 T_g``, Section 2.3.1). By default (``exact=True``) the
   integrator takes the sine as it is (closed form within each regime, see
-  ``_ckernel_harmonic.h``) and ``samples_per_cycle`` is only the density at which histories are
+  ``_ckernel_harmonic.inc.c``) and ``samples_per_cycle`` is only the density at which histories are
   kept. With ``exact=False`` the sine is sampled at ``samples_per_cycle`` points a cycle and
   integrated as piecewise linear (the node ``t = T_0`` where the ramp ends is always a sample),
   the path records take; the tests show the two agree as the sampling is refined.
@@ -131,7 +131,7 @@ def _harmonic_samples(h: Harmonic) -> tuple[np.ndarray, np.ndarray]:
 def harmonic_substep(T_g: float, w: float) -> float:
     """Longest sub-step [s] of the exact eq (16) path for period ``T_g`` [s] and arc-range
     frequency ``w`` [rad/s]: ``T_g / n`` with ``n = max(8, ceil(max(2 pi, w T_g)))``, so that
-    ``max(w, 2 pi / T_g) h <= 1`` (the Taylor series of ``_ckernel_harmonic.h`` reach round-off
+    ``max(w, 2 pi / T_g) h <= 1`` (the Taylor series of ``_ckernel_harmonic.inc.c`` reach round-off
     in at most 19 terms) and at least 8 a cycle (the cost per run is lowest near there)."""
     return T_g / max(8, math.ceil(max(2.0 * math.pi, w * T_g)))
 

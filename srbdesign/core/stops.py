@@ -5,7 +5,7 @@ A stop at ``|x_u| = D_s`` on each side. Past it the bearing presses on a Kelvin-
 returns to ``D_s`` or where ``F_s`` falls to zero, whichever comes first. In contact the equation
 of motion of eqs (20)-(22) gains ``F_s`` on the restoring side and stays linear: a damped
 oscillator ``M x'' + c_s x' + (k + k_s) x = ...`` with the rest of the forcing, integrated by the
-kernel in closed form (``_ckernel_stop.h``).
+kernel in closed form (``_ckernel_stop.inc.c``).
 
 The damping is given as the contact's damping ratio ``zeta_s = c_s / (2 sqrt(k_s M))`` (``M``
 of eq 20, the inerter's inertance included: the mass that strikes the stop) or as a coefficient

@@ -180,7 +180,7 @@ def test_taylor_term_table():
     """The Taylor series are cut at the first n >= 4 with rho^n / n! < 2e-17 (rho = max(w, W) h),
     read from a table of rho_n = (2e-17 n!)^(1/n): each entry meets its definition to 1e-14
     (17 digits written, lgamma's error ~1e-15), the entries increase (which the scan relies on),
-    and the C kernel's table (_ckernel_harmonic.h, where the source is at hand) is the Python
+    and the C kernel's table (_ckernel_taylor.inc.c, where the source is at hand) is the Python
     kernel's, literal for literal."""
     table = _pyharmonic._RHO_TERMS
     assert len(table) == _pyharmonic.HN_MAX + 1
@@ -189,7 +189,7 @@ def test_taylor_term_table():
         assert table[n] > table[n - 1]
     for rho, n in ((0.785, 18), (1.0, 19), (0.0, 4), (5.0, _pyharmonic.HN_MAX)):
         assert _pyharmonic._taylor_terms(rho) == n
-    source = Path(__file__).resolve().parents[2] / "srbdesign" / "core" / "_ckernel_harmonic.h"
+    source = Path(__file__).resolve().parents[2] / "srbdesign" / "core" / "_ckernel_taylor.inc.c"
     if not source.is_file():
         pytest.skip(f"{source} not found (an installed wheel): the C table is not compared")
     body = re.search(r"rho_terms\[HN_MAX \+ 1\] = \{([^}]*)\}", source.read_text()).group(1)

@@ -2,7 +2,7 @@
 
 An independent-implementation check in the sense of the verification table: ``_pykernel`` is
 a separate port of the algorithm of ``_ckernel.c`` (the fallback where no C compiler is found),
-run on the same eq (16) harmonic (sampled, and exact: ``_ckernel_harmonic.h`` against
+run on the same eq (16) harmonic (sampled, and exact: ``_ckernel_harmonic.inc.c`` against
 ``_pyharmonic``) and record cases, over random bearings (SRB, IRM-SRB with a
 roller mass, ARI-SRB with an inerter, frictionless) and real PEER records where available.
 
@@ -52,7 +52,7 @@ def random_bearing(rng, kind: str):
 
 def agree(b, excitation):
     """Both kernels on one case: the sampled path, or for an exact Harmonic the closed-form one
-    (``_ckernel_harmonic.h`` against ``_pyharmonic``)."""
+    (``_ckernel_harmonic.inc.c`` against ``_pyharmonic``)."""
     if isinstance(excitation, Harmonic) and excitation.exact:
         t, ag = excitation.knots()
         args = (t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time, b.M, b.c, b.F_D,
@@ -168,7 +168,7 @@ def test_stop_above(kind, exact):
         assert same.peak_displacement == full.peak_displacement
 
 
-# --- vertical ground motion (_ckernel_vertical.h against _pyvertical) --------------------------
+# --- vertical ground motion (_ckernel_vertical.inc.c against _pyvertical) --------------------------
 
 VERTICAL_FIELDS = ("t_lift_off", "s_end", "t_end")
 
@@ -266,7 +266,7 @@ def _bitwise(p, c):
 @pytest.mark.parametrize("k0", [1e5, 1e7, 1e9])
 @pytest.mark.parametrize("kind,seed", CASES[::2], ids=[f"{k}-{s}" for k, s in CASES[::2]])
 def test_preslip_record_bit_identical(kind, seed, k0):
-    """Pre-slip friction (_ckernel_preslip.h against _pypreslip) on a record, histories kept:
+    """Pre-slip friction (_ckernel_preslip.inc.c against _pypreslip) on a record, histories kept:
     every output bit for bit (same operations in the same order; this platform's libm is the
     one both call)."""
     rng = np.random.default_rng(seed)
@@ -281,7 +281,7 @@ def test_preslip_record_bit_identical(kind, seed, k0):
 @pytest.mark.parametrize("k0", [1e5, 1e8])
 @pytest.mark.parametrize("kind", ["srb", "ari"])
 def test_preslip_exact_harmonic_bit_identical(kind, k0):
-    """The exact eq (16) path with pre-slip friction (_ckernel_harmonic.h + _ckernel_preslip.h
+    """The exact eq (16) path with pre-slip friction (_ckernel_harmonic.inc.c + _ckernel_preslip.inc.c
     against _pyharmonic + _pypreslip), histories on a 200-a-cycle grid: bit for bit."""
     b = random_bearing(np.random.default_rng(7), kind)
     h = Harmonic(0.4 * G, 0.8, 2.4, 6.4, samples_per_cycle=200)

@@ -137,7 +137,7 @@ def test_continuation_from_the_end_state(k0):
 
 @pytest.mark.parametrize("k0", [1e5, 1e6])
 def test_exact_harmonic_against_the_reference(k0):
-    """The exact eq (16) path with pre-slip friction (_ckernel_harmonic.h + _ckernel_preslip.h)
+    """The exact eq (16) path with pre-slip friction (_ckernel_harmonic.inc.c + _ckernel_preslip.inc.c)
     against the DOP853 reference with the element under the exact sine (Table 1 ARI-SRB, beta =
     0.24, A_g = 0.3 g, T_g = 1 s, ramp 3 s, 8 s). Tolerance 1e-8 on the peaks (the harmonic
     reference tests hold 1e-5; the reference's rtol 1e-10 sets what agrees here: seen 2e-10),

@@ -1,4 +1,4 @@
-"""Vertical ground motion (docs/vertical-model.md): the kernel of ``_ckernel_vertical.h`` / ``_pyvertical``.
+"""Vertical ground motion (docs/vertical-model.md): the kernel of ``_ckernel_vertical.inc.c`` / ``_pyvertical``.
 
 - An exact identity of the model: a constant vertical acceleration ``a0`` multiplies gravity by
   ``f = 1 + a0/g`` wherever it acts, which is the same as a bearing with ``theta_u, theta_l``

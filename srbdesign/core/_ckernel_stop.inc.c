@@ -1,6 +1,6 @@
 /*
  * End stops for the kernel of _ckernel.c, which includes this file once at its end (after
- * _ckernel_harmonic.h, whose polynomial tools it uses); docs/end-stops.md states the model.
+ * _ckernel_harmonic.inc.c, whose polynomial tools it uses); docs/end-stops.md states the model.
  *
  * A stop at |x| = D_s on each side (p->stop_D > 0). With delta = s x - D_s (s the side) the
  * bearing is in contact while delta > 0 and the Kelvin-Voigt force k_s delta + c_s delta'

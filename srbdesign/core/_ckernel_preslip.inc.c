@@ -1,6 +1,6 @@
 /*
  * Pre-slip friction for the kernel of _ckernel.c, which includes this file once at its end
- * (after _ckernel_harmonic.h and _ckernel_stop.h, whose polynomial tools it uses);
+ * (after _ckernel_harmonic.inc.c and _ckernel_stop.inc.c, whose polynomial tools it uses);
  * srbdesign/core/_pypreslip.py is its Python twin and docs/model.md ("Pre-slip friction")
  * states the model.
  *

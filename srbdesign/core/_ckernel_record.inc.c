@@ -1,0 +1,112 @@
+/*
+ * The record loop of the kernel of _ckernel.c, which includes this fragment once after
+ * _ckernel_events.inc.c: srb_integrate, the ground acceleration piecewise linear between the
+ * sample times t[i] (the exported entry point of the record kernel).
+ */
+
+/* Empty output, at x0, v0 at t[0] (the first history row). */
+static void start_result(const srb_problem *p, srb_result *r)
+{
+    r->n_history = 0;
+    r->n_events = 0;
+    r->W_in = 0.0;
+    r->E_f = 0.0;
+    r->peak_a = fabs(p->ag[0]);
+    r->t_peak_a = p->t[0];
+    r->peak_x = 0.0;
+    r->t_peak_x = p->t[0];
+    r->peak_v = 0.0;
+    r->peak_rel_a = 0.0;
+    r->n_steps = 0;
+    r->n_impacts = 0;
+    r->peak_v_impact = 0.0;
+    r->peak_F_stop = 0.0;
+    r->W_stop = 0.0;
+    r->stop_end = 0;
+    if (p->store)
+        push_row(r, p->t[0], p->x0, p->v0, p->ag[0]);
+}
+
+/*
+ * Integrate p from rest at t[0] into r; returns STATUS_OK, STATUS_STOPPED (the running peak
+ * acceleration exceeded p->stop_above: the output so far is that of the full run up to the
+ * sub-step that crossed it), STATUS_STALLED (no progress), or STATUS_FULL (an output array is
+ * full: the caller retries with larger ones).
+ */
+SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
+{
+    const double *t = p->t, *ag = p->ag;
+    int64_t n = p->n_points - 1;
+    arc_consts ac;
+    ac.w = sqrt(p->k / p->M);
+    ac.w2 = ac.w * ac.w;
+    ac.h_arc_max = HALF_PI / ac.w;
+
+    state s = {p->x0, p->v0, p->mode0, p->zone0, t[0], p->stop0, p->stop_on0, p->xa0, p->fa0};
+    start_result(p, r);
+    if (p->k0 > 0.0 && s.mode == 0)
+        preslip_start(p, &s, r);
+    int status = STATUS_OK;
+
+    for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
+        double ti = t[i];
+        substep q;
+        q.te = t[i + 1];
+        q.ag_end = ag[i + 1];
+        q.f1 = (ag[i + 1] - ag[i]) / (q.te - ti);
+        s.tc = ti;
+        int64_t guard = 0;
+        while (s.tc < q.te) {
+            guard += 1;
+            r->n_steps += 1;
+            if (guard > 100000) {
+                status = STATUS_STALLED;
+                break;
+            }
+            q.hr = q.te - s.tc;
+            q.f0 = ag[i] + q.f1 * (s.tc - ti);
+            q.Fr = restoring(p, &s);
+            step_end e = {END_NONE, 0.0, 0.0, 0.0, 0.0, 0.0, 0};
+            if (s.mode == 0 && p->k0 > 0.0) { /* pre-slip friction: the elastic regime */
+                int restart = preslip_record(p, &q, &s, r, &e);
+                if (restart < 0) {
+                    status = STATUS_FULL;
+                    break;
+                }
+                if (restart > 0)
+                    continue;
+            } else if (s.mode == 0) {
+                stick_step(p, &q, &s, &e);
+            } else {
+                int restart = slip_restart(p, &q, &s, r);
+                if (restart < 0) {
+                    status = STATUS_FULL;
+                    break;
+                }
+                if (restart > 0)
+                    continue;
+                if ((double)s.mode * s.v < 0.0)
+                    overshoot_step(p, &q, &s, &e);
+                else if (s.stop != 0)
+                    stop_slip(p, &q, &s, r, &e);
+                else if (s.zone == 0)
+                    arc_step(p, &ac, &q, &s, r, &e);
+                else
+                    slope_step(p, &q, &s, r, &e);
+            }
+            double fe = ag[i] + q.f1 * (py_min(e.tn, q.te) - ti);
+            status = end_substep(p, &s, r, &e, q.te, (int)p->store, fe);
+            if (status != STATUS_OK)
+                break;
+        }
+    }
+    r->x_end = s.x;
+    r->v_end = s.v;
+    r->stop_end = s.stop_on ? s.stop : 0;
+    r->mode_end = s.mode;
+    r->zone_end = s.zone;
+    r->stop_side_end = s.stop;
+    r->xa_end = s.xa;
+    r->fa_end = s.fa;
+    return status;
+}
