@@ -125,18 +125,13 @@ def test_no_module_over_600_lines():
     assert long == {}
 
 
-#: The Python kernel twins import each other: ``_pyharmonic`` uses private helpers of ``_pykernel``,
-#: and ``_pystop`` (the end stops' twin of ``_ckernel_stop.inc.c``) is called from both and uses their
-#: helpers, as its C file shares theirs (``_pypreslip``, pre-slip friction, likewise). The contract (codes, ABI version, ``KernelResult``) is the
-#: leaf ``kernel_contract``, so the dispatcher ``_kernel`` is out of the cycle; the twins stay the only
-#: exception until the C files are split.
-KERNEL_CYCLE = {"srbdesign.core._pykernel", "srbdesign.core._pyharmonic", "srbdesign.core._pystop",
-                "srbdesign.core._pypreslip"}
+#: The Python kernel twins import one way: the helpers they share are public names of the leaves
+#: ``_pycommon`` (restoring force, event time) and ``_pytaylor`` (the twin of
+#: ``_ckernel_taylor.inc.c``); ``_pystop`` and ``_pypreslip`` import only leaves (and preslip stop),
+#: ``_pykernel`` imports them, ``_pyharmonic`` and ``_pyvertical`` import ``_pykernel``. No exemption.
+#: C files over 600 lines awaiting a split: none left (the kernel's fragments, ``*.inc.c``, are
+#: split along its seams, docs/kernel.md), and none may come back.
 C_SPLIT_LATER: set[str] = set()
-#: The twins that share private helpers (no cycle): ``_pyvertical`` (the twin of
-#: ``_ckernel_vertical.inc.c``, which uses the record, harmonic and stop kernels' helpers as its C
-#: fragment does) imports those of the three above and is imported by none of them.
-KERNEL_TWINS = KERNEL_CYCLE | {"srbdesign.core._pyvertical"}
 
 
 def test_basenames_are_unique_across_layers():
@@ -234,7 +229,7 @@ def _cycles(graph: dict[str, set[str]]) -> list[set[str]]:
 
 
 def test_no_import_cycles():
-    cycles = [c for c in _cycles(_import_graph()) if not c <= KERNEL_CYCLE]
+    cycles = _cycles(_import_graph())
     assert cycles == []
 
 
@@ -250,8 +245,6 @@ def test_no_private_name_imported_from_another_module():
     modules = _module_names()
     bad = []
     for name, path in modules.items():
-        if name in KERNEL_TWINS:
-            continue
         for module, names in _imports(path):
             if module.startswith("srbdesign"):
                 bad += [f"{name}: {module}.{n}" for n in names if n.startswith("_") and not n.startswith("__")

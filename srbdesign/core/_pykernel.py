@@ -15,6 +15,9 @@ import math
 
 import numpy as np
 
+from srbdesign.core._pycommon import event_time, restoring
+from srbdesign.core._pypreslip import preslip_event, preslip_motion, preslip_restart, preslip_start
+from srbdesign.core._pystop import stop_event, stop_slip
 from srbdesign.core.kernel_contract import (
     END_BOUNDARY,
     END_BREAKAWAY,
@@ -37,7 +40,7 @@ _NAN = math.nan
 _cos, _sin, _tan, _atan = math.cos, math.sin, math.tan, math.atan
 
 
-class _Problem:
+class Problem:
     """``srb_problem``: the bearing (eqs 10-15) and the arc constants derived from it."""
 
     __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "w", "w2", "h_arc_max", "stop_D", "stop_k",
@@ -53,7 +56,7 @@ class _Problem:
         self.h_arc_max = _HALF_PI / self.w if self.w > 0.0 else math.inf  # as C: pi/2 / 0 = inf
 
 
-class _Result:
+class Result:
     """``srb_result``: the event log, the histories, the peaks and the energies."""
 
     __slots__ = ("Et", "Ek", "Ex", "Ev", "Ht", "Hx", "Hv", "Ha", "peak_a", "t_peak_a", "peak_x",
@@ -123,14 +126,6 @@ class _Result:
         )
 
 
-def _restoring(p, r, x, v, zone):
-    """``restoring``: eqs (20)-(22), and an end stop's F_s = k_s (x - s D_s) + c_s x' in contact."""
-    Fr = p.k * x if zone == 0 else p.F_slope * zone
-    if r.on:
-        Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
-    return Fr
-
-
 def _quad_roots(c0, c1, c2):
     """Real roots of c0 + c1 u + c2 u^2 (numerically stable); NaN where absent."""
     if c2 == 0.0:
@@ -148,7 +143,7 @@ def _quad_roots(c0, c1, c2):
     return q / c2, c0 / q
 
 
-def _first_root(c0, c1, c2, umin, umax):
+def first_root(c0, c1, c2, umin, umax):
     """Smallest root u of c0 + c1 u + c2 u^2 with umin < u <= umax, or -1."""
     r1, r2 = _quad_roots(c0, c1, c2)
     best = -1.0
@@ -159,12 +154,12 @@ def _first_root(c0, c1, c2, umin, umax):
     return best
 
 
-def _x_slope(tau, x0, v0, a0, a1):
+def x_slope(tau, x0, v0, a0, a1):
     # eq (20): sloped rolling range, x a cubic in tau
     return x0 + tau * (v0 + tau * (0.5 * a0 + tau * a1 / 6.0))
 
 
-def _v_slope(tau, v0, a0, a1):
+def v_slope(tau, v0, a0, a1):
     return v0 + tau * (a0 + 0.5 * a1 * tau)
 
 
@@ -175,7 +170,7 @@ def _sinc(th):
     return 1.0 if th == 0.0 else _sin(th) / th
 
 
-def _g3(th):
+def _g3_of(th):
     """(th - sin th)/th^3: Taylor series below th = 1, the direct form above."""
     if abs(th) >= 1.0:
         return (th - _sin(th)) / (th * th * th)
@@ -186,7 +181,7 @@ def _g3(th):
     return total
 
 
-def _g4(th):
+def _g4_of(th):
     """(th^2/2 - 1 + cos th)/th^4: Taylor series below th = 1, the direct form above."""
     if abs(th) >= 1.0:
         sh = _sin(0.5 * th)
@@ -198,17 +193,17 @@ def _g4(th):
     return total
 
 
-def _c2(tau, w):
+def _c2_of(tau, w):
     sc = _sinc(0.5 * w * tau)
     return 0.5 * tau * tau * sc * sc
 
 
 def _x_arc(tau, x0, v0, a0, j0, w):
-    return x0 + (v0 * tau + a0 * _c2(tau, w) + j0 * tau * tau * tau * _g3(w * tau))
+    return x0 + (v0 * tau + a0 * _c2_of(tau, w) + j0 * tau * tau * tau * _g3_of(w * tau))
 
 
 def _v_arc(tau, v0, a0, j0, w):
-    return v0 + a0 * tau * _sinc(w * tau) + j0 * _c2(tau, w)
+    return v0 + a0 * tau * _sinc(w * tau) + j0 * _c2_of(tau, w)
 
 
 def _r_arc(tau, a0, j0, w):
@@ -227,20 +222,20 @@ def _z_of_tau(tau, w):
     return tau if y == 0.0 else tau * (_tan(y) / y)
 
 
-def _solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, w):
+def solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, w):
     """Time in [lo, hi] where x(tau) = target; x is monotone on the bracket.
 
     Newton's method safeguarded by bisection, iterated to round-off.
     """
-    glo = (_x_arc(lo, x0, v0, a0, a1, w) if is_arc else _x_slope(lo, x0, v0, a0, a1)) - target
+    glo = (_x_arc(lo, x0, v0, a0, a1, w) if is_arc else x_slope(lo, x0, v0, a0, a1)) - target
     tau = 0.5 * (lo + hi)
     for _ in range(200):
         if is_arc:
             g = _x_arc(tau, x0, v0, a0, a1, w) - target
             dg = _v_arc(tau, v0, a0, a1, w)
         else:
-            g = _x_slope(tau, x0, v0, a0, a1) - target
-            dg = _v_slope(tau, v0, a0, a1)
+            g = x_slope(tau, x0, v0, a0, a1) - target
+            dg = v_slope(tau, v0, a0, a1)
         if g == 0.0:
             return tau
         if (g > 0.0) == (glo > 0.0):
@@ -261,18 +256,6 @@ def _solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, w):
         if not step_ok:
             tau = 0.5 * (lo + hi)
     return 0.5 * (lo + hi)
-
-
-def _event_time(tc, tau, te):
-    """The time of an event found ``tau > 0`` after ``tc``: ``tc + tau``, but never ``tc`` itself.
-
-    An event closer than half an ulp of ``tc`` (a breakaway whose holding force is a few nN short
-    of F_D while it changes by MN/s, a grazing root) would round back to ``tc``, where the same
-    forcing finds it again and the integrator stalls; it is taken at the next representable
-    time instead, where the regime it starts holds (an error below one ulp of the time).
-    """
-    tn = tc + tau
-    return math.nextafter(tc, te) if (tau > 0.0 and tn <= tc) else tn
 
 
 def _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc):
@@ -303,18 +286,18 @@ def _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc):
         if r <= hr:
             tau = max(r, 0.0)
             snew = 1
-    return _stick_end(tau, hr, te, tc, x, ag_end, f0 + f1 * tau, snew)
+    return stick_end(tau, hr, te, tc, x, ag_end, f0 + f1 * tau, snew)
 
 
-def _stick_end(tau, hr, te, tc, x, ag_end, a_tau, snew):
+def stick_end(tau, hr, te, tc, x, ag_end, a_tau, snew):
     """How a stick sub-step ends (``stick_end``): at the breakaway ``tau >= 0`` after ``tc``
     (``x'' + f = a_tau`` there), or at ``te`` where ``tau < 0``; returns as :func:`_stick_step`."""
     if tau < 0.0:
         return END_NONE, te, x, 0.0, ag_end, 0.0, snew
-    return END_BREAKAWAY, te if tau >= hr else _event_time(tc, tau, te), x, 0.0, a_tau, 0.0, snew
+    return END_BREAKAWAY, te if tau >= hr else event_time(tc, tau, te), x, 0.0, a_tau, 0.0, snew
 
 
-def _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
+def slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
     """A slip regime on the arc/slope boundary switches range first; one from rest that is not
     pushed in its direction stops. Returns ``(restart, mode, zone)``."""
     sd = float(mode)
@@ -359,7 +342,7 @@ def _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r):
     q4 = 0.25 * w2
     zmax = _z_of_tau(he, w)
     zmin = 1e-13 * zmax if v == 0.0 else 0.0
-    z = _first_root(v, a0, v * q4 + 0.5 * j0, zmin, zmax)
+    z = first_root(v, a0, v * q4 + 0.5 * j0, zmin, zmax)
     tau_v = min(_z_to_tau(z, w), he) if z >= 0.0 else -1.0
     tau = tau_v if tau_v >= 0.0 else he
     xe = _x_arc(tau, x, v, a0, j0, w)
@@ -368,13 +351,13 @@ def _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r):
     if p.stop_D > 0.0 and p.stop_D <= xb:  # an end stop inside the arc range
         xb, kb = p.stop_D, END_STOP_EDGE
     if sd * xe > xb:
-        tau = _solve_crossing(True, sd * xb, 0.0, tau, x, v, a0, j0, w)
+        tau = solve_crossing(True, sd * xb, 0.0, tau, x, v, a0, j0, w)
         kind = kb
     elif tau_v >= 0.0:
         kind = END_VELOCITY_ZERO
     th = w * tau
-    S1, C2 = tau * _sinc(th), _c2(tau, w)
-    C3, C4 = tau * tau * tau * _g3(th), tau * tau * tau * tau * _g4(th)
+    S1, C2 = tau * _sinc(th), _c2_of(tau, w)
+    C3, C4 = tau * tau * tau * _g3_of(th), tau * tau * tau * tau * _g4_of(th)
     dx = v * tau + a0 * C2 + j0 * C3
     xn = x + dx
     vn = v + a0 * S1 + j0 * C2
@@ -406,7 +389,7 @@ def _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r):
     if kind == END_NONE:
         tn = te if he >= hr else tc + he
     else:
-        tn = _event_time(tc, tau, te)
+        tn = event_time(tc, tau, te)
     return kind, tn, xn, vn, a_left, r_left, 0
 
 
@@ -418,30 +401,30 @@ def _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
     if v == 0.0 and sd * a0 < 0.0:
         a0 = 0.0  # as in the arc range: round-off at breakaway
     umin = 1e-13 * hr if v == 0.0 else 0.0
-    tau_v = _first_root(v, a0, 0.5 * a1, umin, hr)
+    tau_v = first_root(v, a0, 0.5 * a1, umin, hr)
     tau = tau_v if tau_v >= 0.0 else hr
     kind = END_NONE
     if mode == -zone:
-        xe = _x_slope(tau, x, v, a0, a1)
+        xe = x_slope(tau, x, v, a0, a1)
         if sgd * xe < p.d:
-            tau = _solve_crossing(False, sgd * p.d, 0.0, tau, x, v, a0, a1, 0.0)
+            tau = solve_crossing(False, sgd * p.d, 0.0, tau, x, v, a0, a1, 0.0)
             kind = END_BOUNDARY
         elif tau_v >= 0.0:
             kind = END_VELOCITY_ZERO
-    elif p.stop_D > 0.0 and sgd * _x_slope(tau, x, v, a0, a1) > p.stop_D:  # out onto the end stop
-        tau = _solve_crossing(False, sgd * p.stop_D, 0.0, tau, x, v, a0, a1, 0.0)
+    elif p.stop_D > 0.0 and sgd * x_slope(tau, x, v, a0, a1) > p.stop_D:  # out onto the end stop
+        tau = solve_crossing(False, sgd * p.stop_D, 0.0, tau, x, v, a0, a1, 0.0)
         kind = END_STOP_EDGE
     elif tau_v >= 0.0:
         kind = END_VELOCITY_ZERO
-    xn = _x_slope(tau, x, v, a0, a1)
-    vn = _v_slope(tau, v, a0, a1)
+    xn = x_slope(tau, x, v, a0, a1)
+    vn = v_slope(tau, v, a0, a1)
     a_left = a0 + a1 * tau + f0 + f1 * tau
     r_left = a0 + a1 * tau
     # interior extremum of |x'| (x'' = a0 + a1 tau = 0)
     if a1 != 0.0:
         tm = -a0 / a1
         if 0.0 < tm < tau:
-            vm = abs(_v_slope(tm, v, a0, a1))
+            vm = abs(v_slope(tm, v, a0, a1))
             if vm > r.peak_v:
                 r.peak_v = vm
     I = tau * (f0 * v + tau * (0.5 * (f0 * a0 + f1 * v)  # noqa: E741 (the integral)
@@ -449,16 +432,16 @@ def _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
                                         + tau * f1 * a1 / 8.0)))
     r.W_in -= p.c * I
     r.E_f += p.F_D * abs(xn - x)
-    return kind, te if kind == END_NONE else _event_time(tc, tau, te), xn, vn, a_left, r_left, 0
+    return kind, te if kind == END_NONE else event_time(tc, tau, te), xn, vn, a_left, r_left, 0
 
 
-def _overshoot(p, f0, Fr, mode, x, tc):
+def overshoot_step(p, f0, Fr, mode, x, tc):
     """Round-off carried the velocity past zero: a velocity zero now (returns as _stick_step)."""
     a_rel = -(mode * p.F_D + p.c * f0 + Fr) / p.M
     return END_VELOCITY_ZERO, tc, x, 0.0, a_rel + f0, a_rel, 0
 
 
-def _snap(p, kind, xn, vn, mode, zone, tn, te, side=0):
+def snap(p, kind, xn, vn, mode, zone, tn, te, side=0):
     """``(x, v, t)`` at the end of a sub-step: on the boundary after a boundary event (on
     ``|x| = D_s`` at an end stop's edge, ``side`` the stop's while in its zone), at rest after a
     velocity zero, and never past the sample ``te``."""
@@ -471,14 +454,12 @@ def _snap(p, kind, xn, vn, mode, zone, tn, te, side=0):
     return xn, vn, (te if tn > te else tn)
 
 
-def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
+def apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     """The new regime after an event at ``tc`` and its right-limit acceleration (``fe`` = f
     there). Returns ``(mode, zone)``."""
     if p.k0 > 0.0:  # pre-slip friction: its own rule (_pypreslip)
-        from srbdesign.core._pypreslip import preslip_event
-
         return preslip_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store)
-    Fr = _restoring(p, r, x, v, zone)
+    Fr = restoring(p, r, x, v, zone)
     logged = 0
     if kind == END_VELOCITY_ZERO:
         H = p.c * fe + Fr
@@ -496,12 +477,10 @@ def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
         else:
             zone = 0
             logged = EV_ENTER_ARC
-        Fr = _restoring(p, r, x, v, zone)
+        Fr = restoring(p, r, x, v, zone)
     elif kind >= END_STOP_EDGE:
-        from srbdesign.core._pystop import stop_event
-
         logged = stop_event(p, kind, x, v, mode, r)
-        Fr = _restoring(p, r, x, v, zone)
+        Fr = restoring(p, r, x, v, zone)
     else:  # breakaway
         if r.Ek and r.Ek[-1] == EV_STICK and r.Et[-1] == tc:
             r.Ek[-1] = EV_REVERSAL  # stuck for no time at all: it was a reversal
@@ -523,14 +502,10 @@ def _apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
 def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None, start=None,
               k0=0.0) -> KernelResult:
     """Integrate from rest at ``t[0]`` (or from ``start``); as :func:`srbdesign.core._kernel.integrate`."""
-    p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop, k0)
-    if p.stop_D > 0.0:
-        from srbdesign.core._pystop import stop_slip
-    if p.k0 > 0.0:
-        from srbdesign.core._pypreslip import preslip_motion, preslip_restart
+    p = Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop, k0)
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
-    r = _Result(t[0], ag[0])
+    r = Result(t[0], ag[0])
     x = v = 0.0
     mode = zone = 0  # stick / arc range
     if start is not None:  # srb_problem x0, v0, mode0, zone0, stop0, stop_on0
@@ -540,8 +515,6 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None,
     if store:
         r.push_row(t[0], x, v, ag[0])
     if p.k0 > 0.0 and mode == 0:
-        from srbdesign.core._pypreslip import preslip_start
-
         preslip_start(p, r, x, v, zone, ag[0])
     status = STATUS_OK
     n_steps = 0
@@ -558,7 +531,7 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None,
                 break
             hr = te - tc
             f0 = agi + f1 * (tc - ti)
-            Fr = _restoring(p, r, x, v, zone)
+            Fr = restoring(p, r, x, v, zone)
             if mode == 0 and p.k0 > 0.0:  # pre-slip friction: the elastic regime (_pypreslip)
                 restart, mode, zone = preslip_restart(p, f0, f1, Fr, x, v, zone, tc, r)
                 if restart:
@@ -568,12 +541,12 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None,
             elif mode == 0:
                 kind, tn, xn, vn, a_left, r_left, snew = _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc)
             else:
-                restart, mode, zone = _slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r)
+                restart, mode, zone = slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r)
                 if restart:
                     continue
                 if mode * v < 0.0:
                     v = 0.0
-                    kind, tn, xn, vn, a_left, r_left, snew = _overshoot(p, f0, Fr, mode, x, tc)
+                    kind, tn, xn, vn, a_left, r_left, snew = overshoot_step(p, f0, Fr, mode, x, tc)
                 elif r.side != 0:
                     kind, tn, xn, vn, a_left, r_left, snew = stop_slip(p, f0, f1, hr, te, x, v, mode, zone, tc, r)
                 elif zone == 0:
@@ -581,12 +554,12 @@ def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None,
                 else:
                     kind, tn, xn, vn, a_left, r_left, snew = _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r)
             # advance to the end of the sub-step (left limits)
-            x, v, tc = _snap(p, kind, xn, vn, mode, zone, tn, te, r.side)
+            x, v, tc = snap(p, kind, xn, vn, mode, zone, tn, te, r.side)
             r.note_peak(a_left, r_left, x, v, tc)
             if store:
                 r.push_row(tc, x, v, a_left)
             if kind != END_NONE:
-                mode, zone = _apply_event(p, kind, snew, a_left, agi + f1 * (tc - ti), x, v, mode, zone,
+                mode, zone = apply_event(p, kind, snew, a_left, agi + f1 * (tc - ti), x, v, mode, zone,
                                           tc, r, store)
             if r.stopped(stop_above):
                 status = STATUS_STOPPED

@@ -15,16 +15,16 @@ from __future__ import annotations
 
 import math
 
-from srbdesign.core._pyharmonic import (
-    _INV2,
-    _poly_at,
-    _poly_first_root,
-    _poly_peak,
-    _poly_rows,
-    _taylor_terms,
+from srbdesign.core._pycommon import event_time, restoring
+from srbdesign.core._pystop import product_integral
+from srbdesign.core._pytaylor import (
+    INV2,
+    poly_at,
+    poly_first_root,
+    poly_peak,
+    poly_rows,
+    taylor_terms,
 )
-from srbdesign.core._pykernel import _event_time, _restoring
-from srbdesign.core._pystop import _product_integral
 from srbdesign.core.kernel_contract import (
     END_BOUNDARY,
     END_BREAKAWAY,
@@ -64,7 +64,7 @@ def anchor(p, r, x, mode):
 def preslip_start(p, r, x, v, zone, ag0):
     """At t[0] in the elastic regime the transmitted acceleration is eq (20)-(22)'s with the
     element force, not the ground's (``preslip_start``): the first peak and history row."""
-    a0 = -(element_force(p, r, x) + p.c * ag0 + _restoring(p, r, x, v, zone)) / p.M + ag0
+    a0 = -(element_force(p, r, x) + p.c * ag0 + restoring(p, r, x, v, zone)) / p.M + ag0
     r.peak_a = abs(a0)
     if r.Ha:
         r.Ha[0] = a0
@@ -107,7 +107,7 @@ def preslip_restart(p, f0, f1, Fr, x, v, zone, tc, r):
 
 def _first_crossing(g, nx, he):
     """First root of g on (0, he] (g(0) >= 0), past round-off where it starts on zero."""
-    return _poly_first_root(g, nx, 1e-13 * he if g[0] <= 0.0 else 0.0, he)
+    return poly_first_root(g, nx, 1e-13 * he if g[0] <= 0.0 else 0.0, he)
 
 
 def preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r, rows, store=False):
@@ -119,15 +119,15 @@ def preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r, rows, store=False):
     Km = (p.k0 + (p.k if zone == 0 else 0.0)) / p.M
     lam = _sqrt(Km)
     he = 1.0 / lam if 1.0 / lam < hr else hr
-    n = _taylor_terms(max(lam, wr) * he)
+    n = taylor_terms(max(lam, wr) * he)
     nx = n + 2
     Fr = p.k * x if zone == 0 else p.F_slope * float(zone)
     cm = p.c / p.M
     X = [x, v] + [0.0] * n
     # eqs (20)-(22) with the element force: M x'' = -f - c x_g'' - F_r, f = f_a + k_0 (x - x_a)
-    X[2] = (-(element_force(p, r, x) + p.c * F[0] + Fr) / p.M) * _INV2[0]
+    X[2] = (-(element_force(p, r, x) + p.c * F[0] + Fr) / p.M) * INV2[0]
     for k in range(1, n):
-        X[k + 2] = (-cm * (F[k] if k < nf else 0.0) - Km * X[k]) * _INV2[k]
+        X[k + 2] = (-cm * (F[k] if k < nf else 0.0) - Km * X[k]) * INV2[k]
     V = [float(k + 1) * X[k + 1] for k in range(nx - 1)] + [0.0]
     Rl = [float((k + 1) * (k + 2)) * X[k + 2] for k in range(nx - 2)]
     Aa = [Rl[k] + (F[k] if k < nf else 0.0) for k in range(nx - 2)]
@@ -147,24 +147,24 @@ def preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r, rows, store=False):
         tj = _first_crossing(g, nx, he)
         if tj >= 0.0 and (kind == END_NONE or tj < tau):
             tau, kind, x_ev, snew = tj, kj, xj, sj
-    xn = _poly_at(X, nx, tau) if kind == END_NONE else x_ev
-    vn = _poly_at(V, nx - 1, tau)
-    r_left = _poly_at(Rl, nx - 2, tau)
-    a_left = _poly_at(Aa, nx - 2, tau)
-    r.peak_a, r.t_peak_a = _poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
-    r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
-    r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
-    r.peak_x, r.t_peak_x = _poly_peak(X, nx, tau, xn, tc, r.peak_x, r.t_peak_x)
+    xn = poly_at(X, nx, tau) if kind == END_NONE else x_ev
+    vn = poly_at(V, nx - 1, tau)
+    r_left = poly_at(Rl, nx - 2, tau)
+    a_left = poly_at(Aa, nx - 2, tau)
+    r.peak_a, r.t_peak_a = poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
+    r.peak_v = poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
+    r.peak_rel_a = poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    r.peak_x, r.t_peak_x = poly_peak(X, nx, tau, xn, tc, r.peak_x, r.t_peak_x)
     # work of the ground: -c int f x' dtau (the element dissipates nothing while elastic)
-    r.W_in -= p.c * _product_integral(F, min(nf, n), V, nx - 1, tau)
+    r.W_in -= p.c * product_integral(F, min(nf, n), V, nx - 1, tau)
     if kind == END_NONE:
         tn = te if he >= hr else tc + he
     else:
-        tn = _event_time(tc, tau, te)
+        tn = event_time(tc, tau, te)
     if rows is None and store:  # a record's rows inside the sub-step
         for j in range(1, PRESLIP_ROWS):
             tj = tau * float(j) / float(PRESLIP_ROWS)
-            r.push_row(tc + tj, _poly_at(X, nx, tj), _poly_at(V, nx - 1, tj), _poly_at(Aa, nx - 2, tj))
+            r.push_row(tc + tj, poly_at(X, nx, tj), poly_at(V, nx - 1, tj), poly_at(Aa, nx - 2, tj))
     if rows is not None:
         preslip_rows(p, r, rows, min(tn, te), X, V, nx, zone, tc)
     return kind, tn, xn, vn, a_left, r_left, snew
@@ -185,8 +185,8 @@ def preslip_rows(p, r, rows, tn, X, V, nx, zone, tc):
         return
     f = rows.ag[j0:j]
     tau = t[j0:j] - tc
-    xs = _poly_rows(X, nx, tau)
-    vs = _poly_rows(V, nx - 1, tau)
+    xs = poly_rows(X, nx, tau)
+    vs = poly_rows(V, nx - 1, tau)
     Fr = p.k * xs if zone == 0 else p.F_slope * float(zone)
     fel = r.fa + p.k0 * (xs - r.xa)
     r.Ht.extend(t[j0:j].tolist())
@@ -197,7 +197,7 @@ def preslip_rows(p, r, rows, tn, X, V, nx, zone, tc):
 
 def preslip_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     """The new regime after an event at ``tc`` with pre-slip friction (``preslip_event``, in place
-    of ``_apply_event``'s stick/reversal rule): a velocity zero while sliding anchors the element
+    of ``apply_event``'s stick/reversal rule): a velocity zero while sliding anchors the element
     (``EV_STICK``), ``+-F_D`` reached starts slip (``EV_BREAKAWAY``). Returns ``(mode, zone)``."""
     logged = 0
     if kind == END_VELOCITY_ZERO:
@@ -222,7 +222,7 @@ def preslip_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
         mode = snew
         logged = EV_BREAKAWAY
     r.push_event(tc, logged, x, v)
-    Fr = _restoring(p, r, x, v, zone)
+    Fr = restoring(p, r, x, v, zone)
     f_el = element_force(p, r, x) if mode == 0 else float(mode) * p.F_D
     r_right = -(f_el + p.c * fe + Fr) / p.M
     a_right = r_right + fe

@@ -11,17 +11,16 @@ from __future__ import annotations
 
 import math
 
-from srbdesign.core._pyharmonic import (
-    _INV1,
-    _INV2,
-    _curv_bound,
-    _poly_at,
-    _poly_first_root,
-    _poly_monotone_root,
-    _poly_peak,
-    _taylor_terms,
+from srbdesign.core._pycommon import event_time
+from srbdesign.core._pytaylor import (
+    INV1,
+    INV2,
+    poly_at,
+    poly_first_root,
+    poly_monotone_root,
+    poly_peak,
+    taylor_terms,
 )
-from srbdesign.core._pykernel import _event_time
 from srbdesign.core.kernel_contract import (
     END_BOUNDARY,
     END_NONE,
@@ -56,7 +55,7 @@ def stop_event(p, kind, x, v, mode, r):
     return EV_STOP_RECONTACT
 
 
-def _product_integral(A, na, B, nb, tau):
+def product_integral(A, na, B, nb, tau):
     """int_0^tau A B du of two polynomials (``product_integral``)."""
     mp = na + nb - 1
     P = [0.0] * mp
@@ -65,7 +64,7 @@ def _product_integral(A, na, B, nb, tau):
             P[i + j] += A[i] * B[j]
     total = 0.0
     for m in range(mp - 1, -1, -1):
-        total = total * tau + P[m] * _INV1[m]
+        total = total * tau + P[m] * INV1[m]
     return total * tau
 
 
@@ -104,14 +103,14 @@ def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
     disc = 0.25 * Cm * Cm - Km
     lam = 0.5 * Cm + _sqrt(disc) if disc > 0.0 else _sqrt(Km)
     he = 1.0 / lam if (lam > 0.0 and 1.0 / lam < hr) else hr
-    n = _taylor_terms(max(lam, wr) * he)
+    n = taylor_terms(max(lam, wr) * he)
     nx = n + 2
     X = [x, v] + [0.0] * n
     for k in range(n):
         pk = -cm * F[k] if k < nf else 0.0
         if k == 0:
             pk += p0
-        X[k + 2] = ((pk - Cm * float(k + 1) * X[k + 1]) - Km * X[k]) * _INV2[k]
+        X[k + 2] = ((pk - Cm * float(k + 1) * X[k + 1]) - Km * X[k]) * INV2[k]
         if k == 0 and v == 0.0 and sd * X[2] < 0.0:
             X[2] = 0.0  # from rest x''(0) cannot oppose the motion (round-off at breakaway)
     V = [float(k + 1) * X[k + 1] for k in range(nx - 1)] + [0.0]
@@ -128,7 +127,7 @@ def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
     while lead < 2 and V[lead] == 0.0:
         lead += 1
     g = [sd * V[k + lead] for k in range(nx - 1 - lead)]
-    tau_v = _poly_first_root(g, nx - 1 - lead, 0.0, he)
+    tau_v = poly_first_root(g, nx - 1 - lead, 0.0, he)
     if tau_v == 0.0:
         tau_v = -1.0
     hb = tau_v if tau_v >= 0.0 else he
@@ -137,7 +136,7 @@ def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
     if mode == -r.side:
         g = [sg * c for c in X]
         g[0] = sg * X[0] - p.stop_D
-        tau_e = 0.0 if g[0] <= 0.0 else _poly_monotone_root(g, nx, hb)
+        tau_e = 0.0 if g[0] <= 0.0 else poly_monotone_root(g, nx, hb)
     # the contact force: release, or re-contact when free
     tau_f = -1.0
     if not on or mode == -r.side:
@@ -146,47 +145,45 @@ def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
         if _starts_negative(g[0], g[1], tol_F, tol_F1):
             tau_f = 0.0
         elif g[0] <= tol_F:  # starting on the zero: the next crossing, past round-off
-            tau_f = _poly_first_root(g, nx, 1e-13 * he, he)
+            tau_f = poly_first_root(g, nx, 1e-13 * he, he)
         else:
-            tau_f = _poly_first_root(g, nx, 0.0, he)
+            tau_f = poly_first_root(g, nx, 0.0, he)
     # the arc/slope boundary |x| = d inside the stop zone
     tau_b = -1.0
     if (zone == 0 and mode == r.side) or (zone != 0 and mode == -zone):
         sb = -sd if zone == 0 else float(zone)
         g = [sb * c for c in X]
         g[0] = p.d - sd * X[0] if zone == 0 else float(zone) * X[0] - p.d
-        tau_b = _poly_monotone_root(g, nx, hb)
+        tau_b = poly_monotone_root(g, nx, hb)
     tau, kind = he, END_NONE
     for tj, kj in ((tau_b, END_BOUNDARY), (tau_e, END_STOP_EDGE), (tau_f, END_STOP_FORCE),
                    (tau_v, END_VELOCITY_ZERO)):
         if tj >= 0.0 and (kind == END_NONE or tj < tau):
             tau, kind = tj, kj
-    xn = _poly_at(X, nx, tau)
-    vn = _poly_at(V, nx - 1, tau)
-    r_left = _poly_at(Rl, nx - 2, tau)
-    a_left = _poly_at(Aa, nx - 2, tau)
-    r.peak_a, r.t_peak_a = _poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
-    r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
-    r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    xn = poly_at(X, nx, tau)
+    vn = poly_at(V, nx - 1, tau)
+    r_left = poly_at(Rl, nx - 2, tau)
+    a_left = poly_at(Aa, nx - 2, tau)
+    r.peak_a, r.t_peak_a = poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
+    r.peak_v = poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
+    r.peak_rel_a = poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
     nv = nx - 1
     # work of the ground: -c int f x' dtau
-    r.W_in -= p.c * _product_integral(F, min(nf, n), V, nv, tau)
+    r.W_in -= p.c * product_integral(F, min(nf, n), V, nv, tau)
     r.E_f += p.F_D * abs(xn - x)
     if on:
-        F_end = _poly_at(Ff, nx, tau)
+        F_end = poly_at(Ff, nx, tau)
         if abs(Ff[0]) > r.peak_F_stop:
             r.peak_F_stop = abs(Ff[0])
         if abs(F_end) > r.peak_F_stop:
             r.peak_F_stop = abs(F_end)
-        r.peak_F_stop = _poly_peak(Ff, nx, tau, F_end, tc, r.peak_F_stop, 0.0)[0]
-        r.W_stop += _product_integral(Ff, nx, V, nv, tau)
+        r.peak_F_stop = poly_peak(Ff, nx, tau, F_end, tc, r.peak_F_stop, 0.0)[0]
+        r.W_stop += product_integral(Ff, nx, V, nv, tau)
     if kind == END_NONE:
         tn = te if he >= hr else tc + he
     else:
-        tn = _event_time(tc, tau, te)
+        tn = event_time(tc, tau, te)
     if rows is not None:
         rows.emit(p, r, min(tn, te), X, V, nx, x, mode, zone, tc)
     return kind, tn, xn, vn, a_left, r_left, 0
 
-
-__all__ = ["stop_event", "stop_slip", "_curv_bound"]

@@ -16,29 +16,25 @@ import math
 
 import numpy as np
 
-from srbdesign.core._pyharmonic import (
-    _INV1,
-    _INV2,
-    _KK1,
-    _poly_at,
-    _poly_first_root,
-    _poly_monotone_root,
-    _poly_peak,
-)
-from srbdesign.core._pykernel import (
-    _apply_event,
-    _event_time,
-    _first_root,
-    _overshoot,
-    _Problem,
-    _Result,
-    _slip_restart,
-    _snap,
-    _solve_crossing,
-    _stick_end,
-    _v_slope,
-    _x_slope,
-)
+from srbdesign.core._pycommon import event_time as _event_time
+from srbdesign.core._pykernel import Problem as _Problem
+from srbdesign.core._pykernel import Result as _Result
+from srbdesign.core._pykernel import apply_event as _apply_event
+from srbdesign.core._pykernel import first_root as _first_root
+from srbdesign.core._pykernel import overshoot_step as _overshoot
+from srbdesign.core._pykernel import slip_restart as _slip_restart
+from srbdesign.core._pykernel import snap as _snap
+from srbdesign.core._pykernel import solve_crossing as _solve_crossing
+from srbdesign.core._pykernel import stick_end as _stick_end
+from srbdesign.core._pykernel import v_slope as _v_slope
+from srbdesign.core._pykernel import x_slope as _x_slope
+from srbdesign.core._pytaylor import INV1 as _INV1
+from srbdesign.core._pytaylor import INV2 as _INV2
+from srbdesign.core._pytaylor import KK1 as _KK1
+from srbdesign.core._pytaylor import poly_at as _poly_at
+from srbdesign.core._pytaylor import poly_first_root as _poly_first_root
+from srbdesign.core._pytaylor import poly_monotone_root as _poly_monotone_root
+from srbdesign.core._pytaylor import poly_peak as _poly_peak
 from srbdesign.core.kernel_contract import (
     END_BOUNDARY,
     END_NONE,

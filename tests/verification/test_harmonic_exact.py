@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 from reference_ivp import reference_simulate
 
-from srbdesign.core import Harmonic, _kernel, _pyharmonic, excitation, make_bearing, simulate
+from srbdesign.core import Harmonic, _kernel, _pytaylor, excitation, make_bearing, simulate
 from srbdesign.units import G
 
 
@@ -182,13 +182,13 @@ def test_taylor_term_table():
     (17 digits written, lgamma's error ~1e-15), the entries increase (which the scan relies on),
     and the C kernel's table (_ckernel_taylor.inc.c, where the source is at hand) is the Python
     kernel's, literal for literal."""
-    table = _pyharmonic._RHO_TERMS
-    assert len(table) == _pyharmonic.HN_MAX + 1
+    table = _pytaylor.RHO_TERMS
+    assert len(table) == _pytaylor.HN_MAX + 1
     for n in range(4, len(table)):
         assert n * math.log(table[n]) - math.lgamma(n + 1) == pytest.approx(math.log(2e-17), rel=1e-14)
         assert table[n] > table[n - 1]
-    for rho, n in ((0.785, 18), (1.0, 19), (0.0, 4), (5.0, _pyharmonic.HN_MAX)):
-        assert _pyharmonic._taylor_terms(rho) == n
+    for rho, n in ((0.785, 18), (1.0, 19), (0.0, 4), (5.0, _pytaylor.HN_MAX)):
+        assert _pytaylor.taylor_terms(rho) == n
     source = Path(__file__).resolve().parents[2] / "srbdesign" / "core" / "_ckernel_taylor.inc.c"
     if not source.is_file():
         pytest.skip(f"{source} not found (an installed wheel): the C table is not compared")
