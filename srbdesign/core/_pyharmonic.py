@@ -69,7 +69,7 @@ class _Rows:
     def __init__(self, t, ag, n):
         self.t, self.ag, self.n, self.j = t, ag, n, 0
 
-    def emit(self, p, r, tn, X, V, nx, x, mode, zone, tc):
+    def emit_rows(self, p, r, tn, X, V, nx, x, mode, zone, tc):
         """The rows strictly inside (tc, tn), as ``emit_rows``: x and x' from the sub-step's
         polynomials at ``t - tc``, x'' + f from eq (10), or at rest at ``x`` when X is None."""
         j0 = j = self.j
@@ -143,7 +143,7 @@ def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, rows):
     tend = hr if tau < 0.0 else tau
     r.peak_a, r.t_peak_a = poly_peak(F, n, tend, poly_at(F, n, tend), tc, r.peak_a, r.t_peak_a)
     out = stick_end(tau, hr, te, tc, x, ag_end, poly_at(F, n, tau) if tau >= 0.0 else 0.0, snew)
-    rows.emit(p, r, min(out[1], te), None, None, 0, x, 0, 0, tc)
+    rows.emit_rows(p, r, min(out[1], te), None, None, 0, x, 0, 0, tc)
     return out
 
 
@@ -217,7 +217,7 @@ def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
     r.W_in -= p.c * I
     r.E_f += p.F_D * abs(xn - x)
     tn = te if kind == END_NONE else event_time(tc, tau, te)
-    rows.emit(p, r, min(tn, te), X, V, nx, x, mode, zone, tc)
+    rows.emit_rows(p, r, min(tn, te), X, V, nx, x, mode, zone, tc)
     return kind, tn, xn, vn, a_left, r_left, 0
 
 

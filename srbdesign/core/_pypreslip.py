@@ -172,7 +172,7 @@ def preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r, rows, store=False):
 
 def preslip_rows(p, r, rows, tn, X, V, nx, zone, tc):
     """The harmonic path's rows strictly inside (tc, tn) of an elastic sub-step (as
-    ``_Rows.emit``, x'' + f with the element force)."""
+    ``_Rows.emit_rows``, x'' + f with the element force)."""
     t = rows.t
     j0 = rows.j
     while j0 < rows.n and t[j0] <= tc:

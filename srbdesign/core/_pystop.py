@@ -184,6 +184,6 @@ def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
     else:
         tn = event_time(tc, tau, te)
     if rows is not None:
-        rows.emit(p, r, min(tn, te), X, V, nx, x, mode, zone, tc)
+        rows.emit_rows(p, r, min(tn, te), X, V, nx, x, mode, zone, tc)
     return kind, tn, xn, vn, a_left, r_left, 0
 
