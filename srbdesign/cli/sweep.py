@@ -35,6 +35,14 @@ from srbdesign.cli.common import (
     option,
     print_json,
 )
+from srbdesign.cli.platform_options import (
+    DampingOpt,
+    NPeriodsOpt,
+    PlatformSpectrumOpt,
+    SubdivideOpt,
+    TMaxOpt,
+    TMinOpt,
+)
 from srbdesign.errors import ParameterError
 
 
@@ -82,13 +90,22 @@ def sweep_command(
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
     friction_stiffness: FrictionStiffnessOpt = None,
+    platform_spectrum: PlatformSpectrumOpt = False, damping: DampingOpt = None,
+    t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
+    subdivide: SubdivideOpt = None,
     out: Annotated[Optional[Path], typer.Option("--out", help="Results folder (default results/sweep-<parameter>/).")] = None,
     jobs: Annotated[Optional[int], typer.Option("--jobs", help="Worker processes (default: all CPU cores).")] = None,
     force: FolderForceOpt = False,
     as_json: JsonOpt = False,
 ) -> None:
-    """A parameter study: peaks against one parameter (and Err/R indices against a baseline)."""
+    """A parameter study: peaks against one parameter (and Err/R indices against a baseline).
+    With --platform-spectrum (records only): per value the suite's platform spectra, as verify's."""
+    from dataclasses import asdict
+
+    from srbdesign.cli.platform_options import spectrum_options
     from srbdesign.study.runner import config_from_dict, exit_code, prepare_output, run_configs
+
+    spectra, _ = spectrum_options(platform_spectrum, damping, t_min, t_max, n_periods, subdivide=subdivide)
 
     job = {"name": "sweep", "kind": "sweep", "parameter": parameter, "values": parse_values("--values", values)}
     if series is not None:
@@ -107,6 +124,8 @@ def sweep_command(
     job.update({k: v for k, v in options.items() if v is not None})
     if max_beta:
         job["max_beta"] = True
+    if spectra is not None:
+        job["platform_spectrum"] = asdict(spectra)
     name = f"sweep-{parameter}".replace("/", "_")
     cfg = config_from_dict({"jobs": [job]}, name, records_dir)
     n_workers = jobs if jobs is not None else (os.cpu_count() or 1)
@@ -148,9 +167,25 @@ def _show(doc: dict) -> None:
         if mb:
             console.print(f"  largest beta with peak <= {mb['target_g']:.4g} g: "
                           + ("none" if mb.get("beta") is None else f"{mb['beta']:.4f}"), highlight=False)
+    ps = doc.get("platform_spectrum_summary")
+    if ps:
+        lo, hi = ps["band_hz"]
+        t = Table(title=f"platform spectrum, largest ordinate {lo:g}-{hi:g} Hz \\[g], damping {ps['damping']:g}")
+        for c in ("series", doc["symbol"], "ARI PSA mean / max", "ARI SA mean / max", "IRM PSA mean / max",
+                  "IRM SA mean / max"):
+            t.add_column(c, justify="right")
+        for r in ps["rows"]:
+            t.add_row(r["series"] or "-", f"{r['value']:g}",
+                      *(f"{_g(r['mean_' + k])} / {_g(r['max_' + k])}" for k in ("ari_psa_g", "ari_sa_g",
+                                                                                  "irm_psa_g", "irm_sa_g")))
+        console.print(t)
     if any("summary" in p for s in doc["series"] for p in s["points"]):
         console.print("  (records sweep: means over all records; per record and per set in the JSON)",
                       highlight=False)
+
+
+def _g(v) -> str:
+    return "-" if v is None else f"{v:.3f}"
 
 
 def register(app: typer.Typer) -> None:

@@ -103,13 +103,21 @@ def record_platform_spectrum_figure(out: Path, name: str, spectrum: dict, suite:
     return plot_record_platform_spectrum(name, spectrum, suite, out)
 
 
+def sweep_platform_spectrum_figure(out: Path, title: str, labels: list, colors: list, blocks: list) -> Path:
+    """The platform-spectrum figure of a records sweep: suite-mean SA per value."""
+    from srbdesign.report.platform_figures import plot_sweep_platform_spectrum
+
+    return plot_sweep_platform_spectrum(title, labels, colors, blocks, out)
+
+
 def draw_figure(out: str, spec: tuple) -> str:
     """Draw one figure spec into the output folder ``out``; return its relative path."""
     from srbdesign.report import figures as plots
     from srbdesign.report import pair_figures
 
     rel, fn, args, kw = spec
-    own = {f.__name__: f for f in (platform_spectrum_figure, record_platform_spectrum_figure)}
+    own = {f.__name__: f for f in (platform_spectrum_figure, record_platform_spectrum_figure,
+                                   sweep_platform_spectrum_figure)}
     if fn in own:
         own[fn](Path(out) / rel, *args, **kw)
         return rel
@@ -305,6 +313,10 @@ def _record_sweep_figures(p: dict, emit) -> None:
             curves.append((labels[j], *plots_arrays(lp), colors[j], "-"))
         emit(f"loops_{ids[rk]}", plots.plot_shaded_loops, f"{study}: {ids[rk]}, hysteresis loops (cf. Figure 22)",
              curves, legend_title=f"darker = larger {sym}")
+    if "platform_spectrum_summary" in doc:
+        emit("platform_spectrum", sweep_platform_spectrum_figure,
+             f"{study}: platform spectra (suite mean SA) against {sym}", labels, colors,
+             [pt["platform_spectrum"] for _, pt in flat])
     spectra = plot.get("spectra")
     if spectra:
         damp = plot["spectra_damping"]

@@ -89,3 +89,25 @@ def platform_spectrum_figures(doc: dict, out_dir: Path, fmt: str = "png", force:
                                                 Path(out_dir) / f"{prefix}{name}_platform_spectrum.{fmt}", force=force)
                   for name, s in records]
     return paths
+
+
+def plot_sweep_platform_spectrum(title: str, labels: Sequence[str], colors: Sequence, blocks: Sequence[dict],
+                                 out: str | Path, force: bool = False) -> Path:
+    """A records sweep's platform spectra: the suite-mean SA [g] against frequency, one line per
+    swept value (``labels``, ``colors``, its ``platform_spectrum`` block), the ARI-SRB above and
+    the IRM-SRB below, the summary band shaded."""
+    fig, axes = pyplot().subplots(2, 1, figsize=(8, 8), sharex=True, sharey=True)
+    for ax, (key, model) in zip(axes, (("mean_ari_sa_g", "ARI-SRB"), ("mean_irm_sa_g", "IRM-SRB"))):
+        for lab, c, b in zip(labels, colors, blocks):
+            ax.plot(1.0 / np.asarray(b["periods_s"], dtype=float), b[key], color=c, lw=1.4, label=lab)
+        band = blocks[0].get("band", {}).get("band_hz") if blocks else None
+        if band:
+            ax.axvspan(band[0], band[1], color="0.85", alpha=0.5, lw=0)
+        ax.set_xscale("log")
+        ax.set_ylabel(f"{model} suite-mean SA [g]")
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7, loc="best", title=model, title_fontsize=8)
+    axes[0].set_title(title + (f", damping {100 * blocks[0]['damping']:g} %" if blocks else ""))
+    axes[-1].set_xlabel("frequency [Hz]")
+    return save(fig, Path(out), force=force)

@@ -88,7 +88,7 @@ SWEEP_KEYS: KeyChecks = {**COMMON_KEYS, **BEARING_KEYS, **HARMONIC_KEYS, **RECOR
               "compare": choice("err", "r"), **_checks("target"), "max_beta": boolean, "loops": boolean,
               "loops_ranges": None, "loops_records": str_list, "spectra": boolean,
               "spectra_records": str_list, "spectra_damping": num("a damping ratio in [0, 1)", 0, 0.99),
-              "pga_lines": None}
+              "pga_lines": None, "platform_spectrum": SPECTRUM_KEYS["platform_spectrum"]}
 KIND_KEYS: dict[str, KeyChecks] = {"size": SIZE_KEYS, "verify": VERIFY_KEYS, "analyze": ANALYZE_KEYS, "sweep": SWEEP_KEYS}
 TOP_KEYS = ("name", "title", "description", "formats", "defaults", "jobs")
 ALL_JOB_KEYS = sorted({k for keys in KIND_KEYS.values() for k in keys} | {"bearing"})

@@ -476,6 +476,15 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
             _csv(p, f"srbdesign run, job {jr.name}: pseudo-acceleration spectra [g], damping "
                  f"{plot['spectra_damping']:g}", ["period_s"] + names, rows)
             files.append(f"tables/{p.name}")
+    if jr.kind == "sweep" and "platform_spectrum_summary" in d:
+        from srbdesign.study.sweep_spectrum import csv_rows as sweep_spectrum_rows
+
+        ps = d["platform_spectrum_summary"]
+        p = t / f"{jr.name}_platform_spectrum.csv"
+        _csv(p, f"srbdesign run, job {jr.name}: platform spectra, largest suite ordinate "
+             f"{ps['band_hz'][0]:g}-{ps['band_hz'][1]:g} Hz [g] per value, damping {ps['damping']:g}",
+             *sweep_spectrum_rows(d))
+        files.append(f"tables/{p.name}")
     if jr.kind == "verify" and "platform_spectrum" in d:
         from srbdesign.design.platform import csv_rows
 
@@ -487,7 +496,7 @@ def _write_tables(out: Path, jr: JobResult) -> list[str]:
 
 #: the tables each kind of job may write, as suffixes of the job's name (see _write_tables)
 TABLE_SUFFIXES = {"size": ("_beta_search",), "verify": ("_records",), "analyze": ("",),
-                  "sweep": ("", "_max_beta", "_spectra")}
+                  "sweep": ("", "_max_beta", "_spectra", "_platform_spectrum")}
 
 
 def check_table_names(cfg: Config) -> None:

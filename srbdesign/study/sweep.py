@@ -91,6 +91,7 @@ class SimTask:
     harmonic: tuple[tuple[str, Any], ...] | None
     record: str | None
     loops: bool
+    spectrum: Any = None  #: SpectrumOptions: also the platform spectrum of the run (records sweeps)
 
 
 @dataclass(frozen=True)
@@ -106,11 +107,11 @@ class MaxBetaTask:
     beta_max: float
 
 
-def sim_task(opts: dict, record: str | None = None, loops: bool = False) -> SimTask:
+def sim_task(opts: dict, record: str | None = None, loops: bool = False, spectrum: Any = None) -> SimTask:
     """The simulation of ``opts`` (bearing and harmonic options) or of ``opts``' bearing under
-    the registry record ``record``."""
+    the registry record ``record``; ``spectrum`` (SpectrumOptions): with its platform spectrum."""
     return SimTask(_freeze(opts, BEARING_OPTIONS),
-                   None if record is not None else _freeze(opts, HARMONIC_OPTIONS), record, bool(loops))
+                   None if record is not None else _freeze(opts, HARMONIC_OPTIONS), record, bool(loops), spectrum)
 
 
 def max_beta_task(opts: dict, target_g: float, beta_tol: float, scan_step: float,
@@ -147,10 +148,14 @@ def _run_sim(task: SimTask, registry: dict) -> dict:
     else:
         name, dt, acc = registry[task.record]
         exc = SampledExcitation(dt, acc, name)
-    r = simulate(bearing, exc, store_history=task.loops)
+    r = simulate(bearing, exc, store_history=task.loops or task.spectrum is not None)
     out = {"peak_acceleration_g": r.peak_acceleration_g, "peak_displacement_m": r.peak_displacement,
            "left_arc_range": r.left_arc_range, "residual_displacement_m": r.x_end,
            "model": bearing.describe()["model"], "warnings": list(bearing.warnings)}
+    if task.spectrum is not None:
+        from srbdesign.study.sweep_spectrum import run_spectrum
+
+        out["spectrum"] = run_spectrum(r, task.spectrum)
     if task.loops:
         if isinstance(exc, Harmonic):
             out["loop"] = last_cycles(r, exc.T_g)
@@ -221,15 +226,31 @@ def plan(job: dict) -> list[SimTask | MaxBetaTask]:
                 add(sim_task(base, loops=lw))
         else:
             for rk in records:
-                lw = rk in job.get("loops_record_keys", ())
-                add(sim_task(opts, rk, loops=lw))
-                if base is not None:
-                    add(sim_task(base, rk, loops=lw))
+                for task in _record_tasks(job, opts, base, rk):
+                    if task is not None:
+                        add(task)
     if job.get("max_beta"):
         for s in job["series"]:
             opts = merge_options(job["base"], s["overrides"])
             add(max_beta_task(opts, _target_g(job, opts), job["beta_tol"], job["scan_step"], job["beta_max"]))
     return tasks
+
+
+def _record_tasks(job: dict, opts: dict, base: dict | None, rk: str) -> tuple:
+    """(the point's run, its IRM-SRB run for the platform spectrum or None, the baseline's run
+    or None) on record ``rk``. With platform spectra the point's run keeps its spectrum, and a
+    baseline that is the IRM-SRB (beta = 0) is the same task as the IRM-SRB run (run once)."""
+    from srbdesign.study.sweep_spectrum import irm_options, spectrum_options
+
+    lw = rk in job.get("loops_record_keys", ())
+    spec = spectrum_options(job)
+    irm = None if spec is None else sim_task(irm_options(opts), rk, loops=lw, spectrum=spec)
+    b = None
+    if base is not None:
+        b = sim_task(base, rk, loops=lw)
+        if irm is not None and sim_task(base, rk, loops=lw, spectrum=spec) == irm:
+            b = irm
+    return sim_task(opts, rk, loops=lw, spectrum=spec), irm, b
 
 
 def _target_g(job: dict, opts: dict) -> float:
@@ -270,6 +291,10 @@ def assemble(job: dict, results: dict, record_info: dict | None = None) -> tuple
             assert record_info is not None  # a sweep over records has their columns
             point = _records_point(job, results, record_info, i, v, opts, base, plot)
         sweep_doc["series"][i]["points"].append(point)
+    if job.get("records") is not None and job.get("platform_spectrum"):
+        from srbdesign.study.sweep_spectrum import spectrum_options, summary
+
+        sweep_doc["platform_spectrum_summary"] = summary(sweep_doc, spectrum_options(job))
     if job.get("max_beta"):
         for i, s in enumerate(job["series"]):
             opts = merge_options(job["base"], s["overrides"])
@@ -340,23 +365,31 @@ def _harmonic_point(job: dict, results: dict, i: int, v: float, opts: dict, base
 def _records_point(job: dict, results: dict, record_info: dict, i: int, v: float, opts: dict,
                    base: dict | None, plot: dict) -> dict:
     """One grid point over records: a row per record and the per-set summary."""
-    rows = []
+    rows, ari_spectra, irm_spectra = [], [], []
     for rk in job["records"]:
-        lw = rk in job.get("loops_record_keys", ())
-        res = results[sim_task(opts, rk, loops=lw)]
+        main, irm, b_task = _record_tasks(job, opts, base, rk)
+        res = results[main]
+        if irm is not None:
+            ari_spectra.append(res["spectrum"])
+            irm_spectra.append(results[irm]["spectrum"])
         row = {**record_info[rk], **{k: res[k] for k in ("peak_acceleration_g", "peak_displacement_m",
                                                           "left_arc_range")}}
         if "loop" in res:
             plot["loops"][(i, v, rk)] = res["loop"]
-        if base is not None:
-            b = results[sim_task(base, rk, loops=lw)]
+        if b_task is not None:
+            b = results[b_task]
             row["baseline_peak_acceleration_g"] = b["peak_acceleration_g"]
             row["baseline_peak_displacement_m"] = b["peak_displacement_m"]
             if "loop" in b:
                 plot["baseline_loops"][(i, rk)] = b["loop"]
             row.update(_compared(job, res, b))
         rows.append(row)
-    return {"value": v, "records": rows, "summary": _record_summary(rows, job.get("compare"))}
+    point = {"value": v, "records": rows, "summary": _record_summary(rows, job.get("compare"))}
+    if ari_spectra:
+        from srbdesign.study.sweep_spectrum import point_block, spectrum_options
+
+        point["platform_spectrum"] = point_block(ari_spectra, irm_spectra, spectrum_options(job))
+    return point
 
 
 def _record_summary(rows: list[dict], compare: str | None) -> dict:

@@ -184,6 +184,8 @@ def _check_records_sweep(col, job, where, resolver, s: dict) -> None:
                 col.bad(where[key], rid, "records of this sweep (by ID or name)")
     s["spectra"] = o.get("spectra", False)
     s["spectra_damping"] = o.get("spectra_damping", 0.05)
+    if o.get("platform_spectrum"):  # checked by the key table: the mapping of SpectrumOptions
+        s["platform_spectrum"] = dict(o["platform_spectrum"])
     s["pga_lines"] = o.get("pga_lines")
     if s["pga_lines"] is not None:
         s["pga_lines"] = _values(col, where["pga_lines"], s["pga_lines"], POS_G)
@@ -199,6 +201,9 @@ def _check_harmonic_sweep(col, o: dict, where, jpath, s: dict) -> None:
     for k in ("loops_records", "spectra", "spectra_records", "spectra_damping", "pga_lines"):
         if k in o:
             col.add(where[k], "only for a records sweep (give records)")
+    if o.get("platform_spectrum"):  # the platform spectra are those of the suite of records
+        col.add(where["platform_spectrum"], "only for a records sweep (give records): the platform "
+                "spectrum is the suite's, per record as verify --platform-spectrum")
     for k in ("amplitude", "period"):
         have = k in where or opt == k or all(k in ser["overrides"] for ser in s["series"])
         if not have:
