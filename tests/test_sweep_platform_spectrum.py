@@ -126,7 +126,8 @@ def test_summary_csv_and_figure(k0_sweep):
     assert [float(r["k_0"]) for r in rows] == K0
     assert float(rows[0]["max_irm_psa_g"]) == pytest.approx(s["rows"][0]["max_irm_psa_g"], rel=1e-15)
     assert (out / "figures" / "s" / "platform_spectrum.png").stat().st_size > 0
-    assert "platform_spectrum.png" in (out / "report.md").read_text()
+    report = (out / "report.md").read_text()
+    assert "platform_spectrum.png" in report and "largest suite ordinate 5-20 Hz" in report
 
 
 def _invoke(*args):
@@ -162,3 +163,19 @@ def test_refusals(tmp_path):
     with pytest.raises(ConfigError, match="platform_spectrum"):
         config_from_dict({"jobs": [{"name": "s", "kind": "sweep", "parameter": "k_0", "values": [1e7],
                                     "records": [str(RECORDS[0])], "platform_spectrum": {"dampin": 0.1}}]}, "s")
+
+
+def test_irm_run_is_the_beta0_baseline():
+    # "do not run twice": with a beta = 0 baseline the IRM-SRB run of the spectrum is the
+    # baseline's task (one task), and a point at beta = 0 is its own IRM-SRB run
+    from srbdesign.study import sweep as sw
+
+    job = {"parameter": "beta", "values": [0.0, 0.2], "series": [{"label": "", "overrides": {}}],
+           "base": {"mass": 4000.0}, "records": ["r1", "r2"],
+           "baseline": {"label": "IRM", "overrides": {"beta": 0.0}},
+           "platform_spectrum": {"damping": 0.05, "t_min": 0.02, "t_max": 2.0, "n_periods": 4, "subdivide": 1}}
+    tasks = sw.plan(job)
+    assert len(tasks) == 2 * 2  # per record: beta = 0.2 and beta = 0 (point, IRM-SRB and baseline)
+    assert all(t.spectrum is not None for t in tasks)
+    plain = sw.plan({k: v for k, v in job.items() if k != "platform_spectrum"})
+    assert len(plain) == 4 and all(t.spectrum is None for t in plain)  # without: the same runs, no spectra

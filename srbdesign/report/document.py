@@ -273,6 +273,14 @@ def sweep_blocks(jr) -> list[Block]:
         out += [("h", 3, "Summary per record set"),
                 ("table", ["series", sym, "set", "n", "mean acc. [g]", "mean disp. [m]"]
                  + [k.replace("_pct", " mean/min/max [%]") for k in idx], rows)]
+    ps = d.get("platform_spectrum_summary")
+    if ps:  # records sweep with platform spectra: the band peaks per value
+        out += [("h", 3, f"Platform spectra: largest suite ordinate {ps['band_hz'][0]:g}-{ps['band_hz'][1]:g} Hz "
+                 f"[g], damping {ps['damping']:g}"),
+                ("table", ["series", sym] + [f"{m} {o} mean / max" for m in ("ARI", "IRM") for o in ("PSA", "SA")],
+                 [[r["series"] or "-", f"{r['value']:g}"]
+                  + [f"{_f(r['mean_' + k], '.3f')} / {_f(r['max_' + k], '.3f')}"
+                     for k in ("ari_psa_g", "ari_sa_g", "irm_psa_g", "irm_sa_g")] for r in ps["rows"]])]
     out += [("h", 3, "Figures")] + [("fig", f, Path(f).stem.replace("_", " ")) for f in _figs(jr.files)]
     out += [("h", 3, "Warnings")] + _warnings(d)
     return out

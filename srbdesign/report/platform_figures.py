@@ -96,7 +96,7 @@ def plot_sweep_platform_spectrum(title: str, labels: Sequence[str], colors: Sequ
     """A records sweep's platform spectra: the suite-mean SA [g] against frequency, one line per
     swept value (``labels``, ``colors``, its ``platform_spectrum`` block), the ARI-SRB above and
     the IRM-SRB below, the summary band shaded."""
-    fig, axes = pyplot().subplots(2, 1, figsize=(8, 8), sharex=True, sharey=True)
+    fig, axes = pyplot().subplots(2, 1, figsize=(8, 8), sharex=True)
     for ax, (key, model) in zip(axes, (("mean_ari_sa_g", "ARI-SRB"), ("mean_irm_sa_g", "IRM-SRB"))):
         for lab, c, b in zip(labels, colors, blocks):
             ax.plot(1.0 / np.asarray(b["periods_s"], dtype=float), b[key], color=c, lw=1.4, label=lab)
