@@ -179,3 +179,30 @@ def test_irm_run_is_the_beta0_baseline():
     assert all(t.spectrum is not None for t in tasks)
     plain = sw.plan({k: v for k, v in job.items() if k != "platform_spectrum"})
     assert len(plain) == 4 and all(t.spectrum is None for t in plain)  # without: the same runs, no spectra
+
+
+def test_a_sweep_over_scale_pga_runs_each_value_on_the_scaled_records(tmp_path):
+    # A records sweep whose parameter is scale_pga (symbol PGA) runs each point on the records
+    # scaled to that PGA, as Record.scaled_to_pga (verify --scale-pga) scales them: the [g]
+    # samples times PGA / PGA0, then the one g constant. Same samples, same bearing, same
+    # kernel: bit for bit (exact). The rows report the scaled PGA. (Before, every value ran the
+    # records as read and printed the same numbers: a silent wrong answer.)
+    from srbdesign.core.integrator import simulate
+    from srbdesign.core.excitation import SampledExcitation
+
+    values = [0.2, 0.45]
+    doc = _sweep(tmp_path, {"parameter": "scale_pga", "values": values, "records": [str(RECORDS[0])],
+                            "mass": 4000.0, "theta_l": 4.0, "friction": 400.0, "beta": 0.2})
+    bearing = bearing_from_options({"mass": 4000.0, "theta_l": 4.0, "friction": 400.0, "beta": 0.2})
+    rec = srbdesign.read_record(RECORDS[0])
+    peaks = []
+    for point, pga in zip(doc["series"][0]["points"], values):
+        scaled = rec.scaled_to_pga(pga)
+        r = simulate(bearing, SampledExcitation(scaled.dt_s, scaled.acceleration_mps2, scaled.name),
+                     store_history=False)
+        (row,) = point["records"]
+        assert row["peak_displacement_m"] == r.peak_displacement
+        assert row["peak_acceleration_g"] == r.peak_acceleration_g
+        assert row["pga_g"] == pytest.approx(pga, rel=1e-15)  # factor times the read PGA: one rounding
+        peaks.append(row["peak_displacement_m"])
+    assert peaks[0] < peaks[1]  # a larger PGA moves the bearing further (not the same number twice)

@@ -105,7 +105,7 @@ def _dispatch(task):
     if isinstance(task, SpectrumTask):
         from srbdesign.core.spectrum import response_spectrum
 
-        name, dt, acc = _REGISTRY[task.record]
+        name, dt, acc, _ = _REGISTRY[task.record]
         sp = response_spectrum(acc, dt, damping=task.damping)
         return {"periods_s": sp.periods.tolist(), "psa_g": (sp.psa / sw.G).tolist()}
     if isinstance(task, JobTask):
@@ -295,7 +295,8 @@ def run_configs(configs: list[Config], outs: list[Path], n_workers: int = 1,
         for job in cfg.jobs:
             for item in job.records:
                 for r in ((item.first, item.second) if isinstance(item, RecordPair) else (item,)):
-                    registry[record_key(r)] = (r.name, r.dt_s, r.acceleration_mps2)
+                    # [m/s^2] as run, and [g] as read: a sweep over scale_pga scales the latter
+                    registry[record_key(r)] = (r.name, r.dt_s, r.acceleration_mps2, r.acceleration_g)
             plans.append((cfg, job, _job_tasks(cfg, job)))
     unique: list = []
     index: dict = {}

@@ -22,8 +22,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE, Harmonic, SampledExcitation
 from srbdesign.design.analysis import bearing_from_options, merge_options
+from srbdesign.errors import InputError
 from srbdesign.options import BEARING_OPTIONS
 from srbdesign.units import G
 
@@ -92,6 +95,8 @@ class SimTask:
     record: str | None
     loops: bool
     spectrum: Any = None  #: SpectrumOptions: also the platform spectrum of the run (records sweeps)
+    #: [g] the record scaled to this PGA first (a sweep over ``scale_pga``, or a series setting it)
+    scale_pga: float | None = None
 
 
 @dataclass(frozen=True)
@@ -107,11 +112,14 @@ class MaxBetaTask:
     beta_max: float
 
 
-def sim_task(opts: dict, record: str | None = None, loops: bool = False, spectrum: Any = None) -> SimTask:
+def sim_task(opts: dict, record: str | None = None, loops: bool = False, spectrum: Any = None,
+             scale_pga: float | None = None) -> SimTask:
     """The simulation of ``opts`` (bearing and harmonic options) or of ``opts``' bearing under
-    the registry record ``record``; ``spectrum`` (SpectrumOptions): with its platform spectrum."""
+    the registry record ``record`` (scaled to ``scale_pga`` [g] first where given);
+    ``spectrum`` (SpectrumOptions): with its platform spectrum."""
     return SimTask(_freeze(opts, BEARING_OPTIONS),
-                   None if record is not None else _freeze(opts, HARMONIC_OPTIONS), record, bool(loops), spectrum)
+                   None if record is not None else _freeze(opts, HARMONIC_OPTIONS), record, bool(loops), spectrum,
+                   None if record is None or scale_pga is None else float(scale_pga))
 
 
 def max_beta_task(opts: dict, target_g: float, beta_tol: float, scan_step: float,
@@ -146,11 +154,17 @@ def _run_sim(task: SimTask, registry: dict) -> dict:
         assert task.harmonic is not None  # a task without a record is a harmonic one
         exc = harmonic_from_options(dict(task.harmonic))
     else:
-        name, dt, acc = registry[task.record]
+        name, dt, acc, acc_g = registry[task.record]
+        if task.scale_pga is not None:  # as Record.scaled_to_pga: the [g] values times PGA / PGA0
+            pga0 = float(np.max(np.abs(acc_g)))
+            if pga0 <= 0.0:
+                raise InputError(f"{name}: an all-zero record has no PGA to scale to {task.scale_pga:g} g")
+            acc = acc_g * (task.scale_pga / pga0) * G
         exc = SampledExcitation(dt, acc, name)
     r = simulate(bearing, exc, store_history=task.loops or task.spectrum is not None)
     out = {"peak_acceleration_g": r.peak_acceleration_g, "peak_displacement_m": r.peak_displacement,
            "left_arc_range": r.left_arc_range, "residual_displacement_m": r.x_end,
+           **({} if task.scale_pga is None else {"scale_factor": task.scale_pga / pga0}),
            "model": bearing.describe()["model"], "warnings": list(bearing.warnings)}
     if task.spectrum is not None:
         from srbdesign.study.sweep_spectrum import run_spectrum
@@ -239,18 +253,26 @@ def plan(job: dict) -> list[SimTask | MaxBetaTask]:
 def _record_tasks(job: dict, opts: dict, base: dict | None, rk: str) -> tuple:
     """(the point's run, its IRM-SRB run for the platform spectrum or None, the baseline's run
     or None) on record ``rk``. With platform spectra the point's run keeps its spectrum, and a
-    baseline that is the IRM-SRB (beta = 0) is the same task as the IRM-SRB run (run once)."""
+    baseline that is the IRM-SRB (beta = 0) is the same task as the IRM-SRB run (run once). A
+    point whose ``scale_pga`` is not the job's (the swept value, or a series') runs the record
+    scaled to it (the registry holds the records as the job's own options resolved them)."""
     from srbdesign.study.sweep_spectrum import irm_options, spectrum_options
 
     lw = rk in job.get("loops_record_keys", ())
     spec = spectrum_options(job)
-    irm = None if spec is None else sim_task(irm_options(opts), rk, loops=lw, spectrum=spec)
+
+    def task(o: dict, spectrum=None) -> SimTask:
+        scale = o.get("scale_pga")
+        return sim_task(o, rk, loops=lw, spectrum=spectrum,
+                        scale_pga=None if scale == job["base"].get("scale_pga") else scale)
+
+    irm = None if spec is None else task(irm_options(opts), spec)
     b = None
     if base is not None:
-        b = sim_task(base, rk, loops=lw)
-        if irm is not None and sim_task(base, rk, loops=lw, spectrum=spec) == irm:
+        b = task(base)
+        if irm is not None and task(base, spec) == irm:
             b = irm
-    return sim_task(opts, rk, loops=lw, spectrum=spec), irm, b
+    return task(opts, spec), irm, b
 
 
 def _target_g(job: dict, opts: dict) -> float:
@@ -374,6 +396,9 @@ def _records_point(job: dict, results: dict, record_info: dict, i: int, v: float
             irm_spectra.append(results[irm]["spectrum"])
         row = {**record_info[rk], **{k: res[k] for k in ("peak_acceleration_g", "peak_displacement_m",
                                                           "left_arc_range")}}
+        if "scale_factor" in res:  # the record as this point ran it (scaled to its scale_pga)
+            row.update(pga_g=row["pga_g"] * res["scale_factor"], pgv_mps=row["pgv_mps"] * res["scale_factor"],
+                       scale_factor=res["scale_factor"])
         if "loop" in res:
             plot["loops"][(i, v, rk)] = res["loop"]
         if b_task is not None:
