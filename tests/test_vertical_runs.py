@@ -205,6 +205,7 @@ def test_end_stops_under_a_vertical_are_refused(tmp_path):
     r = invoke("verify", "--beta", 0.2, "--target", 0.15, "--records", f"FF-7^{tmp_path / 'up.AT2'}",
                "--records-dir", d, "--stop", 0.05, "--stop-stiffness", 1e6)
     assert r.exit_code == 1 and "end stops" in r.stderr and "Traceback" not in r.output
+    assert "drop --vertical" in r.stderr and "drop --stop" in r.stderr  # it says what to do instead
 
 
 def test_batch_verify_with_vertical_writes_rows_and_the_normal_force_figure(tmp_path):

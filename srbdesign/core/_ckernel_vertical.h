@@ -47,7 +47,9 @@
  * W_in + W_v = E_f + M v^2/2 + s V(x) at every time (tests/verification/test_vertical.py).
  * In the arc range W_v needs \int x^2: the square of the series without its last term and
  * without the products of two terms below sqrt(1e-17) of the largest (all round-off),
- * integrated exactly.
+ * integrated exactly. W_v is a diagnostic (no motion depends on it): it is accumulated only
+ * where vt->energy asks for it (simulate: with histories or energy_terms), since the integral
+ * of x^2 costs about a sixth of a vertical run.
  * No end stops (refused by simulate): the stop is horizontal and its model is not scaled here.
  */
 
@@ -57,8 +59,9 @@
 typedef struct {
     const double *s; /* g_eff / g at the sample times p->t [-] (n_points of them) */
     int64_t normal;  /* 1: F_D(t) = F_D s(t) (friction proportional to the normal force) */
+    int64_t energy;  /* 1: accumulate W_v (an energy diagnostic only: no motion depends on it) */
     double t_lift;   /* out: the lift-off time (first s = 0) [s], NaN where none */
-    double W_v;      /* out: the work of the vertical motion \int s'(t) V(x) dt [J] */
+    double W_v;      /* out: the work of the vertical motion \int s'(t) V(x) dt [J] (0 unless energy) */
     double s_end;    /* out: s where the run ended [-] */
     double t_end;    /* out: where the run ended [s] */
 } srb_vertical;
@@ -119,7 +122,8 @@ static void vertical_stick(const srb_problem *p, const substep *q, const vsub *g
     }
     stick_end(q, s, e, tau, q->f0 + q->f1 * tau);
     double dt = (tau < 0.0) ? q->hr : py_min(tau, q->hr);
-    vt->W_v += g->s1 * v_potential(p, s->x, s->zone) * dt;
+    if (vt->energy)
+        vt->W_v += g->s1 * v_potential(p, s->x, s->zone) * dt;
 }
 
 /* Sloped range, eq (20) with s(t): x'' = a0 + a1 tau (slope_step's closed form). */
@@ -159,7 +163,8 @@ static void vertical_slope(const srb_problem *p, const substep *q, const vsub *g
     double Itx = t2 * (0.5 * v + tau * (a0 / 3.0 + tau * a1 / 8.0));
     r->E_f += fabs(g->fd0 * dx + g->fd1 * Itx);
     double Ix = tau * (x + tau * (0.5 * v + tau * (a0 / 6.0 + tau * a1 / 24.0)));
-    vt->W_v += g->s1 * ((0.5 * p->k * p->d * p->d - p->F_slope * p->d) * tau + p->F_slope * sgd * Ix);
+    if (vt->energy)
+        vt->W_v += g->s1 * ((0.5 * p->k * p->d * p->d - p->F_slope * p->d) * tau + p->F_slope * sgd * Ix);
     e->tn = (e->kind == END_NONE) ? q->te : event_time(s->tc, tau, q->te);
 }
 
@@ -305,7 +310,7 @@ static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, 
     r->W_in -= p->c * (q->f0 * dx + q->f1 * Itx);
     r->E_f += fabs(g->fd0 * dx + g->fd1 * Itx);
     /* the last term is below 1e-17 of the largest: its products are round-off */
-    if (g->s1 != 0.0)
+    if (vt->energy && g->s1 != 0.0)
         vt->W_v += g->s1 * 0.5 * p->k * square_integral(X, nx - 1, (m1 < nx - 1) ? m1 : nx - 1, tau);
     if (e->kind == END_NONE)
         e->tn = (hr >= q->hr) ? q->te : s->tc + hr;

@@ -18,7 +18,6 @@ never called: it counts as missing, and the note names the file and how to rebui
 from __future__ import annotations
 
 import ctypes
-import dataclasses
 import importlib.util
 import math
 import os
@@ -105,7 +104,7 @@ class _Vertical(ctypes.Structure):
     """``srb_vertical`` of ``_ckernel_vertical.h``: the gravity ratio at the samples, the friction
     model, and the lift-off time, the vertical work, ``s`` and the time where the run ended (out)."""
 
-    _fields_ = [("s", _ptr), ("normal", ctypes.c_int64), ("t_lift", ctypes.c_double),
+    _fields_ = [("s", _ptr), ("normal", ctypes.c_int64), ("energy", ctypes.c_int64), ("t_lift", ctypes.c_double),
                 ("W_v", ctypes.c_double), ("s_end", ctypes.c_double), ("t_end", ctypes.c_double)]
 
 
@@ -277,11 +276,13 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
 
 def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: bool, M: float, c: float,
                        F_D: float, k: float, F_slope: float, d: float, store: bool,
-                       stop_above: float = 0.0, start: KernelState | None = None) -> KernelResult:
+                       stop_above: float = 0.0, start: KernelState | None = None,
+                       energy: bool = True) -> KernelResult:
     """:func:`integrate` under vertical ground motion (``_ckernel_vertical.h``): ``s`` [-] the
     gravity ratio ``g_eff / g = 1 + z_g''/g`` at the times ``t`` (linear in between, float64 of
     ``t``'s size), ``normal`` friction ``F_D s(t)`` (else ``F_D`` fixed). The run ends at the
-    first ``s = 0`` with ``STATUS_LIFT_OFF`` (``KernelResult.t_lift_off``). No end stops."""
+    first ``s = 0`` with ``STATUS_LIFT_OFF`` (``KernelResult.t_lift_off``). No end stops.
+    ``energy``: compute the vertical work (``vertical_work``, else None; a diagnostic only)."""
     if t.size < 1 or ag.size != t.size or s.size != t.size:
         raise ValueError(f"t, ag and s need the same size >= 1 (got {t.size}, {ag.size} and {s.size})")
     if start is not None and (store or start.t != float(t[0])):
@@ -291,29 +292,33 @@ def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: boo
         from srbdesign.core import _pyvertical
 
         return _pyvertical.integrate_vertical(t, ag, s, normal, M, c, F_D, k, F_slope, d, store, stop_above,
-                                              start)
-    return _c_integrate_vertical(t, ag, s, normal, M, c, F_D, k, F_slope, d, store, stop_above, start)
+                                              start, energy)
+    return _c_integrate_vertical(t, ag, s, normal, M, c, F_D, k, F_slope, d, store, stop_above, start, energy)
 
 
 def _c_integrate_vertical(t, ag, s, normal, M, c, F_D, k, F_slope, d, store, stop_above=0.0,
-                          start=None) -> KernelResult:
+                          start=None, energy=True) -> KernelResult:
     """The C kernel's ``srb_integrate_vertical`` (:func:`integrate_vertical`)."""
     s = np.ascontiguousarray(s, dtype=np.float64)
-    vertical = _Vertical(s.ctypes.data, 1 if normal else 0)
-    k_res = _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
-                         lambda pr, res: _c_vertical(pr, ctypes.byref(vertical), res), start=start)
-    t_lift = float(vertical.t_lift)
-    return dataclasses.replace(k_res, t_lift_off=None if math.isnan(t_lift) else t_lift,
-                               vertical_work=float(vertical.W_v), s_end=float(vertical.s_end),
-                               t_end=float(vertical.t_end))
+    vertical = _Vertical(s.ctypes.data, 1 if normal else 0, 1 if energy else 0)
+
+    def fields() -> dict:  # the vertical run's own outputs, read after it
+        t_lift = float(vertical.t_lift)
+        return {"t_lift_off": None if math.isnan(t_lift) else t_lift,
+                "vertical_work": float(vertical.W_v) if energy else None, "s_end": float(vertical.s_end),
+                "t_end": float(vertical.t_end)}
+
+    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
+                        lambda pr, res: _c_vertical(pr, ctypes.byref(vertical), res), start=start, fields=fields)
 
 
 def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0,
-                 n_steps=0, stop=None, start=None) -> KernelResult:
+                 n_steps=0, stop=None, start=None, fields=None) -> KernelResult:
     """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
     output arrays while one fills up (``n_rows`` history rows expected besides those at ``t``
     and at events; ``n_steps`` sub-steps expected besides those at ``t``, which bound the events
-    a run can have in all but contrived cases, so that a long run fits the first time)."""
+    a run can have in all but contrived cases, so that a long run fits the first time);
+    ``fields()`` the result's further fields of a variant kernel (read after the run)."""
     t = np.ascontiguousarray(t, dtype=np.float64)
     ag = np.ascontiguousarray(ag, dtype=np.float64)
     n = t.size
@@ -347,4 +352,5 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
         res.x_end, res.v_end, res.W_in, res.E_f, int(res.n_steps), int(res.n_impacts),
         res.peak_v_impact, res.peak_F_stop, res.W_stop, int(res.stop_end),
         int(res.mode_end), int(res.zone_end), int(res.stop_side_end),
+        **(fields() if fields is not None else {}),
     )

@@ -80,12 +80,14 @@ def _v_potential(p: _Problem, x: float, zone: int) -> float:
 
 
 class _Acc:
-    """The vertical run's own output (``srb_vertical``'s out fields)."""
+    """The vertical run's own output (``srb_vertical``'s out fields; ``W_v`` accumulated only
+    where ``energy`` asks for it)."""
 
-    __slots__ = ("W_v",)
+    __slots__ = ("W_v", "energy")
 
-    def __init__(self) -> None:
+    def __init__(self, energy: bool) -> None:
         self.W_v = 0.0
+        self.energy = energy
 
 
 def _vertical_stick(p: _Problem, f0: float, f1: float, hr: float, te: float, ag_end: float, Fr: float, x: float,
@@ -112,7 +114,8 @@ def _vertical_stick(p: _Problem, f0: float, f1: float, hr: float, te: float, ag_
             tau, snew = max(r2, 0.0), 1
     out = _stick_end(tau, hr, te, tc, x, ag_end, f0 + f1 * tau, snew)
     dt = hr if tau < 0.0 else min(tau, hr)
-    vt.W_v += s1 * _v_potential(p, x, zone) * dt
+    if vt.energy:
+        vt.W_v += s1 * _v_potential(p, x, zone) * dt
     return out
 
 
@@ -151,7 +154,8 @@ def _vertical_slope(p: _Problem, f0: float, f1: float, hr: float, te: float, x: 
     Itx = t2 * (0.5 * v + tau * (a0 / 3.0 + tau * a1 / 8.0))
     r.E_f += abs(fd0 * dx + fd1 * Itx)
     Ix = tau * (x + tau * (0.5 * v + tau * (a0 / 6.0 + tau * a1 / 24.0)))
-    vt.W_v += s1 * ((0.5 * p.k * p.d * p.d - p.F_slope * p.d) * tau + p.F_slope * sgd * Ix)
+    if vt.energy:
+        vt.W_v += s1 * ((0.5 * p.k * p.d * p.d - p.F_slope * p.d) * tau + p.F_slope * sgd * Ix)
     return kind, te if kind == END_NONE else _event_time(tc, tau, te), xn, vn, a_left, r_left, 0
 
 
@@ -263,7 +267,7 @@ def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x:
     dx = xn - x
     r.W_in -= p.c * (f0 * dx + f1 * Itx)
     r.E_f += abs(fd0 * dx + fd1 * Itx)
-    if s1 != 0.0:
+    if vt.energy and s1 != 0.0:
         vt.W_v += s1 * 0.5 * p.k * _square_integral(X, nx - 1, min(m1, nx - 1), tau)
     if kind == END_NONE:
         tn = te if hr >= hr_in else tc + hr
@@ -274,7 +278,7 @@ def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x:
 
 def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: bool, M: float, c: float, F_D: float,
                        k: float, F_slope: float, d: float, store: bool, stop_above: float = 0.0,
-                       start: KernelState | None = None) -> KernelResult:
+                       start: KernelState | None = None, energy: bool = True) -> KernelResult:
     """As :func:`srbdesign.core._kernel.integrate_vertical`."""
     p = _Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d))
     normal = bool(normal)
@@ -283,7 +287,7 @@ def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: boo
     S = np.asarray(s, dtype=np.float64).tolist()
     w = math.sqrt(p.k / p.M)
     r = _Result(t[0], ag[0])
-    vt = _Acc()
+    vt = _Acc(energy)
     x = v = 0.0
     mode = zone = 0
     if start is not None:
@@ -354,5 +358,5 @@ def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: boo
         if status != STATUS_OK:
             break
     res = r.result(status, x, v, n_steps, mode, zone)
-    return dataclasses.replace(res, t_lift_off=None if math.isnan(t_lift) else t_lift, vertical_work=vt.W_v,
+    return dataclasses.replace(res, t_lift_off=None if math.isnan(t_lift) else t_lift, vertical_work=vt.W_v if energy else None,
                                s_end=s_end, t_end=tc)

@@ -91,7 +91,9 @@ class Response:
     lift_off_time: float | None = None
     #: ``min g_eff / g`` over the run, exact on the piecewise-linear input [-] (None: no vertical)
     min_normal_force_ratio: float | None = None
-    vertical_work: float = 0.0  #: work of the vertical motion ``\int s'(t) V(x_u) dt``, ``s = g_eff/g`` [J]
+    #: work of the vertical motion ``\int s'(t) V(x_u) dt``, ``s = g_eff/g`` [J]; None where
+    #: ``simulate`` was not asked for it (``energy_terms``)
+    vertical_work: float | None = 0.0
     normal_force_ratio_end: float = 1.0  #: ``g_eff / g`` where the run ended [-]
 
     @property
@@ -223,7 +225,7 @@ def _check_harmonic_work(b: Bearing, h: Harmonic, store_history: bool) -> None:
 
 
 def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = True,
-             stop_above: float | None = None) -> Response:
+             stop_above: float | None = None, energy_terms: bool | None = None) -> Response:
     """Response of ``bearing`` to ``excitation``, from rest, with exact Coulomb stick-slip.
 
     Parameters
@@ -233,6 +235,9 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     store_history : keep the time histories (off for sizing loops: only peaks are needed)
     stop_above : [m/s^2] or None; end the run as soon as the peak acceleration exceeds it
         (``Response.stopped``): a feasibility test ``peak <= stop_above`` needs no more
+    energy_terms : compute every energy term: under vertical motion the vertical work
+        (``Response.vertical_work``, else None), a diagnostic no motion depends on, which costs
+        about a sixth of the run; None: with the histories (``store_history``)
     """
     b = bearing
     if not isinstance(b, Bearing):
@@ -245,7 +250,10 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     vertical = excitation.vertical if isinstance(excitation, SampledExcitation) else None
     if vertical is not None and b.stop is not None:
         raise ParameterError("end stops under the vertical record", getattr(excitation, "name", ""),
-                             "a bearing without end stops (the stop model is not scaled with g_eff)")
+                             "a bearing without end stops: the end-stop model is not scaled with g_eff; "
+                             "check the stops without the vertical (drop --vertical, keep --stop), or the "
+                             "stroke with the vertical without them (drop --stop: compare the peak "
+                             "displacement with the stop gap)")
     stop_args = None if b.stop is None else b.stop.kernel(b.M)
     if isinstance(excitation, Harmonic):
         _check_harmonic_work(b, excitation, store_history)
@@ -260,7 +268,8 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         s = (G + vertical) / G  # g_eff / g at the samples, linear in between
         k = _kernel.integrate_vertical(t, np.ascontiguousarray(ag, dtype=np.float64), s,
                                        b.friction_model == "normal", b.M, b.c, b.F_D, b.k_arc, b.F_slope,
-                                       b.d, bool(store_history), stop)
+                                       b.d, bool(store_history), stop,
+                                       energy=store_history if energy_terms is None else bool(energy_terms))
     else:
         t, ag = excitation.samples()
         k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),
@@ -292,6 +301,7 @@ def _vertical_fields(k: _kernel.KernelResult, t: np.ndarray, s: np.ndarray) -> d
     over the run (at its samples and where it ended: the minimum of a piecewise-linear function),
     the vertical work and ``g_eff / g`` at the end."""
     t_end = float(k.t_end) if k.t_end is not None else float(t[-1])
+    s_run = s if t_end >= t[-1] else s[t <= t_end]  # the whole record where the run reached its end
     return {"lift_off_time": k.t_lift_off, "vertical_work": k.vertical_work,
-            "min_normal_force_ratio": min(float(s[t <= t_end].min()), k.s_end),
+            "min_normal_force_ratio": min(float(s_run.min()), k.s_end),
             "normal_force_ratio_end": k.s_end}

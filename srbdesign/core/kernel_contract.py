@@ -85,9 +85,9 @@ class KernelResult:
     #: vertical ground motion (``integrate_vertical``): the lift-off time [s] (first g_eff = 0,
     #: where the run ended) or None; the work of the vertical motion ``\int s'(t) V(x) dt`` [J]
     #: (``s = g_eff / g``, ``V`` the potential of eqs 20-22 at g); ``s`` and the time where the run
-    #: ended [-], [s] (None: not a vertical run)
+    #: ended [-], [s] (None: not a vertical run; ``vertical_work`` None: not asked for)
     t_lift_off: float | None = None
-    vertical_work: float = 0.0
+    vertical_work: float | None = 0.0
     s_end: float = 1.0
     t_end: float | None = None
 

@@ -123,7 +123,8 @@ def analyze(bearing: Bearing, excitation, info: dict, store_history: bool = True
     same bearing with beta = 0 (one more run)."""
     harmonic = isinstance(excitation, Harmonic)  # its period is checked by Harmonic itself
     check_excitation(excitation, history=store_history)
-    r = simulate(bearing, excitation, store_history=store_history or platform_spectrum is not None)
+    r = simulate(bearing, excitation, store_history=store_history or platform_spectrum is not None,
+                 energy_terms=True)  # the document reports every energy term
     summary = r.summary()
     doc = {"peak_acceleration_g": summary.pop("peak_acceleration_g"),
            "peak_displacement_m": summary.pop("peak_displacement_m"), **summary,

@@ -92,7 +92,7 @@ def test_energy_balance_with_vertical_work(name, friction_model):
     changes the normal force by +-70 %: the vertical work is not negligible."""
     b = bearing(name, friction_model)
     r = simulate(b, SampledExcitation(0.01, noise(3, 4000, pga_g=0.6), vertical=noise(4, 4000, pga_g=0.7)),
-                 store_history=False)
+                 store_history=False, energy_terms=True)
     assert r.lift_off_time is None and r.count("enter_slope") > 0
     assert abs(r.vertical_work) > 1e-5 * r.input_work
     assert _energy_error(r) <= 1e-9
@@ -153,9 +153,34 @@ def test_energy_balance_on_real_verticals(row):
     dt, a, z = three_component(row)
     for friction_model in ("constant", "normal"):
         r = simulate(bearing("ari-flat", friction_model), SampledExcitation(dt, a, vertical=z),
-                     store_history=False)
+                     store_history=False, energy_terms=True)
         assert r.lift_off_time is None
         assert _energy_error(r) <= 1e-9
+
+
+@pytest.mark.parametrize("backend", ["c", "python"])
+def test_vertical_work_only_when_asked_changes_nothing_else(backend, monkeypatch):
+    """The vertical work is a diagnostic: a run that does not compute it (``energy_terms`` off,
+    the default without histories) has every other number of the run that does, bit for bit
+    (exact equality: no motion reads W_v), and reports it as None, never as a wrong 0; the
+    default with histories computes it. Both kernels (the agreement tests compare them)."""
+    from srbdesign.core import _kernel
+
+    if backend == "c" and _kernel.backend() != "c":
+        pytest.skip("C kernel not built")
+    monkeypatch.setenv("SRBDESIGN_KERNEL", backend)
+    a, z = noise(21, n=1500), noise(22, n=1500, pga_g=0.6)
+    exc = SampledExcitation(0.01, a, vertical=z)
+    for friction_model in ("constant", "normal"):
+        b = bearing("irm-sloped", friction_model)
+        on = simulate(b, exc, store_history=False, energy_terms=True)
+        off = simulate(b, exc, store_history=False)
+        assert off.vertical_work is None and on.vertical_work is not None and on.vertical_work != 0.0
+        assert simulate(b, exc).vertical_work == on.vertical_work
+        for f in dataclasses.fields(on):
+            if f.name not in ("vertical_work", "bearing", "end_state"):
+                np.testing.assert_array_equal(getattr(off, f.name), getattr(on, f.name), err_msg=f.name)
+        assert off.end_state == on.end_state
 
 
 # --- against the independent DOP853 reference (reference_ivp.py with g_eff(t)) ----------------
