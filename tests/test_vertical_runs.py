@@ -225,3 +225,45 @@ def test_batch_verify_with_vertical_writes_rows_and_the_normal_force_figure(tmp_
     doc = json.loads((tmp_path / "out" / "jobs" / "check.json").read_text())
     assert all(k in doc["records"][0] for k in VERTICAL_KEYS)
     assert list((tmp_path / "out" / "figures").rglob("normal_force_FF-7.png"))
+
+
+def test_batch_records_take_the_explicit_vertical_form(tmp_path):
+    """A batch ``records:`` entry ``H^V`` is the command line's (docs/vertical.md): the rows of
+    the job equal ``verify --records H^V ... --json``'s, value for value (the same motions reach
+    the same kernel: exact), the entries keep their order, the plain entry beside it keeps no
+    vertical, and with ``vertical: true`` it takes its own ``X-up`` while the explicit one keeps
+    its file; a caret entry naming no single record is refused with the key path."""
+    import yaml
+
+    peer, vert = tmp_path / "peer", tmp_path / "vertical"
+    peer.mkdir()
+    vert.mkdir()
+    (peer / "FF-7_SYNTH.AT2").write_text(at2_text(_motion(1, 600)))
+    (peer / "FF-8_SYNTH.AT2").write_text(at2_text(_motion(2, 600)))
+    (vert / "FF-8-up_SYNTH.AT2").write_text(at2_text([0.3 * v for v in _motion(6, 600)]))
+    (tmp_path / "up.AT2").write_text(at2_text([0.2 * v for v in _motion(5, 600)]))
+    spec = f"FF-7^{tmp_path / 'up.AT2'}"
+    cli = invoke("verify", "--beta", 0.2, "--target", 0.15, "--records", spec, "FF-8", "--records-dir", peer,
+                 "--json")
+    assert cli.exit_code in (0, 1), cli.output
+    job = {"kind": "verify", "beta": 0.2, "target": 0.15}
+    cfg = tmp_path / "v.yaml"
+    cfg.write_text(yaml.safe_dump({"name": "v", "defaults": {"records_dir": "peer"}, "jobs": [
+        {"name": "explicit", **job, "records": [spec, "FF-8"]},
+        {"name": "both", **job, "records": [spec, "FF-8"], "vertical": True},
+        {"name": "set", **job, "records": ["all^FF-8-up"]}]}))
+    bad = invoke("run", cfg, "--out", tmp_path / "out", "--json")
+    assert bad.exit_code == 1 and "jobs[2].records" in bad.output + bad.stderr and "Traceback" not in bad.output
+    cfg.write_text(yaml.safe_dump({"name": "v", "defaults": {"records_dir": "peer"}, "formats": ["png"], "jobs": [
+        {"name": "explicit", **job, "records": [spec, "FF-8"]},
+        {"name": "both", **job, "records": [spec, "FF-8"], "vertical": True}]}))
+    r = invoke("run", cfg, "--out", tmp_path / "out", "--jobs", 1, "--json")
+    assert r.exit_code in (0, 1), r.output
+    rows = json.loads((tmp_path / "out" / "jobs" / "explicit.json").read_text())["records"]
+    want = json.loads(cli.stdout)["records"]
+    assert [row["id"] for row in rows] == ["FF-7", "FF-8"] and "vertical" not in rows[1]
+    for k in ("vertical", "peak_vertical_acceleration_g", "min_normal_force_ratio", "peak_acceleration_g",
+              "peak_displacement_m", "irm_peak_acceleration_g"):
+        assert rows[0][k] == want[0][k], k
+    both = json.loads((tmp_path / "out" / "jobs" / "both.json").read_text())["records"]
+    assert both[0]["vertical"] == rows[0]["vertical"] and both[1]["vertical"]["id"] == "FF-8-up"

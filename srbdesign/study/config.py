@@ -326,6 +326,52 @@ def _check_analyze(col, job: Job, where, jpath, resolver) -> None:
         dry_bearing(col, jpath, o)
 
 
+def _resolve_carets(col, where, o: dict, resolver, pairs: bool):
+    """A verify job's ``records`` as :meth:`RecordResolver.resolve` (``resolve_pairs`` for a
+    pair job) resolves them, in their order, where an entry ``H^V`` (``A+B^V``) names one record
+    (pair) ``H`` with the vertical ``V`` (as on the command line, docs/vertical.md): the
+    resolved motions, missing IDs and warnings, or None after adding the problems."""
+    from srbdesign.errors import InputError
+    from srbdesign.io.vertical import read_vertical, split_spec, with_vertical
+
+    path, on_missing = where["records"], o.get("on_missing", "error")
+    run = resolver.resolve_pairs if pairs else resolver.resolve
+    groups: list[tuple[list[str], str | None]] = []  # runs of plain specs, and each caret spec alone
+    for spec in o["records"]:
+        try:
+            h, v = split_spec(spec)
+        except InputError as err:
+            col.add(path, str(err))
+            return None
+        if v is None and groups and groups[-1][1] is None:
+            groups[-1][0].append(h)
+        else:
+            groups.append(([h], v))
+    motions: list = []
+    missing: list = []
+    warnings: list[str] = []
+    for specs, v in groups:
+        found = run(col, path, specs, o, on_missing if v is None else "error")
+        if found is None:
+            return None
+        if v is not None:
+            if len(found[0]) != 1:
+                col.bad(path, f"{specs[0]}^{v}", f"one {'record pair' if pairs else 'record'} before the "
+                        f"^ (a vertical goes with one motion; {specs[0]} names {len(found[0])})")
+                return None
+            try:
+                up, notes = read_vertical(v, resolver.directory(o))
+                one, more = with_vertical(found[0][0], up, o.get("vertical_scale"))
+            except InputError as err:
+                col.add(path, f"{specs[0]}^{v}: {err}")
+                return None
+            found = ([one], found[1], [*found[2], *notes, *more])
+        motions.extend(found[0])
+        missing.extend(m for m in found[1] if m not in missing)
+        warnings.extend(found[2])
+    return motions, missing, warnings
+
+
 def _job_verticals(col, job: Job, where, resolver) -> None:
     """``vertical`` (verify: true, each record's ``X-up`` file; analyze: true or a file) and
     ``vertical_scale``: the job's records with their vertical components (docs/vertical.md)."""
@@ -335,15 +381,19 @@ def _job_verticals(col, job: Job, where, resolver) -> None:
     o = job.options
     v = o.get("vertical")
     if v is None or v is False:
-        if "vertical_scale" in o:
+        if "vertical_scale" in o and not any(getattr(m, "vertical", None) is not None for m in job.records):
             col.bad(where["vertical_scale"], o["vertical_scale"], "only with vertical (a vertical component)")
         return
     if not job.records or job.invalid:
         return
     directory = resolver.directory(o)
     try:
-        if v is True:
-            records, notes = attach_own_verticals(job.records, directory, o.get("vertical_scale"))
+        if v is True:  # those without an explicit H^V vertical take their own X-up
+            given = {i: m for i, m in enumerate(job.records) if getattr(m, "vertical", None) is not None}
+            rest, notes = attach_own_verticals([m for i, m in enumerate(job.records) if i not in given],
+                                               directory, o.get("vertical_scale"))
+            it = iter(rest)
+            records = [given[i] if i in given else next(it) for i in range(len(job.records))]
         else:
             up, notes = read_vertical(str(v), directory)
             one, more = with_vertical(job.records[0], up, o.get("vertical_scale"))
@@ -361,14 +411,14 @@ def _check_verify(col, job: Job, where, jpath, resolver, size_jobs=None) -> None
         col.add(f"{jpath}.records", "missing, expected a list of records (IDs such as FF-7, sets, paths)")
     elif "records" in o and is_pair_job(o):
         check_pair_keys(col, where, o, True)
-        pairs = resolver.resolve_pairs(col, where["records"], o["records"], o, o.get("on_missing", "error"))
+        pairs = _resolve_carets(col, where, o, resolver, True)
         if pairs is not None:
             job.records, job.missing, job.record_warnings = pairs
             if not job.records:
                 col.bad(where["records"], o["records"], "at least one available record pair")
     elif "records" in o:
         check_pair_keys(col, where, o, False)
-        recs = resolver.resolve(col, where["records"], o["records"], o, o.get("on_missing", "error"))
+        recs = _resolve_carets(col, where, o, resolver, False)
         if recs is not None:
             job.records, job.missing, job.record_warnings = recs
             if not job.records:
