@@ -187,8 +187,8 @@ def test_a_sweep_over_scale_pga_runs_each_value_on_the_scaled_records(tmp_path):
     # samples times PGA / PGA0, then the one g constant. Same samples, same bearing, same
     # kernel: bit for bit (exact). The rows report the scaled PGA. (Before, every value ran the
     # records as read and printed the same numbers: a silent wrong answer.)
-    from srbdesign.core.integrator import simulate
     from srbdesign.core.excitation import SampledExcitation
+    from srbdesign.core.integrator import simulate
 
     values = [0.2, 0.45]
     doc = _sweep(tmp_path, {"parameter": "scale_pga", "values": values, "records": [str(RECORDS[0])],

@@ -99,6 +99,7 @@ def sweep_command(
     as_json: JsonOpt = False,
 ) -> None:
     """A parameter study: peaks against one parameter (and Err/R indices against a baseline).
+
     With --platform-spectrum (records only): per value the suite's platform spectra, as verify's."""
     from dataclasses import asdict
 

@@ -4,11 +4,11 @@
  * integrators ends in end_substep (advance, the event, the stop test).
  */
 
-/* ---- end stops (_ckernel_stop.h, included at the end) ---- */
+/* ---- end stops (_ckernel_stop.inc.c, included at the end) ---- */
 static int64_t stop_event(const srb_problem *p, state *s, srb_result *r, const step_end *e);
 static void stop_slip(const srb_problem *p, const substep *q, const state *s, srb_result *r,
                       step_end *e);
-/* ---- pre-slip friction (_ckernel_preslip.h, included at the end) ---- */
+/* ---- pre-slip friction (_ckernel_preslip.inc.c, included at the end) ---- */
 static int preslip_event(const srb_problem *p, state *s, srb_result *r, const step_end *e, double fe);
 static int preslip_record(const srb_problem *p, const substep *q, state *s, srb_result *r,
                           step_end *e);
