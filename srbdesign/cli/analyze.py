@@ -17,6 +17,7 @@ from srbdesign.cli.common import (
     FrictionStiffnessOpt,
     JsonOpt,
     MassOpt,
+    RecordsDirOpt,
     RollerMassOpt,
     StopDampingOpt,
     StopOpt,
@@ -170,7 +171,7 @@ def harmonic(
 @command_boundary
 def record(
     spec: Annotated[str, typer.Argument(metavar="FILE-OR-ID", help="A record file (AT2/YAML) or a catalog ID such as FF-7.")],
-    records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up (else $SRBDESIGN_RECORDS, else ./records).")] = None,
+    records_dir: RecordsDirOpt = None,
     scale_pga: option("scale_pga") = None,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,

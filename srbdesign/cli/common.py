@@ -185,15 +185,24 @@ def design_checks_table(rows: list[dict], title: str = "design checks (ASCE 7-16
     for r in rows:
         t.add_row(*format_check_row(r), style="bold red" if r["status"] in ("fail", "not met") else None)
     return t, check_notes(rows)
+# --- flags shared by several commands that are no option of OPTIONS (no value to check: a switch,
+# a path, a count of workers): one declaration and one help text each (tests/cli/test_help.py) ---
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print a JSON document instead of tables.")]
-
-
-def force_option(what: str):
-    """``--force``: overwrite the named outputs even if srbdesign did not write them."""
-    return Annotated[bool, typer.Option("--force", help=f"Overwrite {what} even if srbdesign did not write it.")]
-
-
+#: ``--records-dir`` of the commands that read records (``run`` has its own: it overrides the
+#: configs' ``records_dir``)
+RecordsDirOpt = Annotated[Optional[Path], typer.Option(
+    "--records-dir", help="Directory with the record files, where record IDs are looked up "
+    "(else $SRBDESIGN_RECORDS, else ./records).")]
+#: ``--force`` of the commands that write files (``--out``, ``--csv``, ``--plot``)
+ForceOpt = Annotated[bool, typer.Option("--force", help="Overwrite output files even if srbdesign did not write them.")]
+#: ``--force`` of the commands that write a results folder (``run``, ``sweep``): another meaning,
+#: so another name (a folder is written into, not overwritten)
 FolderForceOpt = Annotated[bool, typer.Option("--force", help="Write into an existing folder srbdesign did not write.")]
+JobsOpt = Annotated[Optional[int], typer.Option(
+    "--jobs", help="Worker processes (default: all CPU cores; 1 = in this process).")]
+#: ``--out`` of the commands that write a design file: ``size`` writes ./design.yaml unless told
+#: otherwise, ``verify`` only when given (so two declarations, one help)
+DESIGN_OUT_HELP = "Write the design file here (read back by verify --design)."
 
 
 def print_warnings(warnings) -> None:

@@ -12,14 +12,16 @@ from srbdesign.errors import InputError
 
 PlatformSpectrumOpt = Annotated[bool, typer.Option(
     "--platform-spectrum", help="Response spectra (PSA, SA) of the transmitted acceleration x_u'' + x_g'': what equipment on the isolated platform feels.")]
-DampingOpt = Annotated[Optional[float], typer.Option(
-    "--damping", help="Platform spectrum: damping ratio of critical [-] (default 0.05).", show_default=False)]
-TMinOpt = Annotated[Optional[float], typer.Option(
-    "--t-min", help="Platform spectrum: shortest period [s] (default 0.01).", show_default=False)]
-TMaxOpt = Annotated[Optional[float], typer.Option(
-    "--t-max", help="Platform spectrum: longest period [s] (default 5).", show_default=False)]
-NPeriodsOpt = Annotated[Optional[int], typer.Option(
-    "--n-periods", help="Platform spectrum: number of periods, log-spaced (default 100).", show_default=False)]
+#: the response-spectrum flags, one help each, also of ``records spectrum`` (there plain values with
+#: the same defaults, since it always computes spectra: its own declarations, these help texts)
+DAMPING_HELP = "Response spectra: damping ratio of critical [-] (default 0.05)."
+T_MIN_HELP = "Response spectra: shortest period [s] (default 0.01)."
+T_MAX_HELP = "Response spectra: longest period [s] (default 5)."
+N_PERIODS_HELP = "Response spectra: number of periods, log-spaced (default 100)."
+DampingOpt = Annotated[Optional[float], typer.Option("--damping", help=DAMPING_HELP, show_default=False)]
+TMinOpt = Annotated[Optional[float], typer.Option("--t-min", help=T_MIN_HELP, show_default=False)]
+TMaxOpt = Annotated[Optional[float], typer.Option("--t-max", help=T_MAX_HELP, show_default=False)]
+NPeriodsOpt = Annotated[Optional[int], typer.Option("--n-periods", help=N_PERIODS_HELP, show_default=False)]
 RequiredSpectrumOpt = Annotated[Optional[Path], typer.Option(
     "--required-spectrum", help="Required (qualification) spectrum to compare with: CSV/YAML as --target-spectrum (period [s], or frequency [Hz] by a header such as 'frequency_hz', and SA [g]).")]
 Ac156Opt = Annotated[Optional[str], typer.Option(

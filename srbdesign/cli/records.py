@@ -12,15 +12,18 @@ from typing import TYPE_CHECKING, Annotated, Any, Optional
 import typer
 
 from srbdesign.cli.common import (  # rich, imported when a table is drawn
+    ForceOpt,
+    JsonOpt,
+    RecordsDirOpt,
     Table,
     Text,
     command_boundary,
     console,
     err_console,
-    force_option,
     option,
     print_json,
 )
+from srbdesign.cli.platform_options import DAMPING_HELP, N_PERIODS_HELP, T_MAX_HELP, T_MIN_HELP
 from srbdesign.units import G
 
 if TYPE_CHECKING:
@@ -33,15 +36,6 @@ records_app = typer.Typer(
     no_args_is_help=True,
 )
 
-RecordsDirOpt = Annotated[
-    Optional[Path],
-    typer.Option(
-        "--records-dir",
-        help="Directory with the record files (else $SRBDESIGN_RECORDS, else ./records).",
-    ),
-]
-JsonOpt = Annotated[bool, typer.Option("--json", help="Print JSON on stdout instead of tables.")]
-ForceOpt = force_option("--plot")
 ScaleOpt = option("scale_pga")
 
 
@@ -194,14 +188,11 @@ def spectrum(
     specs: Annotated[
         list[str], typer.Argument(help="IDs, sets (far-field, near-fault, all), files or globs.")
     ],
-    damping: Annotated[
-        float, typer.Option("--damping", help="Damping ratio of critical [-].")
-    ] = 0.05,
-    t_min: Annotated[float, typer.Option("--t-min", help="Shortest period [s].")] = 0.01,
-    t_max: Annotated[float, typer.Option("--t-max", help="Longest period [s].")] = 5.0,
-    n_periods: Annotated[
-        int, typer.Option("--n-periods", help="Number of periods (log-spaced).")
-    ] = 100,
+    # the defaults are in the help texts (as of the platform spectrum's, which are None)
+    damping: Annotated[float, typer.Option("--damping", help=DAMPING_HELP, show_default=False)] = 0.05,
+    t_min: Annotated[float, typer.Option("--t-min", help=T_MIN_HELP, show_default=False)] = 0.01,
+    t_max: Annotated[float, typer.Option("--t-max", help=T_MAX_HELP, show_default=False)] = 5.0,
+    n_periods: Annotated[int, typer.Option("--n-periods", help=N_PERIODS_HELP, show_default=False)] = 100,
     records_dir: RecordsDirOpt = None,
     json: JsonOpt = False,
     plot: Annotated[

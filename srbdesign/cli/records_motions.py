@@ -11,12 +11,13 @@ from typing import Annotated, Optional
 import typer
 
 from srbdesign.cli.common import (  # rich, imported when a table is drawn
+    ForceOpt,
     JsonOpt,
+    RecordsDirOpt,
     Table,
     Text,
     command_boundary,
     console,
-    force_option,
     option,
     parse_option,
     print_json,
@@ -32,9 +33,8 @@ from srbdesign.cli.motion_flags import (
     text_options,
 )
 
-RecordsDirOpt = Annotated[Optional[Path], typer.Option(
-    "--records-dir", help="Directory with the record files (else $SRBDESIGN_RECORDS, else ./records).")]
-ForceOpt = force_option("--out")
+#: ``--out`` of both (floor's optional: without it the record is only printed; convert's required)
+RECORD_OUT_HELP = "Write the record here (YAML, units g)."
 
 
 def _write(record, out: Path, force: bool, command: str) -> str | None:
@@ -87,7 +87,7 @@ def floor_command(
     period: option("floor_period", flag="--period") = None,
     damping: option("floor_damping", flag="--damping") = None,
     modes: option("modes") = None,
-    out: Annotated[Optional[Path], typer.Option("--out", help="Write the floor record (YAML, g) here.")] = None,
+    out: Annotated[Optional[Path], typer.Option("--out", help=RECORD_OUT_HELP)] = None,
     records_dir: RecordsDirOpt = None,
     dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,
     units: UnitsOpt = None, skip_rows: SkipRowsOpt = None,
@@ -110,7 +110,7 @@ def floor_command(
 
 def convert_command(
     file: Annotated[Path, typer.Argument(help="A column text record (.csv, .tsv, .txt, .dat), or any record file.")],
-    out: Annotated[Path, typer.Option("--out", help="The YAML record to write (units g).")],
+    out: Annotated[Path, typer.Option("--out", help=RECORD_OUT_HELP)],
     dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,
     units: UnitsOpt = None, skip_rows: SkipRowsOpt = None,
     force: ForceOpt = False,

@@ -20,6 +20,8 @@ import typer
 
 from srbdesign.cli.common import (
     FolderForceOpt,
+    JobsOpt,
+    JsonOpt,
     Table,  # rich, imported when a table is drawn
     command_boundary,
     console,
@@ -34,11 +36,12 @@ from srbdesign.errors import ConfigError, InputError
 def run_command(
     configs: Annotated[List[Path], typer.Argument(metavar="CONFIG.yaml...", help="Batch configs (docs/batch.md).", show_default=False)],
     out: Annotated[Optional[Path], typer.Option("--out", help="Results folder (default results/<config name>/; with several configs DIR/<config name>/).")] = None,
-    jobs: Annotated[Optional[int], typer.Option("--jobs", help="Worker processes (default: all CPU cores; 1 = in this process).")] = None,
+    jobs: JobsOpt = None,
+    # not the shared RecordsDirOpt: run's overrides the records_dir each config names
     records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Records folder for every config (overrides the configs' records_dir; else $SRBDESIGN_RECORDS, else ./records).")] = None,
     force: FolderForceOpt = False,
     check: Annotated[bool, typer.Option("--check", help="Validate the configs only; run nothing.")] = False,
-    as_json: Annotated[bool, typer.Option("--json", help="Print the summaries as JSON instead of tables.")] = False,
+    as_json: JsonOpt = False,
 ) -> None:
     """Run batch configs: size, verify, analyze and sweep jobs, in parallel, with figures and a report."""
     from srbdesign.study.job_budgets import check_config_budgets

@@ -8,9 +8,11 @@ from typing import Annotated
 import typer
 
 from srbdesign.cli.common import (
+    DESIGN_OUT_HELP,
     ArcRadiusOpt,
     ArcRangeOpt,
     CapacityOpt,
+    ForceOpt,
     FrictionBoundsOpt,
     FrictionModelOpt,
     FrictionOpt,
@@ -31,7 +33,6 @@ from srbdesign.cli.common import (
     command_boundary,
     console,
     design_checks_table,
-    force_option,
     option,
     parse_option,
     print_json,
@@ -66,9 +67,9 @@ def size_command(
     friction_model: FrictionModelOpt = None,
     vertical_factor: option("vertical_factor") = None,
     friction_stiffness: FrictionStiffnessOpt = None,
-    out: Annotated[Path, typer.Option("--out", help="Write the design here (read back by verify --design).")] = Path("design.yaml"),
+    out: Annotated[Path, typer.Option("--out", help=DESIGN_OUT_HELP)] = Path("design.yaml"),
     no_out: Annotated[bool, typer.Option("--no-out", help="Do not write a design file.")] = False,
-    force: force_option("--out") = False,
+    force: ForceOpt = False,
     as_json: JsonOpt = False,
 ) -> None:
     """Size an ARI-SRB: eq (10) slope and friction, then the largest beta meeting the target

@@ -24,8 +24,10 @@ from srbdesign.cli.common import (
     FrictionOpt,
     FrictionRatioOpt,
     FrictionStiffnessOpt,
+    JobsOpt,
     JsonOpt,
     MassOpt,
+    RecordsDirOpt,
     RollerMassOpt,
     Table,  # rich, imported when a table is drawn
     ThetaLOpt,
@@ -80,7 +82,7 @@ def sweep_command(
     target: option("target") = None,
     max_beta: Annotated[bool, typer.Option("--max-beta", help="Per curve, the largest beta with peak <= target (Figure 11).")] = False,
     records: Annotated[Optional[List[str]], typer.Option("--records", help="Run on records (IDs, sets, paths, globs) instead of eq (16).")] = None,
-    records_dir: Annotated[Optional[Path], typer.Option("--records-dir", help="Where record IDs are looked up.")] = None,
+    records_dir: RecordsDirOpt = None,
     amplitude: option("amplitude") = None,
     period: option("period") = None,
     ramp_time: option("ramp_time") = None,
@@ -94,7 +96,7 @@ def sweep_command(
     t_min: TMinOpt = None, t_max: TMaxOpt = None, n_periods: NPeriodsOpt = None,
     subdivide: SubdivideOpt = None,
     out: Annotated[Optional[Path], typer.Option("--out", help="Results folder (default results/sweep-<parameter>/).")] = None,
-    jobs: Annotated[Optional[int], typer.Option("--jobs", help="Worker processes (default: all CPU cores).")] = None,
+    jobs: JobsOpt = None,
     force: FolderForceOpt = False,
     as_json: JsonOpt = False,
 ) -> None:

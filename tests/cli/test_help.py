@@ -81,3 +81,46 @@ def test_every_flag_an_option_defines_has_the_options_one_help_text():
     walk(typer.main.get_command(app), ())
     assert wrong == []
     assert len(found) >= 100, len(found)  # the commands' option flags were reached (135 when written)
+
+
+#: (command, flag) that say something else than the other commands' same flag, and why; every
+#: other flag used by two or more commands has one help text everywhere (one declaration each:
+#: srbdesign.options.OPTIONS, srbdesign/cli/common.py, motion_flags.py, platform_options.py)
+OWN_MEANING = {
+    ("run", "--out"): "a results folder, default results/<config name>/ (not a design file)",
+    ("sweep", "--out"): "a results folder, default results/sweep-<parameter>/ (not a design file)",
+    ("records", "floor", "--out"): "a YAML record (not a design file)",
+    ("records", "convert", "--out"): "a YAML record (not a design file)",
+    ("run", "--force"): "writes into a results folder (the file writers overwrite files)",
+    ("sweep", "--force"): "writes into a results folder (the file writers overwrite files)",
+    ("run", "--records-dir"): "overrides the records_dir each batch config names",
+    ("sweep", "--records"): "records instead of eq (16); no more records as arguments, no pairs",
+    ("records", "floor", "--period"): "the building mode's period (option floor_period), not T_g",
+    ("records", "floor", "--damping"): "the building mode's damping (option floor_damping)",
+    ("records", "show", "--plot"): "a PNG of the record (verify: a folder of figures)",
+    ("records", "spectrum", "--plot"): "a PNG of the spectra (verify: a folder of figures)",
+}
+
+
+def test_a_flag_of_several_commands_has_one_help_text():
+    """Every flag that two or more commands take says the same help text on each (one declaration,
+    one text), but for the reasoned exceptions of OWN_MEANING."""
+    uses: dict[str, list[tuple[tuple[str, ...], str | None]]] = {}
+
+    def walk(cmd, path):
+        for param in getattr(cmd, "params", ()):
+            for flag in (f for f in getattr(param, "opts", ()) if f.startswith("--")):
+                uses.setdefault(flag, []).append((path, param.help))
+        for name, sub in getattr(cmd, "commands", {}).items():
+            walk(sub, (*path, name))
+
+    walk(typer.main.get_command(app), ())
+    shared = {flag: u for flag, u in uses.items() if len(u) > 1}
+    texts = {flag: {h for path, h in u if (*path, flag) not in OWN_MEANING} for flag, u in shared.items()}
+    assert {flag: t for flag, t in texts.items() if len(t) > 1} == {}
+    # the exceptions exist and do differ (an exception whose text became the shared one leaves the list)
+    help_of = {(*path, flag): h for flag, u in shared.items() for path, h in u}
+    for key in OWN_MEANING:
+        assert key in help_of, key
+        assert help_of[key] not in texts[key[-1]], key
+    assert len(shared) >= 50, len(shared)  # the shared flags were reached (53 when written)
