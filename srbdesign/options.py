@@ -183,6 +183,10 @@ OPTIONS: dict[str, Option] = _options(
     Option("period", "s", PERIOD, "Period T_g of the eq (16) harmonic excitation [s]."),
     Option("ramp_time", "s", NONNEG_S, "T_0 [s] (default 25 T_g)."),
     Option("duration", "s", POS_S, "T [s] (default 200 T_g)."),
+    # the history density of an eq (16) run (at least 8 points a cycle, as core.excitation.Harmonic
+    # asks); no default here: analyze harmonic's flag and a batch job's key take the kernel's 800
+    Option("samples_per_cycle", "-", integer("a whole number of samples per cycle, at least 8", 8),
+           "History points a cycle; with --sampled also the sampling of the sine."),
     Option("slope_step", "deg", num("zero or a positive slope step [deg]", 0),
            "Round the solved slope down to this step [deg] (default 0.5; 0 = exact).", 0.5),
     Option("beta_tol", "-", num("a positive tolerance on beta", 0, lo_open=True),

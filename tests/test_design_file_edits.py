@@ -194,8 +194,8 @@ def test_size_options_are_built_from_their_fields():
     from srbdesign.options import OPTIONS
 
     names = [f.name for f in fields(SizeOptions)]
-    assert [n for n in names if n not in OPTIONS] == ["samples_per_cycle"]
-    assert OPTION_FIELDS == tuple(n for n in names if n in OPTIONS)
+    assert [n for n in names if n not in OPTION_FIELDS] == ["samples_per_cycle"]
+    assert OPTION_FIELDS == tuple(n for n in names if n in OPTIONS and n != "samples_per_cycle")
     values = {n: float(k) for k, n in enumerate(OPTION_FIELDS)} | {"name": "job", "kind": "size"}
     opts = SizeOptions.from_options(values, samples_per_cycle=64)
     assert all(getattr(opts, n) == values[n] for n in OPTION_FIELDS) and opts.samples_per_cycle == 64

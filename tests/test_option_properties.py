@@ -40,7 +40,7 @@ TYPED = ["-1", "0", "0.5", "3", "nan", "inf", "-inf", "1e300", "1e-300", "x", ""
 CLI_TYPES = {"srbs": int, "skip_rows": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str,
              "angles": str, "bearing_y": str, "gear_radii": str, "scale_band": str, "design_spectrum": str,
              "scaling": str, "units": str, "time_column": str, "column": str, "modes": str,
-             "friction_model": str}
+             "friction_model": str, "samples_per_cycle": int}
 
 SIZE = ["mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "arc_radius", "arc_range",
         "roller_mass_ratio", "pga", "target", "period", "ramp_time", "duration", "slope_step", "beta_tol",
@@ -50,7 +50,7 @@ VERIFY = ["mass", "srbs", "theta_u", "theta_l", "friction", "friction_ratio", "a
           "roller_mass_ratio", "beta", "pga", "target", "friction_bounds", "inertance_bounds", "capacity",
           "tolerance", "criterion", "scale_pga", "residual_limit", "gear_radii", "beta_tol", "mce_scale",
           "friction_model", "friction_stiffness"]
-ANALYZE = ["amplitude", "period", "ramp_time", "duration"]
+ANALYZE = ["amplitude", "period", "ramp_time", "duration", "samples_per_cycle"]
 TEXT = ["dt", "time_column", "column", "units", "skip_rows"]
 SCALING = ["design_spectrum", "scale_band", "scaling", "max_scale"]
 PAIRS = ["angle", "angles", "bearing_y"]

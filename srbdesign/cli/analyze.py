@@ -136,7 +136,7 @@ def harmonic(
     period: option("period", required=True),
     ramp_time: option("ramp_time") = None,
     duration: option("duration") = None,
-    samples_per_cycle: Annotated[int, typer.Option(help="History points a cycle; with --sampled also the sampling of the sine.")] = DEFAULT_SAMPLES_PER_CYCLE,
+    samples_per_cycle: option("samples_per_cycle", show_default=True) = DEFAULT_SAMPLES_PER_CYCLE,
     sampled: Annotated[bool, typer.Option("--sampled", help="Integrate the sine's piecewise-linear samples instead of the sine itself (closed form, the default).")] = False,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
@@ -154,7 +154,7 @@ def harmonic(
     from srbdesign.design.analysis import analyze, bearing_from_options, harmonic_info
 
     for name, value in (("amplitude", amplitude), ("period", period), ("ramp_time", ramp_time),
-                        ("duration", duration)):
+                        ("duration", duration), ("samples_per_cycle", samples_per_cycle)):
         parse_option(name, value)
     _check_history(history)
     bearing = bearing_from_options(dict(

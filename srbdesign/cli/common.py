@@ -116,7 +116,7 @@ from srbdesign.options import OPTIONS, boolean  # noqa: E402
 _TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str,
           "angles": str, "bearing_y": str, "gear_radii": str, "modes": str, "target_spectrum": Path,
           "design_spectrum": str, "scale_band": str, "scaling": str, "time_column": str,
-          "column": str, "units": str, "skip_rows": int, "friction_model": str, "vertical": str}
+          "column": str, "units": str, "skip_rows": int, "samples_per_cycle": int, "friction_model": str, "vertical": str}
 
 
 def option(name: str, *, flag: str | None = None, required: bool = False,

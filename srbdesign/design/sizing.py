@@ -97,8 +97,10 @@ class SizeOptions:
 
 #: The property-bound options (factors LO, HI [-]; default 1, 1).
 BOUNDS = ("friction_bounds", "inertance_bounds")
-#: The fields of SizeOptions that are options of :data:`srbdesign.options.OPTIONS`
-OPTION_FIELDS = tuple(f.name for f in fields(SizeOptions) if f.name in OPTIONS)
+#: The fields of SizeOptions that are options of :data:`srbdesign.options.OPTIONS` and that a size
+#: command or job gives; samples_per_cycle, an option of analyze, is the sizing runs' history
+#: density here (no size flag or key: passed by name)
+OPTION_FIELDS = tuple(f.name for f in fields(SizeOptions) if f.name in OPTIONS and f.name != "samples_per_cycle")
 
 
 def _bounds(opts: SizeOptions) -> dict[str, Any]:

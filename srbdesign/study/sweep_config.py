@@ -14,15 +14,13 @@ from srbdesign.options import (
     BadValue,
     Checker,
     as_number,
-    integer,
 )
 from srbdesign.study import sweep as sw
 from srbdesign.study.collector import check_value, dry_bearing, hint
 from srbdesign.study.job_budgets import count_range, range_budget_problem
 
 HARMONIC_KEYS: dict[str, Checker] = {
-    **{k: OPTIONS[k].check for k in ("amplitude", "period", "ramp_time", "duration")},
-    "samples_per_cycle": integer("a whole number of samples per cycle, at least 8", 8),
+    **{k: OPTIONS[k].check for k in ("amplitude", "period", "ramp_time", "duration", "samples_per_cycle")},
 }
 
 
