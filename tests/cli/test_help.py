@@ -123,4 +123,4 @@ def test_a_flag_of_several_commands_has_one_help_text():
     for key in OWN_MEANING:
         assert key in help_of, key
         assert help_of[key] not in texts[key[-1]], key
-    assert len(shared) >= 50, len(shared)  # the shared flags were reached (53 when written)
+    assert len(shared) >= 50, len(shared)  # the shared flags were reached (52, in 196 places, when written)
