@@ -22,6 +22,8 @@ import importlib.util
 import math
 import os
 import sys
+from collections.abc import Callable
+from typing import TypedDict
 
 import numpy as np
 
@@ -110,11 +112,30 @@ class _Vertical(ctypes.Structure):
                 ("W_v", ctypes.c_double), ("s_end", ctypes.c_double), ("t_end", ctypes.c_double)]
 
 
-_c_function = None  # srb_integrate, loaded on first use
-_c_harmonic = None  # srb_integrate_harmonic
-_c_vertical = None  # srb_integrate_vertical
-_c_error = None  # why the compiled kernel cannot be used, once found
+#: a loaded C function (restype c_int: ctypes returns it as an int), called with byref() pointers
+_CFunction = Callable[..., int]
+
+_c_function: _CFunction | None = None  # srb_integrate, loaded on first use
+_c_harmonic: _CFunction | None = None  # srb_integrate_harmonic
+_c_vertical: _CFunction | None = None  # srb_integrate_vertical
+_c_error: str | None = None  # why the compiled kernel cannot be used, once found
 _noted_slow = False
+
+
+class _VerticalFields(TypedDict, total=False):
+    """The further :class:`KernelResult` fields of a vertical run (read after it)."""
+
+    t_lift_off: float | None
+    vertical_work: float | None
+    s_end: float
+    t_end: float | None
+
+
+def _loaded(fn: _CFunction | None, name: str) -> _CFunction:
+    """``fn``, a C function :func:`c_kernel_error` loaded (it loads all three or none)."""
+    if fn is None:
+        raise RuntimeError(f"the C kernel's {name} is not loaded (call backend() first)")
+    return fn
 
 
 def extension_path(module: str = "srbdesign.core._ckernel") -> str | None:
@@ -129,7 +150,7 @@ def extension_path(module: str = "srbdesign.core._ckernel") -> str | None:
     return spec.origin
 
 
-def _stale_reason(lib) -> str | None:
+def _stale_reason(lib: ctypes.CDLL) -> str | None:
     """Why ``lib`` does not have this module's interface, or None when it has."""
     try:
         version, size = lib.srb_abi_version, lib.srb_struct_size
@@ -273,8 +294,9 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     row_ag = np.ascontiguousarray(row_ag, dtype=np.float64)
     harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data, row_ag.ctypes.data, row_t.size,
                          h_max)
+    c_harmonic = _loaded(_c_harmonic, "srb_integrate_harmonic")
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
-                        lambda pr, res: _c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size,
+                        lambda pr, res: c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size,
                         int(min((t[-1] - t[0]) / h_max, 1e6)) if h_max > 0.0 else 0, stop, k0=k0)
 
 
@@ -300,24 +322,29 @@ def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: boo
     return _c_integrate_vertical(t, ag, s, normal, M, c, F_D, k, F_slope, d, store, stop_above, start, energy)
 
 
-def _c_integrate_vertical(t, ag, s, normal, M, c, F_D, k, F_slope, d, store, stop_above=0.0,
-                          start=None, energy=True) -> KernelResult:
+def _c_integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: bool, M: float, c: float,
+                          F_D: float, k: float, F_slope: float, d: float, store: bool, stop_above: float = 0.0,
+                          start: KernelState | None = None, energy: bool = True) -> KernelResult:
     """The C kernel's ``srb_integrate_vertical`` (:func:`integrate_vertical`)."""
     s = np.ascontiguousarray(s, dtype=np.float64)
     vertical = _Vertical(s.ctypes.data, 1 if normal else 0, 1 if energy else 0)
+    c_vertical = _loaded(_c_vertical, "srb_integrate_vertical")
 
-    def fields() -> dict:  # the vertical run's own outputs, read after it
+    def fields() -> _VerticalFields:  # the vertical run's own outputs, read after it
         t_lift = float(vertical.t_lift)
         return {"t_lift_off": None if math.isnan(t_lift) else t_lift,
                 "vertical_work": float(vertical.W_v) if energy else None, "s_end": float(vertical.s_end),
                 "t_end": float(vertical.t_end)}
 
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
-                        lambda pr, res: _c_vertical(pr, ctypes.byref(vertical), res), start=start, fields=fields)
+                        lambda pr, res: c_vertical(pr, ctypes.byref(vertical), res), start=start, fields=fields)
 
 
-def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=None, n_rows=0,
-                 n_steps=0, stop=None, start=None, k0=0.0, fields=None) -> KernelResult:
+def _c_integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float, F_slope: float,
+                 d: float, store: bool, stop_above: float = 0.0, run: _CFunction | None = None, n_rows: int = 0,
+                 n_steps: int = 0, stop: tuple[float, float, float] | None = None,
+                 start: KernelState | None = None, k0: float = 0.0,
+                 fields: Callable[[], _VerticalFields] | None = None) -> KernelResult:
     """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
     output arrays while one fills up (``n_rows`` history rows expected besides those at ``t``
     and at events; ``n_steps`` sub-steps expected besides those at ``t``, which bound the events
@@ -333,6 +360,7 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
         problem.x0, problem.v0, problem.mode0, problem.zone0 = start.x, start.v, start.mode, start.zone
         problem.stop0, problem.stop_on0 = start.stop_side, start.stop_on
         problem.xa0, problem.fa0 = start.anchor_x, start.anchor_f
+    run = run or _loaded(_c_function, "srb_integrate")
     hcap = 2 * max(n, n_rows) + 1024 if store else 1
     ecap = max(n // 4, n_steps) + 4096
     while True:
@@ -346,17 +374,23 @@ def _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, run=Non
         evs[1] = evs[1].view(np.int64)
         res = _Result(*(at + 8 * i * hcap for i in range(4)), hcap, 0,
                       *(at + 8 * (e0 + i * ecap) for i in range(4)), ecap, 0)
-        status = (run or _c_function)(ctypes.byref(problem), ctypes.byref(res))
+        status = run(ctypes.byref(problem), ctypes.byref(res))
         if status != STATUS_FULL:
             break
         hcap = 2 * hcap if store else 1
         ecap *= 2
     nh, ne = res.n_history, res.n_events
     return KernelResult(
-        int(status), *(a[:nh] for a in hist), *(a[:ne] for a in evs),
-        res.peak_a, res.t_peak_a, res.peak_x, res.t_peak_x, res.peak_v, res.peak_rel_a,
-        res.x_end, res.v_end, res.W_in, res.E_f, int(res.n_steps), int(res.n_impacts),
-        res.peak_v_impact, res.peak_F_stop, res.W_stop, int(res.stop_end),
-        int(res.mode_end), int(res.zone_end), int(res.stop_side_end), res.xa_end, res.fa_end,
-        **(fields() if fields is not None else {}),
+        status=int(status), t=hist[0][:nh], x=hist[1][:nh], v=hist[2][:nh], a_abs=hist[3][:nh],
+        event_t=evs[0][:ne], event_kind=evs[1][:ne], event_x=evs[2][:ne], event_v=evs[3][:ne],
+        peak_acceleration=float(res.peak_a), t_peak_acceleration=float(res.t_peak_a),
+        peak_displacement=float(res.peak_x), t_peak_displacement=float(res.t_peak_x),
+        peak_velocity=float(res.peak_v), peak_relative_acceleration=float(res.peak_rel_a),
+        x_end=float(res.x_end), v_end=float(res.v_end), input_work=float(res.W_in),
+        friction_work=float(res.E_f), n_substeps=int(res.n_steps), n_impacts=int(res.n_impacts),
+        peak_impact_velocity=float(res.peak_v_impact), peak_stop_force=float(res.peak_F_stop),
+        stop_work=float(res.W_stop), stop_end=int(res.stop_end), mode_end=int(res.mode_end),
+        zone_end=int(res.zone_end), stop_side_end=int(res.stop_side_end),
+        anchor_x_end=float(res.xa_end), anchor_f_end=float(res.fa_end),
+        **(fields() if fields is not None else _VerticalFields()),
     )
