@@ -12,13 +12,13 @@ monotone function) and refined to round-off. The stick/slip bookkeeping is
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 
-from srbdesign.core._pycommon import event_time, restoring
+from srbdesign.core._pycommon import Bearing, Floats, Result, RowCursor, Step, event_time, restoring
 from srbdesign.core._pykernel import (
     Problem,
-    Result,
     apply_event,
     overshoot_step,
     slip_restart,
@@ -54,7 +54,7 @@ _TWO_PI = 2.0 * 3.14159265358979323846
 _sin, _cos, _sqrt = math.sin, math.cos, math.sqrt
 
 
-def _harmonic_f(A_g, T_g, T_0, t):
+def _harmonic_f(A_g: float, T_g: float, T_0: float, t: float) -> float:
     """Eq (16) at time ``t``."""
     amp = A_g * (t / T_0) if (T_0 > 0.0 and t < T_0) else A_g
     return amp * _sin(_TWO_PI * t / T_g)
@@ -66,10 +66,11 @@ class _Rows:
 
     __slots__ = ("t", "ag", "n", "j")
 
-    def __init__(self, t, ag, n):
+    def __init__(self, t: Floats, ag: Floats, n: int) -> None:
         self.t, self.ag, self.n, self.j = t, ag, n, 0
 
-    def emit_rows(self, p, r, tn, X, V, nx, x, mode, zone, tc):
+    def emit_rows(self, p: Bearing, r: Result, tn: float, X: Sequence[float] | None, V: Sequence[float] | None, nx: int,
+                  x: float, mode: int, zone: int, tc: float) -> None:
         """The rows strictly inside (tc, tn), as ``emit_rows``: x and x' from the sub-step's
         polynomials at ``t - tc``, x'' + f from eq (10), or at rest at ``x`` when X is None."""
         j0 = j = self.j
@@ -92,7 +93,7 @@ class _Rows:
         tau = t[j0:j] - tc
         xs = poly_rows(X, nx, tau)
         Fr = p.k * xs if zone == 0 else p.F_slope * float(zone)
-        vs = poly_rows(V, nx - 1, tau)
+        vs = poly_rows(V, nx - 1, tau)  # type: ignore[arg-type]  # V is None only with X (returned above)
         if r.on:  # end stop in contact
             Fr = Fr + (p.stop_k * (xs - r.side * p.stop_D) + p.stop_c * vs)
         r.Hx.extend(xs.tolist())
@@ -100,7 +101,7 @@ class _Rows:
         r.Ha.extend((-(float(mode) * p.F_D + p.c * f + Fr) / p.M + f).tolist())
 
 
-def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, n):
+def _harmonic_coeffs(A_g: float, T_g: float, T_0: float, ti: float, tc: float, n: int) -> list[float]:
     """The first ``n`` Taylor coefficients of eq (16) about ``tc`` (``ti``: the knot before)."""
     W = _TWO_PI / T_g
     ramp = T_0 > 0.0 and ti < T_0
@@ -119,7 +120,8 @@ def _harmonic_coeffs(A_g, T_g, T_0, ti, tc, n):
     return F
 
 
-def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, rows):
+def _harmonic_stick(p: Bearing, F: Sequence[float], hr: float, te: float, ag_end: float, Fr: float, x: float, tc: float,
+                    r: Result, rows: RowCursor) -> Step:
     """Stick under the sinusoidal holding force; returns ``(kind, tn, xn, vn, a_left, r_left, snew)``."""
     n = len(F)
     g1 = [-p.c * f for f in F]
@@ -147,7 +149,8 @@ def _harmonic_stick(p, F, hr, te, ag_end, Fr, x, tc, r, rows):
     return out
 
 
-def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
+def _harmonic_slip(p: Bearing, w2: float, wr: float, F: Sequence[float], hr: float, te: float, x: float, v: float,
+                   mode: int, zone: int, tc: float, r: Result, rows: RowCursor) -> Step:
     """Slip: the Taylor series of the closed-form motion (``wr`` = max(w, W), the rate of its
     terms); returns as :func:`_harmonic_stick`."""
     n = len(F)
@@ -221,8 +224,11 @@ def _harmonic_slip(p, w2, wr, F, hr, te, x, v, mode, zone, tc, r, rows):
     return kind, tn, xn, vn, a_left, r_left, 0
 
 
-def integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store, rows=None,
-                       stop_above=0.0, h_max=None, stop=None, k0=0.0) -> KernelResult:
+def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float, c: float,
+                       F_D: float, k: float, F_slope: float, d: float, store: bool,
+                       rows: tuple[np.ndarray, np.ndarray] | None = None, stop_above: float = 0.0,
+                       h_max: float | None = None, stop: tuple[float, float, float] | None = None,
+                       k0: float = 0.0) -> KernelResult:
     """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots,
     ``h_max`` :func:`~srbdesign.core.excitation.harmonic_substep`)."""
     p = Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop, k0)

@@ -15,7 +15,8 @@ import math
 
 import numpy as np
 
-from srbdesign.core._pycommon import event_time, restoring
+from srbdesign.core._pycommon import Bearing, Step, event_time, restoring
+from srbdesign.core._pycommon import Result as Result  # the twins' srb_result, re-exported
 from srbdesign.core._pypreslip import preslip_event, preslip_motion, preslip_restart, preslip_start
 from srbdesign.core._pystop import stop_event, stop_slip
 from srbdesign.core.kernel_contract import (
@@ -33,6 +34,7 @@ from srbdesign.core.kernel_contract import (
     STATUS_STALLED,
     STATUS_STOPPED,
     KernelResult,
+    KernelState,
 )
 
 _HALF_PI = 0.5 * math.pi
@@ -46,7 +48,8 @@ class Problem:
     __slots__ = ("M", "c", "F_D", "k", "F_slope", "d", "w", "w2", "h_arc_max", "stop_D", "stop_k",
                  "stop_c", "k0")
 
-    def __init__(self, M, c, F_D, k, F_slope, d, stop=None, k0=0.0):
+    def __init__(self, M: float, c: float, F_D: float, k: float, F_slope: float, d: float,
+                 stop: tuple[float, float, float] | None = None, k0: float = 0.0) -> None:
         self.M, self.c, self.F_D, self.k, self.F_slope, self.d = M, c, F_D, k, F_slope, d
         self.k0 = float(k0)  # pre-slip friction stiffness k_0 (0: ideal Coulomb; _ckernel_preslip.inc.c)
         # an end stop at |x| = stop_D (0: none), k_s, c_s (_ckernel_stop.inc.c)
@@ -56,77 +59,7 @@ class Problem:
         self.h_arc_max = _HALF_PI / self.w if self.w > 0.0 else math.inf  # as C: pi/2 / 0 = inf
 
 
-class Result:
-    """``srb_result``: the event log, the histories, the peaks and the energies."""
-
-    __slots__ = ("Et", "Ek", "Ex", "Ev", "Ht", "Hx", "Hv", "Ha", "peak_a", "t_peak_a", "peak_x",
-                 "t_peak_x", "peak_v", "peak_rel_a", "W_in", "E_f", "side", "on", "n_impacts",
-                 "peak_v_impact", "peak_F_stop", "W_stop", "xa", "fa")
-
-    def __init__(self, t0, a0):
-        self.Et, self.Ek, self.Ex, self.Ev = [], [], [], []
-        self.Ht, self.Hx, self.Hv, self.Ha = [], [], [], []
-        self.peak_a, self.t_peak_a = abs(a0), t0
-        self.peak_x, self.t_peak_x = 0.0, t0
-        self.peak_v = 0.0
-        self.peak_rel_a = 0.0
-        self.W_in = 0.0
-        self.E_f = 0.0
-        # the end stop (state.stop, state.stop_on of _ckernel.c, kept here) and its results
-        self.side = 0
-        self.on = 0
-        self.n_impacts = 0
-        self.peak_v_impact = 0.0
-        self.peak_F_stop = 0.0
-        self.W_stop = 0.0
-        self.xa = self.fa = 0.0  # pre-slip friction: the element's anchor (state.xa, state.fa in C)
-
-    def push_event(self, t, kind, x, v):
-        self.Et.append(t)
-        self.Ek.append(kind)
-        self.Ex.append(x)
-        self.Ev.append(v)
-
-    def push_row(self, t, x, v, a):
-        self.Ht.append(t)
-        self.Hx.append(x)
-        self.Hv.append(v)
-        self.Ha.append(a)
-
-    def note_peak_a(self, a, t):
-        if abs(a) > self.peak_a:
-            self.peak_a = abs(a)
-            self.t_peak_a = t
-
-    def note_peak(self, a_left, r_left, x, v, t):
-        """The peaks at the end of a sub-step (left limits)."""
-        self.note_peak_a(a_left, t)
-        if abs(x) > self.peak_x:
-            self.peak_x = abs(x)
-            self.t_peak_x = t
-        if abs(v) > self.peak_v:
-            self.peak_v = abs(v)
-        if abs(r_left) > self.peak_rel_a:
-            self.peak_rel_a = abs(r_left)
-
-    def stopped(self, stop_above):
-        """The running peak acceleration has passed ``stop_above`` (``stopped`` in C)."""
-        return stop_above > 0.0 and self.peak_a > stop_above
-
-    def result(self, status, x_end, v_end, n_steps, mode=0, zone=0):
-        """The :class:`KernelResult`."""
-        f8 = np.float64
-        return KernelResult(
-            status, np.array(self.Ht, f8), np.array(self.Hx, f8), np.array(self.Hv, f8),
-            np.array(self.Ha, f8), np.array(self.Et, f8), np.array(self.Ek, np.int64),
-            np.array(self.Ex, f8), np.array(self.Ev, f8), self.peak_a, self.t_peak_a, self.peak_x,
-            self.t_peak_x, self.peak_v, self.peak_rel_a, x_end, v_end, self.W_in, self.E_f, n_steps,
-            self.n_impacts, self.peak_v_impact, self.peak_F_stop, self.W_stop, self.side if self.on else 0,
-            int(mode), int(zone), int(self.side), self.xa, self.fa,
-        )
-
-
-def _quad_roots(c0, c1, c2):
+def _quad_roots(c0: float, c1: float, c2: float) -> tuple[float, float]:
     """Real roots of c0 + c1 u + c2 u^2 (numerically stable); NaN where absent."""
     if c2 == 0.0:
         if c1 == 0.0:
@@ -143,7 +76,7 @@ def _quad_roots(c0, c1, c2):
     return q / c2, c0 / q
 
 
-def first_root(c0, c1, c2, umin, umax):
+def first_root(c0: float, c1: float, c2: float, umin: float, umax: float) -> float:
     """Smallest root u of c0 + c1 u + c2 u^2 with umin < u <= umax, or -1."""
     r1, r2 = _quad_roots(c0, c1, c2)
     best = -1.0
@@ -154,23 +87,23 @@ def first_root(c0, c1, c2, umin, umax):
     return best
 
 
-def x_slope(tau, x0, v0, a0, a1):
+def x_slope(tau: float, x0: float, v0: float, a0: float, a1: float) -> float:
     # eq (20): sloped rolling range, x a cubic in tau
     return x0 + tau * (v0 + tau * (0.5 * a0 + tau * a1 / 6.0))
 
 
-def v_slope(tau, v0, a0, a1):
+def v_slope(tau: float, v0: float, a0: float, a1: float) -> float:
     return v0 + tau * (a0 + 0.5 * a1 * tau)
 
 
 # eqs (21)/(22): arc range, x'' + w^2 x = P0 + P1 tau about the start of the step (x0, v0,
 # a0 = x''(0), j0 = x'''(0)), accurate as w -> 0 (see _ckernel_closed_form.inc.c):
 #     x = x0 + v0 tau + a0 C2 + j0 C3,  x' = v0 + a0 S1 + j0 C2,  x'' = a0 cos(w tau) + j0 S1
-def _sinc(th):
+def _sinc(th: float) -> float:
     return 1.0 if th == 0.0 else _sin(th) / th
 
 
-def _g3_of(th):
+def _g3_of(th: float) -> float:
     """(th - sin th)/th^3: Taylor series below th = 1, the direct form above."""
     if abs(th) >= 1.0:
         return (th - _sin(th)) / (th * th * th)
@@ -181,7 +114,7 @@ def _g3_of(th):
     return total
 
 
-def _g4_of(th):
+def _g4_of(th: float) -> float:
     """(th^2/2 - 1 + cos th)/th^4: Taylor series below th = 1, the direct form above."""
     if abs(th) >= 1.0:
         sh = _sin(0.5 * th)
@@ -193,36 +126,37 @@ def _g4_of(th):
     return total
 
 
-def _c2_of(tau, w):
+def _c2_of(tau: float, w: float) -> float:
     sc = _sinc(0.5 * w * tau)
     return 0.5 * tau * tau * sc * sc
 
 
-def _x_arc(tau, x0, v0, a0, j0, w):
+def _x_arc(tau: float, x0: float, v0: float, a0: float, j0: float, w: float) -> float:
     return x0 + (v0 * tau + a0 * _c2_of(tau, w) + j0 * tau * tau * tau * _g3_of(w * tau))
 
 
-def _v_arc(tau, v0, a0, j0, w):
+def _v_arc(tau: float, v0: float, a0: float, j0: float, w: float) -> float:
     return v0 + a0 * tau * _sinc(w * tau) + j0 * _c2_of(tau, w)
 
 
-def _r_arc(tau, a0, j0, w):
+def _r_arc(tau: float, a0: float, j0: float, w: float) -> float:
     return a0 * _cos(w * tau) + j0 * tau * _sinc(w * tau)
 
 
-def _z_to_tau(z, w):
+def _z_to_tau(z: float, w: float) -> float:
     """tau = 2 atan(w z / 2) / w (-> z as w -> 0)."""
     y = 0.5 * w * z
     return z if y == 0.0 else z * (_atan(y) / y)
 
 
-def _z_of_tau(tau, w):
+def _z_of_tau(tau: float, w: float) -> float:
     """z = 2 tan(w tau / 2) / w (-> tau as w -> 0)."""
     y = 0.5 * w * tau
     return tau if y == 0.0 else tau * (_tan(y) / y)
 
 
-def solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, w):
+def solve_crossing(is_arc: bool, target: float, lo: float, hi: float, x0: float, v0: float, a0: float, a1: float,
+                   w: float) -> float:
     """Time in [lo, hi] where x(tau) = target; x is monotone on the bracket.
 
     Newton's method safeguarded by bisection, iterated to round-off.
@@ -258,7 +192,8 @@ def solve_crossing(is_arc, target, lo, hi, x0, v0, a0, a1, w):
     return 0.5 * (lo + hi)
 
 
-def _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc):
+def _stick_step(p: Bearing, f0: float, f1: float, hr: float, te: float, ag_end: float, Fr: float, x: float,
+                tc: float) -> Step:
     """Stick: x'' = 0 while |c f + F_r(x)| <= F_D (Sections 2.2, 3.1).
 
     Returns ``(kind, tn, xn, vn, a_left, r_left, snew)`` (left limits at ``tn``).
@@ -289,7 +224,7 @@ def _stick_step(p, f0, f1, hr, te, ag_end, Fr, x, tc):
     return stick_end(tau, hr, te, tc, x, ag_end, f0 + f1 * tau, snew)
 
 
-def stick_end(tau, hr, te, tc, x, ag_end, a_tau, snew):
+def stick_end(tau: float, hr: float, te: float, tc: float, x: float, ag_end: float, a_tau: float, snew: int) -> Step:
     """How a stick sub-step ends (``stick_end``): at the breakaway ``tau >= 0`` after ``tc``
     (``x'' + f = a_tau`` there), or at ``te`` where ``tau < 0``; returns as :func:`_stick_step`."""
     if tau < 0.0:
@@ -297,7 +232,8 @@ def stick_end(tau, hr, te, tc, x, ag_end, a_tau, snew):
     return END_BREAKAWAY, te if tau >= hr else event_time(tc, tau, te), x, 0.0, a_tau, 0.0, snew
 
 
-def slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
+def slip_restart(p: Bearing, f0: float, f1: float, Fr: float, x: float, v: float, mode: int, zone: int, tc: float,
+                 r: Result) -> tuple[bool, int, int]:
     """A slip regime on the arc/slope boundary switches range first; one from rest that is not
     pushed in its direction stops. Returns ``(restart, mode, zone)``."""
     sd = float(mode)
@@ -328,7 +264,8 @@ def slip_restart(p, f0, f1, Fr, x, v, mode, zone, tc, r):
     return True, 0, zone
 
 
-def _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r):
+def _arc_step(p: Problem, f0: float, f1: float, hr: float, te: float, x: float, v: float, mode: int, tc: float,
+              r: Result) -> Step:
     """Arc range, eqs (21)/(22): M x'' + k x = -s F_D - c f. Returns as :func:`_stick_step`."""
     sd = float(mode)
     w, w2 = p.w, p.w2
@@ -393,7 +330,8 @@ def _arc_step(p, f0, f1, hr, te, x, v, mode, tc, r):
     return kind, tn, xn, vn, a_left, r_left, 0
 
 
-def _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
+def _slope_step(p: Bearing, f0: float, f1: float, hr: float, te: float, x: float, v: float, mode: int, zone: int,
+                tc: float, r: Result) -> Step:
     """Sloped range, eq (20): x'' linear in time. Returns as :func:`_stick_step`."""
     sd, sgd = float(mode), float(zone)
     a0 = (-sd * p.F_D - p.c * f0 - p.F_slope * sgd) / p.M
@@ -435,13 +373,14 @@ def _slope_step(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
     return kind, te if kind == END_NONE else event_time(tc, tau, te), xn, vn, a_left, r_left, 0
 
 
-def overshoot_step(p, f0, Fr, mode, x, tc):
+def overshoot_step(p: Bearing, f0: float, Fr: float, mode: int, x: float, tc: float) -> Step:
     """Round-off carried the velocity past zero: a velocity zero now (returns as _stick_step)."""
     a_rel = -(mode * p.F_D + p.c * f0 + Fr) / p.M
     return END_VELOCITY_ZERO, tc, x, 0.0, a_rel + f0, a_rel, 0
 
 
-def snap(p, kind, xn, vn, mode, zone, tn, te, side=0):
+def snap(p: Bearing, kind: int, xn: float, vn: float, mode: int, zone: int, tn: float, te: float,
+         side: int = 0) -> tuple[float, float, float]:
     """``(x, v, t)`` at the end of a sub-step: on the boundary after a boundary event (on
     ``|x| = D_s`` at an end stop's edge, ``side`` the stop's while in its zone), at rest after a
     velocity zero, and never past the sample ``te``."""
@@ -454,7 +393,8 @@ def snap(p, kind, xn, vn, mode, zone, tn, te, side=0):
     return xn, vn, (te if tn > te else tn)
 
 
-def apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
+def apply_event(p: Bearing, kind: int, snew: int, a_left: float, fe: float, x: float, v: float, mode: int, zone: int,
+                tc: float, r: Result, store: bool) -> tuple[int, int]:
     """The new regime after an event at ``tc`` and its right-limit acceleration (``fe`` = f
     there). Returns ``(mode, zone)``."""
     if p.k0 > 0.0:  # pre-slip friction: its own rule (_pypreslip)
@@ -499,8 +439,9 @@ def apply_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
     return mode, zone
 
 
-def integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above=0.0, stop=None, start=None,
-              k0=0.0) -> KernelResult:
+def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float, F_slope: float, d: float,
+              store: bool, stop_above: float = 0.0, stop: tuple[float, float, float] | None = None,
+              start: KernelState | None = None, k0: float = 0.0) -> KernelResult:
     """Integrate from rest at ``t[0]`` (or from ``start``); as :func:`srbdesign.core._kernel.integrate`."""
     p = Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop, k0)
     t = np.asarray(t, dtype=np.float64).tolist()

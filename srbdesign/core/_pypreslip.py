@@ -14,8 +14,9 @@ round-off. The anchor (``state.xa``, ``state.fa`` in C) is kept on the result ob
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
-from srbdesign.core._pycommon import event_time, restoring
+from srbdesign.core._pycommon import Bearing, Result, RowCursor, Step, event_time, restoring
 from srbdesign.core._pystop import product_integral
 from srbdesign.core._pytaylor import (
     INV2,
@@ -41,12 +42,12 @@ _sqrt = math.sqrt
 PRESLIP_ROWS = 8  # a record's history rows inside an elastic sub-step (_ckernel_preslip.inc.c)
 
 
-def slip_limits(p, r):
+def slip_limits(p: Bearing, r: Result) -> tuple[float, float]:
     """``(x_lo, x_hi)``: where the element force ``f_a + k_0 (x - x_a)`` reaches ``-F_D``, ``+F_D``."""
     return r.xa + (-p.F_D - r.fa) / p.k0, r.xa + (p.F_D - r.fa) / p.k0
 
 
-def element_force(p, r, x):
+def element_force(p: Bearing, r: Result, x: float) -> float:
     """The friction element's force at ``x`` in the elastic regime, ``|f| <= F_D``."""
     x_lo, x_hi = slip_limits(p, r)
     if x >= x_hi:
@@ -56,12 +57,12 @@ def element_force(p, r, x):
     return r.fa + p.k0 * (x - r.xa)
 
 
-def anchor(p, r, x, mode):
+def anchor(p: Bearing, r: Result, x: float, mode: int) -> None:
     """The element sticks at ``x`` after sliding in direction ``mode``: ``f_a = F_D mode``."""
     r.xa, r.fa = x, float(mode) * p.F_D
 
 
-def preslip_start(p, r, x, v, zone, ag0):
+def preslip_start(p: Bearing, r: Result, x: float, v: float, zone: int, ag0: float) -> None:
     """At t[0] in the elastic regime the transmitted acceleration is eq (20)-(22)'s with the
     element force, not the ground's (``preslip_start``): the first peak and history row."""
     a0 = -(element_force(p, r, x) + p.c * ag0 + restoring(p, r, x, v, zone)) / p.M + ag0
@@ -70,12 +71,13 @@ def preslip_start(p, r, x, v, zone, ag0):
         r.Ha[0] = a0
 
 
-def preslip_rate(p, zone):
+def preslip_rate(p: Bearing, zone: int) -> float:
     """``sqrt((k_0 + k)/M)``: the rate of the elastic regime's motion (k = 0 in a sloped range)."""
     return _sqrt((p.k0 + (p.k if zone == 0 else 0.0)) / p.M)
 
 
-def preslip_restart(p, f0, f1, Fr, x, v, zone, tc, r):
+def preslip_restart(p: Bearing, f0: float, f1: float, Fr: float, x: float, v: float, zone: int, tc: float,
+                    r: Result) -> tuple[bool, int, int]:
     """Before an elastic step: the range switches where the motion leaves it, and slip starts
     where the element is at ``+-F_D`` and the motion goes on loading it (no time passes).
     Returns ``(restart, mode, zone)``."""
@@ -105,12 +107,13 @@ def preslip_restart(p, f0, f1, Fr, x, v, zone, tc, r):
     return False, 0, zone
 
 
-def _first_crossing(g, nx, he):
+def _first_crossing(g: Sequence[float], nx: int, he: float) -> float:
     """First root of g on (0, he] (g(0) >= 0), past round-off where it starts on zero."""
     return poly_first_root(g, nx, 1e-13 * he if g[0] <= 0.0 else 0.0, he)
 
 
-def preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r, rows, store=False):
+def preslip_motion(p: Bearing, F: Sequence[float], wr: float, hr: float, te: float, x: float, v: float, zone: int,
+                   tc: float, r: Result, rows: RowCursor | None, store: bool = False) -> Step:
     """The elastic regime under f = sum_k F[k] tau^k (``preslip_motion``; ``wr`` the rate of the
     forcing's terms, ``rows`` the harmonic path's history cursor or None, ``store``: a record's
     rows inside the sub-step); returns ``(kind, tn,
@@ -170,7 +173,8 @@ def preslip_motion(p, F, wr, hr, te, x, v, zone, tc, r, rows, store=False):
     return kind, tn, xn, vn, a_left, r_left, snew
 
 
-def preslip_rows(p, r, rows, tn, X, V, nx, zone, tc):
+def preslip_rows(p: Bearing, r: Result, rows: RowCursor, tn: float, X: Sequence[float], V: Sequence[float], nx: int,
+                 zone: int, tc: float) -> None:
     """The harmonic path's rows strictly inside (tc, tn) of an elastic sub-step (as
     ``_Rows.emit_rows``, x'' + f with the element force)."""
     t = rows.t
@@ -195,7 +199,8 @@ def preslip_rows(p, r, rows, tn, X, V, nx, zone, tc):
     r.Ha.extend((-(fel + p.c * f + Fr) / p.M + f).tolist())
 
 
-def preslip_event(p, kind, snew, a_left, fe, x, v, mode, zone, tc, r, store):
+def preslip_event(p: Bearing, kind: int, snew: int, a_left: float, fe: float, x: float, v: float, mode: int, zone: int,
+                  tc: float, r: Result, store: bool) -> tuple[int, int]:
     """The new regime after an event at ``tc`` with pre-slip friction (``preslip_event``, in place
     of ``apply_event``'s stick/reversal rule): a velocity zero while sliding anchors the element
     (``EV_STICK``), ``+-F_D`` reached starts slip (``EV_BREAKAWAY``). Returns ``(mode, zone)``."""

@@ -10,8 +10,9 @@ events first roots of polynomials refined to round-off. The contact state (``sta
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
-from srbdesign.core._pycommon import event_time
+from srbdesign.core._pycommon import Bearing, Result, RowCursor, Step, event_time
 from srbdesign.core._pytaylor import (
     INV1,
     INV2,
@@ -35,7 +36,7 @@ from srbdesign.core.kernel_contract import (
 _sqrt = math.sqrt
 
 
-def stop_event(p, kind, x, v, mode, r):
+def stop_event(p: Bearing, kind: int, x: float, v: float, mode: int, r: Result) -> int:
     """The contact state after an END_STOP_EDGE / END_STOP_FORCE event (``stop_event``);
     returns the event to log (0: none)."""
     if kind == END_STOP_EDGE:
@@ -55,7 +56,7 @@ def stop_event(p, kind, x, v, mode, r):
     return EV_STOP_RECONTACT
 
 
-def product_integral(A, na, B, nb, tau):
+def product_integral(A: Sequence[float], na: int, B: Sequence[float], nb: int, tau: float) -> float:
     """int_0^tau A B du of two polynomials (``product_integral``)."""
     mp = na + nb - 1
     P = [0.0] * mp
@@ -68,16 +69,17 @@ def product_integral(A, na, B, nb, tau):
     return total * tau
 
 
-def _starts_negative(g0, g1, tol0, tol1):
+def _starts_negative(g0: float, g1: float, tol0: float, tol1: float) -> bool:
     return g0 < -tol0 or (g0 <= tol0 and g1 < -tol1)
 
 
-def stop_slip(p, f0, f1, hr, te, x, v, mode, zone, tc, r):
+def stop_slip(p: Bearing, f0: float, f1: float, hr: float, te: float, x: float, v: float, mode: int, zone: int,
+              tc: float, r: Result) -> Step:
     """The record kernel's stop step, f = f0 + f1 tau (``stop_slip``)."""
     return stop_motion(p, (f0, f1), 0.0, hr, te, x, v, mode, zone, tc, r, None)
 
 
-def stop_rate(p, zone, r):
+def stop_rate(p: Bearing, zone: int, r: Result) -> float:
     """Max |root| of M l^2 + c_s l + k + k_s in the stop zone (``stop_rate``)."""
     ks = p.stop_k if r.on else 0.0
     cs = p.stop_c if r.on else 0.0
@@ -87,7 +89,8 @@ def stop_rate(p, zone, r):
     return 0.5 * Cm + _sqrt(disc) if disc > 0.0 else _sqrt(Km)
 
 
-def stop_motion(p, F, wr, hr, te, x, v, mode, zone, tc, r, rows):
+def stop_motion(p: Bearing, F: Sequence[float], wr: float, hr: float, te: float, x: float, v: float, mode: int,
+                zone: int, tc: float, r: Result, rows: RowCursor | None) -> Step:
     """Slip in the stop zone under f = sum_k F[k] tau^k (``stop_motion``; ``wr`` the rate of the
     forcing's terms, ``rows`` the harmonic path's history cursor or None); returns ``(kind, tn,
     xn, vn, a_left, r_left, snew)`` as the other steps of :mod:`srbdesign.core._pykernel`."""

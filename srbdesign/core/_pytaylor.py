@@ -9,8 +9,10 @@ leaf: it imports nothing of srbdesign, so the twins that share it import one way
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
+import numpy.typing as npt
 
 HN_MAX = 26  # Taylor terms at most (rho <= 1: 1/22! < 1e-21), as in _ckernel_taylor.inc.c
 INV1 = [1.0 / (m + 1) for m in range(2 * HN_MAX + 4)]
@@ -19,21 +21,21 @@ INV2 = [1.0 / ((m + 1) * (m + 2)) for m in range(HN_MAX + 2)]
 _sqrt = math.sqrt
 
 
-def poly_at(g, n, tau):
+def poly_at(g: Sequence[float], n: int, tau: float) -> float:
     y = 0.0
     for k in range(n - 1, -1, -1):
         y = y * tau + g[k]
     return y
 
 
-def dpoly_at(g, n, tau):
+def dpoly_at(g: Sequence[float], n: int, tau: float) -> float:
     y = 0.0
     for k in range(n - 1, 0, -1):
         y = y * tau + float(k) * g[k]
     return y
 
 
-def poly_rows(g, n, tau):
+def poly_rows(g: Sequence[float], n: int, tau: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
     """``poly_at`` at every element of the array ``tau`` (the same operations, elementwise)."""
     y = np.zeros_like(tau)
     for k in range(n - 1, -1, -1):
@@ -41,7 +43,7 @@ def poly_rows(g, n, tau):
     return y
 
 
-def curv_bound(g, n, hi):
+def curv_bound(g: Sequence[float], n: int, hi: float) -> float:
     """``sum_k>=2 k (k-1) |g_k| hi^(k-2)`` >= max |g''| on [0, hi], by Horner."""
     L = 0.0
     for k in range(n - 1, 1, -1):
@@ -49,7 +51,7 @@ def curv_bound(g, n, hi):
     return L
 
 
-def poly_refine(g, n, lo, hi, glo, gv, dg):
+def poly_refine(g: Sequence[float], n: int, lo: float, hi: float, glo: float, gv: float, dg: float) -> float:
     """Root of g in [lo, hi] with g(lo) = glo >= 0 >= g(hi) = gv (g'(hi) = dg): safeguarded
     Newton to round-off; where its step leaves the bracket, the bracket's secant, and every other
     time its midpoint."""
@@ -75,7 +77,7 @@ def poly_refine(g, n, lo, hi, glo, gv, dg):
     return hi
 
 
-def poly_first_root(g, n, lo, hi):
+def poly_first_root(g: Sequence[float], n: int, lo: float, hi: float) -> float:
     """First tau in (lo, hi] with g(tau) <= 0, or -1; g(lo) is taken as >= 0.
 
     From lo = 0 a cheap test first: g0 + g1 tau - sum_k>=2 |g_k| tau^k <= g(tau) is concave, so
@@ -119,7 +121,7 @@ def poly_first_root(g, n, lo, hi):
     return -1.0
 
 
-def poly_monotone_root(g, n, hi):
+def poly_monotone_root(g: Sequence[float], n: int, hi: float) -> float:
     """First root of g on (0, hi] where g is non-increasing (g(0) >= 0): none (-1) where
     g(hi) > 0, else the one root, refined in the bracket [0, hi]."""
     gb = poly_at(g, n, hi)
@@ -128,7 +130,8 @@ def poly_monotone_root(g, n, hi):
     return poly_refine(g, n, 0.0, hi, max(g[0], 0.0), gb, dpoly_at(g, n, hi))
 
 
-def poly_peak(q, n, hi, q_end, tc, peak, t_peak):
+def poly_peak(q: Sequence[float], n: int, hi: float, q_end: float, tc: float, peak: float,
+              t_peak: float) -> tuple[float, float]:
     """``(peak, t_peak)`` updated with max |q| over the interior extrema of q on (0, hi) where
     one can exceed the peak and both ends (the window test of ``poly_peak``)."""
     L = curv_bound(q, n, hi)
@@ -165,7 +168,7 @@ RHO_TERMS = (0.0, 0.0, 0.0, 0.0,
               1.9750237361287328, 2.1860849127779164, 2.4045010020791058)
 
 
-def taylor_terms(rho):
+def taylor_terms(rho: float) -> int:
     """Taylor terms for a step of rho = max(w, W) h: the first n >= 4 with rho < rho_n, that is
     rho^n / n! < 2e-17 (``HN_MAX`` at most); the scan starts at 16 where rho is not below
     rho_15 (as ``taylor_terms``)."""
@@ -175,7 +178,7 @@ def taylor_terms(rho):
     return n
 
 
-def product_terms(rho2, np_):
+def product_terms(rho2: float, np_: int) -> int:
     """Terms of a product of two such series (``rho2`` = 2 rho): :func:`taylor_terms`, at most
     ``np_`` (all of them where rho2 is beyond the table)."""
     m = taylor_terms(rho2) if rho2 < RHO_TERMS[HN_MAX - 1] else np_
