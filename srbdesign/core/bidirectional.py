@@ -30,8 +30,8 @@ from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing
 from srbdesign.core.resultant import ResultantHistory, ResultantPeaks, resultant_history, resultant_peaks
 from srbdesign.errors import ParameterError, require_number
-from srbdesign.options import MAX_ANGLES, MAX_ANGLES_WHY, angle_count
 from srbdesign.units import G
+from srbdesign.value_checks import MAX_ANGLES, MAX_ANGLES_WHY, angle_count
 
 _EMPTY = np.empty(0)
 _EMPTY.setflags(write=False)

@@ -86,7 +86,8 @@ class Harmonic:
         t = np.asarray(t, dtype=float)
         T0 = self.ramp_time
         amp = self.A_g * (np.minimum(t / T0, 1.0) if T0 > 0 else np.ones_like(t))
-        return amp * np.sin(2.0 * math.pi * t / self.T_g)
+        ag: np.ndarray = amp * np.sin(2.0 * math.pi * t / self.T_g)
+        return ag
 
     def samples(self) -> tuple[np.ndarray, np.ndarray]:
         """Sample times [s] and accelerations [m/s^2] for the integrator (cached, read-only)."""

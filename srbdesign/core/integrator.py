@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -178,7 +179,7 @@ class Response:
         code = {v: k for k, v in _kernel.EVENT_NAMES.items()}[kind]
         return int(np.count_nonzero(self.event_kind == code))
 
-    def summary(self) -> dict:
+    def summary(self) -> dict[str, Any]:
         """Peaks and counts for output (edge units)."""
         return {
             "peak_acceleration_g": self.peak_acceleration_g,
@@ -207,7 +208,7 @@ class Response:
             **(self.stop_summary() if self.bearing.stop is not None else {}),
         }
 
-    def stop_summary(self) -> dict:
+    def stop_summary(self) -> dict[str, Any]:
         """The end-stop results at the edge units (JSON keys of every run and verify row)."""
         return {"impacts": self.impacts, "peak_impact_velocity_mps": self.peak_impact_velocity,
                 "peak_stop_force_N": self.peak_stop_force, "stop_energy_J": self.stop_work}
@@ -315,7 +316,7 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     )
 
 
-def _vertical_fields(k: _kernel.KernelResult, t: np.ndarray, s: np.ndarray) -> dict:
+def _vertical_fields(k: _kernel.KernelResult, t: np.ndarray, s: np.ndarray) -> dict[str, Any]:
     """The :class:`Response` fields of a run under vertical motion: lift-off, ``min g_eff / g``
     over the run (at its samples and where it ended: the minimum of a piecewise-linear function),
     the vertical work and ``g_eff / g`` at the end."""

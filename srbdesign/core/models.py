@@ -183,7 +183,7 @@ class Bearing:
         """The same bearing with end stops (None: none)."""
         return dataclasses.replace(self, stop=stop)
 
-    def describe(self) -> dict:
+    def describe(self) -> dict[str, Any]:
         """Resolved parameters at the edge units (deg, N, m) for output."""
         return {
             "model": "SRB" if (self.R_m == 0 and self.beta == 0) else ("IRM-SRB" if self.beta == 0 else "ARI-SRB"),
@@ -347,7 +347,8 @@ def _option(option: str, name: str, value: object) -> float:
     a model parameter has no "not given"), the refusal naming the keyword ``name``."""
     if value is None:
         raise ParameterError(name, value, OPTIONS_EXPECTED[option])
-    return check_option(option, value, name)
+    checked: float = check_option(option, value, name)  # OPTIONS: a float option's value
+    return checked
 
 
 def _slopes(theta_u_deg: float, theta_l_deg: float) -> tuple[float, float]:

@@ -195,7 +195,8 @@ def _interior(tx: _Track, ty: _Track, kx: np.ndarray, ky: np.ndarray, t0: np.nda
 
 def _significant(g: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
     """``g = px + py`` beyond round-off of zero (``ZERO_RATE`` of its terms)."""
-    return np.abs(g) > ZERO_RATE * (np.abs(px) + np.abs(py))
+    out: np.ndarray = np.abs(g) > ZERO_RATE * (np.abs(px) + np.abs(py))
+    return out
 
 
 def _best(values: list[np.ndarray], times: list[np.ndarray]) -> tuple[float, float]:
@@ -266,12 +267,14 @@ class ResultantHistory:
     @property
     def displacement(self) -> np.ndarray:
         """``sqrt(x_x^2 + x_y^2)`` [m]."""
-        return np.hypot(self.x_x, self.x_y)
+        out: np.ndarray = np.hypot(self.x_x, self.x_y)
+        return out
 
     @property
     def acceleration(self) -> np.ndarray:
         """``sqrt(a_x^2 + a_y^2)`` [m/s^2]."""
-        return np.hypot(self.a_x, self.a_y)
+        out: np.ndarray = np.hypot(self.a_x, self.a_y)
+        return out
 
 
 def resultant_history(resp_x: Response, ground_x: tuple[np.ndarray, np.ndarray],

@@ -61,7 +61,8 @@ def interpolate_target(periods: np.ndarray, target_periods: np.ndarray, target_s
     if np.any(T < tp[0] * (1 - 1e-12)) or np.any(T > tp[-1] * (1 + 1e-12)):
         raise ParameterError("band", [float(T.min()), float(T.max())],
                              f"periods within the target's [{tp[0]:g}, {tp[-1]:g}] s")
-    return np.exp(np.interp(np.log(T), np.log(tp), np.log(ts)))
+    out: np.ndarray = np.exp(np.interp(np.log(T), np.log(tp), np.log(ts)))
+    return out
 
 
 def band_periods(t1: float, t2: float, target_periods: ArrayLike = (), n: int = 100) -> np.ndarray:

@@ -201,7 +201,8 @@ def sdof_absolute_acceleration(
     damping [-]. Exact at the samples for input linear between them.
     """
     q, s = _one_period(accel_mps2, dt, period, damping)
-    return 2.0 * (s * s * q).real
+    sd: np.ndarray = 2.0 * (s * s * q).real
+    return sd
 
 
 def response_spectrum(
@@ -267,4 +268,5 @@ def rotd100(
                 _modal_histories(acc2, omega, float(damping), float(dt)))
     for (sl, q1, _), (_, q2, _) in pairs:
         out[sl] = 2.0 * np.sqrt(np.max(q1.real**2 + q2.real**2, axis=1))
-    return omega**2 * out
+    psa: np.ndarray = omega**2 * out
+    return psa

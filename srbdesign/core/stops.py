@@ -104,7 +104,7 @@ class EndStop:
         delta = abs(x) - self.D_s
         return 0.5 * self.k_s * delta * delta if in_contact else 0.0
 
-    def describe(self) -> dict:
+    def describe(self) -> dict[str, Any]:
         """The stop at the edge units for output."""
         return {"stop_m": self.D_s, "stop_stiffness_N_per_m": self.k_s, "stop_damping": self.zeta_s,
                 "stop_restitution": (self.restitution if self.restitution is not None
