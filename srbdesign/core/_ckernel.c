@@ -421,16 +421,16 @@ static void arc_step(const srb_problem *p, const arc_consts *ac, const substep *
 }
 
 /* ---- sloped range, eq (20): x'' linear in time ---- */
-static void slope_step(const srb_problem *p, const substep *q, const state *s, srb_result *r,
-                       step_end *e)
+/* The sloped range's motion x'' = a0 + a1 tau over the sub-step (eq 20; slope_step and, with
+ * s(t) in a0 and a1, vertical_slope): the event (a velocity zero, the arc boundary, an end stop's
+ * edge), x, x' and the accelerations there, the peak |x'| inside, and the ground's work
+ * -c int (f0 + f1 tau) x'. Returns the sub-step's length tau. */
+static double slope_motion(const srb_problem *p, const substep *q, const state *s, srb_result *r,
+                           double a0, double a1, step_end *e)
 {
     int64_t sg = s->zone;
-    double sd = (double)s->mode, sgd = (double)sg;
+    double sgd = (double)sg;
     double f0 = q->f0, f1 = q->f1, x = s->x, v = s->v;
-    double a0 = (-sd * p->F_D - p->c * f0 - p->F_slope * sgd) / p->M;
-    double a1 = -p->c * f1 / p->M;
-    if (v == 0.0 && sd * a0 < 0.0)
-        a0 = 0.0; /* as in the arc range: round-off at breakaway */
     double umin = (v == 0.0) ? 1e-13 * q->hr : 0.0;
     double tau_v = first_root(v, a0, 0.5 * a1, umin, q->hr);
     double tau = (tau_v >= 0.0) ? tau_v : q->hr;
@@ -464,7 +464,19 @@ static void slope_step(const srb_problem *p, const substep *q, const state *s, s
                                       + tau * ((0.5 * f0 * a1 + f1 * a0) / 3.0
                                                + tau * f1 * a1 / 8.0)));
     r->W_in -= p->c * I;
-    r->E_f += p->F_D * fabs(e->xn - x);
+    return tau;
+}
+
+static void slope_step(const srb_problem *p, const substep *q, const state *s, srb_result *r,
+                       step_end *e)
+{
+    double sd = (double)s->mode, sgd = (double)s->zone;
+    double a0 = (-sd * p->F_D - p->c * q->f0 - p->F_slope * sgd) / p->M;
+    double a1 = -p->c * q->f1 / p->M;
+    if (s->v == 0.0 && sd * a0 < 0.0)
+        a0 = 0.0; /* as in the arc range: round-off at breakaway */
+    double tau = slope_motion(p, q, s, r, a0, a1, e);
+    r->E_f += p->F_D * fabs(e->xn - s->x);
     e->tn = (e->kind == END_NONE) ? q->te : event_time(s->tc, tau, q->te);
 }
 

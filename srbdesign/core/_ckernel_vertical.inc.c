@@ -136,29 +136,10 @@ static void vertical_slope(const srb_problem *p, const substep *q, const vsub *g
     double a1 = (-sd * g->fd1 - p->c * f1 - p->F_slope * g->s1 * sgd) / p->M;
     if (v == 0.0 && sd * a0 < 0.0)
         a0 = 0.0; /* round-off at breakaway, as slope_step */
-    double umin = (v == 0.0) ? 1e-13 * q->hr : 0.0;
-    double tau_v = first_root(v, a0, 0.5 * a1, umin, q->hr);
-    double tau = (tau_v >= 0.0) ? tau_v : q->hr;
-    e->kind = END_NONE;
-    if (s->mode == -s->zone && sgd * x_slope(tau, x, v, a0, a1) < p->d) {
-        tau = solve_crossing(0, sgd * p->d, 0.0, tau, x, v, a0, a1, 0.0);
-        e->kind = END_BOUNDARY;
-    } else if (tau_v >= 0.0) {
-        e->kind = END_VELOCITY_ZERO;
-    }
-    e->xn = x_slope(tau, x, v, a0, a1);
-    e->vn = v_slope(tau, v, a0, a1);
-    e->a_left = a0 + a1 * tau + f0 + f1 * tau;
-    e->r_left = a0 + a1 * tau;
-    if (a1 != 0.0) { /* interior extremum of |x'| (x'' = 0) */
-        double tm = -a0 / a1;
-        if (0.0 < tm && tm < tau)
-            note_max(&r->peak_v, v_slope(tm, v, a0, a1));
-    }
+    /* slope_motion: the event, x, x' there, the peak |x'| and the ground's work (no end stops
+     * under a vertical: simulate refuses them, so p->stop_D is 0) */
+    double tau = slope_motion(p, q, s, r, a0, a1, e);
     double t2 = tau * tau, dx = e->xn - x;
-    double I = tau * (f0 * v + tau * (0.5 * (f0 * a0 + f1 * v)
-                                      + tau * ((0.5 * f0 * a1 + f1 * a0) / 3.0 + tau * f1 * a1 / 8.0)));
-    r->W_in -= p->c * I;
     /* int tau x' = v tau^2/2 + a0 tau^3/3 + a1 tau^4/8; int x = x tau + v tau^2/2 + ... */
     double Itx = t2 * (0.5 * v + tau * (a0 / 3.0 + tau * a1 / 8.0));
     r->E_f += fabs(g->fd0 * dx + g->fd1 * Itx);

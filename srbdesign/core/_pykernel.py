@@ -330,14 +330,12 @@ def _arc_step(p: Problem, f0: float, f1: float, hr: float, te: float, x: float, 
     return kind, tn, xn, vn, a_left, r_left, 0
 
 
-def _slope_step(p: Bearing, f0: float, f1: float, hr: float, te: float, x: float, v: float, mode: int, zone: int,
-                tc: float, r: Result) -> Step:
-    """Sloped range, eq (20): x'' linear in time. Returns as :func:`_stick_step`."""
-    sd, sgd = float(mode), float(zone)
-    a0 = (-sd * p.F_D - p.c * f0 - p.F_slope * sgd) / p.M
-    a1 = -p.c * f1 / p.M
-    if v == 0.0 and sd * a0 < 0.0:
-        a0 = 0.0  # as in the arc range: round-off at breakaway
+def slope_motion(p: Bearing, f0: float, f1: float, hr: float, x: float, v: float, mode: int, zone: int,
+                 a0: float, a1: float, r: Result) -> tuple[int, float, float, float, float, float]:
+    """The sloped range's motion x'' = a0 + a1 tau over the sub-step (eq 20; ``slope_motion``:
+    :func:`_slope_step` and, with s(t) in a0 and a1, the vertical twin's): the event, its
+    ``tau``, x, x' and the accelerations there; the peak |x'| inside and the ground's work."""
+    sgd = float(zone)
     umin = 1e-13 * hr if v == 0.0 else 0.0
     tau_v = first_root(v, a0, 0.5 * a1, umin, hr)
     tau = tau_v if tau_v >= 0.0 else hr
@@ -369,6 +367,18 @@ def _slope_step(p: Bearing, f0: float, f1: float, hr: float, te: float, x: float
                                + tau * ((0.5 * f0 * a1 + f1 * a0) / 3.0
                                         + tau * f1 * a1 / 8.0)))
     r.W_in -= p.c * I
+    return kind, tau, xn, vn, a_left, r_left
+
+
+def _slope_step(p: Bearing, f0: float, f1: float, hr: float, te: float, x: float, v: float, mode: int, zone: int,
+                tc: float, r: Result) -> Step:
+    """Sloped range, eq (20): x'' linear in time. Returns as :func:`_stick_step`."""
+    sd, sgd = float(mode), float(zone)
+    a0 = (-sd * p.F_D - p.c * f0 - p.F_slope * sgd) / p.M
+    a1 = -p.c * f1 / p.M
+    if v == 0.0 and sd * a0 < 0.0:
+        a0 = 0.0  # as in the arc range: round-off at breakaway
+    kind, tau, xn, vn, a_left, r_left = slope_motion(p, f0, f1, hr, x, v, mode, zone, a0, a1, r)
     r.E_f += p.F_D * abs(xn - x)
     return kind, te if kind == END_NONE else event_time(tc, tau, te), xn, vn, a_left, r_left, 0
 

@@ -20,14 +20,11 @@ from srbdesign.core._pycommon import event_time as _event_time
 from srbdesign.core._pykernel import Problem as _Problem
 from srbdesign.core._pykernel import Result as _Result
 from srbdesign.core._pykernel import apply_event as _apply_event
-from srbdesign.core._pykernel import first_root as _first_root
 from srbdesign.core._pykernel import overshoot_step as _overshoot
 from srbdesign.core._pykernel import slip_restart as _slip_restart
+from srbdesign.core._pykernel import slope_motion as _slope_motion
 from srbdesign.core._pykernel import snap as _snap
-from srbdesign.core._pykernel import solve_crossing as _solve_crossing
 from srbdesign.core._pykernel import stick_end as _stick_end
-from srbdesign.core._pykernel import v_slope as _v_slope
-from srbdesign.core._pykernel import x_slope as _x_slope
 from srbdesign.core._pytaylor import INV1 as _INV1
 from srbdesign.core._pytaylor import INV2 as _INV2
 from srbdesign.core._pytaylor import KK1 as _KK1
@@ -125,29 +122,10 @@ def _vertical_slope(p: _Problem, f0: float, f1: float, hr: float, te: float, x: 
     a1 = (-sd * fd1 - p.c * f1 - p.F_slope * s1 * sgd) / p.M
     if v == 0.0 and sd * a0 < 0.0:
         a0 = 0.0
-    umin = 1e-13 * hr if v == 0.0 else 0.0
-    tau_v = _first_root(v, a0, 0.5 * a1, umin, hr)
-    tau = tau_v if tau_v >= 0.0 else hr
-    kind = END_NONE
-    if mode == -zone and sgd * _x_slope(tau, x, v, a0, a1) < p.d:
-        tau = _solve_crossing(False, sgd * p.d, 0.0, tau, x, v, a0, a1, 0.0)
-        kind = END_BOUNDARY
-    elif tau_v >= 0.0:
-        kind = END_VELOCITY_ZERO
-    xn = _x_slope(tau, x, v, a0, a1)
-    vn = _v_slope(tau, v, a0, a1)
-    a_left = a0 + a1 * tau + f0 + f1 * tau
-    r_left = a0 + a1 * tau
-    if a1 != 0.0:
-        tm = -a0 / a1
-        if 0.0 < tm < tau:
-            vm = abs(_v_slope(tm, v, a0, a1))
-            if vm > r.peak_v:
-                r.peak_v = vm
+    # slope_motion: the event, x, x' there, the peak |x'| and the ground's work (no end stops
+    # under a vertical: simulate refuses them, so p.stop_D is 0)
+    kind, tau, xn, vn, a_left, r_left = _slope_motion(p, f0, f1, hr, x, v, mode, zone, a0, a1, r)
     t2, dx = tau * tau, xn - x
-    I = tau * (f0 * v + tau * (0.5 * (f0 * a0 + f1 * v)  # noqa: E741 (the integral)
-                               + tau * ((0.5 * f0 * a1 + f1 * a0) / 3.0 + tau * f1 * a1 / 8.0)))
-    r.W_in -= p.c * I
     Itx = t2 * (0.5 * v + tau * (a0 / 3.0 + tau * a1 / 8.0))
     r.E_f += abs(fd0 * dx + fd1 * Itx)
     Ix = tau * (x + tau * (0.5 * v + tau * (a0 / 6.0 + tau * a1 / 24.0)))
