@@ -17,7 +17,7 @@ import functools
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from random_cases import bearings
 from reference_ivp import reference_simulate
@@ -209,6 +209,8 @@ def _window(row_id: str) -> tuple[float, np.ndarray, np.ndarray]:
 @settings(max_examples=30, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(kw=bearings, which=st.integers(0, 10**6), friction_model=st.sampled_from(["constant", "normal"]),
        scale=st.floats(0.5, 2.0))
+@example(kw={"m": 100.0, "theta_u_deg": 0.0, "theta_l_deg": 1.0, "mu_star": 0.015625, "R": 0.75, "R_m": 0.0,
+             "beta": 0.0}, which=4, friction_model="constant", scale=1.0)  # FF-6: a 0.95 ms stick
 def test_against_reference_with_real_verticals(kw, which, friction_model, scale):
     """Random bearings (random_cases.bearings) under 600 samples of a real horizontal and its
     vertical (the shared PEER verticals, scaled by 0.5-2, so that some reach lift-off) against
@@ -221,12 +223,23 @@ def test_against_reference_with_real_verticals(kw, which, friction_model, scale)
     dt, a, z = _window(rows[which % len(rows)]["id"])
     b = dataclasses.replace(make_bearing(**kw), friction_model=friction_model)
     core = simulate(b, SampledExcitation(dt, a, vertical=scale * z))
-    ref = reference_simulate(m=b.m, theta_u_deg=kw["theta_u_deg"], theta_l_deg=kw["theta_l_deg"], F_D=b.F_D,
-                             R=b.R, d=b.d, R_m=b.R_m, beta=b.beta, record=dict(dt=dt, accel_mps2=a),
-                             vertical=scale * z, friction_model=friction_model, max_step=dt / 4)
-    # max_step: the reference finds events as sign changes between its own steps; a long step in a
-    # frictionless stretch spanned two velocity zeros 7.9 ms apart (R = 0.02 m) and missed both.
-    # A quarter sample keeps every pair of zeros the core reports apart by more than one step.
+
+    def reference(max_step):
+        return reference_simulate(m=b.m, theta_u_deg=kw["theta_u_deg"], theta_l_deg=kw["theta_l_deg"], F_D=b.F_D,
+                                  R=b.R, d=b.d, R_m=b.R_m, beta=b.beta, record=dict(dt=dt, accel_mps2=a),
+                                  vertical=scale * z, friction_model=friction_model, max_step=max_step)
+
+    ref = reference(dt / 4)
+    if len(ref["events"]) != core.event_t.size:
+        ref = reference(dt / 40)
+    # max_step: the reference finds events as sign changes between its own steps, so two zeros of
+    # one event function inside one step cancel and both are missed: a long step in a frictionless
+    # stretch spanned two velocity zeros 7.9 ms apart (R = 0.02 m), and a 5 ms step (dt / 4) a
+    # velocity zero and its return of the sliding motion around a stick 0.95 ms long (FF-6,
+    # m = 100 kg, theta_l = 1 deg, mu* = 1/64, R = 0.75 m: 93 events against the core's 95; 95, equal
+    # to 1e-12 s, at dt / 20). So a reference that counts other events than the core is run again at
+    # a tenth of its step: it still finds every event itself (an event the core invents, or one it
+    # misses, still fails the comparison below), only its resolution is finer.
     assert (core.lift_off_time is None) == (ref["t_lift_off"] is None)
     if core.lift_off_time is not None:
         assert core.lift_off_time == pytest.approx(ref["t_lift_off"], rel=1e-12)
