@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import os
+import re
 import sys
 from typing import Any, Callable
 
@@ -206,9 +207,46 @@ DESIGN_OUT_HELP = "Write the design file here (read back by verify --design)."
 
 
 def print_warnings(warnings) -> None:
-    """Warnings go to stderr, one line each, so --json output stays clean."""
+    """Warnings go to stderr, one line each, so --json output stays clean.
+
+    Where rich would write plain text (stderr no terminal) and the warning holds nothing rich
+    would change, it is written here without rich, the same characters (so ``--json`` loads
+    no rich): see :func:`_plain_for_rich`."""
     for w in warnings:
-        err_console.print(f"[yellow]Warning:[/yellow] {w}", highlight=False, soft_wrap=True)
+        if _plain_for_rich(w):
+            sys.stderr.write(f"Warning: {w}\n")
+            sys.stderr.flush()
+        else:
+            err_console.print(f"[yellow]Warning:[/yellow] {w}", highlight=False, soft_wrap=True)
+
+
+#: an emoji code as rich's markup reads one (rich._emoji_replace): ``:name:``
+_EMOJI_CODE = re.compile(r"(:(\S*?)(?:(?:\-)(emoji|text))?:)")
+
+
+def _plain_for_rich(text: str) -> bool:
+    """True where ``err_console.print(f"[yellow]Warning:[/yellow] {text}", highlight=False,
+    soft_wrap=True)`` writes exactly ``Warning: {text}`` and a newline: stderr is no terminal
+    by rich's own tests (``Console.is_terminal``: no Jupyter or IDLE, no TTY_COMPATIBLE or
+    FORCE_COLOR, ``isatty()`` false: no style is written), and ``text`` has nothing rich
+    changes: no markup tag (``[``), no emoji code (``:name:``), only printable characters
+    (no control code rich strips, no tab it expands, one line) and no trailing blank (soft
+    wrap keeps the line whole). Anything else goes to rich (tests/cli/test_startup.py holds
+    the two equal)."""
+    import builtins
+
+    if (sys.stderr is None or hasattr(builtins, "get_ipython")
+            or "TTY_COMPATIBLE" in os.environ or "FORCE_COLOR" in os.environ
+            or getattr(sys.stdin, "__module__", "").startswith("idlelib")):
+        return False
+    isatty = getattr(sys.stderr, "isatty", None)
+    try:
+        if isatty is None or isatty():
+            return False
+    except ValueError:
+        return False
+    return ("[" not in text and text.isprintable() and text == text.rstrip()
+            and _EMOJI_CODE.search(text) is None)
 
 
 def failed_checks(res: dict) -> str:

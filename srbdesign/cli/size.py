@@ -76,9 +76,10 @@ def size_command(
     under eq (16) harmonic excitation with amplitude = PGA demand (Section 4)."""
     flags = dict(locals())  # the size options as given (the flags are named as the options)
     from srbdesign.design.sizing import SizeOptions, size_design
-    from srbdesign.io.files import guard_output
 
     if not no_out:
+        from srbdesign.io.files import guard_output  # hashlib, tempfile: only when a file is written
+
         guard_output(out, force=force, kind="design")  # fail before computing, not after
     opts = SizeOptions.from_options({
         **flags, "gear_radii": parse_option("gear_radii", gear_radii),

@@ -3,13 +3,14 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from srbdesign.budgets import check_harmonic, check_samples
 from srbdesign.core.excitation import Harmonic
 from srbdesign.core.integrator import Response, simulate
 from srbdesign.core.models import Bearing, friction_forms, make_bearing
 from srbdesign.core.stops import EndStop, make_stop
 from srbdesign.errors import ParameterError
-from srbdesign.io.record import Record
 from srbdesign.options import (  # noqa: F401 (PERIOD_LIMITS_S: re-exported)
     BEARING_OPTIONS,
     PERIOD_LIMITS_S,
@@ -19,6 +20,9 @@ from srbdesign.options import (  # noqa: F401 (PERIOD_LIMITS_S: re-exported)
     check_options,
 )
 from srbdesign.units import G
+
+if TYPE_CHECKING:  # the record reader is not loaded for an eq (16) run (size, analyze harmonic)
+    from srbdesign.io.record import Record
 
 #: [s] eq (16) periods within which earthquake shaking and building periods lie (spectra are
 #: given from 0.05 s, pulses and long-period motions reach ~10-20 s); a period outside is warned

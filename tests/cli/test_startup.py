@@ -69,19 +69,96 @@ def test_version_is_answered_before_the_command_line_is_imported(tmp_path):
     assert code == 0 and "typer" in mods
 
 
+#: srbdesign's modules an eq (16) run needs: the package, the options, the kernel and its
+#: contract, the bearing, excitation, end stops and integrator, the budgets, one analysis, JSON
+_EQ16_MODULES = {
+    "srbdesign", "srbdesign.exports", "srbdesign.errors", "srbdesign.units", "srbdesign.options",
+    "srbdesign.value_checks", "srbdesign.budgets", "srbdesign.cli", "srbdesign.cli.common",
+    "srbdesign.core", "srbdesign.core._kernel", "srbdesign.core.kernel_contract", "srbdesign.core.models",
+    "srbdesign.core.excitation", "srbdesign.core.stops", "srbdesign.core.integrator",
+    "srbdesign.design", "srbdesign.design.analysis", "srbdesign.io", "srbdesign.io.jsonio"}
+
+
 def test_size_json_loads_no_tables_yaml_or_plotting(tmp_path):
     """``size --no-out --json`` needs the numerics (numpy, the kernel) and JSON, nothing else: no
-    rich tables, no YAML (no design file is written), no matplotlib, no verification or records."""
+    rich at all (its warning goes to stderr as the plain text rich would write: see
+    test_plain_warnings_are_what_rich_writes), no YAML (no design file is written), no
+    matplotlib, no verification or records, and not the file writer (hashlib, tempfile) nor
+    the record reader. The exact set of srbdesign's modules is held: a module added to this
+    road is a choice to make here, with its reason."""
     code, mods = _loaded(["size", "--pga", "0.4", "--target", "0.1", "--no-out", "--json"], tmp_path)
     assert code == 0
     assert "numpy" in mods and "srbdesign.design.sizing" in mods  # it did run the sizing
-    assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic"} == set()
-    assert "rich.table" not in mods
-    for unused in ("srbdesign.design.verification", "srbdesign.design.spectrum_scaling", "srbdesign.io.catalog",
-                   "srbdesign.design.design_file", "srbdesign.report", "srbdesign.study"):
-        assert unused not in mods
-    # the lazy command group: only the command that runs is imported
-    assert {m for m in mods if m.startswith("srbdesign.cli.")} == {"srbdesign.cli.common", "srbdesign.cli.size"}
+    assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic", "rich"} == set()
+    # the lazy command group: only the command that runs is imported; and the sizing's own modules
+    # (eq 10, the beta search, the checks and their table, the results and the design keys)
+    assert {m for m in mods if m.startswith("srbdesign")} == _EQ16_MODULES | {
+        "srbdesign.cli.size", "srbdesign.core.eq10", "srbdesign.core.beta_search", "srbdesign.core.checks",
+        "srbdesign.design.sizing", "srbdesign.design.check_table", "srbdesign.design.results",
+        "srbdesign.design.design_keys"}
+
+
+def test_analyze_harmonic_json_loads_no_rich(tmp_path):
+    """``analyze harmonic --json``: one eq (16) run, so the same road without the sizing's
+    modules, and no rich (tables only without ``--json``)."""
+    code, mods = _loaded(["analyze", "harmonic", "--amplitude", "0.3", "--period", "1", "--json"], tmp_path)
+    assert code == 0
+    assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic", "rich"} == set()
+    assert {m for m in mods if m.startswith("srbdesign")} == _EQ16_MODULES | {
+        "srbdesign.cli.analyze", "srbdesign.cli.platform_options"}
+
+
+@pytest.mark.parametrize(("text", "plain"), [
+    ("the slope alone does not recentre the bearing (g(theta_u+theta_l)/2 = 0.0436 g <= F_D/m = 0.0561 g)", True),
+    ("T_g = 30 s: outside 0.05-20 s; d = 0.1 m, unicode \u03b2 \u2264 1", True), ("", True),
+    ("ends with a blank ", False), ("a [bold]tag[/bold] and [kg]", False), ("a \\[kg] escape", False),
+    (":smile: and :x:", False), ("a:b:c", False), ("a\ttab", False), ("two\nlines", False),
+    ("a carriage\rreturn", False), ("a bell\x07", False),
+], ids=["plain", "unicode", "empty", "trailing-blank", "markup", "escape", "emoji", "colons", "tab", "newline",
+        "cr", "bell"])
+def test_plain_warnings_are_what_rich_writes(text, plain, capsys, monkeypatch):
+    """``print_warnings`` writes a warning without rich where rich would write plain text;
+    every text, on either road, comes out as rich's ``err_console.print`` writes it on a
+    stderr that is no terminal (what this test's captured stderr is). Source: rich's own
+    rendering, run here on the same text; exact comparison (the characters)."""
+    import io
+
+    from rich.console import Console
+
+    from srbdesign.cli import common
+
+    for name in ("FORCE_COLOR", "TTY_COMPATIBLE"):
+        monkeypatch.delenv(name, raising=False)
+    expected = io.StringIO()
+    Console(file=expected, width=140).print(f"[yellow]Warning:[/yellow] {text}", highlight=False, soft_wrap=True)
+    common.print_warnings([text])
+    assert capsys.readouterr().err == expected.getvalue()
+    assert common._plain_for_rich(text) is plain  # the road each took (plain: no rich needed)
+    monkeypatch.setenv("FORCE_COLOR", "1")  # rich would style it: rich's road
+    assert common._plain_for_rich(text) is False
+
+
+def test_cli_process_runs_blas_on_one_thread_unless_told(tmp_path):
+    """The command-line process sets OPENBLAS_NUM_THREADS=1 (its start-up: docs/performance.md)
+    unless one of OpenBLAS's own variables is given, which is obeyed; the collector's first
+    threshold is raised there. No number depends on the thread count: ``size --json`` is
+    byte-identical run on one and on two threads (exact comparison of the output)."""
+    import os
+
+    probe = ("import atexit, gc, os, runpy, sys\n"
+             "atexit.register(lambda: sys.stderr.write('\\n' + str(os.environ.get('OPENBLAS_NUM_THREADS')) + ' '"
+             " + str(gc.get_threshold()[0]) + '\\n'))\n"
+             "sys.argv = ['srbdesign', 'size', '--pga', '0.4', '--target', '0.1', '--no-out', '--json']\n"
+             "runpy.run_module('srbdesign', run_name='__main__', alter_sys=True)\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")}
+    outs = []
+    for extra, threads in (({}, "1"), ({"OMP_NUM_THREADS": "2"}, "None"), ({"OPENBLAS_NUM_THREADS": "2"}, "2")):
+        res = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True,
+                             timeout=120, env={**env, **extra})
+        assert res.returncode == 0, res.stderr
+        assert res.stderr.splitlines()[-1] == f"{threads} 10000"
+        outs.append(res.stdout)
+    assert outs[0] == outs[1] == outs[2]
 
 
 _COMMAND_MODULES = {"srbdesign.cli.analyze", "srbdesign.cli.size", "srbdesign.cli.verify", "srbdesign.cli.records",
