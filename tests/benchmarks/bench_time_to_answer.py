@@ -3,13 +3,14 @@
 Run from the repository root (not collected by pytest; no assertions: these machines are noisy,
 so what it prints are ratios measured in one run)::
 
-    python tests/benchmarks/bench_time_to_answer.py [--repeats 5] [--records-dir DIR] [--paper]
+    python tests/benchmarks/bench_time_to_answer.py [--repeats 5] [--records-dir DIR] [--paper | --cli]
 
 Every command runs in a fresh interpreter; each line gives the median wall time and CPU time
 (the process and its workers) over the repeats, and the ratio to a bare ``python -c pass``.
 Then, in this process, the figure choices: one layout pass against ``bbox_inches="tight"``, and
 the PNG encoder at zlib level 1 against the default 6, on a 38-curve hysteresis-loop figure.
-With ``--paper`` also the eight paper configs, without ``--jobs`` and with ``--jobs 1``.
+With ``--paper`` also the eight paper configs, without ``--jobs`` and with ``--jobs 1``; with
+``--cli`` only the command-line cases (the commands that answer at once: seconds).
 """
 
 from __future__ import annotations
@@ -123,6 +124,7 @@ def main() -> int:
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--records-dir", default=str(REPO.parent / "shared" / "records" / "peer"))
     ap.add_argument("--paper", action="store_true", help="also the eight paper configs (minutes)")
+    ap.add_argument("--cli", action="store_true", help="only the command-line cases (no batch, no figures)")
     args = ap.parse_args()
     example = ["run", "configs/paper-design-example.yaml", "--records-dir", "{records}", "--out", "{out}"]
     cases = [
@@ -130,13 +132,17 @@ def main() -> int:
         ("srbdesign --version", ["--version"]),
         ("srbdesign -h", ["-h"]),
         ("analyze harmonic --amplitude 0.3 --period 1", ["analyze", "harmonic", "--amplitude", "0.3", "--period", "1"]),
+        ("analyze harmonic ... --json", ["analyze", "harmonic", "--amplitude", "0.3", "--period", "1", "--json"]),
         ("size --pga 0.4 --target 0.1 --no-out", ["size", "--pga", "0.4", "--target", "0.1", "--no-out"]),
         ("size ... --no-out --json", ["size", "--pga", "0.4", "--target", "0.1", "--no-out", "--json"]),
+        ("size ... (writes its design file)", ["size", "--pga", "0.4", "--target", "0.1", "--out", "{out}/design.yaml"]),
         ("run paper-design-example (no --jobs)", example),
         ("run paper-design-example --jobs 1", [*example, "--jobs", "1"]),
         ("run paper-design-example --jobs 2 (a pool)", [*example, "--jobs", "2"]),
     ]
-    if args.paper:
+    if args.cli:
+        cases = [case for case in cases if case[1] is None or case[1][0] != "run"]
+    if args.paper and not args.cli:
         configs = sorted(str(p.relative_to(REPO)) for p in (REPO / "configs").glob("paper-*.yaml"))
         paper = ["run", *configs, "--records-dir", "{records}", "--out", "{out}"]
         cases += [("run the 8 paper configs (no --jobs)", paper),
@@ -147,7 +153,8 @@ def main() -> int:
         wall, cpu = _median(cmd, args.records_dir, args.repeats if "paper configs" not in label else 1)
         base = base or wall
         print(f"{label:46s} wall {wall:6.3f} s  cpu {cpu:6.3f} s  {wall / base:6.1f}x python start-up")
-    _figure_choices(args.repeats)
+    if not args.cli:
+        _figure_choices(args.repeats)
     return 0
 
 
