@@ -12,10 +12,11 @@ numerics call no BLAS routine (the C kernel, element-wise numpy, ``einsum`` with
 no number depends on it. Set here, in the entry point of the tool (its worker processes
 inherit it), never on importing the library.
 
-It also collects cyclic garbage every 10 000 new container objects rather than 700: a
-command's start-up makes some 35 000 (modules, classes, functions), nearly all kept to the end,
-and the collector tracing them again and again took 5 % of a command's time. Garbage is still
-collected (at most 10 000 young objects wait); no output depends on when.
+It also collects cyclic garbage every 100 000 new container objects rather than 700: a
+command's start-up makes some 45 000 (modules, classes, functions), nearly all kept to the end,
+and the collector tracing them again and again (60-70 collections) took 5-10 % of a command's
+time. Garbage is still collected (at most 100 000 young objects wait: a few MB); no output
+depends on when.
 """
 
 import gc
@@ -23,7 +24,7 @@ import os
 import sys
 
 #: the collector's first threshold in the command-line process (CPython's default is 700)
-GC_THRESHOLD = 10_000
+GC_THRESHOLD = 100_000
 
 #: the variables OpenBLAS reads its thread count from, in its order: one given is obeyed
 BLAS_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "GOTO_NUM_THREADS", "OMP_NUM_THREADS")

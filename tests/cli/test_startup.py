@@ -156,7 +156,7 @@ def test_cli_process_runs_blas_on_one_thread_unless_told(tmp_path):
         res = subprocess.run([sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True,
                              timeout=120, env={**env, **extra})
         assert res.returncode == 0, res.stderr
-        assert res.stderr.splitlines()[-1] == f"{threads} 10000"
+        assert res.stderr.splitlines()[-1] == f"{threads} 100000"
         outs.append(res.stdout)
     assert outs[0] == outs[1] == outs[2]
 
