@@ -15,11 +15,13 @@ import re
 from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from srbdesign.errors import ConfigError
-from srbdesign.io.record import Record
 from srbdesign.io.yamlio import parse_yaml
+
+if TYPE_CHECKING:  # for annotations only: the catalog is read without the record reader (numpy)
+    from srbdesign.io.record import Record
 
 SETS = ("far-field", "near-fault")
 #: The source of most catalog records (the name of its entry under ``sources``).

@@ -2,6 +2,9 @@
 (``far-field``, ``near-fault``, ``all``), paths and globs.
 
 Messages about missing files name each record's own source (:mod:`srbdesign.io.catalog`).
+
+The readers (and numpy) are imported where a record is read, not with this module: finding
+files (``records list``) needs neither (docs/performance.md).
 """
 
 from __future__ import annotations
@@ -10,12 +13,9 @@ import glob
 import os
 import re
 from pathlib import Path
-from typing import Iterable
-
-import numpy as np
+from typing import TYPE_CHECKING, Iterable
 
 from srbdesign.errors import InputError, RecordFormatError, RecordNotFoundError
-from srbdesign.io.at2 import read_at2
 from srbdesign.io.catalog import (
     CatalogEntry,
     attach_catalog,
@@ -25,12 +25,16 @@ from srbdesign.io.catalog import (
     load_catalog,
     normalise_id,
 )
-from srbdesign.io.record import Record, RecordSet, check_scale_pga, read_text, show_found, split_lines
-from srbdesign.io.text_record import TEXT_SUFFIXES, TextOptions, read_text_as_record
-from srbdesign.io.yaml_record import YAML_KEYS, read_yaml_record
 from srbdesign.options import MAX_ACCEL_G
 
+if TYPE_CHECKING:
+    from srbdesign.io.record import Record, RecordSet
+    from srbdesign.io.text_record import TextOptions
+
 SET_SPECS = ("far-field", "near-fault", "all")
+#: the suffixes of the text reader (:data:`srbdesign.io.text_record.TEXT_SUFFIXES`), repeated so
+#: that finding files loads no reader; tests/cli/test_startup.py holds the two equal
+TEXT_SUFFIXES = (".csv", ".tsv", ".txt", ".dat")
 RECORD_SUFFIXES = (".at2", ".yaml", ".yml", *TEXT_SUFFIXES)
 
 
@@ -45,6 +49,8 @@ def read_record_file(path: Path, text_options: TextOptions | None = None) -> Rec
 def checked_accelerations(record: Record, path: Path) -> Record:
     """``record`` if its accelerations are at most :data:`~srbdesign.options.MAX_ACCEL_G`, else a
     RecordFormatError naming the file, the sample and its time."""
+    import numpy as np
+
     a = np.abs(record.acceleration_g)
     i = int(np.argmax(a))
     if a[i] > MAX_ACCEL_G:
@@ -55,6 +61,11 @@ def checked_accelerations(record: Record, path: Path) -> Record:
 
 
 def _read_record_file(path: Path, text_options: TextOptions | None = None) -> Record:
+    from srbdesign.io.at2 import read_at2
+    from srbdesign.io.record import read_text, show_found, split_lines
+    from srbdesign.io.text_record import read_text_as_record
+    from srbdesign.io.yaml_record import YAML_KEYS, read_yaml_record
+
     suffix = path.suffix.lower()
     if suffix in TEXT_SUFFIXES and text_options is not None and (
             text_options.dt is not None or text_options.time_column is not None):
@@ -281,6 +292,8 @@ def resolve_records(
     ``scale_pga`` [g] scales every record to that PGA; ``text_options`` say how column text
     files (.csv, .tsv, .txt, .dat) are read.
     """
+    from srbdesign.io.record import RecordSet, check_scale_pga
+
     directory = _records_dir(records_dir)
     listing = _listing(directory)
     result = RecordSet()

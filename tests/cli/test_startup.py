@@ -216,3 +216,22 @@ def test_analyze_default_sampling_matches_the_core():
     from srbdesign.core.excitation import DEFAULT_SAMPLES_PER_CYCLE
 
     assert CLI_DEFAULT == DEFAULT_SAMPLES_PER_CYCLE
+
+
+def test_records_list_loads_no_numpy_and_no_reader(tmp_path):
+    """``records list`` finds files (the catalog, a directory listing) and reads none: no numpy,
+    no record reader, no rich with ``--json``."""
+    code, mods = _loaded(["records", "list", "--json", "--records-dir", str(tmp_path)], tmp_path)
+    assert code == 0
+    assert _packages(mods) & {"numpy", "rich", "matplotlib", "scipy"} == set(), mods
+    assert {m for m in mods if m.startswith("srbdesign.io.")} == {
+        "srbdesign.io.catalog", "srbdesign.io.lookup", "srbdesign.io.yamlio", "srbdesign.io.jsonio"}
+
+
+def test_lookup_text_suffixes_are_the_text_readers():
+    """``srbdesign.io.lookup`` repeats the text reader's suffixes (so that finding files loads no
+    reader): the two are equal."""
+    from srbdesign.io import lookup, text_record
+
+    assert lookup.TEXT_SUFFIXES == text_record.TEXT_SUFFIXES
+    assert lookup.RECORD_SUFFIXES == (".at2", ".yaml", ".yml", *text_record.TEXT_SUFFIXES)
