@@ -170,13 +170,16 @@ def test_cached_text_draws_matplotlibs_pixels():
 # --- when srbdesign run starts a pool ------------------------------------------------------------
 
 def test_pool_pays_only_above_its_start_up():
-    """t seconds of serial work take about POOL_START_S + t/n in a pool of n: a pool is started
-    only when that is less than t."""
-    from srbdesign.study.executor import POOL_START_S, pool_pays
+    """This process runs tasks while a pool's workers start (``start`` s); the rest, split over
+    n workers each slowed by CONTENTION, ends sooner than here only when t seconds of serial
+    work exceed start + FORK_START_S / (1 - CONTENTION / n) (executor.pool_pays, docs/
+    performance.md). Checked 10 % either side of that break-even."""
+    from srbdesign.study.executor import CONTENTION, FORK_START_S, POOL_START_S, pool_pays
 
-    even = POOL_START_S * 2 / (2 - 1)   # 2 workers: break-even at 2 x the start-up
-    assert not pool_pays(0.3, 3, int(0.9 * even / 0.1), 2)
-    assert pool_pays(0.3, 3, int(1.1 * even / 0.1) + 1, 2)
+    for start in (POOL_START_S, 0.0):  # the fork server still importing; done
+        even = start + FORK_START_S / (1 - CONTENTION / 2)   # 2 workers
+        assert not pool_pays(0.3, 3, int(0.9 * even / 0.1), 2, start)
+        assert pool_pays(0.3, 3, int(1.1 * even / 0.1) + 1, 2, start)
     assert not pool_pays(10.0, 1, 100, 1)  # one worker: never
     assert not pool_pays(0.3, 3, 0, 2)     # nothing left
 
@@ -188,6 +191,17 @@ class _FakePool:
 
     def __init__(self, n_workers, **kw):
         type(self).started += 1
+        self.polls = 0
+
+    def warm_up(self):
+        pass
+
+    def ready(self):
+        """Up after ``ready_after`` polls (the workers starting while this process works)."""
+        self.polls += 1
+        return self.polls > self.ready_after
+
+    ready_after = 0
 
     def map(self, fn, items, *, progress=None, chunksize=1):
         out = []
@@ -204,8 +218,9 @@ class _FakePool:
 @pytest.mark.parametrize("seconds_each, n_tasks, pooled", [(0.001, 20, False), (0.1, 40, True)],
                          ids=["small work: this process", "4 s of work: a pool"])
 def test_auto_pool_starts_a_pool_only_for_large_work(monkeypatch, seconds_each, n_tasks, pooled):
-    """Without --jobs: 20 ms of tasks run here; 4 s of tasks (above the 2 s break-even of 2
-    workers) go to a pool after the 0.3 s pilot, and every result comes back in order."""
+    """Without --jobs: 20 ms of tasks run here; 4 s of tasks (above the 1.33 s break-even of 2
+    workers and a fork server still importing) go to a pool after the 0.3 s pilot, and every
+    result comes back in order."""
     import time
 
     from srbdesign.study import pool as pool_mod
@@ -222,3 +237,27 @@ def test_auto_pool_starts_a_pool_only_for_large_work(monkeypatch, seconds_each, 
     # the figures that follow reuse the same pool: no second start-up
     ex.run(list(range(5)), {}, None)
     assert _FakePool.started == (1 if pooled else 0)
+
+
+def test_this_process_runs_tasks_until_the_pool_answers(monkeypatch):
+    """--jobs 2: the pool is asked for at once, and until its workers answer (here: the 4th
+    poll; one on entry, one before each task) this process runs the tasks from the front of the
+    list (tasks 0 and 1); the pool gets only the rest (map is called with tasks 2..9), and the
+    results come back in order, each task run once."""
+    from srbdesign.study import pool as pool_mod
+    from srbdesign.study.executor import Executor
+
+    monkeypatch.setattr(pool_mod, "Pool", _FakePool)
+    monkeypatch.setattr(_FakePool, "ready_after", 3)
+    given = []
+    real_map = _FakePool.map
+
+    def map_(self, fn, items, **kw):
+        given.append(list(items))
+        return real_map(self, fn, items, **kw)
+
+    monkeypatch.setattr(_FakePool, "map", map_)
+    ran = []
+    ex = Executor(2, lambda t: (ran.append(t), ("ok", t))[1], lambda registry: None)
+    assert ex.run(list(range(10)), {}, None) == [("ok", t) for t in range(10)]
+    assert given == [list(range(2, 10))] and sorted(ran) == list(range(10))

@@ -1,6 +1,7 @@
-"""Fault injection on the worker pool of ``srbdesign run``: a worker killed mid-run
-fails only its own tasks (one retry, then reported), never a BrokenProcessPool traceback; and
-workers never outlive a parent killed with SIGKILL."""
+"""Fault injection on the worker pool of ``srbdesign run``: a worker (or the fork server it
+was forked from) killed mid-run fails only its own tasks (one retry, then reported), never a
+BrokenProcessPool traceback; and workers and fork server never outlive a parent killed with
+SIGKILL."""
 
 from __future__ import annotations
 
@@ -65,9 +66,9 @@ SLOW = textwrap.dedent("""
 """)
 
 
-def _children(pid: int) -> list[int]:
-    """Worker processes of ``pid`` (spawned: their command line runs multiprocessing's spawn)."""
-    kids = []
+def _procs() -> list[tuple[int, int, bytes]]:
+    """(pid, parent pid, command line) of every process."""
+    out = []
     for d in Path("/proc").iterdir():
         if d.name.isdigit():
             try:
@@ -75,9 +76,21 @@ def _children(pid: int) -> list[int]:
                 cmd = (d / "cmdline").read_bytes()
             except OSError:
                 continue
-            if int(stat.rsplit(")", 1)[1].split()[1]) == pid and b"spawn_main" in cmd:
-                kids.append(int(d.name))
-    return kids
+            out.append((int(d.name), int(stat.rsplit(")", 1)[1].split()[1]), cmd))
+    return out
+
+
+def _server(pid: int) -> int | None:
+    """The fork server ``pid`` started (its command line runs multiprocessing's forkserver)."""
+    return next((p for p, ppid, cmd in _procs() if ppid == pid and b"forkserver" in cmd), None)
+
+
+def _children(pid: int) -> list[int]:
+    """Worker processes of ``pid``: forked from its fork server, or spawned (their command
+    line runs multiprocessing's spawn)."""
+    server = _server(pid)
+    return [p for p, ppid, cmd in _procs()
+            if (server is not None and ppid == server) or (ppid == pid and b"spawn_main" in cmd)]
 
 
 def _alive(pid: int) -> bool:
@@ -132,16 +145,44 @@ def test_a_worker_killed_by_pid_loses_nothing(tmp_path):
 
 
 @pytest.mark.skipif(not LINUX, reason="reads the process table in /proc")
-def test_workers_die_with_a_killed_parent(tmp_path):
-    """SIGKILL of ``srbdesign run``: its workers are gone within 2 s (PR_SET_PDEATHSIG on Linux;
-    the getppid() thread polls every 0.5 s elsewhere), not after their tasks (~50 s before)."""
+@pytest.mark.parametrize("method", ["forkserver", "spawn"])
+def test_workers_die_with_a_killed_parent(tmp_path, monkeypatch, method):
+    """SIGKILL of ``srbdesign run``: its workers (forked from the fork server, or spawned, the
+    fallback where there is no fork server) and the fork server are gone within 2 s (the
+    workers' thread waiting on their parent sentinel; the spawned ones' death signal), not
+    after their tasks (~50 s of work left)."""
+    monkeypatch.setenv("SRBDESIGN_START_METHOD", method)
     proc, kids, _ = _start_run(tmp_path)
+    server = _server(proc.pid)
+    assert (server is not None) == (method == "forkserver")
     proc.send_signal(signal.SIGKILL)
     proc.wait()
+    watched = kids + ([server] if server is not None else [])
+    deadline = time.monotonic() + 2.0
+    while any(_alive(k) for k in watched) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not [k for k in watched if _alive(k)]
+
+
+@pytest.mark.skipif(not LINUX, reason="reads the process table in /proc")
+def test_a_killed_fork_server_loses_nothing(tmp_path):
+    """SIGKILL of the fork server mid-run: its workers die with it (PR_SET_PDEATHSIG), the
+    tasks they ran go to a fresh pool forked from a fresh server (multiprocessing starts one
+    again), and the run finishes with every result and no traceback."""
+    proc, kids, out = _start_run(tmp_path)
+    server = _server(proc.pid)
+    assert server is not None
+    os.kill(server, signal.SIGKILL)
     deadline = time.monotonic() + 2.0
     while any(_alive(k) for k in kids) and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert not [k for k in kids if _alive(k)]
+    assert not [k for k in kids if _alive(k)]  # the death signal: gone with the server
+    proc.wait(timeout=120)
+    err = (tmp_path / "stderr.txt").read_text()
+    assert "Traceback" not in err and "BrokenProcessPool" not in err, err
+    assert proc.returncode == 0, err
+    points = json.loads((out / "jobs" / "s.json").read_text())["series"][0]["points"]
+    assert len(points) == 12
 
 
 def test_the_worker_initializer_travels_by_name():

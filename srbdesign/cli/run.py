@@ -55,6 +55,10 @@ def run_command(
         n_workers = cpus
     if n_workers < 1:
         raise InputError(f"--jobs: got {n_workers}, expected at least 1 worker")
+    if jobs is not None and n_workers > 1 and not check:  # --jobs N: its imports overlap the configs' reading (docs/batch.md)
+        from srbdesign.study.pool import start_server
+
+        start_server()
     problems: list[str] = []
     loaded = []
     for path in configs:

@@ -10,9 +10,19 @@ when a pool broke are known: each of them gets one retry; one that
 is running again when a second pool breaks is reported failed (``("error", message, None)``),
 while the tasks that never started are run again without counting against them.
 
-Workers die with the parent: on Linux ``prctl(PR_SET_PDEATHSIG, SIGKILL)``, and on every
-platform a thread in each worker that ends it within :data:`ORPHAN_POLL_S` once its parent is
-gone (``os.getppid()`` changes).
+Where the platform has one (Linux, macOS, the BSDs) the workers are forked from a fork server
+(multiprocessing's ``forkserver``) that has imported numpy, srbdesign's runner and matplotlib's
+figure and Agg canvas once (:data:`PRELOAD`): :func:`start_server` starts it without waiting, so
+those imports overlap the calling process's work, and a worker then starts in milliseconds with
+them done. Elsewhere (Windows) workers are spawned and import them each. :meth:`Pool.warm_up`
+starts the workers from a thread, so the calling process goes on with its own tasks meanwhile.
+
+Workers never outlive the process that made the pool: each waits, in a thread, on its parent
+sentinel (the end of a pipe that process holds; a process handle on Windows), ready the moment
+that process is gone however it ended, and exits. On Linux ``prctl(PR_SET_PDEATHSIG, SIGKILL)``
+also ends a worker with its parent process: the calling process for a spawned worker, the fork
+server for a forked one (the server itself exits once the calling process and its workers are
+gone: they hold its "alive" pipe).
 """
 
 from __future__ import annotations
@@ -20,13 +30,11 @@ from __future__ import annotations
 import os
 import sys
 import threading
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any
-
-#: seconds between two checks of a worker that its parent is still alive (portable fallback)
-ORPHAN_POLL_S = 0.5
 
 #: how many times a task may be running in a pool that breaks before it is reported failed
 ATTEMPTS = 2
@@ -39,9 +47,71 @@ LOST = ("the worker process running it died (killed, out of memory or crashed) i
         "the other tasks' results are kept")
 
 
-def _die_with_parent(parent: int) -> None:
-    """End this worker when ``parent`` ends: the kernel's death signal where there is one, and
-    a polling thread everywhere (it also covers a parent thread's exit racing the prctl)."""
+#: what the fork server imports once, before it forks any worker: the numerics, the batch
+#: runner and the figures (matplotlib's Figure and Agg canvas), so a worker starts in milliseconds
+PRELOAD = ("numpy", "srbdesign.study.runner", "srbdesign.report.batch_figures",
+           "srbdesign.report.figures", "srbdesign.report.agg_text", "matplotlib.figure",
+           "matplotlib.backends.backend_agg")
+
+
+def start_method() -> str:
+    """``forkserver`` where the platform has it (Linux, the BSDs, macOS), else ``spawn``
+    (Windows). ``SRBDESIGN_START_METHOD`` (``spawn``, ``forkserver``) overrides it, for the
+    measurements of docs/performance.md."""
+    import multiprocessing
+
+    wanted = os.environ.get("SRBDESIGN_START_METHOD")
+    methods = multiprocessing.get_all_start_methods()
+    if wanted in ("spawn", "forkserver") and wanted in methods:
+        return wanted
+    return "forkserver" if "forkserver" in methods else "spawn"
+
+
+def _context():
+    import multiprocessing
+
+    ctx = multiprocessing.get_context(start_method())
+    if ctx.get_start_method() == "forkserver":
+        ctx.set_forkserver_preload(list(PRELOAD))
+    return ctx
+
+
+_SERVER_T0: float | None = None  # time.monotonic() when this process started its fork server
+
+
+def start_server() -> bool:
+    """Start the fork server now, without waiting for it: its imports (:data:`PRELOAD`, about
+    a second of CPU) overlap this process's own work, and a pool made later forks its workers
+    from it. False (nothing started) where there is no fork server."""
+    global _SERVER_T0
+    ctx = _context()
+    if ctx.get_start_method() != "forkserver":
+        return False
+    from multiprocessing import forkserver
+
+    forkserver.ensure_running()
+    if _SERVER_T0 is None:
+        _SERVER_T0 = time.monotonic()
+    return True
+
+
+def server_age() -> float | None:
+    """Seconds since :func:`start_server` started the fork server (None: not started)."""
+    return None if _SERVER_T0 is None else time.monotonic() - _SERVER_T0
+
+
+def _die_with_parent() -> None:
+    """End this worker when the process that made the pool ends.
+
+    That process holds the write end of a pipe whose read end is this worker's parent sentinel
+    (``multiprocessing.parent_process().sentinel``, a process handle on Windows): it is ready
+    when that process is gone, however it ended. A thread waits on it. A forked worker's parent
+    is the fork server, not the caller: the server outlives a killed caller while its workers
+    hold its pipe, so the death signal (``prctl(PR_SET_PDEATHSIG)`` on Linux) only covers a
+    killed server; a spawned worker's parent is the caller, and the signal ends it at once."""
+    import multiprocessing
+    from multiprocessing.connection import wait as wait_for
+
     if sys.platform.startswith("linux"):
         import ctypes
         import signal
@@ -50,14 +120,16 @@ def _die_with_parent(parent: int) -> None:
             ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0)
         except (OSError, AttributeError):
             pass  # no prctl in this libc: the thread below still ends the worker
-    if os.getppid() != parent:  # the parent died before the signal was armed
+    parent = multiprocessing.parent_process()
+    sentinel = parent.sentinel if parent is not None else None
+    if sentinel is None:
+        return
+    if wait_for([sentinel], timeout=0):  # the caller died before the thread started
         os._exit(1)
 
     def watch() -> None:
-        while True:
-            threading.Event().wait(ORPHAN_POLL_S)
-            if os.getppid() != parent:
-                os._exit(1)
+        wait_for([sentinel])
+        os._exit(1)
 
     threading.Thread(target=watch, name="srbdesign-orphan-watch", daemon=True).start()
 
@@ -71,10 +143,10 @@ def _by_name(fn: Callable | None) -> Callable | tuple[str, str] | None:
     return (fn.__module__, fn.__qualname__)
 
 
-def _init(parent: int, slots, counter, initializer: Callable | tuple[str, str] | None,
+def _init(slots, counter, initializer: Callable | tuple[str, str] | None,
           initargs: tuple) -> None:
     global _SLOTS, _SLOT
-    _die_with_parent(parent)
+    _die_with_parent()
     with counter.get_lock():
         _SLOT = counter.value
         counter.value += 1
@@ -87,6 +159,10 @@ def _init(parent: int, slots, counter, initializer: Callable | tuple[str, str] |
         initializer(*initargs)
 
 
+def _ready() -> None:
+    """A no-op: its answer says a worker is up."""
+
+
 def _call_chunk(fn: Callable, chunk: Sequence[tuple[int, Any]]) -> list:
     out = []
     for task_id, item in chunk:
@@ -97,19 +173,20 @@ def _call_chunk(fn: Callable, chunk: Sequence[tuple[int, Any]]) -> list:
 
 
 class Pool:
-    """``n_workers`` spawned processes kept for several :meth:`map` calls (the numerics of a
-    run, then its figures: one start-up paid once). A pool that breaks (a worker died) is
-    replaced by a fresh one for the unfinished tasks. Use as a context manager."""
+    """``n_workers`` processes (forked from the fork server, else spawned) kept for several
+    :meth:`map` calls (the numerics of a run, then its figures: one start-up paid once). A pool
+    that breaks (a worker died) is replaced by a fresh one for the unfinished tasks. Use as a
+    context manager."""
 
     def __init__(self, n_workers: int, *, initializer: Callable | None = None, initargs: tuple = ()):
-        import multiprocessing
-
         self.n_workers = n_workers
-        self._ctx = multiprocessing.get_context("spawn")
+        self._ctx = _context()
         self._init = (_by_name(initializer), initargs)
         self._executor: ProcessPoolExecutor | None = None
         self._slots: Any = None
         self._next_id = 0
+        self._starting: threading.Thread | None = None
+        self._probes: list = []
 
     def _start(self) -> ProcessPoolExecutor:
         if self._executor is None:
@@ -119,10 +196,50 @@ class Pool:
             counter = self._ctx.Value("i", 0)
             self._executor = ProcessPoolExecutor(
                 max_workers=self.n_workers, mp_context=self._ctx, initializer=_init,
-                initargs=(os.getpid(), self._slots, counter, *self._init))
+                initargs=(self._slots, counter, *self._init))
         return self._executor
 
+    def warm_up(self) -> None:
+        """Start the workers in a thread: starting a process blocks until the fork server has
+        imported :data:`PRELOAD` (or a spawned worker has started), so this process can go on
+        with its own tasks meanwhile; :meth:`ready` says when a worker has answered."""
+        if self._starting is None and self._executor is None:
+            start_server()
+
+            def start() -> None:
+                try:
+                    ex = self._start()
+                    self._probes = [ex.submit(_ready) for _ in range(self.n_workers)]
+                except Exception:  # noqa: BLE001 (a failed start: map starts the pool again)
+                    self._probes = []
+
+            self._starting = threading.Thread(target=start, name="srbdesign-pool-start", daemon=True)
+            self._starting.start()
+
+    def ready(self) -> bool:
+        """Whether the workers :meth:`warm_up` started have answered (True once :meth:`map` ran)."""
+        if self._starting is not None and self._starting.is_alive():
+            return False
+        return self._executor is not None and (not self._probes or any(f.done() for f in self._probes))
+
+    def _joined(self) -> None:
+        if self._starting is not None:
+            self._starting.join()
+            self._starting = None
+            if not self._probes:  # the start failed in the thread: the next _start tries again
+                self.close()
+
+    def _submit(self, chunk: list) -> Any:
+        """Submit a chunk; a pool that broke before (a worker died while starting) is replaced."""
+        try:
+            return self._start().submit(_call_chunk, *chunk)
+        except BrokenProcessPool:
+            self.close()
+            return self._start().submit(_call_chunk, *chunk)
+
     def close(self) -> None:
+        self._joined()
+        self._probes = []
         if self._executor is not None:
             self._executor.shutdown(wait=True, cancel_futures=True)
             self._executor = None
@@ -160,9 +277,9 @@ class Pool:
         self._next_id += len(items)
         chunks = [todo[k:k + chunksize] for k in range(0, len(todo), chunksize)]
         left = set(todo)
-        pool = self._start()
+        self._joined()
         broken = False
-        futures = {pool.submit(_call_chunk, fn, [(base + i, items[i]) for i in c]): c for c in chunks}
+        futures = {self._submit([fn, [(base + i, items[i]) for i in c]]): c for c in chunks}
         pending = set(futures)
         while pending:
             done, pending = wait(pending, return_when=FIRST_COMPLETED)
@@ -187,7 +304,7 @@ class Pool:
 def execute(fn: Callable[[Any], Any], items: list, n_workers: int, *,
             initializer: Callable | None = None, initargs: tuple = (),
             progress: Callable[[int], None] | None = None, chunksize: int = 1) -> list:
-    """``[fn(item) for item in items]`` in ``n_workers`` spawned processes (one :class:`Pool`
+    """``[fn(item) for item in items]`` in ``n_workers`` worker processes (one :class:`Pool`
     for this call), in the order of ``items``; see :meth:`Pool.map`."""
     with Pool(n_workers, initializer=initializer, initargs=initargs) as pool:
         return pool.map(fn, items, progress=progress, chunksize=chunksize)

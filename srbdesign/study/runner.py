@@ -10,6 +10,7 @@ output does not depend on the number of workers or on the order tasks finish.
 from __future__ import annotations
 
 import os
+import sys
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,7 +28,7 @@ from srbdesign.study.config import (  # noqa: F401 (load_config, config_from_dic
     config_from_dict,
     load_config,
 )
-from srbdesign.study.executor import Executor
+from srbdesign.study.executor import FIGURE_IMPORT_S, Executor
 from srbdesign.study.job_budgets import check_config_budgets
 from srbdesign.study.outdir import prepare_output, write_manifest  # noqa: F401 (re-exported)
 
@@ -347,7 +348,7 @@ def _run_planned(configs, outs, plans, unique, index, registry, ex, tick, progre
         total = len(unique) + len(fig_tasks)
         progress("figures", 0, total)
     fig_raw = ex.run(fig_tasks, {}, (lambda n: progress("figures", n, total)) if progress else None,
-                     chunksize=1)
+                     chunksize=1, import_s=0.0 if "matplotlib.figure" in sys.modules else FIGURE_IMPORT_S)
     for jr, res in zip(fig_owner, fig_raw):
         if res[0] == "ok":
             jr.files.append(res[1])
