@@ -244,11 +244,14 @@ def test_this_process_runs_tasks_until_the_pool_answers(monkeypatch):
     poll; one on entry, one before each task) this process runs the tasks from the front of the
     list (tasks 0 and 1); the pool gets only the rest (map is called with tasks 2..9), and the
     results come back in order, each task run once."""
+    from srbdesign.study import executor
     from srbdesign.study import pool as pool_mod
     from srbdesign.study.executor import Executor
 
     monkeypatch.setattr(pool_mod, "Pool", _FakePool)
     monkeypatch.setattr(_FakePool, "ready_after", 3)
+    # a fork server still importing (1 s left), whatever an earlier test in this process started
+    monkeypatch.setattr(executor, "start_s", lambda: 1.0)
     given = []
     real_map = _FakePool.map
 
