@@ -194,3 +194,24 @@ def test_the_worker_initializer_travels_by_name():
     assert pool._by_name(runner._init_worker) == ("srbdesign.study.runner", "_init_worker")
     f = lambda registry: None  # noqa: E731
     assert pool._by_name(f) is f and pool._by_name(None) is None
+
+
+def test_jobs_1_starts_no_server_and_no_pool(tmp_path, monkeypatch):
+    """``--jobs 1`` runs everything in the calling process: neither the fork server nor a
+    pool is started (both replaced by a failure here), and the run's results are complete."""
+    from typer.testing import CliRunner
+
+    from srbdesign.cli import app
+    from srbdesign.study import pool
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("--jobs 1 started a worker process")
+
+    monkeypatch.setattr(pool, "start_server", refuse)
+    monkeypatch.setattr(pool, "Pool", refuse)
+    cfg = tmp_path / "one.yaml"
+    cfg.write_text(SLOW.replace("duration: 60", "duration: 5"))
+    res = CliRunner().invoke(app, ["run", str(cfg), "--out", str(tmp_path / "out"), "--jobs", "1"])
+    assert res.exit_code == 0, res.output
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert [(j["name"], j["status"]) for j in summary["jobs"]] == [("a", "ok"), ("s", "ok")]
