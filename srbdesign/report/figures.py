@@ -51,12 +51,7 @@ def figure(figsize: tuple[float, float]):
     figsize = (float(figsize[0]), float(figsize[1]))
     fig = _FIGURES.pop(figsize, None)
     if fig is None:
-        from matplotlib.figure import Figure
-
-        from srbdesign.report.agg_text import Canvas
-
-        fig = Figure(figsize=figsize, dpi=DPI)
-        Canvas(fig)
+        fig = _new_figure(figsize)
     else:
         _clear(fig)
         fig.subplotpars.reset()  # a subplots_adjust or tight_layout of the last figure
@@ -74,10 +69,33 @@ def _clear(fig) -> None:
     fig.clear()
 
 
-def subplots(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float], **kw):
-    """``(figure, axes)`` as ``pyplot.subplots`` returns them, on a reused :func:`figure`."""
+def subplots(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float], layout: tuple = (), **kw):
+    """``(figure, axes)`` as ``pyplot.subplots`` returns them, on a reused :func:`figure`.
+
+    ``layout``: a key naming the plot function (and any mode of it that sets different axes
+    state, such as a log axis) whose every figure makes the same calls on its axes, with only
+    the data differing: the figure *and its axes* are then reused from the last figure of
+    that key, reset to the state fresh axes have (:mod:`srbdesign.report.reuse`), so their
+    ticks are not made again. Empty: fresh axes on a reused canvas."""
+    if layout:
+        from srbdesign.report import reuse
+
+        if reuse.ENABLED:
+            key = (layout, float(figsize[0]), float(figsize[1]), nrows, ncols, tuple(sorted(kw.items())))
+            return reuse.layout_subplots(key, _new_figure, nrows, ncols, figsize, kw)
     fig = figure(figsize)
     return fig, fig.subplots(nrows, ncols, **kw)
+
+
+def _new_figure(figsize: tuple[float, float]):
+    """A new Figure of ``figsize`` [in] at :data:`DPI` on this package's Agg canvas."""
+    from matplotlib.figure import Figure
+
+    from srbdesign.report.agg_text import Canvas
+
+    fig = Figure(figsize=figsize, dpi=DPI)
+    Canvas(fig)
+    return fig
 
 
 _LAYOUT_RENDERERS: dict = {}
@@ -157,7 +175,7 @@ def save(fig, path: Path, force: bool = False) -> Path:
     finally:
         if getattr(fig.canvas, "manager", None) is not None:
             pyplot().close(fig)
-        else:
+        elif not getattr(fig, "_srbdesign_layout", False):  # a layout's figure: reset at its next use
             _clear(fig)
     return path
 
@@ -283,7 +301,7 @@ def shades(cmap: str, n: int, lo: float = 0.35, hi: float = 0.95) -> list:
 def plot_shaded_loops(path: Path, title: str, curves: list[tuple], legend_title: str | None = None) -> Path:
     """Hysteresis loops: absolute acceleration [g] against relative displacement [m] (left) and
     relative velocity [m/s] (right). ``curves``: (label, x [m], v [m/s], a [g], colour, linestyle)."""
-    fig, (ax1, ax2) = subplots(1, 2, figsize=(12, 4.4))
+    fig, (ax1, ax2) = subplots(1, 2, figsize=(12, 4.4), layout=("plot_shaded_loops",))
     fig.subplots_adjust(wspace=0.3)
     for label, x, v, a, color, ls in curves:
         ax1.plot(*thin(fig, x, a), color=color, lw=0.8, ls=ls, label=label)
@@ -309,7 +327,7 @@ def plot_peaks_vs_parameter(path: Path, title: str, xlabel: str, ylabel: str, li
     (x, y, text, colour) such as the Err_a / Err_d numbers of eqs (17)-(18); ``hlines``:
     (y, label) such as the eq (10) constant acceleration; ``points``: (x, y, label) markers such as
     the Figure 11 maximum beta."""
-    fig, ax = subplots(figsize=(7.5, 4.8))
+    fig, ax = subplots(figsize=(7.5, 4.8), layout=("plot_peaks_vs_parameter", logx))
     for ln in lines:
         ax.plot(ln["x"], ln["y"], color=ln["color"], ls=ln.get("ls", "-"), marker=ln.get("marker", "o"),
                 ms=3.5, lw=1.2, label=ln["label"])
@@ -428,7 +446,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
 
 def plot_indices_by_pga(path: Path, title: str, series: list[tuple], key: str) -> Path:
     """One index against PGA over all records, far-field solid and near-fault dotted (Figure 23)."""
-    fig, ax = subplots(figsize=(8, 4.8))
+    fig, ax = subplots(figsize=(8, 4.8), layout=("plot_indices_by_pga",))
     for label, color, rows in series:
         for s, ls in (("far-field", "-"), ("near-fault", ":"), ("other", "--")):
             rs = sorted((r for r in rows if r["set"] == s and r[key] is not None), key=lambda r: r["pga_g"])
@@ -467,7 +485,7 @@ def plot_verify_peaks(path: Path, title: str, rows: list[dict], target_g: float,
 
 def plot_spectra_curves(path: Path, title: str, curves: list[tuple], labels: bool = True) -> Path:
     """Pseudo-acceleration spectra [g] against period [s] (Figure 19); ``curves``: (label, T, PSA)."""
-    fig, ax = subplots(figsize=(8, 4.8))
+    fig, ax = subplots(figsize=(8, 4.8), layout=("plot_spectra_curves", labels))
     for label, T, psa in curves:
         ax.plot(T, psa, lw=0.7 if not labels else 1.1, label=label if labels else None)
     ax.set_xlabel("period T [s]")
