@@ -139,3 +139,35 @@ def test_a_plot_after_another_layouts_figure_is_unchanged(tmp_path, logx):
     plots.save(fig, tmp_path / "other.png")
     assert draw(tmp_path / "2.png") == first
     reuse.forget()
+
+
+_DRAW = """
+import sys
+{first}
+from srbdesign.report import figures as plots
+x = [0.1, 0.3, 1.0, 3.0]
+plots.plot_peaks_vs_parameter(sys.argv[1], "peaks", "T_g [s]", "peak [g]",
+                              [{{"label": "ARI-SRB", "x": x, "y": [1, 3, 2, 4], "color": "C0"}}],
+                              hlines=[(2.5, "target")], logx=True)
+import matplotlib.artist, matplotlib.lines
+print(matplotlib.artist.kwdoc is plots._no_kwdoc, "markerfacecolor" in (matplotlib.lines.Line2D.set.__doc__ or ""))
+"""
+
+
+def test_matplotlib_imported_without_set_docstrings_draws_the_same_png(tmp_path):
+    """Importing matplotlib.figure with the ``set()`` property lists left out of the docstrings
+    (figures.import_matplotlib) draws the PNG bytes of the plain import; kwdoc is put back after
+    the import, and the docstrings are what it left out (the proof the import took that path).
+    Fresh interpreters: the import happens once a process."""
+    import subprocess
+    import sys
+
+    out = {}
+    for name, first in (("ours", ""), ("plain", "import matplotlib.figure")):
+        path = tmp_path / f"{name}.png"
+        res = subprocess.run([sys.executable, "-c", _DRAW.format(first=first), str(path)],
+                             capture_output=True, text=True, check=True)
+        out[name] = (path.read_bytes(), res.stdout.split())
+    assert out["ours"][0] == out["plain"][0]
+    assert out["ours"][1] == ["False", "False"]  # kwdoc restored; Line2D.set without its property list
+    assert out["plain"][1] == ["False", "True"]  # the plain import's docstring lists them

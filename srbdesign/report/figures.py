@@ -40,6 +40,7 @@ def pyplot():
     import matplotlib
 
     matplotlib.use("Agg")
+    import_matplotlib()
     import matplotlib.pyplot as plt
 
     return plt
@@ -87,8 +88,46 @@ def subplots(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float], la
     return fig, fig.subplots(nrows, ncols, **kw)
 
 
+def _no_kwdoc(*args, **kw) -> str:
+    return ""
+
+
+def import_matplotlib() -> None:
+    """Import matplotlib's Figure and Agg backend, once a process, without writing the property
+    lists into the docstrings of the artists' ``set()`` methods.
+
+    Every ``Artist`` subclass builds its ``set()`` docstring at its definition, listing every
+    property with its accepted values (``matplotlib.artist.kwdoc``, an inspection of each
+    setter): about a quarter of ``import matplotlib.figure`` (0.1 s of 0.4 s), paid by every
+    process that draws a figure, for text no figure shows. ``kwdoc`` is replaced by an empty
+    string for the import and put back after it; the ``set()`` docstrings of the classes
+    defined during that import, and the artist property tables matplotlib interpolates into
+    other docstrings then, are empty (``help(Line2D.set)`` lists no properties). Nothing else
+    changes: a matplotlib without ``artist.kwdoc``, or a process that imported
+    ``matplotlib.figure`` already, imports as usual (tests/test_figure_reuse.py draws the same
+    PNG bytes after this import and after the plain one)."""
+    import sys
+
+    if "matplotlib.figure" in sys.modules:
+        return
+    try:
+        import matplotlib.artist as martist
+
+        kwdoc = martist.kwdoc
+    except (ImportError, AttributeError):  # another matplotlib: the plain import
+        import matplotlib.figure  # noqa: F401
+        return
+    martist.kwdoc = _no_kwdoc
+    try:
+        import matplotlib.backends.backend_agg  # noqa: F401
+        import matplotlib.figure  # noqa: F401
+    finally:
+        martist.kwdoc = kwdoc
+
+
 def _new_figure(figsize: tuple[float, float]):
     """A new Figure of ``figsize`` [in] at :data:`DPI` on this package's Agg canvas."""
+    import_matplotlib()
     from matplotlib.figure import Figure
 
     from srbdesign.report.agg_text import Canvas
