@@ -61,8 +61,10 @@ def _figures() -> list:
     trace = [{"beta": b, "peak_acceleration_g": 0.2 - b / 10, "peak_displacement_m": 0.1 + b,
               "feasible": b > 0.3} for b in (0.1, 0.3, 0.5)]
     out.append(("trace", lambda p: plots.plot_beta_trace(p, "beta search", trace, 0.17, 0.5)))
-    out.append(("indices", lambda p: plots.plot_record_indices(
-        p, "indices", [("beta = 0.1", "C1", rows[:8])], "R_a_pct", "R_d_pct")))
+    for k, (rs, pga) in enumerate(((rows[:8], None), (rows, [0.2, 0.35]), (rows[2:7], None))):
+        out.append((f"indices{k}", lambda p, r=rs, v=pga: plots.plot_record_indices(
+            p, "indices", [("beta = 0.1", "C1", r), ("beta = 0.3", "C4", r[1:])], "R_a_pct", "R_d_pct",
+            pga_lines=v)))
     return out
 
 
@@ -84,11 +86,12 @@ def _draw_all(tmp_path, order, enabled: bool) -> dict:
 
 def test_reused_axes_draw_the_pngs_of_fresh_axes(tmp_path):
     """A shuffled sequence of figures (every reused layout several times, with other layouts
-    between; linear and log axes, 2 to 26 legend entries, titled and untitled legends, labelled
+    between; linear and log axes, shared rows laid out by tight_layout with 5 to 11 rotated
+    tick labels, 2 to 26 legend entries, titled and untitled legends, labelled
     and unlabelled spectra, annotations, lines, markers) gives the same PNG bytes with reuse and
     without. Exact: any leaked state (limits, scale, ticks, labels, legend, texts) shows."""
     names = [name for name, _ in _figures()]
-    order = names + names[:9]
+    order = names + names[:6]
     random.Random(7).shuffle(order)
     before = reuse.reused
     with_reuse = _draw_all(tmp_path, order, True)

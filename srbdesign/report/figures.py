@@ -451,7 +451,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
     ``series``: (label, colour, rows) with rows of id, pga_g, pgv_mps and the two indices [%]."""
     from srbdesign.io.catalog import record_number
 
-    fig, axes = subplots(2, 3, figsize=(15, 7.5), sharey="row")
+    fig, axes = subplots(2, 3, figsize=(15, 7.5), sharey="row", layout=("plot_record_indices",))
     for label, color, rows in series:
         for col, (order, xlab) in enumerate((("No.", "record (ordered by No.)"),
                                              ("pga_g", "PGA [g]"), ("pgv_mps", "PGV [m/s]"))):

@@ -7,11 +7,12 @@ drawing time). A batch draws many figures of the same layout (23 loop figures, 1
 so the figure of a layout key keeps its axes, and the next figure of that key gets them reset:
 
 - the figure's own artists (suptitle, texts, legends, lines, patches, images) dropped and its
-  subplot parameters reset, as ``Figure.clear`` does;
+  subplot parameters reset, as ``Figure.clear`` does, and no layout engine (``tight_layout``
+  leaves one);
 - each axes cleared by matplotlib (``Axes.clear``: children, limits, scales, locators and
   formatters, labels, title, grid, margins, legend, patch), then given back what ``clear``
-  keeps: its position from its subplot spec, an empty data box, and the tick parameters fresh
-  axes of this layout had (recorded when the layout was first made, after ``subplots`` hid the
+  keeps: its position from its subplot spec, an empty data box, its spines placed, and the tick
+  parameters and label flags fresh axes of this layout had (recorded when the layout was first made, after ``subplots`` hid the
   shared axes' inner labels);
 - the ticks: when an axis needs a tick, it takes one it had (``Axis._get_tick``) instead of
   making one, with the tick parameters of the moment applied, as a new tick is made with them;
@@ -60,7 +61,7 @@ def layout_subplots(key: tuple, new_figure: Callable, nrows: int, ncols: int, fi
     fig = new_figure(figsize)
     axs = fig.subplots(nrows, ncols, **kw)
     fig._srbdesign_layout = True
-    fresh = {"tick_kw": [(dict(axis._major_tick_kw), dict(axis._minor_tick_kw))
+    fresh = {"tick_kw": [(dict(axis._major_tick_kw), dict(axis._minor_tick_kw), axis.isDefault_label)
                          for ax in fig.axes for axis in _axes_axis(ax)],
              "state": state(fig)}
     for ax in fig.axes:
@@ -107,6 +108,7 @@ def _reset(fig, fresh: dict) -> None:
     fig.artists, fig.lines, fig.patches, fig.texts, fig.images, fig.legends = [], [], [], [], [], []
     fig._suptitle = fig._supxlabel = fig._supylabel = None
     fig.subplotpars.reset()
+    fig.set_layout_engine(None)  # tight_layout leaves a placeholder engine
     axes = list(fig.axes)
     for ax in axes:
         for axis in _axes_axis(ax):  # the ticks this axis had, last first out
@@ -142,9 +144,9 @@ def _reset(fig, fresh: dict) -> None:
                     ticks.extend(reversed(pool[major]))
                     pool[major].clear()
         for axis in _axes_axis(ax):
-            axis.isDefault_label = True  # as Axis.__init__ sets it (clear keeps a set label's False)
             axis.__dict__.pop("_tick_position", None)  # set at the first draw (XAxis)
-            major, minor = fresh["tick_kw"][k]
+            # clear keeps whether a label was set (subplots sets the inner ones of shared axes)
+            major, minor, axis.isDefault_label = fresh["tick_kw"][k]
             k += 1
             axis._major_tick_kw.clear()
             axis._major_tick_kw.update(major)
