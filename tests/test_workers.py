@@ -215,3 +215,29 @@ def test_jobs_1_starts_no_server_and_no_pool(tmp_path, monkeypatch):
     assert res.exit_code == 0, res.output
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert [(j["name"], j["status"]) for j in summary["jobs"]] == [("a", "ok"), ("s", "ok")]
+
+
+def test_the_design_example_without_jobs_starts_no_server_and_no_pool(tmp_path, monkeypatch):
+    """Without ``--jobs`` the design example (2 jobs, 4 figures) runs in the calling process:
+    neither the fork server nor a pool is started (both replaced by a failure here). Starting the
+    server at launch and drawing the figures in its workers was measured slower in wall time and
+    dearer in CPU (docs/performance.md, sixth pass), so ``pool_pays`` decides alone; its largest
+    estimate here, one figure of ~0.2 s left, is far below the 1.33 s a pool needs on 2 cores
+    even at 3x the load (no tolerance: a start is a failure)."""
+    from typer.testing import CliRunner
+
+    from srbdesign.cli import app
+    from srbdesign.study import pool
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("the design example without --jobs started a worker process")
+
+    monkeypatch.setattr(pool, "start_server", refuse)
+    monkeypatch.setattr(pool, "Pool", refuse)
+    monkeypatch.setattr(os, "cpu_count", lambda: 2)  # the reference machine: a pool is possible
+    cfg = Path(__file__).resolve().parents[1] / "configs" / "paper-design-example.yaml"
+    res = CliRunner().invoke(app, ["run", str(cfg), "--out", str(tmp_path / "out")])
+    assert res.exit_code == 0, res.output
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert [(j["name"], j["status"]) for j in summary["jobs"]] == [("size", "ok"), ("verify", "ok")]
+    assert len(list((tmp_path / "out" / "figures").rglob("*.png"))) == 4  # 2 a job (size: search, loops; verify: peaks, FF-7)
