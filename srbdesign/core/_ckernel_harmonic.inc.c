@@ -191,15 +191,8 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
         Aa[k] = Rl[k] + (k < n ? F[k] : 0.0);
     }
     double hr = q->hr;
-    /* velocity zero: first root of s x'(tau) (divided by tau while it starts at zero) */
-    int lead = 0;
-    while (lead < 2 && V[lead] == 0.0)
-        lead++;
-    for (int k = 0; k + lead < nx - 1; k++)
-        g[k] = sd * V[k + lead];
-    double tau_v = poly_first_root(g, nx - 1 - lead, 0.0, hr);
-    if (tau_v == 0.0)
-        tau_v = -1.0;
+    /* velocity zero: first root of s x'(tau) */
+    double tau_v = velocity_zero(V, nx, sd, hr, g);
     /* arc/slope boundary: d - s x (arc range) or zone x - d (moving back towards the arc),
      * non-increasing until the velocity's first zero (s x' >= 0 there). (The first root is
      * never 0: g(0) > 0 above, from s v > 0, the clamp of X[2] at breakaway or slip_restart's

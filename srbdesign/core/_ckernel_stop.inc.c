@@ -130,15 +130,8 @@ static int stop_motion(const srb_problem *p, const substep *q, const state *s, s
                    + 1e-15 * p->stop_k * (fabs(X[0]) + p->stop_D);
     double tol_F1 = 1e-12 * (fabs(p->stop_k * V[0]) + fabs(p->stop_c * Rl[0])); /* of its slope */
 
-    /* velocity zero: first root of s x'(tau) (divided by tau while it starts at zero) */
-    int lead = 0;
-    while (lead < 2 && V[lead] == 0.0)
-        lead++;
-    for (int k = 0; k + lead < nx - 1; k++)
-        g[k] = sd * V[k + lead];
-    double tau_v = poly_first_root(g, nx - 1 - lead, 0.0, he);
-    if (tau_v == 0.0)
-        tau_v = -1.0;
+    /* velocity zero: first root of s x'(tau) */
+    double tau_v = velocity_zero(V, nx, sd, he, g);
     double hb = (tau_v >= 0.0) ? tau_v : he;
     /* back at |x| = D_s (moving inwards: s x - D_s non-increasing until the velocity zero) */
     double tau_e = -1.0;

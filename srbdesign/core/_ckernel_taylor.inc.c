@@ -171,6 +171,21 @@ static double poly_first_root(const double *g, int n, double lo, double hi)
     return -1.0;
 }
 
+/* Velocity zero of a Taylor step: the first root in (0, h] of s x'(tau), x' given by its series
+ * V[0..nx-2] and s = sd the direction of motion, divided by tau while it starts at zero (its
+ * leading zero coefficients, at most two, skipped); the series written into g; -1 when there is
+ * none (a root at 0 counts as none). */
+static double velocity_zero(const double *V, int nx, double sd, double h, double *g)
+{
+    int lead = 0;
+    while (lead < 2 && V[lead] == 0.0)
+        lead++;
+    for (int k = 0; k + lead < nx - 1; k++)
+        g[k] = sd * V[k + lead];
+    double tau_v = poly_first_root(g, nx - 1 - lead, 0.0, h);
+    return (tau_v == 0.0) ? -1.0 : tau_v;
+}
+
 /* First root of g on (0, hi] where g is non-increasing (g(0) >= 0): none (-1) where g(hi) > 0,
  * else the one root, refined in the bracket [0, hi]. */
 static double poly_monotone_root(const double *g, int n, double hi)

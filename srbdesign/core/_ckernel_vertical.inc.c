@@ -234,15 +234,8 @@ static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, 
         Aa[k] = Rl[k] = (double)((k + 1) * (k + 2)) * X[k + 2];
     Aa[0] += q->f0;
     Aa[1] += q->f1;
-    /* velocity zero: first root of s x' (divided by tau while it starts at zero) */
-    int lead = 0;
-    while (lead < 2 && V[lead] == 0.0)
-        lead++;
-    for (int k = 0; k + lead < nx - 1; k++)
-        gg[k] = sd * V[k + lead];
-    double tau_v = poly_first_root(gg, nx - 1 - lead, 0.0, hr);
-    if (tau_v == 0.0)
-        tau_v = -1.0;
+    /* velocity zero: first root of s x'(tau) */
+    double tau_v = velocity_zero(V, nx, sd, hr, gg);
     /* |x| = d: d - s x is non-increasing up to the velocity's first zero (none where x cannot
      * get there, by the sum of the series' terms with a margin far beyond round-off) */
     double tau_b = -1.0;

@@ -37,6 +37,7 @@ from srbdesign.core._pytaylor import (
     poly_rows,
     product_terms,
     taylor_terms,
+    velocity_zero,
 )
 from srbdesign.core.excitation import harmonic_substep
 from srbdesign.core.kernel_contract import (
@@ -167,14 +168,8 @@ def _harmonic_slip(p: Bearing, w2: float, wr: float, F: Sequence[float], hr: flo
     V = [float(k + 1) * X[k + 1] for k in range(nx - 1)]
     Rl = [float((k + 1) * (k + 2)) * X[k + 2] for k in range(nx - 2)]
     Aa = [Rl[k] + (F[k] if k < n else 0.0) for k in range(nx - 2)]
-    # velocity zero: first root of s x'(tau) (divided by tau while it starts at zero)
-    lead = 0
-    while lead < 2 and V[lead] == 0.0:
-        lead += 1
-    g = [sd * V[k + lead] for k in range(nx - 1 - lead)]
-    tau_v = poly_first_root(g, nx - 1 - lead, 0.0, hr)
-    if tau_v == 0.0:
-        tau_v = -1.0
+    # velocity zero: first root of s x'(tau)
+    tau_v = velocity_zero(V, nx, sd, hr)
     tau_b = -1.0
     if zone == 0 or mode == -zone:
         sg = -sd if zone == 0 else float(zone)

@@ -21,6 +21,7 @@ from srbdesign.core._pytaylor import (
     poly_monotone_root,
     poly_peak,
     taylor_terms,
+    velocity_zero,
 )
 from srbdesign.core.kernel_contract import (
     END_BOUNDARY,
@@ -125,14 +126,8 @@ def stop_motion(p: Bearing, F: Sequence[float], wr: float, hr: float, te: float,
     tol_F = (1e-12 * (abs(p.stop_k * (X[0] - sg * p.stop_D)) + abs(p.stop_c * V[0]))
              + 1e-15 * p.stop_k * (abs(X[0]) + p.stop_D))
     tol_F1 = 1e-12 * (abs(p.stop_k * V[0]) + abs(p.stop_c * Rl[0]))  # of its slope
-    # velocity zero: first root of s x'(tau) (divided by tau while it starts at zero)
-    lead = 0
-    while lead < 2 and V[lead] == 0.0:
-        lead += 1
-    g = [sd * V[k + lead] for k in range(nx - 1 - lead)]
-    tau_v = poly_first_root(g, nx - 1 - lead, 0.0, he)
-    if tau_v == 0.0:
-        tau_v = -1.0
+    # velocity zero: first root of s x'(tau)
+    tau_v = velocity_zero(V, nx, sd, he)
     hb = tau_v if tau_v >= 0.0 else he
     # back at |x| = D_s
     tau_e = -1.0

@@ -184,3 +184,15 @@ def product_terms(rho2: float, np_: int) -> int:
     m = taylor_terms(rho2) if rho2 < RHO_TERMS[HN_MAX - 1] else np_
     return min(m, np_)
 
+
+def velocity_zero(V: Sequence[float], nx: int, sd: float, h: float) -> float:
+    """Velocity zero of a Taylor step: the first root in (0, h] of s x'(tau), x' given by its
+    series V[0..nx-2] and s = sd the direction of motion, divided by tau while it starts at zero
+    (its leading zero coefficients, at most two, skipped); -1 when there is none (a root at 0
+    counts as none)."""
+    lead = 0
+    while lead < 2 and V[lead] == 0.0:
+        lead += 1
+    g = [sd * V[k + lead] for k in range(nx - 1 - lead)]
+    tau_v = poly_first_root(g, nx - 1 - lead, 0.0, h)
+    return -1.0 if tau_v == 0.0 else tau_v

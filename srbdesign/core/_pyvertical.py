@@ -29,9 +29,9 @@ from srbdesign.core._pytaylor import INV1 as _INV1
 from srbdesign.core._pytaylor import INV2 as _INV2
 from srbdesign.core._pytaylor import KK1 as _KK1
 from srbdesign.core._pytaylor import poly_at as _poly_at
-from srbdesign.core._pytaylor import poly_first_root as _poly_first_root
 from srbdesign.core._pytaylor import poly_monotone_root as _poly_monotone_root
 from srbdesign.core._pytaylor import poly_peak as _poly_peak
+from srbdesign.core._pytaylor import velocity_zero as _velocity_zero
 from srbdesign.core.kernel_contract import (
     END_BOUNDARY,
     END_NONE,
@@ -211,13 +211,8 @@ def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x:
     Aa = list(Rl)
     Aa[0] += f0
     Aa[1] += f1
-    lead = 0
-    while lead < 2 and V[lead] == 0.0:
-        lead += 1
-    gg = [sd * V[k + lead] for k in range(nx - 1 - lead)]
-    tau_v = _poly_first_root(gg, nx - 1 - lead, 0.0, hr)
-    if tau_v == 0.0:
-        tau_v = -1.0
+    # velocity zero: first root of s x'(tau)
+    tau_v = _velocity_zero(V, nx, sd, hr)
     tau_b = -1.0
     if sd * X[0] + reach >= p.d * (1.0 - 1e-12):
         gg = [-sd * X[k] for k in range(nx)]
