@@ -19,8 +19,9 @@ PSV = omega SD, PSA = omega^2 SD.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
@@ -100,40 +101,125 @@ def nigam_jennings_coefficients(omega: np.ndarray, zeta: float, dt: float) -> tu
 
 #: periods handled together in one vectorised scan (bounds the work arrays to ~2e6 samples)
 _SCAN_SAMPLES = 2_000_000
+#: values in one slab of block rows when the scan is finished and the peaks taken (~1 MB of
+#: complex numbers, so that a slab and its temporaries stay in cache)
+_CHUNK_SAMPLES = 65_536
 
 
-def _scan(sdt: np.ndarray, f: np.ndarray) -> np.ndarray:
-    """``q_0 = 0, q_{n+1} = exp(sdt) q_n + f_n`` for rows of periods; f (p, m) -> q (p, m + 1).
-
-    numpy only (scipy.signal's lfilter costs ~0.5 s of import on every CLI call). Time is cut into
-    blocks of L ~ sqrt(m) samples: the recurrence runs inside all blocks at once (L vectorised
-    steps), then across blocks (m / L steps, the carry ``exp(sdt L) c + r_end``), and each block
-    adds its carry times ``exp(sdt (j + 1))``. Every factor has modulus <= 1: no growth of round-off.
-    """
-    p, m = f.shape
+def _block_shape(m: int) -> tuple[int, int]:
+    """(L, nb): m steps cut into nb blocks of L ~ sqrt(m) steps (the last one padded)."""
     L = max(1, math.isqrt(m))
-    nb = -(-m // L)
-    fb = np.zeros((p, nb * L), dtype=complex)
-    fb[:, :m] = f
-    fb = np.ascontiguousarray(fb.reshape(p, nb, L).transpose(2, 0, 1))  # (L, p, nb)
-    lam = np.exp(sdt)[:, None]
-    for j in range(1, L):  # in place: fb[j] becomes the state after step j of every block
-        fb[j] += lam * fb[j - 1]
+    return L, -(-m // L)
+
+
+def _block_inputs(acc: np.ndarray, L: int, nb: int) -> tuple[np.ndarray, np.ndarray]:
+    """a_n and a_{n+1} of the steps n = k L + j < m = acc.size - 1 at [j, 0, k] of (L, 1, nb).
+
+    Cast to complex as numpy casts ``acc`` in ``g0 * acc`` (imaginary part +0); the padded steps
+    n >= m hold 0.
+    """
+    m = acc.size - 1
+    grid = np.zeros((2, nb * L), dtype=complex)
+    grid[0, :m] = acc[:-1]
+    grid[1, :m] = acc[1:]
+    a0, a1 = (np.ascontiguousarray(row.reshape(nb, L).T)[:, None, :] for row in grid)
+    return a0, a1
+
+
+def _slabs(L: int, p: int, nb: int) -> list[slice]:
+    """Slices of the block rows j, about _CHUNK_SAMPLES values of (L, p, nb) each."""
+    rows = max(1, _CHUNK_SAMPLES // max(1, p * nb))
+    return [slice(j, min(j + rows, L)) for j in range(0, L, rows)]
+
+
+def _scan_blocks(sdt: np.ndarray, g0: np.ndarray, g1: np.ndarray, a0: np.ndarray, a1: np.ndarray,
+                 fb: np.ndarray) -> Iterator[slice]:
+    """``q_0 = 0, q_{n+1} = exp(sdt) q_n + f_n``, ``f_n = g0 a_n + g1 a_{n+1}``, into fb (L, p, nb).
+
+    q_{n+1} of step n = k L + j lands at fb[j, :, k]; a0, a1 from :func:`_block_inputs`. numpy
+    only (scipy.signal's lfilter costs ~0.5 s of import on every CLI call). Time is cut into nb
+    blocks of L ~ sqrt(m) samples: the recurrence runs inside all blocks at once (L vectorised
+    steps, the forcing of a row made just before its step), then across blocks (nb steps, the
+    carry ``exp(sdt L) c + r_end``), and each block adds its carry times ``exp(sdt (j + 1))``.
+    Every factor has modulus <= 1: no growth of round-off. A generator: it yields the slabs of
+    rows (:func:`_slabs`) as they are finished, so that the caller reads each one while it is
+    in cache; fb is complete when it is exhausted.
+
+    The padded steps n >= m are the end of the last block: a step feeds only the later steps of
+    its block and, through the block's end, the carries of later blocks, and the last block's
+    end is never carried, so the padding changes no real step. The rounded operations are
+    those of the time-ordered form ``f = g0 * acc[:-1] + g1 * acc[1:]``, ``fb[j] += lam *
+    fb[j - 1]``, ``fb += exp(...) * carry``: numpy's complex multiply and add, operand for
+    operand (their bits do not depend on memory layout or broadcasting).
+    """
+    L, p, nb = fb.shape
+    # every operand of a row as a contiguous (p, nb) array: numpy's complex loops are about twice
+    # as fast on contiguous operands as on broadcast ones (and give the same bits)
+    g0, g1, lam = (np.ascontiguousarray(np.broadcast_to(x[:, None], (p, nb))) for x in (g0, g1, np.exp(sdt)))
+    a, tmp = np.empty((p, nb), dtype=complex), np.empty((p, nb), dtype=complex)
+    for j in range(L):  # in place: fb[j] becomes the state after step j of every block
+        np.copyto(a, a0[j])
+        np.multiply(g0, a, out=fb[j])
+        np.copyto(a, a1[j])
+        np.add(fb[j], np.multiply(g1, a, out=tmp), out=fb[j])
+        if j:
+            np.add(fb[j], np.multiply(lam, fb[j - 1], out=tmp), out=fb[j])
     carry = np.zeros((nb, p), dtype=complex)
     ends = np.ascontiguousarray(fb[L - 1].T)
     lam_l = np.exp(sdt * L)
     for k in range(1, nb):
         carry[k] = lam_l * carry[k - 1] + ends[k - 1]
-    fb += np.exp(np.arange(1, L + 1)[:, None, None] * sdt[None, :, None]) * carry.T[None]
-    r = fb.transpose(1, 2, 0).reshape(p, nb * L)
-    q = np.zeros((p, m + 1), dtype=complex)
-    q[:, 1:] = r[:, :m]
-    return q
+    growth = np.exp(np.arange(1, L + 1)[:, None, None] * sdt[None, :, None])  # (L, p, 1)
+    carry_t = np.ascontiguousarray(carry.T)[None]  # (1, p, nb)
+    for rows in _slabs(L, p, nb):
+        np.add(fb[rows], np.multiply(growth[rows], carry_t), out=fb[rows])
+        yield rows
+
+
+def _block_peaks(shape: tuple[int, ...], m: int, slabs: Iterable[slice],
+                 values: tuple[Callable[[slice], np.ndarray], ...]) -> list[np.ndarray]:
+    """Per period and per ``value``, the largest value over the steps 1..m of a block layout.
+
+    ``value(rows)`` returns a new real array (len(rows), p, nb) >= 0 for those block rows of q
+    (read as each slab is finished), zero where q = 0: the padded steps n >= m are set to 0 after
+    it, and 0 is also the value of q_0 = 0, so neither changes a maximum (max is exact, so the
+    order in which it meets the samples is free).
+    """
+    L, p, nb = shape
+    peaks = [np.zeros((p, max(nb, 1))) for _ in values]
+    last = m - (nb - 1) * L  # real steps in the last block, 1..L
+    for rows in slabs:
+        for value, peak in zip(values, peaks if nb else []):  # nb = 0: one sample, q_0 only
+            v = value(rows)
+            if rows.stop > last:
+                v[max(0, last - rows.start):, :, nb - 1] = 0.0
+            np.maximum(peak, v.max(axis=0), out=peak)
+    return [peak.max(axis=1) for peak in peaks]
+
+
+def _abs_u(q: np.ndarray, rows: slice) -> np.ndarray:
+    """|Re q| (= |u| / 2) on block rows, as ``np.abs(q.real)`` of the time-ordered q."""
+    out: np.ndarray = np.abs(q[rows].real)
+    return out
+
+
+def _abs_acc(q: np.ndarray, s2: np.ndarray, rows: slice) -> np.ndarray:
+    """|Re(s^2 q)| (= |u'' + a_g| / 2) on block rows: the same complex multiply ``(s * s) * q``."""
+    out: np.ndarray = np.abs((s2 * q[rows]).real)
+    return out
+
+
+def _radius2(q1: np.ndarray, q2: np.ndarray, rows: slice) -> np.ndarray:
+    """(Re q1)^2 + (Re q2)^2 (= |u|^2 / 4 of a horizontal pair) on block rows."""
+    out: np.ndarray = q1[rows].real**2 + q2[rows].real**2
+    return out
 
 
 def _modal_histories(acc: np.ndarray, omega: np.ndarray, zeta: float,
-                     dt: float) -> Iterator[tuple[slice, np.ndarray, np.ndarray]]:
-    """Yield groups of periods: (slice, modal coordinates q (p, n samples), eigenvalues s (p, 1)).
+                     dt: float) -> Iterator[tuple[slice, np.ndarray, np.ndarray, Iterator[slice]]]:
+    """Yield groups of periods: (slice, modal coordinates q_1..q_m in the block layout (L, p, nb)
+    of :func:`_scan_blocks`, eigenvalues s (p, 1), the slabs that finish q as they are iterated);
+    m = acc.size - 1 and q_0 = 0.
 
     The recurrence ``x_{n+1} = A x_n + B0 a_n + B1 a_{n+1}`` (x = [u, v]) is diagonalised: the
     oscillator's eigenvalues are ``s = -zeta omega +- i omega_d`` with right eigenvectors
@@ -154,11 +240,13 @@ def _modal_histories(acc: np.ndarray, omega: np.ndarray, zeta: float,
     w = np.stack([-np.conj(s), np.ones_like(s)], axis=-1) / (2j * wd)[:, None]
     g0 = np.einsum("ni,ni->n", w, b[..., :, 0])
     g1 = np.einsum("ni,ni->n", w, b[..., :, 1])
+    L, nb = _block_shape(acc.size - 1)
+    a0, a1 = _block_inputs(acc, L, nb)
     group = max(1, _SCAN_SAMPLES // acc.size)
     for lo in range(0, omega.size, group):
         sl = slice(lo, lo + group)
-        f = g0[sl, None] * acc[None, :-1] + g1[sl, None] * acc[None, 1:]
-        yield sl, _scan(s[sl] * dt, f), s[sl, None]
+        fb = np.empty((L, s[sl].size, nb), dtype=complex)
+        yield sl, fb, s[sl, None], _scan_blocks(s[sl] * dt, g0[sl], g1[sl], a0, a1, fb)
 
 
 def _check(accel_mps2: np.ndarray, dt: float, damping: float) -> np.ndarray:
@@ -177,8 +265,13 @@ def _one_period(accel_mps2: np.ndarray, dt: float, period: float, damping: float
     if not (isinstance(period, (int, float)) and math.isfinite(period) and period > 0):
         raise ParameterError("period", period, "a positive period in s")
     omega = np.array([2.0 * math.pi / period])
-    _, q, s = next(_modal_histories(acc, omega, float(damping), float(dt)))
-    return q[0], s[0, 0]
+    _, fb, s, slabs = next(_modal_histories(acc, omega, float(damping), float(dt)))
+    for _ in slabs:  # finish the scan
+        pass
+    L, p, nb = fb.shape
+    q = np.zeros(acc.size, dtype=complex)
+    q[1:] = fb[:, 0, :].T.reshape(nb * L)[: acc.size - 1]  # time order: step k L + j at [j, 0, k]
+    return q, s[0, 0]
 
 
 def sdof_response(
@@ -229,9 +322,12 @@ def response_spectrum(
     sa = np.full(periods.size, pga)
     pos = np.flatnonzero(periods > 0)
     omega = 2.0 * np.pi / periods[pos]
-    for sl, q, s in _modal_histories(acc, omega, float(damping), float(dt)):
-        sd[pos[sl]] = 2.0 * np.max(np.abs(q.real), axis=1)
-        sa[pos[sl]] = 2.0 * np.max(np.abs((s * s * q).real), axis=1)
+    m = acc.size - 1
+    for sl, fb, s, slabs in _modal_histories(acc, omega, float(damping), float(dt)):
+        s2 = np.ascontiguousarray(np.broadcast_to((s * s)[None], (1,) + fb.shape[1:]))  # (1, p, nb)
+        u_peak, acc_peak = _block_peaks(fb.shape, m, slabs, (partial(_abs_u, fb), partial(_abs_acc, fb, s2)))
+        sd[pos[sl]] = 2.0 * u_peak
+        sa[pos[sl]] = 2.0 * acc_peak
     psa[pos] = omega**2 * sd[pos]
     psv = np.where(periods > 0, psa * periods / (2.0 * np.pi), 0.0)
     return Spectrum(periods=periods, sd=sd, psv=psv, psa=psa, damping=float(damping), sa=sa)
@@ -266,7 +362,9 @@ def rotd100(
     out = np.empty(periods.size)
     pairs = zip(_modal_histories(acc1, omega, float(damping), float(dt)),
                 _modal_histories(acc2, omega, float(damping), float(dt)))
-    for (sl, q1, _), (_, q2, _) in pairs:
-        out[sl] = 2.0 * np.sqrt(np.max(q1.real**2 + q2.real**2, axis=1))
+    for (sl, q1, _, slabs1), (_, q2, _, slabs2) in pairs:
+        both = (rows for rows, _ in zip(slabs1, slabs2))  # each slab finished in both components
+        (peak,) = _block_peaks(q1.shape, acc1.size - 1, both, (partial(_radius2, q1, q2),))
+        out[sl] = 2.0 * np.sqrt(peak)
     psa: np.ndarray = omega**2 * out
     return psa
