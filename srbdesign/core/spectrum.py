@@ -150,7 +150,8 @@ def _scan_blocks(sdt: np.ndarray, g0: np.ndarray, g1: np.ndarray, a0: np.ndarray
     end is never carried, so the padding changes no real step. The rounded operations are
     those of the time-ordered form ``f = g0 * acc[:-1] + g1 * acc[1:]``, ``fb[j] += lam *
     fb[j - 1]``, ``fb += exp(...) * carry``: numpy's complex multiply and add, operand for
-    operand (their bits do not depend on memory layout or broadcasting).
+    operand (their bits do not depend on memory layout or broadcasting: measured, see
+    docs/performance.md; tests/test_spectrum_bits.py compares with the time-ordered form).
     """
     L, p, nb = fb.shape
     # every operand of a row as a contiguous (p, nb) array: numpy's complex loops are about twice
