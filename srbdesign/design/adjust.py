@@ -5,6 +5,7 @@ Inputs and results in edge units; nothing here changes its inputs.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 from typing import Any, Callable, Sequence
 
@@ -94,16 +95,27 @@ class Adjustment:
         return doc
 
 
+def adjust_trials_bound(beta: float, beta_tol: float) -> int:
+    """The most trials :func:`adjust_beta` runs from ``beta`` [-] to the tolerance ``beta_tol``
+    [-]: the design beta, beta = 0, and the bisection halving ``beta`` until at most
+    ``beta_tol`` (``ceil(log2(beta / beta_tol))`` steps), one more for the rounding of the
+    midpoints."""
+    steps = math.ceil(math.log2(beta / beta_tol)) + 1 if beta > beta_tol > 0 else 0
+    return 2 + steps
+
+
 def adjust_beta(bearing: Bearing, records: Sequence, *, target_g: float,
                 tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto",
                 beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"],
                 cases: Sequence[PropertyCase] = (NOMINAL,), angles_deg: Sequence[float] = (0.0,),
-                bearing_y_at: Callable[[float], Bearing | None] | None = None) -> Adjustment:
+                bearing_y_at: Callable[[float], Bearing | None] | None = None,
+                on_trial: Callable[[float], None] | None = None) -> Adjustment:
     """Lower beta by bisection on the suite criterion until the design passes in every property
     case (Figure 24, last box). A trial's suite value [g] is the largest over the cases, its
     displacements [m] the governing case's per record. ``records``: Records, or RecordPairs at
     ``angles_deg`` [deg] (a pair's peak: its largest resultant over them), the y layer at a beta
-    of the x layer being ``bearing_y_at(beta)`` (None: the x layer's bearing)."""
+    of the x layer being ``bearing_y_at(beta)`` (None: the x layer's bearing). ``on_trial(beta)``
+    is called after each trial (at most :func:`adjust_trials_bound` of them)."""
     beta_tol = check_option("beta_tol", beta_tol)
     limit = target_g * (1.0 + tolerance)
     trace: list[AdjustTrial] = []
@@ -116,6 +128,8 @@ def adjust_beta(bearing: Bearing, records: Sequence, *, target_g: float,
         disp = [max(rs[i][1] for rs in runs) for i in range(len(records))]
         trial = AdjustTrial(beta, value, value <= limit, sum(disp) / len(disp), max(disp))
         trace.append(trial)
+        if on_trial is not None:
+            on_trial(beta)
         return trial
 
     hi = evaluate(bearing.beta)

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 from srbdesign.core.models import Bearing
 from srbdesign.design.check_table import limit_row
@@ -16,11 +16,11 @@ from srbdesign.io.record import Record
 
 
 def mce_level(bearing: Bearing, motions: Sequence[Record | RecordPair], scale: float,
-               checks: RecordChecks) -> tuple[dict, list[dict]]:
+               checks: RecordChecks, on_motion: Callable[[str], None] | None = None) -> tuple[dict, list[dict]]:
     """Every motion scaled by ``scale`` [-] (a pair: both components by it) in every property
     case (a pair: at every orientation), checked for the displacement capacity and the stop
     force only (no acceleration limit, no residual limit): the ``mce`` block and its
-    design-check rows."""
+    design-check rows. ``on_motion(motion id)`` is called after each motion."""
     level = replace(checks, residual_limit_m=None, list_angles=False)
     out = []
     for motion in motions:
@@ -38,6 +38,8 @@ def mce_level(bearing: Bearing, motions: Sequence[Record | RecordPair], scale: f
         if row.stop is not None:
             doc.update(row.stop)
         out.append(doc)
+        if on_motion is not None:
+            on_motion(row.id)
     D = max(r["peak_displacement_m"] for r in out)
     label = f"at MCE (x {scale:g})"
     rows = [limit_row(f"displacement / capacity {label}" if checks.capacity_m is not None

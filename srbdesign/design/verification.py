@@ -16,7 +16,7 @@ from typing import Any, Callable, Mapping, Sequence
 
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.models import NOMINAL, Bearing
-from srbdesign.design.adjust import DEFAULT_TOLERANCE, Adjustment, adjust_beta, suite_cases
+from srbdesign.design.adjust import DEFAULT_TOLERANCE, Adjustment, adjust_beta, adjust_trials_bound, suite_cases
 from srbdesign.design.check_table import cases_of, check_rows, restoring_force_doc
 from srbdesign.design.indices import mean_max
 from srbdesign.design.mce_level import mce_level
@@ -278,7 +278,8 @@ def check_inputs(records: Sequence, target_g: float | None, tolerance: float, cr
 def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
                    tolerance: float = DEFAULT_TOLERANCE, criterion: str = "auto", adjust: bool = False,
                    beta_tol: float = BETA_SEARCH_DEFAULTS["beta_tol"], keep_histories: bool = False,
-                   progress: Callable[[str, int, int], None] | None = None, warnings: Sequence[str] = (),
+                   progress: Callable[[str, int, int], None] | Tally | None = None,
+                   warnings: Sequence[str] = (),
                    residual_limit: float | None = None,
                    gear_radii: tuple[float, float, float, float] | None = None,
                    angles_deg: Sequence[float] = (0.0,), list_angles: bool = False,
@@ -331,7 +332,9 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
                           None if design_y is None else design_y.model())
     mce_scale = check_option("mce_scale", mce_scale)
     runs = (len(cases) * 2 + 1) * len(angles) if pairs else len(cases) + 1
-    check_records_budget(records, runs * (2 if mce_scale is not None else 1))
+    passes = 2 if mce_scale is not None else 1
+    check_records_budget(records, runs * passes)
+    tally = progress if isinstance(progress, Tally) else Tally(progress, len(records) * passes)
     rows, responses, notes = [], {}, []
     for motion in records:
         run = run_pair if pairs else run_record
@@ -342,8 +345,7 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
         if keep_histories:
             responses[row.id] = kept
         notes += motion_warnings(row, motion, design.pga_g)
-        if progress is not None:
-            progress(row.id, len(rows), len(records))
+        tally.step(row.id)
     per_case = suite_cases(rows, cases, criterion, limit)
     gov = max(per_case, key=lambda c: c["suite_value_g"])
     passed = all(c["passed"] for c in per_case) and _records_pass(rows, residual_limit)
@@ -359,7 +361,7 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
             passed = passed and suite_spectrum.passed
     mce = None
     if mce_scale is not None:
-        mce, mce_rows = mce_level(bearing, records, mce_scale, checks)
+        mce, mce_rows = mce_level(bearing, records, mce_scale, checks, on_motion=tally.step)
         passed = passed and mce["passed"]
         table = list(table) + mce_rows
     y_doc = None
@@ -382,7 +384,36 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     if not adjust:
         return result
     return _adjusted(result, bearing, records, beta_tol, checks, gear_radii, dict(bearing_y or {}),
-                     dict(platform_spectrum=spectra or False, required_spectrum=required_spectrum))
+                     dict(platform_spectrum=spectra or False, required_spectrum=required_spectrum), tally)
+
+
+class Tally:
+    """The progress of one verification over all its passes (the design level, the MCE level,
+    the trials of ``adjust`` and the adjusted design's own verification): ``report(motion id,
+    done, total)`` after each motion run, ``total`` the runs known so far. It grows once, when
+    ``adjust`` starts, by the most runs its bisection can take (:func:`adjust_trials_bound`); a
+    bisection that ends sooner jumps to the end (:meth:`finish`). ``done`` never passes
+    ``total``, and neither goes back."""
+
+    def __init__(self, report: Callable[[str, int, int], None] | None, total: int):
+        self.report, self.total, self.done, self.last = report, total, 0, ""
+
+    def step(self, motion_id: str, runs: int = 1) -> None:
+        """``runs`` more motion runs done (the last of them ``motion_id``)."""
+        self.done += runs
+        self.total = max(self.total, self.done)
+        self.last = motion_id
+        if self.report is not None:
+            self.report(motion_id, self.done, self.total)
+
+    def grow(self, runs: int) -> None:
+        """``runs`` more motion runs to come."""
+        self.total += runs
+
+    def finish(self) -> None:
+        """Every run known is done (a bisection that ended before its bound)."""
+        if self.done < self.total:
+            self.step(self.last, self.total - self.done)
 
 
 def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | None:
@@ -428,7 +459,8 @@ def _design_checks(layers: Sequence[Bearing], design: Design, rows: Sequence, pe
 
 
 def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_tol: float,
-              checks: RecordChecks, gear_radii, y_options: dict, spectra: Mapping | None = None) -> Verification:
+              checks: RecordChecks, gear_radii, y_options: dict, spectra: Mapping | None = None,
+              tally: Tally | None = None) -> Verification:
     """``result`` with the adjust step: lower beta until the suite passes (the y layer's beta
     with it, :func:`y_options_at`), then verify the adjusted design once more for its other
     checks (capacity, residual)."""
@@ -442,12 +474,18 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_to
             return None
         return checks.bearing_y.with_beta(y_options_at(y_options, beta, bearing.beta).get("beta", beta))
 
+    tally = tally or Tally(None, 0)
+    n = len(records)
+    tally.grow(n * adjust_trials_bound(bearing.beta, beta_tol) + n * (1 if result.mce is None else 2))
     adj = adjust_beta(bearing, records, target_g=result.target_g, tolerance=result.tolerance,
                       criterion=result.criterion_option, beta_tol=beta_tol, cases=checks.cases,
-                      angles_deg=checks.angles_deg, bearing_y_at=y_at)
+                      angles_deg=checks.angles_deg, bearing_y_at=y_at,
+                      on_trial=lambda beta: tally.step(f"beta {beta:.4g}", n))
     if not adj.needed:
+        tally.finish()
         return replace(result, adjust=adj)
     if adj.beta is None:
+        tally.finish()
         return replace(result, adjust=adj, final_passed=False)
     final_design = with_beta(design, adj.beta, f"beta adjusted by verify --adjust from "
                                                f"{bearing.beta:.6g} to {adj.beta:.6g}")
@@ -455,8 +493,9 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_to
     final = verify_records(final_design, records, tolerance=result.tolerance,
                            criterion=result.criterion_option, residual_limit=checks.residual_limit_m,
                            gear_radii=gear_radii, mce_scale=None if result.mce is None else result.mce["scale"],
-                           angles_deg=checks.angles_deg, bearing_y=final_y,
+                           angles_deg=checks.angles_deg, bearing_y=final_y, progress=tally,
                            **(spectra or {}))
+    tally.finish()
     more = () if final.passed else (
         f"--adjust: beta {adj.beta:.4g} meets the acceleration limit in every case, but the adjusted "
         "design fails another check (capacity, residual or platform spectrum): see its design checks",)
@@ -530,7 +569,9 @@ def verify(design: Design, records, *, records_dir: str | Path | None = None,
     mce_scale : also run every motion scaled by this factor [-] (1.5: the ASCE 7 ratio of MCE_R
         to the design earthquake) for the displacement, capacity and stop checks (``mce``)
     keep_histories : keep the nominal responses for figures (``responses``); progress :
-        called ``(motion id, done, total)`` after each motion
+        called ``(motion id, done, total)`` after each motion run of every pass (the design
+        level, the MCE level, each trial of ``adjust``, the adjusted design's check; ``total``
+        grows once, when ``adjust`` starts, and is reached at the end: :class:`Tally`)
     warnings, design_source, overridden, missing : go into the result as they are (first)
     options : bearing options, ``target`` [g], ``pga`` [g], ``friction_bounds``,
         ``inertance_bounds`` (factors LO, HI [-]) or ``capacity`` [m] overriding the design's values
