@@ -81,3 +81,20 @@ def test_tally_never_passes_its_total():
     tally.grow(5)
     tally.finish()
     assert seen == [("a", 1, 2), ("b", 4, 4), ("b", 9, 9)]
+
+
+def test_cli_bar_follows_a_growing_total():
+    """The command line's bar takes the new total when ``adjust`` grows it (rich keeps a task's
+    total until told), and stays off for a few motions."""
+    from srbdesign.cli.verify import ProgressBar
+
+    bar = ProgressBar(quiet=False)
+    bar("FF-7", 1, 3)
+    assert bar.bar is None  # three motions: no bar
+    bar("FF-7", 3, 30)
+    bar("beta 0.75", 6, 60)
+    try:
+        task = bar.bar.tasks[0]
+        assert (task.completed, task.total) == (6, 60)
+    finally:
+        bar.stop()

@@ -346,7 +346,7 @@ class ProgressBar:
             self.bar = Progress(console=err_console.rich, transient=True)
             self.task = self.bar.add_task("records", total=total)
             self.bar.start()
-        self.bar.update(self.task, completed=done)
+        self.bar.update(self.task, completed=done, total=total)  # the total grows when --adjust starts
 
     def stop(self) -> None:
         if self.bar is not None:
