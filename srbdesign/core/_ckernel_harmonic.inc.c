@@ -235,31 +235,8 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
         n = (nt < n) ? nt : n;
         nx = n + 2;
     }
-    /* x, x', x'' and x'' + f at tau: four Horner chains in one loop (the shorter ones padded
-     * with leading zeros, which leave them exactly as poly_at would make them) */
-    V[nx - 1] = Rl[nx - 2] = Rl[nx - 1] = Aa[nx - 2] = Aa[nx - 1] = 0.0;
-    double yx = 0.0, yv = 0.0, yr = 0.0, ya = 0.0;
-    for (int k = nx - 1; k >= 0; k--) {
-        yx = yx * tau + X[k];
-        yv = yv * tau + V[k];
-        yr = yr * tau + Rl[k];
-        ya = ya * tau + Aa[k];
-    }
-    e->xn = yx;
-    e->vn = yv;
-    e->r_left = yr;
-    e->a_left = ya;
-    /* curv_bound of x'' + f, x' and x'' on [0, tau] in one loop (zero-padded as above) */
-    double La = 0.0, Lv = 0.0, Lr = 0.0;
-    for (int k = nx - 1; k >= 2; k--) {
-        La = La * tau + kk1[k] * fabs(Aa[k]);
-        Lv = Lv * tau + kk1[k] * fabs(V[k]);
-        Lr = Lr * tau + kk1[k] * fabs(Rl[k]);
-    }
-    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, La);
-    double unused = 0.0;
-    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, Lv);
-    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, Lr);
+    /* x, x', x'' and x'' + f at tau, and the peaks inside */
+    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e);
     /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly, to the
      * degree mp that reaches round-off: terms below rho^i / i! and rho^j / j! (rho = wr tau)
      * give products below (2 rho)^m / m! in degree m */

@@ -182,14 +182,11 @@ static int preslip_motion(const srb_problem *p, const substep *q, const state *s
             e->snew = sj;
         }
     }
-    e->xn = (e->kind == END_NONE) ? poly_at(X, nx, tau) : x_ev;
-    e->vn = poly_at(V, nx - 1, tau);
-    e->r_left = poly_at(Rl, nx - 2, tau);
-    e->a_left = poly_at(Aa, nx - 2, tau);
-    double unused = 0.0;
-    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, curv_bound(Aa, nx - 2, tau));
-    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, curv_bound(V, nx - 1, tau));
-    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, curv_bound(Rl, nx - 2, tau));
+    /* x, x', x'' and x'' + f at tau, and the peaks inside; x at an event is the crossing's
+     * level, and |x| (which here need not peak at an end) has its interior peaks too, last */
+    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e);
+    if (e->kind != END_NONE)
+        e->xn = x_ev;
     poly_peak(X, nx, tau, e->xn, s->tc, &r->peak_x, &r->t_peak_x, curv_bound(X, nx, tau));
     /* work of the ground: -c int f x' dtau (the element dissipates nothing while elastic) */
     r->W_in -= p->c * product_integral(F, (nf < n) ? nf : n, V, nx - 1, tau);

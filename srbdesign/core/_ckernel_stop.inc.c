@@ -177,14 +177,8 @@ static int stop_motion(const srb_problem *p, const substep *q, const state *s, s
             e->kind = kinds[j];
         }
     }
-    e->xn = poly_at(X, nx, tau);
-    e->vn = poly_at(V, nx - 1, tau);
-    e->r_left = poly_at(Rl, nx - 2, tau);
-    e->a_left = poly_at(Aa, nx - 2, tau);
-    double unused = 0.0;
-    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, curv_bound(Aa, nx - 2, tau));
-    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, curv_bound(V, nx - 1, tau));
-    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, curv_bound(Rl, nx - 2, tau));
+    /* x, x', x'' and x'' + f at tau, and the peaks inside */
+    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e);
     int nv = nx - 1;
     /* work of the ground: -c int f x' dtau */
     r->W_in -= p->c * product_integral(F, (nf < n) ? nf : n, V, nv, tau);
@@ -194,6 +188,7 @@ static int stop_motion(const srb_problem *p, const substep *q, const state *s, s
         double F_end = poly_at(Ff, nx, tau);
         note_max(&r->peak_F_stop, Ff[0]);
         note_max(&r->peak_F_stop, F_end);
+        double unused = 0.0;
         poly_peak(Ff, nx, tau, F_end, s->tc, &r->peak_F_stop, &unused, curv_bound(Ff, nx, tau));
         r->W_stop += product_integral(Ff, nx, V, nv, tau);
     }

@@ -1,8 +1,9 @@
 /*
  * The Taylor machinery of the exact harmonic path (_ckernel_harmonic.inc.c) and of the fragments
  * after it (end stops, vertical, pre-slip): the coefficient tables, polynomial evaluation, the
- * safe-step first-root search and its Newton refinement, interior peaks, and the number of
- * terms. _ckernel.c includes this fragment once, before _ckernel_harmonic.inc.c.
+ * safe-step first-root search and its Newton refinement, the velocity zero of a step, interior
+ * peaks, the end of a step (the series at its end and the peaks inside, series_end), and the
+ * number of terms. _ckernel.c includes this fragment once, before _ckernel_harmonic.inc.c.
  */
 
 #define HN_MAX 26 /* Taylor terms at most (rho <= 1: 1/22! < 1e-21) */
@@ -235,6 +236,39 @@ static void poly_peak(const double *q, int n, double hi, double q_end, double tc
         }
         lo = py_max(r, lo + 1e-15 * hi);
     }
+}
+
+/* The end of a Taylor step at tau: x, x', x'' and x'' + f there from their series X (nx terms),
+ * V (nx - 1), Rl and Aa (nx - 2) into e->xn, vn, r_left and a_left, then the running peaks of
+ * |x'' + f| (and its time tc + tau), |x'| and |x''| inside [0, tau] (poly_peak, in that order).
+ * The four Horner chains run in one loop and the curv_bound of the last three in another, the
+ * shorter ones padded with leading zeros (written into V[nx - 1], Rl[nx - 2..nx - 1] and
+ * Aa[nx - 2..nx - 1]), which leave each exactly as poly_at and curv_bound make it. */
+static void series_end(const double *X, double *V, double *Rl, double *Aa, int nx, double tau,
+                       double tc, srb_result *r, step_end *e)
+{
+    V[nx - 1] = Rl[nx - 2] = Rl[nx - 1] = Aa[nx - 2] = Aa[nx - 1] = 0.0;
+    double yx = 0.0, yv = 0.0, yr = 0.0, ya = 0.0;
+    for (int k = nx - 1; k >= 0; k--) {
+        yx = yx * tau + X[k];
+        yv = yv * tau + V[k];
+        yr = yr * tau + Rl[k];
+        ya = ya * tau + Aa[k];
+    }
+    e->xn = yx;
+    e->vn = yv;
+    e->r_left = yr;
+    e->a_left = ya;
+    double La = 0.0, Lv = 0.0, Lr = 0.0;
+    for (int k = nx - 1; k >= 2; k--) {
+        La = La * tau + kk1[k] * fabs(Aa[k]);
+        Lv = Lv * tau + kk1[k] * fabs(V[k]);
+        Lr = Lr * tau + kk1[k] * fabs(Rl[k]);
+    }
+    poly_peak(Aa, nx - 2, tau, e->a_left, tc, &r->peak_a, &r->t_peak_a, La);
+    double unused = 0.0;
+    poly_peak(V, nx - 1, tau, e->vn, tc, &r->peak_v, &unused, Lv);
+    poly_peak(Rl, nx - 2, tau, e->r_left, tc, &r->peak_rel_a, &unused, Lr);
 }
 
 /* rho_n = (2e-17 n!)^(1/n) (to 17 digits, n >= 4): rho^n / n! < 2e-17 for rho < rho_n */

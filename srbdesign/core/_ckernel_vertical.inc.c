@@ -254,31 +254,12 @@ static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, 
         tau = tau_v;
         e->kind = END_VELOCITY_ZERO;
     }
-    /* x, x', x'' and x'' + f at tau, and the curv_bound of the last three: Horner chains in one
-     * loop (the shorter ones padded with leading zeros, which leave them exactly as poly_at and
-     * curv_bound make them) */
-    V[nx - 1] = Rl[nx - 2] = Rl[nx - 1] = Aa[nx - 2] = Aa[nx - 1] = 0.0;
-    double yx = 0.0, yv = 0.0, yr = 0.0, ya = 0.0, La = 0.0, Lv = 0.0, Lr = 0.0, yi = 0.0;
-    for (int k = nx - 1; k >= 0; k--) {
-        yx = yx * tau + X[k];
-        yi = yi * tau + V[k] * inv1[k + 1]; /* int_0^tau u x' du = tau^2 sum V_k tau^k / (k + 2) */
-        yv = yv * tau + V[k];
-        yr = yr * tau + Rl[k];
-        ya = ya * tau + Aa[k];
-        if (k >= 2) {
-            La = La * tau + kk1[k] * fabs(Aa[k]);
-            Lv = Lv * tau + kk1[k] * fabs(V[k]);
-            Lr = Lr * tau + kk1[k] * fabs(Rl[k]);
-        }
-    }
-    e->xn = yx;
-    e->vn = yv;
-    e->r_left = yr;
-    e->a_left = ya;
-    double unused = 0.0;
-    poly_peak(Aa, nx - 2, tau, e->a_left, s->tc, &r->peak_a, &r->t_peak_a, La);
-    poly_peak(V, nx - 1, tau, e->vn, s->tc, &r->peak_v, &unused, Lv);
-    poly_peak(Rl, nx - 2, tau, e->r_left, s->tc, &r->peak_rel_a, &unused, Lr);
+    /* x, x', x'' and x'' + f at tau, and the peaks inside */
+    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e);
+    /* int_0^tau u x' du = tau^2 sum V_k tau^k / (k + 2) (V[nx - 1] = 0: series_end's padding) */
+    double yi = 0.0;
+    for (int k = nx - 1; k >= 0; k--)
+        yi = yi * tau + V[k] * inv1[k + 1];
     double Itx = yi * (tau * tau);
     double dx = e->xn - s->x;
     r->W_in -= p->c * (q->f0 * dx + q->f1 * Itx);

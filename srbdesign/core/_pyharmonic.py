@@ -36,6 +36,7 @@ from srbdesign.core._pytaylor import (
     poly_peak,
     poly_rows,
     product_terms,
+    series_end,
     taylor_terms,
     velocity_zero,
 )
@@ -193,13 +194,8 @@ def _harmonic_slip(p: Bearing, w2: float, wr: float, F: Sequence[float], hr: flo
     if tau < hr:
         n = min(taylor_terms(wr * tau), n)
         nx = n + 2
-    xn = poly_at(X, nx, tau)
-    vn = poly_at(V, nx - 1, tau)
-    r_left = poly_at(Rl, nx - 2, tau)
-    a_left = poly_at(Aa, nx - 2, tau)
-    r.peak_a, r.t_peak_a = poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
-    r.peak_v = poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
-    r.peak_rel_a = poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    # x, x', x'' and x'' + f at tau, and the peaks inside
+    xn, vn, r_left, a_left = series_end(X, V, Rl, Aa, nx, tau, tc, r)
     # work of the ground: -c int f x' dtau, a polynomial product integrated exactly, to the
     # degree that reaches round-off (as _ckernel_harmonic.inc.c)
     nv = nx - 1

@@ -24,6 +24,7 @@ from srbdesign.core._pytaylor import (
     poly_first_root,
     poly_peak,
     poly_rows,
+    series_end,
     taylor_terms,
 )
 from srbdesign.core.kernel_contract import (
@@ -150,13 +151,11 @@ def preslip_motion(p: Bearing, F: Sequence[float], wr: float, hr: float, te: flo
         tj = _first_crossing(g, nx, he)
         if tj >= 0.0 and (kind == END_NONE or tj < tau):
             tau, kind, x_ev, snew = tj, kj, xj, sj
-    xn = poly_at(X, nx, tau) if kind == END_NONE else x_ev
-    vn = poly_at(V, nx - 1, tau)
-    r_left = poly_at(Rl, nx - 2, tau)
-    a_left = poly_at(Aa, nx - 2, tau)
-    r.peak_a, r.t_peak_a = poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
-    r.peak_v = poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
-    r.peak_rel_a = poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    # x, x', x'' and x'' + f at tau, and the peaks inside; x at an event is the crossing's
+    # level, and |x| (which here need not peak at an end) has its interior peaks too, last
+    xn, vn, r_left, a_left = series_end(X, V, Rl, Aa, nx, tau, tc, r)
+    if kind != END_NONE:
+        xn = x_ev
     r.peak_x, r.t_peak_x = poly_peak(X, nx, tau, xn, tc, r.peak_x, r.t_peak_x)
     # work of the ground: -c int f x' dtau (the element dissipates nothing while elastic)
     r.W_in -= p.c * product_integral(F, min(nf, n), V, nx - 1, tau)

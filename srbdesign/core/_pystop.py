@@ -20,6 +20,7 @@ from srbdesign.core._pytaylor import (
     poly_first_root,
     poly_monotone_root,
     poly_peak,
+    series_end,
     taylor_terms,
     velocity_zero,
 )
@@ -158,13 +159,8 @@ def stop_motion(p: Bearing, F: Sequence[float], wr: float, hr: float, te: float,
                    (tau_v, END_VELOCITY_ZERO)):
         if tj >= 0.0 and (kind == END_NONE or tj < tau):
             tau, kind = tj, kj
-    xn = poly_at(X, nx, tau)
-    vn = poly_at(V, nx - 1, tau)
-    r_left = poly_at(Rl, nx - 2, tau)
-    a_left = poly_at(Aa, nx - 2, tau)
-    r.peak_a, r.t_peak_a = poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
-    r.peak_v = poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
-    r.peak_rel_a = poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    # x, x', x'' and x'' + f at tau, and the peaks inside
+    xn, vn, r_left, a_left = series_end(X, V, Rl, Aa, nx, tau, tc, r)
     nv = nx - 1
     # work of the ground: -c int f x' dtau
     r.W_in -= p.c * product_integral(F, min(nf, n), V, nv, tau)

@@ -1,7 +1,8 @@
 """The Taylor machinery of the Python kernel twins: the twin of ``_ckernel_taylor.inc.c``.
 
 The coefficient tables, polynomial evaluation, the safe-step first-root search and its Newton
-refinement, interior peaks and the number of Taylor terms, shared by the exact eq (16) path
+refinement, the velocity zero of a step, interior peaks, the end of a step (``series_end``) and
+the number of Taylor terms, shared by the exact eq (16) path
 (:mod:`srbdesign.core._pyharmonic`), end stops, pre-slip friction and vertical ground motion. A
 leaf: it imports nothing of srbdesign, so the twins that share it import one way.
 """
@@ -10,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -156,6 +158,31 @@ def poly_peak(q: Sequence[float], n: int, hi: float, q_end: float, tc: float, pe
         lo = max(r, lo + 1e-15 * hi)
         sign = -sign
     return peak, t_peak
+
+
+class Peaks(Protocol):
+    """The running peaks :func:`series_end` carries (those of ``_pycommon.Result``)."""
+
+    peak_a: float
+    t_peak_a: float
+    peak_v: float
+    peak_rel_a: float
+
+
+def series_end(X: Sequence[float], V: Sequence[float], Rl: Sequence[float], Aa: Sequence[float], nx: int,
+               tau: float, tc: float, r: Peaks) -> tuple[float, float, float, float]:
+    """The end of a Taylor step at tau (``series_end``): ``(xn, vn, r_left, a_left)``, x, x',
+    x'' and x'' + f there from their series X (nx terms), V (nx - 1), Rl and Aa (nx - 2); the
+    running peaks of |x'' + f| (and its time tc + tau), |x'| and |x''| inside [0, tau] updated
+    in r (:func:`poly_peak`, in that order)."""
+    xn = poly_at(X, nx, tau)
+    vn = poly_at(V, nx - 1, tau)
+    r_left = poly_at(Rl, nx - 2, tau)
+    a_left = poly_at(Aa, nx - 2, tau)
+    r.peak_a, r.t_peak_a = poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
+    r.peak_v = poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
+    r.peak_rel_a = poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    return xn, vn, r_left, a_left
 
 
 #: rho_n = (2e-17 n!)^(1/n) (to 17 digits, n >= 4), as rho_terms in _ckernel_harmonic.inc.c

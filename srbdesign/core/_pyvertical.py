@@ -28,9 +28,8 @@ from srbdesign.core._pykernel import stick_end as _stick_end
 from srbdesign.core._pytaylor import INV1 as _INV1
 from srbdesign.core._pytaylor import INV2 as _INV2
 from srbdesign.core._pytaylor import KK1 as _KK1
-from srbdesign.core._pytaylor import poly_at as _poly_at
 from srbdesign.core._pytaylor import poly_monotone_root as _poly_monotone_root
-from srbdesign.core._pytaylor import poly_peak as _poly_peak
+from srbdesign.core._pytaylor import series_end as _series_end
 from srbdesign.core._pytaylor import velocity_zero as _velocity_zero
 from srbdesign.core.kernel_contract import (
     END_BOUNDARY,
@@ -223,13 +222,8 @@ def _vertical_arc(p: _Problem, f0: float, f1: float, hr_in: float, te: float, x:
         tau, kind = tau_b, END_BOUNDARY
     elif tau_v >= 0.0:
         tau, kind = tau_v, END_VELOCITY_ZERO
-    xn = _poly_at(X, nx, tau)
-    vn = _poly_at(V, nx - 1, tau)
-    r_left = _poly_at(Rl, nx - 2, tau)
-    a_left = _poly_at(Aa, nx - 2, tau)
-    r.peak_a, r.t_peak_a = _poly_peak(Aa, nx - 2, tau, a_left, tc, r.peak_a, r.t_peak_a)
-    r.peak_v = _poly_peak(V, nx - 1, tau, vn, tc, r.peak_v, 0.0)[0]
-    r.peak_rel_a = _poly_peak(Rl, nx - 2, tau, r_left, tc, r.peak_rel_a, 0.0)[0]
+    # x, x', x'' and x'' + f at tau, and the peaks inside
+    xn, vn, r_left, a_left = _series_end(X, V, Rl, Aa, nx, tau, tc, r)
     Itx = 0.0
     for k in range(nx - 2, -1, -1):
         Itx = Itx * tau + V[k] * _INV1[k + 1]
