@@ -375,13 +375,5 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
                 break;
         }
     }
-    r->x_end = s.x;
-    r->v_end = s.v;
-    r->stop_end = s.stop_on ? s.stop : 0;
-    r->mode_end = s.mode;
-    r->zone_end = s.zone;
-    r->stop_side_end = s.stop;
-    r->xa_end = s.xa;
-    r->fa_end = s.fa;
-    return status;
+    return result(&s, r, status);
 }

@@ -1,7 +1,8 @@
 /*
  * The record loop of the kernel of _ckernel.c, which includes this fragment once after
  * _ckernel_events.inc.c: srb_integrate, the ground acceleration piecewise linear between the
- * sample times t[i] (the exported entry point of the record kernel).
+ * sample times t[i] (the exported entry point of the record kernel); and the start and the end
+ * of the result that every loop (record, exact harmonic, vertical) shares.
  */
 
 /* Empty output, at x0, v0 at t[0] (the first history row). */
@@ -25,6 +26,22 @@ static void start_result(const srb_problem *p, srb_result *r)
     r->stop_end = 0;
     if (p->store)
         push_row(r, p->t[0], p->x0, p->v0, p->ag[0]);
+}
+
+/* The end of a run (as Result.result in Python): the state s at its end into r (x_end, v_end,
+ * stop_end, mode_end, zone_end, stop_side_end, xa_end, fa_end: where a run from this end state
+ * continues bit for bit); returns status. */
+static int result(const state *s, srb_result *r, int status)
+{
+    r->x_end = s->x;
+    r->v_end = s->v;
+    r->stop_end = s->stop_on ? s->stop : 0;
+    r->mode_end = s->mode;
+    r->zone_end = s->zone;
+    r->stop_side_end = s->stop;
+    r->xa_end = s->xa;
+    r->fa_end = s->fa;
+    return status;
 }
 
 /*
@@ -100,13 +117,5 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
                 break;
         }
     }
-    r->x_end = s.x;
-    r->v_end = s.v;
-    r->stop_end = s.stop_on ? s.stop : 0;
-    r->mode_end = s.mode;
-    r->zone_end = s.zone;
-    r->stop_side_end = s.stop;
-    r->xa_end = s.xa;
-    r->fa_end = s.fa;
-    return status;
+    return result(&s, r, status);
 }

@@ -372,13 +372,7 @@ SRB_EXPORT int srb_integrate_vertical(const srb_problem *p, srb_vertical *vt, sr
         }
     }
     vt->t_end = s.tc;
-    r->x_end = s.x;
-    r->v_end = s.v;
-    r->stop_end = s.stop_on ? s.stop : 0;
-    r->mode_end = s.mode;
-    r->zone_end = s.zone;
-    r->stop_side_end = s.stop;
-    return status;
+    return result(&s, r, status); /* s.xa, s.fa stay 0: no pre-slip under a vertical */
 }
 
 /* sizeof(srb_vertical), checked by _kernel.py on load */
