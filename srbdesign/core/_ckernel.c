@@ -303,8 +303,10 @@ static void stick_step(const srb_problem *p, const substep *q, const state *s, s
 
 /* Before a slip step: a regime that starts on the arc/slope boundary switches range first, and
  * one that starts from rest without being pushed in its direction stops (no time passes).
- * Returns 1 when the sub-step is to be restarted, 0 to go on, -1 when the event log is full. */
-static int slip_restart(const srb_problem *p, const substep *q, state *s, srb_result *r)
+ * Returns 1 when the sub-step is to be restarted, 0 to go on, -1 when the event log is full.
+ * (inline: each loop calls it every sub-step, and GCC stops inlining it unasked beside
+ * series_end; out of line the vertical kernel ran 5 % more instructions) */
+static inline int slip_restart(const srb_problem *p, const substep *q, state *s, srb_result *r)
 {
     int64_t sg = s->mode;
     double sd = (double)sg;

@@ -236,7 +236,7 @@ static int harmonic_slip(const srb_problem *p, double w2, const double *F, int n
         nx = n + 2;
     }
     /* x, x', x'' and x'' + f at tau, and the peaks inside */
-    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e);
+    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e, NULL);
     /* work of the ground: -c int f x' dtau, a polynomial product integrated exactly, to the
      * degree mp that reaches round-off: terms below rho^i / i! and rho^j / j! (rho = wr tau)
      * give products below (2 rho)^m / m! in degree m */

@@ -184,7 +184,7 @@ static int preslip_motion(const srb_problem *p, const substep *q, const state *s
     }
     /* x, x', x'' and x'' + f at tau, and the peaks inside; x at an event is the crossing's
      * level, and |x| (which here need not peak at an end) has its interior peaks too, last */
-    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e);
+    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e, NULL);
     if (e->kind != END_NONE)
         e->xn = x_ev;
     poly_peak(X, nx, tau, e->xn, s->tc, &r->peak_x, &r->t_peak_x, curv_bound(X, nx, tau));

@@ -178,7 +178,7 @@ static int stop_motion(const srb_problem *p, const substep *q, const state *s, s
         }
     }
     /* x, x', x'' and x'' + f at tau, and the peaks inside */
-    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e);
+    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e, NULL);
     int nv = nx - 1;
     /* work of the ground: -c int f x' dtau */
     r->W_in -= p->c * product_integral(F, (nf < n) ? nf : n, V, nv, tau);

@@ -240,31 +240,35 @@ static void poly_peak(const double *q, int n, double hi, double q_end, double tc
 
 /* The end of a Taylor step at tau: x, x', x'' and x'' + f there from their series X (nx terms),
  * V (nx - 1), Rl and Aa (nx - 2) into e->xn, vn, r_left and a_left, then the running peaks of
- * |x'' + f| (and its time tc + tau), |x'| and |x''| inside [0, tau] (poly_peak, in that order).
- * The four Horner chains run in one loop and the curv_bound of the last three in another, the
- * shorter ones padded with leading zeros (written into V[nx - 1], Rl[nx - 2..nx - 1] and
- * Aa[nx - 2..nx - 1]), which leave each exactly as poly_at and curv_bound make it. */
-static void series_end(const double *X, double *V, double *Rl, double *Aa, int nx, double tau,
-                       double tc, srb_result *r, step_end *e)
+ * |x'' + f| (and its time tc + tau), |x'| and |x''| inside [0, tau] (poly_peak, in that order);
+ * with xint, also sum_k V_k tau^k / (k + 2) into *xint (int_0^tau u x' du = tau^2 *xint, which
+ * the vertical step needs; a caller passing NULL, inlined, computes none of it). The Horner
+ * chains and the curv_bound of x'' + f, x' and x'' run in one loop, the shorter ones padded with
+ * leading zeros (written into V[nx - 1], Rl[nx - 2..nx - 1] and Aa[nx - 2..nx - 1]), which leave
+ * each exactly as poly_at and curv_bound make it. */
+static inline void series_end(const double *X, double *V, double *Rl, double *Aa, int nx, double tau,
+                              double tc, srb_result *r, step_end *e, double *xint)
 {
     V[nx - 1] = Rl[nx - 2] = Rl[nx - 1] = Aa[nx - 2] = Aa[nx - 1] = 0.0;
-    double yx = 0.0, yv = 0.0, yr = 0.0, ya = 0.0;
+    double yx = 0.0, yv = 0.0, yr = 0.0, ya = 0.0, La = 0.0, Lv = 0.0, Lr = 0.0, yi = 0.0;
     for (int k = nx - 1; k >= 0; k--) {
         yx = yx * tau + X[k];
+        yi = yi * tau + V[k] * inv1[k + 1];
         yv = yv * tau + V[k];
         yr = yr * tau + Rl[k];
         ya = ya * tau + Aa[k];
+        if (k >= 2) {
+            La = La * tau + kk1[k] * fabs(Aa[k]);
+            Lv = Lv * tau + kk1[k] * fabs(V[k]);
+            Lr = Lr * tau + kk1[k] * fabs(Rl[k]);
+        }
     }
     e->xn = yx;
     e->vn = yv;
     e->r_left = yr;
     e->a_left = ya;
-    double La = 0.0, Lv = 0.0, Lr = 0.0;
-    for (int k = nx - 1; k >= 2; k--) {
-        La = La * tau + kk1[k] * fabs(Aa[k]);
-        Lv = Lv * tau + kk1[k] * fabs(V[k]);
-        Lr = Lr * tau + kk1[k] * fabs(Rl[k]);
-    }
+    if (xint != NULL)
+        *xint = yi;
     poly_peak(Aa, nx - 2, tau, e->a_left, tc, &r->peak_a, &r->t_peak_a, La);
     double unused = 0.0;
     poly_peak(V, nx - 1, tau, e->vn, tc, &r->peak_v, &unused, Lv);

@@ -254,12 +254,9 @@ static void vertical_arc(const srb_problem *p, const substep *q, const vsub *g, 
         tau = tau_v;
         e->kind = END_VELOCITY_ZERO;
     }
-    /* x, x', x'' and x'' + f at tau, and the peaks inside */
-    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e);
-    /* int_0^tau u x' du = tau^2 sum V_k tau^k / (k + 2) (V[nx - 1] = 0: series_end's padding) */
-    double yi = 0.0;
-    for (int k = nx - 1; k >= 0; k--)
-        yi = yi * tau + V[k] * inv1[k + 1];
+    /* x, x', x'' and x'' + f at tau, the peaks inside, and yi: int_0^tau u x' du = tau^2 yi */
+    double yi;
+    series_end(X, V, Rl, Aa, nx, tau, s->tc, r, e, &yi);
     double Itx = yi * (tau * tau);
     double dx = e->xn - s->x;
     r->W_in -= p->c * (q->f0 * dx + q->f1 * Itx);
