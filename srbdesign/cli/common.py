@@ -45,16 +45,35 @@ class _LazyConsole:
     def __getattr__(self, name: str) -> Any:
         return getattr(self.rich, name)
 
+    def print(self, *objects: Any, **kwargs: Any) -> None:
+        """``Console.print``; on a standard output that is no terminal, what rich would write
+        is written without rich where srbdesign.cli.plain_tables covers it exactly (a table
+        of :func:`Table`, a line of text), so that a command's tables load no rich."""
+        if not self._kwargs:
+            from srbdesign.cli.plain_tables import plain_print, plain_width
+
+            width = plain_width()
+            text = None if width is None else plain_print(objects, kwargs, width)
+            if text is not None:
+                sys.stdout.write(text)
+                sys.stdout.flush()
+                return
+        from srbdesign.cli.plain_tables import TableSpec
+
+        self.rich.print(*(o.rich() if isinstance(o, TableSpec) else o for o in objects), **kwargs)
+
 
 console = _LazyConsole()
 err_console = _LazyConsole(stderr=True)
 
 
 def Table(*args: Any, **kwargs: Any):  # noqa: N802 (stands in for the class it returns)
-    """``rich.table.Table(...)``, imported when a command draws its first table."""
-    from rich.table import Table as _Table
+    """A table to print with ``console.print``: ``rich.table.Table(...)`` when it is printed
+    by rich (a terminal, or a table srbdesign.cli.plain_tables does not cover), else the same
+    characters without rich."""
+    from srbdesign.cli.plain_tables import TableSpec
 
-    return _Table(*args, **kwargs)
+    return TableSpec(*args, **kwargs)
 
 
 def Text(*args: Any, **kwargs: Any):  # noqa: N802

@@ -27,9 +27,9 @@ runpy.run_module("srbdesign", run_name="__main__", alter_sys=True)
 """
 
 
-def _loaded(args: list[str], tmp_path) -> tuple[int, set[str]]:
+def _loaded(args: list[str], tmp_path, env: dict | None = None) -> tuple[int, set[str]]:
     res = subprocess.run([sys.executable, "-c", _PROBE, json.dumps(args)], cwd=tmp_path,
-                         capture_output=True, text=True, timeout=120)
+                         capture_output=True, text=True, timeout=120, env=env)
     return res.returncode, set(json.loads(res.stdout.strip().splitlines()[-1]))
 
 
@@ -105,6 +105,34 @@ def test_analyze_harmonic_json_loads_no_rich(tmp_path):
     assert code == 0
     assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic", "rich"} == set()
     assert {m for m in mods if m.startswith("srbdesign")} == _EQ16_MODULES | {
+        "srbdesign.cli.analyze", "srbdesign.cli.platform_options"}
+
+
+#: the tables' road: the JSON writer gives way to the plain table renderer
+_TABLE_MODULES = _EQ16_MODULES - {"srbdesign.io", "srbdesign.io.jsonio"} | {"srbdesign.cli.plain_tables"}
+
+
+def test_size_and_analyze_tables_load_no_rich(tmp_path):
+    """``size --no-out`` and ``analyze harmonic`` print their tables on a standard output that
+    is no terminal (this test's pipe) without rich: the plain renderer writes rich's own
+    characters (tests/cli/test_plain_tables.py); no JSON writer either. The exact sets of
+    srbdesign's modules are held. Run at the width of a non-terminal without ``COLUMNS``
+    (140; the suite's conftest sets 120, where the design checks table no longer fits and
+    goes to rich)."""
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k != "COLUMNS"}
+    code, mods = _loaded(["size", "--pga", "0.4", "--target", "0.1", "--no-out"], tmp_path, env)
+    assert code == 0
+    assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic", "rich"} == set()
+    assert {m for m in mods if m.startswith("srbdesign")} == _TABLE_MODULES | {
+        "srbdesign.cli.size", "srbdesign.core.eq10", "srbdesign.core.beta_search", "srbdesign.core.checks",
+        "srbdesign.design.sizing", "srbdesign.design.check_table", "srbdesign.design.results",
+        "srbdesign.design.design_keys"}
+    code, mods = _loaded(["analyze", "harmonic", "--amplitude", "0.3", "--period", "1"], tmp_path, env)
+    assert code == 0
+    assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic", "rich"} == set()
+    assert {m for m in mods if m.startswith("srbdesign")} == _TABLE_MODULES | {
         "srbdesign.cli.analyze", "srbdesign.cli.platform_options"}
 
 
