@@ -1,6 +1,8 @@
 """``srbdesign size``: the Section 4 sizing procedure (eq 10, beta search, eq 19)."""
 
-from __future__ import annotations
+# No ``from __future__ import annotations``: the typer signatures below are evaluated once, at
+# import, rather than as strings (compiled and evaluated again each time typer reads the
+# command's parameters: ~5 ms a command, docs/performance.md, seventh pass).
 
 from pathlib import Path
 from typing import Annotated
