@@ -36,12 +36,13 @@ def spectrum_options(platform: bool, damping, t_min, t_max, n_periods, required_
                      spectrum_csv=None, subdivide=None):
     """(SpectrumOptions or None, RequiredSpectrum or None). An option of the spectra given
     without ``--platform-spectrum`` (or a required spectrum, which implies it) is refused."""
-    from srbdesign.design.platform import SpectrumOptions, parse_ac156, required_from_file
-
     if required_path is not None and ac156 is not None:
         raise InputError("--required-spectrum and --ac156 exclude each other: choose one")
-    required = (required_from_file(required_path) if required_path is not None
-                else parse_ac156(ac156) if ac156 is not None else None)
+    required = None
+    if required_path is not None or ac156 is not None:
+        from srbdesign.design.platform import parse_ac156, required_from_file
+
+        required = required_from_file(required_path) if required_path is not None else parse_ac156(ac156)
     given = {"--damping": damping, "--t-min": t_min, "--t-max": t_max, "--n-periods": n_periods,
              "--spectrum-csv": spectrum_csv, "--subdivide": subdivide}
     if not platform and required is None:
@@ -49,6 +50,8 @@ def spectrum_options(platform: bool, damping, t_min, t_max, n_periods, required_
         if unused:
             raise InputError(f"{', '.join(unused)}: options of the platform spectrum; add --platform-spectrum")
         return None, None
+    from srbdesign.design.platform import SpectrumOptions  # the spectra's module: only when asked for
+
     defaults = SpectrumOptions()
     options = SpectrumOptions(
         damping=defaults.damping if damping is None else damping,

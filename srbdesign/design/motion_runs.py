@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields, replace
-from typing import Any, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import numpy as np
 
@@ -33,14 +33,15 @@ from srbdesign.core.models import NOMINAL, Bearing, PropertyCase
 from srbdesign.core.resultant import ResultantPeaks, resultant_peaks
 from srbdesign.design.check_table import CaseResult, InerterForce, governing, worst_residual
 from srbdesign.design.indices import R_a, R_d
-from srbdesign.design.platform import PlatformSpectrum, SpectrumOptions, pair_platform_spectra
-from srbdesign.design.platform import platform_spectrum as record_platform_spectrum
 from srbdesign.design.results import Design
 from srbdesign.design.vertical_rows import VerticalMotion, record_excitation, residual_after, with_vertical_row
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
 from srbdesign.options import check_option
+
+if TYPE_CHECKING:  # the platform spectra's module is imported only when they are asked for (with_spectra)
+    from srbdesign.design.platform import PlatformSpectrum, SpectrumOptions
 from srbdesign.units import G
 
 #: Record sets of the catalog; any other record is in ``other``.
@@ -538,6 +539,9 @@ def suite_peaks(bearing: Bearing, motions: Sequence[Record | RecordPair],
 def with_spectra(row, kept, motion, bearing: Bearing, checks: RecordChecks, spectra: SpectrumOptions):
     """``row`` with its platform spectra: a record's from its nominal runs (``kept``), a pair's
     per layer and their RotD100 from its nominal runs at its governing orientation."""
+    from srbdesign.design.platform import pair_platform_spectra
+    from srbdesign.design.platform import platform_spectrum as record_platform_spectrum
+
     if isinstance(row, RecordResult):
         ari, irm = kept  # the nominal ARI-SRB and IRM-SRB responses (run_record)
         return replace(row, platform_spectrum=record_platform_spectrum(ari, irm, spectra))

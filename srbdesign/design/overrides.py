@@ -12,7 +12,6 @@ from typing import Any, Mapping
 from srbdesign.core.models import friction_forms
 from srbdesign.design.design_keys import set_aside_sizing
 from srbdesign.design.results import Design, resolved_spec, summary_of
-from srbdesign.design.sizing import SizeOptions, size_design
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.options import (
     BEARING_OPTIONS,
@@ -157,6 +156,8 @@ def resolve_design(design: Design | None, options: Mapping[str, Any],
     if options.get("pga") is not None and options.get("beta") is None:
         keys = ("pga", "target", *DESIGN_CHECK_OPTIONS) + tuple(k for k in BEARING_OPTIONS if k != "beta")
         given: dict[str, Any] = {k: options.get(k) for k in keys}
+        from srbdesign.design.sizing import SizeOptions, size_design  # only where verify sizes first
+
         sized = size_design(SizeOptions(**given, **(sizing or {})))
         return sized, [], list(sized.warnings)
     if options.get("beta") is not None:

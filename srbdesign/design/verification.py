@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence
 
 from srbdesign.core.checks import restoring_force_check
 from srbdesign.core.models import NOMINAL, Bearing
@@ -37,14 +37,6 @@ from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_r
     y_options_at,
 )
 from srbdesign.design.motions import record_specs, records_given, resolve_motions  # noqa: F401 (re-exported)
-from srbdesign.design.platform import (
-    RequiredSpectrum,
-    SpectrumOptions,
-    SuitePlatformSpectrum,
-    check_row,
-    spectrum_options_of,
-    suite_platform_spectrum,
-)
 from srbdesign.design.results import Design
 from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
 from srbdesign.design.suite_checks import check_one_kind, check_records_budget, motion_warnings
@@ -52,6 +44,9 @@ from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
 from srbdesign.io.record import Record
 from srbdesign.options import BETA_SEARCH_DEFAULTS, OPTIONS, check_keywords, check_option
+
+if TYPE_CHECKING:  # the platform spectra's module is imported only when they are asked for
+    from srbdesign.design.platform import RequiredSpectrum, SpectrumOptions, SuitePlatformSpectrum
 
 #: The per-record values summarised per set (mean and max).
 SUMMARY_VALUES = ("peak_acceleration_g", "peak_displacement_m", "governing_peak_acceleration_g",
@@ -312,7 +307,11 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     only if those pass too.
     """
     target_g = check_inputs(records, design.target_g, tolerance, criterion)
-    spectra = spectrum_options_of(platform_spectrum, required_spectrum)
+    spectra = None
+    if (platform_spectrum is not False and platform_spectrum is not None) or required_spectrum is not None:
+        from srbdesign.design.platform import spectrum_options_of  # spectra asked for (None without)
+
+        spectra = spectrum_options_of(platform_spectrum, required_spectrum)
     residual_limit = check_option("residual_limit", residual_limit)
     gear_radii = check_option("gear_radii", gear_radii)
     beta_tol = check_option("beta_tol", beta_tol)
@@ -351,6 +350,8 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
     rf, table = _design_checks(layers, design, rows, per_case, limit, residual_limit)
     suite_spectrum = None
     if spectra is not None:
+        from srbdesign.design.platform import check_row, suite_platform_spectrum
+
         suite_spectrum = suite_platform_spectrum([s for r in rows if (s := r.platform_spectrum) is not None],
                                                  gov["criterion"],
                                                  required_spectrum)

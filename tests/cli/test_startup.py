@@ -263,3 +263,22 @@ def test_lookup_text_suffixes_are_the_text_readers():
 
     assert lookup.TEXT_SUFFIXES == text_record.TEXT_SUFFIXES
     assert lookup.RECORD_SUFFIXES == (".at2", ".yaml", ".yml", *text_record.TEXT_SUFFIXES)
+
+
+def test_verify_without_spectra_or_sizing_loads_neither(tmp_path):
+    """``verify --design FILE`` without ``--platform-spectrum`` (or a required spectrum) neither
+    sizes nor computes platform spectra: it loads neither the sizing (eq 10, the beta search)
+    nor the platform spectra's modules; with ``--platform-spectrum`` it loads the spectra's."""
+    from records_fixtures import at2_text, synthetic_motion
+
+    (tmp_path / "r.AT2").write_text(at2_text(synthetic_motion(3, 600)))
+    code, _ = _loaded(["size", "--pga", "0.4", "--target", "0.1", "--out", "d.yaml"], tmp_path)
+    assert code == 0
+    lazy = {"srbdesign.design.sizing", "srbdesign.core.beta_search", "srbdesign.core.eq10",
+            "srbdesign.design.platform", "srbdesign.core.platform_spectrum"}
+    code, mods = _loaded(["verify", "--design", "d.yaml", "--records", "r.AT2", "--json"], tmp_path)
+    assert code in (0, 1) and "srbdesign.design.verification" in mods  # it did verify (pass or fail)
+    assert mods & lazy == set()
+    code, mods = _loaded(["verify", "--design", "d.yaml", "--records", "r.AT2", "--json", "--platform-spectrum",
+                          "--n-periods", "5"], tmp_path)
+    assert code in (0, 1) and {"srbdesign.design.platform", "srbdesign.core.platform_spectrum"} <= mods
