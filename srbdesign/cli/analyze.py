@@ -4,10 +4,12 @@
 # import, rather than as strings (compiled and evaluated again each time typer reads the
 # command's parameters: ~5 ms a command, docs/performance.md, seventh pass).
 
+from collections.abc import Iterator, MutableMapping
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated, Any, Optional
 
 import typer
+from typer.core import TyperGroup
 
 from srbdesign.cli.common import (
     ArcRadiusOpt,
@@ -52,8 +54,57 @@ from srbdesign.units import G
 #: numpy (tests/cli/test_startup.py holds the two equal).
 DEFAULT_SAMPLES_PER_CYCLE = 800
 
+#: the group's commands, registered here and built one at a time: ``analyze harmonic`` builds
+#: no ``record`` (typer builds every command of a group it makes: ~7 ms of CPU for ``record``'s
+#: 30 options); ``analyze -h`` builds both, and lists them as typer does
+#: (tests/cli/test_startup.py compares it with the group built the eager way)
+analyze_commands = typer.Typer(rich_markup_mode=None)
+
+
+def _holder_stub() -> None:
+    """Stand-in root of the app a command is built under."""
+
+
+class _Subcommands(MutableMapping[str, Any]):
+    """The commands of ``analyze``: names known at once, each built on first lookup."""
+
+    def __init__(self) -> None:
+        self.built: dict[str, Any] = {}
+
+    def __getitem__(self, name: str) -> Any:
+        if name not in self.built:
+            info = next((i for i in analyze_commands.registered_commands if i.name == name), None)
+            if info is None:
+                raise KeyError(name)
+            holder = typer.Typer(add_completion=False, rich_markup_mode=None)
+            holder.callback()(_holder_stub)  # a group, so the command is built as a sub-command
+            holder.registered_commands.append(info)
+            self.built[name] = typer.main.get_command(holder).commands[name]  # type: ignore[attr-defined]
+        return self.built[name]
+
+    def __setitem__(self, name: str, command: Any) -> None:
+        self.built[name] = command
+
+    def __delitem__(self, name: str) -> None:
+        del self.built[name]
+
+    def __iter__(self) -> Iterator[str]:
+        yield from (i.name for i in analyze_commands.registered_commands if i.name)
+
+    def __len__(self) -> int:
+        return len(analyze_commands.registered_commands)
+
+
+class _LazyAnalyze(TyperGroup):
+    """The ``analyze`` group with its commands built on demand (:class:`_Subcommands`)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(**kwargs)
+        self.commands = _Subcommands()
+
+
 analyze_app = typer.Typer(rich_markup_mode=None, help="Analyse one bearing under eq (16) harmonic excitation or a record.",
-                          no_args_is_help=True)
+                          no_args_is_help=True, cls=_LazyAnalyze)
 
 
 def _report(doc: dict, response, as_json: bool, history: Path | None) -> None:
@@ -131,7 +182,7 @@ def _check_history(path: Path | None) -> None:
 HistoryOpt = Annotated[Optional[Path], typer.Option("--history", help="Write t, x_u, velocity, absolute acceleration to this CSV.")]
 
 
-@analyze_app.command("harmonic")
+@analyze_commands.command("harmonic")
 @command_boundary
 def harmonic(
     amplitude: option("amplitude", required=True),
@@ -169,7 +220,7 @@ def harmonic(
     _report(doc, r, as_json, history)
 
 
-@analyze_app.command("record")
+@analyze_commands.command("record")
 @command_boundary
 def record(
     spec: Annotated[str, typer.Argument(metavar="FILE-OR-ID", help="A record file (AT2/YAML) or a catalog ID such as FF-7.")],

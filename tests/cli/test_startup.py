@@ -282,3 +282,35 @@ def test_verify_without_spectra_or_sizing_loads_neither(tmp_path):
     code, mods = _loaded(["verify", "--design", "d.yaml", "--records", "r.AT2", "--json", "--platform-spectrum",
                           "--n-periods", "5"], tmp_path)
     assert code in (0, 1) and {"srbdesign.design.platform", "srbdesign.core.platform_spectrum"} <= mods
+
+
+def test_analyze_builds_only_the_command_run_and_lists_both_as_typer_does():
+    """``analyze harmonic`` builds the harmonic command alone (not ``record``: its 30 options
+    cost ~7 ms); the group's help pages, a command's help, an unknown command and a near miss
+    are character for character those of the group built the eager way (both commands
+    registered on one typer group, as typer builds it), at two widths."""
+    import typer
+    from typer.testing import CliRunner
+
+    from srbdesign.cli import SETTINGS, _root, app
+    from srbdesign.cli import analyze as analyze_module
+
+    assert analyze_module.analyze_app.registered_commands == []
+    eager_group = typer.Typer(rich_markup_mode=None, no_args_is_help=True,
+                              help="Analyse one bearing under eq (16) harmonic excitation or a record.")
+    eager_group.registered_commands.extend(analyze_module.analyze_commands.registered_commands)
+    eager = typer.Typer(name="srbdesign", no_args_is_help=True, add_completion=False,
+                        help="Design sloped rolling-type bearings with an added rotational inerter (ARI-SRB).",
+                        **SETTINGS)
+    eager.callback()(_root)
+    eager.add_typer(eager_group, name="analyze")
+    for args in (["analyze", "-h"], ["analyze"], ["analyze", "harmonic", "-h"], ["analyze", "record", "-h"],
+                 ["analyze", "bogus"], ["analyze", "harmoni"]):
+        for width in (80, 200):
+            lazy = CliRunner().invoke(app, args, terminal_width=width, env={"COLUMNS": str(width)})
+            full = CliRunner().invoke(eager, args, terminal_width=width, env={"COLUMNS": str(width)})
+            assert (lazy.exit_code, lazy.output) == (full.exit_code, full.output), args
+    group = analyze_module._LazyAnalyze(name="analyze")
+    assert list(group.commands) == ["harmonic", "record"] and group.commands.built == {}
+    group.commands["harmonic"]
+    assert list(group.commands.built) == ["harmonic"]
