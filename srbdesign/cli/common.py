@@ -53,6 +53,8 @@ class _LazyConsole:
             from srbdesign.cli.plain_tables import plain_print, plain_width
 
             width = plain_width()
+            if width is not None and self._console is not None:
+                width = self._console.width  # rich's console, once made, keeps its own width
             text = None if width is None else plain_print(objects, kwargs, width)
             if text is not None:
                 sys.stdout.write(text)

@@ -258,3 +258,21 @@ def test_console_print_writes_rich_characters_on_either_road(capsys):
     for t in (covered, declined):
         common.console.print(t)
         assert capsys.readouterr().out == _rich((t,), {}, 140)
+
+
+def test_once_rich_is_made_its_width_is_used(capsys, monkeypatch):
+    """After a print went to rich (its console made at the width of that moment), the plain
+    renderer writes at that console's width, as rich would, even where ``COLUMNS`` changed
+    since (several commands in one process: the test runner)."""
+    from srbdesign.cli import common
+
+    monkeypatch.setattr(common.console, "_console", None)
+    monkeypatch.setenv("COLUMNS", "100")
+    rich_console = common.console.rich
+    monkeypatch.setenv("COLUMNS", "60")
+    text = " ".join(["word"] * 16)  # 79 characters: one line at 100 columns, two at 60
+    assert plain_print((text,), {}, 60).count("\n") == 2
+    common.console.print(text)
+    plain = capsys.readouterr().out
+    rich_console.print(text)
+    assert plain == capsys.readouterr().out == text + "\n"
