@@ -12,14 +12,18 @@ own rendering.
 What is covered (anything outside it returns None: the caller uses rich):
 
 - the text: printable ASCII after markup (one cell per character, no control code, tab or
-  newline), no trailing blank, no emoji code (``:name:``), and as markup tags only
-  ``[bold]...[/bold]`` (no style survives on a non-terminal) besides escapes (``\\[``);
+  newline), no trailing blank, no emoji code (``:name:``), and as markup tags only the styles
+  the command line writes (``[bold]``, ``[red]``, ...: no style survives on a non-terminal),
+  each closed, besides escapes (``\\[``);
 - a table: rich's default ``Table`` (box ``HEAVY_HEAD``, ``SQUARE`` without a header, padding
   one blank each side, no expand, no lines, no footer) with only ``title``, ``caption`` and
   ``show_header`` given, columns of ``justify`` left or right, rows of ``str`` cells with only
-  a row ``style`` (no style is written), and everything one line: the columns at their widest
-  fit the width, the title and caption no wider than the table;
-- a line: ``print(text)`` with only ``highlight`` or ``markup`` given, no wider than the width.
+  a row ``style`` (no style is written); columns at their widest where they fit, else
+  narrowed as rich narrows them (the widest first, then all evenly), cells wrapped at words
+  (headers aligned to the bottom, cells to the top, a word wider than its cell cut with an
+  ellipsis), titles and captions centred and wrapped (no word wider than the table);
+- a line: ``print(text)`` with only ``highlight`` or ``markup`` given, wrapped at words (no
+  word wider than the width).
 """
 
 from __future__ import annotations
@@ -31,6 +35,9 @@ from typing import Any
 
 #: a markup tag as rich.markup reads one (RE_TAGS): backslashes, ``[``, a tag, ``]``
 _TAG = re.compile(r"(\\*)\[([a-z#/@][^[]*?)]")
+#: the style tags the command line writes (no style is written on a non-terminal); their
+#: closing tags close them (rich.markup: by name, the last one opened)
+_STYLE_TAGS = ("bold", "red", "green", "yellow", "bold red", "bold green")
 #: an emoji code as rich's markup reads one (rich._emoji_replace): ``:name:``
 _EMOJI_CODE = re.compile(r"(:(\S*?)(?:(?:\-)(emoji|text))?:)")
 
@@ -82,10 +89,10 @@ def plain_text(markup: str, *, markup_on: bool = True) -> str | None:
     if markup_on and "[" in markup:
         # rich.markup.render and _parse: text between tags with each ``\\[`` made ``[``; a tag
         # after 2k + 1 backslashes is k backslashes and the tag's own text; after 2k, k
-        # backslashes and the tag itself (here only ``[bold]`` and its ``[/bold]``)
+        # backslashes and the tag itself (here only the style tags of _STYLE_TAGS and their closing tags)
         parts: list[str] = []
         position = 0
-        bold = 0
+        open_tags: list[str] = []
         for match in _TAG.finditer(markup):
             parts.append(markup[position:match.start()].replace("\\[", "["))
             backslashes, escaped = divmod(len(match.group(1)), 2)
@@ -93,14 +100,14 @@ def plain_text(markup: str, *, markup_on: bool = True) -> str | None:
             tag = match.group(2)
             if escaped:
                 parts.append(f"[{tag}]")
-            elif tag == "bold":
-                bold += 1
-            elif tag == "/bold" and bold:
-                bold -= 1
+            elif tag in _STYLE_TAGS:
+                open_tags.append(tag)
+            elif tag.startswith("/") and tag[1:] in open_tags:  # closes the last tag of that style
+                del open_tags[len(open_tags) - 1 - open_tags[::-1].index(tag[1:])]
             else:
                 return None
             position = match.end()
-        if bold:
+        if open_tags:
             return None
         text = "".join(parts) + markup[position:].replace("\\[", "[")
     else:
@@ -164,15 +171,13 @@ class TableSpec:
             if None in cells:
                 return None
             rows.append(cells)
-        # Table._measure_column: each column at its widest (every cell one line), a blank each
-        # side; they fit when their sum and the borders (2 edges, n - 1 dividers) do
         shown = [headers, *rows] if show_header else rows
         if not shown:  # rich draws an empty column as wide as the console
             return None
-        widths = [max([len(row[i]) for row in shown], default=0) + 2 for i in range(len(headers))]
-        table_width = sum(widths) + len(widths) + 1
-        if table_width > width:
+        widths = column_widths([max(len(row[i]) for row in shown) for i in range(len(headers))], width)
+        if widths is None:
             return None
+        table_width = sum(widths) + len(widths) + 1
         lines = []
         for key in ("title", "caption"):
             if kw.get(key) is None or kw.get(key) == "":
@@ -196,17 +201,25 @@ class TableSpec:
         def rule(chars: str) -> str:
             return chars[0] + chars[2].join(chars[1] * w for w in widths) + chars[3]
 
-        def row(chars: str, cells: list[str]) -> str:
-            padded = [" " + (c.ljust(w - 2) if j == "left" else c.rjust(w - 2)) + " "
-                      for c, w, j in zip(cells, widths, justify)]
-            return chars[0] + chars[2].join(padded) + chars[3]
+        def row(chars: str, cells: list[str], header: bool) -> list[str]:
+            # each cell wrapped in its column (a blank each side), the row as high as its
+            # highest cell: a header's cells aligned to the bottom, a body's to the top
+            wrapped = [cell_lines(c, w - 2, j) for c, w, j in zip(cells, widths, justify)]
+            height = max(len(c) for c in wrapped)
+            blocks = []
+            for c, w in zip(wrapped, widths):
+                blank = [" " * (w - 2)] * (height - len(c))
+                blocks.append(blank + c if header else c + blank)
+            return [chars[0] + chars[2].join(" " + block[k] + " " for block in blocks) + chars[3]
+                    for k in range(height)]
 
         out = [] if title is None else [title]
         out.append(rule(box[0]))
         if show_header:
-            out.append(row(box[1], headers))
+            out.extend(row(box[1], headers, True))
             out.append(rule(box[2]))
-        out.extend(row(box[3], cells) for cells in rows)
+        for cells in rows:
+            out.extend(row(box[3], cells, False))
         out.append(rule(box[4]))
         if caption is not None:
             out.append(caption)
@@ -227,6 +240,88 @@ def plain_print(objects: tuple[Any, ...], kwargs: dict[str, Any], width: int) ->
     text = plain_text(obj, markup_on=markup)
     lines = None if text is None else wrap(text, width)
     return None if lines is None else "\n".join(lines) + "\n"
+
+
+def column_widths(longest: list[int], width: int) -> list[int] | None:
+    """The widths (a blank each side included) rich's ``Table`` gives columns whose longest
+    lines are ``longest`` on a console ``width`` wide (``Table._calculate_column_widths``
+    without expand or fixed widths): each at its widest where they fit; else the widest
+    columns narrowed first (``_collapse_widths``), then all evenly (``ratio_reduce``). None
+    where a column would be under 3 (rich's cells of no width: not done here)."""
+    max_width = width - len(longest) - 1  # the borders: 2 edges, n - 1 dividers
+    if max_width < 1:
+        return None
+    widths = [min(n + 2, max_width) for n in longest]  # Measurement.with_maximum
+    if sum(widths) > max_width:
+        excess = sum(widths) - max_width
+        while excess > 0:  # _collapse_widths (every column may wrap)
+            widest = max(widths)
+            second = max((w for w in widths if w != widest), default=0)
+            if not widest - second:
+                break
+            ratios = [1 if w == widest else 0 for w in widths]
+            widths = _ratio_reduce(excess, ratios, [min(excess, widest - second)] * len(widths), widths)
+            excess = sum(widths) - max_width
+        if excess > 0:  # the last resort: every column evenly
+            widths = _ratio_reduce(excess, [1] * len(widths), widths, widths)
+        # measured again at its width: a column no wider than its longest line
+        widths = [min(w, n + 2) for w, n in zip(widths, longest)]
+    if min(widths) < 3:
+        return None
+    return widths
+
+
+def _ratio_reduce(total: int, ratios: list[int], maximums: list[int], values: list[int]) -> list[int]:
+    """rich._ratio.ratio_reduce: ``total`` taken from ``values`` in proportion to ``ratios``,
+    at most ``maximums`` each (Python's ``round``, half to even, as there)."""
+    ratios = [r if m else 0 for r, m in zip(ratios, maximums)]
+    total_ratio = sum(ratios)
+    if not total_ratio:
+        return values[:]
+    remaining = total
+    result = []
+    for ratio, maximum, value in zip(ratios, maximums, values):
+        if ratio and total_ratio > 0:
+            distributed = min(maximum, round(ratio * remaining / total_ratio))
+            result.append(value - distributed)
+            remaining -= distributed
+            total_ratio -= ratio
+        else:
+            result.append(value)
+    return result
+
+
+def cell_lines(text: str, width: int, justify: str) -> list[str]:
+    """``text`` in a table cell ``width`` wide, as rich renders it there (``Text.wrap`` with
+    the column's overflow ``ellipsis``: a word wider than the cell on a line of its own, cut
+    with ``…``; ``Lines.justify`` left or right), each line exactly ``width`` long."""
+    breaks = []
+    offset = 0
+    position = 0
+    while (match := _WORD.match(text, position)) is not None:  # divide_line, fold=False
+        start, position = match.span()
+        word = match.group(0)
+        length = len(word.rstrip())
+        if width - offset >= length:
+            offset += len(word)
+        elif length > width:
+            if start:
+                breaks.append(start)
+            offset = len(word)
+        elif offset and start:
+            breaks.append(start)
+            offset = len(word)
+    lines = []
+    for a, b in zip([0, *breaks], [*breaks, len(text)]):
+        line = text[a:b]
+        if len(line) > width:  # rstrip_end
+            line = line[:len(line) - min(len(line) - len(line.rstrip()), len(line) - width)]
+        if justify == "right":
+            line = line.rstrip()
+        if len(line) > width:  # truncate, overflow "ellipsis"
+            line = line[:width - 1] + "\u2026"
+        lines.append(line.ljust(width) if justify == "left" else line.rjust(width))
+    return lines
 
 
 #: a word as rich's wrapping reads one (rich._wrap.re_word): its blanks before and after

@@ -80,26 +80,27 @@ def _cli_prints(monkeypatch, stops: bool = False):
 
 
 def test_the_command_lines_tables_are_what_rich_writes(monkeypatch):
-    """Every table and line ``size`` and ``analyze harmonic`` print: at 140 columns (a
-    non-terminal's width, common._width) all are written without rich and equal rich's; at
-    other widths (COLUMNS), narrower ones where titles and notes wrap and tables no longer
-    fit, each is equal where written and declined (rich) where not. With end stops the
-    analysis table's events row (135 characters) no longer fits 140 columns: rich wraps that
-    cell, and the renderer leaves the table to rich."""
-    printed = _cli_prints(monkeypatch)
-    assert sum(isinstance(o[0], TableSpec) for o, _ in printed) >= 8
+    """Every table and line ``size`` and ``analyze harmonic`` print (with end stops too, whose
+    events row, 135 characters, rich wraps at 140 columns): at 140 columns (a non-terminal's
+    width, common._width) all are written without rich and equal rich's; at narrower widths
+    (COLUMNS), where columns are narrowed, cells, titles and notes wrap, each is equal where
+    written and declined (rich) where not."""
+    printed = _cli_prints(monkeypatch) + _cli_prints(monkeypatch, stops=True)
+    assert sum(isinstance(o[0], TableSpec) for o, _ in printed) >= 16
     assert all(_same_or_declined(objects, kwargs, 140) for objects, kwargs in printed)
-    with_stops = _cli_prints(monkeypatch, stops=True)
-    assert [_same_or_declined(objects, kwargs, 140) for objects, kwargs in with_stops].count(False) == 1
-    printed += with_stops
-    declined = 0
+    written = declined = 0
     for width in (200, 120, 100, 80, 60, 40, 20):
-        declined += sum(not _same_or_declined(objects, kwargs, width) for objects, kwargs in printed)
-    assert declined > 0  # the narrow widths do leave some to rich
+        for objects, kwargs in printed:
+            if _same_or_declined(objects, kwargs, width):
+                written += 1
+            else:
+                declined += 1
+    assert written > declined
 
 
 _WORDS = ["a", "bb", "peak", "0.12345", "\\[g]", "\\[N]", "[bold]beta[/bold]", "x_u''", "|x|", "(eq 10)",
-          "-", "=", "yes", "no", "1e-05", "a/b", "[1]", "[x", "long-word-without-blanks"]
+          "-", "=", "yes", "no", "1e-05", "a/b", "[1]", "[x", "long-word-without-blanks", "[red]no[/red]",
+          "[bold green]PASSES[/bold green]", "[bold red]FAILS[/bold red]"]
 
 
 def _text(rng: random.Random, n: int) -> str:
@@ -138,6 +139,43 @@ def test_random_tables_are_what_rich_writes():
     assert written > 200 and wrapped > 20
 
 
+def test_random_wide_tables_are_what_rich_writes():
+    """400 random tables too wide for their width (1-9 columns, cells of 0-8 words with words
+    longer than any cell, 10-160 columns): rich narrows the widest columns first, then all
+    evenly, wraps the cells (headers aligned to the bottom, cells to the top) and cuts a word
+    wider than its cell with an ellipsis; equal wherever written, most written, over 150 of
+    them narrowed."""
+    words = [*_WORDS, "averyveryverylongwordthatwillnotfit", "x" * 50, "mid-length-word"]
+    rng = random.Random(2)
+
+    def text(n: int) -> str:
+        ws = [rng.choice(words) for _ in range(n)]
+        lead = rng.choice(["", "", "  "]) if ws else ""
+        return lead + "".join(w + rng.choice([" ", " ", "  "]) for w in ws).rstrip()
+
+    written = narrowed = 0
+    for _ in range(400):
+        kwargs = {}
+        if rng.random() < 0.7:
+            kwargs["title"] = text(rng.randint(0, 12))
+        if rng.random() < 0.3:
+            kwargs["show_header"] = False
+        t = TableSpec(**kwargs)
+        n = rng.randint(1, 9)
+        headers = [text(rng.randint(0, 3)) for _ in range(n)]
+        for h in headers:
+            t.add_column(h, justify=rng.choice(["left", "right"]))
+        rows = [[text(rng.randint(0, 8)) for _ in range(n)] for _ in range(rng.randint(1, 6))]
+        for r in rows:
+            t.add_row(*r)
+        width = rng.randint(10, 160)
+        if _same_or_declined((t,), {}, width):
+            written += 1
+            shown = [headers, *rows] if kwargs.get("show_header", True) else rows
+            narrowed += sum(max(len(plain_text(r[i])) for r in shown) + 3 for i in range(n)) + 1 > width
+    assert written > 250 and narrowed > 150
+
+
 def test_random_lines_are_what_rich_writes():
     """800 random lines (0-60 words, with markup on and off, highlight on and off) at widths
     10-160: wrapped as rich wraps them; equal wherever written, most written."""
@@ -150,7 +188,7 @@ def test_random_lines_are_what_rich_writes():
 
 
 @pytest.mark.parametrize("text", [
-    "a \u03b2 b", "wide \u6f22\u5b57", ":smile: and :x:", "a [red]tag[/red]", "a [/bold] close", "[bold]open",
+    "a \u03b2 b", "wide \u6f22\u5b57", ":smile: and :x:", "a [blue]tag[/blue]", "a [/bold] close", "[bold]open", "[bold red]x[/bold]",
     "a\ttab", "two\nlines", "bell\x07", "ends with a blank ", "a [link=x]y[/link]", "two \\\\[g] backslashes",
 ])
 def test_what_the_plain_renderer_declines(text):
