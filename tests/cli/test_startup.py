@@ -268,7 +268,8 @@ def test_lookup_text_suffixes_are_the_text_readers():
 def test_verify_without_spectra_or_sizing_loads_neither(tmp_path):
     """``verify --design FILE`` without ``--platform-spectrum`` (or a required spectrum) neither
     sizes nor computes platform spectra: it loads neither the sizing (eq 10, the beta search)
-    nor the platform spectra's modules; with ``--platform-spectrum`` it loads the spectra's."""
+    nor the platform spectra's modules, and with its tables on a pipe no rich; with
+    ``--platform-spectrum`` it loads the spectra's."""
     from records_fixtures import at2_text, synthetic_motion
 
     (tmp_path / "r.AT2").write_text(at2_text(synthetic_motion(3, 600)))
@@ -279,6 +280,12 @@ def test_verify_without_spectra_or_sizing_loads_neither(tmp_path):
     code, mods = _loaded(["verify", "--design", "d.yaml", "--records", "r.AT2", "--json"], tmp_path)
     assert code in (0, 1) and "srbdesign.design.verification" in mods  # it did verify (pass or fail)
     assert mods & lazy == set()
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k != "COLUMNS"}  # a non-terminal's 140 columns
+    code, mods = _loaded(["verify", "--design", "d.yaml", "--records", "r.AT2"], tmp_path, env)
+    assert code in (0, 1) and mods & lazy == set()
+    assert "rich" not in _packages(mods)  # its tables too are written as rich writes them (test_plain_tables)
     code, mods = _loaded(["verify", "--design", "d.yaml", "--records", "r.AT2", "--json", "--platform-spectrum",
                           "--n-periods", "5"], tmp_path)
     assert code in (0, 1) and {"srbdesign.design.platform", "srbdesign.core.platform_spectrum"} <= mods
