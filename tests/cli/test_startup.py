@@ -27,9 +27,9 @@ runpy.run_module("srbdesign", run_name="__main__", alter_sys=True)
 """
 
 
-def _loaded(args: list[str], tmp_path) -> tuple[int, set[str]]:
+def _loaded(args: list[str], tmp_path, env: dict | None = None) -> tuple[int, set[str]]:
     res = subprocess.run([sys.executable, "-c", _PROBE, json.dumps(args)], cwd=tmp_path,
-                         capture_output=True, text=True, timeout=120)
+                         capture_output=True, text=True, timeout=120, env=env)
     return res.returncode, set(json.loads(res.stdout.strip().splitlines()[-1]))
 
 
@@ -105,6 +105,34 @@ def test_analyze_harmonic_json_loads_no_rich(tmp_path):
     assert code == 0
     assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic", "rich"} == set()
     assert {m for m in mods if m.startswith("srbdesign")} == _EQ16_MODULES | {
+        "srbdesign.cli.analyze", "srbdesign.cli.platform_options"}
+
+
+#: the tables' road: the JSON writer gives way to the plain table renderer
+_TABLE_MODULES = _EQ16_MODULES - {"srbdesign.io", "srbdesign.io.jsonio"} | {"srbdesign.cli.plain_tables"}
+
+
+def test_size_and_analyze_tables_load_no_rich(tmp_path):
+    """``size --no-out`` and ``analyze harmonic`` print their tables on a standard output that
+    is no terminal (this test's pipe) without rich: the plain renderer writes rich's own
+    characters (tests/cli/test_plain_tables.py); no JSON writer either. The exact sets of
+    srbdesign's modules are held. Run at the width of a non-terminal without ``COLUMNS``
+    (140; the suite's conftest sets 120, where the design checks table no longer fits and
+    goes to rich)."""
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k != "COLUMNS"}
+    code, mods = _loaded(["size", "--pga", "0.4", "--target", "0.1", "--no-out"], tmp_path, env)
+    assert code == 0
+    assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic", "rich"} == set()
+    assert {m for m in mods if m.startswith("srbdesign")} == _TABLE_MODULES | {
+        "srbdesign.cli.size", "srbdesign.core.eq10", "srbdesign.core.beta_search", "srbdesign.core.checks",
+        "srbdesign.design.sizing", "srbdesign.design.check_table", "srbdesign.design.results",
+        "srbdesign.design.design_keys"}
+    code, mods = _loaded(["analyze", "harmonic", "--amplitude", "0.3", "--period", "1"], tmp_path, env)
+    assert code == 0
+    assert _packages(mods) & {"yaml", "matplotlib", "scipy", "PIL", "pydantic", "rich"} == set()
+    assert {m for m in mods if m.startswith("srbdesign")} == _TABLE_MODULES | {
         "srbdesign.cli.analyze", "srbdesign.cli.platform_options"}
 
 
@@ -235,3 +263,61 @@ def test_lookup_text_suffixes_are_the_text_readers():
 
     assert lookup.TEXT_SUFFIXES == text_record.TEXT_SUFFIXES
     assert lookup.RECORD_SUFFIXES == (".at2", ".yaml", ".yml", *text_record.TEXT_SUFFIXES)
+
+
+def test_verify_without_spectra_or_sizing_loads_neither(tmp_path):
+    """``verify --design FILE`` without ``--platform-spectrum`` (or a required spectrum) neither
+    sizes nor computes platform spectra: it loads neither the sizing (eq 10, the beta search)
+    nor the platform spectra's modules, and with its tables on a pipe no rich; with
+    ``--platform-spectrum`` it loads the spectra's."""
+    from records_fixtures import at2_text, synthetic_motion
+
+    (tmp_path / "r.AT2").write_text(at2_text(synthetic_motion(3, 600)))
+    code, _ = _loaded(["size", "--pga", "0.4", "--target", "0.1", "--out", "d.yaml"], tmp_path)
+    assert code == 0
+    lazy = {"srbdesign.design.sizing", "srbdesign.core.beta_search", "srbdesign.core.eq10",
+            "srbdesign.design.platform", "srbdesign.core.platform_spectrum"}
+    code, mods = _loaded(["verify", "--design", "d.yaml", "--records", "r.AT2", "--json"], tmp_path)
+    assert code in (0, 1) and "srbdesign.design.verification" in mods  # it did verify (pass or fail)
+    assert mods & lazy == set()
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k != "COLUMNS"}  # a non-terminal's 140 columns
+    code, mods = _loaded(["verify", "--design", "d.yaml", "--records", "r.AT2"], tmp_path, env)
+    assert code in (0, 1) and mods & lazy == set()
+    assert "rich" not in _packages(mods)  # its tables too are written as rich writes them (test_plain_tables)
+    code, mods = _loaded(["verify", "--design", "d.yaml", "--records", "r.AT2", "--json", "--platform-spectrum",
+                          "--n-periods", "5"], tmp_path)
+    assert code in (0, 1) and {"srbdesign.design.platform", "srbdesign.core.platform_spectrum"} <= mods
+
+
+def test_analyze_builds_only_the_command_run_and_lists_both_as_typer_does():
+    """``analyze harmonic`` builds the harmonic command alone (not ``record``: its 30 options
+    cost ~7 ms); the group's help pages, a command's help, an unknown command and a near miss
+    are character for character those of the group built the eager way (both commands
+    registered on one typer group, as typer builds it), at two widths."""
+    import typer
+    from typer.testing import CliRunner
+
+    from srbdesign.cli import SETTINGS, _root, app
+    from srbdesign.cli import analyze as analyze_module
+
+    assert analyze_module.analyze_app.registered_commands == []
+    eager_group = typer.Typer(rich_markup_mode=None, no_args_is_help=True,
+                              help="Analyse one bearing under eq (16) harmonic excitation or a record.")
+    eager_group.registered_commands.extend(analyze_module.analyze_commands.registered_commands)
+    eager = typer.Typer(name="srbdesign", no_args_is_help=True, add_completion=False,
+                        help="Design sloped rolling-type bearings with an added rotational inerter (ARI-SRB).",
+                        **SETTINGS)
+    eager.callback()(_root)
+    eager.add_typer(eager_group, name="analyze")
+    for args in (["analyze", "-h"], ["analyze"], ["analyze", "harmonic", "-h"], ["analyze", "record", "-h"],
+                 ["analyze", "bogus"], ["analyze", "harmoni"]):
+        for width in (80, 200):
+            lazy = CliRunner().invoke(app, args, terminal_width=width, env={"COLUMNS": str(width)})
+            full = CliRunner().invoke(eager, args, terminal_width=width, env={"COLUMNS": str(width)})
+            assert (lazy.exit_code, lazy.output) == (full.exit_code, full.output), args
+    group = analyze_module._LazyAnalyze(name="analyze")
+    assert list(group.commands) == ["harmonic", "record"] and group.commands.built == {}
+    group.commands["harmonic"]
+    assert list(group.commands.built) == ["harmonic"]
