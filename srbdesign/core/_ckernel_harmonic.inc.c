@@ -281,6 +281,21 @@ static int preslip_motion(const srb_problem *p, const substep *q, const state *s
                           step_end *e, const double *F, int nf, double wr, row_cursor *rc);
 static inline double preslip_rate(const srb_problem *p, const state *s);
 
+/* The fastest rate [1/s] a sub-step is cut to besides 1/h_max (0 with neither): an end stop's
+ * contact (stop_rate: 0.5 c_s/M + sqrt(c_s^2/(4 M^2) - K/M) or sqrt(K/M), K = k + k_s in the arc
+ * range, k_s beyond it, so at most c_s/M + sqrt((k + k_s)/M)) and the pre-slip elastic regime
+ * (preslip_rate, at most sqrt((k_0 + k)/M)). The stall guard counts sub-steps at it too: a stiff,
+ * heavily damped stop held for most of a knot interval takes (tk - ti) c_s/M of them. */
+static inline double fastest_rate(const srb_problem *p)
+{
+    double r = 0.0;
+    if (p->stop_D > 0.0)
+        r = p->stop_c / p->M + sqrt((p->k + p->stop_k) / p->M);
+    if (p->k0 > 0.0)
+        r = py_max(r, sqrt((p->k0 + p->k) / p->M));
+    return r;
+}
+
 /*
  * Integrate p under eq (16) from rest at t[0]: t[] are the knots every sub-step ends at (the
  * ramp end T_0 and the last time among them), ag[] eq (16) there. Between knots a sub-step runs
@@ -297,6 +312,7 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
     double W = 2.0 * 3.14159265358979323846 / hm->T_g;
     double h_cap = 1.0 / py_max(w, W);
     double h_max = (hm->h_max > 0.0 && hm->h_max < h_cap) ? hm->h_max : h_cap;
+    double r_fast = fastest_rate(p);
     state s = {0.0, 0.0, 0, 0, t[0], 0, 0};
     start_result(p, r);
     int status = STATUS_OK;
@@ -306,7 +322,7 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
         double ti = t[i], tk = t[i + 1];
         substep q;
         s.tc = ti;
-        double nominal = (tk - ti) / h_max; /* sub-steps without events */
+        double nominal = (tk - ti) / h_max + (tk - ti) * r_fast; /* sub-steps without events */
         int64_t guard = 0, guard_max = 100000 + (int64_t)py_min(2.0 * nominal, 1e15);
         while (s.tc < tk) {
             guard += 1;

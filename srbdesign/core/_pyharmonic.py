@@ -215,6 +215,18 @@ def _harmonic_slip(p: Bearing, w2: float, wr: float, F: Sequence[float], hr: flo
     return kind, tn, xn, vn, a_left, r_left, 0
 
 
+def fastest_rate(p: Bearing) -> float:
+    """The fastest rate [1/s] a sub-step is cut to besides ``1/h_max`` (0 with neither): an end
+    stop's contact (at most ``c_s/M + sqrt((k + k_s)/M)``) and the pre-slip elastic regime (at
+    most ``sqrt((k_0 + k)/M)``); the stall guard counts sub-steps at it too (``fastest_rate``)."""
+    r = 0.0
+    if p.stop_D > 0.0:
+        r = p.stop_c / p.M + _sqrt((p.k + p.stop_k) / p.M)
+    if p.k0 > 0.0:
+        r = max(r, _sqrt((p.k0 + p.k) / p.M))
+    return r
+
+
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float, c: float,
                        F_D: float, k: float, F_slope: float, d: float, store: bool,
                        rows: tuple[np.ndarray, np.ndarray] | None = None, stop_above: float = 0.0,
@@ -232,6 +244,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     h_cap = 1.0 / max(w, W)
     h_max = harmonic_substep(T_g, w) if h_max is None else float(h_max)
     h_max = h_max if 0.0 < h_max < h_cap else h_cap
+    r_fast = fastest_rate(p)
     r = Result(t[0], ag[0])
     rows = (t, ag) if rows is None else rows
     row_t = np.asarray(rows[0], dtype=np.float64)
@@ -246,7 +259,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
         ti, tk = t[i], t[i + 1]
         tc = ti
         guard = 0
-        guard_max = 100000 + int(min(2.0 * ((tk - ti) / h_max), 1e15))
+        guard_max = 100000 + int(min(2.0 * ((tk - ti) / h_max + (tk - ti) * r_fast), 1e15))
         while tc < tk:
             guard += 1
             n_steps += 1

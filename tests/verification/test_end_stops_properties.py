@@ -9,7 +9,7 @@ within its reported peak, the stop force included, and never lets the stop pull.
 from __future__ import annotations
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from random_cases import bearings, random_record
 
@@ -42,8 +42,13 @@ def test_random_bearings_stops_and_records(kw, seed, pga, dt, smooth, stroke, st
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(kw=bearings, A_g=st.floats(0.1, 1.5), T_g=st.floats(0.2, 3.0), stroke=st.floats(0.2, 3.0),
        stiffness=st.floats(2.0, 6.0), zeta=st.sampled_from([0.0, 0.02, 0.3, 1.0, 3.0]))
+@example(kw=dict(m=100.0, theta_u_deg=0.0, theta_l_deg=1.0, mu_star=0.0, R=1.0, R_m=0.0, beta=0.0),
+         A_g=1.0, T_g=2.0, stroke=1.0, stiffness=6.0, zeta=3.0)
 def test_random_bearings_stops_and_exact_sines(kw, A_g, T_g, stroke, stiffness, zeta):
-    """The same on the exact eq (16) path (a short ramp and 6 cycles)."""
+    """The same on the exact eq (16) path (a short ramp and 6 cycles). The explicit example
+    (found by hypothesis) holds a stiff, overdamped stop (c_s/M ~ 1.9e4 /s) for ~74 % of the last
+    knot interval: ~146 000 sub-steps of 1/lambda, which the stall guard once refused as "no
+    progress"; it now counts sub-steps at the fastest rate (``fastest_rate``) too."""
     from srbdesign.core import Harmonic
 
     b = make_bearing(**kw)
