@@ -12,7 +12,7 @@ import pytest
 import srbdesign
 from records_fixtures import require_peer_dir
 from srbdesign.design.adjust import adjust_trials_bound
-from srbdesign.design.verification import Tally
+from srbdesign.design.progress import Tally
 
 RECORDS = ["FF-7", "FF-24", "NF-9"]
 

@@ -40,7 +40,7 @@ _EXPORTS = {
     "RecordResult": "srbdesign.design.motion_runs", "record_set": "srbdesign.design.motion_runs",
     "Verification": "srbdesign.design.verification", "suite_summary": "srbdesign.design.verification",
     "verify": "srbdesign.design.verification", "verify_records": "srbdesign.design.verification",
-    "check_scaling_choice": "srbdesign.design.verification",
+    "check_scaling_choice": "srbdesign.design.spectrum_scaling",
     "Mode": "srbdesign.core.floor",
     "floor_record": "srbdesign.design.floor_records", "floor_records": "srbdesign.design.floor_records",
     "modes_from": "srbdesign.design.floor_records", "parse_modes": "srbdesign.design.floor_records",

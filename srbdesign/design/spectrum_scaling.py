@@ -235,3 +235,11 @@ def secant_periods(design: Design, peak_displacements_m: Sequence[float],
         if D is not None and D > 0:
             out.append({"from": source, "design_displacement_m": D, "T_s": secant_period(bearing, D)})
     return out
+
+
+def check_scaling_choice(scale_pga: float | None, target) -> None:
+    """``--scale-pga`` and target-spectrum scaling exclude each other (the second would undo
+    the first)."""
+    if scale_pga is not None and target is not None:
+        raise InputError("--scale-pga and target-spectrum scaling (--target-spectrum, "
+                         "--design-spectrum) exclude each other: choose one")

@@ -37,8 +37,9 @@ from srbdesign.design.motion_runs import (  # noqa: F401 (RecordResult, record_r
     y_options_at,
 )
 from srbdesign.design.motions import record_specs, records_given, resolve_motions  # noqa: F401 (re-exported)
+from srbdesign.design.progress import Tally
 from srbdesign.design.results import Design
-from srbdesign.design.spectrum_scaling import SuiteScaling, secant_periods
+from srbdesign.design.spectrum_scaling import SuiteScaling, check_scaling_choice, secant_periods
 from srbdesign.design.suite_checks import check_one_kind, check_records_budget, motion_warnings
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.io.pairs import RecordPair
@@ -388,35 +389,6 @@ def verify_records(design: Design, records: Sequence[Record | RecordPair], *,
                      dict(platform_spectrum=spectra or False, required_spectrum=required_spectrum), tally)
 
 
-class Tally:
-    """The progress of one verification over all its passes (the design level, the MCE level,
-    the trials of ``adjust`` and the adjusted design's own verification): ``report(motion id,
-    done, total)`` after each motion run, ``total`` the runs known so far. It grows once, when
-    ``adjust`` starts, by the most runs its bisection can take (:func:`adjust_trials_bound`); a
-    bisection that ends sooner jumps to the end (:meth:`finish`). ``done`` never passes
-    ``total``, and neither goes back."""
-
-    def __init__(self, report: Callable[[str, int, int], None] | None, total: int):
-        self.report, self.total, self.done, self.last = report, total, 0, ""
-
-    def step(self, motion_id: str, runs: int = 1) -> None:
-        """``runs`` more motion runs done (the last of them ``motion_id``)."""
-        self.done += runs
-        self.total = max(self.total, self.done)
-        self.last = motion_id
-        if self.report is not None:
-            self.report(motion_id, self.done, self.total)
-
-    def grow(self, runs: int) -> None:
-        """``runs`` more motion runs to come."""
-        self.total += runs
-
-    def finish(self) -> None:
-        """Every run known is done (a bisection that ended before its bound)."""
-        if self.done < self.total:
-            self.step(self.last, self.total - self.done)
-
-
 def _design_gear_radii(design: Design) -> tuple[float, float, float, float] | None:
     """The gear radii [m] of the design's hardware (None without them)."""
     if design.hardware and "gear_radii_m" in design.hardware:
@@ -475,8 +447,7 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_to
             return None
         return checks.bearing_y.with_beta(y_options_at(y_options, beta, bearing.beta).get("beta", beta))
 
-    tally = tally or Tally(None, 0)
-    n = len(records)
+    n, tally = len(records), tally or Tally(None, 0)
     tally.grow(n * adjust_trials_bound(bearing.beta, beta_tol) + n * (1 if result.mce is None else 2))
     adj = adjust_beta(bearing, records, target_g=result.target_g, tolerance=result.tolerance,
                       criterion=result.criterion_option, beta_tol=beta_tol, cases=checks.cases,
@@ -502,14 +473,6 @@ def _adjusted(result: Verification, bearing: Bearing, records: Sequence, beta_to
         "design fails another check (capacity, residual or platform spectrum): see its design checks",)
     return replace(result, adjust=adj, final_passed=final.passed, design=final_design,
                    warnings=result.warnings + more)
-
-
-def check_scaling_choice(scale_pga: float | None, target) -> None:
-    """``--scale-pga`` and target-spectrum scaling exclude each other (the second would undo
-    the first)."""
-    if scale_pga is not None and target is not None:
-        raise InputError("--scale-pga and target-spectrum scaling (--target-spectrum, "
-                         "--design-spectrum) exclude each other: choose one")
 
 
 def verify(design: Design, records, *, records_dir: str | Path | None = None,
