@@ -52,13 +52,16 @@ def test_a_task_that_always_kills_its_worker_fails_alone(tmp_path):
 # --- end to end: srbdesign run with 2 workers ----------------------------------------------------
 
 REPO = Path(__file__).resolve().parents[1]
-# a sweep of 12 harmonic points (a few seconds of work on 2 workers) and a quick analyze job
+# a sweep of 12 harmonic points and a quick analyze job: ~6 s of work in one process, so that
+# the calling process (which runs the front of the task list while the pool starts) cannot
+# finish it before a loaded machine's fork server has forked the workers (at 60 s a point,
+# ~2 s of work, it once did: "no workers seen")
 SLOW = textwrap.dedent("""
     name: workers
     defaults:
       bearing: {theta_u: 0, theta_l: 3, friction: 550, arc_radius: 0.1, roller_mass_ratio: 0.005}
       ramp_time: 2
-      duration: 60
+      duration: 180
       samples_per_cycle: 2000
     jobs:
       - {name: a, kind: analyze, amplitude: 0.3, period: 1, beta: 0.2}
@@ -210,7 +213,7 @@ def test_jobs_1_starts_no_server_and_no_pool(tmp_path, monkeypatch):
     monkeypatch.setattr(pool, "start_server", refuse)
     monkeypatch.setattr(pool, "Pool", refuse)
     cfg = tmp_path / "one.yaml"
-    cfg.write_text(SLOW.replace("duration: 60", "duration: 5"))
+    cfg.write_text(SLOW.replace("duration: 180", "duration: 5"))
     res = CliRunner().invoke(app, ["run", str(cfg), "--out", str(tmp_path / "out"), "--jobs", "1"])
     assert res.exit_code == 0, res.output
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
