@@ -10,6 +10,9 @@ import pytest
 # rich/typer output at a fixed width so CLI text assertions are stable
 os.environ["COLUMNS"] = "120"
 os.environ.setdefault("NO_COLOR", "1")
+# the text caches of the figures are not kept in the user's cache folder between test processes
+# (tests/test_text_cache.py names its own files): each test draws from what it computes
+os.environ.setdefault("SRBDESIGN_TEXT_CACHE", "0")
 
 from records_fixtures import require_peer_dir
 

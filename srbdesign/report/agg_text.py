@@ -57,6 +57,8 @@ def _put(cache: dict, key, value):
     if len(cache) >= MAX_ENTRIES:
         cache.clear()
     cache[key] = value
+    if not _DISK["dirty"] and cache is not _MATRICES:  # the matrices are not kept in the file
+        _mark_dirty()
     return value
 
 
@@ -64,6 +66,307 @@ def clear_caches() -> None:
     """Forget every cached extent, shape and glyph (after a change of fonts or rcParams)."""
     for c in (_EXTENTS, _SHAPES, _GLYPHS, _MATRICES, _HEIGHTS):
         c.clear()
+    _DISK.update(loaded=False, dirty=False, file=None, header=None)  # the file is read again
+
+
+# --- the caches kept between processes ---------------------------------------------------------
+#
+# A process's first figures measure, shape and rasterise every label afresh (about 0.1 s of CPU
+# for the design example's four figures, 0.5-0.9 s for the paper's 43). The extents, shapes and
+# glyph bitmaps are functions of the text, the font file, its size, the dpi and the hinting and
+# rendering settings only, so they are written to a file in matplotlib's cache folder when a
+# process that computed new ones ends, and the next process reads them. The file is used only
+# when it was written for the same matplotlib, FreeType, font list, ``font.*`` and ``text.*``
+# rcParams and font files (the size and modification time of each one used); anything else
+# (another version, a changed font, a truncated or foreign file) is ignored and the caches start
+# empty. JSON and raw bytes, no pickle. An entry of the file is decoded when a lookup first
+# misses the in-memory cache, so a process pays for the entries it uses (and the parse).
+# ``SRBDESIGN_TEXT_CACHE``: ``0`` neither reads nor writes a file, a path names the file.
+
+#: The environment variable naming the file (``0``: none).
+CACHE_ENV = "SRBDESIGN_TEXT_CACHE"
+_MAGIC = b"srbdesign text cache 4\n"
+#: Glyph bitmaps a cache file holds at most (a few hundred bytes each); past it a process
+#: writes its own entries only.
+MAX_FILE_GLYPHS = 40_000
+_NAMES = ("extents", "heights", "shapes", "glyphs")
+#: loaded: the file was read (once a process); dirty: a value was computed since; hooked: the
+#: write at exit is registered; file: the file's entries not yet decoded, by cache, with its
+#: glyph bytes ("blob") and fonts; header: the settings when it was read.
+_DISK: dict = {"loaded": False, "dirty": False, "hooked": False, "file": None, "header": None}
+_FLAGS: dict = {}
+
+
+def cache_path():
+    """The file the caches are kept in between processes, or None (``SRBDESIGN_TEXT_CACHE=0``)."""
+    import os
+    from pathlib import Path
+
+    given = os.environ.get(CACHE_ENV)
+    if given == "0":
+        return None
+    if given:
+        return Path(given)
+    import matplotlib
+
+    return Path(matplotlib.get_cachedir()) / "srbdesign-text-cache.bin"
+
+
+def _header() -> dict:
+    """What every cached value depends on besides its key (the font files are checked apart)."""
+    import matplotlib
+    from matplotlib import ft2font
+    from matplotlib.font_manager import fontManager
+
+    params = matplotlib.rcParams  # only these keys read: reading "backend" would resolve the backend
+    rc = {k: repr(params[k]) for k in sorted(params.keys()) if k.startswith(("font.", "text."))}
+    return {"matplotlib": matplotlib.__version__, "freetype": ft2font.__freetype_version__,
+            "rc": rc, "fonts": repr(fontManager.ttflist), "agg_text": 4}
+
+
+class _Unwritable(Exception):
+    """A key or value JSON cannot hold as it is (left out of the file)."""
+
+
+def _enc(obj):
+    """``obj`` as JSON writes it and :func:`_dec` reads it back equal: str, int, float, bool and
+    None as they are, tuples as lists, FreeType's load flags as ``{"LoadFlags": value}``."""
+    if obj is None or isinstance(obj, (str, bool, int, float)):
+        return obj
+    if isinstance(obj, tuple):
+        return [_enc(o) for o in obj]
+    from matplotlib.ft2font import LoadFlags
+
+    if isinstance(obj, LoadFlags):
+        return {"LoadFlags": obj.value}
+    raise _Unwritable(type(obj).__name__)
+
+
+def _dec(obj):
+    """The value :func:`_enc` wrote."""
+    kind = type(obj)
+    if kind is list:
+        return tuple([_dec(o) if type(o) in (list, dict) else o for o in obj])
+    if kind is dict:
+        flags = _FLAGS.get(obj["LoadFlags"])
+        if flags is None:
+            from matplotlib.ft2font import LoadFlags
+
+            flags = _FLAGS[obj["LoadFlags"]] = LoadFlags(obj["LoadFlags"])
+        return flags
+    return obj
+
+
+def _key(key) -> str:
+    """A key as the file names it (the same JSON text for equal keys)."""
+    import json
+
+    return json.dumps(_enc(key), separators=(",", ":"), allow_nan=False)
+
+
+def _file_state(fname: str):
+    import os
+
+    try:
+        st = os.stat(fname)
+    except OSError:
+        return None
+    return [st.st_size, st.st_mtime_ns]
+
+
+def _read(path) -> dict | None:
+    """The entries of the file at ``path`` (undecoded, by cache; "blob": its glyph bytes), or
+    None where it is absent, unreadable, foreign, truncated or written for other fonts or
+    settings."""
+    import json
+
+    try:
+        data = path.read_bytes()
+    except OSError:
+        return None
+    if not data.startswith(_MAGIC):
+        return None
+    end = data.find(b"\n", len(_MAGIC))
+    try:
+        body = json.loads(data[len(_MAGIC):end])
+        if body["header"] != _header() or len(data) - end - 1 != body["blob"]:
+            return None
+        if any(_file_state(f) != state for f, state in body["files"].items()):
+            return None
+        if not all(isinstance(body[name], dict) for name in _NAMES) or \
+                not all(isinstance(t, dict) for t in body["glyphs"].values()):
+            return None
+    except (ValueError, KeyError, TypeError):
+        return None
+    got = {name: body[name] for name in _NAMES}
+    got["blob"] = bytearray(data[end + 1:])
+    got["fonts"] = {}
+    return got
+
+
+def _load() -> None:
+    """Read the file of :func:`cache_path` (once a process)."""
+    _DISK["loaded"] = True
+    _DISK["header"] = _header()
+    path = cache_path()
+    if path is not None:
+        _DISK["file"] = _read(path)
+
+
+def _stored(name: str, key):
+    """The value the file holds for ``key`` in the cache ``name`` (decoded once, then kept in
+    the in-memory cache), or None."""
+    if not _DISK["loaded"]:
+        _load()
+    got = _DISK["file"]
+    if got is None:
+        return None
+    try:
+        if name == "glyphs":  # by font file, each key without it
+            table = got[name].get(key[0])
+            raw = None if table is None else table.pop(_key(key[1:]), None)
+        else:
+            raw = got[name].pop(_key(key), None)
+    except _Unwritable:
+        return None
+    if raw is None:
+        return None
+    value: Any
+    try:
+        if name == "glyphs":
+            left, top, rows, cols, offset = raw
+            value = (np.frombuffer(got["blob"], np.uint8, rows * cols, offset).reshape(rows, cols), left, top)
+        elif name == "shapes":
+            fonts = [_font(got, f) for f in raw[0]]
+            value = tuple([(fonts[g[0]], *g[1:]) for g in raw[1]])
+        else:
+            value = _dec(raw)
+    except (ValueError, TypeError, OSError, RuntimeError):
+        return None
+    cache = {"extents": _EXTENTS, "heights": _HEIGHTS, "shapes": _SHAPES, "glyphs": _GLYPHS}[name]
+    if len(cache) >= MAX_ENTRIES:
+        cache.clear()
+    cache[key] = value
+    return value
+
+
+def _font(got: dict, fname: str):
+    font = got["fonts"].get(fname)
+    if font is None:
+        from matplotlib.font_manager import get_font
+
+        font = got["fonts"][fname] = get_font(fname)
+    return font
+
+
+def _mark_dirty() -> None:
+    """Note that the caches hold values the file may not; have them written when this process
+    ends (a worker of a process pool ends through multiprocessing's finalizers, not atexit)."""
+    _DISK["dirty"] = True
+    if _DISK["hooked"]:
+        return
+    _DISK["hooked"] = True
+    import atexit
+    import sys
+
+    atexit.register(save_caches)
+    mp = sys.modules.get("multiprocessing")
+    if mp is not None and mp.parent_process() is not None:
+        from multiprocessing import util
+
+        util.Finalize(None, save_caches, exitpriority=0)
+
+
+def _shape(glyphs: tuple) -> list:
+    """A shaped text's glyphs for the file: ``[font files, rows]``, each row a glyph's (font,
+    size, index, slant, extend, x, y) with the font's place in the list and scalars only (read
+    back as they are)."""
+    fnames: list = []
+    rows = []
+    for font, *rest in glyphs:
+        if not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in rest):
+            raise _Unwritable("glyph")
+        if font.fname not in fnames:
+            fnames.append(font.fname)
+        rows.append([fnames.index(font.fname), *rest])
+    return [fnames, rows]
+
+
+def _glyph(value) -> tuple:
+    buf, left, top = value
+    if not isinstance(buf, np.ndarray) or buf.dtype != np.uint8 or buf.ndim != 2:
+        raise _Unwritable("bitmap")
+    return [int(left), int(top), buf.shape[0], buf.shape[1]], np.ascontiguousarray(buf).tobytes()
+
+
+def save_caches() -> None:
+    """Write the caches, merged with what the file holds now (other processes may have added
+    to it), to the file of :func:`cache_path`, atomically (a temporary file renamed over it).
+    A cache: a failure to write is ignored, and nothing is written when no value was computed."""
+    import json
+    import os
+    import tempfile
+
+    if not _DISK["dirty"]:
+        return
+    _DISK["dirty"] = False
+    path = cache_path()
+    if path is None or _DISK.get("header") != _header():  # settings changed since: not written
+        return
+    try:
+        entries: dict = {name: {} for name in _NAMES}  # key text -> JSON value ((meta, bytes) for glyphs)
+        olds = [_read(path), _DISK["file"]]
+        own = {"extents": (_EXTENTS, _enc), "heights": (_HEIGHTS, _enc), "shapes": (_SHAPES, _shape),
+               "glyphs": (_GLYPHS, _glyph)}
+        total = len(_GLYPHS) + sum(len(t) for o in olds if o for t in o["glyphs"].values())
+        for old in (olds if total <= MAX_FILE_GLYPHS else []):
+            if old is None:
+                continue
+            for name in _NAMES:
+                if name == "glyphs":
+                    blob = old["blob"]
+                    for fname, table in old[name].items():
+                        entries[name].setdefault(fname, {}).update(
+                            (k, (v[:4], bytes(blob[v[4]:v[4] + v[2] * v[3]]))) for k, v in table.items())
+                else:
+                    entries[name].update(old[name])
+        for name, (cache, enc) in own.items():
+            for k, v in list(cache.items()):
+                try:
+                    if name == "glyphs":
+                        entries[name].setdefault(k[0], {})[_key(k[1:])] = enc(v)
+                    else:
+                        entries[name][_key(k)] = enc(v)
+                except _Unwritable:
+                    continue
+        files = {f for v in entries["shapes"].values() for f in v[0]} | set(entries["glyphs"])
+        chunks: list = []
+        glyphs: dict = {}
+        offset = 0
+        for fname, table in entries["glyphs"].items():
+            out = glyphs[fname] = {}
+            for k, (meta, data) in table.items():
+                out[k] = [*meta, offset]
+                chunks.append(data)
+                offset += len(data)
+        states = {f: _file_state(f) for f in sorted(files)}
+        if any(state is None for state in states.values()):
+            return
+        body = {"header": _header(), "blob": offset, "files": states, "extents": entries["extents"],
+                "heights": entries["heights"], "shapes": entries["shapes"], "glyphs": glyphs}
+        text = json.dumps(body, separators=(",", ":"), allow_nan=False).encode()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        try:
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(_MAGIC + text + b"\n")
+                fh.writelines(chunks)
+            os.replace(tmp, path)
+        except BaseException:
+            os.unlink(tmp)
+            raise
+    except (OSError, ValueError, TypeError, IndexError):
+        return
 
 
 class Renderer(RendererAgg):
@@ -75,6 +378,8 @@ class Renderer(RendererAgg):
         key = (s, _prop_key(prop), self.dpi, get_hinting_flag())
         hit = _EXTENTS.get(key)
         if hit is None:
+            hit = _stored("extents", key)
+        if hit is None:
             hit = _put(_EXTENTS, key, super().get_text_width_height_descent(s, prop, ismath))
         return hit
 
@@ -85,6 +390,8 @@ class Renderer(RendererAgg):
         # draws a figure at the renderer's dpi), once a font and size.
         key = (_prop_key(prop), self.dpi)
         hit = _HEIGHTS.get(key)
+        if hit is None:
+            hit = _stored("heights", key)
         if hit is None:
             hit = _put(_HEIGHTS, key, _font_heights(prop, self.dpi))
         return hit
@@ -101,6 +408,8 @@ class Renderer(RendererAgg):
                 glyphs = _SHAPES.get(key)
             except TypeError:  # unhashable features or language: matplotlib's own path
                 return super().draw_text(gc, x, y, s, prop, angle, ismath, mtext)
+            if glyphs is None:
+                glyphs = _stored("shapes", key)
             if glyphs is None:
                 font = self._prepare_font(prop)
                 items = font._layout(s, flags=flags, features=features, language=language)
@@ -127,6 +436,8 @@ class Renderer(RendererAgg):
                 key = (font.fname, size, self.dpi, glyph_index, angle, slant, extend, tx & 63, ty & 63,
                        load_flags, aa)
                 hit = _GLYPHS.get(key)
+                if hit is None:
+                    hit = _stored("glyphs", key)
                 if hit is None:
                     hit = _put(_GLYPHS, key, self._render(font, size, glyph_index, angle, cos, sin, slant,
                                                           extend, tx & 63, ty & 63, load_flags, aa))
