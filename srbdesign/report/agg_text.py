@@ -20,6 +20,10 @@ Every cached value is the one matplotlib would compute, so the pixels are the sa
 glyph caches use matplotlib's private Agg text path (matplotlib 3.11: ``FT2Font._layout`` and
 ``RendererAgg._draw_text_glyphs_and_boxes``); with a matplotlib that has no such path only the
 extents are cached and the drawing is matplotlib's own.
+
+The caches are also kept between processes, in a file of matplotlib's cache folder (below:
+"the caches kept between processes"), so a process's first figures find the labels measured,
+shaped and rasterised by earlier runs (tests/test_text_cache.py).
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ import math
 from typing import Any
 
 import numpy as np
+from matplotlib import ft2font as ft2font_module
 from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
 from matplotlib.ft2font import FT2Font
 
@@ -95,6 +100,9 @@ _NAMES = ("extents", "heights", "shapes", "glyphs")
 #: glyph bytes ("blob") and fonts; header: the settings when it was read.
 _DISK: dict = {"loaded": False, "dirty": False, "hooked": False, "file": None, "header": None}
 _FLAGS: dict = {}
+_SCALARS = frozenset((str, int, float, bool, type(None)))
+#: FreeType's load flags (an enum from matplotlib 3.10; ints before, which JSON holds as they are)
+_LoadFlags: Any = getattr(ft2font_module, "LoadFlags", None)
 
 
 def cache_path():
@@ -131,15 +139,18 @@ class _Unwritable(Exception):
 def _enc(obj):
     """``obj`` as JSON writes it and :func:`_dec` reads it back equal: str, int, float, bool and
     None as they are, tuples as lists, FreeType's load flags as ``{"LoadFlags": value}``."""
-    if obj is None or isinstance(obj, (str, bool, int, float)):
+    kind = type(obj)
+    if kind is tuple:  # most keys: flat tuples of scalars, encoded in one pass
+        return [o if type(o) in _SCALARS else _enc(o) for o in obj]
+    if kind in _SCALARS:
+        return obj
+    if kind is _LoadFlags:
+        return {"LoadFlags": obj.value}
+    if isinstance(obj, (str, bool, int, float)):
         return obj
     if isinstance(obj, tuple):
         return [_enc(o) for o in obj]
-    from matplotlib.ft2font import LoadFlags
-
-    if isinstance(obj, LoadFlags):
-        return {"LoadFlags": obj.value}
-    raise _Unwritable(type(obj).__name__)
+    raise _Unwritable(kind.__name__)
 
 
 def _dec(obj):
@@ -150,9 +161,7 @@ def _dec(obj):
     if kind is dict:
         flags = _FLAGS.get(obj["LoadFlags"])
         if flags is None:
-            from matplotlib.ft2font import LoadFlags
-
-            flags = _FLAGS[obj["LoadFlags"]] = LoadFlags(obj["LoadFlags"])
+            flags = _FLAGS[obj["LoadFlags"]] = _LoadFlags(obj["LoadFlags"])
         return flags
     return obj
 
