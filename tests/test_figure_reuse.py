@@ -152,16 +152,23 @@ x = [0.1, 0.3, 1.0, 3.0]
 plots.plot_peaks_vs_parameter(sys.argv[1], "peaks", "T_g [s]", "peak [g]",
                               [{{"label": "ARI-SRB", "x": x, "y": [1, 3, 2, 4], "color": "C0"}}],
                               hlines=[(2.5, "target")], logx=True)
+import inspect
 import matplotlib.artist, matplotlib.lines
 print(matplotlib.artist.kwdoc is plots._no_kwdoc, "markerfacecolor" in (matplotlib.lines.Line2D.set.__doc__ or ""))
+print(matplotlib.artist.Artist._update_set_signature_and_docstring.__func__ is plots._plain_set,
+      "markerfacecolor" in str(inspect.signature(matplotlib.lines.Line2D.set)))
+line = matplotlib.lines.Line2D([0, 1], [0, 1])
+line.set(mfc="b", linewidth=2)  # set() takes properties and aliases alike
+print(line.get_markerfacecolor(), line.get_linewidth())
 """
 
 
 def test_matplotlib_imported_without_set_docstrings_draws_the_same_png(tmp_path):
     """Importing matplotlib.figure with the ``set()`` property lists left out of the docstrings
-    (figures.import_matplotlib) draws the PNG bytes of the plain import; kwdoc is put back after
-    the import, and the docstrings are what it left out (the proof the import took that path).
-    Fresh interpreters: the import happens once a process."""
+    and signatures (figures.import_matplotlib) draws the PNG bytes of the plain import; kwdoc
+    and the signature builder are put back after the import, the docstrings and signatures are
+    what it left out (the proof the import took that path), and ``set()`` still takes every
+    property and alias. Fresh interpreters: the import happens once a process."""
     import subprocess
     import sys
 
@@ -172,5 +179,7 @@ def test_matplotlib_imported_without_set_docstrings_draws_the_same_png(tmp_path)
                              capture_output=True, text=True, check=True)
         out[name] = (path.read_bytes(), res.stdout.split())
     assert out["ours"][0] == out["plain"][0]
-    assert out["ours"][1] == ["False", "False"]  # kwdoc restored; Line2D.set without its property list
-    assert out["plain"][1] == ["False", "True"]  # the plain import's docstring lists them
+    # kwdoc and the signature builder restored; Line2D.set without its property list or keywords
+    assert out["ours"][1] == ["False", "False", "False", "False", "b", "2.0"]
+    # the plain import's docstring and signature list them; set() behaves the same
+    assert out["plain"][1] == ["False", "True", "False", "True", "b", "2.0"]
