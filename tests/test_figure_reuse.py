@@ -154,8 +154,9 @@ plots.plot_peaks_vs_parameter(sys.argv[1], "peaks", "T_g [s]", "peak [g]",
                               hlines=[(2.5, "target")], logx=True)
 import inspect
 import matplotlib.artist, matplotlib.lines
-print(matplotlib.artist.kwdoc is plots._no_kwdoc, "markerfacecolor" in (matplotlib.lines.Line2D.set.__doc__ or ""))
-print(matplotlib.artist.Artist._update_set_signature_and_docstring.__func__ is plots._plain_set,
+from srbdesign.report import mpl_import
+print(matplotlib.artist.kwdoc is mpl_import._no_kwdoc, "markerfacecolor" in (matplotlib.lines.Line2D.set.__doc__ or ""))
+print(matplotlib.artist.Artist._update_set_signature_and_docstring.__func__ is mpl_import._plain_set,
       "markerfacecolor" in str(inspect.signature(matplotlib.lines.Line2D.set)))
 line = matplotlib.lines.Line2D([0, 1], [0, 1])
 line.set(mfc="b", linewidth=2)  # set() takes properties and aliases alike
@@ -165,7 +166,7 @@ print(line.get_markerfacecolor(), line.get_linewidth())
 
 def test_matplotlib_imported_without_set_docstrings_draws_the_same_png(tmp_path):
     """Importing matplotlib.figure with the ``set()`` property lists left out of the docstrings
-    and signatures (figures.import_matplotlib) draws the PNG bytes of the plain import; kwdoc
+    and signatures (mpl_import.import_matplotlib) draws the PNG bytes of the plain import; kwdoc
     and the signature builder are put back after the import, the docstrings and signatures are
     what it left out (the proof the import took that path), and ``set()`` still takes every
     property and alias. Fresh interpreters: the import happens once a process."""

@@ -32,9 +32,14 @@ import math
 from typing import Any
 
 import numpy as np
-from matplotlib import ft2font as ft2font_module
-from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag
-from matplotlib.ft2font import FT2Font
+
+from srbdesign.report.mpl_import import import_matplotlib
+
+import_matplotlib()  # before the imports below: matplotlib as the figures import it (also in a fork server)
+
+from matplotlib import ft2font as ft2font_module  # noqa: E402
+from matplotlib.backends.backend_agg import FigureCanvasAgg, RendererAgg, get_hinting_flag  # noqa: E402
+from matplotlib.ft2font import FT2Font  # noqa: E402
 
 #: Whether this matplotlib draws text through the private path the shaping and glyph caches
 #: mirror (see the module docstring).
