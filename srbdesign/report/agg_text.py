@@ -255,7 +255,7 @@ def _stored(name: str, key):
             value = tuple([(fonts[g[0]], *g[1:]) for g in raw[1]])
         else:
             value = _dec(raw)
-    except (ValueError, TypeError, OSError, RuntimeError):
+    except (ValueError, TypeError, IndexError, KeyError, OSError, RuntimeError):  # a damaged entry
         return None
     cache = {"extents": _EXTENTS, "heights": _HEIGHTS, "shapes": _SHAPES, "glyphs": _GLYPHS}[name]
     if len(cache) >= MAX_ENTRIES:
