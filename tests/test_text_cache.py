@@ -120,3 +120,76 @@ def test_keys_are_written_and_read_back_equal():
     back = agg_text._dec(json.loads(agg_text._key(key)))
     assert back == key and hash(back) == hash(key)
     assert type(back[3]) is type(key[3])
+
+
+_TITLE = r"""
+import os, sys
+from matplotlib.figure import Figure
+from srbdesign.report import agg_text
+
+agg_text.MAX_FILE_GLYPHS = int(os.environ["CAP"])
+fig = Figure(figsize=(4, 2), dpi=100)
+canvas = agg_text.Canvas(fig)
+fig.suptitle(sys.argv[1])
+canvas.draw()
+"""
+
+
+def _file_glyphs(cache) -> int:
+    data = cache.read_bytes()
+    start = data.index(b"\n") + 1
+    body = json.loads(data[start:data.index(b"\n", start)])
+    return sum(len(t) for t in body["glyphs"].values())
+
+
+def test_the_file_keeps_the_union_of_the_runs_under_its_cap(tmp_path):
+    """A run that adds a few glyphs to a file keeps the file's own: the cap applies to the
+    union written, not to the file counted twice (once as read at the start, once as re-read at
+    the end; a reviewer's case: the file shrank from 77 to 31 glyphs). Past the cap a run writes
+    its own entries alone, and at most the cap of its glyphs. Exact integer counts."""
+    cache = tmp_path / "text-cache.bin"
+    env = dict(os.environ, SRBDESIGN_TEXT_CACHE=str(cache), CAP="40000")
+
+    def run(title: str, cap: int) -> int:
+        subprocess.run([sys.executable, "-c", _TITLE, title], check=True, cwd=tmp_path,
+                       env=dict(env, CAP=str(cap)))
+        return _file_glyphs(cache)
+
+    first = run("The quick brown fox jumps over the lazy dog, twice over", 40000)
+    union = run("xyz 123 QZ", first + 20)  # a few new glyphs: the union fits
+    assert union > first
+    alone = run("#%&", first)  # the union is past the cap: this run's entries alone
+    assert 0 < alone <= first and alone < union
+    capped = run("Pack my box with five dozen liquor jugs", 5)  # its own glyphs past the cap
+    assert capped == 5
+
+
+_CHANGED = r"""
+import sys
+from matplotlib.figure import Figure
+from matplotlib.font_manager import findfont
+from srbdesign.report import agg_text
+
+fig = Figure(figsize=(4, 2), dpi=100)
+canvas = agg_text.Canvas(fig)
+fig.suptitle("a title")
+canvas.draw()
+used = findfont(fig.texts[0].get_fontproperties())
+state = agg_text._file_state
+agg_text._file_state = lambda f: [0, 0] if f == used else state(f)  # the font file replaced now
+agg_text.save_caches()
+"""
+
+
+def test_a_font_changed_during_the_run_writes_no_file(tmp_path):
+    """The values a process computed are its fonts' as they were when it read the file (their
+    size and modification time taken then): a font file replaced while it ran (a package
+    upgrade mid-batch) leaves the file unwritten, so no value of the old font is stamped with
+    the new one's state. Exact: the file is absent."""
+    cache = tmp_path / "text-cache.bin"
+    subprocess.run([sys.executable, "-c", _CHANGED], check=True, cwd=tmp_path,
+                   env=dict(os.environ, SRBDESIGN_TEXT_CACHE=str(cache)))
+    assert not cache.exists()
+    subprocess.run([sys.executable, "-c", _CHANGED.replace("[0, 0] if f == used else ", "")], check=True,
+                   cwd=tmp_path, env=dict(os.environ, SRBDESIGN_TEXT_CACHE=str(cache)))
+    assert cache.exists()  # the same run with the fonts unchanged writes it

@@ -76,7 +76,7 @@ def clear_caches() -> None:
     """Forget every cached extent, shape and glyph (after a change of fonts or rcParams)."""
     for c in (_EXTENTS, _SHAPES, _GLYPHS, _MATRICES, _HEIGHTS):
         c.clear()
-    _DISK.update(loaded=False, dirty=False, file=None, header=None)  # the file is read again
+    _DISK.update(loaded=False, dirty=False, file=None, header=None, fonts=None)  # the file is read again
 
 
 # --- the caches kept between processes ---------------------------------------------------------
@@ -97,13 +97,13 @@ def clear_caches() -> None:
 CACHE_ENV = "SRBDESIGN_TEXT_CACHE"
 _MAGIC = b"srbdesign text cache 4\n"
 #: Glyph bitmaps a cache file holds at most (a few hundred bytes each); past it a process
-#: writes its own entries only.
+#: writes its own entries only (and of its glyphs the first this many).
 MAX_FILE_GLYPHS = 40_000
 _NAMES = ("extents", "heights", "shapes", "glyphs")
 #: loaded: the file was read (once a process); dirty: a value was computed since; hooked: the
 #: write at exit is registered; file: the file's entries not yet decoded, by cache, with its
 #: glyph bytes ("blob") and fonts; header: the settings when it was read.
-_DISK: dict = {"loaded": False, "dirty": False, "hooked": False, "file": None, "header": None}
+_DISK: dict = {"loaded": False, "dirty": False, "hooked": False, "file": None, "header": None, "fonts": None}
 _FLAGS: dict = {}
 _SCALARS = frozenset((str, int, float, bool, type(None)))
 #: FreeType's load flags (an enum from matplotlib 3.10; ints before, which JSON holds as they are)
@@ -224,7 +224,16 @@ def _load() -> None:
     _DISK["header"] = _header()
     path = cache_path()
     if path is not None:
+        _DISK["fonts"] = _font_states()  # before any value is computed (save_caches compares)
         _DISK["file"] = _read(path)
+
+
+def _font_states(used=()) -> dict:
+    """Size and modification time of every font file matplotlib knows (its font list) and of
+    ``used``: what every cached value of a font depends on besides its key."""
+    from matplotlib.font_manager import fontManager
+
+    return {f: _file_state(f) for f in sorted({e.fname for e in fontManager.ttflist} | set(used))}
 
 
 def _stored(name: str, key):
@@ -332,8 +341,7 @@ def save_caches() -> None:
         olds = [_read(path), _DISK["file"]]
         own = {"extents": (_EXTENTS, _enc), "heights": (_HEIGHTS, _enc), "shapes": (_SHAPES, _shape),
                "glyphs": (_GLYPHS, _glyph)}
-        total = len(_GLYPHS) + sum(len(t) for o in olds if o for t in o["glyphs"].values())
-        for old in (olds if total <= MAX_FILE_GLYPHS else []):
+        for old in olds:  # the file as it is now and as this process read it: one union
             if old is None:
                 continue
             for name in _NAMES:
@@ -344,15 +352,26 @@ def save_caches() -> None:
                             (k, (v[:4], bytes(blob[v[4]:v[4] + v[2] * v[3]]))) for k, v in table.items())
                 else:
                     entries[name].update(old[name])
-        for name, (cache, enc) in own.items():
-            for k, v in list(cache.items()):
-                try:
-                    if name == "glyphs":
-                        entries[name].setdefault(k[0], {})[_key(k[1:])] = enc(v)
-                    else:
-                        entries[name][_key(k)] = enc(v)
-                except _Unwritable:
-                    continue
+
+        def add_own() -> None:
+            for name, (cache, enc) in own.items():
+                for k, v in list(cache.items()):
+                    try:
+                        if name == "glyphs":
+                            entries[name].setdefault(k[0], {})[_key(k[1:])] = enc(v)
+                        else:
+                            entries[name][_key(k)] = enc(v)
+                    except _Unwritable:
+                        continue
+
+        add_own()
+        if sum(len(t) for t in entries["glyphs"].values()) > MAX_FILE_GLYPHS:  # the union: own alone
+            entries = {name: {} for name in _NAMES}
+            add_own()
+            room = MAX_FILE_GLYPHS
+            for fname, table in entries["glyphs"].items():
+                entries["glyphs"][fname] = dict(list(table.items())[:max(room, 0)])
+                room -= len(table)
         files = {f for v in entries["shapes"].values() for f in v[0]} | set(entries["glyphs"])
         chunks: list = []
         glyphs: dict = {}
@@ -363,9 +382,11 @@ def save_caches() -> None:
                 out[k] = [*meta, offset]
                 chunks.append(data)
                 offset += len(data)
-        states = {f: _file_state(f) for f in sorted(files)}
-        if any(state is None for state in states.values()):
+        states = _font_states(files)
+        if any(states[f] is None for f in files):
             return
+        if any(states.get(f) != was for f, was in (_DISK["fonts"] or {}).items()):
+            return  # a font file changed while this process ran: its values may be the old font's
         body = {"header": _header(), "blob": offset, "files": states, "extents": entries["extents"],
                 "heights": entries["heights"], "shapes": entries["shapes"], "glyphs": glyphs}
         text = json.dumps(body, separators=(",", ":"), allow_nan=False).encode()
