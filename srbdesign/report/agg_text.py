@@ -87,7 +87,8 @@ def clear_caches() -> None:
 # rendering settings only, so they are written to a file in matplotlib's cache folder when a
 # process that computed new ones ends, and the next process reads them. The file is used only
 # when it was written for the same matplotlib, FreeType, font list, ``font.*`` and ``text.*``
-# rcParams and font files (the size and modification time of each one used); anything else
+# rcParams and font files (the size and modification time of every font in matplotlib's list
+# and of each one used; a process whose fonts changed while it ran writes none); anything else
 # (another version, a changed font, a truncated or foreign file) is ignored and the caches start
 # empty. JSON and raw bytes, no pickle. An entry of the file is decoded when a lookup first
 # misses the in-memory cache, so a process pays for the entries it uses (and the parse).
@@ -102,7 +103,8 @@ MAX_FILE_GLYPHS = 40_000
 _NAMES = ("extents", "heights", "shapes", "glyphs")
 #: loaded: the file was read (once a process); dirty: a value was computed since; hooked: the
 #: write at exit is registered; file: the file's entries not yet decoded, by cache, with its
-#: glyph bytes ("blob") and fonts; header: the settings when it was read.
+#: glyph bytes ("blob") and fonts; header: the settings when it was read; fonts: the font
+#: files' states then (:func:`_font_states`).
 _DISK: dict = {"loaded": False, "dirty": False, "hooked": False, "file": None, "header": None, "fonts": None}
 _FLAGS: dict = {}
 _SCALARS = frozenset((str, int, float, bool, type(None)))
@@ -322,6 +324,56 @@ def _glyph(value) -> tuple:
     return [int(left), int(top), buf.shape[0], buf.shape[1]], np.ascontiguousarray(buf).tobytes()
 
 
+def _own_entries() -> dict:
+    """This process's caches as the file holds them: by cache, key text -> JSON value (glyphs
+    by font file, each (meta, bytes)); values JSON cannot hold are left out."""
+    entries: dict = {name: {} for name in _NAMES}
+    own = {"extents": (_EXTENTS, _enc), "heights": (_HEIGHTS, _enc), "shapes": (_SHAPES, _shape),
+           "glyphs": (_GLYPHS, _glyph)}
+    for name, (cache, enc) in own.items():
+        for k, v in list(cache.items()):
+            try:
+                if name == "glyphs":
+                    entries[name].setdefault(k[0], {})[_key(k[1:])] = enc(v)
+                else:
+                    entries[name][_key(k)] = enc(v)
+            except _Unwritable:
+                continue
+    return entries
+
+
+def _file_entries(got: dict) -> dict:
+    """The entries :func:`_read` returned (those not yet decoded) as :func:`_own_entries` holds
+    them (each glyph's bytes cut from the file's blob)."""
+    blob = got["blob"]
+    glyphs = {fname: {k: (v[:4], bytes(blob[v[4]:v[4] + v[2] * v[3]])) for k, v in table.items()}
+              for fname, table in got["glyphs"].items()}
+    return {"extents": got["extents"], "heights": got["heights"], "shapes": got["shapes"], "glyphs": glyphs}
+
+
+def _merge(into: dict, entries: dict) -> None:
+    """``entries`` added to ``into`` (the later value of a key wins; glyphs merged per font)."""
+    for name in _NAMES:
+        if name == "glyphs":
+            for fname, table in entries[name].items():
+                into[name].setdefault(fname, {}).update(table)
+        else:
+            into[name].update(entries[name])
+
+
+def _glyph_count(entries: dict) -> int:
+    return sum(len(t) for t in entries["glyphs"].values())
+
+
+def _capped(entries: dict) -> dict:
+    """``entries`` with at most MAX_FILE_GLYPHS glyphs (the first ones, font by font)."""
+    glyphs, room = {}, MAX_FILE_GLYPHS
+    for fname, table in entries["glyphs"].items():
+        glyphs[fname] = dict(list(table.items())[:max(room, 0)])
+        room -= len(table)
+    return {**entries, "glyphs": glyphs}
+
+
 def save_caches() -> None:
     """Write the caches, merged with what the file holds now (other processes may have added
     to it), to the file of :func:`cache_path`, atomically (a temporary file renamed over it).
@@ -336,42 +388,14 @@ def save_caches() -> None:
     path = cache_path()
     if path is None or _DISK.get("header") != _header():  # settings changed since: not written
         return
+    if any(_file_state(f) != was for f, was in (_DISK["fonts"] or {}).items()):
+        return  # a font file changed while this process ran: its values may be the old font's
     try:
-        entries: dict = {name: {} for name in _NAMES}  # key text -> JSON value ((meta, bytes) for glyphs)
-        olds = [_read(path), _DISK["file"]]
-        own = {"extents": (_EXTENTS, _enc), "heights": (_HEIGHTS, _enc), "shapes": (_SHAPES, _shape),
-               "glyphs": (_GLYPHS, _glyph)}
-        for old in olds:  # the file as it is now and as this process read it: one union
-            if old is None:
-                continue
-            for name in _NAMES:
-                if name == "glyphs":
-                    blob = old["blob"]
-                    for fname, table in old[name].items():
-                        entries[name].setdefault(fname, {}).update(
-                            (k, (v[:4], bytes(blob[v[4]:v[4] + v[2] * v[3]]))) for k, v in table.items())
-                else:
-                    entries[name].update(old[name])
-
-        def add_own() -> None:
-            for name, (cache, enc) in own.items():
-                for k, v in list(cache.items()):
-                    try:
-                        if name == "glyphs":
-                            entries[name].setdefault(k[0], {})[_key(k[1:])] = enc(v)
-                        else:
-                            entries[name][_key(k)] = enc(v)
-                    except _Unwritable:
-                        continue
-
-        add_own()
-        if sum(len(t) for t in entries["glyphs"].values()) > MAX_FILE_GLYPHS:  # the union: own alone
-            entries = {name: {} for name in _NAMES}
-            add_own()
-            room = MAX_FILE_GLYPHS
-            for fname, table in entries["glyphs"].items():
-                entries["glyphs"][fname] = dict(list(table.items())[:max(room, 0)])
-                room -= len(table)
+        mine = _own_entries()
+        union: dict = {name: {} for name in _NAMES}
+        for part in [*(_file_entries(old) for old in (_read(path), _DISK["file"]) if old is not None), mine]:
+            _merge(union, part)  # the file as it is now, as this process read it, and its own values
+        entries = union if _glyph_count(union) <= MAX_FILE_GLYPHS else _capped(mine)
         files = {f for v in entries["shapes"].values() for f in v[0]} | set(entries["glyphs"])
         chunks: list = []
         glyphs: dict = {}
@@ -385,8 +409,6 @@ def save_caches() -> None:
         states = _font_states(files)
         if any(states[f] is None for f in files):
             return
-        if any(states.get(f) != was for f, was in (_DISK["fonts"] or {}).items()):
-            return  # a font file changed while this process ran: its values may be the old font's
         body = {"header": _header(), "blob": offset, "files": states, "extents": entries["extents"],
                 "heights": entries["heights"], "shapes": entries["shapes"], "glyphs": glyphs}
         text = json.dumps(body, separators=(",", ":"), allow_nan=False).encode()
