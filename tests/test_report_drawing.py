@@ -220,12 +220,15 @@ class _FakePool:
 def test_auto_pool_starts_a_pool_only_for_large_work(monkeypatch, seconds_each, n_tasks, pooled):
     """Without --jobs: 20 ms of tasks run here; 4 s of tasks (above the 1.33 s break-even of 2
     workers and a fork server still importing) go to a pool after the 0.3 s pilot, and every
-    result comes back in order."""
+    result comes back in order. The tasks sleep, which takes no CPU, so the pilot's clock
+    (executor.work_clock, CPU seconds) is read as wall time here."""
     import time
 
+    from srbdesign.study import executor
     from srbdesign.study import pool as pool_mod
     from srbdesign.study.executor import Executor
 
+    monkeypatch.setattr(executor, "work_clock", time.perf_counter)
     monkeypatch.setattr(pool_mod, "Pool", _FakePool)
     monkeypatch.setattr(_FakePool, "started", 0)
     ticks = []
@@ -237,6 +240,23 @@ def test_auto_pool_starts_a_pool_only_for_large_work(monkeypatch, seconds_each, 
     # the figures that follow reuse the same pool: no second start-up
     ex.run(list(range(5)), {}, None)
     assert _FakePool.started == (1 if pooled else 0)
+
+
+def test_the_pilot_counts_cpu_not_the_machines_load(monkeypatch):
+    """The pilot's rate is this process's CPU time (executor.work_clock): 40 tasks that each
+    wait 0.1 s without computing (what other processes' load does to a task's wall time) are
+    4 s of wall, three times the 1.33 s break-even, yet almost no work, so no pool is started.
+    On wall time the same run starts one (the case above); here no start is allowed at all."""
+    import time
+
+    from srbdesign.study import pool as pool_mod
+    from srbdesign.study.executor import Executor
+
+    monkeypatch.setattr(pool_mod, "Pool", _FakePool)
+    monkeypatch.setattr(_FakePool, "started", 0)
+    ex = Executor(2, lambda t: (time.sleep(0.1), t)[1], lambda registry: None, auto_pool=True)
+    assert ex.run(list(range(40)), {}, None) == list(range(40))
+    assert _FakePool.started == 0
 
 
 def test_this_process_runs_tasks_until_the_pool_answers(monkeypatch):

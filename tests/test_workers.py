@@ -225,8 +225,9 @@ def test_the_design_example_without_jobs_starts_no_server_and_no_pool(tmp_path, 
     neither the fork server nor a pool is started (both replaced by a failure here). Starting the
     server at launch and drawing the figures in its workers was measured slower in wall time and
     dearer in CPU (docs/performance.md, sixth pass), so ``pool_pays`` decides alone; its largest
-    estimate here, one figure of ~0.2 s left, is far below the 1.33 s a pool needs on 2 cores
-    even at 3x the load (no tolerance: a start is a failure)."""
+    estimate here, two figures of ~0.2 s of CPU left, is far below the 1.33 s a pool needs on 2
+    cores, and it is measured in CPU seconds, so other processes' load does not raise it (no
+    tolerance: a start is a failure)."""
     from typer.testing import CliRunner
 
     from srbdesign.cli import app
@@ -237,6 +238,9 @@ def test_the_design_example_without_jobs_starts_no_server_and_no_pool(tmp_path, 
 
     monkeypatch.setattr(pool, "start_server", refuse)
     monkeypatch.setattr(pool, "Pool", refuse)
+    # as in a fresh ``srbdesign`` process: no fork server yet (an earlier test of this process
+    # may have started one, which lowers the break-even to 0.33 s of work)
+    monkeypatch.setattr(pool, "_SERVER_T0", None)
     monkeypatch.setattr(os, "cpu_count", lambda: 2)  # the reference machine: a pool is possible
     cfg = Path(__file__).resolve().parents[1] / "configs" / "paper-design-example.yaml"
     res = CliRunner().invoke(app, ["run", str(cfg), "--out", str(tmp_path / "out")])

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from srbdesign.study.pool import Pool
 
-#: Seconds of work run in this process before deciding whether a pool pays (``auto_pool``).
+#: CPU seconds of work run in this process before deciding whether a pool pays (``auto_pool``).
 PILOT_S = 0.3
 #: Seconds from asking for a pool to its workers' first answer when the fork server (or, where
 #: there is none, a spawned worker) has yet to import numpy, srbdesign and matplotlib: 0.8-1.2 s
@@ -28,6 +28,13 @@ CONTENTION = 1.4
 FIGURE_IMPORT_S = 0.5
 
 
+def work_clock() -> float:
+    """The clock the pilot's rate is measured on: this process's CPU seconds. Wall time would
+    count other processes' load as work: on a machine they keep busy, a small run (the design
+    example's figures) looked large enough for a pool, which cannot gain there."""
+    return time.process_time()
+
+
 def start_s() -> float:
     """Seconds until a pool asked for now answers: what is left of the fork server's imports
     (:data:`POOL_START_S` from its start), or a spawned pool's :data:`POOL_START_S`."""
@@ -38,12 +45,13 @@ def start_s() -> float:
 
 
 def pool_pays(elapsed_s: float, done: int, left: int, n_workers: int, start: float = POOL_START_S) -> bool:
-    """Whether ``left`` more tasks, at the rate of the ``done`` ones (``elapsed_s`` seconds in
-    this process), finish sooner with a pool of ``n_workers`` whose workers answer in ``start``
-    seconds. This process goes on with the tasks until then, so ``t`` seconds of serial work
-    take about ``start + FORK_START_S + (t - start) * CONTENTION / n`` with the pool, which is
-    less than ``t`` when ``t > start + FORK_START_S / (1 - CONTENTION / n)``: 1.33 s of work
-    for 2 workers and a fork server still importing, 0.33 s once it has."""
+    """Whether ``left`` more tasks, at the rate of the ``done`` ones (``elapsed_s`` CPU seconds
+    in this process, :func:`work_clock`), finish sooner with a pool of ``n_workers`` whose
+    workers answer in ``start`` seconds. This process goes on with the tasks until then, so
+    ``t`` seconds of serial work take about ``start + FORK_START_S + (t - start) * CONTENTION
+    / n`` with the pool, which is less than ``t`` when ``t > start + FORK_START_S / (1 -
+    CONTENTION / n)``: 1.33 s of work for 2 workers and a fork server still importing, 0.33 s
+    once it has."""
     if n_workers <= 1 or left <= 0 or done <= 0 or CONTENTION >= n_workers:
         return False
     return elapsed_s / done * left > start + FORK_START_S / (1 - CONTENTION / n_workers)
@@ -53,7 +61,7 @@ class Executor:
     """Runs the task lists of a run (its numerics, then its figures) in this process or in one
     pool of ``n_workers`` kept for the whole run. With ``auto_pool`` (no ``--jobs`` given) the
     pool is started only when the work is large enough to gain from it: tasks run here for
-    :data:`PILOT_S` seconds first (after a first task, which pays the imports and is not
+    :data:`PILOT_S` CPU seconds first (after a first task, which pays the imports and is not
     timed), and a pool is started when :func:`pool_pays` at their rate. Either way, until the
     pool's workers answer this process keeps running tasks (from the front of the list); the
     rest goes to the pool."""
@@ -92,9 +100,9 @@ class Executor:
                 if progress:
                     progress(1)
                 if done == 1:  # the first task pays the imports (numerics, matplotlib): not timed
-                    t0 = time.perf_counter()
+                    t0 = work_clock()
                 elif self.pool is None and self.auto_pool and done < len(tasks) \
-                        and (elapsed := time.perf_counter() - t0) >= PILOT_S \
+                        and (elapsed := work_clock() - t0) >= PILOT_S \
                         and pool_pays(elapsed, done - 1, len(tasks) - done, self.n_workers, start_s()):
                     self._make_pool(registry)
             if done == len(tasks):
