@@ -180,16 +180,23 @@ def _check_history(path: Path | None) -> None:
 
 
 HistoryOpt = Annotated[Optional[Path], typer.Option("--history", help="Write t, x_u, velocity, absolute acceleration to this CSV.")]
+# the flags declared here as analyze has them (common.option)
+AmplitudeOpt = Annotated[float, option("amplitude", required=True)]
+PeriodOpt = Annotated[float, option("period", required=True)]
+RampTimeOpt = Annotated[Optional[float], option("ramp_time")]
+DurationOpt = Annotated[Optional[float], option("duration")]
+SamplesPerCycleOpt = Annotated[int, option("samples_per_cycle", show_default=True)]
+ScalePgaOpt = Annotated[Optional[float], option("scale_pga")]
 
 
 @analyze_commands.command("harmonic")
 @command_boundary
 def harmonic(
-    amplitude: option("amplitude", required=True),
-    period: option("period", required=True),
-    ramp_time: option("ramp_time") = None,
-    duration: option("duration") = None,
-    samples_per_cycle: option("samples_per_cycle", show_default=True) = DEFAULT_SAMPLES_PER_CYCLE,
+    amplitude: AmplitudeOpt,
+    period: PeriodOpt,
+    ramp_time: RampTimeOpt = None,
+    duration: DurationOpt = None,
+    samples_per_cycle: SamplesPerCycleOpt = DEFAULT_SAMPLES_PER_CYCLE,
     sampled: Annotated[bool, typer.Option("--sampled", help="Integrate the sine's piecewise-linear samples instead of the sine itself (closed form, the default).")] = False,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
@@ -225,7 +232,7 @@ def harmonic(
 def record(
     spec: Annotated[str, typer.Argument(metavar="FILE-OR-ID", help="A record file (AT2/YAML) or a catalog ID such as FF-7.")],
     records_dir: RecordsDirOpt = None,
-    scale_pga: option("scale_pga") = None,
+    scale_pga: ScalePgaOpt = None,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,

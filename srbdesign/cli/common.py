@@ -11,11 +11,18 @@ import functools
 import os
 import re
 import sys
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import typer
 
 from srbdesign.errors import ParameterError, SrbdesignError
+
+if TYPE_CHECKING:  # types only: rich is imported where a table is drawn (docs/performance.md)
+    from rich.console import Console
+    from rich.text import Text as RichText
+    from typer.models import OptionInfo
+
+    from srbdesign.cli.plain_tables import TableSpec
 
 
 def _width() -> int | None:
@@ -31,10 +38,10 @@ class _LazyConsole:
 
     def __init__(self, **kwargs: Any) -> None:
         self._kwargs = kwargs
-        self._console = None
+        self._console: Console | None = None
 
     @property
-    def rich(self):
+    def rich(self) -> Console:
         """The ``rich.console.Console`` itself (for rich's own widgets: progress bars)."""
         if self._console is None:
             from rich.console import Console
@@ -69,7 +76,7 @@ console = _LazyConsole()
 err_console = _LazyConsole(stderr=True)
 
 
-def Table(*args: Any, **kwargs: Any):  # noqa: N802 (stands in for the class it returns)
+def Table(*args: Any, **kwargs: Any) -> TableSpec:  # noqa: N802 (stands in for the class it returns)
     """A table to print with ``console.print``: ``rich.table.Table(...)`` when it is printed
     by rich (a terminal, or a table srbdesign.cli.plain_tables does not cover), else the same
     characters without rich."""
@@ -78,7 +85,7 @@ def Table(*args: Any, **kwargs: Any):  # noqa: N802 (stands in for the class it 
     return TableSpec(*args, **kwargs)
 
 
-def Text(*args: Any, **kwargs: Any):  # noqa: N802
+def Text(*args: Any, **kwargs: Any) -> RichText:  # noqa: N802
     """``rich.text.Text(...)``, imported when first used."""
     from rich.text import Text as _Text
 
@@ -134,58 +141,54 @@ from typing import Annotated, Optional  # noqa: E402
 
 from srbdesign.options import OPTIONS, boolean  # noqa: E402
 
-#: the Python type a flag's text becomes (float where not named here; a ``boolean`` option is a flag)
-_TYPES = {"srbs": int, "criterion": str, "friction_bounds": str, "inertance_bounds": str,
-          "angles": str, "bearing_y": str, "gear_radii": str, "modes": str, "target_spectrum": Path,
-          "design_spectrum": str, "scale_band": str, "scaling": str, "time_column": str,
-          "column": str, "units": str, "skip_rows": int, "samples_per_cycle": int, "friction_model": str, "vertical": str}
-
 
 def option(name: str, *, flag: str | None = None, required: bool = False,
-           show_default: str | bool = False) -> Any:
-    """The typer option of :data:`srbdesign.options.OPTIONS` ``[name]``, with its one help text.
+           show_default: str | bool = False) -> OptionInfo:
+    """The ``typer.Option`` of :data:`srbdesign.options.OPTIONS` ``[name]``, with its one help
+    text: the metadata of a parameter's ``Annotated[<type>, option(name)]``, the type being what
+    the flag's text becomes (``Optional[float]``, ``Optional[int]``, ``Optional[str]``; ``bool``
+    for a ``boolean`` option, an on/off flag). Flags many commands take are the aliases below; a
+    flag of one command (or declared otherwise by each) is its module's alias, so that a
+    command evaluates only the declarations of its own flags (docs/performance.md).
 
-    Optional (the command's parameter default None: not given) unless ``required``; a
-    ``boolean`` option is an on/off flag. ``flag`` names it where a command spells it otherwise
-    (``records floor --period`` is ``floor_period``). ``show_default`` is what the help says of
-    the default: nothing (False), the command's parameter default itself (True: ``verify
-    --tolerance``'s 0.2), or a text for a default that is no one value (``size --target``: the
-    eq (10) constant of a fixed slope and friction)."""
+    ``required``: the parameter has no default (its type then no ``Optional``). ``flag`` names the
+    option where a command spells it otherwise (``records floor --period`` is ``floor_period``).
+    ``show_default`` is what the help says of the default: nothing (False), the command's
+    parameter default itself (True: ``verify --tolerance``'s 0.2), or a text for a default that
+    is no one value (``size --target``: the eq (10) constant of a fixed slope and friction)."""
     opt = OPTIONS[name]
     if opt.check is boolean:
-        return Annotated[bool, typer.Option(flag or opt.flag, help=opt.help)]
-    kind = _TYPES.get(name, float)
-    return Annotated[kind if required else Optional[kind],
-                     typer.Option(flag or opt.flag, help=opt.help, show_default=required or show_default)]
+        return typer.Option(flag or opt.flag, help=opt.help)
+    return typer.Option(flag or opt.flag, help=opt.help, show_default=required or show_default)
 
 
-MassOpt = option("mass")
-ThetaUOpt = option("theta_u")
-ThetaLOpt = option("theta_l")
-FrictionOpt = option("friction")
-FrictionRatioOpt = option("friction_ratio")
-ArcRadiusOpt = option("arc_radius")
-ArcRangeOpt = option("arc_range")
-RollerMassOpt = option("roller_mass_ratio")
-BetaOpt = option("beta")
-AngleOpt = option("angle")
-AnglesOpt = option("angles")
-BearingYOpt = option("bearing_y")
-BidirectionalOpt = option("bidirectional")
-FrictionBoundsOpt = option("friction_bounds")
-InertanceBoundsOpt = option("inertance_bounds")
-CapacityOpt = option("capacity")
-StopOpt = option("stop")
-StopStiffnessOpt = option("stop_stiffness")
-StopRestitutionOpt = option("stop_restitution")
-StopDampingOpt = option("stop_damping")
-StopRatingOpt = option("stop_rating")
-FrictionModelOpt = option("friction_model")
-VerticalScaleOpt = option("vertical_scale")
+MassOpt = Annotated[Optional[float], option("mass")]
+ThetaUOpt = Annotated[Optional[float], option("theta_u")]
+ThetaLOpt = Annotated[Optional[float], option("theta_l")]
+FrictionOpt = Annotated[Optional[float], option("friction")]
+FrictionRatioOpt = Annotated[Optional[float], option("friction_ratio")]
+ArcRadiusOpt = Annotated[Optional[float], option("arc_radius")]
+ArcRangeOpt = Annotated[Optional[float], option("arc_range")]
+RollerMassOpt = Annotated[Optional[float], option("roller_mass_ratio")]
+BetaOpt = Annotated[Optional[float], option("beta")]
+AngleOpt = Annotated[Optional[float], option("angle")]
+AnglesOpt = Annotated[Optional[str], option("angles")]
+BearingYOpt = Annotated[Optional[str], option("bearing_y")]
+BidirectionalOpt = Annotated[bool, option("bidirectional")]
+FrictionBoundsOpt = Annotated[Optional[str], option("friction_bounds")]
+InertanceBoundsOpt = Annotated[Optional[str], option("inertance_bounds")]
+CapacityOpt = Annotated[Optional[float], option("capacity")]
+StopOpt = Annotated[Optional[float], option("stop")]
+StopStiffnessOpt = Annotated[Optional[float], option("stop_stiffness")]
+StopRestitutionOpt = Annotated[Optional[float], option("stop_restitution")]
+StopDampingOpt = Annotated[Optional[float], option("stop_damping")]
+StopRatingOpt = Annotated[Optional[float], option("stop_rating")]
+FrictionModelOpt = Annotated[Optional[str], option("friction_model")]
+VerticalScaleOpt = Annotated[Optional[float], option("vertical_scale")]
 #: ``verify --vertical``: each record X takes its X-up file; ``analyze record --vertical FILE``
 VerticalFlagOpt = Annotated[bool, typer.Option(OPTIONS["vertical"].flag, help=OPTIONS["vertical"].help)]
-VerticalFileOpt = option("vertical")
-FrictionStiffnessOpt = option("friction_stiffness")
+VerticalFileOpt = Annotated[Optional[str], option("vertical")]
+FrictionStiffnessOpt = Annotated[Optional[float], option("friction_stiffness")]
 
 
 def parse_option(name: str, value: Any, flag: str | None = None) -> Any:

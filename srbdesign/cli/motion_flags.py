@@ -5,23 +5,24 @@ and their conversion to the library's typed values."""
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Annotated, Optional
 
 from srbdesign.cli.common import option, parse_option
 from srbdesign.errors import InputError, ParameterError
 from srbdesign.options import OPTIONS
 
-TargetSpectrumOpt = option("target_spectrum")
-DesignSpectrumOpt = option("design_spectrum")
-ScaleBandOpt = option("scale_band")
+TargetSpectrumOpt = Annotated[Optional[Path], option("target_spectrum")]
+DesignSpectrumOpt = Annotated[Optional[str], option("design_spectrum")]
+ScaleBandOpt = Annotated[Optional[str], option("scale_band")]
 # defaults None: resolved below (scaling_options, text_options), so a value given is told apart
-ScalingOpt = option("scaling")
-MaxScaleOpt = option("max_scale")
-MaxScaleErrorOpt = option("max_scale_error")
-DtOpt = option("dt")
-TimeColumnOpt = option("time_column")
-ColumnOpt = option("column")
-UnitsOpt = option("units")
-SkipRowsOpt = option("skip_rows")
+ScalingOpt = Annotated[Optional[str], option("scaling")]
+MaxScaleOpt = Annotated[Optional[float], option("max_scale")]
+MaxScaleErrorOpt = Annotated[bool, option("max_scale_error")]
+DtOpt = Annotated[Optional[float], option("dt")]
+TimeColumnOpt = Annotated[Optional[str], option("time_column")]
+ColumnOpt = Annotated[Optional[str], option("column")]
+UnitsOpt = Annotated[Optional[str], option("units")]
+SkipRowsOpt = Annotated[Optional[int], option("skip_rows")]
 
 
 def _given(value, name: str):

@@ -28,6 +28,9 @@ from srbdesign.units import G
 
 if TYPE_CHECKING:
     import numpy as np
+    from rich.text import Text as RichText
+
+    from srbdesign.cli.plain_tables import TableSpec
 
 records_app = typer.Typer(
     rich_markup_mode=None,
@@ -36,10 +39,10 @@ records_app = typer.Typer(
     no_args_is_help=True,
 )
 
-ScaleOpt = option("scale_pga")
+ScaleOpt = Annotated[Optional[float], option("scale_pga")]
 
 
-def _t(value: object) -> Text:
+def _t(value: object) -> RichText:
     """A table cell or header as plain text (no rich markup: '[g]' stays '[g]')."""
     return Text(str(value))
 
@@ -270,7 +273,7 @@ def _spectra(records: list, periods: np.ndarray, damping: float, n_periods: int)
     return spectra
 
 
-def _spectrum_table(periods: np.ndarray, spectra: list[tuple], damping: float) -> Table:
+def _spectrum_table(periods: np.ndarray, spectra: list[tuple], damping: float) -> TableSpec:
     """The table of ``records spectrum``: each record's peak PSA [g] and PSA at a few periods [s]."""
     import numpy as np
 

@@ -35,6 +35,10 @@ from srbdesign.cli.motion_flags import (
 
 #: ``--out`` of both (floor's optional: without it the record is only printed; convert's required)
 RECORD_OUT_HELP = "Write the record here (YAML, units g)."
+#: ``floor``'s building mode: ``--period`` and ``--damping`` (options floor_period, floor_damping)
+FloorPeriodOpt = Annotated[Optional[float], option("floor_period", flag="--period")]
+FloorDampingOpt = Annotated[Optional[float], option("floor_damping", flag="--damping")]
+ModesOpt = Annotated[Optional[str], option("modes")]
 
 
 def _write(record, out: Path, force: bool, command: str) -> str | None:
@@ -84,9 +88,9 @@ def _finish(record, source, out: Path | None, force: bool, command: str, as_json
 
 def floor_command(
     record: Annotated[str, typer.Argument(help="The ground record: an ID (FF-7), a file or a glob matching one file.")],
-    period: option("floor_period", flag="--period") = None,
-    damping: option("floor_damping", flag="--damping") = None,
-    modes: option("modes") = None,
+    period: FloorPeriodOpt = None,
+    damping: FloorDampingOpt = None,
+    modes: ModesOpt = None,
     out: Annotated[Optional[Path], typer.Option("--out", help=RECORD_OUT_HELP)] = None,
     records_dir: RecordsDirOpt = None,
     dt: DtOpt = None, time_column: TimeColumnOpt = None, column: ColumnOpt = None,

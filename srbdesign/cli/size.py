@@ -5,7 +5,7 @@
 # command's parameters: ~5 ms a command, docs/performance.md, seventh pass).
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Optional
 
 import typer
 
@@ -42,24 +42,39 @@ from srbdesign.cli.common import (
 )
 from srbdesign.options import SIZE_DEFAULTS
 
+# the flags of size alone, or declared here as size has them (common.option)
+PgaOpt = Annotated[float, option("pga", required=True)]
+TargetOpt = Annotated[Optional[float], option(
+    "target", show_default="the eq (10) constant when slope and friction are both fixed")]
+SrbsOpt = Annotated[Optional[int], option("srbs")]
+PeriodOpt = Annotated[Optional[float], option("period", show_default=f"{SIZE_DEFAULTS['period']:g}")]
+RampTimeOpt = Annotated[Optional[float], option("ramp_time")]
+DurationOpt = Annotated[Optional[float], option("duration")]
+SlopeStepOpt = Annotated[Optional[float], option("slope_step")]
+BetaTolOpt = Annotated[Optional[float], option("beta_tol")]
+BetaMaxOpt = Annotated[Optional[float], option("beta_max")]
+GearRadiiOpt = Annotated[Optional[str], option("gear_radii")]
+FlywheelMassOpt = Annotated[Optional[float], option("flywheel_mass")]
+VerticalFactorOpt = Annotated[Optional[float], option("vertical_factor")]
+
 
 def size_command(
-    pga: option("pga", required=True),
-    target: option("target", show_default="the eq (10) constant when slope and friction are both fixed") = None,
+    pga: PgaOpt,
+    target: TargetOpt = None,
     mass: MassOpt = None,
-    srbs: option("srbs") = None,
+    srbs: SrbsOpt = None,
     theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None,
-    period: option("period", show_default=f"{SIZE_DEFAULTS['period']:g}") = None,
-    ramp_time: option("ramp_time") = None,
-    duration: option("duration") = None,
-    slope_step: option("slope_step") = None,
-    beta_tol: option("beta_tol") = None,
-    beta_max: option("beta_max") = None,
-    gear_radii: option("gear_radii") = None,
-    flywheel_mass: option("flywheel_mass") = None,
+    period: PeriodOpt = None,
+    ramp_time: RampTimeOpt = None,
+    duration: DurationOpt = None,
+    slope_step: SlopeStepOpt = None,
+    beta_tol: BetaTolOpt = None,
+    beta_max: BetaMaxOpt = None,
+    gear_radii: GearRadiiOpt = None,
+    flywheel_mass: FlywheelMassOpt = None,
     friction_bounds: FrictionBoundsOpt = None,
     inertance_bounds: InertanceBoundsOpt = None,
     capacity: CapacityOpt = None,
@@ -67,7 +82,7 @@ def size_command(
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
     friction_model: FrictionModelOpt = None,
-    vertical_factor: option("vertical_factor") = None,
+    vertical_factor: VerticalFactorOpt = None,
     friction_stiffness: FrictionStiffnessOpt = None,
     out: Annotated[Path, typer.Option("--out", help=DESIGN_OUT_HELP)] = Path("design.yaml"),
     no_out: Annotated[bool, typer.Option("--no-out", help="Do not write a design file.")] = False,

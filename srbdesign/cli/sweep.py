@@ -47,6 +47,13 @@ from srbdesign.cli.platform_options import (
 )
 from srbdesign.errors import ParameterError
 
+# the flags declared here as sweep has them (common.option)
+TargetOpt = Annotated[Optional[float], option("target")]
+AmplitudeOpt = Annotated[Optional[float], option("amplitude")]
+PeriodOpt = Annotated[Optional[float], option("period")]
+RampTimeOpt = Annotated[Optional[float], option("ramp_time")]
+DurationOpt = Annotated[Optional[float], option("duration")]
+
 
 def parse_values(option: str, text: str):
     """``0:0.45:0.05`` -> {start, stop, step}; ``0.1,0.2,0.3`` -> a list of numbers."""
@@ -79,14 +86,14 @@ def sweep_command(
     series: Annotated[Optional[str], typer.Option("--series", help="A second parameter, one curve per value: NAME=V1,V2,... (e.g. A_g=0.2,0.3).")] = None,
     baseline: Annotated[Optional[str], typer.Option("--baseline", help="Options that make the baseline, e.g. beta=0 (IRM-SRB) or R_m=0 (SRB).")] = None,
     compare: Annotated[Optional[str], typer.Option("--compare", help="Indices against the baseline: err (Err_a, Err_d, eqs 17-18) or r (R_a, R_d, eqs 23-24).")] = None,
-    target: option("target") = None,
+    target: TargetOpt = None,
     max_beta: Annotated[bool, typer.Option("--max-beta", help="Per curve, the largest beta with peak <= target (Figure 11).")] = False,
     records: Annotated[Optional[List[str]], typer.Option("--records", help="Run on records (IDs, sets, paths, globs) instead of eq (16).")] = None,
     records_dir: RecordsDirOpt = None,
-    amplitude: option("amplitude") = None,
-    period: option("period") = None,
-    ramp_time: option("ramp_time") = None,
-    duration: option("duration") = None,
+    amplitude: AmplitudeOpt = None,
+    period: PeriodOpt = None,
+    ramp_time: RampTimeOpt = None,
+    duration: DurationOpt = None,
     mass: MassOpt = None, theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,

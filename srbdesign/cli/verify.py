@@ -96,30 +96,47 @@ from srbdesign.options import OPTIONS, SIZE_DEFAULTS
 
 DEFAULT_DESIGN = Path("design.yaml")
 
+# the flags of verify alone, or declared here as verify has them (common.option)
+PgaOpt = Annotated[Optional[float], option("pga")]
+TargetOpt = Annotated[Optional[float], option("target")]
+SrbsOpt = Annotated[Optional[int], option("srbs")]
+PeriodOpt = Annotated[Optional[float], option("period", show_default=f"{SIZE_DEFAULTS['period']:g}")]
+RampTimeOpt = Annotated[Optional[float], option("ramp_time")]
+DurationOpt = Annotated[Optional[float], option("duration")]
+SlopeStepOpt = Annotated[Optional[float], option("slope_step")]
+BetaMaxOpt = Annotated[Optional[float], option("beta_max")]
+ScalePgaOpt = Annotated[Optional[float], option("scale_pga")]
+ToleranceOpt = Annotated[float, option("tolerance", show_default=True)]
+CriterionOpt = Annotated[str, option("criterion", show_default=True)]
+BetaTolOpt = Annotated[float, option("beta_tol")]
+ResidualLimitOpt = Annotated[Optional[float], option("residual_limit")]
+MceScaleOpt = Annotated[Optional[float], option("mce_scale")]
+GearRadiiOpt = Annotated[Optional[str], option("gear_radii", show_default="the design's")]
+
 
 def verify_command(
     records: Annotated[Optional[List[str]], typer.Option("--records", help="Record IDs, sets (far-field, near-fault, all), paths or globs; more may follow as arguments: --records FF-7 NF-34. Pairs of horizontal components: FF-7+FF-7-pair.")] = None,
     more_records: Annotated[Optional[List[str]], typer.Argument(metavar="[RECORDS]...", help="More records (after --records).", show_default=False)] = None,
     design: Annotated[Optional[Path], typer.Option("--design", help="Design file written by `srbdesign size` (default ./design.yaml where it exists).")] = None,
-    pga: option("pga") = None,
-    target: option("target") = None,
+    pga: PgaOpt = None,
+    target: TargetOpt = None,
     mass: MassOpt = None,
-    srbs: option("srbs") = None,
+    srbs: SrbsOpt = None,
     theta_u: ThetaUOpt = None, theta_l: ThetaLOpt = None,
     friction: FrictionOpt = None, friction_ratio: FrictionRatioOpt = None,
     arc_radius: ArcRadiusOpt = None, arc_range: ArcRangeOpt = None,
     roller_mass_ratio: RollerMassOpt = None, beta: BetaOpt = None,
-    period: option("period", show_default=f"{SIZE_DEFAULTS['period']:g}") = None,
-    ramp_time: option("ramp_time") = None,
-    duration: option("duration") = None,
-    slope_step: option("slope_step") = None,
-    beta_max: option("beta_max") = None,
+    period: PeriodOpt = None,
+    ramp_time: RampTimeOpt = None,
+    duration: DurationOpt = None,
+    slope_step: SlopeStepOpt = None,
+    beta_max: BetaMaxOpt = None,
     records_dir: RecordsDirOpt = None,
-    scale_pga: option("scale_pga") = None,
-    tolerance: option("tolerance", show_default=True) = OPTIONS["tolerance"].default,
-    criterion: option("criterion", show_default=True) = OPTIONS["criterion"].default,
+    scale_pga: ScalePgaOpt = None,
+    tolerance: ToleranceOpt = OPTIONS["tolerance"].default,
+    criterion: CriterionOpt = OPTIONS["criterion"].default,
     adjust: Annotated[bool, typer.Option("--adjust", help="If the design fails, lower beta (bisection on the suite rule) until it passes.")] = False,
-    beta_tol: option("beta_tol") = OPTIONS["beta_tol"].default,
+    beta_tol: BetaTolOpt = OPTIONS["beta_tol"].default,
     out: Annotated[Optional[Path], typer.Option("--out", help=DESIGN_OUT_HELP)] = None,
     force: ForceOpt = False,
     csv_path: Annotated[Optional[Path], typer.Option("--csv", help="Write the per-record table as CSV.")] = None,
@@ -139,9 +156,9 @@ def verify_command(
     stop_restitution: StopRestitutionOpt = None, stop_damping: StopDampingOpt = None,
     stop_rating: StopRatingOpt = None,
     friction_stiffness: FrictionStiffnessOpt = None,
-    residual_limit: option("residual_limit") = None,
-    mce_scale: option("mce_scale") = None,
-    gear_radii: option("gear_radii", show_default="the design's") = None,
+    residual_limit: ResidualLimitOpt = None,
+    mce_scale: MceScaleOpt = None,
+    gear_radii: GearRadiiOpt = None,
     bidirectional: BidirectionalOpt = False,
     vertical: VerticalFlagOpt = False, vertical_scale: VerticalScaleOpt = None,
     friction_model: FrictionModelOpt = None,
