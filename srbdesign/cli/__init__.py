@@ -14,16 +14,25 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Callable, Iterator, MutableMapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import typer
 from typer.core import TyperGroup
 
 from srbdesign import __version__  # noqa: E402
 
+if TYPE_CHECKING:  # types only
+    from typing import TypedDict
+
+    class Settings(TypedDict):
+        """The keyword arguments of ``typer.Typer`` in :data:`SETTINGS`."""
+
+        context_settings: dict[str, list[str]]
+        rich_markup_mode: None
+
 #: Shared by every command and group: ``-h`` as well as ``--help``; help text shown as written
 #: (no Rich markup: units in brackets such as "[kg]" stay visible).
-SETTINGS = {"context_settings": {"help_option_names": ["-h", "--help"]}, "rich_markup_mode": None}
+SETTINGS: Settings = {"context_settings": {"help_option_names": ["-h", "--help"]}, "rich_markup_mode": None}
 
 
 def _register(module: str) -> Callable[[typer.Typer], None]:
@@ -74,7 +83,7 @@ def load_command(name: str) -> Any:
         holder = typer.Typer(add_completion=False, **SETTINGS)
         holder.callback()(_root_stub)  # a group, so the command is built as a sub-command
         COMMANDS[name][0](holder)
-        _LOADED[name] = typer.main.get_command(holder).commands[name]  # type: ignore[attr-defined]
+        _LOADED[name] = typer.main.get_group(holder).commands[name]
     return _LOADED[name]
 
 

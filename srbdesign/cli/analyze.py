@@ -79,7 +79,7 @@ class _Subcommands(MutableMapping[str, Any]):
             holder = typer.Typer(add_completion=False, rich_markup_mode=None)
             holder.callback()(_holder_stub)  # a group, so the command is built as a sub-command
             holder.registered_commands.append(info)
-            self.built[name] = typer.main.get_command(holder).commands[name]  # type: ignore[attr-defined]
+            self.built[name] = typer.main.get_group(holder).commands[name]
         return self.built[name]
 
     def __setitem__(self, name: str, command: Any) -> None:

@@ -31,7 +31,10 @@ from __future__ import annotations
 import os
 import re
 import sys
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:  # types only: this module draws tables without rich
+    from rich.table import Table as RichTable
 
 #: a markup tag as rich.markup reads one (RE_TAGS): backslashes, ``[``, a tag, ``]``
 _TAG = re.compile(r"(\\*)\[([a-z#/@][^[]*?)]")
@@ -134,7 +137,7 @@ class TableSpec:
     def add_row(self, *args: Any, **kwargs: Any) -> None:
         self._rows.append((args, kwargs))
 
-    def rich(self):
+    def rich(self) -> RichTable:
         """The same table as ``rich.table.Table``."""
         from rich.table import Table
 
@@ -154,7 +157,8 @@ class TableSpec:
         show_header = kw.get("show_header", True)
         if show_header not in (True, False):
             return None
-        headers, justify = [], []
+        headers: list[str] = []
+        justify: list[str] = []
         for args, ckw in self._columns:
             if len(args) > 1 or set(ckw) - {"justify"} or ckw.get("justify", "left") not in ("left", "right"):
                 return None
@@ -163,12 +167,12 @@ class TableSpec:
                 return None
             headers.append(header)
             justify.append(ckw.get("justify", "left"))
-        rows = []
+        rows: list[list[str]] = []
         for args, rkw in self._rows:
             if len(args) != len(headers) or set(rkw) - {"style"} or rkw.get("style") not in _ROW_STYLES:
                 return None
-            cells = [plain_text(cell) for cell in args]
-            if None in cells:
+            cells = [text for text in map(plain_text, args) if text is not None]
+            if len(cells) != len(args):  # a cell the module does not cover
                 return None
             rows.append(cells)
         shown = [headers, *rows] if show_header else rows
@@ -178,7 +182,7 @@ class TableSpec:
         if widths is None:
             return None
         table_width = sum(widths) + len(widths) + 1
-        lines = []
+        lines: list[str | None] = []
         for key in ("title", "caption"):
             if kw.get(key) is None or kw.get(key) == "":
                 lines.append(None)

@@ -146,6 +146,7 @@ def sweep_command(
     (jr,), = run_configs([cfg], [folder], n_workers)
     if jr.status != "ok":
         raise ParameterError("sweep", jr.error.splitlines()[0] if jr.error else "failed", "a study that runs")
+    assert jr.doc is not None  # a job that ran has its document (srbdesign.study.runner)
     if as_json:
         print_json(jr.doc)
     else:

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 from pathlib import Path
-from typing import Annotated, List, Optional
+from typing import TYPE_CHECKING, Annotated, List, Optional
 
 import typer
 
@@ -93,6 +93,9 @@ from srbdesign.cli.platform_options import (
 from srbdesign.errors import InputError
 from srbdesign.io.files import guard_output
 from srbdesign.options import OPTIONS, SIZE_DEFAULTS
+
+if TYPE_CHECKING:  # types only: rich is imported where the progress bar is shown
+    from rich.progress import Progress, TaskID
 
 DEFAULT_DESIGN = Path("design.yaml")
 
@@ -352,7 +355,9 @@ class ProgressBar:
     total)`` calls, as :func:`srbdesign.verify` makes them); quiet with ``--json``."""
 
     def __init__(self, quiet: bool):
-        self.quiet, self.bar, self.task = quiet, None, None
+        self.quiet = quiet
+        self.bar: Progress | None = None
+        self.task: TaskID  # the bar's one task: set with the bar
 
     def __call__(self, _id: str, done: int, total: int) -> None:
         if self.quiet or total <= 4:
