@@ -147,9 +147,11 @@ def option(name: str, *, flag: str | None = None, required: bool = False,
     """The ``typer.Option`` of :data:`srbdesign.options.OPTIONS` ``[name]``, with its one help
     text: the metadata of a parameter's ``Annotated[<type>, option(name)]``, the type being what
     the flag's text becomes (``Optional[float]``, ``Optional[int]``, ``Optional[str]``; ``bool``
-    for a ``boolean`` option, an on/off flag). Flags many commands take are the aliases below; a
-    flag of one command (or declared otherwise by each) is its module's alias, so that a
-    command evaluates only the declarations of its own flags (docs/performance.md).
+    for a ``boolean`` option, an on/off flag), which mypy checks the command's body against.
+    The aliases below are the flags of the bearing and of many commands; the others are aliases
+    in the modules of the commands that take them, so that a command evaluates only its own
+    flags' declarations (docs/performance.md). tests/cli/test_flag_types.py holds every
+    declaration of an option's flag to one type.
 
     ``required``: the parameter has no default (its type then no ``Optional``). ``flag`` names the
     option where a command spells it otherwise (``records floor --period`` is ``floor_period``).
