@@ -149,6 +149,12 @@ static int harmonic_stick(const srb_problem *p, const double *F, int n, const su
         tau = 0.0;
         e->snew = 1;
     } else {
+        /* at the limit within round-off and not passing it (|g(0)| <= tol_H, g'(0) >= 0): the
+         * root finder takes g(0) >= 0, and a g(0) of -1 ulp would make it find a breakaway at
+         * once that slip_restart refuses, a sub-step of 1 ulp each (a stall at a sine's peak
+         * with m A_g = F_D) */
+        g1[0] = py_max(g1[0], 0.0);
+        g2[0] = py_max(g2[0], 0.0);
         double r1 = poly_first_root(g1, n, 0.0, q->hr);
         double r2 = poly_first_root(g2, n, 0.0, q->hr);
         if (r1 >= 0.0 && (r2 < 0.0 || r1 <= r2)) {

@@ -138,6 +138,12 @@ def _harmonic_stick(p: Bearing, F: Sequence[float], hr: float, te: float, ag_end
     elif g2[0] < -tol_H or (g2[0] <= tol_H and g2[1] < 0.0):
         tau, snew = 0.0, 1
     else:
+        # at the limit within round-off and not passing it (|g(0)| <= tol_H, g'(0) >= 0): the
+        # root finder takes g(0) >= 0, and a g(0) of -1 ulp would make it find a breakaway at
+        # once that slip_restart refuses, a sub-step of 1 ulp each (a stall at a sine's peak
+        # with m A_g = F_D)
+        g1[0] = max(g1[0], 0.0)
+        g2[0] = max(g2[0], 0.0)
         r1 = poly_first_root(g1, n, 0.0, hr)
         r2 = poly_first_root(g2, n, 0.0, hr)
         if r1 >= 0.0 and (r2 < 0.0 or r1 <= r2):

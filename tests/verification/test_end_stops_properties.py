@@ -44,11 +44,15 @@ def test_random_bearings_stops_and_records(kw, seed, pga, dt, smooth, stroke, st
        stiffness=st.floats(2.0, 6.0), zeta=st.sampled_from([0.0, 0.02, 0.3, 1.0, 3.0]))
 @example(kw=dict(m=100.0, theta_u_deg=0.0, theta_l_deg=1.0, mu_star=0.0, R=1.0, R_m=0.0, beta=0.0),
          A_g=1.0, T_g=2.0, stroke=1.0, stiffness=6.0, zeta=3.0)
+@example(kw=dict(m=125.0, theta_u_deg=0.5, theta_l_deg=1.0, mu_star=0.1, R=0.021484375, R_m=0.0, beta=0.0),
+         A_g=0.1, T_g=1.53125, stroke=1.0, stiffness=2.0, zeta=0.0)
 def test_random_bearings_stops_and_exact_sines(kw, A_g, T_g, stroke, stiffness, zeta):
     """The same on the exact eq (16) path (a short ramp and 6 cycles). The explicit example
     (found by hypothesis) holds a stiff, overdamped stop (c_s/M ~ 1.9e4 /s) for ~74 % of the last
     knot interval: ~146 000 sub-steps of 1/lambda, which the stall guard once refused as "no
-    progress"; it now counts sub-steps at the fastest rate (``fastest_rate``) too."""
+    progress"; it now counts sub-steps at the fastest rate (``fastest_rate``) too. The second
+    (also found by hypothesis) has m A_g = F_D: a sine's peak that reaches friction within
+    round-off stalled the stick step (tests/verification/test_no_stall.py)."""
     from srbdesign.core import Harmonic
 
     b = make_bearing(**kw)

@@ -79,3 +79,26 @@ def test_ff22_scaled_runs_through(beta):
     assert c.status == p.status == _kernel.STATUS_OK
     assert p.peak_displacement == pytest.approx(c.peak_displacement, rel=1e-12)
     assert np.array_equal(c.event_kind, p.event_kind)
+
+
+@pytest.mark.parametrize("kernel", ["c", "python"])
+@pytest.mark.parametrize("m, R, T_g", [(125.0, 0.021484375, 1.53125), (100.0, 0.5, 1.0), (1000.0, 0.1, 0.4)])
+def test_a_sine_whose_peak_just_reaches_friction_runs_through(monkeypatch, kernel, m, R, T_g):
+    """Exact eq (16) path with m A_g = F_D (A_g = mu* g; found by hypothesis, m = 125 kg,
+    R = 0.0215 m): at each peak the holding force c f reaches F_D within round-off (1 ulp above,
+    inside tol_H) while turning back. The stick step's root finder takes g(0) >= 0, and a g(0)
+    of -1 ulp made it report a breakaway at once that slip_restart refused: sub-steps of 1 ulp,
+    ~1e7 of them across the peak, "the integrator made no progress" (the first case; the other
+    two hold the same condition at other masses and periods). Now the run finishes in both
+    kernels, and the bearing does not move: the force never exceeds friction by more than
+    round-off, so the peak displacement is round-off (bound 1e-15 d, seen ~1e-29 d)."""
+    from srbdesign.core import Harmonic
+    from srbdesign.units import G
+
+    if kernel == "c" and _kernel.c_kernel_error() is not None:
+        pytest.skip(_kernel.c_kernel_error())
+    monkeypatch.setenv("SRBDESIGN_KERNEL", kernel)
+    mu = 0.1
+    b = make_bearing(m=m, theta_u_deg=0.5, theta_l_deg=1.0, mu_star=mu, R=R, R_m=0.0, beta=0.0)
+    r = simulate(b, Harmonic(mu * G, T_g, 2 * T_g, 6 * T_g, samples_per_cycle=200))
+    assert r.peak_displacement <= 1e-15 * b.d
