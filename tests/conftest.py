@@ -14,7 +14,16 @@ os.environ.setdefault("NO_COLOR", "1")
 # (tests/test_text_cache.py names its own files): each test draws from what it computes
 os.environ.setdefault("SRBDESIGN_TEXT_CACHE", "0")
 
+from hypothesis import settings
+
 from records_fixtures import require_peer_dir
+
+# property tests (hypothesis): the same derandomised cases on every run by default, so whether a
+# commit passes never depends on which random cases a run drew; HYPOTHESIS_PROFILE=explore draws
+# new random cases each run to look for failures, whose cases then become an @example
+settings.register_profile("ci", derandomize=True)
+settings.register_profile("explore", derandomize=False)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
 @pytest.fixture
