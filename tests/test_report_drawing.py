@@ -122,6 +122,65 @@ def test_one_pass_crop_is_matplotlibs_tight_crop(tmp_path):
     assert Image.open(ours).info.get("Software") == MARKER
 
 
+def _shared_rows(fig, axes, ids):
+    """A small figure laid out as the records' indices (Figures 20-21): two rows of three axes,
+    each row sharing its y axis, the first column's ticks the record IDs rotated 90 deg."""
+    for row in range(2):
+        for col in range(3):
+            ax = axes[row][col]
+            x = np.arange(len(ids)) if col == 0 else np.linspace(0.1, 0.9, len(ids))
+            ax.plot(x, np.sin(x * (row + 2)) * 10 ** row, marker="o", ms=3, label=f"series {row}")
+            if col == 0:
+                ax.set_xticks(x)
+                ax.set_xticklabels(ids, rotation=90, fontsize=6)
+            ax.set_xlabel(("record (ordered by No.)", "PGA [g]", "PGV [m/s]")[col])
+        axes[row][0].set_ylabel(f"R_{'ad'[row]} [%]")
+    axes[0][2].legend(fontsize=7, loc="best")
+    fig.suptitle("indices of a few records")
+
+
+def test_tight_layout_without_its_engine_draws_the_same_png(tmp_path):
+    """``figures.tight_layout`` (the tight layout's engine run on the figure, ticks placed once
+    while it measures, no engine left behind) gives the subplot parameters of matplotlib's
+    ``Figure.tight_layout`` and, saved, the same PNG bytes as ``Figure.tight_layout`` followed
+    by the save, whose savefig then draws the figure twice (once without rendering, for the
+    placeholder engine ``tight_layout`` leaves). Exact: the same measurement and the same
+    drawing (docs/performance.md, tenth pass). Fresh axes both times (no layout key), so
+    neither figure inherits the other's ticks."""
+    import matplotlib.figure
+
+    from srbdesign.report import figures
+
+    ids = ["FF-1", "FF-12", "NF-3", "NF-27", "FF-40", "NF-9"]
+    draws = []
+    real_draw = matplotlib.figure.Figure.draw
+
+    def counted(self, renderer):
+        draws.append(self)
+        return real_draw(self, renderer)
+
+    pngs, pars = [], []
+    for ours in (True, False):  # ours first: the canvas of a size is reused, with its engine
+        fig, axes = figures.subplots(2, 3, figsize=(6, 4), sharey="row")
+        _shared_rows(fig, axes, ids)
+        if ours:
+            figures.tight_layout(fig)
+            assert fig.get_layout_engine() is None
+        else:
+            fig.tight_layout()
+            assert fig.get_layout_engine() is not None  # the placeholder
+        pars.append(vars(fig.subplotpars).copy())
+        draws.clear()
+        matplotlib.figure.Figure.draw = counted
+        try:
+            pngs.append(figures.save(fig, tmp_path / f"{ours}.png").read_bytes())
+        finally:
+            matplotlib.figure.Figure.draw = real_draw
+        assert len(draws) == (1 if ours else 2)
+    assert pars[0] == pars[1]
+    assert pngs[0] == pngs[1]
+
+
 def _text_heavy(fig):
     """A figure with the texts the batch figures have: tick labels (some rotated 90 deg, as the
     record IDs of Figures 20-21), axis labels, a legend with a title outside the axes, a

@@ -136,6 +136,29 @@ def _ticks_once(fig) -> list:
     return axes
 
 
+def tight_layout(fig) -> None:
+    """``fig.tight_layout()`` without the layout engine it leaves behind.
+
+    ``Figure.tight_layout`` sets a ``TightLayoutEngine``, runs it (one measurement of every
+    axes' tight box, then ``subplots_adjust``) and replaces it by a ``PlaceHolderLayoutEngine``,
+    whose ``execute`` does nothing, but whose presence makes every ``savefig`` draw the whole
+    figure once more (rendering disabled) before it draws it. Here the same engine, with the
+    same default pads, is run on the figure without being set on it: the same measurement and
+    the same ``subplots_adjust`` (which checks only that no incompatible engine is set), and
+    no engine left, so :func:`save` draws the figure once. During the run each axis places its
+    ticks once (:func:`_ticks_once`: the measurement changes neither view limits nor axes
+    sizes, and ``subplots_adjust`` places no tick); afterwards they are placed afresh for the
+    new axes sizes."""
+    from matplotlib.layout_engine import TightLayoutEngine
+
+    axes = _ticks_once(fig)
+    try:
+        TightLayoutEngine().execute(fig)
+    finally:
+        for axis in axes:
+            del axis._update_ticks
+
+
 def thin(fig, x, y):
     """``(x, y)`` reduced to what ``fig``'s pixel columns can show, every peak and jump kept
     (:func:`srbdesign.report.decimate.envelope`)."""
@@ -443,7 +466,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
             axes[row][1].axvline(v, color="0.4", ls=":", lw=0.9)
     axes[0][2].legend(fontsize=7, loc="best")
     fig.suptitle(title)
-    fig.tight_layout()
+    tight_layout(fig)
     return save(fig, path)
 
 
