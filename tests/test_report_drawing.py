@@ -141,12 +141,13 @@ def _shared_rows(fig, axes, ids):
 
 def test_tight_layout_without_its_engine_draws_the_same_png(tmp_path):
     """``figures.tight_layout`` (the tight layout's engine run on the figure, ticks placed once
-    while it measures, no engine left behind) gives the subplot parameters of matplotlib's
-    ``Figure.tight_layout`` and, saved, the same PNG bytes as ``Figure.tight_layout`` followed
+    while it measures, each axes measured once, no engine left behind) gives the subplot
+    parameters of matplotlib's ``Figure.tight_layout`` and, saved, the same PNG bytes as ``Figure.tight_layout`` followed
     by the save, whose savefig then draws the figure twice (once without rendering, for the
     placeholder engine ``tight_layout`` leaves). Exact: the same measurement and the same
     drawing (docs/performance.md, tenth pass). Fresh axes both times (no layout key), so
     neither figure inherits the other's ticks."""
+    import matplotlib.axes
     import matplotlib.figure
 
     from srbdesign.report import figures
@@ -159,16 +160,30 @@ def test_tight_layout_without_its_engine_draws_the_same_png(tmp_path):
         draws.append(self)
         return real_draw(self, renderer)
 
+    measured = []
+    real_box = matplotlib.axes.Axes.get_tightbbox
+
+    def box(self, *args, **kw):
+        measured.append(self)
+        return real_box(self, *args, **kw)
+
     pngs, pars = [], []
     for ours in (True, False):  # ours first: the canvas of a size is reused, with its engine
         fig, axes = figures.subplots(2, 3, figsize=(6, 4), sharey="row")
         _shared_rows(fig, axes, ids)
-        if ours:
-            figures.tight_layout(fig)
-            assert fig.get_layout_engine() is None
-        else:
-            fig.tight_layout()
-            assert fig.get_layout_engine() is not None  # the placeholder
+        measured.clear()
+        matplotlib.axes.Axes.get_tightbbox = box
+        try:
+            if ours:
+                figures.tight_layout(fig)
+                assert fig.get_layout_engine() is None
+            else:
+                fig.tight_layout()
+                assert fig.get_layout_engine() is not None  # the placeholder
+        finally:
+            matplotlib.axes.Axes.get_tightbbox = real_box
+        # each of the 6 axes measured once (an engine given a rect would measure them twice)
+        assert len(measured) == 6 and set(measured) == set(fig.axes)
         pars.append(vars(fig.subplotpars).copy())
         draws.clear()
         matplotlib.figure.Figure.draw = counted

@@ -143,7 +143,9 @@ def tight_layout(fig) -> None:
     axes' tight box, then ``subplots_adjust``) and replaces it by a ``PlaceHolderLayoutEngine``,
     whose ``execute`` does nothing, but whose presence makes every ``savefig`` draw the whole
     figure once more (rendering disabled) before it draws it. Here the same engine, with the
-    same default pads, is run on the figure without being set on it: the same measurement and
+    same pads and no ``rect`` (as ``Figure.tight_layout`` makes it: the engine's own default
+    rect, the whole figure, would measure every axes a second time for the margins inside
+    it), is run on the figure without being set on it: the same measurement and
     the same ``subplots_adjust`` (which checks only that no incompatible engine is set), and
     no engine left, so :func:`save` draws the figure once. During the run each axis places its
     ticks once (:func:`_ticks_once`: the measurement changes neither view limits nor axes
@@ -153,7 +155,7 @@ def tight_layout(fig) -> None:
 
     axes = _ticks_once(fig)
     try:
-        TightLayoutEngine().execute(fig)
+        TightLayoutEngine(rect=None).execute(fig)  # Figure.tight_layout's engine: one measurement
     finally:
         for axis in axes:
             del axis._update_ticks
