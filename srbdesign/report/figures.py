@@ -6,7 +6,7 @@ Every figure has axis labels with units, a legend and a title naming the study.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
 
 import numpy as np
 
@@ -124,8 +124,8 @@ def _ticks_once(fig) -> list:
     """Have each axis of ``fig`` place its ticks once for the layout pass and the drawing of
     one save (matplotlib places them again at every bounding box and every draw, several times
     a pass). The ticks depend on the view limits and the axes' size, which saving does not
-    change (the crop only translates the figure). Returns the axes to restore (delete the
-    instance attribute) after saving."""
+    change (the crop only translates the figure); :func:`tight_layout` uses it for its
+    measurement too. Returns the axes to restore (delete the instance attribute) after saving."""
     axes = [axis for ax in fig.axes for axis in (ax.xaxis, ax.yaxis)]
     for axis in axes:
         def once(place=axis._update_ticks, done: list = []):  # noqa: B006 (one list per axis)
@@ -155,7 +155,10 @@ def tight_layout(fig) -> None:
 
     axes = _ticks_once(fig)
     try:
-        TightLayoutEngine(rect=None).execute(fig)  # Figure.tight_layout's engine: one measurement
+        # Figure.tight_layout's engine: rect None, one measurement (matplotlib's stub types the
+        # engine's rect as a tuple only; Figure.tight_layout passes its own default, None)
+        no_rect: Any = None
+        TightLayoutEngine(rect=no_rect).execute(fig)
     finally:
         for axis in axes:
             del axis._update_ticks
