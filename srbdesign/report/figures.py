@@ -6,7 +6,7 @@ Every figure has axis labels with units, a legend and a title naming the study.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
 
 import numpy as np
 
@@ -124,8 +124,8 @@ def _ticks_once(fig) -> list:
     """Have each axis of ``fig`` place its ticks once for the layout pass and the drawing of
     one save (matplotlib places them again at every bounding box and every draw, several times
     a pass). The ticks depend on the view limits and the axes' size, which saving does not
-    change (the crop only translates the figure). Returns the axes to restore (delete the
-    instance attribute) after saving."""
+    change (the crop only translates the figure); :func:`tight_layout` uses it for its
+    measurement too. Returns the axes to restore (delete the instance attribute) after saving."""
     axes = [axis for ax in fig.axes for axis in (ax.xaxis, ax.yaxis)]
     for axis in axes:
         def once(place=axis._update_ticks, done: list = []):  # noqa: B006 (one list per axis)
@@ -134,6 +134,34 @@ def _ticks_once(fig) -> list:
             return done[0]
         axis._update_ticks = once
     return axes
+
+
+def tight_layout(fig) -> None:
+    """``fig.tight_layout()`` without the layout engine it leaves behind.
+
+    ``Figure.tight_layout`` sets a ``TightLayoutEngine``, runs it (one measurement of every
+    axes' tight box, then ``subplots_adjust``) and replaces it by a ``PlaceHolderLayoutEngine``,
+    whose ``execute`` does nothing, but whose presence makes every ``savefig`` draw the whole
+    figure once more (rendering disabled) before it draws it. Here the same engine, with the
+    same pads and no ``rect`` (as ``Figure.tight_layout`` makes it: the engine's own default
+    rect, the whole figure, would measure every axes a second time for the margins inside
+    it), is run on the figure without being set on it: the same measurement and
+    the same ``subplots_adjust`` (which checks only that no incompatible engine is set), and
+    no engine left, so :func:`save` draws the figure once. During the run each axis places its
+    ticks once (:func:`_ticks_once`: the measurement changes neither view limits nor axes
+    sizes, and ``subplots_adjust`` places no tick); afterwards they are placed afresh for the
+    new axes sizes."""
+    from matplotlib.layout_engine import TightLayoutEngine
+
+    axes = _ticks_once(fig)
+    try:
+        # Figure.tight_layout's engine: rect None, one measurement (matplotlib's stub types the
+        # engine's rect as a tuple only; Figure.tight_layout passes its own default, None)
+        no_rect: Any = None
+        TightLayoutEngine(rect=no_rect).execute(fig)
+    finally:
+        for axis in axes:
+            del axis._update_ticks
 
 
 def thin(fig, x, y):
@@ -443,7 +471,7 @@ def plot_record_indices(path: Path, title: str, series: list[tuple], ka: str, kd
             axes[row][1].axvline(v, color="0.4", ls=":", lw=0.9)
     axes[0][2].legend(fontsize=7, loc="best")
     fig.suptitle(title)
-    fig.tight_layout()
+    tight_layout(fig)
     return save(fig, path)
 
 
