@@ -56,6 +56,17 @@ class Budget:
                 f"{self.env}={_suggest(amount)}")
 
 
+    def spent(self, taken: float, needs: float, what: str, why: str = "") -> BudgetError:
+        """The refusal of a request that spent this budget while it ran (the work of a run whose
+        steps no estimate before it can count): ``taken`` [unit] when it was ended, about
+        ``needs`` [unit] in all (an estimate, for the value to raise the budget to), ``why``
+        it takes that many (a clause)."""
+        return BudgetError(
+            f"{what} spent the budget of {self.limit():.3g} {self.unit} of {self.name} ({taken:.3g} "
+            f"taken){why}; at that pace it needs about {needs:.3g}; reduce it, or raise the budget with "
+            f"{self.env}={_suggest(needs)}")
+
+
 def _suggest(amount: float) -> str:
     """A round value above ``amount`` for the message."""
     return f"{float(f'{amount * 1.1:.2g}'):g}"

@@ -78,6 +78,7 @@
 #define STATUS_STALLED 2
 #define STATUS_FULL 3
 #define STATUS_LIFT_OFF 4 /* vertical ground motion: g_eff reached 0 (_ckernel_vertical.inc.c) */
+#define STATUS_BUDGET 5   /* the sub-steps taken and the fewest still needed pass p->max_steps */
 
 /* what ends a sub-step */
 #define END_NONE 0
@@ -120,6 +121,11 @@ typedef struct {
     int64_t stop_on0;  /* 1 while in contact with it */
     double k0;         /* pre-slip friction stiffness k_0 [N/m] (0: ideal Coulomb; _ckernel_preslip.inc.c) */
     double xa0, fa0;   /* its anchor at t[0]: where it last stuck [m], its force there [N] */
+    /* The work budget in sub-steps (srb_integrate, srb_integrate_harmonic; <= 0: none): the run
+     * ends with STATUS_BUDGET at the first sub-step where those taken and the fewest the rest of
+     * the run needs exceed it (an end stop's contact and pre-slip's elastic regime cut sub-steps
+     * to 1/fastest_rate, which no estimate before the run can count: docs/end-stops.md). */
+    int64_t max_steps;
 } srb_problem;
 
 /* Output buffers, preallocated by the caller (capacities hcap, ecap), and the results. */
@@ -145,13 +151,14 @@ typedef struct {
     int64_t mode_end, zone_end;    /* regime at the end: stick/slip direction, range */
     int64_t stop_side_end;         /* end stop: the side while |x| >= D_s at the end, else 0 */
     double xa_end, fa_end;         /* pre-slip friction: the element's anchor at the end [m], [N] */
+    double t_end;                  /* the time the run reached [s] (the last of t[] when it finished) */
 } srb_result;
 
 /* The interface version: raise it with every change to a struct above or in
  * _ckernel_harmonic.inc.c, or to an exported signature. _kernel.py refuses a library whose version
  * (or struct sizes) differ from its own -- a stale build left by an editable install or in a
  * build/ folder -- rather than pass it structs of another layout. */
-#define SRB_ABI_VERSION 9
+#define SRB_ABI_VERSION 10
 
 SRB_EXPORT int64_t srb_abi_version(void) { return SRB_ABI_VERSION; }
 

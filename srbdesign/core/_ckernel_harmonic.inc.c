@@ -281,28 +281,14 @@ static int preslip_motion(const srb_problem *p, const substep *q, const state *s
                           step_end *e, const double *F, int nf, double wr, row_cursor *rc);
 static inline double preslip_rate(const srb_problem *p, const state *s);
 
-/* The fastest rate [1/s] a sub-step is cut to besides 1/h_max (0 with neither): an end stop's
- * contact (stop_rate: 0.5 c_s/M + sqrt(c_s^2/(4 M^2) - K/M) or sqrt(K/M), K = k + k_s in the arc
- * range, k_s beyond it, so at most c_s/M + sqrt((k + k_s)/M)) and the pre-slip elastic regime
- * (preslip_rate, at most sqrt((k_0 + k)/M)). The stall guard counts sub-steps at it too: a stiff,
- * heavily damped stop held for most of a knot interval takes (tk - ti) c_s/M of them. */
-static inline double fastest_rate(const srb_problem *p)
-{
-    double r = 0.0;
-    if (p->stop_D > 0.0)
-        r = p->stop_c / p->M + sqrt((p->k + p->stop_k) / p->M);
-    if (p->k0 > 0.0)
-        r = py_max(r, sqrt((p->k0 + p->k) / p->M));
-    return r;
-}
-
 /*
  * Integrate p under eq (16) from rest at t[0]: t[] are the knots every sub-step ends at (the
  * ramp end T_0 and the last time among them), ag[] eq (16) there. Between knots a sub-step runs
  * from the start or the last event for at most h = min(hm->h_max, 1 / max(w, W)): an event
  * starts a full sub-step rather than the rest of a fixed one. With p->store, history rows are
  * kept at the times hm->row_t (each evaluated inside the sub-step that covers it) and at
- * events. Returns as srb_integrate (p->stop_above included).
+ * events. Returns as srb_integrate (p->stop_above and p->max_steps included: the sub-steps a
+ * later knot interval needs at least are its length over h_max).
  */
 SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *hm, srb_result *r)
 {
@@ -324,11 +310,13 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
         s.tc = ti;
         double nominal = (tk - ti) / h_max + (tk - ti) * r_fast; /* sub-steps without events */
         int64_t guard = 0, guard_max = 100000 + (int64_t)py_min(2.0 * nominal, 1e15);
+        int64_t rest = (int64_t)py_min((t[n] - tk) / h_max * (1.0 - 1e-9), 1e15);
+        int64_t allowed = steps_allowed(p, r, guard_max, rest);
         while (s.tc < tk) {
             guard += 1;
             r->n_steps += 1;
-            if (guard > guard_max) {
-                status = STATUS_STALLED;
+            if (guard > allowed) {
+                status = (guard > guard_max) ? STATUS_STALLED : STATUS_BUDGET;
                 break;
             }
             /* f at a sub-step end only serves a stick step that ends there */

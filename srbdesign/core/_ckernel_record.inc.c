@@ -30,9 +30,10 @@ static void start_result(const srb_problem *p, srb_result *r)
 
 /* The end of a run (as Result.result in Python): the state s at its end into r (x_end, v_end,
  * stop_end, mode_end, zone_end, stop_side_end, xa_end, fa_end: where a run from this end state
- * continues bit for bit); returns status. */
+ * continues bit for bit; t_end, the time reached); returns status. */
 static int result(const state *s, srb_result *r, int status)
 {
+    r->t_end = s->tc;
     r->x_end = s->x;
     r->v_end = s->v;
     r->stop_end = s->stop_on ? s->stop : 0;
@@ -44,11 +45,38 @@ static int result(const state *s, srb_result *r, int status)
     return status;
 }
 
+/* The fastest rate [1/s] a sub-step is cut to besides the sample's or knot's interval and 1/h_max
+ * (0 with neither): an end stop's contact (stop_rate: 0.5 c_s/M + sqrt(c_s^2/(4 M^2) - K/M) or
+ * sqrt(K/M), K = k + k_s in the arc range, k_s beyond it, so at most c_s/M + sqrt((k + k_s)/M))
+ * and the pre-slip elastic regime (preslip_rate, at most sqrt((k_0 + k)/M)). The stall guards
+ * count sub-steps at it too: a stiff, heavily damped stop held for most of an interval takes
+ * (tk - ti) c_s/M of them; that work is the budget's (p->max_steps, STATUS_BUDGET). */
+static inline double fastest_rate(const srb_problem *p)
+{
+    double r = 0.0;
+    if (p->stop_D > 0.0)
+        r = p->stop_c / p->M + sqrt((p->k + p->stop_k) / p->M);
+    if (p->k0 > 0.0)
+        r = py_max(r, sqrt((p->k0 + p->k) / p->M));
+    return r;
+}
+
+/* How many sub-steps of an interval may run before the loop ends: its stall guard guard_max, or
+ * fewer where the run's taken (r->n_steps) and the fewest the rest needs (rest: the intervals
+ * after this one need that many at least) would pass the budget p->max_steps (<= 0: none). A
+ * sub-step past it ends the run STATUS_STALLED beyond guard_max, else STATUS_BUDGET. */
+static inline int64_t steps_allowed(const srb_problem *p, const srb_result *r, int64_t guard_max, int64_t rest)
+{
+    int64_t left = (p->max_steps > 0) ? p->max_steps - rest - r->n_steps : INT64_MAX;
+    return (left < guard_max) ? left : guard_max;
+}
+
 /*
  * Integrate p from rest at t[0] into r; returns STATUS_OK, STATUS_STOPPED (the running peak
  * acceleration exceeded p->stop_above: the output so far is that of the full run up to the
- * sub-step that crossed it), STATUS_STALLED (no progress), or STATUS_FULL (an output array is
- * full: the caller retries with larger ones).
+ * sub-step that crossed it), STATUS_STALLED (no progress), STATUS_BUDGET (the work budget
+ * p->max_steps is spent), or STATUS_FULL (an output array is full: the caller retries with
+ * larger ones).
  */
 SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
 {
@@ -63,6 +91,7 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     start_result(p, r);
     if (p->k0 > 0.0 && s.mode == 0)
         preslip_start(p, &s, r);
+    double r_fast = fastest_rate(p);
     int status = STATUS_OK;
 
     for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
@@ -72,12 +101,15 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
         q.ag_end = ag[i + 1];
         q.f1 = (ag[i + 1] - ag[i]) / (q.te - ti);
         s.tc = ti;
-        int64_t guard = 0;
+        /* the stall guard, with sub-steps at the fastest rate (each later sample interval
+         * needs one sub-step at least) */
+        int64_t guard = 0, guard_max = 100000 + (int64_t)py_min(2.0 * (q.te - ti) * r_fast, 1e15);
+        int64_t allowed = steps_allowed(p, r, guard_max, n - 1 - i);
         while (s.tc < q.te) {
             guard += 1;
             r->n_steps += 1;
-            if (guard > 100000) {
-                status = STATUS_STALLED;
+            if (guard > allowed) {
+                status = (guard > guard_max) ? STATUS_STALLED : STATUS_BUDGET;
                 break;
             }
             q.hr = q.te - s.tc;

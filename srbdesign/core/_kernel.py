@@ -27,6 +27,7 @@ from typing import TypedDict
 
 import numpy as np
 
+from srbdesign.budgets import STEPS
 from srbdesign.core.excitation import harmonic_substep
 
 # the contract, re-exported: callers use _kernel.EV_STICK, _kernel.KernelResult, ...
@@ -40,6 +41,7 @@ from srbdesign.core.kernel_contract import EV_STOP_IMPACT as EV_STOP_IMPACT
 from srbdesign.core.kernel_contract import EV_STOP_RECONTACT as EV_STOP_RECONTACT
 from srbdesign.core.kernel_contract import EV_STOP_RELEASE as EV_STOP_RELEASE
 from srbdesign.core.kernel_contract import EVENT_NAMES as EVENT_NAMES
+from srbdesign.core.kernel_contract import STATUS_BUDGET as STATUS_BUDGET
 from srbdesign.core.kernel_contract import STATUS_FULL as STATUS_FULL
 from srbdesign.core.kernel_contract import STATUS_LIFT_OFF as STATUS_LIFT_OFF
 from srbdesign.core.kernel_contract import STATUS_OK as STATUS_OK
@@ -75,7 +77,8 @@ class _Problem(ctypes.Structure):
                 ("stop_k", ctypes.c_double), ("stop_c", ctypes.c_double),
                 ("x0", ctypes.c_double), ("v0", ctypes.c_double), ("mode0", ctypes.c_int64),
                 ("zone0", ctypes.c_int64), ("stop0", ctypes.c_int64), ("stop_on0", ctypes.c_int64),
-                ("k0", ctypes.c_double), ("xa0", ctypes.c_double), ("fa0", ctypes.c_double)]
+                ("k0", ctypes.c_double), ("xa0", ctypes.c_double), ("fa0", ctypes.c_double),
+                ("max_steps", ctypes.c_int64)]
 
 
 class _Result(ctypes.Structure):
@@ -94,7 +97,7 @@ class _Result(ctypes.Structure):
                 ("peak_F_stop", ctypes.c_double), ("W_stop", ctypes.c_double),
                 ("stop_end", ctypes.c_int64), ("mode_end", ctypes.c_int64),
                 ("zone_end", ctypes.c_int64), ("stop_side_end", ctypes.c_int64),
-                ("xa_end", ctypes.c_double), ("fa_end", ctypes.c_double)]
+                ("xa_end", ctypes.c_double), ("fa_end", ctypes.c_double), ("t_end", ctypes.c_double)]
 
 
 class _Harmonic(ctypes.Structure):
@@ -230,10 +233,18 @@ def backend() -> str:
     return "python"
 
 
+def max_steps(limit: float | None = None) -> int:
+    """The kernel's work budget in sub-steps: ``limit``, or the steps budget in force
+    (:data:`srbdesign.budgets.STEPS`, ``SRBDESIGN_MAX_STEPS``) where None."""
+    value = STEPS.limit() if limit is None else float(limit)
+    return int(min(value, 2.0**62))
+
+
 def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float,
               F_slope: float, d: float, store: bool, stop_above: float = 0.0,
               stop: tuple[float, float, float] | None = None,
-              start: KernelState | None = None, k0: float = 0.0) -> KernelResult:
+              start: KernelState | None = None, k0: float = 0.0,
+              budget: float | None = None) -> KernelResult:
     """Integrate from rest at ``t[0]`` (or from ``start``); ``ag`` [m/s^2] piecewise linear on ``t`` [s].
 
     Parameters: ``M`` inertia [kg], ``c`` ground-inertia coefficient [kg], ``F_D`` [N],
@@ -249,6 +260,10 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     and energies are those of the continuation alone); None: from rest. Not with ``store``.
     ``k0`` [N/m]: pre-slip friction, the elastic-perfectly-plastic friction element's stiffness
     (``_ckernel_preslip.inc.c``); 0: ideal Coulomb friction. Not with ``stop``.
+    ``budget``: the most sub-steps the run may take (None: the steps budget, :func:`max_steps`);
+    the run ends with ``STATUS_BUDGET`` at the first sub-step where those taken and the fewest
+    the rest needs (one a later sample interval) exceed it. The budget decides that status
+    alone: a run that finishes is the same bit for bit under any budget it fits.
     """
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
@@ -258,15 +273,18 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     if backend() == "python":
         from srbdesign.core import _pykernel
 
-        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop, start, k0)
-    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop=stop, start=start, k0=k0)
+        return _pykernel.integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop, start, k0,
+                                   max_steps(budget))
+    return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above, stop=stop, start=start, k0=k0,
+                        max_steps=max_steps(budget))
 
 
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float,
                        c: float, F_D: float, k: float, F_slope: float, d: float,
                        store: bool, rows: tuple[np.ndarray, np.ndarray] | None = None,
                        stop_above: float = 0.0, h_max: float | None = None,
-                       stop: tuple[float, float, float] | None = None, k0: float = 0.0) -> KernelResult:
+                       stop: tuple[float, float, float] | None = None, k0: float = 0.0,
+                       budget: float | None = None) -> KernelResult:
     """Integrate from rest at ``t[0]`` under eq (16) exactly (``A_g`` [m/s^2], ``T_g`` [s],
     ramp ``T_0`` [s], 0 for none); ``t`` are the knots [s] every sub-step ends at (``T_0`` and
     the last time among them, see :meth:`Harmonic.knots`), ``ag`` eq (16) at ``t``. Between
@@ -276,7 +294,8 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     ``rows[1]`` eq (16) there [m/s^2]), each evaluated inside the sub-step that covers it, and
     at events; ``rows`` defaults to the knots (then only they and the events are rows; pass
     :meth:`Harmonic.samples` for a grid). The other parameters (``stop_above`` too) as for
-    :func:`integrate` (``stop`` and ``k0`` too)."""
+    :func:`integrate` (``stop``, ``k0`` and ``budget`` too; a later knot interval needs its
+    length over ``h_max`` sub-steps at least)."""
     if t.size < 1 or ag.size != t.size:
         raise ValueError(f"t and ag need the same size >= 1 (got {t.size} and {ag.size})")
     row_t, row_ag = (t, ag) if rows is None else rows
@@ -289,7 +308,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
         from srbdesign.core import _pyharmonic
 
         return _pyharmonic.integrate_harmonic(t, ag, A_g, T_g, T_0, M, c, F_D, k, F_slope, d, store,
-                                              (row_t, row_ag), stop_above, h_max, stop, k0)
+                                              (row_t, row_ag), stop_above, h_max, stop, k0, max_steps(budget))
     row_t = np.ascontiguousarray(row_t, dtype=np.float64)
     row_ag = np.ascontiguousarray(row_ag, dtype=np.float64)
     harmonic = _Harmonic(A_g, T_g, T_0, row_t.ctypes.data, row_ag.ctypes.data, row_t.size,
@@ -297,7 +316,8 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     c_harmonic = _loaded(_c_harmonic, "srb_integrate_harmonic")
     return _c_integrate(t, ag, M, c, F_D, k, F_slope, d, store, stop_above,
                         lambda pr, res: c_harmonic(pr, ctypes.byref(harmonic), res), row_t.size,
-                        int(min((t[-1] - t[0]) / h_max, 1e6)) if h_max > 0.0 else 0, stop, k0=k0)
+                        int(min((t[-1] - t[0]) / h_max, 1e6)) if h_max > 0.0 else 0, stop, k0=k0,
+                        max_steps=max_steps(budget))
 
 
 def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: bool, M: float, c: float,
@@ -344,18 +364,20 @@ def _c_integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, 
                  d: float, store: bool, stop_above: float = 0.0, run: _CFunction | None = None, n_rows: int = 0,
                  n_steps: int = 0, stop: tuple[float, float, float] | None = None,
                  start: KernelState | None = None, k0: float = 0.0,
-                 fields: Callable[[], _VerticalFields] | None = None) -> KernelResult:
+                 fields: Callable[[], _VerticalFields] | None = None, max_steps: int = 0) -> KernelResult:
     """The C kernel (``run(problem, result)``, default ``srb_integrate``), retried with larger
     output arrays while one fills up (``n_rows`` history rows expected besides those at ``t``
     and at events; ``n_steps`` sub-steps expected besides those at ``t``, which bound the events
     a run can have in all but contrived cases, so that a long run fits the first time);
-    ``fields()`` the result's further fields of a variant kernel (read after the run)."""
+    ``fields()`` the result's further fields of a variant kernel (read after the run);
+    ``max_steps`` the work budget in sub-steps (0: none)."""
     t = np.ascontiguousarray(t, dtype=np.float64)
     ag = np.ascontiguousarray(ag, dtype=np.float64)
     n = t.size
     problem = _Problem(M, c, F_D, k, F_slope, d, t.ctypes.data, ag.ctypes.data, n, 1 if store else 0, stop_above,
                        *(stop or (0.0, 0.0, 0.0)))
     problem.k0 = k0
+    problem.max_steps = max_steps
     if start is not None:
         problem.x0, problem.v0, problem.mode0, problem.zone0 = start.x, start.v, start.mode, start.zone
         problem.stop0, problem.stop_on0 = start.stop_side, start.stop_on
@@ -392,5 +414,5 @@ def _c_integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, 
         stop_work=float(res.W_stop), stop_end=int(res.stop_end), mode_end=int(res.mode_end),
         zone_end=int(res.zone_end), stop_side_end=int(res.stop_side_end),
         anchor_x_end=float(res.xa_end), anchor_f_end=float(res.fa_end),
-        **(fields() if fields is not None else _VerticalFields()),
+        **(fields() if fields is not None else _VerticalFields(t_end=float(res.t_end))),
     )

@@ -19,6 +19,7 @@ from srbdesign.core.kernel_contract import KernelResult
 Step = tuple[int, float, float, float, float, float, int]
 #: an array of float64 (a history column, the sample times of a record)
 Floats = npt.NDArray[np.float64]
+_INT64_MAX = 2**63 - 1  # INT64_MAX: no work budget
 
 
 class Bearing(Protocol):
@@ -117,8 +118,8 @@ class Result:
         return stop_above > 0.0 and self.peak_a > stop_above
 
     def result(self, status: int, x_end: float, v_end: float, n_steps: int, mode: int = 0,
-               zone: int = 0) -> KernelResult:
-        """The :class:`KernelResult`."""
+               zone: int = 0, t_end: float | None = None) -> KernelResult:
+        """The :class:`KernelResult` (``t_end``: the time the run reached)."""
         f8 = np.float64
         return KernelResult(
             status, np.array(self.Ht, f8), np.array(self.Hx, f8), np.array(self.Hv, f8),
@@ -126,7 +127,7 @@ class Result:
             np.array(self.Ex, f8), np.array(self.Ev, f8), self.peak_a, self.t_peak_a, self.peak_x,
             self.t_peak_x, self.peak_v, self.peak_rel_a, x_end, v_end, self.W_in, self.E_f, n_steps,
             self.n_impacts, self.peak_v_impact, self.peak_F_stop, self.W_stop, self.side if self.on else 0,
-            int(mode), int(zone), int(self.side), self.xa, self.fa,
+            int(mode), int(zone), int(self.side), self.xa, self.fa, t_end=t_end,
         )
 
 
@@ -136,6 +137,27 @@ def restoring(p: Bearing, r: Result, x: float, v: float, zone: int) -> float:
     if r.on:
         Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
     return Fr
+
+
+def fastest_rate(p: Bearing) -> float:
+    """The fastest rate [1/s] a sub-step is cut to besides the interval and ``1/h_max`` (0 with
+    neither): an end stop's contact (at most ``c_s/M + sqrt((k + k_s)/M)``) and the pre-slip
+    elastic regime (at most ``sqrt((k_0 + k)/M)``); the stall guards count sub-steps at it too
+    (``fastest_rate``)."""
+    r = 0.0
+    if p.stop_D > 0.0:
+        r = p.stop_c / p.M + math.sqrt((p.k + p.stop_k) / p.M)
+    if p.k0 > 0.0:
+        r = max(r, math.sqrt((p.k0 + p.k) / p.M))
+    return r
+
+
+def steps_allowed(max_steps: int, n_steps: int, guard_max: int, rest: int) -> int:
+    """The sub-steps an interval may take (``steps_allowed``): its stall guard ``guard_max``, or
+    fewer where the ``n_steps`` taken and the ``rest`` the later intervals need at least would
+    pass the budget ``max_steps`` (<= 0: none)."""
+    left = max_steps - rest - n_steps if max_steps > 0 else _INT64_MAX
+    return left if left < guard_max else guard_max
 
 
 def event_time(tc: float, tau: float, te: float) -> float:

@@ -16,7 +16,17 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from srbdesign.core._pycommon import Bearing, Floats, Result, RowCursor, Step, event_time, restoring
+from srbdesign.core._pycommon import (
+    Bearing,
+    Floats,
+    Result,
+    RowCursor,
+    Step,
+    event_time,
+    fastest_rate,
+    restoring,
+    steps_allowed,
+)
 from srbdesign.core._pykernel import (
     Problem,
     apply_event,
@@ -46,6 +56,7 @@ from srbdesign.core.kernel_contract import (
     END_NONE,
     END_STOP_EDGE,
     END_VELOCITY_ZERO,
+    STATUS_BUDGET,
     STATUS_OK,
     STATUS_STALLED,
     STATUS_STOPPED,
@@ -215,25 +226,13 @@ def _harmonic_slip(p: Bearing, w2: float, wr: float, F: Sequence[float], hr: flo
     return kind, tn, xn, vn, a_left, r_left, 0
 
 
-def fastest_rate(p: Bearing) -> float:
-    """The fastest rate [1/s] a sub-step is cut to besides ``1/h_max`` (0 with neither): an end
-    stop's contact (at most ``c_s/M + sqrt((k + k_s)/M)``) and the pre-slip elastic regime (at
-    most ``sqrt((k_0 + k)/M)``); the stall guard counts sub-steps at it too (``fastest_rate``)."""
-    r = 0.0
-    if p.stop_D > 0.0:
-        r = p.stop_c / p.M + _sqrt((p.k + p.stop_k) / p.M)
-    if p.k0 > 0.0:
-        r = max(r, _sqrt((p.k0 + p.k) / p.M))
-    return r
-
-
 def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_0: float, M: float, c: float,
                        F_D: float, k: float, F_slope: float, d: float, store: bool,
                        rows: tuple[np.ndarray, np.ndarray] | None = None, stop_above: float = 0.0,
                        h_max: float | None = None, stop: tuple[float, float, float] | None = None,
-                       k0: float = 0.0) -> KernelResult:
+                       k0: float = 0.0, max_steps: int = 0) -> KernelResult:
     """As :func:`srbdesign.core._kernel.integrate_harmonic` (``rows`` default: the knots,
-    ``h_max`` :func:`~srbdesign.core.excitation.harmonic_substep`)."""
+    ``h_max`` :func:`~srbdesign.core.excitation.harmonic_substep`, ``max_steps`` 0: no budget)."""
     p = Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop, k0)
     A_g, T_g, T_0 = float(A_g), float(T_g), float(T_0)
     t = np.asarray(t, dtype=np.float64).tolist()
@@ -255,16 +254,19 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
     mode = zone = 0
     status = STATUS_OK
     n_steps = 0
+    tc = t[0]
     for i in range(len(t) - 1):
         ti, tk = t[i], t[i + 1]
         tc = ti
         guard = 0
         guard_max = 100000 + int(min(2.0 * ((tk - ti) / h_max + (tk - ti) * r_fast), 1e15))
+        rest = int(min((t[-1] - tk) / h_max * (1.0 - 1e-9), 1e15))
+        allowed = steps_allowed(max_steps, n_steps, guard_max, rest)
         while tc < tk:
             guard += 1
             n_steps += 1
-            if guard > guard_max:
-                status = STATUS_STALLED
+            if guard > allowed:
+                status = STATUS_STALLED if guard > guard_max else STATUS_BUDGET
                 break
             # f at a sub-step end only serves a stick step that ends there
             if tk - tc > h_max:
@@ -317,4 +319,4 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
                 break
         if status != STATUS_OK:
             break
-    return r.result(status, x, v, n_steps, mode, zone)
+    return r.result(status, x, v, n_steps, mode, zone, tc)

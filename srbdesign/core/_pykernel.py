@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from srbdesign.core._pycommon import Bearing, Step, event_time, restoring
+from srbdesign.core._pycommon import Bearing, Step, event_time, fastest_rate, restoring, steps_allowed
 from srbdesign.core._pycommon import Result as Result  # the twins' srb_result, re-exported
 from srbdesign.core._pypreslip import preslip_event, preslip_motion, preslip_restart, preslip_start
 from srbdesign.core._pystop import stop_event, stop_slip
@@ -30,6 +30,7 @@ from srbdesign.core.kernel_contract import (
     EV_ENTER_SLOPE,
     EV_REVERSAL,
     EV_STICK,
+    STATUS_BUDGET,
     STATUS_OK,
     STATUS_STALLED,
     STATUS_STOPPED,
@@ -451,8 +452,9 @@ def apply_event(p: Bearing, kind: int, snew: int, a_left: float, fe: float, x: f
 
 def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float, F_slope: float, d: float,
               store: bool, stop_above: float = 0.0, stop: tuple[float, float, float] | None = None,
-              start: KernelState | None = None, k0: float = 0.0) -> KernelResult:
-    """Integrate from rest at ``t[0]`` (or from ``start``); as :func:`srbdesign.core._kernel.integrate`."""
+              start: KernelState | None = None, k0: float = 0.0, max_steps: int = 0) -> KernelResult:
+    """Integrate from rest at ``t[0]`` (or from ``start``); as :func:`srbdesign.core._kernel.integrate`
+    (``max_steps`` 0: no budget)."""
     p = Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop, k0)
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
@@ -467,18 +469,24 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
         r.push_row(t[0], x, v, ag[0])
     if p.k0 > 0.0 and mode == 0:
         preslip_start(p, r, x, v, zone, ag[0])
+    r_fast = fastest_rate(p)
     status = STATUS_OK
     n_steps = 0
+    tc = t[0]
+    last = len(t) - 2
     for i in range(len(t) - 1):
         ti, te, agi, ag_end = t[i], t[i + 1], ag[i], ag[i + 1]
         f1 = (ag_end - agi) / (te - ti)
         tc = ti
+        # the stall guard, with sub-steps at the fastest rate (each later interval needs one)
         guard = 0
+        guard_max = 100000 + int(min(2.0 * (te - ti) * r_fast, 1e15))
+        allowed = steps_allowed(max_steps, n_steps, guard_max, last - i)
         while tc < te:
             guard += 1
             n_steps += 1
-            if guard > 100000:
-                status = STATUS_STALLED
+            if guard > allowed:
+                status = STATUS_STALLED if guard > guard_max else STATUS_BUDGET
                 break
             hr = te - tc
             f0 = agi + f1 * (tc - ti)
@@ -517,4 +525,4 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
                 break
         if status != STATUS_OK:
             break
-    return r.result(status, x, v, n_steps, mode, zone)
+    return r.result(status, x, v, n_steps, mode, zone, tc)

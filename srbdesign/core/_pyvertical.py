@@ -321,6 +321,6 @@ def integrate_vertical(t: np.ndarray, ag: np.ndarray, s: np.ndarray, normal: boo
             status, t_lift = STATUS_LIFT_OFF, te
         if status != STATUS_OK:
             break
-    res = r.result(status, x, v, n_steps, mode, zone)
+    res = r.result(status, x, v, n_steps, mode, zone, tc)
     return dataclasses.replace(res, t_lift_off=None if math.isnan(t_lift) else t_lift, vertical_work=vt.W_v if energy else None,
                                s_end=s_end, t_end=tc)

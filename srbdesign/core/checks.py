@@ -157,7 +157,7 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
     BudgetError : the record and its longest zero tail (``time_limit`` at the record's step)
         above the memory or steps budget, refused before anything is allocated.
     """
-    from srbdesign.core.integrator import simulate
+    from srbdesign.core.integrator import budget_spent_error, simulate
 
     for name, value in (("residual time limit", time_limit), ("residual chunk", chunk)):
         if not (math.isfinite(value) and value > 0.0):
@@ -191,6 +191,8 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
             ag[0] = last_accel
         k = _kernel.integrate(t, ag, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False, stop=stop, start=state,
                               k0=0.0 if b.friction_stiffness is None else b.friction_stiffness)
+        if k.status == _kernel.STATUS_BUDGET:  # the steps budget spent (an end stop held, say)
+            raise budget_spent_error(b, k, t, t.size - 1.0, f"the free vibration after record {record.name!r}")
         if k.status != _kernel.STATUS_OK:
             raise SrbdesignError(f"the integrator made no progress after record {record.name!r} "
                                  "(please report this case)")

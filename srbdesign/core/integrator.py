@@ -17,7 +17,7 @@ from srbdesign.budgets import BYTES_PER_SAMPLE, MEMORY_MB, STEPS
 from srbdesign.core import _kernel
 from srbdesign.core.excitation import Harmonic, SampledExcitation
 from srbdesign.core.models import Bearing
-from srbdesign.errors import ParameterError, SrbdesignError
+from srbdesign.errors import BudgetError, ParameterError, SrbdesignError
 from srbdesign.units import G
 
 Excitation = Harmonic | SampledExcitation
@@ -226,7 +226,10 @@ def potential_energy(bearing: Bearing, x: float) -> float:
 def _check_harmonic_work(b: Bearing, h: Harmonic, store_history: bool) -> None:
     """Refuse an eq (16) run above the work or memory budget (:mod:`srbdesign.budgets`) before
     it starts, whoever the caller: the exact path takes ``T / max_substep`` sub-steps at least,
-    the sampled one and every kept history ``samples_per_cycle`` points a cycle."""
+    the sampled one and every kept history ``samples_per_cycle`` points a cycle. An end stop's
+    contact and pre-slip's elastic regime take sub-steps of ``1 / fastest rate`` besides, as
+    long as the response stays there, which is not known before the run (a stop may never be
+    touched): the kernel counts them against the same budget as it runs (:func:`budget_spent_error`)."""
     cycles = h.duration / h.T_g
     points = cycles * h.samples_per_cycle if (store_history or not h.exact) else 0.0
     substeps = h.duration / h.max_substep(math.sqrt(b.k_arc / b.M)) if h.exact else 0.0
@@ -235,6 +238,33 @@ def _check_harmonic_work(b: Bearing, h: Harmonic, store_history: bool) -> None:
     STEPS.check(max(points, substeps), what)
     if store_history:
         MEMORY_MB.check(points * BYTES_PER_SAMPLE / 1e6, what)
+
+
+def budget_spent_error(b: Bearing, k: _kernel.KernelResult, t: np.ndarray, fewest: float,
+                       what: str) -> BudgetError:
+    """The refusal of a run the kernel ended at ``STATUS_BUDGET`` (its sub-steps taken and the
+    fewest the rest needs past the steps budget): what it took by when, why its sub-steps are
+    short (an end stop's contact, pre-slip's elastic regime: ``1 / fastest rate``, and the most
+    that gives, held for the whole run), and about how many it needs at the pace so far (at
+    least ``fewest``, the count before the run: the value the message suggests)."""
+    t0, T = float(t[0]), float(t[-1])
+    reached = (T if k.t_end is None else float(k.t_end)) - t0
+    pace = k.n_substeps * (T - t0) / reached if reached > 0.0 else 0.0
+    why, rate = [], 0.0
+    if b.stop is not None:
+        rate = b.stop.c_s(b.M) / b.M + math.sqrt((b.k_arc + b.stop.k_s) / b.M)
+        held = ", in contact when ended" if k.stop_end != 0 else ""
+        why.append(f"the end stops (k_s = {b.stop.k_s:.3g} N/m, zeta_s = {b.stop.zeta_s:.3g}) cut each sub-step "
+                   f"in contact to 1/(c_s/M + sqrt((k + k_s)/M)) = {1.0 / rate:.2g} s{held}")
+    if b.friction_stiffness is not None:
+        elastic = math.sqrt((b.friction_stiffness + b.k_arc) / b.M)
+        rate = max(rate, elastic)
+        why.append(f"pre-slip friction (k_0 = {b.friction_stiffness:.3g} N/m) cuts each sub-step of its "
+                   f"elastic regime to 1/sqrt((k_0 + k)/M) = {1.0 / elastic:.2g} s")
+    clause = (": " + "; ".join(why) + f", {rate * (T - t0):.2g} sub-steps were it held there throughout"
+              if why else "")
+    return STEPS.spent(k.n_substeps, max(pace, fewest, k.n_substeps + 1.0),
+                       f"{what} by t = {t0 + reached:.4g} s of {T:.4g} s", clause)
 
 
 def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = True,
@@ -276,12 +306,17 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
     k0 = 0.0 if b.friction_stiffness is None else b.friction_stiffness  # pre-slip friction
     if isinstance(excitation, Harmonic):
         _check_harmonic_work(b, excitation, store_history)
+    budget = _kernel.max_steps()  # the steps budget, once: its refusal (budget_spent_error) names the same
     if isinstance(excitation, Harmonic) and excitation.exact:
         t, ag = excitation.knots()
+        h_max = excitation.max_substep(math.sqrt(b.k_arc / b.M))
         k = _kernel.integrate_harmonic(t, ag, excitation.A_g, excitation.T_g, excitation.ramp_time,
                                        b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history),
                                        excitation.samples() if store_history else None, stop,
-                                       excitation.max_substep(math.sqrt(b.k_arc / b.M)), stop_args, k0=k0)
+                                       h_max, stop_args, k0=k0, budget=budget)
+        if k.status == _kernel.STATUS_BUDGET:
+            raise budget_spent_error(b, k, t, excitation.duration / h_max,
+                         f"the eq (16) run (T = {excitation.duration:g} s, T_g = {excitation.T_g:g} s)")
     elif vertical is not None:
         t, ag = excitation.samples()
         s = (G + vertical) / G  # g_eff / g at the samples, linear in between
@@ -293,7 +328,10 @@ def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = 
         t, ag = excitation.samples()
         k = _kernel.integrate(np.ascontiguousarray(t, dtype=np.float64), np.ascontiguousarray(ag, dtype=np.float64),
                               b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, bool(store_history), stop, stop_args,
-                              k0=k0)
+                              k0=k0, budget=budget)
+        if k.status == _kernel.STATUS_BUDGET:
+            name = repr(excitation.name) if isinstance(excitation, SampledExcitation) else "the sampled eq (16)"
+            raise budget_spent_error(b, k, t, t.size - 1.0, f"the run of {name} ({t.size} samples)")
     if k.status not in (_kernel.STATUS_OK, _kernel.STATUS_STOPPED, _kernel.STATUS_LIFT_OFF):
         raise SrbdesignError(
             f"the integrator made no progress near t = {float(k.event_t[-1]) if k.event_t.size else 0.0:g} s "

@@ -37,6 +37,9 @@ STATUS_STOPPED = 1  #: the running peak acceleration passed ``stop_above``: the 
 STATUS_STALLED = 2
 STATUS_FULL = 3
 STATUS_LIFT_OFF = 4  #: vertical ground motion: g_eff reached 0 (lift-off): the run ended there
+#: the work budget (``max_steps``) is spent: the sub-steps taken and the fewest the rest of the run
+#: needs exceed it, and the run ended there (integrator.simulate raises a BudgetError)
+STATUS_BUDGET = 5
 
 #: how a sub-step ends (internal to the kernel twins, as in ``_ckernel.c``)
 END_NONE = 0
@@ -48,7 +51,7 @@ END_STOP_FORCE = 5  # end stop: k_s delta + c_s delta' crosses zero
 END_ELASTIC_RANGE = 6  # pre-slip friction: |x| = d in the elastic regime
 
 #: the ``SRB_ABI_VERSION`` of _ckernel.c whose structs ``_kernel`` mirrors
-ABI_VERSION = 9
+ABI_VERSION = 10
 
 
 @dataclass(frozen=True)
@@ -87,11 +90,13 @@ class KernelResult:
     anchor_f_end: float = 0.0  #: pre-slip friction: its force there [N]
     #: vertical ground motion (``integrate_vertical``): the lift-off time [s] (first g_eff = 0,
     #: where the run ended) or None; the work of the vertical motion ``\int s'(t) V(x) dt`` [J]
-    #: (``s = g_eff / g``, ``V`` the potential of eqs 20-22 at g); ``s`` and the time where the run
-    #: ended [-], [s] (None: not a vertical run; ``vertical_work`` None: not asked for)
+    #: (``s = g_eff / g``, ``V`` the potential of eqs 20-22 at g); ``s`` where the run ended [-]
+    #: (``vertical_work`` None: not asked for)
     t_lift_off: float | None = None
     vertical_work: float | None = 0.0
     s_end: float = 1.0
+    #: the time the run reached [s]: its last sample (knot) where it finished, else where it ended
+    #: (stopped, lifted off, refused at ``STATUS_BUDGET``); None in a result built by hand
     t_end: float | None = None
 
     def end_state(self, t_end: float) -> KernelState:
