@@ -56,15 +56,16 @@ class Budget:
                 f"{self.env}={_suggest(amount)}")
 
 
-    def spent(self, taken: float, needs: float, what: str, why: str = "") -> BudgetError:
+    def spent(self, taken: float, what: str, why: str, pace: float, most: float = 0.0) -> BudgetError:
         """The refusal of a request that spent this budget while it ran (the work of a run whose
-        steps no estimate before it can count): ``taken`` [unit] when it was ended, about
-        ``needs`` [unit] in all (an estimate, for the value to raise the budget to), ``why``
-        it takes that many (a clause)."""
+        steps no estimate before it can count): ``taken`` [unit] when it was ended, ``why`` it
+        takes that many (a clause), about ``pace`` in all at its pace so far and ``most`` were
+        it to go on as it was when ended (0: not known); the value suggested is the larger."""
         return BudgetError(
             f"{what} spent the budget of {self.limit():.3g} {self.unit} of {self.name} ({taken:.3g} "
-            f"taken){why}; at that pace it needs about {needs:.3g}; reduce it, or raise the budget with "
-            f"{self.env}={_suggest(needs)}")
+            f"taken){why}; at that pace it needs about {pace:.3g}"
+            + (f", and up to about {most:.2g} going on as it was when ended" if most > pace else "")
+            + f"; reduce it, or raise the budget with {self.env}={_suggest(max(pace, most))}")
 
 
 def _suggest(amount: float) -> str:

@@ -61,14 +61,34 @@ static inline double fastest_rate(const srb_problem *p)
     return r;
 }
 
-/* How many sub-steps of an interval may run before the loop ends: its stall guard guard_max, or
- * fewer where the run's taken (r->n_steps) and the fewest the rest needs (rest: the intervals
- * after this one need that many at least) would pass the budget p->max_steps (<= 0: none). A
- * sub-step past it ends the run STATUS_STALLED beyond guard_max, else STATUS_BUDGET. */
-static inline int64_t steps_allowed(const srb_problem *p, const srb_result *r, int64_t guard_max, int64_t rest)
+/* The work budget of the run in sub-steps: p->max_steps (<= 0: none). */
+static inline int64_t run_budget(const srb_problem *p)
 {
-    int64_t left = (p->max_steps > 0) ? p->max_steps - rest - r->n_steps : INT64_MAX;
+    return (p->max_steps > 0) ? p->max_steps : INT64_MAX;
+}
+
+/* How many sub-steps an interval may take before the loop ends: its stall guard guard_max, or
+ * left where fewer (the budget less the sub-steps taken and the fewest the later intervals
+ * need). One past it ends the run: STATUS_STALLED beyond guard_max, else STATUS_BUDGET. */
+static inline int64_t steps_allowed(int64_t left, int64_t guard_max)
+{
     return (left < guard_max) ? left : guard_max;
+}
+
+/* A record sample interval's sub-step past *allowed (at first the lesser of 100000 and the
+ * budget's left; the stall guard's sub-steps at the fastest rate, fast = (te - ti) r_fast, are
+ * added only here, where a stop or pre-slip may need them): STATUS_BUDGET where the run's
+ * n_steps pass cap_i (the budget less the later intervals' one each), STATUS_STALLED past the
+ * guard 100000 + 2 fast, else STATUS_OK with *allowed raised to the lesser of the two. */
+static int past_allowed(int64_t guard, int64_t n_steps, int64_t cap_i, double fast, int64_t *allowed)
+{
+    if (n_steps > cap_i)
+        return STATUS_BUDGET;
+    int64_t guard_max = 100000 + (int64_t)py_min(2.0 * fast, 1e15);
+    if (guard > guard_max)
+        return STATUS_STALLED;
+    *allowed = steps_allowed(cap_i - (n_steps - guard), guard_max);
+    return STATUS_OK;
 }
 
 /*
@@ -92,6 +112,7 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     if (p->k0 > 0.0 && s.mode == 0)
         preslip_start(p, &s, r);
     double r_fast = fastest_rate(p);
+    int64_t cap = run_budget(p) - (n - 1); /* less the later intervals' one sub-step each */
     int status = STATUS_OK;
 
     for (int64_t i = 0; i < n && status == STATUS_OK; i++) {
@@ -101,16 +122,20 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
         q.ag_end = ag[i + 1];
         q.f1 = (ag[i + 1] - ag[i]) / (q.te - ti);
         s.tc = ti;
-        /* the stall guard, with sub-steps at the fastest rate (each later sample interval
-         * needs one sub-step at least) */
-        int64_t guard = 0, guard_max = 100000 + (int64_t)py_min(2.0 * (q.te - ti) * r_fast, 1e15);
-        int64_t allowed = steps_allowed(p, r, guard_max, n - 1 - i);
+        /* the stall guard and, where an end stop or pre-slip can cut sub-steps below the
+         * samples, the budget (each later sample interval needs one sub-step at least: n - 1 - i
+         * of them; without, the sub-steps are the samples and events, which the callers count
+         * before the run); past_allowed decides at 1e5 (per interval this costs 2 % more) */
+        int64_t guard = 0, allowed = 100000;
+        if (r_fast > 0.0)
+            allowed = steps_allowed(cap + i - r->n_steps, 100000);
         while (s.tc < q.te) {
             guard += 1;
             r->n_steps += 1;
             if (guard > allowed) {
-                status = (guard > guard_max) ? STATUS_STALLED : STATUS_BUDGET;
-                break;
+                status = past_allowed(guard, r->n_steps, cap + i, (q.te - ti) * r_fast, &allowed);
+                if (status != STATUS_OK)
+                    break;
             }
             q.hr = q.te - s.tc;
             q.f0 = ag[i] + q.f1 * (s.tc - ti);

@@ -13,7 +13,7 @@ from typing import Protocol
 import numpy as np
 import numpy.typing as npt
 
-from srbdesign.core.kernel_contract import KernelResult
+from srbdesign.core.kernel_contract import STATUS_BUDGET, STATUS_OK, STATUS_STALLED, KernelResult
 
 #: how a sub-step ends: ``(kind, tn, xn, vn, a_left, r_left, snew)`` (as ``srb_step`` in C)
 Step = tuple[int, float, float, float, float, float, int]
@@ -152,12 +152,28 @@ def fastest_rate(p: Bearing) -> float:
     return r
 
 
-def steps_allowed(max_steps: int, n_steps: int, guard_max: int, rest: int) -> int:
-    """The sub-steps an interval may take (``steps_allowed``): its stall guard ``guard_max``, or
-    fewer where the ``n_steps`` taken and the ``rest`` the later intervals need at least would
-    pass the budget ``max_steps`` (<= 0: none)."""
-    left = max_steps - rest - n_steps if max_steps > 0 else _INT64_MAX
+def run_budget(max_steps: int) -> int:
+    """The work budget of the run in sub-steps (``run_budget``): ``max_steps`` (<= 0: none)."""
+    return max_steps if max_steps > 0 else _INT64_MAX
+
+
+def steps_allowed(left: int, guard_max: int) -> int:
+    """How many sub-steps an interval may take (``steps_allowed``): its stall guard ``guard_max``,
+    or ``left`` where fewer (the budget less the sub-steps taken and the fewest the later
+    intervals need)."""
     return left if left < guard_max else guard_max
+
+
+def past_allowed(guard: int, n_steps: int, cap_i: int, fast: float) -> tuple[int, int]:
+    """A record interval's sub-step past its allowed count (``past_allowed``): ``(status,
+    allowed)``, STATUS_BUDGET where ``n_steps`` pass ``cap_i``, STATUS_STALLED past the stall
+    guard ``100000 + 2 fast`` (``fast = (te - ti) r_fast``), else STATUS_OK and the new count."""
+    if n_steps > cap_i:
+        return STATUS_BUDGET, 0
+    guard_max = 100000 + int(min(2.0 * fast, 1e15))
+    if guard > guard_max:
+        return STATUS_STALLED, 0
+    return STATUS_OK, steps_allowed(cap_i - (n_steps - guard), guard_max)
 
 
 def event_time(tc: float, tau: float, te: float) -> float:

@@ -25,6 +25,7 @@ from srbdesign.core._pycommon import (
     event_time,
     fastest_rate,
     restoring,
+    run_budget,
     steps_allowed,
 )
 from srbdesign.core._pykernel import (
@@ -261,7 +262,7 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
         guard = 0
         guard_max = 100000 + int(min(2.0 * ((tk - ti) / h_max + (tk - ti) * r_fast), 1e15))
         rest = int(min((t[-1] - tk) / h_max * (1.0 - 1e-9), 1e15))
-        allowed = steps_allowed(max_steps, n_steps, guard_max, rest)
+        allowed = steps_allowed(run_budget(max_steps) - rest - n_steps, guard_max)
         while tc < tk:
             guard += 1
             n_steps += 1

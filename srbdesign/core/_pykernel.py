@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from srbdesign.core._pycommon import Bearing, Step, event_time, fastest_rate, restoring, steps_allowed
+from srbdesign.core._pycommon import Bearing, Step, event_time, fastest_rate, past_allowed, restoring, run_budget
 from srbdesign.core._pycommon import Result as Result  # the twins' srb_result, re-exported
 from srbdesign.core._pypreslip import preslip_event, preslip_motion, preslip_restart, preslip_start
 from srbdesign.core._pystop import stop_event, stop_slip
@@ -30,9 +30,7 @@ from srbdesign.core.kernel_contract import (
     EV_ENTER_SLOPE,
     EV_REVERSAL,
     EV_STICK,
-    STATUS_BUDGET,
     STATUS_OK,
-    STATUS_STALLED,
     STATUS_STOPPED,
     KernelResult,
     KernelState,
@@ -470,24 +468,30 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     if p.k0 > 0.0 and mode == 0:
         preslip_start(p, r, x, v, zone, ag[0])
     r_fast = fastest_rate(p)
+    cap = run_budget(max_steps) - (len(t) - 2)  # less the later intervals' one sub-step each
     status = STATUS_OK
     n_steps = 0
     tc = t[0]
-    last = len(t) - 2
     for i in range(len(t) - 1):
         ti, te, agi, ag_end = t[i], t[i + 1], ag[i], ag[i + 1]
         f1 = (ag_end - agi) / (te - ti)
         tc = ti
-        # the stall guard, with sub-steps at the fastest rate (each later interval needs one)
+        # the stall guard and, where an end stop or pre-slip can cut sub-steps below the
+        # samples, the budget (each later interval needs one sub-step at least); past_allowed
+        # decides at 1e5 (steps_allowed inline: a call a sample costs 1 %)
         guard = 0
-        guard_max = 100000 + int(min(2.0 * (te - ti) * r_fast, 1e15))
-        allowed = steps_allowed(max_steps, n_steps, guard_max, last - i)
+        allowed = 100000
+        if r_fast > 0.0:
+            allowed = cap + i - n_steps
+            if allowed > 100000:
+                allowed = 100000
         while tc < te:
             guard += 1
             n_steps += 1
             if guard > allowed:
-                status = STATUS_STALLED if guard > guard_max else STATUS_BUDGET
-                break
+                status, allowed = past_allowed(guard, n_steps, cap + i, (te - ti) * r_fast)
+                if status != STATUS_OK:
+                    break
             hr = te - tc
             f0 = agi + f1 * (tc - ti)
             Fr = restoring(p, r, x, v, zone)

@@ -244,9 +244,10 @@ def budget_spent_error(b: Bearing, k: _kernel.KernelResult, t: np.ndarray, fewes
                        what: str) -> BudgetError:
     """The refusal of a run the kernel ended at ``STATUS_BUDGET`` (its sub-steps taken and the
     fewest the rest needs past the steps budget): what it took by when, why its sub-steps are
-    short (an end stop's contact, pre-slip's elastic regime: ``1 / fastest rate``, and the most
-    that gives, held for the whole run), and about how many it needs at the pace so far (at
-    least ``fewest``, the count before the run: the value the message suggests)."""
+    short (an end stop's contact, pre-slip's elastic regime: ``1 / fastest rate``), about how many
+    it needs at the pace so far (at least ``fewest``, the count before the run) and, where it was
+    in contact (elastic) when ended, how many going on so to the end; the message suggests the
+    larger (both are estimates: the response decides)."""
     t0, T = float(t[0]), float(t[-1])
     reached = (T if k.t_end is None else float(k.t_end)) - t0
     pace = k.n_substeps * (T - t0) / reached if reached > 0.0 else 0.0
@@ -261,10 +262,11 @@ def budget_spent_error(b: Bearing, k: _kernel.KernelResult, t: np.ndarray, fewes
         rate = max(rate, elastic)
         why.append(f"pre-slip friction (k_0 = {b.friction_stiffness:.3g} N/m) cuts each sub-step of its "
                    f"elastic regime to 1/sqrt((k_0 + k)/M) = {1.0 / elastic:.2g} s")
-    clause = (": " + "; ".join(why) + f", {rate * (T - t0):.2g} sub-steps were it held there throughout"
-              if why else "")
-    return STEPS.spent(k.n_substeps, max(pace, fewest, k.n_substeps + 1.0),
-                       f"{what} by t = {t0 + reached:.4g} s of {T:.4g} s", clause)
+    # going on at the fastest rate where it was in contact (or elastic) when ended
+    slow = k.stop_end != 0 or (b.friction_stiffness is not None and k.mode_end == 0)
+    most = k.n_substeps + rate * (T - t0 - reached) if slow else 0.0
+    return STEPS.spent(k.n_substeps, f"{what} by t = {t0 + reached:.4g} s of {T:.4g} s",
+                       ": " + "; ".join(why) if why else "", max(pace, fewest, k.n_substeps + 1.0), most)
 
 
 def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = True,
