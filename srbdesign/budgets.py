@@ -2,7 +2,10 @@
 
 A request is estimated before anything is allocated; above its budget it is refused with a
 :class:`~srbdesign.errors.BudgetError` that says how large it is, what the budget is, and how to
-raise it: each budget has a default and an environment variable that overrides it.
+raise it: each budget has a default and an environment variable that overrides it. Work that
+no estimate before a run can count (an end stop's contact, pre-slip's elastic regime: their
+sub-steps last as long as the response stays there) is counted by the kernel as it runs,
+against the same steps budget, and refused with :meth:`Budget.spent`.
 
 ========================  =============================  ==========
 budget                    environment variable           default

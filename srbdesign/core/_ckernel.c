@@ -121,10 +121,11 @@ typedef struct {
     int64_t stop_on0;  /* 1 while in contact with it */
     double k0;         /* pre-slip friction stiffness k_0 [N/m] (0: ideal Coulomb; _ckernel_preslip.inc.c) */
     double xa0, fa0;   /* its anchor at t[0]: where it last stuck [m], its force there [N] */
-    /* The work budget in sub-steps (srb_integrate, srb_integrate_harmonic; <= 0: none): the run
-     * ends with STATUS_BUDGET at the first sub-step where those taken and the fewest the rest of
-     * the run needs exceed it (an end stop's contact and pre-slip's elastic regime cut sub-steps
-     * to 1/fastest_rate, which no estimate before the run can count: docs/end-stops.md). */
+    /* The work budget in sub-steps (srb_integrate with an end stop or pre-slip, and
+     * srb_integrate_harmonic; <= 0: none): the run ends with STATUS_BUDGET at the first sub-step
+     * where those taken and the fewest the rest of the run needs exceed it (an end stop's
+     * contact and pre-slip's elastic regime cut sub-steps to 1/fastest_rate, which no estimate
+     * before the run can count: docs/end-stops.md). */
     int64_t max_steps;
 } srb_problem;
 

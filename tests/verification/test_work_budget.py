@@ -69,6 +69,10 @@ def test_held_stop_on_a_record_is_refused_not_stalled(kernel, monkeypatch):
     with pytest.raises(BudgetError, match="SRBDESIGN_MAX_STEPS=") as info:
         simulate(_extreme(), rec, store_history=False)
     assert "the run of 'sine' (2001 samples)" in str(info.value)
+    if kernel == "c":  # past the 1e5 of a sample, where the stall guard used to stop it (0.2 s)
+        monkeypatch.setenv("SRBDESIGN_MAX_STEPS", "3e5")
+        with pytest.raises(BudgetError, match="budget of 3e[+]05 integration steps"):
+            simulate(_extreme(), rec, store_history=False)
 
 
 def test_preslip_elastic_regime_is_refused(kernel, monkeypatch):
