@@ -2,7 +2,10 @@
 
 A request is estimated before anything is allocated; above its budget it is refused with a
 :class:`~srbdesign.errors.BudgetError` that says how large it is, what the budget is, and how to
-raise it: each budget has a default and an environment variable that overrides it.
+raise it: each budget has a default and an environment variable that overrides it. Work that
+no estimate before a run can count (an end stop's contact, pre-slip's elastic regime: their
+sub-steps last as long as the response stays there) is counted by the kernel as it runs,
+against the same steps budget, and refused with :meth:`Budget.spent`.
 
 ========================  =============================  ==========
 budget                    environment variable           default
@@ -54,6 +57,18 @@ class Budget:
                 f"{what} needs about {amount:.3g} {self.unit} of {self.name}, above the budget of "
                 f"{limit:.3g} {self.unit}; reduce it, or raise the budget with "
                 f"{self.env}={_suggest(amount)}")
+
+
+    def spent(self, taken: float, what: str, why: str, pace: float, most: float = 0.0) -> BudgetError:
+        """The refusal of a request that spent this budget while it ran (the work of a run whose
+        steps no estimate before it can count): ``taken`` [unit] when it was ended, ``why`` it
+        takes that many (a clause), about ``pace`` in all at its pace so far and ``most`` were
+        it to go on as it was when ended (0: not known); the value suggested is the larger."""
+        return BudgetError(
+            f"{what} spent the budget of {self.limit():.3g} {self.unit} of {self.name} ({taken:.3g} "
+            f"taken){why}; at that pace it needs about {pace:.3g}"
+            + (f", and up to about {most:.2g} going on as it was when ended" if most > pace else "")
+            + f"; reduce it, or raise the budget with {self.env}={_suggest(max(pace, most))}")
 
 
 def _suggest(amount: float) -> str:

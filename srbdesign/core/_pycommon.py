@@ -13,12 +13,13 @@ from typing import Protocol
 import numpy as np
 import numpy.typing as npt
 
-from srbdesign.core.kernel_contract import KernelResult
+from srbdesign.core.kernel_contract import STATUS_BUDGET, STATUS_OK, STATUS_STALLED, KernelResult
 
 #: how a sub-step ends: ``(kind, tn, xn, vn, a_left, r_left, snew)`` (as ``srb_step`` in C)
 Step = tuple[int, float, float, float, float, float, int]
 #: an array of float64 (a history column, the sample times of a record)
 Floats = npt.NDArray[np.float64]
+_INT64_MAX = 2**63 - 1  # INT64_MAX: no work budget
 
 
 class Bearing(Protocol):
@@ -117,8 +118,8 @@ class Result:
         return stop_above > 0.0 and self.peak_a > stop_above
 
     def result(self, status: int, x_end: float, v_end: float, n_steps: int, mode: int = 0,
-               zone: int = 0) -> KernelResult:
-        """The :class:`KernelResult`."""
+               zone: int = 0, t_end: float | None = None) -> KernelResult:
+        """The :class:`KernelResult` (``t_end``: the time the run reached)."""
         f8 = np.float64
         return KernelResult(
             status, np.array(self.Ht, f8), np.array(self.Hx, f8), np.array(self.Hv, f8),
@@ -126,7 +127,7 @@ class Result:
             np.array(self.Ex, f8), np.array(self.Ev, f8), self.peak_a, self.t_peak_a, self.peak_x,
             self.t_peak_x, self.peak_v, self.peak_rel_a, x_end, v_end, self.W_in, self.E_f, n_steps,
             self.n_impacts, self.peak_v_impact, self.peak_F_stop, self.W_stop, self.side if self.on else 0,
-            int(mode), int(zone), int(self.side), self.xa, self.fa,
+            int(mode), int(zone), int(self.side), self.xa, self.fa, t_end=t_end,
         )
 
 
@@ -136,6 +137,43 @@ def restoring(p: Bearing, r: Result, x: float, v: float, zone: int) -> float:
     if r.on:
         Fr += p.stop_k * (x - r.side * p.stop_D) + p.stop_c * v
     return Fr
+
+
+def fastest_rate(p: Bearing) -> float:
+    """The fastest rate [1/s] a sub-step is cut to besides the interval and ``1/h_max`` (0 with
+    neither): an end stop's contact (at most ``c_s/M + sqrt((k + k_s)/M)``) and the pre-slip
+    elastic regime (at most ``sqrt((k_0 + k)/M)``); the stall guards count sub-steps at it too
+    (``fastest_rate``)."""
+    r = 0.0
+    if p.stop_D > 0.0:
+        r = p.stop_c / p.M + math.sqrt((p.k + p.stop_k) / p.M)
+    if p.k0 > 0.0:
+        r = max(r, math.sqrt((p.k0 + p.k) / p.M))
+    return r
+
+
+def run_budget(max_steps: int) -> int:
+    """The work budget of the run in sub-steps (``run_budget``): ``max_steps`` (<= 0: none)."""
+    return max_steps if max_steps > 0 else _INT64_MAX
+
+
+def steps_allowed(left: int, guard_max: int) -> int:
+    """How many sub-steps an interval may take (``steps_allowed``): its stall guard ``guard_max``,
+    or ``left`` where fewer (the budget less the sub-steps taken and the fewest the later
+    intervals need)."""
+    return left if left < guard_max else guard_max
+
+
+def past_allowed(guard: int, n_steps: int, cap_i: int, fast: float) -> tuple[int, int]:
+    """A record interval's sub-step past its allowed count (``past_allowed``): ``(status,
+    allowed)``, STATUS_BUDGET where ``n_steps`` pass ``cap_i``, STATUS_STALLED past the stall
+    guard ``100000 + 2 fast`` (``fast = (te - ti) r_fast``), else STATUS_OK and the new count."""
+    if n_steps > cap_i:
+        return STATUS_BUDGET, 0
+    guard_max = 100000 + int(min(2.0 * fast, 1e15))
+    if guard > guard_max:
+        return STATUS_STALLED, 0
+    return STATUS_OK, steps_allowed(cap_i - (n_steps - guard), guard_max)
 
 
 def event_time(tc: float, tau: float, te: float) -> float:

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from srbdesign.core._pycommon import Bearing, Step, event_time, restoring
+from srbdesign.core._pycommon import Bearing, Step, event_time, fastest_rate, past_allowed, restoring, run_budget
 from srbdesign.core._pycommon import Result as Result  # the twins' srb_result, re-exported
 from srbdesign.core._pypreslip import preslip_event, preslip_motion, preslip_restart, preslip_start
 from srbdesign.core._pystop import stop_event, stop_slip
@@ -31,7 +31,6 @@ from srbdesign.core.kernel_contract import (
     EV_REVERSAL,
     EV_STICK,
     STATUS_OK,
-    STATUS_STALLED,
     STATUS_STOPPED,
     KernelResult,
     KernelState,
@@ -451,8 +450,9 @@ def apply_event(p: Bearing, kind: int, snew: int, a_left: float, fe: float, x: f
 
 def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float, F_slope: float, d: float,
               store: bool, stop_above: float = 0.0, stop: tuple[float, float, float] | None = None,
-              start: KernelState | None = None, k0: float = 0.0) -> KernelResult:
-    """Integrate from rest at ``t[0]`` (or from ``start``); as :func:`srbdesign.core._kernel.integrate`."""
+              start: KernelState | None = None, k0: float = 0.0, max_steps: int = 0) -> KernelResult:
+    """Integrate from rest at ``t[0]`` (or from ``start``); as :func:`srbdesign.core._kernel.integrate`
+    (``max_steps`` 0: no budget)."""
     p = Problem(float(M), float(c), float(F_D), float(k), float(F_slope), float(d), stop, k0)
     t = np.asarray(t, dtype=np.float64).tolist()
     ag = np.asarray(ag, dtype=np.float64).tolist()
@@ -467,19 +467,31 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
         r.push_row(t[0], x, v, ag[0])
     if p.k0 > 0.0 and mode == 0:
         preslip_start(p, r, x, v, zone, ag[0])
+    r_fast = fastest_rate(p)
+    cap = run_budget(max_steps) - (len(t) - 2)  # less the later intervals' one sub-step each
     status = STATUS_OK
     n_steps = 0
+    tc = t[0]
     for i in range(len(t) - 1):
         ti, te, agi, ag_end = t[i], t[i + 1], ag[i], ag[i + 1]
         f1 = (ag_end - agi) / (te - ti)
         tc = ti
+        # the stall guard and, where an end stop or pre-slip can cut sub-steps below the
+        # samples, the budget (each later interval needs one sub-step at least); past_allowed
+        # decides at 1e5 (steps_allowed inline: a call a sample costs 1 %)
         guard = 0
+        allowed = 100000
+        if r_fast > 0.0:
+            allowed = cap + i - n_steps
+            if allowed > 100000:
+                allowed = 100000
         while tc < te:
             guard += 1
             n_steps += 1
-            if guard > 100000:
-                status = STATUS_STALLED
-                break
+            if guard > allowed:
+                status, allowed = past_allowed(guard, n_steps, cap + i, (te - ti) * r_fast)
+                if status != STATUS_OK:
+                    break
             hr = te - tc
             f0 = agi + f1 * (tc - ti)
             Fr = restoring(p, r, x, v, zone)
@@ -517,4 +529,4 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
                 break
         if status != STATUS_OK:
             break
-    return r.result(status, x, v, n_steps, mode, zone)
+    return r.result(status, x, v, n_steps, mode, zone, tc)
