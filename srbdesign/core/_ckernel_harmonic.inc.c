@@ -316,8 +316,13 @@ SRB_EXPORT int srb_integrate_harmonic(const srb_problem *p, const srb_harmonic *
         s.tc = ti;
         double nominal = (tk - ti) / h_max + (tk - ti) * r_fast; /* sub-steps without events */
         int64_t guard = 0, guard_max = 100000 + (int64_t)py_min(2.0 * nominal, 1e15);
-        int64_t rest = (int64_t)py_min((t[n] - tk) / h_max * (1.0 - 1e-9), 1e15);
-        int64_t allowed = steps_allowed(run_budget(p) - rest - r->n_steps, guard_max);
+        /* the running budget only where a stop or pre-slip cuts sub-steps (r_fast > 0), as the
+         * record loop: without them the count before the run holds the work */
+        int64_t allowed = guard_max;
+        if (r_fast > 0.0) {
+            int64_t rest = (int64_t)py_min((t[n] - tk) / h_max * (1.0 - 1e-9), 1e15);
+            allowed = steps_allowed(run_budget(p) - rest - r->n_steps, guard_max);
+        }
         while (s.tc < tk) {
             guard += 1;
             r->n_steps += 1;

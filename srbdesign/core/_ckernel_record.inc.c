@@ -112,7 +112,7 @@ SRB_EXPORT int srb_integrate(const srb_problem *p, srb_result *r)
     if (p->k0 > 0.0 && s.mode == 0)
         preslip_start(p, &s, r);
     double r_fast = fastest_rate(p);
-    int64_t cap = run_budget(p) - (n - 1); /* less the later intervals' one sub-step each */
+    int64_t cap = run_budget(p) - (n > 0 ? n - 1 : 0); /* less the later intervals' one sub-step each */
     int status = STATUS_OK;
 
     for (int64_t i = 0; i < n && status == STATUS_OK; i++) {

@@ -237,7 +237,7 @@ def max_steps(limit: float | None = None) -> int:
     """The kernel's work budget in sub-steps: ``limit``, or the steps budget in force
     (:data:`srbdesign.budgets.STEPS`, ``SRBDESIGN_MAX_STEPS``) where None."""
     value = STEPS.limit() if limit is None else float(limit)
-    return int(min(value, 2.0**62))
+    return max(1, int(min(value, 2.0**62)))  # 0 would mean no budget: a limit below 1 is 1
 
 
 def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: float,

@@ -267,8 +267,12 @@ def integrate_harmonic(t: np.ndarray, ag: np.ndarray, A_g: float, T_g: float, T_
         tc = ti
         guard = 0
         guard_max = 100000 + int(min(2.0 * ((tk - ti) / h_max + (tk - ti) * r_fast), 1e15))
-        rest = int(min((t[-1] - tk) / h_max * (1.0 - 1e-9), 1e15))
-        allowed = steps_allowed(run_budget(max_steps) - rest - n_steps, guard_max)
+        # the running budget only where a stop or pre-slip cuts sub-steps (r_fast > 0), as the
+        # record loop: without them the count before the run holds the work
+        allowed = guard_max
+        if r_fast > 0.0:
+            rest = int(min((t[-1] - tk) / h_max * (1.0 - 1e-9), 1e15))
+            allowed = steps_allowed(run_budget(max_steps) - rest - n_steps, guard_max)
         while tc < tk:
             guard += 1
             n_steps += 1

@@ -468,7 +468,7 @@ def integrate(t: np.ndarray, ag: np.ndarray, M: float, c: float, F_D: float, k: 
     if p.k0 > 0.0 and mode == 0:
         preslip_start(p, r, x, v, zone, ag[0])
     r_fast = fastest_rate(p)
-    cap = run_budget(max_steps) - (len(t) - 2)  # less the later intervals' one sub-step each
+    cap = run_budget(max_steps) - max(len(t) - 2, 0)  # less the later intervals' one sub-step each
     status = STATUS_OK
     n_steps = 0
     tc = t[0]

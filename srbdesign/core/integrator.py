@@ -250,7 +250,8 @@ def budget_spent_error(b: Bearing, k: _kernel.KernelResult, t: np.ndarray, fewes
     larger (both are estimates: the response decides)."""
     t0, T = float(t[0]), float(t[-1])
     reached = (T if k.t_end is None else float(k.t_end)) - t0
-    pace = k.n_substeps * (T - t0) / reached if reached > 0.0 else 0.0
+    taken = max(k.n_substeps - 1, 0)  # the kernel counts the refused sub-step, which it did not take
+    pace = taken * (T - t0) / reached if reached > 0.0 else 0.0
     why, rate = [], 0.0
     if b.stop is not None:
         rate = b.stop.c_s(b.M) / b.M + math.sqrt((b.k_arc + b.stop.k_s) / b.M)
@@ -264,9 +265,9 @@ def budget_spent_error(b: Bearing, k: _kernel.KernelResult, t: np.ndarray, fewes
                    f"elastic regime to 1/sqrt((k_0 + k)/M) = {1.0 / elastic:.2g} s")
     # going on at the fastest rate where it was in contact (or elastic) when ended
     slow = k.stop_end != 0 or (b.friction_stiffness is not None and k.mode_end == 0)
-    most = k.n_substeps + rate * (T - t0 - reached) if slow else 0.0
-    return STEPS.spent(k.n_substeps, f"{what} by t = {t0 + reached:.4g} s of {T:.4g} s",
-                       ": " + "; ".join(why) if why else "", max(pace, fewest, k.n_substeps + 1.0), most)
+    most = taken + rate * (T - t0 - reached) if slow else 0.0
+    return STEPS.spent(taken, f"{what} by t = {t0 + reached:.4g} s of {T:.4g} s",
+                       ": " + "; ".join(why) if why else "", max(pace, fewest, taken + 1.0), most)
 
 
 def simulate(bearing: Bearing, excitation: Excitation, *, store_history: bool = True,

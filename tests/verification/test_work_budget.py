@@ -91,8 +91,12 @@ def _moderate():
     return b.with_stop(make_stop(b.d, 1e6, damping=10.0))
 
 
-def _harmonic_run(b, budget):
-    h = Harmonic(1.0 * G, 2.0, 0.0, 2.0)
+#: the exact sines of the budget's bit test: without a ramp (one knot interval) and with one (the
+#: knots at T_0 = 1 s and T = 3 s, so the fewest sub-steps the later interval needs count too)
+SINES = {"exact-sine": Harmonic(1.0 * G, 2.0, 0.0, 2.0), "exact-sine-ramped": Harmonic(1.0 * G, 2.0, 1.0, 3.0)}
+
+
+def _harmonic_run(b, budget, h=SINES["exact-sine"]):
     t, ag = h.knots()
     return _kernel.integrate_harmonic(t, ag, h.A_g, h.T_g, h.ramp_time, b.M, b.c, b.F_D, b.k_arc, b.F_slope,
                                       b.d, True, h.samples(), 0.0, None, b.stop.kernel(b.M), budget=budget)
@@ -109,7 +113,7 @@ def _fields(k):
     return {f.name: np.asarray(getattr(k, f.name)) for f in dataclasses.fields(k)}
 
 
-@pytest.mark.parametrize("path", ["exact-sine", "record"])
+@pytest.mark.parametrize("path", ["exact-sine", "exact-sine-ramped", "record"])
 def test_budget_only_decides_refusal(path):
     """A run that takes N sub-steps (in contact for most of them) is the same bit for bit under
     the default budget and under a budget of exactly N (the count of the fewest still needed
@@ -120,8 +124,11 @@ def test_budget_only_decides_refusal(path):
     if _kernel.c_kernel_error() is not None:
         pytest.skip(f"the C kernel is not built: {_kernel.c_kernel_error()}")
     b = _moderate()
-    c_run, py_run = ((_harmonic_run, lambda n: _harmonic_twin(_pyharmonic, b, n)) if path == "exact-sine"
-                     else (_record_run, lambda n: _record_twin(_pykernel, b, n)))
+    if path in SINES:
+        h = SINES[path]
+        c_run, py_run = (lambda b, n: _harmonic_run(b, n, h)), (lambda n: _harmonic_twin(_pyharmonic, b, n, h))
+    else:
+        c_run, py_run = _record_run, (lambda n: _record_twin(_pykernel, b, n))
     full = c_run(b, None)
     n = full.n_substeps
     assert full.status == _kernel.STATUS_OK and full.n_impacts >= 1 and n > 2000
@@ -138,8 +145,7 @@ def _differ(a, b):
     return [f for f, v in _fields(a).items() if not np.array_equal(v, fb[f])]
 
 
-def _harmonic_twin(mod, b, budget):
-    h = Harmonic(1.0 * G, 2.0, 0.0, 2.0)
+def _harmonic_twin(mod, b, budget, h=SINES["exact-sine"]):
     t, ag = h.knots()
     return mod.integrate_harmonic(t, ag, h.A_g, h.T_g, h.ramp_time, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d,
                                   True, h.samples(), 0.0, h.max_substep(np.sqrt(b.k_arc / b.M)),
@@ -165,6 +171,26 @@ def test_run_within_the_budget_is_unaffected(monkeypatch):
     assert np.array_equal(r.x, ref.x) and np.array_equal(r.a_abs, ref.a_abs)
     assert (r.peak_acceleration, r.stop_work, r.input_work) == (ref.peak_acceleration, ref.stop_work,
                                                                 ref.input_work)
+
+
+@pytest.mark.parametrize("kernel", KERNELS)
+def test_without_stop_or_preslip_the_exact_path_counts_no_running_budget(kernel, monkeypatch):
+    """Without a stop or pre-slip no sub-step is cut below h_max, and the count before the run
+    (T / h_max) holds the work; events start new sub-steps (here 407 against 320 counted), so a
+    budget between the two must still let the run finish, bit for bit as under the default (the
+    running budget, as the record loop's, applies only where a stop or pre-slip cuts sub-steps)."""
+    if kernel == "c" and _kernel.c_kernel_error() is not None:
+        pytest.skip(_kernel.c_kernel_error())
+    monkeypatch.setenv("SRBDESIGN_KERNEL", kernel)
+    b = make_bearing(m=1000.0, theta_u_deg=0.5, theta_l_deg=1.0, mu_star=0.1, R=0.5)
+    h = Harmonic(0.4 * G, 1.0, 2.0, 40.0)
+    ref = simulate(b, h, store_history=False)
+    counted = h.duration / h.max_substep(np.sqrt(b.k_arc / b.M))
+    assert ref.n_substeps > counted + 20  # the events' extra sub-steps
+    monkeypatch.setenv("SRBDESIGN_MAX_STEPS", str(int(counted) + 10))
+    r = simulate(b, h, store_history=False)
+    assert (r.n_substeps, r.peak_displacement, r.peak_acceleration) == (ref.n_substeps, ref.peak_displacement,
+                                                                        ref.peak_acceleration)
 
 
 def test_cli_refuses_with_exit_1_and_one_line(monkeypatch):
