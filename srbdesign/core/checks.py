@@ -181,6 +181,9 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
     assert state is not None  # a run without stop_above has one
     last = (int(response.event_kind[-1]), float(response.event_t[-1])) if response.event_kind.size else None
     done = 0  # zero samples analysed so far
+    # one work budget for the analysis: the record's run and every zero tail share it, as the
+    # count before the run (check_samples above) counts the record and its longest tail together
+    spent = response.n_substeps
     last_accel = float(record.accel[-1])
     while True:
         n_free = int(math.ceil(free / record.dt - 1e-9))
@@ -190,9 +193,12 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
         if done == 0:
             ag[0] = last_accel
         k = _kernel.integrate(t, ag, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False, stop=stop, start=state,
-                              k0=0.0 if b.friction_stiffness is None else b.friction_stiffness)
+                              k0=0.0 if b.friction_stiffness is None else b.friction_stiffness,
+                              budget=max(_kernel.max_steps() - spent, 1))
         if k.status == _kernel.STATUS_BUDGET:  # the steps budget spent (an end stop held, say)
-            raise budget_spent_error(b, k, t, t.size - 1.0, f"the free vibration after record {record.name!r}")
+            raise budget_spent_error(b, k, t, t.size - 1.0, f"record {record.name!r} and its free vibration "
+                                     "(the residual displacement)", before=spent)
+        spent += k.n_substeps
         if k.status != _kernel.STATUS_OK:
             raise SrbdesignError(f"the integrator made no progress after record {record.name!r} "
                                  "(please report this case)")

@@ -241,17 +241,21 @@ def _check_harmonic_work(b: Bearing, h: Harmonic, store_history: bool) -> None:
 
 
 def budget_spent_error(b: Bearing, k: _kernel.KernelResult, t: np.ndarray, fewest: float,
-                       what: str) -> BudgetError:
+                       what: str, before: int = 0) -> BudgetError:
     """The refusal of a run the kernel ended at ``STATUS_BUDGET`` (its sub-steps taken and the
     fewest the rest needs past the steps budget): what it took by when, why its sub-steps are
     short (an end stop's contact, pre-slip's elastic regime: ``1 / fastest rate``), about how many
     it needs at the pace so far (at least ``fewest``, the count before the run) and, where it was
     in contact (elastic) when ended, how many going on so to the end; the message suggests the
-    larger (both are estimates: the response decides)."""
+    larger (both are estimates: the response decides). ``before``: sub-steps of the same budget
+    taken by earlier runs of the request (the residual analysis's record and zero tails), added
+    to every count."""
     t0, T = float(t[0]), float(t[-1])
     reached = (T if k.t_end is None else float(k.t_end)) - t0
-    taken = max(k.n_substeps - 1, 0)  # the kernel counts the refused sub-step, which it did not take
-    pace = taken * (T - t0) / reached if reached > 0.0 else 0.0
+    own = max(k.n_substeps - 1, 0)  # the kernel counts the refused sub-step, which it did not take
+    taken = before + own
+    pace = before + own * (T - t0) / reached if reached > 0.0 else 0.0
+    fewest += before
     why, rate = [], 0.0
     if b.stop is not None:
         rate = b.stop.c_s(b.M) / b.M + math.sqrt((b.k_arc + b.stop.k_s) / b.M)

@@ -205,3 +205,31 @@ def test_cli_refuses_with_exit_1_and_one_line(monkeypatch):
     line = r.stderr.strip()
     assert line.startswith("Error: the eq (16) run") and "\n" not in line and "Traceback" not in r.stderr, line
     assert "SRBDESIGN_MAX_STEPS=" in line and "end stops" in line, line
+
+
+def test_the_residual_analysis_shares_one_budget(monkeypatch):
+    """The residual displacement runs the record, then zero tails of 15, 15, 30 and 60 s: one
+    request, counted together before it runs (check_samples), so its runs share one work budget.
+    With pre-slip (k_0 = 1e10 N/m: elastic sub-steps of 1/sqrt((k_0 + k)/M) = 0.3 ms) after a
+    0.3 g sine of 5 s they take 626 + 46 944 + 48 000 + 96 298 + 193 159 = 385 027 sub-steps
+    (measured, C kernel): each run fits a budget of 2e5, their sum does not, so it is refused,
+    naming SRBDESIGN_MAX_STEPS with a value that covers the sum; under 4e5 the same analysis
+    finishes with the default budget's result (the budget decides refusal only). C kernel only:
+    the Python twin takes ~30 s here (the twins' budget equality is test_budget_only_decides_refusal's)."""
+    from srbdesign.core import SampledExcitation
+    from srbdesign.core.checks import residual_displacement
+
+    if _kernel.c_kernel_error() is not None:
+        pytest.skip(_kernel.c_kernel_error())
+    monkeypatch.setenv("SRBDESIGN_KERNEL", "c")
+    b = dataclasses.replace(bearing_from_options({}), friction_stiffness=1e10)
+    t = np.arange(501) * 0.01
+    rec = SampledExcitation(0.01, 0.3 * G * np.sin(2 * np.pi * t), name="sine")
+    ref = residual_displacement(b, rec)
+    monkeypatch.setenv("SRBDESIGN_MAX_STEPS", "2e5")
+    with pytest.raises(BudgetError, match="SRBDESIGN_MAX_STEPS") as err:
+        residual_displacement(b, rec)
+    suggested = float(str(err.value).rsplit("SRBDESIGN_MAX_STEPS=", 1)[1].split()[0].rstrip(";,."))
+    assert suggested >= 385_027
+    monkeypatch.setenv("SRBDESIGN_MAX_STEPS", "4e5")
+    assert residual_displacement(b, rec) == ref
