@@ -194,7 +194,7 @@ def residual_displacement(bearing: Bearing, record: SampledExcitation, *,
             ag[0] = last_accel
         k = _kernel.integrate(t, ag, b.M, b.c, b.F_D, b.k_arc, b.F_slope, b.d, False, stop=stop, start=state,
                               k0=0.0 if b.friction_stiffness is None else b.friction_stiffness,
-                              budget=max(_kernel.max_steps() - spent, 1))
+                              budget=_kernel.max_steps() - spent)  # all spent: _kernel.max_steps makes it 1
         if k.status == _kernel.STATUS_BUDGET:  # the steps budget spent (an end stop held, say)
             raise budget_spent_error(b, k, t, t.size - 1.0, f"record {record.name!r} and its free vibration "
                                      "(the residual displacement)", before=spent)
